@@ -1,0 +1,3 @@
+add_executable(waterpaint_bench bench_step.cpp)
+target_link_libraries(waterpaint_bench PRIVATE waterpaint_sim benchmark::benchmark)
+waterpaint_warnings(waterpaint_bench)

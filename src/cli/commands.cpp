@@ -1,0 +1,125 @@
+#include "cli/commands.h"
+
+#include "io/brush_script.h"
+#include "io/painting_file.h"
+#include "sim/stepper.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <limits>
+
+namespace wp::cli {
+
+const std::vector<Command>& commands() {
+  static const std::vector<Command> all = {
+      {"new", "[--width W] [--height H] -o OUT", runNew},
+      {"simulate", "IN --steps N [--stepper reference|fast] [--brush STROKES.json] -o OUT",
+       runSimulate},
+      {"info", "IN", runInfo},
+  };
+  return all;
+}
+
+Painting loadOrThrow(const std::string& path) {
+  Painting p;
+  std::string error;
+  if (!loadPainting(path, p, error)) throw InputError(error);
+  return p;
+}
+
+void saveOrThrow(const std::string& path, const Painting& painting) {
+  std::string error;
+  if (!savePainting(path, painting, error)) throw InputError(error);
+}
+
+void printJsonLine(const std::string& json) {
+  std::fputs(json.c_str(), stdout);
+  std::fputc('\n', stdout);
+  std::fflush(stdout);
+}
+
+namespace {
+
+nlohmann::ordered_json paramsJson(const Params& p) {
+  return {{"first_action_distance", p.firstActionDistance},
+          {"second_action_distance", p.secondActionDistance},
+          {"first_rest_distance", p.firstRestDistance},
+          {"second_rest_distance", p.secondRestDistance},
+          {"stiffness", p.stiffness},
+          {"interval", p.interval},
+          {"particle_radius", p.particleRadius}};
+}
+
+}  // namespace
+
+int runNew(const std::vector<std::string>& args) {
+  const CommandLine cl(args, {"--width", "--height", "-o"}, {});
+  if (!cl.positional().empty()) throw UsageError("unexpected argument " + cl.positional()[0]);
+  const std::string out = cl.required("-o");
+  Painting p;
+  p.canvas.width =
+      static_cast<int>(cl.integer("--width", 1, kMaxCanvasSide).value_or(p.canvas.width));
+  p.canvas.height =
+      static_cast<int>(cl.integer("--height", 1, kMaxCanvasSide).value_or(p.canvas.height));
+  saveOrThrow(out, p);
+  nlohmann::ordered_json line = {
+      {"particles", 0},
+      {"regions", 0},
+      {"canvas", {{"width", p.canvas.width}, {"height", p.canvas.height}}}};
+  printJsonLine(line.dump());
+  return 0;
+}
+
+int runSimulate(const std::vector<std::string>& args) {
+  const CommandLine cl(args, {"--steps", "--stepper", "--brush", "-o"}, {});
+  const std::string in = cl.onlyPositional("input painting IN");
+  const std::string out = cl.required("-o");
+  cl.required("--steps");
+  const std::int64_t steps = *cl.integer("--steps", 0, std::numeric_limits<std::int64_t>::max());
+  const std::string stepperText = cl.value("--stepper").value_or("fast");
+  const auto kind = parseStepperKind(stepperText);
+  if (!kind) throw InputError("unknown stepper '" + stepperText + "' (reference or fast)");
+
+  Painting painting = loadOrThrow(in);
+  BrushScript script;
+  if (const auto brush = cl.value("--brush")) {
+    std::string error;
+    if (!loadBrushScript(*brush, script, error)) throw InputError(error);
+  }
+
+  const auto stepper = makeStepper(*kind);
+  const auto start = std::chrono::steady_clock::now();
+  for (std::int64_t s = 0; s < steps; ++s) {
+    stepper->step(painting.water, painting.params, script.at(static_cast<std::uint64_t>(s)));
+  }
+  const auto stop = std::chrono::steady_clock::now();
+  painting.step += static_cast<std::uint64_t>(steps);
+  saveOrThrow(out, painting);
+
+  const double ms = std::chrono::duration<double, std::milli>(stop - start).count();
+  nlohmann::ordered_json line = {
+      {"particles", painting.water.size()},
+      {"regions", countRegions(painting.water)},
+      {"steps", steps},
+      {"stepper", stepperName(*kind)},
+      {"ms_per_step", steps > 0 ? ms / static_cast<double>(steps) : 0.0}};
+  printJsonLine(line.dump());
+  return 0;
+}
+
+int runInfo(const std::vector<std::string>& args) {
+  const CommandLine cl(args, {}, {});
+  const Painting p = loadOrThrow(cl.onlyPositional("input painting IN"));
+  nlohmann::ordered_json line = {
+      {"particles", p.water.size()},
+      {"regions", countRegions(p.water)},
+      {"canvas", {{"width", p.canvas.width}, {"height", p.canvas.height}}},
+      {"params", paramsJson(p.params)},
+      {"step", p.step}};
+  printJsonLine(line.dump());
+  return 0;
+}
+
+}  // namespace wp::cli

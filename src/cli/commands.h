@@ -1,0 +1,32 @@
+// The commands of waterpaint-cli, one function each. They throw UsageError or InputError
+// (cli/command_line.h); main() turns those into exit codes and messages.
+#pragma once
+
+#include "cli/command_line.h"
+#include "sim/painting.h"
+
+#include <string>
+#include <vector>
+
+namespace wp::cli {
+
+struct Command {
+  const char* name;
+  const char* synopsis;  // the arguments, for the usage text
+  int (*run)(const std::vector<std::string>& args);
+};
+
+// Every command, in the order the usage text lists them.
+const std::vector<Command>& commands();
+
+int runNew(const std::vector<std::string>& args);
+int runSimulate(const std::vector<std::string>& args);
+int runInfo(const std::vector<std::string>& args);
+
+// Helpers the commands share.
+Painting loadOrThrow(const std::string& path);
+void saveOrThrow(const std::string& path, const Painting& painting);
+// Prints one JSON object on one line to stdout.
+void printJsonLine(const std::string& json);
+
+}  // namespace wp::cli

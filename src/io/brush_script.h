@@ -1,0 +1,36 @@
+// Brush scripts: brush samples to apply at given steps, for batch runs and tests.
+//   {"samples": [{"step": 0, "x": 100, "y": 80, "radius": 12, "mode": "push"}, ...]}
+// Each sample acts in phase 2 of step `step` (0-based, counted from the start of the run),
+// in list order.
+#pragma once
+
+#include "sim/brush.h"
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace wp {
+
+inline constexpr std::size_t kMaxBrushScriptBytes = std::size_t{256} << 20;
+
+class BrushScript {
+ public:
+  // Appends a sample; samples of one step keep the order they were added in.
+  void add(std::uint64_t step, const BrushSample& sample);
+  // The samples of one step, in order (empty when there are none).
+  std::span<const BrushSample> at(std::uint64_t step) const;
+  std::size_t size() const { return brushes_.size(); }
+
+ private:
+  std::vector<std::uint64_t> steps_;  // sorted
+  std::vector<BrushSample> brushes_;  // brushes_[i] acts at steps_[i]
+};
+
+// On failure returns false, says what is wrong and where, and leaves `out` untouched.
+bool parseBrushScript(std::string_view text, BrushScript& out, std::string& error);
+bool loadBrushScript(const std::string& path, BrushScript& out, std::string& error);
+
+}  // namespace wp

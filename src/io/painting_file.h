@@ -1,0 +1,38 @@
+// Painting files, format "waterpaint" version 1: JSON, numbers written so that they read
+// back bit for bit. README.md ("The painting file") documents every field.
+#pragma once
+
+#include "sim/painting.h"
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+namespace wp {
+
+inline constexpr int kPaintingFormatVersion = 1;
+
+// Limits that protect memory; a file beyond them is refused with a message.
+inline constexpr std::size_t kMaxPaintingFileBytes = std::size_t{1} << 30;  // 1 GiB
+inline constexpr std::size_t kMaxParticles = 10'000'000;
+inline constexpr int kMaxCanvasSide = 16384;
+inline constexpr double kMaxCoordinate = 1e9;  // |x|, |y| in canvas units
+
+// Parses a painting. On failure returns false, says what is wrong and where (a field path
+// such as `particles.x[12]`), and leaves `out` untouched. Regions come out canonical
+// (0, 1, 2, ... in order of first particle): the file's ID values carry no meaning.
+bool parsePainting(std::string_view text, Painting& out, std::string& error);
+
+// The same for a file; messages start with the file's path.
+bool loadPainting(const std::string& path, Painting& out, std::string& error);
+
+std::string serializePainting(const Painting& painting);
+
+// Serializes and writes atomically (see writeFileAtomically): on failure the old file and
+// `painting` are untouched. Refuses water that is not finite rather than write it.
+bool savePainting(const std::string& path, const Painting& painting, std::string& error);
+
+// Appends the shortest text that reads back as exactly `value` (JSON number syntax).
+void appendNumber(std::string& out, double value);
+
+}  // namespace wp

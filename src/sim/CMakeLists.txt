@@ -1,0 +1,10 @@
+add_library(waterpaint_sim
+  brush.cpp
+  params.cpp
+  particles.cpp
+  reference_stepper.cpp
+  stepper.cpp
+)
+target_include_directories(waterpaint_sim PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(waterpaint_sim PUBLIC Eigen3::Eigen)
+waterpaint_warnings(waterpaint_sim)

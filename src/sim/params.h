@@ -1,0 +1,34 @@
+// The method's parameters (shared/METHOD.md, "Parameters") and their validation.
+#pragma once
+
+#include <string>
+
+namespace wp {
+
+// A plain struct, filled with defaults that look good on a 1280x800 canvas.
+// Names follow the method: d1, d2, L1, L2, k, Δt, rp.
+struct Params {
+  double firstActionDistance = 12.0;  // d1: different regions attract inside it
+  double secondActionDistance = 6.0;  // d2: closer than this after attracting, they merge
+  double firstRestDistance = 5.0;     // L1: rest length between different regions
+  double secondRestDistance = 3.0;    // L2: rest length inside one region
+  double stiffness = 10.0;            // k: spring constant of every spring
+  double interval = 0.1;              // Δt: simulated seconds per step
+  double particleRadius = 2.0;        // rp: size of one particle (brush, renderer)
+};
+
+// α = k·Δt²/m with m = 1: the fraction of a spring's stretch each end moves per step.
+inline double springFactor(const Params& p) {
+  return p.stiffness * p.interval * p.interval;
+}
+
+// The largest α that keeps a step stable: two ends moving α(D − L) each close at most
+// the whole stretch, never overshoot past the rest length.
+inline constexpr double kMaxSpringFactor = 0.5;
+
+// Empty when the parameters are valid; otherwise one sentence that names the broken
+// relation (`d1 > d2 > L1 > L2 > 0`, `k·Δt² ≤ 0.5`, ...) and the values that break it.
+// Invalid parameters are rejected, never silently "fixed".
+std::string validate(const Params& params);
+
+}  // namespace wp

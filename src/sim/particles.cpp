@@ -1,0 +1,36 @@
+#include "sim/particles.h"
+
+#include <algorithm>
+#include <unordered_map>
+
+namespace wp {
+
+RegionId freshRegionId(const Particles& water) {
+  if (water.empty()) return 0;
+  return *std::max_element(water.region.begin(), water.region.end()) + 1;
+}
+
+std::size_t countRegions(const Particles& water) {
+  std::vector<RegionId> ids = water.region;
+  std::sort(ids.begin(), ids.end());
+  return static_cast<std::size_t>(std::unique(ids.begin(), ids.end()) - ids.begin());
+}
+
+void canonicalizeRegions(std::vector<RegionId>& region) {
+  std::unordered_map<RegionId, RegionId> label;
+  label.reserve(region.size());
+  for (RegionId& r : region) {
+    const auto [it, inserted] = label.try_emplace(r, static_cast<RegionId>(label.size()));
+    r = it->second;
+  }
+}
+
+bool samePartition(const std::vector<RegionId>& a, const std::vector<RegionId>& b) {
+  if (a.size() != b.size()) return false;
+  std::vector<RegionId> ca = a, cb = b;
+  canonicalizeRegions(ca);
+  canonicalizeRegions(cb);
+  return ca == cb;
+}
+
+}  // namespace wp

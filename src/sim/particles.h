@@ -1,0 +1,48 @@
+// The water: particles with positions and region IDs (shared/METHOD.md, "What is simulated").
+#pragma once
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace wp {
+
+using Vec2 = Eigen::Vector2d;
+
+// Particles that share a RegionId are one body of water. Only the partition matters;
+// the values carry no meaning.
+using RegionId = std::uint32_t;
+
+// Structure of arrays, in creation order. The method's result depends on that order
+// (pairs i < j are visited in it), so it is kept through save, load and erase.
+struct Particles {
+  std::vector<Vec2> position;
+  std::vector<RegionId> region;
+
+  std::size_t size() const { return position.size(); }
+  bool empty() const { return position.empty(); }
+  void add(const Vec2& p, RegionId r) {
+    position.push_back(p);
+    region.push_back(r);
+  }
+  void clear() {
+    position.clear();
+    region.clear();
+  }
+};
+
+// One more than the largest ID in use (0 when there is no water): a region of its own.
+RegionId freshRegionId(const Particles& water);
+
+// How many bodies of water there are.
+std::size_t countRegions(const Particles& water);
+
+// Relabels regions 0, 1, 2, ... in order of each region's first particle. The partition
+// is unchanged; equal partitions get equal labels, so labels can be compared directly.
+void canonicalizeRegions(std::vector<RegionId>& region);
+
+// True when the two labelings group the particles the same way.
+bool samePartition(const std::vector<RegionId>& a, const std::vector<RegionId>& b);
+
+}  // namespace wp

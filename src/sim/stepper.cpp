@@ -1,0 +1,33 @@
+#include "sim/stepper.h"
+
+#include "sim/reference_stepper.h"
+
+namespace wp {
+namespace {
+
+class ReferenceStepper final : public Stepper {
+ public:
+  void step(Particles& water, const Params& params, std::span<const BrushSample> brushes) override {
+    referenceStep(water, params, brushes);
+  }
+};
+
+}  // namespace
+
+const char* stepperName(StepperKind kind) {
+  return kind == StepperKind::Reference ? "reference" : "fast";
+}
+
+std::optional<StepperKind> parseStepperKind(std::string_view name) {
+  if (name == "reference") return StepperKind::Reference;
+  if (name == "fast") return StepperKind::Fast;
+  return std::nullopt;
+}
+
+std::unique_ptr<Stepper> makeStepper(StepperKind kind) {
+  // Until the fast stepper lands, `fast` runs the reference: same results, O(n²).
+  (void)kind;
+  return std::make_unique<ReferenceStepper>();
+}
+
+}  // namespace wp

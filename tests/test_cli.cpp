@@ -1,0 +1,140 @@
+// waterpaint-cli as a user runs it: the real binary, real files, exit codes and messages.
+#include "io/painting_file.h"
+#include "test_util.h"
+
+#include <gtest/gtest.h>
+
+namespace wp {
+namespace {
+
+using test::readText;
+using test::runCommand;
+using test::TempDir;
+using test::writeText;
+
+const std::string kCli = WATERPAINT_CLI;
+
+std::string quoted(const std::string& s) {
+  return "'" + s + "'";
+}
+
+// Writes a painting with `n` random particles and returns its path.
+std::string makePainting(const TempDir& dir, const std::string& name, std::size_t n) {
+  Painting p;
+  p.canvas = {200, 150};
+  p.water = test::randomWater(n, 200, 150, 5, static_cast<RegionId>(n / 4 + 1));
+  std::string error;
+  EXPECT_TRUE(savePainting(dir.file(name), p, error)) << error;
+  return dir.file(name);
+}
+
+TEST(Cli, NewWritesAnEmptyPaintingWithDefaults) {
+  TempDir dir;
+  const test::CommandResult r =
+      runCommand(kCli + " new --width 300 --height 200 -o " + quoted(dir.file("n.json")), dir);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  Painting p;
+  std::string error;
+  ASSERT_TRUE(loadPainting(dir.file("n.json"), p, error)) << error;
+  EXPECT_EQ(p.canvas.width, 300);
+  EXPECT_EQ(p.canvas.height, 200);
+  EXPECT_EQ(p.water.size(), 0u);
+  EXPECT_EQ(validate(p.params), "");
+}
+
+TEST(Cli, InfoPrintsOneJsonLine) {
+  TempDir dir;
+  const std::string in = makePainting(dir, "in.json", 20);
+  const test::CommandResult r = runCommand(kCli + " info " + in, dir);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1);
+  EXPECT_NE(r.out.find("\"particles\":20"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"regions\":"), std::string::npos);
+  EXPECT_NE(r.out.find("\"canvas\":{\"width\":200,\"height\":150}"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"first_action_distance\":12"), std::string::npos) << r.out;
+}
+
+TEST(Cli, SimulateWithBrushesIsDeterministic) {
+  TempDir dir;
+  const std::string in = makePainting(dir, "in.json", 150);
+  writeText(dir.file("brush.json"), R"({"samples": [
+      {"step": 0, "x": 100, "y": 75, "radius": 12, "mode": "push"},
+      {"step": 1, "x": 20, "y": 20, "mode": "paint"},
+      {"step": 2, "x": 150, "y": 100, "radius": 10, "mode": "erase"}]})");
+  for (const char* stepper : {"reference", "fast"}) {
+    for (const char* out : {"a.json", "b.json"}) {
+      const test::CommandResult r =
+          runCommand(kCli + " simulate " + in + " --steps 5 --stepper " + stepper + " --brush " +
+                         dir.file("brush.json") + " -o " + dir.file(out),
+                     dir);
+      ASSERT_EQ(r.exitCode, 0) << r.err;
+      EXPECT_NE(r.out.find("\"ms_per_step\":"), std::string::npos) << r.out;
+      EXPECT_NE(r.out.find("\"regions\":"), std::string::npos) << r.out;
+    }
+    EXPECT_EQ(readText(dir.file("a.json")), readText(dir.file("b.json")));
+  }
+  Painting p;
+  std::string error;
+  ASSERT_TRUE(loadPainting(dir.file("a.json"), p, error)) << error;
+  EXPECT_EQ(p.step, 5u);
+}
+
+struct Bad {
+  std::string args;
+  int exitCode;
+  const char* expected;
+};
+
+TEST(Cli, BadInputFailsCleanlyAndLeavesTheOutputAlone) {
+  TempDir dir;
+  const std::string in = makePainting(dir, "in.json", 10);
+  const std::string out = dir.file("out.json");
+  writeText(dir.file("garbage.json"), "\x01\x02 not json at all");
+  writeText(dir.file("nan.json"),
+            readText(in).replace(readText(in).find("\"x\": [") + 6, 0, "NaN,"));
+  writeText(dir.file("mode.json"),
+            R"({"samples": [{"step": 0, "x": 1, "y": 1, "radius": 2, "mode": "smudge"}]})");
+  writeText(dir.file("params.json"),
+            R"({"format": "waterpaint", "version": 1, "canvas": {"width": 10, "height": 10},
+      "params": {"first_action_distance": 1, "second_action_distance": 6, "first_rest_distance": 5,
+                 "second_rest_distance": 3, "stiffness": 10, "interval": 0.1, "particle_radius": 2},
+      "particles": {"x": [], "y": [], "region": []}})");
+  const Bad cases[] = {
+      {"simulate " + dir.file("missing.json") + " --steps 1 -o " + out, 1, "cannot open"},
+      {"simulate " + dir.file("garbage.json") + " --steps 1 -o " + out, 1, "not valid JSON"},
+      {"simulate " + dir.file("nan.json") + " --steps 1 -o " + out, 1, "not valid JSON"},
+      {"simulate " + dir.file("params.json") + " --steps 1 -o " + out, 1, "d1 > d2 > L1 > L2 > 0"},
+      {"simulate " + in + " --steps -3 -o " + out, 1, "--steps must be from 0"},
+      {"simulate " + in + " --steps ten -o " + out, 1, "--steps 'ten' is not a whole number"},
+      {"simulate " + in + " --steps 1 --stepper quantum -o " + out, 1, "unknown stepper 'quantum'"},
+      {"simulate " + in + " --steps 1 --brush " + dir.file("mode.json") + " -o " + out, 1,
+       "unknown mode \"smudge\""},
+      {"simulate " + in + " --steps 1 -o " + dir.path().string(), 1, "it is a folder"},
+      {"info " + dir.file("garbage.json"), 1, "not valid JSON"},
+      {"new --width 0 -o " + out, 1, "--width must be from 1"},
+      {"simulate " + in + " -o " + out, 2, "missing option --steps"},
+      {"simulate --steps 1 -o " + out, 2, "missing input painting"},
+      {"simulate " + in + " --steps 1", 2, "missing option -o"},
+      {"simulate " + in + " --steps 1 --frobnicate -o " + out, 2, "unknown option --frobnicate"},
+      {"info", 2, "missing input painting"},
+      {"paint " + in, 2, "unknown command 'paint'"},
+      {"", 2, "usage:"},
+  };
+  for (const Bad& c : cases) {
+    writeText(out, "precious");
+    const test::CommandResult r = runCommand(kCli + " " + c.args, dir);
+    EXPECT_EQ(r.exitCode, c.exitCode) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.expected), std::string::npos) << c.args << "\n gave: " << r.err;
+    if (c.exitCode == 1) {
+      EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
+      EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    } else {
+      EXPECT_NE(r.err.find("usage:"), std::string::npos) << r.err;
+    }
+    EXPECT_EQ(readText(out), "precious") << c.args;
+    EXPECT_TRUE(r.out.empty()) << c.args;
+  }
+}
+
+}  // namespace
+}  // namespace wp

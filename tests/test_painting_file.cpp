@@ -1,0 +1,245 @@
+#include "io/painting_file.h"
+
+#include "io/atomic_file.h"
+#include "sim/reference_stepper.h"
+#include "test_util.h"
+
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+#include <cmath>
+#include <limits>
+
+namespace wp {
+namespace {
+
+Painting awkwardPainting() {
+  Painting p;
+  p.canvas = {640, 480};
+  p.params.stiffness = 12.345678901234567;
+  p.params.particleRadius = 1.0 / 3.0;
+  p.step = 17;
+  p.water = test::randomWater(500, 1280, 800, 3, 50);
+  // Values whose shortest text is awkward: negative zero, subnormals, long fractions.
+  const double awkward[] = {-0.0,
+                            5e-324,
+                            2.2250738585072014e-308,
+                            0.1,
+                            1.0 / 3.0,
+                            123456789.123456789,
+                            -987.65432101234567,
+                            1e-300,
+                            0.0,
+                            3.0};
+  for (std::size_t i = 0; i < std::size(awkward); ++i) {
+    p.water.position[i] = Vec2(awkward[i], -awkward[std::size(awkward) - 1 - i]);
+  }
+  canonicalizeRegions(p.water.region);
+  return p;
+}
+
+TEST(PaintingFile, RoundTripIsBitForBit) {
+  const Painting p = awkwardPainting();
+  Painting back;
+  std::string error;
+  ASSERT_TRUE(parsePainting(serializePainting(p), back, error)) << error;
+  EXPECT_TRUE(test::sameBits(p.water, back.water));
+  EXPECT_TRUE(std::signbit(back.water.position[0].x()));
+  EXPECT_EQ(back.water.region, p.water.region);
+  EXPECT_EQ(back.canvas.width, 640);
+  EXPECT_EQ(back.canvas.height, 480);
+  EXPECT_EQ(back.step, 17u);
+  EXPECT_EQ(std::memcmp(&back.params, &p.params, sizeof(Params)), 0);
+  // Saving what was read gives the same text again.
+  EXPECT_EQ(serializePainting(back), serializePainting(p));
+}
+
+TEST(PaintingFile, RegionValuesAreRelabelledButThePartitionKept) {
+  Painting p;
+  std::string error;
+  ASSERT_TRUE(parsePainting(R"({"format": "waterpaint", "version": 1,
+      "canvas": {"width": 100, "height": 100},
+      "params": {"first_action_distance": 12, "second_action_distance": 6,
+                 "first_rest_distance": 5, "second_rest_distance": 3,
+                 "stiffness": 10, "interval": 0.1, "particle_radius": 2},
+      "particles": {"x": [1, 2, 3, 4], "y": [0, 0, 0, 0],
+                    "region": [9000000000000, 5, 9000000000000, 0]},
+      "something_newer": {"ignored": true}})",
+                            p, error))
+      << error;
+  EXPECT_EQ(p.water.region, (std::vector<RegionId>{0, 1, 0, 2}));
+  EXPECT_EQ(p.step, 0u);
+}
+
+TEST(PaintingFile, SaveThenReopenThenStepEqualsStepping) {
+  test::TempDir dir;
+  Painting p = awkwardPainting();
+  p.water = test::randomWater(200, 150, 100, 11, 20);
+  std::string error;
+  ASSERT_TRUE(savePainting(dir.file("a.json"), p, error)) << error;
+  Painting reopened;
+  ASSERT_TRUE(loadPainting(dir.file("a.json"), reopened, error)) << error;
+  for (int s = 0; s < 3; ++s) {
+    referenceStep(p.water, p.params, {});
+    referenceStep(reopened.water, reopened.params, {});
+  }
+  EXPECT_TRUE(test::sameBits(p.water, reopened.water));
+  EXPECT_TRUE(samePartition(p.water.region, reopened.water.region));
+}
+
+std::string paintingWith(const std::string& field, const std::string& value) {
+  // A valid painting with one top-level field replaced (or removed when value is empty).
+  std::string canvas = R"({"width": 100, "height": 80})";
+  std::string params =
+      R"({"first_action_distance": 12, "second_action_distance": 6, "first_rest_distance": 5, "second_rest_distance": 3, "stiffness": 10, "interval": 0.1, "particle_radius": 2})";
+  std::string particles = R"({"x": [1, 2], "y": [3, 4], "region": [0, 1]})";
+  std::string format = "\"waterpaint\"", version = "1";
+  for (auto [name, slot] : {std::pair<const char*, std::string*>{"canvas", &canvas},
+                            {"params", &params},
+                            {"particles", &particles},
+                            {"format", &format},
+                            {"version", &version}}) {
+    if (field == name) *slot = value;
+  }
+  std::string out = "{";
+  bool first = true;
+  for (auto [name, text] : {std::pair<const char*, std::string*>{"format", &format},
+                            {"version", &version},
+                            {"canvas", &canvas},
+                            {"params", &params},
+                            {"particles", &particles}}) {
+    if (text->empty()) continue;
+    out += std::string(first ? "" : ", ") + "\"" + name + "\": " + *text;
+    first = false;
+  }
+  return out + "}";
+}
+
+TEST(PaintingFile, TheValidTemplateParses) {
+  Painting p;
+  std::string error;
+  EXPECT_TRUE(parsePainting(paintingWith("", ""), p, error)) << error;
+}
+
+struct BadCase {
+  std::string text;
+  const char* expected;
+};
+
+TEST(PaintingFile, BadFilesAreRefusedWithTheReasonAndChangeNothing) {
+  const BadCase cases[] = {
+      {"", "not valid JSON"},
+      {"{\"format\": \"waterpaint\", \"version\": 1, \"canv", "not valid JSON"},
+      {std::string("\x89PNG\r\n\x1a\n\0\0\xff", 11), "not valid JSON"},
+      {"[1, 2]", "top level must be an object"},
+      {"{\"format\": \"photoshop\"}", "not a Waterpaint painting"},
+      {paintingWith("version", "2"), "newer Waterpaint (format version 2)"},
+      {paintingWith("version", "0"), "version: 0 is out of range"},
+      {paintingWith("version", "\"1\""), "version: must be a whole number"},
+      {paintingWith("canvas", ""), "canvas: missing"},
+      {paintingWith("canvas", R"({"width": 0, "height": 80})"), "canvas.width: 0 is out of range"},
+      {paintingWith("canvas", R"({"width": 100000, "height": 80})"),
+       "canvas.width: 100000 is out of range"},
+      {paintingWith("canvas", R"({"width": 10.5, "height": 80})"),
+       "canvas.width: must be a whole number"},
+      {paintingWith("params", "[]"), "params: must be an object"},
+      {paintingWith("params", R"({"first_action_distance": 12})"),
+       "params.second_action_distance: missing"},
+      {paintingWith(
+           "params",
+           R"({"first_action_distance": 4, "second_action_distance": 6, "first_rest_distance": 5, "second_rest_distance": 3, "stiffness": 10, "interval": 0.1, "particle_radius": 2})"),
+       "params: the distances must satisfy d1 > d2 > L1 > L2 > 0"},
+      {paintingWith(
+           "params",
+           R"({"first_action_distance": 12, "second_action_distance": 6, "first_rest_distance": 5, "second_rest_distance": 3, "stiffness": 100, "interval": 0.1, "particle_radius": 2})"),
+       "k*dt^2 must be at most 0.5"},
+      {paintingWith(
+           "params",
+           R"({"first_action_distance": 12, "second_action_distance": 6, "first_rest_distance": 5, "second_rest_distance": 3, "stiffness": null, "interval": 0.1, "particle_radius": 2})"),
+       "params.stiffness: must be a number, not null"},
+      {paintingWith("params", R"({"first_action_distance": 1e400, "second_action_distance": 6})"),
+       "not valid JSON"},
+      {paintingWith("particles", R"({"x": [1], "y": [3, 4], "region": [0, 1]})"),
+       "equal lengths, but have 1, 2 and 2"},
+      {paintingWith("particles", R"({"x": [1, 2], "y": [3, 4], "region": [0]})"), "equal lengths"},
+      {paintingWith("particles", R"({"x": [1, "2"], "y": [3, 4], "region": [0, 1]})"),
+       "particles.x[1]: must be a number, not string"},
+      {paintingWith("particles", R"({"x": [1, 2], "y": [3, 1e300], "region": [0, 1]})"),
+       "particles.y[1]: coordinate out of range"},
+      {paintingWith("particles", R"({"x": [1, 2], "y": [3, 4], "region": [0, -1]})"),
+       "particles.region[1]: -1 is out of range"},
+      {paintingWith("particles", R"({"x": [1, 2], "y": [3, 4], "region": [0, 1.5]})"),
+       "particles.region[1]: must be a whole number"},
+      {paintingWith("particles",
+                    R"({"x": [1, 2], "y": [3, 4], "region": [0, 18446744073709551615]})"),
+       "particles.region[1]: 18446744073709551615 is out of range"},
+      {paintingWith("particles", R"({"x": [1, 2], "y": [3, 4]})"), "particles.region: missing"},
+      {paintingWith("particles", R"({"x": {}, "y": [3, 4], "region": [0, 1]})"),
+       "particles.x: must be an array"},
+      {paintingWith("particles", "NaN"), "not valid JSON"},
+  };
+  for (const BadCase& c : cases) {
+    Painting p;
+    p.water.add(Vec2(42, 42), 0);
+    std::string error;
+    EXPECT_FALSE(parsePainting(c.text, p, error)) << c.text;
+    EXPECT_NE(error.find(c.expected), std::string::npos) << c.text << "\n gave: " << error;
+    EXPECT_EQ(p.water.size(), 1u) << "a failed load must leave the painting untouched";
+  }
+}
+
+TEST(PaintingFile, MissingAndOversizedFiles) {
+  test::TempDir dir;
+  Painting p;
+  std::string error;
+  EXPECT_FALSE(loadPainting(dir.file("nothing.json"), p, error));
+  EXPECT_NE(error.find("cannot open"), std::string::npos) << error;
+  EXPECT_FALSE(loadPainting(dir.path().string(), p, error));
+  EXPECT_NE(error.find("not a regular file"), std::string::npos) << error;
+  std::string contents;
+  test::writeText(dir.file("big"), std::string(100, ' '));
+  EXPECT_FALSE(readFile(dir.file("big"), 99, contents, error));
+  EXPECT_NE(error.find("more than the limit of 99"), std::string::npos) << error;
+}
+
+TEST(AtomicWrite, FailureLeavesTheOldFileAndNoTemporary) {
+  test::TempDir dir;
+  const std::string target = dir.file("painting.json");
+  test::writeText(target, "old");
+  std::string error;
+  // A folder in the way.
+  EXPECT_FALSE(writeFileAtomically(dir.path().string(), "new", error));
+  EXPECT_NE(error.find("it is a folder"), std::string::npos) << error;
+  // A folder that does not exist.
+  EXPECT_FALSE(writeFileAtomically(dir.file("gone/painting.json"), "new", error));
+  EXPECT_NE(error.find("cannot write"), std::string::npos) << error;
+  // A read-only folder (root ignores permissions, so only check when they bite).
+  ::chmod(dir.path().c_str(), 0555);
+  const bool refused = !writeFileAtomically(target, "new", error);
+  ::chmod(dir.path().c_str(), 0755);
+  if (refused) {
+    EXPECT_EQ(test::readText(target), "old");
+  }
+  // Nothing but the target is left.
+  std::size_t files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir.path())) {
+    (void)e;
+    ++files;
+  }
+  EXPECT_EQ(files, 1u);
+  EXPECT_TRUE(writeFileAtomically(target, "new", error)) << error;
+  EXPECT_EQ(test::readText(target), "new");
+}
+
+TEST(PaintingFile, RefusesToSaveNonFiniteWater) {
+  test::TempDir dir;
+  Painting p;
+  p.water.add(Vec2(std::numeric_limits<double>::quiet_NaN(), 0), 0);
+  std::string error;
+  EXPECT_FALSE(savePainting(dir.file("x.json"), p, error));
+  EXPECT_NE(error.find("not finite"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(dir.file("x.json")));
+}
+
+}  // namespace
+}  // namespace wp

@@ -1,0 +1,97 @@
+// Small helpers shared by the tests: building water by hand, scratch folders, running
+// the real command line.
+#pragma once
+
+#include "sim/particles.h"
+
+#include <sys/wait.h>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <random>
+#include <sstream>
+#include <string>
+
+namespace wp::test {
+
+struct P {
+  double x, y;
+  RegionId region;
+};
+
+inline Particles makeWater(std::initializer_list<P> list) {
+  Particles w;
+  for (const P& p : list) w.add(Vec2(p.x, p.y), p.region);
+  return w;
+}
+
+// Random water in a box: `n` particles, each in a region of its own or in a few shared ones.
+inline Particles randomWater(std::size_t n, double width, double height, unsigned seed,
+                             RegionId regions = 0) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> ux(0, width), uy(0, height);
+  Particles w;
+  for (std::size_t i = 0; i < n; ++i) {
+    const RegionId r = regions ? static_cast<RegionId>(rng() % regions) : static_cast<RegionId>(i);
+    w.add(Vec2(ux(rng), uy(rng)), r);
+  }
+  return w;
+}
+
+// True when every coordinate is the same double, bit for bit.
+inline bool sameBits(const Particles& a, const Particles& b) {
+  if (a.size() != b.size()) return false;
+  return a.size() == 0 ||
+         std::memcmp(a.position.data(), b.position.data(), a.size() * sizeof(Vec2)) == 0;
+}
+
+// A scratch folder, removed with everything in it when the test ends.
+class TempDir {
+ public:
+  TempDir() {
+    std::string pattern =
+        (std::filesystem::temp_directory_path() / "waterpaint-test-XXXXXX").string();
+    path_ = ::mkdtemp(pattern.data());
+  }
+  ~TempDir() {
+    std::error_code ignored;
+    std::filesystem::permissions(path_, std::filesystem::perms::owner_all, ignored);
+    std::filesystem::remove_all(path_, ignored);
+  }
+  std::string file(const std::string& name) const { return (path_ / name).string(); }
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+inline void writeText(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+inline std::string readText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct CommandResult {
+  int exitCode = -1;
+  std::string out, err;
+};
+
+// Runs a shell command line, capturing stdout and stderr.
+inline CommandResult runCommand(const std::string& commandLine, const TempDir& scratch) {
+  const std::string out = scratch.file(".stdout"), err = scratch.file(".stderr");
+  const int status = std::system((commandLine + " >" + out + " 2>" + err + " </dev/null").c_str());
+  CommandResult r;
+  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.out = readText(out);
+  r.err = readText(err);
+  return r;
+}
+
+}  // namespace wp::test
