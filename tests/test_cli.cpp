@@ -20,11 +20,11 @@ std::string quoted(const std::string& s) {
 
 // Writes a painting with `n` random particles and returns its path.
 std::string makePainting(const TempDir& dir, const std::string& name, std::size_t n) {
-  Painting p;
-  p.canvas = {200, 150};
-  p.water = test::randomWater(n, 200, 150, 5, static_cast<RegionId>(n / 4 + 1));
+  Document d;
+  d.painting.canvas = {200, 150};
+  d.painting.water = test::randomWater(n, 200, 150, 5, static_cast<RegionId>(n / 4 + 1));
   std::string error;
-  EXPECT_TRUE(savePainting(dir.file(name), p, error)) << error;
+  EXPECT_TRUE(saveDocument(dir.file(name), d, error)) << error;
   return dir.file(name);
 }
 
@@ -33,9 +33,11 @@ TEST(Cli, NewWritesAnEmptyPaintingWithDefaults) {
   const test::CommandResult r =
       runCommand(kCli + " new --width 300 --height 200 -o " + quoted(dir.file("n.json")), dir);
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  Painting p;
+  Document d;
   std::string error;
-  ASSERT_TRUE(loadPainting(dir.file("n.json"), p, error)) << error;
+  ASSERT_TRUE(loadDocument(dir.file("n.json"), d, error)) << error;
+  const Painting& p = d.painting;
+  EXPECT_EQ(d.view.centerX, 150.0);
   EXPECT_EQ(p.canvas.width, 300);
   EXPECT_EQ(p.canvas.height, 200);
   EXPECT_EQ(p.water.size(), 0u);
@@ -73,10 +75,10 @@ TEST(Cli, SimulateWithBrushesIsDeterministic) {
     }
     EXPECT_EQ(readText(dir.file("a.json")), readText(dir.file("b.json")));
   }
-  Painting p;
+  Document d;
   std::string error;
-  ASSERT_TRUE(loadPainting(dir.file("a.json"), p, error)) << error;
-  EXPECT_EQ(p.step, 5u);
+  ASSERT_TRUE(loadDocument(dir.file("a.json"), d, error)) << error;
+  EXPECT_EQ(d.painting.step, 5u);
 }
 
 struct Bad {

@@ -13,8 +13,9 @@
 namespace wp {
 namespace {
 
-Painting awkwardPainting() {
-  Painting p;
+Document awkwardDocument() {
+  Document d;
+  Painting& p = d.painting;
   p.canvas = {640, 480};
   p.params.stiffness = 12.345678901234567;
   p.params.particleRadius = 1.0 / 3.0;
@@ -35,14 +36,23 @@ Painting awkwardPainting() {
     p.water.position[i] = Vec2(awkward[i], -awkward[std::size(awkward) - 1 - i]);
   }
   canonicalizeRegions(p.water.region);
-  return p;
+  d.sheet.color = {0.1f, 0.2f, 0.3f};
+  d.sheet.underlay = "contours/fish \"big\".png";
+  d.render.specular = 0.123456789f;
+  d.brush.tool = BrushMode::Erase;
+  d.brush.radius = 33.3;
+  d.view.zoom = 2.5;
+  d.view.showParticles = true;
+  return d;
 }
 
 TEST(PaintingFile, RoundTripIsBitForBit) {
-  const Painting p = awkwardPainting();
-  Painting back;
+  const Document doc = awkwardDocument();
+  const Painting& p = doc.painting;
+  Document backDoc;
   std::string error;
-  ASSERT_TRUE(parsePainting(serializePainting(p), back, error)) << error;
+  ASSERT_TRUE(parseDocument(serializeDocument(doc), backDoc, error)) << error;
+  const Painting& back = backDoc.painting;
   EXPECT_TRUE(test::sameBits(p.water, back.water));
   EXPECT_TRUE(std::signbit(back.water.position[0].x()));
   EXPECT_EQ(back.water.region, p.water.region);
@@ -50,14 +60,18 @@ TEST(PaintingFile, RoundTripIsBitForBit) {
   EXPECT_EQ(back.canvas.height, 480);
   EXPECT_EQ(back.step, 17u);
   EXPECT_EQ(std::memcmp(&back.params, &p.params, sizeof(Params)), 0);
+  EXPECT_EQ(backDoc.sheet, doc.sheet);
+  EXPECT_EQ(backDoc.render, doc.render);
+  EXPECT_EQ(backDoc.brush, doc.brush);
+  EXPECT_EQ(backDoc.view, doc.view);
   // Saving what was read gives the same text again.
-  EXPECT_EQ(serializePainting(back), serializePainting(p));
+  EXPECT_EQ(serializeDocument(backDoc), serializeDocument(doc));
 }
 
 TEST(PaintingFile, RegionValuesAreRelabelledButThePartitionKept) {
-  Painting p;
+  Document d;
   std::string error;
-  ASSERT_TRUE(parsePainting(R"({"format": "waterpaint", "version": 1,
+  ASSERT_TRUE(parseDocument(R"({"format": "waterpaint", "version": 1,
       "canvas": {"width": 100, "height": 100},
       "params": {"first_action_distance": 12, "second_action_distance": 6,
                  "first_rest_distance": 5, "second_rest_distance": 3,
@@ -65,20 +79,23 @@ TEST(PaintingFile, RegionValuesAreRelabelledButThePartitionKept) {
       "particles": {"x": [1, 2, 3, 4], "y": [0, 0, 0, 0],
                     "region": [9000000000000, 5, 9000000000000, 0]},
       "something_newer": {"ignored": true}})",
-                            p, error))
+                            d, error))
       << error;
-  EXPECT_EQ(p.water.region, (std::vector<RegionId>{0, 1, 0, 2}));
-  EXPECT_EQ(p.step, 0u);
+  EXPECT_EQ(d.painting.water.region, (std::vector<RegionId>{0, 1, 0, 2}));
+  EXPECT_EQ(d.painting.step, 0u);
+  EXPECT_EQ(d.sheet, SheetSettings{});  // absent sections keep their defaults
 }
 
 TEST(PaintingFile, SaveThenReopenThenStepEqualsStepping) {
   test::TempDir dir;
-  Painting p = awkwardPainting();
+  Document d = awkwardDocument();
+  Painting& p = d.painting;
   p.water = test::randomWater(200, 150, 100, 11, 20);
   std::string error;
-  ASSERT_TRUE(savePainting(dir.file("a.json"), p, error)) << error;
-  Painting reopened;
-  ASSERT_TRUE(loadPainting(dir.file("a.json"), reopened, error)) << error;
+  ASSERT_TRUE(saveDocument(dir.file("a.json"), d, error)) << error;
+  Document reopenedDoc;
+  ASSERT_TRUE(loadDocument(dir.file("a.json"), reopenedDoc, error)) << error;
+  Painting& reopened = reopenedDoc.painting;
   for (int s = 0; s < 3; ++s) {
     referenceStep(p.water, p.params, {});
     referenceStep(reopened.water, reopened.params, {});
@@ -116,9 +133,9 @@ std::string paintingWith(const std::string& field, const std::string& value) {
 }
 
 TEST(PaintingFile, TheValidTemplateParses) {
-  Painting p;
+  Document d;
   std::string error;
-  EXPECT_TRUE(parsePainting(paintingWith("", ""), p, error)) << error;
+  EXPECT_TRUE(parseDocument(paintingWith("", ""), d, error)) << error;
 }
 
 struct BadCase {
@@ -177,24 +194,38 @@ TEST(PaintingFile, BadFilesAreRefusedWithTheReasonAndChangeNothing) {
       {paintingWith("particles", R"({"x": {}, "y": [3, 4], "region": [0, 1]})"),
        "particles.x: must be an array"},
       {paintingWith("particles", "NaN"), "not valid JSON"},
+      {paintingWith("", "").insert(1, R"("sheet": [], )"), "sheet: must be an object, not array"},
+      {paintingWith("", "").insert(1, R"("sheet": {"texture": 2}, )"),
+       "sheet.texture: must be from 0"},
+      {paintingWith("", "").insert(1, R"("sheet": {"color": [1, 0]}, )"),
+       "sheet.color: must be an array of three numbers"},
+      {paintingWith("", "").insert(1, R"("sheet": {"color": [1, 0, "red"]}, )"),
+       "sheet.color[2]: must be a number"},
+      {paintingWith("", "").insert(1, R"("sheet": {"underlay": 5}, )"),
+       "sheet.underlay: must be a string"},
+      {paintingWith("", "").insert(1, R"("brush": {"tool": "smudge"}, )"),
+       "brush.tool: unknown tool \"smudge\""},
+      {paintingWith("", "").insert(1, R"("view": {"zoom": 0}, )"), "view.zoom: must be from"},
+      {paintingWith("", "").insert(1, R"("view": {"show_particles": 1}, )"),
+       "view.show_particles: must be true or false"},
   };
   for (const BadCase& c : cases) {
-    Painting p;
-    p.water.add(Vec2(42, 42), 0);
+    Document d;
+    d.painting.water.add(Vec2(42, 42), 0);
     std::string error;
-    EXPECT_FALSE(parsePainting(c.text, p, error)) << c.text;
+    EXPECT_FALSE(parseDocument(c.text, d, error)) << c.text;
     EXPECT_NE(error.find(c.expected), std::string::npos) << c.text << "\n gave: " << error;
-    EXPECT_EQ(p.water.size(), 1u) << "a failed load must leave the painting untouched";
+    EXPECT_EQ(d.painting.water.size(), 1u) << "a failed load must leave the painting untouched";
   }
 }
 
 TEST(PaintingFile, MissingAndOversizedFiles) {
   test::TempDir dir;
-  Painting p;
+  Document d;
   std::string error;
-  EXPECT_FALSE(loadPainting(dir.file("nothing.json"), p, error));
+  EXPECT_FALSE(loadDocument(dir.file("nothing.json"), d, error));
   EXPECT_NE(error.find("cannot open"), std::string::npos) << error;
-  EXPECT_FALSE(loadPainting(dir.path().string(), p, error));
+  EXPECT_FALSE(loadDocument(dir.path().string(), d, error));
   EXPECT_NE(error.find("not a regular file"), std::string::npos) << error;
   std::string contents;
   test::writeText(dir.file("big"), std::string(100, ' '));
@@ -233,10 +264,10 @@ TEST(AtomicWrite, FailureLeavesTheOldFileAndNoTemporary) {
 
 TEST(PaintingFile, RefusesToSaveNonFiniteWater) {
   test::TempDir dir;
-  Painting p;
-  p.water.add(Vec2(std::numeric_limits<double>::quiet_NaN(), 0), 0);
+  Document d;
+  d.painting.water.add(Vec2(std::numeric_limits<double>::quiet_NaN(), 0), 0);
   std::string error;
-  EXPECT_FALSE(savePainting(dir.file("x.json"), p, error));
+  EXPECT_FALSE(saveDocument(dir.file("x.json"), d, error));
   EXPECT_NE(error.find("not finite"), std::string::npos);
   EXPECT_FALSE(std::filesystem::exists(dir.file("x.json")));
 }

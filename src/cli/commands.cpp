@@ -22,16 +22,16 @@ const std::vector<Command>& commands() {
   return all;
 }
 
-Painting loadOrThrow(const std::string& path) {
-  Painting p;
+Document loadOrThrow(const std::string& path) {
+  Document d;
   std::string error;
-  if (!loadPainting(path, p, error)) throw InputError(error);
-  return p;
+  if (!loadDocument(path, d, error)) throw InputError(error);
+  return d;
 }
 
-void saveOrThrow(const std::string& path, const Painting& painting) {
+void saveOrThrow(const std::string& path, const Document& document) {
   std::string error;
-  if (!savePainting(path, painting, error)) throw InputError(error);
+  if (!saveDocument(path, document, error)) throw InputError(error);
 }
 
 void printJsonLine(const std::string& json) {
@@ -58,12 +58,15 @@ int runNew(const std::vector<std::string>& args) {
   const CommandLine cl(args, {"--width", "--height", "-o"}, {});
   if (!cl.positional().empty()) throw UsageError("unexpected argument " + cl.positional()[0]);
   const std::string out = cl.required("-o");
-  Painting p;
+  Document d;
+  Painting& p = d.painting;
   p.canvas.width =
       static_cast<int>(cl.integer("--width", 1, kMaxCanvasSide).value_or(p.canvas.width));
   p.canvas.height =
       static_cast<int>(cl.integer("--height", 1, kMaxCanvasSide).value_or(p.canvas.height));
-  saveOrThrow(out, p);
+  d.view.centerX = p.canvas.width / 2.0;
+  d.view.centerY = p.canvas.height / 2.0;
+  saveOrThrow(out, d);
   nlohmann::ordered_json line = {
       {"particles", 0},
       {"regions", 0},
@@ -82,7 +85,8 @@ int runSimulate(const std::vector<std::string>& args) {
   const auto kind = parseStepperKind(stepperText);
   if (!kind) throw InputError("unknown stepper '" + stepperText + "' (reference or fast)");
 
-  Painting painting = loadOrThrow(in);
+  Document document = loadOrThrow(in);
+  Painting& painting = document.painting;
   BrushScript script;
   if (const auto brush = cl.value("--brush")) {
     std::string error;
@@ -96,7 +100,7 @@ int runSimulate(const std::vector<std::string>& args) {
   }
   const auto stop = std::chrono::steady_clock::now();
   painting.step += static_cast<std::uint64_t>(steps);
-  saveOrThrow(out, painting);
+  saveOrThrow(out, document);
 
   const double ms = std::chrono::duration<double, std::milli>(stop - start).count();
   nlohmann::ordered_json line = {
@@ -111,7 +115,7 @@ int runSimulate(const std::vector<std::string>& args) {
 
 int runInfo(const std::vector<std::string>& args) {
   const CommandLine cl(args, {}, {});
-  const Painting p = loadOrThrow(cl.onlyPositional("input painting IN"));
+  const Painting p = loadOrThrow(cl.onlyPositional("input painting IN")).painting;
   nlohmann::ordered_json line = {
       {"particles", p.water.size()},
       {"regions", countRegions(p.water)},

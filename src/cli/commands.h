@@ -3,7 +3,7 @@
 #pragma once
 
 #include "cli/command_line.h"
-#include "sim/painting.h"
+#include "io/document.h"
 
 #include <string>
 #include <vector>
@@ -24,8 +24,8 @@ int runSimulate(const std::vector<std::string>& args);
 int runInfo(const std::vector<std::string>& args);
 
 // Helpers the commands share.
-Painting loadOrThrow(const std::string& path);
-void saveOrThrow(const std::string& path, const Painting& painting);
+Document loadOrThrow(const std::string& path);
+void saveOrThrow(const std::string& path, const Document& document);
 // Prints one JSON object on one line to stdout.
 void printJsonLine(const std::string& json);
 

@@ -97,7 +97,102 @@ Particles readParticles(const Json& root) {
   return water;
 }
 
-Painting readPainting(const Json& root) {
+// The settings sections. Each `visit` lists a struct's fields once, with their names in
+// files and their valid ranges; the reader and the writer below both walk these lists.
+template <class V>
+void visit(SheetSettings& s, V&& v) {
+  v("color", s.color);
+  v("texture", s.texture, 0.0, 1.0);
+  v("underlay", s.underlay);
+  v("underlay_opacity", s.underlayOpacity, 0.0, 1.0);
+}
+template <class V>
+void visit(RenderSettings& s, V&& v) {
+  v("light_x", s.lightX, -1.0, 1.0);
+  v("light_y", s.lightY, -1.0, 1.0);
+  v("light_z", s.lightZ, -1.0, 1.0);
+  v("tint", s.tint);
+  v("tint_strength", s.tintStrength, 0.0, 1.0);
+  v("refraction", s.refraction, 0.0, 10.0);
+  v("specular", s.specular, 0.0, 10.0);
+  v("shadow", s.shadow, 0.0, 1.0);
+}
+template <class V>
+void visit(BrushSettings& s, V&& v) {
+  v("tool", s.tool);
+  v("radius", s.radius, 0.5, 1000.0);
+  v("flow", s.flow, 0.01, 100.0);
+}
+template <class V>
+void visit(ViewSettings& s, V&& v) {
+  v("zoom", s.zoom, 1.0 / 64, 64.0);
+  v("center_x", s.centerX, -kMaxCoordinate, kMaxCoordinate);
+  v("center_y", s.centerY, -kMaxCoordinate, kMaxCoordinate);
+  v("show_particles", s.showParticles);
+}
+
+// Reads the fields that are present; the rest keep their defaults.
+struct FieldReader {
+  const Json& section;
+  std::string path;
+
+  const Json* find(const char* key) const {
+    const auto it = section.find(key);
+    return it == section.end() ? nullptr : &*it;
+  }
+  template <class T>
+  void operator()(const char* key, T& out, double lo, double hi) const {
+    const Json* j = find(key);
+    if (!j) return;
+    const double v = number(*j, join(path, key));
+    if (!(v >= lo && v <= hi)) {
+      fail(join(path, key), "must be from " + std::to_string(lo) + " to " + std::to_string(hi));
+    }
+    out = static_cast<T>(v);
+  }
+  void operator()(const char* key, bool& out) const {
+    const Json* j = find(key);
+    if (!j) return;
+    if (!j->is_boolean())
+      fail(join(path, key), std::string("must be true or false, not ") + typeName(*j));
+    out = j->get<bool>();
+  }
+  void operator()(const char* key, std::string& out) const {
+    if (find(key)) out = stringField(section, path, key);
+  }
+  void operator()(const char* key, Rgb& out) const {
+    const Json* j = find(key);
+    if (!j) return;
+    const std::string here = join(path, key);
+    if (!j->is_array() || j->size() != 3)
+      fail(here, "must be an array of three numbers (red, green, blue)");
+    float* channels[] = {&out.r, &out.g, &out.b};
+    for (std::size_t c = 0; c < 3; ++c) {
+      const double v = number((*j)[c], at(here, c));
+      if (!(v >= 0 && v <= 1)) fail(at(here, c), "must be from 0 to 1");
+      *channels[c] = static_cast<float>(v);
+    }
+  }
+  void operator()(const char* key, BrushMode& out) const {
+    if (!find(key)) return;
+    const std::string name = stringField(section, path, key);
+    const auto mode = parseBrushMode(name);
+    if (!mode) fail(join(path, key), "unknown tool \"" + name + "\" (push, paint or erase)");
+    out = *mode;
+  }
+};
+
+template <class S>
+S readSection(const Json& root, const char* name) {
+  S settings;
+  const auto it = root.find(name);
+  if (it == root.end()) return settings;
+  if (!it->is_object()) fail(name, std::string("must be an object, not ") + typeName(*it));
+  visit(settings, FieldReader{*it, name});
+  return settings;
+}
+
+Document readDocument(const Json& root) {
   if (!root.is_object())
     fail("", std::string("not a painting: the top level must be an object, not ") + typeName(root));
   const auto format = root.find("format");
@@ -111,7 +206,8 @@ Painting readPainting(const Json& root) {
                         std::to_string(version) + "); this one reads version " +
                         std::to_string(kPaintingFormatVersion));
   }
-  Painting p;
+  Document d;
+  Painting& p = d.painting;
   p.canvas = readCanvas(root);
   p.params = readParams(root);
   p.water = readParticles(root);
@@ -119,7 +215,11 @@ Painting readPainting(const Json& root) {
     p.step = static_cast<std::uint64_t>(
         integerField(root, "", "step", 0, std::numeric_limits<std::int64_t>::max()));
   }
-  return p;
+  d.sheet = readSection<SheetSettings>(root, "sheet");
+  d.render = readSection<RenderSettings>(root, "render");
+  d.brush = readSection<BrushSettings>(root, "brush");
+  d.view = readSection<ViewSettings>(root, "view");
+  return d;
 }
 
 }  // namespace
@@ -133,10 +233,75 @@ void appendNumber(std::string& out, double value) {
   out.append(text);
 }
 
-bool parsePainting(std::string_view text, Painting& out, std::string& error) {
+namespace {
+
+void appendString(std::string& out, const std::string& text) {
+  out += Json(text).dump();
+}
+
+// Writes the fields of one settings section as `"name": {...}` on one line.
+struct FieldWriter {
+  std::string& out;
+  bool first = true;
+
+  void key(const char* name) {
+    out += first ? "\"" : ", \"";
+    first = false;
+    out += name;
+    out += "\": ";
+  }
+  void operator()(const char* name, const float& v, double, double) {
+    key(name);
+    char buffer[32];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+    out.append(buffer, result.ptr);
+  }
+  void operator()(const char* name, const double& v, double, double) {
+    key(name);
+    appendNumber(out, v);
+  }
+  void operator()(const char* name, const bool& v) {
+    key(name);
+    out += v ? "true" : "false";
+  }
+  void operator()(const char* name, const std::string& v) {
+    key(name);
+    appendString(out, v);
+  }
+  void operator()(const char* name, const Rgb& v) {
+    key(name);
+    out += '[';
+    FieldWriter channels{out};
+    for (float c : {v.r, v.g, v.b}) {
+      if (!channels.first) out += ", ";
+      channels.first = false;
+      char buffer[32];
+      const auto result = std::to_chars(buffer, buffer + sizeof buffer, c);
+      out.append(buffer, result.ptr);
+    }
+    out += ']';
+  }
+  void operator()(const char* name, const BrushMode& v) {
+    key(name);
+    appendString(out, brushModeName(v));
+  }
+};
+
+template <class S>
+void writeSection(std::string& out, const char* name, S settings) {
+  out += ",\n  \"";
+  out += name;
+  out += "\": {";
+  visit(settings, FieldWriter{out});
+  out += '}';
+}
+
+}  // namespace
+
+bool parseDocument(std::string_view text, Document& out, std::string& error) {
   try {
-    Painting p = readPainting(parse(text));
-    out = std::move(p);
+    Document d = readDocument(parse(text));
+    out = std::move(d);
     return true;
   } catch (const FieldError& e) {
     error = e.what();
@@ -146,17 +311,18 @@ bool parsePainting(std::string_view text, Painting& out, std::string& error) {
   return false;
 }
 
-bool loadPainting(const std::string& path, Painting& out, std::string& error) {
+bool loadDocument(const std::string& path, Document& out, std::string& error) {
   std::string text;
   if (!readFile(path, kMaxPaintingFileBytes, text, error)) return false;
-  if (!parsePainting(text, out, error)) {
+  if (!parseDocument(text, out, error)) {
     error = path + ": " + error;
     return false;
   }
   return true;
 }
 
-std::string serializePainting(const Painting& painting) {
+std::string serializeDocument(const Document& document) {
+  const Painting& painting = document.painting;
   const Params& p = painting.params;
   std::string out;
   out.reserve(128 + painting.water.size() * 48);
@@ -172,7 +338,12 @@ std::string serializePainting(const Painting& painting) {
     out += "\": ";
     appendNumber(out, p.*f.member);
   }
-  out += "},\n  \"step\": " + std::to_string(painting.step) + ",\n  \"particles\": {\n    \"x\": [";
+  out += "},\n  \"step\": " + std::to_string(painting.step);
+  writeSection(out, "sheet", document.sheet);
+  writeSection(out, "render", document.render);
+  writeSection(out, "brush", document.brush);
+  writeSection(out, "view", document.view);
+  out += ",\n  \"particles\": {\n    \"x\": [";
   const Particles& w = painting.water;
   for (std::size_t i = 0; i < w.size(); ++i) {
     if (i) out += ',';
@@ -192,7 +363,8 @@ std::string serializePainting(const Painting& painting) {
   return out;
 }
 
-bool savePainting(const std::string& path, const Painting& painting, std::string& error) {
+bool saveDocument(const std::string& path, const Document& document, std::string& error) {
+  const Painting& painting = document.painting;
   for (std::size_t i = 0; i < painting.water.size(); ++i) {
     const Vec2& q = painting.water.position[i];
     if (!std::isfinite(q.x()) || !std::isfinite(q.y())) {
@@ -200,7 +372,7 @@ bool savePainting(const std::string& path, const Painting& painting, std::string
       return false;
     }
   }
-  return writeFileAtomically(path, serializePainting(painting), error);
+  return writeFileAtomically(path, serializeDocument(document), error);
 }
 
 }  // namespace wp

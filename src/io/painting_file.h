@@ -2,7 +2,7 @@
 // back bit for bit. README.md ("The painting file") documents every field.
 #pragma once
 
-#include "sim/painting.h"
+#include "io/document.h"
 
 #include <cstddef>
 #include <string>
@@ -18,19 +18,21 @@ inline constexpr std::size_t kMaxParticles = 10'000'000;
 inline constexpr int kMaxCanvasSide = 16384;
 inline constexpr double kMaxCoordinate = 1e9;  // |x|, |y| in canvas units
 
-// Parses a painting. On failure returns false, says what is wrong and where (a field path
-// such as `particles.x[12]`), and leaves `out` untouched. Regions come out canonical
+// Parses a painting file. On failure returns false, says what is wrong and where (a field
+// path such as `particles.x[12]`), and leaves `out` untouched. Regions come out canonical
 // (0, 1, 2, ... in order of first particle): the file's ID values carry no meaning.
-bool parsePainting(std::string_view text, Painting& out, std::string& error);
+// Settings sections (sheet, render, brush, view) and their fields are optional: what is
+// missing keeps its default. Unknown fields are ignored.
+bool parseDocument(std::string_view text, Document& out, std::string& error);
 
 // The same for a file; messages start with the file's path.
-bool loadPainting(const std::string& path, Painting& out, std::string& error);
+bool loadDocument(const std::string& path, Document& out, std::string& error);
 
-std::string serializePainting(const Painting& painting);
+std::string serializeDocument(const Document& document);
 
 // Serializes and writes atomically (see writeFileAtomically): on failure the old file and
-// `painting` are untouched. Refuses water that is not finite rather than write it.
-bool savePainting(const std::string& path, const Painting& painting, std::string& error);
+// `document` are untouched. Refuses water that is not finite rather than write it.
+bool saveDocument(const std::string& path, const Document& document, std::string& error);
 
 // Appends the shortest text that reads back as exactly `value` (JSON number syntax).
 void appendNumber(std::string& out, double value);

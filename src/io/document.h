@@ -1,0 +1,62 @@
+// Everything a painting file holds: the painting (canvas, parameters, water, step count)
+// and the settings that make it look and feel as it did when it was saved — the sheet,
+// the renderer, the brush and the view. Plain structs with defaults; the file format
+// (painting_file.cpp) reads and writes every field listed in the tables there.
+#pragma once
+
+#include "sim/brush.h"
+#include "sim/painting.h"
+
+#include <string>
+
+namespace wp {
+
+struct Rgb {
+  float r = 0, g = 0, b = 0;
+  bool operator==(const Rgb&) const = default;
+};
+
+// The sheet the water lies on, and an optional image under the water.
+struct SheetSettings {
+  Rgb color{0.93f, 0.92f, 0.89f};
+  float texture = 0.35f;         // strength of the sheet's grain, 0 (flat) to 1
+  std::string underlay;          // path of an image drawn under the water; empty: none
+  float underlayOpacity = 0.5f;  // 0 to 1
+  bool operator==(const SheetSettings&) const = default;
+};
+
+// How water is drawn. The renderer owns the meaning of each field.
+struct RenderSettings {
+  float lightX = -0.4f, lightY = -0.6f, lightZ = 0.7f;  // direction towards the light
+  Rgb tint{0.55f, 0.75f, 0.95f};                        // colour of the water
+  float tintStrength = 0.25f;                           // 0 (clear) to 1 (opaque tint)
+  float refraction = 1.0f;  // how far the sheet is bent through the water
+  float specular = 1.0f;    // brightness of the highlight
+  float shadow = 0.5f;      // darkness of the contact shadow
+  bool operator==(const RenderSettings&) const = default;
+};
+
+struct BrushSettings {
+  BrushMode tool = BrushMode::Paint;
+  double radius = 12.0;  // canvas units
+  double flow = 1.0;     // how much water a paint stroke releases (the app defines the scale)
+  bool operator==(const BrushSettings&) const = default;
+};
+
+struct ViewSettings {
+  double zoom = 1.0;       // screen pixels per canvas unit
+  double centerX = 640.0;  // canvas point at the centre of the window
+  double centerY = 400.0;
+  bool showParticles = false;  // debug view: particles coloured by region
+  bool operator==(const ViewSettings&) const = default;
+};
+
+struct Document {
+  Painting painting;
+  SheetSettings sheet;
+  RenderSettings render;
+  BrushSettings brush;
+  ViewSettings view;
+};
+
+}  // namespace wp
