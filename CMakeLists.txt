@@ -13,10 +13,17 @@ option(WATERPAINT_WERROR "Treat compiler warnings as errors" OFF)
 option(WATERPAINT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(WATERPAINT_TESTS "Build the tests" ON)
 option(WATERPAINT_BENCH "Build the benchmarks" ON)
+option(WATERPAINT_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 
 # Results must be the same bits on every build: no fused multiply-add contraction, which
 # would make the fast stepper, the reference and other machines disagree.
 add_compile_options(-ffp-contract=off)
+
+if(WATERPAINT_FUZZ)
+  # Every library the fuzzer reaches is instrumented for coverage and checked by ASan/UBSan.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 if(WATERPAINT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
@@ -36,7 +43,9 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(src)
 
-if(WATERPAINT_TESTS)
+if(WATERPAINT_FUZZ)
+  add_subdirectory(tests/fuzz)
+elseif(WATERPAINT_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()

@@ -1,3 +1,7 @@
 add_executable(waterpaint_bench bench_step.cpp)
 target_link_libraries(waterpaint_bench PRIVATE waterpaint_sim benchmark::benchmark)
 waterpaint_warnings(waterpaint_bench)
+
+add_executable(waterpaint_bench_file bench_file.cpp)
+target_link_libraries(waterpaint_bench_file PRIVATE waterpaint_io benchmark::benchmark)
+waterpaint_warnings(waterpaint_bench_file)

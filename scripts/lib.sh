@@ -6,6 +6,7 @@ WATERPAINT_PACKAGES=(
   cmake g++ make pkg-config
   libeigen3-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  clang libclang-rt-14-dev
 )
 
 # Installs the packages that are not installed yet; does nothing when all are there.

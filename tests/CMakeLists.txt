@@ -5,6 +5,7 @@ add_executable(waterpaint_tests
   test_brush.cpp
   test_brush_script.cpp
   test_cli.cpp
+  test_fuzz_regressions.cpp
   test_painting_file.cpp
   test_params.cpp
   test_particles.cpp
@@ -13,7 +14,8 @@ add_executable(waterpaint_tests
 target_link_libraries(waterpaint_tests PRIVATE waterpaint_io GTest::gtest_main)
 target_compile_definitions(waterpaint_tests PRIVATE
   WATERPAINT_CLI="$<TARGET_FILE:waterpaint-cli>"
-  WATERPAINT_ASSETS="${PROJECT_SOURCE_DIR}/assets")
+  WATERPAINT_ASSETS="${PROJECT_SOURCE_DIR}/assets"
+  WATERPAINT_TESTS="${PROJECT_SOURCE_DIR}/tests")
 add_dependencies(waterpaint_tests waterpaint-cli)
 waterpaint_warnings(waterpaint_tests)
 gtest_discover_tests(waterpaint_tests DISCOVERY_TIMEOUT 60)

@@ -138,5 +138,24 @@ TEST(Cli, BadInputFailsCleanlyAndLeavesTheOutputAlone) {
   }
 }
 
+TEST(Cli, AFullDiskLeavesTheOldOutputAndNoTemporary) {
+  // RLIMIT_FSIZE makes writes past 4 KiB fail as they would on a full disk.
+  TempDir dir;
+  const std::string in = makePainting(dir, "in.json", 2000);
+  const std::string out = dir.file("out.json");
+  writeText(out, "precious");
+  const test::CommandResult r = runCommand("bash -c \"ulimit -f 4; trap '' XFSZ; exec " + kCli +
+                                               " simulate " + in + " --steps 0 -o " + out + "\"",
+                                           dir);
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_EQ(r.err.rfind("error: cannot write " + out, 0), 0u) << r.err;
+  EXPECT_EQ(readText(out), "precious");
+  std::size_t files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir.path())) {
+    files += e.path().filename().string().find(".tmp-") != std::string::npos;
+  }
+  EXPECT_EQ(files, 0u);
+}
+
 }  // namespace
 }  // namespace wp

@@ -91,6 +91,7 @@ TEST(PaintingFile, SaveThenReopenThenStepEqualsStepping) {
   Document d = awkwardDocument();
   Painting& p = d.painting;
   p.water = test::randomWater(200, 150, 100, 11, 20);
+  d.sheet.underlay.clear();  // tested on its own below
   std::string error;
   ASSERT_TRUE(saveDocument(dir.file("a.json"), d, error)) << error;
   Document reopenedDoc;
@@ -231,6 +232,25 @@ TEST(PaintingFile, MissingAndOversizedFiles) {
   test::writeText(dir.file("big"), std::string(100, ' '));
   EXPECT_FALSE(readFile(dir.file("big"), 99, contents, error));
   EXPECT_NE(error.find("more than the limit of 99"), std::string::npos) << error;
+}
+
+TEST(PaintingFile, AMissingUnderlayIsNamed) {
+  test::TempDir dir;
+  Document d;
+  d.sheet.underlay = "outline.png";
+  std::string error;
+  ASSERT_TRUE(saveDocument(dir.file("p.json"), d, error)) << error;
+  Document opened;
+  opened.painting.water.add(Vec2(1, 1), 0);
+  EXPECT_FALSE(loadDocument(dir.file("p.json"), opened, error));
+  EXPECT_NE(error.find("sheet.underlay: the image \"outline.png\" is not there"), std::string::npos)
+      << error;
+  EXPECT_EQ(opened.painting.water.size(), 1u);
+  // Next to the painting, it is found.
+  test::writeText(dir.file("outline.png"), "an image");
+  EXPECT_TRUE(loadDocument(dir.file("p.json"), opened, error)) << error;
+  EXPECT_EQ(resolveUnderlay(dir.file("p.json"), "outline.png"), dir.file("outline.png"));
+  EXPECT_EQ(resolveUnderlay(dir.file("p.json"), "/abs/x.png"), "/abs/x.png");
 }
 
 TEST(AtomicWrite, FailureLeavesTheOldFileAndNoTemporary) {

@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <limits>
 #include <unordered_map>
 #include <utility>
@@ -314,11 +315,28 @@ bool parseDocument(std::string_view text, Document& out, std::string& error) {
 bool loadDocument(const std::string& path, Document& out, std::string& error) {
   std::string text;
   if (!readFile(path, kMaxPaintingFileBytes, text, error)) return false;
-  if (!parseDocument(text, out, error)) {
+  Document d;
+  if (!parseDocument(text, d, error)) {
     error = path + ": " + error;
     return false;
   }
+  if (!d.sheet.underlay.empty()) {
+    const std::string image = resolveUnderlay(path, d.sheet.underlay);
+    std::error_code ignored;
+    if (!std::filesystem::is_regular_file(image, ignored)) {
+      error = path + ": sheet.underlay: the image \"" + d.sheet.underlay +
+              "\" is not there (looked for " + image + "); put it back or edit the file";
+      return false;
+    }
+  }
+  out = std::move(d);
   return true;
+}
+
+std::string resolveUnderlay(const std::string& paintingPath, const std::string& underlay) {
+  const std::filesystem::path image(underlay);
+  if (image.is_absolute() || underlay.empty()) return underlay;
+  return (std::filesystem::path(paintingPath).parent_path() / image).lexically_normal().string();
 }
 
 std::string serializeDocument(const Document& document) {

@@ -25,10 +25,15 @@ inline constexpr double kMaxCoordinate = 1e9;  // |x|, |y| in canvas units
 // missing keeps its default. Unknown fields are ignored.
 bool parseDocument(std::string_view text, Document& out, std::string& error);
 
-// The same for a file; messages start with the file's path.
+// The same for a file; messages start with the file's path. A file whose underlay image
+// does not exist is refused too, naming the image (resolveUnderlay says where it is looked for).
 bool loadDocument(const std::string& path, Document& out, std::string& error);
 
 std::string serializeDocument(const Document& document);
+
+// Where a painting's underlay image is: an absolute path as it is, a relative one relative
+// to the folder of the painting file (so a painting and its image can move together).
+std::string resolveUnderlay(const std::string& paintingPath, const std::string& underlay);
 
 // Serializes and writes atomically (see writeFileAtomically): on failure the old file and
 // `document` are untouched. Refuses water that is not finite rather than write it.
