@@ -9,6 +9,7 @@ add_executable(waterpaint_tests
   test_painting_file.cpp
   test_params.cpp
   test_particles.cpp
+  test_recovery.cpp
   test_reference_stepper.cpp
 )
 target_link_libraries(waterpaint_tests PRIVATE waterpaint_io GTest::gtest_main)

@@ -1,5 +1,6 @@
 add_library(waterpaint_io
   atomic_file.cpp
+  recovery.cpp
   brush_script.cpp
   painting_file.cpp
 )

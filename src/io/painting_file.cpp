@@ -339,7 +339,7 @@ std::string resolveUnderlay(const std::string& paintingPath, const std::string& 
   return (std::filesystem::path(paintingPath).parent_path() / image).lexically_normal().string();
 }
 
-std::string serializeDocument(const Document& document) {
+std::string serializeDocument(const Document& document, const std::string& extraFields) {
   const Painting& painting = document.painting;
   const Params& p = painting.params;
   std::string out;
@@ -361,6 +361,7 @@ std::string serializeDocument(const Document& document) {
   writeSection(out, "render", document.render);
   writeSection(out, "brush", document.brush);
   writeSection(out, "view", document.view);
+  if (!extraFields.empty()) out += ",\n  " + extraFields;
   out += ",\n  \"particles\": {\n    \"x\": [";
   const Particles& w = painting.water;
   for (std::size_t i = 0; i < w.size(); ++i) {

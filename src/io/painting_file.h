@@ -29,7 +29,9 @@ bool parseDocument(std::string_view text, Document& out, std::string& error);
 // does not exist is refused too, naming the image (resolveUnderlay says where it is looked for).
 bool loadDocument(const std::string& path, Document& out, std::string& error);
 
-std::string serializeDocument(const Document& document);
+// `extraFields`, when given, is written as further top-level members (JSON text such as
+// `"recovery": {...}`); readers ignore members they do not know.
+std::string serializeDocument(const Document& document, const std::string& extraFields = {});
 
 // Where a painting's underlay image is: an absolute path as it is, a relative one relative
 // to the folder of the painting file (so a painting and its image can move together).

@@ -1,0 +1,46 @@
+// Recovery files: what the app autosaves while a painting is open, so that a crash or a
+// kill loses nothing. Each running app writes its own file, named after its process ID;
+// a file whose process is gone is one to offer back at the next start. A clean exit
+// removes its file. A recovery file is an ordinary painting file with one more member,
+// "recovery", that says which file the painting came from.
+#pragma once
+
+#include "io/document.h"
+
+#include <string>
+#include <vector>
+
+namespace wp {
+
+// $WATERPAINT_RECOVERY_DIR, else $XDG_STATE_HOME/waterpaint, else ~/.local/state/waterpaint.
+std::string recoveryFolder();
+
+struct RecoveryInfo {
+  std::string path;          // the recovery file
+  std::string originalPath;  // the painting's own file; empty for a painting never saved
+  bool unsavedChanges = true;
+};
+
+class RecoveryFile {
+ public:
+  // The recovery file of this process, in `folder` (recoveryFolder() by default).
+  explicit RecoveryFile(std::string folder = recoveryFolder());
+  const std::string& path() const { return path_; }
+  // Writes the painting atomically; creates the folder when needed.
+  bool write(const Document& document, const std::string& originalPath, bool unsavedChanges,
+             std::string& error) const;
+  // Removes this process's file (on a clean exit, or after a save made it unneeded).
+  void remove() const;
+
+ private:
+  std::string folder_;
+  std::string path_;
+};
+
+// Recovery files in `folder` left by processes that are no longer running, newest first.
+std::vector<RecoveryInfo> findOrphanedRecoveries(const std::string& folder = recoveryFolder());
+
+// Loads a recovery file (see loadDocument) and tells where its painting came from.
+bool loadRecovery(const std::string& path, Document& out, RecoveryInfo& info, std::string& error);
+
+}  // namespace wp
