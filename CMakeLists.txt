@@ -33,6 +33,10 @@ endfunction()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
+# Seeding from pictures: OpenCV for thresholds, edges and (in tests) drawing; stb_image,
+# whose implementation Debian's libstb already holds, for reading pictures.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_library(WATERPAINT_STB_LIBRARY stb REQUIRED)
 
 add_subdirectory(src)
 

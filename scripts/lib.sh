@@ -5,6 +5,7 @@
 WATERPAINT_PACKAGES=(
   cmake g++ make pkg-config
   libeigen3-dev nlohmann-json3-dev
+  libopencv-dev libstb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 

@@ -18,6 +18,10 @@ const std::vector<Command>& commands() {
       {"simulate", "IN --steps N [--stepper reference|fast] [--brush STROKES.json] -o OUT",
        runSimulate},
       {"info", "IN", runInfo},
+      {"seed",
+       "IMAGE --spacing S [--width W] [--height H] [--threshold T] [--invert] [--edges] "
+       "[--edge-strength E] [-o OUT]",
+       runSeed},
   };
   return all;
 }

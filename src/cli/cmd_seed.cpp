@@ -1,0 +1,64 @@
+// waterpaint-cli seed: a new painting from a contour picture (README.md, "Seeding from a
+// picture").
+#include "cli/commands.h"
+#include "io/painting_file.h"
+#include "seed/seed.h"
+
+#include <nlohmann/json.hpp>
+
+namespace wp::cli {
+
+int runSeed(const std::vector<std::string>& args) {
+  const CommandLine cl(args,
+                       {"--spacing", "--width", "--height", "--threshold", "--edge-strength", "-o"},
+                       {"--invert", "--edges"});
+  const std::string in = cl.onlyPositional("picture IMAGE");
+  cl.required("--spacing");
+  SeedOptions options;
+  options.spacing = *cl.number("--spacing");
+  options.mode = cl.flag("--edges") ? SeedMode::Edges : SeedMode::Outline;
+  options.polarity = cl.flag("--invert") ? LinePolarity::LightOnDark : LinePolarity::Auto;
+  options.threshold = static_cast<int>(cl.integer("--threshold", 0, 254).value_or(-1));
+  if (cl.value("--threshold") && options.mode == SeedMode::Edges)
+    throw UsageError("--threshold is for outline drawings, not with --edges");
+  options.edgeStrength = cl.number("--edge-strength").value_or(options.edgeStrength);
+  if (cl.value("--edge-strength") && options.mode != SeedMode::Edges)
+    throw UsageError("--edge-strength goes with --edges");
+  const std::optional<std::string> out = cl.value("-o");
+
+  GreyImage image;
+  std::string error;
+  if (!loadGreyImage(in, image, error)) throw InputError(error);
+  Painting painting;
+  painting.canvas.width =
+      static_cast<int>(cl.integer("--width", 1, kMaxCanvasSide).value_or(image.width));
+  painting.canvas.height =
+      static_cast<int>(cl.integer("--height", 1, kMaxCanvasSide).value_or(image.height));
+  options.canvas = painting.canvas;
+
+  SeedResult seed;
+  if (!seedFromImage(image, options, seed, error)) throw InputError(in + ": " + error);
+  addSeedToWater(seed, painting.water);
+  if (out) saveOrThrow(*out, painting);
+
+  std::size_t rings = 0;
+  for (const SeedLine& line : seed.lines) rings += line.closed ? 1 : 0;
+  nlohmann::ordered_json line = {
+      {"particles", painting.water.size()},
+      {"lines", seed.lines.size()},
+      {"rings", rings},
+      {"regions", countRegions(painting.water)},
+      {"canvas", {{"width", painting.canvas.width}, {"height", painting.canvas.height}}},
+      {"image", {{"width", image.width}, {"height", image.height}}},
+      {"scale", seed.scale},
+      {"mode", options.mode == SeedMode::Edges ? "edges" : "outline"}};
+  if (options.mode == SeedMode::Outline) {
+    line["threshold"] = seed.threshold;
+    line["lines_are"] = seed.lightLines ? "light" : "dark";
+  }
+  line["written"] = out.has_value();
+  printJsonLine(line.dump());
+  return 0;
+}
+
+}  // namespace wp::cli

@@ -1,0 +1,119 @@
+#include "seed/grey_image.h"
+
+#include "io/atomic_file.h"
+
+#include <stb/stb_image.h>
+
+#include <memory>
+
+namespace wp {
+namespace {
+
+bool isJpeg(std::string_view bytes) {
+  return bytes.size() >= 3 && static_cast<unsigned char>(bytes[0]) == 0xFF &&
+         static_cast<unsigned char>(bytes[1]) == 0xD8 && static_cast<unsigned char>(bytes[2]) == 0xFF;
+}
+
+// stb_image pads a JPEG that ends early with zeros and reports success, so a truncated
+// file would seed from half a picture. Its end-of-image marker (FF D9) cannot occur inside
+// the entropy-coded data (FF is stuffed there), so a whole file has one near its end.
+bool jpegHasEnd(std::string_view bytes) {
+  const std::size_t tail = bytes.size() < 4096 ? bytes.size() : 4096;
+  return bytes.substr(bytes.size() - tail).find("\xFF\xD9") != std::string_view::npos;
+}
+
+// stb's own words for why it failed, never null.
+std::string stbReason() {
+  const char* r = stbi_failure_reason();
+  return r ? r : "unknown reason";
+}
+
+struct StbFree {
+  void operator()(unsigned char* p) const { stbi_image_free(p); }
+};
+
+// Rec. 601 luma in integers, rounded: the usual "colour to grey".
+std::uint8_t luma(unsigned r, unsigned g, unsigned b) {
+  return static_cast<std::uint8_t>((299 * r + 587 * g + 114 * b + 500) / 1000);
+}
+
+// Lays a grey value with coverage `alpha` over white paper.
+std::uint8_t overWhite(unsigned grey, unsigned alpha) {
+  return static_cast<std::uint8_t>((grey * alpha + 255 * (255 - alpha) + 127) / 255);
+}
+
+}  // namespace
+
+bool decodeGreyImage(std::string_view bytes, GreyImage& out, std::string& error) {
+  if (bytes.empty()) {
+    error = "not an image: the file is empty";
+    return false;
+  }
+  if (bytes.size() > static_cast<std::size_t>(INT32_MAX)) {
+    error = "the image file is too large";
+    return false;
+  }
+  const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
+  const int length = static_cast<int>(bytes.size());
+  int width = 0, height = 0, channels = 0;
+  if (!stbi_info_from_memory(data, length, &width, &height, &channels)) {
+    error = "not an image in a format this build reads (PNG, JPEG, BMP, GIF, TGA, PNM, PSD): " +
+            stbReason();
+    return false;
+  }
+  if (width <= 0 || height <= 0) {
+    error = "the image is " + std::to_string(width) + "x" + std::to_string(height) +
+            " pixels: it has no pixels";
+    return false;
+  }
+  if (width > kMaxImageSide || height > kMaxImageSide ||
+      std::int64_t{width} * height > kMaxImagePixels) {
+    error = "the image is " + std::to_string(width) + "x" + std::to_string(height) +
+            " pixels, larger than the limit of " + std::to_string(kMaxImageSide) +
+            " pixels a side and " + std::to_string(kMaxImagePixels / 1'000'000) + " megapixels";
+    return false;
+  }
+  if (isJpeg(bytes) && !jpegHasEnd(bytes)) {
+    error = "the JPEG image is truncated: it has no end-of-image marker";
+    return false;
+  }
+  int w = 0, h = 0, n = 0;
+  const std::unique_ptr<unsigned char, StbFree> decoded(
+      stbi_load_from_memory(data, length, &w, &h, &n, 0));
+  if (!decoded) {
+    error = "the image is damaged or truncated: " + stbReason();
+    return false;
+  }
+  if (w != width || h != height || n < 1 || n > 4) {
+    error = "the image is damaged: its header and its pixels disagree";
+    return false;
+  }
+  GreyImage grey;
+  grey.width = w;
+  grey.height = h;
+  const std::size_t count = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+  grey.pixels.resize(count);
+  const unsigned char* px = decoded.get();
+  for (std::size_t i = 0; i < count; ++i, px += n) {
+    switch (n) {
+      case 1: grey.pixels[i] = px[0]; break;
+      case 2: grey.pixels[i] = overWhite(px[0], px[1]); break;
+      case 3: grey.pixels[i] = luma(px[0], px[1], px[2]); break;
+      default: grey.pixels[i] = overWhite(luma(px[0], px[1], px[2]), px[3]); break;
+    }
+  }
+  out = std::move(grey);
+  return true;
+}
+
+bool loadGreyImage(const std::string& path, GreyImage& out, std::string& error) {
+  std::string bytes;
+  if (!readFile(path, kMaxImageFileBytes, bytes, error)) return false;
+  if (!decodeGreyImage(bytes, out, error)) {
+    error = path + ": " + error;
+    return false;
+  }
+  return true;
+}
+
+}  // namespace wp

@@ -1,0 +1,424 @@
+#include "seed/seed.h"
+
+#include "io/painting_file.h"
+#include "seed/skeleton.h"
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace wp {
+namespace {
+
+// Passes of [1/4 1/2 1/4] smoothing along a traced line: enough to take out the staircase of
+// pixel centres (which makes a slanted line up to 8% too long), little enough to keep a
+// corner within a pixel of where it was drawn.
+constexpr int kSmoothingPasses = 4;
+
+// Two classes of grey closer than this are one ground with noise, not lines on a ground.
+constexpr double kMinContrast = 24.0;
+
+// Points in picture pixels, found by position: a uniform grid of linked lists.
+class PointGrid {
+ public:
+  PointGrid(int width, int height, double cell)
+      : cell_(cell),
+        cols_(static_cast<int>(width / cell) + 1),
+        rows_(static_cast<int>(height / cell) + 1),
+        head_(static_cast<std::size_t>(cols_) * static_cast<std::size_t>(rows_), -1) {}
+
+  void add(const Vec2& p, int line, int index) {
+    const std::size_t c = cellOf(p);
+    points_.push_back({p, line, index, head_[c]});
+    head_[c] = static_cast<int>(points_.size() - 1);
+  }
+
+  // True when a point other than those `skip` accepts lies closer than `radius` (<= cell).
+  template <class Skip>
+  bool anyCloser(const Vec2& p, double radius, Skip skip) const {
+    const int cx = clampCol(p.x()), cy = clampRow(p.y());
+    for (int y = std::max(0, cy - 1); y <= std::min(rows_ - 1, cy + 1); ++y) {
+      for (int x = std::max(0, cx - 1); x <= std::min(cols_ - 1, cx + 1); ++x) {
+        for (int i = head_[static_cast<std::size_t>(y) * static_cast<std::size_t>(cols_) +
+                           static_cast<std::size_t>(x)];
+             i >= 0; i = points_[static_cast<std::size_t>(i)].next) {
+          const Entry& e = points_[static_cast<std::size_t>(i)];
+          if ((e.p - p).squaredNorm() < radius * radius && !skip(e.line, e.index)) return true;
+        }
+      }
+    }
+    return false;
+  }
+
+ private:
+  struct Entry {
+    Vec2 p;
+    int line, index, next;
+  };
+  int clampCol(double x) const { return std::clamp(static_cast<int>(x / cell_), 0, cols_ - 1); }
+  int clampRow(double y) const { return std::clamp(static_cast<int>(y / cell_), 0, rows_ - 1); }
+  std::size_t cellOf(const Vec2& p) const {
+    return static_cast<std::size_t>(clampRow(p.y())) * static_cast<std::size_t>(cols_) +
+           static_cast<std::size_t>(clampCol(p.x()));
+  }
+
+  double cell_;
+  int cols_, rows_;
+  std::vector<int> head_;
+  std::vector<Entry> points_;
+};
+
+cv::Mat wrap(const GreyImage& image) {
+  // OpenCV only reads it.
+  return cv::Mat(image.height, image.width, CV_8U,
+                 const_cast<std::uint8_t*>(image.pixels.data()));  // NOLINT
+}
+
+// Outline drawings: the line side of a threshold. Returns false when nothing stands out.
+bool outlineMask(const GreyImage& image, const SeedOptions& options, seed::Mask& mask,
+                 int& threshold, bool& lightLines, std::string& error) {
+  const cv::Mat grey = wrap(image);
+  int t = options.threshold;
+  if (t < 0) {
+    cv::Mat ignored;
+    t = static_cast<int>(cv::threshold(grey, ignored, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU));
+  }
+  // Sizes and mean grey of the two sides: dark (<= t) and light (> t).
+  std::array<double, 256> histogram{};
+  for (const std::uint8_t v : image.pixels) histogram[v] += 1;
+  double dark = 0, light = 0, darkSum = 0, lightSum = 0;
+  for (int v = 0; v < 256; ++v) {
+    (v <= t ? dark : light) += histogram[static_cast<std::size_t>(v)];
+    (v <= t ? darkSum : lightSum) += v * histogram[static_cast<std::size_t>(v)];
+  }
+  if (dark == 0 || light == 0 ||
+      (options.threshold < 0 && lightSum / light - darkSum / dark < kMinContrast)) {
+    error = "the picture has no lines: it is all one grey" +
+            std::string(options.threshold < 0 ? " (or nearly)" : " on either side of the threshold");
+    return false;
+  }
+  switch (options.polarity) {
+    case LinePolarity::Auto: lightLines = light < dark; break;
+    case LinePolarity::DarkOnLight: lightLines = false; break;
+    case LinePolarity::LightOnDark: lightLines = true; break;
+  }
+  threshold = t;
+  mask = seed::Mask(image.width, image.height);
+  for (int y = 0; y < image.height; ++y) {
+    const std::uint8_t* row = image.pixels.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width);
+    std::uint8_t* m = &mask.at(0, y);
+    for (int x = 0; x < image.width; ++x) m[x] = (row[x] > t) == lightLines;
+  }
+  return true;
+}
+
+// Photos: Canny edges after a blur that matches the spacing (detail finer than the spacing
+// cannot be drawn with water anyway).
+void edgeMask(const GreyImage& image, const SeedOptions& options, double spacingPx,
+              seed::Mask& mask) {
+  const double sigma = std::clamp(0.25 * spacingPx, 1.0, 4.0);
+  cv::Mat blurred;
+  cv::GaussianBlur(wrap(image), blurred, cv::Size(0, 0), sigma);
+  // Canny thresholds are gradient magnitudes: measure what a step of one grey level gives
+  // after this blur and Canny's 3x3 Sobel, so that edgeStrength is in grey levels.
+  cv::Mat step(16, 32, CV_8U, cv::Scalar(0));
+  step.colRange(16, 32).setTo(200);
+  cv::Mat stepBlurred, dx;
+  cv::GaussianBlur(step, stepBlurred, cv::Size(0, 0), sigma);
+  cv::Sobel(stepBlurred, dx, CV_32F, 1, 0, 3);
+  double perLevel = 0;
+  cv::minMaxLoc(cv::abs(dx.row(8)), nullptr, &perLevel);
+  perLevel /= 200.0;
+  cv::Mat edges;
+  const double high = options.edgeStrength * perLevel;
+  cv::Canny(blurred, edges, 0.5 * high, high, 3, true);
+  mask = seed::Mask(image.width, image.height);
+  for (int y = 0; y < image.height; ++y) {
+    const std::uint8_t* row = edges.ptr<std::uint8_t>(y);
+    std::uint8_t* m = &mask.at(0, y);
+    for (int x = 0; x < image.width; ++x) m[x] = row[x] != 0;
+  }
+}
+
+std::size_t countLine(const seed::Mask& mask) {
+  return static_cast<std::size_t>(std::count(mask.value.begin(), mask.value.end(), 1));
+}
+
+void smooth(std::vector<Vec2>& p, bool closed) {
+  const std::size_t n = p.size();
+  if (n < 3) return;
+  std::vector<Vec2> q(n);
+  for (int pass = 0; pass < kSmoothingPasses; ++pass) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!closed && (i == 0 || i == n - 1)) {
+        q[i] = p[i];  // the ends of an open line stay where they are
+        continue;
+      }
+      const Vec2& a = p[(i + n - 1) % n];
+      const Vec2& b = p[(i + 1) % n];
+      q[i] = 0.25 * a + 0.5 * p[i] + 0.25 * b;
+    }
+    p.swap(q);
+  }
+}
+
+// Cumulative arc length at each point of an open polyline.
+std::vector<double> arcLengths(const std::vector<Vec2>& p) {
+  std::vector<double> s(p.size(), 0.0);
+  for (std::size_t i = 1; i < p.size(); ++i) s[i] = s[i - 1] + (p[i] - p[i - 1]).norm();
+  return s;
+}
+
+// The point at arc length `at` (clamped to the polyline), searching forward from `segment`.
+Vec2 pointAt(const std::vector<Vec2>& p, const std::vector<double>& s, double at,
+             std::size_t& segment) {
+  while (segment + 2 < p.size() && s[segment + 1] < at) ++segment;
+  const double len = s[segment + 1] - s[segment];
+  const double t = len > 0 ? std::clamp((at - s[segment]) / len, 0.0, 1.0) : 0.0;
+  return p[segment] + t * (p[segment + 1] - p[segment]);
+}
+
+// n particles on [from, to] of the polyline, each standing for an equal piece of it: at the
+// middles of n equal pieces.
+std::vector<Vec2> evenlyOnPiece(const std::vector<Vec2>& p, const std::vector<double>& s,
+                                double from, double to, double spacing) {
+  const double length = to - from;
+  const int n = std::max(1, static_cast<int>(std::lround(length / spacing)));
+  std::vector<Vec2> out;
+  out.reserve(static_cast<std::size_t>(n));
+  std::size_t segment = 0;
+  if (p.size() == 1) return {p[0]};
+  for (int k = 0; k < n; ++k) out.push_back(pointAt(p, s, from + (k + 0.5) * length / n, segment));
+  return out;
+}
+
+struct Placed {
+  std::vector<Vec2> particles;  // picture pixels
+  bool closed = false;
+};
+
+// Places particles along each line, longest line first. Where a line comes within
+// `keepOut` of particles already placed (it meets or crosses a longer line), it is cut
+// there and the pieces are seeded on their own: no pile-up at junctions.
+std::vector<Placed> placeAlongLines(std::vector<seed::PixelLine>& lines, int width, int height,
+                                    double spacing, double keepOut) {
+  PointGrid grid(width, height, keepOut);
+  std::vector<Placed> placed;
+  auto none = [](int, int) { return false; };
+  for (seed::PixelLine& line : lines) {
+    std::vector<Vec2>& p = line.points;
+    std::vector<bool> free(p.size());
+    bool allFree = true;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      free[i] = !grid.anyCloser(p[i], keepOut, none);
+      allFree = allFree && free[i];
+    }
+    std::vector<Placed> pieces;
+    if (line.closed && allFree && p.size() >= 3) {
+      // A ring: n = round(length / S) particles, length / n apart all the way round,
+      // the closure included.
+      std::vector<Vec2> loop = p;
+      loop.push_back(p.front());
+      const std::vector<double> s = arcLengths(loop);
+      const int n = static_cast<int>(std::lround(s.back() / spacing));
+      if (n >= 3) {
+        Placed ring{{}, true};
+        std::size_t segment = 0;
+        for (int k = 0; k < n; ++k) ring.particles.push_back(pointAt(loop, s, k * s.back() / n, segment));
+        pieces.push_back(std::move(ring));
+      } else {
+        pieces.push_back({evenlyOnPiece(loop, s, 0, s.back(), spacing), false});
+      }
+    } else {
+      std::vector<Vec2> open = p;
+      std::vector<bool> openFree = free;
+      if (line.closed) {
+        // A ring cut somewhere: start at a cut, go all the way round to it again.
+        const auto cut = static_cast<std::size_t>(std::find(free.begin(), free.end(), false) - free.begin());
+        std::rotate(open.begin(), open.begin() + static_cast<std::ptrdiff_t>(cut), open.end());
+        std::rotate(openFree.begin(), openFree.begin() + static_cast<std::ptrdiff_t>(cut), openFree.end());
+        open.push_back(open.front());
+        openFree.push_back(openFree.front());
+      }
+      const std::vector<double> s = arcLengths(open);
+      for (std::size_t i = 0; i < open.size();) {
+        if (!openFree[i]) {
+          ++i;
+          continue;
+        }
+        std::size_t j = i;
+        while (j + 1 < open.size() && openFree[j + 1]) ++j;
+        pieces.push_back({evenlyOnPiece(open, s, s[i], s[j], spacing), false});
+        i = j + 1;
+      }
+    }
+    for (Placed& piece : pieces) {
+      for (std::size_t k = 0; k < piece.particles.size(); ++k) {
+        grid.add(piece.particles[k], static_cast<int>(placed.size()), static_cast<int>(k));
+      }
+      placed.push_back(std::move(piece));
+    }
+  }
+  return placed;
+}
+
+// The promise, kept whatever the drawing: no two particles closer than `minDistance` except
+// neighbours along a line. A line that folds back on itself is cut where it would break it.
+std::vector<Placed> enforceMinDistance(const std::vector<Placed>& in, int width, int height,
+                                       double minDistance) {
+  PointGrid grid(width, height, std::max(minDistance, 1.0));
+  std::vector<Placed> out;
+  for (const Placed& line : in) {
+    // Piece j of this line is known to the grid as line `base + j`.
+    const int base = static_cast<int>(out.size());
+    std::vector<Placed> pieces = {{{}, line.closed}};
+    bool cut = false;
+    for (std::size_t k = 0; k < line.particles.size(); ++k) {
+      Placed& current = pieces.back();
+      const int id = base + static_cast<int>(pieces.size()) - 1;
+      const int prev = static_cast<int>(current.particles.size()) - 1;
+      const bool closing = line.closed && !cut && k + 1 == line.particles.size();
+      const auto neighbour = [&](int l, int i) {
+        return (l == id && i == prev) || (closing && l == base && i == 0);
+      };
+      if (grid.anyCloser(line.particles[k], minDistance, neighbour)) {
+        cut = true;
+        pieces.front().closed = false;
+        if (!current.particles.empty()) pieces.push_back({{}, false});
+        continue;
+      }
+      grid.add(line.particles[k], id, static_cast<int>(current.particles.size()));
+      current.particles.push_back(line.particles[k]);
+    }
+    for (Placed& piece : pieces) {
+      if (!piece.particles.empty()) out.push_back(std::move(piece));
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::size_t SeedResult::particleCount() const {
+  std::size_t n = 0;
+  for (const SeedLine& line : lines) n += line.particles.size();
+  return n;
+}
+
+std::string validate(const SeedOptions& o) {
+  auto bad = [](double v) { return !std::isfinite(v); };
+  if (bad(o.spacing) || o.spacing <= 0) return "the spacing must be a number greater than 0";
+  if (o.threshold < -1 || o.threshold > 254)
+    return "the threshold must be a grey level from 0 to 254 (or automatic)";
+  if (bad(o.edgeStrength) || o.edgeStrength <= 0 || o.edgeStrength > 255)
+    return "the edge strength must be more than 0 and at most 255 grey levels";
+  if (bad(o.minLineLength)) return "the shortest line length must be a number";
+  if (o.canvas.width < 1 || o.canvas.height < 1 || o.canvas.width > kMaxCanvasSide ||
+      o.canvas.height > kMaxCanvasSide)
+    return "the canvas must be from 1 to " + std::to_string(kMaxCanvasSide) + " units a side";
+  if (!o.placement.fit) {
+    if (bad(o.placement.scale) || o.placement.scale <= 0) return "the scale must be greater than 0";
+    if (bad(o.placement.offset.x()) || bad(o.placement.offset.y()))
+      return "the offset must be finite";
+  }
+  return "";
+}
+
+bool seedFromImage(const GreyImage& image, const SeedOptions& options, SeedResult& out,
+                   std::string& error) {
+  if (const std::string why = validate(options); !why.empty()) {
+    error = why;
+    return false;
+  }
+  if (image.width <= 0 || image.height <= 0 ||
+      image.pixels.size() != static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height)) {
+    error = "the picture has no pixels";
+    return false;
+  }
+  SeedResult result;
+  if (options.placement.fit) {
+    result.scale = std::min(static_cast<double>(options.canvas.width) / image.width,
+                            static_cast<double>(options.canvas.height) / image.height);
+    result.offset = Vec2((options.canvas.width - result.scale * image.width) / 2,
+                         (options.canvas.height - result.scale * image.height) / 2);
+  } else {
+    result.scale = options.placement.scale;
+    result.offset = options.placement.offset;
+  }
+  const double spacing = options.spacing / result.scale;  // in picture pixels
+  if (spacing < 1.0) {
+    error = "the spacing is less than one pixel of the picture at this scale; make it at least " +
+            std::to_string(result.scale);
+    return false;
+  }
+
+  seed::Mask mask;
+  if (options.mode == SeedMode::Outline) {
+    if (!outlineMask(image, options, mask, result.threshold, result.lightLines, error)) return false;
+  } else {
+    edgeMask(image, options, spacing, mask);
+  }
+  const std::size_t area = countLine(mask);
+  seed::thinToCentreLines(mask);
+  const std::size_t centre = countLine(mask);
+  // Line width from area = length x width; thinning leaves spurs about that long at the
+  // corners of thick strokes.
+  const double lineWidth = centre > 0 ? static_cast<double>(area) / static_cast<double>(centre) : 1.0;
+  std::vector<seed::PixelLine> lines = seed::traceCentreLines(mask, lineWidth + 2.0);
+
+  const double minLength =
+      (options.minLineLength >= 0 ? options.minLineLength
+                                  : options.spacing * (options.mode == SeedMode::Edges ? 3.0 : 1.0)) /
+      result.scale;
+  std::vector<std::pair<double, std::size_t>> byLength;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    smooth(lines[i].points, lines[i].closed);
+    std::vector<double> s = arcLengths(lines[i].points);
+    double length = s.back();
+    if (lines[i].closed && lines[i].points.size() > 1) length += (lines[i].points.back() - lines[i].points.front()).norm();
+    if (length >= minLength) byLength.push_back({-length, i});
+  }
+  std::sort(byLength.begin(), byLength.end());
+  std::vector<seed::PixelLine> kept;
+  for (const auto& [negLength, i] : byLength) kept.push_back(std::move(lines[i]));
+
+  // Half a spacing plus a pixel for the line's own raggedness: pieces cut at a junction
+  // start about a spacing from the particles of the line they meet.
+  const double keepOut = 0.5 * spacing + 1.0;
+  const std::vector<Placed> placed = enforceMinDistance(
+      placeAlongLines(kept, image.width, image.height, spacing, keepOut), image.width,
+      image.height, 0.5 * spacing);
+
+  std::size_t total = 0;
+  for (const Placed& p : placed) total += p.particles.size();
+  if (total == 0) {
+    error = "the picture has no lines long enough to seed (at least " +
+            std::to_string(minLength * result.scale) + " units)";
+    return false;
+  }
+  if (total > kMaxParticles) {
+    error = "seeding would make " + std::to_string(total) + " particles, more than the limit of " +
+            std::to_string(kMaxParticles) + "; use a larger spacing";
+    return false;
+  }
+  for (const Placed& p : placed) {
+    SeedLine line;
+    line.closed = p.closed;
+    line.particles.reserve(p.particles.size());
+    for (const Vec2& q : p.particles) line.particles.push_back(result.offset + result.scale * q);
+    result.lines.push_back(std::move(line));
+  }
+  out = std::move(result);
+  return true;
+}
+
+void addSeedToWater(const SeedResult& seed, Particles& water) {
+  RegionId region = freshRegionId(water);
+  for (const SeedLine& line : seed.lines) {
+    for (const Vec2& p : line.particles) water.add(p, region++);
+  }
+}
+
+}  // namespace wp

@@ -1,0 +1,87 @@
+// Seeding a painting from a contour picture (the patent's way to start a painting): a
+// particle every `spacing` along the middle of each drawn line, each in a region of its own.
+//
+// The pipeline: grey -> lines (a threshold for outline drawings, Canny edges for photos) ->
+// one-pixel centre lines -> polylines (open lines and loops; junctions joined straight on)
+// -> particles evenly along each polyline -> the picture fitted into the canvas.
+// The result is plain data, so an app can preview it over the picture and apply it later.
+#pragma once
+
+#include "seed/grey_image.h"
+#include "sim/painting.h"
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace wp {
+
+enum class SeedMode {
+  Outline,  // a drawing: lines of ink on paper, any thickness
+  Edges,    // a photo: the edges between lighter and darker parts become the lines
+};
+
+enum class LinePolarity {
+  Auto,        // the lines are whichever side of the threshold covers less of the picture
+  DarkOnLight,
+  LightOnDark,
+};
+
+// Where the picture goes on the canvas. Canvas point = offset + scale * picture point, in
+// canvas units, picture points in pixels (pixel (x, y) has its centre at (x+0.5, y+0.5)).
+struct SeedPlacement {
+  bool fit = true;     // fit the whole picture into the canvas, centred, keeping its aspect
+  double scale = 1.0;  // used when fit is false
+  Vec2 offset = Vec2(0, 0);
+};
+
+struct SeedOptions {
+  double spacing = 8.0;  // S: distance between neighbouring particles, canvas units
+  SeedMode mode = SeedMode::Outline;
+  LinePolarity polarity = LinePolarity::Auto;
+  int threshold = -1;  // Outline: grey level 0..254 (line side <= T for dark lines); -1: Otsu
+  // Edges: a step between parts of about this many grey levels is an edge (Canny's upper
+  // threshold; the lower one is half of it). Larger: fewer, stronger edges.
+  double edgeStrength = 30.0;
+  // Lines (whole centre lines, before they are cut at junctions) shorter than this, in
+  // canvas units, are dropped as specks. Negative: automatic, S for outlines, 3 S for edges.
+  double minLineLength = -1.0;
+  Canvas canvas;  // the canvas the placement fits into
+  SeedPlacement placement;
+};
+
+// One row of particles along one line, in order, in canvas units.
+struct SeedLine {
+  std::vector<Vec2> particles;
+  bool closed = false;  // a ring: the last particle neighbours the first
+};
+
+struct SeedResult {
+  std::vector<SeedLine> lines;
+  double scale = 1.0;  // the placement used (after fitting)
+  Vec2 offset = Vec2(0, 0);
+  int threshold = -1;       // the grey threshold used (Outline), -1 for Edges
+  bool lightLines = false;  // the lines were lighter than the ground (Outline)
+
+  std::size_t particleCount() const;
+};
+
+// Empty when the options are usable; otherwise one sentence saying what is wrong.
+std::string validate(const SeedOptions& options);
+
+// Seeds from a picture. On failure (bad options, a picture with no lines at all) returns
+// false with one sentence in `error` and leaves `out` untouched.
+//
+// Guarantees, in picture pixels: particles lie on the traced centre lines; neighbours on a
+// line are length/n apart with n = round(length / S), so within a few per cent of S; each
+// particle stands for S of line, so the ends of an open line are S/2 beyond its first and
+// last particles and a ring closes with the same spacing as everywhere else; where lines
+// meet, no two particles are closer than S/2.
+bool seedFromImage(const GreyImage& image, const SeedOptions& options, SeedResult& out,
+                   std::string& error);
+
+// Adds the seeded particles to the water, line by line, each in a new region of its own
+// (as the method starts: S7 merges them once they touch).
+void addSeedToWater(const SeedResult& seed, Particles& water);
+
+}  // namespace wp

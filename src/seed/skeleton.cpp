@@ -1,0 +1,439 @@
+#include "seed/skeleton.h"
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace wp::seed {
+namespace {
+
+// The eight neighbours, clockwise from north (y grows downwards). Bit k of a neighbourhood
+// code is set when neighbour k is line.
+enum { kN, kNE, kE, kSE, kS, kSW, kW, kNW };
+
+std::array<std::ptrdiff_t, 8> neighbourOffsets(int stride) {
+  const std::ptrdiff_t s = stride;
+  return {-s, -s + 1, 1, s + 1, s, s - 1, -1, -s - 1};
+}
+
+unsigned codeAt(const std::vector<std::uint8_t>& v, std::size_t p,
+                const std::array<std::ptrdiff_t, 8>& off) {
+  unsigned code = 0;
+  for (int k = 0; k < 8; ++k) {
+    code |= static_cast<unsigned>(v[static_cast<std::size_t>(static_cast<std::ptrdiff_t>(p) + off[k])])
+            << k;
+  }
+  return code;
+}
+
+bool bit(unsigned code, int k) {
+  return ((code >> k) & 1u) != 0;
+}
+
+// Zhang & Suen (1984): a pixel is removed when it has 2 to 6 neighbours, exactly one 0 -> 1
+// transition around its neighbours, and (first sub-iteration) it lies on a south or east
+// border or a north-west corner, (second) on a north or west border or a south-east corner.
+struct ThinningTables {
+  std::array<std::array<bool, 256>, 2> zhangSuen{};
+  std::array<bool, 256> staircaseCorner{};
+
+  ThinningTables() {
+    for (unsigned c = 0; c < 256; ++c) {
+      const int b = std::popcount(c);
+      int transitions = 0;
+      for (int k = 0; k < 8; ++k) transitions += !bit(c, k) && bit(c, (k + 1) % 8);
+      const bool n = bit(c, kN), e = bit(c, kE), s = bit(c, kS), w = bit(c, kW);
+      const bool base = b >= 2 && b <= 6 && transitions == 1;
+      zhangSuen[0][c] = base && !(n && e && s) && !(e && s && w);
+      zhangSuen[1][c] = base && !(n && e && w) && !(n && s && w);
+      // Yokoi's connectivity number for 8-connected line: 1 exactly when removing the pixel
+      // changes no topology (it is "simple"). x1..x8 = E, NE, N, NW, W, SW, S, SE.
+      const std::array<bool, 9> x = {bit(c, kE),  bit(c, kNE), bit(c, kN),
+                                     bit(c, kNW), bit(c, kW),  bit(c, kSW),
+                                     bit(c, kS),  bit(c, kSE), bit(c, kE)};
+      int yokoi = 0;
+      for (int k = 0; k < 8; k += 2) yokoi += !x[k] - (!x[k] && !x[k + 1] && !x[k + 2]);
+      // A simple pixel with a horizontal and a vertical neighbour only cuts the corner of a
+      // staircase: without it the line is still connected, through the diagonal.
+      staircaseCorner[c] = b >= 2 && yokoi == 1 && (e || w) && (n || s);
+    }
+  }
+};
+
+const ThinningTables& tables() {
+  static const ThinningTables t;
+  return t;
+}
+
+}  // namespace
+
+void thinToCentreLines(Mask& mask) {
+  if (mask.width <= 0 || mask.height <= 0) return;
+  const auto off = neighbourOffsets(mask.stride);
+  std::vector<std::uint8_t>& v = mask.value;
+  const ThinningTables& t = tables();
+
+  // Candidates: line pixels next to background. Interior pixels become candidates only
+  // when a neighbour is removed.
+  std::vector<std::size_t> border, next, removed;
+  for (int y = 0; y < mask.height; ++y) {
+    for (int x = 0; x < mask.width; ++x) {
+      const std::size_t p = mask.index(x, y);
+      if (v[p] && codeAt(v, p, off) != 0xFF) border.push_back(p);
+    }
+  }
+  std::vector<std::uint8_t> queued(v.size(), 0);
+  int idle = 0;  // consecutive sub-iterations that removed nothing
+  for (int sub = 0; idle < 2; sub ^= 1) {
+    removed.clear();
+    for (const std::size_t p : border) {
+      if (v[p] && t.zhangSuen[sub][codeAt(v, p, off)]) removed.push_back(p);
+    }
+    for (const std::size_t p : removed) v[p] = 0;  // all at once, as the method requires
+    idle = removed.empty() ? idle + 1 : 0;
+    next.clear();
+    auto queue = [&](std::size_t p) {
+      if (v[p] && !queued[p]) {
+        queued[p] = 1;
+        next.push_back(p);
+      }
+    };
+    for (const std::size_t p : border) queue(p);
+    for (const std::size_t p : removed) {
+      for (const std::ptrdiff_t o : off) queue(static_cast<std::size_t>(static_cast<std::ptrdiff_t>(p) + o));
+    }
+    for (const std::size_t p : next) queued[p] = 0;
+    border.swap(next);
+  }
+
+  // Staircase corners, removed one at a time (each removal changes its neighbours' codes).
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const std::size_t p : border) {
+      if (v[p] && t.staircaseCorner[codeAt(v, p, off)]) {
+        v[p] = 0;
+        changed = true;
+      }
+    }
+  }
+}
+
+namespace {
+
+struct Edge {
+  std::vector<std::size_t> pixels;
+  int node[2] = {-1, -1};  // the node at each end; -1 for none (a loop)
+  bool closed = false;     // a loop without any junction
+  bool alive = true;
+};
+
+double pixelLength(const std::vector<std::size_t>& px, int stride) {
+  double length = 0;
+  for (std::size_t i = 1; i < px.size(); ++i) {
+    const std::size_t d = px[i] > px[i - 1] ? px[i] - px[i - 1] : px[i - 1] - px[i];
+    length += (d == 1 || d == static_cast<std::size_t>(stride)) ? 1.0 : std::sqrt(2.0);
+  }
+  return length;
+}
+
+class Tracer {
+ public:
+  explicit Tracer(const Mask& m) : m_(m), off_(neighbourOffsets(m.stride)) {}
+
+  std::vector<PixelLine> run(double spurLength) {
+    findNodes();
+    traceEdges();
+    pruneSpurs(spurLength);
+    linkAtJunctions(spurLength);
+    return chain();
+  }
+
+ private:
+  int count(std::size_t p) const { return std::popcount(codeAt(m_.value, p, off_)); }
+  std::size_t step(std::size_t p, int k) const {
+    return static_cast<std::size_t>(static_cast<std::ptrdiff_t>(p) + off_[k]);
+  }
+  int nodeOf(std::size_t p) const {
+    const auto it = node_.find(p);
+    return it == node_.end() ? -1 : it->second;
+  }
+  Vec2 centre(std::size_t p) const {
+    const int stride = m_.stride;
+    return {static_cast<double>(static_cast<int>(p % static_cast<std::size_t>(stride)) - 1) + 0.5,
+            static_cast<double>(static_cast<int>(p / static_cast<std::size_t>(stride)) - 1) + 0.5};
+  }
+
+  // Ends (one neighbour) are nodes of their own; junction pixels (three or more) that touch
+  // are one node.
+  void findNodes() {
+    for (int y = 0; y < m_.height; ++y) {
+      for (int x = 0; x < m_.width; ++x) {
+        const std::size_t p = m_.index(x, y);
+        if (m_.value[p]) pixels_.push_back(p);
+      }
+    }
+    for (const std::size_t p : pixels_) {
+      const int c = count(p);
+      if (c == 1) {
+        node_[p] = nodes_++;
+      } else if (c >= 3 && nodeOf(p) < 0) {
+        const int id = nodes_++;
+        std::vector<std::size_t> stack = {p};
+        node_[p] = id;
+        while (!stack.empty()) {
+          const std::size_t q = stack.back();
+          stack.pop_back();
+          for (int k = 0; k < 8; ++k) {
+            const std::size_t r = step(q, k);
+            if (m_.value[r] && count(r) >= 3 && nodeOf(r) < 0) {
+              node_[r] = id;
+              stack.push_back(r);
+            }
+          }
+        }
+      }
+    }
+  }
+
+  void traceEdges() {
+    std::vector<std::uint8_t> visited(m_.value.size(), 0);
+    for (const std::size_t start : pixels_) {  // in pixel order, so that results never vary
+      const int id = nodeOf(start);
+      if (id < 0) continue;
+      for (int k = 0; k < 8; ++k) {
+        const std::size_t q = step(start, k);
+        if (!m_.value[q]) continue;
+        const int other = nodeOf(q);
+        if (other >= 0) {
+          // Two nodes side by side (an end touching a junction, a two-pixel line).
+          if (other != id && start < q) edges_.push_back({{start, q}, {id, other}});
+          continue;
+        }
+        if (visited[q]) continue;
+        Edge e;
+        e.pixels = {start, q};
+        e.node[0] = id;
+        visited[q] = 1;
+        std::size_t prev = start, cur = q;
+        for (;;) {
+          // A line pixel has two neighbours: the one we came from and the next. A node
+          // next to it ends the walk.
+          std::size_t next = 0;
+          int found = 0;  // 1: a line pixel, 2: a node
+          for (int j = 0; j < 8; ++j) {
+            const std::size_t r = step(cur, j);
+            if (!m_.value[r] || r == prev) continue;
+            if (nodeOf(r) >= 0) {
+              next = r;
+              found = 2;
+              break;
+            }
+            if (!found && !visited[r]) {
+              next = r;
+              found = 1;
+            }
+          }
+          if (!found) break;
+          e.pixels.push_back(next);
+          const int n = nodeOf(next);
+          if (n >= 0) {
+            e.node[1] = n;
+            break;
+          }
+          visited[next] = 1;
+          prev = cur;
+          cur = next;
+        }
+        // A two- or three-pixel hop from a junction back to itself is no line.
+        if (e.node[1] == id && e.pixels.size() <= 4) continue;
+        edges_.push_back(std::move(e));
+      }
+    }
+    // What is left are loops without any junction or end: circles, closed outlines.
+    for (const std::size_t p : pixels_) {
+      if (visited[p] || nodeOf(p) >= 0) continue;
+      Edge e;
+      e.pixels = {p};
+      visited[p] = 1;
+      std::size_t prev = p, cur = p;
+      for (;;) {
+        bool moved = false;
+        for (int j = 0; j < 8; ++j) {
+          const std::size_t r = step(cur, j);
+          if (!m_.value[r] || r == prev) continue;
+          if (r == p && e.pixels.size() >= 3) {
+            e.closed = true;
+            break;
+          }
+          if (!visited[r] && nodeOf(r) < 0) {
+            visited[r] = 1;
+            e.pixels.push_back(r);
+            prev = cur;
+            cur = r;
+            moved = true;
+            break;
+          }
+        }
+        if (e.closed || !moved) break;
+      }
+      edges_.push_back(std::move(e));
+    }
+  }
+
+  std::vector<int> degrees() const {
+    std::vector<int> d(static_cast<std::size_t>(nodes_), 0);
+    for (const Edge& e : edges_) {
+      if (!e.alive) continue;
+      for (const int n : e.node) {
+        if (n >= 0) ++d[static_cast<std::size_t>(n)];
+      }
+    }
+    return d;
+  }
+
+  void pruneSpurs(double spurLength) {
+    const std::vector<int> d = degrees();
+    for (Edge& e : edges_) {
+      if (e.node[0] < 0 || e.node[1] < 0) continue;
+      const int d0 = d[static_cast<std::size_t>(e.node[0])], d1 = d[static_cast<std::size_t>(e.node[1])];
+      const bool spur = (d0 == 1 && d1 >= 3) || (d1 == 1 && d0 >= 3);
+      if (spur && pixelLength(e.pixels, m_.stride) <= spurLength) e.alive = false;
+    }
+  }
+
+  // Where a branch leaves its node, looking a few pixels along it (the first pixels next
+  // to a junction bend towards the other branches).
+  Vec2 direction(const Edge& e, int side, double reach) const {
+    const std::size_t n = e.pixels.size();
+    const std::size_t k = std::min(n - 1, static_cast<std::size_t>(std::max(3.0, reach)));
+    const std::size_t from = side == 0 ? 0 : n - 1, to = side == 0 ? k : n - 1 - k;
+    const Vec2 d = centre(e.pixels[to]) - centre(e.pixels[from]);
+    return d.norm() > 0 ? Vec2(d.normalized()) : Vec2(0, 0);
+  }
+
+  void linkAtJunctions(double reach) {
+    struct End {
+      std::size_t edge;
+      int side;
+    };
+    std::vector<std::vector<End>> at(static_cast<std::size_t>(nodes_));
+    for (std::size_t i = 0; i < edges_.size(); ++i) {
+      if (!edges_[i].alive) continue;
+      for (int s = 0; s < 2; ++s) {
+        if (edges_[i].node[s] >= 0) at[static_cast<std::size_t>(edges_[i].node[s])].push_back({i, s});
+      }
+    }
+    link_.assign(edges_.size(), {{{-1, -1}, {-1, -1}}});
+    for (const std::vector<End>& ends : at) {
+      if (ends.size() < 2) continue;
+      struct Pair {
+        double cosine;
+        std::size_t a, b;
+      };
+      std::vector<Pair> pairs;
+      for (std::size_t a = 0; a < ends.size(); ++a) {
+        for (std::size_t b = a + 1; b < ends.size(); ++b) {
+          const Vec2 da = direction(edges_[ends[a].edge], ends[a].side, reach);
+          const Vec2 db = direction(edges_[ends[b].edge], ends[b].side, reach);
+          pairs.push_back({da.dot(db), a, b});
+        }
+      }
+      std::sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) {
+        return x.cosine < y.cosine || (x.cosine == y.cosine && (x.a < y.a || (x.a == y.a && x.b < y.b)));
+      });
+      std::vector<bool> taken(ends.size(), false);
+      for (const Pair& p : pairs) {
+        // Straight on (cos < -0.5: deflection under 60°), or the only way on at a bend.
+        if (taken[p.a] || taken[p.b] || (p.cosine >= -0.5 && ends.size() != 2)) continue;
+        taken[p.a] = taken[p.b] = true;
+        const End& x = ends[p.a];
+        const End& y = ends[p.b];
+        link_[x.edge][static_cast<std::size_t>(x.side)] = {static_cast<int>(y.edge), y.side};
+        link_[y.edge][static_cast<std::size_t>(y.side)] = {static_cast<int>(x.edge), x.side};
+      }
+    }
+  }
+
+  void append(PixelLine& line, const Edge& e, int fromSide) {
+    auto add = [&](std::size_t p) {
+      const Vec2 c = centre(p);
+      if (line.points.empty() || line.points.back() != c) line.points.push_back(c);
+    };
+    if (fromSide == 0) {
+      for (const std::size_t p : e.pixels) add(p);
+    } else {
+      for (auto it = e.pixels.rbegin(); it != e.pixels.rend(); ++it) add(*it);
+    }
+  }
+
+  // Joins linked edges into lines. A line passes each junction at most once; where it would
+  // come back (a figure eight), it ends and the rest becomes a line of its own.
+  std::vector<PixelLine> chain() {
+    std::vector<PixelLine> lines;
+    std::vector<bool> used(edges_.size(), false);
+    auto walk = [&](std::size_t first, int side) {
+      PixelLine line;
+      std::unordered_set<int> passed;
+      std::size_t e = first;
+      int s = side;
+      for (;;) {
+        used[e] = true;
+        append(line, edges_[e], s);
+        const int exit = 1 - s;
+        const auto [ne, ns] = link_[e][static_cast<std::size_t>(exit)];
+        if (ne < 0) break;
+        if (static_cast<std::size_t>(ne) == first && ns == side) {
+          line.closed = true;
+          if (line.points.size() > 1 && line.points.front() == line.points.back()) line.points.pop_back();
+          break;
+        }
+        const int node = edges_[e].node[exit];
+        if (used[static_cast<std::size_t>(ne)] || passed.count(node)) break;
+        passed.insert(node);
+        e = static_cast<std::size_t>(ne);
+        s = ns;
+      }
+      lines.push_back(std::move(line));
+    };
+    for (std::size_t i = 0; i < edges_.size(); ++i) {
+      const Edge& e = edges_[i];
+      if (!e.alive || used[i]) continue;
+      if (e.closed || (e.node[0] < 0 && e.node[1] < 0)) {
+        used[i] = true;
+        PixelLine line;
+        append(line, e, 0);
+        line.closed = e.closed;
+        lines.push_back(std::move(line));
+        continue;
+      }
+      for (int s = 0; s < 2; ++s) {
+        if (!used[i] && link_[i][static_cast<std::size_t>(s)].first < 0) walk(i, s);
+      }
+    }
+    // Whatever is left is linked at both ends all the way round: loops through junctions.
+    for (std::size_t i = 0; i < edges_.size(); ++i) {
+      if (edges_[i].alive && !used[i]) walk(i, 0);
+    }
+    return lines;
+  }
+
+  const Mask& m_;
+  std::array<std::ptrdiff_t, 8> off_;
+  std::vector<std::size_t> pixels_;
+  std::unordered_map<std::size_t, int> node_;
+  int nodes_ = 0;
+  std::vector<Edge> edges_;
+  std::vector<std::array<std::pair<int, int>, 2>> link_;
+};
+
+}  // namespace
+
+std::vector<PixelLine> traceCentreLines(const Mask& thinned, double spurLength) {
+  if (thinned.width <= 0 || thinned.height <= 0) return {};
+  return Tracer(thinned).run(spurLength);
+}
+
+}  // namespace wp::seed

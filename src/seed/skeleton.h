@@ -1,0 +1,54 @@
+// Centre lines of a drawing: thinning a binary mask to one-pixel lines (Zhang–Suen) and
+// tracing those into polylines. Internal to the seed library; plain C++, no OpenCV, so that
+// each stage can be tested on hand-made masks.
+#pragma once
+
+#include "sim/particles.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace wp::seed {
+
+// A binary mask (0 or 1) with a frame of zeros one pixel wide, so that every pixel of the
+// picture has eight neighbours and no stage needs a bounds check.
+struct Mask {
+  int width = 0;   // the picture's size, without the frame
+  int height = 0;
+  int stride = 0;  // width + 2
+  std::vector<std::uint8_t> value;
+
+  Mask() = default;
+  Mask(int w, int h)
+      : width(w),
+        height(h),
+        stride(w + 2),
+        value(static_cast<std::size_t>(w + 2) * static_cast<std::size_t>(h + 2), 0) {}
+  std::size_t index(int x, int y) const {
+    return static_cast<std::size_t>(y + 1) * static_cast<std::size_t>(stride) +
+           static_cast<std::size_t>(x + 1);
+  }
+  std::uint8_t& at(int x, int y) { return value[index(x, y)]; }
+};
+
+// Thins every line to its one-pixel centre line, keeping the topology (a loop stays a loop,
+// a line keeps its ends). Zhang–Suen thinning, then pixels that only cut a corner of a
+// staircase are removed, so that a line pixel has exactly two neighbours, an end one, and
+// only a junction three or more. Only pixels next to background are ever examined, so the
+// cost follows the amount of line, not the size of the picture.
+void thinToCentreLines(Mask& mask);
+
+// A traced centre line: pixel centres in picture coordinates (pixel (x, y) has its centre
+// at (x + 0.5, y + 0.5)), about one pixel apart.
+struct PixelLine {
+  std::vector<Vec2> points;
+  bool closed = false;  // a loop: the last point joins the first
+};
+
+// Traces a thinned mask into lines. Branches shorter than `spurLength` that end freely at a
+// junction are thinning artefacts (the corners of thick strokes) and are dropped. At a
+// junction the branches that continue each other most straightly (deflection under 60°)
+// are joined into one line, so that a drawn stroke crossing another stays one line.
+std::vector<PixelLine> traceCentreLines(const Mask& thinned, double spurLength);
+
+}  // namespace wp::seed
