@@ -1,1 +1,361 @@
+// Seeding on pictures with known lines: where the particles land, how far apart, how many,
+// and what happens at rings and junctions (issue 6, "Quality").
+#include "seed/seed.h"
+#include "seed_test_util.h"
+
 #include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include <map>
+#include <numbers>
+#include <random>
+
+namespace wp {
+namespace {
+
+using test::closestNonNeighbours;
+using test::distanceToSegment;
+using test::drawn;
+using test::neighbourGaps;
+using test::toGrey;
+using test::whiteSheet;
+
+// The worst figures a test saw, written into the test report as properties
+// (--gtest_output=xml:FILE), so that the quality can be quoted, not only passed.
+class Worst {
+ public:
+  void see(const char* name, double value) {
+    auto [it, fresh] = worst_.emplace(name, value);
+    if (!fresh) it->second = std::max(it->second, value);
+  }
+  ~Worst() {
+    for (const auto& [name, value] : worst_)
+      testing::Test::RecordProperty(name, testing::PrintToString(value));
+  }
+
+ private:
+  std::map<std::string, double> worst_;
+};
+
+SeedOptions optionsFor(const cv::Mat& m, double spacing) {
+  SeedOptions o;
+  o.spacing = spacing;
+  o.canvas = {m.cols, m.rows};  // scale 1: canvas units are picture pixels
+  return o;
+}
+
+SeedResult seedOrFail(const cv::Mat& m, const SeedOptions& o) {
+  SeedResult r;
+  std::string error;
+  EXPECT_TRUE(seedFromImage(toGrey(m), o, r, error)) << error;
+  return r;
+}
+
+void expectGapsNear(const SeedResult& r, double spacing, Worst* worst = nullptr) {
+  for (const SeedLine& line : r.lines) {
+    for (const double gap : neighbourGaps(line)) {
+      EXPECT_NEAR(gap, spacing, 0.1 * spacing);
+      if (worst) worst->see("gap_error_of_spacing", std::abs(gap - spacing) / spacing);
+    }
+  }
+}
+
+TEST(Seed, ThickStraightLineGivesOneRowOnItsCentre) {
+  Worst worst;
+  for (const int thickness : {1, 3, 6, 9, 14}) {
+    for (const double angle : {0.0, 0.3, 0.46, 0.785, 1.2, 1.5708}) {
+      cv::Mat m = whiteSheet(500, 500);
+      const cv::Point a(250 - static_cast<int>(180 * std::cos(angle)),
+                        250 - static_cast<int>(180 * std::sin(angle)));
+      const cv::Point b(250 + static_cast<int>(180 * std::cos(angle)),
+                        250 + static_cast<int>(180 * std::sin(angle)));
+      cv::line(m, a, b, cv::Scalar(0), thickness, cv::LINE_8);
+      const double spacing = 10;
+      const SeedResult r = seedOrFail(m, optionsFor(m, spacing));
+      SCOPED_TRACE(testing::Message() << "thickness " << thickness << " angle " << angle);
+      ASSERT_EQ(r.lines.size(), 1u);
+      EXPECT_FALSE(r.lines[0].closed);
+      const Vec2 pa = drawn(a.x, a.y), pb = drawn(b.x, b.y);
+      for (const Vec2& p : r.lines[0].particles) {
+        EXPECT_LE(distanceToSegment(p, pa, pb), 1.0);
+        worst.see("off_centre_px", distanceToSegment(p, pa, pb));
+      }
+      expectGapsNear(r, spacing, &worst);
+      const double length = (pb - pa).norm();
+      const double count = static_cast<double>(r.lines[0].particles.size());
+      EXPECT_NEAR(count, length / spacing, 1.0);
+      worst.see("count_error", std::abs(count - length / spacing));
+    }
+  }
+}
+
+TEST(Seed, CircleGivesAClosedRingWithoutGapOrPileUp) {
+  Worst worst;
+  for (const int radius : {15, 40, 100, 180}) {
+    for (const int thickness : {2, 5, 11}) {
+      cv::Mat m = whiteSheet(400, 400);
+      cv::circle(m, cv::Point(200, 200), radius, cv::Scalar(0), thickness, cv::LINE_AA);
+      const double spacing = 8;
+      const SeedResult r = seedOrFail(m, optionsFor(m, spacing));
+      SCOPED_TRACE(testing::Message() << "radius " << radius << " thickness " << thickness);
+      ASSERT_EQ(r.lines.size(), 1u);
+      EXPECT_TRUE(r.lines[0].closed);
+      const Vec2 centre = drawn(200, 200);
+      for (const Vec2& p : r.lines[0].particles) {
+        EXPECT_NEAR((p - centre).norm(), radius, 1.0);
+        worst.see("off_centre_px", std::abs((p - centre).norm() - radius));
+      }
+      // Every gap, the one where the ring closes included.
+      expectGapsNear(r, spacing, &worst);
+      const std::vector<double> gaps = neighbourGaps(r.lines[0]);
+      const auto [lo, hi] = std::minmax_element(gaps.begin(), gaps.end());
+      EXPECT_LT(*hi - *lo, 0.1 * spacing);
+      worst.see("gap_spread_of_spacing", (*hi - *lo) / spacing);
+      const double count = static_cast<double>(r.lines[0].particles.size());
+      EXPECT_NEAR(count, 2 * std::numbers::pi * radius / spacing, 1.0);
+      worst.see("count_error", std::abs(count - 2 * std::numbers::pi * radius / spacing));
+    }
+  }
+}
+
+// A segment with its centre line in seed coordinates.
+struct Segment {
+  cv::Point a, b;
+};
+
+double distanceToDrawing(const Vec2& p, const std::vector<Segment>& segments) {
+  double best = 1e9;
+  for (const Segment& s : segments)
+    best = std::min(best, distanceToSegment(p, drawn(s.a.x, s.a.y), drawn(s.b.x, s.b.y)));
+  return best;
+}
+
+void checkJunctions(const std::vector<Segment>& segments, int thickness, double spacing,
+                    Worst& worst) {
+  cv::Mat m = whiteSheet(400, 400);
+  for (const Segment& s : segments) cv::line(m, s.a, s.b, cv::Scalar(0), thickness, cv::LINE_8);
+  const SeedResult r = seedOrFail(m, optionsFor(m, spacing));
+  ASSERT_FALSE(r.lines.empty());
+  EXPECT_GE(closestNonNeighbours(r), spacing / 2);
+  worst.see("closest_at_junctions_below_spacing", -closestNonNeighbours(r) / spacing);
+  expectGapsNear(r, spacing, &worst);
+  for (const SeedLine& line : r.lines) {
+    for (const Vec2& p : line.particles) {
+      EXPECT_LE(distanceToDrawing(p, segments), 1.0);
+      worst.see("off_centre_px", distanceToDrawing(p, segments));
+    }
+  }
+}
+
+TEST(Seed, WhereLinesMeetNoTwoParticlesAreCloserThanHalfTheSpacing) {
+  Worst worst;  // closest_at_junctions_below_spacing is minus the closest distance / S
+  for (const int thickness : {3, 7}) {
+    for (const double spacing : {6.0, 10.0, 15.0}) {
+      SCOPED_TRACE(testing::Message() << "thickness " << thickness << " spacing " << spacing);
+      {
+        SCOPED_TRACE("cross");
+        checkJunctions({{{50, 200}, {350, 200}}, {{200, 50}, {200, 350}}}, thickness, spacing, worst);
+      }
+      {
+        SCOPED_TRACE("T");
+        checkJunctions({{{50, 100}, {350, 100}}, {{200, 100}, {200, 350}}}, thickness, spacing, worst);
+      }
+      {
+        SCOPED_TRACE("star of four lines");
+        checkJunctions({{{50, 200}, {350, 200}},
+                        {{200, 50}, {200, 350}},
+                        {{80, 80}, {320, 320}},
+                        {{80, 320}, {320, 80}}},
+                       thickness, spacing, worst);
+      }
+      {
+        SCOPED_TRACE("Y");
+        checkJunctions(
+            {{{200, 200}, {200, 360}}, {{200, 200}, {60, 60}}, {{200, 200}, {340, 60}}},
+            thickness, spacing, worst);
+      }
+    }
+  }
+}
+
+TEST(Seed, ACrossIsTwoStraightLines) {
+  cv::Mat m = whiteSheet(400, 400);
+  cv::line(m, {50, 200}, {350, 200}, cv::Scalar(0), 7);
+  cv::line(m, {200, 50}, {200, 350}, cv::Scalar(0), 7);
+  const SeedResult r = seedOrFail(m, optionsFor(m, 10));
+  // The first stroke whole; the second cut where it crosses the first.
+  ASSERT_EQ(r.lines.size(), 3u);
+  EXPECT_NEAR(static_cast<double>(r.lines[0].particles.size()), 300 / 10.0, 1.0);
+}
+
+TEST(Seed, ParticlesPerLineFollowTheLength) {
+  cv::Mat m = whiteSheet(600, 300);
+  const int lengths[] = {40, 95, 230, 510};
+  for (int i = 0; i < 4; ++i)
+    cv::line(m, {40, 40 + 60 * i}, {40 + lengths[i], 40 + 60 * i}, cv::Scalar(0), 5);
+  const double spacing = 9;
+  const SeedResult r = seedOrFail(m, optionsFor(m, spacing));
+  ASSERT_EQ(r.lines.size(), 4u);
+  // Longest first.
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_NEAR(static_cast<double>(r.lines[static_cast<std::size_t>(3 - i)].particles.size()),
+                lengths[i] / spacing, 1.0);
+  }
+}
+
+TEST(Seed, LightLinesOnDarkAreFoundByThemselvesOrWhenAskedFor) {
+  cv::Mat dark(300, 300, CV_8U, cv::Scalar(30));
+  cv::circle(dark, {150, 150}, 90, cv::Scalar(220), 6);
+  cv::Mat light = 255 - dark;
+  const SeedResult a = seedOrFail(light, optionsFor(light, 8));
+  SeedOptions o = optionsFor(dark, 8);
+  const SeedResult b = seedOrFail(dark, o);
+  o.polarity = LinePolarity::LightOnDark;
+  const SeedResult c = seedOrFail(dark, o);
+  EXPECT_FALSE(a.lightLines);
+  EXPECT_TRUE(b.lightLines);
+  EXPECT_TRUE(c.lightLines);
+  ASSERT_EQ(a.lines.size(), 1u);
+  ASSERT_EQ(b.lines.size(), 1u);
+  ASSERT_EQ(c.lines.size(), 1u);
+  EXPECT_EQ(a.lines[0].particles, b.lines[0].particles);
+  EXPECT_EQ(b.lines[0].particles, c.lines[0].particles);
+  // Forced the wrong way round, the ground is the line: whatever comes out, it is not the ring.
+  o.polarity = LinePolarity::DarkOnLight;
+  SeedResult d;
+  std::string error;
+  if (seedFromImage(toGrey(dark), o, d, error)) {
+    EXPECT_NE(d.particleCount(), c.particleCount());
+  }
+}
+
+TEST(Seed, AGivenThresholdIsUsed) {
+  cv::Mat m = whiteSheet(300, 300);
+  cv::circle(m, {150, 150}, 100, cv::Scalar(100), 5);  // mid grey
+  cv::circle(m, {150, 150}, 50, cv::Scalar(0), 5);     // black
+  SeedOptions o = optionsFor(m, 8);
+  o.threshold = 50;  // only the black ring is line
+  const SeedResult r = seedOrFail(m, o);
+  EXPECT_EQ(r.threshold, 50);
+  ASSERT_EQ(r.lines.size(), 1u);
+  EXPECT_NEAR((r.lines[0].particles[0] - drawn(150, 150)).norm(), 50, 1.0);
+  o.threshold = 150;  // both
+  EXPECT_EQ(seedOrFail(m, o).lines.size(), 2u);
+}
+
+TEST(Seed, EdgesOfAPhotoBecomeLines) {
+  // A dark disc on a light, noisy, soft-edged ground: a photo, not a drawing.
+  cv::Mat m(400, 400, CV_8U, cv::Scalar(200));
+  cv::circle(m, {200, 200}, 120, cv::Scalar(60), cv::FILLED, cv::LINE_AA);
+  cv::GaussianBlur(m, m, cv::Size(0, 0), 2.0);
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0, 4);
+  for (auto it = m.begin<std::uint8_t>(); it != m.end<std::uint8_t>(); ++it)
+    *it = cv::saturate_cast<std::uint8_t>(*it + noise(rng));
+  SeedOptions o = optionsFor(m, 8);
+  o.mode = SeedMode::Edges;
+  const SeedResult r = seedOrFail(m, o);
+  ASSERT_EQ(r.lines.size(), 1u);
+  EXPECT_TRUE(r.lines[0].closed);
+  for (const Vec2& p : r.lines[0].particles) EXPECT_NEAR((p - drawn(200, 200)).norm(), 120, 1.5);
+  expectGapsNear(r, 8);
+  // An edge far weaker than the strength asked for is no edge.
+  o.edgeStrength = 250;
+  SeedResult none;
+  std::string error;
+  EXPECT_FALSE(seedFromImage(toGrey(m), o, none, error));
+}
+
+TEST(Seed, ThePictureIsFittedIntoTheCanvasKeepingItsShape) {
+  cv::Mat m = whiteSheet(200, 100);
+  cv::circle(m, {100, 50}, 30, cv::Scalar(0), 4);
+  SeedOptions o = optionsFor(m, 8);
+  o.canvas = {800, 800};  // 4x wider, 8x taller: the width decides, scale 4, centred
+  const SeedResult r = seedOrFail(m, o);
+  EXPECT_EQ(r.scale, 4.0);
+  EXPECT_EQ(r.offset, Vec2(0, 200));
+  ASSERT_EQ(r.lines.size(), 1u);
+  const Vec2 centre = r.offset + r.scale * drawn(100, 50);
+  for (const Vec2& p : r.lines[0].particles) EXPECT_NEAR((p - centre).norm(), 4 * 30, 4 * 1.0);
+  expectGapsNear(r, 8);
+
+  o.placement = {false, 0.5, Vec2(10, 20)};
+  const SeedResult s = seedOrFail(m, o);
+  EXPECT_EQ(s.scale, 0.5);
+  const Vec2 c2 = Vec2(10, 20) + 0.5 * drawn(100, 50);
+  for (const Vec2& p : s.lines[0].particles) EXPECT_NEAR((p - c2).norm(), 15, 0.5);
+  expectGapsNear(s, 8);
+}
+
+TEST(Seed, EveryParticleStartsInARegionOfItsOwn) {
+  cv::Mat m = whiteSheet(300, 300);
+  cv::circle(m, {150, 150}, 80, cv::Scalar(0), 5);
+  cv::line(m, {20, 280}, {280, 280}, cv::Scalar(0), 5);
+  const SeedResult r = seedOrFail(m, optionsFor(m, 8));
+  Particles water;
+  water.add(Vec2(1, 1), 0);
+  addSeedToWater(r, water);
+  EXPECT_EQ(water.size(), r.particleCount() + 1);
+  EXPECT_EQ(countRegions(water), water.size());
+  EXPECT_EQ(water.position[1], r.lines[0].particles[0]);
+}
+
+TEST(Seed, TheSameSeedEveryTime) {
+  cv::Mat m = whiteSheet(300, 300);
+  cv::ellipse(m, {150, 150}, {100, 60}, 20, 0, 360, cv::Scalar(0), 6);
+  cv::line(m, {20, 20}, {280, 280}, cv::Scalar(0), 4);
+  const SeedResult a = seedOrFail(m, optionsFor(m, 7)), b = seedOrFail(m, optionsFor(m, 7));
+  ASSERT_EQ(a.lines.size(), b.lines.size());
+  for (std::size_t i = 0; i < a.lines.size(); ++i)
+    EXPECT_EQ(a.lines[i].particles, b.lines[i].particles);
+}
+
+TEST(Seed, APictureWithoutLinesIsRefused) {
+  SeedResult r;
+  r.scale = 42;  // untouched on failure
+  std::string error;
+  const cv::Mat blank = whiteSheet(100, 80);
+  EXPECT_FALSE(seedFromImage(toGrey(blank), optionsFor(blank, 8), r, error));
+  EXPECT_NE(error.find("no lines"), std::string::npos) << error;
+  // Faint noise on a blank sheet is no drawing either.
+  cv::Mat faint(100, 80, CV_8U);
+  cv::randu(faint, 240, 250);
+  error.clear();
+  EXPECT_FALSE(seedFromImage(toGrey(faint), optionsFor(faint, 8), r, error));
+  EXPECT_NE(error.find("no lines"), std::string::npos) << error;
+  // Specks shorter than the spacing.
+  cv::Mat specks = whiteSheet(100, 80);
+  cv::circle(specks, {30, 30}, 1, cv::Scalar(0), cv::FILLED);
+  cv::circle(specks, {60, 50}, 1, cv::Scalar(0), cv::FILLED);
+  error.clear();
+  EXPECT_FALSE(seedFromImage(toGrey(specks), optionsFor(specks, 8), r, error));
+  EXPECT_NE(error.find("no lines"), std::string::npos) << error;
+  EXPECT_EQ(r.scale, 42);
+  EXPECT_TRUE(r.lines.empty());
+}
+
+TEST(Seed, BadOptionsAreRefusedWithAReason) {
+  const cv::Mat m = whiteSheet(10, 10);
+  SeedOptions o = optionsFor(m, 8);
+  EXPECT_EQ(validate(o), "");
+  o.spacing = 0;
+  EXPECT_NE(validate(o).find("spacing"), std::string::npos);
+  o.spacing = std::nan("");
+  EXPECT_NE(validate(o).find("spacing"), std::string::npos);
+  o = optionsFor(m, 8);
+  o.threshold = 255;
+  EXPECT_NE(validate(o).find("threshold"), std::string::npos);
+  o = optionsFor(m, 8);
+  o.placement = {false, -1, Vec2(0, 0)};
+  EXPECT_NE(validate(o).find("scale"), std::string::npos);
+  o = optionsFor(m, 8);
+  o.spacing = 0.5;  // under a pixel of the picture
+  SeedResult r;
+  std::string error;
+  EXPECT_FALSE(seedFromImage(toGrey(m), o, r, error));
+  EXPECT_NE(error.find("spacing"), std::string::npos) << error;
+}
+
+}  // namespace
+}  // namespace wp
