@@ -4,6 +4,7 @@
 
 #include <stb/stb_image.h>
 
+#include <cstdlib>
 #include <memory>
 
 namespace wp {
@@ -26,6 +27,36 @@ bool jpegHasEnd(std::string_view bytes) {
 std::string stbReason() {
   const char* r = stbi_failure_reason();
   return r ? r : "unknown reason";
+}
+
+std::uint32_t littleEndian(std::string_view b, std::size_t at, int bytes) {
+  std::uint32_t v = 0;
+  for (int i = bytes - 1; i >= 0; --i) v = (v << 8) | static_cast<unsigned char>(b[at + static_cast<std::size_t>(i)]);
+  return v;
+}
+
+// stb_image reads a BMP that ends early as if the missing rows were black. An uncompressed
+// BMP says where its pixels start and how big they are, so a short one can be told.
+bool bmpIsShort(std::string_view b) {
+  if (b.size() < 30 || b[0] != 'B' || b[1] != 'M') return false;
+  const std::uint64_t start = littleEndian(b, 10, 4);
+  const std::uint32_t header = littleEndian(b, 14, 4);
+  std::uint64_t width = 0, height = 0, bits = 0, compression = 0;
+  if (header == 12) {  // OS/2
+    width = littleEndian(b, 18, 2);
+    height = littleEndian(b, 20, 2);
+    bits = littleEndian(b, 24, 2);
+  } else if (header >= 40 && b.size() >= 34) {
+    width = static_cast<std::uint64_t>(std::abs(static_cast<std::int32_t>(littleEndian(b, 18, 4))));
+    height = static_cast<std::uint64_t>(std::abs(static_cast<std::int32_t>(littleEndian(b, 22, 4))));
+    bits = littleEndian(b, 28, 2);
+    compression = littleEndian(b, 30, 4);
+  } else {
+    return false;
+  }
+  if (compression != 0 && compression != 3) return false;  // run-length coded: no fixed size
+  const std::uint64_t rowBytes = (width * bits + 31) / 32 * 4;
+  return b.size() < start + rowBytes * height;
 }
 
 struct StbFree {
@@ -75,6 +106,10 @@ bool decodeGreyImage(std::string_view bytes, GreyImage& out, std::string& error)
   }
   if (isJpeg(bytes) && !jpegHasEnd(bytes)) {
     error = "the JPEG image is truncated: it has no end-of-image marker";
+    return false;
+  }
+  if (bmpIsShort(bytes)) {
+    error = "the BMP image is truncated: it holds fewer pixels than its header says";
     return false;
   }
   int w = 0, h = 0, n = 0;

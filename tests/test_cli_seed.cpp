@@ -1,0 +1,157 @@
+// waterpaint-cli seed as a user runs it: the real binary, the project's contour assets,
+// real picture files, exit codes, messages, and outputs written only on success.
+#include "io/painting_file.h"
+#include "test_util.h"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace wp {
+namespace {
+
+using test::readText;
+using test::runCommand;
+using test::TempDir;
+using test::writeText;
+
+const std::string kCli = WATERPAINT_CLI;
+const std::string kAssets = WATERPAINT_ASSETS;
+
+std::string asset(const std::string& name) {
+  return "'" + kAssets + "/" + name + "'";
+}
+
+TEST(CliSeed, SeedsAnOutlineDrawingIntoAPainting) {
+  TempDir dir;
+  const test::CommandResult r = runCommand(
+      kCli + " seed " + asset("contour-circles.png") + " --spacing 8 -o " + dir.file("s.json"), dir);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1);
+  EXPECT_NE(r.out.find("\"lines\":4,\"rings\":4"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"canvas\":{\"width\":512,\"height\":384}"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"written\":true"), std::string::npos) << r.out;
+  Painting p;
+  std::string error;
+  ASSERT_TRUE(loadPainting(dir.file("s.json"), p, error)) << error;
+  // Four rings of radius 40, 80, 120, 160: 2 pi r / 8 particles each.
+  EXPECT_NEAR(static_cast<double>(p.water.size()), 2 * 3.14159265 * 400 / 8, 4);
+  EXPECT_NE(r.out.find("\"particles\":" + std::to_string(p.water.size())), std::string::npos);
+  EXPECT_EQ(countRegions(p.water), p.water.size());  // each particle a region of its own
+  EXPECT_EQ(validate(p.params), "");
+  EXPECT_EQ(p.step, 0u);
+}
+
+TEST(CliSeed, EveryAssetSeeds) {
+  TempDir dir;
+  for (const char* name : {"contour-flower.png", "contour-fish.png", "contour-house.png",
+                           "contour-circles.png", "contour-spiral.png"}) {
+    const test::CommandResult r = runCommand(kCli + " seed " + asset(name) + " --spacing 10", dir);
+    EXPECT_EQ(r.exitCode, 0) << name << ": " << r.err;
+    EXPECT_NE(r.out.find("\"particles\":"), std::string::npos) << r.out;
+  }
+  // The spiral is light on dark: found without being told, and the same when told.
+  const test::CommandResult a =
+      runCommand(kCli + " seed " + asset("contour-spiral.png") + " --spacing 10", dir);
+  const test::CommandResult b =
+      runCommand(kCli + " seed " + asset("contour-spiral.png") + " --spacing 10 --invert", dir);
+  EXPECT_NE(a.out.find("\"lines\":1,"), std::string::npos) << a.out;
+  EXPECT_NE(a.out.find("\"lines_are\":\"light\""), std::string::npos) << a.out;
+  EXPECT_EQ(a.out, b.out);
+}
+
+TEST(CliSeed, FitsThePictureIntoTheCanvasAsked) {
+  TempDir dir;
+  const test::CommandResult r =
+      runCommand(kCli + " seed " + asset("contour-house.png") +
+                     " --spacing 8 --width 1024 --height 1024 -o " + dir.file("h.json"),
+                 dir);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("\"scale\":2"), std::string::npos) << r.out;
+  Painting p;
+  std::string error;
+  ASSERT_TRUE(loadPainting(dir.file("h.json"), p, error)) << error;
+  EXPECT_EQ(p.canvas.width, 1024);
+  // 512x384 at scale 2 is 1024x768, centred: 128 free above and below.
+  for (const Vec2& q : p.water.position) {
+    EXPECT_GE(q.y(), 128);
+    EXPECT_LE(q.y(), 1024 - 128);
+  }
+}
+
+TEST(CliSeed, WithoutAnOutputItOnlyPrintsTheFigures) {
+  TempDir dir;
+  const test::CommandResult r =
+      runCommand("cd '" + dir.path().string() + "' && " + kCli + " seed " +
+                     asset("contour-fish.png") + " --spacing 8",
+                 dir);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("\"written\":false"), std::string::npos) << r.out;
+  std::size_t files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir.path()))
+    files += e.path().filename().string()[0] != '.';
+  EXPECT_EQ(files, 0u);
+}
+
+TEST(CliSeed, EdgesModeSeedsAPhoto) {
+  TempDir dir;
+  cv::Mat photo(200, 300, CV_8UC3, cv::Scalar(180, 200, 210));
+  cv::rectangle(photo, {60, 50}, {240, 150}, cv::Scalar(40, 60, 90), cv::FILLED);
+  cv::GaussianBlur(photo, photo, cv::Size(0, 0), 1.5);
+  ASSERT_TRUE(cv::imwrite(dir.file("photo.jpg"), photo));
+  const test::CommandResult r = runCommand(
+      kCli + " seed " + dir.file("photo.jpg") + " --spacing 8 --edges -o " + dir.file("p.json"),
+      dir);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("\"mode\":\"edges\""), std::string::npos) << r.out;
+  Painting p;
+  std::string error;
+  ASSERT_TRUE(loadPainting(dir.file("p.json"), p, error)) << error;
+  // The rectangle's outline: 2 * (180 + 100) / 8 = 70 particles.
+  EXPECT_NEAR(static_cast<double>(p.water.size()), 70, 6);
+}
+
+void expectInputError(const std::string& args, const std::string& words, const TempDir& dir) {
+  const std::string out = dir.file("out.json");
+  writeText(out, "precious");
+  const test::CommandResult r = runCommand(kCli + " seed " + args + " -o " + out, dir);
+  EXPECT_EQ(r.exitCode, 1) << args << ": " << r.out;
+  EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find(words), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_EQ(readText(out), "precious");  // nothing written
+}
+
+TEST(CliSeed, BadPicturesGiveOneMessageAndWriteNothing) {
+  TempDir dir;
+  writeText(dir.file("words.png"), "no picture here");
+  expectInputError(dir.file("words.png") + " --spacing 8", "not an image", dir);
+  expectInputError(dir.file("missing.png") + " --spacing 8", "missing.png", dir);
+  cv::Mat m(100, 100, CV_8U, cv::Scalar(255));
+  cv::circle(m, {50, 50}, 30, cv::Scalar(0), 3);
+  std::vector<uchar> png;
+  cv::imencode(".png", m, png);
+  writeText(dir.file("cut.png"), std::string(png.begin(), png.begin() + static_cast<long>(png.size() / 2)));
+  expectInputError(dir.file("cut.png") + " --spacing 8", "truncated", dir);
+  ASSERT_TRUE(cv::imwrite(dir.file("blank.png"), cv::Mat(50, 50, CV_8U, cv::Scalar(255))));
+  expectInputError(dir.file("blank.png") + " --spacing 8", "no lines", dir);
+  ASSERT_TRUE(cv::imwrite(dir.file("ok.png"), m));
+  expectInputError(dir.file("ok.png") + " --spacing 0", "spacing", dir);
+  expectInputError(dir.file("ok.png") + " --spacing 8 --threshold 300", "--threshold", dir);
+  expectInputError(dir.file("ok.png") + " --spacing 8 --width 0", "--width", dir);
+}
+
+TEST(CliSeed, WrongUsageShowsTheUsage) {
+  TempDir dir;
+  for (const char* args : {"", " --spacing 8", " a.png", " a.png b.png --spacing 8",
+                           " a.png --spacing 8 --edges --threshold 100", " a.png --spacing"}) {
+    const test::CommandResult r = runCommand(kCli + " seed" + args, dir);
+    EXPECT_EQ(r.exitCode, 2) << args;
+    EXPECT_NE(r.err.find("usage:"), std::string::npos) << r.err;
+  }
+}
+
+}  // namespace
+}  // namespace wp
