@@ -1,3 +1,8 @@
 add_executable(waterpaint_bench bench_step.cpp)
 target_link_libraries(waterpaint_bench PRIVATE waterpaint_sim benchmark::benchmark)
 waterpaint_warnings(waterpaint_bench)
+
+add_executable(waterpaint_bench_seed bench_seed.cpp)
+target_link_libraries(waterpaint_bench_seed PRIVATE waterpaint_seed opencv_core opencv_imgproc
+  benchmark::benchmark)
+waterpaint_warnings(waterpaint_bench_seed)

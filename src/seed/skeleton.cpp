@@ -76,38 +76,59 @@ void thinToCentreLines(Mask& mask) {
   std::vector<std::uint8_t>& v = mask.value;
   const ThinningTables& t = tables();
 
-  // Candidates: line pixels next to background. Interior pixels become candidates only
-  // when a neighbour is removed.
-  std::vector<std::size_t> border, next, removed;
+  // Candidates: line pixels next to background. A pixel is examined again only while its
+  // answer may change: after a neighbour was removed, or for the other sub-iteration's test.
+  // So the work follows the eroding front, not the whole of every line, every pass.
+  std::vector<std::size_t> candidates, next, removed, stable;
   for (int y = 0; y < mask.height; ++y) {
     for (int x = 0; x < mask.width; ++x) {
       const std::size_t p = mask.index(x, y);
-      if (v[p] && codeAt(v, p, off) != 0xFF) border.push_back(p);
+      if (v[p] && codeAt(v, p, off) != 0xFF) candidates.push_back(p);
     }
   }
-  std::vector<std::uint8_t> queued(v.size(), 0);
+  // Per pixel: bit s set = not removable by sub-iteration s as its neighbours stand;
+  // bit 2 = queued for the next sub-iteration.
+  std::vector<std::uint8_t> state(v.size(), 0);
+  constexpr std::uint8_t kQueued = 4;
   int idle = 0;  // consecutive sub-iterations that removed nothing
-  for (int sub = 0; idle < 2; sub ^= 1) {
+  for (int sub = 0; idle < 2 && !candidates.empty(); sub ^= 1) {
     removed.clear();
-    for (const std::size_t p : border) {
-      if (v[p] && t.zhangSuen[sub][codeAt(v, p, off)]) removed.push_back(p);
+    for (const std::size_t p : candidates) {
+      if (!v[p]) continue;
+      if (t.zhangSuen[sub][codeAt(v, p, off)]) {
+        removed.push_back(p);
+      } else {
+        state[p] |= static_cast<std::uint8_t>(1u << sub);
+      }
     }
     for (const std::size_t p : removed) v[p] = 0;  // all at once, as the method requires
     idle = removed.empty() ? idle + 1 : 0;
     next.clear();
     auto queue = [&](std::size_t p) {
-      if (v[p] && !queued[p]) {
-        queued[p] = 1;
+      if (v[p] && !(state[p] & kQueued)) {
+        state[p] |= kQueued;
         next.push_back(p);
       }
     };
-    for (const std::size_t p : border) queue(p);
     for (const std::size_t p : removed) {
-      for (const std::ptrdiff_t o : off) queue(static_cast<std::size_t>(static_cast<std::ptrdiff_t>(p) + o));
+      for (const std::ptrdiff_t o : off) {
+        const auto q = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(p) + o);
+        state[q] &= kQueued;  // its neighbourhood changed: both answers are stale
+        queue(q);
+      }
     }
-    for (const std::size_t p : next) queued[p] = 0;
-    border.swap(next);
+    for (const std::size_t p : candidates) {
+      if (!(state[p] & (1u << (sub ^ 1)))) queue(p);
+      else if (v[p]) stable.push_back(p);
+    }
+    for (const std::size_t p : next) state[p] &= static_cast<std::uint8_t>(~kQueued);
+    candidates.swap(next);
   }
+  // What is left of the lines: the stable pixels and the last candidates.
+  std::vector<std::size_t>& border = stable;
+  border.insert(border.end(), candidates.begin(), candidates.end());
+  std::sort(border.begin(), border.end());
+  border.erase(std::unique(border.begin(), border.end()), border.end());
 
   // Staircase corners, removed one at a time (each removal changes its neighbours' codes).
   for (bool changed = true; changed;) {
@@ -141,7 +162,8 @@ double pixelLength(const std::vector<std::size_t>& px, int stride) {
 
 class Tracer {
  public:
-  explicit Tracer(const Mask& m) : m_(m), off_(neighbourOffsets(m.stride)) {}
+  explicit Tracer(const Mask& m)
+      : m_(m), off_(neighbourOffsets(m.stride)), isNode_(m.value.size(), 0) {}
 
   std::vector<PixelLine> run(double spurLength) {
     findNodes();
@@ -157,8 +179,12 @@ class Tracer {
     return static_cast<std::size_t>(static_cast<std::ptrdiff_t>(p) + off_[k]);
   }
   int nodeOf(std::size_t p) const {
-    const auto it = node_.find(p);
-    return it == node_.end() ? -1 : it->second;
+    if (!isNode_[p]) return -1;
+    return node_.find(p)->second;
+  }
+  void setNode(std::size_t p, int id) {
+    node_[p] = id;
+    isNode_[p] = 1;
   }
   Vec2 centre(std::size_t p) const {
     const int stride = m_.stride;
@@ -178,18 +204,18 @@ class Tracer {
     for (const std::size_t p : pixels_) {
       const int c = count(p);
       if (c == 1) {
-        node_[p] = nodes_++;
+        setNode(p, nodes_++);
       } else if (c >= 3 && nodeOf(p) < 0) {
         const int id = nodes_++;
         std::vector<std::size_t> stack = {p};
-        node_[p] = id;
+        setNode(p, id);
         while (!stack.empty()) {
           const std::size_t q = stack.back();
           stack.pop_back();
           for (int k = 0; k < 8; ++k) {
             const std::size_t r = step(q, k);
             if (m_.value[r] && count(r) >= 3 && nodeOf(r) < 0) {
-              node_[r] = id;
+              setNode(r, id);
               stack.push_back(r);
             }
           }
@@ -424,6 +450,7 @@ class Tracer {
   std::array<std::ptrdiff_t, 8> off_;
   std::vector<std::size_t> pixels_;
   std::unordered_map<std::size_t, int> node_;
+  std::vector<std::uint8_t> isNode_;  // node_ holds p, without a lookup for every pixel
   int nodes_ = 0;
   std::vector<Edge> edges_;
   std::vector<std::array<std::pair<int, int>, 2>> link_;
