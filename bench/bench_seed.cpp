@@ -40,9 +40,11 @@ wp::GreyImage photo() {
   std::uniform_int_distribution<int> x(0, kWidth - 1), y(0, kHeight - 1), r(40, 500), g(0, 255);
   for (int i = 0; i < 150; ++i) cv::circle(m, {x(rng), y(rng)}, r(rng), cv::Scalar(g(rng)), cv::FILLED);
   cv::GaussianBlur(m, m, cv::Size(0, 0), 3);
-  cv::Mat noise(m.size(), CV_8U);
-  cv::randn(noise, 0, 6);
-  m += noise;
+  cv::Mat noisy, noise(m.size(), CV_16S);
+  cv::RNG(5).fill(noise, cv::RNG::NORMAL, 0, 6);  // its own generator: the same every run
+  m.convertTo(noisy, CV_16S);
+  noisy += noise;
+  noisy.convertTo(m, CV_8U);
   return toGrey(m);
 }
 

@@ -305,10 +305,14 @@ TEST(Seed, TheSameSeedEveryTime) {
   cv::Mat m = whiteSheet(300, 300);
   cv::ellipse(m, {150, 150}, {100, 60}, 20, 0, 360, cv::Scalar(0), 6);
   cv::line(m, {20, 20}, {280, 280}, cv::Scalar(0), 4);
-  const SeedResult a = seedOrFail(m, optionsFor(m, 7)), b = seedOrFail(m, optionsFor(m, 7));
-  ASSERT_EQ(a.lines.size(), b.lines.size());
-  for (std::size_t i = 0; i < a.lines.size(); ++i)
-    EXPECT_EQ(a.lines[i].particles, b.lines[i].particles);
+  for (const SeedMode mode : {SeedMode::Outline, SeedMode::Edges}) {
+    SeedOptions o = optionsFor(m, 7);
+    o.mode = mode;
+    const SeedResult a = seedOrFail(m, o), b = seedOrFail(m, o);
+    ASSERT_EQ(a.lines.size(), b.lines.size());
+    for (std::size_t i = 0; i < a.lines.size(); ++i)
+      EXPECT_EQ(a.lines[i].particles, b.lines[i].particles);
+  }
 }
 
 TEST(Seed, APictureWithoutLinesIsRefused) {

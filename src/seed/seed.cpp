@@ -142,6 +142,78 @@ void edgeMask(const GreyImage& image, const SeedOptions& options, double spacing
   }
 }
 
+// How far from p, along the unit vector d, the line ends: the first point outside it, in
+// quarter-pixel steps; -1 when it goes on beyond `limit`.
+double distanceToEdge(const seed::Mask& m, const Vec2& p, const Vec2& d, double limit) {
+  for (double t = 0; t <= limit; t += 0.25) {
+    const Vec2 q = p + t * d;
+    const int x = static_cast<int>(std::floor(q.x())), y = static_cast<int>(std::floor(q.y()));
+    if (x < 0 || y < 0 || x >= m.width || y >= m.height || !m.value[m.index(x, y)])
+      return std::max(0.0, t - 0.125);
+  }
+  return -1;
+}
+
+Vec2 perpendicular(const Vec2& d) {
+  return {-d.y(), d.x()};
+}
+
+// Thinning eats into the round end of a thick stroke: the centre line stops short of the
+// stroke's end by up to half its width. Where a line ends freely, it is carried on
+// straight to half a width short of the drawn end, which is where the stroke's centre
+// line ends (for a round cap, exactly).
+void extendFreeEnds(seed::PixelLine& line, const seed::Mask& drawnLines, double lineWidth) {
+  const double limit = 3 * lineWidth + 4;
+  for (int side = 0; side < 2; ++side) {
+    std::vector<Vec2>& p = line.points;
+    if (!line.freeEnd[static_cast<std::size_t>(side)] || p.size() < 3) continue;
+    const std::size_t n = p.size();
+    const std::size_t back = std::min(n - 1, static_cast<std::size_t>(std::max(2.0, 1.5 * lineWidth)));
+    const Vec2 end = side == 0 ? p.front() : p.back();
+    const Vec2 inside = side == 0 ? p[back] : p[n - 1 - back];
+    if ((end - inside).norm() == 0) continue;
+    const Vec2 d = (end - inside).normalized();
+    const double reach = distanceToEdge(drawnLines, end, d, limit);
+    const double a = distanceToEdge(drawnLines, inside, perpendicular(d), limit);
+    const double b = distanceToEdge(drawnLines, inside, -perpendicular(d), limit);
+    if (reach < 0 || a < 0 || b < 0) continue;
+    const double extension = std::min(reach - 0.5 * (a + b), lineWidth);
+    if (extension < 0.5) continue;
+    std::vector<Vec2> more;
+    for (double t = 1; t < extension; t += 1) more.push_back(end + t * d);
+    more.push_back(end + extension * d);
+    if (side == 0) {
+      p.insert(p.begin(), more.rbegin(), more.rend());
+    } else {
+      p.insert(p.end(), more.begin(), more.end());
+    }
+  }
+}
+
+// Moves each particle across its line to the middle between the line's two edges: the
+// traced centre line can sit up to a pixel off (thinning's bias on thick curves, the
+// pixel grid). Left alone where the edges are not clear, such as near a junction.
+void centreAcross(std::vector<Vec2>& particles, bool closed, const seed::Mask& drawnLines,
+                  double lineWidth) {
+  const std::size_t n = particles.size();
+  if (n < 2) return;
+  const double limit = 1.5 * lineWidth + 3;
+  const std::vector<Vec2> before = particles;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2& prev = i > 0 ? before[i - 1] : (closed ? before[n - 1] : before[i]);
+    const Vec2& next = i + 1 < n ? before[i + 1] : (closed ? before[0] : before[i]);
+    if ((next - prev).norm() == 0) continue;
+    const Vec2 across = perpendicular((next - prev).normalized());
+    const double a = distanceToEdge(drawnLines, before[i], across, limit);
+    const double b = distanceToEdge(drawnLines, before[i], -across, limit);
+    // Thin lines are centred by thinning already; a width far from the usual one means
+    // the edge found is another line's.
+    if (a < 0 || b < 0 || a + b < 3 || a + b > 1.3 * lineWidth + 1.5) continue;
+    const double shift = 0.5 * (a - b);
+    if (std::abs(shift) <= 1.5) particles[i] = before[i] + shift * across;
+  }
+}
+
 std::size_t countLine(const seed::Mask& mask) {
   return static_cast<std::size_t>(std::count(mask.value.begin(), mask.value.end(), 1));
 }
@@ -361,6 +433,9 @@ bool seedFromImage(const GreyImage& image, const SeedOptions& options, SeedResul
     edgeMask(image, options, spacing, mask);
   }
   const std::size_t area = countLine(mask);
+  const bool outline = options.mode == SeedMode::Outline;
+  seed::Mask drawnLines;
+  if (outline) drawnLines = mask;
   seed::thinToCentreLines(mask);
   const std::size_t centre = countLine(mask);
   // Line width from area = length x width; thinning leaves spurs about that long at the
@@ -374,6 +449,7 @@ bool seedFromImage(const GreyImage& image, const SeedOptions& options, SeedResul
       result.scale;
   std::vector<std::pair<double, std::size_t>> byLength;
   for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (outline) extendFreeEnds(lines[i], drawnLines, lineWidth);
     smooth(lines[i].points, lines[i].closed);
     std::vector<double> s = arcLengths(lines[i].points);
     double length = s.back();
@@ -387,9 +463,12 @@ bool seedFromImage(const GreyImage& image, const SeedOptions& options, SeedResul
   // Half a spacing plus a pixel for the line's own raggedness: pieces cut at a junction
   // start about a spacing from the particles of the line they meet.
   const double keepOut = 0.5 * spacing + 1.0;
-  const std::vector<Placed> placed = enforceMinDistance(
-      placeAlongLines(kept, image.width, image.height, spacing, keepOut), image.width,
-      image.height, 0.5 * spacing);
+  std::vector<Placed> along = placeAlongLines(kept, image.width, image.height, spacing, keepOut);
+  if (outline) {
+    for (Placed& p : along) centreAcross(p.particles, p.closed, drawnLines, lineWidth);
+  }
+  const std::vector<Placed> placed =
+      enforceMinDistance(along, image.width, image.height, 0.5 * spacing);
 
   std::size_t total = 0;
   for (const Placed& p : placed) total += p.particles.size();

@@ -400,8 +400,13 @@ class Tracer {
   std::vector<PixelLine> chain() {
     std::vector<PixelLine> lines;
     std::vector<bool> used(edges_.size(), false);
+    const std::vector<int> degree = degrees();
+    auto freeAt = [&](const Edge& e, int side) {
+      return e.node[side] >= 0 && degree[static_cast<std::size_t>(e.node[side])] == 1;
+    };
     auto walk = [&](std::size_t first, int side) {
       PixelLine line;
+      line.freeEnd[0] = freeAt(edges_[first], side);
       std::unordered_set<int> passed;
       std::size_t e = first;
       int s = side;
@@ -410,6 +415,7 @@ class Tracer {
         append(line, edges_[e], s);
         const int exit = 1 - s;
         const auto [ne, ns] = link_[e][static_cast<std::size_t>(exit)];
+        line.freeEnd[1] = freeAt(edges_[e], exit);
         if (ne < 0) break;
         if (static_cast<std::size_t>(ne) == first && ns == side) {
           line.closed = true;

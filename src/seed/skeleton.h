@@ -5,6 +5,7 @@
 
 #include "sim/particles.h"
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -43,6 +44,8 @@ void thinToCentreLines(Mask& mask);
 struct PixelLine {
   std::vector<Vec2> points;
   bool closed = false;  // a loop: the last point joins the first
+  // Whether the first / last point is where a stroke ends freely (not at a junction).
+  std::array<bool, 2> freeEnd = {false, false};
 };
 
 // Traces a thinned mask into lines. Branches shorter than `spurLength` that end freely at a
