@@ -26,7 +26,8 @@ wp::GreyImage drawing() {
   std::mt19937 rng(7);
   std::uniform_int_distribution<int> x(0, kWidth - 1), y(0, kHeight - 1), r(30, 400), t(4, 12);
   for (int i = 0; i < 120; ++i) cv::circle(m, {x(rng), y(rng)}, r(rng), cv::Scalar(0), t(rng));
-  for (int i = 0; i < 120; ++i) cv::line(m, {x(rng), y(rng)}, {x(rng), y(rng)}, cv::Scalar(0), t(rng));
+  for (int i = 0; i < 120; ++i)
+    cv::line(m, {x(rng), y(rng)}, {x(rng), y(rng)}, cv::Scalar(0), t(rng));
   for (int i = 0; i < 60; ++i) {
     cv::ellipse(m, {x(rng), y(rng)}, {r(rng), r(rng)}, x(rng) % 360, 0, 250, cv::Scalar(0), t(rng));
   }
@@ -38,7 +39,8 @@ wp::GreyImage photo() {
   cv::Mat m(kHeight, kWidth, CV_8U, cv::Scalar(128));
   std::mt19937 rng(11);
   std::uniform_int_distribution<int> x(0, kWidth - 1), y(0, kHeight - 1), r(40, 500), g(0, 255);
-  for (int i = 0; i < 150; ++i) cv::circle(m, {x(rng), y(rng)}, r(rng), cv::Scalar(g(rng)), cv::FILLED);
+  for (int i = 0; i < 150; ++i)
+    cv::circle(m, {x(rng), y(rng)}, r(rng), cv::Scalar(g(rng)), cv::FILLED);
   cv::GaussianBlur(m, m, cv::Size(0, 0), 3);
   cv::Mat noisy, noise(m.size(), CV_16S);
   cv::RNG(5).fill(noise, cv::RNG::NORMAL, 0, 6);  // its own generator: the same every run

@@ -47,7 +47,8 @@ int main(int argc, char** argv) {
     const cv::Vec3b c = bgr.at<cv::Vec3b>(0, 0);
     const cv::Scalar colour(c[0], c[1], c[2]);
     for (std::size_t k = 0; k + 1 < line.particles.size(); ++k)
-      cv::line(view, at(line.particles[k]), at(line.particles[k + 1]), colour, 1, cv::LINE_AA, shift);
+      cv::line(view, at(line.particles[k]), at(line.particles[k + 1]), colour, 1, cv::LINE_AA,
+               shift);
     if (line.closed && line.particles.size() > 2)
       cv::line(view, at(line.particles.back()), at(line.particles.front()), colour, 1, cv::LINE_AA,
                shift);

@@ -26,7 +26,8 @@ std::string asset(const std::string& name) {
 TEST(CliSeed, SeedsAnOutlineDrawingIntoAPainting) {
   TempDir dir;
   const test::CommandResult r = runCommand(
-      kCli + " seed " + asset("contour-circles.png") + " --spacing 8 -o " + dir.file("s.json"), dir);
+      kCli + " seed " + asset("contour-circles.png") + " --spacing 8 -o " + dir.file("s.json"),
+      dir);
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1);
   EXPECT_NE(r.out.find("\"lines\":4,\"rings\":4"), std::string::npos) << r.out;
@@ -133,7 +134,8 @@ TEST(CliSeed, BadPicturesGiveOneMessageAndWriteNothing) {
   cv::circle(m, {50, 50}, 30, cv::Scalar(0), 3);
   std::vector<uchar> png;
   cv::imencode(".png", m, png);
-  writeText(dir.file("cut.png"), std::string(png.begin(), png.begin() + static_cast<long>(png.size() / 2)));
+  writeText(dir.file("cut.png"),
+            std::string(png.begin(), png.begin() + static_cast<long>(png.size() / 2)));
   expectInputError(dir.file("cut.png") + " --spacing 8", "truncated", dir);
   ASSERT_TRUE(cv::imwrite(dir.file("blank.png"), cv::Mat(50, 50, CV_8U, cv::Scalar(255))));
   expectInputError(dir.file("blank.png") + " --spacing 8", "no lines", dir);

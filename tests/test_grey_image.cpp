@@ -37,9 +37,9 @@ TEST(GreyImage, ReadsPngJpegAndBmpAsGrey) {
     EXPECT_EQ(g.width, 60);
     EXPECT_EQ(g.height, 40);
     const int slack = std::string(ext) == ".jpg" ? 6 : 0;  // JPEG is lossy
-    EXPECT_NEAR(g.at(10, 10), 76, slack);   // Rec. 601: 0.299 * 255
-    EXPECT_NEAR(g.at(30, 10), 150, slack);  // 0.587 * 255
-    EXPECT_NEAR(g.at(50, 10), 29, slack);   // 0.114 * 255
+    EXPECT_NEAR(g.at(10, 10), 76, slack);                  // Rec. 601: 0.299 * 255
+    EXPECT_NEAR(g.at(30, 10), 150, slack);                 // 0.587 * 255
+    EXPECT_NEAR(g.at(50, 10), 29, slack);                  // 0.114 * 255
     EXPECT_NEAR(g.at(30, 30), 255, slack);
   }
 }
@@ -104,8 +104,8 @@ TEST(GreyImage, RefusesTruncatedImages) {
     SCOPED_TRACE(ext);
     const std::string whole = encode(m, ext);
     for (const double part : {0.95, 0.5, 0.1}) {
-      expectRefused(whole.substr(0, static_cast<std::size_t>(static_cast<double>(whole.size()) * part)),
-                    "");
+      expectRefused(
+          whole.substr(0, static_cast<std::size_t>(static_cast<double>(whole.size()) * part)), "");
     }
   }
 }
@@ -114,7 +114,8 @@ TEST(GreyImage, RefusesTruncatedImages) {
 std::string bmpHeader(std::int32_t width, std::int32_t height) {
   std::string b(54, '\0');
   auto put = [&](std::size_t at, std::uint32_t v, int bytes) {
-    for (int i = 0; i < bytes; ++i) b[at + static_cast<std::size_t>(i)] = static_cast<char>((v >> (8 * i)) & 0xFF);
+    for (int i = 0; i < bytes; ++i)
+      b[at + static_cast<std::size_t>(i)] = static_cast<char>((v >> (8 * i)) & 0xFF);
   };
   b[0] = 'B';
   b[1] = 'M';

@@ -155,11 +155,13 @@ TEST(Seed, WhereLinesMeetNoTwoParticlesAreCloserThanHalfTheSpacing) {
       SCOPED_TRACE(testing::Message() << "thickness " << thickness << " spacing " << spacing);
       {
         SCOPED_TRACE("cross");
-        checkJunctions({{{50, 200}, {350, 200}}, {{200, 50}, {200, 350}}}, thickness, spacing, worst);
+        checkJunctions({{{50, 200}, {350, 200}}, {{200, 50}, {200, 350}}}, thickness, spacing,
+                       worst);
       }
       {
         SCOPED_TRACE("T");
-        checkJunctions({{{50, 100}, {350, 100}}, {{200, 100}, {200, 350}}}, thickness, spacing, worst);
+        checkJunctions({{{50, 100}, {350, 100}}, {{200, 100}, {200, 350}}}, thickness, spacing,
+                       worst);
       }
       {
         SCOPED_TRACE("star of four lines");
@@ -171,9 +173,8 @@ TEST(Seed, WhereLinesMeetNoTwoParticlesAreCloserThanHalfTheSpacing) {
       }
       {
         SCOPED_TRACE("Y");
-        checkJunctions(
-            {{{200, 200}, {200, 360}}, {{200, 200}, {60, 60}}, {{200, 200}, {340, 60}}},
-            thickness, spacing, worst);
+        checkJunctions({{{200, 200}, {200, 360}}, {{200, 200}, {60, 60}}, {{200, 200}, {340, 60}}},
+                       thickness, spacing, worst);
       }
     }
   }

@@ -12,7 +12,8 @@ namespace {
 
 bool isJpeg(std::string_view bytes) {
   return bytes.size() >= 3 && static_cast<unsigned char>(bytes[0]) == 0xFF &&
-         static_cast<unsigned char>(bytes[1]) == 0xD8 && static_cast<unsigned char>(bytes[2]) == 0xFF;
+         static_cast<unsigned char>(bytes[1]) == 0xD8 &&
+         static_cast<unsigned char>(bytes[2]) == 0xFF;
 }
 
 // stb_image pads a JPEG that ends early with zeros and reports success, so a truncated
@@ -31,7 +32,8 @@ std::string stbReason() {
 
 std::uint32_t littleEndian(std::string_view b, std::size_t at, int bytes) {
   std::uint32_t v = 0;
-  for (int i = bytes - 1; i >= 0; --i) v = (v << 8) | static_cast<unsigned char>(b[at + static_cast<std::size_t>(i)]);
+  for (int i = bytes - 1; i >= 0; --i)
+    v = (v << 8) | static_cast<unsigned char>(b[at + static_cast<std::size_t>(i)]);
   return v;
 }
 
@@ -48,7 +50,8 @@ bool bmpIsShort(std::string_view b) {
     bits = littleEndian(b, 24, 2);
   } else if (header >= 40 && b.size() >= 34) {
     width = static_cast<std::uint64_t>(std::abs(static_cast<std::int32_t>(littleEndian(b, 18, 4))));
-    height = static_cast<std::uint64_t>(std::abs(static_cast<std::int32_t>(littleEndian(b, 22, 4))));
+    height =
+        static_cast<std::uint64_t>(std::abs(static_cast<std::int32_t>(littleEndian(b, 22, 4))));
     bits = littleEndian(b, 28, 2);
     compression = littleEndian(b, 30, 4);
   } else {

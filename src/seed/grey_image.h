@@ -12,7 +12,7 @@ namespace wp {
 
 // Limits that protect memory: a picture beyond them is refused from its header alone.
 inline constexpr int kMaxImageSide = 16384;
-inline constexpr std::int64_t kMaxImagePixels = 100'000'000;  // 100 megapixels
+inline constexpr std::int64_t kMaxImagePixels = 100'000'000;               // 100 megapixels
 inline constexpr std::size_t kMaxImageFileBytes = std::size_t{256} << 20;  // 256 MiB
 
 // Row-major 8-bit grey, 0 black to 255 white; pixel (x, y) covers [x, x+1) x [y, y+1).

@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace wp {
@@ -23,10 +24,12 @@ constexpr double kMinContrast = 24.0;
 // Points in picture pixels, found by position: a uniform grid of linked lists.
 class PointGrid {
  public:
-  PointGrid(int width, int height, double cell)
-      : cell_(cell),
-        cols_(static_cast<int>(width / cell) + 1),
-        rows_(static_cast<int>(height / cell) + 1),
+  // Cells no smaller than `radius` (the largest distance asked about), and no more than
+  // about four million of them, whatever the picture.
+  PointGrid(int width, int height, double radius)
+      : cell_(std::max(radius, std::sqrt(static_cast<double>(width) * height / 4e6))),
+        cols_(static_cast<int>(width / cell_) + 1),
+        rows_(static_cast<int>(height / cell_) + 1),
         head_(static_cast<std::size_t>(cols_) * static_cast<std::size_t>(rows_), -1) {}
 
   void add(const Vec2& p, int line, int index) {
@@ -35,7 +38,8 @@ class PointGrid {
     head_[c] = static_cast<int>(points_.size() - 1);
   }
 
-  // True when a point other than those `skip` accepts lies closer than `radius` (<= cell).
+  // True when a point other than those `skip` accepts lies closer than `radius` (at most
+  // the radius the grid was made for).
   template <class Skip>
   bool anyCloser(const Vec2& p, double radius, Skip skip) const {
     const int cx = clampCol(p.x()), cy = clampRow(p.y());
@@ -95,8 +99,9 @@ bool outlineMask(const GreyImage& image, const SeedOptions& options, seed::Mask&
   }
   if (dark == 0 || light == 0 ||
       (options.threshold < 0 && lightSum / light - darkSum / dark < kMinContrast)) {
-    error = "the picture has no lines: it is all one grey" +
-            std::string(options.threshold < 0 ? " (or nearly)" : " on either side of the threshold");
+    error =
+        "the picture has no lines: it is all one grey" +
+        std::string(options.threshold < 0 ? " (or nearly)" : " on either side of the threshold");
     return false;
   }
   switch (options.polarity) {
@@ -107,7 +112,8 @@ bool outlineMask(const GreyImage& image, const SeedOptions& options, seed::Mask&
   threshold = t;
   mask = seed::Mask(image.width, image.height);
   for (int y = 0; y < image.height; ++y) {
-    const std::uint8_t* row = image.pixels.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width);
+    const std::uint8_t* row =
+        image.pixels.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width);
     std::uint8_t* m = &mask.at(0, y);
     for (int x = 0; x < image.width; ++x) m[x] = (row[x] > t) == lightLines;
   }
@@ -168,7 +174,8 @@ void extendFreeEnds(seed::PixelLine& line, const seed::Mask& drawnLines, double 
     std::vector<Vec2>& p = line.points;
     if (!line.freeEnd[static_cast<std::size_t>(side)] || p.size() < 3) continue;
     const std::size_t n = p.size();
-    const std::size_t back = std::min(n - 1, static_cast<std::size_t>(std::max(2.0, 1.5 * lineWidth)));
+    const std::size_t back =
+        std::min(n - 1, static_cast<std::size_t>(std::max(2.0, 1.5 * lineWidth)));
     const Vec2 end = side == 0 ? p.front() : p.back();
     const Vec2 inside = side == 0 ? p[back] : p[n - 1 - back];
     if ((end - inside).norm() == 0) continue;
@@ -298,7 +305,8 @@ std::vector<Placed> placeAlongLines(std::vector<seed::PixelLine>& lines, int wid
       if (n >= 3) {
         Placed ring{{}, true};
         std::size_t segment = 0;
-        for (int k = 0; k < n; ++k) ring.particles.push_back(pointAt(loop, s, k * s.back() / n, segment));
+        for (int k = 0; k < n; ++k)
+          ring.particles.push_back(pointAt(loop, s, k * s.back() / n, segment));
         pieces.push_back(std::move(ring));
       } else {
         pieces.push_back({evenlyOnPiece(loop, s, 0, s.back(), spacing), false});
@@ -308,9 +316,11 @@ std::vector<Placed> placeAlongLines(std::vector<seed::PixelLine>& lines, int wid
       std::vector<bool> openFree = free;
       if (line.closed) {
         // A ring cut somewhere: start at a cut, go all the way round to it again.
-        const auto cut = static_cast<std::size_t>(std::find(free.begin(), free.end(), false) - free.begin());
+        const auto cut =
+            static_cast<std::size_t>(std::find(free.begin(), free.end(), false) - free.begin());
         std::rotate(open.begin(), open.begin() + static_cast<std::ptrdiff_t>(cut), open.end());
-        std::rotate(openFree.begin(), openFree.begin() + static_cast<std::ptrdiff_t>(cut), openFree.end());
+        std::rotate(openFree.begin(), openFree.begin() + static_cast<std::ptrdiff_t>(cut),
+                    openFree.end());
         open.push_back(open.front());
         openFree.push_back(openFree.front());
       }
@@ -405,7 +415,8 @@ bool seedFromImage(const GreyImage& image, const SeedOptions& options, SeedResul
     return false;
   }
   if (image.width <= 0 || image.height <= 0 ||
-      image.pixels.size() != static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height)) {
+      image.pixels.size() !=
+          static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height)) {
     error = "the picture has no pixels";
     return false;
   }
@@ -428,7 +439,8 @@ bool seedFromImage(const GreyImage& image, const SeedOptions& options, SeedResul
 
   seed::Mask mask;
   if (options.mode == SeedMode::Outline) {
-    if (!outlineMask(image, options, mask, result.threshold, result.lightLines, error)) return false;
+    if (!outlineMask(image, options, mask, result.threshold, result.lightLines, error))
+      return false;
   } else {
     edgeMask(image, options, spacing, mask);
   }
@@ -440,20 +452,22 @@ bool seedFromImage(const GreyImage& image, const SeedOptions& options, SeedResul
   const std::size_t centre = countLine(mask);
   // Line width from area = length x width; thinning leaves spurs about that long at the
   // corners of thick strokes.
-  const double lineWidth = centre > 0 ? static_cast<double>(area) / static_cast<double>(centre) : 1.0;
+  const double lineWidth =
+      centre > 0 ? static_cast<double>(area) / static_cast<double>(centre) : 1.0;
   std::vector<seed::PixelLine> lines = seed::traceCentreLines(mask, lineWidth + 2.0);
 
-  const double minLength =
-      (options.minLineLength >= 0 ? options.minLineLength
-                                  : options.spacing * (options.mode == SeedMode::Edges ? 3.0 : 1.0)) /
-      result.scale;
+  const double minLength = (options.minLineLength >= 0
+                                ? options.minLineLength
+                                : options.spacing * (options.mode == SeedMode::Edges ? 3.0 : 1.0)) /
+                           result.scale;
   std::vector<std::pair<double, std::size_t>> byLength;
   for (std::size_t i = 0; i < lines.size(); ++i) {
     if (outline) extendFreeEnds(lines[i], drawnLines, lineWidth);
     smooth(lines[i].points, lines[i].closed);
     std::vector<double> s = arcLengths(lines[i].points);
     double length = s.back();
-    if (lines[i].closed && lines[i].points.size() > 1) length += (lines[i].points.back() - lines[i].points.front()).norm();
+    if (lines[i].closed && lines[i].points.size() > 1)
+      length += (lines[i].points.back() - lines[i].points.front()).norm();
     if (length >= minLength) byLength.push_back({-length, i});
   }
   std::sort(byLength.begin(), byLength.end());

@@ -22,7 +22,7 @@ enum class SeedMode {
 };
 
 enum class LinePolarity {
-  Auto,        // the lines are whichever side of the threshold covers less of the picture
+  Auto,  // the lines are whichever side of the threshold covers less of the picture
   DarkOnLight,
   LightOnDark,
 };

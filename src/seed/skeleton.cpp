@@ -23,8 +23,9 @@ unsigned codeAt(const std::vector<std::uint8_t>& v, std::size_t p,
                 const std::array<std::ptrdiff_t, 8>& off) {
   unsigned code = 0;
   for (int k = 0; k < 8; ++k) {
-    code |= static_cast<unsigned>(v[static_cast<std::size_t>(static_cast<std::ptrdiff_t>(p) + off[k])])
-            << k;
+    code |=
+        static_cast<unsigned>(v[static_cast<std::size_t>(static_cast<std::ptrdiff_t>(p) + off[k])])
+        << k;
   }
   return code;
 }
@@ -51,9 +52,8 @@ struct ThinningTables {
       zhangSuen[1][c] = base && !(n && e && w) && !(n && s && w);
       // Yokoi's connectivity number for 8-connected line: 1 exactly when removing the pixel
       // changes no topology (it is "simple"). x1..x8 = E, NE, N, NW, W, SW, S, SE.
-      const std::array<bool, 9> x = {bit(c, kE),  bit(c, kNE), bit(c, kN),
-                                     bit(c, kNW), bit(c, kW),  bit(c, kSW),
-                                     bit(c, kS),  bit(c, kSE), bit(c, kE)};
+      const std::array<bool, 9> x = {bit(c, kE),  bit(c, kNE), bit(c, kN),  bit(c, kNW), bit(c, kW),
+                                     bit(c, kSW), bit(c, kS),  bit(c, kSE), bit(c, kE)};
       int yokoi = 0;
       for (int k = 0; k < 8; k += 2) yokoi += !x[k] - (!x[k] && !x[k + 1] && !x[k + 2]);
       // A simple pixel with a horizontal and a vertical neighbour only cuts the corner of a
@@ -118,8 +118,10 @@ void thinToCentreLines(Mask& mask) {
       }
     }
     for (const std::size_t p : candidates) {
-      if (!(state[p] & (1u << (sub ^ 1)))) queue(p);
-      else if (v[p]) stable.push_back(p);
+      if (!(state[p] & (1u << (sub ^ 1))))
+        queue(p);
+      else if (v[p])
+        stable.push_back(p);
     }
     for (const std::size_t p : next) state[p] &= static_cast<std::uint8_t>(~kQueued);
     candidates.swap(next);
@@ -324,7 +326,8 @@ class Tracer {
     const std::vector<int> d = degrees();
     for (Edge& e : edges_) {
       if (e.node[0] < 0 || e.node[1] < 0) continue;
-      const int d0 = d[static_cast<std::size_t>(e.node[0])], d1 = d[static_cast<std::size_t>(e.node[1])];
+      const int d0 = d[static_cast<std::size_t>(e.node[0])],
+                d1 = d[static_cast<std::size_t>(e.node[1])];
       const bool spur = (d0 == 1 && d1 >= 3) || (d1 == 1 && d0 >= 3);
       if (spur && pixelLength(e.pixels, m_.stride) <= spurLength) e.alive = false;
     }
@@ -349,7 +352,8 @@ class Tracer {
     for (std::size_t i = 0; i < edges_.size(); ++i) {
       if (!edges_[i].alive) continue;
       for (int s = 0; s < 2; ++s) {
-        if (edges_[i].node[s] >= 0) at[static_cast<std::size_t>(edges_[i].node[s])].push_back({i, s});
+        if (edges_[i].node[s] >= 0)
+          at[static_cast<std::size_t>(edges_[i].node[s])].push_back({i, s});
       }
     }
     link_.assign(edges_.size(), {{{-1, -1}, {-1, -1}}});
@@ -368,7 +372,8 @@ class Tracer {
         }
       }
       std::sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) {
-        return x.cosine < y.cosine || (x.cosine == y.cosine && (x.a < y.a || (x.a == y.a && x.b < y.b)));
+        return x.cosine < y.cosine ||
+               (x.cosine == y.cosine && (x.a < y.a || (x.a == y.a && x.b < y.b)));
       });
       std::vector<bool> taken(ends.size(), false);
       for (const Pair& p : pairs) {
@@ -419,7 +424,8 @@ class Tracer {
         if (ne < 0) break;
         if (static_cast<std::size_t>(ne) == first && ns == side) {
           line.closed = true;
-          if (line.points.size() > 1 && line.points.front() == line.points.back()) line.points.pop_back();
+          if (line.points.size() > 1 && line.points.front() == line.points.back())
+            line.points.pop_back();
           break;
         }
         const int node = edges_[e].node[exit];

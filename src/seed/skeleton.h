@@ -14,7 +14,7 @@ namespace wp::seed {
 // A binary mask (0 or 1) with a frame of zeros one pixel wide, so that every pixel of the
 // picture has eight neighbours and no stage needs a bounds check.
 struct Mask {
-  int width = 0;   // the picture's size, without the frame
+  int width = 0;  // the picture's size, without the frame
   int height = 0;
   int stride = 0;  // width + 2
   std::vector<std::uint8_t> value;
