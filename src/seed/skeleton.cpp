@@ -4,6 +4,7 @@
 #include <array>
 #include <bit>
 #include <cmath>
+#include <cstring>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -23,9 +24,8 @@ unsigned codeAt(const std::vector<std::uint8_t>& v, std::size_t p,
                 const std::array<std::ptrdiff_t, 8>& off) {
   unsigned code = 0;
   for (int k = 0; k < 8; ++k) {
-    code |=
-        static_cast<unsigned>(v[static_cast<std::size_t>(static_cast<std::ptrdiff_t>(p) + off[k])])
-        << k;
+    // Bit 0 only: the thinning keeps bookkeeping in the bits above it.
+    code |= (v[static_cast<std::size_t>(static_cast<std::ptrdiff_t>(p) + off[k])] & 1u) << k;
   }
   return code;
 }
@@ -68,6 +68,27 @@ const ThinningTables& tables() {
   return t;
 }
 
+// Every line pixel, in raster order. Most of a drawing is ground: eight pixels of it are
+// skipped at a time.
+std::vector<std::size_t> linePixels(const Mask& m) {
+  std::vector<std::size_t> out;
+  for (int y = 0; y < m.height; ++y) {
+    const std::size_t row = m.index(0, y);
+    const std::uint8_t* v = m.value.data() + row;
+    int x = 0;
+    while (x < m.width) {
+      std::uint64_t eight = 0;
+      if (x + 8 <= m.width && (std::memcpy(&eight, v + x, 8), eight == 0)) {
+        x += 8;
+        continue;
+      }
+      if (v[x]) out.push_back(row + static_cast<std::size_t>(x));
+      ++x;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 void thinToCentreLines(Mask& mask) {
@@ -80,16 +101,15 @@ void thinToCentreLines(Mask& mask) {
   // answer may change: after a neighbour was removed, or for the other sub-iteration's test.
   // So the work follows the eroding front, not the whole of every line, every pass.
   std::vector<std::size_t> candidates, next, removed, stable;
-  for (int y = 0; y < mask.height; ++y) {
-    for (int x = 0; x < mask.width; ++x) {
-      const std::size_t p = mask.index(x, y);
-      if (v[p] && codeAt(v, p, off) != 0xFF) candidates.push_back(p);
-    }
+  for (const std::size_t p : linePixels(mask)) {
+    if (codeAt(v, p, off) != 0xFF) candidates.push_back(p);
   }
-  // Per pixel: bit s set = not removable by sub-iteration s as its neighbours stand;
-  // bit 2 = queued for the next sub-iteration.
-  std::vector<std::uint8_t> state(v.size(), 0);
-  constexpr std::uint8_t kQueued = 4;
+  // Kept beside the line bit, in the mask's own bytes (one memory access, not two): bit 1
+  // or 2 set = not removable by sub-iteration 0 or 1 as its neighbours stand; bit 3 =
+  // queued for the next sub-iteration. Cleared again before the mask is handed on.
+  std::vector<std::uint8_t>& state = v;
+  constexpr std::uint8_t kLine = 1, kQueued = 8;
+  auto stableBit = [](int sub) { return static_cast<std::uint8_t>(2u << sub); };
   int idle = 0;  // consecutive sub-iterations that removed nothing
   for (int sub = 0; idle < 2 && !candidates.empty(); sub ^= 1) {
     removed.clear();
@@ -98,7 +118,7 @@ void thinToCentreLines(Mask& mask) {
       if (t.zhangSuen[sub][codeAt(v, p, off)]) {
         removed.push_back(p);
       } else {
-        state[p] |= static_cast<std::uint8_t>(1u << sub);
+        state[p] |= stableBit(sub);
       }
     }
     for (const std::size_t p : removed) v[p] = 0;  // all at once, as the method requires
@@ -113,12 +133,12 @@ void thinToCentreLines(Mask& mask) {
     for (const std::size_t p : removed) {
       for (const std::ptrdiff_t o : off) {
         const auto q = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(p) + o);
-        state[q] &= kQueued;  // its neighbourhood changed: both answers are stale
+        state[q] &= kLine | kQueued;  // its neighbourhood changed: both answers are stale
         queue(q);
       }
     }
     for (const std::size_t p : candidates) {
-      if (!(state[p] & (1u << (sub ^ 1))))
+      if (!(state[p] & stableBit(sub ^ 1)))
         queue(p);
       else if (v[p])
         stable.push_back(p);
@@ -131,6 +151,7 @@ void thinToCentreLines(Mask& mask) {
   border.insert(border.end(), candidates.begin(), candidates.end());
   std::sort(border.begin(), border.end());
   border.erase(std::unique(border.begin(), border.end()), border.end());
+  for (const std::size_t p : border) v[p] &= kLine;
 
   // Staircase corners, removed one at a time (each removal changes its neighbours' codes).
   for (bool changed = true; changed;) {
@@ -197,12 +218,7 @@ class Tracer {
   // Ends (one neighbour) are nodes of their own; junction pixels (three or more) that touch
   // are one node.
   void findNodes() {
-    for (int y = 0; y < m_.height; ++y) {
-      for (int x = 0; x < m_.width; ++x) {
-        const std::size_t p = m_.index(x, y);
-        if (m_.value[p]) pixels_.push_back(p);
-      }
-    }
+    pixels_ = linePixels(m_);
     for (const std::size_t p : pixels_) {
       const int c = count(p);
       if (c == 1) {
