@@ -19,7 +19,8 @@ waterpaint_warnings(waterpaint_tests)
 gtest_discover_tests(waterpaint_tests DISCOVERY_TIMEOUT 60)
 
 # Seeding from pictures.
-add_executable(waterpaint_seed_tests test_cli_seed.cpp test_grey_image.cpp test_seed.cpp)
+add_executable(waterpaint_seed_tests test_cli_seed.cpp test_grey_image.cpp test_seed.cpp
+  test_skeleton.cpp)
 target_link_libraries(waterpaint_seed_tests PRIVATE waterpaint_seed waterpaint_io opencv_core
   opencv_imgproc opencv_imgcodecs GTest::gtest_main)
 target_compile_definitions(waterpaint_seed_tests PRIVATE
