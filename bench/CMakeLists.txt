@@ -5,3 +5,8 @@ waterpaint_warnings(waterpaint_bench)
 add_executable(waterpaint_bench_file bench_file.cpp)
 target_link_libraries(waterpaint_bench_file PRIVATE waterpaint_io benchmark::benchmark)
 waterpaint_warnings(waterpaint_bench_file)
+
+add_executable(waterpaint_bench_seed bench_seed.cpp)
+target_link_libraries(waterpaint_bench_seed PRIVATE waterpaint_seed opencv_core opencv_imgproc
+  benchmark::benchmark)
+waterpaint_warnings(waterpaint_bench_seed)
