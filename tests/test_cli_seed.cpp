@@ -33,9 +33,10 @@ TEST(CliSeed, SeedsAnOutlineDrawingIntoAPainting) {
   EXPECT_NE(r.out.find("\"lines\":4,\"rings\":4"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\"canvas\":{\"width\":512,\"height\":384}"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\"written\":true"), std::string::npos) << r.out;
-  Painting p;
+  Document d;
   std::string error;
-  ASSERT_TRUE(loadPainting(dir.file("s.json"), p, error)) << error;
+  ASSERT_TRUE(loadDocument(dir.file("s.json"), d, error)) << error;
+  const Painting& p = d.painting;
   // Four rings of radius 40, 80, 120, 160: 2 pi r / 8 particles each.
   EXPECT_NEAR(static_cast<double>(p.water.size()), 2 * 3.14159265 * 400 / 8, 4);
   EXPECT_NE(r.out.find("\"particles\":" + std::to_string(p.water.size())), std::string::npos);
@@ -70,9 +71,10 @@ TEST(CliSeed, FitsThePictureIntoTheCanvasAsked) {
                  dir);
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("\"scale\":2"), std::string::npos) << r.out;
-  Painting p;
+  Document d;
   std::string error;
-  ASSERT_TRUE(loadPainting(dir.file("h.json"), p, error)) << error;
+  ASSERT_TRUE(loadDocument(dir.file("h.json"), d, error)) << error;
+  const Painting& p = d.painting;
   EXPECT_EQ(p.canvas.width, 1024);
   // 512x384 at scale 2 is 1024x768, centred: 128 free above and below.
   for (const Vec2& q : p.water.position) {
@@ -106,9 +108,10 @@ TEST(CliSeed, EdgesModeSeedsAPhoto) {
       dir);
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("\"mode\":\"edges\""), std::string::npos) << r.out;
-  Painting p;
+  Document d;
   std::string error;
-  ASSERT_TRUE(loadPainting(dir.file("p.json"), p, error)) << error;
+  ASSERT_TRUE(loadDocument(dir.file("p.json"), d, error)) << error;
+  const Painting& p = d.painting;
   // The rectangle's outline: 2 * (180 + 100) / 8 = 70 particles.
   EXPECT_NEAR(static_cast<double>(p.water.size()), 70, 6);
 }

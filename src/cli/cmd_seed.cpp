@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+
 namespace wp::cli {
 
 int runSeed(const std::vector<std::string>& args) {
@@ -29,17 +31,25 @@ int runSeed(const std::vector<std::string>& args) {
   GreyImage image;
   std::string error;
   if (!loadGreyImage(in, image, error)) throw InputError(error);
-  Painting painting;
+  Document document;
+  Painting& painting = document.painting;
+  // By default the canvas is the picture's size, shrunk to fit the largest canvas allowed.
+  const double shrink =
+      std::min(1.0, static_cast<double>(kMaxCanvasSide) / std::max(image.width, image.height));
   painting.canvas.width =
-      static_cast<int>(cl.integer("--width", 1, kMaxCanvasSide).value_or(image.width));
+      static_cast<int>(cl.integer("--width", 1, kMaxCanvasSide)
+                           .value_or(std::max(1, static_cast<int>(image.width * shrink))));
   painting.canvas.height =
-      static_cast<int>(cl.integer("--height", 1, kMaxCanvasSide).value_or(image.height));
+      static_cast<int>(cl.integer("--height", 1, kMaxCanvasSide)
+                           .value_or(std::max(1, static_cast<int>(image.height * shrink))));
+  document.view.centerX = painting.canvas.width / 2.0;
+  document.view.centerY = painting.canvas.height / 2.0;
   options.canvas = painting.canvas;
 
   SeedResult seed;
   if (!seedFromImage(image, options, seed, error)) throw InputError(in + ": " + error);
   addSeedToWater(seed, painting.water);
-  if (out) saveOrThrow(*out, painting);
+  if (out) saveOrThrow(*out, document);
 
   std::size_t rings = 0;
   for (const SeedLine& line : seed.lines) rings += line.closed ? 1 : 0;
