@@ -259,17 +259,20 @@ Vec2 pointAt(const std::vector<Vec2>& p, const std::vector<double>& s, double at
   return p[segment] + t * (p[segment + 1] - p[segment]);
 }
 
-// n particles on [from, to] of the polyline, each standing for an equal piece of it: at the
-// middles of n equal pieces.
+// Particles exactly `spacing` apart along [from, to] of the polyline, n = round(length / S)
+// of them, centred: each stands for S of line, and the piece's ends are a quarter to three
+// quarters of a spacing beyond the first and last. Exact spacing even on a short piece,
+// which equal division (length / n) could not give: 1.5 S in two would be 0.75 S apart.
 std::vector<Vec2> evenlyOnPiece(const std::vector<Vec2>& p, const std::vector<double>& s,
                                 double from, double to, double spacing) {
+  if (p.size() == 1) return {p[0]};
   const double length = to - from;
   const int n = std::max(1, static_cast<int>(std::lround(length / spacing)));
+  const double first = from + 0.5 * (length - (n - 1) * spacing);
   std::vector<Vec2> out;
   out.reserve(static_cast<std::size_t>(n));
   std::size_t segment = 0;
-  if (p.size() == 1) return {p[0]};
-  for (int k = 0; k < n; ++k) out.push_back(pointAt(p, s, from + (k + 0.5) * length / n, segment));
+  for (int k = 0; k < n; ++k) out.push_back(pointAt(p, s, first + k * spacing, segment));
   return out;
 }
 

@@ -72,11 +72,11 @@ std::string validate(const SeedOptions& options);
 // Seeds from a picture. On failure (bad options, a picture with no lines at all) returns
 // false with one sentence in `error` and leaves `out` untouched.
 //
-// Guarantees, in picture pixels: particles lie on the traced centre lines; neighbours on a
-// line are length/n apart with n = round(length / S), so within a few per cent of S; each
-// particle stands for S of line, so the ends of an open line are S/2 beyond its first and
-// last particles and a ring closes with the same spacing as everywhere else; where lines
-// meet, no two particles are closer than S/2.
+// Guarantees, in picture pixels: particles lie on the middle of the drawn lines; each
+// stands for S of line, so a line of length L gets n = round(L / S) particles: on an open
+// line exactly S apart along it, centred (its ends S/4 to 3S/4 beyond the first and last),
+// on a ring L / n apart all the way round, closure included; where lines meet, no two
+// particles are closer than S/2.
 bool seedFromImage(const GreyImage& image, const SeedOptions& options, SeedResult& out,
                    std::string& error);
 
