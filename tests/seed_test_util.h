@@ -1,5 +1,5 @@
-// Pictures with known lines for the seeding tests, drawn with OpenCV, and the measures the
-// seeding promises (shared by test_seed.cpp and test_grey_image.cpp).
+// Pictures with known lines for the seeding tests, drawn with OpenCV, and the measures of
+// what seeding promises (distance to a line, gaps between neighbours, closest pairs).
 #pragma once
 
 #include "seed/seed.h"
