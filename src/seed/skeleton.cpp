@@ -186,7 +186,7 @@ double pixelLength(const std::vector<std::size_t>& px, int stride) {
 class Tracer {
  public:
   explicit Tracer(const Mask& m)
-      : m_(m), off_(neighbourOffsets(m.stride)), isNode_(m.value.size(), 0) {}
+      : m_(m), off_(neighbourOffsets(m.stride)), mark_(m.value.size(), 0) {}
 
   std::vector<PixelLine> run(double spurLength) {
     findNodes();
@@ -202,12 +202,12 @@ class Tracer {
     return static_cast<std::size_t>(static_cast<std::ptrdiff_t>(p) + off_[k]);
   }
   int nodeOf(std::size_t p) const {
-    if (!isNode_[p]) return -1;
+    if (!(mark_[p] & kNode)) return -1;
     return node_.find(p)->second;
   }
   void setNode(std::size_t p, int id) {
     node_[p] = id;
-    isNode_[p] = 1;
+    mark_[p] |= kNode;
   }
   Vec2 centre(std::size_t p) const {
     const int stride = m_.stride;
@@ -243,7 +243,6 @@ class Tracer {
   }
 
   void traceEdges() {
-    std::vector<std::uint8_t> visited(m_.value.size(), 0);
     for (const std::size_t start : pixels_) {  // in pixel order, so that results never vary
       const int id = nodeOf(start);
       if (id < 0) continue;
@@ -256,11 +255,11 @@ class Tracer {
           if (other != id && start < q) edges_.push_back({{start, q}, {id, other}});
           continue;
         }
-        if (visited[q]) continue;
+        if (mark_[q] & kVisited) continue;
         Edge e;
         e.pixels = {start, q};
         e.node[0] = id;
-        visited[q] = 1;
+        mark_[q] |= kVisited;
         std::size_t prev = start, cur = q;
         for (;;) {
           // A line pixel has two neighbours: the one we came from and the next. A node
@@ -275,7 +274,7 @@ class Tracer {
               found = 2;
               break;
             }
-            if (!found && !visited[r]) {
+            if (!found && !(mark_[r] & kVisited)) {
               next = r;
               found = 1;
             }
@@ -287,7 +286,7 @@ class Tracer {
             e.node[1] = n;
             break;
           }
-          visited[next] = 1;
+          mark_[next] |= kVisited;
           prev = cur;
           cur = next;
         }
@@ -298,10 +297,10 @@ class Tracer {
     }
     // What is left are loops without any junction or end: circles, closed outlines.
     for (const std::size_t p : pixels_) {
-      if (visited[p] || nodeOf(p) >= 0) continue;
+      if ((mark_[p] & kVisited) || nodeOf(p) >= 0) continue;
       Edge e;
       e.pixels = {p};
-      visited[p] = 1;
+      mark_[p] |= kVisited;
       std::size_t prev = p, cur = p;
       for (;;) {
         bool moved = false;
@@ -312,8 +311,8 @@ class Tracer {
             e.closed = true;
             break;
           }
-          if (!visited[r] && nodeOf(r) < 0) {
-            visited[r] = 1;
+          if (!(mark_[r] & kVisited) && nodeOf(r) < 0) {
+            mark_[r] |= kVisited;
             e.pixels.push_back(r);
             prev = cur;
             cur = r;
@@ -478,7 +477,10 @@ class Tracer {
   std::array<std::ptrdiff_t, 8> off_;
   std::vector<std::size_t> pixels_;
   std::unordered_map<std::size_t, int> node_;
-  std::vector<std::uint8_t> isNode_;  // node_ holds p, without a lookup for every pixel
+  // Per pixel: kNode when node_ holds it (no hash lookup for every pixel), kVisited once
+  // an edge has passed it.
+  static constexpr std::uint8_t kNode = 1, kVisited = 2;
+  std::vector<std::uint8_t> mark_;
   int nodes_ = 0;
   std::vector<Edge> edges_;
   std::vector<std::array<std::pair<int, int>, 2>> link_;
