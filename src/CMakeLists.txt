@@ -1,7 +1,9 @@
 # One library per layer; each links only what it needs.
 #   sim  the method (Eigen only: no GL, SDL, ImGui or file formats)
 #   io   files: paintings, brush scripts
+#   render  the droplet renderer (GL), its offscreen context (SDL), its panel (ImGui)
 #   cli  waterpaint-cli
 add_subdirectory(sim)
 add_subdirectory(io)
+add_subdirectory(render)
 add_subdirectory(cli)

@@ -18,6 +18,7 @@ const std::vector<Command>& commands() {
       {"simulate", "IN --steps N [--stepper reference|fast] [--brush STROKES.json] -o OUT",
        runSimulate},
       {"info", "IN", runInfo},
+      {"render", "IN -o OUT.png [--width W] [--height H] [--scale S] [--frames N]", runRender},
   };
   return all;
 }

@@ -22,6 +22,7 @@ const std::vector<Command>& commands();
 int runNew(const std::vector<std::string>& args);
 int runSimulate(const std::vector<std::string>& args);
 int runInfo(const std::vector<std::string>& args);
+int runRender(const std::vector<std::string>& args);  // cmd_render.cpp
 
 // Helpers the commands share.
 Document loadOrThrow(const std::string& path);

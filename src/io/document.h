@@ -33,6 +33,9 @@ struct RenderSettings {
   float refraction = 1.0f;  // how far the sheet is bent through the water
   float specular = 1.0f;    // brightness of the highlight
   float shadow = 0.5f;      // darkness of the contact shadow
+  // Radius of the water one particle holds, in particle radii (Params::particleRadius):
+  // a drop of n particles covers n times the area of one (radius × √n).
+  float dropSize = 1.2f;
   bool operator==(const RenderSettings&) const = default;
 };
 
@@ -48,6 +51,7 @@ struct ViewSettings {
   double centerX = 640.0;  // canvas point at the centre of the window
   double centerY = 400.0;
   bool showParticles = false;  // debug view: particles coloured by region
+  bool showWater = true;       // false with showParticles: the particles instead of the water
   bool operator==(const ViewSettings&) const = default;
 };
 

@@ -116,6 +116,7 @@ void visit(RenderSettings& s, V&& v) {
   v("refraction", s.refraction, 0.0, 10.0);
   v("specular", s.specular, 0.0, 10.0);
   v("shadow", s.shadow, 0.0, 1.0);
+  v("drop_size", s.dropSize, 0.25, 5.0);
 }
 template <class V>
 void visit(BrushSettings& s, V&& v) {
@@ -129,6 +130,7 @@ void visit(ViewSettings& s, V&& v) {
   v("center_x", s.centerX, -kMaxCoordinate, kMaxCoordinate);
   v("center_y", s.centerY, -kMaxCoordinate, kMaxCoordinate);
   v("show_particles", s.showParticles);
+  v("show_water", s.showWater);
 }
 
 // Reads the fields that are present; the rest keep their defaults.

@@ -1,0 +1,85 @@
+// waterpaint-cli render: the painting drawn by the droplet renderer through an offscreen
+// GL context, written as PNG (the same path as the app's "Export PNG").
+#include "cli/commands.h"
+#include "io/atomic_file.h"
+#include "render/offscreen_gl.h"
+#include "render/render_image.h"
+#include "render/water_renderer.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+
+namespace wp::cli {
+
+int runRender(const std::vector<std::string>& args) {
+  const CommandLine cl(args, {"-o", "--width", "--height", "--scale", "--frames"}, {});
+  const std::string in = cl.onlyPositional("input painting IN");
+  const std::string out = cl.required("-o");
+  const int frames = static_cast<int>(cl.integer("--frames", 1, 1000).value_or(5));
+  const double scale = cl.number("--scale").value_or(1.0);
+  if (!(scale > 0 && scale <= 64)) throw InputError("--scale must be above 0 and at most 64");
+
+  const Document doc = loadOrThrow(in);
+  const Canvas& canvas = doc.painting.canvas;
+  const auto width = cl.integer("--width", 1, kMaxImageSide);
+  const auto height = cl.integer("--height", 1, kMaxImageSide);
+  // Unset sides follow the canvas: its size times --scale, or the given side's aspect.
+  auto side = [&](std::optional<std::int64_t> given, std::optional<std::int64_t> other, int own,
+                  int others) -> double {
+    if (given) return static_cast<double>(*given);
+    if (other) return static_cast<double>(*other) * own / others;
+    return own * scale;
+  };
+  const double w = std::round(side(width, height, canvas.width, canvas.height));
+  const double h = std::round(side(height, width, canvas.height, canvas.width));
+  if (!(w >= 1 && h >= 1 && w <= kMaxImageSide && h <= kMaxImageSide)) {
+    throw InputError("the image would be " + std::to_string(static_cast<long long>(w)) + "x" +
+                     std::to_string(static_cast<long long>(h)) + "; each side must be 1 to " +
+                     std::to_string(kMaxImageSide));
+  }
+  const int iw = static_cast<int>(w), ih = static_cast<int>(h);
+
+  std::string error;
+  OffscreenGl context;
+  if (!context.create(error)) throw InputError(error);
+  WaterRenderer renderer;
+  renderer.setDocumentFolder(std::filesystem::path(in).parent_path().string());
+  RenderTarget target;
+  if (!target.create(iw, ih, error)) throw InputError(error);
+  const Document view = exportView(doc, iw, ih);
+
+  // Several frames, each waited for, so that ms_per_frame is a median, not one sample.
+  std::vector<double> ms;
+  Image image;
+  for (int f = 0; f < frames; ++f) {
+    const auto start = std::chrono::steady_clock::now();
+    target.bind();
+    renderer.draw(view.painting.water, view.painting.water, 1.0f, view, iw, ih);
+    target.read(image);
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                     .count());
+  }
+  std::sort(ms.begin(), ms.end());
+  std::string png;
+  if (!encodePng(image, png, error) || !writeFileAtomically(out, png, error))
+    throw InputError(error);
+
+  nlohmann::ordered_json line = {{"width", iw},
+                                 {"height", ih},
+                                 {"particles", doc.painting.water.size()},
+                                 {"regions", countRegions(doc.painting.water)},
+                                 {"frames", frames},
+                                 {"ms_per_frame", ms[ms.size() / 2]},
+                                 {"path", renderer.path() == RenderPath::Water ? "water" : "discs"},
+                                 {"gl", context.description()}};
+  if (!renderer.shaderLog().empty()) line["shader_log"] = renderer.shaderLog();
+  if (!renderer.underlayError().empty()) line["underlay_error"] = renderer.underlayError();
+  printJsonLine(line.dump());
+  return 0;
+}
+
+}  // namespace wp::cli

@@ -1,0 +1,41 @@
+# The droplet renderer (GL only), its offscreen context (SDL) and its ImGui panel, as three
+# targets, so that the renderer itself needs neither SDL nor ImGui.
+set(OpenGL_GL_PREFERENCE GLVND)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL)
+find_package(SDL2 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+# Debian's libstb holds the stb implementations; the headers live in /usr/include/stb.
+find_library(STB_LIBRARY NAMES stb REQUIRED)
+find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
+
+# The shaders, embedded: a C++ file generated from shaders/*.vert and *.frag.
+file(GLOB WATERPAINT_SHADER_FILES CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.frag)
+set(embedded ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)
+add_custom_command(
+  OUTPUT ${embedded}
+  COMMAND ${CMAKE_COMMAND} -DSHADER_DIR=${PROJECT_SOURCE_DIR}/shaders -DOUTPUT=${embedded}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+  DEPENDS ${WATERPAINT_SHADER_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+  COMMENT "Embedding shaders/"
+  VERBATIM)
+
+add_library(waterpaint_render
+  render_image.cpp
+  shader_sources.cpp
+  water_renderer.cpp
+  ${embedded}
+)
+target_include_directories(waterpaint_render PRIVATE ${STB_INCLUDE_DIR})
+target_link_libraries(waterpaint_render PUBLIC waterpaint_io OpenGL::GL PRIVATE ${STB_LIBRARY})
+waterpaint_warnings(waterpaint_render)
+
+add_library(waterpaint_offscreen offscreen_gl.cpp)
+target_link_libraries(waterpaint_offscreen PUBLIC OpenGL::GL PRIVATE SDL2::SDL2)
+target_include_directories(waterpaint_offscreen PUBLIC ${PROJECT_SOURCE_DIR}/src)
+waterpaint_warnings(waterpaint_offscreen)
+
+add_library(waterpaint_render_panel render_panel.cpp)
+target_link_libraries(waterpaint_render_panel PUBLIC waterpaint_io PRIVATE PkgConfig::IMGUI)
+waterpaint_warnings(waterpaint_render_panel)

@@ -1,0 +1,51 @@
+#include "render/render_panel.h"
+
+#include <imgui.h>
+
+#include <cmath>
+
+namespace wp {
+
+// Ranges follow the `visit` lists in io/painting_file.cpp, so that what a slider can
+// set, a file can hold.
+bool renderPanel(SheetSettings& sheet, RenderSettings& render, ViewSettings& view) {
+  bool changed = false;
+  if (ImGui::CollapsingHeader("Sheet", ImGuiTreeNodeFlags_DefaultOpen)) {
+    changed |= ImGui::ColorEdit3("Colour##sheet", &sheet.color.r);
+    changed |= ImGui::SliderFloat("Texture", &sheet.texture, 0.0f, 1.0f);
+    if (!sheet.underlay.empty()) {
+      ImGui::TextWrapped("Underlay: %s", sheet.underlay.c_str());
+      changed |= ImGui::SliderFloat("Underlay opacity", &sheet.underlayOpacity, 0.0f, 1.0f);
+    }
+  }
+  if (ImGui::CollapsingHeader("Light", ImGuiTreeNodeFlags_DefaultOpen)) {
+    // The light's direction as an angle around the sheet and a height above it.
+    float azimuth = std::atan2(render.lightY, render.lightX) * 180.0f / 3.14159265f;
+    const float flat = std::hypot(render.lightX, render.lightY);
+    float elevation = std::atan2(render.lightZ, flat) * 180.0f / 3.14159265f;
+    bool moved = ImGui::SliderFloat("Direction", &azimuth, -180.0f, 180.0f, "%.0f deg");
+    moved |= ImGui::SliderFloat("Height", &elevation, 5.0f, 89.0f, "%.0f deg");
+    if (moved) {
+      const float a = azimuth * 3.14159265f / 180.0f, e = elevation * 3.14159265f / 180.0f;
+      render.lightX = std::cos(e) * std::cos(a);
+      render.lightY = std::cos(e) * std::sin(a);
+      render.lightZ = std::sin(e);
+      changed = true;
+    }
+    changed |= ImGui::SliderFloat("Highlight", &render.specular, 0.0f, 3.0f);
+    changed |= ImGui::SliderFloat("Shadow", &render.shadow, 0.0f, 1.0f);
+  }
+  if (ImGui::CollapsingHeader("Water", ImGuiTreeNodeFlags_DefaultOpen)) {
+    changed |= ImGui::ColorEdit3("Tint", &render.tint.r);
+    changed |= ImGui::SliderFloat("Tint strength", &render.tintStrength, 0.0f, 1.0f);
+    changed |= ImGui::SliderFloat("Refraction", &render.refraction, 0.0f, 4.0f);
+    changed |= ImGui::SliderFloat("Drop size", &render.dropSize, 0.25f, 5.0f);
+  }
+  if (ImGui::CollapsingHeader("Debug view")) {
+    changed |= ImGui::Checkbox("Particles by region", &view.showParticles);
+    if (view.showParticles) changed |= ImGui::Checkbox("Water under them", &view.showWater);
+  }
+  return changed;
+}
+
+}  // namespace wp
