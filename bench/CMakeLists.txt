@@ -1,3 +1,8 @@
 add_executable(waterpaint_bench bench_step.cpp)
 target_link_libraries(waterpaint_bench PRIVATE waterpaint_sim benchmark::benchmark)
 waterpaint_warnings(waterpaint_bench)
+
+add_executable(waterpaint_render_bench bench_render.cpp)
+target_link_libraries(waterpaint_render_bench PRIVATE waterpaint_render waterpaint_offscreen
+  benchmark::benchmark)
+waterpaint_warnings(waterpaint_render_bench)

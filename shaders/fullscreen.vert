@@ -1,5 +1,5 @@
 #version 330 core
-// One triangle that covers the whole framebuffer; no vertex buffer needed.
+// One triangle that covers the whole target; no vertex buffer needed.
 void main() {
   vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
   gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);

@@ -17,3 +17,16 @@ target_compile_definitions(waterpaint_tests PRIVATE
 add_dependencies(waterpaint_tests waterpaint-cli)
 waterpaint_warnings(waterpaint_tests)
 gtest_discover_tests(waterpaint_tests DISCOVERY_TIMEOUT 60)
+
+# The renderer's tests need a real GL context (Mesa llvmpipe, no display: SDL's offscreen
+# driver), so they are a separate executable.
+add_executable(waterpaint_gl_tests test_render.cpp)
+target_link_libraries(waterpaint_gl_tests PRIVATE waterpaint_render waterpaint_offscreen
+  GTest::gtest_main)
+target_compile_definitions(waterpaint_gl_tests PRIVATE WATERPAINT_CLI="$<TARGET_FILE:waterpaint-cli>")
+add_dependencies(waterpaint_gl_tests waterpaint-cli)
+waterpaint_warnings(waterpaint_gl_tests)
+# Mesa and LLVM keep allocations until exit, which LeakSanitizer reports; the suppressions
+# cover only those libraries, and only for these tests.
+gtest_discover_tests(waterpaint_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
+  "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_mesa.supp:print_suppressions=0")

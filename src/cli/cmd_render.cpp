@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <filesystem>
 
 namespace wp::cli {
@@ -53,17 +54,22 @@ int runRender(const std::vector<std::string>& args) {
   const Document view = exportView(doc, iw, ih);
 
   // Several frames, each waited for, so that ms_per_frame is a median, not one sample.
-  std::vector<double> ms;
+  // Wall time is what a user waits; CPU time (all of GL's threads) is what the frame costs,
+  // and is less disturbed by other processes on a busy machine.
+  std::vector<double> ms, cpuMs;
   Image image;
   for (int f = 0; f < frames; ++f) {
+    const std::clock_t cpuStart = std::clock();
     const auto start = std::chrono::steady_clock::now();
     target.bind();
     renderer.draw(view.painting.water, view.painting.water, 1.0f, view, iw, ih);
     target.read(image);
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                      .count());
+    cpuMs.push_back(1000.0 * static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC);
   }
   std::sort(ms.begin(), ms.end());
+  std::sort(cpuMs.begin(), cpuMs.end());
   std::string png;
   if (!encodePng(image, png, error) || !writeFileAtomically(out, png, error))
     throw InputError(error);
@@ -74,6 +80,7 @@ int runRender(const std::vector<std::string>& args) {
                                  {"regions", countRegions(doc.painting.water)},
                                  {"frames", frames},
                                  {"ms_per_frame", ms[ms.size() / 2]},
+                                 {"cpu_ms_per_frame", cpuMs[cpuMs.size() / 2]},
                                  {"path", renderer.path() == RenderPath::Water ? "water" : "discs"},
                                  {"gl", context.description()}};
   if (!renderer.shaderLog().empty()) line["shader_log"] = renderer.shaderLog();

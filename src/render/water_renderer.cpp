@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <unordered_map>
 
@@ -15,7 +17,9 @@ namespace {
 
 // The field value at the water's edge. With one kernel (1 − r²/R²)³ of peak 1, the edge
 // lies at r = R·√(1 − ∛T), so a drop's support radius is its visible radius / kEdgeAt.
-constexpr float kThreshold = 0.25f;
+// A low threshold keeps the kernel's support (what each splat fills) not much larger than
+// the water it shows.
+constexpr float kThreshold = 0.1f;
 const float kEdgeAt = std::sqrt(1.0f - std::cbrt(kThreshold));
 
 // The field is drawn at 1/kFieldDownscale of the framebuffer's resolution (fill rate is
@@ -36,15 +40,22 @@ struct Disc {
   float x, y, radius, r, g, b;
 };
 
+// Compiles `name`, with `defines` ("#define X\n" lines) inserted after its #version line.
 GLuint compile(GLenum type, const std::string& name, const ShaderSources& sources,
-               std::string& log) {
+               const std::string& defines, std::string& log) {
   const auto it = sources.find(name);
   if (it == sources.end()) {
     log += name + ": no such shader source\n";
     return 0;
   }
+  std::string source = it->second;
+  if (!defines.empty()) {
+    const std::size_t version = source.find("#version");
+    const std::size_t eol = version == std::string::npos ? 0 : source.find('\n', version);
+    source.insert(eol == std::string::npos ? source.size() : eol + 1, defines);
+  }
   const GLuint shader = glCreateShader(type);
-  const char* text = it->second.c_str();
+  const char* text = source.c_str();
   glShaderSource(shader, 1, &text, nullptr);
   glCompileShader(shader);
   GLint ok = GL_FALSE;
@@ -63,9 +74,9 @@ GLuint compile(GLenum type, const std::string& name, const ShaderSources& source
 
 // Compiles and links a program; 0 with the GLSL messages appended to `log` on failure.
 GLuint program(const std::string& vert, const std::string& frag, const ShaderSources& sources,
-               std::string& log) {
-  const GLuint vs = compile(GL_VERTEX_SHADER, vert, sources, log);
-  const GLuint fs = compile(GL_FRAGMENT_SHADER, frag, sources, log);
+               std::string& log, const std::string& defines = "") {
+  const GLuint vs = compile(GL_VERTEX_SHADER, vert, sources, "", log);
+  const GLuint fs = compile(GL_FRAGMENT_SHADER, frag, sources, defines, log);
   if (!vs || !fs) {
     if (vs) glDeleteShader(vs);
     if (fs) glDeleteShader(fs);
@@ -84,15 +95,16 @@ GLuint program(const std::string& vert, const std::string& frag, const ShaderSou
     glGetProgramiv(p, GL_INFO_LOG_LENGTH, &length);
     std::string message(static_cast<std::size_t>(std::max(length, 1)), '\0');
     glGetProgramInfoLog(p, length, nullptr, message.data());
-    log += vert + " + " + frag + " (link): " + message.c_str() + "\n";
+    log += vert + " + " + frag + " " + defines + "(link): " + message.c_str() + "\n";
     glDeleteProgram(p);
     return 0;
   }
   return p;
 }
 
-// The sheet's grain: tileable value noise of a few octaves, 256 x 256, generated once
-// (deterministic, so renders are identical everywhere).
+// The sheet's grain: tileable value noise, a fine tooth (periods of 2 to 16 units) over a
+// faint broad mottling (128 to 512), generated once and deterministic, so renders are
+// identical everywhere.
 std::vector<std::uint8_t> makeGrain(int size) {
   std::uint32_t state = 0x9e3779b9u;
   auto next = [&state] {
@@ -103,11 +115,11 @@ std::vector<std::uint8_t> makeGrain(int size) {
   };
   std::vector<float> sum(static_cast<std::size_t>(size * size), 0.0f);
   float total = 0;
-  for (int period : {64, 32, 16, 8, 4, 2}) {
+  for (int period : {512, 256, 128, 16, 8, 4, 2}) {
     const int cells = size / period;
     std::vector<float> lattice(static_cast<std::size_t>(cells * cells));
     for (float& v : lattice) v = next();
-    const float amplitude = std::sqrt(static_cast<float>(period));
+    const float amplitude = period >= 128 ? 0.9f : std::sqrt(static_cast<float>(period)) * 0.5f;
     total += amplitude;
     for (int y = 0; y < size; ++y) {
       for (int x = 0; x < size; ++x) {
@@ -133,6 +145,9 @@ std::vector<std::uint8_t> makeGrain(int size) {
   return out;
 }
 
+// One texel per canvas unit, tiling every kGrainSize units.
+constexpr int kGrainSize = 1024;
+
 // A colour per region for the debug view: well spread hues, stable for a region ID.
 void regionColor(RegionId id, float& r, float& g, float& b) {
   std::uint32_t h = id * 2654435761u;
@@ -147,6 +162,28 @@ void regionColor(RegionId id, float& r, float& g, float& b) {
   b = rgb[sector][2] + m;
 }
 
+// Filtering and wrapping of the bound 2D texture.
+void setSampling(GLenum minFilter, GLenum wrap) {
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, static_cast<GLint>(minFilter));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, static_cast<GLint>(wrap));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, static_cast<GLint>(wrap));
+}
+
+// (Re)allocates `texture` at width x height and attaches it to `framebuffer`.
+void makeRenderTexture(GLuint texture, GLuint framebuffer, GLenum internalFormat, GLenum format,
+                       GLenum type, int width, int height, bool mipmapped) {
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(internalFormat), width, height, 0, format, type,
+               nullptr);
+  setSampling(mipmapped ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR, GL_CLAMP_TO_EDGE);
+  if (mipmapped) glGenerateMipmap(GL_TEXTURE_2D);
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
+}
+
+constexpr std::uint32_t kNoSlot = 0xffffffffu;
+
 // One body of water as the renderer sees it this frame.
 struct Body {
   double n = 0, sx = 0, sy = 0, sxx = 0;
@@ -155,23 +192,39 @@ struct Body {
 
 }  // namespace
 
+// The screen is shaded in square tiles: water tiles (near a splat or its shadow) get the
+// full water shader, the others only the sheet's.
+constexpr int kTile = 8;
+
 struct WaterRenderer::Gl {
-  GLuint fieldProgram = 0, waterProgram = 0, discProgram = 0;
+  GLuint fieldProgram = 0, surfaceProgram = 0, discProgram = 0;
+  GLuint sheetProgram[2] = {0, 0};  // [with an underlay]
+  GLuint waterProgram = 0;
+  // The sheet, drawn only when what it shows changes (sheetKey), then copied each frame.
+  GLuint sheetTexture = 0, sheetFramebuffer = 0;
+  std::string sheetKey;
   GLuint fieldTexture = 0, fieldFramebuffer = 0;
+  GLuint surfaceTexture = 0, surfaceFramebuffer = 0;
+  GLuint emptyVao = 0;
   int fieldWidth = 0, fieldHeight = 0;
   GLuint grainTexture = 0, underlayTexture = 0;
   bool hasUnderlay = false;
-  GLuint emptyVao = 0;
   GLuint splatVao = 0, splatBuffer = 0;
   GLuint discVao = 0, discBuffer = 0;
+  GLuint tileVao = 0, tileBuffer = 0;
+  GLsizeiptr splatCapacity = 0, discCapacity = 0, tileCapacity = 0;  // bytes
   float maxPointSize = 64;
   // Scratch, kept between frames to avoid reallocating.
   std::vector<float> x, y;
-  std::vector<std::uint32_t> slot;
+  std::vector<std::uint32_t> slot, regionSlot;
   std::vector<Body> bodies;
   std::vector<RegionId> bodyRegion;
   std::vector<FieldSplat> splats;
   std::vector<Disc> discs;
+  std::vector<std::uint8_t> waterTile;
+  std::vector<float> tileVertices, surfaceVertices;
+  int sheetWidth = 0, sheetHeight = 0;
+  int underlayWidth = 1;  // pixels
 };
 
 WaterRenderer::WaterRenderer(const ShaderSources& sources) : gl_(std::make_unique<Gl>()) {
@@ -179,16 +232,22 @@ WaterRenderer::WaterRenderer(const ShaderSources& sources) : gl_(std::make_uniqu
   std::string log;
   g.discProgram = program("disc.vert", "disc.frag", sources, log);
   g.fieldProgram = program("field.vert", "field.frag", sources, log);
-  g.waterProgram = program("fullscreen.vert", "water.frag", sources, log);
+  g.surfaceProgram = program("tiles.vert", "surface.frag", sources, log);
+  g.sheetProgram[0] =
+      program("fullscreen.vert", "water.frag", sources, log, "#define SHEET_ONLY 1\n");
+  g.sheetProgram[1] = program("fullscreen.vert", "water.frag", sources, log,
+                              "#define SHEET_ONLY 1\n#define UNDERLAY 1\n");
+  g.waterProgram = program("tiles.vert", "water.frag", sources, log);
   shaderLog_ = log;
-  path_ = (g.fieldProgram && g.waterProgram) ? RenderPath::Water : RenderPath::Discs;
+  const bool all = g.fieldProgram && g.surfaceProgram && g.sheetProgram[0] && g.sheetProgram[1] &&
+                   g.waterProgram;
+  path_ = all ? RenderPath::Water : RenderPath::Discs;
 
   GLfloat range[2] = {1, 64};
   glGetFloatv(GL_POINT_SIZE_RANGE, range);
   g.maxPointSize = range[1];
 
   glGenVertexArrays(1, &g.emptyVao);
-
   glGenVertexArrays(1, &g.splatVao);
   glGenBuffers(1, &g.splatBuffer);
   glBindVertexArray(g.splatVao);
@@ -215,38 +274,48 @@ WaterRenderer::WaterRenderer(const ShaderSources& sources) : gl_(std::make_uniqu
   glEnableVertexAttribArray(2);
   glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, discStride,
                         reinterpret_cast<const void*>(sizeof(float) * 3));
+  glGenVertexArrays(1, &g.tileVao);
+  glGenBuffers(1, &g.tileBuffer);
+  glBindVertexArray(g.tileVao);
+  glBindBuffer(GL_ARRAY_BUFFER, g.tileBuffer);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
   glBindVertexArray(0);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
 
-  constexpr int kGrain = 256;
+  constexpr int kGrain = kGrainSize;
   const std::vector<std::uint8_t> grain = makeGrain(kGrain);
   glGenTextures(1, &g.grainTexture);
   glBindTexture(GL_TEXTURE_2D, g.grainTexture);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, kGrain, kGrain, 0, GL_RED, GL_UNSIGNED_BYTE, grain.data());
   glGenerateMipmap(GL_TEXTURE_2D);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+  setSampling(GL_LINEAR_MIPMAP_LINEAR, GL_REPEAT);
 
   glGenTextures(1, &g.fieldTexture);
   glGenFramebuffers(1, &g.fieldFramebuffer);
+  glGenTextures(1, &g.surfaceTexture);
+  glGenFramebuffers(1, &g.surfaceFramebuffer);
+  glGenTextures(1, &g.sheetTexture);
+  glGenFramebuffers(1, &g.sheetFramebuffer);
   glGenTextures(1, &g.underlayTexture);
   glBindTexture(GL_TEXTURE_2D, 0);
 }
 
 WaterRenderer::~WaterRenderer() {
   Gl& g = *gl_;
-  for (GLuint p : {g.fieldProgram, g.waterProgram, g.discProgram})
+  for (GLuint p : {g.fieldProgram, g.surfaceProgram, g.discProgram, g.sheetProgram[0],
+                   g.sheetProgram[1], g.waterProgram})
     if (p) glDeleteProgram(p);
-  const GLuint textures[] = {g.fieldTexture, g.grainTexture, g.underlayTexture};
-  glDeleteTextures(3, textures);
-  glDeleteFramebuffers(1, &g.fieldFramebuffer);
-  const GLuint buffers[] = {g.splatBuffer, g.discBuffer};
-  glDeleteBuffers(2, buffers);
-  const GLuint arrays[] = {g.emptyVao, g.splatVao, g.discVao};
-  glDeleteVertexArrays(3, arrays);
+  const GLuint textures[] = {g.fieldTexture, g.surfaceTexture, g.sheetTexture, g.grainTexture,
+                             g.underlayTexture};
+  glDeleteTextures(5, textures);
+  const GLuint framebuffers[] = {g.fieldFramebuffer, g.surfaceFramebuffer, g.sheetFramebuffer};
+  glDeleteFramebuffers(3, framebuffers);
+  const GLuint buffers[] = {g.splatBuffer, g.discBuffer, g.tileBuffer};
+  glDeleteBuffers(3, buffers);
+  const GLuint arrays[] = {g.emptyVao, g.splatVao, g.discVao, g.tileVao};
+  glDeleteVertexArrays(4, arrays);
 }
 
 void WaterRenderer::setDocumentFolder(const std::string& folder) {
@@ -255,6 +324,7 @@ void WaterRenderer::setDocumentFolder(const std::string& folder) {
   underlayPath_.clear();  // resolve again
   underlayError_.clear();
   gl_->hasUnderlay = false;
+  gl_->sheetKey.clear();
 }
 
 void WaterRenderer::updateUnderlay(const SheetSettings& sheet) {
@@ -263,12 +333,14 @@ void WaterRenderer::updateUnderlay(const SheetSettings& sheet) {
     underlayPath_.clear();
     underlayError_.clear();
     g.hasUnderlay = false;
+    g.sheetKey.clear();
     return;
   }
   if (sheet.underlay == underlayPath_) return;  // loaded, or failed, already
   underlayPath_ = sheet.underlay;
   underlayError_.clear();
   g.hasUnderlay = false;
+  g.sheetKey.clear();
   std::filesystem::path file(sheet.underlay);
   if (file.is_relative() && !documentFolder_.empty()) file = documentFolder_ / file;
   int w = 0, h = 0, channels = 0;
@@ -283,13 +355,11 @@ void WaterRenderer::updateUnderlay(const SheetSettings& sheet) {
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
   glGenerateMipmap(GL_TEXTURE_2D);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  setSampling(GL_LINEAR_MIPMAP_LINEAR, GL_CLAMP_TO_EDGE);
   glBindTexture(GL_TEXTURE_2D, 0);
   stbi_image_free(pixels);
   g.hasUnderlay = true;
+  g.underlayWidth = w;
 }
 
 namespace {
@@ -301,6 +371,139 @@ void setViewUniforms(GLuint p, const ViewSettings& view, int width, int height, 
   glUniform2f(glGetUniformLocation(p, "uFramebuffer"), static_cast<float>(width),
               static_cast<float>(height));
   glUniform1f(glGetUniformLocation(p, "uMaxPointSize"), maxPoint);
+}
+
+}  // namespace
+
+namespace {
+
+// Uploads `bytes` into the bound array buffer, reallocating only when it must grow.
+void upload(GLsizeiptr& capacity, const void* data, GLsizeiptr bytes) {
+  if (bytes > capacity) {
+    capacity = std::max(bytes, capacity * 2);
+    glBufferData(GL_ARRAY_BUFFER, capacity, nullptr, GL_DYNAMIC_DRAW);
+  }
+  glBufferSubData(GL_ARRAY_BUFFER, 0, bytes, data);
+}
+
+// How far (canvas units) the shadow falls from the water: farther for a lower light.
+float shadowReach(const RenderSettings& rs, float heightCap) {
+  const float lz = std::max(rs.lightZ, 0.05f);
+  const float norm = std::hypot(rs.lightX, rs.lightY, lz);
+  return heightCap * 0.9f / std::max(lz / norm, 0.2f);
+}
+
+// Marks the tiles that water or its shadow may touch (each splat's square, and the same
+// square shifted away from the light), and lists them as triangles.
+void buildTiles(WaterRenderer::Gl& g, const Document& doc, int width, int height, bool showWater,
+                float heightCap) {
+  const int tw = (width + kTile - 1) / kTile, th = (height + kTile - 1) / kTile;
+  g.waterTile.assign(static_cast<std::size_t>(tw) * th, 0);
+  const ViewSettings& view = doc.view;
+  const float zoom = static_cast<float>(view.zoom);
+  const float ox = 0.5f * width - static_cast<float>(view.centerX) * zoom;
+  const float oy = 0.5f * height - static_cast<float>(view.centerY) * zoom;
+  const RenderSettings& rs = doc.render;
+  // Where the shader reads the shadow (shaders/water.frag): the shadow of water at p falls
+  // at p − shift; its blur (a mipmap level of the half-resolution field) adds a few pixels.
+  const float lz = std::max(rs.lightZ, 0.05f);
+  const float norm = std::hypot(rs.lightX, rs.lightY, lz);
+  const float reach = shadowReach(rs, heightCap) * zoom;
+  const float shiftX = rs.lightX / norm * reach, shiftY = rs.lightY / norm * reach;
+  const float blur = 6.0f * kFieldDownscale;
+  auto mark = [&](float x0, float y0, float x1, float y1) {
+    const int i0 = std::max(0, static_cast<int>(std::floor(x0 / kTile)));
+    const int j0 = std::max(0, static_cast<int>(std::floor(y0 / kTile)));
+    const int i1 = std::min(tw - 1, static_cast<int>(std::floor(x1 / kTile)));
+    const int j1 = std::min(th - 1, static_cast<int>(std::floor(y1 / kTile)));
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i) g.waterTile[static_cast<std::size_t>(j) * tw + i] = 1;
+  };
+  if (showWater) {
+    for (const FieldSplat& s : g.splats) {
+      const float sx = s.x * zoom + ox, sy = s.y * zoom + oy;
+      // Alone, a splat's water ends at kEdgeAt of its radius; where two meet, the sum
+      // crosses the threshold within 0.8 of it. Plus a field texel and the antialiasing.
+      const float r = 0.8f * s.radius * zoom + kFieldDownscale + 2.0f;
+      if (sx + r + std::abs(shiftX) + blur < 0 || sy + r + std::abs(shiftY) + blur < 0 ||
+          sx - r - std::abs(shiftX) - blur > width || sy - r - std::abs(shiftY) - blur > height)
+        continue;
+      mark(sx - r, sy - r, sx + r, sy + r);
+      mark(sx - shiftX - r - blur, sy - shiftY - r - blur, sx - shiftX + r + blur,
+           sy - shiftY + r + blur);
+    }
+  }
+  // One quad per run of marked tiles in a row: a CPU rasterizer pays for every triangle.
+  // The water pass gets the runs (g.tileVertices), the surface pass the same runs grown
+  // by a field texel, for the water pass's bilinear reads (g.surfaceVertices).
+  g.tileVertices.clear();
+  g.surfaceVertices.clear();
+  for (int j = 0; j < th; ++j) {
+    const std::uint8_t* row = g.waterTile.data() + static_cast<std::size_t>(j) * tw;
+    for (int i = 0; i < tw;) {
+      if (!row[i]) {
+        ++i;
+        continue;
+      }
+      int end = i;
+      while (end < tw && row[end]) ++end;
+      const float x0 = static_cast<float>(i * kTile), y0 = static_cast<float>(j * kTile);
+      const float x1 = static_cast<float>(std::min(width, end * kTile));
+      const float y1 = static_cast<float>(std::min(height, (j + 1) * kTile));
+      const float v[] = {x0, y0, x1, y0, x1, y1, x0, y0, x1, y1, x0, y1};
+      g.tileVertices.insert(g.tileVertices.end(), std::begin(v), std::end(v));
+      const float e = kFieldDownscale, a0 = x0 - e, b0 = y0 - e, a1 = x1 + e, b1 = y1 + e;
+      const float w[] = {a0, b0, a1, b0, a1, b1, a0, b0, a1, b1, a0, b1};
+      g.surfaceVertices.insert(g.surfaceVertices.end(), std::begin(w), std::end(w));
+      i = end;
+    }
+  }
+}
+
+// Draws the sheet (colour, grain, underlay) for this view into the kept sheet texture,
+// unless what it shows is unchanged since the last frame.
+void drawSheet(WaterRenderer::Gl& g, const Document& doc, int width, int height) {
+  const ViewSettings& view = doc.view;
+  const SheetSettings& sheet = doc.sheet;
+  char key[256];
+  std::snprintf(key, sizeof key, "%d %d %.17g %.17g %.17g %a %a %a %a %a %d %d %d", width, height,
+                view.zoom, view.centerX, view.centerY, sheet.color.r, sheet.color.g, sheet.color.b,
+                sheet.texture, sheet.underlayOpacity, g.hasUnderlay ? 1 : 0,
+                doc.painting.canvas.width, doc.painting.canvas.height);
+  if (g.sheetKey == key) return;
+  if (g.sheetKey.empty() || g.sheetWidth != width || g.sheetHeight != height) {
+    makeRenderTexture(g.sheetTexture, g.sheetFramebuffer, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE,
+                      width, height, false);
+    g.sheetWidth = width;
+    g.sheetHeight = height;
+  }
+  g.sheetKey = key;
+  glBindFramebuffer(GL_FRAMEBUFFER, g.sheetFramebuffer);
+  glViewport(0, 0, width, height);
+  const GLuint p = g.sheetProgram[g.hasUnderlay ? 1 : 0];
+  glUseProgram(p);
+  setViewUniforms(p, view, width, height, g.maxPointSize);
+  glActiveTexture(GL_TEXTURE1);
+  glBindTexture(GL_TEXTURE_2D, g.grainTexture);
+  glActiveTexture(GL_TEXTURE2);
+  glBindTexture(GL_TEXTURE_2D, g.underlayTexture);
+  glActiveTexture(GL_TEXTURE0);
+  glUniform1i(glGetUniformLocation(p, "uGrain"), 1);
+  glUniform1i(glGetUniformLocation(p, "uUnderlay"), 2);
+  glUniform1f(glGetUniformLocation(p, "uGrainSize"), static_cast<float>(kGrainSize));
+  // One grain texel per canvas unit: coarser levels when zoomed out.
+  glUniform1f(glGetUniformLocation(p, "uGrainLod"),
+              std::max(0.0f, -std::log2(static_cast<float>(view.zoom))));
+  glUniform1f(glGetUniformLocation(p, "uUnderlayLod"),
+              std::max(0.0f, std::log2(static_cast<float>(g.underlayWidth) /
+                                       static_cast<float>(doc.painting.canvas.width * view.zoom))));
+  glUniform1f(glGetUniformLocation(p, "uUnderlayOpacity"), sheet.underlayOpacity);
+  glUniform2f(glGetUniformLocation(p, "uCanvasSize"), static_cast<float>(doc.painting.canvas.width),
+              static_cast<float>(doc.painting.canvas.height));
+  glUniform3f(glGetUniformLocation(p, "uSheetColor"), sheet.color.r, sheet.color.g, sheet.color.b);
+  glUniform1f(glGetUniformLocation(p, "uTexture"), sheet.texture);
+  glBindVertexArray(g.emptyVao);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
 }
 
 }  // namespace
@@ -336,18 +539,24 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
   g.slot.resize(n);
   g.bodies.clear();
   g.bodyRegion.clear();
-  {
+  RegionId maxId = 0;
+  for (RegionId r : current.region) maxId = std::max(maxId, r);
+  auto assign = [&](std::size_t i, std::uint32_t& slot) {
+    if (slot == kNoSlot) {
+      slot = static_cast<std::uint32_t>(g.bodies.size());
+      g.bodies.emplace_back();
+      g.bodyRegion.push_back(current.region[i]);
+    }
+    g.slot[i] = slot;
+  };
+  if (maxId < 4 * n + 1024) {  // IDs are usually small (files relabel them 0, 1, 2, ...)
+    g.regionSlot.assign(static_cast<std::size_t>(maxId) + 1, kNoSlot);
+    for (std::size_t i = 0; i < n; ++i) assign(i, g.regionSlot[current.region[i]]);
+  } else {
     std::unordered_map<RegionId, std::uint32_t> index;
     index.reserve(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const auto [it, fresh] =
-          index.try_emplace(current.region[i], static_cast<std::uint32_t>(g.bodies.size()));
-      if (fresh) {
-        g.bodies.emplace_back();
-        g.bodyRegion.push_back(current.region[i]);
-      }
-      g.slot[i] = it->second;
-    }
+    for (std::size_t i = 0; i < n; ++i)
+      assign(i, index.try_emplace(current.region[i], kNoSlot).first->second);
   }
   for (std::size_t i = 0; i < n; ++i) {
     Body& b = g.bodies[g.slot[i]];
@@ -399,16 +608,10 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
     if (fw != g.fieldWidth || fh != g.fieldHeight) {
       g.fieldWidth = fw;
       g.fieldHeight = fh;
-      glBindTexture(GL_TEXTURE_2D, g.fieldTexture);
-      glTexImage2D(GL_TEXTURE_2D, 0, GL_RG16F, fw, fh, 0, GL_RG, GL_HALF_FLOAT, nullptr);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-      glGenerateMipmap(GL_TEXTURE_2D);
-      glBindFramebuffer(GL_FRAMEBUFFER, g.fieldFramebuffer);
-      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, g.fieldTexture,
-                             0);
+      makeRenderTexture(g.fieldTexture, g.fieldFramebuffer, GL_RG16F, GL_RG, GL_HALF_FLOAT, fw, fh,
+                        true);
+      makeRenderTexture(g.surfaceTexture, g.surfaceFramebuffer, GL_RGBA16F, GL_RGBA, GL_HALF_FLOAT,
+                        fw, fh, false);
     }
     glBindFramebuffer(GL_FRAMEBUFFER, g.fieldFramebuffer);
     glViewport(0, 0, fw, fh);
@@ -436,46 +639,85 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
     glBindTexture(GL_TEXTURE_2D, g.fieldTexture);
     glGenerateMipmap(GL_TEXTURE_2D);
 
-    // Pass 2: sheet and water, full screen.
+    // Pass 2: height and slope of the surface, at the field's resolution, on the tiles
+    // that water or its shadow may touch.
+    buildTiles(g, doc, width, height, showWater, heightCap);
+    const GLsizei waterVertices = static_cast<GLsizei>(g.tileVertices.size() / 2);
+    g.tileVertices.insert(g.tileVertices.end(), g.surfaceVertices.begin(), g.surfaceVertices.end());
+    glBindVertexArray(g.tileVao);
+    glBindBuffer(GL_ARRAY_BUFFER, g.tileBuffer);
+    upload(g.tileCapacity, g.tileVertices.data(),
+           static_cast<GLsizeiptr>(g.tileVertices.size() * sizeof(float)));
+    glBindFramebuffer(GL_FRAMEBUFFER, g.surfaceFramebuffer);
+    glViewport(0, 0, fw, fh);
+    glUseProgram(g.surfaceProgram);
+    glUniform1i(glGetUniformLocation(g.surfaceProgram, "uField"), 0);
+    glUniform1f(glGetUniformLocation(g.surfaceProgram, "uThreshold"), kThreshold);
+    glUniform1f(glGetUniformLocation(g.surfaceProgram, "uHeightCap"), heightCap);
+    glUniform1f(glGetUniformLocation(g.surfaceProgram, "uTexelSize"),
+                1.0f / (fieldScale * static_cast<float>(view.zoom)));
+    {
+      // The shadow of water at p falls at p − shift (shift towards the light, rising with
+      // the water's height); the same reach as in buildTiles.
+      const RenderSettings& rs = doc.render;
+      const float lz = std::max(rs.lightZ, 0.05f);
+      const float norm = std::hypot(rs.lightX, rs.lightY, lz);
+      const float reach = shadowReach(rs, heightCap) * static_cast<float>(view.zoom) * fieldScale;
+      glUniform2f(glGetUniformLocation(g.surfaceProgram, "uShadowShift"),
+                  rs.lightX / norm * reach / static_cast<float>(fw),
+                  -rs.lightY / norm * reach / static_cast<float>(fh));
+      glUniform1f(glGetUniformLocation(g.surfaceProgram, "uShadow"), rs.shadow);
+    }
+    glUniform2f(glGetUniformLocation(g.surfaceProgram, "uTargetSize"), static_cast<float>(fw),
+                static_cast<float>(fh));
+    glUniform1f(glGetUniformLocation(g.surfaceProgram, "uScale"), fieldScale);
+    glUniform1f(glGetUniformLocation(g.surfaceProgram, "uOffset"), kFieldMargin);
+    if (waterVertices > 0) glDrawArrays(GL_TRIANGLES, waterVertices, waterVertices);
+
+    // Pass 3: the sheet, drawn again only when what it shows changed.
+    drawSheet(g, doc, width, height);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, g.sheetFramebuffer);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(target));
+    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
     glViewport(0, 0, width, height);
-    const GLuint p = g.waterProgram;
-    glUseProgram(p);
-    setViewUniforms(p, view, width, height, g.maxPointSize);
-    glUniform1f(glGetUniformLocation(p, "uFieldScale"), fieldScale);
-    glUniform1f(glGetUniformLocation(p, "uMargin"), kFieldMargin);
-    glUniform2f(glGetUniformLocation(p, "uFieldSize"), static_cast<float>(fw),
-                static_cast<float>(fh));
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, g.fieldTexture);
-    glUniform1i(glGetUniformLocation(p, "uField"), 0);
-    glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D, g.grainTexture);
-    glUniform1i(glGetUniformLocation(p, "uGrain"), 1);
-    glActiveTexture(GL_TEXTURE2);
-    glBindTexture(GL_TEXTURE_2D, g.underlayTexture);
-    glUniform1i(glGetUniformLocation(p, "uUnderlay"), 2);
-    glActiveTexture(GL_TEXTURE0);
-    glUniform1i(glGetUniformLocation(p, "uHasUnderlay"), g.hasUnderlay ? 1 : 0);
-    glUniform1f(glGetUniformLocation(p, "uUnderlayOpacity"), doc.sheet.underlayOpacity);
-    glUniform2f(glGetUniformLocation(p, "uCanvasSize"),
-                static_cast<float>(doc.painting.canvas.width),
-                static_cast<float>(doc.painting.canvas.height));
-    glUniform3f(glGetUniformLocation(p, "uSheetColor"), sheet.r, sheet.g, sheet.b);
-    glUniform1f(glGetUniformLocation(p, "uTexture"), doc.sheet.texture);
-    glUniform1f(glGetUniformLocation(p, "uThreshold"), kThreshold);
-    glUniform1f(glGetUniformLocation(p, "uHeightCap"), heightCap);
-    const RenderSettings& rs = doc.render;
-    glUniform3f(glGetUniformLocation(p, "uLight"), rs.lightX, rs.lightY,
-                std::max(rs.lightZ, 0.05f));
-    glUniform3f(glGetUniformLocation(p, "uTint"), rs.tint.r, rs.tint.g, rs.tint.b);
-    glUniform1f(glGetUniformLocation(p, "uTintStrength"), rs.tintStrength);
-    glUniform1f(glGetUniformLocation(p, "uRefraction"), rs.refraction);
-    glUniform1f(glGetUniformLocation(p, "uSpecular"), rs.specular);
-    glUniform1f(glGetUniformLocation(p, "uShadow"), rs.shadow);
-    glUniform1i(glGetUniformLocation(p, "uShowWater"), showWater ? 1 : 0);
-    glBindVertexArray(g.emptyVao);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
+
+    // Pass 4: the water shader, on the same tiles.
+    if (waterVertices > 0) {
+      glActiveTexture(GL_TEXTURE1);
+      glBindTexture(GL_TEXTURE_2D, g.surfaceTexture);
+      glActiveTexture(GL_TEXTURE2);
+      glBindTexture(GL_TEXTURE_2D, g.sheetTexture);
+      glActiveTexture(GL_TEXTURE0);
+      const GLuint p = g.waterProgram;
+      glUseProgram(p);
+      setViewUniforms(p, view, width, height, g.maxPointSize);
+      glUniform1f(glGetUniformLocation(p, "uFieldScale"), fieldScale);
+      glUniform1f(glGetUniformLocation(p, "uMargin"), kFieldMargin);
+      glUniform2f(glGetUniformLocation(p, "uFieldSize"), static_cast<float>(fw),
+                  static_cast<float>(fh));
+      glUniform1i(glGetUniformLocation(p, "uSurface"), 1);
+      glUniform1i(glGetUniformLocation(p, "uSheet"), 2);
+      glUniform1f(glGetUniformLocation(p, "uThreshold"), kThreshold);
+      glUniform1f(glGetUniformLocation(p, "uHeightCap"), heightCap);
+      const RenderSettings& rs = doc.render;
+      glUniform3f(glGetUniformLocation(p, "uLight"), rs.lightX, rs.lightY,
+                  std::max(rs.lightZ, 0.05f));
+      glUniform3f(glGetUniformLocation(p, "uTint"), rs.tint.r, rs.tint.g, rs.tint.b);
+      glUniform1f(glGetUniformLocation(p, "uTintStrength"), rs.tintStrength);
+      glUniform1f(glGetUniformLocation(p, "uRefraction"), rs.refraction);
+      glUniform1f(glGetUniformLocation(p, "uSpecular"), rs.specular);
+      glUniform2f(glGetUniformLocation(p, "uTargetSize"), static_cast<float>(width),
+                  static_cast<float>(height));
+      glUniform1f(glGetUniformLocation(p, "uScale"), 1.0f);
+      glUniform1f(glGetUniformLocation(p, "uOffset"), 0.0f);
+      glBindVertexArray(g.tileVao);
+      // Premultiplied over the sheet; the framebuffer's alpha stays as it is.
+      glEnable(GL_BLEND);
+      glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+      glDrawArrays(GL_TRIANGLES, 0, waterVertices);
+      glDisable(GL_BLEND);
+    }
   } else {
     glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
     glViewport(0, 0, width, height);
@@ -509,8 +751,7 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
     setViewUniforms(g.discProgram, view, width, height, g.maxPointSize);
     glBindVertexArray(g.discVao);
     glBindBuffer(GL_ARRAY_BUFFER, g.discBuffer);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(g.discs.size() * sizeof(Disc)),
-                 g.discs.data(), GL_STREAM_DRAW);
+    upload(g.discCapacity, g.discs.data(), static_cast<GLsizeiptr>(g.discs.size() * sizeof(Disc)));
     glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(g.discs.size()));
     glDisable(GL_BLEND);
   }

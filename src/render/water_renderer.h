@@ -51,8 +51,9 @@ class WaterRenderer {
   // shown or none is set. A failed underlay is skipped, never fatal.
   const std::string& underlayError() const { return underlayError_; }
 
+  struct Gl;  // the GL objects and per-frame scratch (water_renderer.cpp)
+
  private:
-  struct Gl;
   std::unique_ptr<Gl> gl_;
   RenderPath path_ = RenderPath::Discs;
   std::string shaderLog_;

@@ -1,0 +1,271 @@
+// The droplet renderer through a real offscreen GL context (Mesa llvmpipe via SDL's
+// offscreen driver): pixels of small known paintings, the shader fallback, determinism,
+// and `waterpaint-cli render` as a user runs it.
+#include "io/painting_file.h"
+#include "render/offscreen_gl.h"
+#include "render/render_image.h"
+#include "render/water_renderer.h"
+#include "render_scenes.h"
+#include "test_util.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <memory>
+
+namespace wp {
+namespace {
+
+using test::addDrop;
+using test::runCommand;
+using test::TempDir;
+
+constexpr int kW = 200, kH = 150;
+
+class Render : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string error;
+    ASSERT_TRUE(context_.create(error)) << error;
+  }
+  OffscreenGl context_;
+};
+
+Document smallPainting() {
+  Document d;
+  d.painting.canvas = {kW, kH};
+  return d;
+}
+
+Image render(WaterRenderer& renderer, const Document& doc) {
+  Image image;
+  std::string error;
+  EXPECT_TRUE(renderToImage(renderer, doc, kW, kH, image, error)) << error;
+  return image;
+}
+
+int difference(const Image& a, const Image& b, int x, int y) {
+  const std::size_t i = (static_cast<std::size_t>(y) * a.width + x) * 4;
+  int d = 0;
+  for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(a.rgba[i + c]) - int(b.rgba[i + c])));
+  return d;
+}
+
+// Pixels that differ from `sheet` by more than a few levels.
+int changedPixels(const Image& image, const Image& sheet) {
+  int count = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) count += difference(image, sheet, x, y) > 12;
+  return count;
+}
+
+TEST_F(Render, WaterWhereTheDropIsSheetFarFromIt) {
+  WaterRenderer renderer;
+  ASSERT_EQ(renderer.path(), RenderPath::Water) << renderer.shaderLog();
+  const Document empty = smallPainting();
+  Document doc = empty;
+  addDrop(doc.painting.water, 60, 75, 20, 0);
+  const Image sheet = render(renderer, empty), water = render(renderer, doc);
+  ASSERT_EQ(water.width, kW);
+  ASSERT_EQ(water.height, kH);
+  // The drop's rim (a few units from its centre) is shaded: dark edge, highlight, tint.
+  int shaded = 0;
+  for (int x = 45; x <= 75; ++x) shaded += difference(water, sheet, x, 75) > 12;
+  EXPECT_GT(shaded, 5);
+  // Far away (and away from the shadow, which falls down and right), untouched sheet.
+  EXPECT_EQ(difference(water, sheet, 170, 20), 0);
+  EXPECT_EQ(difference(water, sheet, 10, 140), 0);
+  // The sheet is its colour, give or take the grain.
+  const std::size_t far = (20u * kW + 170u) * 4;
+  EXPECT_NEAR(sheet.rgba[far + 0], 255 * empty.sheet.color.r, 20);
+  EXPECT_NEAR(sheet.rgba[far + 2], 255 * empty.sheet.color.b, 20);
+}
+
+TEST_F(Render, MoreWaterMakesALargerDrop) {
+  WaterRenderer renderer;
+  Document doc = smallPainting();
+  doc.render.shadow = 0;  // count the water, not its shadow
+  const Image sheet = render(renderer, doc);
+  int covered[3] = {};
+  const int counts[3] = {4, 16, 64};
+  for (int k = 0; k < 3; ++k) {
+    Document d = doc;
+    // All within 1.5 units of the centre, as the method leaves a drop: only the amount
+    // of water differs.
+    addDrop(d.painting.water, 100, 75, counts[k], 0);
+    covered[k] = changedPixels(render(renderer, d), sheet);
+  }
+  EXPECT_GT(covered[1], covered[0] * 2);
+  EXPECT_GT(covered[2], covered[1] * 2);
+}
+
+TEST_F(Render, TwoDropsNotMergedReadAsTwo) {
+  WaterRenderer renderer;
+  Document doc = smallPainting();
+  doc.render.shadow = 0;
+  const Image sheet = render(renderer, doc);
+  // Two drops of 12 particles (radius about 8 units) whose centres are 24 units apart.
+  addDrop(doc.painting.water, 88, 75, 12, 0);
+  addDrop(doc.painting.water, 112, 75, 12, 1);
+  const Image water = render(renderer, doc);
+  EXPECT_EQ(difference(water, sheet, 100, 75), 0) << "the gap between them is dry";
+  EXPECT_GT(changedPixels(water, sheet), 200);
+}
+
+TEST_F(Render, InterpolatesBetweenTheLastTwoSteps) {
+  WaterRenderer renderer;
+  Document doc = smallPainting();
+  doc.render.shadow = 0;
+  const Image sheet = render(renderer, doc);
+  Particles before, after;
+  addDrop(before, 40, 75, 16, 0);
+  addDrop(after, 160, 75, 16, 0);
+  RenderTarget target;
+  std::string error;
+  ASSERT_TRUE(target.create(kW, kH, error)) << error;
+  const Document view = exportView(doc, kW, kH);
+  target.bind();
+  renderer.draw(before, after, 0.5f, view, kW, kH);
+  Image halfway;
+  target.read(halfway);
+  // Halfway: water around x = 100, none where either state has it.
+  int around = 0;
+  for (int x = 85; x <= 115; ++x) around += difference(halfway, sheet, x, 75) > 12;
+  EXPECT_GT(around, 3);
+  EXPECT_EQ(difference(halfway, sheet, 40, 75), 0);
+  EXPECT_EQ(difference(halfway, sheet, 160, 75), 0);
+}
+
+TEST_F(Render, SamePaintingRendersIdentically) {
+  Document doc = smallPainting();
+  doc.painting.water = test::beadedWater(400, kW, kH, 11);
+  WaterRenderer first;
+  const Image a = render(first, doc), b = render(first, doc);
+  WaterRenderer second;
+  const Image c = render(second, doc);
+  EXPECT_EQ(a.rgba, b.rgba);
+  EXPECT_EQ(a.rgba, c.rgba);
+}
+
+TEST_F(Render, BrokenShaderFallsBackToDiscsAndKeepsTheLog) {
+  ShaderSources broken = embeddedShaderSources();
+  ASSERT_TRUE(broken.count("water.frag"));
+  broken["water.frag"] = "#version 330 core\nout vec4 c;\nvoid main() { c = undefinedThing; }\n";
+  WaterRenderer renderer(broken);
+  EXPECT_EQ(renderer.path(), RenderPath::Discs);
+  EXPECT_NE(renderer.shaderLog().find("water.frag"), std::string::npos) << renderer.shaderLog();
+  EXPECT_NE(renderer.shaderLog().find("undefinedThing"), std::string::npos) << renderer.shaderLog();
+
+  Document doc = smallPainting();
+  addDrop(doc.painting.water, 100, 75, 30, 0);
+  const Image image = render(renderer, doc);
+  const Rgb& c = doc.sheet.color;
+  auto at = [&](int x, int y, int channel) {
+    return int(image.rgba[(static_cast<std::size_t>(y) * kW + x) * 4 + channel]);
+  };
+  // A plain disc where the drop is, the plain sheet colour elsewhere.
+  EXPECT_GT(std::abs(at(100, 75, 0) - int(255 * c.r + 0.5f)), 20);
+  EXPECT_NEAR(at(10, 10, 0), 255 * c.r, 1.0);
+  EXPECT_NEAR(at(10, 10, 1), 255 * c.g, 1.0);
+}
+
+TEST_F(Render, DebugViewShowsParticlesInsteadOfWater) {
+  WaterRenderer renderer;
+  Document doc = smallPainting();
+  const Image sheet = render(renderer, doc);
+  doc.painting.water.add(Vec2(50, 50), 0);
+  doc.painting.water.add(Vec2(150, 100), 1);
+  doc.view.showParticles = true;
+  doc.view.showWater = false;
+  const Image dots = render(renderer, doc);
+  EXPECT_GT(difference(dots, sheet, 50, 50), 40);
+  EXPECT_GT(difference(dots, sheet, 150, 100), 40);
+  // Regions get different colours.
+  const std::size_t a = (50u * kW + 50u) * 4, b = (100u * kW + 150u) * 4;
+  EXPECT_NE(std::vector<int>(dots.rgba.begin() + a, dots.rgba.begin() + a + 3),
+            std::vector<int>(dots.rgba.begin() + b, dots.rgba.begin() + b + 3));
+  // Without water, there is no shadow or rim beyond the dot itself.
+  EXPECT_EQ(difference(dots, sheet, 60, 60), 0);
+}
+
+TEST_F(Render, UnderlayIsDrawnAndAMissingOneIsReported) {
+  TempDir dir;
+  // A black image as the underlay, at full opacity, darkens the whole sheet.
+  Image black;
+  black.width = 8;
+  black.height = 8;
+  black.rgba.assign(8 * 8 * 4, 0);
+  for (std::size_t i = 3; i < black.rgba.size(); i += 4) black.rgba[i] = 255;
+  std::string png, error;
+  ASSERT_TRUE(encodePng(black, png, error)) << error;
+  test::writeText(dir.file("under.png"), png);
+
+  WaterRenderer renderer;
+  renderer.setDocumentFolder(dir.path().string());
+  Document doc = smallPainting();
+  const Image plain = render(renderer, doc);
+  doc.sheet.underlay = "under.png";  // relative: to the document's folder
+  doc.sheet.underlayOpacity = 1.0f;
+  const Image under = render(renderer, doc);
+  EXPECT_EQ(renderer.underlayError(), "");
+  EXPECT_LT(under.rgba[(75u * kW + 100u) * 4], 10);
+  EXPECT_GT(plain.rgba[(75u * kW + 100u) * 4], 200);
+
+  doc.sheet.underlay = "missing.png";
+  const Image missing = render(renderer, doc);
+  EXPECT_NE(renderer.underlayError().find("missing.png"), std::string::npos);
+  EXPECT_EQ(missing.rgba, plain.rgba);
+}
+
+const std::string kCli = WATERPAINT_CLI;
+
+TEST(CliRender, WritesAPngAndPrintsOneJsonLine) {
+  TempDir dir;
+  Document doc = smallPainting();
+  doc.painting.water = test::beadedWater(300, kW, kH, 2);
+  std::string error;
+  ASSERT_TRUE(saveDocument(dir.file("in.json"), doc, error)) << error;
+  const auto r = runCommand(kCli + " render " + dir.file("in.json") + " -o " + dir.file("out.png") +
+                                " --scale 2 --frames 2",
+                            dir);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1);
+  EXPECT_NE(r.out.find("\"ms_per_frame\":"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"width\":400,\"height\":300,\"particles\":300"), std::string::npos)
+      << r.out;
+  const std::string png = test::readText(dir.file("out.png"));
+  ASSERT_GT(png.size(), 24u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  // Width and height, big-endian, in the IHDR chunk.
+  auto be32 = [&](std::size_t at) {
+    return (unsigned(static_cast<unsigned char>(png[at])) << 24) |
+           (unsigned(static_cast<unsigned char>(png[at + 1])) << 16) |
+           (unsigned(static_cast<unsigned char>(png[at + 2])) << 8) |
+           unsigned(static_cast<unsigned char>(png[at + 3]));
+  };
+  EXPECT_EQ(be32(16), 400u);
+  EXPECT_EQ(be32(20), 300u);
+}
+
+TEST(CliRender, BadInputExitsOneWithOneErrorLineAndKeepsTheOutput) {
+  TempDir dir;
+  test::writeText(dir.file("out.png"), "old");
+  test::writeText(dir.file("bad.json"), "{\"format\": \"waterpaint\"");
+  Document doc = smallPainting();
+  std::string error;
+  ASSERT_TRUE(saveDocument(dir.file("ok.json"), doc, error)) << error;
+  for (const std::string& args :
+       {dir.file("missing.json"), dir.file("bad.json"), dir.file("ok.json") + " --width 0",
+        dir.file("ok.json") + " --scale -1", dir.file("ok.json") + " --width 100000"}) {
+    const auto r = runCommand(kCli + " render " + args + " -o " + dir.file("out.png"), dir);
+    EXPECT_EQ(r.exitCode, 1) << args << "\n" << r.err;
+    EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(test::readText(dir.file("out.png")), "old");
+  }
+  const auto usage = runCommand(kCli + " render " + dir.file("ok.json"), dir);  // no -o
+  EXPECT_EQ(usage.exitCode, 2);
+}
+
+}  // namespace
+}  // namespace wp
