@@ -3,7 +3,8 @@
 // a quarter of the pixels. Red: a signed height (canvas units) whose zero is the water's
 // edge (the height inside, the field's shortfall outside, scaled), so that interpolating
 // it finds the edge between texels; green: the contact shadow's darkness (0 to 1);
-// blue, alpha: the height's slope (dh/dx, dh/dy, canvas axes with y down).
+// blue, alpha: the height's slope (dh/dx, dh/dy, canvas axes with y down; 1/4 a unit). The
+// SHADOW_ONLY variant, for tiles that only a shadow reaches, writes the shadow alone.
 uniform sampler2D uField;  // red: water field, green: field x height; mipmapped
 uniform float uThreshold;  // field value at the water's edge
 uniform float uHeightCap;  // the height large drops flatten to, canvas units
@@ -12,15 +13,26 @@ uniform vec2 uShadowShift; // texture units from a point to the water that shade
 uniform float uShadow;     // darkness of the shadow, 0 to 1
 out vec4 fragSurface;
 
-// 0 at the edge, rising steeply (like a drop's contact angle), then rounding off; drops
-// taller than the cap flatten to it, so large drops have flat tops.
+// The water's height from a field sample. For one kernel (1 − r²/R²)³ cut at T,
+// w = (∛f − ∛T) / (1 − ∛T) is exactly 1 − (r / edge)², so h = H·w^0.6 is a drop with a
+// contact angle at its rim and a round top (the highlight sits about halfway out); where
+// kernels add up (pools, merged drops) w passes 1 and the top is flat. Drops taller than
+// the cap flatten to it: large drops are flatter than small ones.
 float height(vec2 f) {
-  float u = clamp((f.r - uThreshold) / (1.0 - uThreshold), 0.0, 1.0);
-  float h = f.g / max(f.r, 1e-4) * sqrt(u) / uHeightCap;
+  float edge = pow(uThreshold, 1.0 / 3.0);
+  float w = clamp((pow(max(f.r, 1e-6), 1.0 / 3.0) - edge) / (1.0 - edge), 0.0, 1.0);
+  float h = f.g / max(f.r, 1e-4) * pow(w, 0.6) / uHeightCap;
   return uHeightCap * h / sqrt(1.0 + h * h);  // a cheap tanh-like knee
 }
 
 void main() {
+  // Water towards the light shades the sheet here, softened by a blurred (mipmap) level.
+  vec2 uv = gl_FragCoord.xy / vec2(textureSize(uField, 0));
+  float shade = textureLod(uField, uv + uShadowShift, 2.0).r;
+  float shadow = uShadow * 0.45 * smoothstep(0.3 * uThreshold, 2.5 * uThreshold, shade);
+#ifdef SHADOW_ONLY
+  fragSurface = vec4(0.0, shadow, 0.5, 0.5);
+#else
   ivec2 p = ivec2(gl_FragCoord.xy);
   vec2 f = texelFetch(uField, p, 0).rg;
   // Texture rows run bottom-up, canvas y down: the row above is the smaller y.
@@ -31,9 +43,6 @@ void main() {
   vec2 slope = vec2(hR - hL, hDown - hUp) / (2.0 * uTexelSize);
   float signedHeight = f.r >= uThreshold ? height(f) + 1e-3
                                          : (f.r - uThreshold) * (uHeightCap / uThreshold);
-  // Water towards the light shades the sheet here, softened by a blurred (mipmap) level.
-  vec2 uv = gl_FragCoord.xy / vec2(textureSize(uField, 0));
-  float shade = textureLod(uField, uv + uShadowShift, 1.6).r;
-  float shadow = uShadow * 0.45 * smoothstep(0.25 * uThreshold, 1.6 * uThreshold, shade);
-  fragSurface = vec4(signedHeight, shadow, slope);
+  fragSurface = vec4(0.5 + 0.5 * signedHeight / uHeightCap, shadow, 0.5 + slope * 0.25);
+#endif
 }

@@ -4,7 +4,8 @@
 // meniscus line at its edge and a soft contact shadow offset away from the light.
 // Built in variants (the renderer adds #defines after the #version line): SHEET_ONLY
 // draws the sheet alone, which the renderer keeps until the view or the sheet changes;
-// UNDERLAY adds the image. Without SHEET_ONLY, the water tiles read that kept sheet. A CPU
+// UNDERLAY adds the image; SHADOW_ONLY darkens the sheet where only a shadow falls.
+// Without SHEET_ONLY, the water tiles read that kept sheet. A CPU
 // rasterizer runs every branch of a shader, so variants, not ifs, keep each pass cheap.
 
 uniform sampler2D uSheet;    // the sheet as drawn by the SHEET_ONLY variant, this view
@@ -57,46 +58,61 @@ vec3 sheet(vec2 p) {
 void main() {
   vec2 screen = vec2(gl_FragCoord.x, uFramebuffer.y - gl_FragCoord.y);  // y down
   vec2 canvas = uCenter + (screen - 0.5 * uFramebuffer) / uZoom;
-#ifdef SHEET_ONLY
+#if defined(SHEET_ONLY)
   fragColor = vec4(sheet(canvas), 1.0);
+#elif defined(SHADOW_ONLY)
+  vec2 texel = screen * uFieldScale + uMargin;
+  fragColor = vec4(0.0, 0.0, 0.0,
+                   texture(uSurface, vec2(texel.x / uFieldSize.x, 1.0 - texel.y / uFieldSize.y)).g);
 #else
   vec2 texel = screen * uFieldScale + uMargin;
   vec2 uv = vec2(texel.x / uFieldSize.x, 1.0 - texel.y / uFieldSize.y);
   vec3 light = normalize(uLight);
 
-  vec4 s = texture(uSurface, uv);
-  float aa = max(fwidth(s.r), 1e-4);
-  float inside = s.r / aa;  // about the distance inside the edge, pixels (2x, near it)
+  vec4 s = texture(uSurface, uv);  // 8-bit encoded (surface.frag)
+  float signedHeight = (s.r - 0.5) * 2.0 * uHeightCap;
+  vec2 slope = (s.ba - 0.5) * 4.0;
+  float aa = max(fwidth(signedHeight), 1e-4);
+  float inside = signedHeight / aa;  // about the distance inside the edge, pixels (2x, near it)
   float mask = clamp(inside + 0.5, 0.0, 1.0);
   float shadow = s.g;
-  float h = max(s.r, 0.0);
-  vec3 n = normalize(vec3(-s.b, -s.a, 1.0));
+  float h = max(signedHeight, 0.0);
+  vec3 n = normalize(vec3(-slope, 1.0));
 
   // Refraction: the sheet is seen displaced towards the drop's centre, as through a lens.
   vec2 bend = -n.xy * h * uRefraction * 1.4;
   vec2 bent = ((canvas + bend - uCenter) * uZoom + 0.5 * uFramebuffer) / uFramebuffer;
   vec3 seen = texture(uSheet, vec2(bent.x, 1.0 - bent.y)).rgb;
-  // Light focused by the drop brightens the side away from the light (a caustic).
-  float away = dot(n.xy, -normalize(light.xy + 1e-5));
+  // Light focused by the drop brightens the side away from the light (a caustic); the
+  // rim towards the light, where the surface bends the most light away, is the darkest.
+  vec2 lightFlat = normalize(light.xy + 1e-5);
+  vec2 outward = n.xy / max(length(n.xy), 1e-4);
+  float towards = dot(outward, lightFlat);  // 1 on the light's side of the drop
   float thick = clamp(h / uHeightCap, 0.0, 1.0);
-  seen *= 1.0 + 0.35 * clamp(away, 0.0, 1.0) * thick;
-  vec3 water = seen * mix(vec3(1.0), uTint, uTintStrength * (0.5 + 0.5 * thick));
+  seen *= 1.0 + 0.9 * clamp(-towards, 0.0, 1.0) * thick * (1.0 - n.z * n.z) * 3.0;
+  // Water on a light sheet reads a little darker than the sheet (it reflects the room,
+  // not the sky), which is also what lets the highlight stand out.
+  vec3 water = 0.86 * seen * mix(vec3(1.0), uTint, uTintStrength * (0.4 + 0.6 * thick));
 
-  // Steep rims bend light from far away: darker, then the thin meniscus line at the edge.
+  // Steep rims bend light from far away: darker, most on the light's side; then the thin
+  // meniscus line where the water meets the sheet.
   float steep = 1.0 - n.z;
-  water *= 1.0 - 0.45 * smoothstep(0.15, 0.75, steep);
-  water *= 1.0 - 0.55 * (1.0 - smoothstep(1.0, 5.0, inside));
+  water *= 1.0 - (0.3 + 0.3 * max(towards, 0.0)) * smoothstep(0.1, 0.6, steep);
+  water *= 1.0 - 0.5 * (1.0 - smoothstep(1.0, 4.0, inside));
 
   // Fresnel (Schlick, R0 = 0.02 for water): the rim reflects a soft sky, brighter towards
   // the light. Looking straight down, cos θ = n.z.
-  float fresnel = 0.02 + 0.98 * pow(1.0 - n.z, 5.0);
-  float sky = smoothstep(-0.6, 0.9, dot(normalize(n.xy + 1e-5), normalize(light.xy + 1e-5)));
-  vec3 env = mix(vec3(0.30, 0.32, 0.36), vec3(1.0), sky);
-  water = mix(water, env, clamp(fresnel * 1.5, 0.0, 1.0));
+  float m = 1.0 - n.z, m2 = m * m;
+  float fresnel = 0.02 + 0.98 * m2 * m2 * m;
+  vec3 env = mix(vec3(0.35, 0.37, 0.40), vec3(1.0), smoothstep(-0.6, 0.9, towards));
+  water = mix(water, env, clamp(fresnel, 0.0, 1.0));
 
-  // A sharp highlight with a faint glow around it (Blinn-Phong, half vector).
+  // A sharp highlight with a faint glow around it (Blinn-Phong, half vector); powers by
+  // squaring, cheaper than pow() on a CPU rasterizer.
   float nh = max(dot(n, normalize(light + vec3(0.0, 0.0, 1.0))), 0.0);
-  water += uSpecular * (3.0 * pow(nh, 600.0) + 0.25 * pow(nh, 60.0));
+  float p2 = nh * nh, p4 = p2 * p2, p8 = p4 * p4, p16 = p8 * p8, p32 = p16 * p16;
+  float p64 = p32 * p32, p128 = p64 * p64, p256 = p128 * p128;
+  water += uSpecular * (3.0 * p256 + 0.5 * p64 * thick + 0.1 * p16);
 
   // Over the sheet already in the framebuffer, blended (ONE, ONE_MINUS_SRC_ALPHA):
   // water where the mask is, the sheet darkened by the shadow elsewhere.

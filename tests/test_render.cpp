@@ -104,9 +104,9 @@ TEST_F(Render, TwoDropsNotMergedReadAsTwo) {
   Document doc = smallPainting();
   doc.render.shadow = 0;
   const Image sheet = render(renderer, doc);
-  // Two drops of 12 particles (radius about 8 units) whose centres are 24 units apart.
-  addDrop(doc.painting.water, 88, 75, 12, 0);
-  addDrop(doc.painting.water, 112, 75, 12, 1);
+  // Two drops of 12 particles (radius about 10 units) whose centres are 28 units apart.
+  addDrop(doc.painting.water, 86, 75, 12, 0);
+  addDrop(doc.painting.water, 114, 75, 12, 1);
   const Image water = render(renderer, doc);
   EXPECT_EQ(difference(water, sheet, 100, 75), 0) << "the gap between them is dry";
   EXPECT_GT(changedPixels(water, sheet), 200);

@@ -35,7 +35,7 @@ struct RenderSettings {
   float shadow = 0.5f;      // darkness of the contact shadow
   // Radius of the water one particle holds, in particle radii (Params::particleRadius):
   // a drop of n particles covers n times the area of one (radius × √n).
-  float dropSize = 1.2f;
+  float dropSize = 1.5f;
   bool operator==(const RenderSettings&) const = default;
 };
 

@@ -119,7 +119,7 @@ std::vector<std::uint8_t> makeGrain(int size) {
     const int cells = size / period;
     std::vector<float> lattice(static_cast<std::size_t>(cells * cells));
     for (float& v : lattice) v = next();
-    const float amplitude = period >= 128 ? 0.9f : std::sqrt(static_cast<float>(period)) * 0.5f;
+    const float amplitude = period >= 128 ? 0.25f : std::sqrt(static_cast<float>(period)) * 0.5f;
     total += amplitude;
     for (int y = 0; y < size; ++y) {
       for (int x = 0; x < size; ++x) {
@@ -176,7 +176,9 @@ void makeRenderTexture(GLuint texture, GLuint framebuffer, GLenum internalFormat
   glBindTexture(GL_TEXTURE_2D, texture);
   glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(internalFormat), width, height, 0, format, type,
                nullptr);
-  setSampling(mipmapped ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR, GL_CLAMP_TO_EDGE);
+  // Mipmapped targets are read at one whole level (the field's blurred shadow): a CPU
+  // rasterizer pays double for blending two.
+  setSampling(mipmapped ? GL_LINEAR_MIPMAP_NEAREST : GL_LINEAR, GL_CLAMP_TO_EDGE);
   if (mipmapped) glGenerateMipmap(GL_TEXTURE_2D);
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
@@ -195,11 +197,12 @@ struct Body {
 // The screen is shaded in square tiles: water tiles (near a splat or its shadow) get the
 // full water shader, the others only the sheet's.
 constexpr int kTile = 8;
+constexpr std::uint8_t kDry = 0, kShade = 1, kWet = 2;  // what may touch a tile
 
 struct WaterRenderer::Gl {
-  GLuint fieldProgram = 0, surfaceProgram = 0, discProgram = 0;
-  GLuint sheetProgram[2] = {0, 0};  // [with an underlay]
-  GLuint waterProgram = 0;
+  GLuint fieldProgram = 0, discProgram = 0;
+  GLuint surfaceProgram[2] = {0, 0}, waterProgram[2] = {0, 0};  // [shadow only]
+  GLuint sheetProgram[2] = {0, 0};                              // [with an underlay]
   // The sheet, drawn only when what it shows changes (sheetKey), then copied each frame.
   GLuint sheetTexture = 0, sheetFramebuffer = 0;
   std::string sheetKey;
@@ -221,8 +224,11 @@ struct WaterRenderer::Gl {
   std::vector<RegionId> bodyRegion;
   std::vector<FieldSplat> splats;
   std::vector<Disc> discs;
-  std::vector<std::uint8_t> waterTile;
-  std::vector<float> tileVertices, surfaceVertices;
+  std::vector<std::uint8_t> tileKind;  // kDry, kShade or kWet per tile
+  std::vector<float> tileLists[4];     // wet, shaded, wet grown, shaded grown
+  std::vector<float> tileVertices;     // the four, one after the other
+  GLint tileFirst[4] = {};
+  GLsizei tileCount[4] = {};
   int sheetWidth = 0, sheetHeight = 0;
   int underlayWidth = 1;  // pixels
 };
@@ -232,15 +238,18 @@ WaterRenderer::WaterRenderer(const ShaderSources& sources) : gl_(std::make_uniqu
   std::string log;
   g.discProgram = program("disc.vert", "disc.frag", sources, log);
   g.fieldProgram = program("field.vert", "field.frag", sources, log);
-  g.surfaceProgram = program("tiles.vert", "surface.frag", sources, log);
+  const std::string shadowOnly = "#define SHADOW_ONLY 1\n";
+  g.surfaceProgram[0] = program("tiles.vert", "surface.frag", sources, log);
+  g.surfaceProgram[1] = program("tiles.vert", "surface.frag", sources, log, shadowOnly);
   g.sheetProgram[0] =
       program("fullscreen.vert", "water.frag", sources, log, "#define SHEET_ONLY 1\n");
   g.sheetProgram[1] = program("fullscreen.vert", "water.frag", sources, log,
                               "#define SHEET_ONLY 1\n#define UNDERLAY 1\n");
-  g.waterProgram = program("tiles.vert", "water.frag", sources, log);
+  g.waterProgram[0] = program("tiles.vert", "water.frag", sources, log);
+  g.waterProgram[1] = program("tiles.vert", "water.frag", sources, log, shadowOnly);
   shaderLog_ = log;
-  const bool all = g.fieldProgram && g.surfaceProgram && g.sheetProgram[0] && g.sheetProgram[1] &&
-                   g.waterProgram;
+  const bool all = g.fieldProgram && g.surfaceProgram[0] && g.surfaceProgram[1] &&
+                   g.sheetProgram[0] && g.sheetProgram[1] && g.waterProgram[0] && g.waterProgram[1];
   path_ = all ? RenderPath::Water : RenderPath::Discs;
 
   GLfloat range[2] = {1, 64};
@@ -304,8 +313,8 @@ WaterRenderer::WaterRenderer(const ShaderSources& sources) : gl_(std::make_uniqu
 
 WaterRenderer::~WaterRenderer() {
   Gl& g = *gl_;
-  for (GLuint p : {g.fieldProgram, g.surfaceProgram, g.discProgram, g.sheetProgram[0],
-                   g.sheetProgram[1], g.waterProgram})
+  for (GLuint p : {g.fieldProgram, g.surfaceProgram[0], g.surfaceProgram[1], g.discProgram,
+                   g.sheetProgram[0], g.sheetProgram[1], g.waterProgram[0], g.waterProgram[1]})
     if (p) glDeleteProgram(p);
   const GLuint textures[] = {g.fieldTexture, g.surfaceTexture, g.sheetTexture, g.grainTexture,
                              g.underlayTexture};
@@ -330,10 +339,10 @@ void WaterRenderer::setDocumentFolder(const std::string& folder) {
 void WaterRenderer::updateUnderlay(const SheetSettings& sheet) {
   Gl& g = *gl_;
   if (sheet.underlay.empty()) {
+    if (g.hasUnderlay) g.sheetKey.clear();  // draw the sheet again, without it
     underlayPath_.clear();
     underlayError_.clear();
     g.hasUnderlay = false;
-    g.sheetKey.clear();
     return;
   }
   if (sheet.underlay == underlayPath_) return;  // loaded, or failed, already
@@ -393,31 +402,35 @@ float shadowReach(const RenderSettings& rs, float heightCap) {
   return heightCap * 0.9f / std::max(lz / norm, 0.2f);
 }
 
-// Marks the tiles that water or its shadow may touch (each splat's square, and the same
-// square shifted away from the light), and lists them as triangles.
+// Marks the tiles that water may touch (each splat's square) and those that only its
+// shadow may touch (the square shifted away from the light, grown by the blur), and lists
+// both kinds as rectangles in one vertex array (see TileRuns).
 void buildTiles(WaterRenderer::Gl& g, const Document& doc, int width, int height, bool showWater,
                 float heightCap) {
   const int tw = (width + kTile - 1) / kTile, th = (height + kTile - 1) / kTile;
-  g.waterTile.assign(static_cast<std::size_t>(tw) * th, 0);
+  g.tileKind.assign(static_cast<std::size_t>(tw) * th, kDry);
   const ViewSettings& view = doc.view;
   const float zoom = static_cast<float>(view.zoom);
   const float ox = 0.5f * width - static_cast<float>(view.centerX) * zoom;
   const float oy = 0.5f * height - static_cast<float>(view.centerY) * zoom;
   const RenderSettings& rs = doc.render;
-  // Where the shader reads the shadow (shaders/water.frag): the shadow of water at p falls
-  // at p − shift; its blur (a mipmap level of the half-resolution field) adds a few pixels.
+  // Where the shader reads the shadow (shaders/surface.frag): the shadow of water at p
+  // falls at p − shift; its blur (mipmap level 2 of the half-resolution field: 8 pixels a
+  // texel, read bilinearly) spreads it by up to 12 pixels.
   const float lz = std::max(rs.lightZ, 0.05f);
   const float norm = std::hypot(rs.lightX, rs.lightY, lz);
   const float reach = shadowReach(rs, heightCap) * zoom;
   const float shiftX = rs.lightX / norm * reach, shiftY = rs.lightY / norm * reach;
   const float blur = 6.0f * kFieldDownscale;
-  auto mark = [&](float x0, float y0, float x1, float y1) {
+  auto mark = [&](float x0, float y0, float x1, float y1, std::uint8_t kind) {
     const int i0 = std::max(0, static_cast<int>(std::floor(x0 / kTile)));
     const int j0 = std::max(0, static_cast<int>(std::floor(y0 / kTile)));
     const int i1 = std::min(tw - 1, static_cast<int>(std::floor(x1 / kTile)));
     const int j1 = std::min(th - 1, static_cast<int>(std::floor(y1 / kTile)));
-    for (int j = j0; j <= j1; ++j)
-      for (int i = i0; i <= i1; ++i) g.waterTile[static_cast<std::size_t>(j) * tw + i] = 1;
+    for (int j = j0; j <= j1; ++j) {
+      std::uint8_t* row = g.tileKind.data() + static_cast<std::size_t>(j) * tw;
+      for (int i = i0; i <= i1; ++i) row[i] = std::max(row[i], kind);
+    }
   };
   if (showWater) {
     for (const FieldSplat& s : g.splats) {
@@ -428,35 +441,44 @@ void buildTiles(WaterRenderer::Gl& g, const Document& doc, int width, int height
       if (sx + r + std::abs(shiftX) + blur < 0 || sy + r + std::abs(shiftY) + blur < 0 ||
           sx - r - std::abs(shiftX) - blur > width || sy - r - std::abs(shiftY) - blur > height)
         continue;
-      mark(sx - r, sy - r, sx + r, sy + r);
       mark(sx - shiftX - r - blur, sy - shiftY - r - blur, sx - shiftX + r + blur,
-           sy - shiftY + r + blur);
+           sy - shiftY + r + blur, kShade);
+      mark(sx - r, sy - r, sx + r, sy + r, kWet);
     }
   }
-  // One quad per run of marked tiles in a row: a CPU rasterizer pays for every triangle.
-  // The water pass gets the runs (g.tileVertices), the surface pass the same runs grown
-  // by a field texel, for the water pass's bilinear reads (g.surfaceVertices).
-  g.tileVertices.clear();
-  g.surfaceVertices.clear();
+  // One rectangle per run of tiles of a kind in a row: a CPU rasterizer pays for every
+  // triangle. The surface pass gets the same runs grown by a field texel, for the water
+  // pass's bilinear reads.
+  std::vector<float>(&out)[4] = g.tileLists;
+  for (std::vector<float>& list : out) list.clear();
   for (int j = 0; j < th; ++j) {
-    const std::uint8_t* row = g.waterTile.data() + static_cast<std::size_t>(j) * tw;
+    const std::uint8_t* row = g.tileKind.data() + static_cast<std::size_t>(j) * tw;
     for (int i = 0; i < tw;) {
-      if (!row[i]) {
-        ++i;
-        continue;
+      const std::uint8_t kind = row[i];
+      int end = i + 1;
+      while (end < tw && row[end] == kind) ++end;
+      if (kind != kDry) {
+        const float x0 = static_cast<float>(i * kTile), y0 = static_cast<float>(j * kTile);
+        const float x1 = static_cast<float>(std::min(width, end * kTile));
+        const float y1 = static_cast<float>(std::min(height, (j + 1) * kTile));
+        const float e = kFieldDownscale;
+        const int k = kind == kWet ? 0 : 1;
+        for (const float grow : {0.0f, e}) {
+          const float a0 = x0 - grow, b0 = y0 - grow, a1 = x1 + grow, b1 = y1 + grow;
+          const float v[] = {a0, b0, a1, b0, a1, b1, a0, b0, a1, b1, a0, b1};
+          std::vector<float>& list = out[k + (grow > 0 ? 2 : 0)];
+          list.insert(list.end(), std::begin(v), std::end(v));
+        }
       }
-      int end = i;
-      while (end < tw && row[end]) ++end;
-      const float x0 = static_cast<float>(i * kTile), y0 = static_cast<float>(j * kTile);
-      const float x1 = static_cast<float>(std::min(width, end * kTile));
-      const float y1 = static_cast<float>(std::min(height, (j + 1) * kTile));
-      const float v[] = {x0, y0, x1, y0, x1, y1, x0, y0, x1, y1, x0, y1};
-      g.tileVertices.insert(g.tileVertices.end(), std::begin(v), std::end(v));
-      const float e = kFieldDownscale, a0 = x0 - e, b0 = y0 - e, a1 = x1 + e, b1 = y1 + e;
-      const float w[] = {a0, b0, a1, b0, a1, b1, a0, b0, a1, b1, a0, b1};
-      g.surfaceVertices.insert(g.surfaceVertices.end(), std::begin(w), std::end(w));
       i = end;
     }
+  }
+  // One array: wet, shaded, wet grown, shaded grown.
+  g.tileVertices.clear();
+  for (int k = 0; k < 4; ++k) {
+    g.tileFirst[k] = static_cast<GLint>(g.tileVertices.size() / 2);
+    g.tileCount[k] = static_cast<GLsizei>(out[k].size() / 2);
+    g.tileVertices.insert(g.tileVertices.end(), out[k].begin(), out[k].end());
   }
 }
 
@@ -590,7 +612,7 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
   }
   // A particle of spread water reaches further than one lone particle's drop, so that
   // neighbours about 2 rp apart join into one surface.
-  const float particleSupport = std::max(2.2f * rp, oneDrop / kEdgeAt);
+  const float particleSupport = std::max(3.0f * rp, oneDrop / kEdgeAt);
   for (std::size_t i = 0; i < n; ++i) {
     const Body& b = g.bodies[g.slot[i]];
     if (b.spread <= 0.0f) continue;
@@ -610,7 +632,7 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
       g.fieldHeight = fh;
       makeRenderTexture(g.fieldTexture, g.fieldFramebuffer, GL_RG16F, GL_RG, GL_HALF_FLOAT, fw, fh,
                         true);
-      makeRenderTexture(g.surfaceTexture, g.surfaceFramebuffer, GL_RGBA16F, GL_RGBA, GL_HALF_FLOAT,
+      makeRenderTexture(g.surfaceTexture, g.surfaceFramebuffer, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE,
                         fw, fh, false);
     }
     glBindFramebuffer(GL_FRAMEBUFFER, g.fieldFramebuffer);
@@ -639,40 +661,40 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
     glBindTexture(GL_TEXTURE_2D, g.fieldTexture);
     glGenerateMipmap(GL_TEXTURE_2D);
 
-    // Pass 2: height and slope of the surface, at the field's resolution, on the tiles
-    // that water or its shadow may touch.
+    // Pass 2: height, slope and shadow of the surface, at the field's resolution, on the
+    // tiles that water may touch; the shadow alone on those only its shadow may touch.
     buildTiles(g, doc, width, height, showWater, heightCap);
-    const GLsizei waterVertices = static_cast<GLsizei>(g.tileVertices.size() / 2);
-    g.tileVertices.insert(g.tileVertices.end(), g.surfaceVertices.begin(), g.surfaceVertices.end());
     glBindVertexArray(g.tileVao);
     glBindBuffer(GL_ARRAY_BUFFER, g.tileBuffer);
     upload(g.tileCapacity, g.tileVertices.data(),
            static_cast<GLsizeiptr>(g.tileVertices.size() * sizeof(float)));
     glBindFramebuffer(GL_FRAMEBUFFER, g.surfaceFramebuffer);
     glViewport(0, 0, fw, fh);
-    glUseProgram(g.surfaceProgram);
-    glUniform1i(glGetUniformLocation(g.surfaceProgram, "uField"), 0);
-    glUniform1f(glGetUniformLocation(g.surfaceProgram, "uThreshold"), kThreshold);
-    glUniform1f(glGetUniformLocation(g.surfaceProgram, "uHeightCap"), heightCap);
-    glUniform1f(glGetUniformLocation(g.surfaceProgram, "uTexelSize"),
-                1.0f / (fieldScale * static_cast<float>(view.zoom)));
-    {
-      // The shadow of water at p falls at p − shift (shift towards the light, rising with
-      // the water's height); the same reach as in buildTiles.
-      const RenderSettings& rs = doc.render;
-      const float lz = std::max(rs.lightZ, 0.05f);
-      const float norm = std::hypot(rs.lightX, rs.lightY, lz);
-      const float reach = shadowReach(rs, heightCap) * static_cast<float>(view.zoom) * fieldScale;
-      glUniform2f(glGetUniformLocation(g.surfaceProgram, "uShadowShift"),
+    const RenderSettings& rs = doc.render;
+    // The shadow of water at p falls at p − shift (towards the light, farther for a lower
+    // light); the same reach as in buildTiles.
+    const float lz = std::max(rs.lightZ, 0.05f);
+    const float norm = std::hypot(rs.lightX, rs.lightY, lz);
+    const float reach = shadowReach(rs, heightCap) * static_cast<float>(view.zoom) * fieldScale;
+    for (int k : {1, 0}) {  // shadow only first: the grown wet runs overlap it
+      const GLuint p = g.surfaceProgram[k];
+      if (g.tileCount[2 + k] == 0) continue;
+      glUseProgram(p);
+      glUniform1i(glGetUniformLocation(p, "uField"), 0);
+      glUniform1f(glGetUniformLocation(p, "uThreshold"), kThreshold);
+      glUniform1f(glGetUniformLocation(p, "uHeightCap"), heightCap);
+      glUniform1f(glGetUniformLocation(p, "uTexelSize"),
+                  1.0f / (fieldScale * static_cast<float>(view.zoom)));
+      glUniform2f(glGetUniformLocation(p, "uShadowShift"),
                   rs.lightX / norm * reach / static_cast<float>(fw),
                   -rs.lightY / norm * reach / static_cast<float>(fh));
-      glUniform1f(glGetUniformLocation(g.surfaceProgram, "uShadow"), rs.shadow);
+      glUniform1f(glGetUniformLocation(p, "uShadow"), rs.shadow);
+      glUniform2f(glGetUniformLocation(p, "uTargetSize"), static_cast<float>(fw),
+                  static_cast<float>(fh));
+      glUniform1f(glGetUniformLocation(p, "uScale"), fieldScale);
+      glUniform1f(glGetUniformLocation(p, "uOffset"), kFieldMargin);
+      glDrawArrays(GL_TRIANGLES, g.tileFirst[2 + k], g.tileCount[2 + k]);
     }
-    glUniform2f(glGetUniformLocation(g.surfaceProgram, "uTargetSize"), static_cast<float>(fw),
-                static_cast<float>(fh));
-    glUniform1f(glGetUniformLocation(g.surfaceProgram, "uScale"), fieldScale);
-    glUniform1f(glGetUniformLocation(g.surfaceProgram, "uOffset"), kFieldMargin);
-    if (waterVertices > 0) glDrawArrays(GL_TRIANGLES, waterVertices, waterVertices);
 
     // Pass 3: the sheet, drawn again only when what it shows changed.
     drawSheet(g, doc, width, height);
@@ -682,14 +704,19 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
     glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
     glViewport(0, 0, width, height);
 
-    // Pass 4: the water shader, on the same tiles.
-    if (waterVertices > 0) {
-      glActiveTexture(GL_TEXTURE1);
-      glBindTexture(GL_TEXTURE_2D, g.surfaceTexture);
-      glActiveTexture(GL_TEXTURE2);
-      glBindTexture(GL_TEXTURE_2D, g.sheetTexture);
-      glActiveTexture(GL_TEXTURE0);
-      const GLuint p = g.waterProgram;
+    // Pass 4: water, and shadow alone, over the sheet on the same tiles; premultiplied,
+    // and the framebuffer's alpha stays as it is.
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, g.surfaceTexture);
+    glActiveTexture(GL_TEXTURE2);
+    glBindTexture(GL_TEXTURE_2D, g.sheetTexture);
+    glActiveTexture(GL_TEXTURE0);
+    glBindVertexArray(g.tileVao);
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    for (int k : {0, 1}) {
+      const GLuint p = g.waterProgram[k];
+      if (g.tileCount[k] == 0) continue;
       glUseProgram(p);
       setViewUniforms(p, view, width, height, g.maxPointSize);
       glUniform1f(glGetUniformLocation(p, "uFieldScale"), fieldScale);
@@ -700,9 +727,7 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
       glUniform1i(glGetUniformLocation(p, "uSheet"), 2);
       glUniform1f(glGetUniformLocation(p, "uThreshold"), kThreshold);
       glUniform1f(glGetUniformLocation(p, "uHeightCap"), heightCap);
-      const RenderSettings& rs = doc.render;
-      glUniform3f(glGetUniformLocation(p, "uLight"), rs.lightX, rs.lightY,
-                  std::max(rs.lightZ, 0.05f));
+      glUniform3f(glGetUniformLocation(p, "uLight"), rs.lightX, rs.lightY, lz);
       glUniform3f(glGetUniformLocation(p, "uTint"), rs.tint.r, rs.tint.g, rs.tint.b);
       glUniform1f(glGetUniformLocation(p, "uTintStrength"), rs.tintStrength);
       glUniform1f(glGetUniformLocation(p, "uRefraction"), rs.refraction);
@@ -711,13 +736,9 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
                   static_cast<float>(height));
       glUniform1f(glGetUniformLocation(p, "uScale"), 1.0f);
       glUniform1f(glGetUniformLocation(p, "uOffset"), 0.0f);
-      glBindVertexArray(g.tileVao);
-      // Premultiplied over the sheet; the framebuffer's alpha stays as it is.
-      glEnable(GL_BLEND);
-      glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
-      glDrawArrays(GL_TRIANGLES, 0, waterVertices);
-      glDisable(GL_BLEND);
+      glDrawArrays(GL_TRIANGLES, g.tileFirst[k], g.tileCount[k]);
     }
+    glDisable(GL_BLEND);
   } else {
     glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
     glViewport(0, 0, width, height);
