@@ -6,6 +6,7 @@ WATERPAINT_PACKAGES=(
   cmake g++ make pkg-config
   libeigen3-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libsdl2-dev libimgui-dev libstb-dev libgl-dev libegl-dev libgl1-mesa-dri libegl-mesa0
 )
 
 # Installs the packages that are not installed yet; does nothing when all are there.

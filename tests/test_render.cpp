@@ -136,6 +136,31 @@ TEST_F(Render, InterpolatesBetweenTheLastTwoSteps) {
   EXPECT_EQ(difference(halfway, sheet, 160, 75), 0);
 }
 
+TEST_F(Render, ALargeDropCentredOffScreenStillShowsItsPart) {
+  WaterRenderer renderer;
+  Document doc = smallPainting();
+  doc.render.shadow = 0;
+  // 800 particles: a drop of radius about 85 units, centred 50 units left of the image.
+  addDrop(doc.painting.water, -50, 75, 800, 0);
+  doc.view.zoom = 1;
+  doc.view.centerX = kW / 2.0;
+  doc.view.centerY = kH / 2.0;
+  Document empty = doc;
+  empty.painting.water.clear();
+  RenderTarget target;
+  std::string error;
+  ASSERT_TRUE(target.create(kW, kH, error)) << error;
+  Image sheet, water;
+  target.bind();
+  renderer.draw(empty.painting.water, empty.painting.water, 1, empty, kW, kH);
+  target.read(sheet);
+  target.bind();
+  renderer.draw(doc.painting.water, doc.painting.water, 1, doc, kW, kH);
+  target.read(water);
+  EXPECT_GT(difference(water, sheet, 10, 75), 12);
+  EXPECT_EQ(difference(water, sheet, 60, 75), 0);
+}
+
 TEST_F(Render, SamePaintingRendersIdentically) {
   Document doc = smallPainting();
   doc.painting.water = test::beadedWater(400, kW, kH, 11);

@@ -22,16 +22,23 @@ namespace {
 constexpr float kThreshold = 0.1f;
 const float kEdgeAt = std::sqrt(1.0f - std::cbrt(kThreshold));
 
-// The field is drawn at 1/kFieldDownscale of the framebuffer's resolution (fill rate is
-// the cost on a CPU rasterizer) with a margin, so that drops just off screen still splat in.
-constexpr int kFieldDownscale = 2;
-constexpr int kFieldMargin = 16;
+// The field is drawn at half the framebuffer's resolution (fill rate is the cost on a CPU
+// rasterizer), or coarser when the largest splat would not fit the largest point sprite
+// (a point of 2 x 127 texels). A margin around it, as wide as the largest splat, lets
+// drops centred off screen splat in: GL drops a point whose centre is outside the viewport.
+constexpr int kMinFieldMargin = 16, kMaxFieldMargin = 128;
+int fieldDownscale(float widestSplatPixels) {
+  return std::clamp(static_cast<int>(std::ceil(widestSplatPixels / (kMaxFieldMargin - 1))), 2, 16);
+}
 
 // A spread body of water (a pool just painted, a line) is drawn particle by particle; a
 // compact one (after S8 has pulled it within about L2) as one drop of area ∝ count.
 // Between the two, by the region's spread / its drop radius, both fade across.
-constexpr float kCompactSpread = 0.35f;
-constexpr float kSpreadSpread = 0.75f;
+// The spread is the region's RMS distance from its centre beyond L2 (how far S8 leaves a
+// drop's particles), over its drop radius; the band is narrow, since two pictures of one
+// body faded into each other show both.
+constexpr float kCompactSpread = 0.25f;
+constexpr float kSpreadSpread = 0.45f;
 
 struct FieldSplat {
   float x, y, radius, weight, height;
@@ -406,7 +413,7 @@ float shadowReach(const RenderSettings& rs, float heightCap) {
 // shadow may touch (the square shifted away from the light, grown by the blur), and lists
 // both kinds as rectangles in one vertex array (see TileRuns).
 void buildTiles(WaterRenderer::Gl& g, const Document& doc, int width, int height, bool showWater,
-                float heightCap) {
+                float heightCap, int ds) {
   const int tw = (width + kTile - 1) / kTile, th = (height + kTile - 1) / kTile;
   g.tileKind.assign(static_cast<std::size_t>(tw) * th, kDry);
   const ViewSettings& view = doc.view;
@@ -421,7 +428,7 @@ void buildTiles(WaterRenderer::Gl& g, const Document& doc, int width, int height
   const float norm = std::hypot(rs.lightX, rs.lightY, lz);
   const float reach = shadowReach(rs, heightCap) * zoom;
   const float shiftX = rs.lightX / norm * reach, shiftY = rs.lightY / norm * reach;
-  const float blur = 6.0f * kFieldDownscale;
+  const float blur = 6.0f * ds;
   auto mark = [&](float x0, float y0, float x1, float y1, std::uint8_t kind) {
     const int i0 = std::max(0, static_cast<int>(std::floor(x0 / kTile)));
     const int j0 = std::max(0, static_cast<int>(std::floor(y0 / kTile)));
@@ -437,7 +444,7 @@ void buildTiles(WaterRenderer::Gl& g, const Document& doc, int width, int height
       const float sx = s.x * zoom + ox, sy = s.y * zoom + oy;
       // Alone, a splat's water ends at kEdgeAt of its radius; where two meet, the sum
       // crosses the threshold within 0.8 of it. Plus a field texel and the antialiasing.
-      const float r = 0.8f * s.radius * zoom + kFieldDownscale + 2.0f;
+      const float r = 0.8f * s.radius * zoom + ds + 2.0f;
       if (sx + r + std::abs(shiftX) + blur < 0 || sy + r + std::abs(shiftY) + blur < 0 ||
           sx - r - std::abs(shiftX) - blur > width || sy - r - std::abs(shiftY) - blur > height)
         continue;
@@ -461,7 +468,7 @@ void buildTiles(WaterRenderer::Gl& g, const Document& doc, int width, int height
         const float x0 = static_cast<float>(i * kTile), y0 = static_cast<float>(j * kTile);
         const float x1 = static_cast<float>(std::min(width, end * kTile));
         const float y1 = static_cast<float>(std::min(height, (j + 1) * kTile));
-        const float e = kFieldDownscale;
+        const float e = static_cast<float>(ds);
         const int k = kind == kWet ? 0 : 1;
         for (const float grow : {0.0f, e}) {
           const float a0 = x0 - grow, b0 = y0 - grow, a1 = x1 + grow, b1 = y1 + grow;
@@ -595,9 +602,11 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
   const float oneDrop = doc.render.dropSize * rp;  // visible radius of one particle's water
   const float heightCap = 2.2f * oneDrop;
   auto dropRadius = [&](double count) { return oneDrop * static_cast<float>(std::sqrt(count)); };
+  const float restInside = static_cast<float>(doc.painting.params.secondRestDistance);
   for (Body& b : g.bodies) {
     const float sigma = static_cast<float>(std::sqrt(b.sxx / b.n));
-    const float s = (sigma / dropRadius(b.n) - kCompactSpread) / (kSpreadSpread - kCompactSpread);
+    const float beyond = std::max(0.0f, sigma - restInside);
+    const float s = (beyond / dropRadius(b.n) - kCompactSpread) / (kSpreadSpread - kCompactSpread);
     const float c = std::clamp(s, 0.0f, 1.0f);
     b.spread = c * c * (3 - 2 * c);
   }
@@ -625,8 +634,15 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
 
   if (path_ == RenderPath::Water) {
     // Pass 1: the water field.
-    const int fw = (width + kFieldDownscale - 1) / kFieldDownscale + 2 * kFieldMargin;
-    const int fh = (height + kFieldDownscale - 1) / kFieldDownscale + 2 * kFieldMargin;
+    float widest = 0;
+    for (const FieldSplat& s : g.splats) widest = std::max(widest, s.radius);
+    const int ds = fieldDownscale(widest * static_cast<float>(view.zoom));
+    const float widestTexels = widest * static_cast<float>(view.zoom) / static_cast<float>(ds);
+    // In steps of 16 texels, so that the field is not reallocated at every frame.
+    const int margin = std::clamp((static_cast<int>(widestTexels) + 2 + 15) / 16 * 16,
+                                  kMinFieldMargin, kMaxFieldMargin);
+    const int fw = (width + ds - 1) / ds + 2 * margin;
+    const int fh = (height + ds - 1) / ds + 2 * margin;
     if (fw != g.fieldWidth || fh != g.fieldHeight) {
       g.fieldWidth = fw;
       g.fieldHeight = fh;
@@ -639,7 +655,7 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
     glViewport(0, 0, fw, fh);
     glClearColor(0, 0, 0, 0);
     glClear(GL_COLOR_BUFFER_BIT);
-    const float fieldScale = 1.0f / kFieldDownscale;
+    const float fieldScale = 1.0f / static_cast<float>(ds);
     if (showWater && !g.splats.empty()) {
       glEnable(GL_BLEND);
       glBlendFunc(GL_ONE, GL_ONE);
@@ -647,7 +663,7 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
       glUseProgram(g.fieldProgram);
       setViewUniforms(g.fieldProgram, view, width, height, g.maxPointSize);
       glUniform1f(glGetUniformLocation(g.fieldProgram, "uFieldScale"), fieldScale);
-      glUniform1f(glGetUniformLocation(g.fieldProgram, "uMargin"), kFieldMargin);
+      glUniform1f(glGetUniformLocation(g.fieldProgram, "uMargin"), static_cast<float>(margin));
       glUniform2f(glGetUniformLocation(g.fieldProgram, "uFieldSize"), static_cast<float>(fw),
                   static_cast<float>(fh));
       glBindVertexArray(g.splatVao);
@@ -663,7 +679,7 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
 
     // Pass 2: height, slope and shadow of the surface, at the field's resolution, on the
     // tiles that water may touch; the shadow alone on those only its shadow may touch.
-    buildTiles(g, doc, width, height, showWater, heightCap);
+    buildTiles(g, doc, width, height, showWater, heightCap, ds);
     glBindVertexArray(g.tileVao);
     glBindBuffer(GL_ARRAY_BUFFER, g.tileBuffer);
     upload(g.tileCapacity, g.tileVertices.data(),
@@ -692,7 +708,7 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
       glUniform2f(glGetUniformLocation(p, "uTargetSize"), static_cast<float>(fw),
                   static_cast<float>(fh));
       glUniform1f(glGetUniformLocation(p, "uScale"), fieldScale);
-      glUniform1f(glGetUniformLocation(p, "uOffset"), kFieldMargin);
+      glUniform1f(glGetUniformLocation(p, "uOffset"), static_cast<float>(margin));
       glDrawArrays(GL_TRIANGLES, g.tileFirst[2 + k], g.tileCount[2 + k]);
     }
 
@@ -720,7 +736,7 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
       glUseProgram(p);
       setViewUniforms(p, view, width, height, g.maxPointSize);
       glUniform1f(glGetUniformLocation(p, "uFieldScale"), fieldScale);
-      glUniform1f(glGetUniformLocation(p, "uMargin"), kFieldMargin);
+      glUniform1f(glGetUniformLocation(p, "uMargin"), static_cast<float>(margin));
       glUniform2f(glGetUniformLocation(p, "uFieldSize"), static_cast<float>(fw),
                   static_cast<float>(fh));
       glUniform1i(glGetUniformLocation(p, "uSurface"), 1);
