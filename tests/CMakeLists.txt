@@ -26,7 +26,9 @@ target_link_libraries(waterpaint_gl_tests PRIVATE waterpaint_render waterpaint_o
 target_compile_definitions(waterpaint_gl_tests PRIVATE WATERPAINT_CLI="$<TARGET_FILE:waterpaint-cli>")
 add_dependencies(waterpaint_gl_tests waterpaint-cli)
 waterpaint_warnings(waterpaint_gl_tests)
-# Mesa and LLVM keep allocations until exit, which LeakSanitizer reports; the suppressions
-# cover only those libraries, and only for these tests.
+# Mesa's GL driver (dlopen'ed by EGL, unloaded again at exit) leaves allocations that
+# LeakSanitizer reports with frames in "<unknown module>", so no suppression can name
+# them. Leak checking is therefore off for these tests only (and the waterpaint-cli they
+# run); AddressSanitizer's other checks and UBSan stay on.
 gtest_discover_tests(waterpaint_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
-  "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_mesa.supp:print_suppressions=0")
+  "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
