@@ -14,15 +14,15 @@ uniform float uShadow;     // darkness of the shadow, 0 to 1
 out vec4 fragSurface;
 
 // The water's height from a field sample. For one kernel (1 − r²/R²)³ cut at T,
-// w = (∛f − ∛T) / (1 − ∛T) is exactly 1 − (r / edge)², so h = H·w^0.6 is a drop with a
-// contact angle at its rim and a round top (the highlight sits about halfway out); where
-// kernels add up (pools, merged drops) w passes 1 and the top is flat. Drops taller than
-// the cap flatten to it: large drops are flatter than small ones.
-float height(vec2 f) {
-  float edge = pow(uThreshold, 1.0 / 3.0);
-  float w = clamp((pow(max(f.r, 1e-6), 1.0 / 3.0) - edge) / (1.0 - edge), 0.0, 1.0);
-  float h = f.g / max(f.r, 1e-4) * pow(w, 0.6) / uHeightCap;
-  return uHeightCap * h / sqrt(1.0 + h * h);  // a cheap tanh-like knee
+// w = (f^¼ − T^¼) / (1 − T^¼) falls from 1 at the centre to 0 at the edge, close to
+// 1 − (r / edge)²; h = H·√w is a drop with a contact angle at its rim and a round top
+// (the highlight sits about halfway out). Where kernels add up (pools, merged drops) w
+// passes 1 and the top is flat. Drops taller than the cap flatten to it: large drops are
+// flatter than small ones. (Square roots only: pow() costs a CPU rasterizer ten times more.)
+float height(vec2 f, float edge) {
+  float w = clamp((sqrt(sqrt(max(f.r, 0.0))) - edge) / (1.0 - edge), 0.0, 1.0);
+  float h = f.g / max(f.r, 1e-4) * sqrt(w) / uHeightCap;
+  return uHeightCap * h * inversesqrt(1.0 + h * h);  // a cheap tanh-like knee
 }
 
 void main() {
@@ -34,14 +34,15 @@ void main() {
   fragSurface = vec4(0.0, shadow, 0.5, 0.5);
 #else
   ivec2 p = ivec2(gl_FragCoord.xy);
+  float edge = sqrt(sqrt(uThreshold));
   vec2 f = texelFetch(uField, p, 0).rg;
   // Texture rows run bottom-up, canvas y down: the row above is the smaller y.
-  float hL = height(texelFetch(uField, p + ivec2(-1, 0), 0).rg);
-  float hR = height(texelFetch(uField, p + ivec2(1, 0), 0).rg);
-  float hUp = height(texelFetch(uField, p + ivec2(0, 1), 0).rg);
-  float hDown = height(texelFetch(uField, p + ivec2(0, -1), 0).rg);
+  float hL = height(texelFetch(uField, p + ivec2(-1, 0), 0).rg, edge);
+  float hR = height(texelFetch(uField, p + ivec2(1, 0), 0).rg, edge);
+  float hUp = height(texelFetch(uField, p + ivec2(0, 1), 0).rg, edge);
+  float hDown = height(texelFetch(uField, p + ivec2(0, -1), 0).rg, edge);
   vec2 slope = vec2(hR - hL, hDown - hUp) / (2.0 * uTexelSize);
-  float signedHeight = f.r >= uThreshold ? height(f) + 1e-3
+  float signedHeight = f.r >= uThreshold ? height(f, edge) + 1e-3
                                          : (f.r - uThreshold) * (uHeightCap / uThreshold);
   fragSurface = vec4(0.5 + 0.5 * signedHeight / uHeightCap, shadow, 0.5 + slope * 0.25);
 #endif
