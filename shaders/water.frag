@@ -31,7 +31,8 @@ uniform vec2 uFieldSize;    // texels
 
 uniform float uThreshold;  // field value at the water's edge
 uniform float uHeightCap;  // the height large drops flatten to, canvas units
-uniform vec3 uLight;       // towards the light, canvas axes (y down), z up
+uniform vec2 uLightFlat;   // towards the light along the sheet, unit length (y down)
+uniform vec3 uHalfway;     // unit vector halfway between the light and the eye (above)
 uniform vec3 uTint;
 uniform float uTintStrength;
 uniform float uRefraction;
@@ -67,7 +68,6 @@ void main() {
 #else
   vec2 texel = screen * uFieldScale + uMargin;
   vec2 uv = vec2(texel.x / uFieldSize.x, 1.0 - texel.y / uFieldSize.y);
-  vec3 light = normalize(uLight);
 
   vec4 s = texture(uSurface, uv);  // 8-bit encoded (surface.frag)
   float signedHeight = (s.r - 0.5) * 2.0 * uHeightCap;
@@ -85,9 +85,8 @@ void main() {
   vec3 seen = texture(uSheet, vec2(bent.x, 1.0 - bent.y)).rgb;
   // Light focused by the drop brightens the side away from the light (a caustic); the
   // rim towards the light, where the surface bends the most light away, is the darkest.
-  vec2 lightFlat = normalize(light.xy + 1e-5);
   vec2 outward = n.xy / max(length(n.xy), 1e-4);
-  float towards = dot(outward, lightFlat);  // 1 on the light's side of the drop
+  float towards = dot(outward, uLightFlat);  // 1 on the light's side of the drop
   float thick = clamp(h / uHeightCap, 0.0, 1.0);
   seen *= 1.0 + 0.9 * clamp(-towards, 0.0, 1.0) * thick * (1.0 - n.z * n.z) * 3.0;
   // Water on a light sheet reads a little darker than the sheet (it reflects the room,
@@ -109,7 +108,7 @@ void main() {
 
   // A sharp highlight with a faint glow around it (Blinn-Phong, half vector); powers by
   // squaring, cheaper than pow() on a CPU rasterizer.
-  float nh = max(dot(n, normalize(light + vec3(0.0, 0.0, 1.0))), 0.0);
+  float nh = max(dot(n, uHalfway), 0.0);
   float p2 = nh * nh, p4 = p2 * p2, p8 = p4 * p4, p16 = p8 * p8, p32 = p16 * p16;
   float p64 = p32 * p32, p128 = p64 * p64, p256 = p128 * p128;
   water += uSpecular * (3.0 * p256 + 0.5 * p64 * thick + 0.1 * p16);

@@ -743,7 +743,12 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
       glUniform1i(glGetUniformLocation(p, "uSheet"), 2);
       glUniform1f(glGetUniformLocation(p, "uThreshold"), kThreshold);
       glUniform1f(glGetUniformLocation(p, "uHeightCap"), heightCap);
-      glUniform3f(glGetUniformLocation(p, "uLight"), rs.lightX, rs.lightY, lz);
+      // The light's directions, worked out once here rather than at every pixel.
+      const float fl = std::max(std::hypot(rs.lightX, rs.lightY), 1e-5f);
+      glUniform2f(glGetUniformLocation(p, "uLightFlat"), rs.lightX / fl, rs.lightY / fl);
+      const float hx = rs.lightX / norm, hy = rs.lightY / norm, hz = lz / norm + 1.0f;
+      const float hn = std::hypot(hx, hy, hz);
+      glUniform3f(glGetUniformLocation(p, "uHalfway"), hx / hn, hy / hn, hz / hn);
       glUniform3f(glGetUniformLocation(p, "uTint"), rs.tint.r, rs.tint.g, rs.tint.b);
       glUniform1f(glGetUniformLocation(p, "uTintStrength"), rs.tintStrength);
       glUniform1f(glGetUniformLocation(p, "uRefraction"), rs.refraction);
