@@ -44,7 +44,7 @@ out vec4 fragColor;
 vec3 sheet(vec2 p) {
   // The grain texture holds a fine tooth and a broad, faint mottling (water_renderer.cpp).
   float grain = textureLod(uGrain, p / uGrainSize, uGrainLod).r - 0.5;
-  vec3 c = uSheetColor * (1.0 + uTexture * 0.22 * grain);
+  vec3 c = uSheetColor * (1.0 + uTexture * 0.15 * grain);
 #ifdef UNDERLAY
   vec2 t = p / uCanvasSize;
   vec4 u = textureLod(uUnderlay, t, uUnderlayLod);
