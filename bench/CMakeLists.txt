@@ -10,3 +10,7 @@ add_executable(waterpaint_bench_seed bench_seed.cpp)
 target_link_libraries(waterpaint_bench_seed PRIVATE waterpaint_seed opencv_core opencv_imgproc
   benchmark::benchmark)
 waterpaint_warnings(waterpaint_bench_seed)
+add_executable(waterpaint_render_bench bench_render.cpp)
+target_link_libraries(waterpaint_render_bench PRIVATE waterpaint_render waterpaint_offscreen
+  benchmark::benchmark)
+waterpaint_warnings(waterpaint_render_bench)

@@ -8,6 +8,7 @@ WATERPAINT_PACKAGES=(
   libopencv-dev libstb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
+  libsdl2-dev libimgui-dev libgl-dev libegl-dev libgl1-mesa-dri libegl-mesa0
 )
 
 # Installs the packages that are not installed yet; does nothing when all are there.

@@ -38,3 +38,17 @@ add_executable(waterpaint_seed_preview seed_preview.cpp)
 target_link_libraries(waterpaint_seed_preview PRIVATE waterpaint_seed opencv_core opencv_imgproc
   opencv_imgcodecs)
 waterpaint_warnings(waterpaint_seed_preview)
+# The renderer's tests need a real GL context (Mesa llvmpipe, no display: SDL's offscreen
+# driver), so they are a separate executable.
+add_executable(waterpaint_gl_tests test_render.cpp)
+target_link_libraries(waterpaint_gl_tests PRIVATE waterpaint_render waterpaint_offscreen
+  GTest::gtest_main)
+target_compile_definitions(waterpaint_gl_tests PRIVATE WATERPAINT_CLI="$<TARGET_FILE:waterpaint-cli>")
+add_dependencies(waterpaint_gl_tests waterpaint-cli)
+waterpaint_warnings(waterpaint_gl_tests)
+# Mesa's GL driver (dlopen'ed by EGL, unloaded again at exit) leaves allocations that
+# LeakSanitizer reports with frames in "<unknown module>", so no suppression can name
+# them. Leak checking is therefore off for these tests only (and the waterpaint-cli they
+# run); AddressSanitizer's other checks and UBSan stay on.
+gtest_discover_tests(waterpaint_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
+  "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")

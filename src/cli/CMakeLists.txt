@@ -1,8 +1,10 @@
 add_executable(waterpaint-cli
+  cmd_render.cpp
   cmd_seed.cpp
   command_line.cpp
   commands.cpp
   main.cpp
 )
-target_link_libraries(waterpaint-cli PRIVATE waterpaint_io waterpaint_seed nlohmann_json::nlohmann_json)
+target_link_libraries(waterpaint-cli PRIVATE waterpaint_io waterpaint_seed waterpaint_render
+  waterpaint_offscreen nlohmann_json::nlohmann_json)
 waterpaint_warnings(waterpaint-cli)

@@ -22,6 +22,7 @@ const std::vector<Command>& commands() {
        "IMAGE --spacing S [--width W] [--height H] [--threshold T] [--invert] [--edges] "
        "[--edge-strength E] [-o OUT]",
        runSeed},
+      {"render", "IN -o OUT.png [--width W] [--height H] [--scale S] [--frames N]", runRender},
   };
   return all;
 }

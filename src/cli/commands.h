@@ -23,6 +23,7 @@ int runNew(const std::vector<std::string>& args);
 int runSimulate(const std::vector<std::string>& args);
 int runInfo(const std::vector<std::string>& args);
 int runSeed(const std::vector<std::string>& args);  // cmd_seed.cpp
+int runRender(const std::vector<std::string>& args);  // cmd_render.cpp
 
 // Helpers the commands share.
 Document loadOrThrow(const std::string& path);

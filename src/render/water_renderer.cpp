@@ -1,0 +1,815 @@
+#include "render/water_renderer.h"
+
+#include "render/gl.h"
+
+#include <stb_image.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <unordered_map>
+
+namespace wp {
+namespace {
+
+// The field value at the water's edge. With one kernel (1 − r²/R²)³ of peak 1, the edge
+// lies at r = R·√(1 − ∛T), so a drop's support radius is its visible radius / kEdgeAt.
+// A low threshold keeps the kernel's support (what each splat fills) not much larger than
+// the water it shows.
+constexpr float kThreshold = 0.1f;
+const float kEdgeAt = std::sqrt(1.0f - std::cbrt(kThreshold));
+
+// The field is drawn at half the framebuffer's resolution (fill rate is the cost on a CPU
+// rasterizer), or coarser when the largest splat would not fit the largest point sprite
+// (a point of 2 x 127 texels). A margin around it, as wide as the largest splat, lets
+// drops centred off screen splat in: GL drops a point whose centre is outside the viewport.
+constexpr int kMinFieldMargin = 16, kMaxFieldMargin = 128;
+int fieldDownscale(float widestSplatPixels) {
+  return std::clamp(static_cast<int>(std::ceil(widestSplatPixels / (kMaxFieldMargin - 1))), 2, 16);
+}
+
+// A spread body of water (a pool just painted, a line) is drawn particle by particle; a
+// compact one (after S8 has pulled it within about L2) as one drop of area ∝ count.
+// Between the two, by the region's spread / its drop radius, both fade across.
+// The spread is the region's RMS distance from its centre beyond L2 (how far S8 leaves a
+// drop's particles), over its drop radius; the band is narrow, since two pictures of one
+// body faded into each other show both.
+constexpr float kCompactSpread = 0.25f;
+constexpr float kSpreadSpread = 0.45f;
+
+struct FieldSplat {
+  float x, y, radius, weight, height;
+};
+struct Disc {
+  float x, y, radius, r, g, b;
+};
+
+// Compiles `name`, with `defines` ("#define X\n" lines) inserted after its #version line.
+GLuint compile(GLenum type, const std::string& name, const ShaderSources& sources,
+               const std::string& defines, std::string& log) {
+  const auto it = sources.find(name);
+  if (it == sources.end()) {
+    log += name + ": no such shader source\n";
+    return 0;
+  }
+  std::string source = it->second;
+  if (!defines.empty()) {
+    const std::size_t version = source.find("#version");
+    const std::size_t eol = version == std::string::npos ? 0 : source.find('\n', version);
+    source.insert(eol == std::string::npos ? source.size() : eol + 1, defines);
+  }
+  const GLuint shader = glCreateShader(type);
+  const char* text = source.c_str();
+  glShaderSource(shader, 1, &text, nullptr);
+  glCompileShader(shader);
+  GLint ok = GL_FALSE;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (ok != GL_TRUE) {
+    GLint length = 0;
+    glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
+    std::string message(static_cast<std::size_t>(std::max(length, 1)), '\0');
+    glGetShaderInfoLog(shader, length, nullptr, message.data());
+    log += name + ": " + message.c_str() + "\n";
+    glDeleteShader(shader);
+    return 0;
+  }
+  return shader;
+}
+
+// Compiles and links a program; 0 with the GLSL messages appended to `log` on failure.
+GLuint program(const std::string& vert, const std::string& frag, const ShaderSources& sources,
+               std::string& log, const std::string& defines = "") {
+  const GLuint vs = compile(GL_VERTEX_SHADER, vert, sources, "", log);
+  const GLuint fs = compile(GL_FRAGMENT_SHADER, frag, sources, defines, log);
+  if (!vs || !fs) {
+    if (vs) glDeleteShader(vs);
+    if (fs) glDeleteShader(fs);
+    return 0;
+  }
+  const GLuint p = glCreateProgram();
+  glAttachShader(p, vs);
+  glAttachShader(p, fs);
+  glLinkProgram(p);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint ok = GL_FALSE;
+  glGetProgramiv(p, GL_LINK_STATUS, &ok);
+  if (ok != GL_TRUE) {
+    GLint length = 0;
+    glGetProgramiv(p, GL_INFO_LOG_LENGTH, &length);
+    std::string message(static_cast<std::size_t>(std::max(length, 1)), '\0');
+    glGetProgramInfoLog(p, length, nullptr, message.data());
+    log += vert + " + " + frag + " " + defines + "(link): " + message.c_str() + "\n";
+    glDeleteProgram(p);
+    return 0;
+  }
+  return p;
+}
+
+// The sheet's grain: tileable value noise, a fine tooth (periods of 2 to 16 units) over a
+// faint broad mottling (128 to 512), generated once and deterministic, so renders are
+// identical everywhere.
+std::vector<std::uint8_t> makeGrain(int size) {
+  std::uint32_t state = 0x9e3779b9u;
+  auto next = [&state] {
+    state ^= state << 13;
+    state ^= state >> 17;
+    state ^= state << 5;
+    return static_cast<float>(state & 0xffffffu) / float(0xffffff);
+  };
+  std::vector<float> sum(static_cast<std::size_t>(size * size), 0.0f);
+  float total = 0;
+  for (int period : {512, 256, 128, 16, 8, 4, 2}) {
+    const int cells = size / period;
+    std::vector<float> lattice(static_cast<std::size_t>(cells * cells));
+    for (float& v : lattice) v = next();
+    const float amplitude = period >= 128 ? 0.25f : std::sqrt(static_cast<float>(period)) * 0.5f;
+    total += amplitude;
+    for (int y = 0; y < size; ++y) {
+      for (int x = 0; x < size; ++x) {
+        const float fx = static_cast<float>(x) / period, fy = static_cast<float>(y) / period;
+        const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);
+        float tx = fx - x0, ty = fy - y0;
+        tx = tx * tx * (3 - 2 * tx);
+        ty = ty * ty * (3 - 2 * ty);
+        auto at = [&](int i, int j) {
+          return lattice[static_cast<std::size_t>((j % cells) * cells + (i % cells))];
+        };
+        const float top = at(x0, y0) + (at(x0 + 1, y0) - at(x0, y0)) * tx;
+        const float bottom = at(x0, y0 + 1) + (at(x0 + 1, y0 + 1) - at(x0, y0 + 1)) * tx;
+        sum[static_cast<std::size_t>(y * size + x)] += amplitude * (top + (bottom - top) * ty);
+      }
+    }
+  }
+  std::vector<std::uint8_t> out(sum.size());
+  for (std::size_t i = 0; i < sum.size(); ++i) {
+    const float v = 0.5f + 2.2f * (sum[i] / total - 0.5f);
+    out[i] = static_cast<std::uint8_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f);
+  }
+  return out;
+}
+
+// One texel per canvas unit, tiling every kGrainSize units.
+constexpr int kGrainSize = 1024;
+
+// A colour per region for the debug view: well spread hues, stable for a region ID.
+void regionColor(RegionId id, float& r, float& g, float& b) {
+  std::uint32_t h = id * 2654435761u;
+  h ^= h >> 15;
+  const float hue = static_cast<float>(h % 360u) / 60.0f;
+  const float x = 1.0f - std::abs(std::fmod(hue, 2.0f) - 1.0f);
+  const float c = 0.85f, m = 0.1f;
+  const int sector = static_cast<int>(hue);
+  const float rgb[6][3] = {{c, x, 0}, {x, c, 0}, {0, c, x}, {0, x, c}, {x, 0, c}, {c, 0, x}};
+  r = rgb[sector][0] + m;
+  g = rgb[sector][1] + m;
+  b = rgb[sector][2] + m;
+}
+
+// Filtering and wrapping of the bound 2D texture.
+void setSampling(GLenum minFilter, GLenum wrap) {
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, static_cast<GLint>(minFilter));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, static_cast<GLint>(wrap));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, static_cast<GLint>(wrap));
+}
+
+// (Re)allocates `texture` at width x height and attaches it to `framebuffer`.
+void makeRenderTexture(GLuint texture, GLuint framebuffer, GLenum internalFormat, GLenum format,
+                       GLenum type, int width, int height, bool mipmapped) {
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(internalFormat), width, height, 0, format, type,
+               nullptr);
+  // Mipmapped targets are read at one whole level (the field's blurred shadow): a CPU
+  // rasterizer pays double for blending two.
+  setSampling(mipmapped ? GL_LINEAR_MIPMAP_NEAREST : GL_LINEAR, GL_CLAMP_TO_EDGE);
+  if (mipmapped) glGenerateMipmap(GL_TEXTURE_2D);
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
+}
+
+constexpr std::uint32_t kNoSlot = 0xffffffffu;
+
+// One body of water as the renderer sees it this frame.
+struct Body {
+  double n = 0, sx = 0, sy = 0, sxx = 0;
+  float spread = 0;  // 0: drawn as one drop, 1: particle by particle
+};
+
+}  // namespace
+
+// The screen is shaded in square tiles: water tiles (near a splat or its shadow) get the
+// full water shader, the others only the sheet's.
+constexpr int kTile = 8;
+constexpr std::uint8_t kDry = 0, kShade = 1, kWet = 2;  // what may touch a tile
+
+struct WaterRenderer::Gl {
+  GLuint fieldProgram = 0, discProgram = 0;
+  GLuint surfaceProgram[2] = {0, 0}, waterProgram[2] = {0, 0};  // [shadow only]
+  GLuint sheetProgram[2] = {0, 0};                              // [with an underlay]
+  // The sheet, drawn only when what it shows changes (sheetKey), then copied each frame.
+  GLuint sheetTexture = 0, sheetFramebuffer = 0;
+  std::string sheetKey;
+  GLuint fieldTexture = 0, fieldFramebuffer = 0;
+  GLuint surfaceTexture = 0, surfaceFramebuffer = 0;
+  GLuint emptyVao = 0;
+  int fieldWidth = 0, fieldHeight = 0;
+  GLuint grainTexture = 0, underlayTexture = 0;
+  bool hasUnderlay = false;
+  GLuint splatVao = 0, splatBuffer = 0;
+  GLuint discVao = 0, discBuffer = 0;
+  GLuint tileVao = 0, tileBuffer = 0;
+  GLsizeiptr splatCapacity = 0, discCapacity = 0, tileCapacity = 0;  // bytes
+  float maxPointSize = 64;
+  // Scratch, kept between frames to avoid reallocating.
+  std::vector<float> x, y;
+  std::vector<std::uint32_t> slot, regionSlot;
+  std::vector<Body> bodies;
+  std::vector<RegionId> bodyRegion;
+  std::vector<FieldSplat> splats;
+  std::vector<Disc> discs;
+  std::vector<std::uint8_t> tileKind;  // kDry, kShade or kWet per tile
+  std::vector<float> tileLists[4];     // wet, shaded, wet grown, shaded grown
+  std::vector<float> tileVertices;     // the four, one after the other
+  GLint tileFirst[4] = {};
+  GLsizei tileCount[4] = {};
+  int sheetWidth = 0, sheetHeight = 0;
+  int underlayWidth = 1;  // pixels
+};
+
+WaterRenderer::WaterRenderer(const ShaderSources& sources) : gl_(std::make_unique<Gl>()) {
+  Gl& g = *gl_;
+  std::string log;
+  g.discProgram = program("disc.vert", "disc.frag", sources, log);
+  g.fieldProgram = program("field.vert", "field.frag", sources, log);
+  const std::string shadowOnly = "#define SHADOW_ONLY 1\n";
+  g.surfaceProgram[0] = program("tiles.vert", "surface.frag", sources, log);
+  g.surfaceProgram[1] = program("tiles.vert", "surface.frag", sources, log, shadowOnly);
+  g.sheetProgram[0] =
+      program("fullscreen.vert", "water.frag", sources, log, "#define SHEET_ONLY 1\n");
+  g.sheetProgram[1] = program("fullscreen.vert", "water.frag", sources, log,
+                              "#define SHEET_ONLY 1\n#define UNDERLAY 1\n");
+  g.waterProgram[0] = program("tiles.vert", "water.frag", sources, log);
+  g.waterProgram[1] = program("tiles.vert", "water.frag", sources, log, shadowOnly);
+  shaderLog_ = log;
+  const bool all = g.fieldProgram && g.surfaceProgram[0] && g.surfaceProgram[1] &&
+                   g.sheetProgram[0] && g.sheetProgram[1] && g.waterProgram[0] && g.waterProgram[1];
+  path_ = all ? RenderPath::Water : RenderPath::Discs;
+
+  GLfloat range[2] = {1, 64};
+  glGetFloatv(GL_POINT_SIZE_RANGE, range);
+  g.maxPointSize = range[1];
+
+  glGenVertexArrays(1, &g.emptyVao);
+  glGenVertexArrays(1, &g.splatVao);
+  glGenBuffers(1, &g.splatBuffer);
+  glBindVertexArray(g.splatVao);
+  glBindBuffer(GL_ARRAY_BUFFER, g.splatBuffer);
+  const GLsizei splatStride = sizeof(FieldSplat);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, splatStride, nullptr);
+  for (GLuint a = 1; a <= 3; ++a) {
+    glEnableVertexAttribArray(a);
+    glVertexAttribPointer(a, 1, GL_FLOAT, GL_FALSE, splatStride,
+                          reinterpret_cast<const void*>(sizeof(float) * (a + 1)));
+  }
+
+  glGenVertexArrays(1, &g.discVao);
+  glGenBuffers(1, &g.discBuffer);
+  glBindVertexArray(g.discVao);
+  glBindBuffer(GL_ARRAY_BUFFER, g.discBuffer);
+  const GLsizei discStride = sizeof(Disc);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, discStride, nullptr);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 1, GL_FLOAT, GL_FALSE, discStride,
+                        reinterpret_cast<const void*>(sizeof(float) * 2));
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, discStride,
+                        reinterpret_cast<const void*>(sizeof(float) * 3));
+  glGenVertexArrays(1, &g.tileVao);
+  glGenBuffers(1, &g.tileBuffer);
+  glBindVertexArray(g.tileVao);
+  glBindBuffer(GL_ARRAY_BUFFER, g.tileBuffer);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+  glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+
+  constexpr int kGrain = kGrainSize;
+  const std::vector<std::uint8_t> grain = makeGrain(kGrain);
+  glGenTextures(1, &g.grainTexture);
+  glBindTexture(GL_TEXTURE_2D, g.grainTexture);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, kGrain, kGrain, 0, GL_RED, GL_UNSIGNED_BYTE, grain.data());
+  glGenerateMipmap(GL_TEXTURE_2D);
+  setSampling(GL_LINEAR_MIPMAP_LINEAR, GL_REPEAT);
+
+  glGenTextures(1, &g.fieldTexture);
+  glGenFramebuffers(1, &g.fieldFramebuffer);
+  glGenTextures(1, &g.surfaceTexture);
+  glGenFramebuffers(1, &g.surfaceFramebuffer);
+  glGenTextures(1, &g.sheetTexture);
+  glGenFramebuffers(1, &g.sheetFramebuffer);
+  glGenTextures(1, &g.underlayTexture);
+  glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+WaterRenderer::~WaterRenderer() {
+  Gl& g = *gl_;
+  for (GLuint p : {g.fieldProgram, g.surfaceProgram[0], g.surfaceProgram[1], g.discProgram,
+                   g.sheetProgram[0], g.sheetProgram[1], g.waterProgram[0], g.waterProgram[1]})
+    if (p) glDeleteProgram(p);
+  const GLuint textures[] = {g.fieldTexture, g.surfaceTexture, g.sheetTexture, g.grainTexture,
+                             g.underlayTexture};
+  glDeleteTextures(5, textures);
+  const GLuint framebuffers[] = {g.fieldFramebuffer, g.surfaceFramebuffer, g.sheetFramebuffer};
+  glDeleteFramebuffers(3, framebuffers);
+  const GLuint buffers[] = {g.splatBuffer, g.discBuffer, g.tileBuffer};
+  glDeleteBuffers(3, buffers);
+  const GLuint arrays[] = {g.emptyVao, g.splatVao, g.discVao, g.tileVao};
+  glDeleteVertexArrays(4, arrays);
+}
+
+void WaterRenderer::setDocumentFolder(const std::string& folder) {
+  if (folder == documentFolder_) return;
+  documentFolder_ = folder;
+  underlayPath_.clear();  // resolve again
+  underlayError_.clear();
+  gl_->hasUnderlay = false;
+  gl_->sheetKey.clear();
+}
+
+void WaterRenderer::updateUnderlay(const SheetSettings& sheet) {
+  Gl& g = *gl_;
+  if (sheet.underlay.empty()) {
+    if (g.hasUnderlay) g.sheetKey.clear();  // draw the sheet again, without it
+    underlayPath_.clear();
+    underlayError_.clear();
+    g.hasUnderlay = false;
+    return;
+  }
+  if (sheet.underlay == underlayPath_) return;  // loaded, or failed, already
+  underlayPath_ = sheet.underlay;
+  underlayError_.clear();
+  g.hasUnderlay = false;
+  g.sheetKey.clear();
+  std::filesystem::path file(sheet.underlay);
+  if (file.is_relative() && !documentFolder_.empty()) file = documentFolder_ / file;
+  int w = 0, h = 0, channels = 0;
+  stbi_uc* pixels = stbi_load(file.string().c_str(), &w, &h, &channels, 4);
+  if (!pixels) {
+    const char* why = stbi_failure_reason();
+    underlayError_ =
+        "cannot show the underlay " + file.string() + ": " + (why ? why : "unreadable");
+    return;
+  }
+  glBindTexture(GL_TEXTURE_2D, g.underlayTexture);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+  glGenerateMipmap(GL_TEXTURE_2D);
+  setSampling(GL_LINEAR_MIPMAP_LINEAR, GL_CLAMP_TO_EDGE);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  stbi_image_free(pixels);
+  g.hasUnderlay = true;
+  g.underlayWidth = w;
+}
+
+namespace {
+
+void setViewUniforms(GLuint p, const ViewSettings& view, int width, int height, float maxPoint) {
+  glUniform2f(glGetUniformLocation(p, "uCenter"), static_cast<float>(view.centerX),
+              static_cast<float>(view.centerY));
+  glUniform1f(glGetUniformLocation(p, "uZoom"), static_cast<float>(view.zoom));
+  glUniform2f(glGetUniformLocation(p, "uFramebuffer"), static_cast<float>(width),
+              static_cast<float>(height));
+  glUniform1f(glGetUniformLocation(p, "uMaxPointSize"), maxPoint);
+}
+
+}  // namespace
+
+namespace {
+
+// Uploads `bytes` into the bound array buffer, reallocating only when it must grow.
+void upload(GLsizeiptr& capacity, const void* data, GLsizeiptr bytes) {
+  if (bytes > capacity) {
+    capacity = std::max(bytes, capacity * 2);
+    glBufferData(GL_ARRAY_BUFFER, capacity, nullptr, GL_DYNAMIC_DRAW);
+  }
+  glBufferSubData(GL_ARRAY_BUFFER, 0, bytes, data);
+}
+
+// How far (canvas units) the shadow falls from the water: farther for a lower light.
+float shadowReach(const RenderSettings& rs, float heightCap) {
+  const float lz = std::max(rs.lightZ, 0.05f);
+  const float norm = std::hypot(rs.lightX, rs.lightY, lz);
+  return heightCap * 0.9f / std::max(lz / norm, 0.2f);
+}
+
+// Marks the tiles that water may touch (each splat's square) and those that only its
+// shadow may touch (the square shifted away from the light, grown by the blur), and lists
+// both kinds as rectangles in one vertex array (see TileRuns).
+void buildTiles(WaterRenderer::Gl& g, const Document& doc, int width, int height, bool showWater,
+                float heightCap, int ds) {
+  const int tw = (width + kTile - 1) / kTile, th = (height + kTile - 1) / kTile;
+  g.tileKind.assign(static_cast<std::size_t>(tw) * th, kDry);
+  const ViewSettings& view = doc.view;
+  const float zoom = static_cast<float>(view.zoom);
+  const float ox = 0.5f * width - static_cast<float>(view.centerX) * zoom;
+  const float oy = 0.5f * height - static_cast<float>(view.centerY) * zoom;
+  const RenderSettings& rs = doc.render;
+  // Where the shader reads the shadow (shaders/surface.frag): the shadow of water at p
+  // falls at p − shift; its blur (mipmap level 2 of the half-resolution field: 8 pixels a
+  // texel, read bilinearly) spreads it by up to 12 pixels.
+  const float lz = std::max(rs.lightZ, 0.05f);
+  const float norm = std::hypot(rs.lightX, rs.lightY, lz);
+  const float reach = shadowReach(rs, heightCap) * zoom;
+  const float shiftX = rs.lightX / norm * reach, shiftY = rs.lightY / norm * reach;
+  const float blur = 6.0f * ds;
+  auto mark = [&](float x0, float y0, float x1, float y1, std::uint8_t kind) {
+    const int i0 = std::max(0, static_cast<int>(std::floor(x0 / kTile)));
+    const int j0 = std::max(0, static_cast<int>(std::floor(y0 / kTile)));
+    const int i1 = std::min(tw - 1, static_cast<int>(std::floor(x1 / kTile)));
+    const int j1 = std::min(th - 1, static_cast<int>(std::floor(y1 / kTile)));
+    for (int j = j0; j <= j1; ++j) {
+      std::uint8_t* row = g.tileKind.data() + static_cast<std::size_t>(j) * tw;
+      for (int i = i0; i <= i1; ++i) row[i] = std::max(row[i], kind);
+    }
+  };
+  if (showWater) {
+    for (const FieldSplat& s : g.splats) {
+      const float sx = s.x * zoom + ox, sy = s.y * zoom + oy;
+      // Alone, a splat's water ends at kEdgeAt of its radius; where two meet, the sum
+      // crosses the threshold within 0.8 of it. Plus a field texel and the antialiasing.
+      const float r = 0.8f * s.radius * zoom + ds + 2.0f;
+      if (sx + r + std::abs(shiftX) + blur < 0 || sy + r + std::abs(shiftY) + blur < 0 ||
+          sx - r - std::abs(shiftX) - blur > width || sy - r - std::abs(shiftY) - blur > height)
+        continue;
+      mark(sx - shiftX - r - blur, sy - shiftY - r - blur, sx - shiftX + r + blur,
+           sy - shiftY + r + blur, kShade);
+      mark(sx - r, sy - r, sx + r, sy + r, kWet);
+    }
+  }
+  // One rectangle per run of tiles of a kind in a row: a CPU rasterizer pays for every
+  // triangle. The surface pass gets the same runs grown by a field texel, for the water
+  // pass's bilinear reads.
+  std::vector<float>(&out)[4] = g.tileLists;
+  for (std::vector<float>& list : out) list.clear();
+  for (int j = 0; j < th; ++j) {
+    const std::uint8_t* row = g.tileKind.data() + static_cast<std::size_t>(j) * tw;
+    for (int i = 0; i < tw;) {
+      const std::uint8_t kind = row[i];
+      int end = i + 1;
+      while (end < tw && row[end] == kind) ++end;
+      if (kind != kDry) {
+        const float x0 = static_cast<float>(i * kTile), y0 = static_cast<float>(j * kTile);
+        const float x1 = static_cast<float>(std::min(width, end * kTile));
+        const float y1 = static_cast<float>(std::min(height, (j + 1) * kTile));
+        const float e = static_cast<float>(ds);
+        const int k = kind == kWet ? 0 : 1;
+        for (const float grow : {0.0f, e}) {
+          const float a0 = x0 - grow, b0 = y0 - grow, a1 = x1 + grow, b1 = y1 + grow;
+          const float v[] = {a0, b0, a1, b0, a1, b1, a0, b0, a1, b1, a0, b1};
+          std::vector<float>& list = out[k + (grow > 0 ? 2 : 0)];
+          list.insert(list.end(), std::begin(v), std::end(v));
+        }
+      }
+      i = end;
+    }
+  }
+  // One array: wet, shaded, wet grown, shaded grown.
+  g.tileVertices.clear();
+  for (int k = 0; k < 4; ++k) {
+    g.tileFirst[k] = static_cast<GLint>(g.tileVertices.size() / 2);
+    g.tileCount[k] = static_cast<GLsizei>(out[k].size() / 2);
+    g.tileVertices.insert(g.tileVertices.end(), out[k].begin(), out[k].end());
+  }
+}
+
+// Draws the sheet (colour, grain, underlay) for this view into the kept sheet texture,
+// unless what it shows is unchanged since the last frame.
+void drawSheet(WaterRenderer::Gl& g, const Document& doc, int width, int height) {
+  const ViewSettings& view = doc.view;
+  const SheetSettings& sheet = doc.sheet;
+  char key[256];
+  std::snprintf(key, sizeof key, "%d %d %.17g %.17g %.17g %a %a %a %a %a %d %d %d", width, height,
+                view.zoom, view.centerX, view.centerY, sheet.color.r, sheet.color.g, sheet.color.b,
+                sheet.texture, sheet.underlayOpacity, g.hasUnderlay ? 1 : 0,
+                doc.painting.canvas.width, doc.painting.canvas.height);
+  if (g.sheetKey == key) return;
+  if (g.sheetKey.empty() || g.sheetWidth != width || g.sheetHeight != height) {
+    makeRenderTexture(g.sheetTexture, g.sheetFramebuffer, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE,
+                      width, height, false);
+    g.sheetWidth = width;
+    g.sheetHeight = height;
+  }
+  g.sheetKey = key;
+  glBindFramebuffer(GL_FRAMEBUFFER, g.sheetFramebuffer);
+  glViewport(0, 0, width, height);
+  const GLuint p = g.sheetProgram[g.hasUnderlay ? 1 : 0];
+  glUseProgram(p);
+  setViewUniforms(p, view, width, height, g.maxPointSize);
+  glActiveTexture(GL_TEXTURE1);
+  glBindTexture(GL_TEXTURE_2D, g.grainTexture);
+  glActiveTexture(GL_TEXTURE2);
+  glBindTexture(GL_TEXTURE_2D, g.underlayTexture);
+  glActiveTexture(GL_TEXTURE0);
+  glUniform1i(glGetUniformLocation(p, "uGrain"), 1);
+  glUniform1i(glGetUniformLocation(p, "uUnderlay"), 2);
+  glUniform1f(glGetUniformLocation(p, "uGrainSize"), static_cast<float>(kGrainSize));
+  // One grain texel per canvas unit: coarser levels when zoomed out.
+  glUniform1f(glGetUniformLocation(p, "uGrainLod"),
+              std::max(0.0f, -std::log2(static_cast<float>(view.zoom))));
+  glUniform1f(glGetUniformLocation(p, "uUnderlayLod"),
+              std::max(0.0f, std::log2(static_cast<float>(g.underlayWidth) /
+                                       static_cast<float>(doc.painting.canvas.width * view.zoom))));
+  glUniform1f(glGetUniformLocation(p, "uUnderlayOpacity"), sheet.underlayOpacity);
+  glUniform2f(glGetUniformLocation(p, "uCanvasSize"), static_cast<float>(doc.painting.canvas.width),
+              static_cast<float>(doc.painting.canvas.height));
+  glUniform3f(glGetUniformLocation(p, "uSheetColor"), sheet.color.r, sheet.color.g, sheet.color.b);
+  glUniform1f(glGetUniformLocation(p, "uTexture"), sheet.texture);
+  glBindVertexArray(g.emptyVao);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+}  // namespace
+
+void WaterRenderer::draw(const Particles& previous, const Particles& current, float blend,
+                         const Document& doc, int width, int height) {
+  if (width <= 0 || height <= 0) return;
+  Gl& g = *gl_;
+  updateUnderlay(doc.sheet);
+
+  GLint target = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_CULL_FACE);
+  glEnable(GL_PROGRAM_POINT_SIZE);
+
+  // Positions of this frame: interpolated by index between the last two steps.
+  const std::size_t n = current.size();
+  const bool interpolate = previous.size() == n && blend < 1.0f;
+  const float t = std::clamp(blend, 0.0f, 1.0f);
+  g.x.resize(n);
+  g.y.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec2 p = current.position[i];
+    if (interpolate) p = previous.position[i] + (p - previous.position[i]) * t;
+    g.x[i] = static_cast<float>(p.x());
+    g.y[i] = static_cast<float>(p.y());
+  }
+
+  // Bodies of water: count, centre and spread of each region, in order of first particle
+  // (so that the draw order, and with it the picture, never depends on hashing).
+  g.slot.resize(n);
+  g.bodies.clear();
+  g.bodyRegion.clear();
+  RegionId maxId = 0;
+  for (RegionId r : current.region) maxId = std::max(maxId, r);
+  auto assign = [&](std::size_t i, std::uint32_t& slot) {
+    if (slot == kNoSlot) {
+      slot = static_cast<std::uint32_t>(g.bodies.size());
+      g.bodies.emplace_back();
+      g.bodyRegion.push_back(current.region[i]);
+    }
+    g.slot[i] = slot;
+  };
+  if (maxId < 4 * n + 1024) {  // IDs are usually small (files relabel them 0, 1, 2, ...)
+    g.regionSlot.assign(static_cast<std::size_t>(maxId) + 1, kNoSlot);
+    for (std::size_t i = 0; i < n; ++i) assign(i, g.regionSlot[current.region[i]]);
+  } else {
+    std::unordered_map<RegionId, std::uint32_t> index;
+    index.reserve(n);
+    for (std::size_t i = 0; i < n; ++i)
+      assign(i, index.try_emplace(current.region[i], kNoSlot).first->second);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    Body& b = g.bodies[g.slot[i]];
+    b.n += 1;
+    b.sx += g.x[i];
+    b.sy += g.y[i];
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const Body& b = g.bodies[g.slot[i]];
+    const double dx = g.x[i] - b.sx / b.n, dy = g.y[i] - b.sy / b.n;
+    g.bodies[g.slot[i]].sxx += dx * dx + dy * dy;
+  }
+  const float rp = static_cast<float>(doc.painting.params.particleRadius);
+  const float oneDrop = doc.render.dropSize * rp;  // visible radius of one particle's water
+  const float heightCap = 2.2f * oneDrop;
+  auto dropRadius = [&](double count) { return oneDrop * static_cast<float>(std::sqrt(count)); };
+  const float restInside = static_cast<float>(doc.painting.params.secondRestDistance);
+  for (Body& b : g.bodies) {
+    const float sigma = static_cast<float>(std::sqrt(b.sxx / b.n));
+    const float beyond = std::max(0.0f, sigma - restInside);
+    const float s = (beyond / dropRadius(b.n) - kCompactSpread) / (kSpreadSpread - kCompactSpread);
+    const float c = std::clamp(s, 0.0f, 1.0f);
+    b.spread = c * c * (3 - 2 * c);
+  }
+
+  // Splats: one per compact drop (radius ∝ √count), one per particle of spread water.
+  g.splats.clear();
+  for (const Body& b : g.bodies) {
+    if (b.spread >= 1.0f) continue;
+    const float r = dropRadius(b.n);
+    g.splats.push_back({static_cast<float>(b.sx / b.n), static_cast<float>(b.sy / b.n), r / kEdgeAt,
+                        1.0f - b.spread, 0.45f * r});
+  }
+  // A particle of spread water reaches further than one lone particle's drop, so that
+  // neighbours about 2 rp apart join into one surface.
+  const float particleSupport = std::max(3.0f * rp, oneDrop / kEdgeAt);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Body& b = g.bodies[g.slot[i]];
+    if (b.spread <= 0.0f) continue;
+    g.splats.push_back({g.x[i], g.y[i], particleSupport, b.spread, heightCap});
+  }
+
+  const ViewSettings& view = doc.view;
+  const bool showWater = view.showWater || !view.showParticles;
+  const Rgb& sheet = doc.sheet.color;
+
+  if (path_ == RenderPath::Water) {
+    // Pass 1: the water field.
+    float widest = 0;
+    for (const FieldSplat& s : g.splats) widest = std::max(widest, s.radius);
+    const int ds = fieldDownscale(widest * static_cast<float>(view.zoom));
+    const float widestTexels = widest * static_cast<float>(view.zoom) / static_cast<float>(ds);
+    // In steps of 16 texels, so that the field is not reallocated at every frame.
+    const int margin = std::clamp((static_cast<int>(widestTexels) + 2 + 15) / 16 * 16,
+                                  kMinFieldMargin, kMaxFieldMargin);
+    const int fw = (width + ds - 1) / ds + 2 * margin;
+    const int fh = (height + ds - 1) / ds + 2 * margin;
+    if (fw != g.fieldWidth || fh != g.fieldHeight) {
+      g.fieldWidth = fw;
+      g.fieldHeight = fh;
+      makeRenderTexture(g.fieldTexture, g.fieldFramebuffer, GL_RG16F, GL_RG, GL_HALF_FLOAT, fw, fh,
+                        true);
+      makeRenderTexture(g.surfaceTexture, g.surfaceFramebuffer, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE,
+                        fw, fh, false);
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, g.fieldFramebuffer);
+    glViewport(0, 0, fw, fh);
+    glClearColor(0, 0, 0, 0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    const float fieldScale = 1.0f / static_cast<float>(ds);
+    if (showWater && !g.splats.empty()) {
+      glEnable(GL_BLEND);
+      glBlendFunc(GL_ONE, GL_ONE);
+      glBlendEquation(GL_FUNC_ADD);
+      glUseProgram(g.fieldProgram);
+      setViewUniforms(g.fieldProgram, view, width, height, g.maxPointSize);
+      glUniform1f(glGetUniformLocation(g.fieldProgram, "uFieldScale"), fieldScale);
+      glUniform1f(glGetUniformLocation(g.fieldProgram, "uMargin"), static_cast<float>(margin));
+      glUniform2f(glGetUniformLocation(g.fieldProgram, "uFieldSize"), static_cast<float>(fw),
+                  static_cast<float>(fh));
+      glBindVertexArray(g.splatVao);
+      glBindBuffer(GL_ARRAY_BUFFER, g.splatBuffer);
+      glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(g.splats.size() * sizeof(FieldSplat)),
+                   g.splats.data(), GL_STREAM_DRAW);
+      glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(g.splats.size()));
+      glDisable(GL_BLEND);
+    }
+    // The blurred levels feed the soft contact shadow.
+    glBindTexture(GL_TEXTURE_2D, g.fieldTexture);
+    glGenerateMipmap(GL_TEXTURE_2D);
+
+    // Pass 2: height, slope and shadow of the surface, at the field's resolution, on the
+    // tiles that water may touch; the shadow alone on those only its shadow may touch.
+    buildTiles(g, doc, width, height, showWater, heightCap, ds);
+    glBindVertexArray(g.tileVao);
+    glBindBuffer(GL_ARRAY_BUFFER, g.tileBuffer);
+    upload(g.tileCapacity, g.tileVertices.data(),
+           static_cast<GLsizeiptr>(g.tileVertices.size() * sizeof(float)));
+    glBindFramebuffer(GL_FRAMEBUFFER, g.surfaceFramebuffer);
+    glViewport(0, 0, fw, fh);
+    const RenderSettings& rs = doc.render;
+    // The shadow of water at p falls at p − shift (towards the light, farther for a lower
+    // light); the same reach as in buildTiles.
+    const float lz = std::max(rs.lightZ, 0.05f);
+    const float norm = std::hypot(rs.lightX, rs.lightY, lz);
+    const float reach = shadowReach(rs, heightCap) * static_cast<float>(view.zoom) * fieldScale;
+    for (int k : {1, 0}) {  // shadow only first: the grown wet runs overlap it
+      const GLuint p = g.surfaceProgram[k];
+      if (g.tileCount[2 + k] == 0) continue;
+      glUseProgram(p);
+      glUniform1i(glGetUniformLocation(p, "uField"), 0);
+      glUniform1f(glGetUniformLocation(p, "uThreshold"), kThreshold);
+      glUniform1f(glGetUniformLocation(p, "uHeightCap"), heightCap);
+      glUniform1f(glGetUniformLocation(p, "uTexelSize"),
+                  1.0f / (fieldScale * static_cast<float>(view.zoom)));
+      glUniform2f(glGetUniformLocation(p, "uShadowShift"),
+                  rs.lightX / norm * reach / static_cast<float>(fw),
+                  -rs.lightY / norm * reach / static_cast<float>(fh));
+      glUniform1f(glGetUniformLocation(p, "uShadow"), rs.shadow);
+      glUniform2f(glGetUniformLocation(p, "uTargetSize"), static_cast<float>(fw),
+                  static_cast<float>(fh));
+      glUniform1f(glGetUniformLocation(p, "uScale"), fieldScale);
+      glUniform1f(glGetUniformLocation(p, "uOffset"), static_cast<float>(margin));
+      glDrawArrays(GL_TRIANGLES, g.tileFirst[2 + k], g.tileCount[2 + k]);
+    }
+
+    // Pass 3: the sheet, drawn again only when what it shows changed.
+    drawSheet(g, doc, width, height);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, g.sheetFramebuffer);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(target));
+    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
+    glViewport(0, 0, width, height);
+
+    // Pass 4: water, and shadow alone, over the sheet on the same tiles; premultiplied,
+    // and the framebuffer's alpha stays as it is.
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, g.surfaceTexture);
+    glActiveTexture(GL_TEXTURE2);
+    glBindTexture(GL_TEXTURE_2D, g.sheetTexture);
+    glActiveTexture(GL_TEXTURE0);
+    glBindVertexArray(g.tileVao);
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    for (int k : {0, 1}) {
+      const GLuint p = g.waterProgram[k];
+      if (g.tileCount[k] == 0) continue;
+      glUseProgram(p);
+      setViewUniforms(p, view, width, height, g.maxPointSize);
+      glUniform1f(glGetUniformLocation(p, "uFieldScale"), fieldScale);
+      glUniform1f(glGetUniformLocation(p, "uMargin"), static_cast<float>(margin));
+      glUniform2f(glGetUniformLocation(p, "uFieldSize"), static_cast<float>(fw),
+                  static_cast<float>(fh));
+      glUniform1i(glGetUniformLocation(p, "uSurface"), 1);
+      glUniform1i(glGetUniformLocation(p, "uSheet"), 2);
+      glUniform1f(glGetUniformLocation(p, "uThreshold"), kThreshold);
+      glUniform1f(glGetUniformLocation(p, "uHeightCap"), heightCap);
+      // The light's directions, worked out once here rather than at every pixel.
+      const float fl = std::max(std::hypot(rs.lightX, rs.lightY), 1e-5f);
+      glUniform2f(glGetUniformLocation(p, "uLightFlat"), rs.lightX / fl, rs.lightY / fl);
+      const float hx = rs.lightX / norm, hy = rs.lightY / norm, hz = lz / norm + 1.0f;
+      const float hn = std::hypot(hx, hy, hz);
+      glUniform3f(glGetUniformLocation(p, "uHalfway"), hx / hn, hy / hn, hz / hn);
+      glUniform3f(glGetUniformLocation(p, "uTint"), rs.tint.r, rs.tint.g, rs.tint.b);
+      glUniform1f(glGetUniformLocation(p, "uTintStrength"), rs.tintStrength);
+      glUniform1f(glGetUniformLocation(p, "uRefraction"), rs.refraction);
+      glUniform1f(glGetUniformLocation(p, "uSpecular"), rs.specular);
+      glUniform2f(glGetUniformLocation(p, "uTargetSize"), static_cast<float>(width),
+                  static_cast<float>(height));
+      glUniform1f(glGetUniformLocation(p, "uScale"), 1.0f);
+      glUniform1f(glGetUniformLocation(p, "uOffset"), 0.0f);
+      glDrawArrays(GL_TRIANGLES, g.tileFirst[k], g.tileCount[k]);
+    }
+    glDisable(GL_BLEND);
+  } else {
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
+    glViewport(0, 0, width, height);
+    glClearColor(sheet.r, sheet.g, sheet.b, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+  }
+
+  // Plain discs: the fallback's water, and the debug view's particles.
+  g.discs.clear();
+  if (path_ == RenderPath::Discs && showWater) {
+    const Rgb& tint = doc.render.tint;
+    const float k = std::max(doc.render.tintStrength, 0.35f);
+    const float r = sheet.r + (tint.r * 0.7f - sheet.r) * k;
+    const float gr = sheet.g + (tint.g * 0.7f - sheet.g) * k;
+    const float b = sheet.b + (tint.b * 0.7f - sheet.b) * k;
+    for (const FieldSplat& s : g.splats)
+      g.discs.push_back(
+          {s.x, s.y, s.radius * kEdgeAt * (s.weight >= 1.0f ? 1.0f : 0.8f), r, gr, b});
+  }
+  if (view.showParticles) {
+    for (std::size_t i = 0; i < n; ++i) {
+      Disc d{g.x[i], g.y[i], rp, 0, 0, 0};
+      regionColor(g.bodyRegion[g.slot[i]], d.r, d.g, d.b);
+      g.discs.push_back(d);
+    }
+  }
+  if (!g.discs.empty() && g.discProgram) {
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glUseProgram(g.discProgram);
+    setViewUniforms(g.discProgram, view, width, height, g.maxPointSize);
+    glBindVertexArray(g.discVao);
+    glBindBuffer(GL_ARRAY_BUFFER, g.discBuffer);
+    upload(g.discCapacity, g.discs.data(), static_cast<GLsizeiptr>(g.discs.size() * sizeof(Disc)));
+    glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(g.discs.size()));
+    glDisable(GL_BLEND);
+  }
+
+  glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  glUseProgram(0);
+}
+
+ViewSettings fitCanvasView(const Canvas& canvas, int width, int height) {
+  ViewSettings v;
+  v.zoom = std::min(static_cast<double>(width) / canvas.width,
+                    static_cast<double>(height) / canvas.height);
+  v.centerX = canvas.width / 2.0;
+  v.centerY = canvas.height / 2.0;
+  return v;
+}
+
+}  // namespace wp
