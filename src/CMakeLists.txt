@@ -2,6 +2,8 @@
 #   sim  the method (Eigen only: no GL, SDL, ImGui or file formats)
 #   io   files: paintings, brush scripts
 #   cli  waterpaint-cli
+#   app  waterpaint, the painting app (SDL2, OpenGL, Dear ImGui)
 add_subdirectory(sim)
 add_subdirectory(io)
 add_subdirectory(cli)
+add_subdirectory(app)

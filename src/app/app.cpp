@@ -1,0 +1,571 @@
+#include "app/app.h"
+
+#include "app/gl.h"
+#include "sim/stepper.h"
+
+#include <backends/imgui_impl_sdl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+namespace wp {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kMinRadius = 1.0, kMaxRadius = 400.0;
+constexpr float kPanelWidth = 390.0f;
+
+bool ctrlDown(Uint16 mod) { return (mod & KMOD_CTRL) != 0; }
+
+}  // namespace
+
+std::string defaultPaintingPath() {
+  std::vector<fs::path> candidates;
+  if (char* base = SDL_GetBasePath()) {
+    candidates.push_back(fs::path(base) / "assets" / "demo.json");
+    candidates.push_back(fs::path(base) / ".." / "share" / "waterpaint" / "assets" / "demo.json");
+    SDL_free(base);
+  }
+  candidates.push_back(fs::path(WATERPAINT_SOURCE_ASSETS) / "demo.json");
+  for (const fs::path& p : candidates) {
+    std::error_code ec;
+    if (fs::is_regular_file(p, ec)) return p.lexically_normal().string();
+  }
+  return candidates.back().string();
+}
+
+App::App(Window& window, const AppOptions& options)
+    : window_(window), sim_(std::make_unique<SimThread>(Painting{}, options.stepper)) {
+  sim_->setPlaying(options.playing);
+  sim_->setStepsPerSecond(options.stepsPerSecond);
+  std::string error;
+  rendererReady_ = discs_.init(error);
+  if (!rendererReady_) showMessage("The water cannot be drawn: " + error);
+  lastFrame_ = SDL_GetPerformanceCounter();
+}
+
+App::~App() = default;
+
+ScreenSize App::screen() const {
+  int w = 0, h = 0;
+  window_.size(w, h);
+  return ScreenSize{static_cast<double>(std::max(w, 1)), static_cast<double>(std::max(h, 1))};
+}
+
+void App::start(const std::string& file) {
+  std::string error;
+  if (file.empty()) {
+    const std::string demo = defaultPaintingPath();
+    if (session_.open(demo, error)) {
+      session_.path.clear();  // the demo stays as it is: Save asks where to put the copy
+    } else {
+      session_.reset();
+      showMessage(error);
+    }
+  } else {
+    std::error_code ec;
+    if (!fs::exists(file, ec)) {
+      session_.resetAs(file);
+      fitToWindow(view(), screen(), session_.document.painting.canvas);
+    } else if (!session_.open(file, error)) {
+      session_.reset();
+      showMessage(error);
+    }
+  }
+  loadIntoSim();
+}
+
+void App::loadIntoSim() {
+  input_.cancelAll(*sim_);
+  const Painting& p = session_.document.painting;
+  sim_->replace(p.water, p.params, p.step);
+}
+
+void App::showMessage(const std::string& text) {
+  message_ = text;
+  messageShown_ = false;
+}
+
+// ---- commands -------------------------------------------------------------------------
+
+void App::request(Action action, const std::string& file) {
+  if (session_.dirty && action != Action::None) {
+    pending_ = action;
+    pendingFile_ = file;
+    askUnsaved_ = true;
+    return;
+  }
+  perform(action, file);
+}
+
+void App::perform(Action action, const std::string& file) {
+  switch (action) {
+    case Action::None: break;
+    case Action::New:
+      session_.reset();
+      fitToWindow(view(), screen(), session_.document.painting.canvas);
+      loadIntoSim();
+      break;
+    case Action::Open: {
+      std::string error;
+      // On failure the session, and so the painting on screen, stay as they were.
+      if (session_.open(file, error)) {
+        loadIntoSim();
+      } else {
+        showMessage(error);
+      }
+      break;
+    }
+    case Action::Browse: {
+      const std::string folder = session_.path.empty() ? std::string() : fs::path(session_.path).parent_path().string();
+      browser_.show(false, folder);
+      break;
+    }
+    case Action::Quit: running_ = false; break;
+  }
+}
+
+void App::answerUnsaved(UnsavedAnswer answer) {
+  askUnsaved_ = false;
+  const Action action = pending_;
+  pending_ = Action::None;
+  if (answer == UnsavedAnswer::Cancel) return;
+  if (answer == UnsavedAnswer::Save && !save()) return;  // not saved: nothing is dropped
+  perform(action, pendingFile_);
+}
+
+void App::newPainting() { request(Action::New); }
+void App::openPainting(const std::string& file) { request(Action::Open, file); }
+void App::browseToOpen() { request(Action::Browse); }
+void App::requestQuit() { request(Action::Quit); }
+
+bool App::save() {
+  if (session_.path.empty()) {
+    browser_.show(true, {}, "painting.json");
+    return false;
+  }
+  return saveAs(session_.path);
+}
+
+bool App::saveAs(const std::string& file) {
+  std::string error;
+  if (!sim_->playing()) sim_->waitIdle();  // the stroke just painted is in the file
+  // A failed save says why; the painting and any old file stay as they were.
+  if (!session_.save(file, *sim_->current(), error)) {
+    showMessage("The painting was not saved. " + error);
+    return false;
+  }
+  return true;
+}
+
+void App::recordHistory() {
+  if (!sim_->playing()) sim_->waitIdle();
+  session_.history.record(snapshotOf(*sim_->current()));
+  session_.dirty = true;
+}
+
+void App::undo() {
+  if (input_.active()) return;
+  if (!sim_->playing()) sim_->waitIdle();
+  Snapshot restore;
+  if (session_.history.undo(snapshotOf(*sim_->current()), restore)) {
+    sim_->replace(restore.water, restore.params, restore.step);
+    session_.dirty = true;
+  }
+}
+
+void App::redo() {
+  if (input_.active()) return;
+  if (!sim_->playing()) sim_->waitIdle();
+  Snapshot restore;
+  if (session_.history.redo(snapshotOf(*sim_->current()), restore)) {
+    sim_->replace(restore.water, restore.params, restore.step);
+    session_.dirty = true;
+  }
+}
+
+void App::applyParams(const Params& params) {
+  // One undo step per drag of a field: the first change records, the rest follow it.
+  if (!paramEditOpen_) recordHistory();
+  paramEditOpen_ = true;
+  sim_->setParams(params);
+  session_.dirty = true;
+}
+
+bool App::editMethod(MethodField field, double value) {
+  Params applied;
+  if (!method_.set(field, value, applied)) return false;
+  applyParams(applied);
+  paramEditOpen_ = false;
+  return true;
+}
+
+// ---- input ----------------------------------------------------------------------------
+
+void App::processEvents() {
+  SDL_Event e;
+  while (SDL_PollEvent(&e)) handleEvent(e);
+}
+
+void App::handleEvent(const SDL_Event& e) {
+  ImGui_ImplSDL2_ProcessEvent(&e);
+  const ImGuiIO& io = ImGui::GetIO();
+  switch (e.type) {
+    case SDL_QUIT: requestQuit(); break;
+    case SDL_WINDOWEVENT:
+      if (e.window.event == SDL_WINDOWEVENT_CLOSE && e.window.windowID == SDL_GetWindowID(window_.sdl())) {
+        requestQuit();
+      }
+      break;
+    case SDL_DROPFILE: {
+      const std::string file = e.drop.file ? e.drop.file : "";
+      SDL_free(e.drop.file);
+      if (!file.empty()) openPainting(file);
+      break;
+    }
+    case SDL_KEYDOWN:
+      if (!io.WantTextInput && !modalOpen_) handleKey(e.key);
+      break;
+    case SDL_MOUSEBUTTONDOWN: {
+      if (e.button.which == SDL_TOUCH_MOUSEID) break;  // a touch: it comes as a finger too
+      const Vec2 p(e.button.x, e.button.y);
+      if (io.WantCaptureMouse) break;  // over a panel: the panel's
+      if (e.button.button == SDL_BUTTON_LEFT) pointerDown(kMousePointer, p);
+      if (e.button.button == SDL_BUTTON_MIDDLE) panning_ = true;
+      break;
+    }
+    case SDL_MOUSEBUTTONUP:
+      if (e.button.which == SDL_TOUCH_MOUSEID) break;
+      if (e.button.button == SDL_BUTTON_LEFT) pointerUp(kMousePointer);
+      if (e.button.button == SDL_BUTTON_MIDDLE) panning_ = false;
+      break;
+    case SDL_MOUSEMOTION: {
+      if (e.motion.which == SDL_TOUCH_MOUSEID) break;
+      hover_ = Vec2(e.motion.x, e.motion.y);
+      if (panning_) {
+        view().centerX -= e.motion.xrel / view().zoom;
+        view().centerY -= e.motion.yrel / view().zoom;
+      }
+      pointerMove(kMousePointer, hover_);
+      break;
+    }
+    case SDL_MOUSEWHEEL: {
+      if (e.wheel.which == SDL_TOUCH_MOUSEID || io.WantCaptureMouse) break;
+      const double steps = e.wheel.preciseY != 0 ? e.wheel.preciseY : e.wheel.y;
+      if (ctrlDown(SDL_GetModState())) {
+        zoomAt(view(), screen(), hover_, std::pow(1.15, steps));
+      } else {
+        brush().radius = std::clamp(brush().radius * std::pow(1.1, steps), kMinRadius, kMaxRadius);
+      }
+      break;
+    }
+    case SDL_FINGERDOWN:
+    case SDL_FINGERMOTION:
+    case SDL_FINGERUP:
+      if (e.tfinger.touchId == SDL_MOUSE_TOUCHID) break;  // the mouse, already handled
+      handleFinger(e.tfinger);
+      break;
+    default: break;
+  }
+}
+
+void App::handleKey(const SDL_KeyboardEvent& key) {
+  const bool ctrl = ctrlDown(key.keysym.mod);
+  const bool shift = (key.keysym.mod & KMOD_SHIFT) != 0;
+  switch (key.keysym.sym) {
+    case SDLK_n:
+      if (ctrl) newPainting();
+      break;
+    case SDLK_o:
+      if (ctrl) browseToOpen();
+      break;
+    case SDLK_s:
+      if (ctrl && shift) {
+        browser_.show(true, session_.path.empty() ? std::string() : fs::path(session_.path).parent_path().string(),
+                      session_.path.empty() ? "painting.json" : fs::path(session_.path).filename().string());
+      } else if (ctrl) {
+        save();
+      }
+      break;
+    case SDLK_z:
+      if (ctrl && shift) {
+        redo();
+      } else if (ctrl) {
+        undo();
+      }
+      break;
+    case SDLK_y:
+      if (ctrl) redo();
+      break;
+    case SDLK_SPACE: sim_->setPlaying(!sim_->playing()); break;
+    case SDLK_LEFTBRACKET: brush().radius = std::clamp(brush().radius / 1.2, kMinRadius, kMaxRadius); break;
+    case SDLK_RIGHTBRACKET: brush().radius = std::clamp(brush().radius * 1.2, kMinRadius, kMaxRadius); break;
+    case SDLK_1: brush().tool = BrushMode::Paint; break;
+    case SDLK_2: brush().tool = BrushMode::Push; break;
+    case SDLK_3: brush().tool = BrushMode::Erase; break;
+    default: break;
+  }
+}
+
+void App::handleFinger(const SDL_TouchFingerEvent& f) {
+  const ScreenSize s = screen();
+  const Vec2 p(f.x * s.width, f.y * s.height);
+  const PointerId id = f.fingerId;
+  if (touchNavigates_) {
+    // One finger pans; two pinch (zoom about their midpoint) and pan together.
+    if (f.type == SDL_FINGERDOWN) {
+      if (!overPanel(p)) touches_[id] = p;
+    } else if (f.type == SDL_FINGERUP) {
+      touches_.erase(id);
+    } else if (auto it = touches_.find(id); it != touches_.end()) {
+      if (touches_.size() == 1) {
+        view().centerX -= (p.x() - it->second.x()) / view().zoom;
+        view().centerY -= (p.y() - it->second.y()) / view().zoom;
+      } else if (touches_.size() == 2) {
+        auto other = touches_.begin();
+        if (other->first == id) ++other;
+        const Vec2 q = other->second;
+        const double before = (it->second - q).norm(), after = (p - q).norm();
+        const Vec2 mid0 = (it->second + q) * 0.5, mid1 = (p + q) * 0.5;
+        if (before > 1 && after > 1) zoomAt(view(), s, mid0, after / before);
+        view().centerX -= (mid1.x() - mid0.x()) / view().zoom;
+        view().centerY -= (mid1.y() - mid0.y()) / view().zoom;
+      }
+      it->second = p;
+    }
+    return;
+  }
+  // Each finger is its own brush. ImGui 1.86 does not see fingers, so the panels' rectangles
+  // decide what is over a panel.
+  if (f.type == SDL_FINGERDOWN) {
+    if (!overPanel(p) && !modalOpen_) pointerDown(id, p);
+  } else if (f.type == SDL_FINGERMOTION) {
+    pointerMove(id, p);
+  } else {
+    pointerUp(id);
+  }
+}
+
+void App::pointerDown(PointerId id, const Vec2& screenPoint) {
+  if (!input_.active()) recordHistory();  // the state before this stroke is one undo step
+  const Vec2 c = screenToCanvas(view(), screen(), screenPoint);
+  input_.down(id, c, brush(), sim_->current()->params, *sim_);
+}
+
+void App::pointerMove(PointerId id, const Vec2& screenPoint) {
+  if (!input_.has(id)) return;
+  input_.move(id, screenToCanvas(view(), screen(), screenPoint), *sim_);
+}
+
+void App::pointerUp(PointerId id) { input_.up(id, *sim_); }
+
+bool App::overPanel(const Vec2& p) const {
+  for (const ImVec4& r : panelRects_) {
+    if (p.x() >= r.x && p.x() < r.z && p.y() >= r.y && p.y() < r.w) return true;
+  }
+  return false;
+}
+
+// ---- frame ----------------------------------------------------------------------------
+
+void App::beginFrame() { window_.newFrame(); }
+
+void App::endFrame() {
+  const Uint64 now = SDL_GetPerformanceCounter();
+  const double ms = 1000.0 * static_cast<double>(now - lastFrame_) / static_cast<double>(SDL_GetPerformanceFrequency());
+  lastFrame_ = now;
+  frameMs_ = frameMs_ == 0 ? ms : 0.9 * frameMs_ + 0.1 * ms;
+
+  ImGui::NewFrame();
+  buildUi();
+  ImGui::Render();
+
+  int fbw = 0, fbh = 0;
+  window_.framebufferSize(fbw, fbh);
+  const double pixelsPerPoint = fbw / screen().width;
+  glViewport(0, 0, fbw, fbh);
+  const SimFrame f = sim_->frame();
+  discs_.drawSheet(session_.document, fbw, fbh, pixelsPerPoint);
+  if (rendererReady_) discs_.drawDiscs(f, session_.document, fbw, fbh, pixelsPerPoint, view().showParticles);
+  window_.present();
+
+  const std::string title = session_.title();
+  if (title != title_) {
+    SDL_SetWindowTitle(window_.sdl(), title.c_str());
+    title_ = title;
+  }
+}
+
+void App::notePanel() {
+  const ImVec2 p = ImGui::GetWindowPos(), s = ImGui::GetWindowSize();
+  panelRects_.push_back(ImVec4(p.x, p.y, p.x + s.x, p.y + s.y));
+}
+
+void App::buildUi() {
+  panelRects_.clear();
+  drawMenu();
+  drawPanels();
+  drawModals();
+  drawBrushOutline();
+  modalOpen_ = ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId);
+  if (!ImGui::IsAnyItemActive()) paramEditOpen_ = false;
+}
+
+void App::drawMenu() {
+  if (!ImGui::BeginMainMenuBar()) return;
+  notePanel();
+  if (ImGui::BeginMenu("File")) {
+    if (ImGui::MenuItem("New", "Ctrl+N")) newPainting();
+    if (ImGui::MenuItem("Open...", "Ctrl+O")) browseToOpen();
+    if (ImGui::MenuItem("Save", "Ctrl+S")) save();
+    if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) browser_.show(true, {}, "painting.json");
+    ImGui::Separator();
+    if (ImGui::MenuItem("Quit")) requestQuit();
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Edit")) {
+    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, session_.history.undoCount() > 0)) undo();
+    if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, session_.history.redoCount() > 0)) redo();
+    ImGui::EndMenu();
+  }
+  ImGui::EndMainMenuBar();
+}
+
+void App::drawPanels() {
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_AlwaysAutoResize;
+  const ScreenSize s = screen();
+  const std::shared_ptr<const SimState> live = sim_->current();
+
+  ImGui::SetNextWindowPos(ImVec2(10, 30), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSizeConstraints(ImVec2(kPanelWidth, 0), ImVec2(kPanelWidth, 10000));
+  if (ImGui::Begin("Brush", nullptr, flags)) {
+    int tool = static_cast<int>(brush().tool);
+    ImGui::RadioButton("Paint (1)", &tool, static_cast<int>(BrushMode::Paint));
+    ImGui::SameLine();
+    ImGui::RadioButton("Push (2)", &tool, static_cast<int>(BrushMode::Push));
+    ImGui::SameLine();
+    ImGui::RadioButton("Erase (3)", &tool, static_cast<int>(BrushMode::Erase));
+    brush().tool = static_cast<BrushMode>(tool);
+    double radius = brush().radius;
+    if (ImGui::SliderScalar("radius ([ ])", ImGuiDataType_Double, &radius, &kMinRadius, &kMaxRadius, "%.1f",
+                            ImGuiSliderFlags_Logarithmic)) {
+      brush().radius = radius;
+    }
+    const double minFlow = 0.1, maxFlow = 4.0;
+    ImGui::SliderScalar("flow", ImGuiDataType_Double, &brush().flow, &minFlow, &maxFlow, "%.2f",
+                        ImGuiSliderFlags_Logarithmic);
+  }
+  notePanel();
+  ImGui::End();
+
+  ImGui::SetNextWindowPos(ImVec2(10, 160), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSizeConstraints(ImVec2(kPanelWidth, 0), ImVec2(kPanelWidth, 10000));
+  if (ImGui::Begin("Simulation", nullptr, flags)) {
+    const bool playing = sim_->playing();
+    if (ImGui::Button(playing ? "Pause (Space)" : "Play (Space)")) sim_->setPlaying(!playing);
+    ImGui::SameLine();
+    if (ImGui::Button("Step")) sim_->requestSteps(1);
+    double speed = sim_->stepsPerSecond();
+    const double minSpeed = 0.5, maxSpeed = 240;
+    if (ImGui::SliderScalar("steps/s", ImGuiDataType_Double, &speed, &minSpeed, &maxSpeed, "%.1f",
+                            ImGuiSliderFlags_Logarithmic)) {
+      sim_->setStepsPerSecond(speed);
+    }
+    int kind = sim_->stepper() == StepperKind::Reference ? 0 : 1;
+    const char* kinds[] = {"reference", "fast"};
+    if (ImGui::Combo("stepper", &kind, kinds, 2)) sim_->setStepper(kind == 0 ? StepperKind::Reference : StepperKind::Fast);
+  }
+  notePanel();
+  ImGui::End();
+
+  ImGui::SetNextWindowPos(ImVec2(10, 290), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSizeConstraints(ImVec2(kPanelWidth, 0), ImVec2(kPanelWidth, 10000));
+  if (ImGui::Begin("Method", nullptr, flags)) {
+    Params applied;
+    if (drawMethodPanel(method_, live->params, applied)) applyParams(applied);
+  }
+  notePanel();
+  ImGui::End();
+
+  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(s.width) - 10, 30), ImGuiCond_FirstUseEver, ImVec2(1, 0));
+  if (ImGui::Begin("Stats", nullptr, flags)) {
+    ImGui::Text("particles  %zu", live->water.size());
+    ImGui::Text("regions    %zu", live->regions);
+    ImGui::Text("step       %llu", static_cast<unsigned long long>(live->step));
+    ImGui::Text("ms/step    %.2f", sim_->msPerStep());
+    ImGui::Text("fps        %.1f (%.1f ms)", frameMs_ > 0 ? 1000.0 / frameMs_ : 0.0, frameMs_);
+    ImGui::Text("undo       %zu", session_.history.undoCount());
+  }
+  notePanel();
+  ImGui::End();
+
+  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(s.width) - 10, 190), ImGuiCond_FirstUseEver, ImVec2(1, 0));
+  if (ImGui::Begin("View", nullptr, flags)) {
+    double zoom = view().zoom;
+    if (ImGui::SliderScalar("zoom", ImGuiDataType_Double, &zoom, &kMinZoom, &kMaxZoom, "%.2f",
+                            ImGuiSliderFlags_Logarithmic)) {
+      zoomAt(view(), s, Vec2(s.width * 0.5, s.height * 0.5), zoom / view().zoom);
+    }
+    if (ImGui::Button("Fit to window")) fitToWindow(view(), s, session_.document.painting.canvas);
+    ImGui::Checkbox("particles by region", &view().showParticles);
+    ImGui::Checkbox("fingers pan and pinch", &touchNavigates_);
+    ImGui::TextDisabled("Ctrl+wheel zoom, middle drag pan");
+  }
+  notePanel();
+  ImGui::End();
+}
+
+void App::drawModals() {
+  if (askUnsaved_ && !ImGui::IsPopupOpen("Unsaved changes")) ImGui::OpenPopup("Unsaved changes");
+  if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("%s has unsaved changes.", session_.path.empty() ? "This painting" : session_.path.c_str());
+    if (ImGui::Button("Save")) answerUnsaved(UnsavedAnswer::Save);
+    ImGui::SameLine();
+    if (ImGui::Button("Don't save")) answerUnsaved(UnsavedAnswer::Discard);
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) answerUnsaved(UnsavedAnswer::Cancel);
+    if (!askUnsaved_) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+
+  if (!message_.empty() && !messageShown_) {
+    ImGui::OpenPopup("Waterpaint");
+    messageShown_ = true;
+  }
+  ImGui::SetNextWindowSize(ImVec2(520, 0), ImGuiCond_Appearing);
+  if (ImGui::BeginPopupModal("Waterpaint", nullptr)) {
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextUnformatted(message_.c_str());
+    ImGui::PopTextWrapPos();
+    if (ImGui::Button("OK") || message_.empty()) {
+      message_.clear();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+
+  const bool saving = browser_.forSaving();
+  if (const auto chosen = browser_.draw()) {
+    if (saving) {
+      saveAs(*chosen);
+    } else {
+      openPainting(*chosen);
+    }
+  }
+}
+
+void App::drawBrushOutline() {
+  const ImGuiIO& io = ImGui::GetIO();
+  hoverOnCanvas_ = !io.WantCaptureMouse && hover_.x() > -1e8;
+  if (!hoverOnCanvas_) return;
+  const float r = static_cast<float>(brush().radius * view().zoom);
+  const ImU32 color = brush().tool == BrushMode::Erase  ? IM_COL32(220, 70, 60, 220)
+                      : brush().tool == BrushMode::Push ? IM_COL32(240, 170, 40, 220)
+                                                        : IM_COL32(40, 90, 200, 220);
+  ImGui::GetBackgroundDrawList()->AddCircle(ImVec2(static_cast<float>(hover_.x()), static_cast<float>(hover_.y())), r,
+                                            color, 0, 1.5f);
+}
+
+}  // namespace wp

@@ -1,0 +1,139 @@
+// The painting app: one window, the simulation thread, brushes by mouse and touch, the
+// panels, files and history. Everything but main() lives here so that tests drive the very
+// same code with synthetic SDL events (tests/test_app.cpp).
+#pragma once
+
+#include "app/disc_renderer.h"
+#include "app/document_session.h"
+#include "app/file_browser.h"
+#include "app/method_panel.h"
+#include "app/pointer_input.h"
+#include "app/sim_thread.h"
+#include "app/view.h"
+#include "app/window.h"
+
+#include <SDL.h>
+#include <imgui.h>
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace wp {
+
+struct AppOptions {
+  StepperKind stepper = StepperKind::Fast;
+  bool playing = true;
+  double stepsPerSecond = 20;
+};
+
+// The painting that shows off the method, opened when the app starts without a file:
+// assets/demo.json next to the program, else in the source tree the build came from.
+std::string defaultPaintingPath();
+
+enum class UnsavedAnswer { Save, Discard, Cancel };
+
+class App {
+ public:
+  App(Window& window, const AppOptions& options = {});
+  ~App();
+  App(const App&) = delete;
+  App& operator=(const App&) = delete;
+
+  // `file`: the painting to open; when it does not exist yet, a new painting to be saved
+  // there. Empty: the default painting, untitled (so Save asks where).
+  void start(const std::string& file);
+  bool running() const { return running_; }
+
+  // One frame, in three parts so a test can set ImGui's mouse between the backends' new
+  // frame and ImGui::NewFrame() (shared/ENVIRONMENT.md).
+  void processEvents();
+  void beginFrame();
+  void endFrame();
+  void frame() {
+    processEvents();
+    beginFrame();
+    endFrame();
+  }
+  void handleEvent(const SDL_Event& event);
+
+  // Commands of the menu and the shortcuts. Those that would drop unsaved changes ask first.
+  void newPainting();
+  void openPainting(const std::string& file);
+  void browseToOpen();
+  bool save();
+  bool saveAs(const std::string& file);
+  void undo();
+  void redo();
+  void requestQuit();
+  void answerUnsaved(UnsavedAnswer answer);
+  // The Method panel's edit of one field: applied (one undo step per drag) when valid.
+  bool editMethod(MethodField field, double value);
+
+  SimThread& sim() { return *sim_; }
+  DocumentSession& session() { return session_; }
+  const MethodEdit& method() const { return method_; }
+  BrushSettings& brush() { return session_.document.brush; }
+  ViewSettings& view() { return session_.document.view; }
+  ScreenSize screen() const;
+  // The message shown in the app's message box (why a file did not open or save); empty
+  // when none is shown.
+  const std::string& message() const { return message_; }
+  void dismissMessage() { message_.clear(); }
+  bool askingUnsaved() const { return askUnsaved_; }
+
+ private:
+  enum class Action { None, New, Open, Browse, Quit };
+  void request(Action action, const std::string& file = {});
+  void perform(Action action, const std::string& file);
+  void loadIntoSim();
+  void showMessage(const std::string& text);
+
+  void handleKey(const SDL_KeyboardEvent& key);
+  void handleFinger(const SDL_TouchFingerEvent& finger);
+  void pointerDown(PointerId id, const Vec2& screenPoint);
+  void pointerMove(PointerId id, const Vec2& screenPoint);
+  void pointerUp(PointerId id);
+  bool overPanel(const Vec2& screenPoint) const;
+  void applyParams(const Params& params);
+  void recordHistory();
+
+  void buildUi();
+  void drawMenu();
+  void drawPanels();
+  void drawModals();
+  void drawBrushOutline();
+  void notePanel();
+
+  Window& window_;
+  DocumentSession session_;
+  std::unique_ptr<SimThread> sim_;
+  PointerInput input_;
+  MethodEdit method_;
+  FileBrowser browser_;
+  DiscRenderer discs_;
+  bool rendererReady_ = false;
+
+  bool running_ = true;
+  Action pending_ = Action::None;
+  std::string pendingFile_;
+  bool askUnsaved_ = false;
+  std::string message_;
+  bool messageShown_ = false;
+  bool paramEditOpen_ = false;
+  bool modalOpen_ = false;
+
+  Vec2 hover_ = Vec2(-1e9, -1e9);  // mouse, screen points
+  bool hoverOnCanvas_ = false;
+  bool panning_ = false;
+  bool touchNavigates_ = false;       // View panel: fingers pan and pinch instead of painting
+  std::map<PointerId, Vec2> touches_;  // fingers down while navigating, screen points
+  std::vector<ImVec4> panelRects_;    // x0, y0, x1, y1 of every panel drawn last frame
+
+  double frameMs_ = 0;
+  Uint64 lastFrame_ = 0;
+  std::string title_;
+};
+
+}  // namespace wp

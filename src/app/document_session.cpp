@@ -1,0 +1,58 @@
+#include "app/document_session.h"
+
+#include "io/painting_file.h"
+
+#include <filesystem>
+
+namespace wp {
+
+void DocumentSession::reset() {
+  document = Document{};
+  path.clear();
+  dirty = false;
+  history.clear();
+}
+
+void DocumentSession::resetAs(const std::string& file) {
+  reset();
+  path = file;
+}
+
+bool DocumentSession::open(const std::string& file, std::string& error) {
+  Document loaded;
+  if (!loadDocument(file, loaded, error)) return false;
+  document = std::move(loaded);
+  path = file;
+  dirty = false;
+  history.clear();
+  return true;
+}
+
+Document DocumentSession::withLive(const SimState& live) const {
+  Document d = document;
+  d.painting.water = live.water;
+  d.painting.params = live.params;
+  d.painting.step = live.step;
+  return d;
+}
+
+bool DocumentSession::save(const std::string& file, const SimState& live, std::string& error) {
+  Document d = withLive(live);
+  if (!saveDocument(file, d, error)) return false;
+  document = std::move(d);
+  path = file;
+  dirty = false;
+  return true;
+}
+
+std::string DocumentSession::title() const {
+  const std::string name =
+      path.empty() ? std::string("Untitled") : std::filesystem::path(path).filename().string();
+  return name + (dirty ? "*" : "") + " - Waterpaint";
+}
+
+Snapshot snapshotOf(const SimState& state) {
+  return Snapshot{state.water, state.params, state.step};
+}
+
+}  // namespace wp

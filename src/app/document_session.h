@@ -1,0 +1,42 @@
+// The open document: its file, whether it has unsaved changes, its settings and its undo
+// history. The one place where paintings are created, opened and saved (autosave and
+// recovery belong here too). The live water and parameters are owned by the simulation
+// thread; `document.painting` holds them as of the last open or save.
+#pragma once
+
+#include "app/history.h"
+#include "app/sim_thread.h"
+#include "io/document.h"
+
+#include <string>
+
+namespace wp {
+
+class DocumentSession {
+ public:
+  Document document;
+  std::string path;  // empty: not saved yet
+  bool dirty = false;
+  History history;
+
+  // An empty canvas with the default parameters and settings.
+  void reset();
+  // Opens `file`. On failure returns false with the reason; the session is untouched.
+  bool open(const std::string& file, std::string& error);
+  // Starts a new painting that will be saved to `file` (a FILE given on the command line
+  // that does not exist yet).
+  void resetAs(const std::string& file);
+  // Writes the document with `live`'s water, parameters and step to `file` (atomically). On
+  // failure returns false with the reason; the session and any old file are untouched.
+  bool save(const std::string& file, const SimState& live, std::string& error);
+
+  // The document as it would be saved now.
+  Document withLive(const SimState& live) const;
+
+  // "name.json* - Waterpaint": the file's name and a mark while there are unsaved changes.
+  std::string title() const;
+};
+
+Snapshot snapshotOf(const SimState& state);
+
+}  // namespace wp

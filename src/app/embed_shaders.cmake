@@ -1,0 +1,10 @@
+# Writes OUT: one C++ string per shader file, found by file name (embeddedShader()).
+separate_arguments(files UNIX_COMMAND "${SHADERS}")
+set(body "// Generated from shaders/ by embed_shaders.cmake. Do not edit.\n#include \"app/embedded_shaders.h\"\n#include <cstring>\nnamespace wp {\nconst char* embeddedShader(const char* name) {\n")
+foreach(f ${files})
+  get_filename_component(name ${f} NAME)
+  file(READ ${f} text)
+  string(APPEND body "  if (std::strcmp(name, \"${name}\") == 0) return R\"glsl(${text})glsl\";\n")
+endforeach()
+string(APPEND body "  return nullptr;\n}\n}  // namespace wp\n")
+file(WRITE ${OUT} "${body}")

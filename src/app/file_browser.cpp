@@ -1,0 +1,97 @@
+#include "app/file_browser.h"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <vector>
+
+namespace wp {
+namespace fs = std::filesystem;
+
+void FileBrowser::show(bool forSaving, const std::string& folder, const std::string& fileName) {
+  saving_ = forSaving;
+  std::error_code ec;
+  folder_ = folder.empty() ? fs::current_path(ec).string() : folder;
+  name_ = fileName;
+  error_.clear();
+  pendingOpen_ = true;
+}
+
+std::optional<std::string> FileBrowser::draw() {
+  const char* title = saving_ ? "Save painting as" : "Open painting";
+  if (pendingOpen_) {
+    ImGui::OpenPopup(title);
+    pendingOpen_ = false;
+    visible_ = true;
+  }
+  std::optional<std::string> chosen;
+  ImGui::SetNextWindowSize(ImVec2(560, 420), ImGuiCond_Appearing);
+  if (!ImGui::BeginPopupModal(title, nullptr)) {
+    visible_ = false;
+    return chosen;
+  }
+  ImGui::TextUnformatted(folder_.c_str());
+  if (ImGui::Button("Up")) folder_ = fs::path(folder_).parent_path().string();
+
+  std::vector<fs::directory_entry> dirs, files;
+  std::error_code ec;
+  for (fs::directory_iterator it(folder_, ec), end; !ec && it != end; it.increment(ec)) {
+    std::error_code typeError;
+    if (it->is_directory(typeError)) {
+      dirs.push_back(*it);
+    } else if (it->path().extension() == ".json") {
+      files.push_back(*it);
+    }
+  }
+  auto byName = [](const fs::directory_entry& a, const fs::directory_entry& b) {
+    return a.path().filename() < b.path().filename();
+  };
+  std::sort(dirs.begin(), dirs.end(), byName);
+  std::sort(files.begin(), files.end(), byName);
+
+  bool confirm = false;
+  ImGui::BeginChild("entries", ImVec2(0, -ImGui::GetFrameHeightWithSpacing() * 3), true);
+  if (ec) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "Cannot list this folder: %s", ec.message().c_str());
+  std::string enter;
+  for (const auto& d : dirs) {
+    const std::string label = "[" + d.path().filename().string() + "]";
+    if (ImGui::Selectable(label.c_str(), false, ImGuiSelectableFlags_AllowDoubleClick) &&
+        ImGui::IsMouseDoubleClicked(0)) {
+      enter = d.path().string();
+    }
+  }
+  for (const auto& f : files) {
+    const std::string n = f.path().filename().string();
+    if (ImGui::Selectable(n.c_str(), n == name_, ImGuiSelectableFlags_AllowDoubleClick)) {
+      name_ = n;
+      if (ImGui::IsMouseDoubleClicked(0)) confirm = true;
+    }
+  }
+  ImGui::EndChild();
+  if (!enter.empty()) folder_ = enter;
+
+  ImGui::InputText("File name", &name_);
+  if (!error_.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", error_.c_str());
+  if (ImGui::Button(saving_ ? "Save" : "Open")) confirm = true;
+  ImGui::SameLine();
+  const bool cancel = ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGuiKey_Escape);
+  if (confirm) {
+    if (name_.empty()) {
+      error_ = "Choose a file or type its name.";
+    } else {
+      fs::path p = fs::path(name_).is_absolute() ? fs::path(name_) : fs::path(folder_) / name_;
+      if (saving_ && p.extension().empty()) p += ".json";
+      chosen = p.string();
+    }
+  }
+  if (chosen || cancel) {
+    visible_ = false;
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+  return chosen;
+}
+
+}  // namespace wp

@@ -1,0 +1,102 @@
+#include "app/method_panel.h"
+
+#include <imgui.h>
+
+namespace wp {
+namespace {
+
+double& fieldOf(Params& p, MethodField f) {
+  switch (f) {
+    case MethodField::FirstActionDistance: return p.firstActionDistance;
+    case MethodField::SecondActionDistance: return p.secondActionDistance;
+    case MethodField::FirstRestDistance: return p.firstRestDistance;
+    case MethodField::SecondRestDistance: return p.secondRestDistance;
+    case MethodField::Stiffness: return p.stiffness;
+    case MethodField::Interval: return p.interval;
+    case MethodField::ParticleRadius: return p.particleRadius;
+  }
+  return p.firstActionDistance;
+}
+
+struct FieldUi {
+  MethodField field;
+  const char* label;
+  double speed, min, max;
+};
+
+constexpr FieldUi kFields[] = {
+    {MethodField::FirstActionDistance, "d1 first action distance", 0.05, 0.0, 200.0},
+    {MethodField::SecondActionDistance, "d2 second action distance", 0.05, 0.0, 200.0},
+    {MethodField::FirstRestDistance, "L1 first rest distance", 0.05, 0.0, 200.0},
+    {MethodField::SecondRestDistance, "L2 second rest distance", 0.05, 0.0, 200.0},
+    {MethodField::Stiffness, "k stiffness", 0.05, 0.0, 1000.0},
+    {MethodField::Interval, "dt interval", 0.001, 0.0, 10.0},
+    {MethodField::ParticleRadius, "rp particle radius", 0.02, 0.0, 100.0},
+};
+
+}  // namespace
+
+const char* methodFieldName(MethodField field) {
+  switch (field) {
+    case MethodField::FirstActionDistance: return "first_action_distance";
+    case MethodField::SecondActionDistance: return "second_action_distance";
+    case MethodField::FirstRestDistance: return "first_rest_distance";
+    case MethodField::SecondRestDistance: return "second_rest_distance";
+    case MethodField::Stiffness: return "stiffness";
+    case MethodField::Interval: return "interval";
+    case MethodField::ParticleRadius: return "particle_radius";
+  }
+  return "";
+}
+
+void MethodEdit::follow(const Params& live) {
+  if (error_.empty()) editing_ = live;
+}
+
+bool MethodEdit::set(MethodField field, double value, Params& applied) {
+  fieldOf(editing_, field) = value;
+  return check(applied);
+}
+
+bool MethodEdit::resetToDefaults(Params& applied) {
+  editing_ = Params{};
+  return check(applied);
+}
+
+bool MethodEdit::check(Params& applied) {
+  error_ = validate(editing_);
+  if (!error_.empty()) return false;
+  applied = editing_;
+  return true;
+}
+
+bool MethodEdit::highlighted(MethodField field) const {
+  // wp::validate names every value of the broken relation by its file name.
+  return !error_.empty() && error_.find(methodFieldName(field)) != std::string::npos;
+}
+
+bool drawMethodPanel(MethodEdit& edit, const Params& live, Params& applied) {
+  edit.follow(live);
+  bool apply = false;
+  for (const FieldUi& f : kFields) {
+    Params values = edit.editing();
+    double& value = fieldOf(values, f.field);
+    const bool bad = edit.highlighted(f.field);
+    if (bad) ImGui::PushStyleColor(ImGuiCol_FrameBg, ImVec4(0.65f, 0.12f, 0.12f, 1.0f));
+    const bool changed = ImGui::DragScalar(f.label, ImGuiDataType_Double, &value,
+                                           static_cast<float>(f.speed), &f.min, &f.max, "%.3f");
+    if (bad) ImGui::PopStyleColor();
+    if (changed && edit.set(f.field, value, applied)) apply = true;
+  }
+  const Params& p = edit.editing();
+  ImGui::Text("alpha = k*dt^2 = %.4f (at most %.1f)", springFactor(p), kMaxSpringFactor);
+  if (!edit.error().empty()) {
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "Not applied: %s", edit.error().c_str());
+    ImGui::PopTextWrapPos();
+  }
+  if (ImGui::Button("Reset to defaults") && edit.resetToDefaults(applied)) apply = true;
+  return apply;
+}
+
+}  // namespace wp

@@ -1,0 +1,252 @@
+#include "app/sim_thread.h"
+
+#include <algorithm>
+#include <set>
+
+namespace wp {
+namespace {
+
+// Steps the accumulator may owe at most: a painting too big for the chosen speed runs as
+// fast as it can instead of piling up steps it will never catch up with.
+constexpr double kMaxOwedSteps = 2.0;
+
+std::shared_ptr<SimState> makeState(Particles water, const Params& params, std::uint64_t step,
+                                    std::uint64_t generation) {
+  auto s = std::make_shared<SimState>();
+  s->water = std::move(water);
+  s->params = params;
+  s->step = step;
+  s->regions = countRegions(s->water);
+  s->generation = generation;
+  return s;
+}
+
+}  // namespace
+
+SimThread::SimThread(const Painting& painting, StepperKind stepper)
+    : current_(makeState(painting.water, painting.params, painting.step, 0)),
+      kind_(stepper),
+      stepper_(makeStepper(stepper)),
+      accumulatorTime_(Clock::now()),
+      thread_([this] { run(); }) {
+  previous_ = current_;
+}
+
+SimThread::~SimThread() {
+  {
+    std::lock_guard lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_all();
+  thread_.join();
+}
+
+std::shared_ptr<const SimState> SimThread::current() const {
+  std::lock_guard lock(mutex_);
+  return current_;
+}
+
+SimFrame SimThread::frame() const {
+  std::lock_guard lock(mutex_);
+  SimFrame f{previous_, current_, 1.0};
+  if (playing_) {
+    const double elapsed = std::chrono::duration<double>(Clock::now() - accumulatorTime_).count();
+    f.blend = std::clamp(accumulator_ + elapsed * stepsPerSecond_, 0.0, 1.0);
+  }
+  return f;
+}
+
+void SimThread::addSamples(PointerId pointer, std::span<const BrushSample> samples) {
+  if (samples.empty()) return;
+  {
+    std::lock_guard lock(mutex_);
+    for (const BrushSample& s : samples) queued_.emplace_back(pointer, s);
+  }
+  wake_.notify_all();
+}
+
+void SimThread::holdBrush(PointerId pointer, const BrushSample& sample) {
+  std::lock_guard lock(mutex_);
+  held_[pointer] = sample;
+}
+
+void SimThread::releaseBrush(PointerId pointer) {
+  std::lock_guard lock(mutex_);
+  held_.erase(pointer);
+}
+
+void SimThread::setParams(const Params& params) {
+  std::lock_guard lock(mutex_);
+  auto next = std::make_shared<SimState>(*current_);
+  next->params = params;
+  current_ = next;  // a step running now publishes its water with these parameters
+}
+
+void SimThread::replace(const Particles& water, const Params& params, std::uint64_t step) {
+  {
+    std::lock_guard lock(mutex_);
+    queued_.clear();
+    held_.clear();
+    previous_ = current_ = makeState(water, params, step, nextGeneration_++);
+  }
+  idle_.notify_all();
+}
+
+void SimThread::setPlaying(bool playing) {
+  {
+    std::lock_guard lock(mutex_);
+    if (playing && !playing_) {
+      accumulator_ = 0;
+      accumulatorTime_ = Clock::now();
+    }
+    playing_ = playing;
+  }
+  wake_.notify_all();
+}
+
+bool SimThread::playing() const {
+  std::lock_guard lock(mutex_);
+  return playing_;
+}
+
+void SimThread::setStepsPerSecond(double steps) {
+  {
+    std::lock_guard lock(mutex_);
+    stepsPerSecond_ = std::max(0.0, steps);
+  }
+  wake_.notify_all();
+}
+
+double SimThread::stepsPerSecond() const {
+  std::lock_guard lock(mutex_);
+  return stepsPerSecond_;
+}
+
+void SimThread::setStepper(StepperKind kind) {
+  std::lock_guard lock(mutex_);
+  kind_ = kind;
+  stepperChanged_ = true;
+}
+
+StepperKind SimThread::stepper() const {
+  std::lock_guard lock(mutex_);
+  return kind_;
+}
+
+void SimThread::requestSteps(unsigned n) {
+  {
+    std::lock_guard lock(mutex_);
+    requested_ += n;
+  }
+  wake_.notify_all();
+}
+
+bool SimThread::idleLocked() const {
+  return !busy_ && requested_ == 0 && (playing_ || queued_.empty());
+}
+
+void SimThread::waitIdle() {
+  std::unique_lock lock(mutex_);
+  // While playing, queued samples go with the next step: wait for it to take them.
+  idle_.wait(lock, [this] { return idleLocked() && queued_.empty(); });
+}
+
+double SimThread::msPerStep() const {
+  std::lock_guard lock(mutex_);
+  return msPerStep_;
+}
+
+void SimThread::publishLocked(std::shared_ptr<SimState> next) {
+  previous_ = current_;
+  current_ = std::move(next);
+}
+
+void SimThread::stepLocked(std::unique_lock<std::mutex>& lock) {
+  // Phase 2's brushes: the queued samples in order, then each held brush whose pointer gave
+  // no sample this step.
+  std::vector<BrushSample> brushes;
+  std::set<PointerId> moved;
+  for (const auto& [pointer, sample] : queued_) {
+    brushes.push_back(sample);
+    moved.insert(pointer);
+  }
+  queued_.clear();
+  for (const auto& [pointer, sample] : held_) {
+    if (!moved.count(pointer)) brushes.push_back(sample);
+  }
+  if (stepperChanged_) {
+    stepper_ = makeStepper(kind_);
+    stepperChanged_ = false;
+  }
+  const std::shared_ptr<const SimState> start = current_;
+  busy_ = true;
+  lock.unlock();
+
+  const auto t0 = Clock::now();
+  Particles water = start->water;
+  stepper_->step(water, start->params, brushes);
+  const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  auto next = makeState(std::move(water), start->params, start->step + 1, start->generation);
+
+  lock.lock();
+  busy_ = false;
+  msPerStep_ = msPerStep_ == 0 ? ms : 0.8 * msPerStep_ + 0.2 * ms;
+  if (current_->generation != start->generation) return;  // replaced meanwhile: drop it
+  next->params = current_->params;  // parameters changed during the step apply from the next
+  publishLocked(std::move(next));
+}
+
+void SimThread::applyNowLocked(std::unique_lock<std::mutex>& lock) {
+  std::vector<BrushSample> brushes;
+  for (const auto& entry : queued_) brushes.push_back(entry.second);
+  queued_.clear();
+  const std::shared_ptr<const SimState> start = current_;
+  busy_ = true;
+  lock.unlock();
+
+  Particles water = start->water;
+  for (const BrushSample& b : brushes) applyBrush(water, b, start->params);
+  auto next = makeState(std::move(water), start->params, start->step, start->generation);
+
+  lock.lock();
+  busy_ = false;
+  if (current_->generation != start->generation) return;
+  next->params = current_->params;
+  // No time passed: nothing to blend from.
+  current_ = next;
+  previous_ = current_;
+}
+
+void SimThread::run() {
+  std::unique_lock lock(mutex_);
+  while (!stop_) {
+    const auto now = Clock::now();
+    if (playing_) {
+      accumulator_ += std::chrono::duration<double>(now - accumulatorTime_).count() * stepsPerSecond_;
+      accumulator_ = std::min(accumulator_, kMaxOwedSteps);
+    }
+    accumulatorTime_ = now;
+
+    if (requested_ > 0) {
+      --requested_;
+      stepLocked(lock);
+    } else if (playing_ && accumulator_ >= 1) {
+      accumulator_ -= 1;
+      stepLocked(lock);
+    } else if (!playing_ && !queued_.empty()) {
+      applyNowLocked(lock);
+    } else {
+      idle_.notify_all();
+      if (playing_ && stepsPerSecond_ > 0) {
+        const double wait = (1 - accumulator_) / stepsPerSecond_;
+        wake_.wait_for(lock, std::chrono::duration<double>(wait));
+      } else {
+        wake_.wait(lock);
+      }
+      continue;
+    }
+    idle_.notify_all();
+  }
+}
+
+}  // namespace wp

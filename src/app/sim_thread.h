@@ -1,0 +1,106 @@
+// The simulation on its own thread. It steps at a fixed interval of real time (an
+// accumulator: `stepsPerSecond` steps per second, whatever the frame rate), takes the brush
+// samples the UI hands it for the next step (they act in phase 2, in the order given), and
+// publishes every finished state as an immutable snapshot. The UI only ever reads
+// published snapshots, so a slow step never blocks input, panels or drawing.
+#pragma once
+
+#include "sim/brush.h"
+#include "sim/painting.h"
+#include "sim/stepper.h"
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <span>
+#include <thread>
+#include <utility>
+#include <vector>
+
+namespace wp {
+
+struct SimState {
+  Particles water;
+  Params params;
+  std::uint64_t step = 0;    // steps simulated since the painting was made
+  std::size_t regions = 0;   // bodies of water (countRegions)
+  std::uint64_t generation = 0;  // changes when the painting is replaced: never blend across
+};
+
+// What the renderer needs: the last two states and how far real time has moved from the
+// first towards the second (the accumulator's fraction).
+struct SimFrame {
+  std::shared_ptr<const SimState> previous, current;
+  double blend = 1;
+};
+
+using PointerId = std::int64_t;
+
+class SimThread {
+ public:
+  SimThread(const Painting& painting, StepperKind stepper);
+  ~SimThread();
+  SimThread(const SimThread&) = delete;
+  SimThread& operator=(const SimThread&) = delete;
+
+  std::shared_ptr<const SimState> current() const;
+  SimFrame frame() const;
+
+  // Samples of one pointer's stroke, for the next step. While paused they act at once
+  // (phase 2 alone: the water is edited, no time passes).
+  void addSamples(PointerId pointer, std::span<const BrushSample> samples);
+  // A brush held down (push, erase): acts in every step in which its pointer gave no sample.
+  void holdBrush(PointerId pointer, const BrushSample& sample);
+  void releaseBrush(PointerId pointer);
+
+  // New parameters for the next steps (the caller has validated them).
+  void setParams(const Params& params);
+  // Replaces the painting (open, new, undo): pending samples are dropped.
+  void replace(const Particles& water, const Params& params, std::uint64_t step);
+
+  void setPlaying(bool playing);
+  bool playing() const;
+  void setStepsPerSecond(double steps);
+  double stepsPerSecond() const;
+  void setStepper(StepperKind kind);
+  StepperKind stepper() const;
+  // Runs `n` more steps as soon as possible, playing or not (the single-step button).
+  void requestSteps(unsigned n);
+
+  // Blocks until every sample, requested step and replacement handed over so far is done.
+  void waitIdle();
+  double msPerStep() const;
+
+ private:
+  void run();
+  bool idleLocked() const;
+  void publishLocked(std::shared_ptr<SimState> next);
+  void stepLocked(std::unique_lock<std::mutex>& lock);
+  void applyNowLocked(std::unique_lock<std::mutex>& lock);
+
+  using Clock = std::chrono::steady_clock;
+
+  mutable std::mutex mutex_;
+  std::condition_variable wake_, idle_;
+  std::shared_ptr<const SimState> previous_, current_;
+  std::vector<std::pair<PointerId, BrushSample>> queued_;
+  std::map<PointerId, BrushSample> held_;
+  bool playing_ = true;
+  double stepsPerSecond_ = 20;
+  StepperKind kind_;
+  std::unique_ptr<Stepper> stepper_;  // used by the thread only
+  bool stepperChanged_ = false;
+  unsigned requested_ = 0;
+  bool busy_ = false;  // a step or brush edit is running outside the lock
+  double accumulator_ = 0;  // steps owed, in [0, 1) while the thread keeps up
+  Clock::time_point accumulatorTime_;
+  double msPerStep_ = 0;
+  std::uint64_t nextGeneration_ = 1;
+  bool stop_ = false;
+  std::thread thread_;  // last: starts after everything above is ready
+};
+
+}  // namespace wp

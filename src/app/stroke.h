@@ -1,0 +1,43 @@
+// Turns a pointer's path into brush samples, spaced evenly along the path whatever the
+// pointer's speed (a fast drag and a slow one release the same water).
+#pragma once
+
+#include "io/document.h"
+#include "sim/brush.h"
+
+#include <cstdint>
+#include <unordered_set>
+#include <vector>
+
+namespace wp {
+
+// Distance between the particles a paint stroke releases: 2·rp at flow 1, so that painted
+// neighbours (closer than L1 for the defaults) join one body of water at once (S4, S7);
+// a flow of f puts f times as many particles on the same area.
+double paintSpacing(const BrushSettings& brush, const Params& params);
+
+class StrokeSampler {
+ public:
+  // `spacing`: for paint, the lattice step of the released particles; push and erase
+  // samples are a quarter of the radius apart, so the brush sweeps without gaps.
+  StrokeSampler(BrushMode mode, double radius, double spacing);
+
+  // The first point of the stroke, then each new pointer position. Appends the samples
+  // for the path since the last point to `out`.
+  void begin(const Vec2& start, std::vector<BrushSample>& out);
+  void moveTo(const Vec2& to, std::vector<BrushSample>& out);
+
+  const Vec2& last() const { return last_; }
+  BrushSample sampleAt(const Vec2& p) const { return BrushSample{p, radius_, mode_}; }
+
+ private:
+  void stampPaint(const Vec2& c, std::vector<BrushSample>& out);
+
+  BrushMode mode_;
+  double radius_, spacing_;
+  Vec2 origin_ = Vec2::Zero(), last_ = Vec2::Zero();
+  double carried_ = 0;                       // path length since the last push/erase sample
+  std::unordered_set<std::uint64_t> laid_;   // lattice points this paint stroke has filled
+};
+
+}  // namespace wp

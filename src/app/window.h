@@ -1,0 +1,38 @@
+// The SDL2 window with its OpenGL 3.3 core context and Dear ImGui (its SDL and OpenGL 3
+// backends): set up in the order of ImGui's SDL2 + OpenGL 3 example, torn down in reverse.
+#pragma once
+
+#include <SDL.h>
+
+#include <string>
+
+namespace wp {
+
+class Window {
+ public:
+  Window() = default;
+  ~Window();
+  Window(const Window&) = delete;
+  Window& operator=(const Window&) = delete;
+
+  // A resizable, high-DPI-aware window. False with SDL's reason when anything fails.
+  bool open(const std::string& title, int width, int height, std::string& error);
+  void close();
+
+  SDL_Window* sdl() const { return window_; }
+  // Window size in SDL's units (what mouse events use) and in framebuffer pixels.
+  void size(int& width, int& height) const;
+  void framebufferSize(int& width, int& height) const;
+
+  // The backends' part of a new ImGui frame (before ImGui::NewFrame()).
+  void newFrame();
+  // Draws ImGui's draw data over the frame and shows it.
+  void present();
+
+ private:
+  SDL_Window* window_ = nullptr;
+  SDL_GLContext context_ = nullptr;
+  bool sdl_ = false, imgui_ = false;
+};
+
+}  // namespace wp
