@@ -1,9 +1,11 @@
 # One library per layer; each links only what it needs.
 #   sim  the method (Eigen only: no GL, SDL, ImGui or file formats)
 #   io   files: paintings, brush scripts
+#   render  the droplet renderer (GL), its offscreen context (SDL), its panel (ImGui)
 #   cli  waterpaint-cli
 #   app  waterpaint, the painting app (SDL2, OpenGL, Dear ImGui)
 add_subdirectory(sim)
 add_subdirectory(io)
+add_subdirectory(render)
 add_subdirectory(cli)
 add_subdirectory(app)
