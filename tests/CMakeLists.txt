@@ -17,3 +17,13 @@ target_compile_definitions(waterpaint_tests PRIVATE
 add_dependencies(waterpaint_tests waterpaint-cli)
 waterpaint_warnings(waterpaint_tests)
 gtest_discover_tests(waterpaint_tests DISCOVERY_TIMEOUT 60)
+
+# The app, driven by synthetic SDL events through a real (offscreen) GL context. Its own
+# executable, so that the ThreadSanitizer build (WATERPAINT_TSAN) builds only this.
+if(TARGET waterpaint_app_core)
+  add_executable(waterpaint_app_tests test_app.cpp)
+  target_link_libraries(waterpaint_app_tests PRIVATE waterpaint_app_core GTest::gtest_main)
+  waterpaint_warnings(waterpaint_app_tests)
+  gtest_discover_tests(waterpaint_app_tests DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "SDL_VIDEODRIVER=offscreen")
+endif()

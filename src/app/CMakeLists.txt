@@ -8,20 +8,8 @@ set(OpenGL_GL_PREFERENCE GLVND)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL)
 find_package(Threads REQUIRED)
 
-# Shaders are files in shaders/, embedded into the program at build time so it runs from
-# anywhere.
-set(WATERPAINT_SHADERS ${PROJECT_SOURCE_DIR}/shaders/discs.vert ${PROJECT_SOURCE_DIR}/shaders/discs.frag)
-set(embedded ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)
-add_custom_command(
-  OUTPUT ${embedded}
-  COMMAND ${CMAKE_COMMAND} -DOUT=${embedded} -DSHADERS="${WATERPAINT_SHADERS}"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
-  DEPENDS ${WATERPAINT_SHADERS} ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
-  COMMENT "Embedding shaders")
-
 add_library(waterpaint_app_core
   app.cpp
-  disc_renderer.cpp
   document_session.cpp
   file_browser.cpp
   history.cpp
@@ -31,11 +19,11 @@ add_library(waterpaint_app_core
   stroke.cpp
   view.cpp
   window.cpp
-  ${embedded}
 )
 target_include_directories(waterpaint_app_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(waterpaint_app_core
-  PUBLIC waterpaint_io SDL2::SDL2 PkgConfig::IMGUI OpenGL::GL Threads::Threads)
+  PUBLIC waterpaint_io waterpaint_render waterpaint_render_panel SDL2::SDL2 PkgConfig::IMGUI OpenGL::GL
+         Threads::Threads)
 # The default painting: assets/ next to the program (an installed copy), else the source
 # tree's assets/ (a build tree). See README.md, "The app".
 target_compile_definitions(waterpaint_app_core PRIVATE

@@ -1,6 +1,7 @@
 #include "app/app.h"
 
-#include "app/gl.h"
+#include "render/gl.h"
+#include "render/render_panel.h"
 #include "sim/stepper.h"
 
 #include <backends/imgui_impl_sdl.h>
@@ -17,7 +18,9 @@ namespace {
 constexpr double kMinRadius = 1.0, kMaxRadius = 400.0;
 constexpr float kPanelWidth = 390.0f;
 
-bool ctrlDown(Uint16 mod) { return (mod & KMOD_CTRL) != 0; }
+bool ctrlDown(Uint16 mod) {
+  return (mod & KMOD_CTRL) != 0;
+}
 
 }  // namespace
 
@@ -40,9 +43,10 @@ App::App(Window& window, const AppOptions& options)
     : window_(window), sim_(std::make_unique<SimThread>(Painting{}, options.stepper)) {
   sim_->setPlaying(options.playing);
   sim_->setStepsPerSecond(options.stepsPerSecond);
-  std::string error;
-  rendererReady_ = discs_.init(error);
-  if (!rendererReady_) showMessage("The water cannot be drawn: " + error);
+  renderer_ = std::make_unique<WaterRenderer>();
+  // A shader that does not build leaves plain discs on screen; the user should know why.
+  if (!renderer_->shaderLog().empty())
+    showMessage("The water is drawn as plain discs: " + renderer_->shaderLog());
   lastFrame_ = SDL_GetPerformanceCounter();
 }
 
@@ -81,6 +85,8 @@ void App::loadIntoSim() {
   input_.cancelAll(*sim_);
   const Painting& p = session_.document.painting;
   sim_->replace(p.water, p.params, p.step);
+  renderer_->setDocumentFolder(
+      session_.path.empty() ? std::string() : fs::path(session_.path).parent_path().string());
 }
 
 void App::showMessage(const std::string& text) {
@@ -119,7 +125,8 @@ void App::perform(Action action, const std::string& file) {
       break;
     }
     case Action::Browse: {
-      const std::string folder = session_.path.empty() ? std::string() : fs::path(session_.path).parent_path().string();
+      const std::string folder =
+          session_.path.empty() ? std::string() : fs::path(session_.path).parent_path().string();
       browser_.show(false, folder);
       break;
     }
@@ -136,10 +143,18 @@ void App::answerUnsaved(UnsavedAnswer answer) {
   perform(action, pendingFile_);
 }
 
-void App::newPainting() { request(Action::New); }
-void App::openPainting(const std::string& file) { request(Action::Open, file); }
-void App::browseToOpen() { request(Action::Browse); }
-void App::requestQuit() { request(Action::Quit); }
+void App::newPainting() {
+  request(Action::New);
+}
+void App::openPainting(const std::string& file) {
+  request(Action::Open, file);
+}
+void App::browseToOpen() {
+  request(Action::Browse);
+}
+void App::requestQuit() {
+  request(Action::Quit);
+}
 
 bool App::save() {
   if (session_.path.empty()) {
@@ -215,7 +230,8 @@ void App::handleEvent(const SDL_Event& e) {
   switch (e.type) {
     case SDL_QUIT: requestQuit(); break;
     case SDL_WINDOWEVENT:
-      if (e.window.event == SDL_WINDOWEVENT_CLOSE && e.window.windowID == SDL_GetWindowID(window_.sdl())) {
+      if (e.window.event == SDL_WINDOWEVENT_CLOSE &&
+          e.window.windowID == SDL_GetWindowID(window_.sdl())) {
         requestQuit();
       }
       break;
@@ -283,8 +299,10 @@ void App::handleKey(const SDL_KeyboardEvent& key) {
       break;
     case SDLK_s:
       if (ctrl && shift) {
-        browser_.show(true, session_.path.empty() ? std::string() : fs::path(session_.path).parent_path().string(),
-                      session_.path.empty() ? "painting.json" : fs::path(session_.path).filename().string());
+        browser_.show(
+            true,
+            session_.path.empty() ? std::string() : fs::path(session_.path).parent_path().string(),
+            session_.path.empty() ? "painting.json" : fs::path(session_.path).filename().string());
       } else if (ctrl) {
         save();
       }
@@ -300,8 +318,12 @@ void App::handleKey(const SDL_KeyboardEvent& key) {
       if (ctrl) redo();
       break;
     case SDLK_SPACE: sim_->setPlaying(!sim_->playing()); break;
-    case SDLK_LEFTBRACKET: brush().radius = std::clamp(brush().radius / 1.2, kMinRadius, kMaxRadius); break;
-    case SDLK_RIGHTBRACKET: brush().radius = std::clamp(brush().radius * 1.2, kMinRadius, kMaxRadius); break;
+    case SDLK_LEFTBRACKET:
+      brush().radius = std::clamp(brush().radius / 1.2, kMinRadius, kMaxRadius);
+      break;
+    case SDLK_RIGHTBRACKET:
+      brush().radius = std::clamp(brush().radius * 1.2, kMinRadius, kMaxRadius);
+      break;
     case SDLK_1: brush().tool = BrushMode::Paint; break;
     case SDLK_2: brush().tool = BrushMode::Push; break;
     case SDLK_3: brush().tool = BrushMode::Erase; break;
@@ -359,7 +381,9 @@ void App::pointerMove(PointerId id, const Vec2& screenPoint) {
   input_.move(id, screenToCanvas(view(), screen(), screenPoint), *sim_);
 }
 
-void App::pointerUp(PointerId id) { input_.up(id, *sim_); }
+void App::pointerUp(PointerId id) {
+  input_.up(id, *sim_);
+}
 
 bool App::overPanel(const Vec2& p) const {
   for (const ImVec4& r : panelRects_) {
@@ -370,11 +394,14 @@ bool App::overPanel(const Vec2& p) const {
 
 // ---- frame ----------------------------------------------------------------------------
 
-void App::beginFrame() { window_.newFrame(); }
+void App::beginFrame() {
+  window_.newFrame();
+}
 
 void App::endFrame() {
   const Uint64 now = SDL_GetPerformanceCounter();
-  const double ms = 1000.0 * static_cast<double>(now - lastFrame_) / static_cast<double>(SDL_GetPerformanceFrequency());
+  const double ms = 1000.0 * static_cast<double>(now - lastFrame_) /
+                    static_cast<double>(SDL_GetPerformanceFrequency());
   lastFrame_ = now;
   frameMs_ = frameMs_ == 0 ? ms : 0.9 * frameMs_ + 0.1 * ms;
 
@@ -387,8 +414,18 @@ void App::endFrame() {
   const double pixelsPerPoint = fbw / screen().width;
   glViewport(0, 0, fbw, fbh);
   const SimFrame f = sim_->frame();
-  discs_.drawSheet(session_.document, fbw, fbh, pixelsPerPoint);
-  if (rendererReady_) discs_.drawDiscs(f, session_.document, fbw, fbh, pixelsPerPoint, view().showParticles);
+  // The renderer's zoom is in framebuffer pixels, the app's in window points (high DPI).
+  // The settings only: the water comes from the simulation's states.
+  Document shown;
+  shown.painting.canvas = session_.document.painting.canvas;
+  shown.painting.params = f.current->params;
+  shown.sheet = session_.document.sheet;
+  shown.render = session_.document.render;
+  shown.view = view();
+  shown.view.zoom *= pixelsPerPoint;
+  const bool blend = f.previous->generation == f.current->generation;
+  renderer_->draw(blend ? f.previous->water : f.current->water, f.current->water,
+                  static_cast<float>(f.blend), shown, fbw, fbh);
   window_.present();
 
   const std::string title = session_.title();
@@ -449,8 +486,8 @@ void App::drawPanels() {
     ImGui::RadioButton("Erase (3)", &tool, static_cast<int>(BrushMode::Erase));
     brush().tool = static_cast<BrushMode>(tool);
     double radius = brush().radius;
-    if (ImGui::SliderScalar("radius ([ ])", ImGuiDataType_Double, &radius, &kMinRadius, &kMaxRadius, "%.1f",
-                            ImGuiSliderFlags_Logarithmic)) {
+    if (ImGui::SliderScalar("radius ([ ])", ImGuiDataType_Double, &radius, &kMinRadius, &kMaxRadius,
+                            "%.1f", ImGuiSliderFlags_Logarithmic)) {
       brush().radius = radius;
     }
     const double minFlow = 0.1, maxFlow = 4.0;
@@ -475,7 +512,8 @@ void App::drawPanels() {
     }
     int kind = sim_->stepper() == StepperKind::Reference ? 0 : 1;
     const char* kinds[] = {"reference", "fast"};
-    if (ImGui::Combo("stepper", &kind, kinds, 2)) sim_->setStepper(kind == 0 ? StepperKind::Reference : StepperKind::Fast);
+    if (ImGui::Combo("stepper", &kind, kinds, 2))
+      sim_->setStepper(kind == 0 ? StepperKind::Reference : StepperKind::Fast);
   }
   notePanel();
   ImGui::End();
@@ -489,7 +527,8 @@ void App::drawPanels() {
   notePanel();
   ImGui::End();
 
-  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(s.width) - 10, 30), ImGuiCond_FirstUseEver, ImVec2(1, 0));
+  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(s.width) - 10, 30), ImGuiCond_FirstUseEver,
+                          ImVec2(1, 0));
   if (ImGui::Begin("Stats", nullptr, flags)) {
     ImGui::Text("particles  %zu", live->water.size());
     ImGui::Text("regions    %zu", live->regions);
@@ -501,7 +540,8 @@ void App::drawPanels() {
   notePanel();
   ImGui::End();
 
-  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(s.width) - 10, 190), ImGuiCond_FirstUseEver, ImVec2(1, 0));
+  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(s.width) - 10, 190), ImGuiCond_FirstUseEver,
+                          ImVec2(1, 0));
   if (ImGui::Begin("View", nullptr, flags)) {
     double zoom = view().zoom;
     if (ImGui::SliderScalar("zoom", ImGuiDataType_Double, &zoom, &kMinZoom, &kMaxZoom, "%.2f",
@@ -515,12 +555,22 @@ void App::drawPanels() {
   }
   notePanel();
   ImGui::End();
+
+  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(s.width) - 10, 350), ImGuiCond_FirstUseEver,
+                          ImVec2(1, 0));
+  ImGui::SetNextWindowSizeConstraints(ImVec2(kPanelWidth, 0), ImVec2(kPanelWidth, 10000));
+  if (ImGui::Begin("Render", nullptr, flags)) {
+    renderPanel(session_.document.sheet, session_.document.render, view());
+  }
+  notePanel();
+  ImGui::End();
 }
 
 void App::drawModals() {
   if (askUnsaved_ && !ImGui::IsPopupOpen("Unsaved changes")) ImGui::OpenPopup("Unsaved changes");
   if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::Text("%s has unsaved changes.", session_.path.empty() ? "This painting" : session_.path.c_str());
+    ImGui::Text("%s has unsaved changes.",
+                session_.path.empty() ? "This painting" : session_.path.c_str());
     if (ImGui::Button("Save")) answerUnsaved(UnsavedAnswer::Save);
     ImGui::SameLine();
     if (ImGui::Button("Don't save")) answerUnsaved(UnsavedAnswer::Discard);
@@ -564,8 +614,8 @@ void App::drawBrushOutline() {
   const ImU32 color = brush().tool == BrushMode::Erase  ? IM_COL32(220, 70, 60, 220)
                       : brush().tool == BrushMode::Push ? IM_COL32(240, 170, 40, 220)
                                                         : IM_COL32(40, 90, 200, 220);
-  ImGui::GetBackgroundDrawList()->AddCircle(ImVec2(static_cast<float>(hover_.x()), static_cast<float>(hover_.y())), r,
-                                            color, 0, 1.5f);
+  ImGui::GetBackgroundDrawList()->AddCircle(
+      ImVec2(static_cast<float>(hover_.x()), static_cast<float>(hover_.y())), r, color, 0, 1.5f);
 }
 
 }  // namespace wp

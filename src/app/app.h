@@ -3,7 +3,6 @@
 // same code with synthetic SDL events (tests/test_app.cpp).
 #pragma once
 
-#include "app/disc_renderer.h"
 #include "app/document_session.h"
 #include "app/file_browser.h"
 #include "app/method_panel.h"
@@ -11,6 +10,7 @@
 #include "app/sim_thread.h"
 #include "app/view.h"
 #include "app/window.h"
+#include "render/water_renderer.h"
 
 #include <SDL.h>
 #include <imgui.h>
@@ -112,8 +112,7 @@ class App {
   PointerInput input_;
   MethodEdit method_;
   FileBrowser browser_;
-  DiscRenderer discs_;
-  bool rendererReady_ = false;
+  std::unique_ptr<WaterRenderer> renderer_;
 
   bool running_ = true;
   Action pending_ = Action::None;
@@ -127,9 +126,9 @@ class App {
   Vec2 hover_ = Vec2(-1e9, -1e9);  // mouse, screen points
   bool hoverOnCanvas_ = false;
   bool panning_ = false;
-  bool touchNavigates_ = false;       // View panel: fingers pan and pinch instead of painting
+  bool touchNavigates_ = false;        // View panel: fingers pan and pinch instead of painting
   std::map<PointerId, Vec2> touches_;  // fingers down while navigating, screen points
-  std::vector<ImVec4> panelRects_;    // x0, y0, x1, y1 of every panel drawn last frame
+  std::vector<ImVec4> panelRects_;     // x0, y0, x1, y1 of every panel drawn last frame
 
   double frameMs_ = 0;
   Uint64 lastFrame_ = 0;

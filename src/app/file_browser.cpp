@@ -53,7 +53,9 @@ std::optional<std::string> FileBrowser::draw() {
 
   bool confirm = false;
   ImGui::BeginChild("entries", ImVec2(0, -ImGui::GetFrameHeightWithSpacing() * 3), true);
-  if (ec) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "Cannot list this folder: %s", ec.message().c_str());
+  if (ec)
+    ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "Cannot list this folder: %s",
+                       ec.message().c_str());
   std::string enter;
   for (const auto& d : dirs) {
     const std::string label = "[" + d.path().filename().string() + "]";

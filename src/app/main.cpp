@@ -5,8 +5,11 @@
 #include <string>
 
 int main(int argc, char** argv) {
-  if (argc > 2 || (argc == 2 && (std::string(argv[1]) == "-h" || std::string(argv[1]) == "--help"))) {
-    std::fprintf(stderr, "usage: waterpaint [FILE]\n  FILE: a painting to open (or to create when it does not exist)\n");
+  if (argc > 2 ||
+      (argc == 2 && (std::string(argv[1]) == "-h" || std::string(argv[1]) == "--help"))) {
+    std::fprintf(stderr,
+                 "usage: waterpaint [FILE]\n  FILE: a painting to open (or to create when it does "
+                 "not exist)\n");
     return argc > 2 ? 2 : 0;
   }
   wp::Window window;

@@ -7,7 +7,8 @@ bool PointerInput::down(PointerId id, const Vec2& canvasPoint, const BrushSettin
   const bool starts = pointers_.empty();
   if (has(id)) up(id, sim);
   auto [it, inserted] = pointers_.emplace(
-      id, Pointer{brush.tool, StrokeSampler(brush.tool, brush.radius, paintSpacing(brush, params))});
+      id,
+      Pointer{brush.tool, StrokeSampler(brush.tool, brush.radius, paintSpacing(brush, params))});
   scratch_.clear();
   it->second.sampler.begin(canvasPoint, scratch_);
   sim.addSamples(id, scratch_);
@@ -22,7 +23,8 @@ void PointerInput::move(PointerId id, const Vec2& canvasPoint, SimThread& sim) {
   scratch_.clear();
   it->second.sampler.moveTo(canvasPoint, scratch_);
   sim.addSamples(id, scratch_);
-  if (it->second.mode != BrushMode::Paint) sim.holdBrush(id, it->second.sampler.sampleAt(canvasPoint));
+  if (it->second.mode != BrushMode::Paint)
+    sim.holdBrush(id, it->second.sampler.sampleAt(canvasPoint));
 }
 
 bool PointerInput::up(PointerId id, SimThread& sim) {

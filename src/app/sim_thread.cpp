@@ -222,7 +222,8 @@ void SimThread::run() {
   while (!stop_) {
     const auto now = Clock::now();
     if (playing_) {
-      accumulator_ += std::chrono::duration<double>(now - accumulatorTime_).count() * stepsPerSecond_;
+      accumulator_ +=
+          std::chrono::duration<double>(now - accumulatorTime_).count() * stepsPerSecond_;
       accumulator_ = std::min(accumulator_, kMaxOwedSteps);
     }
     accumulatorTime_ = now;

@@ -25,8 +25,8 @@ namespace wp {
 struct SimState {
   Particles water;
   Params params;
-  std::uint64_t step = 0;    // steps simulated since the painting was made
-  std::size_t regions = 0;   // bodies of water (countRegions)
+  std::uint64_t step = 0;        // steps simulated since the painting was made
+  std::size_t regions = 0;       // bodies of water (countRegions)
   std::uint64_t generation = 0;  // changes when the painting is replaced: never blend across
 };
 
@@ -94,7 +94,7 @@ class SimThread {
   std::unique_ptr<Stepper> stepper_;  // used by the thread only
   bool stepperChanged_ = false;
   unsigned requested_ = 0;
-  bool busy_ = false;  // a step or brush edit is running outside the lock
+  bool busy_ = false;       // a step or brush edit is running outside the lock
   double accumulator_ = 0;  // steps owed, in [0, 1) while the thread keeps up
   Clock::time_point accumulatorTime_;
   double msPerStep_ = 0;

@@ -26,7 +26,7 @@ void StrokeSampler::begin(const Vec2& start, std::vector<BrushSample>& out) {
   carried_ = 0;
   laid_.clear();
   if (mode_ == BrushMode::Paint) {
-    stampPaint(start, out);
+    sweepPaint(start, start, out);
   } else {
     out.push_back(sampleAt(start));
   }
@@ -37,14 +37,11 @@ void StrokeSampler::moveTo(const Vec2& to, std::vector<BrushSample>& out) {
   const double length = (to - from).norm();
   last_ = to;
   if (length == 0) return;
-  const Vec2 dir = (to - from) / length;
   if (mode_ == BrushMode::Paint) {
-    // The disc swept along the path fills the lattice points it covers, each once.
-    const double h = std::max(0.5, std::min(spacing_, radius_) * 0.5);
-    const int n = static_cast<int>(std::ceil(length / h));
-    for (int k = 1; k <= n; ++k) stampPaint(k == n ? to : Vec2(from + dir * (k * h)), out);
+    sweepPaint(from, to, out);
     return;
   }
+  const Vec2 dir = (to - from) / length;
   const double spacing = std::max(0.5, radius_ * 0.25);
   double at = spacing - carried_;
   while (at <= length) {
@@ -54,22 +51,39 @@ void StrokeSampler::moveTo(const Vec2& to, std::vector<BrushSample>& out) {
   carried_ = length - (at - spacing);
 }
 
-void StrokeSampler::stampPaint(const Vec2& c, std::vector<BrushSample>& out) {
-  // A brush narrower than the lattice lays one line of water along its centre.
-  const double r = std::max(radius_, spacing_ * 0.5);
-  const Vec2 rel = (c - origin_) / spacing_;
-  const double rr = r / spacing_;
-  const long long i0 = static_cast<long long>(std::floor(rel.x() - rr));
-  const long long i1 = static_cast<long long>(std::ceil(rel.x() + rr));
-  const long long j0 = static_cast<long long>(std::floor(rel.y() - rr));
-  const long long j1 = static_cast<long long>(std::ceil(rel.y() + rr));
+void StrokeSampler::sweepPaint(const Vec2& from, const Vec2& to, std::vector<BrushSample>& out) {
+  // The lattice points within the radius of the path (the disc swept along it), each once,
+  // in order along the path: the same points however the path is cut into moves. A brush
+  // narrower than the lattice lays one line of water along its centre.
+  const double r = std::max(radius_, spacing_ * 0.5) + kReach;
+  const Vec2 lo = from.cwiseMin(to) - Vec2(r, r), hi = from.cwiseMax(to) + Vec2(r, r);
+  const Vec2 ab = to - from;
+  const double ab2 = ab.squaredNorm();
+  struct Found {
+    double t;
+    long long i, j;
+    Vec2 p;
+  };
+  std::vector<Found> found;
+  const auto i0 = static_cast<long long>(std::floor((lo.x() - origin_.x()) / spacing_));
+  const auto i1 = static_cast<long long>(std::ceil((hi.x() - origin_.x()) / spacing_));
+  const auto j0 = static_cast<long long>(std::floor((lo.y() - origin_.y()) / spacing_));
+  const auto j1 = static_cast<long long>(std::ceil((hi.y() - origin_.y()) / spacing_));
   for (long long j = j0; j <= j1; ++j) {
     for (long long i = i0; i <= i1; ++i) {
       const Vec2 p = origin_ + Vec2(static_cast<double>(i), static_cast<double>(j)) * spacing_;
-      if ((p - c).squaredNorm() > r * r) continue;
-      if (!laid_.insert(latticeKey(i, j)).second) continue;
-      out.push_back(BrushSample{p, radius_, BrushMode::Paint});
+      const double t = ab2 > 0 ? std::clamp((p - from).dot(ab) / ab2, 0.0, 1.0) : 0.0;
+      if ((p - (from + t * ab)).squaredNorm() > r * r) continue;
+      if (laid_.count(latticeKey(i, j))) continue;
+      found.push_back(Found{t, i, j, p});
     }
+  }
+  std::sort(found.begin(), found.end(), [](const Found& a, const Found& b) {
+    return a.t != b.t ? a.t < b.t : (a.j != b.j ? a.j < b.j : a.i < b.i);
+  });
+  for (const Found& f : found) {
+    laid_.insert(latticeKey(f.i, f.j));
+    out.push_back(BrushSample{f.p, radius_, BrushMode::Paint});
   }
 }
 

@@ -11,6 +11,10 @@
 
 namespace wp {
 
+// How far past the radius a lattice point still counts as under the brush: points exactly
+// on the rim must not depend on rounding in how the path was cut into moves.
+inline constexpr double kReach = 1e-7;
+
 // Distance between the particles a paint stroke releases: 2·rp at flow 1, so that painted
 // neighbours (closer than L1 for the defaults) join one body of water at once (S4, S7);
 // a flow of f puts f times as many particles on the same area.
@@ -31,13 +35,13 @@ class StrokeSampler {
   BrushSample sampleAt(const Vec2& p) const { return BrushSample{p, radius_, mode_}; }
 
  private:
-  void stampPaint(const Vec2& c, std::vector<BrushSample>& out);
+  void sweepPaint(const Vec2& from, const Vec2& to, std::vector<BrushSample>& out);
 
   BrushMode mode_;
   double radius_, spacing_;
   Vec2 origin_ = Vec2::Zero(), last_ = Vec2::Zero();
-  double carried_ = 0;                       // path length since the last push/erase sample
-  std::unordered_set<std::uint64_t> laid_;   // lattice points this paint stroke has filled
+  double carried_ = 0;                      // path length since the last push/erase sample
+  std::unordered_set<std::uint64_t> laid_;  // lattice points this paint stroke has filled
 };
 
 }  // namespace wp

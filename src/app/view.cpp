@@ -24,8 +24,9 @@ void zoomAt(ViewSettings& view, const ScreenSize& screen, const Vec2& s, double 
 
 void fitToWindow(ViewSettings& view, const ScreenSize& screen, const Canvas& canvas) {
   const double margin = 0.95;
-  view.zoom = std::clamp(margin * std::min(screen.width / canvas.width, screen.height / canvas.height),
-                         kMinZoom, kMaxZoom);
+  view.zoom =
+      std::clamp(margin * std::min(screen.width / canvas.width, screen.height / canvas.height),
+                 kMinZoom, kMaxZoom);
   view.centerX = canvas.width * 0.5;
   view.centerY = canvas.height * 0.5;
 }

@@ -1,6 +1,6 @@
 #include "app/window.h"
 
-#include "app/gl.h"
+#include "render/gl.h"
 
 #include <backends/imgui_impl_opengl3.h>
 #include <backends/imgui_impl_sdl.h>
@@ -8,7 +8,9 @@
 
 namespace wp {
 
-Window::~Window() { close(); }
+Window::~Window() {
+  close();
+}
 
 bool Window::open(const std::string& title, int width, int height, std::string& error) {
   if (SDL_Init(SDL_INIT_VIDEO | SDL_INIT_TIMER) != 0) {
@@ -44,7 +46,8 @@ bool Window::open(const std::string& title, int width, int height, std::string& 
   imgui_ = true;
   ImGui::GetIO().IniFilename = nullptr;  // the layout is the app's, not a file in the cwd
   ImGui::StyleColorsDark();
-  if (!ImGui_ImplSDL2_InitForOpenGL(window_, context_) || !ImGui_ImplOpenGL3_Init("#version 330 core")) {
+  if (!ImGui_ImplSDL2_InitForOpenGL(window_, context_) ||
+      !ImGui_ImplOpenGL3_Init("#version 330 core")) {
     error = "Dear ImGui's SDL2/OpenGL3 backends failed to start";
     close();
     return false;
@@ -67,7 +70,9 @@ void Window::close() {
   window_ = nullptr;
 }
 
-void Window::size(int& width, int& height) const { SDL_GetWindowSize(window_, &width, &height); }
+void Window::size(int& width, int& height) const {
+  SDL_GetWindowSize(window_, &width, &height);
+}
 
 void Window::framebufferSize(int& width, int& height) const {
   SDL_GL_GetDrawableSize(window_, &width, &height);

@@ -1,0 +1,545 @@
+// The painting app, driven as a user would: synthetic SDL mouse, finger and key events go
+// through the app's real event loop (SDL's offscreen video driver: a real Mesa GL context,
+// no display), and the tests check what the painting holds afterwards.
+#include "app/app.h"
+#include "app/history.h"
+#include "app/sim_thread.h"
+#include "app/stroke.h"
+#include "io/painting_file.h"
+#include "sim/reference_stepper.h"
+#include "test_util.h"
+
+#include <gtest/gtest.h>
+#include <imgui.h>
+#include <imgui_internal.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <optional>
+
+namespace wp {
+namespace {
+
+using test::P;
+using test::TempDir;
+
+// Distance from p to the segment a-b.
+double toSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+  return (p - (a + t * ab)).norm();
+}
+
+class AppTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    // A real GL context without a display (shared/ENVIRONMENT.md).
+    ::setenv("SDL_VIDEODRIVER", "offscreen", 1);
+    std::string error;
+    ASSERT_TRUE(window_.open("test", 1280, 800, error)) << error;
+    AppOptions options;
+    options.playing = false;  // steps only when a test asks: exact, repeatable results
+    app_.emplace(window_, options);
+  }
+  void TearDown() override {
+    app_.reset();
+    window_.close();
+  }
+
+  App& app() { return *app_; }
+
+  // Starts on a new, empty painting that saves to `file`.
+  // The view at zoom 1, so canvas points land on whole screen points: exact positions.
+  void startEmpty(const std::string& file) {
+    app().start(file);
+    app().view() = ViewSettings{};
+    frames(2);
+  }
+
+  // One frame; `mouse` places ImGui's mouse (it does not follow pushed events).
+  void frame(std::optional<ImVec2> mouse = std::nullopt, bool down = false) {
+    app().processEvents();
+    app().beginFrame();
+    if (mouse) {
+      ImGuiIO& io = ImGui::GetIO();
+      io.MousePos = *mouse;
+      io.MouseDown[0] = down;
+    }
+    app().endFrame();
+  }
+  void frames(int n, std::optional<ImVec2> mouse = std::nullopt) {
+    for (int i = 0; i < n; ++i) frame(mouse);
+  }
+
+  Vec2 screenOf(const Vec2& canvas) { return canvasToScreen(app().view(), app().screen(), canvas); }
+
+  void push(SDL_Event e) { ASSERT_EQ(SDL_PushEvent(&e), 1) << SDL_GetError(); }
+
+  void mouseButton(Uint32 type, const Vec2& canvas, Uint32 which = 0) {
+    const Vec2 s = screenOf(canvas);
+    SDL_Event e{};
+    e.type = type;
+    e.button.windowID = SDL_GetWindowID(window_.sdl());
+    e.button.which = which;
+    e.button.button = SDL_BUTTON_LEFT;
+    e.button.state = type == SDL_MOUSEBUTTONDOWN ? SDL_PRESSED : SDL_RELEASED;
+    e.button.clicks = 1;
+    e.button.x = static_cast<Sint32>(std::lround(s.x()));
+    e.button.y = static_cast<Sint32>(std::lround(s.y()));
+    push(e);
+  }
+  void mouseMotion(const Vec2& canvas, Uint32 which = 0) {
+    const Vec2 s = screenOf(canvas);
+    SDL_Event e{};
+    e.type = SDL_MOUSEMOTION;
+    e.motion.windowID = SDL_GetWindowID(window_.sdl());
+    e.motion.which = which;
+    e.motion.state = SDL_BUTTON_LMASK;
+    e.motion.x = static_cast<Sint32>(std::lround(s.x()));
+    e.motion.y = static_cast<Sint32>(std::lround(s.y()));
+    push(e);
+  }
+  void finger(Uint32 type, SDL_FingerID id, const Vec2& canvas, SDL_TouchID touch = 1) {
+    const Vec2 s = screenOf(canvas);
+    const ScreenSize size = app().screen();
+    SDL_Event e{};
+    e.type = type;
+    e.tfinger.touchId = touch;
+    e.tfinger.fingerId = id;
+    e.tfinger.x = static_cast<float>(s.x() / size.width);
+    e.tfinger.y = static_cast<float>(s.y() / size.height);
+    e.tfinger.pressure = 1;
+    e.tfinger.windowID = SDL_GetWindowID(window_.sdl());
+    push(e);
+  }
+  void key(SDL_Keycode sym, Uint16 mod) {
+    SDL_Event e{};
+    e.type = SDL_KEYDOWN;
+    e.key.windowID = SDL_GetWindowID(window_.sdl());
+    e.key.state = SDL_PRESSED;
+    e.key.keysym.sym = sym;
+    e.key.keysym.scancode = SDL_GetScancodeFromKey(sym);
+    e.key.keysym.mod = mod;
+    push(e);
+    e.type = SDL_KEYUP;
+    e.key.state = SDL_RELEASED;
+    push(e);
+  }
+
+  // A mouse drag from a to b in `moves` motion events, one frame each.
+  void drag(const Vec2& a, const Vec2& b, int moves) {
+    mouseButton(SDL_MOUSEBUTTONDOWN, a);
+    frame();
+    for (int i = 1; i <= moves; ++i) {
+      mouseMotion(a + (b - a) * (static_cast<double>(i) / moves));
+      frame();
+    }
+    mouseButton(SDL_MOUSEBUTTONUP, b);
+    frame();
+    app().sim().waitIdle();
+  }
+
+  const Particles& water() {
+    app().sim().waitIdle();
+    state_ = app().sim().current();
+    return state_->water;
+  }
+
+  TempDir dir_;
+  Window window_;
+  std::optional<App> app_;
+  std::shared_ptr<const SimState> state_;
+};
+
+TEST_F(AppTest, PaintStrokeAddsWaterAlongItsPath) {
+  startEmpty(dir_.file("p.json"));
+  ASSERT_EQ(app().brush().tool, BrushMode::Paint);  // the default tool
+  const Vec2 a(300, 400), b(700, 420);
+  drag(a, b, 10);
+  const Particles& w = water();
+  ASSERT_GT(w.size(), 100u);
+  double minX = 1e9, maxX = -1e9;
+  for (const Vec2& p : w.position) {
+    EXPECT_LE(toSegment(p, a, b), app().brush().radius + 1e-6);
+    minX = std::min(minX, p.x());
+    maxX = std::max(maxX, p.x());
+  }
+  EXPECT_LT(minX, a.x());  // from one end of the stroke to the other
+  EXPECT_GT(maxX, b.x());
+  EXPECT_TRUE(app().session().dirty);
+}
+
+TEST_F(AppTest, PaintReleasesTheSameWaterWhateverThePointerSpeed) {
+  startEmpty(dir_.file("p.json"));
+  drag(Vec2(300, 300), Vec2(700, 300), 2);  // a fast drag: two motion events
+  const std::size_t fast = water().size();
+  drag(Vec2(300, 500), Vec2(700, 500), 40);  // a slow one
+  const std::size_t slow = water().size() - fast;
+  EXPECT_GT(fast, 100u);
+  EXPECT_EQ(fast, slow);
+}
+
+TEST_F(AppTest, FlowSetsHowMuchWaterAStrokeReleases) {
+  startEmpty(dir_.file("p.json"));
+  drag(Vec2(300, 300), Vec2(700, 300), 10);
+  const std::size_t normal = water().size();
+  app().brush().flow = 4.0;
+  drag(Vec2(300, 500), Vec2(700, 500), 10);
+  EXPECT_GT(water().size() - normal, 3 * normal);
+}
+
+TEST_F(AppTest, PushMovesWaterOutOfTheBrush) {
+  const std::string file = dir_.file("drops.json");
+  Document d;
+  d.painting.water = test::makeWater({{400, 400, 0}, {500, 402, 1}, {600, 398, 2}, {900, 100, 3}});
+  std::string error;
+  ASSERT_TRUE(saveDocument(file, d, error)) << error;
+  app().start(file);
+  frames(2);
+  app().brush().tool = BrushMode::Push;
+  app().brush().radius = 20;
+  const Vec2 a(350, 400), b(650, 400);
+  drag(a, b, 30);
+  const Particles& w = water();
+  ASSERT_EQ(w.size(), 4u);
+  // S11, S14: out to the rim of every sample. Samples are r/4 apart, so between two of them
+  // the swept band is r·cos(asin(1/8)) wide.
+  const double band = 20 * std::cos(std::asin(0.125));
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_GE(toSegment(w.position[i], a, b), band - 1e-9) << i;
+  }
+  EXPECT_EQ(w.position[3], Vec2(900, 100));  // far away: untouched (S10)
+}
+
+TEST_F(AppTest, EraseRemovesTheWaterUnderTheBrush) {
+  startEmpty(dir_.file("p.json"));
+  drag(Vec2(300, 400), Vec2(900, 400), 20);
+  const std::size_t painted = water().size();
+  app().brush().tool = BrushMode::Erase;
+  app().brush().radius = 40;
+  drag(Vec2(600, 300), Vec2(600, 500), 10);
+  const Particles& w = water();
+  EXPECT_LT(w.size(), painted);
+  EXPECT_GT(w.size(), painted / 3);
+  for (const Vec2& p : w.position) EXPECT_GE(std::abs(p.x() - 600), 40 - 1e-9);
+}
+
+TEST_F(AppTest, TwoFingersPaintTwoStrokesAndOneUndoStep) {
+  startEmpty(dir_.file("p.json"));
+  // Right of the panels on the left.
+  finger(SDL_FINGERDOWN, 1, Vec2(500, 300));
+  finger(SDL_FINGERDOWN, 2, Vec2(500, 600));
+  frame();
+  for (int i = 1; i <= 10; ++i) {
+    finger(SDL_FINGERMOTION, 1, Vec2(500 + 30 * i, 300));
+    finger(SDL_FINGERMOTION, 2, Vec2(500 + 30 * i, 600));
+    frame();
+  }
+  finger(SDL_FINGERUP, 1, Vec2(800, 300));
+  finger(SDL_FINGERUP, 2, Vec2(800, 600));
+  frame();
+  const Particles& w = water();
+  std::size_t top = 0, bottom = 0;
+  for (const Vec2& p : w.position) {
+    if (std::abs(p.y() - 300) <= 12) ++top;
+    if (std::abs(p.y() - 600) <= 12) ++bottom;
+  }
+  EXPECT_GT(top, 100u);
+  EXPECT_EQ(top, bottom);
+  EXPECT_EQ(top + bottom, w.size());
+  EXPECT_EQ(app().session().history.undoCount(), 1u);  // both fingers: one stroke
+}
+
+TEST_F(AppTest, TouchIsNotAlsoAMouseStroke) {
+  startEmpty(dir_.file("p.json"));
+  // SDL's mouse copy of a touch (which == SDL_TOUCH_MOUSEID) is ignored...
+  mouseButton(SDL_MOUSEBUTTONDOWN, Vec2(300, 400), SDL_TOUCH_MOUSEID);
+  mouseMotion(Vec2(600, 400), SDL_TOUCH_MOUSEID);
+  mouseButton(SDL_MOUSEBUTTONUP, Vec2(600, 400), SDL_TOUCH_MOUSEID);
+  // ...and so is SDL's touch copy of the mouse.
+  finger(SDL_FINGERDOWN, 7, Vec2(300, 500), SDL_MOUSE_TOUCHID);
+  finger(SDL_FINGERMOTION, 7, Vec2(600, 500), SDL_MOUSE_TOUCHID);
+  finger(SDL_FINGERUP, 7, Vec2(600, 500), SDL_MOUSE_TOUCHID);
+  frames(3);
+  EXPECT_EQ(water().size(), 0u);
+}
+
+TEST_F(AppTest, AStrokeOverAPanelPaintsNothing) {
+  startEmpty(dir_.file("p.json"));
+  ImGuiWindow* panel = ImGui::FindWindowByName("Method");
+  ASSERT_NE(panel, nullptr);
+  const ImVec2 inside(panel->Pos.x + panel->Size.x * 0.5f, panel->Pos.y + panel->Size.y * 0.5f);
+  frames(3, inside);  // ImGui's mouse over the panel: it wants the mouse
+  ASSERT_TRUE(ImGui::GetIO().WantCaptureMouse);
+  const Vec2 a = screenToCanvas(app().view(), app().screen(), Vec2(inside.x, inside.y));
+  mouseButton(SDL_MOUSEBUTTONDOWN, a);
+  frame(inside, true);
+  mouseMotion(a + Vec2(20, 0));
+  frame(inside, true);
+  mouseButton(SDL_MOUSEBUTTONUP, a + Vec2(20, 0));
+  frame(inside, false);
+  finger(SDL_FINGERDOWN, 3, a);
+  finger(SDL_FINGERMOTION, 3, a + Vec2(0, 20));
+  finger(SDL_FINGERUP, 3, a + Vec2(0, 20));
+  frames(2, inside);
+  EXPECT_EQ(water().size(), 0u);
+  EXPECT_EQ(app().session().history.undoCount(), 0u);
+}
+
+TEST_F(AppTest, UndoAndRedoRestoreTheExactParticles) {
+  startEmpty(dir_.file("p.json"));
+  drag(Vec2(300, 300), Vec2(600, 300), 10);
+  app().sim().requestSteps(3);  // the water moves: what undo restores is not just "fewer"
+  const Particles afterFirst = water();
+  drag(Vec2(300, 500), Vec2(600, 520), 10);
+  app().sim().requestSteps(2);
+  const Particles afterSecond = water();
+  ASSERT_GT(afterSecond.size(), afterFirst.size());
+
+  key(SDLK_z, KMOD_LCTRL);
+  frame();
+  EXPECT_TRUE(test::sameBits(water(), afterFirst));
+  EXPECT_EQ(water().region, afterFirst.region);
+  key(SDLK_z, KMOD_LCTRL);
+  frame();
+  EXPECT_EQ(water().size(), 0u);
+  key(SDLK_z, KMOD_LCTRL | KMOD_LSHIFT);
+  frame();
+  EXPECT_TRUE(test::sameBits(water(), afterFirst));
+  key(SDLK_y, KMOD_LCTRL);
+  frame();
+  EXPECT_TRUE(test::sameBits(water(), afterSecond));
+  EXPECT_EQ(water().region, afterSecond.region);
+}
+
+TEST_F(AppTest, OpenPaintSaveReopenFindsTheStroke) {
+  const std::string file = dir_.file("painting.json");
+  Document d;
+  d.painting.water = test::makeWater({{100, 100, 0}, {103, 100, 0}});
+  std::string error;
+  ASSERT_TRUE(saveDocument(file, d, error)) << error;
+  app().start(file);
+  frames(2);
+  EXPECT_FALSE(app().session().dirty);
+  const Vec2 a(400, 600), b(800, 600);
+  drag(a, b, 10);
+  const std::size_t painted = water().size() - 2;
+  ASSERT_GT(painted, 0u);
+  key(SDLK_s, KMOD_LCTRL);  // saves to the file it was opened from
+  frame();
+  EXPECT_FALSE(app().session().dirty);
+  Document reopened;
+  ASSERT_TRUE(loadDocument(file, reopened, error)) << error;
+  const Particles& w = reopened.painting.water;
+  ASSERT_EQ(w.size(), painted + 2);
+  EXPECT_TRUE(test::sameBits(w, water()));
+  for (std::size_t i = 2; i < w.size(); ++i) EXPECT_LE(toSegment(w.position[i], a, b), 12 + 1e-9);
+}
+
+TEST_F(AppTest, AFileThatCannotBeOpenedSaysWhyAndKeepsThePainting) {
+  startEmpty(dir_.file("p.json"));
+  drag(Vec2(300, 300), Vec2(500, 300), 5);
+  const Particles before = water();
+  app().session().dirty = false;  // so the open is not held by the unsaved-changes question
+  const std::string bad = dir_.file("bad.json");
+  test::writeText(bad, "{\"format\": \"waterpaint\", \"version\": 1, \"particles\": [1, 2");
+  app().openPainting(bad);
+  frames(2);
+  EXPECT_NE(app().message().find("bad.json"), std::string::npos) << app().message();
+  EXPECT_TRUE(test::sameBits(water(), before));
+  EXPECT_EQ(app().session().path, dir_.file("p.json"));
+}
+
+TEST_F(AppTest, OpeningWithUnsavedChangesAsksFirst) {
+  startEmpty(dir_.file("p.json"));
+  drag(Vec2(300, 300), Vec2(500, 300), 5);
+  const std::string other = dir_.file("other.json");
+  Document d;
+  d.painting.water = test::makeWater({{10, 10, 0}});
+  std::string error;
+  ASSERT_TRUE(saveDocument(other, d, error)) << error;
+
+  app().openPainting(other);
+  frames(2);
+  ASSERT_TRUE(app().askingUnsaved());
+  EXPECT_GT(water().size(), 1u);  // nothing opened yet
+  app().answerUnsaved(UnsavedAnswer::Cancel);
+  EXPECT_GT(water().size(), 1u);
+
+  app().openPainting(other);
+  app().answerUnsaved(UnsavedAnswer::Discard);
+  frames(1);
+  EXPECT_EQ(water().size(), 1u);
+  EXPECT_EQ(app().session().path, other);
+}
+
+TEST_F(AppTest, AFailedSaveSaysSoAndKeepsThePainting) {
+  startEmpty(dir_.file("p.json"));
+  drag(Vec2(300, 300), Vec2(500, 300), 5);
+  const Particles before = water();
+  EXPECT_FALSE(app().saveAs(dir_.file("no-such-folder/p.json")));
+  EXPECT_FALSE(app().message().empty());
+  EXPECT_TRUE(app().session().dirty);
+  EXPECT_TRUE(test::sameBits(water(), before));
+}
+
+TEST_F(AppTest, TheMethodPanelRefusesInvalidParametersWithTheReason) {
+  startEmpty(dir_.file("p.json"));
+  const Params before = app().sim().current()->params;
+  // d2 above d1 breaks d1 > d2.
+  EXPECT_FALSE(app().editMethod(MethodField::SecondActionDistance, 20));
+  EXPECT_NE(app().method().error().find("d1 > d2"), std::string::npos) << app().method().error();
+  EXPECT_TRUE(app().method().highlighted(MethodField::FirstActionDistance));
+  EXPECT_TRUE(app().method().highlighted(MethodField::SecondActionDistance));
+  EXPECT_FALSE(app().method().highlighted(MethodField::Stiffness));
+  frames(2);  // the panel draws the refusal; nothing is applied
+  EXPECT_EQ(app().sim().current()->params.secondActionDistance, before.secondActionDistance);
+
+  // k·Δt² > 0.5 is refused too.
+  EXPECT_TRUE(app().editMethod(MethodField::SecondActionDistance, before.secondActionDistance + 1));
+  EXPECT_FALSE(app().editMethod(MethodField::Stiffness, 100));
+  EXPECT_NE(app().method().error().find("k*dt^2"), std::string::npos) << app().method().error();
+  EXPECT_EQ(app().sim().current()->params.stiffness, before.stiffness);
+
+  // Valid again: applied live, one undo step.
+  EXPECT_TRUE(app().editMethod(MethodField::Stiffness, 20));
+  EXPECT_TRUE(app().method().error().empty());
+  EXPECT_EQ(app().sim().current()->params.stiffness, 20);
+  EXPECT_EQ(app().sim().current()->params.secondActionDistance, before.secondActionDistance + 1);
+  key(SDLK_z, KMOD_LCTRL);
+  frame();
+  EXPECT_EQ(app().sim().current()->params.stiffness, before.stiffness);
+}
+
+TEST_F(AppTest, TheSimulationRunsOnItsOwnThreadWhileTheUserPaints) {
+  startEmpty(dir_.file("p.json"));
+  app().sim().setStepsPerSecond(200);
+  key(SDLK_SPACE, 0);  // play
+  frame();
+  ASSERT_TRUE(app().sim().playing());
+  const Vec2 a(300, 400), b(700, 400);
+  mouseButton(SDL_MOUSEBUTTONDOWN, a);
+  frame();
+  for (int i = 1; i <= 20; ++i) {
+    mouseMotion(a + (b - a) * (i / 20.0));
+    frame();
+  }
+  mouseButton(SDL_MOUSEBUTTONUP, b);
+  frame();
+  // Frames go on while the thread steps; wait (bounded) for it to have stepped a few times.
+  for (int i = 0; i < 2000 && app().sim().current()->step < 10; ++i) frame();
+  EXPECT_GE(app().sim().current()->step, 10u);
+  EXPECT_GT(app().sim().current()->water.size(), 50u);
+  key(SDLK_SPACE, 0);  // pause
+  frame();
+  EXPECT_FALSE(app().sim().playing());
+  const Particles paused = water();
+  key(SDLK_z, KMOD_LCTRL);
+  frame();
+  EXPECT_EQ(water().size(), 0u);
+  key(SDLK_y, KMOD_LCTRL);
+  frame();
+  EXPECT_TRUE(test::sameBits(water(), paused));
+}
+
+TEST_F(AppTest, RadiusByBracketsAndWheel) {
+  startEmpty(dir_.file("p.json"));
+  const double r = app().brush().radius;
+  key(SDLK_RIGHTBRACKET, 0);
+  frame();
+  EXPECT_GT(app().brush().radius, r);
+  key(SDLK_LEFTBRACKET, 0);
+  key(SDLK_LEFTBRACKET, 0);
+  frame();
+  EXPECT_LT(app().brush().radius, r);
+}
+
+// ---- the parts below the window -----------------------------------------------------------
+
+TEST(SimThread, StepsGiveTheSameBitsAsTheStepperAndBrushesActInPhaseTwo) {
+  const Particles start = test::randomWater(60, 200, 200, 5, 6);
+  Painting painting;
+  painting.water = start;
+  SimThread sim(painting, StepperKind::Reference);
+  sim.setPlaying(false);
+  const BrushSample paint{Vec2(50, 50), 10, BrushMode::Paint};
+  const BrushSample push{Vec2(100, 100), 15, BrushMode::Push};
+  sim.addSamples(1, std::span(&paint, 1));  // paused: acts at once, no step
+  sim.waitIdle();
+  EXPECT_EQ(sim.current()->step, 0u);
+  sim.holdBrush(2, push);
+  sim.requestSteps(3);
+  sim.waitIdle();
+
+  Particles expected = start;
+  applyBrush(expected, paint, painting.params);
+  for (int i = 0; i < 3; ++i) referenceStep(expected, painting.params, std::span(&push, 1));
+  EXPECT_EQ(sim.current()->step, 3u);
+  EXPECT_TRUE(test::sameBits(sim.current()->water, expected));
+  EXPECT_EQ(sim.current()->water.region, expected.region);
+}
+
+TEST(SimThread, AReplacementDropsPendingWorkAndIsNeverBlendedAcross) {
+  Painting painting;
+  painting.water = test::randomWater(40, 100, 100, 2);
+  SimThread sim(painting, StepperKind::Fast);
+  sim.setStepsPerSecond(500);
+  sim.setPlaying(true);
+  const Particles other = test::makeWater({{1, 2, 0}});
+  for (int i = 0; i < 20; ++i) sim.replace(other, Params{}, 7);
+  sim.setPlaying(false);
+  sim.waitIdle();
+  const SimFrame f = sim.frame();
+  EXPECT_EQ(f.current->generation, f.previous->generation);
+  EXPECT_EQ(f.current->water.size(), 1u);
+  EXPECT_GE(f.current->step, 7u);
+}
+
+TEST(StrokeSampler, PushSamplesAreEvenlySpacedWhateverTheMoves) {
+  std::vector<BrushSample> a, b;
+  StrokeSampler one(BrushMode::Push, 20, 4), many(BrushMode::Push, 20, 4);
+  one.begin(Vec2(0, 0), a);
+  one.moveTo(Vec2(100, 0), a);
+  many.begin(Vec2(0, 0), b);
+  for (int i = 1; i <= 37; ++i) many.moveTo(Vec2(100.0 * i / 37, 0), b);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_NEAR(a[i].center.x(), 5.0 * i, 1e-9);
+}
+
+TEST(StrokeSampler, PaintLaysTheSameWaterHoweverThePathIsCut) {
+  std::vector<BrushSample> a, b;
+  StrokeSampler one(BrushMode::Paint, 12, 4), many(BrushMode::Paint, 12, 4);
+  one.begin(Vec2(10, 10), a);
+  one.moveTo(Vec2(410, 110), a);
+  many.begin(Vec2(10, 10), b);
+  for (int i = 1; i <= 83; ++i) many.moveTo(Vec2(10 + 400.0 * i / 83, 10 + 100.0 * i / 83), b);
+  ASSERT_GT(a.size(), 500u);
+  auto key = [](const BrushSample& s) { return std::pair(s.center.x(), s.center.y()); };
+  std::vector<std::pair<double, double>> ka, kb;
+  for (const auto& s : a) ka.push_back(key(s));
+  for (const auto& s : b) kb.push_back(key(s));
+  std::sort(ka.begin(), ka.end());
+  std::sort(kb.begin(), kb.end());
+  EXPECT_EQ(ka, kb);
+}
+
+TEST(History, KeepsAtLeastFiftyStepsAndCapsMemory) {
+  History h;
+  for (int i = 0; i < 120; ++i)
+    h.record(Snapshot{test::makeWater({{double(i), 0, 0}}), Params{}, 0});
+  EXPECT_EQ(h.undoCount(), 100u);
+  Snapshot s;
+  ASSERT_TRUE(h.undo(Snapshot{}, s));
+  EXPECT_EQ(s.water.position[0].x(), 119);
+
+  HistoryLimits tight;
+  tight.maxBytes = 10 * (sizeof(Snapshot) + 1000 * (sizeof(Vec2) + sizeof(RegionId)));
+  History capped(tight);
+  for (int i = 0; i < 30; ++i)
+    capped.record(Snapshot{test::randomWater(1000, 10, 10, i), Params{}, 0});
+  EXPECT_LE(capped.bytes(), tight.maxBytes);
+  EXPECT_EQ(capped.undoCount(), 10u);
+}
+
+}  // namespace
+}  // namespace wp
