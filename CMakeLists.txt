@@ -11,6 +11,7 @@ endif()
 
 option(WATERPAINT_WERROR "Treat compiler warnings as errors" OFF)
 option(WATERPAINT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(WATERPAINT_TSAN "Build with ThreadSanitizer (scripts/test: the app tests only)" OFF)
 option(WATERPAINT_TESTS "Build the tests" ON)
 option(WATERPAINT_BENCH "Build the benchmarks" ON)
 
@@ -21,6 +22,11 @@ add_compile_options(-ffp-contract=off)
 if(WATERPAINT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+
+if(WATERPAINT_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 # Warnings for the project's own targets (not for third-party code).

@@ -6,6 +6,8 @@ WATERPAINT_PACKAGES=(
   cmake g++ make pkg-config
   libeigen3-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libsdl2-dev libimgui-dev libstb-dev
+  xvfb xauth xdotool imagemagick
 )
 
 # Installs the packages that are not installed yet; does nothing when all are there.
@@ -22,7 +24,7 @@ ensure_packages() {
   "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}" >/dev/null
 }
 
-# configure_and_build BUILD_DIR [cmake options...]
+# configure_and_build BUILD_DIR [cmake options...]; builds $WATERPAINT_TARGETS when set, else all
 configure_and_build() {
   local dir=$1
   shift
@@ -30,7 +32,7 @@ configure_and_build() {
     cat "$dir.configure.log"
     return 1
   }
-  cmake --build "$dir" -j "$(nproc)"
+  cmake --build "$dir" -j "$(nproc)" ${WATERPAINT_TARGETS:+--target $WATERPAINT_TARGETS}
 }
 
 WATERPAINT_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)

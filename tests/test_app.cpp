@@ -460,8 +460,7 @@ TEST(SimThread, StepsGiveTheSameBitsAsTheStepperAndBrushesActInPhaseTwo) {
   const Particles start = test::randomWater(60, 200, 200, 5, 6);
   Painting painting;
   painting.water = start;
-  SimThread sim(painting, StepperKind::Reference);
-  sim.setPlaying(false);
+  SimThread sim(painting, StepperKind::Reference);  // paused
   const BrushSample paint{Vec2(50, 50), 10, BrushMode::Paint};
   const BrushSample push{Vec2(100, 100), 15, BrushMode::Push};
   sim.addSamples(1, std::span(&paint, 1));  // paused: acts at once, no step
@@ -482,9 +481,8 @@ TEST(SimThread, StepsGiveTheSameBitsAsTheStepperAndBrushesActInPhaseTwo) {
 TEST(SimThread, AReplacementDropsPendingWorkAndIsNeverBlendedAcross) {
   Painting painting;
   painting.water = test::randomWater(40, 100, 100, 2);
-  SimThread sim(painting, StepperKind::Fast);
+  SimThread sim(painting, StepperKind::Fast, true);
   sim.setStepsPerSecond(500);
-  sim.setPlaying(true);
   const Particles other = test::makeWater({{1, 2, 0}});
   for (int i = 0; i < 20; ++i) sim.replace(other, Params{}, 7);
   sim.setPlaying(false);

@@ -40,8 +40,8 @@ std::string defaultPaintingPath() {
 }
 
 App::App(Window& window, const AppOptions& options)
-    : window_(window), sim_(std::make_unique<SimThread>(Painting{}, options.stepper)) {
-  sim_->setPlaying(options.playing);
+    : window_(window),
+      sim_(std::make_unique<SimThread>(Painting{}, options.stepper, options.playing)) {
   sim_->setStepsPerSecond(options.stepsPerSecond);
   renderer_ = std::make_unique<WaterRenderer>();
   // A shader that does not build leaves plain discs on screen; the user should know why.
@@ -559,6 +559,7 @@ void App::drawPanels() {
   ImGui::SetNextWindowPos(ImVec2(static_cast<float>(s.width) - 10, 350), ImGuiCond_FirstUseEver,
                           ImVec2(1, 0));
   ImGui::SetNextWindowSizeConstraints(ImVec2(kPanelWidth, 0), ImVec2(kPanelWidth, 10000));
+  ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);  // out of the painting's way
   if (ImGui::Begin("Render", nullptr, flags)) {
     renderPanel(session_.document.sheet, session_.document.render, view());
   }

@@ -23,14 +23,14 @@ std::shared_ptr<SimState> makeState(Particles water, const Params& params, std::
 
 }  // namespace
 
-SimThread::SimThread(const Painting& painting, StepperKind stepper)
-    : current_(makeState(painting.water, painting.params, painting.step, 0)),
+SimThread::SimThread(const Painting& painting, StepperKind stepper, bool playing)
+    : previous_(makeState(painting.water, painting.params, painting.step, 0)),
+      current_(previous_),
+      playing_(playing),
       kind_(stepper),
       stepper_(makeStepper(stepper)),
       accumulatorTime_(Clock::now()),
-      thread_([this] { run(); }) {
-  previous_ = current_;
-}
+      thread_([this] { run(); }) {}
 
 SimThread::~SimThread() {
   {

@@ -41,7 +41,7 @@ using PointerId = std::int64_t;
 
 class SimThread {
  public:
-  SimThread(const Painting& painting, StepperKind stepper);
+  SimThread(const Painting& painting, StepperKind stepper, bool playing = false);
   ~SimThread();
   SimThread(const SimThread&) = delete;
   SimThread& operator=(const SimThread&) = delete;
@@ -88,7 +88,7 @@ class SimThread {
   std::shared_ptr<const SimState> previous_, current_;
   std::vector<std::pair<PointerId, BrushSample>> queued_;
   std::map<PointerId, BrushSample> held_;
-  bool playing_ = true;
+  bool playing_;
   double stepsPerSecond_ = 20;
   StepperKind kind_;
   std::unique_ptr<Stepper> stepper_;  // used by the thread only
