@@ -286,6 +286,23 @@ TEST_F(AppTest, AStrokeOverAPanelPaintsNothing) {
   EXPECT_EQ(app().session().history.undoCount(), 0u);
 }
 
+TEST_F(AppTest, AClickOnAPanelInTheFrameTheMouseArrivesPaintsNothing) {
+  startEmpty(dir_.file("p.json"));
+  ImGuiWindow* panel = ImGui::FindWindowByName("Brush");
+  ASSERT_NE(panel, nullptr);
+  // ImGui last saw the mouse over the canvas; the move and the click come in one frame.
+  frames(2, ImVec2(700, 600));
+  ASSERT_FALSE(ImGui::GetIO().WantCaptureMouse);
+  const Vec2 a = screenToCanvas(app().view(), app().screen(),
+                                Vec2(panel->Pos.x + 40, panel->Pos.y + panel->Size.y * 0.5));
+  mouseMotion(a);
+  mouseButton(SDL_MOUSEBUTTONDOWN, a);
+  mouseMotion(a + Vec2(10, 0));
+  mouseButton(SDL_MOUSEBUTTONUP, a + Vec2(10, 0));
+  frames(2);
+  EXPECT_EQ(water().size(), 0u);
+}
+
 TEST_F(AppTest, UndoAndRedoRestoreTheExactParticles) {
   startEmpty(dir_.file("p.json"));
   drag(Vec2(300, 300), Vec2(600, 300), 10);

@@ -247,7 +247,9 @@ void App::handleEvent(const SDL_Event& e) {
     case SDL_MOUSEBUTTONDOWN: {
       if (e.button.which == SDL_TOUCH_MOUSEID) break;  // a touch: it comes as a finger too
       const Vec2 p(e.button.x, e.button.y);
-      if (io.WantCaptureMouse) break;  // over a panel: the panel's
+      // Over a panel: the panel's. ImGui decides from last frame's mouse position, so a
+      // move and a click in the same frame are also checked against the panels' rectangles.
+      if (io.WantCaptureMouse || overPanel(p) || modalOpen_) break;
       if (e.button.button == SDL_BUTTON_LEFT) pointerDown(kMousePointer, p);
       if (e.button.button == SDL_BUTTON_MIDDLE) panning_ = true;
       break;
@@ -268,7 +270,7 @@ void App::handleEvent(const SDL_Event& e) {
       break;
     }
     case SDL_MOUSEWHEEL: {
-      if (e.wheel.which == SDL_TOUCH_MOUSEID || io.WantCaptureMouse) break;
+      if (e.wheel.which == SDL_TOUCH_MOUSEID || io.WantCaptureMouse || overPanel(hover_)) break;
       const double steps = e.wheel.preciseY != 0 ? e.wheel.preciseY : e.wheel.y;
       if (ctrlDown(SDL_GetModState())) {
         zoomAt(view(), screen(), hover_, std::pow(1.15, steps));
