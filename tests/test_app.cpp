@@ -50,6 +50,7 @@ class AppTest : public ::testing::Test {
 
   // Starts on a new, empty painting that saves to `file`.
   // The view at zoom 1, so canvas points land on whole screen points: exact positions.
+  // Strokes go between the panels (x 450 to 950 at zoom 1), where a user can paint.
   void startEmpty(const std::string& file) {
     app().start(file);
     app().view() = ViewSettings{};
@@ -154,7 +155,7 @@ class AppTest : public ::testing::Test {
 TEST_F(AppTest, PaintStrokeAddsWaterAlongItsPath) {
   startEmpty(dir_.file("p.json"));
   ASSERT_EQ(app().brush().tool, BrushMode::Paint);  // the default tool
-  const Vec2 a(300, 400), b(700, 420);
+  const Vec2 a(450, 400), b(850, 420);
   drag(a, b, 10);
   const Particles& w = water();
   ASSERT_GT(w.size(), 100u);
@@ -171,9 +172,9 @@ TEST_F(AppTest, PaintStrokeAddsWaterAlongItsPath) {
 
 TEST_F(AppTest, PaintReleasesTheSameWaterWhateverThePointerSpeed) {
   startEmpty(dir_.file("p.json"));
-  drag(Vec2(300, 300), Vec2(700, 300), 2);  // a fast drag: two motion events
+  drag(Vec2(450, 300), Vec2(850, 300), 2);  // a fast drag: two motion events
   const std::size_t fast = water().size();
-  drag(Vec2(300, 500), Vec2(700, 500), 40);  // a slow one
+  drag(Vec2(450, 500), Vec2(850, 500), 40);  // a slow one
   const std::size_t slow = water().size() - fast;
   EXPECT_GT(fast, 100u);
   EXPECT_EQ(fast, slow);
@@ -181,24 +182,24 @@ TEST_F(AppTest, PaintReleasesTheSameWaterWhateverThePointerSpeed) {
 
 TEST_F(AppTest, FlowSetsHowMuchWaterAStrokeReleases) {
   startEmpty(dir_.file("p.json"));
-  drag(Vec2(300, 300), Vec2(700, 300), 10);
+  drag(Vec2(450, 300), Vec2(850, 300), 10);
   const std::size_t normal = water().size();
   app().brush().flow = 4.0;
-  drag(Vec2(300, 500), Vec2(700, 500), 10);
+  drag(Vec2(450, 500), Vec2(850, 500), 10);
   EXPECT_GT(water().size() - normal, 3 * normal);
 }
 
 TEST_F(AppTest, PushMovesWaterOutOfTheBrush) {
   const std::string file = dir_.file("drops.json");
   Document d;
-  d.painting.water = test::makeWater({{400, 400, 0}, {500, 402, 1}, {600, 398, 2}, {900, 100, 3}});
+  d.painting.water = test::makeWater({{500, 400, 0}, {600, 402, 1}, {700, 398, 2}, {1000, 700, 3}});
   std::string error;
   ASSERT_TRUE(saveDocument(file, d, error)) << error;
   app().start(file);
   frames(2);
   app().brush().tool = BrushMode::Push;
   app().brush().radius = 20;
-  const Vec2 a(350, 400), b(650, 400);
+  const Vec2 a(450, 400), b(750, 400);
   drag(a, b, 30);
   const Particles& w = water();
   ASSERT_EQ(w.size(), 4u);
@@ -208,20 +209,20 @@ TEST_F(AppTest, PushMovesWaterOutOfTheBrush) {
   for (std::size_t i = 0; i < 3; ++i) {
     EXPECT_GE(toSegment(w.position[i], a, b), band - 1e-9) << i;
   }
-  EXPECT_EQ(w.position[3], Vec2(900, 100));  // far away: untouched (S10)
+  EXPECT_EQ(w.position[3], Vec2(1000, 700));  // far away: untouched (S10)
 }
 
 TEST_F(AppTest, EraseRemovesTheWaterUnderTheBrush) {
   startEmpty(dir_.file("p.json"));
-  drag(Vec2(300, 400), Vec2(900, 400), 20);
+  drag(Vec2(450, 450), Vec2(950, 450), 20);
   const std::size_t painted = water().size();
   app().brush().tool = BrushMode::Erase;
   app().brush().radius = 40;
-  drag(Vec2(600, 300), Vec2(600, 500), 10);
+  drag(Vec2(700, 350), Vec2(700, 550), 10);
   const Particles& w = water();
   EXPECT_LT(w.size(), painted);
   EXPECT_GT(w.size(), painted / 3);
-  for (const Vec2& p : w.position) EXPECT_GE(std::abs(p.x() - 600), 40 - 1e-9);
+  for (const Vec2& p : w.position) EXPECT_GE(std::abs(p.x() - 700), 40 - 1e-9);
 }
 
 TEST_F(AppTest, TwoFingersPaintTwoStrokesAndOneUndoStep) {
@@ -250,16 +251,38 @@ TEST_F(AppTest, TwoFingersPaintTwoStrokesAndOneUndoStep) {
   EXPECT_EQ(app().session().history.undoCount(), 1u);  // both fingers: one stroke
 }
 
+TEST_F(AppTest, WithFingersNavigatingTwoFingersPinchToZoomAndPaintNothing) {
+  startEmpty(dir_.file("p.json"));
+  app().fingersNavigate() = true;
+  const double zoom = app().view().zoom;
+  // Screen points: the view changes under the fingers.
+  auto at = [&](double x, double y) {
+    return screenToCanvas(app().view(), app().screen(), Vec2(x, y));
+  };
+  finger(SDL_FINGERDOWN, 1, at(600, 400));
+  finger(SDL_FINGERDOWN, 2, at(700, 400));
+  frame();
+  for (int i = 1; i <= 5; ++i) {
+    finger(SDL_FINGERMOTION, 2, at(700 + 20 * i, 400));  // the fingers spread: zoom in
+    frame();
+  }
+  finger(SDL_FINGERUP, 1, at(600, 400));
+  finger(SDL_FINGERUP, 2, at(800, 400));
+  frame();
+  EXPECT_NEAR(app().view().zoom, zoom * 2, 1e-3);
+  EXPECT_EQ(water().size(), 0u);
+}
+
 TEST_F(AppTest, TouchIsNotAlsoAMouseStroke) {
   startEmpty(dir_.file("p.json"));
   // SDL's mouse copy of a touch (which == SDL_TOUCH_MOUSEID) is ignored...
-  mouseButton(SDL_MOUSEBUTTONDOWN, Vec2(300, 400), SDL_TOUCH_MOUSEID);
-  mouseMotion(Vec2(600, 400), SDL_TOUCH_MOUSEID);
-  mouseButton(SDL_MOUSEBUTTONUP, Vec2(600, 400), SDL_TOUCH_MOUSEID);
+  mouseButton(SDL_MOUSEBUTTONDOWN, Vec2(450, 400), SDL_TOUCH_MOUSEID);
+  mouseMotion(Vec2(750, 400), SDL_TOUCH_MOUSEID);
+  mouseButton(SDL_MOUSEBUTTONUP, Vec2(750, 400), SDL_TOUCH_MOUSEID);
   // ...and so is SDL's touch copy of the mouse.
-  finger(SDL_FINGERDOWN, 7, Vec2(300, 500), SDL_MOUSE_TOUCHID);
-  finger(SDL_FINGERMOTION, 7, Vec2(600, 500), SDL_MOUSE_TOUCHID);
-  finger(SDL_FINGERUP, 7, Vec2(600, 500), SDL_MOUSE_TOUCHID);
+  finger(SDL_FINGERDOWN, 7, Vec2(450, 500), SDL_MOUSE_TOUCHID);
+  finger(SDL_FINGERMOTION, 7, Vec2(750, 500), SDL_MOUSE_TOUCHID);
+  finger(SDL_FINGERUP, 7, Vec2(750, 500), SDL_MOUSE_TOUCHID);
   frames(3);
   EXPECT_EQ(water().size(), 0u);
 }
@@ -305,10 +328,10 @@ TEST_F(AppTest, AClickOnAPanelInTheFrameTheMouseArrivesPaintsNothing) {
 
 TEST_F(AppTest, UndoAndRedoRestoreTheExactParticles) {
   startEmpty(dir_.file("p.json"));
-  drag(Vec2(300, 300), Vec2(600, 300), 10);
+  drag(Vec2(450, 300), Vec2(750, 300), 10);
   app().sim().requestSteps(3);  // the water moves: what undo restores is not just "fewer"
   const Particles afterFirst = water();
-  drag(Vec2(300, 500), Vec2(600, 520), 10);
+  drag(Vec2(450, 500), Vec2(750, 520), 10);
   app().sim().requestSteps(2);
   const Particles afterSecond = water();
   ASSERT_GT(afterSecond.size(), afterFirst.size());
@@ -338,7 +361,7 @@ TEST_F(AppTest, OpenPaintSaveReopenFindsTheStroke) {
   app().start(file);
   frames(2);
   EXPECT_FALSE(app().session().dirty);
-  const Vec2 a(400, 600), b(800, 600);
+  const Vec2 a(450, 600), b(850, 600);
   drag(a, b, 10);
   const std::size_t painted = water().size() - 2;
   ASSERT_GT(painted, 0u);
@@ -355,7 +378,7 @@ TEST_F(AppTest, OpenPaintSaveReopenFindsTheStroke) {
 
 TEST_F(AppTest, AFileThatCannotBeOpenedSaysWhyAndKeepsThePainting) {
   startEmpty(dir_.file("p.json"));
-  drag(Vec2(300, 300), Vec2(500, 300), 5);
+  drag(Vec2(450, 300), Vec2(650, 300), 5);
   const Particles before = water();
   app().session().dirty = false;  // so the open is not held by the unsaved-changes question
   const std::string bad = dir_.file("bad.json");
@@ -369,7 +392,7 @@ TEST_F(AppTest, AFileThatCannotBeOpenedSaysWhyAndKeepsThePainting) {
 
 TEST_F(AppTest, OpeningWithUnsavedChangesAsksFirst) {
   startEmpty(dir_.file("p.json"));
-  drag(Vec2(300, 300), Vec2(500, 300), 5);
+  drag(Vec2(450, 300), Vec2(650, 300), 5);
   const std::string other = dir_.file("other.json");
   Document d;
   d.painting.water = test::makeWater({{10, 10, 0}});
@@ -392,7 +415,7 @@ TEST_F(AppTest, OpeningWithUnsavedChangesAsksFirst) {
 
 TEST_F(AppTest, AFailedSaveSaysSoAndKeepsThePainting) {
   startEmpty(dir_.file("p.json"));
-  drag(Vec2(300, 300), Vec2(500, 300), 5);
+  drag(Vec2(450, 300), Vec2(650, 300), 5);
   const Particles before = water();
   EXPECT_FALSE(app().saveAs(dir_.file("no-such-folder/p.json")));
   EXPECT_FALSE(app().message().empty());
@@ -434,7 +457,7 @@ TEST_F(AppTest, TheSimulationRunsOnItsOwnThreadWhileTheUserPaints) {
   key(SDLK_SPACE, 0);  // play
   frame();
   ASSERT_TRUE(app().sim().playing());
-  const Vec2 a(300, 400), b(700, 400);
+  const Vec2 a(450, 400), b(850, 400);
   mouseButton(SDL_MOUSEBUTTONDOWN, a);
   frame();
   for (int i = 1; i <= 20; ++i) {

@@ -82,6 +82,8 @@ class App {
   const std::string& message() const { return message_; }
   void dismissMessage() { message_.clear(); }
   bool askingUnsaved() const { return askUnsaved_; }
+  // The View panel's "fingers pan and pinch": fingers navigate instead of painting.
+  bool& fingersNavigate() { return touchNavigates_; }
 
  private:
   enum class Action { None, New, Open, Browse, Quit };
