@@ -26,10 +26,12 @@ target_link_libraries(waterpaint_gl_tests PRIVATE waterpaint_render waterpaint_o
 target_compile_definitions(waterpaint_gl_tests PRIVATE WATERPAINT_CLI="$<TARGET_FILE:waterpaint-cli>")
 add_dependencies(waterpaint_gl_tests waterpaint-cli)
 waterpaint_warnings(waterpaint_gl_tests)
-# Mesa and LLVM keep allocations until exit, which LeakSanitizer reports; the suppressions
-# cover only those libraries, and only for these tests.
+# Mesa's GL driver (dlopen'ed by EGL, unloaded again at exit) leaves allocations that
+# LeakSanitizer reports with frames in "<unknown module>", so no suppression can name
+# them. Leak checking is therefore off for these tests only (and the waterpaint-cli they
+# run); AddressSanitizer's other checks and UBSan stay on.
 gtest_discover_tests(waterpaint_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
-  "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_mesa.supp:print_suppressions=0")
+  "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 
 # The app, driven by synthetic SDL events through a real (offscreen) GL context. Its own
 # executable, so that the ThreadSanitizer build (WATERPAINT_TSAN) builds only this.
@@ -37,7 +39,8 @@ if(TARGET waterpaint_app_core)
   add_executable(waterpaint_app_tests test_app.cpp)
   target_link_libraries(waterpaint_app_tests PRIVATE waterpaint_app_core GTest::gtest_main)
   waterpaint_warnings(waterpaint_app_tests)
-  # The tests pick SDL's offscreen driver themselves; Mesa's leaks as for the GL tests.
+  # The tests pick SDL's offscreen driver themselves. Leak checking is off as for the GL
+  # tests (Mesa's unloaded driver, see above).
   gtest_discover_tests(waterpaint_app_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
-    "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_mesa.supp:print_suppressions=0")
+    "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 endif()
