@@ -4,8 +4,10 @@
 #   seed    paintings from contour pictures (OpenCV, stb_image)
 #   render  the droplet renderer (GL), its offscreen context (SDL), its panel (ImGui)
 #   cli     waterpaint-cli
+#   app     waterpaint, the painting app (SDL2, OpenGL, Dear ImGui)
 add_subdirectory(sim)
 add_subdirectory(io)
 add_subdirectory(seed)
 add_subdirectory(render)
 add_subdirectory(cli)
+add_subdirectory(app)

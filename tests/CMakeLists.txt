@@ -52,3 +52,15 @@ waterpaint_warnings(waterpaint_gl_tests)
 # run); AddressSanitizer's other checks and UBSan stay on.
 gtest_discover_tests(waterpaint_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
   "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+
+# The app, driven by synthetic SDL events through a real (offscreen) GL context. Its own
+# executable, so that the ThreadSanitizer build (WATERPAINT_TSAN) builds only this.
+if(TARGET waterpaint_app_core)
+  add_executable(waterpaint_app_tests test_app.cpp)
+  target_link_libraries(waterpaint_app_tests PRIVATE waterpaint_app_core GTest::gtest_main)
+  waterpaint_warnings(waterpaint_app_tests)
+  # The tests pick SDL's offscreen driver themselves. Leak checking is off as for the GL
+  # tests (Mesa's unloaded driver, see above).
+  gtest_discover_tests(waterpaint_app_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
+    "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+endif()

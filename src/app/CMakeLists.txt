@@ -1,0 +1,35 @@
+# The painting app. waterpaint_app_core holds everything but main(): the document and its
+# history, brush strokes, the simulation thread, the window, the panels and the drawing,
+# so the tests drive the same code with synthetic SDL events.
+find_package(SDL2 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+set(OpenGL_GL_PREFERENCE GLVND)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL)
+find_package(Threads REQUIRED)
+
+add_library(waterpaint_app_core
+  app.cpp
+  document_session.cpp
+  file_browser.cpp
+  history.cpp
+  method_panel.cpp
+  pointer_input.cpp
+  sim_thread.cpp
+  stroke.cpp
+  view.cpp
+  window.cpp
+)
+target_include_directories(waterpaint_app_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(waterpaint_app_core
+  PUBLIC waterpaint_io waterpaint_render waterpaint_render_panel SDL2::SDL2 PkgConfig::IMGUI OpenGL::GL
+         Threads::Threads)
+# The default painting: assets/ next to the program (an installed copy), else the source
+# tree's assets/ (a build tree). See README.md, "The app".
+target_compile_definitions(waterpaint_app_core PRIVATE
+  WATERPAINT_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets")
+waterpaint_warnings(waterpaint_app_core)
+
+add_executable(waterpaint main.cpp)
+target_link_libraries(waterpaint PRIVATE waterpaint_app_core)
+waterpaint_warnings(waterpaint)
