@@ -13,8 +13,11 @@
 #include <imgui.h>
 #include <imgui_internal.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <optional>
 
 namespace wp {
@@ -37,9 +40,9 @@ class AppTest : public ::testing::Test {
     ::setenv("SDL_VIDEODRIVER", "offscreen", 1);
     std::string error;
     ASSERT_TRUE(window_.open("test", 1280, 800, error)) << error;
-    AppOptions options;
-    options.playing = false;  // steps only when a test asks: exact, repeatable results
-    app_.emplace(window_, options);
+    options_.playing = false;  // steps only when a test asks: exact, repeatable results
+    options_.recoveryFolder = recovery_.path().string();  // never the user's own autosaves
+    app_.emplace(window_, options_);
   }
   void TearDown() override {
     app_.reset();
@@ -47,6 +50,9 @@ class AppTest : public ::testing::Test {
   }
 
   App& app() { return *app_; }
+
+  TempDir recovery_;
+  AppOptions options_;
 
   // Starts on a new, empty painting that saves to `file`.
   // The view at zoom 1, so canvas points land on whole screen points: exact positions.
@@ -138,6 +144,16 @@ class AppTest : public ::testing::Test {
     mouseButton(SDL_MOUSEBUTTONUP, b);
     frame();
     app().sim().waitIdle();
+  }
+
+  // Runs frames until the autosaver has written its file (a finished stroke saves soon).
+  bool waitForAutosave() {
+    for (int i = 0; i < 300 && !std::filesystem::exists(app().autosaver().path()); ++i) {
+      frame();
+      SDL_Delay(10);
+      app().autosaver().flush();
+    }
+    return std::filesystem::exists(app().autosaver().path());
   }
 
   const Particles& water() {
@@ -374,6 +390,74 @@ TEST_F(AppTest, OpenPaintSaveReopenFindsTheStroke) {
   ASSERT_EQ(w.size(), painted + 2);
   EXPECT_TRUE(test::sameBits(w, water()));
   for (std::size_t i = 2; i < w.size(); ++i) EXPECT_LE(toSegment(w.position[i], a, b), 12 + 1e-9);
+}
+
+TEST_F(AppTest, AKilledAppGivesItsPaintingBackOnTheNextStart) {
+  startEmpty(dir_.file("p.json"));
+  drag(Vec2(450, 300), Vec2(850, 300), 10);
+  const Particles painted = water();
+  ASSERT_GT(painted.size(), 10u);
+  ASSERT_TRUE(waitForAutosave()) << app().autosaver().lastError();
+
+  // Killed: no clean exit, so the recovery file stays, named after a process that is gone.
+  const std::string left = app().autosaver().path();
+  app_.reset();
+  ASSERT_TRUE(std::filesystem::exists(left));
+  const pid_t gone = ::fork();
+  if (gone == 0) ::_exit(0);
+  ::waitpid(gone, nullptr, 0);
+  const std::string orphan = recovery_.file("recovery-" + std::to_string(gone) + ".json");
+  std::filesystem::rename(left, orphan);
+
+  app_.emplace(window_, options_);
+  app().start("");  // the default painting, as a user starting the app again would
+  frames(2);
+  ASSERT_TRUE(app().askingRestore());
+  app().answerRestore(true);
+  frames(1);
+  EXPECT_FALSE(app().askingRestore());
+  EXPECT_TRUE(test::sameBits(water(), painted));
+  EXPECT_EQ(water().region, painted.region);
+  EXPECT_EQ(app().session().path, dir_.file("p.json"));  // Ctrl+S saves where it belongs
+  EXPECT_TRUE(app().session().dirty);
+  EXPECT_FALSE(std::filesystem::exists(orphan));
+  EXPECT_TRUE(std::filesystem::exists(app().autosaver().path()));  // kept safe again at once
+}
+
+TEST_F(AppTest, DiscardingARecoveryDeletesIt) {
+  Document d;
+  d.painting.water = test::makeWater({{1, 2, 0}});
+  std::string error;
+  const pid_t gone = ::fork();
+  if (gone == 0) ::_exit(0);
+  ::waitpid(gone, nullptr, 0);
+  // A recovery file as another, dead process would have left it.
+  const std::string orphan = recovery_.file("recovery-" + std::to_string(gone) + ".json");
+  ASSERT_TRUE(saveDocument(orphan, d, error)) << error;
+  startEmpty(dir_.file("p.json"));
+  ASSERT_TRUE(app().askingRestore());
+  app().answerRestore(false);
+  EXPECT_FALSE(std::filesystem::exists(orphan));
+  EXPECT_EQ(water().size(), 0u);
+}
+
+TEST_F(AppTest, SavingOrQuittingCleanlyLeavesNoRecoveryFile) {
+  startEmpty(dir_.file("p.json"));
+  drag(Vec2(450, 300), Vec2(850, 300), 10);
+  ASSERT_TRUE(waitForAutosave());
+  key(SDLK_s, KMOD_LCTRL);
+  frame();
+  EXPECT_FALSE(app().session().dirty);
+  EXPECT_FALSE(std::filesystem::exists(app().autosaver().path()));
+
+  drag(Vec2(450, 500), Vec2(850, 500), 10);
+  ASSERT_TRUE(waitForAutosave());
+  app().requestQuit();
+  frame();
+  ASSERT_TRUE(app().askingUnsaved());
+  app().answerUnsaved(UnsavedAnswer::Discard);
+  EXPECT_FALSE(app().running());
+  EXPECT_FALSE(std::filesystem::exists(app().autosaver().path()));
 }
 
 TEST_F(AppTest, AFileThatCannotBeOpenedSaysWhyAndKeepsThePainting) {

@@ -10,6 +10,7 @@ find_package(Threads REQUIRED)
 
 add_library(waterpaint_app_core
   app.cpp
+  autosave.cpp
   document_session.cpp
   file_browser.cpp
   history.cpp

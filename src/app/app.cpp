@@ -43,6 +43,10 @@ App::App(Window& window, const AppOptions& options)
     : window_(window),
       sim_(std::make_unique<SimThread>(Painting{}, options.stepper, options.playing)) {
   sim_->setStepsPerSecond(options.stepsPerSecond);
+  recoveryFolder_ = options.recoveryFolder.empty() ? recoveryFolder() : options.recoveryFolder;
+  autosave_ = std::make_unique<Autosaver>(RecoveryFile(recoveryFolder_));
+  autosaveIntervalMs_ = static_cast<Uint64>(std::max(0.1, options.autosaveSeconds) * 1000);
+  nextAutosave_ = SDL_GetTicks64() + autosaveIntervalMs_;
   renderer_ = std::make_unique<WaterRenderer>();
   // A shader that does not build leaves plain discs on screen; the user should know why.
   if (!renderer_->shaderLog().empty())
@@ -79,6 +83,47 @@ void App::start(const std::string& file) {
     }
   }
   loadIntoSim();
+  // A painting a crashed or killed Waterpaint left behind is offered back (drawModals).
+  orphans_ = findOrphanedRecoveries(recoveryFolder_);
+}
+
+void App::answerRestore(bool restore) {
+  if (orphans_.empty()) return;
+  if (restore) {
+    Document d;
+    RecoveryInfo info;
+    std::string error;
+    if (loadRecovery(orphans_.front().path, d, info, error)) {
+      session_.reset();
+      session_.document = std::move(d);
+      session_.path = info.originalPath;
+      session_.dirty = true;  // what was restored is not in its file yet
+      loadIntoSim();
+      // Ours now: written to this process's recovery file before the old one goes.
+      autosave_->save(session_.document, session_.path);
+      autosave_->flush();
+    } else {
+      showMessage("The painting could not be restored. " + error);
+      return;  // the recovery file stays for another try
+    }
+  }
+  for (const RecoveryInfo& orphan : orphans_) {
+    std::error_code ignored;
+    fs::remove(orphan.path, ignored);
+  }
+  orphans_.clear();
+}
+
+void App::autosaveIfDue() {
+  const Uint64 now = SDL_GetTicks64();
+  if (strokeEnded_) {
+    // Shortly after: the stroke's last samples are in a step by then.
+    nextAutosave_ = std::min(nextAutosave_, now + 500);
+    strokeEnded_ = false;
+  }
+  if (!session_.dirty || now < nextAutosave_) return;
+  autosave_->save(session_.withLive(*sim_->current()), session_.path);
+  nextAutosave_ = now + autosaveIntervalMs_;
 }
 
 void App::loadIntoSim() {
@@ -110,6 +155,7 @@ void App::perform(Action action, const std::string& file) {
   switch (action) {
     case Action::None: break;
     case Action::New:
+      autosave_->discard();
       session_.reset();
       fitToWindow(view(), screen(), session_.document.painting.canvas);
       loadIntoSim();
@@ -118,6 +164,7 @@ void App::perform(Action action, const std::string& file) {
       std::string error;
       // On failure the session, and so the painting on screen, stay as they were.
       if (session_.open(file, error)) {
+        autosave_->discard();
         loadIntoSim();
       } else {
         showMessage(error);
@@ -130,7 +177,10 @@ void App::perform(Action action, const std::string& file) {
       browser_.show(false, folder);
       break;
     }
-    case Action::Quit: running_ = false; break;
+    case Action::Quit:
+      autosave_->discard();  // a clean exit leaves nothing to recover
+      running_ = false;
+      break;
   }
 }
 
@@ -172,6 +222,7 @@ bool App::saveAs(const std::string& file) {
     showMessage("The painting was not saved. " + error);
     return false;
   }
+  autosave_->discard();  // the file holds it now
   return true;
 }
 
@@ -385,6 +436,7 @@ void App::pointerMove(PointerId id, const Vec2& screenPoint) {
 
 void App::pointerUp(PointerId id) {
   input_.up(id, *sim_);
+  if (!input_.active()) strokeEnded_ = true;
 }
 
 bool App::overPanel(const Vec2& p) const {
@@ -429,6 +481,7 @@ void App::endFrame() {
   renderer_->draw(blend ? f.previous->water : f.current->water, f.current->water,
                   static_cast<float>(f.blend), shown, fbw, fbh);
   window_.present();
+  autosaveIfDue();
 
   const std::string title = session_.title();
   if (title != title_) {
@@ -580,6 +633,21 @@ void App::drawModals() {
     ImGui::SameLine();
     if (ImGui::Button("Cancel")) answerUnsaved(UnsavedAnswer::Cancel);
     if (!askUnsaved_) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+
+  if (!orphans_.empty() && !askUnsaved_ && !ImGui::IsPopupOpen("Restore painting")) {
+    ImGui::OpenPopup("Restore painting");
+  }
+  if (ImGui::BeginPopupModal("Restore painting", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    const std::string& from = orphans_.empty() ? std::string() : orphans_.front().path;
+    ImGui::TextUnformatted("Waterpaint did not close properly last time.");
+    ImGui::Text("Its painting was kept in %s.", from.c_str());
+    ImGui::TextUnformatted("Restore it? (Discard deletes it.)");
+    if (ImGui::Button("Restore")) answerRestore(true);
+    ImGui::SameLine();
+    if (ImGui::Button("Discard")) answerRestore(false);
+    if (orphans_.empty()) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
 

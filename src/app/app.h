@@ -3,6 +3,7 @@
 // same code with synthetic SDL events (tests/test_app.cpp).
 #pragma once
 
+#include "app/autosave.h"
 #include "app/document_session.h"
 #include "app/file_browser.h"
 #include "app/method_panel.h"
@@ -26,6 +27,8 @@ struct AppOptions {
   StepperKind stepper = StepperKind::Fast;
   bool playing = true;
   double stepsPerSecond = 20;
+  std::string recoveryFolder;   // where autosaves go; empty: recoveryFolder() (src/io/recovery.h)
+  double autosaveSeconds = 30;  // the fixed interval; a finished stroke saves sooner
 };
 
 // The painting that shows off the method, opened when the app starts without a file:
@@ -82,6 +85,11 @@ class App {
   const std::string& message() const { return message_; }
   void dismissMessage() { message_.clear(); }
   bool askingUnsaved() const { return askUnsaved_; }
+  // After a crash: the recovery files left behind, newest first, and the question whether
+  // to restore the newest one (asked at start).
+  bool askingRestore() const { return !orphans_.empty(); }
+  void answerRestore(bool restore);
+  Autosaver& autosaver() { return *autosave_; }
   // The View panel's "fingers pan and pinch": fingers navigate instead of painting.
   bool& fingersNavigate() { return touchNavigates_; }
 
@@ -91,6 +99,7 @@ class App {
   void perform(Action action, const std::string& file);
   void loadIntoSim();
   void showMessage(const std::string& text);
+  void autosaveIfDue();
 
   void handleKey(const SDL_KeyboardEvent& key);
   void handleFinger(const SDL_TouchFingerEvent& finger);
@@ -115,6 +124,12 @@ class App {
   MethodEdit method_;
   FileBrowser browser_;
   std::unique_ptr<WaterRenderer> renderer_;
+  std::unique_ptr<Autosaver> autosave_;
+  std::string recoveryFolder_;
+  std::vector<RecoveryInfo> orphans_;
+  Uint64 autosaveIntervalMs_ = 30000;
+  Uint64 nextAutosave_ = 0;   // SDL_GetTicks64 time of the next autosave while dirty
+  bool strokeEnded_ = false;  // a stroke just ended: autosave soon
 
   bool running_ = true;
   Action pending_ = Action::None;

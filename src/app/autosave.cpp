@@ -1,0 +1,62 @@
+#include "app/autosave.h"
+
+#include <utility>
+
+namespace wp {
+
+Autosaver::Autosaver(RecoveryFile file) : file_(std::move(file)), worker_([this] { run(); }) {}
+
+Autosaver::~Autosaver() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_all();
+  worker_.join();
+}
+
+void Autosaver::save(Document document, std::string originalPath) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_ = Job{std::move(document), std::move(originalPath)};
+  }
+  wake_.notify_all();
+}
+
+void Autosaver::discard() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  pending_.reset();
+  idle_.wait(lock, [this] { return !writing_; });  // a write in flight would recreate it
+  file_.remove();
+}
+
+void Autosaver::flush() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  idle_.wait(lock, [this] { return !pending_ && !writing_; });
+}
+
+std::string Autosaver::lastError() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return lastError_;
+}
+
+void Autosaver::run() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  for (;;) {
+    wake_.wait(lock, [this] { return stop_ || pending_; });
+    if (!pending_) return;  // stopping with nothing queued
+    Job job = std::move(*pending_);
+    pending_.reset();
+    writing_ = true;
+    lock.unlock();
+    std::string error;
+    const bool ok = file_.write(job.document, job.originalPath, true, error);
+    lock.lock();
+    writing_ = false;
+    lastError_ = ok ? std::string() : error;
+    idle_.notify_all();
+    if (stop_ && !pending_) return;
+  }
+}
+
+}  // namespace wp

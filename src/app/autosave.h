@@ -1,0 +1,50 @@
+// Autosave: the open painting goes to this process's recovery file (src/io/recovery.h) at a
+// fixed interval and shortly after every stroke, written by a worker thread so that a slow
+// disk never stalls the UI. A clean exit, or a save that makes it unneeded, removes it.
+#pragma once
+
+#include "io/recovery.h"
+
+#include <condition_variable>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+namespace wp {
+
+class Autosaver {
+ public:
+  explicit Autosaver(RecoveryFile file = RecoveryFile());
+  ~Autosaver();  // finishes a write in progress; leaves the file (a crash leaves it too)
+  Autosaver(const Autosaver&) = delete;
+  Autosaver& operator=(const Autosaver&) = delete;
+
+  // Queues a write; a newer request replaces one that has not started yet.
+  void save(Document document, std::string originalPath);
+  // Drops any queued write and removes the recovery file (after a save, on a clean exit).
+  void discard();
+  // Blocks until the queue is empty (tests; a clean exit).
+  void flush();
+  // Why the last write failed; empty when it worked.
+  std::string lastError() const;
+  const std::string& path() const { return file_.path(); }
+
+ private:
+  struct Job {
+    Document document;
+    std::string originalPath;
+  };
+  void run();
+
+  RecoveryFile file_;
+  mutable std::mutex mutex_;
+  std::condition_variable wake_, idle_;
+  std::optional<Job> pending_;
+  bool writing_ = false;
+  bool stop_ = false;
+  std::string lastError_;
+  std::thread worker_;
+};
+
+}  // namespace wp
