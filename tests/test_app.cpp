@@ -460,6 +460,39 @@ TEST_F(AppTest, SavingOrQuittingCleanlyLeavesNoRecoveryFile) {
   EXPECT_FALSE(std::filesystem::exists(app().autosaver().path()));
 }
 
+TEST_F(AppTest, ImportingAContourPicturePreviewsThenAddsItsParticles) {
+  startEmpty(dir_.file("p.json"));
+  const std::string picture = std::string(WATERPAINT_ASSETS) + "/contour-circles.png";
+  ASSERT_TRUE(app().startImport(picture)) << app().message();
+  const std::size_t previewed = app().contourImport().preview().particleCount();
+  ASSERT_GT(previewed, 20u);
+  frames(2);
+  EXPECT_EQ(water().size(), 0u);  // a preview only, until Apply
+
+  app().contourImport().options.spacing *= 2;  // a wider spacing: fewer particles
+  app().contourImport().update();
+  const std::size_t wider = app().contourImport().preview().particleCount();
+  EXPECT_LT(wider, previewed * 3 / 4);
+  EXPECT_GT(wider, previewed / 3);
+
+  ASSERT_TRUE(app().applyImport());
+  EXPECT_EQ(water().size(), wider);
+  EXPECT_EQ(countRegions(water()), wider);  // each particle a region of its own
+  EXPECT_FALSE(app().contourImport().active());
+  EXPECT_EQ(app().session().document.sheet.underlay,
+            std::filesystem::absolute(picture).lexically_normal().string());
+  app().undo();
+  EXPECT_EQ(water().size(), 0u);
+}
+
+TEST_F(AppTest, APictureThatCannotBeImportedSaysWhy) {
+  startEmpty(dir_.file("p.json"));
+  test::writeText(dir_.file("broken.png"), "not a picture");
+  EXPECT_FALSE(app().startImport(dir_.file("broken.png")));
+  EXPECT_NE(app().message().find("The picture cannot be imported."), std::string::npos);
+  EXPECT_FALSE(app().contourImport().active());
+}
+
 TEST_F(AppTest, AFileThatCannotBeOpenedSaysWhyAndKeepsThePainting) {
   startEmpty(dir_.file("p.json"));
   drag(Vec2(450, 300), Vec2(650, 300), 5);

@@ -11,6 +11,7 @@ find_package(Threads REQUIRED)
 add_library(waterpaint_app_core
   app.cpp
   autosave.cpp
+  contour_import.cpp
   document_session.cpp
   file_browser.cpp
   history.cpp
@@ -23,7 +24,7 @@ add_library(waterpaint_app_core
 )
 target_include_directories(waterpaint_app_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(waterpaint_app_core
-  PUBLIC waterpaint_io waterpaint_render waterpaint_render_panel SDL2::SDL2 PkgConfig::IMGUI OpenGL::GL
+  PUBLIC waterpaint_io waterpaint_seed waterpaint_render waterpaint_render_panel SDL2::SDL2 PkgConfig::IMGUI OpenGL::GL
          Threads::Threads)
 # The default painting: assets/ next to the program (an installed copy), else the source
 # tree's assets/ (a build tree). See README.md, "The app".

@@ -7,6 +7,7 @@
 #include <backends/imgui_impl_sdl.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 
@@ -114,6 +115,118 @@ void App::answerRestore(bool restore) {
   orphans_.clear();
 }
 
+bool App::startImport(const std::string& file) {
+  std::string error;
+  if (!import_.begin(file, session_.document.painting.canvas, error)) {
+    showMessage("The picture cannot be imported. " + error);
+    return false;
+  }
+  return true;
+}
+
+bool App::applyImport() {
+  if (!import_.active() || import_.preview().particleCount() == 0) return false;
+  recordHistory();  // one undo step: the water before the import
+  const std::shared_ptr<const SimState> live = sim_->current();
+  Particles water = live->water;
+  addSeedToWater(import_.preview(), water);
+  sim_->replace(water, live->params, live->step);
+  if (import_.keepAsUnderlay) {
+    session_.document.sheet.underlay = import_.path();
+    renderer_->setDocumentFolder(
+        session_.path.empty() ? std::string() : fs::path(session_.path).parent_path().string());
+  }
+  session_.dirty = true;
+  strokeEnded_ = true;  // autosave soon, as after a stroke
+  import_.cancel();
+  return true;
+}
+
+void App::drawImportPanel() {
+  if (!import_.active()) return;
+  ImGui::SetNextWindowPos(ImVec2(420, 30), ImGuiCond_FirstUseEver);
+  bool open = true;
+  if (ImGui::Begin("Import contour picture", &open, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::TextUnformatted(fs::path(import_.path()).filename().string().c_str());
+    SeedOptions& o = import_.options;
+    bool changed = false;
+    const double minSpacing = 2, maxSpacing = 40;
+    changed |= ImGui::SliderScalar("spacing", ImGuiDataType_Double, &o.spacing, &minSpacing,
+                                   &maxSpacing, "%.1f");
+    int mode = o.mode == SeedMode::Edges ? 1 : 0;
+    changed |= ImGui::RadioButton("outline drawing", &mode, 0);
+    ImGui::SameLine();
+    changed |= ImGui::RadioButton("photo (edges)", &mode, 1);
+    o.mode = mode == 1 ? SeedMode::Edges : SeedMode::Outline;
+    if (o.mode == SeedMode::Outline) {
+      bool automatic = o.threshold < 0;
+      if (ImGui::Checkbox("automatic threshold", &automatic)) {
+        o.threshold = automatic ? -1 : std::max(0, import_.preview().threshold);
+        changed = true;
+      }
+      if (!automatic) changed |= ImGui::SliderInt("threshold", &o.threshold, 0, 254);
+      bool light = o.polarity == LinePolarity::LightOnDark;
+      if (ImGui::Checkbox("light lines on dark", &light)) {
+        o.polarity = light ? LinePolarity::LightOnDark : LinePolarity::Auto;
+        changed = true;
+      }
+    } else {
+      const double minStrength = 5, maxStrength = 200;
+      changed |= ImGui::SliderScalar("edge strength", ImGuiDataType_Double, &o.edgeStrength,
+                                     &minStrength, &maxStrength, "%.0f");
+    }
+    bool fit = o.placement.fit;
+    if (ImGui::Checkbox("fit into the canvas", &fit)) {
+      o.placement.fit = fit;
+      if (!fit) {
+        o.placement.scale = import_.preview().scale;
+        o.placement.offset = import_.preview().offset;
+      }
+      changed = true;
+    }
+    if (!o.placement.fit) {
+      const double minScale = 0.05, maxScale = 20;
+      changed |= ImGui::SliderScalar("scale", ImGuiDataType_Double, &o.placement.scale, &minScale,
+                                     &maxScale, "%.3f", ImGuiSliderFlags_Logarithmic);
+      float offset[2] = {static_cast<float>(o.placement.offset.x()),
+                         static_cast<float>(o.placement.offset.y())};
+      if (ImGui::DragFloat2("position", offset, 1.0f)) {
+        o.placement.offset = Vec2(offset[0], offset[1]);
+        changed = true;
+      }
+    }
+    ImGui::Checkbox("keep the picture under the water", &import_.keepAsUnderlay);
+    if (changed) import_.update();
+    if (!import_.error().empty()) {
+      ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", import_.error().c_str());
+    } else {
+      ImGui::Text("%zu particles on %zu lines", import_.preview().particleCount(),
+                  import_.preview().lines.size());
+    }
+    ImGui::BeginDisabled(import_.preview().particleCount() == 0);
+    if (ImGui::Button("Apply")) applyImport();
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) open = false;
+  }
+  notePanel();
+  ImGui::End();
+  if (!open) import_.cancel();
+  // The preview: every particle that Apply would add, over the canvas.
+  if (import_.active()) {
+    ImDrawList* draw = ImGui::GetBackgroundDrawList();
+    const float r = static_cast<float>(
+        std::max(1.5, session_.document.painting.params.particleRadius * view().zoom));
+    for (const SeedLine& line : import_.preview().lines) {
+      for (const Vec2& c : line.particles) {
+        const Vec2 p = canvasToScreen(view(), screen(), c);
+        draw->AddCircleFilled(ImVec2(static_cast<float>(p.x()), static_cast<float>(p.y())), r,
+                              IM_COL32(30, 110, 220, 200));
+      }
+    }
+  }
+}
+
 void App::autosaveIfDue() {
   const Uint64 now = SDL_GetTicks64();
   if (strokeEnded_) {
@@ -174,7 +287,7 @@ void App::perform(Action action, const std::string& file) {
     case Action::Browse: {
       const std::string folder =
           session_.path.empty() ? std::string() : fs::path(session_.path).parent_path().string();
-      browser_.show(false, folder);
+      browser_.show(FileBrowser::Purpose::Open, folder);
       break;
     }
     case Action::Quit:
@@ -208,7 +321,7 @@ void App::requestQuit() {
 
 bool App::save() {
   if (session_.path.empty()) {
-    browser_.show(true, {}, "painting.json");
+    browser_.show(FileBrowser::Purpose::Save, {}, "painting.json");
     return false;
   }
   return saveAs(session_.path);
@@ -289,7 +402,12 @@ void App::handleEvent(const SDL_Event& e) {
     case SDL_DROPFILE: {
       const std::string file = e.drop.file ? e.drop.file : "";
       SDL_free(e.drop.file);
-      if (!file.empty()) openPainting(file);
+      // A picture dropped on the window is imported as contours; anything else is opened.
+      if (!file.empty() && isPicture(file)) {
+        startImport(file);
+      } else if (!file.empty()) {
+        openPainting(file);
+      }
       break;
     }
     case SDL_KEYDOWN:
@@ -353,7 +471,7 @@ void App::handleKey(const SDL_KeyboardEvent& key) {
     case SDLK_s:
       if (ctrl && shift) {
         browser_.show(
-            true,
+            FileBrowser::Purpose::Save,
             session_.path.empty() ? std::string() : fs::path(session_.path).parent_path().string(),
             session_.path.empty() ? "painting.json" : fs::path(session_.path).filename().string());
       } else if (ctrl) {
@@ -499,6 +617,7 @@ void App::buildUi() {
   panelRects_.clear();
   drawMenu();
   drawPanels();
+  drawImportPanel();
   drawModals();
   drawBrushOutline();
   modalOpen_ = ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId);
@@ -512,7 +631,12 @@ void App::drawMenu() {
     if (ImGui::MenuItem("New", "Ctrl+N")) newPainting();
     if (ImGui::MenuItem("Open...", "Ctrl+O")) browseToOpen();
     if (ImGui::MenuItem("Save", "Ctrl+S")) save();
-    if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) browser_.show(true, {}, "painting.json");
+    if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S"))
+      browser_.show(FileBrowser::Purpose::Save, {}, "painting.json");
+    ImGui::Separator();
+    if (ImGui::MenuItem("Import contour picture...")) {
+      browser_.show(FileBrowser::Purpose::Import, {});
+    }
     ImGui::Separator();
     if (ImGui::MenuItem("Quit")) requestQuit();
     ImGui::EndMenu();
@@ -667,10 +791,12 @@ void App::drawModals() {
     ImGui::EndPopup();
   }
 
-  const bool saving = browser_.forSaving();
+  const FileBrowser::Purpose purpose = browser_.purpose();
   if (const auto chosen = browser_.draw()) {
-    if (saving) {
+    if (purpose == FileBrowser::Purpose::Save) {
       saveAs(*chosen);
+    } else if (purpose == FileBrowser::Purpose::Import) {
+      startImport(*chosen);
     } else {
       openPainting(*chosen);
     }

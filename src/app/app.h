@@ -4,6 +4,7 @@
 #pragma once
 
 #include "app/autosave.h"
+#include "app/contour_import.h"
 #include "app/document_session.h"
 #include "app/file_browser.h"
 #include "app/method_panel.h"
@@ -90,6 +91,11 @@ class App {
   bool askingRestore() const { return !orphans_.empty(); }
   void answerRestore(bool restore);
   Autosaver& autosaver() { return *autosave_; }
+  // Importing a contour picture: a preview of its particles over the canvas, whose options
+  // the Import panel edits, then Apply adds them (one undo step).
+  bool startImport(const std::string& picture);
+  bool applyImport();
+  ContourImport& contourImport() { return import_; }
   // The View panel's "fingers pan and pinch": fingers navigate instead of painting.
   bool& fingersNavigate() { return touchNavigates_; }
 
@@ -100,6 +106,7 @@ class App {
   void loadIntoSim();
   void showMessage(const std::string& text);
   void autosaveIfDue();
+  void drawImportPanel();
 
   void handleKey(const SDL_KeyboardEvent& key);
   void handleFinger(const SDL_TouchFingerEvent& finger);
@@ -125,6 +132,7 @@ class App {
   FileBrowser browser_;
   std::unique_ptr<WaterRenderer> renderer_;
   std::unique_ptr<Autosaver> autosave_;
+  ContourImport import_;
   std::string recoveryFolder_;
   std::vector<RecoveryInfo> orphans_;
   Uint64 autosaveIntervalMs_ = 30000;

@@ -1,5 +1,7 @@
 #include "app/file_browser.h"
 
+#include "app/contour_import.h"
+
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
@@ -10,8 +12,17 @@
 namespace wp {
 namespace fs = std::filesystem;
 
-void FileBrowser::show(bool forSaving, const std::string& folder, const std::string& fileName) {
-  saving_ = forSaving;
+namespace {
+
+bool listed(FileBrowser::Purpose purpose, const fs::path& file) {
+  if (purpose == FileBrowser::Purpose::Import) return isPicture(file.string());
+  return file.extension() == ".json";
+}
+
+}  // namespace
+
+void FileBrowser::show(Purpose purpose, const std::string& folder, const std::string& fileName) {
+  purpose_ = purpose;
   std::error_code ec;
   folder_ = folder.empty() ? fs::current_path(ec).string() : folder;
   name_ = fileName;
@@ -20,7 +31,10 @@ void FileBrowser::show(bool forSaving, const std::string& folder, const std::str
 }
 
 std::optional<std::string> FileBrowser::draw() {
-  const char* title = saving_ ? "Save painting as" : "Open painting";
+  const bool saving = purpose_ == Purpose::Save;
+  const char* title = saving                        ? "Save painting as"
+                      : purpose_ == Purpose::Import ? "Import a contour picture"
+                                                    : "Open painting";
   if (pendingOpen_) {
     ImGui::OpenPopup(title);
     pendingOpen_ = false;
@@ -41,7 +55,7 @@ std::optional<std::string> FileBrowser::draw() {
     std::error_code typeError;
     if (it->is_directory(typeError)) {
       dirs.push_back(*it);
-    } else if (it->path().extension() == ".json") {
+    } else if (listed(purpose_, it->path())) {
       files.push_back(*it);
     }
   }
@@ -76,7 +90,8 @@ std::optional<std::string> FileBrowser::draw() {
 
   ImGui::InputText("File name", &name_);
   if (!error_.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", error_.c_str());
-  if (ImGui::Button(saving_ ? "Save" : "Open")) confirm = true;
+  if (ImGui::Button(saving ? "Save" : purpose_ == Purpose::Import ? "Import" : "Open"))
+    confirm = true;
   ImGui::SameLine();
   const bool cancel = ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGuiKey_Escape);
   if (confirm) {
@@ -84,7 +99,7 @@ std::optional<std::string> FileBrowser::draw() {
       error_ = "Choose a file or type its name.";
     } else {
       fs::path p = fs::path(name_).is_absolute() ? fs::path(name_) : fs::path(folder_) / name_;
-      if (saving_ && p.extension().empty()) p += ".json";
+      if (saving && p.extension().empty()) p += ".json";
       chosen = p.string();
     }
   }

@@ -9,15 +9,18 @@ namespace wp {
 
 class FileBrowser {
  public:
+  enum class Purpose { Open, Save, Import };
   // Opens the browser at `folder` (the current painting's folder, or the working folder).
-  void show(bool forSaving, const std::string& folder, const std::string& fileName = {});
+  // Open and Save list painting files; Import lists pictures.
+  void show(Purpose purpose, const std::string& folder, const std::string& fileName = {});
   bool visible() const { return visible_ || pendingOpen_; }
-  bool forSaving() const { return saving_; }
+  Purpose purpose() const { return purpose_; }
   // Draws it when visible; returns the chosen path once, when the user confirms.
   std::optional<std::string> draw();
 
  private:
-  bool visible_ = false, pendingOpen_ = false, saving_ = false;
+  bool visible_ = false, pendingOpen_ = false;
+  Purpose purpose_ = Purpose::Open;
   std::string folder_, name_, error_;
 };
 
