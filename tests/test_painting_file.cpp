@@ -38,6 +38,8 @@ Document awkwardDocument() {
   canonicalizeRegions(p.water.region);
   d.sheet.color = {0.1f, 0.2f, 0.3f};
   d.sheet.underlay = "contours/fish \"big\".png";
+  d.sheet.underlayScale = 0.37;
+  d.sheet.underlayY = -12.5;
   d.render.specular = 0.123456789f;
   d.brush.tool = BrushMode::Erase;
   d.brush.radius = 33.3;

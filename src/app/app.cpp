@@ -132,7 +132,11 @@ bool App::applyImport() {
   addSeedToWater(import_.preview(), water);
   sim_->replace(water, live->params, live->step);
   if (import_.keepAsUnderlay) {
-    session_.document.sheet.underlay = import_.path();
+    SheetSettings& sheet = session_.document.sheet;
+    sheet.underlay = import_.path();
+    sheet.underlayScale = import_.preview().scale;  // exactly under the seeded particles
+    sheet.underlayX = import_.preview().offset.x();
+    sheet.underlayY = import_.preview().offset.y();
     renderer_->setDocumentFolder(
         session_.path.empty() ? std::string() : fs::path(session_.path).parent_path().string());
   }

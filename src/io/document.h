@@ -22,6 +22,11 @@ struct SheetSettings {
   float texture = 0.35f;         // strength of the sheet's grain, 0 (flat) to 1
   std::string underlay;          // path of an image drawn under the water; empty: none
   float underlayOpacity = 0.5f;  // 0 to 1
+  // Where the underlay lies: canvas units per picture pixel and the canvas position of its
+  // top-left corner; a scale of 0 fits it into the canvas (fitPicture in sim/painting.h).
+  // An imported contour picture stays exactly under the particles seeded from it.
+  double underlayScale = 0.0;
+  double underlayX = 0.0, underlayY = 0.0;
   bool operator==(const SheetSettings&) const = default;
 };
 

@@ -106,6 +106,9 @@ void visit(SheetSettings& s, V&& v) {
   v("texture", s.texture, 0.0, 1.0);
   v("underlay", s.underlay);
   v("underlay_opacity", s.underlayOpacity, 0.0, 1.0);
+  v("underlay_scale", s.underlayScale, 0.0, 1000.0);
+  v("underlay_x", s.underlayX, -kMaxCoordinate, kMaxCoordinate);
+  v("underlay_y", s.underlayY, -kMaxCoordinate, kMaxCoordinate);
 }
 template <class V>
 void visit(RenderSettings& s, V&& v) {

@@ -425,10 +425,9 @@ bool seedFromImage(const GreyImage& image, const SeedOptions& options, SeedResul
   }
   SeedResult result;
   if (options.placement.fit) {
-    result.scale = std::min(static_cast<double>(options.canvas.width) / image.width,
-                            static_cast<double>(options.canvas.height) / image.height);
-    result.offset = Vec2((options.canvas.width - result.scale * image.width) / 2,
-                         (options.canvas.height - result.scale * image.height) / 2);
+    const PicturePlacement fitted = fitPicture(options.canvas, image.width, image.height);
+    result.scale = fitted.scale;
+    result.offset = fitted.offset;
   } else {
     result.scale = options.placement.scale;
     result.offset = options.placement.offset;
