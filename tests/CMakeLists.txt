@@ -5,6 +5,7 @@ add_executable(waterpaint_tests
   test_brush.cpp
   test_brush_script.cpp
   test_cli.cpp
+  test_fast_stepper.cpp
   test_painting_file.cpp
   test_params.cpp
   test_particles.cpp

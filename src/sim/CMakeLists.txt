@@ -1,8 +1,10 @@
 add_library(waterpaint_sim
   brush.cpp
+  fast_stepper.cpp
   params.cpp
   particles.cpp
   reference_stepper.cpp
+  scenes.cpp
   stepper.cpp
 )
 target_include_directories(waterpaint_sim PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -1,5 +1,6 @@
 #include "sim/stepper.h"
 
+#include "sim/fast_stepper.h"
 #include "sim/reference_stepper.h"
 
 namespace wp {
@@ -25,9 +26,8 @@ std::optional<StepperKind> parseStepperKind(std::string_view name) {
 }
 
 std::unique_ptr<Stepper> makeStepper(StepperKind kind) {
-  // Until the fast stepper lands, `fast` runs the reference: same results, O(n²).
-  (void)kind;
-  return std::make_unique<ReferenceStepper>();
+  if (kind == StepperKind::Reference) return std::make_unique<ReferenceStepper>();
+  return std::make_unique<FastStepper>();
 }
 
 }  // namespace wp

@@ -1,0 +1,447 @@
+#include "sim/fast_stepper.h"
+
+#include "sim/disjoint_sets.h"
+#include "sim/reference_stepper.h"
+#include "sim/spring.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <unordered_map>
+
+namespace wp {
+namespace {
+
+constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+
+// Inputs outside these bounds (or not finite) are stepped by the reference itself, so that
+// `fast` is exact for every input: grid arithmetic below assumes finite, moderate
+// coordinates. Painting files hold coordinates within 1e9 of the origin, so in practice the
+// fast path is always taken. Within one step positions stay finite: a spring moves each
+// end by at most half the distance towards the other, or by at most L/2 apart.
+constexpr double kMaxCoordinate = 1e12;
+
+// Phase-1 geometry, as fractions of d1 (see "Why a skipped pair is out of reach" below).
+constexpr double kSlackOfD1 = 0.25;   // how far i may move before its candidates go stale
+constexpr double kMarginOfD1 = 0.125;  // how far a particle may drift from where it is binned
+// A same-region particle at most this many indices ahead is reached by testing every
+// particle in between directly, instead of asking the grid.
+constexpr std::uint32_t kDirectGap = 24;
+// Rounding: distances computed in double are within a few ulps of the true ones. Inflating
+// the reach by this factor makes every inequality below hold for the computed values too.
+constexpr double kRoundingGuard = 1e-9;
+
+bool tame(const Particles& water) {
+  for (const Vec2& p : water.position) {
+    if (!(std::abs(p.x()) <= kMaxCoordinate && std::abs(p.y()) <= kMaxCoordinate)) return false;
+  }
+  return true;
+}
+
+double squaredDistance(const Vec2& a, const Vec2& b) {
+  const double dx = a.x() - b.x();
+  const double dy = a.y() - b.y();
+  return dx * dx + dy * dy;
+}
+
+// A uniform grid over a box. Cell coordinates are clamped into the grid, so water that
+// leaves the box lands in a border cell. Clamping then flooring is monotone and never
+// widens a gap: two points less than one cell apart along an axis still get cell
+// coordinates at most 1 apart, so "look in the 3x3 cells around" stays sufficient.
+struct GridShape {
+  double x0 = 0, y0 = 0, invCell = 1;
+  std::uint32_t w = 1, h = 1;
+
+  std::uint32_t cx(double x) const {
+    return static_cast<std::uint32_t>(std::clamp((x - x0) * invCell, 0.0, w - 1.0));
+  }
+  std::uint32_t cy(double y) const {
+    return static_cast<std::uint32_t>(std::clamp((y - y0) * invCell, 0.0, h - 1.0));
+  }
+  std::uint32_t cell(double x, double y) const { return cy(y) * w + cx(x); }
+  std::uint32_t cells() const { return w * h; }
+};
+
+// Cells at least `minCell` wide over the box of `points`, grown when the box would need
+// more than `maxCells` of them (scattered far-apart water must not cost memory).
+template <class PointOf>
+GridShape shapeGrid(std::size_t n, PointOf point, double minCell, double maxCells) {
+  double xmin = point(0).x(), xmax = xmin, ymin = point(0).y(), ymax = ymin;
+  for (std::size_t i = 1; i < n; ++i) {
+    const Vec2& p = point(i);
+    xmin = std::min(xmin, p.x());
+    xmax = std::max(xmax, p.x());
+    ymin = std::min(ymin, p.y());
+    ymax = std::max(ymax, p.y());
+  }
+  double cell = minCell;
+  double w = 1, h = 1;
+  for (;;) {
+    w = std::floor((xmax - xmin) / cell) + 1;
+    h = std::floor((ymax - ymin) / cell) + 1;
+    if (w * h <= maxCells) break;
+    cell *= std::max(1.01, std::sqrt(w * h / maxCells));
+  }
+  GridShape g;
+  g.x0 = xmin;
+  g.y0 = ymin;
+  g.invCell = 1.0 / cell;
+  g.w = static_cast<std::uint32_t>(w);
+  g.h = static_cast<std::uint32_t>(h);
+  return g;
+}
+
+// Regions of `labels` numbered 0, 1, ... into `dense`; returns how many there are. Labels
+// that are already canonical (as every stepper leaves them) are taken as they are.
+std::uint32_t denseRegions(const std::vector<RegionId>& labels, std::vector<std::uint32_t>& dense,
+                           std::vector<std::uint32_t>& scratch) {
+  const std::size_t n = labels.size();
+  dense.resize(n);
+  std::uint32_t next = 0;
+  bool canonical = true;
+  for (RegionId r : labels) {
+    if (r == next) {
+      ++next;
+    } else if (r > next) {
+      canonical = false;
+      break;
+    }
+  }
+  if (canonical) {
+    std::copy(labels.begin(), labels.end(), dense.begin());
+    return next;
+  }
+  next = 0;
+  const RegionId maxLabel = *std::max_element(labels.begin(), labels.end());
+  if (maxLabel < 4 * n + 1024) {
+    scratch.assign(static_cast<std::size_t>(maxLabel) + 1, kNone);
+    for (std::size_t i = 0; i < n; ++i) {
+      std::uint32_t& d = scratch[labels[i]];
+      if (d == kNone) d = next++;
+      dense[i] = d;
+    }
+    return next;
+  }
+  std::unordered_map<RegionId, std::uint32_t> map;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto [it, inserted] = map.try_emplace(labels[i], next);
+    if (inserted) ++next;
+    dense[i] = it->second;
+  }
+  return next;
+}
+
+template <class T>
+std::size_t capacityBytes(const std::vector<T>& v) {
+  return v.capacity() * sizeof(T);
+}
+
+}  // namespace
+
+void FastStepper::step(Particles& water, const Params& params,
+                       std::span<const BrushSample> brushes) {
+  if (!validate(params).empty() || !tame(water) || water.size() >= kNone) {
+    referenceStep(water, params, brushes);
+    return;
+  }
+  if (water.size() >= 2) pairPhase(water, params);
+  for (const BrushSample& brush : brushes) applyBrush(water, brush, params);  // phase 2
+  splitPhase(water, params);
+}
+
+std::size_t FastStepper::workspaceBytes() const {
+  return capacityBytes(node_) + capacityBytes(region_) + capacityBytes(parent_) +
+         capacityBytes(regionHead_) + capacityBytes(scratch_) + capacityBytes(cellHead_) +
+         capacityBytes(candidates_) + capacityBytes(cellStart_) + capacityBytes(cellItems_) +
+         capacityBytes(partLabel_);
+}
+
+// Phase 1, S1–S8.
+//
+// What must be visited. Pair (i, j) does something only if i and j are in one region when
+// it is visited (S8, at any distance) or if they are in different regions at D < d1 (S3).
+// All other pairs are skipped; every pair that is visited runs exactly the reference's
+// code on exactly the reference's operands, in the reference's order (i ascending, then j
+// ascending), so positions and merges come out the same bits.
+//
+// Same-region pairs: each region keeps a list of its particles not yet swept (index ≥ i),
+// in ascending order, linked through Node::regionNext. When i is swept, its region's list
+// starts at i, and s = the first list entry after the last visited j. Any j between the
+// last visited one and s is therefore in another region, and j == s is in i's region. A
+// merge (S7) at (i, j) merges j's region's list into i's (a sorted-list merge, which stops
+// as soon as one list runs out), after which s = the entry after j: later particles of
+// j's old region are now visited as same-region pairs, as in the reference. Which region
+// takes whose ID is irrelevant: only the partition affects the dynamics, and phase 3
+// relabels canonically.
+//
+// Different-region pairs at D < d1: found with a uniform grid that holds the particles
+// not yet swept (i leaves the grid when its sweep starts).
+//
+// Why a skipped pair is out of reach. During the sweep of i, the only particles that move
+// are i and the j being visited: a j that has not been visited yet in this sweep sits
+// where it sat when the sweep reached it... or earlier: its position is fixed until (i, j).
+// So when the grid is asked at point q = p_i, it returns every unvisited j of another
+// region with |q − p_j| < R, R = d1 + slack, using p_j's current (hence visit-time)
+// position. While i stays within slack of q, any unvisited j not returned has
+// D = |p_i − p_j| ≥ |q − p_j| − |p_i − q| > R − slack = d1: nothing to do (S3). When i
+// has moved slack or more away from q, the candidates are stale and the grid is asked
+// again at i's new position, for j after the last visited one. (A j that was in i's
+// region when asked is left out of the candidates; it stays in i's region, so it is in
+// the list and visited through s.) When the next same-region particle s is only a few
+// indices ahead, the particles in between are tested directly instead (D < d1 computed
+// exactly as the reference does), which keeps long same-region runs, such as a contour
+// line, from asking the grid after every move of i.
+//
+// Why the grid returns every j with |q − p_j| < R. Particles are binned at a point g_j
+// and moved to another cell only when they drift more than `margin` from it along an
+// axis (checked after every spring that moves them), so |p_j − g_j| ≤ margin on each
+// axis. A j with |q − p_j| < R has |q − g_j| < R + margin ≤ cell size on each axis, so
+// its cell is one of the 3x3 around q's cell (clamping keeps that true, see GridShape).
+//
+// Rounding: distances are computed, not exact. R is inflated by kRoundingGuard
+// (relative 1e-9, against errors of a few 1e-16 relative), and cells by 1 %, so the
+// computed D of a skipped pair is still ≥ d1 and no bin is missed by a rounding.
+void FastStepper::pairPhase(Particles& water, const Params& params) {
+  const std::uint32_t n = static_cast<std::uint32_t>(water.size());
+  const double alpha = springFactor(params);
+  const double d1 = params.firstActionDistance;
+  const double d2 = params.secondActionDistance;
+  const double rest1 = params.firstRestDistance;
+  const double rest2 = params.secondRestDistance;
+  const double slack = kSlackOfD1 * d1;
+  const double margin = kMarginOfD1 * d1;
+  const double reach = (d1 + slack) * (1.0 + kRoundingGuard);
+  const double reach2 = reach * reach;
+  const double slack2 = slack * slack;
+
+  // Regions at the start of the step and the lists of their particles, in order.
+  const std::uint32_t regions = denseRegions(water.region, region_, scratch_);
+  parent_.resize(regions);
+  std::iota(parent_.begin(), parent_.end(), std::uint32_t{0});
+  regionHead_.assign(regions, kNone);
+  std::vector<std::uint32_t>& tail = scratch_;
+  tail.assign(regions, kNone);
+  node_.resize(n);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    Node& nd = node_[i];
+    nd.p = water.position[i];
+    nd.gx = nd.p.x();
+    nd.gy = nd.p.y();
+    nd.regionNext = n;  // n ends a list
+    const std::uint32_t r = region_[i];
+    if (regionHead_[r] == kNone) {
+      regionHead_[r] = i;
+    } else {
+      node_[tail[r]].regionNext = i;
+    }
+    tail[r] = i;
+  }
+  // From here on scratch_ holds region sizes, for union by size.
+  std::vector<std::uint32_t>& size = scratch_;
+  size.assign(regions, 0);
+  for (std::uint32_t r : region_) ++size[r];
+
+  const GridShape grid =
+      shapeGrid(n, [&](std::size_t i) -> const Vec2& { return node_[i].p; },
+                (reach + margin) * 1.01, std::max(4.0 * n, 1024.0));
+  cellHead_.assign(grid.cells(), kNone);
+  auto link = [&](std::uint32_t j) {
+    Node& nd = node_[j];
+    nd.cellPrev = kNone;
+    nd.cellNext = cellHead_[nd.cell];
+    if (nd.cellNext != kNone) node_[nd.cellNext].cellPrev = j;
+    cellHead_[nd.cell] = j;
+  };
+  auto unlink = [&](std::uint32_t j) {
+    const Node& nd = node_[j];
+    if (nd.cellPrev != kNone) {
+      node_[nd.cellPrev].cellNext = nd.cellNext;
+    } else {
+      cellHead_[nd.cell] = nd.cellNext;
+    }
+    if (nd.cellNext != kNone) node_[nd.cellNext].cellPrev = nd.cellPrev;
+  };
+  for (std::uint32_t i = n; i-- > 0;) {
+    node_[i].cell = grid.cell(node_[i].gx, node_[i].gy);
+    link(i);
+  }
+  // After a spring moved j: keep |p_j − g_j| ≤ margin per axis by binning j again.
+  auto moved = [&](std::uint32_t j) {
+    Node& nd = node_[j];
+    if (std::abs(nd.p.x() - nd.gx) > margin || std::abs(nd.p.y() - nd.gy) > margin) {
+      nd.gx = nd.p.x();
+      nd.gy = nd.p.y();
+      const std::uint32_t c = grid.cell(nd.gx, nd.gy);
+      if (c != nd.cell) {
+        unlink(j);
+        nd.cell = c;
+        link(j);
+      }
+    }
+  };
+
+  auto find = [&](std::uint32_t r) {
+    while (parent_[r] != r) {
+      parent_[r] = parent_[parent_[r]];
+      r = parent_[r];
+    }
+    return r;
+  };
+  // S7 for i's region `ri` and another region `rj`: one region, whose list of particles
+  // not yet swept is the sorted merge of both lists (i's list starts at i). Returns the root.
+  auto merge = [&](std::uint32_t i, std::uint32_t ri, std::uint32_t rj) {
+    std::uint32_t a = node_[i].regionNext;
+    std::uint32_t b = regionHead_[rj];
+    std::uint32_t last = i;
+    while (a < n && b < n) {
+      if (a < b) {
+        node_[last].regionNext = a;
+        last = a;
+        a = node_[a].regionNext;
+      } else {
+        node_[last].regionNext = b;
+        last = b;
+        b = node_[b].regionNext;
+      }
+    }
+    node_[last].regionNext = a < n ? a : b;
+    if (size[ri] < size[rj]) std::swap(ri, rj);
+    parent_[rj] = ri;
+    size[ri] += size[rj];
+    regionHead_[ri] = i;
+    return ri;
+  };
+
+  std::vector<std::uint32_t>& cand = candidates_;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    unlink(i);
+    std::uint32_t root = find(region_[i]);
+    Vec2& pi = node_[i].p;
+    std::uint32_t s = node_[i].regionNext;  // next particle of i's region (n: none)
+    std::uint32_t last = i;                 // the last j visited
+    bool asked = false;                     // cand holds the grid's answer at q
+    Vec2 q = pi;
+    std::size_t k = 0;
+    for (;;) {
+      std::uint32_t j = s;
+      if (asked && squaredDistance(pi, q) >= slack2) asked = false;
+      if (!asked) {
+        if (s - last - 1 <= kDirectGap) {
+          // Test the few particles before s directly; they are all of other regions.
+          j = last + 1;
+          while (j < s && !(distance(pi, node_[j].p) < params.firstActionDistance)) ++j;
+        } else {
+          q = pi;
+          cand.clear();
+          const std::uint32_t cx = grid.cx(q.x()), cy = grid.cy(q.y());
+          const std::uint32_t x0 = cx > 0 ? cx - 1 : 0, x1 = std::min(cx + 1, grid.w - 1);
+          const std::uint32_t y0 = cy > 0 ? cy - 1 : 0, y1 = std::min(cy + 1, grid.h - 1);
+          for (std::uint32_t y = y0; y <= y1; ++y) {
+            for (std::uint32_t x = x0; x <= x1; ++x) {
+              for (std::uint32_t c = cellHead_[y * grid.w + x]; c != kNone; c = node_[c].cellNext) {
+                if (c > last && squaredDistance(q, node_[c].p) < reach2 &&
+                    find(region_[c]) != root) {
+                  cand.push_back(c);
+                }
+              }
+            }
+          }
+          std::sort(cand.begin(), cand.end());
+          asked = true;
+          k = 0;
+        }
+      }
+      if (asked) {
+        while (k < cand.size() && cand[k] <= last) ++k;
+        if (k < cand.size()) j = std::min(j, cand[k]);
+      }
+      if (j >= n) break;
+
+      Node& nj = node_[j];
+      double d = distance(pi, nj.p);  // S1
+      if (j == s) {                   // S2: same region
+        applySpring(pi, nj.p, d, rest2, alpha);  // S8: any distance
+        moved(j);
+        s = nj.regionNext;
+      } else if (d < d1) {  // S3
+        bool merges = true;
+        if (d > rest1) {                           // S4
+          applySpring(pi, nj.p, d, rest1, alpha);  // S5
+          moved(j);
+          d = distance(pi, nj.p);  // S6
+          merges = d < d2;
+        }
+        if (merges) {  // S7
+          root = merge(i, root, find(region_[j]));
+          s = nj.regionNext;
+        }
+      }
+      last = j;
+    }
+    regionHead_[root] = node_[i].regionNext;  // i is swept: its region's list moves on
+  }
+
+  for (std::uint32_t i = 0; i < n; ++i) {
+    water.position[i] = node_[i].p;
+    water.region[i] = find(region_[i]);
+  }
+}
+
+// Phase 3: each region split into its connected parts under d2, through a grid of cells
+// at least d2 wide (a pair at computed D < d2 lies in neighbouring cells), labelled
+// canonically as the reference labels them.
+void FastStepper::splitPhase(Particles& water, const Params& params) {
+  const std::size_t n = water.size();
+  if (n == 0) return;
+  if (!tame(water)) {  // a brush may have painted far away: let the reference split
+    referenceSplitPhase(water, params);
+    return;
+  }
+  const double d2 = params.secondActionDistance;
+  const std::vector<Vec2>& pos = water.position;
+  const std::vector<RegionId>& region = water.region;
+  const GridShape grid = shapeGrid(
+      n, [&](std::size_t i) -> const Vec2& { return pos[i]; }, d2 * 1.01,
+      std::max(2.0 * static_cast<double>(n), 1024.0));
+  cellStart_.assign(static_cast<std::size_t>(grid.cells()) + 1, 0);
+  partLabel_.resize(n);  // first each particle's cell, then each part's label
+  for (std::size_t i = 0; i < n; ++i) {
+    partLabel_[i] = grid.cell(pos[i].x(), pos[i].y());
+    ++cellStart_[partLabel_[i] + 1];
+  }
+  std::partial_sum(cellStart_.begin(), cellStart_.end(), cellStart_.begin());
+  cellItems_.resize(n);
+  {
+    std::vector<std::uint32_t>& fill = scratch_;
+    fill.assign(cellStart_.begin(), cellStart_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) cellItems_[fill[partLabel_[i]]++] = static_cast<std::uint32_t>(i);
+  }
+
+  DisjointSets parts(n);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const std::uint32_t cx = grid.cx(pos[i].x()), cy = grid.cy(pos[i].y());
+    const std::uint32_t x0 = cx > 0 ? cx - 1 : 0, x1 = std::min(cx + 1, grid.w - 1);
+    const std::uint32_t y0 = cy > 0 ? cy - 1 : 0, y1 = std::min(cy + 1, grid.h - 1);
+    for (std::uint32_t y = y0; y <= y1; ++y) {
+      for (std::uint32_t x = x0; x <= x1; ++x) {
+        const std::uint32_t c = y * grid.w + x;
+        for (std::uint32_t e = cellStart_[c]; e < cellStart_[c + 1]; ++e) {
+          const std::uint32_t j = cellItems_[e];
+          if (j <= i || region[j] != region[i]) continue;
+          if (parts.find(i) == parts.find(j)) continue;
+          if (distance(pos[i], pos[j]) < d2) parts.unite(i, j);
+        }
+      }
+    }
+  }
+  std::fill(partLabel_.begin(), partLabel_.end(), kNone);
+  std::uint32_t next = 0;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    std::uint32_t& label = partLabel_[parts.find(i)];
+    if (label == kNone) label = next++;
+    water.region[i] = label;
+  }
+}
+
+}  // namespace wp

@@ -1,0 +1,286 @@
+// The fast stepper against the reference, bit for bit: every coordinate of every particle
+// and every region label (both label canonically), after every step, brushes included.
+#include "sim/fast_stepper.h"
+
+#include "sim/reference_stepper.h"
+#include "sim/scenes.h"
+#include "sim/spring.h"
+#include "sim/stepper.h"
+#include "test_util.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace wp {
+namespace {
+
+using test::makeWater;
+using test::randomWater;
+using test::sameBits;
+
+using Script = std::vector<std::vector<BrushSample>>;  // brush samples for each step
+
+// Random brush samples of all three modes over the water's box (and a little beyond).
+Script randomScript(const Particles& water, int steps, unsigned seed, double perStep = 0.7) {
+  double x0 = 0, x1 = 100, y0 = 0, y1 = 100;
+  if (!water.empty()) {
+    x0 = x1 = water.position[0].x();
+    y0 = y1 = water.position[0].y();
+    for (const Vec2& p : water.position) {
+      x0 = std::min(x0, p.x());
+      x1 = std::max(x1, p.x());
+      y0 = std::min(y0, p.y());
+      y1 = std::max(y1, p.y());
+    }
+  }
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  Script script(static_cast<std::size_t>(steps));
+  for (auto& samples : script) {
+    while (u(rng) < perStep) {
+      BrushSample b;
+      b.center = Vec2(x0 - 10 + (x1 - x0 + 20) * u(rng), y0 - 10 + (y1 - y0 + 20) * u(rng));
+      b.radius = 4 + 40 * u(rng);
+      const double m = u(rng);
+      b.mode = m < 0.5 ? BrushMode::Push : m < 0.8 ? BrushMode::Paint : BrushMode::Erase;
+      samples.push_back(b);
+      if (samples.size() >= 4) break;
+    }
+  }
+  return script;
+}
+
+// Steps a copy of `start` with each stepper, comparing after every step. The fast stepper
+// object is reused across steps, as the app uses it.
+void expectSameAsReference(const Particles& start, const Params& params, const Script& script,
+                           const std::string& what) {
+  Particles ref = start, fast = start;
+  FastStepper stepper;
+  for (std::size_t s = 0; s < script.size(); ++s) {
+    referenceStep(ref, params, script[s]);
+    stepper.step(fast, params, script[s]);
+    ASSERT_EQ(ref.size(), fast.size()) << what << ", step " << s;
+    ASSERT_TRUE(sameBits(ref, fast)) << what << ": positions differ after step " << s;
+    ASSERT_EQ(ref.region, fast.region) << what << ": regions differ after step " << s;
+  }
+}
+
+void expectSameAsReference(const Particles& start, const Params& params, int steps, unsigned seed,
+                           const std::string& what) {
+  expectSameAsReference(start, params, randomScript(start, steps, seed), what);
+}
+
+TEST(FastStepper, MatchesReferenceOnEveryScene) {
+  const Params params;
+  unsigned seed = 1;
+  for (SceneKind kind : {SceneKind::Scattered, SceneKind::Contour, SceneKind::Pool}) {
+    for (std::size_t n : {200, 700}) {
+      const int scenes = n < 500 ? 3 : 1;
+      for (int k = 0; k < scenes; ++k, ++seed) {
+        expectSameAsReference(makeScene(kind, n, seed, params), params, 60, seed,
+                              std::string(sceneName(kind)) + " n=" + std::to_string(n) +
+                                  " seed=" + std::to_string(seed));
+        if (HasFatalFailure()) return;
+      }
+    }
+  }
+}
+
+TEST(FastStepper, MatchesReferenceWithoutBrushes) {
+  const Params params;
+  for (SceneKind kind : {SceneKind::Scattered, SceneKind::Contour}) {
+    expectSameAsReference(makeScene(kind, 1500, 7, params), params, Script(50),
+                          std::string(sceneName(kind)) + " n=1500");
+  }
+}
+
+// Few large regions spread over the whole box, their particles interleaved in index
+// order: same-region springs at long range move i far during its sweep, so candidate
+// lists go stale and are asked for again, and merges join lists mid-sweep.
+TEST(FastStepper, MatchesReferenceWithLargeInterleavedRegions) {
+  const Params params;
+  unsigned seed = 100;
+  for (RegionId regions : {2u, 5u, 40u}) {
+    for (double side : {60.0, 200.0, 600.0}) {
+      ++seed;
+      expectSameAsReference(randomWater(400, side, side, seed, regions), params, 50, seed,
+                            "regions=" + std::to_string(regions) + " side=" + std::to_string(side));
+      if (HasFatalFailure()) return;
+    }
+  }
+}
+
+// Particles exactly d1, d2, L1, L2 apart (and coincident), on lattices where those
+// distances are exact in floating point: the boundary cases of S3, S4, S6.
+TEST(FastStepper, MatchesReferenceOnThresholdDistances) {
+  const Params params;
+  const double gaps[] = {params.firstActionDistance, params.secondActionDistance,
+                         params.firstRestDistance, params.secondRestDistance, 0.0, 10.0, 7.5};
+  unsigned seed = 200;
+  for (double gx : gaps) {
+    for (double gy : {params.firstActionDistance, params.firstRestDistance, 0.0}) {
+      Particles w;
+      for (int y = 0; y < 8; ++y) {
+        for (int x = 0; x < 12; ++x) w.add(Vec2(16 + x * gx, 16 + y * gy), 0);
+      }
+      for (std::size_t i = 0; i < w.size(); ++i) w.region[i] = static_cast<RegionId>(i);
+      ++seed;
+      expectSameAsReference(w, params, 50, seed,
+                            "gap " + std::to_string(gx) + " x " + std::to_string(gy));
+      if (HasFatalFailure()) return;
+    }
+  }
+}
+
+TEST(FastStepper, MatchesReferenceOnCoincidentParticles) {
+  const Params params;
+  std::mt19937_64 rng(5);
+  Particles w;
+  for (int i = 0; i < 300; ++i) {
+    // Five spots, each holding many particles at exactly the same point.
+    const int spot = static_cast<int>(rng() % 5);
+    w.add(Vec2(20.0 * spot, spot % 2 == 0 ? 0.0 : 11.0), static_cast<RegionId>(i % 7));
+  }
+  expectSameAsReference(w, params, 50, 6, "coincident");
+}
+
+TEST(FastStepper, MatchesReferenceOnLargeRegions) {
+  const Params params;
+  // A pool that becomes one region of 1,200 particles, and the same in a single region
+  // from the start, spread wide (all-pairs springs at long range).
+  expectSameAsReference(makeScene(SceneKind::Pool, 1200, 3, params), params, 50, 8, "pool 1200");
+  expectSameAsReference(randomWater(600, 900, 500, 9, 1), params, 50, 10, "one wide region");
+}
+
+TEST(FastStepper, MatchesReferenceOnOtherParameters) {
+  unsigned seed = 300;
+  for (const Params& params : {Params{.firstActionDistance = 30.0},
+                               Params{.firstActionDistance = 6.5, .secondActionDistance = 6.0},
+                               Params{.stiffness = 50.0},
+                               Params{.secondRestDistance = 0.5, .interval = 0.05}}) {
+    for (SceneKind kind : {SceneKind::Scattered, SceneKind::Contour}) {
+      ++seed;
+      expectSameAsReference(makeScene(kind, 400, seed, params), params, 50, seed,
+                            std::string(sceneName(kind)) + " seed " + std::to_string(seed));
+      if (HasFatalFailure()) return;
+    }
+  }
+}
+
+// Labels as files or other code may leave them: not canonical, sparse, huge.
+TEST(FastStepper, MatchesReferenceWhateverTheLabels) {
+  const Params params;
+  Particles w = randomWater(300, 150, 150, 11, 30);
+  for (RegionId& r : w.region) r = r * 7 + 3;
+  expectSameAsReference(w, params, 50, 12, "sparse labels");
+  for (RegionId& r : w.region) r = 4000000000u - r;
+  expectSameAsReference(w, params, 50, 13, "huge labels");
+}
+
+// What the fast path does not cover falls back to the reference, and must still agree.
+TEST(FastStepper, MatchesReferenceOnUnusualInput) {
+  const Params params;
+  expectSameAsReference(Particles{}, params, 5, 14, "empty");
+  expectSameAsReference(makeWater({{3, 4, 9}}), params, 20, 15, "one particle");
+  expectSameAsReference(makeWater({{0, 0, 1}, {6.2, 0, 2}}), params, 20, 16, "two particles");
+
+  Params invalid;
+  invalid.secondActionDistance = 20;  // d2 > d1: not valid, stepped as written anyway
+  expectSameAsReference(makeScene(SceneKind::Scattered, 200, 17, invalid), invalid, 20, 17,
+                        "invalid parameters");
+
+  Particles far = makeScene(SceneKind::Scattered, 200, 18, params);
+  far.position[5] = Vec2(3e13, -2e13);  // beyond the fast path's coordinate bound
+  expectSameAsReference(far, params, 20, 18, "far particle");
+
+  Particles painted = makeScene(SceneKind::Contour, 200, 19, params);
+  Script script = randomScript(painted, 20, 19);
+  script[3].push_back(BrushSample{Vec2(5e13, 5e13), 10, BrushMode::Paint});
+  script[4].push_back(BrushSample{Vec2(5e13, 5e13), 10, BrushMode::Erase});
+  expectSameAsReference(painted, params, script, "paint far away");
+}
+
+// The stepper keeps buffers between calls but no state: any water, any order.
+TEST(FastStepper, TrustsNothingFromTheLastCall) {
+  const Params params;
+  FastStepper stepper;
+  Particles a = makeScene(SceneKind::Scattered, 500, 20, params);
+  Particles b = makeScene(SceneKind::Contour, 300, 21, params);
+  Particles refA = a, refB = b;
+  for (int s = 0; s < 10; ++s) {
+    stepper.step(a, params, {});
+    referenceStep(refA, params, {});
+    stepper.step(b, params, {});
+    referenceStep(refB, params, {});
+    // Someone else moves the water between steps.
+    a.position[static_cast<std::size_t>(s)] += Vec2(3.0, -1.0);
+    refA.position[static_cast<std::size_t>(s)] += Vec2(3.0, -1.0);
+    b.region[static_cast<std::size_t>(s)] = 0;
+    refB.region[static_cast<std::size_t>(s)] = 0;
+  }
+  EXPECT_TRUE(sameBits(a, refA));
+  EXPECT_TRUE(sameBits(b, refB));
+  EXPECT_TRUE(samePartition(a.region, refA.region));
+  EXPECT_TRUE(samePartition(b.region, refB.region));
+}
+
+TEST(FastStepper, IsWhatMakeStepperGivesForFast) {
+  const Params params;
+  Particles w = makeScene(SceneKind::Scattered, 400, 22, params), ref = w;
+  const auto fast = makeStepper(StepperKind::Fast);
+  ASSERT_NE(dynamic_cast<FastStepper*>(fast.get()), nullptr);
+  for (int s = 0; s < 5; ++s) {
+    fast->step(w, params, {});
+    referenceStep(ref, params, {});
+  }
+  EXPECT_TRUE(sameBits(w, ref));
+  EXPECT_EQ(w.region, ref.region);
+}
+
+TEST(Scenes, AreDeterministicAndOfTheAskedSize) {
+  for (SceneKind kind : {SceneKind::Scattered, SceneKind::Contour, SceneKind::Pool}) {
+    const Particles a = makeScene(kind, 1234, 5), b = makeScene(kind, 1234, 5);
+    const Particles c = makeScene(kind, 1234, 6);
+    EXPECT_EQ(a.size(), 1234u) << sceneName(kind);
+    EXPECT_TRUE(sameBits(a, b)) << sceneName(kind);
+    EXPECT_FALSE(sameBits(a, c)) << sceneName(kind);
+    EXPECT_EQ(countRegions(a), a.size()) << sceneName(kind) << ": each particle its own region";
+    EXPECT_EQ(parseSceneKind(sceneName(kind)), kind);
+  }
+}
+
+// The scenes are what their names say: scattered at a mean nearest spacing of about d2,
+// outlines whose neighbours lie between d2 and d1, a pool closer than L1.
+TEST(Scenes, HaveTheSpacingTheyPromise) {
+  const Params params;
+  auto nearest = [](const Particles& w, std::size_t i) {
+    double best = 1e300;
+    for (std::size_t j = 0; j < w.size(); ++j) {
+      if (j != i) best = std::min(best, distance(w.position[i], w.position[j]));
+    }
+    return best;
+  };
+  const Particles contour = makeScene(SceneKind::Contour, 800, 1, params);
+  for (std::size_t i = 0; i + 1 < contour.size(); ++i) {
+    const double d = nearest(contour, i);
+    EXPECT_GT(d, params.secondActionDistance) << i;
+    EXPECT_LT(d, params.firstActionDistance) << i;
+  }
+  const Particles pool = makeScene(SceneKind::Pool, 800, 1, params);
+  for (std::size_t i = 0; i < pool.size(); ++i) {
+    EXPECT_LT(nearest(pool, i), params.firstRestDistance) << i;
+  }
+  const Particles scattered = makeScene(SceneKind::Scattered, 800, 1, params);
+  const double side = params.secondActionDistance * std::sqrt(800.0);
+  for (const Vec2& p : scattered.position) {
+    EXPECT_TRUE(p.x() >= 0 && p.x() < side && p.y() >= 0 && p.y() < side);
+  }
+}
+
+}  // namespace
+}  // namespace wp
