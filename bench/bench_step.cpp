@@ -1,41 +1,146 @@
-// Milliseconds per step of each stepper on scattered drops. Run: build/bench/waterpaint_bench
+// Milliseconds per step of each stepper on the scenes of src/sim/scenes.h, averaged over
+// the first steps from a fresh scene (each iteration starts again from it), and the fast
+// stepper's memory. Run: build/release/bench/waterpaint_bench (see README.md, "Benchmarks").
+#include "sim/fast_stepper.h"
+#include "sim/scenes.h"
 #include "sim/stepper.h"
 
 #include <benchmark/benchmark.h>
+#include <malloc.h>
 
-#include <random>
+#include <chrono>
+#include <cstdlib>
+#include <ctime>
+#include <new>
+
+// Every allocation of this program is counted, so the memory figure is what the stepper
+// really asks for (its buffers and anything transient), not an estimate. (GCC sees the
+// replaced new and delete inlined into malloc and free and would warn of a mismatch.)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+namespace {
+std::size_t gLiveBytes = 0, gPeakBytes = 0;
+}  // namespace
+
+void* operator new(std::size_t size) {
+  void* p = std::malloc(size ? size : 1);
+  if (!p) throw std::bad_alloc();
+  gLiveBytes += malloc_usable_size(p);
+  if (gLiveBytes > gPeakBytes) gPeakBytes = gLiveBytes;
+  return p;
+}
+void operator delete(void* p) noexcept {
+  if (!p) return;
+  gLiveBytes -= malloc_usable_size(p);
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  operator delete(p);
+}
 
 namespace {
 
-// n drops scattered uniformly, each its own region, with a mean spacing of about 6 units.
-wp::Particles scatteredDrops(std::size_t n) {
-  const double side = 6.0 * std::sqrt(static_cast<double>(n));
-  std::mt19937_64 rng(1);
-  std::uniform_real_distribution<double> u(0, side);
-  wp::Particles w;
-  for (std::size_t i = 0; i < n; ++i) w.add(wp::Vec2(u(rng), u(rng)), static_cast<wp::RegionId>(i));
-  return w;
+// CPU seconds of this thread: the machine is shared, so wall time measures the neighbours
+// too; the figures are for one core, which this is.
+double threadSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-void stepScattered(benchmark::State& state, wp::StepperKind kind) {
+// range(0) particles, range(1) steps per iteration; the time reported (manual time) is
+// this thread's CPU time per step; wall_ms_per_step is wall time, for comparison.
+void stepFromFresh(benchmark::State& state, wp::SceneKind scene, wp::StepperKind kind) {
   const wp::Params params;
-  const wp::Particles start = scatteredDrops(static_cast<std::size_t>(state.range(0)));
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const auto steps = static_cast<int>(state.range(1));
+  const wp::Particles fresh = wp::makeScene(scene, n, 1, params);
   const auto stepper = wp::makeStepper(kind);
-  wp::Particles water = start;
+  wp::Particles water;
+  double wall = 0;
   for (auto _ : state) {
-    stepper->step(water, params, {});
+    water = fresh;  // not timed: manual time covers the steps only
+    const auto start = std::chrono::steady_clock::now();
+    const double cpuStart = threadSeconds();
+    for (int s = 0; s < steps; ++s) stepper->step(water, params, {});
+    const double cpu = threadSeconds() - cpuStart;
+    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     benchmark::DoNotOptimize(water.position.data());
+    state.SetIterationTime(cpu / steps);
   }
-  state.counters["particles"] = static_cast<double>(water.size());
+  state.counters["wall_ms_per_step"] =
+      1e3 * wall / static_cast<double>(steps * static_cast<double>(state.iterations()));
+  state.counters["particles"] = static_cast<double>(n);
+  state.counters["regions_after"] = static_cast<double>(wp::countRegions(water));
 }
+
+// Peak bytes allocated while the fast stepper runs `steps` steps on a fresh scene (the
+// water itself, 20 bytes a particle, is allocated before and not counted), per particle.
+void fastMemory(benchmark::State& state, wp::SceneKind scene) {
+  const wp::Params params;
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const auto steps = static_cast<int>(state.range(1));
+  double perParticle = 0, workspace = 0;
+  for (auto _ : state) {
+    wp::Particles water = wp::makeScene(scene, n, 1, params);
+    const std::size_t before = gLiveBytes;
+    gPeakBytes = gLiveBytes;
+    {
+      wp::FastStepper stepper;
+      for (int s = 0; s < steps; ++s) stepper.step(water, params, {});
+      workspace = static_cast<double>(stepper.workspaceBytes()) / static_cast<double>(n);
+    }
+    perParticle = static_cast<double>(gPeakBytes - before) / static_cast<double>(n);
+  }
+  state.counters["peak_bytes_per_particle"] = perParticle;
+  state.counters["workspace_bytes_per_particle"] = workspace;
+}
+
+using wp::SceneKind;
+using wp::StepperKind;
 
 }  // namespace
 
-BENCHMARK_CAPTURE(stepScattered, reference, wp::StepperKind::Reference)
-    ->Arg(2000)
+// The fast stepper on every scene: 20 steps from fresh, except the pool beyond 2,000,
+// which is one body of water after its first step and so costs n²/2 same-region springs
+// a step in any exact stepper (S8 acts at any distance).
+BENCHMARK_CAPTURE(stepFromFresh, scattered_fast, SceneKind::Scattered, StepperKind::Fast)
+    ->Args({2000, 20})
+    ->Args({20000, 20})
+    ->Args({100000, 20})
+    ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(stepScattered, fast, wp::StepperKind::Fast)
-    ->Arg(2000)
+BENCHMARK_CAPTURE(stepFromFresh, contour_fast, SceneKind::Contour, StepperKind::Fast)
+    ->Args({2000, 20})
+    ->Args({20000, 20})
+    ->Args({100000, 20})
+    ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(stepFromFresh, pool_fast, SceneKind::Pool, StepperKind::Fast)
+    ->Args({2000, 20})
+    ->Args({20000, 2})
+    ->Args({100000, 1})
+    ->Iterations(1)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+// The reference, where it finishes: every scene at 2,000, and once the 20,000 scattered
+// drops for the ratio (seconds a step, so one iteration).
+BENCHMARK_CAPTURE(stepFromFresh, scattered_reference, SceneKind::Scattered, StepperKind::Reference)
+    ->Args({2000, 20})
+    ->Args({20000, 20})
+    ->Iterations(1)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(stepFromFresh, contour_reference, SceneKind::Contour, StepperKind::Reference)
+    ->Args({2000, 20})
+    ->Iterations(3)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(stepFromFresh, pool_reference, SceneKind::Pool, StepperKind::Reference)
+    ->Args({2000, 20})
+    ->Iterations(3)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(fastMemory, scattered, SceneKind::Scattered)->Args({100000, 20})->Iterations(1);
+BENCHMARK_CAPTURE(fastMemory, contour, SceneKind::Contour)->Args({100000, 20})->Iterations(1);
 
 BENCHMARK_MAIN();

@@ -119,8 +119,13 @@ TEST(FastStepper, MatchesReferenceWithLargeInterleavedRegions) {
 // distances are exact in floating point: the boundary cases of S3, S4, S6.
 TEST(FastStepper, MatchesReferenceOnThresholdDistances) {
   const Params params;
-  const double gaps[] = {params.firstActionDistance, params.secondActionDistance,
-                         params.firstRestDistance, params.secondRestDistance, 0.0, 10.0, 7.5};
+  const double gaps[] = {params.firstActionDistance,
+                         params.secondActionDistance,
+                         params.firstRestDistance,
+                         params.secondRestDistance,
+                         0.0,
+                         10.0,
+                         7.5};
   unsigned seed = 200;
   for (double gx : gaps) {
     for (double gy : {params.firstActionDistance, params.firstRestDistance, 0.0}) {
@@ -159,10 +164,10 @@ TEST(FastStepper, MatchesReferenceOnLargeRegions) {
 
 TEST(FastStepper, MatchesReferenceOnOtherParameters) {
   unsigned seed = 300;
-  for (const Params& params : {Params{.firstActionDistance = 30.0},
-                               Params{.firstActionDistance = 6.5, .secondActionDistance = 6.0},
-                               Params{.stiffness = 50.0},
-                               Params{.secondRestDistance = 0.5, .interval = 0.05}}) {
+  for (const Params& params :
+       {Params{.firstActionDistance = 30.0},
+        Params{.firstActionDistance = 6.5, .secondActionDistance = 6.0}, Params{.stiffness = 50.0},
+        Params{.secondRestDistance = 0.5, .interval = 0.05}}) {
     for (SceneKind kind : {SceneKind::Scattered, SceneKind::Contour}) {
       ++seed;
       expectSameAsReference(makeScene(kind, 400, seed, params), params, 50, seed,

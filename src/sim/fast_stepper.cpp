@@ -23,7 +23,7 @@ constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 constexpr double kMaxCoordinate = 1e12;
 
 // Phase-1 geometry, as fractions of d1 (see "Why a skipped pair is out of reach" below).
-constexpr double kSlackOfD1 = 0.25;   // how far i may move before its candidates go stale
+constexpr double kSlackOfD1 = 0.25;    // how far i may move before its candidates go stale
 constexpr double kMarginOfD1 = 0.125;  // how far a particle may drift from where it is binned
 // A same-region particle at most this many indices ahead is reached by testing every
 // particle in between directly, instead of asking the grid.
@@ -132,6 +132,24 @@ std::uint32_t denseRegions(const std::vector<RegionId>& labels, std::vector<std:
   return next;
 }
 
+// Fills `entries` with one entry per particle, cell after cell, ascending within a cell
+// (a counting sort); cellStart[c] .. cellStart[c + 1] are cell c's entries.
+template <class PointOf, class RegionOf>
+void fillCells(const GridShape& grid, std::size_t n, PointOf point, RegionOf region,
+               std::vector<FastStepper::Entry>& entries, std::vector<std::uint32_t>& cellStart,
+               std::vector<std::uint32_t>& fill) {
+  cellStart.assign(static_cast<std::size_t>(grid.cells()) + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) ++cellStart[grid.cell(point(i).x(), point(i).y()) + 1];
+  std::partial_sum(cellStart.begin(), cellStart.end(), cellStart.begin());
+  fill.assign(cellStart.begin(), cellStart.end() - 1);
+  entries.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2& p = point(i);
+    entries[fill[grid.cell(p.x(), p.y())]++] =
+        FastStepper::Entry{p, static_cast<std::uint32_t>(i), region(i)};
+  }
+}
+
 template <class T>
 std::size_t capacityBytes(const std::vector<T>& v) {
   return v.capacity() * sizeof(T);
@@ -152,9 +170,9 @@ void FastStepper::step(Particles& water, const Params& params,
 
 std::size_t FastStepper::workspaceBytes() const {
   return capacityBytes(node_) + capacityBytes(region_) + capacityBytes(parent_) +
-         capacityBytes(regionHead_) + capacityBytes(scratch_) + capacityBytes(cellHead_) +
-         capacityBytes(candidates_) + capacityBytes(cellStart_) + capacityBytes(cellItems_) +
-         capacityBytes(partLabel_);
+         capacityBytes(regionHead_) + capacityBytes(scratch_) + capacityBytes(cellFirst_) +
+         capacityBytes(overflowHead_) + capacityBytes(candidates_) + capacityBytes(entries_) +
+         capacityBytes(cellStart_) + capacityBytes(partLabel_);
 }
 
 // Phase 1, S1–S8.
@@ -193,11 +211,16 @@ std::size_t FastStepper::workspaceBytes() const {
 // exactly as the reference does), which keeps long same-region runs, such as a contour
 // line, from asking the grid after every move of i.
 //
-// Why the grid returns every j with |q − p_j| < R. Particles are binned at a point g_j
-// and moved to another cell only when they drift more than `margin` from it along an
-// axis (checked after every spring that moves them), so |p_j − g_j| ≤ margin on each
-// axis. A j with |q − p_j| < R has |q − g_j| < R + margin ≤ cell size on each axis, so
-// its cell is one of the 3x3 around q's cell (clamping keeps that true, see GridShape).
+// Why the grid returns every j with |q − p_j| < R. The grid is built at the start of
+// the step, each particle binned at g_j = its position then. After every spring that
+// moves j, if j has drifted more than `margin` from g_j along an axis, it is binned again
+// at its position (in its entry if that stays in the same cell, else in an overflow list
+// of the new cell; a stale entry left behind only adds a candidate that is visited and
+// does nothing). So always |p_j − g_j| ≤ margin on each axis, and a j with
+// |q − p_j| < R has |q − g_j| < R + margin ≤ cell size on each axis (its cell is one of
+// the 3x3 around q's cell; clamping keeps that true, see GridShape) and
+// |q − g_j| < R + √2·margin, the radius the query tests g_j against. Extra candidates
+// are harmless: a visited pair runs the reference's test.
 //
 // Rounding: distances are computed, not exact. R is inflated by kRoundingGuard
 // (relative 1e-9, against errors of a few 1e-16 relative), and cells by 1 %, so the
@@ -212,7 +235,9 @@ void FastStepper::pairPhase(Particles& water, const Params& params) {
   const double slack = kSlackOfD1 * d1;
   const double margin = kMarginOfD1 * d1;
   const double reach = (d1 + slack) * (1.0 + kRoundingGuard);
-  const double reach2 = reach * reach;
+  // A particle within `reach` of q is within this of the point it is binned at.
+  const double binnedReach = (reach + std::sqrt(2.0) * margin) * (1.0 + kRoundingGuard);
+  const double binnedReach2 = binnedReach * binnedReach;
   const double slack2 = slack * slack;
 
   // Regions at the start of the step and the lists of their particles, in order.
@@ -242,40 +267,47 @@ void FastStepper::pairPhase(Particles& water, const Params& params) {
   size.assign(regions, 0);
   for (std::uint32_t r : region_) ++size[r];
 
-  const GridShape grid =
-      shapeGrid(n, [&](std::size_t i) -> const Vec2& { return node_[i].p; },
-                (reach + margin) * 1.01, std::max(4.0 * n, 1024.0));
-  cellHead_.assign(grid.cells(), kNone);
+  const GridShape grid = shapeGrid(
+      n, [&](std::size_t i) -> const Vec2& { return node_[i].p; }, (reach + margin) * 1.01,
+      std::max(4.0 * n, 1024.0));
+  fillCells(
+      grid, n, [&](std::size_t i) -> const Vec2& { return node_[i].p; },
+      [&](std::size_t i) { return region_[i]; }, entries_, cellStart_, cellFirst_);
+  cellFirst_.assign(cellStart_.begin(), cellStart_.end() - 1);
+  for (std::uint32_t e = 0; e < n; ++e) node_[entries_[e].index].entry = e;
+  for (Node& nd : node_) nd.cell = kNone;  // kNone: binned at its entry, in no overflow list
+  overflowHead_.assign(grid.cells(), kNone);
   auto link = [&](std::uint32_t j) {
     Node& nd = node_[j];
     nd.cellPrev = kNone;
-    nd.cellNext = cellHead_[nd.cell];
+    nd.cellNext = overflowHead_[nd.cell];
     if (nd.cellNext != kNone) node_[nd.cellNext].cellPrev = j;
-    cellHead_[nd.cell] = j;
+    overflowHead_[nd.cell] = j;
   };
   auto unlink = [&](std::uint32_t j) {
     const Node& nd = node_[j];
     if (nd.cellPrev != kNone) {
       node_[nd.cellPrev].cellNext = nd.cellNext;
     } else {
-      cellHead_[nd.cell] = nd.cellNext;
+      overflowHead_[nd.cell] = nd.cellNext;
     }
     if (nd.cellNext != kNone) node_[nd.cellNext].cellPrev = nd.cellPrev;
   };
-  for (std::uint32_t i = n; i-- > 0;) {
-    node_[i].cell = grid.cell(node_[i].gx, node_[i].gy);
-    link(i);
-  }
-  // After a spring moved j: keep |p_j − g_j| ≤ margin per axis by binning j again.
+  // After a spring moved j: keep |p_j − g_j| ≤ margin per axis by binning j again at its
+  // position, in its entry if that stays in the entry's cell, else in an overflow list
+  // (its old entry then only adds a needless candidate: candidates may be too many).
   auto moved = [&](std::uint32_t j) {
     Node& nd = node_[j];
     if (std::abs(nd.p.x() - nd.gx) > margin || std::abs(nd.p.y() - nd.gy) > margin) {
+      const std::uint32_t from = nd.cell != kNone ? nd.cell : grid.cell(nd.gx, nd.gy);
       nd.gx = nd.p.x();
       nd.gy = nd.p.y();
-      const std::uint32_t c = grid.cell(nd.gx, nd.gy);
-      if (c != nd.cell) {
-        unlink(j);
-        nd.cell = c;
+      const std::uint32_t to = grid.cell(nd.gx, nd.gy);
+      if (nd.cell == kNone && to == from) {
+        entries_[nd.entry].p = nd.p;
+      } else if (to != nd.cell) {
+        if (nd.cell != kNone) unlink(j);
+        nd.cell = to;
         link(j);
       }
     }
@@ -315,7 +347,7 @@ void FastStepper::pairPhase(Particles& water, const Params& params) {
 
   std::vector<std::uint32_t>& cand = candidates_;
   for (std::uint32_t i = 0; i < n; ++i) {
-    unlink(i);
+    if (node_[i].cell != kNone) unlink(i);  // swept: out of the grid (entries: by index)
     std::uint32_t root = find(region_[i]);
     Vec2& pi = node_[i].p;
     std::uint32_t s = node_[i].regionNext;  // next particle of i's region (n: none)
@@ -339,10 +371,23 @@ void FastStepper::pairPhase(Particles& water, const Params& params) {
           const std::uint32_t y0 = cy > 0 ? cy - 1 : 0, y1 = std::min(cy + 1, grid.h - 1);
           for (std::uint32_t y = y0; y <= y1; ++y) {
             for (std::uint32_t x = x0; x <= x1; ++x) {
-              for (std::uint32_t c = cellHead_[y * grid.w + x]; c != kNone; c = node_[c].cellNext) {
-                if (c > last && squaredDistance(q, node_[c].p) < reach2 &&
-                    find(region_[c]) != root) {
-                  cand.push_back(c);
+              const std::uint32_t c = y * grid.w + x;
+              std::uint32_t e = cellFirst_[c];
+              const std::uint32_t end = cellStart_[c + 1];
+              while (e < end && entries_[e].index <= i) ++e;  // swept ones lead each cell
+              cellFirst_[c] = e;
+              for (; e < end; ++e) {
+                const Entry& en = entries_[e];
+                if (en.index > last && squaredDistance(q, en.p) < binnedReach2 &&
+                    find(en.region) != root) {
+                  cand.push_back(en.index);
+                }
+              }
+              for (std::uint32_t o = overflowHead_[c]; o != kNone; o = node_[o].cellNext) {
+                const Node& no = node_[o];
+                if (o > last && squaredDistance(q, Vec2(no.gx, no.gy)) < binnedReach2 &&
+                    find(region_[o]) != root) {
+                  cand.push_back(o);
                 }
               }
             }
@@ -359,8 +404,8 @@ void FastStepper::pairPhase(Particles& water, const Params& params) {
       if (j >= n) break;
 
       Node& nj = node_[j];
-      double d = distance(pi, nj.p);  // S1
-      if (j == s) {                   // S2: same region
+      double d = distance(pi, nj.p);             // S1
+      if (j == s) {                              // S2: same region
         applySpring(pi, nj.p, d, rest2, alpha);  // S8: any distance
         moved(j);
         s = nj.regionNext;
@@ -399,42 +444,49 @@ void FastStepper::splitPhase(Particles& water, const Params& params) {
     return;
   }
   const double d2 = params.secondActionDistance;
-  const std::vector<Vec2>& pos = water.position;
-  const std::vector<RegionId>& region = water.region;
+  // A computed distance below d2 has a true one below d2·(1 + 1e-15): the pair is in
+  // neighbouring cells, and its squared distance is below this.
+  const double near2 = d2 * d2 * (1.0 + kRoundingGuard);
   const GridShape grid = shapeGrid(
-      n, [&](std::size_t i) -> const Vec2& { return pos[i]; }, d2 * 1.01,
+      n, [&](std::size_t i) -> const Vec2& { return water.position[i]; }, d2 * 1.01,
       std::max(2.0 * static_cast<double>(n), 1024.0));
-  cellStart_.assign(static_cast<std::size_t>(grid.cells()) + 1, 0);
-  partLabel_.resize(n);  // first each particle's cell, then each part's label
-  for (std::size_t i = 0; i < n; ++i) {
-    partLabel_[i] = grid.cell(pos[i].x(), pos[i].y());
-    ++cellStart_[partLabel_[i] + 1];
-  }
-  std::partial_sum(cellStart_.begin(), cellStart_.end(), cellStart_.begin());
-  cellItems_.resize(n);
-  {
-    std::vector<std::uint32_t>& fill = scratch_;
-    fill.assign(cellStart_.begin(), cellStart_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) cellItems_[fill[partLabel_[i]]++] = static_cast<std::uint32_t>(i);
-  }
+  fillCells(
+      grid, n, [&](std::size_t i) -> const Vec2& { return water.position[i]; },
+      [&](std::size_t i) { return water.region[i]; }, entries_, cellStart_, scratch_);
 
+  // Every pair of one region closer than d2 (computed exactly as the reference does it;
+  // distance() is symmetric to the bit) joins two parts. The order of joins does not
+  // change the parts, so cells are walked in memory order: each cell against itself and
+  // its four neighbours ahead (right, and the three below), so each pair is seen once.
   DisjointSets parts(n);
-  for (std::uint32_t i = 0; i < n; ++i) {
-    const std::uint32_t cx = grid.cx(pos[i].x()), cy = grid.cy(pos[i].y());
-    const std::uint32_t x0 = cx > 0 ? cx - 1 : 0, x1 = std::min(cx + 1, grid.w - 1);
-    const std::uint32_t y0 = cy > 0 ? cy - 1 : 0, y1 = std::min(cy + 1, grid.h - 1);
-    for (std::uint32_t y = y0; y <= y1; ++y) {
-      for (std::uint32_t x = x0; x <= x1; ++x) {
-        const std::uint32_t c = y * grid.w + x;
-        for (std::uint32_t e = cellStart_[c]; e < cellStart_[c + 1]; ++e) {
-          const std::uint32_t j = cellItems_[e];
-          if (j <= i || region[j] != region[i]) continue;
-          if (parts.find(i) == parts.find(j)) continue;
-          if (distance(pos[i], pos[j]) < d2) parts.unite(i, j);
+  auto join = [&](const Entry& a, const Entry& b) {
+    if (a.region != b.region || !(squaredDistance(a.p, b.p) < near2)) return;
+    if (parts.find(a.index) == parts.find(b.index)) return;
+    if (distance(a.p, b.p) < d2) parts.unite(a.index, b.index);
+  };
+  for (std::uint32_t y = 0; y < grid.h; ++y) {
+    for (std::uint32_t x = 0; x < grid.w; ++x) {
+      const std::uint32_t c = y * grid.w + x;
+      const std::uint32_t begin = cellStart_[c], end = cellStart_[c + 1];
+      for (std::uint32_t e = begin; e < end; ++e) {
+        for (std::uint32_t f = e + 1; f < end; ++f) join(entries_[e], entries_[f]);
+      }
+      auto against = [&](std::uint32_t other) {
+        for (std::uint32_t e = begin; e < end; ++e) {
+          for (std::uint32_t f = cellStart_[other]; f < cellStart_[other + 1]; ++f) {
+            join(entries_[e], entries_[f]);
+          }
         }
+      };
+      if (x + 1 < grid.w) against(c + 1);
+      if (y + 1 < grid.h) {
+        if (x > 0) against(c + grid.w - 1);
+        against(c + grid.w);
+        if (x + 1 < grid.w) against(c + grid.w + 1);
       }
     }
   }
+  partLabel_.resize(n);
   std::fill(partLabel_.begin(), partLabel_.end(), kNone);
   std::uint32_t next = 0;
   for (std::uint32_t i = 0; i < n; ++i) {

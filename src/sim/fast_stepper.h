@@ -21,19 +21,26 @@ class FastStepper final : public Stepper {
   // One whole step (phases 1, 2, 3), bit for bit what referenceStep gives, regions
   // labelled canonically (0, 1, 2, ... in first-particle order) as the reference does.
   // Nothing is trusted from an earlier call: the buffers below only keep their capacity.
-  void step(Particles& water, const Params& params,
-            std::span<const BrushSample> brushes) override;
+  void step(Particles& water, const Params& params, std::span<const BrushSample> brushes) override;
 
   // Bytes the stepper holds in its buffers (capacity × element size): its memory.
   std::size_t workspaceBytes() const;
 
   // One particle during phase 1: its position (the copy that the springs move), the point
-  // it is binned at in the grid, its place in its grid cell's list and in its region's
-  // list of particles not yet swept. One record keeps what a pair visit touches together.
+  // it is binned at, its grid entry, its place in an overflow cell's list once it has
+  // drifted out of its entry's cell, and its place in its region's list of particles not
+  // yet swept. One record keeps what a pair visit touches together.
   struct Node {
     Vec2 p;
     double gx, gy;
-    std::uint32_t cell, cellNext, cellPrev, regionNext;
+    std::uint32_t entry, cell, cellNext, cellPrev, regionNext;
+  };
+  // One particle in a grid cell: where it is binned, which particle, its region. Cells are
+  // stored one after another (compressed rows), particles ascending within a cell, so a
+  // query reads memory in order.
+  struct Entry {
+    Vec2 p;
+    std::uint32_t index, region;
   };
 
  private:
@@ -42,14 +49,18 @@ class FastStepper final : public Stepper {
 
   // Phase 1.
   std::vector<Node> node_;
-  std::vector<std::uint32_t> region_;      // each particle's region at the step's start
-  std::vector<std::uint32_t> parent_;      // union-find over those regions (S7 merges)
-  std::vector<std::uint32_t> regionHead_;  // per root: its first particle not yet swept
-  std::vector<std::uint32_t> scratch_;     // region list tails while building; label map
-  std::vector<std::uint32_t> cellHead_;    // per grid cell: its first particle
-  std::vector<std::uint32_t> candidates_;  // particles that a sweep may reach (S3)
+  std::vector<std::uint32_t> region_;        // each particle's region at the step's start
+  std::vector<std::uint32_t> parent_;        // union-find over those regions (S7 merges)
+  std::vector<std::uint32_t> regionHead_;    // per root: its first particle not yet swept
+  std::vector<std::uint32_t> scratch_;       // list tails, region sizes, cell fill points
+  std::vector<std::uint32_t> cellFirst_;     // per cell: its first entry not yet swept
+  std::vector<std::uint32_t> overflowHead_;  // per cell: particles that drifted into it
+  std::vector<std::uint32_t> candidates_;    // particles that a sweep may reach (S3)
+  // Both phases: the grid's cells (cellStart_[c] .. cellStart_[c + 1] in entries_).
+  std::vector<Entry> entries_;
+  std::vector<std::uint32_t> cellStart_;
   // Phase 3.
-  std::vector<std::uint32_t> cellStart_, cellItems_, partLabel_;
+  std::vector<std::uint32_t> partLabel_;
 };
 
 }  // namespace wp

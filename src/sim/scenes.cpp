@@ -59,8 +59,8 @@ Particles contour(std::size_t n, Random& rng, const Params& params) {
       const auto count = static_cast<std::size_t>(2.0 * std::numbers::pi * r / spacing);
       const double start = rng.uniform(0, 2.0 * std::numbers::pi);
       for (std::size_t k = 0; k < count && w.size() < n; ++k) {
-        const double a = start + 2.0 * std::numbers::pi * static_cast<double>(k) /
-                                     static_cast<double>(count);
+        const double a =
+            start + 2.0 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(count);
         addOwnRegion(w, cx + r * std::cos(a), cy + r * std::sin(a));
       }
     } else {  // a rectangle, walked round its edges
