@@ -146,7 +146,7 @@ void fillCells(const GridShape& grid, std::size_t n, PointOf point, RegionOf reg
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2& p = point(i);
     entries[fill[grid.cell(p.x(), p.y())]++] =
-        FastStepper::Entry{p, static_cast<std::uint32_t>(i), region(i)};
+        FastStepper::Entry{p.x(), p.y(), static_cast<std::uint32_t>(i), region(i)};
   }
 }
 
@@ -275,7 +275,10 @@ void FastStepper::pairPhase(Particles& water, const Params& params) {
       [&](std::size_t i) { return region_[i]; }, entries_, cellStart_, cellFirst_);
   cellFirst_.assign(cellStart_.begin(), cellStart_.end() - 1);
   for (std::uint32_t e = 0; e < n; ++e) node_[entries_[e].index].entry = e;
-  for (Node& nd : node_) nd.cell = kNone;  // kNone: binned at its entry, in no overflow list
+  for (std::uint32_t i = 0; i < n; ++i) {
+    node_[i].cell = kNone;
+    node_[i].label = region_[i];
+  }  // kNone: binned at its entry, in no overflow list
   overflowHead_.assign(grid.cells(), kNone);
   auto link = [&](std::uint32_t j) {
     Node& nd = node_[j];
@@ -304,7 +307,8 @@ void FastStepper::pairPhase(Particles& water, const Params& params) {
       nd.gy = nd.p.y();
       const std::uint32_t to = grid.cell(nd.gx, nd.gy);
       if (nd.cell == kNone && to == from) {
-        entries_[nd.entry].p = nd.p;
+        entries_[nd.entry].x = nd.gx;
+        entries_[nd.entry].y = nd.gy;
       } else if (to != nd.cell) {
         if (nd.cell != kNone) unlink(j);
         nd.cell = to;
@@ -322,9 +326,27 @@ void FastStepper::pairPhase(Particles& water, const Params& params) {
   };
   // S7 for i's region `ri` and another region `rj`: one region, whose list of particles
   // not yet swept is the sorted merge of both lists (i's list starts at i). Returns the root.
+  // The smaller region (by size) takes the larger's label; its particles not yet swept
+  // are relabelled, in their nodes and grid entries (small into large: O(n log n) a step
+  // at worst), so a region test is one load; swept ones are found through parent_.
   auto merge = [&](std::uint32_t i, std::uint32_t ri, std::uint32_t rj) {
     std::uint32_t a = node_[i].regionNext;
     std::uint32_t b = regionHead_[rj];
+    {
+      std::uint32_t from = rj, to = ri, m = b;
+      if (size[ri] < size[rj]) {
+        std::swap(from, to);
+        m = i;
+      }
+      for (; m < n; m = node_[m].regionNext) {
+        node_[m].label = to;
+        entries_[node_[m].entry].region = to;
+      }
+      parent_[from] = to;
+      size[to] += size[from];
+      regionHead_[to] = i;
+      ri = to;
+    }
     std::uint32_t last = i;
     while (a < n && b < n) {
       if (a < b) {
@@ -338,17 +360,13 @@ void FastStepper::pairPhase(Particles& water, const Params& params) {
       }
     }
     node_[last].regionNext = a < n ? a : b;
-    if (size[ri] < size[rj]) std::swap(ri, rj);
-    parent_[rj] = ri;
-    size[ri] += size[rj];
-    regionHead_[ri] = i;
     return ri;
   };
 
   std::vector<std::uint32_t>& cand = candidates_;
   for (std::uint32_t i = 0; i < n; ++i) {
     if (node_[i].cell != kNone) unlink(i);  // swept: out of the grid (entries: by index)
-    std::uint32_t root = find(region_[i]);
+    std::uint32_t root = node_[i].label;
     Vec2& pi = node_[i].p;
     std::uint32_t s = node_[i].regionNext;  // next particle of i's region (n: none)
     std::uint32_t last = i;                 // the last j visited
@@ -378,15 +396,15 @@ void FastStepper::pairPhase(Particles& water, const Params& params) {
               cellFirst_[c] = e;
               for (; e < end; ++e) {
                 const Entry& en = entries_[e];
-                if (en.index > last && squaredDistance(q, en.p) < binnedReach2 &&
-                    find(en.region) != root) {
+                if (en.index > last && squaredDistance(q, Vec2(en.x, en.y)) < binnedReach2 &&
+                    en.region != root) {
                   cand.push_back(en.index);
                 }
               }
               for (std::uint32_t o = overflowHead_[c]; o != kNone; o = node_[o].cellNext) {
                 const Node& no = node_[o];
                 if (o > last && squaredDistance(q, Vec2(no.gx, no.gy)) < binnedReach2 &&
-                    find(region_[o]) != root) {
+                    no.label != root) {
                   cand.push_back(o);
                 }
               }
@@ -418,7 +436,7 @@ void FastStepper::pairPhase(Particles& water, const Params& params) {
           merges = d < d2;
         }
         if (merges) {  // S7
-          root = merge(i, root, find(region_[j]));
+          root = merge(i, root, nj.label);
           s = nj.regionNext;
         }
       }
@@ -460,9 +478,10 @@ void FastStepper::splitPhase(Particles& water, const Params& params) {
   // its four neighbours ahead (right, and the three below), so each pair is seen once.
   DisjointSets parts(n);
   auto join = [&](const Entry& a, const Entry& b) {
-    if (a.region != b.region || !(squaredDistance(a.p, b.p) < near2)) return;
+    const Vec2 pa(a.x, a.y), pb(b.x, b.y);
+    if (a.region != b.region || !(squaredDistance(pa, pb) < near2)) return;
     if (parts.find(a.index) == parts.find(b.index)) return;
-    if (distance(a.p, b.p) < d2) parts.unite(a.index, b.index);
+    if (distance(pa, pb) < d2) parts.unite(a.index, b.index);
   };
   for (std::uint32_t y = 0; y < grid.h; ++y) {
     for (std::uint32_t x = 0; x < grid.w; ++x) {

@@ -28,18 +28,19 @@ class FastStepper final : public Stepper {
 
   // One particle during phase 1: its position (the copy that the springs move), the point
   // it is binned at, its grid entry, its place in an overflow cell's list once it has
-  // drifted out of its entry's cell, and its place in its region's list of particles not
-  // yet swept. One record keeps what a pair visit touches together.
+  // drifted out of its entry's cell, its place in its region's list of particles not yet
+  // swept, and its region's label. One record keeps what a pair visit touches together.
   struct Node {
     Vec2 p;
     double gx, gy;
-    std::uint32_t entry, cell, cellNext, cellPrev, regionNext;
+    std::uint32_t entry, cell, cellNext, cellPrev, regionNext, label;
   };
-  // One particle in a grid cell: where it is binned, which particle, its region. Cells are
+  // One particle in a grid cell: where it is binned, which particle, its region (kept
+  // current in phase 1 while the particle is not yet swept). Cells are
   // stored one after another (compressed rows), particles ascending within a cell, so a
   // query reads memory in order.
   struct Entry {
-    Vec2 p;
+    double x, y;
     std::uint32_t index, region;
   };
 
