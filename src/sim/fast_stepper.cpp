@@ -150,6 +150,15 @@ void fillCells(const GridShape& grid, std::size_t n, PointOf point, RegionOf reg
   }
 }
 
+// Union-find's find with path halving, over a parent array.
+std::uint32_t find(std::vector<std::uint32_t>& parent, std::uint32_t r) {
+  while (parent[r] != r) {
+    parent[r] = parent[parent[r]];
+    r = parent[r];
+  }
+  return r;
+}
+
 template <class T>
 std::size_t capacityBytes(const std::vector<T>& v) {
   return v.capacity() * sizeof(T);
@@ -169,10 +178,11 @@ void FastStepper::step(Particles& water, const Params& params,
 }
 
 std::size_t FastStepper::workspaceBytes() const {
-  return capacityBytes(node_) + capacityBytes(region_) + capacityBytes(parent_) +
-         capacityBytes(regionHead_) + capacityBytes(scratch_) + capacityBytes(cellFirst_) +
-         capacityBytes(overflowHead_) + capacityBytes(candidates_) + capacityBytes(entries_) +
-         capacityBytes(cellStart_) + capacityBytes(partLabel_);
+  return capacityBytes(node_) + capacityBytes(slot_) + capacityBytes(region_) +
+         capacityBytes(parent_) + capacityBytes(regionHead_) + capacityBytes(scratch_) +
+         capacityBytes(cellFirst_) + capacityBytes(overflowCell_) + capacityBytes(overflowNext_) +
+         capacityBytes(overflowPrev_) + capacityBytes(overflowHead_) + capacityBytes(candidates_) +
+         capacityBytes(entries_) + capacityBytes(cellStart_) + capacityBytes(partLabel_);
 }
 
 // Phase 1, S1–S8.
@@ -214,13 +224,13 @@ std::size_t FastStepper::workspaceBytes() const {
 // Why the grid returns every j with |q − p_j| < R. The grid is built at the start of
 // the step, each particle binned at g_j = its position then. After every spring that
 // moves j, if j has drifted more than `margin` from g_j along an axis, it is binned again
-// at its position (in its entry if that stays in the same cell, else in an overflow list
-// of the new cell; a stale entry left behind only adds a candidate that is visited and
-// does nothing). So always |p_j − g_j| ≤ margin on each axis, and a j with
-// |q − p_j| < R has |q − g_j| < R + margin ≤ cell size on each axis (its cell is one of
-// the 3x3 around q's cell; clamping keeps that true, see GridShape) and
-// |q − g_j| < R + √2·margin, the radius the query tests g_j against. Extra candidates
-// are harmless: a visited pair runs the reference's test.
+// at its position (in place if that stays in the cell its node is stored in, else also in
+// an overflow list of the new cell; its stored place then only adds candidates, which are
+// visited and do nothing unless they are really in reach). So always |p_j − g_j| ≤ margin on each
+// axis, and a j with |q − p_j| < R has |q − g_j| < R + margin ≤ cell size on each axis (its cell is
+// one of the 3x3 around q's cell; clamping keeps that true, see GridShape) and |q − g_j| < R +
+// √2·margin, the radius the query tests g_j against. Extra candidates are harmless: a visited pair
+// runs the reference's test.
 //
 // Rounding: distances are computed, not exact. R is inflated by kRoundingGuard
 // (relative 1e-9, against errors of a few 1e-16 relative), and cells by 1 %, so the
@@ -239,117 +249,117 @@ void FastStepper::pairPhase(Particles& water, const Params& params) {
   const double binnedReach = (reach + std::sqrt(2.0) * margin) * (1.0 + kRoundingGuard);
   const double binnedReach2 = binnedReach * binnedReach;
   const double slack2 = slack * slack;
+  constexpr std::uint32_t kEnd = kNone;  // ends a region list
 
-  // Regions at the start of the step and the lists of their particles, in order.
+  // Nodes are stored cell after cell of the grid (ascending index within a cell), so a
+  // query reads memory in order and a drop's particles lie close together; slot_ maps a
+  // particle's index to its node.
+  const GridShape grid = shapeGrid(
+      n, [&](std::size_t i) -> const Vec2& { return water.position[i]; }, (reach + margin) * 1.01,
+      std::max(4.0 * n, 1024.0));
+  cellStart_.assign(static_cast<std::size_t>(grid.cells()) + 1, 0);
+  for (const Vec2& p : water.position) ++cellStart_[grid.cell(p.x(), p.y()) + 1];
+  std::partial_sum(cellStart_.begin(), cellStart_.end(), cellStart_.begin());
+  cellFirst_.assign(cellStart_.begin(), cellStart_.end() - 1);
+  slot_.resize(n);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const Vec2& p = water.position[i];
+    slot_[i] = cellFirst_[grid.cell(p.x(), p.y())]++;
+  }
+  cellFirst_.assign(cellStart_.begin(), cellStart_.end() - 1);
+
+  // Regions at the start of the step and the lists of their particles, in index order.
   const std::uint32_t regions = denseRegions(water.region, region_, scratch_);
   parent_.resize(regions);
   std::iota(parent_.begin(), parent_.end(), std::uint32_t{0});
-  regionHead_.assign(regions, kNone);
+  regionHead_.assign(regions, kEnd);
   std::vector<std::uint32_t>& tail = scratch_;
-  tail.assign(regions, kNone);
+  tail.assign(regions, kEnd);
   node_.resize(n);
   for (std::uint32_t i = 0; i < n; ++i) {
-    Node& nd = node_[i];
+    const std::uint32_t si = slot_[i];
+    Node& nd = node_[si];
     nd.p = water.position[i];
     nd.gx = nd.p.x();
     nd.gy = nd.p.y();
-    nd.regionNext = n;  // n ends a list
+    nd.index = i;
+    nd.label = region_[i];
+    nd.regionNext = kEnd;
     const std::uint32_t r = region_[i];
-    if (regionHead_[r] == kNone) {
-      regionHead_[r] = i;
+    if (regionHead_[r] == kEnd) {
+      regionHead_[r] = si;
     } else {
-      node_[tail[r]].regionNext = i;
+      node_[tail[r]].regionNext = si;
     }
-    tail[r] = i;
+    tail[r] = si;
   }
   // From here on scratch_ holds region sizes, for union by size.
   std::vector<std::uint32_t>& size = scratch_;
   size.assign(regions, 0);
   for (std::uint32_t r : region_) ++size[r];
 
-  const GridShape grid = shapeGrid(
-      n, [&](std::size_t i) -> const Vec2& { return node_[i].p; }, (reach + margin) * 1.01,
-      std::max(4.0 * n, 1024.0));
-  fillCells(
-      grid, n, [&](std::size_t i) -> const Vec2& { return node_[i].p; },
-      [&](std::size_t i) { return region_[i]; }, entries_, cellStart_, cellFirst_);
-  cellFirst_.assign(cellStart_.begin(), cellStart_.end() - 1);
-  for (std::uint32_t e = 0; e < n; ++e) node_[entries_[e].index].entry = e;
-  for (std::uint32_t i = 0; i < n; ++i) {
-    node_[i].cell = kNone;
-    node_[i].label = region_[i];
-  }  // kNone: binned at its entry, in no overflow list
+  // Overflow lists: particles that drifted out of the cell their node is stored in.
+  overflowCell_.assign(n, kNone);  // per slot: its overflow cell, kNone if in none
+  overflowNext_.resize(n);
+  overflowPrev_.resize(n);
   overflowHead_.assign(grid.cells(), kNone);
   auto link = [&](std::uint32_t j) {
-    Node& nd = node_[j];
-    nd.cellPrev = kNone;
-    nd.cellNext = overflowHead_[nd.cell];
-    if (nd.cellNext != kNone) node_[nd.cellNext].cellPrev = j;
-    overflowHead_[nd.cell] = j;
+    const std::uint32_t c = overflowCell_[j];
+    overflowPrev_[j] = kNone;
+    overflowNext_[j] = overflowHead_[c];
+    if (overflowNext_[j] != kNone) overflowPrev_[overflowNext_[j]] = j;
+    overflowHead_[c] = j;
   };
   auto unlink = [&](std::uint32_t j) {
-    const Node& nd = node_[j];
-    if (nd.cellPrev != kNone) {
-      node_[nd.cellPrev].cellNext = nd.cellNext;
+    const std::uint32_t next = overflowNext_[j], prev = overflowPrev_[j];
+    if (prev != kNone) {
+      overflowNext_[prev] = next;
     } else {
-      overflowHead_[nd.cell] = nd.cellNext;
+      overflowHead_[overflowCell_[j]] = next;
     }
-    if (nd.cellNext != kNone) node_[nd.cellNext].cellPrev = nd.cellPrev;
+    if (next != kNone) overflowPrev_[next] = prev;
   };
-  // After a spring moved j: keep |p_j − g_j| ≤ margin per axis by binning j again at its
-  // position, in its entry if that stays in the entry's cell, else in an overflow list
-  // (its old entry then only adds a needless candidate: candidates may be too many).
+  // After a spring moved node j: keep |p_j − g_j| ≤ margin per axis by binning it again
+  // at its position: in place if that stays in the cell it is stored in, else in an
+  // overflow list of the new cell (its stored place then still offers it as a candidate
+  // wherever it is: candidates may be too many, never too few).
   auto moved = [&](std::uint32_t j) {
     Node& nd = node_[j];
     if (std::abs(nd.p.x() - nd.gx) > margin || std::abs(nd.p.y() - nd.gy) > margin) {
-      const std::uint32_t from = nd.cell != kNone ? nd.cell : grid.cell(nd.gx, nd.gy);
+      const std::uint32_t from =
+          overflowCell_[j] != kNone ? overflowCell_[j] : grid.cell(nd.gx, nd.gy);
       nd.gx = nd.p.x();
       nd.gy = nd.p.y();
       const std::uint32_t to = grid.cell(nd.gx, nd.gy);
-      if (nd.cell == kNone && to == from) {
-        entries_[nd.entry].x = nd.gx;
-        entries_[nd.entry].y = nd.gy;
-      } else if (to != nd.cell) {
-        if (nd.cell != kNone) unlink(j);
-        nd.cell = to;
+      if (to != from) {
+        if (overflowCell_[j] != kNone) unlink(j);
+        overflowCell_[j] = to;
         link(j);
       }
     }
   };
+  auto indexOf = [&](std::uint32_t slot) { return slot == kEnd ? n : node_[slot].index; };
 
-  auto find = [&](std::uint32_t r) {
-    while (parent_[r] != r) {
-      parent_[r] = parent_[parent_[r]];
-      r = parent_[r];
-    }
-    return r;
-  };
   // S7 for i's region `ri` and another region `rj`: one region, whose list of particles
-  // not yet swept is the sorted merge of both lists (i's list starts at i). Returns the root.
-  // The smaller region (by size) takes the larger's label; its particles not yet swept
-  // are relabelled, in their nodes and grid entries (small into large: O(n log n) a step
-  // at worst), so a region test is one load; swept ones are found through parent_.
-  auto merge = [&](std::uint32_t i, std::uint32_t ri, std::uint32_t rj) {
-    std::uint32_t a = node_[i].regionNext;
+  // not yet swept is the sorted merge of both lists (i's list starts at i). The smaller
+  // region (by size) takes the larger's label; its particles not yet swept are relabelled
+  // (small into large: O(n log n) a step at worst), so a region test is one load; swept
+  // ones are found through parent_ at the end. Returns the label.
+  auto merge = [&](std::uint32_t si, std::uint32_t ri, std::uint32_t rj) {
+    std::uint32_t a = node_[si].regionNext;
     std::uint32_t b = regionHead_[rj];
-    {
-      std::uint32_t from = rj, to = ri, m = b;
-      if (size[ri] < size[rj]) {
-        std::swap(from, to);
-        m = i;
-      }
-      for (; m < n; m = node_[m].regionNext) {
-        node_[m].label = to;
-        entries_[node_[m].entry].region = to;
-      }
-      parent_[from] = to;
-      size[to] += size[from];
-      regionHead_[to] = i;
-      ri = to;
+    std::uint32_t from = rj, to = ri, m = b;
+    if (size[ri] < size[rj]) {
+      std::swap(from, to);
+      m = si;
     }
-    std::uint32_t last = i;
-    while (a < n && b < n) {
-      if (a < b) {
+    for (; m != kEnd; m = node_[m].regionNext) node_[m].label = to;
+    parent_[from] = to;
+    size[to] += size[from];
+    regionHead_[to] = si;
+    std::uint32_t last = si;
+    while (a != kEnd && b != kEnd) {
+      if (node_[a].index < node_[b].index) {
         node_[last].regionNext = a;
         last = a;
         a = node_[a].regionNext;
@@ -359,31 +369,44 @@ void FastStepper::pairPhase(Particles& water, const Params& params) {
         b = node_[b].regionNext;
       }
     }
-    node_[last].regionNext = a < n ? a : b;
-    return ri;
+    node_[last].regionNext = a != kEnd ? a : b;
+    return to;
   };
 
-  std::vector<std::uint32_t>& cand = candidates_;
+  std::vector<std::uint64_t>& cand = candidates_;  // index << 32 | slot, sorted by index
   for (std::uint32_t i = 0; i < n; ++i) {
-    if (node_[i].cell != kNone) unlink(i);  // swept: out of the grid (entries: by index)
-    std::uint32_t root = node_[i].label;
-    Vec2& pi = node_[i].p;
-    std::uint32_t s = node_[i].regionNext;  // next particle of i's region (n: none)
-    std::uint32_t last = i;                 // the last j visited
-    bool asked = false;                     // cand holds the grid's answer at q
+    if (i + 8 < n) __builtin_prefetch(&node_[slot_[i + 8]]);
+    const std::uint32_t si = slot_[i];
+    if (overflowCell_[si] != kNone) unlink(si);  // swept: out of the grid (cells: by index)
+    std::uint32_t root = node_[si].label;
+    Vec2& pi = node_[si].p;
+    std::uint32_t s = node_[si].regionNext;  // next particle of i's region (its node)
+    std::uint32_t sIndex = indexOf(s);       // and its index (n: none)
+    std::uint32_t last = i;                  // the last j visited
+    bool asked = false;                      // cand holds the grid's answer at q
     Vec2 q = pi;
     std::size_t k = 0;
     for (;;) {
-      std::uint32_t j = s;
+      std::uint32_t j = sIndex, sj = s;
       if (asked && squaredDistance(pi, q) >= slack2) asked = false;
       if (!asked) {
-        if (s - last - 1 <= kDirectGap) {
+        if (sIndex - last - 1 <= kDirectGap) {
           // Test the few particles before s directly; they are all of other regions.
-          j = last + 1;
-          while (j < s && !(distance(pi, node_[j].p) < params.firstActionDistance)) ++j;
+          for (j = last + 1; j < sIndex; ++j) {
+            sj = slot_[j];
+            if (distance(pi, node_[sj].p) < d1) break;
+          }
+          if (j == sIndex) sj = s;
         } else {
           q = pi;
           cand.clear();
+          auto offer = [&](std::uint32_t slot) {
+            const Node& no = node_[slot];
+            if (no.index > last && no.label != root &&
+                squaredDistance(q, Vec2(no.gx, no.gy)) < binnedReach2) {
+              cand.push_back(std::uint64_t{no.index} << 32 | slot);
+            }
+          };
           const std::uint32_t cx = grid.cx(q.x()), cy = grid.cy(q.y());
           const std::uint32_t x0 = cx > 0 ? cx - 1 : 0, x1 = std::min(cx + 1, grid.w - 1);
           const std::uint32_t y0 = cy > 0 ? cy - 1 : 0, y1 = std::min(cy + 1, grid.h - 1);
@@ -392,22 +415,10 @@ void FastStepper::pairPhase(Particles& water, const Params& params) {
               const std::uint32_t c = y * grid.w + x;
               std::uint32_t e = cellFirst_[c];
               const std::uint32_t end = cellStart_[c + 1];
-              while (e < end && entries_[e].index <= i) ++e;  // swept ones lead each cell
+              while (e < end && node_[e].index <= i) ++e;  // swept ones lead each cell
               cellFirst_[c] = e;
-              for (; e < end; ++e) {
-                const Entry& en = entries_[e];
-                if (en.index > last && squaredDistance(q, Vec2(en.x, en.y)) < binnedReach2 &&
-                    en.region != root) {
-                  cand.push_back(en.index);
-                }
-              }
-              for (std::uint32_t o = overflowHead_[c]; o != kNone; o = node_[o].cellNext) {
-                const Node& no = node_[o];
-                if (o > last && squaredDistance(q, Vec2(no.gx, no.gy)) < binnedReach2 &&
-                    no.label != root) {
-                  cand.push_back(o);
-                }
-              }
+              for (; e < end; ++e) offer(e);
+              for (std::uint32_t o = overflowHead_[c]; o != kNone; o = overflowNext_[o]) offer(o);
             }
           }
           std::sort(cand.begin(), cand.end());
@@ -416,38 +427,43 @@ void FastStepper::pairPhase(Particles& water, const Params& params) {
         }
       }
       if (asked) {
-        while (k < cand.size() && cand[k] <= last) ++k;
-        if (k < cand.size()) j = std::min(j, cand[k]);
+        while (k < cand.size() && (cand[k] >> 32) <= last) ++k;
+        if (k < cand.size() && (cand[k] >> 32) < sIndex) {
+          j = static_cast<std::uint32_t>(cand[k] >> 32);
+          sj = static_cast<std::uint32_t>(cand[k]);
+        }
       }
       if (j >= n) break;
 
-      Node& nj = node_[j];
+      Node& nj = node_[sj];
       double d = distance(pi, nj.p);             // S1
-      if (j == s) {                              // S2: same region
+      if (sj == s) {                             // S2: same region
         applySpring(pi, nj.p, d, rest2, alpha);  // S8: any distance
-        moved(j);
+        moved(sj);
         s = nj.regionNext;
+        sIndex = indexOf(s);
       } else if (d < d1) {  // S3
         bool merges = true;
         if (d > rest1) {                           // S4
           applySpring(pi, nj.p, d, rest1, alpha);  // S5
-          moved(j);
+          moved(sj);
           d = distance(pi, nj.p);  // S6
           merges = d < d2;
         }
         if (merges) {  // S7
-          root = merge(i, root, nj.label);
+          root = merge(si, root, nj.label);
           s = nj.regionNext;
+          sIndex = indexOf(s);
         }
       }
       last = j;
     }
-    regionHead_[root] = node_[i].regionNext;  // i is swept: its region's list moves on
+    regionHead_[root] = node_[si].regionNext;  // i is swept: its region's list moves on
   }
 
-  for (std::uint32_t i = 0; i < n; ++i) {
-    water.position[i] = node_[i].p;
-    water.region[i] = find(region_[i]);
+  for (const Node& nd : node_) {
+    water.position[nd.index] = nd.p;
+    water.region[nd.index] = find(parent_, nd.label);
   }
 }
 

@@ -27,16 +27,14 @@ class FastStepper final : public Stepper {
   std::size_t workspaceBytes() const;
 
   // One particle during phase 1: its position (the copy that the springs move), the point
-  // it is binned at, its grid entry, its place in an overflow cell's list once it has
-  // drifted out of its entry's cell, its place in its region's list of particles not yet
-  // swept, and its region's label. One record keeps what a pair visit touches together.
+  // it is binned at, its index, its region's label and the next particle of its region
+  // not yet swept. One record keeps what a pair visit touches together.
   struct Node {
     Vec2 p;
     double gx, gy;
-    std::uint32_t entry, cell, cellNext, cellPrev, regionNext, label;
+    std::uint32_t index, label, regionNext;
   };
-  // One particle in a grid cell: where it is binned, which particle, its region (kept
-  // current in phase 1 while the particle is not yet swept). Cells are
+  // One particle in a phase-3 grid cell: where it is, which particle, its region. Cells are
   // stored one after another (compressed rows), particles ascending within a cell, so a
   // query reads memory in order.
   struct Entry {
@@ -49,15 +47,19 @@ class FastStepper final : public Stepper {
   void splitPhase(Particles& water, const Params& params);
 
   // Phase 1.
-  std::vector<Node> node_;
+  std::vector<Node> node_;                   // cell after cell of the grid
+  std::vector<std::uint32_t> slot_;          // per particle index: its node
   std::vector<std::uint32_t> region_;        // each particle's region at the step's start
   std::vector<std::uint32_t> parent_;        // union-find over those regions (S7 merges)
-  std::vector<std::uint32_t> regionHead_;    // per root: its first particle not yet swept
+  std::vector<std::uint32_t> regionHead_;    // per label: its first node not yet swept
   std::vector<std::uint32_t> scratch_;       // list tails, region sizes, cell fill points
-  std::vector<std::uint32_t> cellFirst_;     // per cell: its first entry not yet swept
-  std::vector<std::uint32_t> overflowHead_;  // per cell: particles that drifted into it
-  std::vector<std::uint32_t> candidates_;    // particles that a sweep may reach (S3)
-  // Both phases: the grid's cells (cellStart_[c] .. cellStart_[c + 1] in entries_).
+  std::vector<std::uint32_t> cellFirst_;     // per cell: its first node not yet swept
+  std::vector<std::uint32_t> overflowCell_;  // per node: the overflow cell it is listed in
+  std::vector<std::uint32_t> overflowNext_, overflowPrev_;
+  std::vector<std::uint32_t> overflowHead_;  // per cell: nodes that drifted into it
+  std::vector<std::uint64_t> candidates_;    // particles that a sweep may reach (S3)
+  // The grid's cells: cellStart_[c] .. cellStart_[c + 1] are cell c's nodes (phase 1) or
+  // entries (phase 3).
   std::vector<Entry> entries_;
   std::vector<std::uint32_t> cellStart_;
   // Phase 3.
