@@ -50,7 +50,7 @@ double squaredDistance(const Vec2& a, const Vec2& b) {
 // widens a gap: two points less than one cell apart along an axis still get cell
 // coordinates at most 1 apart, so "look in the 3x3 cells around" stays sufficient.
 struct GridShape {
-  double x0 = 0, y0 = 0, invCell = 1;
+  double x0 = 0, y0 = 0, cellSize = 1, invCell = 1;
   std::uint32_t w = 1, h = 1;
 
   std::uint32_t cx(double x) const {
@@ -61,6 +61,24 @@ struct GridShape {
   }
   std::uint32_t cell(double x, double y) const { return cy(y) * w + cx(x); }
   std::uint32_t cells() const { return w * h; }
+
+  // Calls fn(row, firstColumn, lastColumn) for rows of cells that together hold every
+  // point within r of (qx, qy): in each row, the columns that the disc's chord through
+  // the row spans. Row bounds are widened by 1 % of a cell, which covers the rounding of
+  // both the bounds and the cell coordinates; border rows reach to infinity (clamping).
+  template <class Fn>
+  void forCellsNear(double qx, double qy, double r, Fn fn) const {
+    const double guard = 0.01 * cellSize;
+    const std::uint32_t ya = cy(qy - r - guard), yb = cy(qy + r + guard);
+    for (std::uint32_t y = ya; y <= yb; ++y) {
+      double dy = 0;
+      if (y > 0 && qy < y0 + y * cellSize) dy = y0 + y * cellSize - qy;
+      if (y + 1 < h && qy > y0 + (y + 1) * cellSize) dy = qy - (y0 + (y + 1) * cellSize);
+      dy = std::max(0.0, dy - guard);
+      const double half = std::sqrt(std::max(0.0, r * r - dy * dy)) + guard;
+      fn(y, cx(qx - half), cx(qx + half));
+    }
+  }
 };
 
 // Cells at least `minCell` wide over the box of `points`, grown when the box would need
@@ -86,6 +104,7 @@ GridShape shapeGrid(std::size_t n, PointOf point, double minCell, double maxCell
   GridShape g;
   g.x0 = xmin;
   g.y0 = ymin;
+  g.cellSize = cell;
   g.invCell = 1.0 / cell;
   g.w = static_cast<std::uint32_t>(w);
   g.h = static_cast<std::uint32_t>(h);
@@ -180,9 +199,9 @@ void FastStepper::step(Particles& water, const Params& params,
 std::size_t FastStepper::workspaceBytes() const {
   return capacityBytes(node_) + capacityBytes(slot_) + capacityBytes(region_) +
          capacityBytes(parent_) + capacityBytes(regionHead_) + capacityBytes(scratch_) +
-         capacityBytes(cellFirst_) + capacityBytes(overflowCell_) + capacityBytes(overflowNext_) +
-         capacityBytes(overflowPrev_) + capacityBytes(overflowHead_) + capacityBytes(candidates_) +
-         capacityBytes(entries_) + capacityBytes(cellStart_) + capacityBytes(partLabel_);
+         capacityBytes(cellFirst_) + capacityBytes(overflowNext_) + capacityBytes(overflowPrev_) +
+         capacityBytes(overflowHead_) + capacityBytes(candidates_) + capacityBytes(entries_) +
+         capacityBytes(cellStart_) + capacityBytes(partLabel_);
 }
 
 // Phase 1, S1–S8.
@@ -233,8 +252,9 @@ std::size_t FastStepper::workspaceBytes() const {
 // runs the reference's test.
 //
 // Rounding: distances are computed, not exact. R is inflated by kRoundingGuard
-// (relative 1e-9, against errors of a few 1e-16 relative), and cells by 1 %, so the
-// computed D of a skipped pair is still ≥ d1 and no bin is missed by a rounding.
+// (relative 1e-9, against errors of a few 1e-16 relative), and the cells looked in by 1 %
+// of a cell, so the computed D of a skipped pair is still ≥ d1 and no cell is missed by
+// a rounding.
 void FastStepper::pairPhase(Particles& water, const Params& params) {
   const std::uint32_t n = static_cast<std::uint32_t>(water.size());
   const double alpha = springFactor(params);
@@ -285,6 +305,7 @@ void FastStepper::pairPhase(Particles& water, const Params& params) {
     nd.index = i;
     nd.label = region_[i];
     nd.regionNext = kEnd;
+    nd.overflowCell = kNone;
     const std::uint32_t r = region_[i];
     if (regionHead_[r] == kEnd) {
       regionHead_[r] = si;
@@ -299,12 +320,11 @@ void FastStepper::pairPhase(Particles& water, const Params& params) {
   for (std::uint32_t r : region_) ++size[r];
 
   // Overflow lists: particles that drifted out of the cell their node is stored in.
-  overflowCell_.assign(n, kNone);  // per slot: its overflow cell, kNone if in none
   overflowNext_.resize(n);
   overflowPrev_.resize(n);
   overflowHead_.assign(grid.cells(), kNone);
   auto link = [&](std::uint32_t j) {
-    const std::uint32_t c = overflowCell_[j];
+    const std::uint32_t c = node_[j].overflowCell;
     overflowPrev_[j] = kNone;
     overflowNext_[j] = overflowHead_[c];
     if (overflowNext_[j] != kNone) overflowPrev_[overflowNext_[j]] = j;
@@ -315,7 +335,7 @@ void FastStepper::pairPhase(Particles& water, const Params& params) {
     if (prev != kNone) {
       overflowNext_[prev] = next;
     } else {
-      overflowHead_[overflowCell_[j]] = next;
+      overflowHead_[node_[j].overflowCell] = next;
     }
     if (next != kNone) overflowPrev_[next] = prev;
   };
@@ -327,13 +347,13 @@ void FastStepper::pairPhase(Particles& water, const Params& params) {
     Node& nd = node_[j];
     if (std::abs(nd.p.x() - nd.gx) > margin || std::abs(nd.p.y() - nd.gy) > margin) {
       const std::uint32_t from =
-          overflowCell_[j] != kNone ? overflowCell_[j] : grid.cell(nd.gx, nd.gy);
+          node_[j].overflowCell != kNone ? node_[j].overflowCell : grid.cell(nd.gx, nd.gy);
       nd.gx = nd.p.x();
       nd.gy = nd.p.y();
       const std::uint32_t to = grid.cell(nd.gx, nd.gy);
       if (to != from) {
-        if (overflowCell_[j] != kNone) unlink(j);
-        overflowCell_[j] = to;
+        if (node_[j].overflowCell != kNone) unlink(j);
+        node_[j].overflowCell = to;
         link(j);
       }
     }
@@ -374,10 +394,22 @@ void FastStepper::pairPhase(Particles& water, const Params& params) {
   };
 
   std::vector<std::uint64_t>& cand = candidates_;  // index << 32 | slot, sorted by index
+  // The sweep goes in index order, which for scattered water jumps about the grid: ask
+  // the memory for the next particles' nodes and grid rows before they are needed.
+  auto prefetchRows = [&](std::uint32_t i) {
+    const Vec2& p = node_[slot_[i]].p;
+    grid.forCellsNear(p.x(), p.y(), binnedReach,
+                      [&](std::uint32_t y, std::uint32_t xa, std::uint32_t) {
+                        const Node* row = &node_[std::min(cellFirst_[y * grid.w + xa], n - 1)];
+                        __builtin_prefetch(row);
+                        __builtin_prefetch(row + 1);
+                      });
+  };
   for (std::uint32_t i = 0; i < n; ++i) {
-    if (i + 8 < n) __builtin_prefetch(&node_[slot_[i + 8]]);
+    if (i + 16 < n) __builtin_prefetch(&node_[slot_[i + 16]]);
+    if (i + 4 < n) prefetchRows(i + 4);
     const std::uint32_t si = slot_[i];
-    if (overflowCell_[si] != kNone) unlink(si);  // swept: out of the grid (cells: by index)
+    if (node_[si].overflowCell != kNone) unlink(si);  // swept: out of the grid (cells: by index)
     std::uint32_t root = node_[si].label;
     Vec2& pi = node_[si].p;
     std::uint32_t s = node_[si].regionNext;  // next particle of i's region (its node)
@@ -407,20 +439,18 @@ void FastStepper::pairPhase(Particles& water, const Params& params) {
               cand.push_back(std::uint64_t{no.index} << 32 | slot);
             }
           };
-          const std::uint32_t cx = grid.cx(q.x()), cy = grid.cy(q.y());
-          const std::uint32_t x0 = cx > 0 ? cx - 1 : 0, x1 = std::min(cx + 1, grid.w - 1);
-          const std::uint32_t y0 = cy > 0 ? cy - 1 : 0, y1 = std::min(cy + 1, grid.h - 1);
-          for (std::uint32_t y = y0; y <= y1; ++y) {
-            for (std::uint32_t x = x0; x <= x1; ++x) {
-              const std::uint32_t c = y * grid.w + x;
-              std::uint32_t e = cellFirst_[c];
-              const std::uint32_t end = cellStart_[c + 1];
-              while (e < end && node_[e].index <= i) ++e;  // swept ones lead each cell
-              cellFirst_[c] = e;
-              for (; e < end; ++e) offer(e);
-              for (std::uint32_t o = overflowHead_[c]; o != kNone; o = overflowNext_[o]) offer(o);
-            }
-          }
+          grid.forCellsNear(
+              q.x(), q.y(), binnedReach, [&](std::uint32_t y, std::uint32_t xa, std::uint32_t xb) {
+                for (std::uint32_t c = y * grid.w + xa; c <= y * grid.w + xb; ++c) {
+                  std::uint32_t e = cellFirst_[c];
+                  const std::uint32_t end = cellStart_[c + 1];
+                  while (e < end && node_[e].index <= i) ++e;  // swept ones lead each cell
+                  cellFirst_[c] = e;
+                  for (; e < end; ++e) offer(e);
+                  for (std::uint32_t o = overflowHead_[c]; o != kNone; o = overflowNext_[o])
+                    offer(o);
+                }
+              });
           std::sort(cand.begin(), cand.end());
           asked = true;
           k = 0;

@@ -28,11 +28,13 @@ class FastStepper final : public Stepper {
 
   // One particle during phase 1: its position (the copy that the springs move), the point
   // it is binned at, its index, its region's label and the next particle of its region
-  // not yet swept. One record keeps what a pair visit touches together.
+  // not yet swept, and whether it has drifted out of the cell it is stored in. One record keeps
+  // what a pair visit touches together.
   struct Node {
     Vec2 p;
     double gx, gy;
     std::uint32_t index, label, regionNext;
+    std::uint32_t overflowCell;  // the overflow cell it is listed in (kNone: none)
   };
   // One particle in a phase-3 grid cell: where it is, which particle, its region. Cells are
   // stored one after another (compressed rows), particles ascending within a cell, so a
@@ -47,14 +49,13 @@ class FastStepper final : public Stepper {
   void splitPhase(Particles& water, const Params& params);
 
   // Phase 1.
-  std::vector<Node> node_;                   // cell after cell of the grid
-  std::vector<std::uint32_t> slot_;          // per particle index: its node
-  std::vector<std::uint32_t> region_;        // each particle's region at the step's start
-  std::vector<std::uint32_t> parent_;        // union-find over those regions (S7 merges)
-  std::vector<std::uint32_t> regionHead_;    // per label: its first node not yet swept
-  std::vector<std::uint32_t> scratch_;       // list tails, region sizes, cell fill points
-  std::vector<std::uint32_t> cellFirst_;     // per cell: its first node not yet swept
-  std::vector<std::uint32_t> overflowCell_;  // per node: the overflow cell it is listed in
+  std::vector<Node> node_;                 // cell after cell of the grid
+  std::vector<std::uint32_t> slot_;        // per particle index: its node
+  std::vector<std::uint32_t> region_;      // each particle's region at the step's start
+  std::vector<std::uint32_t> parent_;      // union-find over those regions (S7 merges)
+  std::vector<std::uint32_t> regionHead_;  // per label: its first node not yet swept
+  std::vector<std::uint32_t> scratch_;     // list tails, region sizes, cell fill points
+  std::vector<std::uint32_t> cellFirst_;   // per cell: its first node not yet swept
   std::vector<std::uint32_t> overflowNext_, overflowPrev_;
   std::vector<std::uint32_t> overflowHead_;  // per cell: nodes that drifted into it
   std::vector<std::uint64_t> candidates_;    // particles that a sweep may reach (S3)
