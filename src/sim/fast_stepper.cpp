@@ -14,6 +14,7 @@ namespace wp {
 namespace {
 
 constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+constexpr std::uint32_t kListed = 1u << 31;  // see Node::cell (cells are fewer than 2^31)
 
 // Inputs outside these bounds (or not finite) are stepped by the reference itself, so that
 // `fast` is exact for every input: grid arithmetic below assumes finite, moderate
@@ -23,8 +24,7 @@ constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 constexpr double kMaxCoordinate = 1e12;
 
 // Phase-1 geometry, as fractions of d1 (see "Why a skipped pair is out of reach" below).
-constexpr double kSlackOfD1 = 0.25;    // how far i may move before its candidates go stale
-constexpr double kMarginOfD1 = 0.125;  // how far a particle may drift from where it is binned
+constexpr double kSlackOfD1 = 0.25;  // how far i may move before its candidates go stale
 // A same-region particle at most this many indices ahead is reached by testing every
 // particle in between directly, instead of asking the grid.
 constexpr std::uint32_t kDirectGap = 24;
@@ -48,7 +48,8 @@ double squaredDistance(const Vec2& a, const Vec2& b) {
 // A uniform grid over a box. Cell coordinates are clamped into the grid, so water that
 // leaves the box lands in a border cell. Clamping then flooring is monotone and never
 // widens a gap: two points less than one cell apart along an axis still get cell
-// coordinates at most 1 apart, so "look in the 3x3 cells around" stays sufficient.
+// coordinates at most 1 apart (phase 3 looks in the 3x3 cells around), and a range of
+// coordinates found for an interval of positions still holds every position in it.
 struct GridShape {
   double x0 = 0, y0 = 0, cellSize = 1, invCell = 1;
   std::uint32_t w = 1, h = 1;
@@ -241,20 +242,19 @@ std::size_t FastStepper::workspaceBytes() const {
 // line, from asking the grid after every move of i.
 //
 // Why the grid returns every j with |q − p_j| < R. The grid is built at the start of
-// the step, each particle binned at g_j = its position then. After every spring that
-// moves j, if j has drifted more than `margin` from g_j along an axis, it is binned again
-// at its position (in place if that stays in the cell its node is stored in, else also in
-// an overflow list of the new cell; its stored place then only adds candidates, which are
-// visited and do nothing unless they are really in reach). So always |p_j − g_j| ≤ margin on each
-// axis, and a j with |q − p_j| < R has |q − g_j| < R + margin ≤ cell size on each axis (its cell is
-// one of the 3x3 around q's cell; clamping keeps that true, see GridShape) and |q − g_j| < R +
-// √2·margin, the radius the query tests g_j against. Extra candidates are harmless: a visited pair
-// runs the reference's test.
+// the step; nodes are stored cell after cell. After every spring that moves j, if j has
+// crossed into another cell it is listed in that cell's overflow list (and taken out of
+// the one it was listed in). So at any moment every particle not yet swept is stored in,
+// or listed in, the cell that holds its current position; the query looks in every cell
+// that meets the disc of radius R around q (GridShape::forCellsNear) and tests each
+// particle there at its current position. A particle that has left the cell it is
+// stored in may be offered twice, or from a cell it is no longer in: it is tested at its
+// current position like any other, and a visited pair runs the reference's test anyway.
 //
 // Rounding: distances are computed, not exact. R is inflated by kRoundingGuard
-// (relative 1e-9, against errors of a few 1e-16 relative), and the cells looked in by 1 %
-// of a cell, so the computed D of a skipped pair is still ≥ d1 and no cell is missed by
-// a rounding.
+// (relative 1e-9, against errors of a few 1e-16 relative), and the cells looked in are
+// widened by 1 % of a cell, so the computed D of a skipped pair is still ≥ d1 and no cell is missed
+// by a rounding.
 void FastStepper::pairPhase(Particles& water, const Params& params) {
   const std::uint32_t n = static_cast<std::uint32_t>(water.size());
   const double alpha = springFactor(params);
@@ -263,11 +263,8 @@ void FastStepper::pairPhase(Particles& water, const Params& params) {
   const double rest1 = params.firstRestDistance;
   const double rest2 = params.secondRestDistance;
   const double slack = kSlackOfD1 * d1;
-  const double margin = kMarginOfD1 * d1;
   const double reach = (d1 + slack) * (1.0 + kRoundingGuard);
-  // A particle within `reach` of q is within this of the point it is binned at.
-  const double binnedReach = (reach + std::sqrt(2.0) * margin) * (1.0 + kRoundingGuard);
-  const double binnedReach2 = binnedReach * binnedReach;
+  const double reach2 = reach * reach;
   const double slack2 = slack * slack;
   constexpr std::uint32_t kEnd = kNone;  // ends a region list
 
@@ -275,7 +272,7 @@ void FastStepper::pairPhase(Particles& water, const Params& params) {
   // query reads memory in order and a drop's particles lie close together; slot_ maps a
   // particle's index to its node.
   const GridShape grid = shapeGrid(
-      n, [&](std::size_t i) -> const Vec2& { return water.position[i]; }, (reach + margin) * 1.01,
+      n, [&](std::size_t i) -> const Vec2& { return water.position[i]; }, 0.5 * reach,
       std::max(4.0 * n, 1024.0));
   cellStart_.assign(static_cast<std::size_t>(grid.cells()) + 1, 0);
   for (const Vec2& p : water.position) ++cellStart_[grid.cell(p.x(), p.y()) + 1];
@@ -300,12 +297,10 @@ void FastStepper::pairPhase(Particles& water, const Params& params) {
     const std::uint32_t si = slot_[i];
     Node& nd = node_[si];
     nd.p = water.position[i];
-    nd.gx = nd.p.x();
-    nd.gy = nd.p.y();
+    nd.cell = grid.cell(nd.p.x(), nd.p.y());
     nd.index = i;
     nd.label = region_[i];
     nd.regionNext = kEnd;
-    nd.overflowCell = kNone;
     const std::uint32_t r = region_[i];
     if (regionHead_[r] == kEnd) {
       regionHead_[r] = si;
@@ -323,8 +318,10 @@ void FastStepper::pairPhase(Particles& water, const Params& params) {
   overflowNext_.resize(n);
   overflowPrev_.resize(n);
   overflowHead_.assign(grid.cells(), kNone);
+  // Node::cell is the cell the particle is in now; kListed marks one that has left the
+  // cell it is stored in and is listed in the overflow list of the cell it is in.
   auto link = [&](std::uint32_t j) {
-    const std::uint32_t c = node_[j].overflowCell;
+    const std::uint32_t c = node_[j].cell & ~kListed;
     overflowPrev_[j] = kNone;
     overflowNext_[j] = overflowHead_[c];
     if (overflowNext_[j] != kNone) overflowPrev_[overflowNext_[j]] = j;
@@ -335,27 +332,20 @@ void FastStepper::pairPhase(Particles& water, const Params& params) {
     if (prev != kNone) {
       overflowNext_[prev] = next;
     } else {
-      overflowHead_[node_[j].overflowCell] = next;
+      overflowHead_[node_[j].cell & ~kListed] = next;
     }
     if (next != kNone) overflowPrev_[next] = prev;
   };
-  // After a spring moved node j: keep |p_j − g_j| ≤ margin per axis by binning it again
-  // at its position: in place if that stays in the cell it is stored in, else in an
-  // overflow list of the new cell (its stored place then still offers it as a candidate
-  // wherever it is: candidates may be too many, never too few).
+  // After a spring moved node j: when it has crossed into another cell, list it there
+  // (its stored place still offers it wherever it is: candidates may be too many, never
+  // too few, and each is tested at its position of the moment).
   auto moved = [&](std::uint32_t j) {
     Node& nd = node_[j];
-    if (std::abs(nd.p.x() - nd.gx) > margin || std::abs(nd.p.y() - nd.gy) > margin) {
-      const std::uint32_t from =
-          node_[j].overflowCell != kNone ? node_[j].overflowCell : grid.cell(nd.gx, nd.gy);
-      nd.gx = nd.p.x();
-      nd.gy = nd.p.y();
-      const std::uint32_t to = grid.cell(nd.gx, nd.gy);
-      if (to != from) {
-        if (node_[j].overflowCell != kNone) unlink(j);
-        node_[j].overflowCell = to;
-        link(j);
-      }
+    const std::uint32_t c = grid.cell(nd.p.x(), nd.p.y());
+    if (c != (nd.cell & ~kListed)) {
+      if (nd.cell & kListed) unlink(j);
+      nd.cell = c | kListed;
+      link(j);
     }
   };
   auto indexOf = [&](std::uint32_t slot) { return slot == kEnd ? n : node_[slot].index; };
@@ -398,18 +388,17 @@ void FastStepper::pairPhase(Particles& water, const Params& params) {
   // the memory for the next particles' nodes and grid rows before they are needed.
   auto prefetchRows = [&](std::uint32_t i) {
     const Vec2& p = node_[slot_[i]].p;
-    grid.forCellsNear(p.x(), p.y(), binnedReach,
-                      [&](std::uint32_t y, std::uint32_t xa, std::uint32_t) {
-                        const Node* row = &node_[std::min(cellFirst_[y * grid.w + xa], n - 1)];
-                        __builtin_prefetch(row);
-                        __builtin_prefetch(row + 1);
-                      });
+    grid.forCellsNear(p.x(), p.y(), reach, [&](std::uint32_t y, std::uint32_t xa, std::uint32_t) {
+      const Node* row = &node_[std::min(cellFirst_[y * grid.w + xa], n - 1)];
+      __builtin_prefetch(row);
+      __builtin_prefetch(row + 1);
+    });
   };
   for (std::uint32_t i = 0; i < n; ++i) {
     if (i + 16 < n) __builtin_prefetch(&node_[slot_[i + 16]]);
     if (i + 4 < n) prefetchRows(i + 4);
     const std::uint32_t si = slot_[i];
-    if (node_[si].overflowCell != kNone) unlink(si);  // swept: out of the grid (cells: by index)
+    if (node_[si].cell & kListed) unlink(si);  // swept: out of the grid (cells: by index)
     std::uint32_t root = node_[si].label;
     Vec2& pi = node_[si].p;
     std::uint32_t s = node_[si].regionNext;  // next particle of i's region (its node)
@@ -434,13 +423,12 @@ void FastStepper::pairPhase(Particles& water, const Params& params) {
           cand.clear();
           auto offer = [&](std::uint32_t slot) {
             const Node& no = node_[slot];
-            if (no.index > last && no.label != root &&
-                squaredDistance(q, Vec2(no.gx, no.gy)) < binnedReach2) {
+            if (no.index > last && no.label != root && squaredDistance(q, no.p) < reach2) {
               cand.push_back(std::uint64_t{no.index} << 32 | slot);
             }
           };
           grid.forCellsNear(
-              q.x(), q.y(), binnedReach, [&](std::uint32_t y, std::uint32_t xa, std::uint32_t xb) {
+              q.x(), q.y(), reach, [&](std::uint32_t y, std::uint32_t xa, std::uint32_t xb) {
                 for (std::uint32_t c = y * grid.w + xa; c <= y * grid.w + xb; ++c) {
                   std::uint32_t e = cellFirst_[c];
                   const std::uint32_t end = cellStart_[c + 1];

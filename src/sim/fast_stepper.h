@@ -26,15 +26,12 @@ class FastStepper final : public Stepper {
   // Bytes the stepper holds in its buffers (capacity × element size): its memory.
   std::size_t workspaceBytes() const;
 
-  // One particle during phase 1: its position (the copy that the springs move), the point
-  // it is binned at, its index, its region's label and the next particle of its region
-  // not yet swept, and whether it has drifted out of the cell it is stored in. One record keeps
-  // what a pair visit touches together.
+  // One particle during phase 1: its position (the copy that the springs move), its
+  // index, its region's label, the next particle of its region not yet swept, and the
+  // grid cell it is in now. 32 bytes: what a pair visit touches, in one cache line.
   struct Node {
     Vec2 p;
-    double gx, gy;
-    std::uint32_t index, label, regionNext;
-    std::uint32_t overflowCell;  // the overflow cell it is listed in (kNone: none)
+    std::uint32_t index, label, regionNext, cell;
   };
   // One particle in a phase-3 grid cell: where it is, which particle, its region. Cells are
   // stored one after another (compressed rows), particles ascending within a cell, so a
