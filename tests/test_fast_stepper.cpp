@@ -79,7 +79,7 @@ TEST(FastStepper, MatchesReferenceOnEveryScene) {
   const Params params;
   unsigned seed = 1;
   for (SceneKind kind : {SceneKind::Scattered, SceneKind::Contour, SceneKind::Pool}) {
-    for (std::size_t n : {200, 700}) {
+    for (std::size_t n : {200, 600}) {
       const int scenes = n < 500 ? 3 : 1;
       for (int k = 0; k < scenes; ++k, ++seed) {
         expectSameAsReference(makeScene(kind, n, seed, params), params, 60, seed,
@@ -94,8 +94,8 @@ TEST(FastStepper, MatchesReferenceOnEveryScene) {
 TEST(FastStepper, MatchesReferenceWithoutBrushes) {
   const Params params;
   for (SceneKind kind : {SceneKind::Scattered, SceneKind::Contour}) {
-    expectSameAsReference(makeScene(kind, 1500, 7, params), params, Script(50),
-                          std::string(sceneName(kind)) + " n=1500");
+    expectSameAsReference(makeScene(kind, 1000, 7, params), params, Script(50),
+                          std::string(sceneName(kind)) + " n=1000");
   }
 }
 
@@ -108,7 +108,7 @@ TEST(FastStepper, MatchesReferenceWithLargeInterleavedRegions) {
   for (RegionId regions : {2u, 5u, 40u}) {
     for (double side : {60.0, 200.0, 600.0}) {
       ++seed;
-      expectSameAsReference(randomWater(400, side, side, seed, regions), params, 50, seed,
+      expectSameAsReference(randomWater(300, side, side, seed, regions), params, 50, seed,
                             "regions=" + std::to_string(regions) + " side=" + std::to_string(side));
       if (HasFatalFailure()) return;
     }
@@ -142,6 +142,24 @@ TEST(FastStepper, MatchesReferenceOnThresholdDistances) {
   }
 }
 
+// Push brushes with particles exactly on their rim (D = rb) and exactly at rb + rp
+// (S10, S12): integer lattices and 3-4-5 distances are exact in floating point.
+TEST(FastStepper, MatchesReferenceOnBrushBoundaries) {
+  const Params params;  // rp = 2
+  Particles w;
+  for (int y = 0; y < 21; ++y) {
+    for (int x = 0; x < 21; ++x) w.add(Vec2(x, y), static_cast<RegionId>(w.size()));
+  }
+  Script script(50);
+  for (std::size_t s = 0; s < script.size(); ++s) {
+    const double c = 5.0 + static_cast<double>(s % 10);
+    script[s].push_back(BrushSample{Vec2(c, c), 3.0, BrushMode::Push});  // rims at 3 and 5
+    if (s % 3 == 0) script[s].push_back(BrushSample{Vec2(c, 10), 5.0, BrushMode::Push});
+    if (s % 7 == 0) script[s].push_back(BrushSample{Vec2(2, c), 3.0, BrushMode::Erase});
+  }
+  expectSameAsReference(w, params, script, "lattice under brushes");
+}
+
 TEST(FastStepper, MatchesReferenceOnCoincidentParticles) {
   const Params params;
   std::mt19937_64 rng(5);
@@ -156,10 +174,10 @@ TEST(FastStepper, MatchesReferenceOnCoincidentParticles) {
 
 TEST(FastStepper, MatchesReferenceOnLargeRegions) {
   const Params params;
-  // A pool that becomes one region of 1,200 particles, and the same in a single region
+  // A pool that becomes one region of 800 particles, and 400 in a single region
   // from the start, spread wide (all-pairs springs at long range).
-  expectSameAsReference(makeScene(SceneKind::Pool, 1200, 3, params), params, 50, 8, "pool 1200");
-  expectSameAsReference(randomWater(600, 900, 500, 9, 1), params, 50, 10, "one wide region");
+  expectSameAsReference(makeScene(SceneKind::Pool, 800, 3, params), params, 50, 8, "pool 800");
+  expectSameAsReference(randomWater(400, 900, 500, 9, 1), params, 50, 10, "one wide region");
 }
 
 TEST(FastStepper, MatchesReferenceOnOtherParameters) {

@@ -179,6 +179,18 @@ std::uint32_t find(std::vector<std::uint32_t>& parent, std::uint32_t r) {
   return r;
 }
 
+// S9–S14 as applyBrush does it, with a cheaper test first: a particle whose squared
+// distance to the centre is clearly beyond (rb + rp)² has a computed D > rb + rp too, and
+// pushParticle would leave it alone (S10). Every other particle goes through pushParticle.
+void pushBrush(Particles& water, const BrushSample& brush, const Params& params) {
+  const double reach = (brush.radius + params.particleRadius) * (1.0 + kRoundingGuard);
+  const double reach2 = reach * reach;
+  if (!std::isfinite(reach2)) return applyBrush(water, brush, params);
+  for (Vec2& p : water.position) {
+    if (!(squaredDistance(p, brush.center) > reach2)) pushParticle(p, brush, params);
+  }
+}
+
 template <class T>
 std::size_t capacityBytes(const std::vector<T>& v) {
   return v.capacity() * sizeof(T);
@@ -193,7 +205,13 @@ void FastStepper::step(Particles& water, const Params& params,
     return;
   }
   if (water.size() >= 2) pairPhase(water, params);
-  for (const BrushSample& brush : brushes) applyBrush(water, brush, params);  // phase 2
+  for (const BrushSample& brush : brushes) {  // phase 2
+    if (brush.mode == BrushMode::Push) {
+      pushBrush(water, brush, params);
+    } else {
+      applyBrush(water, brush, params);
+    }
+  }
   splitPhase(water, params);
 }
 
@@ -273,7 +291,7 @@ void FastStepper::pairPhase(Particles& water, const Params& params) {
   // particle's index to its node.
   const GridShape grid = shapeGrid(
       n, [&](std::size_t i) -> const Vec2& { return water.position[i]; }, 0.5 * reach,
-      std::max(4.0 * n, 1024.0));
+      std::max(2.0 * n, 1024.0));
   cellStart_.assign(static_cast<std::size_t>(grid.cells()) + 1, 0);
   for (const Vec2& p : water.position) ++cellStart_[grid.cell(p.x(), p.y()) + 1];
   std::partial_sum(cellStart_.begin(), cellStart_.end(), cellStart_.begin());
