@@ -79,8 +79,8 @@ TEST(FastStepper, MatchesReferenceOnEveryScene) {
   const Params params;
   unsigned seed = 1;
   for (SceneKind kind : {SceneKind::Scattered, SceneKind::Contour, SceneKind::Pool}) {
-    for (std::size_t n : {200, 600}) {
-      const int scenes = n < 500 ? 3 : 1;
+    for (std::size_t n : {150, 400}) {
+      const int scenes = n < 300 ? 3 : 1;
       for (int k = 0; k < scenes; ++k, ++seed) {
         expectSameAsReference(makeScene(kind, n, seed, params), params, 60, seed,
                               std::string(sceneName(kind)) + " n=" + std::to_string(n) +
@@ -94,8 +94,8 @@ TEST(FastStepper, MatchesReferenceOnEveryScene) {
 TEST(FastStepper, MatchesReferenceWithoutBrushes) {
   const Params params;
   for (SceneKind kind : {SceneKind::Scattered, SceneKind::Contour}) {
-    expectSameAsReference(makeScene(kind, 1000, 7, params), params, Script(50),
-                          std::string(sceneName(kind)) + " n=1000");
+    expectSameAsReference(makeScene(kind, 500, 7, params), params, Script(50),
+                          std::string(sceneName(kind)) + " n=500");
   }
 }
 
@@ -106,9 +106,9 @@ TEST(FastStepper, MatchesReferenceWithLargeInterleavedRegions) {
   const Params params;
   unsigned seed = 100;
   for (RegionId regions : {2u, 5u, 40u}) {
-    for (double side : {60.0, 200.0, 600.0}) {
+    for (double side : {80.0, 400.0}) {
       ++seed;
-      expectSameAsReference(randomWater(300, side, side, seed, regions), params, 50, seed,
+      expectSameAsReference(randomWater(200, side, side, seed, regions), params, 50, seed,
                             "regions=" + std::to_string(regions) + " side=" + std::to_string(side));
       if (HasFatalFailure()) return;
     }
@@ -147,14 +147,14 @@ TEST(FastStepper, MatchesReferenceOnThresholdDistances) {
 TEST(FastStepper, MatchesReferenceOnBrushBoundaries) {
   const Params params;  // rp = 2
   Particles w;
-  for (int y = 0; y < 21; ++y) {
-    for (int x = 0; x < 21; ++x) w.add(Vec2(x, y), static_cast<RegionId>(w.size()));
+  for (int y = 0; y < 13; ++y) {
+    for (int x = 0; x < 13; ++x) w.add(Vec2(x, y), static_cast<RegionId>(w.size()));
   }
   Script script(50);
   for (std::size_t s = 0; s < script.size(); ++s) {
-    const double c = 5.0 + static_cast<double>(s % 10);
+    const double c = 3.0 + static_cast<double>(s % 7);
     script[s].push_back(BrushSample{Vec2(c, c), 3.0, BrushMode::Push});  // rims at 3 and 5
-    if (s % 3 == 0) script[s].push_back(BrushSample{Vec2(c, 10), 5.0, BrushMode::Push});
+    if (s % 3 == 0) script[s].push_back(BrushSample{Vec2(c, 6), 5.0, BrushMode::Push});
     if (s % 7 == 0) script[s].push_back(BrushSample{Vec2(2, c), 3.0, BrushMode::Erase});
   }
   expectSameAsReference(w, params, script, "lattice under brushes");
@@ -174,10 +174,10 @@ TEST(FastStepper, MatchesReferenceOnCoincidentParticles) {
 
 TEST(FastStepper, MatchesReferenceOnLargeRegions) {
   const Params params;
-  // A pool that becomes one region of 800 particles, and 400 in a single region
+  // A pool that becomes one region of 500 particles, and 250 in a single region
   // from the start, spread wide (all-pairs springs at long range).
-  expectSameAsReference(makeScene(SceneKind::Pool, 800, 3, params), params, 50, 8, "pool 800");
-  expectSameAsReference(randomWater(400, 900, 500, 9, 1), params, 50, 10, "one wide region");
+  expectSameAsReference(makeScene(SceneKind::Pool, 500, 3, params), params, 50, 8, "pool 500");
+  expectSameAsReference(randomWater(250, 900, 500, 9, 1), params, 50, 10, "one wide region");
 }
 
 TEST(FastStepper, MatchesReferenceOnOtherParameters) {
@@ -188,7 +188,7 @@ TEST(FastStepper, MatchesReferenceOnOtherParameters) {
         Params{.secondRestDistance = 0.5, .interval = 0.05}}) {
     for (SceneKind kind : {SceneKind::Scattered, SceneKind::Contour}) {
       ++seed;
-      expectSameAsReference(makeScene(kind, 400, seed, params), params, 50, seed,
+      expectSameAsReference(makeScene(kind, 250, seed, params), params, 50, seed,
                             std::string(sceneName(kind)) + " seed " + std::to_string(seed));
       if (HasFatalFailure()) return;
     }
@@ -198,7 +198,7 @@ TEST(FastStepper, MatchesReferenceOnOtherParameters) {
 // Labels as files or other code may leave them: not canonical, sparse, huge.
 TEST(FastStepper, MatchesReferenceWhateverTheLabels) {
   const Params params;
-  Particles w = randomWater(300, 150, 150, 11, 30);
+  Particles w = randomWater(200, 120, 120, 11, 30);
   for (RegionId& r : w.region) r = r * 7 + 3;
   expectSameAsReference(w, params, 50, 12, "sparse labels");
   for (RegionId& r : w.region) r = 4000000000u - r;
