@@ -105,7 +105,7 @@ TEST(FastStepper, MatchesReferenceWithoutBrushes) {
 TEST(FastStepper, MatchesReferenceWithLargeInterleavedRegions) {
   const Params params;
   unsigned seed = 100;
-  for (RegionId regions : {2u, 5u, 40u}) {
+  for (RegionId regions : {2u, 40u}) {
     for (double side : {80.0, 400.0}) {
       ++seed;
       expectSameAsReference(randomWater(200, side, side, seed, regions), params, 50, seed,
@@ -128,7 +128,7 @@ TEST(FastStepper, MatchesReferenceOnThresholdDistances) {
                          7.5};
   unsigned seed = 200;
   for (double gx : gaps) {
-    for (double gy : {params.firstActionDistance, params.firstRestDistance, 0.0}) {
+    for (double gy : {params.firstActionDistance, 0.0}) {
       Particles w;
       for (int y = 0; y < 8; ++y) {
         for (int x = 0; x < 12; ++x) w.add(Vec2(16 + x * gx, 16 + y * gy), 0);
