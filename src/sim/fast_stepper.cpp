@@ -1,0 +1,570 @@
+#include "sim/fast_stepper.h"
+
+#include "sim/disjoint_sets.h"
+#include "sim/reference_stepper.h"
+#include "sim/spring.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <unordered_map>
+
+namespace wp {
+namespace {
+
+constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+constexpr std::uint32_t kListed = 1u << 31;  // see Node::cell (cells are fewer than 2^31)
+
+// Inputs outside these bounds (or not finite) are stepped by the reference itself, so that
+// `fast` is exact for every input: grid arithmetic below assumes finite, moderate
+// coordinates. Painting files hold coordinates within 1e9 of the origin, so in practice the
+// fast path is always taken. Within one step positions stay finite: a spring moves each
+// end by at most half the distance towards the other, or by at most L/2 apart.
+constexpr double kMaxCoordinate = 1e12;
+
+// Phase-1 geometry, as fractions of d1 (see "Why a skipped pair is out of reach" below).
+constexpr double kSlackOfD1 = 0.25;  // how far i may move before its candidates go stale
+// A same-region particle at most this many indices ahead is reached by testing every
+// particle in between directly, instead of asking the grid.
+constexpr std::uint32_t kDirectGap = 24;
+// Rounding: distances computed in double are within a few ulps of the true ones. Inflating
+// the reach by this factor makes every inequality below hold for the computed values too.
+constexpr double kRoundingGuard = 1e-9;
+
+bool tame(const Particles& water) {
+  for (const Vec2& p : water.position) {
+    if (!(std::abs(p.x()) <= kMaxCoordinate && std::abs(p.y()) <= kMaxCoordinate)) return false;
+  }
+  return true;
+}
+
+double squaredDistance(const Vec2& a, const Vec2& b) {
+  const double dx = a.x() - b.x();
+  const double dy = a.y() - b.y();
+  return dx * dx + dy * dy;
+}
+
+// A uniform grid over a box. Cell coordinates are clamped into the grid, so water that
+// leaves the box lands in a border cell. Clamping then flooring is monotone and never
+// widens a gap: two points less than one cell apart along an axis still get cell
+// coordinates at most 1 apart (phase 3 looks in the 3x3 cells around), and a range of
+// coordinates found for an interval of positions still holds every position in it.
+struct GridShape {
+  double x0 = 0, y0 = 0, cellSize = 1, invCell = 1;
+  std::uint32_t w = 1, h = 1;
+
+  std::uint32_t cx(double x) const {
+    return static_cast<std::uint32_t>(std::clamp((x - x0) * invCell, 0.0, w - 1.0));
+  }
+  std::uint32_t cy(double y) const {
+    return static_cast<std::uint32_t>(std::clamp((y - y0) * invCell, 0.0, h - 1.0));
+  }
+  std::uint32_t cell(double x, double y) const { return cy(y) * w + cx(x); }
+  std::uint32_t cells() const { return w * h; }
+
+  // Calls fn(row, firstColumn, lastColumn) for rows of cells that together hold every
+  // point within r of (qx, qy): in each row, the columns that the disc's chord through
+  // the row spans. Row bounds are widened by 1 % of a cell, which covers the rounding of
+  // both the bounds and the cell coordinates; border rows reach to infinity (clamping).
+  template <class Fn>
+  void forCellsNear(double qx, double qy, double r, Fn fn) const {
+    const double guard = 0.01 * cellSize;
+    const std::uint32_t ya = cy(qy - r - guard), yb = cy(qy + r + guard);
+    for (std::uint32_t y = ya; y <= yb; ++y) {
+      double dy = 0;
+      if (y > 0 && qy < y0 + y * cellSize) dy = y0 + y * cellSize - qy;
+      if (y + 1 < h && qy > y0 + (y + 1) * cellSize) dy = qy - (y0 + (y + 1) * cellSize);
+      dy = std::max(0.0, dy - guard);
+      const double half = std::sqrt(std::max(0.0, r * r - dy * dy)) + guard;
+      fn(y, cx(qx - half), cx(qx + half));
+    }
+  }
+};
+
+// Cells at least `minCell` wide over the box of `points`, grown when the box would need
+// more than `maxCells` of them (scattered far-apart water must not cost memory).
+template <class PointOf>
+GridShape shapeGrid(std::size_t n, PointOf point, double minCell, double maxCells) {
+  double xmin = point(0).x(), xmax = xmin, ymin = point(0).y(), ymax = ymin;
+  for (std::size_t i = 1; i < n; ++i) {
+    const Vec2& p = point(i);
+    xmin = std::min(xmin, p.x());
+    xmax = std::max(xmax, p.x());
+    ymin = std::min(ymin, p.y());
+    ymax = std::max(ymax, p.y());
+  }
+  double cell = minCell;
+  double w = 1, h = 1;
+  for (;;) {
+    w = std::floor((xmax - xmin) / cell) + 1;
+    h = std::floor((ymax - ymin) / cell) + 1;
+    if (w * h <= maxCells) break;
+    cell *= std::max(1.01, std::sqrt(w * h / maxCells));
+  }
+  GridShape g;
+  g.x0 = xmin;
+  g.y0 = ymin;
+  g.cellSize = cell;
+  g.invCell = 1.0 / cell;
+  g.w = static_cast<std::uint32_t>(w);
+  g.h = static_cast<std::uint32_t>(h);
+  return g;
+}
+
+// Regions of `labels` numbered 0, 1, ... into `dense`; returns how many there are. Labels
+// that are already canonical (as every stepper leaves them) are taken as they are.
+std::uint32_t denseRegions(const std::vector<RegionId>& labels, std::vector<std::uint32_t>& dense,
+                           std::vector<std::uint32_t>& scratch) {
+  const std::size_t n = labels.size();
+  dense.resize(n);
+  std::uint32_t next = 0;
+  bool canonical = true;
+  for (RegionId r : labels) {
+    if (r == next) {
+      ++next;
+    } else if (r > next) {
+      canonical = false;
+      break;
+    }
+  }
+  if (canonical) {
+    std::copy(labels.begin(), labels.end(), dense.begin());
+    return next;
+  }
+  next = 0;
+  const RegionId maxLabel = *std::max_element(labels.begin(), labels.end());
+  if (maxLabel < 4 * n + 1024) {
+    scratch.assign(static_cast<std::size_t>(maxLabel) + 1, kNone);
+    for (std::size_t i = 0; i < n; ++i) {
+      std::uint32_t& d = scratch[labels[i]];
+      if (d == kNone) d = next++;
+      dense[i] = d;
+    }
+    return next;
+  }
+  std::unordered_map<RegionId, std::uint32_t> map;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto [it, inserted] = map.try_emplace(labels[i], next);
+    if (inserted) ++next;
+    dense[i] = it->second;
+  }
+  return next;
+}
+
+// Fills `entries` with one entry per particle, cell after cell, ascending within a cell
+// (a counting sort); cellStart[c] .. cellStart[c + 1] are cell c's entries.
+template <class PointOf, class RegionOf>
+void fillCells(const GridShape& grid, std::size_t n, PointOf point, RegionOf region,
+               std::vector<FastStepper::Entry>& entries, std::vector<std::uint32_t>& cellStart,
+               std::vector<std::uint32_t>& fill) {
+  cellStart.assign(static_cast<std::size_t>(grid.cells()) + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) ++cellStart[grid.cell(point(i).x(), point(i).y()) + 1];
+  std::partial_sum(cellStart.begin(), cellStart.end(), cellStart.begin());
+  fill.assign(cellStart.begin(), cellStart.end() - 1);
+  entries.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2& p = point(i);
+    entries[fill[grid.cell(p.x(), p.y())]++] =
+        FastStepper::Entry{p.x(), p.y(), static_cast<std::uint32_t>(i), region(i)};
+  }
+}
+
+// Union-find's find with path halving, over a parent array.
+std::uint32_t find(std::vector<std::uint32_t>& parent, std::uint32_t r) {
+  while (parent[r] != r) {
+    parent[r] = parent[parent[r]];
+    r = parent[r];
+  }
+  return r;
+}
+
+// S9–S14 as applyBrush does it, with a cheaper test first: a particle whose squared
+// distance to the centre is clearly beyond (rb + rp)² has a computed D > rb + rp too, and
+// pushParticle would leave it alone (S10). Every other particle goes through pushParticle.
+void pushBrush(Particles& water, const BrushSample& brush, const Params& params) {
+  const double reach = (brush.radius + params.particleRadius) * (1.0 + kRoundingGuard);
+  const double reach2 = reach * reach;
+  if (!std::isfinite(reach2)) return applyBrush(water, brush, params);
+  for (Vec2& p : water.position) {
+    if (!(squaredDistance(p, brush.center) > reach2)) pushParticle(p, brush, params);
+  }
+}
+
+template <class T>
+std::size_t capacityBytes(const std::vector<T>& v) {
+  return v.capacity() * sizeof(T);
+}
+
+}  // namespace
+
+void FastStepper::step(Particles& water, const Params& params,
+                       std::span<const BrushSample> brushes) {
+  if (!validate(params).empty() || !tame(water) || water.size() >= kNone) {
+    referenceStep(water, params, brushes);
+    return;
+  }
+  if (water.size() >= 2) pairPhase(water, params);
+  for (const BrushSample& brush : brushes) {  // phase 2
+    if (brush.mode == BrushMode::Push) {
+      pushBrush(water, brush, params);
+    } else {
+      applyBrush(water, brush, params);
+    }
+  }
+  splitPhase(water, params);
+}
+
+std::size_t FastStepper::workspaceBytes() const {
+  return capacityBytes(node_) + capacityBytes(slot_) + capacityBytes(region_) +
+         capacityBytes(parent_) + capacityBytes(regionHead_) + capacityBytes(scratch_) +
+         capacityBytes(cellFirst_) + capacityBytes(overflowNext_) + capacityBytes(overflowPrev_) +
+         capacityBytes(overflowHead_) + capacityBytes(candidates_) + capacityBytes(entries_) +
+         capacityBytes(cellStart_) + capacityBytes(partLabel_);
+}
+
+// Phase 1, S1–S8.
+//
+// What must be visited. Pair (i, j) does something only if i and j are in one region when
+// it is visited (S8, at any distance) or if they are in different regions at D < d1 (S3).
+// All other pairs are skipped; every pair that is visited runs exactly the reference's
+// code on exactly the reference's operands, in the reference's order (i ascending, then j
+// ascending), so positions and merges come out the same bits.
+//
+// Same-region pairs: each region keeps a list of its particles not yet swept (index ≥ i),
+// in ascending order, linked through Node::regionNext. When i is swept, its region's list
+// starts at i, and s = the first list entry after the last visited j. Any j between the
+// last visited one and s is therefore in another region, and j == s is in i's region. A
+// merge (S7) at (i, j) merges j's region's list into i's (a sorted-list merge, which stops
+// as soon as one list runs out), after which s = the entry after j: later particles of
+// j's old region are now visited as same-region pairs, as in the reference. Which region
+// takes whose ID is irrelevant: only the partition affects the dynamics, and phase 3
+// relabels canonically.
+//
+// Different-region pairs at D < d1: found with a uniform grid that holds the particles
+// not yet swept (i leaves the grid when its sweep starts).
+//
+// Why a skipped pair is out of reach. During the sweep of i, the only particles that move
+// are i and the j being visited: a j that has not been visited yet in this sweep sits
+// where it sat when the sweep reached it... or earlier: its position is fixed until (i, j).
+// So when the grid is asked at point q = p_i, it returns every unvisited j of another
+// region with |q − p_j| < R, R = d1 + slack, using p_j's current (hence visit-time)
+// position. While i stays within slack of q, any unvisited j not returned has
+// D = |p_i − p_j| ≥ |q − p_j| − |p_i − q| > R − slack = d1: nothing to do (S3). When i
+// has moved slack or more away from q, the candidates are stale and the grid is asked
+// again at i's new position, for j after the last visited one. (A j that was in i's
+// region when asked is left out of the candidates; it stays in i's region, so it is in
+// the list and visited through s.) When the next same-region particle s is only a few
+// indices ahead, the particles in between are tested directly instead (D < d1 computed
+// exactly as the reference does), which keeps long same-region runs, such as a contour
+// line, from asking the grid after every move of i.
+//
+// Why the grid returns every j with |q − p_j| < R. The grid is built at the start of
+// the step; nodes are stored cell after cell. After every spring that moves j, if j has
+// crossed into another cell it is listed in that cell's overflow list (and taken out of
+// the one it was listed in). So at any moment every particle not yet swept is stored in,
+// or listed in, the cell that holds its current position; the query looks in every cell
+// that meets the disc of radius R around q (GridShape::forCellsNear) and tests each
+// particle there at its current position. A particle that has left the cell it is
+// stored in may be offered twice, or from a cell it is no longer in: it is tested at its
+// current position like any other, and a visited pair runs the reference's test anyway.
+//
+// Rounding: distances are computed, not exact. R is inflated by kRoundingGuard
+// (relative 1e-9, against errors of a few 1e-16 relative), and the cells looked in are
+// widened by 1 % of a cell, so the computed D of a skipped pair is still ≥ d1 and no cell is missed
+// by a rounding.
+void FastStepper::pairPhase(Particles& water, const Params& params) {
+  const std::uint32_t n = static_cast<std::uint32_t>(water.size());
+  const double alpha = springFactor(params);
+  const double d1 = params.firstActionDistance;
+  const double d2 = params.secondActionDistance;
+  const double rest1 = params.firstRestDistance;
+  const double rest2 = params.secondRestDistance;
+  const double slack = kSlackOfD1 * d1;
+  const double reach = (d1 + slack) * (1.0 + kRoundingGuard);
+  const double reach2 = reach * reach;
+  const double slack2 = slack * slack;
+  constexpr std::uint32_t kEnd = kNone;  // ends a region list
+
+  // Nodes are stored cell after cell of the grid (ascending index within a cell), so a
+  // query reads memory in order and a drop's particles lie close together; slot_ maps a
+  // particle's index to its node.
+  const GridShape grid = shapeGrid(
+      n, [&](std::size_t i) -> const Vec2& { return water.position[i]; }, 0.5 * reach,
+      std::max(2.0 * n, 1024.0));
+  cellStart_.assign(static_cast<std::size_t>(grid.cells()) + 1, 0);
+  for (const Vec2& p : water.position) ++cellStart_[grid.cell(p.x(), p.y()) + 1];
+  std::partial_sum(cellStart_.begin(), cellStart_.end(), cellStart_.begin());
+  cellFirst_.assign(cellStart_.begin(), cellStart_.end() - 1);
+  slot_.resize(n);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const Vec2& p = water.position[i];
+    slot_[i] = cellFirst_[grid.cell(p.x(), p.y())]++;
+  }
+  cellFirst_.assign(cellStart_.begin(), cellStart_.end() - 1);
+
+  // Regions at the start of the step and the lists of their particles, in index order.
+  const std::uint32_t regions = denseRegions(water.region, region_, scratch_);
+  parent_.resize(regions);
+  std::iota(parent_.begin(), parent_.end(), std::uint32_t{0});
+  regionHead_.assign(regions, kEnd);
+  std::vector<std::uint32_t>& tail = scratch_;
+  tail.assign(regions, kEnd);
+  node_.resize(n);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const std::uint32_t si = slot_[i];
+    Node& nd = node_[si];
+    nd.p = water.position[i];
+    nd.cell = grid.cell(nd.p.x(), nd.p.y());
+    nd.index = i;
+    nd.label = region_[i];
+    nd.regionNext = kEnd;
+    const std::uint32_t r = region_[i];
+    if (regionHead_[r] == kEnd) {
+      regionHead_[r] = si;
+    } else {
+      node_[tail[r]].regionNext = si;
+    }
+    tail[r] = si;
+  }
+  // From here on scratch_ holds region sizes, for union by size.
+  std::vector<std::uint32_t>& size = scratch_;
+  size.assign(regions, 0);
+  for (std::uint32_t r : region_) ++size[r];
+
+  // Overflow lists: particles that drifted out of the cell their node is stored in.
+  overflowNext_.resize(n);
+  overflowPrev_.resize(n);
+  overflowHead_.assign(grid.cells(), kNone);
+  // Node::cell is the cell the particle is in now; kListed marks one that has left the
+  // cell it is stored in and is listed in the overflow list of the cell it is in.
+  auto link = [&](std::uint32_t j) {
+    const std::uint32_t c = node_[j].cell & ~kListed;
+    overflowPrev_[j] = kNone;
+    overflowNext_[j] = overflowHead_[c];
+    if (overflowNext_[j] != kNone) overflowPrev_[overflowNext_[j]] = j;
+    overflowHead_[c] = j;
+  };
+  auto unlink = [&](std::uint32_t j) {
+    const std::uint32_t next = overflowNext_[j], prev = overflowPrev_[j];
+    if (prev != kNone) {
+      overflowNext_[prev] = next;
+    } else {
+      overflowHead_[node_[j].cell & ~kListed] = next;
+    }
+    if (next != kNone) overflowPrev_[next] = prev;
+  };
+  // After a spring moved node j: when it has crossed into another cell, list it there
+  // (its stored place still offers it wherever it is: candidates may be too many, never
+  // too few, and each is tested at its position of the moment).
+  auto moved = [&](std::uint32_t j) {
+    Node& nd = node_[j];
+    const std::uint32_t c = grid.cell(nd.p.x(), nd.p.y());
+    if (c != (nd.cell & ~kListed)) {
+      if (nd.cell & kListed) unlink(j);
+      nd.cell = c | kListed;
+      link(j);
+    }
+  };
+  auto indexOf = [&](std::uint32_t slot) { return slot == kEnd ? n : node_[slot].index; };
+
+  // S7 for i's region `ri` and another region `rj`: one region, whose list of particles
+  // not yet swept is the sorted merge of both lists (i's list starts at i). The smaller
+  // region (by size) takes the larger's label; its particles not yet swept are relabelled
+  // (small into large: O(n log n) a step at worst), so a region test is one load; swept
+  // ones are found through parent_ at the end. Returns the label.
+  auto merge = [&](std::uint32_t si, std::uint32_t ri, std::uint32_t rj) {
+    std::uint32_t a = node_[si].regionNext;
+    std::uint32_t b = regionHead_[rj];
+    std::uint32_t from = rj, to = ri, m = b;
+    if (size[ri] < size[rj]) {
+      std::swap(from, to);
+      m = si;
+    }
+    for (; m != kEnd; m = node_[m].regionNext) node_[m].label = to;
+    parent_[from] = to;
+    size[to] += size[from];
+    regionHead_[to] = si;
+    std::uint32_t last = si;
+    while (a != kEnd && b != kEnd) {
+      if (node_[a].index < node_[b].index) {
+        node_[last].regionNext = a;
+        last = a;
+        a = node_[a].regionNext;
+      } else {
+        node_[last].regionNext = b;
+        last = b;
+        b = node_[b].regionNext;
+      }
+    }
+    node_[last].regionNext = a != kEnd ? a : b;
+    return to;
+  };
+
+  std::vector<std::uint64_t>& cand = candidates_;  // index << 32 | slot, sorted by index
+  // The sweep goes in index order, which for scattered water jumps about the grid: ask
+  // the memory for the next particles' nodes and grid rows before they are needed.
+  auto prefetchRows = [&](std::uint32_t i) {
+    const Vec2& p = node_[slot_[i]].p;
+    grid.forCellsNear(p.x(), p.y(), reach, [&](std::uint32_t y, std::uint32_t xa, std::uint32_t) {
+      const Node* row = &node_[std::min(cellFirst_[y * grid.w + xa], n - 1)];
+      __builtin_prefetch(row);
+      __builtin_prefetch(row + 1);
+    });
+  };
+  for (std::uint32_t i = 0; i < n; ++i) {
+    if (i + 16 < n) __builtin_prefetch(&node_[slot_[i + 16]]);
+    if (i + 4 < n) prefetchRows(i + 4);
+    const std::uint32_t si = slot_[i];
+    if (node_[si].cell & kListed) unlink(si);  // swept: out of the grid (cells: by index)
+    std::uint32_t root = node_[si].label;
+    Vec2& pi = node_[si].p;
+    std::uint32_t s = node_[si].regionNext;  // next particle of i's region (its node)
+    std::uint32_t sIndex = indexOf(s);       // and its index (n: none)
+    std::uint32_t last = i;                  // the last j visited
+    bool asked = false;                      // cand holds the grid's answer at q
+    Vec2 q = pi;
+    std::size_t k = 0;
+    for (;;) {
+      std::uint32_t j = sIndex, sj = s;
+      if (asked && squaredDistance(pi, q) >= slack2) asked = false;
+      if (!asked) {
+        if (sIndex - last - 1 <= kDirectGap) {
+          // Test the few particles before s directly; they are all of other regions.
+          for (j = last + 1; j < sIndex; ++j) {
+            sj = slot_[j];
+            if (distance(pi, node_[sj].p) < d1) break;
+          }
+          if (j == sIndex) sj = s;
+        } else {
+          q = pi;
+          cand.clear();
+          auto offer = [&](std::uint32_t slot) {
+            const Node& no = node_[slot];
+            if (no.index > last && no.label != root && squaredDistance(q, no.p) < reach2) {
+              cand.push_back(std::uint64_t{no.index} << 32 | slot);
+            }
+          };
+          grid.forCellsNear(
+              q.x(), q.y(), reach, [&](std::uint32_t y, std::uint32_t xa, std::uint32_t xb) {
+                for (std::uint32_t c = y * grid.w + xa; c <= y * grid.w + xb; ++c) {
+                  std::uint32_t e = cellFirst_[c];
+                  const std::uint32_t end = cellStart_[c + 1];
+                  while (e < end && node_[e].index <= i) ++e;  // swept ones lead each cell
+                  cellFirst_[c] = e;
+                  for (; e < end; ++e) offer(e);
+                  for (std::uint32_t o = overflowHead_[c]; o != kNone; o = overflowNext_[o])
+                    offer(o);
+                }
+              });
+          std::sort(cand.begin(), cand.end());
+          asked = true;
+          k = 0;
+        }
+      }
+      if (asked) {
+        while (k < cand.size() && (cand[k] >> 32) <= last) ++k;
+        if (k < cand.size() && (cand[k] >> 32) < sIndex) {
+          j = static_cast<std::uint32_t>(cand[k] >> 32);
+          sj = static_cast<std::uint32_t>(cand[k]);
+        }
+      }
+      if (j >= n) break;
+
+      Node& nj = node_[sj];
+      double d = distance(pi, nj.p);             // S1
+      if (sj == s) {                             // S2: same region
+        applySpring(pi, nj.p, d, rest2, alpha);  // S8: any distance
+        moved(sj);
+        s = nj.regionNext;
+        sIndex = indexOf(s);
+      } else if (d < d1) {  // S3
+        bool merges = true;
+        if (d > rest1) {                           // S4
+          applySpring(pi, nj.p, d, rest1, alpha);  // S5
+          moved(sj);
+          d = distance(pi, nj.p);  // S6
+          merges = d < d2;
+        }
+        if (merges) {  // S7
+          root = merge(si, root, nj.label);
+          s = nj.regionNext;
+          sIndex = indexOf(s);
+        }
+      }
+      last = j;
+    }
+    regionHead_[root] = node_[si].regionNext;  // i is swept: its region's list moves on
+  }
+
+  for (const Node& nd : node_) {
+    water.position[nd.index] = nd.p;
+    water.region[nd.index] = find(parent_, nd.label);
+  }
+}
+
+// Phase 3: each region split into its connected parts under d2, through a grid of cells
+// at least d2 wide (a pair at computed D < d2 lies in neighbouring cells), labelled
+// canonically as the reference labels them.
+void FastStepper::splitPhase(Particles& water, const Params& params) {
+  const std::size_t n = water.size();
+  if (n == 0) return;
+  if (!tame(water)) {  // a brush may have painted far away: let the reference split
+    referenceSplitPhase(water, params);
+    return;
+  }
+  const double d2 = params.secondActionDistance;
+  // A computed distance below d2 has a true one below d2·(1 + 1e-15): the pair is in
+  // neighbouring cells, and its squared distance is below this.
+  const double near2 = d2 * d2 * (1.0 + kRoundingGuard);
+  const GridShape grid = shapeGrid(
+      n, [&](std::size_t i) -> const Vec2& { return water.position[i]; }, d2 * 1.01,
+      std::max(2.0 * static_cast<double>(n), 1024.0));
+  fillCells(
+      grid, n, [&](std::size_t i) -> const Vec2& { return water.position[i]; },
+      [&](std::size_t i) { return water.region[i]; }, entries_, cellStart_, scratch_);
+
+  // Every pair of one region closer than d2 (computed exactly as the reference does it;
+  // distance() is symmetric to the bit) joins two parts. The order of joins does not
+  // change the parts, so cells are walked in memory order: each cell against itself and
+  // its four neighbours ahead (right, and the three below), so each pair is seen once.
+  DisjointSets parts(n);
+  auto join = [&](const Entry& a, const Entry& b) {
+    const Vec2 pa(a.x, a.y), pb(b.x, b.y);
+    if (a.region != b.region || !(squaredDistance(pa, pb) < near2)) return;
+    if (parts.find(a.index) == parts.find(b.index)) return;
+    if (distance(pa, pb) < d2) parts.unite(a.index, b.index);
+  };
+  for (std::uint32_t y = 0; y < grid.h; ++y) {
+    for (std::uint32_t x = 0; x < grid.w; ++x) {
+      const std::uint32_t c = y * grid.w + x;
+      const std::uint32_t begin = cellStart_[c], end = cellStart_[c + 1];
+      for (std::uint32_t e = begin; e < end; ++e) {
+        for (std::uint32_t f = e + 1; f < end; ++f) join(entries_[e], entries_[f]);
+      }
+      auto against = [&](std::uint32_t other) {
+        for (std::uint32_t e = begin; e < end; ++e) {
+          for (std::uint32_t f = cellStart_[other]; f < cellStart_[other + 1]; ++f) {
+            join(entries_[e], entries_[f]);
+          }
+        }
+      };
+      if (x + 1 < grid.w) against(c + 1);
+      if (y + 1 < grid.h) {
+        if (x > 0) against(c + grid.w - 1);
+        against(c + grid.w);
+        if (x + 1 < grid.w) against(c + grid.w + 1);
+      }
+    }
+  }
+  partLabel_.resize(n);
+  std::fill(partLabel_.begin(), partLabel_.end(), kNone);
+  std::uint32_t next = 0;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    std::uint32_t& label = partLabel_[parts.find(i)];
+    if (label == kNone) label = next++;
+    water.region[i] = label;
+  }
+}
+
+}  // namespace wp

@@ -1,0 +1,67 @@
+// The `fast` stepper: the same bits as referenceStep (every position, every partition),
+// in about O(n + Σ region size²) per step instead of O(n²). Only pairs of different
+// regions at D ≥ d1 are skipped (S3), which is all that the method lets a stepper skip;
+// the correctness argument is written next to the code in fast_stepper.cpp.
+#pragma once
+
+#include "sim/brush.h"
+#include "sim/params.h"
+#include "sim/particles.h"
+#include "sim/stepper.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace wp {
+
+class FastStepper final : public Stepper {
+ public:
+  // One whole step (phases 1, 2, 3), bit for bit what referenceStep gives, regions
+  // labelled canonically (0, 1, 2, ... in first-particle order) as the reference does.
+  // Nothing is trusted from an earlier call: the buffers below only keep their capacity.
+  void step(Particles& water, const Params& params, std::span<const BrushSample> brushes) override;
+
+  // Bytes the stepper holds in its buffers (capacity × element size): its memory.
+  std::size_t workspaceBytes() const;
+
+  // One particle during phase 1: its position (the copy that the springs move), its
+  // index, its region's label, the next particle of its region not yet swept, and the
+  // grid cell it is in now. 32 bytes: what a pair visit touches, in one cache line.
+  struct Node {
+    Vec2 p;
+    std::uint32_t index, label, regionNext, cell;
+  };
+  // One particle in a phase-3 grid cell: where it is, which particle, its region. Cells are
+  // stored one after another (compressed rows), particles ascending within a cell, so a
+  // query reads memory in order.
+  struct Entry {
+    double x, y;
+    std::uint32_t index, region;
+  };
+
+ private:
+  void pairPhase(Particles& water, const Params& params);
+  void splitPhase(Particles& water, const Params& params);
+
+  // Phase 1.
+  std::vector<Node> node_;                 // cell after cell of the grid
+  std::vector<std::uint32_t> slot_;        // per particle index: its node
+  std::vector<std::uint32_t> region_;      // each particle's region at the step's start
+  std::vector<std::uint32_t> parent_;      // union-find over those regions (S7 merges)
+  std::vector<std::uint32_t> regionHead_;  // per label: its first node not yet swept
+  std::vector<std::uint32_t> scratch_;     // list tails, region sizes, cell fill points
+  std::vector<std::uint32_t> cellFirst_;   // per cell: its first node not yet swept
+  std::vector<std::uint32_t> overflowNext_, overflowPrev_;
+  std::vector<std::uint32_t> overflowHead_;  // per cell: nodes that drifted into it
+  std::vector<std::uint64_t> candidates_;    // particles that a sweep may reach (S3)
+  // The grid's cells: cellStart_[c] .. cellStart_[c + 1] are cell c's nodes (phase 1) or
+  // entries (phase 3).
+  std::vector<Entry> entries_;
+  std::vector<std::uint32_t> cellStart_;
+  // Phase 3.
+  std::vector<std::uint32_t> partLabel_;
+};
+
+}  // namespace wp
