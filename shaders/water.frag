@@ -80,12 +80,15 @@ void main() {
   vec3 n = normalize(vec3(-slope, 1.0));
 
   // Refraction: the sheet is seen displaced towards the drop's centre, as through a lens.
-  vec2 bend = -n.xy * h * uRefraction * 1.4;
-  vec2 bent = ((canvas + bend - uCenter) * uZoom + 0.5 * uFramebuffer) / uFramebuffer;
-  vec3 seen = texture(uSheet, vec2(bent.x, 1.0 - bent.y)).rgb;
+  // The kept sheet has one texel per pixel: read whole texels (a filtered read costs a CPU
+  // rasterizer several times more, and the lens's shift is what shows).
+  vec2 bend = -n.xy * (h * uRefraction * 1.4 * uZoom);  // pixels, y down
+  ivec2 at = clamp(ivec2(gl_FragCoord.xy + vec2(bend.x, -bend.y)), ivec2(0),
+                   textureSize(uSheet, 0) - 1);
+  vec3 seen = texelFetch(uSheet, at, 0).rgb;
   // Light focused by the drop brightens the side away from the light (a caustic); the
   // rim towards the light, where the surface bends the most light away, is the darkest.
-  vec2 outward = n.xy / max(length(n.xy), 1e-4);
+  vec2 outward = n.xy * inversesqrt(max(dot(n.xy, n.xy), 1e-8));
   float towards = dot(outward, uLightFlat);  // 1 on the light's side of the drop
   float thick = clamp(h / uHeightCap, 0.0, 1.0);
   seen *= 1.0 + 0.9 * clamp(-towards, 0.0, 1.0) * thick * (1.0 - n.z * n.z) * 3.0;

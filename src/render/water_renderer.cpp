@@ -231,9 +231,10 @@ struct WaterRenderer::Gl {
   std::vector<RegionId> bodyRegion;
   std::vector<FieldSplat> splats;
   std::vector<Disc> discs;
-  std::vector<std::uint8_t> tileKind;  // kDry, kShade or kWet per tile
-  std::vector<float> tileLists[4];     // wet, shaded, wet grown, shaded grown
-  std::vector<float> tileVertices;     // the four, one after the other
+  std::vector<std::uint8_t> tileKind;            // kDry, kShade or kWet per tile
+  std::vector<std::uint8_t> rowKind, grownKind;  // the same grown by a field texel
+  std::vector<float> tileLists[4];               // wet, shaded, wet grown, shaded grown
+  std::vector<float> tileVertices;               // the four, one after the other
   GLint tileFirst[4] = {};
   GLsizei tileCount[4] = {};
   int sheetWidth = 0, sheetHeight = 0;
@@ -295,7 +296,7 @@ WaterRenderer::WaterRenderer(const ShaderSources& sources) : gl_(std::make_uniqu
   glBindVertexArray(g.tileVao);
   glBindBuffer(GL_ARRAY_BUFFER, g.tileBuffer);
   glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
   glBindVertexArray(0);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
 
@@ -409,8 +410,8 @@ float shadowReach(const RenderSettings& rs, float heightCap) {
   return heightCap * 0.9f / std::max(lz / norm, 0.2f);
 }
 
-// Marks the tiles that water may touch (each splat's square) and those that only its
-// shadow may touch (the square shifted away from the light, grown by the blur), and lists
+// Marks the tiles that water may touch (each splat's disc) and those that only its
+// shadow may touch (the disc shifted away from the light, grown by the blur), and lists
 // both kinds as rectangles in one vertex array (see TileRuns).
 void buildTiles(WaterRenderer::Gl& g, const Document& doc, int width, int height, bool showWater,
                 float heightCap, int ds) {
@@ -429,12 +430,18 @@ void buildTiles(WaterRenderer::Gl& g, const Document& doc, int width, int height
   const float reach = shadowReach(rs, heightCap) * zoom;
   const float shiftX = rs.lightX / norm * reach, shiftY = rs.lightY / norm * reach;
   const float blur = 6.0f * ds;
-  auto mark = [&](float x0, float y0, float x1, float y1, std::uint8_t kind) {
-    const int i0 = std::max(0, static_cast<int>(std::floor(x0 / kTile)));
-    const int j0 = std::max(0, static_cast<int>(std::floor(y0 / kTile)));
-    const int i1 = std::min(tw - 1, static_cast<int>(std::floor(x1 / kTile)));
-    const int j1 = std::min(th - 1, static_cast<int>(std::floor(y1 / kTile)));
+  // The tiles that a disc of radius r around (cx, cy) touches, row by row: a disc, not
+  // its bounding square, which holds 4/π times as many pixels to shade.
+  auto mark = [&](float cx, float cy, float r, std::uint8_t kind) {
+    const int j0 = std::max(0, static_cast<int>(std::floor((cy - r) / kTile)));
+    const int j1 = std::min(th - 1, static_cast<int>(std::floor((cy + r) / kTile)));
     for (int j = j0; j <= j1; ++j) {
+      // The disc is widest at the row's point nearest its centre.
+      const float dy =
+          std::clamp(cy, static_cast<float>(j * kTile), static_cast<float>((j + 1) * kTile)) - cy;
+      const float half = std::sqrt(std::max(0.0f, r * r - dy * dy));
+      const int i0 = std::max(0, static_cast<int>(std::floor((cx - half) / kTile)));
+      const int i1 = std::min(tw - 1, static_cast<int>(std::floor((cx + half) / kTile)));
       std::uint8_t* row = g.tileKind.data() + static_cast<std::size_t>(j) * tw;
       for (int i = i0; i <= i1; ++i) row[i] = std::max(row[i], kind);
     }
@@ -448,43 +455,85 @@ void buildTiles(WaterRenderer::Gl& g, const Document& doc, int width, int height
       if (sx + r + std::abs(shiftX) + blur < 0 || sy + r + std::abs(shiftY) + blur < 0 ||
           sx - r - std::abs(shiftX) - blur > width || sy - r - std::abs(shiftY) - blur > height)
         continue;
-      mark(sx - shiftX - r - blur, sy - shiftY - r - blur, sx - shiftX + r + blur,
-           sy - shiftY + r + blur, kShade);
-      mark(sx - r, sy - r, sx + r, sy + r, kWet);
+      mark(sx - shiftX, sy - shiftY, r + blur, kShade);
+      mark(sx, sy, r, kWet);
     }
   }
-  // One rectangle per run of tiles of a kind in a row: a CPU rasterizer pays for every
-  // triangle. The surface pass gets the same runs grown by a field texel, for the water
-  // pass's bilinear reads.
+  // The surface pass's tiles: each kind grown by a field texel (in whole tiles), wet over
+  // shaded, for the water pass's bilinear reads. Separable: along rows, then columns.
+  const int grow = std::max(1, (ds + kTile - 1) / kTile);
+  g.rowKind.resize(g.tileKind.size());
+  g.grownKind.resize(g.tileKind.size());
+  for (int j = 0; j < th; ++j) {
+    const std::uint8_t* in = g.tileKind.data() + static_cast<std::size_t>(j) * tw;
+    std::uint8_t* row = g.rowKind.data() + static_cast<std::size_t>(j) * tw;
+    for (int i = 0; i < tw; ++i) {
+      std::uint8_t k = kDry;
+      for (int d = std::max(0, i - grow); d <= std::min(tw - 1, i + grow); ++d)
+        k = std::max(k, in[d]);
+      row[i] = k;
+    }
+  }
+  for (int j = 0; j < th; ++j) {
+    std::uint8_t* row = g.grownKind.data() + static_cast<std::size_t>(j) * tw;
+    std::fill_n(row, tw, kDry);
+    for (int d = std::max(0, j - grow); d <= std::min(th - 1, j + grow); ++d) {
+      const std::uint8_t* in = g.rowKind.data() + static_cast<std::size_t>(d) * tw;
+      for (int i = 0; i < tw; ++i) row[i] = std::max(row[i], in[i]);
+    }
+  }
+  // Squares of 1, 2, 4 or 8 tiles of one kind, each drawn as one point sprite (x, y of its
+  // centre and its side, in pixels). A CPU rasterizer shades blocks of 4x4 pixels once per
+  // primitive that touches them: the diagonal of a rectangle made of two triangles, which
+  // runs along the whole of a thin one, costs a second shading of every block it crosses;
+  // a point has no diagonal, and large squares cover whole blocks.
   std::vector<float>(&out)[4] = g.tileLists;
   for (std::vector<float>& list : out) list.clear();
-  for (int j = 0; j < th; ++j) {
-    const std::uint8_t* row = g.tileKind.data() + static_cast<std::size_t>(j) * tw;
-    for (int i = 0; i < tw;) {
-      const std::uint8_t kind = row[i];
-      int end = i + 1;
-      while (end < tw && row[end] == kind) ++end;
-      if (kind != kDry) {
-        const float x0 = static_cast<float>(i * kTile), y0 = static_cast<float>(j * kTile);
-        const float x1 = static_cast<float>(std::min(width, end * kTile));
-        const float y1 = static_cast<float>(std::min(height, (j + 1) * kTile));
-        const float e = static_cast<float>(ds);
-        const int k = kind == kWet ? 0 : 1;
-        for (const float grow : {0.0f, e}) {
-          const float a0 = x0 - grow, b0 = y0 - grow, a1 = x1 + grow, b1 = y1 + grow;
-          const float v[] = {a0, b0, a1, b0, a1, b1, a0, b0, a1, b1, a0, b1};
-          std::vector<float>& list = out[k + (grow > 0 ? 2 : 0)];
-          list.insert(list.end(), std::begin(v), std::end(v));
-        }
+  int largest = 1;
+  while (largest < 8 && 2 * largest * kTile <= g.maxPointSize) largest *= 2;
+  // Tiles off the screen match any kind: their pixels are clipped, or lie in the margin.
+  auto uniform = [&](const std::vector<std::uint8_t>& kinds, int i0, int j0, int side,
+                     std::uint8_t& kind) {
+    kind = 0xff;
+    for (int j = j0; j < std::min(th, j0 + side); ++j) {
+      const std::uint8_t* row = kinds.data() + static_cast<std::size_t>(j) * tw;
+      for (int i = i0; i < std::min(tw, i0 + side); ++i) {
+        if (kind == 0xff) kind = row[i];
+        if (row[i] != kind) return false;
       }
-      i = end;
     }
-  }
+    return true;
+  };
+  auto squares = [&](const std::vector<std::uint8_t>& kinds, int first) {
+    auto visit = [&](auto&& self, int i0, int j0, int side) -> void {
+      if (i0 >= tw || j0 >= th) return;
+      std::uint8_t kind = kDry;
+      if (side == 1 || uniform(kinds, i0, j0, side, kind)) {
+        if (side == 1) kind = kinds[static_cast<std::size_t>(j0) * tw + i0];
+        if (kind == kDry) return;
+        const float half = 0.5f * static_cast<float>(side * kTile);
+        const float v[] = {static_cast<float>(i0 * kTile) + half,
+                           static_cast<float>(j0 * kTile) + half, 2.0f * half};
+        std::vector<float>& list = out[first + (kind == kWet ? 0 : 1)];
+        list.insert(list.end(), std::begin(v), std::end(v));
+        return;
+      }
+      const int h = side / 2;
+      self(self, i0, j0, h);
+      self(self, i0 + h, j0, h);
+      self(self, i0, j0 + h, h);
+      self(self, i0 + h, j0 + h, h);
+    };
+    for (int j = 0; j < th; j += largest)
+      for (int i = 0; i < tw; i += largest) visit(visit, i, j, largest);
+  };
+  squares(g.tileKind, 0);
+  squares(g.grownKind, 2);
   // One array: wet, shaded, wet grown, shaded grown.
   g.tileVertices.clear();
   for (int k = 0; k < 4; ++k) {
-    g.tileFirst[k] = static_cast<GLint>(g.tileVertices.size() / 2);
-    g.tileCount[k] = static_cast<GLsizei>(out[k].size() / 2);
+    g.tileFirst[k] = static_cast<GLint>(g.tileVertices.size() / 3);
+    g.tileCount[k] = static_cast<GLsizei>(out[k].size() / 3);
     g.tileVertices.insert(g.tileVertices.end(), out[k].begin(), out[k].end());
   }
 }
@@ -692,7 +741,7 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
     const float lz = std::max(rs.lightZ, 0.05f);
     const float norm = std::hypot(rs.lightX, rs.lightY, lz);
     const float reach = shadowReach(rs, heightCap) * static_cast<float>(view.zoom) * fieldScale;
-    for (int k : {1, 0}) {  // shadow only first: the grown wet runs overlap it
+    for (int k : {1, 0}) {
       const GLuint p = g.surfaceProgram[k];
       if (g.tileCount[2 + k] == 0) continue;
       glUseProgram(p);
@@ -709,7 +758,10 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
                   static_cast<float>(fh));
       glUniform1f(glGetUniformLocation(p, "uScale"), fieldScale);
       glUniform1f(glGetUniformLocation(p, "uOffset"), static_cast<float>(margin));
-      glDrawArrays(GL_TRIANGLES, g.tileFirst[2 + k], g.tileCount[2 + k]);
+      // Tiles of a whole number of texels meet exactly; otherwise one texel of overlap.
+      const float side = kTile * fieldScale;
+      glUniform1f(glGetUniformLocation(p, "uPad"), side == std::floor(side) ? 0.0f : 1.0f);
+      glDrawArrays(GL_POINTS, g.tileFirst[2 + k], g.tileCount[2 + k]);
     }
 
     // Pass 3: the sheet, drawn again only when what it shows changed.
@@ -757,7 +809,8 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
                   static_cast<float>(height));
       glUniform1f(glGetUniformLocation(p, "uScale"), 1.0f);
       glUniform1f(glGetUniformLocation(p, "uOffset"), 0.0f);
-      glDrawArrays(GL_TRIANGLES, g.tileFirst[k], g.tileCount[k]);
+      glUniform1f(glGetUniformLocation(p, "uPad"), 0.0f);
+      glDrawArrays(GL_POINTS, g.tileFirst[k], g.tileCount[k]);
     }
     glDisable(GL_BLEND);
   } else {
