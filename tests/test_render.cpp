@@ -100,7 +100,8 @@ TEST_F(Render, MoreWaterMakesALargerDrop) {
 }
 
 // The passes after the field run on squares of screen tiles of several sizes: a pool that
-// covers many of them must come out as one surface, with no seam or hole where two meet.
+// covers many of them must come out as one surface, with no seam or hole where two meet,
+// up to the image's edges.
 TEST_F(Render, APoolIsWaterThroughoutItsInterior) {
   WaterRenderer renderer;
   Document doc = smallPainting();
@@ -108,13 +109,14 @@ TEST_F(Render, APoolIsWaterThroughoutItsInterior) {
   const Image sheet = render(renderer, doc);
   // Rows of particles 2 units apart, a region each (so each is drawn particle by
   // particle, as water just painted).
-  for (int row = 0; row <= 50; ++row)
-    for (double x = 20; x <= 180; x += 2)
+  // It runs past the bottom and right edges, where squares of tiles stick out.
+  for (int row = 0; row <= 70; ++row)
+    for (double x = 20; x <= 220; x += 2)
       doc.painting.water.add(Vec2(x, 25 + 2 * row), static_cast<RegionId>(row));
   const Image pool = render(renderer, doc);
   int dry = 0;
-  for (int y = 35; y < 115; ++y)
-    for (int x = 30; x < 170; ++x) dry += difference(pool, sheet, x, y) <= 12;
+  for (int y = 35; y < kH; ++y)
+    for (int x = 30; x < kW; ++x) dry += difference(pool, sheet, x, y) <= 12;
   EXPECT_EQ(dry, 0);
   EXPECT_EQ(difference(pool, sheet, 5, 5), 0) << "the corner far from it is dry";
 }

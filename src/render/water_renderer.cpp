@@ -782,6 +782,11 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
     glBindVertexArray(g.tileVao);
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    // GL drops a point whose centre is outside the viewport, and a square at the bottom or
+    // right edge may have its centre off the framebuffer: a viewport grown by the largest
+    // square keeps them (what falls outside the framebuffer is not drawn).
+    const int grownBy = 8 * kTile;
+    glViewport(-grownBy, -grownBy, width + 2 * grownBy, height + 2 * grownBy);
     for (int k : {0, 1}) {
       const GLuint p = g.waterProgram[k];
       if (g.tileCount[k] == 0) continue;
@@ -805,14 +810,15 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
       glUniform1f(glGetUniformLocation(p, "uTintStrength"), rs.tintStrength);
       glUniform1f(glGetUniformLocation(p, "uRefraction"), rs.refraction);
       glUniform1f(glGetUniformLocation(p, "uSpecular"), rs.specular);
-      glUniform2f(glGetUniformLocation(p, "uTargetSize"), static_cast<float>(width),
-                  static_cast<float>(height));
+      glUniform2f(glGetUniformLocation(p, "uTargetSize"), static_cast<float>(width + 2 * grownBy),
+                  static_cast<float>(height + 2 * grownBy));
       glUniform1f(glGetUniformLocation(p, "uScale"), 1.0f);
-      glUniform1f(glGetUniformLocation(p, "uOffset"), 0.0f);
+      glUniform1f(glGetUniformLocation(p, "uOffset"), static_cast<float>(grownBy));
       glUniform1f(glGetUniformLocation(p, "uPad"), 0.0f);
       glDrawArrays(GL_POINTS, g.tileFirst[k], g.tileCount[k]);
     }
     glDisable(GL_BLEND);
+    glViewport(0, 0, width, height);
   } else {
     glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
     glViewport(0, 0, width, height);
