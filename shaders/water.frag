@@ -16,10 +16,11 @@ uniform float uGrainLod;     // mipmap level of the grain for this zoom
 uniform vec3 uSheetColor;
 uniform float uTexture;      // grain strength, 0 to 1
 #ifdef UNDERLAY
-uniform sampler2D uUnderlay;  // the image under the water, covering the canvas
+uniform sampler2D uUnderlay;  // the image under the water
 uniform float uUnderlayLod;
 uniform float uUnderlayOpacity;
-uniform vec2 uCanvasSize;
+uniform vec2 uUnderlayOrigin;  // canvas position of its top-left corner
+uniform vec2 uUnderlaySize;    // its size on the canvas, canvas units
 #endif
 
 uniform vec2 uCenter;       // canvas point at the framebuffer's centre
@@ -46,7 +47,7 @@ vec3 sheet(vec2 p) {
   float grain = textureLod(uGrain, p / uGrainSize, uGrainLod).r - 0.5;
   vec3 c = uSheetColor * (1.0 + uTexture * 0.15 * grain);
 #ifdef UNDERLAY
-  vec2 t = p / uCanvasSize;
+  vec2 t = (p - uUnderlayOrigin) / uUnderlaySize;
   vec4 u = textureLod(uUnderlay, t, uUnderlayLod);
   // Multiplied, as if printed on the sheet: dark lines stay dark under the water.
   float inside = step(0.0, t.x) * step(0.0, t.y) * step(t.x, 1.0) * step(t.y, 1.0);

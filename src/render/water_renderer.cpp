@@ -238,7 +238,7 @@ struct WaterRenderer::Gl {
   GLint tileFirst[4] = {};
   GLsizei tileCount[4] = {};
   int sheetWidth = 0, sheetHeight = 0;
-  int underlayWidth = 1;  // pixels
+  int underlayWidth = 1, underlayHeight = 1;  // pixels
 };
 
 WaterRenderer::WaterRenderer(const ShaderSources& sources) : gl_(std::make_unique<Gl>()) {
@@ -377,6 +377,7 @@ void WaterRenderer::updateUnderlay(const SheetSettings& sheet) {
   stbi_image_free(pixels);
   g.hasUnderlay = true;
   g.underlayWidth = w;
+  g.underlayHeight = h;
 }
 
 namespace {
@@ -543,11 +544,17 @@ void buildTiles(WaterRenderer::Gl& g, const Document& doc, int width, int height
 void drawSheet(WaterRenderer::Gl& g, const Document& doc, int width, int height) {
   const ViewSettings& view = doc.view;
   const SheetSettings& sheet = doc.sheet;
-  char key[256];
-  std::snprintf(key, sizeof key, "%d %d %.17g %.17g %.17g %a %a %a %a %a %d %d %d", width, height,
-                view.zoom, view.centerX, view.centerY, sheet.color.r, sheet.color.g, sheet.color.b,
-                sheet.texture, sheet.underlayOpacity, g.hasUnderlay ? 1 : 0,
-                doc.painting.canvas.width, doc.painting.canvas.height);
+  // Where the underlay lies on the canvas: as saved with the sheet, or fitted into it.
+  const PicturePlacement placed =
+      sheet.underlayScale > 0
+          ? PicturePlacement{sheet.underlayScale, Vec2(sheet.underlayX, sheet.underlayY)}
+          : fitPicture(doc.painting.canvas, g.underlayWidth, g.underlayHeight);
+  char key[320];
+  std::snprintf(key, sizeof key, "%d %d %.17g %.17g %.17g %a %a %a %a %a %d %d %d %a %a %a", width,
+                height, view.zoom, view.centerX, view.centerY, sheet.color.r, sheet.color.g,
+                sheet.color.b, sheet.texture, sheet.underlayOpacity, g.hasUnderlay ? 1 : 0,
+                doc.painting.canvas.width, doc.painting.canvas.height, placed.scale,
+                placed.offset.x(), placed.offset.y());
   if (g.sheetKey == key) return;
   if (g.sheetKey.empty() || g.sheetWidth != width || g.sheetHeight != height) {
     makeRenderTexture(g.sheetTexture, g.sheetFramebuffer, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE,
@@ -572,12 +579,15 @@ void drawSheet(WaterRenderer::Gl& g, const Document& doc, int width, int height)
   // One grain texel per canvas unit: coarser levels when zoomed out.
   glUniform1f(glGetUniformLocation(p, "uGrainLod"),
               std::max(0.0f, -std::log2(static_cast<float>(view.zoom))));
+  // One picture pixel covers scale * zoom framebuffer pixels: coarser levels below one.
   glUniform1f(glGetUniformLocation(p, "uUnderlayLod"),
-              std::max(0.0f, std::log2(static_cast<float>(g.underlayWidth) /
-                                       static_cast<float>(doc.painting.canvas.width * view.zoom))));
+              std::max(0.0f, -std::log2(static_cast<float>(placed.scale * view.zoom))));
   glUniform1f(glGetUniformLocation(p, "uUnderlayOpacity"), sheet.underlayOpacity);
-  glUniform2f(glGetUniformLocation(p, "uCanvasSize"), static_cast<float>(doc.painting.canvas.width),
-              static_cast<float>(doc.painting.canvas.height));
+  glUniform2f(glGetUniformLocation(p, "uUnderlayOrigin"), static_cast<float>(placed.offset.x()),
+              static_cast<float>(placed.offset.y()));
+  glUniform2f(glGetUniformLocation(p, "uUnderlaySize"),
+              static_cast<float>(placed.scale * g.underlayWidth),
+              static_cast<float>(placed.scale * g.underlayHeight));
   glUniform3f(glGetUniformLocation(p, "uSheetColor"), sheet.color.r, sheet.color.g, sheet.color.b);
   glUniform1f(glGetUniformLocation(p, "uTexture"), sheet.texture);
   glBindVertexArray(g.emptyVao);
