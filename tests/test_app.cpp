@@ -485,6 +485,29 @@ TEST_F(AppTest, ImportingAContourPicturePreviewsThenAddsItsParticles) {
   EXPECT_EQ(water().size(), 0u);
 }
 
+TEST_F(AppTest, ExportWritesAPngOfTheCanvasAtTheChosenScale) {
+  startEmpty(dir_.file("p.json"));
+  drag(Vec2(450, 300), Vec2(850, 300), 10);
+  const std::string png = dir_.file("out.png");
+  ASSERT_TRUE(app().exportPng(png, 0.5)) << app().message();
+  const std::string bytes = test::readText(png);
+  ASSERT_GT(bytes.size(), 24u);
+  EXPECT_EQ(bytes.substr(1, 3), "PNG");
+  // The IHDR chunk: width and height, big-endian, at bytes 16 and 20.
+  auto be32 = [&](std::size_t at) {
+    return (static_cast<unsigned char>(bytes[at]) << 24) |
+           (static_cast<unsigned char>(bytes[at + 1]) << 16) |
+           (static_cast<unsigned char>(bytes[at + 2]) << 8) |
+           static_cast<unsigned char>(bytes[at + 3]);
+  };
+  const Canvas& c = app().session().document.painting.canvas;
+  EXPECT_EQ(be32(16), static_cast<unsigned>(c.width / 2));
+  EXPECT_EQ(be32(20), static_cast<unsigned>(c.height / 2));
+  // A folder that does not exist: the reason is shown, nothing crashes.
+  EXPECT_FALSE(app().exportPng(dir_.file("gone/out.png"), 1.0));
+  EXPECT_NE(app().message().find("The picture was not exported."), std::string::npos);
+}
+
 TEST_F(AppTest, APictureThatCannotBeImportedSaysWhy) {
   startEmpty(dir_.file("p.json"));
   test::writeText(dir_.file("broken.png"), "not a picture");

@@ -1,6 +1,7 @@
 #include "app/app.h"
 
 #include "render/gl.h"
+#include "render/render_image.h"
 #include "render/render_panel.h"
 #include "sim/stepper.h"
 
@@ -113,6 +114,18 @@ void App::answerRestore(bool restore) {
     fs::remove(orphan.path, ignored);
   }
   orphans_.clear();
+}
+
+bool App::exportPng(const std::string& file, double scale) {
+  if (!sim_->playing()) sim_->waitIdle();
+  const Document d = session_.withLive(*sim_->current());
+  const Canvas& c = d.painting.canvas;
+  const int w = std::max(1, static_cast<int>(std::lround(c.width * scale)));
+  const int h = std::max(1, static_cast<int>(std::lround(c.height * scale)));
+  std::string error;
+  const bool ok = renderToPng(*renderer_, d, w, h, file, error);
+  if (!ok) showMessage("The picture was not exported. " + error);
+  return ok;
 }
 
 bool App::startImport(const std::string& file) {
@@ -638,6 +651,14 @@ void App::drawMenu() {
     if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S"))
       browser_.show(FileBrowser::Purpose::Save, {}, "painting.json");
     ImGui::Separator();
+    if (ImGui::MenuItem("Export PNG (canvas size)...")) {
+      exportScale_ = 1.0;
+      browser_.show(FileBrowser::Purpose::Export, {}, "painting.png");
+    }
+    if (ImGui::MenuItem("Export PNG (twice the size)...")) {
+      exportScale_ = 2.0;
+      browser_.show(FileBrowser::Purpose::Export, {}, "painting.png");
+    }
     if (ImGui::MenuItem("Import contour picture...")) {
       browser_.show(FileBrowser::Purpose::Import, {});
     }
@@ -801,6 +822,8 @@ void App::drawModals() {
       saveAs(*chosen);
     } else if (purpose == FileBrowser::Purpose::Import) {
       startImport(*chosen);
+    } else if (purpose == FileBrowser::Purpose::Export) {
+      exportPng(*chosen, exportScale_);
     } else {
       openPainting(*chosen);
     }

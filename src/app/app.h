@@ -94,6 +94,9 @@ class App {
   // Importing a contour picture: a preview of its particles over the canvas, whose options
   // the Import panel edits, then Apply adds them (one undo step).
   bool startImport(const std::string& picture);
+  // Writes the painting as drawn now, the whole canvas at `scale` pixels per canvas unit,
+  // through the same renderer as the window (and waterpaint-cli render).
+  bool exportPng(const std::string& file, double scale);
   bool applyImport();
   ContourImport& contourImport() { return import_; }
   // The View panel's "fingers pan and pinch": fingers navigate instead of painting.
@@ -133,6 +136,7 @@ class App {
   std::unique_ptr<WaterRenderer> renderer_;
   std::unique_ptr<Autosaver> autosave_;
   ContourImport import_;
+  double exportScale_ = 1.0;
   std::string recoveryFolder_;
   std::vector<RecoveryInfo> orphans_;
   Uint64 autosaveIntervalMs_ = 30000;

@@ -16,6 +16,7 @@ namespace {
 
 bool listed(FileBrowser::Purpose purpose, const fs::path& file) {
   if (purpose == FileBrowser::Purpose::Import) return isPicture(file.string());
+  if (purpose == FileBrowser::Purpose::Export) return file.extension() == ".png";
   return file.extension() == ".json";
 }
 
@@ -31,8 +32,9 @@ void FileBrowser::show(Purpose purpose, const std::string& folder, const std::st
 }
 
 std::optional<std::string> FileBrowser::draw() {
-  const bool saving = purpose_ == Purpose::Save;
-  const char* title = saving                        ? "Save painting as"
+  const bool saving = purpose_ == Purpose::Save || purpose_ == Purpose::Export;
+  const char* title = purpose_ == Purpose::Save     ? "Save painting as"
+                      : purpose_ == Purpose::Export ? "Export the picture as PNG"
                       : purpose_ == Purpose::Import ? "Import a contour picture"
                                                     : "Open painting";
   if (pendingOpen_) {
@@ -99,7 +101,7 @@ std::optional<std::string> FileBrowser::draw() {
       error_ = "Choose a file or type its name.";
     } else {
       fs::path p = fs::path(name_).is_absolute() ? fs::path(name_) : fs::path(folder_) / name_;
-      if (saving && p.extension().empty()) p += ".json";
+      if (saving && p.extension().empty()) p += purpose_ == Purpose::Export ? ".png" : ".json";
       chosen = p.string();
     }
   }

@@ -26,8 +26,8 @@ int runRender(const std::vector<std::string>& args) {
 
   const Document doc = loadOrThrow(in);
   const Canvas& canvas = doc.painting.canvas;
-  const auto width = cl.integer("--width", 1, kMaxImageSide);
-  const auto height = cl.integer("--height", 1, kMaxImageSide);
+  const auto width = cl.integer("--width", 1, kMaxRenderSide);
+  const auto height = cl.integer("--height", 1, kMaxRenderSide);
   // Unset sides follow the canvas: its size times --scale, or the given side's aspect.
   auto side = [&](std::optional<std::int64_t> given, std::optional<std::int64_t> other, int own,
                   int others) -> double {
@@ -37,10 +37,10 @@ int runRender(const std::vector<std::string>& args) {
   };
   const double w = std::round(side(width, height, canvas.width, canvas.height));
   const double h = std::round(side(height, width, canvas.height, canvas.width));
-  if (!(w >= 1 && h >= 1 && w <= kMaxImageSide && h <= kMaxImageSide)) {
+  if (!(w >= 1 && h >= 1 && w <= kMaxRenderSide && h <= kMaxRenderSide)) {
     throw InputError("the image would be " + std::to_string(static_cast<long long>(w)) + "x" +
                      std::to_string(static_cast<long long>(h)) + "; each side must be 1 to " +
-                     std::to_string(kMaxImageSide));
+                     std::to_string(kMaxRenderSide));
   }
   const int iw = static_cast<int>(w), ih = static_cast<int>(h);
 

@@ -15,9 +15,9 @@ RenderTarget::~RenderTarget() {
 }
 
 bool RenderTarget::create(int width, int height, std::string& error) {
-  if (width < 1 || height < 1 || width > kMaxImageSide || height > kMaxImageSide) {
+  if (width < 1 || height < 1 || width > kMaxRenderSide || height > kMaxRenderSide) {
     error = "image size " + std::to_string(width) + "x" + std::to_string(height) +
-            " is out of range (1 to " + std::to_string(kMaxImageSide) + " per side)";
+            " is out of range (1 to " + std::to_string(kMaxRenderSide) + " per side)";
     return false;
   }
   GLint maxSide = 0;

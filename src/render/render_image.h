@@ -37,7 +37,7 @@ class RenderTarget {
 };
 
 // The largest image side renderToImage accepts (GL implementations allow at least this).
-inline constexpr int kMaxImageSide = 8192;
+inline constexpr int kMaxRenderSide = 8192;
 
 // The whole canvas, fitted into width x height (fitCanvasView), with the document's sheet,
 // render settings and debug view flags; the window's zoom and pan are ignored.
