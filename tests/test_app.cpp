@@ -508,6 +508,44 @@ TEST_F(AppTest, ExportWritesAPngOfTheCanvasAtTheChosenScale) {
   EXPECT_NE(app().message().find("The picture was not exported."), std::string::npos);
 }
 
+TEST_F(AppTest, BigFilesOpenAndSaveBehindAProgressBar) {
+  // Every file counts as big here, so the background path runs on a small painting.
+  app_.reset();
+  options_.backgroundFileBytes = 1;
+  app_.emplace(window_, options_);
+  const std::string file = dir_.file("big.json");
+  Document d;
+  d.painting.water = test::randomWater(3000, 1280, 800, 4, 3000);
+  std::string error;
+  ASSERT_TRUE(saveDocument(file, d, error)) << error;
+  startEmpty(dir_.file("p.json"));
+  app().openPainting(file);
+  EXPECT_TRUE(app().busy());
+  for (int i = 0; i < 500 && app().busy(); ++i) frame();
+  ASSERT_FALSE(app().busy());
+  EXPECT_TRUE(test::sameBits(water(), d.painting.water));
+  EXPECT_EQ(app().session().path, file);
+
+  drag(Vec2(450, 300), Vec2(850, 300), 10);
+  const std::size_t painted = water().size();
+  key(SDLK_s, KMOD_LCTRL);
+  frame();
+  EXPECT_TRUE(app().busy());
+  for (int i = 0; i < 500 && app().busy(); ++i) frame();
+  EXPECT_FALSE(app().session().dirty);
+  Document back;
+  ASSERT_TRUE(loadDocument(file, back, error)) << error;
+  EXPECT_EQ(back.painting.water.size(), painted);
+
+  // A big file that cannot be read says why and keeps the painting.
+  test::writeText(dir_.file("bad.json"), "{ not json");
+  app().openPainting(dir_.file("bad.json"));
+  for (int i = 0; i < 500 && app().busy(); ++i) frame();
+  frames(2);
+  EXPECT_NE(app().message().find("not valid JSON"), std::string::npos) << app().message();
+  EXPECT_EQ(water().size(), painted);
+}
+
 TEST_F(AppTest, APictureThatCannotBeImportedSaysWhy) {
   startEmpty(dir_.file("p.json"));
   test::writeText(dir_.file("broken.png"), "not a picture");

@@ -1,5 +1,6 @@
 #include "app/app.h"
 
+#include "io/painting_file.h"
 #include "render/gl.h"
 #include "render/render_image.h"
 #include "render/render_panel.h"
@@ -9,6 +10,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 
@@ -48,6 +50,7 @@ App::App(Window& window, const AppOptions& options)
   recoveryFolder_ = options.recoveryFolder.empty() ? recoveryFolder() : options.recoveryFolder;
   autosave_ = std::make_unique<Autosaver>(RecoveryFile(recoveryFolder_));
   autosaveIntervalMs_ = static_cast<Uint64>(std::max(0.1, options.autosaveSeconds) * 1000);
+  backgroundFileBytes_ = options.backgroundFileBytes;
   nextAutosave_ = SDL_GetTicks64() + autosaveIntervalMs_;
   renderer_ = std::make_unique<WaterRenderer>();
   // A shader that does not build leaves plain discs on screen; the user should know why.
@@ -79,9 +82,9 @@ void App::start(const std::string& file) {
     if (!fs::exists(file, ec)) {
       session_.resetAs(file);
       fitToWindow(view(), screen(), session_.document.painting.canvas);
-    } else if (!session_.open(file, error)) {
+    } else {
       session_.reset();
-      showMessage(error);
+      perform(Action::Open, file);  // a big file opens behind a progress bar
     }
   }
   loadIntoSim();
@@ -244,6 +247,34 @@ void App::drawImportPanel() {
   }
 }
 
+void App::startJob(std::string label, double expectedSeconds,
+                   std::function<std::function<void()>()> work) {
+  if (job_) return;  // one at a time; the modal blocks asking for another
+  job_ = Job{std::move(label), std::max(0.2, expectedSeconds), SDL_GetTicks64(),
+             std::async(std::launch::async, std::move(work))};
+}
+
+void App::drawJob() {
+  if (!job_) return;
+  if (!ImGui::IsPopupOpen("Working")) ImGui::OpenPopup("Working");
+  if (ImGui::BeginPopupModal("Working", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    const double elapsed = static_cast<double>(SDL_GetTicks64() - job_->started) / 1000.0;
+    ImGui::TextUnformatted((job_->label + "...").c_str());
+    // The readers report no progress of their own: the bar follows the expected time.
+    ImGui::ProgressBar(static_cast<float>(std::min(0.95, elapsed / job_->expectedSeconds)),
+                       ImVec2(320, 0));
+    const bool ready = job_->done.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+    std::function<void()> finish;
+    if (ready) {
+      finish = job_->done.get();
+      job_.reset();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+    if (finish) finish();
+  }
+}
+
 void App::autosaveIfDue() {
   const Uint64 now = SDL_GetTicks64();
   if (strokeEnded_) {
@@ -291,6 +322,24 @@ void App::perform(Action action, const std::string& file) {
       loadIntoSim();
       break;
     case Action::Open: {
+      std::error_code ec;
+      const std::uintmax_t bytes = fs::file_size(file, ec);
+      if (!ec && bytes >= backgroundFileBytes_) {
+        // A big painting: read on a worker, the window stays alive behind a progress bar.
+        startJob("Opening " + fs::path(file).filename().string(), static_cast<double>(bytes) / 15e6,
+                 [this, file]() -> std::function<void()> {
+                   auto loaded = std::make_shared<Document>();
+                   std::string error;
+                   const bool ok = loadDocument(file, *loaded, error);
+                   return [this, loaded, ok, error, file] {
+                     if (!ok) return showMessage(error);  // the painting on screen stays
+                     session_.adopt(std::move(*loaded), file);
+                     autosave_->discard();
+                     loadIntoSim();
+                   };
+                 });
+        break;
+      }
       std::string error;
       // On failure the session, and so the painting on screen, stay as they were.
       if (session_.open(file, error)) {
@@ -319,7 +368,14 @@ void App::answerUnsaved(UnsavedAnswer answer) {
   const Action action = pending_;
   pending_ = Action::None;
   if (answer == UnsavedAnswer::Cancel) return;
-  if (answer == UnsavedAnswer::Save && !save()) return;  // not saved: nothing is dropped
+  if (answer == UnsavedAnswer::Save && !save()) {
+    // Not saved: nothing is dropped. A big save still running goes on with it when done.
+    if (job_) {
+      afterSave_ = action;
+      afterSaveFile_ = pendingFile_;
+    }
+    return;
+  }
   perform(action, pendingFile_);
 }
 
@@ -347,6 +403,28 @@ bool App::save() {
 bool App::saveAs(const std::string& file) {
   std::string error;
   if (!sim_->playing()) sim_->waitIdle();  // the stroke just painted is in the file
+  const std::shared_ptr<const SimState> live = sim_->current();
+  // About 48 bytes a particle in the file (serializeDocument).
+  if (live->water.size() * 48 >= backgroundFileBytes_) {
+    auto doc = std::make_shared<Document>(session_.withLive(*live));
+    startJob("Saving " + fs::path(file).filename().string(),
+             static_cast<double>(live->water.size()) / 1e6,
+             [this, doc, file]() -> std::function<void()> {
+               std::string failure;
+               const bool ok = saveDocument(file, *doc, failure);
+               return [this, doc, ok, failure, file] {
+                 const Action then = afterSave_;
+                 afterSave_ = Action::None;
+                 if (!ok) return showMessage("The painting was not saved. " + failure);
+                 session_.document = std::move(*doc);
+                 session_.path = file;
+                 session_.dirty = false;  // the progress bar kept the painting still
+                 autosave_->discard();
+                 perform(then, afterSaveFile_);
+               };
+             });
+    return false;  // not saved yet
+  }
   // A failed save says why; the painting and any old file stay as they were.
   if (!session_.save(file, *sim_->current(), error)) {
     showMessage("The painting was not saved. " + error);
@@ -635,6 +713,7 @@ void App::buildUi() {
   drawMenu();
   drawPanels();
   drawImportPanel();
+  drawJob();
   drawModals();
   drawBrushOutline();
   modalOpen_ = ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId);

@@ -17,8 +17,11 @@
 #include <SDL.h>
 #include <imgui.h>
 
+#include <functional>
+#include <future>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +33,9 @@ struct AppOptions {
   double stepsPerSecond = 20;
   std::string recoveryFolder;   // where autosaves go; empty: recoveryFolder() (src/io/recovery.h)
   double autosaveSeconds = 30;  // the fixed interval; a finished stroke saves sooner
+  // Files larger than this open, and paintings whose file would be, save in the background
+  // behind a progress bar; smaller ones take no longer than a moment.
+  std::uint64_t backgroundFileBytes = 16u << 20;
 };
 
 // The painting that shows off the method, opened when the app starts without a file:
@@ -89,6 +95,8 @@ class App {
   // After a crash: the recovery files left behind, newest first, and the question whether
   // to restore the newest one (asked at start).
   bool askingRestore() const { return !orphans_.empty(); }
+  // A big open or save running in the background (the progress bar is up).
+  bool busy() const { return job_.has_value(); }
   void answerRestore(bool restore);
   Autosaver& autosaver() { return *autosave_; }
   // Importing a contour picture: a preview of its particles over the canvas, whose options
@@ -109,6 +117,11 @@ class App {
   void loadIntoSim();
   void showMessage(const std::string& text);
   void autosaveIfDue();
+  // Runs `work` on a worker thread behind a modal progress bar; what it returns runs on
+  // the UI thread when it is done.
+  void startJob(std::string label, double expectedSeconds,
+                std::function<std::function<void()>()> work);
+  void drawJob();
   void drawImportPanel();
 
   void handleKey(const SDL_KeyboardEvent& key);
@@ -137,6 +150,16 @@ class App {
   std::unique_ptr<Autosaver> autosave_;
   ContourImport import_;
   double exportScale_ = 1.0;
+  struct Job {
+    std::string label;
+    double expectedSeconds = 1;
+    Uint64 started = 0;
+    std::future<std::function<void()>> done;
+  };
+  std::optional<Job> job_;
+  std::uint64_t backgroundFileBytes_ = 16u << 20;
+  Action afterSave_ = Action::None;  // what the unsaved-changes question was for
+  std::string afterSaveFile_;
   std::string recoveryFolder_;
   std::vector<RecoveryInfo> orphans_;
   Uint64 autosaveIntervalMs_ = 30000;

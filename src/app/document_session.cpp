@@ -21,11 +21,15 @@ void DocumentSession::resetAs(const std::string& file) {
 bool DocumentSession::open(const std::string& file, std::string& error) {
   Document loaded;
   if (!loadDocument(file, loaded, error)) return false;
+  adopt(std::move(loaded), file);
+  return true;
+}
+
+void DocumentSession::adopt(Document loaded, const std::string& file) {
   document = std::move(loaded);
   path = file;
   dirty = false;
   history.clear();
-  return true;
 }
 
 Document DocumentSession::withLive(const SimState& live) const {

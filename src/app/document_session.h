@@ -23,6 +23,8 @@ class DocumentSession {
   void reset();
   // Opens `file`. On failure returns false with the reason; the session is untouched.
   bool open(const std::string& file, std::string& error);
+  // Takes a document already read from `file` (a load done in the background).
+  void adopt(Document loaded, const std::string& file);
   // Starts a new painting that will be saved to `file` (a FILE given on the command line
   // that does not exist yet).
   void resetAs(const std::string& file);
