@@ -22,7 +22,7 @@ const std::vector<Command>& commands();
 int runNew(const std::vector<std::string>& args);
 int runSimulate(const std::vector<std::string>& args);
 int runInfo(const std::vector<std::string>& args);
-int runSeed(const std::vector<std::string>& args);  // cmd_seed.cpp
+int runSeed(const std::vector<std::string>& args);    // cmd_seed.cpp
 int runRender(const std::vector<std::string>& args);  // cmd_render.cpp
 
 // Helpers the commands share.
