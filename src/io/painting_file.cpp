@@ -230,13 +230,23 @@ Document readDocument(const Json& root) {
 
 }  // namespace
 
-void appendNumber(std::string& out, double value) {
+namespace {
+
+// The shortest text that reads back as exactly `value`, for doubles and floats alike.
+template <class T>
+void appendShortest(std::string& out, T value) {
   char buffer[32];
   const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
   std::string_view text(buffer, static_cast<std::size_t>(result.ptr - buffer));
   // "-0" would read back as the integer 0 and lose its sign bit.
   if (text == "-0") text = "-0.0";
   out.append(text);
+}
+
+}  // namespace
+
+void appendNumber(std::string& out, double value) {
+  appendShortest(out, value);
 }
 
 namespace {
@@ -258,9 +268,7 @@ struct FieldWriter {
   }
   void operator()(const char* name, const float& v, double, double) {
     key(name);
-    char buffer[32];
-    const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-    out.append(buffer, result.ptr);
+    appendShortest(out, v);
   }
   void operator()(const char* name, const double& v, double, double) {
     key(name);
@@ -281,9 +289,7 @@ struct FieldWriter {
     for (float c : {v.r, v.g, v.b}) {
       if (!channels.first) out += ", ";
       channels.first = false;
-      char buffer[32];
-      const auto result = std::to_chars(buffer, buffer + sizeof buffer, c);
-      out.append(buffer, result.ptr);
+      appendShortest(out, c);
     }
     out += ']';
   }
