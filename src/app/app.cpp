@@ -152,9 +152,7 @@ bool App::applyImport() {
     sheet.underlay = import_.path();
     sheet.underlayScale = import_.preview().scale;  // exactly under the seeded particles
     sheet.underlayX = import_.preview().offset.x();
-    sheet.underlayY = import_.preview().offset.y();
-    renderer_->setDocumentFolder(
-        session_.path.empty() ? std::string() : fs::path(session_.path).parent_path().string());
+    sheet.underlayY = import_.preview().offset.y();  // an absolute path: no folder needed
   }
   session_.dirty = true;
   strokeEnded_ = true;  // autosave soon, as after a stroke
@@ -291,8 +289,7 @@ void App::loadIntoSim() {
   input_.cancelAll(*sim_);
   const Painting& p = session_.document.painting;
   sim_->replace(p.water, p.params, p.step);
-  renderer_->setDocumentFolder(
-      session_.path.empty() ? std::string() : fs::path(session_.path).parent_path().string());
+  renderer_->setDocumentFolder(session_.folder());
 }
 
 void App::showMessage(const std::string& text) {
@@ -351,8 +348,7 @@ void App::perform(Action action, const std::string& file) {
       break;
     }
     case Action::Browse: {
-      const std::string folder =
-          session_.path.empty() ? std::string() : fs::path(session_.path).parent_path().string();
+      const std::string folder = session_.folder();
       browser_.show(FileBrowser::Purpose::Open, folder);
       break;
     }
@@ -441,20 +437,18 @@ void App::recordHistory() {
 }
 
 void App::undo() {
-  if (input_.active()) return;
-  if (!sim_->playing()) sim_->waitIdle();
-  Snapshot restore;
-  if (session_.history.undo(snapshotOf(*sim_->current()), restore)) {
-    sim_->replace(restore.water, restore.params, restore.step);
-    session_.dirty = true;
-  }
+  moveInHistory(&History::undo);
 }
 
 void App::redo() {
+  moveInHistory(&History::redo);
+}
+
+void App::moveInHistory(bool (History::*move)(Snapshot, Snapshot&)) {
   if (input_.active()) return;
   if (!sim_->playing()) sim_->waitIdle();
   Snapshot restore;
-  if (session_.history.redo(snapshotOf(*sim_->current()), restore)) {
+  if ((session_.history.*move)(snapshotOf(*sim_->current()), restore)) {
     sim_->replace(restore.water, restore.params, restore.step);
     session_.dirty = true;
   }
@@ -566,8 +560,7 @@ void App::handleKey(const SDL_KeyboardEvent& key) {
     case SDLK_s:
       if (ctrl && shift) {
         browser_.show(
-            FileBrowser::Purpose::Save,
-            session_.path.empty() ? std::string() : fs::path(session_.path).parent_path().string(),
+            FileBrowser::Purpose::Save, session_.folder(),
             session_.path.empty() ? "painting.json" : fs::path(session_.path).filename().string());
       } else if (ctrl) {
         save();

@@ -132,6 +132,7 @@ class App {
   bool overPanel(const Vec2& screenPoint) const;
   void applyParams(const Params& params);
   void recordHistory();
+  void moveInHistory(bool (History::*move)(Snapshot, Snapshot&));
 
   void buildUi();
   void drawMenu();

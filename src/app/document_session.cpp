@@ -32,6 +32,10 @@ void DocumentSession::adopt(Document loaded, const std::string& file) {
   history.clear();
 }
 
+std::string DocumentSession::folder() const {
+  return path.empty() ? std::string() : std::filesystem::path(path).parent_path().string();
+}
+
 Document DocumentSession::withLive(const SimState& live) const {
   Document d = document;
   d.painting.water = live.water;

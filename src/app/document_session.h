@@ -32,6 +32,9 @@ class DocumentSession {
   // failure returns false with the reason; the session and any old file are untouched.
   bool save(const std::string& file, const SimState& live, std::string& error);
 
+  // The folder of the painting's file; empty while it has none.
+  std::string folder() const;
+
   // The document as it would be saved now.
   Document withLive(const SimState& live) const;
 
