@@ -1,49 +1,91 @@
 #version 330 core
-// The water's surface at the field's (reduced) resolution, so that the costly part runs on
-// a quarter of the pixels. Red: a signed height (canvas units) whose zero is the water's
-// edge (the height inside, the field's shortfall outside, scaled), so that interpolating
-// it finds the edge between texels; green: the contact shadow's darkness (0 to 1);
-// blue, alpha: the height's slope (dh/dx, dh/dy, canvas axes with y down; 1/4 a unit). The
-// SHADOW_ONLY variant, for tiles that only a shadow reaches, writes the shadow alone.
-uniform sampler2D uField;  // red: water field, green: field x height; mipmapped
+// The water's surface and its colour at the field's (reduced) resolution, so that the
+// costly part runs on a quarter of the pixels; water.frag adds what needs every pixel
+// (the crisp edge and its dark meniscus line) and lays the result over the sheet.
+//   fragSurface: red, the signed height (canvas units, encoded) whose zero is the water's
+//     edge, as the CPU worked it out (src/render/water_field.h), so that interpolating it
+//     finds the edge between texels; green, the contact shadow's darkness (0 to 1). The
+//     slope (and with it the light) comes from the height with its creases, where two
+//     bodies of water meet.
+//   fragWater: the water's colour: the sheet seen bent through it, tinted, lit.
+// The SHADOW_ONLY variant, for tiles that only a shadow reaches, writes the shadow alone.
+uniform sampler2D uHeight;       // signed heights with and without creases, per texel
+uniform sampler2D uShadowField;  // the field's mean over 4x4 texels, read bilinearly
+uniform sampler2D uSheet;        // the sheet as drawn for this view, a texel per pixel
 uniform float uThreshold;  // field value at the water's edge
 uniform float uHeightCap;  // the height large drops flatten to, canvas units
 uniform float uTexelSize;  // canvas units per field texel
+uniform float uZoom;       // framebuffer pixels per canvas unit
 uniform vec2 uShadowShift; // texture units from a point to the water that shades it
 uniform float uShadow;     // darkness of the shadow, 0 to 1
-out vec4 fragSurface;
-
-// The water's height from a field sample. For one kernel (1 − r²/R²)³ cut at T,
-// w = (f^¼ − T^¼) / (1 − T^¼) falls from 1 at the centre to 0 at the edge, close to
-// 1 − (r / edge)²; h = H·√w is a drop with a contact angle at its rim and a round top
-// (the highlight sits about halfway out). Where kernels add up (pools, merged drops) w
-// passes 1 and the top is flat. Drops taller than the cap flatten to it: large drops are
-// flatter than small ones. (Square roots only: pow() costs a CPU rasterizer ten times more.)
-float height(vec2 f, float edge) {
-  float w = clamp((sqrt(sqrt(max(f.r, 0.0))) - edge) / (1.0 - edge), 0.0, 1.0);
-  float h = f.g / max(f.r, 1e-4) * sqrt(w) / uHeightCap;
-  return uHeightCap * h * inversesqrt(1.0 + h * h);  // a cheap tanh-like knee
-}
+uniform vec2 uLightFlat;   // towards the light along the sheet, unit length (y down)
+uniform vec3 uHalfway;     // unit vector halfway between the light and the eye (above)
+uniform vec3 uTint;
+uniform float uTintStrength;
+uniform float uRefraction;
+uniform float uSpecular;
+in vec2 vField;  // this texel's place in the field's textures (tiles.vert)
+in vec2 vPixel;  // and in the framebuffer, pixels, y up
+layout(location = 0) out vec4 fragSurface;
+layout(location = 1) out vec4 fragWater;
 
 void main() {
-  // Water towards the light shades the sheet here, softened by a blurred (mipmap) level.
-  vec2 uv = gl_FragCoord.xy / vec2(textureSize(uField, 0));
-  float shade = textureLod(uField, uv + uShadowShift, 2.0).r;
+  // Water towards the light shades the sheet here, softened by the coarse field.
+  float shade = texture(uShadowField, vField + uShadowShift).r;
   float shadow = uShadow * 0.45 * smoothstep(0.3 * uThreshold, 2.5 * uThreshold, shade);
 #ifdef SHADOW_ONLY
-  fragSurface = vec4(0.0, shadow, 0.5, 0.5);
+  fragSurface = vec4(0.0, shadow, 0.0, 0.0);
+  fragWater = vec4(0.0);
 #else
   ivec2 p = ivec2(gl_FragCoord.xy);
-  float edge = sqrt(sqrt(uThreshold));
-  vec2 f = texelFetch(uField, p, 0).rg;
+  vec2 heights = texelFetch(uHeight, p, 0).rg;  // with creases, without
+  float signedHeight = heights.g;
   // Texture rows run bottom-up, canvas y down: the row above is the smaller y.
-  float hL = height(texelFetch(uField, p + ivec2(-1, 0), 0).rg, edge);
-  float hR = height(texelFetch(uField, p + ivec2(1, 0), 0).rg, edge);
-  float hUp = height(texelFetch(uField, p + ivec2(0, 1), 0).rg, edge);
-  float hDown = height(texelFetch(uField, p + ivec2(0, -1), 0).rg, edge);
+  float hL = max(texelFetch(uHeight, p + ivec2(-1, 0), 0).r, 0.0);
+  float hR = max(texelFetch(uHeight, p + ivec2(1, 0), 0).r, 0.0);
+  float hUp = max(texelFetch(uHeight, p + ivec2(0, 1), 0).r, 0.0);
+  float hDown = max(texelFetch(uHeight, p + ivec2(0, -1), 0).r, 0.0);
   vec2 slope = vec2(hR - hL, hDown - hUp) / (2.0 * uTexelSize);
-  float signedHeight = f.r >= uThreshold ? height(f, edge) + 1e-3
-                                         : (f.r - uThreshold) * (uHeightCap / uThreshold);
-  fragSurface = vec4(0.5 + 0.5 * signedHeight / uHeightCap, shadow, 0.5 + slope * 0.25);
+  vec3 n = normalize(vec3(-slope, 1.0));
+  float h = max(heights.r, 0.0);
+  // A crease where two bodies meet: how deep the valley between them is here.
+  float crease = clamp((heights.g - heights.r) / (0.25 * uHeightCap), 0.0, 1.0);
+  float thick = clamp(h / uHeightCap, 0.0, 1.0);
+
+  // Refraction: the sheet is seen displaced towards the drop's centre, as through a lens
+  // (read here, at half resolution, it is also a little softened, as through water).
+  vec2 bend = -n.xy * (h * uRefraction * 1.4 * uZoom);  // pixels, y down
+  ivec2 at = clamp(ivec2(vPixel + vec2(bend.x, -bend.y)), ivec2(0), textureSize(uSheet, 0) - 1);
+  vec3 seen = texelFetch(uSheet, at, 0).rgb;
+
+  // Light focused by the drop brightens the side away from the light (a caustic); the
+  // rim towards the light, where the surface bends the most light away, is the darkest.
+  vec2 outward = n.xy * inversesqrt(max(dot(n.xy, n.xy), 1e-8));
+  float towards = dot(outward, uLightFlat);  // 1 on the light's side of the drop
+  seen *= 1.0 + 0.9 * clamp(-towards, 0.0, 1.0) * thick * (1.0 - n.z * n.z) * 3.0;
+  // Water on a light sheet reads a little darker than the sheet (it reflects the room,
+  // not the sky), which is also what lets the highlight stand out.
+  vec3 water = 0.86 * seen * mix(vec3(1.0), uTint, uTintStrength * (0.4 + 0.6 * thick));
+  // Steep rims bend light from far away: darker, most on the light's side.
+  float steep = 1.0 - n.z;
+  water *= 1.0 - (0.3 + 0.3 * max(towards, 0.0)) * smoothstep(0.1, 0.6, steep);
+  water *= 1.0 - 0.5 * crease;
+
+  // Fresnel (Schlick, R0 = 0.02 for water): the rim reflects a soft sky, brighter towards
+  // the light. Looking straight down, cos θ = n.z.
+  float m = 1.0 - n.z, m2 = m * m;
+  float fresnel = clamp(0.02 + 0.98 * m2 * m2 * m, 0.0, 1.0);
+  vec3 sky = mix(vec3(0.35, 0.37, 0.40), vec3(1.0), smoothstep(-0.6, 0.9, towards));
+  water = mix(water, sky, fresnel);
+
+  // A sharp highlight with a faint glow around it (Blinn-Phong, half vector); powers by
+  // squaring, cheaper than pow() on a CPU rasterizer.
+  float nh = max(dot(n, uHalfway), 0.0);
+  float p2 = nh * nh, p4 = p2 * p2, p8 = p4 * p4, p16 = p8 * p8, p32 = p16 * p16;
+  float p64 = p32 * p32, p128 = p64 * p64, p256 = p128 * p128;
+  water += uSpecular * (3.0 * p256 + 0.5 * p64 * thick + 0.1 * p16);
+
+  fragSurface = vec4(0.5 + 0.5 * signedHeight / uHeightCap, shadow, 0.0, 0.0);
+  fragWater = vec4(water, 1.0);
 #endif
 }

@@ -1,17 +1,26 @@
 #version 330 core
-// Squares of screen tiles as point sprites (centre and side in framebuffer pixels, y down),
+// Rectangles of screen tiles as pairs of triangles (corners in framebuffer pixels, y down),
 // mapped into a target that covers the framebuffer at `uScale` texels per pixel plus
 // `uOffset` texels around it: the passes after the field run only where water or its
 // shadow may be, since a CPU rasterizer shades every pixel it is given, and every branch
-// of a shader.
-layout(location = 0) in vec3 aSquare;  // x, y of the centre; side
+// of a shader. vField is where the corner lies in the field's textures, vPixel in the
+// framebuffer; interpolated, they cost a CPU rasterizer far less than working them out
+// from gl_FragCoord.
+layout(location = 0) in vec2 aCorner;
 uniform vec2 uTargetSize;  // texels
 uniform float uScale;
 uniform float uOffset;
-uniform float uPad;  // texels added to the side, where tiles are not whole texels
+uniform float uFieldScale;  // field texels per framebuffer pixel
+uniform float uMargin;      // field texels around the framebuffer's area
+uniform vec2 uFieldSize;    // texels
+uniform float uFramebufferHeight;  // pixels
+out vec2 vField;
+out vec2 vPixel;  // the framebuffer pixel, y up as gl_FragCoord's
 
 void main() {
-  vec2 t = aSquare.xy * uScale + uOffset;
+  vec2 t = aCorner * uScale + uOffset;
   gl_Position = vec4(t.x / uTargetSize.x * 2.0 - 1.0, 1.0 - t.y / uTargetSize.y * 2.0, 0.0, 1.0);
-  gl_PointSize = aSquare.z * uScale + uPad;
+  vec2 f = (aCorner * uFieldScale + uMargin) / uFieldSize;
+  vField = vec2(f.x, 1.0 - f.y);  // the field's rows run bottom-up
+  vPixel = vec2(aCorner.x, uFramebufferHeight - aCorner.y);
 }

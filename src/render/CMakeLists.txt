@@ -24,6 +24,7 @@ add_custom_command(
 add_library(waterpaint_render
   render_image.cpp
   shader_sources.cpp
+  water_field.cpp
   water_renderer.cpp
   ${embedded}
 )
@@ -39,3 +40,7 @@ waterpaint_warnings(waterpaint_offscreen)
 add_library(waterpaint_render_panel render_panel.cpp)
 target_link_libraries(waterpaint_render_panel PUBLIC waterpaint_io PRIVATE PkgConfig::IMGUI)
 waterpaint_warnings(waterpaint_render_panel)
+# The field's splat loops are written to vectorize, which GCC does at -O3 (its -O2 leaves
+# loops of unknown trip count alone), and only if sqrt need not set errno nor the float
+# operations of both sides of a select keep their traps.
+set_source_files_properties(water_field.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno;-fno-trapping-math")

@@ -1,6 +1,7 @@
 #include "render/water_renderer.h"
 
 #include "render/gl.h"
+#include "render/water_field.h"
 
 #include <stb_image.h>
 
@@ -19,17 +20,15 @@ namespace {
 // lies at r = R·√(1 − ∛T), so a drop's support radius is its visible radius / kEdgeAt.
 // A low threshold keeps the kernel's support (what each splat fills) not much larger than
 // the water it shows.
-constexpr float kThreshold = 0.1f;
+constexpr float kThreshold = WaterField::kThreshold;
 const float kEdgeAt = std::sqrt(1.0f - std::cbrt(kThreshold));
 
-// The field is drawn at half the framebuffer's resolution (fill rate is the cost on a CPU
-// rasterizer), or coarser when the largest splat would not fit the largest point sprite
-// (a point of 2 x 127 texels). A margin around it, as wide as the largest splat, lets
-// drops centred off screen splat in: GL drops a point whose centre is outside the viewport.
-constexpr int kMinFieldMargin = 16, kMaxFieldMargin = 128;
-int fieldDownscale(float widestSplatPixels) {
-  return std::clamp(static_cast<int>(std::ceil(widestSplatPixels / (kMaxFieldMargin - 1))), 2, 16);
-}
+// The field has one texel per 2x2 pixels (fill rate is the cost on a CPU rasterizer),
+// and a margin around the framebuffer's area as wide as the shadow's reach and its blur,
+// so that water just off screen still casts its shadow in; in steps of 8 texels, so that
+// the field is not reallocated at every frame.
+constexpr int kFieldDownscale = 2;
+constexpr int kMinFieldMargin = 8, kMaxFieldMargin = 256;
 
 // A spread body of water (a pool just painted, a line) is drawn particle by particle; a
 // compact one (after S8 has pulled it within about L2) as one drop of area ∝ count.
@@ -40,9 +39,6 @@ int fieldDownscale(float widestSplatPixels) {
 constexpr float kCompactSpread = 0.25f;
 constexpr float kSpreadSpread = 0.45f;
 
-struct FieldSplat {
-  float x, y, radius, weight, height;
-};
 struct Disc {
   float x, y, radius, r, g, b;
 };
@@ -178,15 +174,10 @@ void setSampling(GLenum minFilter, GLenum wrap) {
 }
 
 // (Re)allocates `texture` at width x height and attaches it to `framebuffer`.
-void makeRenderTexture(GLuint texture, GLuint framebuffer, GLenum internalFormat, GLenum format,
-                       GLenum type, int width, int height, bool mipmapped) {
+void makeRenderTexture(GLuint texture, GLuint framebuffer, int width, int height) {
   glBindTexture(GL_TEXTURE_2D, texture);
-  glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(internalFormat), width, height, 0, format, type,
-               nullptr);
-  // Mipmapped targets are read at one whole level (the field's blurred shadow): a CPU
-  // rasterizer pays double for blending two.
-  setSampling(mipmapped ? GL_LINEAR_MIPMAP_NEAREST : GL_LINEAR, GL_CLAMP_TO_EDGE);
-  if (mipmapped) glGenerateMipmap(GL_TEXTURE_2D);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  setSampling(GL_LINEAR, GL_CLAMP_TO_EDGE);
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
 }
@@ -207,34 +198,43 @@ constexpr int kTile = 8;
 constexpr std::uint8_t kDry = 0, kShade = 1, kWet = 2;  // what may touch a tile
 
 struct WaterRenderer::Gl {
-  GLuint fieldProgram = 0, discProgram = 0;
+  GLuint discProgram = 0;
   GLuint surfaceProgram[2] = {0, 0}, waterProgram[2] = {0, 0};  // [shadow only]
   GLuint sheetProgram[2] = {0, 0};                              // [with an underlay]
   // The sheet, drawn only when what it shows changes (sheetKey), then copied each frame.
   GLuint sheetTexture = 0, sheetFramebuffer = 0;
   std::string sheetKey;
-  GLuint fieldTexture = 0, fieldFramebuffer = 0;
-  GLuint surfaceTexture = 0, surfaceFramebuffer = 0;
+  // The water's signed height and the shadow's field, made on the CPU (water_field.h).
+  WaterField field;
+  GLuint heightTexture = 0, shadowTexture = 0;
+  GLuint surfaceTexture = 0, waterTexture = 0, surfaceFramebuffer = 0;  // surface.frag's two
   GLuint emptyVao = 0;
   int fieldWidth = 0, fieldHeight = 0;
   GLuint grainTexture = 0, underlayTexture = 0;
   bool hasUnderlay = false;
-  GLuint splatVao = 0, splatBuffer = 0;
   GLuint discVao = 0, discBuffer = 0;
   GLuint tileVao = 0, tileBuffer = 0;
-  GLsizeiptr splatCapacity = 0, discCapacity = 0, tileCapacity = 0;  // bytes
+  GLsizeiptr discCapacity = 0, tileCapacity = 0;  // bytes
   float maxPointSize = 64;
   // Scratch, kept between frames to avoid reallocating.
   std::vector<float> x, y;
   std::vector<std::uint32_t> slot, regionSlot;
   std::vector<Body> bodies;
   std::vector<RegionId> bodyRegion;
+  std::vector<std::uint32_t> bodyFirst, bodyNext, byBody;  // each body's particles, sorted
   std::vector<FieldSplat> splats;
+  std::vector<std::uint32_t> splatFirst;  // each body's splats (WaterField::build)
   std::vector<Disc> discs;
   std::vector<std::uint8_t> tileKind;            // kDry, kShade or kWet per tile
   std::vector<std::uint8_t> rowKind, grownKind;  // the same grown by a field texel
   std::vector<float> tileLists[4];               // wet, shaded, wet grown, shaded grown
   std::vector<float> tileVertices;               // the four, one after the other
+  struct Run {  // a run of tiles [i0, i1) of one kind on a row, its rectangle from row j0
+    int i0, i1;
+    std::uint8_t kind;
+    int j0;
+  };
+  std::vector<Run> openRuns, nextRuns;
   GLint tileFirst[4] = {};
   GLsizei tileCount[4] = {};
   int sheetWidth = 0, sheetHeight = 0;
@@ -245,7 +245,6 @@ WaterRenderer::WaterRenderer(const ShaderSources& sources) : gl_(std::make_uniqu
   Gl& g = *gl_;
   std::string log;
   g.discProgram = program("disc.vert", "disc.frag", sources, log);
-  g.fieldProgram = program("field.vert", "field.frag", sources, log);
   const std::string shadowOnly = "#define SHADOW_ONLY 1\n";
   g.surfaceProgram[0] = program("tiles.vert", "surface.frag", sources, log);
   g.surfaceProgram[1] = program("tiles.vert", "surface.frag", sources, log, shadowOnly);
@@ -256,8 +255,8 @@ WaterRenderer::WaterRenderer(const ShaderSources& sources) : gl_(std::make_uniqu
   g.waterProgram[0] = program("tiles.vert", "water.frag", sources, log);
   g.waterProgram[1] = program("tiles.vert", "water.frag", sources, log, shadowOnly);
   shaderLog_ = log;
-  const bool all = g.fieldProgram && g.surfaceProgram[0] && g.surfaceProgram[1] &&
-                   g.sheetProgram[0] && g.sheetProgram[1] && g.waterProgram[0] && g.waterProgram[1];
+  const bool all = g.surfaceProgram[0] && g.surfaceProgram[1] && g.sheetProgram[0] &&
+                   g.sheetProgram[1] && g.waterProgram[0] && g.waterProgram[1];
   path_ = all ? RenderPath::Water : RenderPath::Discs;
 
   GLfloat range[2] = {1, 64};
@@ -265,19 +264,6 @@ WaterRenderer::WaterRenderer(const ShaderSources& sources) : gl_(std::make_uniqu
   g.maxPointSize = range[1];
 
   glGenVertexArrays(1, &g.emptyVao);
-  glGenVertexArrays(1, &g.splatVao);
-  glGenBuffers(1, &g.splatBuffer);
-  glBindVertexArray(g.splatVao);
-  glBindBuffer(GL_ARRAY_BUFFER, g.splatBuffer);
-  const GLsizei splatStride = sizeof(FieldSplat);
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, splatStride, nullptr);
-  for (GLuint a = 1; a <= 3; ++a) {
-    glEnableVertexAttribArray(a);
-    glVertexAttribPointer(a, 1, GL_FLOAT, GL_FALSE, splatStride,
-                          reinterpret_cast<const void*>(sizeof(float) * (a + 1)));
-  }
-
   glGenVertexArrays(1, &g.discVao);
   glGenBuffers(1, &g.discBuffer);
   glBindVertexArray(g.discVao);
@@ -296,7 +282,7 @@ WaterRenderer::WaterRenderer(const ShaderSources& sources) : gl_(std::make_uniqu
   glBindVertexArray(g.tileVao);
   glBindBuffer(GL_ARRAY_BUFFER, g.tileBuffer);
   glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
   glBindVertexArray(0);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
 
@@ -309,9 +295,10 @@ WaterRenderer::WaterRenderer(const ShaderSources& sources) : gl_(std::make_uniqu
   glGenerateMipmap(GL_TEXTURE_2D);
   setSampling(GL_LINEAR_MIPMAP_LINEAR, GL_REPEAT);
 
-  glGenTextures(1, &g.fieldTexture);
-  glGenFramebuffers(1, &g.fieldFramebuffer);
+  glGenTextures(1, &g.heightTexture);
+  glGenTextures(1, &g.shadowTexture);
   glGenTextures(1, &g.surfaceTexture);
+  glGenTextures(1, &g.waterTexture);
   glGenFramebuffers(1, &g.surfaceFramebuffer);
   glGenTextures(1, &g.sheetTexture);
   glGenFramebuffers(1, &g.sheetFramebuffer);
@@ -321,18 +308,18 @@ WaterRenderer::WaterRenderer(const ShaderSources& sources) : gl_(std::make_uniqu
 
 WaterRenderer::~WaterRenderer() {
   Gl& g = *gl_;
-  for (GLuint p : {g.fieldProgram, g.surfaceProgram[0], g.surfaceProgram[1], g.discProgram,
-                   g.sheetProgram[0], g.sheetProgram[1], g.waterProgram[0], g.waterProgram[1]})
+  for (GLuint p : {g.surfaceProgram[0], g.surfaceProgram[1], g.discProgram, g.sheetProgram[0],
+                   g.sheetProgram[1], g.waterProgram[0], g.waterProgram[1]})
     if (p) glDeleteProgram(p);
-  const GLuint textures[] = {g.fieldTexture, g.surfaceTexture, g.sheetTexture, g.grainTexture,
-                             g.underlayTexture};
-  glDeleteTextures(5, textures);
-  const GLuint framebuffers[] = {g.fieldFramebuffer, g.surfaceFramebuffer, g.sheetFramebuffer};
-  glDeleteFramebuffers(3, framebuffers);
-  const GLuint buffers[] = {g.splatBuffer, g.discBuffer, g.tileBuffer};
-  glDeleteBuffers(3, buffers);
-  const GLuint arrays[] = {g.emptyVao, g.splatVao, g.discVao, g.tileVao};
-  glDeleteVertexArrays(4, arrays);
+  const GLuint textures[] = {g.heightTexture, g.shadowTexture, g.surfaceTexture, g.waterTexture,
+                             g.sheetTexture,  g.grainTexture,  g.underlayTexture};
+  glDeleteTextures(7, textures);
+  const GLuint framebuffers[] = {g.surfaceFramebuffer, g.sheetFramebuffer};
+  glDeleteFramebuffers(2, framebuffers);
+  const GLuint buffers[] = {g.discBuffer, g.tileBuffer};
+  glDeleteBuffers(2, buffers);
+  const GLuint arrays[] = {g.emptyVao, g.discVao, g.tileVao};
+  glDeleteVertexArrays(3, arrays);
 }
 
 void WaterRenderer::setDocumentFolder(const std::string& folder) {
@@ -395,6 +382,22 @@ void setViewUniforms(GLuint p, const ViewSettings& view, int width, int height, 
 
 namespace {
 
+// tiles.vert's mapping: corners (framebuffer pixels) into a target of targetWidth x
+// targetHeight texels at `scale` texels per pixel plus `offset`, and into the field.
+void setTileUniforms(GLuint p, int targetWidth, int targetHeight, float scale, float offset,
+                     float fieldScale, float margin, int fieldWidth, int fieldHeight,
+                     int framebufferHeight) {
+  glUniform1f(glGetUniformLocation(p, "uFramebufferHeight"), static_cast<float>(framebufferHeight));
+  glUniform2f(glGetUniformLocation(p, "uTargetSize"), static_cast<float>(targetWidth),
+              static_cast<float>(targetHeight));
+  glUniform1f(glGetUniformLocation(p, "uScale"), scale);
+  glUniform1f(glGetUniformLocation(p, "uOffset"), offset);
+  glUniform1f(glGetUniformLocation(p, "uFieldScale"), fieldScale);
+  glUniform1f(glGetUniformLocation(p, "uMargin"), margin);
+  glUniform2f(glGetUniformLocation(p, "uFieldSize"), static_cast<float>(fieldWidth),
+              static_cast<float>(fieldHeight));
+}
+
 // Uploads `bytes` into the bound array buffer, reallocating only when it must grow.
 void upload(GLsizeiptr& capacity, const void* data, GLsizeiptr bytes) {
   if (bytes > capacity) {
@@ -411,58 +414,52 @@ float shadowReach(const RenderSettings& rs, float heightCap) {
   return heightCap * 0.9f / std::max(lz / norm, 0.2f);
 }
 
-// Marks the tiles that water may touch (each splat's disc) and those that only its
-// shadow may touch (the disc shifted away from the light, grown by the blur), and lists
-// both kinds as rectangles in one vertex array (see TileRuns).
-void buildTiles(WaterRenderer::Gl& g, const Document& doc, int width, int height, bool showWater,
-                float heightCap, int ds) {
+// Marks the tiles where water may show (from the field's wet blocks: one tile of 8x8
+// pixels is one 4x4 block of field texels) and those where only its shadow may (the
+// shadow field read `shift` texels away, bilinearly, by the surface pass, itself read
+// bilinearly), and lists both kinds as squares in one vertex array.
+void buildTiles(WaterRenderer::Gl& g, int width, int height, int margin, float shiftX,
+                float shiftY) {
+  static_assert(kTile == 4 * kFieldDownscale, "a tile is one block of the field");
   const int tw = (width + kTile - 1) / kTile, th = (height + kTile - 1) / kTile;
   g.tileKind.assign(static_cast<std::size_t>(tw) * th, kDry);
-  const ViewSettings& view = doc.view;
-  const float zoom = static_cast<float>(view.zoom);
-  const float ox = 0.5f * width - static_cast<float>(view.centerX) * zoom;
-  const float oy = 0.5f * height - static_cast<float>(view.centerY) * zoom;
-  const RenderSettings& rs = doc.render;
-  // Where the shader reads the shadow (shaders/surface.frag): the shadow of water at p
-  // falls at p − shift; its blur (mipmap level 2 of the half-resolution field: 8 pixels a
-  // texel, read bilinearly) spreads it by up to 12 pixels.
-  const float lz = std::max(rs.lightZ, 0.05f);
-  const float norm = std::hypot(rs.lightX, rs.lightY, lz);
-  const float reach = shadowReach(rs, heightCap) * zoom;
-  const float shiftX = rs.lightX / norm * reach, shiftY = rs.lightY / norm * reach;
-  const float blur = 6.0f * ds;
-  // The tiles that a disc of radius r around (cx, cy) touches, row by row: a disc, not
-  // its bounding square, which holds 4/π times as many pixels to shade.
-  auto mark = [&](float cx, float cy, float r, std::uint8_t kind) {
-    const int j0 = std::max(0, static_cast<int>(std::floor((cy - r) / kTile)));
-    const int j1 = std::min(th - 1, static_cast<int>(std::floor((cy + r) / kTile)));
-    for (int j = j0; j <= j1; ++j) {
-      // The disc is widest at the row's point nearest its centre.
-      const float dy =
-          std::clamp(cy, static_cast<float>(j * kTile), static_cast<float>((j + 1) * kTile)) - cy;
-      const float half = std::sqrt(std::max(0.0f, r * r - dy * dy));
-      const int i0 = std::max(0, static_cast<int>(std::floor((cx - half) / kTile)));
-      const int i1 = std::min(tw - 1, static_cast<int>(std::floor((cx + half) / kTile)));
-      std::uint8_t* row = g.tileKind.data() + static_cast<std::size_t>(j) * tw;
-      for (int i = i0; i <= i1; ++i) row[i] = std::max(row[i], kind);
-    }
-  };
-  if (showWater) {
-    for (const FieldSplat& s : g.splats) {
-      const float sx = s.x * zoom + ox, sy = s.y * zoom + oy;
-      // Alone, a splat's water ends at kEdgeAt of its radius; where two meet, the sum
-      // crosses the threshold within 0.8 of it. Plus a field texel and the antialiasing.
-      const float r = 0.8f * s.radius * zoom + ds + 2.0f;
-      if (sx + r + std::abs(shiftX) + blur < 0 || sy + r + std::abs(shiftY) + blur < 0 ||
-          sx - r - std::abs(shiftX) - blur > width || sy - r - std::abs(shiftY) - blur > height)
+  const WaterField& field = g.field;
+  const int bw = field.width() / 4, bh = field.height() / 4;
+  const std::vector<std::uint8_t>& wet = field.wetBlocks();
+  const std::vector<float>& shade = field.shadowField();
+  // The shadow shows where its field passes 0.3 of the threshold (shaders/surface.frag).
+  const float shadowFrom = 0.3f * kThreshold;
+  for (int j = 0; j < th; ++j) {
+    // Texel rows bottom-up: the tile's block row, and the rows its pixels read.
+    const int rowBottom = field.height() - margin - 4 * (j + 1);
+    const int by = rowBottom / 4;
+    const int sy0 =
+        std::max(0, static_cast<int>(std::floor((rowBottom - 0.5f + shiftY) / 4 - 0.5f)));
+    const int sy1 =
+        std::min(bh - 1, static_cast<int>(std::floor((rowBottom + 4.5f + shiftY) / 4 - 0.5f)) + 1);
+    std::uint8_t* row = g.tileKind.data() + static_cast<std::size_t>(j) * tw;
+    for (int i = 0; i < tw; ++i) {
+      const int columnLeft = margin + 4 * i;
+      const int bx = columnLeft / 4;
+      if (wet[static_cast<std::size_t>(by) * bw + bx]) {
+        row[i] = kWet;
         continue;
-      mark(sx - shiftX, sy - shiftY, r + blur, kShade);
-      mark(sx, sy, r, kWet);
+      }
+      const int sx0 =
+          std::max(0, static_cast<int>(std::floor((columnLeft - 0.5f + shiftX) / 4 - 0.5f)));
+      const int sx1 = std::min(
+          bw - 1, static_cast<int>(std::floor((columnLeft + 4.5f + shiftX) / 4 - 0.5f)) + 1);
+      for (int y = sy0; y <= sy1 && row[i] == kDry; ++y)
+        for (int x = sx0; x <= sx1; ++x)
+          if (shade[static_cast<std::size_t>(y) * bw + x] > shadowFrom) {
+            row[i] = kShade;
+            break;
+          }
     }
   }
   // The surface pass's tiles: each kind grown by a field texel (in whole tiles), wet over
   // shaded, for the water pass's bilinear reads. Separable: along rows, then columns.
-  const int grow = std::max(1, (ds + kTile - 1) / kTile);
+  const int grow = 1;
   g.rowKind.resize(g.tileKind.size());
   g.grownKind.resize(g.tileKind.size());
   for (int j = 0; j < th; ++j) {
@@ -483,58 +480,54 @@ void buildTiles(WaterRenderer::Gl& g, const Document& doc, int width, int height
       for (int i = 0; i < tw; ++i) row[i] = std::max(row[i], in[i]);
     }
   }
-  // Squares of 1, 2, 4 or 8 tiles of one kind, each drawn as one point sprite (x, y of its
-  // centre and its side, in pixels). A CPU rasterizer shades blocks of 4x4 pixels once per
-  // primitive that touches them: the diagonal of a rectangle made of two triangles, which
-  // runs along the whole of a thin one, costs a second shading of every block it crosses;
-  // a point has no diagonal, and large squares cover whole blocks.
+  // Rectangles of tiles of one kind, each drawn as two triangles (x, y of each corner, in
+  // pixels, y down): runs along each row, a run carried down while the rows below it have
+  // the same run. On a CPU rasterizer each primitive costs about as much as shading a
+  // hundred pixels, so few and large ones are what is cheap; Mesa's llvmpipe shades an
+  // axis-aligned pair of triangles as one rectangle, without going over the diagonal twice.
   std::vector<float>(&out)[4] = g.tileLists;
   for (std::vector<float>& list : out) list.clear();
-  int largest = 1;
-  while (largest < 8 && 2 * largest * kTile <= g.maxPointSize) largest *= 2;
-  // Tiles off the screen match any kind: their pixels are clipped, or lie in the margin.
-  auto uniform = [&](const std::vector<std::uint8_t>& kinds, int i0, int j0, int side,
-                     std::uint8_t& kind) {
-    kind = 0xff;
-    for (int j = j0; j < std::min(th, j0 + side); ++j) {
-      const std::uint8_t* row = kinds.data() + static_cast<std::size_t>(j) * tw;
-      for (int i = i0; i < std::min(tw, i0 + side); ++i) {
-        if (kind == 0xff) kind = row[i];
-        if (row[i] != kind) return false;
+  using Run = WaterRenderer::Gl::Run;
+  auto emit = [&](const Run& r, int j1, int side, int first) {
+    const float x0 = static_cast<float>(r.i0 * side), x1 = static_cast<float>(r.i1 * side);
+    const float y0 = static_cast<float>(r.j0 * side), y1 = static_cast<float>(j1 * side);
+    const float v[] = {x0, y0, x1, y0, x0, y1, x0, y1, x1, y0, x1, y1};
+    std::vector<float>& list = out[first + (r.kind == kWet ? 0 : 1)];
+    list.insert(list.end(), std::begin(v), std::end(v));
+  };
+  auto rectangles = [&](const std::vector<std::uint8_t>& kinds, int first) {
+    const int cw = tw, ch = th, side = kTile;
+    std::vector<Run>& open = g.openRuns;
+    std::vector<Run>& next = g.nextRuns;
+    open.clear();
+    for (int j = 0; j <= ch; ++j) {
+      next.clear();
+      const std::uint8_t* row = j < ch ? kinds.data() + static_cast<std::size_t>(j) * cw : nullptr;
+      for (int i = 0; row && i < cw;) {
+        const std::uint8_t kind = row[i];
+        int end = i + 1;
+        while (end < cw && row[end] == kind) ++end;
+        if (kind != kDry) next.push_back({i, end, kind, j});
+        i = end;
       }
+      // Runs that match one above carry its rectangle on; the others above end here.
+      std::size_t a = 0;
+      for (Run& r : next) {
+        while (a < open.size() && open[a].i0 < r.i0) emit(open[a++], j, side, first);
+        if (a < open.size() && open[a].i0 == r.i0 && open[a].i1 == r.i1 && open[a].kind == r.kind)
+          r.j0 = open[a++].j0;
+      }
+      while (a < open.size()) emit(open[a++], j, side, first);
+      std::swap(open, next);
     }
-    return true;
   };
-  auto squares = [&](const std::vector<std::uint8_t>& kinds, int first) {
-    auto visit = [&](auto&& self, int i0, int j0, int side) -> void {
-      if (i0 >= tw || j0 >= th) return;
-      std::uint8_t kind = kDry;
-      if (side == 1 || uniform(kinds, i0, j0, side, kind)) {
-        if (side == 1) kind = kinds[static_cast<std::size_t>(j0) * tw + i0];
-        if (kind == kDry) return;
-        const float half = 0.5f * static_cast<float>(side * kTile);
-        const float v[] = {static_cast<float>(i0 * kTile) + half,
-                           static_cast<float>(j0 * kTile) + half, 2.0f * half};
-        std::vector<float>& list = out[first + (kind == kWet ? 0 : 1)];
-        list.insert(list.end(), std::begin(v), std::end(v));
-        return;
-      }
-      const int h = side / 2;
-      self(self, i0, j0, h);
-      self(self, i0 + h, j0, h);
-      self(self, i0, j0 + h, h);
-      self(self, i0 + h, j0 + h, h);
-    };
-    for (int j = 0; j < th; j += largest)
-      for (int i = 0; i < tw; i += largest) visit(visit, i, j, largest);
-  };
-  squares(g.tileKind, 0);
-  squares(g.grownKind, 2);
+  rectangles(g.tileKind, 0);
+  rectangles(g.grownKind, 2);
   // One array: wet, shaded, wet grown, shaded grown.
   g.tileVertices.clear();
   for (int k = 0; k < 4; ++k) {
-    g.tileFirst[k] = static_cast<GLint>(g.tileVertices.size() / 3);
-    g.tileCount[k] = static_cast<GLsizei>(out[k].size() / 3);
+    g.tileFirst[k] = static_cast<GLint>(g.tileVertices.size() / 2);
+    g.tileCount[k] = static_cast<GLsizei>(out[k].size() / 2);
     g.tileVertices.insert(g.tileVertices.end(), out[k].begin(), out[k].end());
   }
 }
@@ -557,8 +550,7 @@ void drawSheet(WaterRenderer::Gl& g, const Document& doc, int width, int height)
                 placed.offset.x(), placed.offset.y());
   if (g.sheetKey == key) return;
   if (g.sheetKey.empty() || g.sheetWidth != width || g.sheetHeight != height) {
-    makeRenderTexture(g.sheetTexture, g.sheetFramebuffer, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE,
-                      width, height, false);
+    makeRenderTexture(g.sheetTexture, g.sheetFramebuffer, width, height);
     g.sheetWidth = width;
     g.sheetHeight = height;
   }
@@ -670,112 +662,154 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
     b.spread = c * c * (3 - 2 * c);
   }
 
-  // Splats: one per compact drop (radius ∝ √count), one per particle of spread water.
-  g.splats.clear();
-  for (const Body& b : g.bodies) {
-    if (b.spread >= 1.0f) continue;
-    const float r = dropRadius(b.n);
-    g.splats.push_back({static_cast<float>(b.sx / b.n), static_cast<float>(b.sy / b.n), r / kEdgeAt,
-                        1.0f - b.spread, 0.45f * r});
-  }
-  // A particle of spread water reaches further than one lone particle's drop, so that
+  // Each body's particles, in order: a counting sort by body.
+  g.bodyFirst.assign(g.bodies.size() + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) ++g.bodyFirst[g.slot[i] + 1];
+  for (std::size_t b = 0; b < g.bodies.size(); ++b) g.bodyFirst[b + 1] += g.bodyFirst[b];
+  g.byBody.resize(n);
+  g.bodyNext.assign(g.bodyFirst.begin(), g.bodyFirst.end() - 1);
+  for (std::size_t i = 0; i < n; ++i)
+    g.byBody[g.bodyNext[g.slot[i]]++] = static_cast<std::uint32_t>(i);
+
+  // Splats: one per compact drop (radius ∝ √count), one per particle of spread water. A
+  // particle of spread water reaches further than one lone particle's drop, so that
   // neighbours about 2 rp apart join into one surface.
+  // Grouped for WaterField::build: the drops of two or more particles each on their own,
+  // so that two of them stay two however close they are; all the rest (spread water,
+  // lone particles) in one group that runs together as it touches, as the method will
+  // soon merge it.
   const float particleSupport = std::max(3.0f * rp, oneDrop / kEdgeAt);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Body& b = g.bodies[g.slot[i]];
-    if (b.spread <= 0.0f) continue;
-    g.splats.push_back({g.x[i], g.y[i], particleSupport, b.spread, heightCap});
+  g.splats.clear();
+  g.splatFirst.clear();
+  auto addSplats = [&](std::size_t k) {
+    const Body& b = g.bodies[k];
+    if (b.spread < 1.0f) {
+      const float r = dropRadius(b.n);
+      g.splats.push_back({static_cast<float>(b.sx / b.n), static_cast<float>(b.sy / b.n),
+                          r / kEdgeAt, 1.0f - b.spread, 0.45f * r});
+    }
+    if (b.spread > 0.0f)
+      for (std::uint32_t j = g.bodyFirst[k]; j < g.bodyFirst[k + 1]; ++j)
+        g.splats.push_back(
+            {g.x[g.byBody[j]], g.y[g.byBody[j]], particleSupport, b.spread, heightCap});
+  };
+  auto ownDrop = [&](const Body& b) { return b.spread <= 0.0f && b.n >= 2; };
+  g.splatFirst.push_back(0);
+  for (std::size_t k = 0; k < g.bodies.size(); ++k)
+    if (!ownDrop(g.bodies[k])) addSplats(k);
+  for (std::size_t k = 0; k < g.bodies.size(); ++k) {
+    if (!ownDrop(g.bodies[k])) continue;
+    g.splatFirst.push_back(static_cast<std::uint32_t>(g.splats.size()));
+    addSplats(k);
   }
+  g.splatFirst.push_back(static_cast<std::uint32_t>(g.splats.size()));
 
   const ViewSettings& view = doc.view;
   const bool showWater = view.showWater || !view.showParticles;
   const Rgb& sheet = doc.sheet.color;
 
   if (path_ == RenderPath::Water) {
-    // Pass 1: the water field.
-    float widest = 0;
-    for (const FieldSplat& s : g.splats) widest = std::max(widest, s.radius);
-    const int ds = fieldDownscale(widest * static_cast<float>(view.zoom));
-    const float widestTexels = widest * static_cast<float>(view.zoom) / static_cast<float>(ds);
-    // In steps of 16 texels, so that the field is not reallocated at every frame.
-    const int margin = std::clamp((static_cast<int>(widestTexels) + 2 + 15) / 16 * 16,
-                                  kMinFieldMargin, kMaxFieldMargin);
-    const int fw = (width + ds - 1) / ds + 2 * margin;
-    const int fh = (height + ds - 1) / ds + 2 * margin;
+    const RenderSettings& rs = doc.render;
+    const float zoom = static_cast<float>(view.zoom);
+    const float fieldScale = 1.0f / kFieldDownscale;
+    // The shadow of water at p falls at p − shift (towards the light, farther for a lower
+    // light): `shift` field texels, y up as the field's rows run.
+    const float lz = std::max(rs.lightZ, 0.05f);
+    const float norm = std::hypot(rs.lightX, rs.lightY, lz);
+    const float reach = shadowReach(rs, heightCap) * zoom * fieldScale;
+    const float shiftX = rs.lightX / norm * reach, shiftY = -rs.lightY / norm * reach;
+    const int margin =
+        std::clamp((static_cast<int>(reach) + 8 + 7) / 8 * 8, kMinFieldMargin, kMaxFieldMargin);
+    const int fw = ((width + 1) / 2 + 2 * margin + 3) / 4 * 4;
+    const int fh = ((height + 1) / 2 + 2 * margin + 3) / 4 * 4;
+
+    // Pass 1, on the CPU: the water's height and the shadow's field.
+    g.field.resize(fw, fh);
+    static const std::vector<FieldSplat> kNone;
+    FieldMapping map;
+    map.scale = zoom * fieldScale;
+    map.offsetX =
+        (0.5f * static_cast<float>(width) - static_cast<float>(view.centerX) * zoom) * fieldScale +
+        static_cast<float>(margin);
+    map.offsetY =
+        (0.5f * static_cast<float>(height) - static_cast<float>(view.centerY) * zoom) * fieldScale +
+        static_cast<float>(margin);
+    g.field.build(showWater ? g.splats : kNone,
+                  showWater ? g.splatFirst : std::vector<std::uint32_t>{}, map, heightCap);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glBindTexture(GL_TEXTURE_2D, g.heightTexture);
     if (fw != g.fieldWidth || fh != g.fieldHeight) {
       g.fieldWidth = fw;
       g.fieldHeight = fh;
-      makeRenderTexture(g.fieldTexture, g.fieldFramebuffer, GL_RG16F, GL_RG, GL_HALF_FLOAT, fw, fh,
-                        true);
-      makeRenderTexture(g.surfaceTexture, g.surfaceFramebuffer, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE,
-                        fw, fh, false);
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RG32F, fw, fh, 0, GL_RG, GL_FLOAT, nullptr);
+      setSampling(GL_NEAREST, GL_CLAMP_TO_EDGE);
+      glBindTexture(GL_TEXTURE_2D, g.shadowTexture);
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, fw / 4, fh / 4, 0, GL_RED, GL_FLOAT, nullptr);
+      setSampling(GL_LINEAR, GL_CLAMP_TO_EDGE);
+      makeRenderTexture(g.surfaceTexture, g.surfaceFramebuffer, fw, fh);
+      glBindTexture(GL_TEXTURE_2D, g.waterTexture);
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, fw, fh, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+      setSampling(GL_LINEAR, GL_CLAMP_TO_EDGE);
+      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, g.waterTexture,
+                             0);
+      const GLenum both[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+      glDrawBuffers(2, both);
+      glBindTexture(GL_TEXTURE_2D, g.heightTexture);
     }
-    glBindFramebuffer(GL_FRAMEBUFFER, g.fieldFramebuffer);
-    glViewport(0, 0, fw, fh);
-    glClearColor(0, 0, 0, 0);
-    glClear(GL_COLOR_BUFFER_BIT);
-    const float fieldScale = 1.0f / static_cast<float>(ds);
-    if (showWater && !g.splats.empty()) {
-      glEnable(GL_BLEND);
-      glBlendFunc(GL_ONE, GL_ONE);
-      glBlendEquation(GL_FUNC_ADD);
-      glUseProgram(g.fieldProgram);
-      setViewUniforms(g.fieldProgram, view, width, height, g.maxPointSize);
-      glUniform1f(glGetUniformLocation(g.fieldProgram, "uFieldScale"), fieldScale);
-      glUniform1f(glGetUniformLocation(g.fieldProgram, "uMargin"), static_cast<float>(margin));
-      glUniform2f(glGetUniformLocation(g.fieldProgram, "uFieldSize"), static_cast<float>(fw),
-                  static_cast<float>(fh));
-      glBindVertexArray(g.splatVao);
-      glBindBuffer(GL_ARRAY_BUFFER, g.splatBuffer);
-      glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(g.splats.size() * sizeof(FieldSplat)),
-                   g.splats.data(), GL_STREAM_DRAW);
-      glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(g.splats.size()));
-      glDisable(GL_BLEND);
-    }
-    // The blurred levels feed the soft contact shadow.
-    glBindTexture(GL_TEXTURE_2D, g.fieldTexture);
-    glGenerateMipmap(GL_TEXTURE_2D);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, fw, fh, GL_RG, GL_FLOAT, g.field.signedHeight().data());
+    glBindTexture(GL_TEXTURE_2D, g.shadowTexture);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, fw / 4, fh / 4, GL_RED, GL_FLOAT,
+                    g.field.shadowField().data());
 
-    // Pass 2: height, slope and shadow of the surface, at the field's resolution, on the
+    // Pass 2: the sheet, drawn again only when what it shows changed.
+    drawSheet(g, doc, width, height);
+
+    // Pass 3: the surface's height, shadow and colour, at the field's resolution, on the
     // tiles that water may touch; the shadow alone on those only its shadow may touch.
-    buildTiles(g, doc, width, height, showWater, heightCap, ds);
+    buildTiles(g, width, height, margin, shiftX, shiftY);
     glBindVertexArray(g.tileVao);
     glBindBuffer(GL_ARRAY_BUFFER, g.tileBuffer);
     upload(g.tileCapacity, g.tileVertices.data(),
            static_cast<GLsizeiptr>(g.tileVertices.size() * sizeof(float)));
     glBindFramebuffer(GL_FRAMEBUFFER, g.surfaceFramebuffer);
     glViewport(0, 0, fw, fh);
-    const RenderSettings& rs = doc.render;
-    // The shadow of water at p falls at p − shift (towards the light, farther for a lower
-    // light); the same reach as in buildTiles.
-    const float lz = std::max(rs.lightZ, 0.05f);
-    const float norm = std::hypot(rs.lightX, rs.lightY, lz);
-    const float reach = shadowReach(rs, heightCap) * static_cast<float>(view.zoom) * fieldScale;
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, g.shadowTexture);
+    glActiveTexture(GL_TEXTURE2);
+    glBindTexture(GL_TEXTURE_2D, g.sheetTexture);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, g.heightTexture);
+    // The light's directions, worked out once here rather than at every pixel.
+    const float flat = std::max(std::hypot(rs.lightX, rs.lightY), 1e-5f);
+    const float lightFlatX = rs.lightX / flat, lightFlatY = rs.lightY / flat;
+    float halfway[3] = {rs.lightX / norm, rs.lightY / norm, lz / norm + 1.0f};
+    const float halfwayNorm = std::hypot(halfway[0], halfway[1], halfway[2]);
+    for (float& c : halfway) c /= halfwayNorm;
     for (int k : {1, 0}) {
       const GLuint p = g.surfaceProgram[k];
       if (g.tileCount[2 + k] == 0) continue;
       glUseProgram(p);
-      glUniform1i(glGetUniformLocation(p, "uField"), 0);
+      glUniform1i(glGetUniformLocation(p, "uHeight"), 0);
+      glUniform1i(glGetUniformLocation(p, "uShadowField"), 1);
       glUniform1f(glGetUniformLocation(p, "uThreshold"), kThreshold);
       glUniform1f(glGetUniformLocation(p, "uHeightCap"), heightCap);
-      glUniform1f(glGetUniformLocation(p, "uTexelSize"),
-                  1.0f / (fieldScale * static_cast<float>(view.zoom)));
-      glUniform2f(glGetUniformLocation(p, "uShadowShift"),
-                  rs.lightX / norm * reach / static_cast<float>(fw),
-                  -rs.lightY / norm * reach / static_cast<float>(fh));
+      glUniform1f(glGetUniformLocation(p, "uTexelSize"), 1.0f / (fieldScale * zoom));
+      glUniform2f(glGetUniformLocation(p, "uShadowShift"), shiftX / static_cast<float>(fw),
+                  shiftY / static_cast<float>(fh));
       glUniform1f(glGetUniformLocation(p, "uShadow"), rs.shadow);
-      glUniform2f(glGetUniformLocation(p, "uTargetSize"), static_cast<float>(fw),
-                  static_cast<float>(fh));
-      glUniform1f(glGetUniformLocation(p, "uScale"), fieldScale);
-      glUniform1f(glGetUniformLocation(p, "uOffset"), static_cast<float>(margin));
-      // Tiles of a whole number of texels meet exactly; otherwise one texel of overlap.
-      const float side = kTile * fieldScale;
-      glUniform1f(glGetUniformLocation(p, "uPad"), side == std::floor(side) ? 0.0f : 1.0f);
-      glDrawArrays(GL_POINTS, g.tileFirst[2 + k], g.tileCount[2 + k]);
+      glUniform2f(glGetUniformLocation(p, "uLightFlat"), lightFlatX, lightFlatY);
+      glUniform3f(glGetUniformLocation(p, "uHalfway"), halfway[0], halfway[1], halfway[2]);
+      glUniform1f(glGetUniformLocation(p, "uSpecular"), rs.specular);
+      setTileUniforms(p, fw, fh, fieldScale, static_cast<float>(margin), fieldScale,
+                      static_cast<float>(margin), fw, fh, height);
+      glUniform1i(glGetUniformLocation(p, "uSheet"), 2);
+      glUniform1f(glGetUniformLocation(p, "uZoom"), zoom);
+      glUniform3f(glGetUniformLocation(p, "uTint"), rs.tint.r, rs.tint.g, rs.tint.b);
+      glUniform1f(glGetUniformLocation(p, "uTintStrength"), rs.tintStrength);
+      glUniform1f(glGetUniformLocation(p, "uRefraction"), rs.refraction);
+      glDrawArrays(GL_TRIANGLES, g.tileFirst[2 + k], g.tileCount[2 + k]);
     }
 
-    // Pass 3: the sheet, drawn again only when what it shows changed.
-    drawSheet(g, doc, width, height);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, g.sheetFramebuffer);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(target));
     glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
@@ -786,46 +820,23 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
     // and the framebuffer's alpha stays as it is.
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D, g.surfaceTexture);
-    glActiveTexture(GL_TEXTURE2);
-    glBindTexture(GL_TEXTURE_2D, g.sheetTexture);
+    glActiveTexture(GL_TEXTURE3);
+    glBindTexture(GL_TEXTURE_2D, g.waterTexture);
     glActiveTexture(GL_TEXTURE0);
     glBindVertexArray(g.tileVao);
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
-    // GL drops a point whose centre is outside the viewport, and a square at the bottom or
-    // right edge may have its centre off the framebuffer: a viewport grown by the largest
-    // square keeps them (what falls outside the framebuffer is not drawn).
-    const int grownBy = 8 * kTile;
-    glViewport(-grownBy, -grownBy, width + 2 * grownBy, height + 2 * grownBy);
     for (int k : {0, 1}) {
       const GLuint p = g.waterProgram[k];
       if (g.tileCount[k] == 0) continue;
       glUseProgram(p);
       setViewUniforms(p, view, width, height, g.maxPointSize);
-      glUniform1f(glGetUniformLocation(p, "uFieldScale"), fieldScale);
-      glUniform1f(glGetUniformLocation(p, "uMargin"), static_cast<float>(margin));
-      glUniform2f(glGetUniformLocation(p, "uFieldSize"), static_cast<float>(fw),
-                  static_cast<float>(fh));
+      setTileUniforms(p, width, height, 1.0f, 0.0f, fieldScale, static_cast<float>(margin), fw, fh,
+                      height);
       glUniform1i(glGetUniformLocation(p, "uSurface"), 1);
-      glUniform1i(glGetUniformLocation(p, "uSheet"), 2);
-      glUniform1f(glGetUniformLocation(p, "uThreshold"), kThreshold);
+      glUniform1i(glGetUniformLocation(p, "uWater"), 3);
       glUniform1f(glGetUniformLocation(p, "uHeightCap"), heightCap);
-      // The light's directions, worked out once here rather than at every pixel.
-      const float fl = std::max(std::hypot(rs.lightX, rs.lightY), 1e-5f);
-      glUniform2f(glGetUniformLocation(p, "uLightFlat"), rs.lightX / fl, rs.lightY / fl);
-      const float hx = rs.lightX / norm, hy = rs.lightY / norm, hz = lz / norm + 1.0f;
-      const float hn = std::hypot(hx, hy, hz);
-      glUniform3f(glGetUniformLocation(p, "uHalfway"), hx / hn, hy / hn, hz / hn);
-      glUniform3f(glGetUniformLocation(p, "uTint"), rs.tint.r, rs.tint.g, rs.tint.b);
-      glUniform1f(glGetUniformLocation(p, "uTintStrength"), rs.tintStrength);
-      glUniform1f(glGetUniformLocation(p, "uRefraction"), rs.refraction);
-      glUniform1f(glGetUniformLocation(p, "uSpecular"), rs.specular);
-      glUniform2f(glGetUniformLocation(p, "uTargetSize"), static_cast<float>(width + 2 * grownBy),
-                  static_cast<float>(height + 2 * grownBy));
-      glUniform1f(glGetUniformLocation(p, "uScale"), 1.0f);
-      glUniform1f(glGetUniformLocation(p, "uOffset"), static_cast<float>(grownBy));
-      glUniform1f(glGetUniformLocation(p, "uPad"), 0.0f);
-      glDrawArrays(GL_POINTS, g.tileFirst[k], g.tileCount[k]);
+      glDrawArrays(GL_TRIANGLES, g.tileFirst[k], g.tileCount[k]);
     }
     glDisable(GL_BLEND);
     glViewport(0, 0, width, height);
