@@ -79,12 +79,13 @@ TEST(PaintingFile, RegionValuesAreRelabelledButThePartitionKept) {
       "params": {"first_action_distance": 12, "second_action_distance": 6,
                  "first_rest_distance": 5, "second_rest_distance": 3,
                  "stiffness": 10, "interval": 0.1, "particle_radius": 2},
-      "particles": {"x": [1, 2, 3, 4], "y": [0, 0, 0, 0],
-                    "region": [9000000000000, 5, 9000000000000, 0]},
+      "particles": {"x": [1, 2, 3, 4, 5], "y": [0, 0, 0, 0, 0],
+                    "region": [9000000000000, 5, 9000000000000, 0, 4294967301]},
       "something_newer": {"ignored": true}})",
                             d, error))
       << error;
-  EXPECT_EQ(d.painting.water.region, (std::vector<RegionId>{0, 1, 0, 2}));
+  // 4294967301 is 2^32 + 5: a region of its own, not 5's.
+  EXPECT_EQ(d.painting.water.region, (std::vector<RegionId>{0, 1, 0, 2, 3}));
   EXPECT_EQ(d.painting.step, 0u);
   EXPECT_EQ(d.sheet, SheetSettings{});  // absent sections keep their defaults
 }

@@ -8,7 +8,6 @@
 #include <cstring>
 #include <filesystem>
 #include <limits>
-#include <unordered_map>
 #include <utility>
 
 namespace wp {
@@ -87,14 +86,7 @@ Particles readParticles(const Json& root) {
   Particles water;
   water.position.reserve(x.size());
   for (std::size_t i = 0; i < x.size(); ++i) water.position.emplace_back(x[i], y[i]);
-  // Canonical labels: first appearance order. Distinct 64-bit values map to distinct labels.
-  std::unordered_map<std::int64_t, RegionId> label;
-  label.reserve(ids.size());
-  water.region.reserve(ids.size());
-  for (std::int64_t id : ids) {
-    const auto [it, inserted] = label.try_emplace(id, static_cast<RegionId>(label.size()));
-    water.region.push_back(it->second);
-  }
+  canonicalLabels(ids, water.region);  // first appearance order, as the format promises
   return water;
 }
 

@@ -1,7 +1,6 @@
 #include "sim/particles.h"
 
 #include <algorithm>
-#include <unordered_map>
 
 namespace wp {
 
@@ -17,12 +16,7 @@ std::size_t countRegions(const Particles& water) {
 }
 
 void canonicalizeRegions(std::vector<RegionId>& region) {
-  std::unordered_map<RegionId, RegionId> label;
-  label.reserve(region.size());
-  for (RegionId& r : region) {
-    const auto [it, inserted] = label.try_emplace(r, static_cast<RegionId>(label.size()));
-    r = it->second;
-  }
+  canonicalLabels(region, region);
 }
 
 bool samePartition(const std::vector<RegionId>& a, const std::vector<RegionId>& b) {

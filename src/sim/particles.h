@@ -4,6 +4,8 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
+#include <unordered_map>
 #include <vector>
 
 namespace wp {
@@ -38,8 +40,23 @@ RegionId freshRegionId(const Particles& water);
 // How many bodies of water there are.
 std::size_t countRegions(const Particles& water);
 
-// Relabels regions 0, 1, 2, ... in order of each region's first particle. The partition
-// is unchanged; equal partitions get equal labels, so labels can be compared directly.
+// Labels 0, 1, 2, ... in order of each ID's first appearance: equal IDs get equal labels and
+// distinct IDs distinct ones, so the partition is kept and equal partitions get equal
+// labels. Any integer ID type (a painting file's IDs are read as 64-bit: painting_file.cpp).
+// `labels` may be `ids` itself (each ID is read before its label is written).
+template <class Id>
+void canonicalLabels(const std::vector<Id>& ids, std::vector<RegionId>& labels) {
+  static_assert(std::is_integral_v<Id>, "region IDs are integers");
+  std::unordered_map<Id, RegionId> label;
+  label.reserve(ids.size());
+  labels.resize(ids.size());
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    labels[i] = label.try_emplace(ids[i], static_cast<RegionId>(label.size())).first->second;
+  }
+}
+
+// Relabels regions 0, 1, 2, ... in order of each region's first particle (canonicalLabels
+// in place). The partition is unchanged; labels of equal partitions can be compared directly.
 void canonicalizeRegions(std::vector<RegionId>& region);
 
 // True when the two labelings group the particles the same way.
