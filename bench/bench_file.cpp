@@ -1,11 +1,14 @@
 // Saving and loading big paintings: issue "Editable paintings" asks for 1,000,000
-// particles each way in under 3 seconds. Run: build/release/bench/waterpaint_bench_file
+// particles each way in under 3 seconds; a recovery file of that size is read once too.
+// Run: build/release/bench/waterpaint_bench_file
 #include "io/painting_file.h"
+#include "io/recovery.h"
 
 #include <benchmark/benchmark.h>
 
 #include <unistd.h>
 #include <cstdio>
+#include <filesystem>
 #include <random>
 #include <string>
 
@@ -50,9 +53,31 @@ void loadBig(benchmark::State& state) {
   std::remove(path.c_str());
 }
 
+// Restoring after a crash: the same painting as a recovery file.
+void loadRecoveryBig(benchmark::State& state) {
+  const std::string folder = scratchPath() + ".d";
+  const wp::RecoveryFile file(folder);
+  std::string error;
+  if (!file.write(bigDocument(static_cast<std::size_t>(state.range(0))), "/somewhere/big.json",
+                  true, error)) {
+    state.SkipWithError(error.c_str());
+    return;
+  }
+  for (auto _ : state) {
+    wp::Document d;
+    wp::RecoveryInfo info;
+    if (!wp::loadRecovery(file.path(), d, info, error)) state.SkipWithError(error.c_str());
+    benchmark::DoNotOptimize(d.painting.water.position.data());
+  }
+  std::error_code ignored;
+  std::filesystem::remove_all(folder, ignored);
+}
+
 }  // namespace
 
 BENCHMARK(saveBig)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(loadBig)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+BENCHMARK(loadRecoveryBig)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 BENCHMARK_MAIN();
