@@ -6,6 +6,7 @@
 #include "app/sim_thread.h"
 #include "app/stroke.h"
 #include "io/painting_file.h"
+#include "io/recovery.h"
 #include "sim/reference_stepper.h"
 #include "test_util.h"
 
@@ -420,6 +421,36 @@ TEST_F(AppTest, AKilledAppGivesItsPaintingBackOnTheNextStart) {
   EXPECT_EQ(water().region, painted.region);
   EXPECT_EQ(app().session().path, dir_.file("p.json"));  // Ctrl+S saves where it belongs
   EXPECT_TRUE(app().session().dirty);
+  EXPECT_FALSE(std::filesystem::exists(orphan));
+  EXPECT_TRUE(std::filesystem::exists(app().autosaver().path()));  // kept safe again at once
+}
+
+TEST_F(AppTest, ARecoveryWhoseUnderlayIsGoneComesBackWithAWarning) {
+  Document d;
+  d.painting.water = test::makeWater({{500, 300, 0}, {520, 300, 0}, {700, 400, 1}});
+  d.sheet.underlay = "outline.png";  // beside p.json, where it is not
+  std::string error;
+  // Left by a process that is gone, for a painting that belongs in p.json.
+  ASSERT_TRUE(RecoveryFile(recovery_.path().string()).write(d, dir_.file("p.json"), true, error))
+      << error;
+  const pid_t gone = ::fork();
+  if (gone == 0) ::_exit(0);
+  ::waitpid(gone, nullptr, 0);
+  const std::string orphan = recovery_.file("recovery-" + std::to_string(gone) + ".json");
+  std::filesystem::rename(RecoveryFile(recovery_.path().string()).path(), orphan);
+
+  startEmpty(dir_.file("other.json"));
+  ASSERT_TRUE(app().askingRestore());
+  app().answerRestore(true);
+  frames(2);  // drawn without the picture
+  EXPECT_FALSE(app().askingRestore());
+  EXPECT_TRUE(test::sameBits(water(), d.painting.water));
+  EXPECT_EQ(app().session().document.sheet.underlay, "outline.png");
+  EXPECT_EQ(app().session().path, dir_.file("p.json"));
+  EXPECT_TRUE(app().session().dirty);
+  // The user is told, naming the picture and where it was looked for.
+  EXPECT_EQ(app().message().find("could not be restored"), std::string::npos) << app().message();
+  EXPECT_NE(app().message().find(dir_.file("outline.png")), std::string::npos) << app().message();
   EXPECT_FALSE(std::filesystem::exists(orphan));
   EXPECT_TRUE(std::filesystem::exists(app().autosaver().path()));  // kept safe again at once
 }

@@ -255,6 +255,12 @@ TEST(PaintingFile, AMissingUnderlayIsNamed) {
   EXPECT_TRUE(loadDocument(dir.file("p.json"), opened, error)) << error;
   EXPECT_EQ(resolveUnderlay(dir.file("p.json"), "outline.png"), dir.file("outline.png"));
   EXPECT_EQ(resolveUnderlay(dir.file("p.json"), "/abs/x.png"), "/abs/x.png");
+  EXPECT_EQ(missingUnderlay(dir.file("p.json"), opened.sheet), "");
+  opened.sheet.underlay = "gone.png";
+  EXPECT_EQ(missingUnderlay(dir.file("p.json"), opened.sheet),
+            "the image \"gone.png\" is not there (looked for " + dir.file("gone.png") + ")");
+  opened.sheet.underlay.clear();
+  EXPECT_EQ(missingUnderlay(dir.file("p.json"), opened.sheet), "");
 }
 
 TEST(AtomicWrite, FailureLeavesTheOldFileAndNoTemporary) {

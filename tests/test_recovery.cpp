@@ -54,6 +54,83 @@ TEST(Recovery, WriteThenFindAfterTheProcessIsGone) {
   EXPECT_FALSE(std::filesystem::exists(own.path()));
 }
 
+// A painting saved in `paintings` as p.json, with its recovery file in `recoveries`.
+Document recoverable(const test::TempDir& recoveries, const test::TempDir& paintings,
+                     const std::string& underlay, std::string& recoveryPath) {
+  Document d;
+  d.painting.water = test::randomWater(300, 1280, 800, 5, 40);
+  canonicalizeRegions(d.painting.water.region);  // as a file reads back
+  d.sheet.underlay = underlay;
+  std::string error;
+  const RecoveryFile file(recoveries.path().string());
+  EXPECT_TRUE(file.write(d, paintings.file("p.json"), true, error)) << error;
+  recoveryPath = file.path();
+  return d;
+}
+
+TEST(Recovery, AMissingUnderlayStillRestoresThePaintingWithAWarning) {
+  test::TempDir recoveries, paintings;
+  std::string path, error;
+  // Relative: to the painting's own folder, where the picture is not (any more).
+  const Document d = recoverable(recoveries, paintings, "outline.png", path);
+  Document back;
+  RecoveryInfo info;
+  ASSERT_TRUE(loadRecovery(path, back, info, error)) << error;
+  EXPECT_TRUE(test::sameBits(back.painting.water, d.painting.water));
+  EXPECT_EQ(back.painting.water.region, d.painting.water.region);
+  EXPECT_EQ(back.sheet.underlay, "outline.png");  // kept: the picture shows once it is back
+  EXPECT_EQ(info.originalPath, paintings.file("p.json"));
+  EXPECT_NE(info.warning.find("\"outline.png\" is not there (looked for " +
+                              paintings.file("outline.png") + ")"),
+            std::string::npos)
+      << info.warning;
+  // Opening it as a plain painting is still refused (loadDocument, painting_file.h).
+  Document plain;
+  EXPECT_FALSE(loadDocument(path, plain, error));
+
+  // Put back beside the painting (not in the recovery folder), it is found: no warning.
+  test::writeText(paintings.file("outline.png"), "an image");
+  ASSERT_TRUE(loadRecovery(path, back, info, error)) << error;
+  EXPECT_EQ(info.warning, "");
+
+  // An absolute path that has gone.
+  recoverable(recoveries, paintings, paintings.file("gone/outline.png"), path);
+  ASSERT_TRUE(loadRecovery(path, back, info, error)) << error;
+  EXPECT_NE(info.warning.find(paintings.file("gone/outline.png")), std::string::npos)
+      << info.warning;
+}
+
+TEST(Recovery, ADamagedOriginLosesOnlyTheOrigin) {
+  test::TempDir dir;
+  Document d;
+  d.painting.water.add(Vec2(1, 2), 0);
+  const std::string path = dir.file("recovery-1.json");
+  test::writeText(path, serializeDocument(d, R"("recovery": {"original_path": 5})"));
+  Document back;
+  RecoveryInfo info;
+  std::string error;
+  ASSERT_TRUE(loadRecovery(path, back, info, error)) << error;
+  EXPECT_EQ(info.path, path);
+  EXPECT_EQ(info.originalPath, "");
+  EXPECT_TRUE(info.unsavedChanges);
+  EXPECT_EQ(back.painting.water.size(), 1u);
+}
+
+TEST(Recovery, ABrokenPaintingIsRefusedAndNothingChanges) {
+  test::TempDir dir;
+  const std::string path = dir.file("recovery-1.json");
+  test::writeText(path, R"({"format": "waterpaint", "version": 1, "recovery": {}})");
+  Document back;
+  back.painting.water.add(Vec2(1, 2), 0);
+  RecoveryInfo info;
+  info.originalPath = "/kept.json";
+  std::string error;
+  EXPECT_FALSE(loadRecovery(path, back, info, error));
+  EXPECT_EQ(error.rfind(path + ": canvas: missing", 0), 0u) << error;
+  EXPECT_EQ(back.painting.water.size(), 1u);
+  EXPECT_EQ(info.originalPath, "/kept.json");
+}
+
 TEST(Recovery, FolderComesFromTheEnvironment) {
   ::setenv("WATERPAINT_RECOVERY_DIR", "/tmp/wp-recovery-test", 1);
   EXPECT_EQ(recoveryFolder(), "/tmp/wp-recovery-test");

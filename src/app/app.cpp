@@ -107,6 +107,8 @@ void App::answerRestore(bool restore) {
       // Ours now: written to this process's recovery file before the old one goes.
       autosave_->save(session_.document, session_.path);
       autosave_->flush();
+      // Restored, but not all of it shows (a missing underlay picture): the user should know.
+      if (!info.warning.empty()) showMessage(info.warning);
     } else {
       showMessage("The painting could not be restored. " + error);
       return;  // the recovery file stays for another try

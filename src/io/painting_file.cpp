@@ -2,11 +2,13 @@
 
 #include "io/atomic_file.h"
 #include "io/json_fields.h"
+#include "io/painting_file_json.h"
 
 #include <charconv>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <utility>
 
@@ -300,11 +302,13 @@ void writeSection(std::string& out, const char* name, S settings) {
   out += '}';
 }
 
-}  // namespace
-
-bool parseDocument(std::string_view text, Document& out, std::string& error) {
+// Parses `text` and reads the painting, then `more` reads further members of the same parse.
+bool parseWith(std::string_view text, Document& out, std::string& error,
+               const std::function<void(const Json&)>& more) {
   try {
-    Document d = readDocument(parse(text));
+    const Json root = parse(text);
+    Document d = readDocument(root);
+    if (more) more(root);
     out = std::move(d);
     return true;
   } catch (const FieldError& e) {
@@ -315,22 +319,40 @@ bool parseDocument(std::string_view text, Document& out, std::string& error) {
   return false;
 }
 
-bool loadDocument(const std::string& path, Document& out, std::string& error) {
+}  // namespace
+
+bool parseDocument(std::string_view text, Document& out, std::string& error) {
+  return parseWith(text, out, error, {});
+}
+
+bool readPaintingFile(const std::string& path, Document& out, std::string& error,
+                      const std::function<void(const Json& root)>& more) {
   std::string text;
   if (!readFile(path, kMaxPaintingFileBytes, text, error)) return false;
-  Document d;
-  if (!parseDocument(text, d, error)) {
+  if (!parseWith(text, out, error, more)) {
     error = path + ": " + error;
     return false;
   }
-  if (!d.sheet.underlay.empty()) {
-    const std::string image = resolveUnderlay(path, d.sheet.underlay);
-    std::error_code ignored;
-    if (!std::filesystem::is_regular_file(image, ignored)) {
-      error = path + ": sheet.underlay: the image \"" + d.sheet.underlay +
-              "\" is not there (looked for " + image + "); put it back or edit the file";
-      return false;
-    }
+  return true;
+}
+
+std::string missingUnderlay(const std::string& paintingPath, const SheetSettings& sheet) {
+  if (sheet.underlay.empty()) return {};
+  const std::string image = resolveUnderlay(paintingPath, sheet.underlay);
+  std::error_code ignored;
+  if (std::filesystem::is_regular_file(image, ignored)) return {};
+  return "the image \"" + sheet.underlay + "\" is not there (looked for " + image + ")";
+}
+
+bool loadDocument(const std::string& path, Document& out, std::string& error) {
+  Document d;
+  if (!readPaintingFile(path, d, error)) return false;
+  // Refused rather than opened without its picture: refusing loses nothing (the file, and
+  // the painting on screen, stay as they were) and says what to put back. A recovery file
+  // is the exception, as it may be a painting's only copy (loadRecovery).
+  if (const std::string missing = missingUnderlay(path, d.sheet); !missing.empty()) {
+    error = path + ": sheet.underlay: " + missing + "; put it back or edit the file";
+    return false;
   }
   out = std::move(d);
   return true;

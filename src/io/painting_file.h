@@ -26,8 +26,13 @@ inline constexpr double kMaxCoordinate = 1e9;  // |x|, |y| in canvas units
 bool parseDocument(std::string_view text, Document& out, std::string& error);
 
 // The same for a file; messages start with the file's path. A file whose underlay image
-// does not exist is refused too, naming the image (resolveUnderlay says where it is looked for).
+// does not exist is refused too, naming the image (see missingUnderlay). That loses nothing:
+// the file stays as it is. A recovery file is restored anyway, with a warning (loadRecovery).
 bool loadDocument(const std::string& path, Document& out, std::string& error);
+
+// Empty when `sheet` has no underlay or its image is there; else a message naming the image
+// and where it was looked for (resolveUnderlay of the painting's path).
+std::string missingUnderlay(const std::string& paintingPath, const SheetSettings& sheet);
 
 // `extraFields`, when given, is written as further top-level members (JSON text such as
 // `"recovery": {...}`); readers ignore members they do not know.

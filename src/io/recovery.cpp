@@ -3,6 +3,7 @@
 #include "io/atomic_file.h"
 #include "io/json_fields.h"
 #include "io/painting_file.h"
+#include "io/painting_file_json.h"
 
 #include <unistd.h>
 #include <algorithm>
@@ -90,23 +91,24 @@ std::vector<RecoveryInfo> findOrphanedRecoveries(const std::string& folder) {
 }
 
 bool loadRecovery(const std::string& path, Document& out, RecoveryInfo& info, std::string& error) {
-  Document d;
-  if (!loadDocument(path, d, error)) return false;
-  // The document parsed, so the file is JSON; the recovery member is optional.
-  std::string text;
   RecoveryInfo result;
   result.path = path;
-  if (readFile(path, kMaxPaintingFileBytes, text, error)) {
+  const auto readOrigin = [&result](const json_fields::Json& root) {
+    const auto it = root.find("recovery");  // optional
+    if (it == root.end() || !it->is_object()) return;
     try {
-      const auto root = json_fields::parse(text);
-      const auto it = root.find("recovery");
-      if (it != root.end() && it->is_object()) {
-        result.originalPath = it->value("original_path", std::string());
-        result.unsavedChanges = it->value("unsaved_changes", true);
-      }
-    } catch (const std::exception&) {
+      result.originalPath = it->value("original_path", std::string());
+      result.unsavedChanges = it->value("unsaved_changes", true);
+    } catch (const json_fields::Json::exception&) {
       // Only the origin is lost; the painting itself is safe.
     }
+  };
+  Document d;
+  if (!readPaintingFile(path, d, error, readOrigin)) return false;
+  // A relative underlay is relative to the painting's own file, not to the recovery folder.
+  if (const std::string missing = missingUnderlay(result.originalPath, d.sheet); !missing.empty()) {
+    result.warning = "The painting was restored, but its underlay picture is missing: " + missing +
+                     ". Put it back there to see it under the water again.";
   }
   out = std::move(d);
   info = std::move(result);

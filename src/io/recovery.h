@@ -19,6 +19,9 @@ struct RecoveryInfo {
   std::string path;          // the recovery file
   std::string originalPath;  // the painting's own file; empty for a painting never saved
   bool unsavedChanges = true;
+  // Set by loadRecovery: what of the painting could not be brought back, for the user (its
+  // underlay picture is gone); empty when everything is there.
+  std::string warning;
 };
 
 class RecoveryFile {
@@ -40,7 +43,10 @@ class RecoveryFile {
 // Recovery files in `folder` left by processes that are no longer running, newest first.
 std::vector<RecoveryInfo> findOrphanedRecoveries(const std::string& folder = recoveryFolder());
 
-// Loads a recovery file (see loadDocument) and tells where its painting came from.
+// Loads a recovery file (see loadDocument), reading and parsing it once, and tells where its
+// painting came from. A missing underlay picture does not refuse it, unlike loadDocument (the
+// file may be the painting's only copy): the document keeps the underlay's path, so the
+// picture shows again once it is back, and `info.warning` names it.
 bool loadRecovery(const std::string& path, Document& out, RecoveryInfo& info, std::string& error);
 
 }  // namespace wp
