@@ -108,7 +108,7 @@ bool loadRecovery(const std::string& path, Document& out, RecoveryInfo& info, st
   // A relative underlay is relative to the painting's own file, not to the recovery folder.
   if (const std::string missing = missingUnderlay(result.originalPath, d.sheet); !missing.empty()) {
     result.warning = "The painting was restored, but its underlay picture is missing: " + missing +
-                     ". Put it back there to see it under the water again.";
+                     ". Put it back there and open the painting again to see it under the water.";
   }
   out = std::move(d);
   info = std::move(result);

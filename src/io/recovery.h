@@ -46,7 +46,8 @@ std::vector<RecoveryInfo> findOrphanedRecoveries(const std::string& folder = rec
 // Loads a recovery file (see loadDocument), reading and parsing it once, and tells where its
 // painting came from. A missing underlay picture does not refuse it, unlike loadDocument (the
 // file may be the painting's only copy): the document keeps the underlay's path, so the
-// picture shows again once it is back, and `info.warning` names it.
+// picture shows again when it is back and the painting is opened again, and `info.warning`
+// names it.
 bool loadRecovery(const std::string& path, Document& out, RecoveryInfo& info, std::string& error);
 
 }  // namespace wp
