@@ -4,17 +4,14 @@
 // (the crisp edge and its dark meniscus line) and lays the result over the sheet.
 //   fragSurface: red, the signed height (canvas units, encoded) whose zero is the water's
 //     edge, as the CPU worked it out (src/render/water_field.h), so that interpolating it
-//     finds the edge between texels; green, the contact shadow's darkness (0 to 1). The
-//     slope (and with it the light) comes from the height with its creases, where two
-//     bodies of water meet.
+//     finds the edge between texels; green, the contact shadow's darkness (0 to 1).
 //   fragWater: the water's colour: the sheet seen bent through it, tinted, lit.
 // The SHADOW_ONLY variant, for tiles that only a shadow reaches, writes the shadow alone.
-uniform sampler2D uHeight;       // signed heights with and without creases, per texel
+uniform sampler2D uHeight;       // signed height, crease, slope: a texel per texel
 uniform sampler2D uShadowField;  // the field's mean over 4x4 texels, read bilinearly
 uniform sampler2D uSheet;        // the sheet as drawn for this view, a texel per pixel
 uniform float uThreshold;  // field value at the water's edge
 uniform float uHeightCap;  // the height large drops flatten to, canvas units
-uniform float uTexelSize;  // canvas units per field texel
 uniform float uZoom;       // framebuffer pixels per canvas unit
 uniform vec2 uShadowShift; // texture units from a point to the water that shades it
 uniform float uShadow;     // darkness of the shadow, 0 to 1
@@ -37,20 +34,13 @@ void main() {
   fragSurface = vec4(0.0, shadow, 0.0, 0.0);
   fragWater = vec4(0.0);
 #else
-  ivec2 p = ivec2(gl_FragCoord.xy);
-  vec2 heights = texelFetch(uHeight, p, 0).rg;  // with creases, without
-  float signedHeight = heights.g;
-  // Texture rows run bottom-up, canvas y down: the row above is the smaller y.
-  float hL = max(texelFetch(uHeight, p + ivec2(-1, 0), 0).r, 0.0);
-  float hR = max(texelFetch(uHeight, p + ivec2(1, 0), 0).r, 0.0);
-  float hUp = max(texelFetch(uHeight, p + ivec2(0, 1), 0).r, 0.0);
-  float hDown = max(texelFetch(uHeight, p + ivec2(0, -1), 0).r, 0.0);
-  vec2 slope = vec2(hR - hL, hDown - hUp) / (2.0 * uTexelSize);
-  vec3 n = normalize(vec3(-slope, 1.0));
-  float h = max(heights.r, 0.0);
-  // A crease where two bodies meet: how deep the valley between them is here.
-  float crease = clamp((heights.g - heights.r) / (0.25 * uHeightCap), 0.0, 1.0);
+  vec4 surface = texelFetch(uHeight, ivec2(gl_FragCoord.xy), 0);
+  float signedHeight = surface.r;
+  vec3 n = normalize(vec3(-surface.ba, 1.0));
+  float h = max(signedHeight - surface.g, 0.0);
   float thick = clamp(h / uHeightCap, 0.0, 1.0);
+  // A crease where two bodies meet: how deep the valley between them is here.
+  float crease = clamp(surface.g / (0.25 * uHeightCap), 0.0, 1.0);
 
   // Refraction: the sheet is seen displaced towards the drop's centre, as through a lens
   // (read here, at half resolution, it is also a little softened, as through water).

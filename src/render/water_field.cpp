@@ -38,24 +38,29 @@ void WaterField::resize(int width, int height) {
   sum_.assign(n, 0);
   sumHeight_.assign(n, 0);
   owner_.assign(n, kNobody);
-  signedHeight_.assign(2 * n, 0);
+  plain_.assign(n, -1e9f);  // stale everywhere: written_ below says so
+  creased_.assign(n, -1e9f);
+  surface_.assign(4 * n, 0.0f);
+  written_.assign(static_cast<std::size_t>(height), std::pair{0, width});
+  surfaceWritten_.assign(static_cast<std::size_t>(height), std::pair{0, width});
   shadow_.assign(n / 16, 0);
   wetBlocks_.assign(n / 16, 0);
   spanBegin_.assign(static_cast<std::size_t>(height), width);
   spanEnd_.assign(static_cast<std::size_t>(height), 0);
 }
 
-// Calls row(start, x0, x1, kernel) for each row of texels whose centres the splat's
-// support covers: texels start + x for x0 ≤ x < x1 (texel centres at whole + ½; the
-// kernel is at least one texel wide, so that a drop smaller than a texel still shows, as
-// a point of GL's would); kernel(x) is the kernel's value at texel x.
+// Calls row(start, x0, x1, kernel) for each row of texels in [rowFrom, rowTo) whose
+// centres the splat's support covers: texels start + x for x0 ≤ x < x1 (texel centres at
+// whole + ½; the kernel is at least one texel wide, so that a drop smaller than a texel
+// still shows, as a point of GL's would); kernel(x) is the kernel's value at texel x.
 template <typename Row>
-void WaterField::splat(const FieldSplat& s, const FieldMapping& map, Row&& row) {
+void WaterField::splat(const FieldSplat& s, const FieldMapping& map, int rowFrom, int rowTo,
+                       Row&& row) {
   const float cx = s.x * map.scale + map.offsetX;
   const float cy = static_cast<float>(height_) - (s.y * map.scale + map.offsetY);
   const float r = std::max(s.radius * map.scale, 1.0f);
-  const int y0 = std::max(0, static_cast<int>(std::ceil(cy - r - 0.5f)));
-  const int y1 = std::min(height_ - 1, static_cast<int>(std::floor(cy + r - 0.5f)));
+  const int y0 = std::max(rowFrom, static_cast<int>(std::ceil(cy - r - 0.5f)));
+  const int y1 = std::min(rowTo - 1, static_cast<int>(std::floor(cy + r - 0.5f)));
   const float inv = 1.0f / (r * r);
   for (int y = y0; y <= y1; ++y) {
     const float dy = static_cast<float>(y) + 0.5f - cy;
@@ -77,14 +82,79 @@ void WaterField::splat(const FieldSplat& s, const FieldMapping& map, Row&& row) 
   }
 }
 
+WaterField::WaterField() : helper_([this] { helperLoop(); }) {}
+
+WaterField::~WaterField() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    quit_ = true;
+  }
+  wake_.notify_all();
+  helper_.join();
+}
+
+void WaterField::helperLoop() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  for (;;) {
+    wake_.wait(lock, [this] { return quit_ || job_ != nullptr; });
+    if (quit_) return;
+    const std::function<void(int)>* job = job_;
+    lock.unlock();
+    (*job)(1);
+    lock.lock();
+    job_ = nullptr;
+    done_.notify_all();
+  }
+}
+
+// Runs phase(0) here and phase(1) on the helper thread, and returns when both are done.
+void WaterField::onBothBands(const std::function<void(int)>& phase) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    job_ = &phase;
+  }
+  wake_.notify_all();
+  phase(0);
+  std::unique_lock<std::mutex> lock(mutex_);
+  done_.wait(lock, [this] { return job_ == nullptr; });
+}
+
 void WaterField::build(const std::vector<FieldSplat>& splats,
                        const std::vector<std::uint32_t>& first, const FieldMapping& map,
                        float heightCap) {
+  // Two bands of rows, one for each of two threads (the GL's own threads wait meanwhile),
+  // split at a whole 4x4 block so that each block belongs to one band.
+  const int split = (height_ / 8) * 4;
+  auto band = [&](int b, int& from, int& to) {
+    from = b == 0 ? 0 : split;
+    to = b == 0 ? split : height_;
+  };
+  onBothBands([&](int b) {
+    int from = 0, to = 0;
+    band(b, from, to);
+    splatBand(splats, first, map, from, to, touched_[b]);
+  });
+  onBothBands([&](int b) {
+    int from = 0, to = 0;
+    band(b, from, to);
+    heightsBand(heightCap, from, to);
+  });
+  onBothBands([&](int b) {
+    int from = 0, to = 0;
+    band(b, from, to);
+    surfaceBand(map, heightCap, from, to);
+    blocksBand(from / 4, to / 4);
+  });
+}
+
+void WaterField::splatBand(const std::vector<FieldSplat>& splats,
+                           const std::vector<std::uint32_t>& first, const FieldMapping& map,
+                           int from, int to, std::vector<std::uint32_t>& touched) {
   float* const best = best_.data();
   float* const bestHeight = bestHeight_.data();
   float* const second = second_.data();
   // Clear what the last frame wrote, row by row.
-  for (int y = 0; y < height_; ++y) {
+  for (int y = from; y < to; ++y) {
     const std::size_t at = static_cast<std::size_t>(y) * width_;
     if (spanBegin_[y] < spanEnd_[y]) {
       std::fill(best + at + spanBegin_[y], best + at + spanEnd_[y], 0.0f);
@@ -113,9 +183,24 @@ void WaterField::build(const std::vector<FieldSplat>& splats,
   float* const sumHeight = sumHeight_.data();
   for (std::size_t b = 0; b < bodies; ++b) {
     const std::uint32_t begin = first[b], end = first[b + 1];
+    if (b == 0) {  // the first body finds the field empty: its sum goes straight in
+      for (std::uint32_t i = begin; i < end; ++i) {
+        const float h = splats[i].height;
+        splat(splats[i], map, from, to, [&](std::size_t row, int x0, int x1, auto&& kernel) {
+          float* __restrict rowBest = best + row;
+          float* __restrict rowHeight = bestHeight + row;
+          for (int x = x0; x < x1; ++x) {
+            const float k = kernel(x);
+            rowBest[x] += k;
+            rowHeight[x] += k * h;
+          }
+        });
+      }
+      continue;
+    }
     if (end == begin + 1) {  // most bodies are one drop: nothing to sum
       const float h = splats[begin].height;
-      splat(splats[begin], map, [&](std::size_t row, int x0, int x1, auto&& kernel) {
+      splat(splats[begin], map, from, to, [&](std::size_t row, int x0, int x1, auto&& kernel) {
         float* __restrict rowBest = best + row;
         float* __restrict rowHeight = bestHeight + row;
         float* __restrict rowSecond = second + row;
@@ -126,11 +211,11 @@ void WaterField::build(const std::vector<FieldSplat>& splats,
       });
       continue;
     }
-    touched_.clear();
+    touched.clear();
     const auto body = static_cast<std::uint32_t>(b);
     for (std::uint32_t i = begin; i < end; ++i) {
       const float h = splats[i].height;
-      splat(splats[i], map, [&](std::size_t row, int x0, int x1, auto&& kernel) {
+      splat(splats[i], map, from, to, [&](std::size_t row, int x0, int x1, auto&& kernel) {
         for (int x = x0; x < x1; ++x) {
           const std::size_t t = row + static_cast<std::size_t>(x);
           const float k = kernel(x);
@@ -138,7 +223,7 @@ void WaterField::build(const std::vector<FieldSplat>& splats,
             owner[t] = body;
             sum[t] = 0;
             sumHeight[t] = 0;
-            touched_.push_back(static_cast<std::uint32_t>(t));
+            touched.push_back(static_cast<std::uint32_t>(t));
           }
           sum[t] += k;
           sumHeight[t] += k * h;
@@ -147,56 +232,102 @@ void WaterField::build(const std::vector<FieldSplat>& splats,
     }
     // The stamps are body numbers: clear them as they are used, so that a later frame's
     // bodies (numbered from 0 again) never match a stale one.
-    for (std::uint32_t t : touched_) {
+    for (std::uint32_t t : touched) {
       keep(best[t], bestHeight[t], second[t], sum[t], sumHeight[t]);
       owner[t] = kNobody;
     }
   }
+}
 
-  // The surface: the best body's height, and the same dipping to zero where the
-  // runner-up's meets it (kCreaseSteepness). Outside the water, the shortfall below the
-  // threshold.
+// The surface: the best body's height, and the same dipping to zero where the runner-up's
+// meets it (kCreaseSteepness). Outside the water, the shortfall below the threshold.
+void WaterField::heightsBand(float heightCap, int from, int to) {
+  const float* const best = best_.data();
+  const float* const bestHeight = bestHeight_.data();
+  const float* const second = second_.data();
   const float edge = std::sqrt(std::sqrt(kThreshold));
   const float outside = heightCap / kThreshold;
-  float* const out = signedHeight_.data();  // pairs: creased, plain
-  for (std::size_t t = 0; t < signedHeight_.size(); ++t) out[t] = -heightCap;
-  for (int y = 0; y < height_; ++y) {
+  float* const plain = plain_.data();
+  float* const creased = creased_.data();
+  for (int y = from; y < to; ++y) {
     const std::size_t at = static_cast<std::size_t>(y) * width_;
-    for (int x = spanBegin_[y]; x < spanEnd_[y]; ++x) {
+    // One texel either side of the water too: the slopes read them.
+    const int x0 = std::max(0, spanBegin_[y] - 1), x1 = std::min(width_, spanEnd_[y] + 1);
+    std::fill(plain + at + written_[y].first, plain + at + written_[y].second, -heightCap);
+    std::fill(creased + at + written_[y].first, creased + at + written_[y].second, -heightCap);
+    written_[y] = x0 < x1 ? std::pair{x0, x1} : std::pair{0, 0};
+    for (int x = x0; x < x1; ++x) {
       const std::size_t t = at + static_cast<std::size_t>(x);
       const float f = std::max(best[t], kThreshold);
       const float inside = waterHeight(f, bestHeight[t], edge, heightCap) + 1e-3f;
       const float h = best[t] >= kThreshold ? inside : (best[t] - kThreshold) * outside;
-      out[2 * t] = h;
-      out[2 * t + 1] = h;
+      plain[t] = h;
+      creased[t] = h;
     }
     for (int x = spanBegin_[y]; x < spanEnd_[y]; ++x) {  // few texels have two bodies
       const std::size_t t = at + static_cast<std::size_t>(x);
       if (second[t] < kThreshold) continue;
       const float heightGap =
-          out[2 * t] - waterHeight(second[t], bestHeight[t] / best[t] * second[t], edge, heightCap);
+          plain[t] - waterHeight(second[t], bestHeight[t] / best[t] * second[t], edge, heightCap);
       const float fieldGap = (best[t] - second[t]) / (best[t] + second[t]) * heightCap;
-      out[2 * t] = std::min(out[2 * t], kCreaseSteepness * std::max(heightGap, fieldGap));
+      creased[t] = std::min(creased[t], kCreaseSteepness * std::max(heightGap, fieldGap));
     }
   }
+}
 
-  // The shadow's field, and which blocks hold water: the mean of each 4x4 block, and any
-  // texel near the threshold in the block or its one-texel border (a pixel reads its
-  // texels bilinearly).
-  const int bw = width_ / 4, bh = height_ / 4;
-  std::fill(shadow_.begin(), shadow_.end(), 0.0f);
-  std::fill(wetBlocks_.begin(), wetBlocks_.end(), std::uint8_t{0});
+// Per texel: the height, the crease's depth, and the slope (canvas units per canvas unit,
+// y down) of the creased surface above the sheet, by central differences.
+void WaterField::surfaceBand(const FieldMapping& map, float heightCap, int from, int to) {
+  const float* const plain = plain_.data();
+  const float* const creased = creased_.data();
+  float* const out = surface_.data();
+  const float perTexel = 0.5f * map.scale;
+  auto above = [&](std::size_t t) { return std::max(creased[t], 0.0f); };
+  for (int y = from; y < to; ++y) {
+    const std::size_t at = static_cast<std::size_t>(y) * width_;
+    const int x0 = std::max(1, written_[y].first), x1 = std::min(width_ - 1, written_[y].second);
+    for (int x = surfaceWritten_[y].first; x < surfaceWritten_[y].second; ++x) {
+      float* o = out + 4 * (at + static_cast<std::size_t>(x));
+      o[0] = -heightCap;
+      o[1] = o[2] = o[3] = 0.0f;
+    }
+    surfaceWritten_[y] = {0, 0};
+    if (x0 >= x1 || y == 0 || y == height_ - 1) continue;
+    surfaceWritten_[y] = {x0, x1};
+    for (int x = x0; x < x1; ++x) {
+      const std::size_t t = at + static_cast<std::size_t>(x);
+      float* o = out + 4 * t;
+      o[0] = plain[t];
+      o[1] = plain[t] - creased[t];
+      // Rows run bottom-up, canvas y down: the row above (t + width) is the smaller y.
+      o[2] = (above(t + 1) - above(t - 1)) * perTexel;
+      o[3] = (above(t - width_) - above(t + width_)) * perTexel;
+    }
+  }
+}
+
+// The shadow's field, and which blocks hold water: the mean of each 4x4 block, and any
+// texel near the threshold in the block or its one-texel border (a pixel reads its
+// texels bilinearly).
+void WaterField::blocksBand(int fromBlock, int toBlock) {
+  const int bw = width_ / 4;
+  const float* const best = best_.data();
   const float nearEdge = 0.5f * kThreshold;
-  for (int y = 0; y < height_; ++y) {
-    const float* row = best + static_cast<std::size_t>(y) * width_;
-    float* shade = shadow_.data() + static_cast<std::size_t>(y / 4) * bw;
-    const int by0 = std::max(0, (y - 1) / 4), by1 = std::min(bh - 1, (y + 1) / 4);
-    for (int x = spanBegin_[y]; x < spanEnd_[y]; ++x) {
-      shade[x / 4] += row[x] * (1.0f / 16.0f);
-      if (row[x] < nearEdge) continue;
-      const int bx0 = std::max(0, (x - 1) / 4), bx1 = std::min(bw - 1, (x + 1) / 4);
-      for (int by = by0; by <= by1; ++by)
-        for (int bx = bx0; bx <= bx1; ++bx) wetBlocks_[static_cast<std::size_t>(by) * bw + bx] = 1;
+  for (int by = fromBlock; by < toBlock; ++by) {
+    float* shade = shadow_.data() + static_cast<std::size_t>(by) * bw;
+    std::uint8_t* wet = wetBlocks_.data() + static_cast<std::size_t>(by) * bw;
+    std::fill(shade, shade + bw, 0.0f);
+    std::fill(wet, wet + bw, std::uint8_t{0});
+    for (int y = std::max(0, 4 * by - 1); y < std::min(height_, 4 * by + 5); ++y) {
+      const float* row = best + static_cast<std::size_t>(y) * width_;
+      const bool own = y >= 4 * by && y < 4 * by + 4;
+      for (int x = spanBegin_[y]; x < spanEnd_[y]; ++x) {
+        if (own) shade[x / 4] += row[x] * (1.0f / 16.0f);
+        if (row[x] < nearEdge) continue;
+        wet[std::max(0, (x - 1) / 4)] = 1;
+        wet[x / 4] = 1;
+        wet[std::min(bw - 1, (x + 1) / 4)] = 1;
+      }
     }
   }
 }

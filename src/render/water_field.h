@@ -11,7 +11,12 @@
 // 20,000 splats cost 10 ms as points, and under 2 ms summed here.
 #pragma once
 
+#include <condition_variable>
 #include <cstdint>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <utility>
 #include <vector>
 
 namespace wp {
@@ -31,6 +36,12 @@ struct FieldMapping {
 
 class WaterField {
  public:
+  // Starts the helper thread that builds half of the field.
+  WaterField();
+  ~WaterField();
+  WaterField(const WaterField&) = delete;
+  WaterField& operator=(const WaterField&) = delete;
+
   // The field's threshold: where the field passes it, there is water.
   static constexpr float kThreshold = 0.1f;
 
@@ -40,16 +51,18 @@ class WaterField {
   int height() const { return height_; }
 
   // Splats, body by body: body b's splats are splats[first[b] .. first[b + 1]), so `first`
-  // holds one more entry than there are bodies. heightCap: the height that large drops
+  // holds one more entry than there are bodies. Put the body of most splats first: it is
+  // summed the fastest. heightCap: the height that large drops
   // flatten to (canvas units).
   void build(const std::vector<FieldSplat>& splats, const std::vector<std::uint32_t>& first,
              const FieldMapping& map, float heightCap);
 
-  // Per texel, row by row from the bottom, two values: the signed height of the surface
-  // (canvas units) with its creases, and without: zero at the water's edge, the height
-  // inside, the field's shortfall outside (down to −heightCap where there is no water).
-  // The creases dip to zero where two bodies meet: the shading's valley between them.
-  const std::vector<float>& signedHeight() const { return signedHeight_; }
+  // Per texel, row by row from the bottom, four values: the signed height of the surface
+  // (canvas units): zero at the water's edge, the height inside, the field's shortfall
+  // outside (down to −heightCap where there is no water); how deep a crease dips it
+  // where two bodies meet (the shading's valley between them); and the slope of the
+  // creased surface (dh/dx, dh/dy, canvas axes, y down).
+  const std::vector<float>& surface() const { return surface_; }
   // A quarter of the field's resolution each way: the mean field of each 4x4 block, what
   // the soft contact shadow is made of.
   const std::vector<float>& shadowField() const { return shadow_; }
@@ -65,14 +78,31 @@ class WaterField {
   // last (a stamp, so nothing is cleared between bodies), and the texels it touched.
   std::vector<float> sum_, sumHeight_;
   std::vector<std::uint32_t> owner_;
-  std::vector<std::uint32_t> touched_;
-  std::vector<float> signedHeight_, shadow_;
+  std::vector<float> plain_, creased_;  // the signed height, without and with creases
+  std::vector<float> surface_, shadow_;
+  // Per row, the texels of plain_/creased_ and of surface_ written last time: [first, second).
+  std::vector<std::pair<int, int>> written_, surfaceWritten_;
   std::vector<std::uint8_t> wetBlocks_;
   // Per row, the texels that splats reached: [begin, end), what needs clearing next time.
   std::vector<int> spanBegin_, spanEnd_;
 
+  // The field is built in two bands of rows at once, each phase on both before the next.
+  std::vector<std::uint32_t> touched_[2];
+  std::thread helper_;
+  std::mutex mutex_;
+  std::condition_variable wake_, done_;
+  const std::function<void(int)>* job_ = nullptr;  // the helper's band is 1
+  bool quit_ = false;
+  void helperLoop();
+  void onBothBands(const std::function<void(int)>& phase);
+
   template <typename Row>
-  void splat(const FieldSplat& s, const FieldMapping& map, Row&& row);
+  void splat(const FieldSplat& s, const FieldMapping& map, int rowFrom, int rowTo, Row&& row);
+  void splatBand(const std::vector<FieldSplat>& splats, const std::vector<std::uint32_t>& first,
+                 const FieldMapping& map, int from, int to, std::vector<std::uint32_t>& touched);
+  void heightsBand(float heightCap, int from, int to);
+  void surfaceBand(const FieldMapping& map, float heightCap, int from, int to);
+  void blocksBand(int fromBlock, int toBlock);
 };
 
 }  // namespace wp

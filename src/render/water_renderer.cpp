@@ -196,6 +196,7 @@ struct Body {
 // full water shader, the others only the sheet's.
 constexpr int kTile = 8;
 constexpr std::uint8_t kDry = 0, kShade = 1, kWet = 2;  // what may touch a tile
+constexpr double kRectanglePixels = 200;
 
 struct WaterRenderer::Gl {
   GLuint discProgram = 0;
@@ -523,6 +524,21 @@ void buildTiles(WaterRenderer::Gl& g, int width, int height, int margin, float s
   };
   rectangles(g.tileKind, 0);
   rectangles(g.grownKind, 2);
+  // Where water or shadow is nearly everywhere (drops all over the sheet), one rectangle
+  // over the whole framebuffer costs less than many: on llvmpipe a rectangle costs about
+  // what shading kRectanglePixels pixels does, and a shadow-only pixel half a wet one.
+  double cost = 0;
+  for (int k = 0; k < 2; ++k) {
+    const std::vector<float>& v = out[k];
+    for (std::size_t i = 0; i + 12 <= v.size(); i += 12)
+      cost += (k == 0 ? 1.0 : 0.5) * (v[i + 2] - v[i]) * (v[i + 5] - v[i + 1]) + kRectanglePixels;
+  }
+  if (cost > static_cast<double>(tw) * kTile * th * kTile) {
+    for (std::vector<float>& list : out) list.clear();
+    const Run all{0, tw, kWet, 0};
+    emit(all, th, kTile, 0);
+    emit(all, th, kTile, 2);
+  }
   // One array: wet, shaded, wet grown, shaded grown.
   g.tileVertices.clear();
   for (int k = 0; k < 4; ++k) {
@@ -741,7 +757,7 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
     if (fw != g.fieldWidth || fh != g.fieldHeight) {
       g.fieldWidth = fw;
       g.fieldHeight = fh;
-      glTexImage2D(GL_TEXTURE_2D, 0, GL_RG32F, fw, fh, 0, GL_RG, GL_FLOAT, nullptr);
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, fw, fh, 0, GL_RGBA, GL_FLOAT, nullptr);
       setSampling(GL_NEAREST, GL_CLAMP_TO_EDGE);
       glBindTexture(GL_TEXTURE_2D, g.shadowTexture);
       glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, fw / 4, fh / 4, 0, GL_RED, GL_FLOAT, nullptr);
@@ -756,7 +772,7 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
       glDrawBuffers(2, both);
       glBindTexture(GL_TEXTURE_2D, g.heightTexture);
     }
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, fw, fh, GL_RG, GL_FLOAT, g.field.signedHeight().data());
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, fw, fh, GL_RGBA, GL_FLOAT, g.field.surface().data());
     glBindTexture(GL_TEXTURE_2D, g.shadowTexture);
     glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, fw / 4, fh / 4, GL_RED, GL_FLOAT,
                     g.field.shadowField().data());
@@ -793,7 +809,6 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
       glUniform1i(glGetUniformLocation(p, "uShadowField"), 1);
       glUniform1f(glGetUniformLocation(p, "uThreshold"), kThreshold);
       glUniform1f(glGetUniformLocation(p, "uHeightCap"), heightCap);
-      glUniform1f(glGetUniformLocation(p, "uTexelSize"), 1.0f / (fieldScale * zoom));
       glUniform2f(glGetUniformLocation(p, "uShadowShift"), shiftX / static_cast<float>(fw),
                   shiftY / static_cast<float>(fh));
       glUniform1f(glGetUniformLocation(p, "uShadow"), rs.shadow);
