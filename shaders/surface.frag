@@ -7,7 +7,7 @@
 //     finds the edge between texels; green, the contact shadow's darkness (0 to 1).
 //   fragWater: the water's colour: the sheet seen bent through it, tinted, lit.
 // The SHADOW_ONLY variant, for tiles that only a shadow reaches, writes the shadow alone.
-uniform sampler2D uHeight;       // signed height, crease, slope: a texel per texel
+uniform sampler2D uHeight;       // signed height, crease, slope (encoded): a texel per texel
 uniform sampler2D uShadowField;  // the field's mean over 4x4 texels, read bilinearly
 uniform sampler2D uSheet;        // the sheet as drawn for this view, a texel per pixel
 uniform float uThreshold;  // field value at the water's edge
@@ -34,13 +34,12 @@ void main() {
   fragSurface = vec4(0.0, shadow, 0.0, 0.0);
   fragWater = vec4(0.0);
 #else
-  vec4 surface = texelFetch(uHeight, ivec2(gl_FragCoord.xy), 0);
-  float signedHeight = surface.r;
-  vec3 n = normalize(vec3(-surface.ba, 1.0));
-  float h = max(signedHeight - surface.g, 0.0);
+  vec4 surface = texelFetch(uHeight, ivec2(gl_FragCoord.xy), 0);  // encoded: water_field.h
+  vec3 n = normalize(vec3((0.5 - surface.ba) * 4.0, 1.0));
+  float h = max(((surface.r - 0.5) * 2.0 - surface.g) * uHeightCap, 0.0);
   float thick = clamp(h / uHeightCap, 0.0, 1.0);
   // A crease where two bodies meet: how deep the valley between them is here.
-  float crease = clamp(surface.g / (0.25 * uHeightCap), 0.0, 1.0);
+  float crease = clamp(surface.g * 4.0, 0.0, 1.0);
 
   // Refraction: the sheet is seen displaced towards the drop's centre, as through a lens
   // (read here, at half resolution, it is also a little softened, as through water).
@@ -75,7 +74,7 @@ void main() {
   float p64 = p32 * p32, p128 = p64 * p64, p256 = p128 * p128;
   water += uSpecular * (3.0 * p256 + 0.5 * p64 * thick + 0.1 * p16);
 
-  fragSurface = vec4(0.5 + 0.5 * signedHeight / uHeightCap, shadow, 0.0, 0.0);
+  fragSurface = vec4(surface.r, shadow, 0.0, 0.0);
   fragWater = vec4(water, 1.0);
 #endif
 }

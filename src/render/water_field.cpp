@@ -40,7 +40,7 @@ void WaterField::resize(int width, int height) {
   owner_.assign(n, kNobody);
   plain_.assign(n, -1e9f);  // stale everywhere: written_ below says so
   creased_.assign(n, -1e9f);
-  surface_.assign(4 * n, 0.0f);
+  surface_.assign(4 * n, 0);
   written_.assign(static_cast<std::size_t>(height), std::pair{0, width});
   surfaceWritten_.assign(static_cast<std::size_t>(height), std::pair{0, width});
   shadow_.assign(n / 16, 0);
@@ -280,28 +280,33 @@ void WaterField::heightsBand(float heightCap, int from, int to) {
 void WaterField::surfaceBand(const FieldMapping& map, float heightCap, int from, int to) {
   const float* const plain = plain_.data();
   const float* const creased = creased_.data();
-  float* const out = surface_.data();
+  std::uint8_t* const out = surface_.data();
   const float perTexel = 0.5f * map.scale;
+  const float perHeight = 0.5f / heightCap;
+  auto byte = [](float v) {  // 0 to 1 into 0 to 255, rounded
+    return static_cast<std::uint8_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f);
+  };
   auto above = [&](std::size_t t) { return std::max(creased[t], 0.0f); };
   for (int y = from; y < to; ++y) {
     const std::size_t at = static_cast<std::size_t>(y) * width_;
     const int x0 = std::max(1, written_[y].first), x1 = std::min(width_ - 1, written_[y].second);
     for (int x = surfaceWritten_[y].first; x < surfaceWritten_[y].second; ++x) {
-      float* o = out + 4 * (at + static_cast<std::size_t>(x));
-      o[0] = -heightCap;
-      o[1] = o[2] = o[3] = 0.0f;
+      std::uint8_t* o = out + 4 * (at + static_cast<std::size_t>(x));
+      o[0] = 0;  // −heightCap
+      o[1] = 0;
+      o[2] = o[3] = 128;
     }
     surfaceWritten_[y] = {0, 0};
     if (x0 >= x1 || y == 0 || y == height_ - 1) continue;
     surfaceWritten_[y] = {x0, x1};
     for (int x = x0; x < x1; ++x) {
       const std::size_t t = at + static_cast<std::size_t>(x);
-      float* o = out + 4 * t;
-      o[0] = plain[t];
-      o[1] = plain[t] - creased[t];
+      std::uint8_t* o = out + 4 * t;
+      o[0] = byte(0.5f + plain[t] * perHeight);
+      o[1] = byte((plain[t] - creased[t]) * 2.0f * perHeight);
       // Rows run bottom-up, canvas y down: the row above (t + width) is the smaller y.
-      o[2] = (above(t + 1) - above(t - 1)) * perTexel;
-      o[3] = (above(t - width_) - above(t + width_)) * perTexel;
+      o[2] = byte(0.5f + 0.25f * (above(t + 1) - above(t - 1)) * perTexel);
+      o[3] = byte(0.5f + 0.25f * (above(t - width_) - above(t + width_)) * perTexel);
     }
   }
 }

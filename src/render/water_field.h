@@ -57,12 +57,13 @@ class WaterField {
   void build(const std::vector<FieldSplat>& splats, const std::vector<std::uint32_t>& first,
              const FieldMapping& map, float heightCap);
 
-  // Per texel, row by row from the bottom, four values: the signed height of the surface
-  // (canvas units): zero at the water's edge, the height inside, the field's shortfall
-  // outside (down to −heightCap where there is no water); how deep a crease dips it
-  // where two bodies meet (the shading's valley between them); and the slope of the
-  // creased surface (dh/dx, dh/dy, canvas axes, y down).
-  const std::vector<float>& surface() const { return surface_; }
+  // Per texel, row by row from the bottom, four bytes (RGBA8 as GL reads them): the
+  // signed height of the surface, 0.5 + 0.5 h / heightCap: zero height at the water's
+  // edge, the height inside, the field's shortfall outside (down to −heightCap where
+  // there is no water); how deep a crease dips it where two bodies meet (the shading's
+  // valley between them), over heightCap; the slope of the creased surface (dh/dx,
+  // dh/dy, canvas axes, y down), 0.5 + slope / 4.
+  const std::vector<std::uint8_t>& surface() const { return surface_; }
   // A quarter of the field's resolution each way: the mean field of each 4x4 block, what
   // the soft contact shadow is made of.
   const std::vector<float>& shadowField() const { return shadow_; }
@@ -79,7 +80,8 @@ class WaterField {
   std::vector<float> sum_, sumHeight_;
   std::vector<std::uint32_t> owner_;
   std::vector<float> plain_, creased_;  // the signed height, without and with creases
-  std::vector<float> surface_, shadow_;
+  std::vector<std::uint8_t> surface_;
+  std::vector<float> shadow_;
   // Per row, the texels of plain_/creased_ and of surface_ written last time: [first, second).
   std::vector<std::pair<int, int>> written_, surfaceWritten_;
   std::vector<std::uint8_t> wetBlocks_;

@@ -757,7 +757,7 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
     if (fw != g.fieldWidth || fh != g.fieldHeight) {
       g.fieldWidth = fw;
       g.fieldHeight = fh;
-      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, fw, fh, 0, GL_RGBA, GL_FLOAT, nullptr);
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, fw, fh, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
       setSampling(GL_NEAREST, GL_CLAMP_TO_EDGE);
       glBindTexture(GL_TEXTURE_2D, g.shadowTexture);
       glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, fw / 4, fh / 4, 0, GL_RED, GL_FLOAT, nullptr);
@@ -772,7 +772,8 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
       glDrawBuffers(2, both);
       glBindTexture(GL_TEXTURE_2D, g.heightTexture);
     }
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, fw, fh, GL_RGBA, GL_FLOAT, g.field.surface().data());
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, fw, fh, GL_RGBA, GL_UNSIGNED_BYTE,
+                    g.field.surface().data());
     glBindTexture(GL_TEXTURE_2D, g.shadowTexture);
     glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, fw / 4, fh / 4, GL_RED, GL_FLOAT,
                     g.field.shadowField().data());
