@@ -82,7 +82,7 @@ void WaterField::splat(const FieldSplat& s, const FieldMapping& map, int rowFrom
   }
 }
 
-WaterField::WaterField() : helper_([this] { helperLoop(); }) {}
+WaterField::WaterField() { helper_ = std::thread([this] { helperLoop(); }); }
 
 WaterField::~WaterField() {
   {

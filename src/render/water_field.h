@@ -90,11 +90,11 @@ class WaterField {
 
   // The field is built in two bands of rows at once, each phase on both before the next.
   std::vector<std::uint32_t> touched_[2];
-  std::thread helper_;
   std::mutex mutex_;
   std::condition_variable wake_, done_;
   const std::function<void(int)>* job_ = nullptr;  // the helper's band is 1
   bool quit_ = false;
+  std::thread helper_;  // last: it starts once all the above exist
   void helperLoop();
   void onBothBands(const std::function<void(int)>& phase);
 
