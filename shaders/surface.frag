@@ -36,10 +36,9 @@ void main() {
 #else
   vec4 surface = texelFetch(uHeight, ivec2(gl_FragCoord.xy), 0);  // encoded: water_field.h
   vec3 n = normalize(vec3((0.5 - surface.ba) * 4.0, 1.0));
-  float h = max(((surface.r - 0.5) * 2.0 - surface.g) * uHeightCap, 0.0);
+  float h = max((surface.r - 0.5) * 2.0 * uHeightCap, 0.0);
   float thick = clamp(h / uHeightCap, 0.0, 1.0);
-  // A crease where two bodies meet: how deep the valley between them is here.
-  float crease = clamp(surface.g * 4.0, 0.0, 1.0);
+  float crease = surface.g;  // the line where two bodies of water meet
 
   // Refraction: the sheet is seen displaced towards the drop's centre, as through a lens
   // (read here, at half resolution, it is also a little softened, as through water).

@@ -20,10 +20,9 @@ inline float waterHeight(float f, float fh, float edge, float cap) {
 
 constexpr std::uint32_t kNobody = 0xffffffffu;
 
-// Where two bodies overlap, the surface dips to zero along the line where they meet (their
-// heights or their fields equal), as steeply as this: a crease, which the shading shows
-// as a valley and a dark line.
-constexpr float kCreaseSteepness = 1.5f;
+// Where two bodies overlap, a crease marks the line where their fields are equal, this
+// many texels wide on either side: thin, whatever the size of the drops.
+constexpr float kCreaseWidth = 1.5f;
 
 }  // namespace
 
@@ -39,7 +38,7 @@ void WaterField::resize(int width, int height) {
   sumHeight_.assign(n, 0);
   owner_.assign(n, kNobody);
   plain_.assign(n, -1e9f);  // stale everywhere: written_ below says so
-  creased_.assign(n, -1e9f);
+  gap_.assign(n, 1.0f);
   surface_.assign(4 * n, 0);
   written_.assign(static_cast<std::size_t>(height), std::pair{0, width});
   surfaceWritten_.assign(static_cast<std::size_t>(height), std::pair{0, width});
@@ -82,7 +81,9 @@ void WaterField::splat(const FieldSplat& s, const FieldMapping& map, int rowFrom
   }
 }
 
-WaterField::WaterField() { helper_ = std::thread([this] { helperLoop(); }); }
+WaterField::WaterField() {
+  helper_ = std::thread([this] { helperLoop(); });
+}
 
 WaterField::~WaterField() {
   {
@@ -239,8 +240,8 @@ void WaterField::splatBand(const std::vector<FieldSplat>& splats,
   }
 }
 
-// The surface: the best body's height, and the same dipping to zero where the runner-up's
-// meets it (kCreaseSteepness). Outside the water, the shortfall below the threshold.
+// The surface: the best body's height (outside the water, the shortfall below the
+// threshold), and where a runner-up overlaps it, the gap between their fields.
 void WaterField::heightsBand(float heightCap, int from, int to) {
   const float* const best = best_.data();
   const float* const bestHeight = bestHeight_.data();
@@ -248,13 +249,13 @@ void WaterField::heightsBand(float heightCap, int from, int to) {
   const float edge = std::sqrt(std::sqrt(kThreshold));
   const float outside = heightCap / kThreshold;
   float* const plain = plain_.data();
-  float* const creased = creased_.data();
+  float* const gap = gap_.data();
   for (int y = from; y < to; ++y) {
     const std::size_t at = static_cast<std::size_t>(y) * width_;
     // One texel either side of the water too: the slopes read them.
     const int x0 = std::max(0, spanBegin_[y] - 1), x1 = std::min(width_, spanEnd_[y] + 1);
     std::fill(plain + at + written_[y].first, plain + at + written_[y].second, -heightCap);
-    std::fill(creased + at + written_[y].first, creased + at + written_[y].second, -heightCap);
+    std::fill(gap + at + written_[y].first, gap + at + written_[y].second, 1.0f);
     written_[y] = x0 < x1 ? std::pair{x0, x1} : std::pair{0, 0};
     for (int x = x0; x < x1; ++x) {
       const std::size_t t = at + static_cast<std::size_t>(x);
@@ -262,31 +263,27 @@ void WaterField::heightsBand(float heightCap, int from, int to) {
       const float inside = waterHeight(f, bestHeight[t], edge, heightCap) + 1e-3f;
       const float h = best[t] >= kThreshold ? inside : (best[t] - kThreshold) * outside;
       plain[t] = h;
-      creased[t] = h;
     }
     for (int x = spanBegin_[y]; x < spanEnd_[y]; ++x) {  // few texels have two bodies
       const std::size_t t = at + static_cast<std::size_t>(x);
       if (second[t] < kThreshold) continue;
-      const float heightGap =
-          plain[t] - waterHeight(second[t], bestHeight[t] / best[t] * second[t], edge, heightCap);
-      const float fieldGap = (best[t] - second[t]) / (best[t] + second[t]) * heightCap;
-      creased[t] = std::min(creased[t], kCreaseSteepness * std::max(heightGap, fieldGap));
+      gap[t] = (best[t] - second[t]) / (best[t] + second[t]);
     }
   }
 }
 
-// Per texel: the height, the crease's depth, and the slope (canvas units per canvas unit,
-// y down) of the creased surface above the sheet, by central differences.
+// Per texel: the height, the crease, and the slope (canvas units per canvas unit, y down)
+// of the surface above the sheet, by central differences.
 void WaterField::surfaceBand(const FieldMapping& map, float heightCap, int from, int to) {
   const float* const plain = plain_.data();
-  const float* const creased = creased_.data();
+  const float* const gap = gap_.data();
   std::uint8_t* const out = surface_.data();
   const float perTexel = 0.5f * map.scale;
   const float perHeight = 0.5f / heightCap;
   auto byte = [](float v) {  // 0 to 1 into 0 to 255, rounded
     return static_cast<std::uint8_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f);
   };
-  auto above = [&](std::size_t t) { return std::max(creased[t], 0.0f); };
+  auto above = [&](std::size_t t) { return std::max(plain[t], 0.0f); };
   for (int y = from; y < to; ++y) {
     const std::size_t at = static_cast<std::size_t>(y) * width_;
     const int x0 = std::max(1, written_[y].first), x1 = std::min(width_ - 1, written_[y].second);
@@ -303,7 +300,15 @@ void WaterField::surfaceBand(const FieldMapping& map, float heightCap, int from,
       const std::size_t t = at + static_cast<std::size_t>(x);
       std::uint8_t* o = out + 4 * t;
       o[0] = byte(0.5f + plain[t] * perHeight);
-      o[1] = byte((plain[t] - creased[t]) * 2.0f * perHeight);
+      // The crease: how near (in texels) the line where the two bodies' fields are equal
+      // is, from the gap between them and how fast it grows.
+      float crease = 0;
+      if (gap[t] < 1.0f) {
+        const float gx = gap[t + 1] - gap[t - 1], gy = gap[t + width_] - gap[t - width_];
+        const float growth = 0.5f * std::sqrt(gx * gx + gy * gy);
+        crease = std::max(0.0f, 1.0f - gap[t] / std::max(growth * kCreaseWidth, 1e-6f));
+      }
+      o[1] = byte(crease);
       // Rows run bottom-up, canvas y down: the row above (t + width) is the smaller y.
       o[2] = byte(0.5f + 0.25f * (above(t + 1) - above(t - 1)) * perTexel);
       o[3] = byte(0.5f + 0.25f * (above(t - width_) - above(t + width_)) * perTexel);

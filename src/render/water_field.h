@@ -60,8 +60,8 @@ class WaterField {
   // Per texel, row by row from the bottom, four bytes (RGBA8 as GL reads them): the
   // signed height of the surface, 0.5 + 0.5 h / heightCap: zero height at the water's
   // edge, the height inside, the field's shortfall outside (down to −heightCap where
-  // there is no water); how deep a crease dips it where two bodies meet (the shading's
-  // valley between them), over heightCap; the slope of the creased surface (dh/dx,
+  // there is no water); a crease where two bodies meet, 1 on the line where their fields
+  // are equal, fading to 0 within a texel and a half; the slope of the surface (dh/dx,
   // dh/dy, canvas axes, y down), 0.5 + slope / 4.
   const std::vector<std::uint8_t>& surface() const { return surface_; }
   // A quarter of the field's resolution each way: the mean field of each 4x4 block, what
@@ -79,10 +79,11 @@ class WaterField {
   // last (a stamp, so nothing is cleared between bodies), and the texels it touched.
   std::vector<float> sum_, sumHeight_;
   std::vector<std::uint32_t> owner_;
-  std::vector<float> plain_, creased_;  // the signed height, without and with creases
+  std::vector<float> plain_;  // the signed height
+  std::vector<float> gap_;    // (best − second) / (best + second) where two overlap, else 1
   std::vector<std::uint8_t> surface_;
   std::vector<float> shadow_;
-  // Per row, the texels of plain_/creased_ and of surface_ written last time: [first, second).
+  // Per row, the texels of plain_/gap_ and of surface_ written last time: [first, second).
   std::vector<std::pair<int, int>> written_, surfaceWritten_;
   std::vector<std::uint8_t> wetBlocks_;
   // Per row, the texels that splats reached: [begin, end), what needs clearing next time.
