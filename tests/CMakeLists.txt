@@ -41,7 +41,7 @@ target_link_libraries(waterpaint_seed_preview PRIVATE waterpaint_seed opencv_cor
 waterpaint_warnings(waterpaint_seed_preview)
 # The renderer's tests need a real GL context (Mesa llvmpipe, no display: SDL's offscreen
 # driver), so they are a separate executable.
-add_executable(waterpaint_gl_tests test_render.cpp)
+add_executable(waterpaint_gl_tests test_render.cpp test_water_field.cpp)
 target_link_libraries(waterpaint_gl_tests PRIVATE waterpaint_render waterpaint_offscreen
   GTest::gtest_main)
 target_compile_definitions(waterpaint_gl_tests PRIVATE WATERPAINT_CLI="$<TARGET_FILE:waterpaint-cli>")

@@ -134,6 +134,31 @@ TEST_F(Render, TwoDropsNotMergedReadAsTwo) {
   EXPECT_GT(changedPixels(water, sheet), 200);
 }
 
+// Closer still, so that their water overlaps: still two, with a darker crease where they
+// meet, which one body of the same water does not have.
+TEST_F(Render, TwoOverlappingDropsMeetInACrease) {
+  WaterRenderer renderer;
+  Document doc = smallPainting();
+  doc.render.shadow = 0;
+  const Image sheet = render(renderer, doc);
+  // Radius about 16 units each, centres 24 apart.
+  addDrop(doc.painting.water, 88, 75, 30, 0);
+  addDrop(doc.painting.water, 112, 75, 30, 1);
+  const Image two = render(renderer, doc);
+  for (RegionId& r : doc.painting.water.region) r = 0;
+  const Image one = render(renderer, doc);
+  auto brightness = [](const Image& image, int x, int y) {
+    const std::size_t i = (static_cast<std::size_t>(y) * image.width + x) * 4;
+    return int(image.rgba[i]) + int(image.rgba[i + 1]) + int(image.rgba[i + 2]);
+  };
+  EXPECT_GT(difference(two, sheet, 100, 75), 12) << "water where they meet";
+  for (int y : {72, 75, 78}) {
+    EXPECT_LT(brightness(two, 100, y) + 30, brightness(two, 94, y)) << y;
+    EXPECT_LT(brightness(two, 100, y) + 30, brightness(two, 106, y)) << y;
+    EXPECT_LT(brightness(two, 100, y) + 30, brightness(one, 100, y)) << y;
+  }
+}
+
 TEST_F(Render, InterpolatesBetweenTheLastTwoSteps) {
   WaterRenderer renderer;
   Document doc = smallPainting();
