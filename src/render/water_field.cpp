@@ -301,11 +301,19 @@ void WaterField::surfaceBand(const FieldMapping& map, float heightCap, int from,
       std::uint8_t* o = out + 4 * t;
       o[0] = byte(0.5f + plain[t] * perHeight);
       // The crease: how near (in texels) the line where the two bodies' fields are equal
-      // is, from the gap between them and how fast it grows.
+      // is, from the gap between them and how fast it grows. The gap is |f1 − f2| / (f1 +
+      // f2), with a kink on that line: the steeper one-sided difference is its slope.
       float crease = 0;
       if (gap[t] < 1.0f) {
-        const float gx = gap[t + 1] - gap[t - 1], gy = gap[t + width_] - gap[t - width_];
-        const float growth = 0.5f * std::sqrt(gx * gx + gy * gy);
+        // (Only towards neighbours where the two overlap too: elsewhere the gap is 1.)
+        auto change = [&](std::size_t n) {
+          return gap[n] < 1.0f ? std::abs(gap[n] - gap[t]) : 0.0f;
+        };
+        auto steeper = [&](std::size_t step) {
+          return std::max(change(t + step), change(t - step));
+        };
+        const float gx = steeper(1), gy = steeper(static_cast<std::size_t>(width_));
+        const float growth = std::sqrt(gx * gx + gy * gy);
         crease = std::max(0.0f, 1.0f - gap[t] / std::max(growth * kCreaseWidth, 1e-6f));
       }
       o[1] = byte(crease);
