@@ -66,12 +66,13 @@ void main() {
   vec3 sky = mix(vec3(0.35, 0.37, 0.40), vec3(1.0), smoothstep(-0.6, 0.9, towards));
   water = mix(water, sky, fresnel);
 
-  // A sharp highlight with a faint glow around it (Blinn-Phong, half vector); powers by
-  // squaring, cheaper than pow() on a CPU rasterizer.
+  // A sharp highlight with a faint glow around it (Blinn-Phong, half vector; an exponent
+  // of 128, which texels half a pixel apart still catch); powers by squaring, cheaper
+  // than pow() on a CPU rasterizer.
   float nh = max(dot(n, uHalfway), 0.0);
   float p2 = nh * nh, p4 = p2 * p2, p8 = p4 * p4, p16 = p8 * p8, p32 = p16 * p16;
-  float p64 = p32 * p32, p128 = p64 * p64, p256 = p128 * p128;
-  water += uSpecular * (3.0 * p256 + 0.5 * p64 * thick + 0.1 * p16);
+  float p64 = p32 * p32, p128 = p64 * p64;
+  water += uSpecular * (3.0 * p128 + 0.4 * p32 * thick + 0.05 * p8);
 
   fragSurface = vec4(surface.r, shadow, 0.0, 0.0);
   fragWater = vec4(water, 1.0);
