@@ -20,6 +20,9 @@ inline float waterHeight(float f, float fh, float edge, float cap) {
 
 constexpr std::uint32_t kNobody = 0xffffffffu;
 
+// A texel of surface() with no water, as one little-endian word (red in the low byte).
+constexpr std::uint32_t kDryTexel = 0x80800000u;
+
 // Where two bodies overlap, a crease marks the line where their fields are equal, this
 // many texels wide on either side: thin, whatever the size of the drops.
 constexpr float kCreaseWidth = 1.5f;
@@ -39,7 +42,7 @@ void WaterField::resize(int width, int height) {
   owner_.assign(n, kNobody);
   plain_.assign(n, -1e9f);  // stale everywhere: written_ below says so
   gap_.assign(n, 1.0f);
-  surface_.assign(4 * n, 0);
+  surface_.assign(4 * n, 0);  // surfaceWritten_ below: cleared to dry on the first build
   written_.assign(static_cast<std::size_t>(height), std::pair{0, width});
   surfaceWritten_.assign(static_cast<std::size_t>(height), std::pair{0, width});
   shadow_.assign(n / 16, 0);
@@ -281,45 +284,43 @@ void WaterField::surfaceBand(const FieldMapping& map, float heightCap, int from,
   const float perTexel = 0.5f * map.scale;
   const float perHeight = 0.5f / heightCap;
   auto byte = [](float v) {  // 0 to 1 into 0 to 255, rounded
-    return static_cast<std::uint8_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f);
+    return static_cast<std::uint32_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f);
   };
-  auto above = [&](std::size_t t) { return std::max(plain[t], 0.0f); };
   for (int y = from; y < to; ++y) {
     const std::size_t at = static_cast<std::size_t>(y) * width_;
     const int x0 = std::max(1, written_[y].first), x1 = std::min(width_ - 1, written_[y].second);
-    for (int x = surfaceWritten_[y].first; x < surfaceWritten_[y].second; ++x) {
-      std::uint8_t* o = out + 4 * (at + static_cast<std::size_t>(x));
-      o[0] = 0;  // −heightCap
-      o[1] = 0;
-      o[2] = o[3] = 128;
-    }
+    // No water: −heightCap, no crease, flat (red 0, green 0, blue and alpha 128).
+    std::fill(reinterpret_cast<std::uint32_t*>(out) + at + surfaceWritten_[y].first,
+              reinterpret_cast<std::uint32_t*>(out) + at + surfaceWritten_[y].second, kDryTexel);
     surfaceWritten_[y] = {0, 0};
     if (x0 >= x1 || y == 0 || y == height_ - 1) continue;
     surfaceWritten_[y] = {x0, x1};
+    // Height and slope, four texels at a time (written as one 32-bit word, little-endian:
+    // red first), then the few creases.
+    std::uint32_t* __restrict word = reinterpret_cast<std::uint32_t*>(out) + at;
+    const float* __restrict row = plain + at;
+    const float* __restrict up = row + width_;  // rows run bottom-up: the smaller canvas y
+    const float* __restrict down = row - width_;
+    for (int x = x0; x < x1; ++x) {
+      const std::uint32_t r = byte(0.5f + row[x] * perHeight);
+      const float dx = std::max(row[x + 1], 0.0f) - std::max(row[x - 1], 0.0f);
+      const float dy = std::max(down[x], 0.0f) - std::max(up[x], 0.0f);
+      const std::uint32_t b = byte(0.5f + 0.25f * dx * perTexel);
+      const std::uint32_t a = byte(0.5f + 0.25f * dy * perTexel);
+      word[x] = r | b << 16 | a << 24;
+    }
     for (int x = x0; x < x1; ++x) {
       const std::size_t t = at + static_cast<std::size_t>(x);
-      std::uint8_t* o = out + 4 * t;
-      o[0] = byte(0.5f + plain[t] * perHeight);
+      if (gap[t] >= 1.0f) continue;
       // The crease: how near (in texels) the line where the two bodies' fields are equal
       // is, from the gap between them and how fast it grows. The gap is |f1 − f2| / (f1 +
-      // f2), with a kink on that line: the steeper one-sided difference is its slope.
-      float crease = 0;
-      if (gap[t] < 1.0f) {
-        // (Only towards neighbours where the two overlap too: elsewhere the gap is 1.)
-        auto change = [&](std::size_t n) {
-          return gap[n] < 1.0f ? std::abs(gap[n] - gap[t]) : 0.0f;
-        };
-        auto steeper = [&](std::size_t step) {
-          return std::max(change(t + step), change(t - step));
-        };
-        const float gx = steeper(1), gy = steeper(static_cast<std::size_t>(width_));
-        const float growth = std::sqrt(gx * gx + gy * gy);
-        crease = std::max(0.0f, 1.0f - gap[t] / std::max(growth * kCreaseWidth, 1e-6f));
-      }
-      o[1] = byte(crease);
-      // Rows run bottom-up, canvas y down: the row above (t + width) is the smaller y.
-      o[2] = byte(0.5f + 0.25f * (above(t + 1) - above(t - 1)) * perTexel);
-      o[3] = byte(0.5f + 0.25f * (above(t - width_) - above(t + width_)) * perTexel);
+      // f2), with a kink on that line: the steeper one-sided difference is its slope
+      // (only towards neighbours where the two overlap too: elsewhere the gap is 1).
+      auto change = [&](std::size_t n) { return gap[n] < 1.0f ? std::abs(gap[n] - gap[t]) : 0.0f; };
+      auto steeper = [&](std::size_t step) { return std::max(change(t + step), change(t - step)); };
+      const float gx = steeper(1), gy = steeper(static_cast<std::size_t>(width_));
+      const float growth = std::sqrt(gx * gx + gy * gy);
+      out[4 * t + 1] = byte(1.0f - gap[t] / std::max(growth * kCreaseWidth, 1e-6f));
     }
   }
 }
