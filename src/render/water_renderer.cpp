@@ -418,7 +418,7 @@ float shadowReach(const RenderSettings& rs, float heightCap) {
 // Marks the tiles where water may show (from the field's wet blocks: one tile of 8x8
 // pixels is one 4x4 block of field texels) and those where only its shadow may (the
 // shadow field read `shift` texels away, bilinearly, by the surface pass, itself read
-// bilinearly), and lists both kinds as squares in one vertex array.
+// bilinearly), and lists both kinds as rectangles in one vertex array.
 void buildTiles(WaterRenderer::Gl& g, int width, int height, int margin, float shiftX,
                 float shiftY) {
   static_assert(kTile == 4 * kFieldDownscale, "a tile is one block of the field");
@@ -489,36 +489,35 @@ void buildTiles(WaterRenderer::Gl& g, int width, int height, int margin, float s
   std::vector<float>(&out)[4] = g.tileLists;
   for (std::vector<float>& list : out) list.clear();
   using Run = WaterRenderer::Gl::Run;
-  auto emit = [&](const Run& r, int j1, int side, int first) {
-    const float x0 = static_cast<float>(r.i0 * side), x1 = static_cast<float>(r.i1 * side);
-    const float y0 = static_cast<float>(r.j0 * side), y1 = static_cast<float>(j1 * side);
+  auto emit = [&](const Run& r, int j1, int first) {
+    const float x0 = static_cast<float>(r.i0 * kTile), x1 = static_cast<float>(r.i1 * kTile);
+    const float y0 = static_cast<float>(r.j0 * kTile), y1 = static_cast<float>(j1 * kTile);
     const float v[] = {x0, y0, x1, y0, x0, y1, x0, y1, x1, y0, x1, y1};
     std::vector<float>& list = out[first + (r.kind == kWet ? 0 : 1)];
     list.insert(list.end(), std::begin(v), std::end(v));
   };
   auto rectangles = [&](const std::vector<std::uint8_t>& kinds, int first) {
-    const int cw = tw, ch = th, side = kTile;
     std::vector<Run>& open = g.openRuns;
     std::vector<Run>& next = g.nextRuns;
     open.clear();
-    for (int j = 0; j <= ch; ++j) {
+    for (int j = 0; j <= th; ++j) {
       next.clear();
-      const std::uint8_t* row = j < ch ? kinds.data() + static_cast<std::size_t>(j) * cw : nullptr;
-      for (int i = 0; row && i < cw;) {
+      const std::uint8_t* row = j < th ? kinds.data() + static_cast<std::size_t>(j) * tw : nullptr;
+      for (int i = 0; row && i < tw;) {
         const std::uint8_t kind = row[i];
         int end = i + 1;
-        while (end < cw && row[end] == kind) ++end;
+        while (end < tw && row[end] == kind) ++end;
         if (kind != kDry) next.push_back({i, end, kind, j});
         i = end;
       }
       // Runs that match one above carry its rectangle on; the others above end here.
       std::size_t a = 0;
       for (Run& r : next) {
-        while (a < open.size() && open[a].i0 < r.i0) emit(open[a++], j, side, first);
+        while (a < open.size() && open[a].i0 < r.i0) emit(open[a++], j, first);
         if (a < open.size() && open[a].i0 == r.i0 && open[a].i1 == r.i1 && open[a].kind == r.kind)
           r.j0 = open[a++].j0;
       }
-      while (a < open.size()) emit(open[a++], j, side, first);
+      while (a < open.size()) emit(open[a++], j, first);
       std::swap(open, next);
     }
   };
@@ -536,8 +535,8 @@ void buildTiles(WaterRenderer::Gl& g, int width, int height, int margin, float s
   if (cost > static_cast<double>(tw) * kTile * th * kTile) {
     for (std::vector<float>& list : out) list.clear();
     const Run all{0, tw, kWet, 0};
-    emit(all, th, kTile, 0);
-    emit(all, th, kTile, 2);
+    emit(all, th, 0);
+    emit(all, th, 2);
   }
   // One array: wet, shaded, wet grown, shaded grown.
   g.tileVertices.clear();
