@@ -332,22 +332,31 @@ void WaterField::blocksBand(int fromBlock, int toBlock) {
   const int bw = width_ / 4;
   const float* const best = best_.data();
   const float nearEdge = 0.5f * kThreshold;
+  std::vector<float>& most = blockMost_[fromBlock == 0 ? 0 : 1];
+  most.resize(static_cast<std::size_t>(bw));
   for (int by = fromBlock; by < toBlock; ++by) {
     float* shade = shadow_.data() + static_cast<std::size_t>(by) * bw;
     std::uint8_t* wet = wetBlocks_.data() + static_cast<std::size_t>(by) * bw;
     std::fill(shade, shade + bw, 0.0f);
-    std::fill(wet, wet + bw, std::uint8_t{0});
+    std::fill(most.begin(), most.end(), 0.0f);
     for (int y = std::max(0, 4 * by - 1); y < std::min(height_, 4 * by + 5); ++y) {
+      if (spanBegin_[y] >= spanEnd_[y]) continue;
       const float* row = best + static_cast<std::size_t>(y) * width_;
+      // The blocks the row's water reaches, and one either side for the border texel.
+      const int b0 = std::max(0, spanBegin_[y] / 4 - 1);
+      const int b1 = std::min(bw, (spanEnd_[y] + 3) / 4 + 1);
       const bool own = y >= 4 * by && y < 4 * by + 4;
-      for (int x = spanBegin_[y]; x < spanEnd_[y]; ++x) {
-        if (own) shade[x / 4] += row[x] * (1.0f / 16.0f);
-        if (row[x] < nearEdge) continue;
-        wet[std::max(0, (x - 1) / 4)] = 1;
-        wet[x / 4] = 1;
-        wet[std::min(bw - 1, (x + 1) / 4)] = 1;
+      for (int bx = b0; bx < b1; ++bx) {
+        const float* q = row + 4 * bx;
+        if (own) shade[bx] += (q[0] + q[1] + q[2] + q[3]) * (1.0f / 16.0f);
+        // The block's four texels and the one either side of them.
+        const float left = bx > 0 ? q[-1] : 0.0f, right = bx + 1 < bw ? q[4] : 0.0f;
+        const float m =
+            std::max(std::max(std::max(q[0], q[1]), std::max(q[2], q[3])), std::max(left, right));
+        most[bx] = std::max(most[bx], m);
       }
     }
+    for (int bx = 0; bx < bw; ++bx) wet[bx] = most[bx] >= nearEdge ? 1 : 0;
   }
 }
 

@@ -86,6 +86,7 @@ class WaterField {
   // Per row, the texels of plain_/gap_ and of surface_ written last time: [first, second).
   std::vector<std::pair<int, int>> written_, surfaceWritten_;
   std::vector<std::uint8_t> wetBlocks_;
+  std::vector<float> blockMost_[2];  // per band: the most field near each block of a row
   // Per row, the texels that splats reached: [begin, end), what needs clearing next time.
   std::vector<int> spanBegin_, spanEnd_;
 
