@@ -10,6 +10,7 @@ WATERPAINT_PACKAGES=(
   clang libclang-rt-14-dev
   libsdl2-dev libimgui-dev libgl-dev libegl-dev libgl1-mesa-dri libegl-mesa0
   xvfb xauth xdotool imagemagick
+  python3
 )
 
 # Installs the packages that are not installed yet; does nothing when all are there.

@@ -22,6 +22,14 @@ add_dependencies(waterpaint_tests waterpaint-cli)
 waterpaint_warnings(waterpaint_tests)
 gtest_discover_tests(waterpaint_tests DISCOVERY_TIMEOUT 60)
 
+# The independent reading of the method (tests/oracle, Python's standard library only)
+# against `waterpaint-cli simulate`: its hand-made edge scenes must agree bit for bit.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME Oracle.EdgeScenesAgreeBitForBit
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/oracle/check.py)
+set_tests_properties(Oracle.EdgeScenesAgreeBitForBit PROPERTIES
+  ENVIRONMENT "WPCLI=$<TARGET_FILE:waterpaint-cli>" TIMEOUT 300)
+
 # Seeding from pictures.
 add_executable(waterpaint_seed_tests test_cli_seed.cpp test_grey_image.cpp test_seed.cpp
   test_skeleton.cpp)

@@ -64,6 +64,7 @@ def main(names, steps=(1, 5, 25), steppers=("reference", "fast")):
                     print(f"FAIL {name} n={n} {stp}: {r}")
         print(f"   (python {t1-t0:.1f}s)", flush=True)
     print(f"{ok}/{tot} agreed")
+    return ok, tot
 
 
 if __name__ == "__main__":
