@@ -192,8 +192,8 @@ struct Body {
 
 }  // namespace
 
-// The screen is shaded in square tiles: water tiles (near a splat or its shadow) get the
-// full water shader, the others only the sheet's.
+// The screen is shaded in 8x8 tiles: those water may touch get the full shaders, those only
+// its shadow reaches the shadow-only variants, the rest none (the sheet is copied in).
 constexpr int kTile = 8;
 constexpr std::uint8_t kDry = 0, kShade = 1, kWet = 2;  // what may touch a tile
 constexpr double kRectanglePixels = 200;
@@ -205,7 +205,8 @@ struct WaterRenderer::Gl {
   // The sheet, drawn only when what it shows changes (sheetKey), then copied each frame.
   GLuint sheetTexture = 0, sheetFramebuffer = 0;
   std::string sheetKey;
-  // The water's signed height and the shadow's field, made on the CPU (water_field.h).
+  // The surface (height, crease, slope) and the shadow's field, made on the CPU
+  // (water_field.h), and their textures.
   WaterField field;
   GLuint heightTexture = 0, shadowTexture = 0;
   GLuint surfaceTexture = 0, waterTexture = 0, surfaceFramebuffer = 0;  // surface.frag's two
