@@ -148,6 +148,38 @@ TEST(CliSeed, BadPicturesGiveOneMessageAndWriteNothing) {
   expectInputError(dir.file("ok.png") + " --spacing 8 --width 0", "--width", dir);
 }
 
+TEST(CliSeed, ScaleAndCornerPlaceThePicture) {
+  TempDir dir;
+  cv::Mat m(100, 100, CV_8U, cv::Scalar(255));
+  cv::circle(m, {50, 50}, 30, cv::Scalar(0), 3);
+  ASSERT_TRUE(cv::imwrite(dir.file("ring.png"), m));
+  const test::CommandResult r =
+      runCommand(kCli + " seed " + dir.file("ring.png") +
+                     " --spacing 8 --width 400 --height 400 --scale 2 --left 10 --top 20 -o " +
+                     dir.file("s.json"),
+                 dir);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("\"scale\":2"), std::string::npos) << r.out;
+  Document d;
+  std::string error;
+  ASSERT_TRUE(loadDocument(dir.file("s.json"), d, error)) << error;
+  // The ring's centre, picture pixel (50, 50), lands at 10 + 2 · 50, 20 + 2 · 50; its
+  // radius of 30 pixels is 60 units.
+  const Particles& w = d.painting.water;
+  ASSERT_GT(w.size(), 20u);
+  Vec2 sum(0, 0);
+  for (const Vec2& p : w.position) sum += p;
+  const Vec2 centre = sum / static_cast<double>(w.size());
+  EXPECT_NEAR(centre.x(), 111, 2);
+  EXPECT_NEAR(centre.y(), 121, 2);
+  for (const Vec2& p : w.position) EXPECT_NEAR((p - centre).norm(), 60, 4);
+  expectInputError(dir.file("ring.png") + " --spacing 8 --scale 0", "--scale", dir);
+  expectInputError(dir.file("ring.png") + " --spacing 8 --scale 2 --left 1e9", "--left", dir);
+  const test::CommandResult lone =
+      runCommand(kCli + " seed " + dir.file("ring.png") + " --spacing 8 --left 5", dir);
+  EXPECT_EQ(lone.exitCode, 2) << "--left without --scale";
+}
+
 TEST(CliSeed, WrongUsageShowsTheUsage) {
   TempDir dir;
   for (const char* args : {"", " --spacing 8", " a.png", " a.png b.png --spacing 8",

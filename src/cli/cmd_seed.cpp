@@ -7,12 +7,21 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 namespace wp::cli {
+namespace {
+
+// Where --scale and --left/--top may put a picture: far enough for any use, near enough
+// that every particle stays within what a painting file holds.
+constexpr double kMaxSeedScale = 1000, kMaxSeedOffset = 1e6;
+
+}  // namespace
 
 int runSeed(const std::vector<std::string>& args) {
   const CommandLine cl(args,
-                       {"--spacing", "--width", "--height", "--threshold", "--edge-strength", "-o"},
+                       {"--spacing", "--width", "--height", "--threshold", "--edge-strength",
+                        "--scale", "--left", "--top", "-o"},
                        {"--invert", "--edges"});
   const std::string in = cl.onlyPositional("picture IMAGE");
   cl.required("--spacing");
@@ -26,6 +35,23 @@ int runSeed(const std::vector<std::string>& args) {
   options.edgeStrength = cl.number("--edge-strength").value_or(options.edgeStrength);
   if (cl.value("--edge-strength") && options.mode != SeedMode::Edges)
     throw UsageError("--edge-strength goes with --edges");
+  // By default the picture is fitted into the canvas; --scale places it instead, its
+  // top-left corner at (--left, --top), as the app's import does.
+  if ((cl.value("--left") || cl.value("--top")) && !cl.value("--scale"))
+    throw UsageError("--left and --top go with --scale");
+  if (const std::optional<double> scale = cl.number("--scale")) {
+    if (!(*scale > 0 && *scale <= kMaxSeedScale))
+      throw InputError("--scale must be more than 0 and at most " +
+                       std::to_string(static_cast<int>(kMaxSeedScale)) +
+                       " canvas units a picture pixel");
+    const double left = cl.number("--left").value_or(0), top = cl.number("--top").value_or(0);
+    if (std::abs(left) > kMaxSeedOffset || std::abs(top) > kMaxSeedOffset)
+      throw InputError("--left and --top must be within " +
+                       std::to_string(static_cast<int>(kMaxSeedOffset)) + " of the canvas");
+    options.placement.fit = false;
+    options.placement.scale = *scale;
+    options.placement.offset = Vec2(left, top);
+  }
   const std::optional<std::string> out = cl.value("-o");
 
   GreyImage image;

@@ -20,7 +20,7 @@ const std::vector<Command>& commands() {
       {"info", "IN", runInfo},
       {"seed",
        "IMAGE --spacing S [--width W] [--height H] [--threshold T] [--invert] [--edges] "
-       "[--edge-strength E] [-o OUT]",
+       "[--edge-strength E] [--scale S [--left X] [--top Y]] [-o OUT]",
        runSeed},
       {"render", "IN -o OUT.png [--width W] [--height H] [--scale S] [--frames N]", runRender},
   };
