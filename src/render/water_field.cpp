@@ -129,25 +129,12 @@ void WaterField::build(const std::vector<FieldSplat>& splats,
   // Two bands of rows, one for each of two threads (the GL's own threads wait meanwhile),
   // split at a whole 4x4 block so that each block belongs to one band.
   const int split = (height_ / 8) * 4;
-  auto band = [&](int b, int& from, int& to) {
-    from = b == 0 ? 0 : split;
-    to = b == 0 ? split : height_;
-  };
+  const int from[2] = {0, split}, to[2] = {split, height_};
+  onBothBands([&](int b) { splatBand(splats, first, map, from[b], to[b], touched_[b]); });
+  onBothBands([&](int b) { heightsBand(heightCap, from[b], to[b]); });
   onBothBands([&](int b) {
-    int from = 0, to = 0;
-    band(b, from, to);
-    splatBand(splats, first, map, from, to, touched_[b]);
-  });
-  onBothBands([&](int b) {
-    int from = 0, to = 0;
-    band(b, from, to);
-    heightsBand(heightCap, from, to);
-  });
-  onBothBands([&](int b) {
-    int from = 0, to = 0;
-    band(b, from, to);
-    surfaceBand(map, heightCap, from, to);
-    blocksBand(from / 4, to / 4);
+    surfaceBand(map, heightCap, from[b], to[b]);
+    blocksBand(from[b] / 4, to[b] / 4, blockMost_[b]);
   });
 }
 
@@ -328,11 +315,10 @@ void WaterField::surfaceBand(const FieldMapping& map, float heightCap, int from,
 // The shadow's field, and which blocks hold water: the mean of each 4x4 block, and any
 // texel near the threshold in the block or its one-texel border (a pixel reads its
 // texels bilinearly).
-void WaterField::blocksBand(int fromBlock, int toBlock) {
+void WaterField::blocksBand(int fromBlock, int toBlock, std::vector<float>& most) {
   const int bw = width_ / 4;
   const float* const best = best_.data();
   const float nearEdge = 0.5f * kThreshold;
-  std::vector<float>& most = blockMost_[fromBlock == 0 ? 0 : 1];
   most.resize(static_cast<std::size_t>(bw));
   for (int by = fromBlock; by < toBlock; ++by) {
     float* shade = shadow_.data() + static_cast<std::size_t>(by) * bw;

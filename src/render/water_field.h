@@ -106,7 +106,7 @@ class WaterField {
                  const FieldMapping& map, int from, int to, std::vector<std::uint32_t>& touched);
   void heightsBand(float heightCap, int from, int to);
   void surfaceBand(const FieldMapping& map, float heightCap, int from, int to);
-  void blocksBand(int fromBlock, int toBlock);
+  void blocksBand(int fromBlock, int toBlock, std::vector<float>& most);
 };
 
 }  // namespace wp

@@ -43,6 +43,17 @@ struct Disc {
   float x, y, radius, r, g, b;
 };
 
+// The GLSL compiler's or linker's message for a shader or program object: `getInfo` and
+// `getLog` are glGetShaderiv and glGetShaderInfoLog, or their program counterparts.
+template <typename GetInfo, typename GetLog>
+std::string infoLog(GLuint object, GetInfo getInfo, GetLog getLog) {
+  GLint length = 0;
+  getInfo(object, GL_INFO_LOG_LENGTH, &length);
+  std::string message(static_cast<std::size_t>(std::max(length, 1)), '\0');
+  getLog(object, length, nullptr, message.data());
+  return message.c_str();  // without the terminating zero
+}
+
 // Compiles `name`, with `defines` ("#define X\n" lines) inserted after its #version line.
 GLuint compile(GLenum type, const std::string& name, const ShaderSources& sources,
                const std::string& defines, std::string& log) {
@@ -64,11 +75,7 @@ GLuint compile(GLenum type, const std::string& name, const ShaderSources& source
   GLint ok = GL_FALSE;
   glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
   if (ok != GL_TRUE) {
-    GLint length = 0;
-    glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
-    std::string message(static_cast<std::size_t>(std::max(length, 1)), '\0');
-    glGetShaderInfoLog(shader, length, nullptr, message.data());
-    log += name + ": " + message.c_str() + "\n";
+    log += name + ": " + infoLog(shader, glGetShaderiv, glGetShaderInfoLog) + "\n";
     glDeleteShader(shader);
     return 0;
   }
@@ -94,11 +101,8 @@ GLuint program(const std::string& vert, const std::string& frag, const ShaderSou
   GLint ok = GL_FALSE;
   glGetProgramiv(p, GL_LINK_STATUS, &ok);
   if (ok != GL_TRUE) {
-    GLint length = 0;
-    glGetProgramiv(p, GL_INFO_LOG_LENGTH, &length);
-    std::string message(static_cast<std::size_t>(std::max(length, 1)), '\0');
-    glGetProgramInfoLog(p, length, nullptr, message.data());
-    log += vert + " + " + frag + " " + defines + "(link): " + message.c_str() + "\n";
+    log += vert + " + " + frag + " " + defines +
+           "(link): " + infoLog(p, glGetProgramiv, glGetProgramInfoLog) + "\n";
     glDeleteProgram(p);
     return 0;
   }
@@ -741,7 +745,6 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
 
     // Pass 1, on the CPU: the water's height and the shadow's field.
     g.field.resize(fw, fh);
-    static const std::vector<FieldSplat> kNone;
     FieldMapping map;
     map.scale = zoom * fieldScale;
     map.offsetX =
@@ -750,8 +753,11 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
     map.offsetY =
         (0.5f * static_cast<float>(height) - static_cast<float>(view.centerY) * zoom) * fieldScale +
         static_cast<float>(margin);
-    g.field.build(showWater ? g.splats : kNone,
-                  showWater ? g.splatFirst : std::vector<std::uint32_t>{}, map, heightCap);
+    if (!showWater) {  // the debug view's particles alone: an empty field
+      g.splats.clear();
+      g.splatFirst.clear();
+    }
+    g.field.build(g.splats, g.splatFirst, map, heightCap);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
     glBindTexture(GL_TEXTURE_2D, g.heightTexture);
     if (fw != g.fieldWidth || fh != g.fieldHeight) {
