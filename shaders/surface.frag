@@ -2,10 +2,16 @@
 // The water's surface and its colour at the field's (reduced) resolution, so that the
 // costly part runs on a quarter of the pixels; water.frag adds what needs every pixel
 // (the crisp edge and its dark meniscus line) and lays the result over the sheet.
-//   fragSurface: red, the signed height (canvas units, encoded) whose zero is the water's
-//     edge, as the CPU worked it out (src/render/water_field.h), so that interpolating it
-//     finds the edge between texels; green, the contact shadow's darkness (0 to 1).
-//   fragWater: the water's colour: the sheet seen bent through it, tinted, lit.
+// One RGBA8 texel, so that water.frag reads a single texture (on a CPU rasterizer each
+// read of every pixel of the frame costs about a millisecond):
+//   red: the signed height (canvas units, encoded) whose zero is the water's edge, as the
+//     CPU worked it out (src/render/water_field.h), so that interpolating it finds the
+//     edge between texels;
+//   green, blue, alpha: where the texel lies inside the water, the water's colour (the
+//     sheet seen bent through it, tinted, lit); outside, the light the contact shadow
+//     leaves on the sheet, 1 − darkness, as grey. The water hides the shadow and the
+//     sheet shows no water colour, so one texel needs only one of the two; a pixel within
+//     a texel of the edge reads a blend of both, which its meniscus line covers.
 // The SHADOW_ONLY variant, for tiles that only a shadow reaches, writes the shadow alone.
 uniform sampler2D uHeight;       // signed height, crease, slope (encoded): a texel per texel
 uniform sampler2D uShadowField;  // the field's mean over 4x4 texels, read bilinearly
@@ -23,16 +29,14 @@ uniform float uRefraction;
 uniform float uSpecular;
 in vec2 vField;  // this texel's place in the field's textures (tiles.vert)
 in vec2 vPixel;  // and in the framebuffer, pixels, y up
-layout(location = 0) out vec4 fragSurface;
-layout(location = 1) out vec4 fragWater;
+out vec4 fragSurface;
 
 void main() {
   // Water towards the light shades the sheet here, softened by the coarse field.
   float shade = texture(uShadowField, vField + uShadowShift).r;
   float shadow = uShadow * 0.45 * smoothstep(0.3 * uThreshold, 2.5 * uThreshold, shade);
 #ifdef SHADOW_ONLY
-  fragSurface = vec4(0.0, shadow, 0.0, 0.0);
-  fragWater = vec4(0.0);
+  fragSurface = vec4(0.0, vec3(1.0 - shadow));
 #else
   vec4 surface = texelFetch(uHeight, ivec2(gl_FragCoord.xy), 0);  // encoded: water_field.h
   vec3 n = normalize(vec3((0.5 - surface.ba) * 4.0, 1.0));
@@ -74,7 +78,6 @@ void main() {
   float p64 = p32 * p32, p128 = p64 * p64;
   water += uSpecular * (3.0 * p128 + 0.4 * p32 * thick + 0.05 * p8);
 
-  fragSurface = vec4(surface.r, shadow, 0.0, 0.0);
-  fragWater = vec4(water, 1.0);
+  fragSurface = vec4(surface.r, surface.r > 0.5 ? water : vec3(1.0 - shadow));
 #endif
 }

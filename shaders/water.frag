@@ -2,14 +2,14 @@
 // The sheet (colour, grain, underlay) and, where the water field passes the threshold,
 // water: the sheet seen bent through it, a tint, a Fresnel rim, a sharp highlight, a dark
 // meniscus line at its edge and a soft contact shadow offset away from the light. The
-// water's colour comes worked out at half resolution (surface.frag); what needs every
-// pixel (the crisp edge and its meniscus line) is done here.
+// water's colour and the shadow come worked out at half resolution, in one texture
+// (surface.frag); what needs every pixel (the crisp edge and its meniscus line) is done here.
 // Built in variants (the renderer adds #defines after the #version line): SHEET_ONLY
 // draws the sheet alone, which the renderer keeps until the view or the sheet changes;
 // UNDERLAY adds the image; SHADOW_ONLY darkens the sheet where only a shadow falls.
 // A CPU rasterizer runs every branch of a shader, so variants, not ifs, keep each pass cheap.
 
-uniform sampler2D uSurface;  // signed height, shadow (surface.frag)
+uniform sampler2D uSurface;  // signed height; water colour or the shadow's light (surface.frag)
 uniform sampler2D uGrain;    // tileable grain of the sheet, one texel per canvas unit
 uniform float uGrainSize;    // its side, texels
 uniform float uGrainLod;     // mipmap level of the grain for this zoom
@@ -30,7 +30,6 @@ uniform vec2 uFramebuffer;  // pixels
 in vec2 vField;  // this pixel's place in the field's textures (tiles.vert)
 #endif
 
-uniform sampler2D uWater;  // the water's colour (surface.frag)
 uniform float uHeightCap;  // the height large drops flatten to, canvas units
 
 out vec4 fragColor;
@@ -57,19 +56,19 @@ void main() {
   vec2 canvas = uCenter + (screen - 0.5 * uFramebuffer) / uZoom;
   fragColor = vec4(sheet(canvas), 1.0);
 #elif defined(SHADOW_ONLY)
-  fragColor = vec4(0.0, 0.0, 0.0, texture(uSurface, vField).g);
+  fragColor = vec4(0.0, 0.0, 0.0, 1.0 - texture(uSurface, vField).g);
 #else
   vec4 s = texture(uSurface, vField);  // 8-bit encoded (surface.frag)
-  vec3 water = texture(uWater, vField).rgb;
+  vec3 water = s.gba;
   float signedHeight = (s.r - 0.5) * 2.0 * uHeightCap;
   float aa = max(fwidth(signedHeight), 1e-4);
   float inside = signedHeight / aa;  // about the distance inside the edge, pixels (2x, near it)
   float mask = clamp(inside + 0.5, 0.0, 1.0);
-  float shadow = s.g;
+  float lit = s.g;  // outside the water, what the shadow leaves of the sheet's light
   // The thin dark meniscus line where the water meets the sheet.
   water *= 1.0 - 0.5 * (1.0 - smoothstep(1.0, 4.0, inside));
   // Over the sheet already in the framebuffer, blended (ONE, ONE_MINUS_SRC_ALPHA):
   // water where the mask is, the sheet darkened by the shadow elsewhere.
-  fragColor = vec4(water * mask, 1.0 - (1.0 - shadow) * (1.0 - mask));
+  fragColor = vec4(water * mask, 1.0 - lit * (1.0 - mask));
 #endif
 }

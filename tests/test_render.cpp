@@ -159,6 +159,50 @@ TEST_F(Render, TwoOverlappingDropsMeetInACrease) {
   }
 }
 
+// The contact shadow darkens the sheet beside the drop on the side away from the light
+// (down and right, by default), darkest where it touches the water and fading smoothly,
+// with no step where the tiles of water and those of shadow alone meet; it nowhere
+// lightens the sheet.
+TEST_F(Render, TheContactShadowFallsAwayFromTheLight) {
+  WaterRenderer renderer;
+  Document doc = smallPainting();
+  const Image sheet = render(renderer, doc);
+  addDrop(doc.painting.water, 90, 65, 80, 0, 4.0);
+  Document noShadow = doc;
+  noShadow.render.shadow = 0;
+  const Image shaded = render(renderer, doc), plain = render(renderer, noShadow);
+  auto brightness = [](const Image& image, int x, int y) {
+    const std::size_t i = (static_cast<std::size_t>(y) * image.width + x) * 4;
+    return int(image.rgba[i]) + int(image.rgba[i + 1]) + int(image.rgba[i + 2]);
+  };
+  auto dry = [&](int x, int y) { return difference(plain, sheet, x, y) == 0; };
+  auto dark = [&](int x, int y) { return brightness(plain, x, y) - brightness(shaded, x, y); };
+  int away = 0, towards = 0, lighter = 0;
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      if (!dry(x, y)) continue;  // water, or its edge
+      lighter += dark(x, y) < -3;
+      if (x > 90 && y > 65) away += std::max(dark(x, y), 0);
+      if (x < 90 && y < 65) towards += std::max(dark(x, y), 0);
+    }
+  EXPECT_EQ(lighter, 0);
+  EXPECT_GT(away, 4 * towards);
+  // Out from the centre, down and right: the first dry pixel is in deep shadow, which
+  // fades out over a few pixels, a third of it at most from one pixel to the next.
+  int rim = 0;
+  while (!dry(90 + rim, 65 + rim)) ++rim;
+  const int deepest = dark(90 + rim, 65 + rim);
+  EXPECT_GT(deepest, 60);
+  int last = deepest, fade = 0;
+  for (int k = rim + 1; 90 + k < kW && 65 + k < kH && last > 0; ++k, ++fade) {
+    const int d = dark(90 + k, 65 + k);
+    EXPECT_LE(std::abs(d - last), deepest / 3) << "at " << k - rim << " pixels from the water";
+    last = d;
+  }
+  EXPECT_EQ(last, 0) << "the shadow ends";
+  EXPECT_GE(fade, 4);
+}
+
 TEST_F(Render, InterpolatesBetweenTheLastTwoSteps) {
   WaterRenderer renderer;
   Document doc = smallPainting();

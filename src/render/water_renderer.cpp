@@ -213,7 +213,7 @@ struct WaterRenderer::Gl {
   // (water_field.h), and their textures.
   WaterField field;
   GLuint heightTexture = 0, shadowTexture = 0;
-  GLuint surfaceTexture = 0, waterTexture = 0, surfaceFramebuffer = 0;  // surface.frag's two
+  GLuint surfaceTexture = 0, surfaceFramebuffer = 0;  // surface.frag's
   GLuint emptyVao = 0;
   int fieldWidth = 0, fieldHeight = 0;
   GLuint grainTexture = 0, underlayTexture = 0;
@@ -304,7 +304,6 @@ WaterRenderer::WaterRenderer(const ShaderSources& sources) : gl_(std::make_uniqu
   glGenTextures(1, &g.heightTexture);
   glGenTextures(1, &g.shadowTexture);
   glGenTextures(1, &g.surfaceTexture);
-  glGenTextures(1, &g.waterTexture);
   glGenFramebuffers(1, &g.surfaceFramebuffer);
   glGenTextures(1, &g.sheetTexture);
   glGenFramebuffers(1, &g.sheetFramebuffer);
@@ -317,9 +316,9 @@ WaterRenderer::~WaterRenderer() {
   for (GLuint p : {g.surfaceProgram[0], g.surfaceProgram[1], g.discProgram, g.sheetProgram[0],
                    g.sheetProgram[1], g.waterProgram[0], g.waterProgram[1]})
     if (p) glDeleteProgram(p);
-  const GLuint textures[] = {g.heightTexture, g.shadowTexture, g.surfaceTexture, g.waterTexture,
+  const GLuint textures[] = {g.heightTexture, g.shadowTexture, g.surfaceTexture,
                              g.sheetTexture,  g.grainTexture,  g.underlayTexture};
-  glDeleteTextures(7, textures);
+  glDeleteTextures(6, textures);
   const GLuint framebuffers[] = {g.surfaceFramebuffer, g.sheetFramebuffer};
   glDeleteFramebuffers(2, framebuffers);
   const GLuint buffers[] = {g.discBuffer, g.tileBuffer};
@@ -769,13 +768,6 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
       glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, fw / 4, fh / 4, 0, GL_RED, GL_FLOAT, nullptr);
       setSampling(GL_LINEAR, GL_CLAMP_TO_EDGE);
       makeRenderTexture(g.surfaceTexture, g.surfaceFramebuffer, fw, fh);
-      glBindTexture(GL_TEXTURE_2D, g.waterTexture);
-      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, fw, fh, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-      setSampling(GL_LINEAR, GL_CLAMP_TO_EDGE);
-      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, g.waterTexture,
-                             0);
-      const GLenum both[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-      glDrawBuffers(2, both);
       glBindTexture(GL_TEXTURE_2D, g.heightTexture);
     }
     glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, fw, fh, GL_RGBA, GL_UNSIGNED_BYTE,
@@ -842,8 +834,6 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
     // and the framebuffer's alpha stays as it is.
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D, g.surfaceTexture);
-    glActiveTexture(GL_TEXTURE3);
-    glBindTexture(GL_TEXTURE_2D, g.waterTexture);
     glActiveTexture(GL_TEXTURE0);
     glBindVertexArray(g.tileVao);
     glEnable(GL_BLEND);
@@ -856,7 +846,6 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
       setTileUniforms(p, width, height, 1.0f, 0.0f, fieldScale, static_cast<float>(margin), fw, fh,
                       height);
       glUniform1i(glGetUniformLocation(p, "uSurface"), 1);
-      glUniform1i(glGetUniformLocation(p, "uWater"), 3);
       glUniform1f(glGetUniformLocation(p, "uHeightCap"), heightCap);
       glDrawArrays(GL_TRIANGLES, g.tileFirst[k], g.tileCount[k]);
     }
