@@ -1,6 +1,9 @@
 // Milliseconds per frame of the droplet renderer at 1280x800 through Mesa's llvmpipe (an
 // offscreen context: no display needed). Each frame interpolates between two states, as
-// the app does, and waits for the GL to finish. Run: build/release/bench/waterpaint_render_bench
+// the app does, and waits for the GL to finish. It draws into a framebuffer object, as
+// `waterpaint-cli render` does, or into the context's own window (hidden, 1280x800) and
+// presents it, as the app does: on llvmpipe copying into a window costs more than into a
+// framebuffer object. Run: build/release/bench/waterpaint_render_bench
 #include "../tests/render_scenes.h"
 #include "render/gl.h"
 #include "render/offscreen_gl.h"
@@ -10,6 +13,8 @@
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <random>
 
@@ -34,12 +39,13 @@ double processCpuMs() {
 }
 
 enum class Scene { Beaded, Scattered };
+enum class Target { FramebufferObject, Window };
 
-void renderFrame(benchmark::State& state, Scene scene) {
+void renderFrame(benchmark::State& state, Scene scene, Target into) {
   const std::size_t n = static_cast<std::size_t>(state.range(0));
   wp::OffscreenGl context;
   std::string error;
-  if (!context.create(error)) {
+  if (!context.create(error, kWidth, kHeight)) {
     state.SkipWithError(error.c_str());
     return;
   }
@@ -64,16 +70,28 @@ void renderFrame(benchmark::State& state, Scene scene) {
   }
   float blend = 0;
   const double cpuStart = processCpuMs();
+  double fastest = 1e9;
   for (auto _ : state) {
-    target.bind();
+    const auto start = std::chrono::steady_clock::now();
+    if (into == Target::Window)
+      glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    else
+      target.bind();
     renderer.draw(before, doc.painting.water, blend, doc, kWidth, kHeight);
+    if (into == Target::Window) context.swap();
     glFinish();
+    fastest = std::min(
+        fastest, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                     .count());
     blend = blend > 0.9f ? 0.0f : blend + 0.25f;
   }
   // CPU time of every thread (GL's rasterizer threads included) per frame: what a frame
   // costs, less disturbed than wall time when other processes share the cores.
   state.counters["cpu_ms_all_threads"] =
       (processCpuMs() - cpuStart) / static_cast<double>(state.iterations());
+  // The fastest frame: what a frame costs with the least disturbance from the other
+  // processes on these shared cores, for comparing two versions run one after the other.
+  state.counters["fastest_ms"] = fastest;
   state.counters["particles"] = static_cast<double>(n);
   state.counters["regions"] = static_cast<double>(wp::countRegions(doc.painting.water));
   state.SetLabel(renderer.path() == wp::RenderPath::Water ? "water" : "discs");
@@ -87,7 +105,10 @@ void sizes(benchmark::internal::Benchmark* b) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(renderFrame, beaded, Scene::Beaded)->Apply(sizes);
-BENCHMARK_CAPTURE(renderFrame, scattered, Scene::Scattered)->Apply(sizes);
+BENCHMARK_CAPTURE(renderFrame, beaded, Scene::Beaded, Target::FramebufferObject)->Apply(sizes);
+BENCHMARK_CAPTURE(renderFrame, scattered, Scene::Scattered, Target::FramebufferObject)
+    ->Apply(sizes);
+BENCHMARK_CAPTURE(renderFrame, beaded_window, Scene::Beaded, Target::Window)->Apply(sizes);
+BENCHMARK_CAPTURE(renderFrame, scattered_window, Scene::Scattered, Target::Window)->Apply(sizes);
 
 BENCHMARK_MAIN();

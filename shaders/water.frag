@@ -6,7 +6,10 @@
 // (surface.frag); what needs every pixel (the crisp edge and its meniscus line) is done here.
 // Built in variants (the renderer adds #defines after the #version line): SHEET_ONLY
 // draws the sheet alone, which the renderer keeps until the view or the sheet changes;
-// UNDERLAY adds the image; SHADOW_ONLY darkens the sheet where only a shadow falls.
+// UNDERLAY adds the image; SHADOW_ONLY darkens the sheet where only a shadow falls;
+// WHOLE_FRAME, for water nearly everywhere, draws every pixel in one pass, reading the
+// sheet here instead of having it copied in first (on llvmpipe a copy into a window
+// costs nearly as much as a pass).
 // A CPU rasterizer runs every branch of a shader, so variants, not ifs, keep each pass cheap.
 
 uniform sampler2D uSurface;  // signed height; water colour or the shadow's light (surface.frag)
@@ -28,6 +31,10 @@ uniform float uZoom;        // framebuffer pixels per canvas unit
 uniform vec2 uFramebuffer;  // pixels
 #ifndef SHEET_ONLY
 in vec2 vField;  // this pixel's place in the field's textures (tiles.vert)
+#endif
+#ifdef WHOLE_FRAME
+in vec2 vPixel;            // the framebuffer pixel (tiles.vert)
+uniform sampler2D uSheet;  // the sheet as drawn for this view, a texel per pixel
 #endif
 
 uniform float uHeightCap;  // the height large drops flatten to, canvas units
@@ -67,8 +74,13 @@ void main() {
   float lit = s.g;  // outside the water, what the shadow leaves of the sheet's light
   // The thin dark meniscus line where the water meets the sheet.
   water *= 1.0 - 0.5 * (1.0 - smoothstep(1.0, 4.0, inside));
-  // Over the sheet already in the framebuffer, blended (ONE, ONE_MINUS_SRC_ALPHA):
-  // water where the mask is, the sheet darkened by the shadow elsewhere.
+  // Water where the mask is, the sheet darkened by the shadow elsewhere: over the sheet
+  // already in the framebuffer, blended (ONE, ONE_MINUS_SRC_ALPHA), or with it read here.
+#ifdef WHOLE_FRAME
+  vec3 under = texelFetch(uSheet, ivec2(vPixel), 0).rgb;
+  fragColor = vec4(water * mask + under * (lit * (1.0 - mask)), 1.0);
+#else
   fragColor = vec4(water * mask, 1.0 - lit * (1.0 - mask));
+#endif
 #endif
 }

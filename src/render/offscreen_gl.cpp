@@ -12,7 +12,7 @@ OffscreenGl::~OffscreenGl() {
   if (videoUp_) SDL_VideoQuit();
 }
 
-bool OffscreenGl::create(std::string& error) {
+bool OffscreenGl::create(std::string& error, int windowWidth, int windowHeight) {
   // The offscreen driver by name, whatever SDL_VIDEODRIVER says: no display is needed.
   if (SDL_VideoInit("offscreen") != 0) {
     error = std::string("cannot start SDL's offscreen video driver: ") + SDL_GetError();
@@ -22,8 +22,8 @@ bool OffscreenGl::create(std::string& error) {
   SDL_GL_SetAttribute(SDL_GL_CONTEXT_MAJOR_VERSION, 3);
   SDL_GL_SetAttribute(SDL_GL_CONTEXT_MINOR_VERSION, 3);
   SDL_GL_SetAttribute(SDL_GL_CONTEXT_PROFILE_MASK, SDL_GL_CONTEXT_PROFILE_CORE);
-  SDL_Window* window =
-      SDL_CreateWindow("waterpaint", 0, 0, 16, 16, SDL_WINDOW_OPENGL | SDL_WINDOW_HIDDEN);
+  SDL_Window* window = SDL_CreateWindow("waterpaint", 0, 0, windowWidth, windowHeight,
+                                        SDL_WINDOW_OPENGL | SDL_WINDOW_HIDDEN);
   if (!window) {
     error = std::string("cannot make an offscreen GL window: ") + SDL_GetError();
     return false;
@@ -40,6 +40,10 @@ bool OffscreenGl::create(std::string& error) {
     return false;
   }
   return true;
+}
+
+void OffscreenGl::swap() {
+  if (window_) SDL_GL_SwapWindow(static_cast<SDL_Window*>(window_));
 }
 
 std::string OffscreenGl::description() const {

@@ -14,8 +14,11 @@ class OffscreenGl {
   OffscreenGl(const OffscreenGl&) = delete;
   OffscreenGl& operator=(const OffscreenGl&) = delete;
 
-  // Makes the context and makes it current. False with SDL's message on failure.
-  bool create(std::string& error);
+  // Makes the context and makes it current, with a hidden window of that many pixels as
+  // its default framebuffer (what the benchmark draws into to measure what the app's
+  // window costs). False with SDL's message on failure.
+  bool create(std::string& error, int windowWidth = 16, int windowHeight = 16);
+  void swap();  // presents the default framebuffer, as the app does each frame
   // "Mesa ... llvmpipe ..., 4.5 (Core Profile) Mesa 22.3.6": what renders.
   std::string description() const;
 

@@ -201,10 +201,12 @@ struct Body {
 constexpr int kTile = 8;
 constexpr std::uint8_t kDry = 0, kShade = 1, kWet = 2;  // what may touch a tile
 constexpr double kRectanglePixels = 200;
+constexpr double kSheetCopyShare = 0.4;
 
 struct WaterRenderer::Gl {
   GLuint discProgram = 0;
   GLuint surfaceProgram[2] = {0, 0}, waterProgram[2] = {0, 0};  // [shadow only]
+  GLuint wholeFrameProgram = 0;                                 // water.frag's WHOLE_FRAME variant
   GLuint sheetProgram[2] = {0, 0};                              // [with an underlay]
   // The sheet, drawn only when what it shows changes (sheetKey), then copied each frame.
   GLuint sheetTexture = 0, sheetFramebuffer = 0;
@@ -241,6 +243,7 @@ struct WaterRenderer::Gl {
     int j0;
   };
   std::vector<Run> openRuns, nextRuns;
+  bool wholeFrame = false;  // one rectangle over the whole framebuffer, water.frag's WHOLE_FRAME
   GLint tileFirst[4] = {};
   GLsizei tileCount[4] = {};
   int sheetWidth = 0, sheetHeight = 0;
@@ -260,9 +263,12 @@ WaterRenderer::WaterRenderer(const ShaderSources& sources) : gl_(std::make_uniqu
                               "#define SHEET_ONLY 1\n#define UNDERLAY 1\n");
   g.waterProgram[0] = program("tiles.vert", "water.frag", sources, log);
   g.waterProgram[1] = program("tiles.vert", "water.frag", sources, log, shadowOnly);
+  g.wholeFrameProgram =
+      program("tiles.vert", "water.frag", sources, log, "#define WHOLE_FRAME 1\n");
   shaderLog_ = log;
   const bool all = g.surfaceProgram[0] && g.surfaceProgram[1] && g.sheetProgram[0] &&
-                   g.sheetProgram[1] && g.waterProgram[0] && g.waterProgram[1];
+                   g.sheetProgram[1] && g.waterProgram[0] && g.waterProgram[1] &&
+                   g.wholeFrameProgram;
   path_ = all ? RenderPath::Water : RenderPath::Discs;
 
   GLfloat range[2] = {1, 64};
@@ -314,7 +320,7 @@ WaterRenderer::WaterRenderer(const ShaderSources& sources) : gl_(std::make_uniqu
 WaterRenderer::~WaterRenderer() {
   Gl& g = *gl_;
   for (GLuint p : {g.surfaceProgram[0], g.surfaceProgram[1], g.discProgram, g.sheetProgram[0],
-                   g.sheetProgram[1], g.waterProgram[0], g.waterProgram[1]})
+                   g.sheetProgram[1], g.waterProgram[0], g.waterProgram[1], g.wholeFrameProgram})
     if (p) glDeleteProgram(p);
   const GLuint textures[] = {g.heightTexture, g.shadowTexture, g.surfaceTexture,
                              g.sheetTexture,  g.grainTexture,  g.underlayTexture};
@@ -530,13 +536,17 @@ void buildTiles(WaterRenderer::Gl& g, int width, int height, int margin, float s
   // Where water or shadow is nearly everywhere (drops all over the sheet), one rectangle
   // over the whole framebuffer costs less than many: on llvmpipe a rectangle costs about
   // what shading kRectanglePixels pixels does, and a shadow-only pixel half a wet one.
-  double cost = 0;
+  // Tiles also need the sheet copied in first, which one pass over the whole frame reads
+  // itself: a copy into a window costs llvmpipe about kSheetCopyShare of such a pass (into
+  // a framebuffer object of our own format, less: a plain memory copy).
+  double cost = kSheetCopyShare * static_cast<double>(tw) * kTile * th * kTile;
   for (int k = 0; k < 2; ++k) {
     const std::vector<float>& v = out[k];
     for (std::size_t i = 0; i + 12 <= v.size(); i += 12)
       cost += (k == 0 ? 1.0 : 0.5) * (v[i + 2] - v[i]) * (v[i + 5] - v[i + 1]) + kRectanglePixels;
   }
-  if (cost > static_cast<double>(tw) * kTile * th * kTile) {
+  g.wholeFrame = cost > static_cast<double>(tw) * kTile * th * kTile;
+  if (g.wholeFrame) {
     for (std::vector<float>& list : out) list.clear();
     const Run all{0, tw, kWet, 0};
     emit(all, th, 0);
@@ -824,28 +834,33 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
       glDrawArrays(GL_TRIANGLES, g.tileFirst[2 + k], g.tileCount[2 + k]);
     }
 
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, g.sheetFramebuffer);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(target));
-    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    // Pass 4: water, and shadow alone, on the same tiles over the sheet, copied in first,
+    // premultiplied, and the framebuffer's alpha stays as it is; or all of it in one pass
+    // over the whole frame, the sheet read by the shader.
+    if (!g.wholeFrame) {
+      glBindFramebuffer(GL_READ_FRAMEBUFFER, g.sheetFramebuffer);
+      glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(target));
+      glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    }
     glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
     glViewport(0, 0, width, height);
-
-    // Pass 4: water, and shadow alone, over the sheet on the same tiles; premultiplied,
-    // and the framebuffer's alpha stays as it is.
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D, g.surfaceTexture);
     glActiveTexture(GL_TEXTURE0);
     glBindVertexArray(g.tileVao);
-    glEnable(GL_BLEND);
-    glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    if (!g.wholeFrame) {
+      glEnable(GL_BLEND);
+      glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    }
     for (int k : {0, 1}) {
-      const GLuint p = g.waterProgram[k];
+      const GLuint p = g.wholeFrame ? g.wholeFrameProgram : g.waterProgram[k];
       if (g.tileCount[k] == 0) continue;
       glUseProgram(p);
       setViewUniforms(p, view, width, height, g.maxPointSize);
       setTileUniforms(p, width, height, 1.0f, 0.0f, fieldScale, static_cast<float>(margin), fw, fh,
                       height);
       glUniform1i(glGetUniformLocation(p, "uSurface"), 1);
+      glUniform1i(glGetUniformLocation(p, "uSheet"), 2);  // still bound there (pass 3)
       glUniform1f(glGetUniformLocation(p, "uHeightCap"), heightCap);
       glDrawArrays(GL_TRIANGLES, g.tileFirst[k], g.tileCount[k]);
     }
