@@ -121,6 +121,26 @@ TEST_F(Render, APoolIsWaterThroughoutItsInterior) {
   EXPECT_EQ(difference(pool, sheet, 5, 5), 0) << "the corner far from it is dry";
 }
 
+// Water nearly everywhere is drawn in one pass over the whole frame, which reads the sheet
+// itself (water.frag, WHOLE_FRAME): the sheet in a dry hole in the middle of it is the
+// sheet, grain and all, as drawn with no water at all.
+TEST_F(Render, TheSheetShowsThroughAHoleInWaterThatCoversTheFrame) {
+  WaterRenderer renderer;
+  Document doc = smallPainting();
+  doc.render.shadow = 0;
+  const Image sheet = render(renderer, doc);
+  for (double y = -10; y <= kH + 10; y += 2)
+    for (double x = -10; x <= kW + 10; x += 2)
+      if (std::abs(x - 100) > 25 || std::abs(y - 75) > 25)
+        doc.painting.water.add(Vec2(x, y), static_cast<RegionId>(y + 10));
+  const Image water = render(renderer, doc);
+  EXPECT_GT(difference(water, sheet, 20, 20), 12) << "water around the hole";
+  int off = 0;
+  for (int y = 65; y < 85; ++y)
+    for (int x = 90; x < 110; ++x) off += difference(water, sheet, x, y) > 2;
+  EXPECT_EQ(off, 0);
+}
+
 TEST_F(Render, TwoDropsNotMergedReadAsTwo) {
   WaterRenderer renderer;
   Document doc = smallPainting();
