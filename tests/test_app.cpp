@@ -120,18 +120,26 @@ class AppTest : public ::testing::Test {
     e.tfinger.windowID = SDL_GetWindowID(window_.sdl());
     push(e);
   }
-  void key(SDL_Keycode sym, Uint16 mod) {
+  void keyEvent(Uint32 type, SDL_Keycode sym, Uint16 mod = 0) {
     SDL_Event e{};
-    e.type = SDL_KEYDOWN;
+    e.type = type;
     e.key.windowID = SDL_GetWindowID(window_.sdl());
-    e.key.state = SDL_PRESSED;
+    e.key.state = type == SDL_KEYDOWN ? SDL_PRESSED : SDL_RELEASED;
     e.key.keysym.sym = sym;
     e.key.keysym.scancode = SDL_GetScancodeFromKey(sym);
     e.key.keysym.mod = mod;
     push(e);
-    e.type = SDL_KEYUP;
-    e.key.state = SDL_RELEASED;
-    push(e);
+  }
+  void key(SDL_Keycode sym, Uint16 mod) {
+    keyEvent(SDL_KEYDOWN, sym, mod);
+    keyEvent(SDL_KEYUP, sym, mod);
+  }
+  // A key held down for a frame: ImGui 1.86 reads the keys' state once a frame.
+  void holdKey(SDL_Keycode sym) {
+    keyEvent(SDL_KEYDOWN, sym);
+    frame();
+    keyEvent(SDL_KEYUP, sym);
+    frames(2);
   }
 
   // A mouse drag from a to b in `moves` motion events, one frame each.
@@ -620,6 +628,46 @@ TEST_F(AppTest, OpeningWithUnsavedChangesAsksFirst) {
   frames(1);
   EXPECT_EQ(water().size(), 1u);
   EXPECT_EQ(app().session().path, other);
+}
+
+// A painting never saved: Save in the unsaved-changes question asks for a file first, and
+// once the painting is saved there, what the question was for goes on (here: quit).
+// Cancelling the file browser keeps the painting and drops the quit, for good.
+TEST_F(AppTest, SavingAnUntitledPaintingFromTheUnsavedQuestionThenGoesOn) {
+  startEmpty(dir_.file("p.json"));
+  app().session().path.clear();  // never saved
+  drag(Vec2(450, 300), Vec2(650, 300), 5);
+  app().requestQuit();
+  ASSERT_TRUE(app().askingUnsaved());
+  app().answerUnsaved(UnsavedAnswer::Save);
+  frames(2);
+  ASSERT_TRUE(app().browsing());
+  // K is what ImGuiKey_Escape's number is as a scancode: typing it in a file name
+  // cancelled the browser once.
+  holdKey(SDLK_k);
+  EXPECT_TRUE(app().browsing());
+  holdKey(SDLK_ESCAPE);
+  EXPECT_FALSE(app().browsing());
+  EXPECT_TRUE(app().running());
+  EXPECT_TRUE(app().saveAs(dir_.file("later.json")));  // saved some other way: no quit
+  frames(2);
+  EXPECT_TRUE(app().running());
+
+  app().session().path.clear();
+  drag(Vec2(450, 500), Vec2(650, 500), 5);
+  const Particles painted = water();
+  app().requestQuit();
+  ASSERT_TRUE(app().askingUnsaved());
+  app().answerUnsaved(UnsavedAnswer::Save);
+  frames(2);
+  ASSERT_TRUE(app().browsing());
+  EXPECT_TRUE(app().running()) << "not before the painting is saved";
+  app().fileChosen(FileBrowser::Purpose::Save, dir_.file("named.json"));
+  EXPECT_FALSE(app().running());
+  Document saved;
+  std::string error;
+  ASSERT_TRUE(loadDocument(dir_.file("named.json"), saved, error)) << error;
+  EXPECT_TRUE(test::sameBits(saved.painting.water, painted));
 }
 
 TEST_F(AppTest, AFailedSaveSaysSoAndKeepsThePainting) {

@@ -367,14 +367,22 @@ void App::answerUnsaved(UnsavedAnswer answer) {
   pending_ = Action::None;
   if (answer == UnsavedAnswer::Cancel) return;
   if (answer == UnsavedAnswer::Save && !save()) {
-    // Not saved: nothing is dropped. A big save still running goes on with it when done.
-    if (job_) {
+    // Not saved yet: a painting never saved asks for its file first, and a big save runs
+    // on behind a progress bar. Either way the action goes on once the painting is saved,
+    // and is dropped, with the painting kept, if the save is cancelled or fails.
+    if (job_ || browser_.visible()) {
       afterSave_ = action;
       afterSaveFile_ = pendingFile_;
     }
     return;
   }
   perform(action, pendingFile_);
+}
+
+void App::performAfterSave() {
+  const Action then = afterSave_;
+  afterSave_ = Action::None;
+  perform(then, afterSaveFile_);
 }
 
 void App::newPainting() {
@@ -411,14 +419,15 @@ bool App::saveAs(const std::string& file) {
                std::string failure;
                const bool ok = saveDocument(file, *doc, failure);
                return [this, doc, ok, failure, file] {
-                 const Action then = afterSave_;
-                 afterSave_ = Action::None;
-                 if (!ok) return showMessage("The painting was not saved. " + failure);
+                 if (!ok) {
+                   afterSave_ = Action::None;
+                   return showMessage("The painting was not saved. " + failure);
+                 }
                  session_.document = std::move(*doc);
                  session_.path = file;
                  session_.dirty = false;  // the progress bar kept the painting still
                  autosave_->discard();
-                 perform(then, afterSaveFile_);
+                 performAfterSave();
                };
              });
     return false;  // not saved yet
@@ -891,16 +900,21 @@ void App::drawModals() {
   }
 
   const FileBrowser::Purpose purpose = browser_.purpose();
-  if (const auto chosen = browser_.draw()) {
-    if (purpose == FileBrowser::Purpose::Save) {
-      saveAs(*chosen);
-    } else if (purpose == FileBrowser::Purpose::Import) {
-      startImport(*chosen);
-    } else if (purpose == FileBrowser::Purpose::Export) {
-      exportPng(*chosen, exportScale_);
-    } else {
-      openPainting(*chosen);
-    }
+  if (const auto chosen = browser_.draw()) fileChosen(purpose, *chosen);
+  // The save that the unsaved-changes question asked for was cancelled (or failed, and
+  // said why): what it was for is dropped.
+  if (afterSave_ != Action::None && !job_ && !browser_.visible()) afterSave_ = Action::None;
+}
+
+void App::fileChosen(FileBrowser::Purpose purpose, const std::string& file) {
+  if (purpose == FileBrowser::Purpose::Save) {
+    if (saveAs(file) && afterSave_ != Action::None) performAfterSave();
+  } else if (purpose == FileBrowser::Purpose::Import) {
+    startImport(file);
+  } else if (purpose == FileBrowser::Purpose::Export) {
+    exportPng(file, exportScale_);
+  } else {
+    openPainting(file);
   }
 }
 

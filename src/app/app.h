@@ -78,6 +78,9 @@ class App {
   void redo();
   void requestQuit();
   void answerUnsaved(UnsavedAnswer answer);
+  // What the file browser's confirm does with the file chosen for `purpose`.
+  void fileChosen(FileBrowser::Purpose purpose, const std::string& file);
+  bool browsing() const { return browser_.visible(); }
   // The Method panel's edit of one field: applied (one undo step per drag) when valid.
   bool editMethod(MethodField field, double value);
 
@@ -114,6 +117,7 @@ class App {
   enum class Action { None, New, Open, Browse, Quit };
   void request(Action action, const std::string& file = {});
   void perform(Action action, const std::string& file);
+  void performAfterSave();  // what the unsaved-changes question was for, once saved
   void loadIntoSim();
   void showMessage(const std::string& text);
   void autosaveIfDue();

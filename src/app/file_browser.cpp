@@ -95,7 +95,9 @@ std::optional<std::string> FileBrowser::draw() {
   if (ImGui::Button(saving ? "Save" : purpose_ == Purpose::Import ? "Import" : "Open"))
     confirm = true;
   ImGui::SameLine();
-  const bool cancel = ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGuiKey_Escape);
+  // ImGui 1.86 takes the backend's key index here (a scancode), not an ImGuiKey.
+  const bool cancel =
+      ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape));
   if (confirm) {
     if (name_.empty()) {
       error_ = "Choose a file or type its name.";
