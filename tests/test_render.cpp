@@ -351,6 +351,12 @@ TEST_F(Render, UnderlayIsDrawnAndAMissingOneIsReported) {
   const Image missing = render(renderer, doc);
   EXPECT_NE(renderer.underlayError().find("missing.png"), std::string::npos);
   EXPECT_EQ(missing.rgba, plain.rgba);
+
+  // Put back while the painting is open: it shows from the next frame on.
+  test::writeText(dir.file("missing.png"), png);
+  const Image back = render(renderer, doc);
+  EXPECT_EQ(renderer.underlayError(), "");
+  EXPECT_EQ(back.rgba, under.rgba);
 }
 
 const std::string kCli = WATERPAINT_CLI;

@@ -351,13 +351,18 @@ void WaterRenderer::updateUnderlay(const SheetSettings& sheet) {
     g.hasUnderlay = false;
     return;
   }
-  if (sheet.underlay == underlayPath_) return;  // loaded, or failed, already
+  std::filesystem::path file(sheet.underlay);
+  if (file.is_relative() && !documentFolder_.empty()) file = documentFolder_ / file;
+  std::error_code missing;
+  auto time = std::filesystem::last_write_time(file, missing);
+  if (missing) time = std::filesystem::file_time_type::min();
+  // Loaded, or failed, already, from the file as it is.
+  if (sheet.underlay == underlayPath_ && time == underlayTime_) return;
   underlayPath_ = sheet.underlay;
+  underlayTime_ = time;
   underlayError_.clear();
   g.hasUnderlay = false;
   g.sheetKey.clear();
-  std::filesystem::path file(sheet.underlay);
-  if (file.is_relative() && !documentFolder_.empty()) file = documentFolder_ / file;
   int w = 0, h = 0, channels = 0;
   stbi_uc* pixels = stbi_load(file.string().c_str(), &w, &h, &channels, 4);
   if (!pixels) {

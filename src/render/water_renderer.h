@@ -8,6 +8,7 @@
 #include "sim/particles.h"
 
 #include <cstdint>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -48,7 +49,8 @@ class WaterRenderer {
   // should be the painting file's folder; empty (the default): the current directory.
   void setDocumentFolder(const std::string& folder);
   // Why the underlay could not be shown (missing file, not an image); empty when it is
-  // shown or none is set. A failed underlay is skipped, never fatal.
+  // shown or none is set. A failed underlay is skipped, never fatal. The file is looked at
+  // each frame: put back, or changed by an image editor, it shows as it is now.
   const std::string& underlayError() const { return underlayError_; }
 
   struct Gl;  // the GL objects and per-frame scratch (water_renderer.cpp)
@@ -58,7 +60,8 @@ class WaterRenderer {
   RenderPath path_ = RenderPath::Discs;
   std::string shaderLog_;
   std::string documentFolder_;
-  std::string underlayPath_;  // what is loaded (or failed to load) now
+  std::string underlayPath_;                        // what is loaded (or failed to load) now
+  std::filesystem::file_time_type underlayTime_{};  // its file's time then (none: the minimum)
   std::string underlayError_;
   void updateUnderlay(const SheetSettings& sheet);
 };
