@@ -423,11 +423,20 @@ void upload(GLsizeiptr& capacity, const void* data, GLsizeiptr bytes) {
   glBufferSubData(GL_ARRAY_BUFFER, 0, bytes, data);
 }
 
-// How far (canvas units) the shadow falls from the water: farther for a lower light.
-float shadowReach(const RenderSettings& rs, float heightCap) {
+// Towards the light, unit length; its height above the sheet at least 0.05 of its length
+// (a light at the horizon would cast an endless shadow).
+struct Light {
+  float x, y, z;
+};
+Light unitLight(const RenderSettings& rs) {
   const float lz = std::max(rs.lightZ, 0.05f);
   const float norm = std::hypot(rs.lightX, rs.lightY, lz);
-  return heightCap * 0.9f / std::max(lz / norm, 0.2f);
+  return {rs.lightX / norm, rs.lightY / norm, lz / norm};
+}
+
+// How far (canvas units) the shadow falls from the water: farther for a lower light.
+float shadowReach(const Light& light, float heightCap) {
+  return heightCap * 0.9f / std::max(light.z, 0.2f);
 }
 
 // Marks the tiles where water may show (from the field's wet blocks: one tile of 8x8
@@ -748,10 +757,9 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
     const float fieldScale = 1.0f / kFieldDownscale;
     // The shadow of water at p falls at p − shift (towards the light, farther for a lower
     // light): `shift` field texels, y up as the field's rows run.
-    const float lz = std::max(rs.lightZ, 0.05f);
-    const float norm = std::hypot(rs.lightX, rs.lightY, lz);
-    const float reach = shadowReach(rs, heightCap) * zoom * fieldScale;
-    const float shiftX = rs.lightX / norm * reach, shiftY = -rs.lightY / norm * reach;
+    const Light light = unitLight(rs);
+    const float reach = shadowReach(light, heightCap) * zoom * fieldScale;
+    const float shiftX = light.x * reach, shiftY = -light.y * reach;
     const int margin =
         std::clamp((static_cast<int>(reach) + 8 + 7) / 8 * 8, kMinFieldMargin, kMaxFieldMargin);
     const int fw = ((width + 1) / 2 + 2 * margin + 3) / 4 * 4;
@@ -812,7 +820,7 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
     // The light's directions, worked out once here rather than at every pixel.
     const float flat = std::max(std::hypot(rs.lightX, rs.lightY), 1e-5f);
     const float lightFlatX = rs.lightX / flat, lightFlatY = rs.lightY / flat;
-    float halfway[3] = {rs.lightX / norm, rs.lightY / norm, lz / norm + 1.0f};
+    float halfway[3] = {light.x, light.y, light.z + 1.0f};
     const float halfwayNorm = std::hypot(halfway[0], halfway[1], halfway[2]);
     for (float& c : halfway) c /= halfwayNorm;
     for (int k : {1, 0}) {
