@@ -51,6 +51,12 @@ int difference(const Image& a, const Image& b, int x, int y) {
   return d;
 }
 
+// The sum of a pixel's red, green and blue.
+int brightness(const Image& image, int x, int y) {
+  const std::size_t i = (static_cast<std::size_t>(y) * image.width + x) * 4;
+  return int(image.rgba[i]) + int(image.rgba[i + 1]) + int(image.rgba[i + 2]);
+}
+
 // Pixels that differ from `sheet` by more than a few levels.
 int changedPixels(const Image& image, const Image& sheet) {
   int count = 0;
@@ -167,10 +173,6 @@ TEST_F(Render, TwoOverlappingDropsMeetInACrease) {
   const Image two = render(renderer, doc);
   for (RegionId& r : doc.painting.water.region) r = 0;
   const Image one = render(renderer, doc);
-  auto brightness = [](const Image& image, int x, int y) {
-    const std::size_t i = (static_cast<std::size_t>(y) * image.width + x) * 4;
-    return int(image.rgba[i]) + int(image.rgba[i + 1]) + int(image.rgba[i + 2]);
-  };
   EXPECT_GT(difference(two, sheet, 100, 75), 12) << "water where they meet";
   for (int y : {72, 75, 78}) {
     EXPECT_LT(brightness(two, 100, y) + 30, brightness(two, 94, y)) << y;
@@ -191,10 +193,6 @@ TEST_F(Render, TheContactShadowFallsAwayFromTheLight) {
   Document noShadow = doc;
   noShadow.render.shadow = 0;
   const Image shaded = render(renderer, doc), plain = render(renderer, noShadow);
-  auto brightness = [](const Image& image, int x, int y) {
-    const std::size_t i = (static_cast<std::size_t>(y) * image.width + x) * 4;
-    return int(image.rgba[i]) + int(image.rgba[i + 1]) + int(image.rgba[i + 2]);
-  };
   auto dry = [&](int x, int y) { return difference(plain, sheet, x, y) == 0; };
   auto dark = [&](int x, int y) { return brightness(plain, x, y) - brightness(shaded, x, y); };
   int away = 0, towards = 0, lighter = 0;
