@@ -197,7 +197,8 @@ struct Body {
 }  // namespace
 
 // The screen is shaded in 8x8 tiles: those water may touch get the full shaders, those only
-// its shadow reaches the shadow-only variants, the rest none (the sheet is copied in).
+// its shadow reaches the shadow-only variants, the rest none (the sheet is copied in);
+// where water is nearly everywhere, one pass over the whole frame (kSheetCopyShare).
 constexpr int kTile = 8;
 constexpr std::uint8_t kDry = 0, kShade = 1, kWet = 2;  // what may touch a tile
 constexpr double kRectanglePixels = 200;
@@ -208,7 +209,8 @@ struct WaterRenderer::Gl {
   GLuint surfaceProgram[2] = {0, 0}, waterProgram[2] = {0, 0};  // [shadow only]
   GLuint wholeFrameProgram = 0;                                 // water.frag's WHOLE_FRAME variant
   GLuint sheetProgram[2] = {0, 0};                              // [with an underlay]
-  // The sheet, drawn only when what it shows changes (sheetKey), then copied each frame.
+  // The sheet, drawn only when what it shows changes (sheetKey), then copied in (or read by
+  // the whole-frame pass) each frame.
   GLuint sheetTexture = 0, sheetFramebuffer = 0;
   std::string sheetKey;
   // The surface (height, crease, slope) and the shadow's field, made on the CPU
