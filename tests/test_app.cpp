@@ -41,7 +41,8 @@ class AppTest : public ::testing::Test {
     ::setenv("SDL_VIDEODRIVER", "offscreen", 1);
     std::string error;
     ASSERT_TRUE(window_.open("test", 1280, 800, error)) << error;
-    options_.playing = false;  // steps only when a test asks: exact, repeatable results
+    options_.playing = false;       // steps only when a test asks: exact, repeatable results
+    options_.waitWhenIdle = false;  // every frame() runs at once
     options_.recoveryFolder = recovery_.path().string();  // never the user's own autosaves
     app_.emplace(window_, options_);
   }
@@ -668,6 +669,39 @@ TEST_F(AppTest, SavingAnUntitledPaintingFromTheUnsavedQuestionThenGoesOn) {
   std::string error;
   ASSERT_TRUE(loadDocument(dir_.file("named.json"), saved, error)) << error;
   EXPECT_TRUE(test::sameBits(saved.painting.water, painted));
+}
+
+// The app waits for input (AppOptions::waitWhenIdle) only when nothing moves and nothing
+// is asked: paused, no stroke held, no new state from the simulation, no events.
+TEST_F(AppTest, TheAppIsIdleOnlyWhenNothingMoves) {
+  startEmpty(dir_.file("p.json"));
+  frames(4);
+  EXPECT_TRUE(app().idle());
+  mouseMotion(Vec2(500, 300));
+  frame();
+  EXPECT_FALSE(app().idle()) << "an event";
+  frames(4);
+  ASSERT_TRUE(app().idle());
+
+  mouseButton(SDL_MOUSEBUTTONDOWN, Vec2(500, 300));
+  frames(5);
+  EXPECT_FALSE(app().idle()) << "a stroke held down";
+  mouseButton(SDL_MOUSEBUTTONUP, Vec2(500, 300));
+  app().sim().waitIdle();
+  frames(5);
+  ASSERT_TRUE(app().idle());
+
+  app().sim().requestSteps(1);
+  app().sim().waitIdle();
+  frame();
+  EXPECT_FALSE(app().idle()) << "a new state to show";
+  frames(4);
+  ASSERT_TRUE(app().idle());
+
+  app().sim().setPlaying(true);
+  frames(5);
+  EXPECT_FALSE(app().idle()) << "the water moves";
+  app().sim().setPlaying(false);
 }
 
 TEST_F(AppTest, AFailedSaveSaysSoAndKeepsThePainting) {

@@ -51,6 +51,7 @@ App::App(Window& window, const AppOptions& options)
   autosave_ = std::make_unique<Autosaver>(RecoveryFile(recoveryFolder_));
   autosaveIntervalMs_ = static_cast<Uint64>(std::max(0.1, options.autosaveSeconds) * 1000);
   backgroundFileBytes_ = options.backgroundFileBytes;
+  waitWhenIdle_ = options.waitWhenIdle;
   nextAutosave_ = SDL_GetTicks64() + autosaveIntervalMs_;
   renderer_ = std::make_unique<WaterRenderer>();
   // A shader that does not build leaves plain discs on screen; the user should know why.
@@ -485,7 +486,19 @@ bool App::editMethod(MethodField field, double value) {
 
 void App::processEvents() {
   SDL_Event e;
-  while (SDL_PollEvent(&e)) handleEvent(e);
+  eventsThisFrame_ = false;
+  // Idle: wait for input rather than draw the same picture again, which on a CPU
+  // rasterizer keeps every core busy. Never long, so that what runs on the clock
+  // (autosave, a step the simulation finishes while paused) still shows soon.
+  waited_ = waitWhenIdle_ && idle();
+  if (waited_ && SDL_WaitEventTimeout(&e, 100)) {
+    handleEvent(e);
+    eventsThisFrame_ = true;
+  }
+  while (SDL_PollEvent(&e)) {
+    handleEvent(e);
+    eventsThisFrame_ = true;
+  }
 }
 
 void App::handleEvent(const SDL_Event& e) {
@@ -674,7 +687,7 @@ void App::endFrame() {
   const double ms = 1000.0 * static_cast<double>(now - lastFrame_) /
                     static_cast<double>(SDL_GetPerformanceFrequency());
   lastFrame_ = now;
-  frameMs_ = frameMs_ == 0 ? ms : 0.9 * frameMs_ + 0.1 * ms;
+  if (!waited_) frameMs_ = frameMs_ == 0 ? ms : 0.9 * frameMs_ + 0.1 * ms;  // drawing time
 
   ImGui::NewFrame();
   buildUi();
@@ -699,6 +712,10 @@ void App::endFrame() {
                   static_cast<float>(f.blend), shown, fbw, fbh);
   window_.present();
   autosaveIfDue();
+  const bool still = !sim_->playing() && !input_.active() && !job_ && !eventsThisFrame_ &&
+                     f.current == lastShown_ && !ImGui::IsAnyItemActive();
+  quietFrames_ = still ? quietFrames_ + 1 : 0;
+  lastShown_ = f.current;
 
   const std::string title = session_.title();
   if (title != title_) {
@@ -821,7 +838,10 @@ void App::drawPanels() {
     ImGui::Text("regions    %zu", live->regions);
     ImGui::Text("step       %llu", static_cast<unsigned long long>(live->step));
     ImGui::Text("ms/step    %.2f", sim_->msPerStep());
-    ImGui::Text("fps        %.1f (%.1f ms)", frameMs_ > 0 ? 1000.0 / frameMs_ : 0.0, frameMs_);
+    if (idle() && waitWhenIdle_)
+      ImGui::TextUnformatted("fps        idle");
+    else
+      ImGui::Text("fps        %.1f (%.1f ms)", frameMs_ > 0 ? 1000.0 / frameMs_ : 0.0, frameMs_);
     ImGui::Text("undo       %zu", session_.history.undoCount());
   }
   notePanel();

@@ -36,6 +36,9 @@ struct AppOptions {
   // Files larger than this open, and paintings whose file would be, save in the background
   // behind a progress bar; smaller ones take no longer than a moment.
   std::uint64_t backgroundFileBytes = 16u << 20;
+  // When nothing moves and nothing is asked (paused, no stroke, no job, no events for a few
+  // frames), wait for input instead of drawing the same picture again at full speed.
+  bool waitWhenIdle = true;
 };
 
 // The painting that shows off the method, opened when the app starts without a file:
@@ -95,6 +98,9 @@ class App {
   const std::string& message() const { return message_; }
   void dismissMessage() { message_.clear(); }
   bool askingUnsaved() const { return askUnsaved_; }
+  // Nothing has moved or been asked for a few frames: the next processEvents() waits for
+  // input (up to a tenth of a second) when AppOptions::waitWhenIdle is set.
+  bool idle() const { return quietFrames_ >= kQuietFrames; }
   // After a crash: the recovery files left behind, newest first, and the question whether
   // to restore the newest one (asked at start).
   bool askingRestore() const { return !orphans_.empty(); }
@@ -189,6 +195,12 @@ class App {
 
   double frameMs_ = 0;
   Uint64 lastFrame_ = 0;
+  static constexpr int kQuietFrames = 3;  // frames with nothing new before waiting (ImGui
+                                          // settles hover and popups within two)
+  bool waitWhenIdle_ = true;
+  bool eventsThisFrame_ = false, waited_ = false;
+  int quietFrames_ = 0;
+  std::shared_ptr<const SimState> lastShown_;  // held, so that its address stays its own
   std::string title_;
 };
 
