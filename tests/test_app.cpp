@@ -704,6 +704,30 @@ TEST_F(AppTest, TheAppIsIdleOnlyWhenNothingMoves) {
   app().sim().setPlaying(false);
 }
 
+// Idle with waiting on, a frame with nothing new draws nothing (the picture on screen is
+// still right); an event, or a state the simulation finishes, is drawn.
+TEST_F(AppTest, AnIdleAppDrawsOnlyWhatIsNew) {
+  app_.reset();
+  options_.waitWhenIdle = true;
+  app_.emplace(window_, options_);
+  startEmpty(dir_.file("p.json"));
+  for (int i = 0; i < 5 && !app().idle(); ++i) app().frame();
+  ASSERT_TRUE(app().idle());
+  const int drawn = ImGui::GetFrameCount();
+  app().frame();  // waits a moment for input, then draws nothing
+  EXPECT_EQ(ImGui::GetFrameCount(), drawn);
+  mouseMotion(Vec2(500, 300));
+  app().frame();
+  EXPECT_EQ(ImGui::GetFrameCount(), drawn + 1);
+  for (int i = 0; i < 5 && !app().idle(); ++i) app().frame();
+  ASSERT_TRUE(app().idle());
+  app().sim().requestSteps(1);
+  app().sim().waitIdle();
+  const int before = ImGui::GetFrameCount();
+  app().frame();
+  EXPECT_EQ(ImGui::GetFrameCount(), before + 1) << "the new step is drawn";
+}
+
 TEST_F(AppTest, AFailedSaveSaysSoAndKeepsThePainting) {
   startEmpty(dir_.file("p.json"));
   drag(Vec2(450, 300), Vec2(650, 300), 5);

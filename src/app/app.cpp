@@ -678,6 +678,10 @@ bool App::overPanel(const Vec2& p) const {
 
 // ---- frame ----------------------------------------------------------------------------
 
+bool App::nothingToDraw() const {
+  return waited_ && !eventsThisFrame_ && !job_ && sim_->current() == lastShown_;
+}
+
 void App::beginFrame() {
   window_.newFrame();
 }

@@ -64,8 +64,14 @@ class App {
   void processEvents();
   void beginFrame();
   void endFrame();
+  // Idle and woken by nothing (the wait ran out, no new state): the picture on screen is
+  // still right, so it is not drawn again.
   void frame() {
     processEvents();
+    if (nothingToDraw()) {
+      autosaveIfDue();
+      return;
+    }
     beginFrame();
     endFrame();
   }
@@ -101,6 +107,7 @@ class App {
   // Nothing has moved or been asked for a few frames: the next processEvents() waits for
   // input (up to a tenth of a second) when AppOptions::waitWhenIdle is set.
   bool idle() const { return quietFrames_ >= kQuietFrames; }
+  bool nothingToDraw() const;
   // After a crash: the recovery files left behind, newest first, and the question whether
   // to restore the newest one (asked at start).
   bool askingRestore() const { return !orphans_.empty(); }
