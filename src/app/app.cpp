@@ -932,7 +932,7 @@ void App::drawModals() {
 
 void App::fileChosen(FileBrowser::Purpose purpose, const std::string& file) {
   if (purpose == FileBrowser::Purpose::Save) {
-    if (saveAs(file) && afterSave_ != Action::None) performAfterSave();
+    if (saveAs(file)) performAfterSave();  // none asked: performs nothing
   } else if (purpose == FileBrowser::Purpose::Import) {
     startImport(file);
   } else if (purpose == FileBrowser::Purpose::Export) {

@@ -107,7 +107,6 @@ class App {
   // Nothing has moved or been asked for a few frames: the next processEvents() waits for
   // input (up to a tenth of a second) when AppOptions::waitWhenIdle is set.
   bool idle() const { return quietFrames_ >= kQuietFrames; }
-  bool nothingToDraw() const;
   // After a crash: the recovery files left behind, newest first, and the question whether
   // to restore the newest one (asked at start).
   bool askingRestore() const { return !orphans_.empty(); }
@@ -130,7 +129,8 @@ class App {
   enum class Action { None, New, Open, Browse, Quit };
   void request(Action action, const std::string& file = {});
   void perform(Action action, const std::string& file);
-  void performAfterSave();  // what the unsaved-changes question was for, once saved
+  void performAfterSave();     // what the unsaved-changes question was for, once saved
+  bool nothingToDraw() const;  // idle, woken by nothing, no new state (frame())
   void loadIntoSim();
   void showMessage(const std::string& text);
   void autosaveIfDue();
