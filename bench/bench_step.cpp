@@ -49,8 +49,9 @@ double threadSeconds() {
 
 // range(0) particles, range(1) steps per iteration; the time reported (manual time) is
 // this thread's CPU time per step; wall_ms_per_step is wall time, for comparison.
-void stepFromFresh(benchmark::State& state, wp::SceneKind scene, wp::StepperKind kind) {
-  const wp::Params params;
+void stepFromFresh(benchmark::State& state, wp::SceneKind scene, wp::StepperKind kind,
+                   wp::Cohesion cohesion) {
+  const wp::Params params{.cohesion = cohesion};
   const auto n = static_cast<std::size_t>(state.range(0));
   const auto steps = static_cast<int>(state.range(1));
   const wp::Particles fresh = wp::makeScene(scene, n, 1, params);
@@ -75,8 +76,8 @@ void stepFromFresh(benchmark::State& state, wp::SceneKind scene, wp::StepperKind
 
 // Peak bytes allocated while the fast stepper runs `steps` steps on a fresh scene (the
 // water itself, 20 bytes a particle, is allocated before and not counted), per particle.
-void fastMemory(benchmark::State& state, wp::SceneKind scene) {
-  const wp::Params params;
+void fastMemory(benchmark::State& state, wp::SceneKind scene, wp::Cohesion cohesion) {
+  const wp::Params params{.cohesion = cohesion};
   const auto n = static_cast<std::size_t>(state.range(0));
   const auto steps = static_cast<int>(state.range(1));
   double perParticle = 0, workspace = 0;
@@ -95,52 +96,87 @@ void fastMemory(benchmark::State& state, wp::SceneKind scene) {
   state.counters["workspace_bytes_per_particle"] = workspace;
 }
 
+using wp::Cohesion;
 using wp::SceneKind;
 using wp::StepperKind;
+constexpr Cohesion kWithinD2 = Cohesion::SecondActionDistance;
+constexpr Cohesion kUnbounded = Cohesion::Unbounded;
 
 }  // namespace
 
-// The fast stepper on every scene: 20 steps from fresh, except the pool beyond 2,000,
-// which is one body of water after its first step and so costs n²/2 same-region springs
-// a step in any exact stepper (S8 acts at any distance).
-BENCHMARK_CAPTURE(stepFromFresh, scattered_fast, SceneKind::Scattered, StepperKind::Fast)
+// The default cohesion (S8 within d2): the fast stepper on every scene, 20 steps from
+// fresh. Every acting pair is closer than d1, so a step costs about n times the
+// particles within reach of one, whatever the regions' sizes.
+BENCHMARK_CAPTURE(stepFromFresh, scattered_fast, SceneKind::Scattered, StepperKind::Fast, kWithinD2)
     ->Args({2000, 20})
     ->Args({20000, 20})
     ->Args({100000, 20})
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(stepFromFresh, contour_fast, SceneKind::Contour, StepperKind::Fast)
+BENCHMARK_CAPTURE(stepFromFresh, contour_fast, SceneKind::Contour, StepperKind::Fast, kWithinD2)
     ->Args({2000, 20})
     ->Args({20000, 20})
     ->Args({100000, 20})
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(stepFromFresh, pool_fast, SceneKind::Pool, StepperKind::Fast)
+BENCHMARK_CAPTURE(stepFromFresh, pool_fast, SceneKind::Pool, StepperKind::Fast, kWithinD2)
+    ->Args({2000, 20})
+    ->Args({20000, 20})
+    ->Args({100000, 20})
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+
+// Unbounded cohesion (version-1 paintings): 20 steps from fresh, except the pool beyond
+// 2,000, which is one body of water after its first step and so costs n²/2 same-region
+// springs a step in any exact stepper (S8 acts at any distance).
+BENCHMARK_CAPTURE(stepFromFresh, scattered_fast_unbounded, SceneKind::Scattered, StepperKind::Fast,
+                  kUnbounded)
+    ->Args({2000, 20})
+    ->Args({20000, 20})
+    ->Args({100000, 20})
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(stepFromFresh, contour_fast_unbounded, SceneKind::Contour, StepperKind::Fast,
+                  kUnbounded)
+    ->Args({2000, 20})
+    ->Args({20000, 20})
+    ->Args({100000, 20})
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(stepFromFresh, pool_fast_unbounded, SceneKind::Pool, StepperKind::Fast,
+                  kUnbounded)
     ->Args({2000, 20})
     ->Args({20000, 2})
-    ->Args({100000, 1})
     ->Iterations(1)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
+
 // The reference, where it finishes: every scene at 2,000, and once the 20,000 scattered
 // drops for the ratio (seconds a step, so one iteration).
-BENCHMARK_CAPTURE(stepFromFresh, scattered_reference, SceneKind::Scattered, StepperKind::Reference)
+BENCHMARK_CAPTURE(stepFromFresh, scattered_reference, SceneKind::Scattered, StepperKind::Reference,
+                  kWithinD2)
     ->Args({2000, 20})
     ->Args({20000, 20})
     ->Iterations(1)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(stepFromFresh, contour_reference, SceneKind::Contour, StepperKind::Reference)
+BENCHMARK_CAPTURE(stepFromFresh, contour_reference, SceneKind::Contour, StepperKind::Reference,
+                  kWithinD2)
     ->Args({2000, 20})
     ->Iterations(3)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(stepFromFresh, pool_reference, SceneKind::Pool, StepperKind::Reference)
+BENCHMARK_CAPTURE(stepFromFresh, pool_reference, SceneKind::Pool, StepperKind::Reference, kWithinD2)
     ->Args({2000, 20})
     ->Iterations(3)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(fastMemory, scattered, SceneKind::Scattered)->Args({100000, 20})->Iterations(1);
-BENCHMARK_CAPTURE(fastMemory, contour, SceneKind::Contour)->Args({100000, 20})->Iterations(1);
+BENCHMARK_CAPTURE(fastMemory, scattered, SceneKind::Scattered, kWithinD2)
+    ->Args({100000, 20})
+    ->Iterations(1);
+BENCHMARK_CAPTURE(fastMemory, pool, SceneKind::Pool, kWithinD2)->Args({100000, 20})->Iterations(1);
+BENCHMARK_CAPTURE(fastMemory, contour_unbounded, SceneKind::Contour, kUnbounded)
+    ->Args({100000, 20})
+    ->Iterations(1);
 
 BENCHMARK_MAIN();

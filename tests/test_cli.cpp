@@ -42,6 +42,42 @@ TEST(Cli, NewWritesAnEmptyPaintingWithDefaults) {
   EXPECT_EQ(p.canvas.height, 200);
   EXPECT_EQ(p.water.size(), 0u);
   EXPECT_EQ(validate(p.params), "");
+  EXPECT_EQ(p.params.cohesion, Cohesion::SecondActionDistance);
+}
+
+TEST(Cli, NewAndInfoTakeAndTellTheCohesion) {
+  TempDir dir;
+  for (const char* cohesion : {"unbounded", "second_action_distance"}) {
+    const std::string file = dir.file(std::string(cohesion) + ".json");
+    test::CommandResult r =
+        runCommand(kCli + " new --cohesion " + cohesion + " -o " + quoted(file), dir);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    r = runCommand(kCli + " info " + quoted(file), dir);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("\"cohesion\":\"" + std::string(cohesion) + "\""), std::string::npos)
+        << r.out;
+  }
+}
+
+// A version-1 file (no cohesion) is simulated unbounded, as it always was; what simulate
+// writes is version 2 and says so.
+TEST(Cli, AVersion1FileIsSimulatedUnboundedAndWrittenAsVersion2) {
+  TempDir dir;
+  writeText(dir.file("v1.json"),
+            R"({"format": "waterpaint", "version": 1, "canvas": {"width": 100, "height": 100},
+      "params": {"first_action_distance": 12, "second_action_distance": 6, "first_rest_distance": 5,
+                 "second_rest_distance": 3, "stiffness": 10, "interval": 0.1, "particle_radius": 2},
+      "particles": {"x": [0, 50], "y": [0, 0], "region": [1, 1]}})");
+  const test::CommandResult r = runCommand(
+      kCli + " simulate " + dir.file("v1.json") + " --steps 1 -o " + dir.file("out.json"), dir);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  Document d;
+  std::string error;
+  ASSERT_TRUE(loadDocument(dir.file("out.json"), d, error)) << error;
+  EXPECT_EQ(d.painting.params.cohesion, Cohesion::Unbounded);
+  EXPECT_NE(readText(dir.file("out.json")).find(R"("version": 2)"), std::string::npos);
+  // S8 at D = 50: each end moved α(50 − 3) = 4.7 (within d2 it would not have moved).
+  EXPECT_DOUBLE_EQ(d.painting.water.position[0].x(), 4.7);
 }
 
 TEST(Cli, InfoPrintsOneJsonLine) {
@@ -96,6 +132,19 @@ TEST(Cli, BadInputFailsCleanlyAndLeavesTheOutputAlone) {
             readText(in).replace(readText(in).find("\"x\": [") + 6, 0, "NaN,"));
   writeText(dir.file("mode.json"),
             R"({"samples": [{"step": 0, "x": 1, "y": 1, "radius": 2, "mode": "smudge"}]})");
+  writeText(dir.file("nocohesion.json"),
+            R"({"format": "waterpaint", "version": 2, "canvas": {"width": 10, "height": 10},
+      "params": {"first_action_distance": 12, "second_action_distance": 6, "first_rest_distance": 5,
+                 "second_rest_distance": 3, "stiffness": 10, "interval": 0.1, "particle_radius": 2},
+      "particles": {"x": [], "y": [], "region": []}})");
+  writeText(dir.file("badcohesion.json"),
+            readText(dir.file("nocohesion.json"))
+                .replace(readText(dir.file("nocohesion.json")).find("\"particle_radius\": 2") + 20,
+                         0, R"(, "cohesion": "gluey")"));
+  writeText(dir.file("numbercohesion.json"),
+            readText(dir.file("nocohesion.json"))
+                .replace(readText(dir.file("nocohesion.json")).find("\"particle_radius\": 2") + 20,
+                         0, R"(, "cohesion": 6)"));
   writeText(dir.file("params.json"),
             R"({"format": "waterpaint", "version": 1, "canvas": {"width": 10, "height": 10},
       "params": {"first_action_distance": 1, "second_action_distance": 6, "first_rest_distance": 5,
@@ -113,6 +162,12 @@ TEST(Cli, BadInputFailsCleanlyAndLeavesTheOutputAlone) {
        "unknown mode \"smudge\""},
       {"simulate " + in + " --steps 1 -o " + dir.path().string(), 1, "it is a folder"},
       {"info " + dir.file("garbage.json"), 1, "not valid JSON"},
+      {"simulate " + dir.file("nocohesion.json") + " --steps 1 -o " + out, 1,
+       "params.cohesion: missing"},
+      {"simulate " + dir.file("badcohesion.json") + " --steps 1 -o " + out, 1,
+       "params.cohesion: unknown cohesion \"gluey\""},
+      {"info " + dir.file("numbercohesion.json"), 1, "params.cohesion: must be a string"},
+      {"new --cohesion sticky -o " + out, 1, "--cohesion 'sticky' is not"},
       {"new --width 0 -o " + out, 1, "--width must be from 1"},
       {"simulate " + in + " -o " + out, 2, "missing option --steps"},
       {"simulate --steps 1 -o " + out, 2, "missing input painting"},

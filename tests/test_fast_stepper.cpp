@@ -1,5 +1,6 @@
 // The fast stepper against the reference, bit for bit: every coordinate of every particle
-// and every region label (both label canonically), after every step, brushes included.
+// and every region label (both label canonically), after every step, brushes included,
+// under both readings of S8 (every test of FastStepperMatches runs once for each).
 #include "sim/fast_stepper.h"
 
 #include "sim/reference_stepper.h"
@@ -75,8 +76,23 @@ void expectSameAsReference(const Particles& start, const Params& params, int ste
   expectSameAsReference(start, params, randomScript(start, steps, seed), what);
 }
 
-TEST(FastStepper, MatchesReferenceOnEveryScene) {
-  const Params params;
+class FastStepperMatches : public ::testing::TestWithParam<Cohesion> {
+ protected:
+  // `p` with this test's cohesion.
+  Params with(Params p = {}) const {
+    p.cohesion = GetParam();
+    return p;
+  }
+};
+
+INSTANTIATE_TEST_SUITE_P(BothCohesions, FastStepperMatches,
+                         ::testing::Values(Cohesion::SecondActionDistance, Cohesion::Unbounded),
+                         [](const ::testing::TestParamInfo<Cohesion>& p) {
+                           return p.param == Cohesion::Unbounded ? "Unbounded" : "WithinD2";
+                         });
+
+TEST_P(FastStepperMatches, ReferenceOnEveryScene) {
+  const Params params = with();
   unsigned seed = 1;
   for (SceneKind kind : {SceneKind::Scattered, SceneKind::Contour, SceneKind::Pool}) {
     for (std::size_t n : {150, 400}) {
@@ -91,8 +107,8 @@ TEST(FastStepper, MatchesReferenceOnEveryScene) {
   }
 }
 
-TEST(FastStepper, MatchesReferenceWithoutBrushes) {
-  const Params params;
+TEST_P(FastStepperMatches, ReferenceWithoutBrushes) {
+  const Params params = with();
   for (SceneKind kind : {SceneKind::Scattered, SceneKind::Contour}) {
     expectSameAsReference(makeScene(kind, 500, 7, params), params, Script(50),
                           std::string(sceneName(kind)) + " n=500");
@@ -102,8 +118,8 @@ TEST(FastStepper, MatchesReferenceWithoutBrushes) {
 // Few large regions spread over the whole box, their particles interleaved in index
 // order: same-region springs at long range move i far during its sweep, so candidate
 // lists go stale and are asked for again, and merges join lists mid-sweep.
-TEST(FastStepper, MatchesReferenceWithLargeInterleavedRegions) {
-  const Params params;
+TEST_P(FastStepperMatches, ReferenceWithLargeInterleavedRegions) {
+  const Params params = with();
   unsigned seed = 100;
   for (RegionId regions : {2u, 40u}) {
     for (double side : {80.0, 400.0}) {
@@ -117,8 +133,8 @@ TEST(FastStepper, MatchesReferenceWithLargeInterleavedRegions) {
 
 // Particles exactly d1, d2, L1, L2 apart (and coincident), on lattices where those
 // distances are exact in floating point: the boundary cases of S3, S4, S6.
-TEST(FastStepper, MatchesReferenceOnThresholdDistances) {
-  const Params params;
+TEST_P(FastStepperMatches, ReferenceOnThresholdDistances) {
+  const Params params = with();
   const double gaps[] = {params.firstActionDistance,
                          params.secondActionDistance,
                          params.firstRestDistance,
@@ -144,8 +160,8 @@ TEST(FastStepper, MatchesReferenceOnThresholdDistances) {
 
 // Push brushes with particles exactly on their rim (D = rb) and exactly at rb + rp
 // (S10, S12): integer lattices and 3-4-5 distances are exact in floating point.
-TEST(FastStepper, MatchesReferenceOnBrushBoundaries) {
-  const Params params;  // rp = 2
+TEST_P(FastStepperMatches, ReferenceOnBrushBoundaries) {
+  const Params params = with();  // rp = 2
   Particles w;
   for (int y = 0; y < 13; ++y) {
     for (int x = 0; x < 13; ++x) w.add(Vec2(x, y), static_cast<RegionId>(w.size()));
@@ -160,8 +176,8 @@ TEST(FastStepper, MatchesReferenceOnBrushBoundaries) {
   expectSameAsReference(w, params, script, "lattice under brushes");
 }
 
-TEST(FastStepper, MatchesReferenceOnCoincidentParticles) {
-  const Params params;
+TEST_P(FastStepperMatches, ReferenceOnCoincidentParticles) {
+  const Params params = with();
   std::mt19937_64 rng(5);
   Particles w;
   for (int i = 0; i < 300; ++i) {
@@ -172,20 +188,22 @@ TEST(FastStepper, MatchesReferenceOnCoincidentParticles) {
   expectSameAsReference(w, params, 50, 6, "coincident");
 }
 
-TEST(FastStepper, MatchesReferenceOnLargeRegions) {
-  const Params params;
+TEST_P(FastStepperMatches, ReferenceOnLargeRegions) {
+  const Params params = with();
   // A pool that becomes one region of 500 particles, and 250 in a single region
   // from the start, spread wide (all-pairs springs at long range).
   expectSameAsReference(makeScene(SceneKind::Pool, 500, 3, params), params, 50, 8, "pool 500");
   expectSameAsReference(randomWater(250, 900, 500, 9, 1), params, 50, 10, "one wide region");
 }
 
-TEST(FastStepper, MatchesReferenceOnOtherParameters) {
+TEST_P(FastStepperMatches, ReferenceOnOtherParameters) {
   unsigned seed = 300;
   for (const Params& params :
-       {Params{.firstActionDistance = 30.0},
-        Params{.firstActionDistance = 6.5, .secondActionDistance = 6.0}, Params{.stiffness = 50.0},
-        Params{.secondRestDistance = 0.5, .interval = 0.05}}) {
+       {with(Params{.firstActionDistance = 30.0}),
+        with(Params{.firstActionDistance = 6.5, .secondActionDistance = 6.0}),
+        with(Params{.stiffness = 50.0}), with(Params{.secondRestDistance = 0.5, .interval = 0.05}),
+        with(Params{
+            .firstActionDistance = 14.0, .secondActionDistance = 8.0, .firstRestDistance = 6.0})}) {
     for (SceneKind kind : {SceneKind::Scattered, SceneKind::Contour}) {
       ++seed;
       expectSameAsReference(makeScene(kind, 250, seed, params), params, 50, seed,
@@ -196,8 +214,8 @@ TEST(FastStepper, MatchesReferenceOnOtherParameters) {
 }
 
 // Labels as files or other code may leave them: not canonical, sparse, huge.
-TEST(FastStepper, MatchesReferenceWhateverTheLabels) {
-  const Params params;
+TEST_P(FastStepperMatches, ReferenceWhateverTheLabels) {
+  const Params params = with();
   Particles w = randomWater(200, 120, 120, 11, 30);
   for (RegionId& r : w.region) r = r * 7 + 3;
   expectSameAsReference(w, params, 50, 12, "sparse labels");
@@ -206,13 +224,13 @@ TEST(FastStepper, MatchesReferenceWhateverTheLabels) {
 }
 
 // What the fast path does not cover falls back to the reference, and must still agree.
-TEST(FastStepper, MatchesReferenceOnUnusualInput) {
-  const Params params;
+TEST_P(FastStepperMatches, ReferenceOnUnusualInput) {
+  const Params params = with();
   expectSameAsReference(Particles{}, params, 5, 14, "empty");
   expectSameAsReference(makeWater({{3, 4, 9}}), params, 20, 15, "one particle");
   expectSameAsReference(makeWater({{0, 0, 1}, {6.2, 0, 2}}), params, 20, 16, "two particles");
 
-  Params invalid;
+  Params invalid = with();
   invalid.secondActionDistance = 20;  // d2 > d1: not valid, stepped as written anyway
   expectSameAsReference(makeScene(SceneKind::Scattered, 200, 17, invalid), invalid, 20, 17,
                         "invalid parameters");
@@ -229,8 +247,8 @@ TEST(FastStepper, MatchesReferenceOnUnusualInput) {
 }
 
 // The stepper keeps buffers between calls but no state: any water, any order.
-TEST(FastStepper, TrustsNothingFromTheLastCall) {
-  const Params params;
+TEST_P(FastStepperMatches, TrustsNothingFromTheLastCall) {
+  const Params params = with();
   FastStepper stepper;
   Particles a = makeScene(SceneKind::Scattered, 500, 20, params);
   Particles b = makeScene(SceneKind::Contour, 300, 21, params);
@@ -252,8 +270,8 @@ TEST(FastStepper, TrustsNothingFromTheLastCall) {
   EXPECT_TRUE(samePartition(b.region, refB.region));
 }
 
-TEST(FastStepper, IsWhatMakeStepperGivesForFast) {
-  const Params params;
+TEST_P(FastStepperMatches, IsWhatMakeStepperGivesForFast) {
+  const Params params = with();
   Particles w = makeScene(SceneKind::Scattered, 400, 22, params), ref = w;
   const auto fast = makeStepper(StepperKind::Fast);
   ASSERT_NE(dynamic_cast<FastStepper*>(fast.get()), nullptr);
@@ -263,6 +281,23 @@ TEST(FastStepper, IsWhatMakeStepperGivesForFast) {
   }
   EXPECT_TRUE(sameBits(w, ref));
   EXPECT_EQ(w.region, ref.region);
+}
+
+// Lines of water, one particle wide and one region: chains exactly L2, d2 and just
+// under d2 apart, straight and bent, and two chains crossing. With S8 within d2 the
+// next-but-one particle of a chain L2 apart sits exactly at d2 (2 · 3 = 6).
+TEST_P(FastStepperMatches, ReferenceOnChains) {
+  const Params params = with();
+  unsigned seed = 400;
+  for (double gap : {params.secondRestDistance, params.secondActionDistance, 5.999, 4.5}) {
+    Particles w;
+    for (int k = 0; k < 120; ++k) w.add(Vec2(10 + k * gap, 50), 0);                  // straight
+    for (int k = 0; k < 120; ++k) w.add(Vec2(10 + k * gap, 90 + (k % 2) * gap), 1);  // zigzag
+    for (int k = 0; k < 60; ++k) w.add(Vec2(10 + 30 * gap, 20 + k * gap), 2);        // crossing
+    ++seed;
+    expectSameAsReference(w, params, 50, seed, "chain gap " + std::to_string(gap));
+    if (HasFatalFailure()) return;
+  }
 }
 
 TEST(Scenes, AreDeterministicAndOfTheAskedSize) {

@@ -1,7 +1,9 @@
 #include "io/painting_file.h"
 
 #include "io/atomic_file.h"
+#include "io/brush_script.h"
 #include "sim/reference_stepper.h"
+#include "sim/stepper.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>
@@ -13,12 +15,25 @@
 namespace wp {
 namespace {
 
+// Every parameter the same, the numbers bit for bit.
+bool sameParams(const Params& a, const Params& b) {
+  const double Params::*numbers[] = {&Params::firstActionDistance, &Params::secondActionDistance,
+                                     &Params::firstRestDistance,   &Params::secondRestDistance,
+                                     &Params::stiffness,           &Params::interval,
+                                     &Params::particleRadius};
+  for (auto m : numbers) {
+    if (std::memcmp(&(a.*m), &(b.*m), sizeof(double)) != 0) return false;
+  }
+  return a.cohesion == b.cohesion;
+}
+
 Document awkwardDocument() {
   Document d;
   Painting& p = d.painting;
   p.canvas = {640, 480};
   p.params.stiffness = 12.345678901234567;
   p.params.particleRadius = 1.0 / 3.0;
+  p.params.cohesion = Cohesion::Unbounded;  // not the default
   p.step = 17;
   p.water = test::randomWater(500, 1280, 800, 3, 50);
   // Values whose shortest text is awkward: negative zero, subnormals, long fractions.
@@ -62,7 +77,7 @@ TEST(PaintingFile, RoundTripIsBitForBit) {
   EXPECT_EQ(back.canvas.width, 640);
   EXPECT_EQ(back.canvas.height, 480);
   EXPECT_EQ(back.step, 17u);
-  EXPECT_EQ(std::memcmp(&back.params, &p.params, sizeof(Params)), 0);
+  EXPECT_TRUE(sameParams(back.params, p.params));
   EXPECT_EQ(backDoc.sheet, doc.sheet);
   EXPECT_EQ(backDoc.render, doc.render);
   EXPECT_EQ(backDoc.brush, doc.brush);
@@ -109,6 +124,43 @@ TEST(PaintingFile, SaveThenReopenThenStepEqualsStepping) {
   EXPECT_TRUE(samePartition(p.water.region, reopened.water.region));
 }
 
+// tests/data/v1-demo-step10.json and v1-demo-step30.json were written by Waterpaint before
+// cohesion existed (format version 1, commit 7ea5286): the demo painting after 10 steps,
+// and after 20 more with the brushes of v1-continue-brush.json. Opened now, the first must
+// be unbounded and continue to the second bit for bit, with either stepper, and so must
+// its copy saved as version 2 and reopened.
+TEST(PaintingFile, AVersion1FileContinuesBitForBitAsItWouldHave) {
+  const std::string data = std::string(WATERPAINT_TESTS) + "/data/";
+  Document start, expected;
+  BrushScript brushes;
+  std::string error;
+  ASSERT_TRUE(loadDocument(data + "v1-demo-step10.json", start, error)) << error;
+  ASSERT_TRUE(loadDocument(data + "v1-demo-step30.json", expected, error)) << error;
+  ASSERT_TRUE(loadBrushScript(data + "v1-continue-brush.json", brushes, error)) << error;
+  EXPECT_EQ(start.painting.params.cohesion, Cohesion::Unbounded);
+  test::TempDir dir;
+  ASSERT_TRUE(saveDocument(dir.file("v2.json"), start, error)) << error;
+  Document resaved;
+  ASSERT_TRUE(loadDocument(dir.file("v2.json"), resaved, error)) << error;
+  EXPECT_EQ(resaved.painting.params.cohesion, Cohesion::Unbounded);
+  for (const Document* from : {&start, &resaved}) {
+    for (StepperKind kind : {StepperKind::Reference, StepperKind::Fast}) {
+      Particles water = from->painting.water;
+      const auto stepper = makeStepper(kind);
+      for (std::uint64_t s = 0; s < 20; ++s)
+        stepper->step(water, from->painting.params, brushes.at(s));
+      EXPECT_TRUE(test::sameBits(water, expected.painting.water)) << stepperName(kind);
+      EXPECT_EQ(water.region, expected.painting.water.region) << stepperName(kind);
+    }
+  }
+  // The same water under the new default goes elsewhere: the file's reading matters.
+  Particles water = start.painting.water;
+  Params within = start.painting.params;
+  within.cohesion = Cohesion::SecondActionDistance;
+  for (std::uint64_t s = 0; s < 20; ++s) referenceStep(water, within, brushes.at(s));
+  EXPECT_FALSE(test::sameBits(water, expected.painting.water));
+}
+
 std::string paintingWith(const std::string& field, const std::string& value) {
   // A valid painting with one top-level field replaced (or removed when value is empty).
   std::string canvas = R"({"width": 100, "height": 80})";
@@ -143,6 +195,33 @@ TEST(PaintingFile, TheValidTemplateParses) {
   EXPECT_TRUE(parseDocument(paintingWith("", ""), d, error)) << error;
 }
 
+// The template as version 2, with params.cohesion written as `cohesion` (JSON text), or
+// without it when empty.
+std::string version2With(const std::string& cohesion) {
+  std::string params =
+      R"({"first_action_distance": 12, "second_action_distance": 6, "first_rest_distance": 5, "second_rest_distance": 3, "stiffness": 10, "interval": 0.1, "particle_radius": 2)";
+  if (!cohesion.empty()) params += R"(, "cohesion": )" + cohesion;
+  std::string text = paintingWith("params", params + "}");
+  return text.replace(text.find(R"("version": 1)"), 12, R"("version": 2)");
+}
+
+TEST(PaintingFile, CohesionIsReadFromVersion2AndVersion1OpensUnbounded) {
+  Document d;
+  std::string error;
+  ASSERT_TRUE(parseDocument(paintingWith("", ""), d, error)) << error;
+  EXPECT_EQ(d.painting.params.cohesion, Cohesion::Unbounded) << "version 1: S8 at any distance";
+  ASSERT_TRUE(parseDocument(version2With(R"("second_action_distance")"), d, error)) << error;
+  EXPECT_EQ(d.painting.params.cohesion, Cohesion::SecondActionDistance);
+  ASSERT_TRUE(parseDocument(version2With(R"("unbounded")"), d, error)) << error;
+  EXPECT_EQ(d.painting.params.cohesion, Cohesion::Unbounded);
+  // What is written is version 2 with the cohesion, whatever was read.
+  const std::string text = serializeDocument(d);
+  EXPECT_NE(text.find(R"("version": 2)"), std::string::npos);
+  EXPECT_NE(text.find(R"("cohesion": "unbounded")"), std::string::npos);
+  EXPECT_NE(serializeDocument(Document{}).find(R"("cohesion": "second_action_distance")"),
+            std::string::npos);
+}
+
 struct BadCase {
   std::string text;
   const char* expected;
@@ -155,7 +234,12 @@ TEST(PaintingFile, BadFilesAreRefusedWithTheReasonAndChangeNothing) {
       {std::string("\x89PNG\r\n\x1a\n\0\0\xff", 11), "not valid JSON"},
       {"[1, 2]", "top level must be an object"},
       {"{\"format\": \"photoshop\"}", "not a Waterpaint painting"},
-      {paintingWith("version", "2"), "newer Waterpaint (format version 2)"},
+      {paintingWith("version", "3"), "newer Waterpaint (format version 3)"},
+      {version2With(""), "params.cohesion: missing"},
+      {version2With("5"), "params.cohesion: must be a string, not a whole number"},
+      {version2With("null"), "params.cohesion: must be a string, not null"},
+      {version2With(R"("sticky")"), "params.cohesion: unknown cohesion \"sticky\""},
+      {version2With(R"("Unbounded")"), "params.cohesion: unknown cohesion"},
       {paintingWith("version", "0"), "version: 0 is out of range"},
       {paintingWith("version", "\"1\""), "version: must be a whole number"},
       {paintingWith("canvas", ""), "canvas: missing"},

@@ -56,5 +56,29 @@ TEST(Params, SpringFactorAtTheLimitIsValid) {
   EXPECT_NE(validate(p).find("k*dt^2 must be at most 0.5"), std::string::npos);
 }
 
+TEST(Params, CohesionNamesReadBackAndTheDefaultIsWithinD2) {
+  EXPECT_EQ(Params{}.cohesion, Cohesion::SecondActionDistance);
+  for (Cohesion c : {Cohesion::SecondActionDistance, Cohesion::Unbounded}) {
+    EXPECT_EQ(parseCohesion(cohesionName(c)), c);
+    Params p;
+    p.cohesion = c;
+    EXPECT_EQ(validate(p), "");
+  }
+  EXPECT_STREQ(cohesionName(Cohesion::SecondActionDistance), "second_action_distance");
+  EXPECT_STREQ(cohesionName(Cohesion::Unbounded), "unbounded");
+  EXPECT_EQ(parseCohesion("within"), std::nullopt);
+  EXPECT_EQ(parseCohesion(""), std::nullopt);
+}
+
+TEST(Params, CohesionActsWithinD2OrAtAnyDistance) {
+  Params p;
+  EXPECT_TRUE(cohesionActs(p, 5.999));
+  EXPECT_FALSE(cohesionActs(p, 6.0));
+  EXPECT_FALSE(cohesionActs(p, 1e6));
+  p.cohesion = Cohesion::Unbounded;
+  EXPECT_TRUE(cohesionActs(p, 6.0));
+  EXPECT_TRUE(cohesionActs(p, 1e6));
+}
+
 }  // namespace
 }  // namespace wp

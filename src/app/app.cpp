@@ -476,9 +476,17 @@ void App::applyParams(const Params& params) {
 
 bool App::editMethod(MethodField field, double value) {
   Params applied;
-  if (!method_.set(field, value, applied)) return false;
-  applyParams(applied);
-  paramEditOpen_ = false;
+  return method_.set(field, value, applied) && applyOneEdit(applied);
+}
+
+bool App::editCohesion(Cohesion cohesion) {
+  Params applied;
+  return method_.setCohesion(cohesion, applied) && applyOneEdit(applied);
+}
+
+bool App::applyOneEdit(const Params& params) {
+  applyParams(params);
+  paramEditOpen_ = false;  // the next edit is an undo step of its own
   return true;
 }
 

@@ -92,6 +92,8 @@ class App {
   bool browsing() const { return browser_.visible(); }
   // The Method panel's edit of one field: applied (one undo step per drag) when valid.
   bool editMethod(MethodField field, double value);
+  // As a click on the Method panel's cohesion choice: one undo step.
+  bool editCohesion(Cohesion cohesion);
 
   SimThread& sim() { return *sim_; }
   DocumentSession& session() { return session_; }
@@ -148,6 +150,7 @@ class App {
   void pointerUp(PointerId id);
   bool overPanel(const Vec2& screenPoint) const;
   void applyParams(const Params& params);
+  bool applyOneEdit(const Params& params);  // applyParams as an undo step of its own; true
   void recordHistory();
   void moveInHistory(bool (History::*move)(Snapshot, Snapshot&));
 

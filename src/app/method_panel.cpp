@@ -58,6 +58,11 @@ bool MethodEdit::set(MethodField field, double value, Params& applied) {
   return check(applied);
 }
 
+bool MethodEdit::setCohesion(Cohesion cohesion, Params& applied) {
+  editing_.cohesion = cohesion;
+  return check(applied);
+}
+
 bool MethodEdit::resetToDefaults(Params& applied) {
   editing_ = Params{};
   return check(applied);
@@ -87,6 +92,24 @@ bool drawMethodPanel(MethodEdit& edit, const Params& live, Params& applied) {
                                            static_cast<float>(f.speed), &f.min, &f.max, "%.3f");
     if (bad) ImGui::PopStyleColor();
     if (changed && edit.set(f.field, value, applied)) apply = true;
+  }
+  // S8's range: the two readings of the method, each with what it does to the water.
+  struct CohesionUi {
+    Cohesion value;
+    const char* label;
+    const char* effect;
+  };
+  static constexpr CohesionUi kCohesions[] = {
+      {Cohesion::SecondActionDistance, "cohesion within d2",
+       "a body pulls together only within d2: water stays where it was put"},
+      {Cohesion::Unbounded, "cohesion unbounded",
+       "every pair of a body pulls: bodies contract to a point (old paintings)"},
+  };
+  for (const CohesionUi& c : kCohesions) {
+    if (ImGui::RadioButton(c.label, edit.editing().cohesion == c.value) &&
+        edit.editing().cohesion != c.value && edit.setCohesion(c.value, applied))
+      apply = true;
+    ImGui::TextDisabled("  %s", c.effect);
   }
   const Params& p = edit.editing();
   ImGui::Text("alpha = k*dt^2 = %.4f (at most %.1f)", springFactor(p), kMaxSpringFactor);

@@ -29,6 +29,8 @@ class MethodEdit {
   // Sets one field. True when the edited values are valid (then `applied` holds them,
   // to be handed to the simulation); false with the reason in error() otherwise.
   bool set(MethodField field, double value, Params& applied);
+  // Sets S8's range (Params::cohesion); the same as set().
+  bool setCohesion(Cohesion cohesion, Params& applied);
   bool resetToDefaults(Params& applied);
 
   const Params& editing() const { return editing_; }

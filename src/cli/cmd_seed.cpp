@@ -21,7 +21,7 @@ constexpr double kMaxSeedScale = 1000, kMaxSeedOffset = 1e6;
 int runSeed(const std::vector<std::string>& args) {
   const CommandLine cl(args,
                        {"--spacing", "--width", "--height", "--threshold", "--edge-strength",
-                        "--scale", "--left", "--top", "-o"},
+                        "--scale", "--left", "--top", "--cohesion", "-o"},
                        {"--invert", "--edges"});
   const std::string in = cl.onlyPositional("picture IMAGE");
   cl.required("--spacing");
@@ -53,12 +53,14 @@ int runSeed(const std::vector<std::string>& args) {
     options.placement.offset = Vec2(left, top);
   }
   const std::optional<std::string> out = cl.value("-o");
+  const Cohesion cohesion = cohesionOption(cl);
 
   GreyImage image;
   std::string error;
   if (!loadGreyImage(in, image, error)) throw InputError(error);
   Document document;
   Painting& painting = document.painting;
+  painting.params.cohesion = cohesion;
   // By default the canvas is the picture's size, shrunk to fit the largest canvas allowed.
   const double shrink =
       std::min(1.0, static_cast<double>(kMaxCanvasSide) / std::max(image.width, image.height));

@@ -14,13 +14,15 @@ namespace wp::cli {
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> all = {
-      {"new", "[--width W] [--height H] -o OUT", runNew},
+      {"new", "[--width W] [--height H] [--cohesion second_action_distance|unbounded] -o OUT",
+       runNew},
       {"simulate", "IN --steps N [--stepper reference|fast] [--brush STROKES.json] -o OUT",
        runSimulate},
       {"info", "IN", runInfo},
       {"seed",
        "IMAGE --spacing S [--width W] [--height H] [--threshold T] [--invert] [--edges] "
-       "[--edge-strength E] [--scale S [--left X] [--top Y]] [-o OUT]",
+       "[--edge-strength E] [--scale S [--left X] [--top Y]] "
+       "[--cohesion second_action_distance|unbounded] [-o OUT]",
        runSeed},
       {"render", "IN -o OUT.png [--width W] [--height H] [--scale S] [--frames N]", runRender},
   };
@@ -39,6 +41,16 @@ void saveOrThrow(const std::string& path, const Document& document) {
   if (!saveDocument(path, document, error)) throw InputError(error);
 }
 
+Cohesion cohesionOption(const CommandLine& cl) {
+  const auto text = cl.value("--cohesion");
+  if (!text) return Params{}.cohesion;
+  const auto cohesion = parseCohesion(*text);
+  if (!cohesion) {
+    throw InputError("--cohesion '" + *text + "' is not second_action_distance or unbounded");
+  }
+  return *cohesion;
+}
+
 void printJsonLine(const std::string& json) {
   std::fputs(json.c_str(), stdout);
   std::fputc('\n', stdout);
@@ -54,17 +66,19 @@ nlohmann::ordered_json paramsJson(const Params& p) {
           {"second_rest_distance", p.secondRestDistance},
           {"stiffness", p.stiffness},
           {"interval", p.interval},
-          {"particle_radius", p.particleRadius}};
+          {"particle_radius", p.particleRadius},
+          {"cohesion", cohesionName(p.cohesion)}};
 }
 
 }  // namespace
 
 int runNew(const std::vector<std::string>& args) {
-  const CommandLine cl(args, {"--width", "--height", "-o"}, {});
+  const CommandLine cl(args, {"--width", "--height", "--cohesion", "-o"}, {});
   if (!cl.positional().empty()) throw UsageError("unexpected argument " + cl.positional()[0]);
   const std::string out = cl.required("-o");
   Document d;
   Painting& p = d.painting;
+  p.params.cohesion = cohesionOption(cl);
   p.canvas.width =
       static_cast<int>(cl.integer("--width", 1, kMaxCanvasSide).value_or(p.canvas.width));
   p.canvas.height =

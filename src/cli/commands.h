@@ -28,6 +28,8 @@ int runRender(const std::vector<std::string>& args);  // cmd_render.cpp
 // Helpers the commands share.
 Document loadOrThrow(const std::string& path);
 void saveOrThrow(const std::string& path, const Document& document);
+// --cohesion second_action_distance|unbounded (new paintings: the former by default).
+Cohesion cohesionOption(const CommandLine& cl);
 // Prints one JSON object on one line to stdout.
 void printJsonLine(const std::string& json);
 

@@ -32,10 +32,23 @@ constexpr ParamField kParamFields[] = {
     {"particle_radius", &Params::particleRadius},
 };
 
-Params readParams(const Json& root) {
+// A version-1 file has no cohesion: it was simulated with S8 at any distance, so it opens
+// as unbounded and goes on exactly as it would have. From version 2 the field is required.
+Params readParams(const Json& root, std::int64_t version) {
   const Json& j = objectField(root, "", "params");
   Params p;
   for (const ParamField& f : kParamFields) p.*f.member = numberField(j, "params", f.key);
+  if (version < 2) {
+    p.cohesion = Cohesion::Unbounded;
+  } else {
+    const std::string name = stringField(j, "params", "cohesion");
+    const auto cohesion = parseCohesion(name);
+    if (!cohesion) {
+      fail("params.cohesion",
+           "unknown cohesion \"" + name + "\" (second_action_distance or unbounded)");
+    }
+    p.cohesion = *cohesion;
+  }
   const std::string problem = validate(p);
   if (!problem.empty()) fail("params", problem);
   return p;
@@ -209,7 +222,7 @@ Document readDocument(const Json& root) {
   Document d;
   Painting& p = d.painting;
   p.canvas = readCanvas(root);
-  p.params = readParams(root);
+  p.params = readParams(root, version);
   p.water = readParticles(root);
   if (root.contains("step")) {
     p.step = static_cast<std::uint64_t>(
@@ -381,6 +394,8 @@ std::string serializeDocument(const Document& document, const std::string& extra
     out += "\": ";
     appendNumber(out, p.*f.member);
   }
+  out += ", \"cohesion\": ";
+  appendString(out, cohesionName(p.cohesion));
   out += "},\n  \"step\": " + std::to_string(painting.step);
   writeSection(out, "sheet", document.sheet);
   writeSection(out, "render", document.render);

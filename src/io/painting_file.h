@@ -1,5 +1,5 @@
-// Painting files, format "waterpaint" version 1: JSON, numbers written so that they read
-// back bit for bit. README.md ("The painting file") documents every field.
+// Painting files, format "waterpaint" version 2 (version 1 still reads): JSON, numbers written so
+// that they read back bit for bit. README.md ("The painting file") documents every field.
 #pragma once
 
 #include "io/document.h"
@@ -10,7 +10,8 @@
 
 namespace wp {
 
-inline constexpr int kPaintingFormatVersion = 1;
+// Version 2 added params.cohesion; a version-1 file opens with unbounded cohesion.
+inline constexpr int kPaintingFormatVersion = 2;
 
 // Limits that protect memory; a file beyond them is refused with a message.
 inline constexpr std::size_t kMaxPaintingFileBytes = std::size_t{1} << 30;  // 1 GiB

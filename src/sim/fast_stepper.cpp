@@ -223,7 +223,247 @@ std::size_t FastStepper::workspaceBytes() const {
          capacityBytes(cellStart_) + capacityBytes(partLabel_);
 }
 
-// Phase 1, S1–S8.
+// Phase 1, S1–S8: which pairs must be visited depends on S8's range (Params::cohesion).
+void FastStepper::pairPhase(Particles& water, const Params& params) {
+  if (params.cohesion == Cohesion::Unbounded) {
+    unboundedPairPhase(water, params);
+  } else {
+    localPairPhase(water, params);
+  }
+}
+
+// The grid that phase 1 asks for the particles near i that its sweep has not visited yet.
+//
+// Why it returns every unvisited j with |q − p_j| < R. The grid is built at the start of
+// the step; nodes are stored cell after cell (ascending index within a cell), so a query
+// reads memory in order and a drop's particles lie close together; slot_ maps a
+// particle's index to its node. After every spring that moves j, if j has crossed into
+// another cell it is listed in that cell's overflow list (and taken out of the one it was
+// listed in). So at any moment every particle not yet swept is stored in, or listed in,
+// the cell that holds its current position; the query looks in every cell that meets the
+// disc of radius R around q (GridShape::forCellsNear) and tests each particle there at
+// its current position. A particle that has left the cell it is stored in may be offered
+// twice, or from a cell it is no longer in: it is tested at its current position like any
+// other, and a visited pair runs the reference's test anyway. Swept particles lead each
+// cell (ascending index) and are stepped over once, through cellFirst_.
+struct FastStepper::SweepGrid {
+  FastStepper& s;
+  GridShape grid;
+  std::uint32_t n;
+
+  // Nodes for `water` in cells at least reach/2 wide; each node's label is its region's
+  // dense number (region_), its regionNext kNone. Returns how many regions there are.
+  SweepGrid(FastStepper& stepper, const Particles& water, double reach, std::uint32_t& regions)
+      : s(stepper), n(static_cast<std::uint32_t>(water.size())) {
+    grid = shapeGrid(
+        n, [&](std::size_t i) -> const Vec2& { return water.position[i]; }, 0.5 * reach,
+        std::max(2.0 * n, 1024.0));
+    s.cellStart_.assign(static_cast<std::size_t>(grid.cells()) + 1, 0);
+    for (const Vec2& p : water.position) ++s.cellStart_[grid.cell(p.x(), p.y()) + 1];
+    std::partial_sum(s.cellStart_.begin(), s.cellStart_.end(), s.cellStart_.begin());
+    s.cellFirst_.assign(s.cellStart_.begin(), s.cellStart_.end() - 1);
+    s.slot_.resize(n);
+    for (std::uint32_t i = 0; i < n; ++i) {
+      const Vec2& p = water.position[i];
+      s.slot_[i] = s.cellFirst_[grid.cell(p.x(), p.y())]++;
+    }
+    s.cellFirst_.assign(s.cellStart_.begin(), s.cellStart_.end() - 1);
+    regions = denseRegions(water.region, s.region_, s.scratch_);
+    s.node_.resize(n);
+    for (std::uint32_t i = 0; i < n; ++i) {
+      Node& nd = s.node_[s.slot_[i]];
+      nd.p = water.position[i];
+      nd.cell = grid.cell(nd.p.x(), nd.p.y());
+      nd.index = i;
+      nd.label = s.region_[i];
+      nd.regionNext = kNone;
+    }
+    s.overflowNext_.resize(n);
+    s.overflowPrev_.resize(n);
+    s.overflowHead_.assign(grid.cells(), kNone);
+  }
+
+  // Node::cell is the cell the particle is in now; kListed marks one that has left the
+  // cell it is stored in and is listed in the overflow list of the cell it is in.
+  void link(std::uint32_t j) {
+    const std::uint32_t c = s.node_[j].cell & ~kListed;
+    s.overflowPrev_[j] = kNone;
+    s.overflowNext_[j] = s.overflowHead_[c];
+    if (s.overflowNext_[j] != kNone) s.overflowPrev_[s.overflowNext_[j]] = j;
+    s.overflowHead_[c] = j;
+  }
+  void unlink(std::uint32_t j) {
+    const std::uint32_t next = s.overflowNext_[j], prev = s.overflowPrev_[j];
+    if (prev != kNone) {
+      s.overflowNext_[prev] = next;
+    } else {
+      s.overflowHead_[s.node_[j].cell & ~kListed] = next;
+    }
+    if (next != kNone) s.overflowPrev_[next] = prev;
+  }
+  // After a spring moved node j: when it has crossed into another cell, list it there
+  // (its stored place still offers it wherever it is: candidates may be too many, never
+  // too few, and each is tested at its position of the moment).
+  void moved(std::uint32_t j) {
+    Node& nd = s.node_[j];
+    const std::uint32_t c = grid.cell(nd.p.x(), nd.p.y());
+    if (c != (nd.cell & ~kListed)) {
+      if (nd.cell & kListed) unlink(j);
+      nd.cell = c | kListed;
+      link(j);
+    }
+  }
+  // The sweep of node `si` starts: it leaves the grid (its stored place: by index).
+  void leave(std::uint32_t si) {
+    if (s.node_[si].cell & kListed) unlink(si);
+  }
+
+  // The sweep goes in index order, which for scattered water jumps about the grid: ask
+  // the memory for the next particles' nodes and grid rows before they are needed.
+  void prefetch(std::uint32_t i, double reach) const {
+    if (i + 16 < n) __builtin_prefetch(&s.node_[s.slot_[i + 16]]);
+    if (i + 4 >= n) return;
+    const Vec2& p = s.node_[s.slot_[i + 4]].p;
+    grid.forCellsNear(p.x(), p.y(), reach, [&](std::uint32_t y, std::uint32_t xa, std::uint32_t) {
+      const Node* row = &s.node_[std::min(s.cellFirst_[y * grid.w + xa], n - 1)];
+      __builtin_prefetch(row);
+      __builtin_prefetch(row + 1);
+    });
+  }
+
+  // During the sweep of i: s.candidates_ = every particle j > last not yet swept that
+  // `wanted` accepts, with |q − p_j|² < reach², as index << 32 | node, sorted by index.
+  template <class Wanted>
+  void gather(std::uint32_t i, std::uint32_t last, const Vec2& q, double reach, Wanted wanted) {
+    const double reach2 = reach * reach;
+    std::vector<std::uint64_t>& cand = s.candidates_;
+    cand.clear();
+    auto offer = [&](std::uint32_t slot) {
+      const Node& no = s.node_[slot];
+      if (no.index > last && wanted(no) && squaredDistance(q, no.p) < reach2) {
+        cand.push_back(std::uint64_t{no.index} << 32 | slot);
+      }
+    };
+    grid.forCellsNear(
+        q.x(), q.y(), reach, [&](std::uint32_t y, std::uint32_t xa, std::uint32_t xb) {
+          for (std::uint32_t c = y * grid.w + xa; c <= y * grid.w + xb; ++c) {
+            std::uint32_t e = s.cellFirst_[c];
+            const std::uint32_t end = s.cellStart_[c + 1];
+            while (e < end && s.node_[e].index <= i) ++e;
+            s.cellFirst_[c] = e;
+            for (; e < end; ++e) offer(e);
+            for (std::uint32_t o = s.overflowHead_[c]; o != kNone; o = s.overflowNext_[o]) offer(o);
+          }
+        });
+    std::sort(cand.begin(), cand.end());
+  }
+};
+
+// Phase 1 with S8 within d2 (the default cohesion).
+//
+// What must be visited. A pair acts only if its particles are of one region at D < d2
+// (S8) or of different regions at D < d1 (S3). Both need D < d1, since d2 < d1; every other
+// pair does nothing whatever its regions, so this stepper visits, for each i in order,
+// every j > i with D < d1 in ascending order, and only those, running exactly the
+// reference's code on exactly the reference's operands: the same bits. Regions are tested
+// when the pair is visited, through a union-find over the regions at the step's start
+// (S7 joins two of them), so a merge is seen by every later pair as in the reference.
+// Which region takes whose ID does not matter: only the partition affects the dynamics,
+// and phase 3 relabels canonically.
+//
+// Why a skipped pair is out of reach. During the sweep of i, the only particles that move
+// are i and the j being visited: a j that has not been visited yet in this sweep sits
+// where it sat when the sweep reached it. So when the grid is asked at point q = p_i, it
+// returns every unvisited j with |q − p_j| < R, R = d1 + slack, at p_j's current (hence
+// visit-time) position. While i stays within slack of q, any unvisited j not returned has
+// D = |p_i − p_j| ≥ |q − p_j| − |p_i − q| > R − slack = d1: nothing to do (S3, and S8 at
+// D ≥ d1 > d2). When i has moved slack or more away from q, the candidates are stale and
+// the grid is asked again at i's new position, for j after the last visited one.
+//
+// So a step costs about n times the particles within d1 + slack of one: it grows with the
+// number of particles and their density, never with a region's size squared.
+//
+// Rounding: distances are computed, not exact. R is inflated by kRoundingGuard (relative
+// 1e-9, against errors of a few 1e-16 relative), and the cells looked in are widened by
+// 1 % of a cell, so the computed D of a skipped pair is still ≥ d1 and no cell is missed.
+void FastStepper::localPairPhase(Particles& water, const Params& params) {
+  const double alpha = springFactor(params);
+  const double d1 = params.firstActionDistance;
+  const double d2 = params.secondActionDistance;
+  const double rest1 = params.firstRestDistance;
+  const double rest2 = params.secondRestDistance;
+  const double slack = kSlackOfD1 * d1;
+  const double reach = (d1 + slack) * (1.0 + kRoundingGuard);
+  const double slack2 = slack * slack;
+  std::uint32_t regions = 0;
+  SweepGrid sweep(*this, water, reach, regions);
+  const std::uint32_t n = sweep.n;
+  parent_.resize(regions);
+  std::iota(parent_.begin(), parent_.end(), std::uint32_t{0});
+  std::vector<std::uint32_t>& size = scratch_;  // per region, for union by size
+  size.assign(regions, 0);
+  for (std::uint32_t r : region_) ++size[r];
+  auto anyRegion = [](const Node&) { return true; };
+
+  // Candidates: index << 32 | node, sorted by index. A particle that has left the cell it
+  // is stored in can be offered twice; the second offer has index ≤ last and is skipped.
+  const std::vector<std::uint64_t>& cand = candidates_;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    sweep.prefetch(i, reach);
+    const std::uint32_t si = slot_[i];
+    sweep.leave(si);
+    Vec2& pi = node_[si].p;
+    Vec2 q = pi;
+    std::uint32_t last = i;  // the last j visited
+    sweep.gather(i, last, q, reach, anyRegion);
+    std::size_t k = 0;
+    for (;;) {
+      // Checked before every visit and before the sweep ends: once i has moved slack or
+      // more from q, ask again at its position, for the j after the last one visited.
+      if (squaredDistance(pi, q) >= slack2) {
+        q = pi;
+        sweep.gather(i, last, q, reach, anyRegion);
+        k = 0;
+      }
+      if (k == cand.size()) break;
+      const std::uint32_t j = static_cast<std::uint32_t>(cand[k] >> 32);
+      const std::uint32_t sj = static_cast<std::uint32_t>(cand[k]);
+      ++k;
+      if (j <= last) continue;
+      last = j;
+      Node& nj = node_[sj];
+      double d = distance(pi, nj.p);  // S1
+      const std::uint32_t ri = find(parent_, node_[si].label);
+      const std::uint32_t rj = find(parent_, nj.label);
+      if (ri == rj) {  // S2: same region
+        if (d < d2) {  // S8, within d2
+          applySpring(pi, nj.p, d, rest2, alpha);
+          sweep.moved(sj);
+        }
+      } else if (d < d1) {  // S3
+        bool merges = true;
+        if (d > rest1) {                           // S4
+          applySpring(pi, nj.p, d, rest1, alpha);  // S5
+          sweep.moved(sj);
+          d = distance(pi, nj.p);  // S6
+          merges = d < d2;
+        }
+        if (merges) {  // S7: union by size
+          const auto [from, to] = size[ri] < size[rj] ? std::pair(ri, rj) : std::pair(rj, ri);
+          parent_[from] = to;
+          size[to] += size[from];
+        }
+      }
+    }
+  }
+
+  for (const Node& nd : node_) {
+    water.position[nd.index] = nd.p;
+    water.region[nd.index] = find(parent_, nd.label);
+  }
+}
+
+// Phase 1 with S8 at any distance (unbounded cohesion, version-1 paintings).
 //
 // What must be visited. Pair (i, j) does something only if i and j are in one region when
 // it is visited (S8, at any distance) or if they are in different regions at D < d1 (S3).
@@ -241,40 +481,15 @@ std::size_t FastStepper::workspaceBytes() const {
 // takes whose ID is irrelevant: only the partition affects the dynamics, and phase 3
 // relabels canonically.
 //
-// Different-region pairs at D < d1: found with a uniform grid that holds the particles
-// not yet swept (i leaves the grid when its sweep starts).
-//
-// Why a skipped pair is out of reach. During the sweep of i, the only particles that move
-// are i and the j being visited: a j that has not been visited yet in this sweep sits
-// where it sat when the sweep reached it... or earlier: its position is fixed until (i, j).
-// So when the grid is asked at point q = p_i, it returns every unvisited j of another
-// region with |q − p_j| < R, R = d1 + slack, using p_j's current (hence visit-time)
-// position. While i stays within slack of q, any unvisited j not returned has
-// D = |p_i − p_j| ≥ |q − p_j| − |p_i − q| > R − slack = d1: nothing to do (S3). When i
-// has moved slack or more away from q, the candidates are stale and the grid is asked
-// again at i's new position, for j after the last visited one. (A j that was in i's
-// region when asked is left out of the candidates; it stays in i's region, so it is in
-// the list and visited through s.) When the next same-region particle s is only a few
-// indices ahead, the particles in between are tested directly instead (D < d1 computed
-// exactly as the reference does), which keeps long same-region runs, such as a contour
-// line, from asking the grid after every move of i.
-//
-// Why the grid returns every j with |q − p_j| < R. The grid is built at the start of
-// the step; nodes are stored cell after cell. After every spring that moves j, if j has
-// crossed into another cell it is listed in that cell's overflow list (and taken out of
-// the one it was listed in). So at any moment every particle not yet swept is stored in,
-// or listed in, the cell that holds its current position; the query looks in every cell
-// that meets the disc of radius R around q (GridShape::forCellsNear) and tests each
-// particle there at its current position. A particle that has left the cell it is
-// stored in may be offered twice, or from a cell it is no longer in: it is tested at its
-// current position like any other, and a visited pair runs the reference's test anyway.
-//
-// Rounding: distances are computed, not exact. R is inflated by kRoundingGuard
-// (relative 1e-9, against errors of a few 1e-16 relative), and the cells looked in are
-// widened by 1 % of a cell, so the computed D of a skipped pair is still ≥ d1 and no cell is missed
-// by a rounding.
-void FastStepper::pairPhase(Particles& water, const Params& params) {
-  const std::uint32_t n = static_cast<std::uint32_t>(water.size());
+// Different-region pairs at D < d1: found with the sweep grid, by the argument written at
+// localPairPhase (a j of another region not returned at q is beyond d1 while i stays
+// within slack of q). A j that was in i's region when asked is left out of the
+// candidates; it stays in i's region, so it is in the list and visited through s. When
+// the next same-region particle s is only a few indices ahead, the particles in between
+// are tested directly instead (D < d1 computed exactly as the reference does), which
+// keeps long same-region runs, such as a contour line, from asking the grid after every
+// move of i.
+void FastStepper::unboundedPairPhase(Particles& water, const Params& params) {
   const double alpha = springFactor(params);
   const double d1 = params.firstActionDistance;
   const double d2 = params.secondActionDistance;
@@ -282,43 +497,20 @@ void FastStepper::pairPhase(Particles& water, const Params& params) {
   const double rest2 = params.secondRestDistance;
   const double slack = kSlackOfD1 * d1;
   const double reach = (d1 + slack) * (1.0 + kRoundingGuard);
-  const double reach2 = reach * reach;
   const double slack2 = slack * slack;
   constexpr std::uint32_t kEnd = kNone;  // ends a region list
-
-  // Nodes are stored cell after cell of the grid (ascending index within a cell), so a
-  // query reads memory in order and a drop's particles lie close together; slot_ maps a
-  // particle's index to its node.
-  const GridShape grid = shapeGrid(
-      n, [&](std::size_t i) -> const Vec2& { return water.position[i]; }, 0.5 * reach,
-      std::max(2.0 * n, 1024.0));
-  cellStart_.assign(static_cast<std::size_t>(grid.cells()) + 1, 0);
-  for (const Vec2& p : water.position) ++cellStart_[grid.cell(p.x(), p.y()) + 1];
-  std::partial_sum(cellStart_.begin(), cellStart_.end(), cellStart_.begin());
-  cellFirst_.assign(cellStart_.begin(), cellStart_.end() - 1);
-  slot_.resize(n);
-  for (std::uint32_t i = 0; i < n; ++i) {
-    const Vec2& p = water.position[i];
-    slot_[i] = cellFirst_[grid.cell(p.x(), p.y())]++;
-  }
-  cellFirst_.assign(cellStart_.begin(), cellStart_.end() - 1);
+  std::uint32_t regions = 0;
+  SweepGrid sweep(*this, water, reach, regions);
+  const std::uint32_t n = sweep.n;
 
   // Regions at the start of the step and the lists of their particles, in index order.
-  const std::uint32_t regions = denseRegions(water.region, region_, scratch_);
   parent_.resize(regions);
   std::iota(parent_.begin(), parent_.end(), std::uint32_t{0});
   regionHead_.assign(regions, kEnd);
   std::vector<std::uint32_t>& tail = scratch_;
   tail.assign(regions, kEnd);
-  node_.resize(n);
   for (std::uint32_t i = 0; i < n; ++i) {
     const std::uint32_t si = slot_[i];
-    Node& nd = node_[si];
-    nd.p = water.position[i];
-    nd.cell = grid.cell(nd.p.x(), nd.p.y());
-    nd.index = i;
-    nd.label = region_[i];
-    nd.regionNext = kEnd;
     const std::uint32_t r = region_[i];
     if (regionHead_[r] == kEnd) {
       regionHead_[r] = si;
@@ -332,40 +524,6 @@ void FastStepper::pairPhase(Particles& water, const Params& params) {
   size.assign(regions, 0);
   for (std::uint32_t r : region_) ++size[r];
 
-  // Overflow lists: particles that drifted out of the cell their node is stored in.
-  overflowNext_.resize(n);
-  overflowPrev_.resize(n);
-  overflowHead_.assign(grid.cells(), kNone);
-  // Node::cell is the cell the particle is in now; kListed marks one that has left the
-  // cell it is stored in and is listed in the overflow list of the cell it is in.
-  auto link = [&](std::uint32_t j) {
-    const std::uint32_t c = node_[j].cell & ~kListed;
-    overflowPrev_[j] = kNone;
-    overflowNext_[j] = overflowHead_[c];
-    if (overflowNext_[j] != kNone) overflowPrev_[overflowNext_[j]] = j;
-    overflowHead_[c] = j;
-  };
-  auto unlink = [&](std::uint32_t j) {
-    const std::uint32_t next = overflowNext_[j], prev = overflowPrev_[j];
-    if (prev != kNone) {
-      overflowNext_[prev] = next;
-    } else {
-      overflowHead_[node_[j].cell & ~kListed] = next;
-    }
-    if (next != kNone) overflowPrev_[next] = prev;
-  };
-  // After a spring moved node j: when it has crossed into another cell, list it there
-  // (its stored place still offers it wherever it is: candidates may be too many, never
-  // too few, and each is tested at its position of the moment).
-  auto moved = [&](std::uint32_t j) {
-    Node& nd = node_[j];
-    const std::uint32_t c = grid.cell(nd.p.x(), nd.p.y());
-    if (c != (nd.cell & ~kListed)) {
-      if (nd.cell & kListed) unlink(j);
-      nd.cell = c | kListed;
-      link(j);
-    }
-  };
   auto indexOf = [&](std::uint32_t slot) { return slot == kEnd ? n : node_[slot].index; };
 
   // S7 for i's region `ri` and another region `rj`: one region, whose list of particles
@@ -401,22 +559,11 @@ void FastStepper::pairPhase(Particles& water, const Params& params) {
     return to;
   };
 
-  std::vector<std::uint64_t>& cand = candidates_;  // index << 32 | slot, sorted by index
-  // The sweep goes in index order, which for scattered water jumps about the grid: ask
-  // the memory for the next particles' nodes and grid rows before they are needed.
-  auto prefetchRows = [&](std::uint32_t i) {
-    const Vec2& p = node_[slot_[i]].p;
-    grid.forCellsNear(p.x(), p.y(), reach, [&](std::uint32_t y, std::uint32_t xa, std::uint32_t) {
-      const Node* row = &node_[std::min(cellFirst_[y * grid.w + xa], n - 1)];
-      __builtin_prefetch(row);
-      __builtin_prefetch(row + 1);
-    });
-  };
+  const std::vector<std::uint64_t>& cand = candidates_;  // index << 32 | slot, by index
   for (std::uint32_t i = 0; i < n; ++i) {
-    if (i + 16 < n) __builtin_prefetch(&node_[slot_[i + 16]]);
-    if (i + 4 < n) prefetchRows(i + 4);
+    sweep.prefetch(i, reach);
     const std::uint32_t si = slot_[i];
-    if (node_[si].cell & kListed) unlink(si);  // swept: out of the grid (cells: by index)
+    sweep.leave(si);
     std::uint32_t root = node_[si].label;
     Vec2& pi = node_[si].p;
     std::uint32_t s = node_[si].regionNext;  // next particle of i's region (its node)
@@ -438,26 +585,7 @@ void FastStepper::pairPhase(Particles& water, const Params& params) {
           if (j == sIndex) sj = s;
         } else {
           q = pi;
-          cand.clear();
-          auto offer = [&](std::uint32_t slot) {
-            const Node& no = node_[slot];
-            if (no.index > last && no.label != root && squaredDistance(q, no.p) < reach2) {
-              cand.push_back(std::uint64_t{no.index} << 32 | slot);
-            }
-          };
-          grid.forCellsNear(
-              q.x(), q.y(), reach, [&](std::uint32_t y, std::uint32_t xa, std::uint32_t xb) {
-                for (std::uint32_t c = y * grid.w + xa; c <= y * grid.w + xb; ++c) {
-                  std::uint32_t e = cellFirst_[c];
-                  const std::uint32_t end = cellStart_[c + 1];
-                  while (e < end && node_[e].index <= i) ++e;  // swept ones lead each cell
-                  cellFirst_[c] = e;
-                  for (; e < end; ++e) offer(e);
-                  for (std::uint32_t o = overflowHead_[c]; o != kNone; o = overflowNext_[o])
-                    offer(o);
-                }
-              });
-          std::sort(cand.begin(), cand.end());
+          sweep.gather(i, last, q, reach, [&](const Node& no) { return no.label != root; });
           asked = true;
           k = 0;
         }
@@ -475,14 +603,14 @@ void FastStepper::pairPhase(Particles& water, const Params& params) {
       double d = distance(pi, nj.p);             // S1
       if (sj == s) {                             // S2: same region
         applySpring(pi, nj.p, d, rest2, alpha);  // S8: any distance
-        moved(sj);
+        sweep.moved(sj);
         s = nj.regionNext;
         sIndex = indexOf(s);
       } else if (d < d1) {  // S3
         bool merges = true;
         if (d > rest1) {                           // S4
           applySpring(pi, nj.p, d, rest1, alpha);  // S5
-          moved(sj);
+          sweep.moved(sj);
           d = distance(pi, nj.p);  // S6
           merges = d < d2;
         }

@@ -1,7 +1,9 @@
 // The `fast` stepper: the same bits as referenceStep (every position, every partition),
-// in about O(n + Σ region size²) per step instead of O(n²). Only pairs of different
-// regions at D ≥ d1 are skipped (S3), which is all that the method lets a stepper skip;
-// the correctness argument is written next to the code in fast_stepper.cpp.
+// for both readings of S8, instead of O(n²) per step. It skips only the pairs that the
+// method lets it skip: different regions at D ≥ d1 (S3) and, with the default cohesion,
+// one region at D ≥ d2 (S8). With the default a step costs about n times the particles
+// within reach of one; with unbounded cohesion O(n + Σ region size²). The correctness
+// arguments are written next to the code in fast_stepper.cpp.
 #pragma once
 
 #include "sim/brush.h"
@@ -42,7 +44,11 @@ class FastStepper final : public Stepper {
   };
 
  private:
-  void pairPhase(Particles& water, const Params& params);
+  struct SweepGrid;  // phase 1's grid of the particles not yet swept (fast_stepper.cpp)
+
+  void pairPhase(Particles& water, const Params& params);           // S1–S8, either cohesion
+  void localPairPhase(Particles& water, const Params& params);      // S8 within d2
+  void unboundedPairPhase(Particles& water, const Params& params);  // S8 at any distance
   void splitPhase(Particles& water, const Params& params);
 
   // Phase 1.
@@ -50,7 +56,7 @@ class FastStepper final : public Stepper {
   std::vector<std::uint32_t> slot_;        // per particle index: its node
   std::vector<std::uint32_t> region_;      // each particle's region at the step's start
   std::vector<std::uint32_t> parent_;      // union-find over those regions (S7 merges)
-  std::vector<std::uint32_t> regionHead_;  // per label: its first node not yet swept
+  std::vector<std::uint32_t> regionHead_;  // per label: its first node not yet swept (unbounded)
   std::vector<std::uint32_t> scratch_;     // list tails, region sizes, cell fill points
   std::vector<std::uint32_t> cellFirst_;   // per cell: its first node not yet swept
   std::vector<std::uint32_t> overflowNext_, overflowPrev_;

@@ -20,6 +20,17 @@ std::string describe(const Named& a) {
 
 }  // namespace
 
+const char* cohesionName(Cohesion cohesion) {
+  return cohesion == Cohesion::Unbounded ? "unbounded" : "second_action_distance";
+}
+
+std::optional<Cohesion> parseCohesion(std::string_view name) {
+  for (Cohesion c : {Cohesion::SecondActionDistance, Cohesion::Unbounded}) {
+    if (name == cohesionName(c)) return c;
+  }
+  return std::nullopt;
+}
+
 std::string validate(const Params& p) {
   const Named all[] = {
       {"first_action_distance", "d1", p.firstActionDistance},
@@ -30,6 +41,9 @@ std::string validate(const Params& p) {
       {"interval", "dt", p.interval},
       {"particle_radius", "rp", p.particleRadius},
   };
+  if (p.cohesion != Cohesion::SecondActionDistance && p.cohesion != Cohesion::Unbounded) {
+    return "cohesion must be \"second_action_distance\" or \"unbounded\"";
+  }
   for (const Named& n : all) {
     if (!std::isfinite(n.value)) return describe(n) + " is not a finite number";
   }

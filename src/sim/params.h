@@ -1,9 +1,25 @@
 // The method's parameters (shared/METHOD.md, "Parameters") and their validation.
 #pragma once
 
+#include <optional>
 #include <string>
+#include <string_view>
 
 namespace wp {
+
+// S8's range (shared/METHOD.md, S8): which pairs of one region pull at each other.
+enum class Cohesion {
+  // Only pairs closer than d2, as the patent's description says ([0029], [0047]): water
+  // moves locally and stays where it was put. The default for everything new.
+  SecondActionDistance,
+  // Every pair of the region, at any distance, as claim 1 literally writes: a body
+  // contracts towards one point. How every version-1 painting file was simulated.
+  Unbounded,
+};
+
+// The names in files, on the command line and in the UI.
+const char* cohesionName(Cohesion cohesion);
+std::optional<Cohesion> parseCohesion(std::string_view name);
 
 // A plain struct, filled with defaults that look good on a 1280x800 canvas.
 // Names follow the method: d1, d2, L1, L2, k, Δt, rp.
@@ -15,7 +31,13 @@ struct Params {
   double stiffness = 10.0;            // k: spring constant of every spring
   double interval = 0.1;              // Δt: simulated seconds per step
   double particleRadius = 2.0;        // rp: size of one particle (brush, renderer)
+  Cohesion cohesion = Cohesion::SecondActionDistance;  // S8 within d2, or at any distance
 };
+
+// True when S8 acts on two particles of one region at distance d (computed as S1 does).
+inline bool cohesionActs(const Params& p, double d) {
+  return p.cohesion == Cohesion::Unbounded || d < p.secondActionDistance;
+}
 
 // α = k·Δt²/m with m = 1: the fraction of a spring's stretch each end moves per step.
 inline double springFactor(const Params& p) {

@@ -41,9 +41,11 @@ void referencePairPhase(Particles& water, const Params& params) {
     for (std::size_t j = i + 1; j < n; ++j) {
       Vec2& pi = water.position[i];
       Vec2& pj = water.position[j];
-      double d = distance(pi, pj);                                 // S1
-      if (water.region[i] == water.region[j]) {                    // S2
-        applySpring(pi, pj, d, params.secondRestDistance, alpha);  // S8: any distance
+      double d = distance(pi, pj);                                   // S1
+      if (water.region[i] == water.region[j]) {                      // S2
+        if (cohesionActs(params, d)) {                               // S8: within d2, or any
+          applySpring(pi, pj, d, params.secondRestDistance, alpha);  // distance (unbounded)
+        }
         continue;
       }
       if (d >= params.firstActionDistance) continue;              // S3

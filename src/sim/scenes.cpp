@@ -81,7 +81,7 @@ Particles contour(std::size_t n, Random& rng, const Params& params) {
 }
 
 Particles pool(std::size_t n, Random& rng, const Params& params) {
-  const double spacing = 0.8 * params.firstRestDistance;
+  const double spacing = params.secondRestDistance;
   const double jitter = 0.2 * spacing;
   const auto columns = static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(n))));
   Particles w;

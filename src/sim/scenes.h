@@ -15,7 +15,8 @@ namespace wp {
 enum class SceneKind {
   Scattered,  // drops laid at random, each its own region, mean spacing d2 (6 at defaults)
   Contour,    // closed outlines (circles, rectangles), spacing between d2 and d1
-  Pool,       // a flooded rectangle: a jittered lattice at 0.8·L1, one body within a step
+  Pool,       // a flooded rectangle: a jittered lattice L2 apart (3 at defaults), one body
+              // within a step
 };
 
 const char* sceneName(SceneKind kind);

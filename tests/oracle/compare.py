@@ -46,7 +46,7 @@ def main(names, steps=(1, 5, 25), steppers=("reference", "fast")):
         inp = f"scenes/{name}.json"
         br = f"scenes/{name}.brush.json"
         p = load(inp)
-        P = sim.Params(p["params"])
+        P = sim.Params(p["params"], p["version"])
         st = sim.State(p["particles"]["x"], p["particles"]["y"], p["particles"]["region"])
         samples = load(br)["samples"]
         t0 = time.time()

@@ -6,9 +6,16 @@ os.makedirs("scenes", exist_ok=True)
 
 
 def dump(name, p, br):
-    json.dump(p, open(f"scenes/{name}.json", "w"))
-    json.dump(br, open(f"scenes/{name}.brush.json", "w"))
-    print(name, len(p["particles"]["x"]), len(br["samples"]))
+    """Each scene three times: as a version-1 file (unbounded), and as version 2 with
+    either cohesion."""
+    for suffix, cohesion in (("", None), ("_d2", "second_action_distance"), ("_unb", "unbounded")):
+        q = dict(p)
+        if cohesion is not None:
+            q["version"] = 2
+            q["params"] = dict(p["params"], cohesion=cohesion)
+        json.dump(q, open(f"scenes/{name}{suffix}.json", "w"))
+        json.dump(br, open(f"scenes/{name}{suffix}.brush.json", "w"))
+        print(name + suffix, len(p["particles"]["x"]), len(br["samples"]))
 
 
 # alpha = 0.25 exactly (k=1, dt=0.5); same-region pair at D=10 -> 0.5*10+0.5*2 = 6 == d2 -> split
@@ -23,7 +30,9 @@ rid = 0
 k = 0
 cases = [(10, 0, True), (0, 10, True), (6, 8, True), (9.999, 0, True), (10.001, 0, True),
          (12, 0, False), (11.999, 0, False), (5, 0, False), (3, 4, False), (5.0001, 0, False),
-         (0, 0, False), (0, 0, True), (7, 0, False), (6, 0, False)]
+         (0, 0, False), (0, 0, True), (7, 0, False), (6, 0, False),
+         # S8 at d2 = 6 with the default cohesion: just inside, exactly at, just beyond
+         (6, 0, True), (5.999, 0, True), (6.001, 0, True), (3.6, 4.8, True)]
 for dx, dy, same in cases:
     pair(50 + 60 * (k % 10), 50 + 60 * (k // 10), dx, dy, same, rid)
     rid += 2; k += 1

@@ -8,8 +8,11 @@ DEF = {"first_action_distance": 12, "second_action_distance": 6,
 W, H = 800, 600
 
 
-def painting(xs, ys, rs, params=DEF, step=0):
-    return {"format": "waterpaint", "version": 1,
+def painting(xs, ys, rs, params=DEF, step=0, cohesion=None):
+    """A version-1 file (no cohesion: read as unbounded) unless cohesion is given."""
+    if cohesion is not None:
+        params = dict(params, cohesion=cohesion)
+    return {"format": "waterpaint", "version": 1 if cohesion is None else 2,
             "canvas": {"width": W, "height": H},
             "params": params, "step": step,
             "particles": {"x": xs, "y": ys, "region": rs}}

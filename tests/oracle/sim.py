@@ -3,7 +3,7 @@ import math
 
 
 class Params:
-    def __init__(self, d):
+    def __init__(self, d, version=2):
         self.d1 = float(d["first_action_distance"])
         self.d2 = float(d["second_action_distance"])
         self.L1 = float(d["first_rest_distance"])
@@ -12,6 +12,10 @@ class Params:
         self.dt = float(d["interval"])
         self.rp = float(d["particle_radius"])
         self.alpha = self.k * self.dt * self.dt
+        # S8's range: version-1 files have no field and were simulated unbounded.
+        self.cohesion = "unbounded" if version < 2 else d["cohesion"]
+        if self.cohesion not in ("second_action_distance", "unbounded"):
+            raise ValueError(self.cohesion)
 
 
 class State:
@@ -62,8 +66,9 @@ def phase1(st, P):
             dx = x[i] - x[j]
             dy = y[i] - y[j]
             D = sqrt(dx * dx + dy * dy)  # S1
-            if r[i] == r[j]:  # S2 -> S8
-                spring(x, y, i, j, L2, al)
+            if r[i] == r[j]:  # S2 -> S8, only while D < d2 unless unbounded
+                if P.cohesion == "unbounded" or D < d2:
+                    spring(x, y, i, j, L2, al)
                 continue
             if D >= d1:  # S3
                 continue
