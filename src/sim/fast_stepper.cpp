@@ -25,6 +25,16 @@ constexpr double kMaxCoordinate = 1e12;
 
 // Phase-1 geometry, as fractions of d1 (see "Why a skipped pair is out of reach" below).
 constexpr double kSlackOfD1 = 0.25;  // how far i may move before its candidates go stale
+// The same for S8 within d2, where i moves little in its sweep (its springs reach only d2)
+// and a smaller reach means fewer particles tested per query: about 20 % faster than 0.25
+// on 20,000 scattered drops.
+constexpr double kLocalSlackOfD1 = 0.1;
+// The sweep grid's cells as a fraction of the query's reach: larger cells mean fewer cells
+// and more particles tested per query. With S8 within d2 every particle near i is asked
+// for, and 0.75 measured about 15 % faster than 0.5 (and than 1.0) on 20,000 scattered
+// drops and on the pool; unbounded, where only other regions are asked for, 0.5 is faster.
+constexpr double kLocalCellOfReach = 0.75;
+constexpr double kCellOfReach = 0.5;
 // A same-region particle at most this many indices ahead is reached by testing every
 // particle in between directly, instead of asking the grid.
 constexpr std::uint32_t kDirectGap = 24;
@@ -218,9 +228,9 @@ void FastStepper::step(Particles& water, const Params& params,
 std::size_t FastStepper::workspaceBytes() const {
   return capacityBytes(node_) + capacityBytes(slot_) + capacityBytes(region_) +
          capacityBytes(parent_) + capacityBytes(regionHead_) + capacityBytes(scratch_) +
-         capacityBytes(cellFirst_) + capacityBytes(overflowNext_) + capacityBytes(overflowPrev_) +
-         capacityBytes(overflowHead_) + capacityBytes(candidates_) + capacityBytes(entries_) +
-         capacityBytes(cellStart_) + capacityBytes(partLabel_);
+         capacityBytes(sweepCells_) + capacityBytes(overflowNext_) + capacityBytes(overflowPrev_) +
+         capacityBytes(candidates_) + capacityBytes(entries_) + capacityBytes(cellStart_) +
+         capacityBytes(partLabel_);
 }
 
 // Phase 1, S1–S8: which pairs must be visited depends on S8's range (Params::cohesion).
@@ -245,29 +255,33 @@ void FastStepper::pairPhase(Particles& water, const Params& params) {
 // its current position. A particle that has left the cell it is stored in may be offered
 // twice, or from a cell it is no longer in: it is tested at its current position like any
 // other, and a visited pair runs the reference's test anyway. Swept particles lead each
-// cell (ascending index) and are stepped over once, through cellFirst_.
+// cell (ascending index) and are stepped over once, through SweepCell::first. A cell's
+// bounds and overflow list share one SweepCell, so a query loads one cache line a cell.
 struct FastStepper::SweepGrid {
   FastStepper& s;
   GridShape grid;
   std::uint32_t n;
 
-  // Nodes for `water` in cells at least reach/2 wide; each node's label is its region's
-  // dense number (region_), its regionNext kNone. Returns how many regions there are.
-  SweepGrid(FastStepper& stepper, const Particles& water, double reach, std::uint32_t& regions)
+  // Nodes for `water` in cells at least cellOfReach · reach wide; each node's label is its
+  // region's dense number (region_), its regionNext kNone. Returns how many regions there are.
+  SweepGrid(FastStepper& stepper, const Particles& water, double reach, double cellOfReach,
+            std::uint32_t& regions)
       : s(stepper), n(static_cast<std::uint32_t>(water.size())) {
     grid = shapeGrid(
-        n, [&](std::size_t i) -> const Vec2& { return water.position[i]; }, 0.5 * reach,
+        n, [&](std::size_t i) -> const Vec2& { return water.position[i]; }, cellOfReach* reach,
         std::max(2.0 * n, 1024.0));
     s.cellStart_.assign(static_cast<std::size_t>(grid.cells()) + 1, 0);
     for (const Vec2& p : water.position) ++s.cellStart_[grid.cell(p.x(), p.y()) + 1];
     std::partial_sum(s.cellStart_.begin(), s.cellStart_.end(), s.cellStart_.begin());
-    s.cellFirst_.assign(s.cellStart_.begin(), s.cellStart_.end() - 1);
+    s.scratch_.assign(s.cellStart_.begin(), s.cellStart_.end() - 1);
     s.slot_.resize(n);
     for (std::uint32_t i = 0; i < n; ++i) {
       const Vec2& p = water.position[i];
-      s.slot_[i] = s.cellFirst_[grid.cell(p.x(), p.y())]++;
+      s.slot_[i] = s.scratch_[grid.cell(p.x(), p.y())]++;
     }
-    s.cellFirst_.assign(s.cellStart_.begin(), s.cellStart_.end() - 1);
+    s.sweepCells_.resize(grid.cells());
+    for (std::uint32_t c = 0; c < grid.cells(); ++c)
+      s.sweepCells_[c] = {s.cellStart_[c], s.cellStart_[c + 1], kNone};
     regions = denseRegions(water.region, s.region_, s.scratch_);
     s.node_.resize(n);
     for (std::uint32_t i = 0; i < n; ++i) {
@@ -280,7 +294,6 @@ struct FastStepper::SweepGrid {
     }
     s.overflowNext_.resize(n);
     s.overflowPrev_.resize(n);
-    s.overflowHead_.assign(grid.cells(), kNone);
   }
 
   // Node::cell is the cell the particle is in now; kListed marks one that has left the
@@ -288,16 +301,16 @@ struct FastStepper::SweepGrid {
   void link(std::uint32_t j) {
     const std::uint32_t c = s.node_[j].cell & ~kListed;
     s.overflowPrev_[j] = kNone;
-    s.overflowNext_[j] = s.overflowHead_[c];
+    s.overflowNext_[j] = s.sweepCells_[c].overflow;
     if (s.overflowNext_[j] != kNone) s.overflowPrev_[s.overflowNext_[j]] = j;
-    s.overflowHead_[c] = j;
+    s.sweepCells_[c].overflow = j;
   }
   void unlink(std::uint32_t j) {
     const std::uint32_t next = s.overflowNext_[j], prev = s.overflowPrev_[j];
     if (prev != kNone) {
       s.overflowNext_[prev] = next;
     } else {
-      s.overflowHead_[s.node_[j].cell & ~kListed] = next;
+      s.sweepCells_[s.node_[j].cell & ~kListed].overflow = next;
     }
     if (next != kNone) s.overflowPrev_[next] = prev;
   }
@@ -325,37 +338,52 @@ struct FastStepper::SweepGrid {
     if (i + 4 >= n) return;
     const Vec2& p = s.node_[s.slot_[i + 4]].p;
     grid.forCellsNear(p.x(), p.y(), reach, [&](std::uint32_t y, std::uint32_t xa, std::uint32_t) {
-      const Node* row = &s.node_[std::min(s.cellFirst_[y * grid.w + xa], n - 1)];
+      const Node* row = &s.node_[std::min(s.sweepCells_[y * grid.w + xa].first, n - 1)];
       __builtin_prefetch(row);
       __builtin_prefetch(row + 1);
     });
   }
 
-  // During the sweep of i: s.candidates_ = every particle j > last not yet swept that
-  // `wanted` accepts, with |q − p_j|² < reach², as index << 32 | node, sorted by index.
+  // During the sweep of i: every particle j > last not yet swept that `wanted` accepts,
+  // with |q − p_j|² < reach², as index << 32 | node, sorted by index (in s.candidates_,
+  // which keeps the largest size it has needed). The test is written without branches
+  // (each node is stored, and kept when it passes), as most nodes of dense water are
+  // tested and many pass. (Merging the sorted runs that cells give, instead of sorting,
+  // measured no faster.)
   template <class Wanted>
-  void gather(std::uint32_t i, std::uint32_t last, const Vec2& q, double reach, Wanted wanted) {
+  std::span<const std::uint64_t> gather(std::uint32_t i, std::uint32_t last, const Vec2& q,
+                                        double reach, Wanted wanted) {
     const double reach2 = reach * reach;
     std::vector<std::uint64_t>& cand = s.candidates_;
-    cand.clear();
+    std::uint32_t count = 0;
+    auto room = [&](std::size_t more) {
+      if (cand.size() < count + more) cand.resize(std::max(2 * cand.size(), count + more));
+    };
     auto offer = [&](std::uint32_t slot) {
       const Node& no = s.node_[slot];
-      if (no.index > last && wanted(no) && squaredDistance(q, no.p) < reach2) {
-        cand.push_back(std::uint64_t{no.index} << 32 | slot);
-      }
+      const bool keep = (no.index > last) & wanted(no) & (squaredDistance(q, no.p) < reach2);
+      cand[count] = std::uint64_t{no.index} << 32 | slot;
+      count += keep;
     };
     grid.forCellsNear(
         q.x(), q.y(), reach, [&](std::uint32_t y, std::uint32_t xa, std::uint32_t xb) {
           for (std::uint32_t c = y * grid.w + xa; c <= y * grid.w + xb; ++c) {
-            std::uint32_t e = s.cellFirst_[c];
-            const std::uint32_t end = s.cellStart_[c + 1];
+            SweepCell& cell = s.sweepCells_[c];
+            std::uint32_t e = cell.first;
+            const std::uint32_t end = cell.end;
             while (e < end && s.node_[e].index <= i) ++e;
-            s.cellFirst_[c] = e;
+            cell.first = e;
+            room(end - e);
             for (; e < end; ++e) offer(e);
-            for (std::uint32_t o = s.overflowHead_[c]; o != kNone; o = s.overflowNext_[o]) offer(o);
+            for (std::uint32_t o = cell.overflow; o != kNone; o = s.overflowNext_[o]) {
+              room(1);
+              offer(o);
+            }
           }
         });
-    std::sort(cand.begin(), cand.end());
+    std::sort(cand.begin(), cand.begin() + count);
+    std::vector<std::uint64_t>* from = &cand;
+    return {from->data(), count};
   }
 };
 
@@ -392,11 +420,11 @@ void FastStepper::localPairPhase(Particles& water, const Params& params) {
   const double d2 = params.secondActionDistance;
   const double rest1 = params.firstRestDistance;
   const double rest2 = params.secondRestDistance;
-  const double slack = kSlackOfD1 * d1;
+  const double slack = kLocalSlackOfD1 * d1;
   const double reach = (d1 + slack) * (1.0 + kRoundingGuard);
   const double slack2 = slack * slack;
   std::uint32_t regions = 0;
-  SweepGrid sweep(*this, water, reach, regions);
+  SweepGrid sweep(*this, water, reach, kLocalCellOfReach, regions);
   const std::uint32_t n = sweep.n;
   parent_.resize(regions);
   std::iota(parent_.begin(), parent_.end(), std::uint32_t{0});
@@ -407,7 +435,6 @@ void FastStepper::localPairPhase(Particles& water, const Params& params) {
 
   // Candidates: index << 32 | node, sorted by index. A particle that has left the cell it
   // is stored in can be offered twice; the second offer has index ≤ last and is skipped.
-  const std::vector<std::uint64_t>& cand = candidates_;
   for (std::uint32_t i = 0; i < n; ++i) {
     sweep.prefetch(i, reach);
     const std::uint32_t si = slot_[i];
@@ -415,14 +442,16 @@ void FastStepper::localPairPhase(Particles& water, const Params& params) {
     Vec2& pi = node_[si].p;
     Vec2 q = pi;
     std::uint32_t last = i;  // the last j visited
-    sweep.gather(i, last, q, reach, anyRegion);
+    std::span<const std::uint64_t> cand = sweep.gather(i, last, q, reach, anyRegion);
+    // i's region: it changes only through a merge of i's own (S7 below).
+    std::uint32_t ri = find(parent_, node_[si].label);
     std::size_t k = 0;
     for (;;) {
       // Checked before every visit and before the sweep ends: once i has moved slack or
       // more from q, ask again at its position, for the j after the last one visited.
       if (squaredDistance(pi, q) >= slack2) {
         q = pi;
-        sweep.gather(i, last, q, reach, anyRegion);
+        cand = sweep.gather(i, last, q, reach, anyRegion);
         k = 0;
       }
       if (k == cand.size()) break;
@@ -433,14 +462,14 @@ void FastStepper::localPairPhase(Particles& water, const Params& params) {
       last = j;
       Node& nj = node_[sj];
       double d = distance(pi, nj.p);  // S1
-      const std::uint32_t ri = find(parent_, node_[si].label);
+      if (!(d < d1)) continue;        // nothing for either kind of pair (d2 < d1)
       const std::uint32_t rj = find(parent_, nj.label);
       if (ri == rj) {  // S2: same region
         if (d < d2) {  // S8, within d2
           applySpring(pi, nj.p, d, rest2, alpha);
           sweep.moved(sj);
         }
-      } else if (d < d1) {  // S3
+      } else {  // S3: d < d1
         bool merges = true;
         if (d > rest1) {                           // S4
           applySpring(pi, nj.p, d, rest1, alpha);  // S5
@@ -452,6 +481,7 @@ void FastStepper::localPairPhase(Particles& water, const Params& params) {
           const auto [from, to] = size[ri] < size[rj] ? std::pair(ri, rj) : std::pair(rj, ri);
           parent_[from] = to;
           size[to] += size[from];
+          ri = to;
         }
       }
     }
@@ -500,7 +530,7 @@ void FastStepper::unboundedPairPhase(Particles& water, const Params& params) {
   const double slack2 = slack * slack;
   constexpr std::uint32_t kEnd = kNone;  // ends a region list
   std::uint32_t regions = 0;
-  SweepGrid sweep(*this, water, reach, regions);
+  SweepGrid sweep(*this, water, reach, kCellOfReach, regions);
   const std::uint32_t n = sweep.n;
 
   // Regions at the start of the step and the lists of their particles, in index order.
@@ -559,7 +589,7 @@ void FastStepper::unboundedPairPhase(Particles& water, const Params& params) {
     return to;
   };
 
-  const std::vector<std::uint64_t>& cand = candidates_;  // index << 32 | slot, by index
+  std::span<const std::uint64_t> cand;  // index << 32 | slot, by index
   for (std::uint32_t i = 0; i < n; ++i) {
     sweep.prefetch(i, reach);
     const std::uint32_t si = slot_[i];
@@ -585,7 +615,7 @@ void FastStepper::unboundedPairPhase(Particles& water, const Params& params) {
           if (j == sIndex) sj = s;
         } else {
           q = pi;
-          sweep.gather(i, last, q, reach, [&](const Node& no) { return no.label != root; });
+          cand = sweep.gather(i, last, q, reach, [&](const Node& no) { return no.label != root; });
           asked = true;
           k = 0;
         }

@@ -38,6 +38,11 @@ class FastStepper final : public Stepper {
   // One particle in a phase-3 grid cell: where it is, which particle, its region. Cells are
   // stored one after another (compressed rows), particles ascending within a cell, so a
   // query reads memory in order.
+  // One cell of phase 1's grid: its first node not yet swept, the end of its nodes, and
+  // the first of the nodes that drifted into it (its overflow list).
+  struct SweepCell {
+    std::uint32_t first, end, overflow;
+  };
   struct Entry {
     double x, y;
     std::uint32_t index, region;
@@ -58,10 +63,9 @@ class FastStepper final : public Stepper {
   std::vector<std::uint32_t> parent_;      // union-find over those regions (S7 merges)
   std::vector<std::uint32_t> regionHead_;  // per label: its first node not yet swept (unbounded)
   std::vector<std::uint32_t> scratch_;     // list tails, region sizes, cell fill points
-  std::vector<std::uint32_t> cellFirst_;   // per cell: its first node not yet swept
   std::vector<std::uint32_t> overflowNext_, overflowPrev_;
-  std::vector<std::uint32_t> overflowHead_;  // per cell: nodes that drifted into it
-  std::vector<std::uint64_t> candidates_;    // particles that a sweep may reach (S3)
+  std::vector<SweepCell> sweepCells_;      // phase 1's cells
+  std::vector<std::uint64_t> candidates_;  // particles that a sweep may reach (S3)
   // The grid's cells: cellStart_[c] .. cellStart_[c + 1] are cell c's nodes (phase 1) or
   // entries (phase 3).
   std::vector<Entry> entries_;
