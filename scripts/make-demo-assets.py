@@ -35,11 +35,12 @@ for i in range(24):
         add(200 + i * 4 + rng.uniform(-0.5, 0.5), 450 + j * 4 + rng.uniform(-0.5, 0.5))
 
 painting = {
-    "format": "waterpaint", "version": 1,
+    "format": "waterpaint", "version": 2,
     "canvas": {"width": 1280, "height": 800},
     "params": {"first_action_distance": 12, "second_action_distance": 6,
                "first_rest_distance": 5, "second_rest_distance": 3,
-               "stiffness": 10, "interval": 0.1, "particle_radius": 2},
+               "stiffness": 10, "interval": 0.1, "particle_radius": 2,
+               "cohesion": "second_action_distance"},
     "particles": {"x": xs, "y": ys, "region": list(range(len(xs)))},
 }
 with open(os.path.join(root, "demo.json"), "w") as f:

@@ -766,6 +766,29 @@ TEST_F(AppTest, TheMethodPanelRefusesInvalidParametersWithTheReason) {
   EXPECT_EQ(app().sim().current()->params.stiffness, before.stiffness);
 }
 
+TEST_F(AppTest, TheCohesionChoiceIsOneUndoStepAndIsSaved) {
+  startEmpty(dir_.file("p.json"));
+  EXPECT_EQ(app().sim().current()->params.cohesion, Cohesion::SecondActionDistance)
+      << "a new painting has the default cohesion";
+  const std::size_t undos = app().session().history.undoCount();
+  EXPECT_TRUE(app().editCohesion(Cohesion::Unbounded));
+  frames(2);
+  EXPECT_EQ(app().sim().current()->params.cohesion, Cohesion::Unbounded);
+  EXPECT_EQ(app().session().history.undoCount(), undos + 1);
+  EXPECT_TRUE(app().session().dirty);
+  key(SDLK_z, KMOD_LCTRL);
+  frame();
+  EXPECT_EQ(app().sim().current()->params.cohesion, Cohesion::SecondActionDistance);
+  key(SDLK_y, KMOD_LCTRL);
+  frame();
+  EXPECT_EQ(app().sim().current()->params.cohesion, Cohesion::Unbounded);
+  ASSERT_TRUE(app().saveAs(dir_.file("p.json")));
+  Document saved;
+  std::string error;
+  ASSERT_TRUE(loadDocument(dir_.file("p.json"), saved, error)) << error;
+  EXPECT_EQ(saved.painting.params.cohesion, Cohesion::Unbounded);
+}
+
 TEST_F(AppTest, TheSimulationRunsOnItsOwnThreadWhileTheUserPaints) {
   startEmpty(dir_.file("p.json"));
   app().sim().setStepsPerSecond(200);

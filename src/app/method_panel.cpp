@@ -109,7 +109,9 @@ bool drawMethodPanel(MethodEdit& edit, const Params& live, Params& applied) {
     if (ImGui::RadioButton(c.label, edit.editing().cohesion == c.value) &&
         edit.editing().cohesion != c.value && edit.setCohesion(c.value, applied))
       apply = true;
-    ImGui::TextDisabled("  %s", c.effect);
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextDisabled("%s", c.effect);
+    ImGui::PopTextWrapPos();
   }
   const Params& p = edit.editing();
   ImGui::Text("alpha = k*dt^2 = %.4f (at most %.1f)", springFactor(p), kMaxSpringFactor);
