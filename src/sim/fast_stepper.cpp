@@ -242,6 +242,25 @@ void FastStepper::pairPhase(Particles& water, const Params& params) {
   }
 }
 
+// What both pair phases read of the parameters: the spring factor, the distances, and the
+// reach of a query, d1 plus a slack that i may move before its candidates go stale.
+namespace {
+
+struct PairConstants {
+  double alpha, d1, d2, rest1, rest2, slack, reach, slack2;
+  PairConstants(const Params& p, double slackOfD1)
+      : alpha(springFactor(p)),
+        d1(p.firstActionDistance),
+        d2(p.secondActionDistance),
+        rest1(p.firstRestDistance),
+        rest2(p.secondRestDistance),
+        slack(slackOfD1 * d1),
+        reach((d1 + slack) * (1.0 + kRoundingGuard)),
+        slack2(slack * slack) {}
+};
+
+}  // namespace
+
 // The grid that phase 1 asks for the particles near i that its sweep has not visited yet.
 //
 // Why it returns every unvisited j with |q − p_j| < R. The grid is built at the start of
@@ -326,6 +345,14 @@ struct FastStepper::SweepGrid {
       link(j);
     }
   }
+  // Phase 1 is over: the nodes' positions and regions (through parent_) into `water`.
+  void writeBack(Particles& water) {
+    for (const Node& nd : s.node_) {
+      water.position[nd.index] = nd.p;
+      water.region[nd.index] = find(s.parent_, nd.label);
+    }
+  }
+
   // The sweep of node `si` starts: it leaves the grid (its stored place: by index).
   void leave(std::uint32_t si) {
     if (s.node_[si].cell & kListed) unlink(si);
@@ -415,14 +442,9 @@ struct FastStepper::SweepGrid {
 // 1e-9, against errors of a few 1e-16 relative), and the cells looked in are widened by
 // 1 % of a cell, so the computed D of a skipped pair is still ≥ d1 and no cell is missed.
 void FastStepper::localPairPhase(Particles& water, const Params& params) {
-  const double alpha = springFactor(params);
-  const double d1 = params.firstActionDistance;
-  const double d2 = params.secondActionDistance;
-  const double rest1 = params.firstRestDistance;
-  const double rest2 = params.secondRestDistance;
-  const double slack = kLocalSlackOfD1 * d1;
-  const double reach = (d1 + slack) * (1.0 + kRoundingGuard);
-  const double slack2 = slack * slack;
+  const PairConstants c(params, kLocalSlackOfD1);
+  const double alpha = c.alpha, d1 = c.d1, d2 = c.d2, rest1 = c.rest1, rest2 = c.rest2;
+  const double reach = c.reach, slack2 = c.slack2;
   std::uint32_t regions = 0;
   SweepGrid sweep(*this, water, reach, kLocalCellOfReach, regions);
   const std::uint32_t n = sweep.n;
@@ -487,10 +509,7 @@ void FastStepper::localPairPhase(Particles& water, const Params& params) {
     }
   }
 
-  for (const Node& nd : node_) {
-    water.position[nd.index] = nd.p;
-    water.region[nd.index] = find(parent_, nd.label);
-  }
+  sweep.writeBack(water);
 }
 
 // Phase 1 with S8 at any distance (unbounded cohesion, version-1 paintings).
@@ -520,14 +539,9 @@ void FastStepper::localPairPhase(Particles& water, const Params& params) {
 // keeps long same-region runs, such as a contour line, from asking the grid after every
 // move of i.
 void FastStepper::unboundedPairPhase(Particles& water, const Params& params) {
-  const double alpha = springFactor(params);
-  const double d1 = params.firstActionDistance;
-  const double d2 = params.secondActionDistance;
-  const double rest1 = params.firstRestDistance;
-  const double rest2 = params.secondRestDistance;
-  const double slack = kSlackOfD1 * d1;
-  const double reach = (d1 + slack) * (1.0 + kRoundingGuard);
-  const double slack2 = slack * slack;
+  const PairConstants c(params, kSlackOfD1);
+  const double alpha = c.alpha, d1 = c.d1, d2 = c.d2, rest1 = c.rest1, rest2 = c.rest2;
+  const double reach = c.reach, slack2 = c.slack2;
   constexpr std::uint32_t kEnd = kNone;  // ends a region list
   std::uint32_t regions = 0;
   SweepGrid sweep(*this, water, reach, kCellOfReach, regions);
@@ -655,10 +669,7 @@ void FastStepper::unboundedPairPhase(Particles& water, const Params& params) {
     regionHead_[root] = node_[si].regionNext;  // i is swept: its region's list moves on
   }
 
-  for (const Node& nd : node_) {
-    water.position[nd.index] = nd.p;
-    water.region[nd.index] = find(parent_, nd.label);
-  }
+  sweep.writeBack(water);
 }
 
 // Phase 3: each region split into its connected parts under d2, through a grid of cells
