@@ -345,6 +345,16 @@ struct FastStepper::SweepGrid {
       link(j);
     }
   }
+  // S4 to S6 for i (at pi) and node sj of another region, at distance d < d1: true when
+  // they are to merge (S7), at once within L1 or after the spring of rest length L1 has
+  // brought them closer than d2.
+  bool attract(Vec2& pi, std::uint32_t sj, double d, const PairConstants& c) {
+    if (d <= c.rest1) return true;                        // S4
+    applySpring(pi, s.node_[sj].p, d, c.rest1, c.alpha);  // S5
+    moved(sj);
+    return distance(pi, s.node_[sj].p) < c.d2;  // S6
+  }
+
   // Phase 1 is over: the nodes' positions and regions (through parent_) into `water`.
   void writeBack(Particles& water) {
     for (const Node& nd : s.node_) {
@@ -443,7 +453,7 @@ struct FastStepper::SweepGrid {
 // 1 % of a cell, so the computed D of a skipped pair is still ≥ d1 and no cell is missed.
 void FastStepper::localPairPhase(Particles& water, const Params& params) {
   const PairConstants c(params, kLocalSlackOfD1);
-  const double alpha = c.alpha, d1 = c.d1, d2 = c.d2, rest1 = c.rest1, rest2 = c.rest2;
+  const double alpha = c.alpha, d1 = c.d1, d2 = c.d2, rest2 = c.rest2;
   const double reach = c.reach, slack2 = c.slack2;
   std::uint32_t regions = 0;
   SweepGrid sweep(*this, water, reach, kLocalCellOfReach, regions);
@@ -483,28 +493,19 @@ void FastStepper::localPairPhase(Particles& water, const Params& params) {
       if (j <= last) continue;
       last = j;
       Node& nj = node_[sj];
-      double d = distance(pi, nj.p);  // S1
-      if (!(d < d1)) continue;        // nothing for either kind of pair (d2 < d1)
+      const double d = distance(pi, nj.p);  // S1
+      if (!(d < d1)) continue;              // nothing for either kind of pair (d2 < d1)
       const std::uint32_t rj = find(parent_, nj.label);
       if (ri == rj) {  // S2: same region
         if (d < d2) {  // S8, within d2
           applySpring(pi, nj.p, d, rest2, alpha);
           sweep.moved(sj);
         }
-      } else {  // S3: d < d1
-        bool merges = true;
-        if (d > rest1) {                           // S4
-          applySpring(pi, nj.p, d, rest1, alpha);  // S5
-          sweep.moved(sj);
-          d = distance(pi, nj.p);  // S6
-          merges = d < d2;
-        }
-        if (merges) {  // S7: union by size
-          const auto [from, to] = size[ri] < size[rj] ? std::pair(ri, rj) : std::pair(rj, ri);
-          parent_[from] = to;
-          size[to] += size[from];
-          ri = to;
-        }
+      } else if (sweep.attract(pi, sj, d, c)) {  // S3 (d < d1) to S6; S7: union by size
+        const auto [from, to] = size[ri] < size[rj] ? std::pair(ri, rj) : std::pair(rj, ri);
+        parent_[from] = to;
+        size[to] += size[from];
+        ri = to;
       }
     }
   }
@@ -540,7 +541,7 @@ void FastStepper::localPairPhase(Particles& water, const Params& params) {
 // move of i.
 void FastStepper::unboundedPairPhase(Particles& water, const Params& params) {
   const PairConstants c(params, kSlackOfD1);
-  const double alpha = c.alpha, d1 = c.d1, d2 = c.d2, rest1 = c.rest1, rest2 = c.rest2;
+  const double alpha = c.alpha, d1 = c.d1, rest2 = c.rest2;
   const double reach = c.reach, slack2 = c.slack2;
   constexpr std::uint32_t kEnd = kNone;  // ends a region list
   std::uint32_t regions = 0;
@@ -650,15 +651,8 @@ void FastStepper::unboundedPairPhase(Particles& water, const Params& params) {
         sweep.moved(sj);
         s = nj.regionNext;
         sIndex = indexOf(s);
-      } else if (d < d1) {  // S3
-        bool merges = true;
-        if (d > rest1) {                           // S4
-          applySpring(pi, nj.p, d, rest1, alpha);  // S5
-          sweep.moved(sj);
-          d = distance(pi, nj.p);  // S6
-          merges = d < d2;
-        }
-        if (merges) {  // S7
+      } else if (d < d1) {                  // S3
+        if (sweep.attract(pi, sj, d, c)) {  // S4 to S6; S7
           root = merge(si, root, nj.label);
           s = nj.regionNext;
           sIndex = indexOf(s);
