@@ -18,17 +18,18 @@ def add(x, y):
 # Scattered drops, upper left: single particles that find each other.
 for _ in range(400):
     add(rng.uniform(60, 460), rng.uniform(60, 360))
-# A contour ring, upper right: one particle every 8 units along a circle.
+# A contour ring, upper right: one particle every 5 units along a circle (between L2 and
+# d2, so that with S8 within d2 it stays a ring of water).
 cx, cy, r = 900, 230, 150
-n = int(2 * math.pi * r / 8)
+n = int(2 * math.pi * r / 5)
 for i in range(n):
     a = 2 * math.pi * i / n
     add(cx + r * math.cos(a), cy + r * math.sin(a))
-# A wavy contour line along the bottom, spacing 8.
+# A wavy contour line along the bottom, spacing 5.
 x = 80.0
 while x < 1200:
     add(x, 640 + 40 * math.sin(x / 70))
-    x += 8
+    x += 5
 # A flooded pool, lower left: a dense patch that merges at once and beads.
 for i in range(24):
     for j in range(12):

@@ -36,7 +36,11 @@ struct SeedPlacement {
 };
 
 struct SeedOptions {
-  double spacing = 8.0;  // S: distance between neighbouring particles, canvas units
+  // S: distance between neighbouring particles, canvas units. 5 lies between L2 and d2 at
+  // the default parameters: neighbours merge at once and, with S8 within d2, a line stays
+  // a line (at S = L2 bends bead into drops; beyond d2 the inside of a line never closes
+  // up, its pulls cancel, and it stays a row of dots).
+  double spacing = 5.0;
   SeedMode mode = SeedMode::Outline;
   LinePolarity polarity = LinePolarity::Auto;
   int threshold = -1;  // Outline: grey level 0..254 (line side <= T for dark lines); -1: Otsu
