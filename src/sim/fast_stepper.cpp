@@ -242,10 +242,10 @@ void FastStepper::pairPhase(Particles& water, const Params& params) {
   }
 }
 
-// What both pair phases read of the parameters: the spring factor, the distances, and the
-// reach of a query, d1 plus a slack that i may move before its candidates go stale.
 namespace {
 
+// What both pair phases read of the parameters: the spring factor, the distances, and the
+// reach of a query, d1 plus a slack that i may move before its candidates go stale.
 struct PairConstants {
   double alpha, d1, d2, rest1, rest2, slack, reach, slack2;
   PairConstants(const Params& p, double slackOfD1)
