@@ -766,6 +766,50 @@ TEST_F(AppTest, TheMethodPanelRefusesInvalidParametersWithTheReason) {
   EXPECT_EQ(app().sim().current()->params.stiffness, before.stiffness);
 }
 
+// Issue 13: a stroke released over a panel left ImGui's mouse there, and the next press on
+// open canvas, coming in the same frame as the move to it, was taken for the panel's.
+TEST_F(AppTest, AStrokeReleasedOverAPanelDoesNotLoseTheNext) {
+  startEmpty(dir_.file("p.json"));
+  const ImVec2 overBrushPanel(100, 60);
+  const Vec2 panelPoint(overBrushPanel.x, overBrushPanel.y);  // canvas = screen at zoom 1
+  mouseButton(SDL_MOUSEBUTTONDOWN, Vec2(600, 400));
+  frame(ImVec2(600, 400), true);
+  mouseMotion(panelPoint);
+  frame(overBrushPanel, true);
+  mouseButton(SDL_MOUSEBUTTONUP, panelPoint);
+  frame(overBrushPanel, false);
+  frames(2, overBrushPanel);
+  app().sim().waitIdle();
+  ASSERT_TRUE(ImGui::GetIO().WantCaptureMouse) << "ImGui's mouse rests over the panel";
+  const std::size_t painted = water().size();
+  EXPECT_GT(painted, 0u) << "the first stroke painted";
+  EXPECT_EQ(app().session().history.undoCount(), 1u);
+
+  // What a user does next: move onto open canvas and press at once (one frame), paint.
+  mouseMotion(Vec2(700, 500));
+  mouseButton(SDL_MOUSEBUTTONDOWN, Vec2(700, 500));
+  frame();
+  for (int i = 1; i <= 5; ++i) {
+    mouseMotion(Vec2(700 + 20 * i, 500));
+    frame();
+  }
+  mouseButton(SDL_MOUSEBUTTONUP, Vec2(800, 500));
+  frame();
+  app().sim().waitIdle();
+  EXPECT_GT(water().size(), painted) << "the second stroke painted too";
+  EXPECT_EQ(app().session().history.undoCount(), 2u) << "and is an undo step of its own";
+
+  // A press over the panel still belongs to the panel.
+  const std::size_t before = water().size();
+  mouseButton(SDL_MOUSEBUTTONDOWN, panelPoint);
+  frame(overBrushPanel, true);
+  mouseButton(SDL_MOUSEBUTTONUP, panelPoint);
+  frame(overBrushPanel, false);
+  app().sim().waitIdle();
+  EXPECT_EQ(water().size(), before);
+  EXPECT_EQ(app().session().history.undoCount(), 2u);
+}
+
 TEST_F(AppTest, TheCohesionChoiceIsOneUndoStepAndIsSaved) {
   startEmpty(dir_.file("p.json"));
   EXPECT_EQ(app().sim().current()->params.cohesion, Cohesion::SecondActionDistance)

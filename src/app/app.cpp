@@ -537,9 +537,7 @@ void App::handleEvent(const SDL_Event& e) {
     case SDL_MOUSEBUTTONDOWN: {
       if (e.button.which == SDL_TOUCH_MOUSEID) break;  // a touch: it comes as a finger too
       const Vec2 p(e.button.x, e.button.y);
-      // Over a panel: the panel's. ImGui decides from last frame's mouse position, so a
-      // move and a click in the same frame are also checked against the panels' rectangles.
-      if (io.WantCaptureMouse || overPanel(p) || modalOpen_) break;
+      if (panelsTake(p)) break;
       if (e.button.button == SDL_BUTTON_LEFT) pointerDown(kMousePointer, p);
       if (e.button.button == SDL_BUTTON_MIDDLE) panning_ = true;
       break;
@@ -560,7 +558,7 @@ void App::handleEvent(const SDL_Event& e) {
       break;
     }
     case SDL_MOUSEWHEEL: {
-      if (e.wheel.which == SDL_TOUCH_MOUSEID || io.WantCaptureMouse || overPanel(hover_)) break;
+      if (e.wheel.which == SDL_TOUCH_MOUSEID || panelsTake(hover_)) break;
       const double steps = e.wheel.preciseY != 0 ? e.wheel.preciseY : e.wheel.y;
       if (ctrlDown(SDL_GetModState())) {
         zoomAt(view(), screen(), hover_, std::pow(1.15, steps));
@@ -675,6 +673,15 @@ void App::pointerMove(PointerId id, const Vec2& screenPoint) {
 void App::pointerUp(PointerId id) {
   input_.up(id, *sim_);
   if (!input_.active()) strokeEnded_ = true;
+}
+
+// Whether the panels, not the canvas, take a press (or the wheel) at screen point p: over
+// a panel's rectangle, while a popup or modal is open, or while a widget is held. Not
+// io.WantCaptureMouse: ImGui sets it from the last frame's mouse position, so after a
+// stroke released over a panel it still said "panel" for a press on open canvas that came
+// in the same frame as the move there (issue 13: the stroke after it was lost).
+bool App::panelsTake(const Vec2& p) const {
+  return overPanel(p) || modalOpen_ || ImGui::IsAnyItemActive();
 }
 
 bool App::overPanel(const Vec2& p) const {

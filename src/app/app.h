@@ -149,6 +149,7 @@ class App {
   void pointerMove(PointerId id, const Vec2& screenPoint);
   void pointerUp(PointerId id);
   bool overPanel(const Vec2& screenPoint) const;
+  bool panelsTake(const Vec2& screenPoint) const;
   void applyParams(const Params& params);
   bool applyOneEdit(const Params& params);  // applyParams as an undo step of its own; true
   void recordHistory();
