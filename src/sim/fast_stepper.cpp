@@ -227,10 +227,10 @@ void FastStepper::step(Particles& water, const Params& params,
 
 std::size_t FastStepper::workspaceBytes() const {
   return capacityBytes(node_) + capacityBytes(slot_) + capacityBytes(region_) +
-         capacityBytes(parent_) + capacityBytes(regionHead_) + capacityBytes(scratch_) +
-         capacityBytes(sweepCells_) + capacityBytes(overflowNext_) + capacityBytes(overflowPrev_) +
-         capacityBytes(candidates_) + capacityBytes(entries_) + capacityBytes(cellStart_) +
-         capacityBytes(partLabel_);
+         capacityBytes(parent_) + capacityBytes(regionSize_) + capacityBytes(regionHead_) +
+         capacityBytes(scratch_) + capacityBytes(sweepCells_) + capacityBytes(overflowNext_) +
+         capacityBytes(overflowPrev_) + capacityBytes(candidates_) + capacityBytes(entries_) +
+         capacityBytes(cellStart_) + capacityBytes(partLabel_);
 }
 
 // Phase 1, S1–S8: which pairs must be visited depends on S8's range (Params::cohesion).
@@ -280,11 +280,12 @@ struct FastStepper::SweepGrid {
   FastStepper& s;
   GridShape grid;
   std::uint32_t n;
+  std::uint32_t regions = 0;  // at the start of the step, numbered densely (region_)
 
   // Nodes for `water` in cells at least cellOfReach · reach wide; each node's label is its
-  // region's dense number (region_), its regionNext kNone. Returns how many regions there are.
-  SweepGrid(FastStepper& stepper, const Particles& water, double reach, double cellOfReach,
-            std::uint32_t& regions)
+  // region's dense number (region_), its regionNext kNone; parent_ and regionSize_ the
+  // union-find over the regions, each of them on its own.
+  SweepGrid(FastStepper& stepper, const Particles& water, double reach, double cellOfReach)
       : s(stepper), n(static_cast<std::uint32_t>(water.size())) {
     grid = shapeGrid(
         n, [&](std::size_t i) -> const Vec2& { return water.position[i]; }, cellOfReach* reach,
@@ -302,6 +303,11 @@ struct FastStepper::SweepGrid {
     for (std::uint32_t c = 0; c < grid.cells(); ++c)
       s.sweepCells_[c] = {s.cellStart_[c], s.cellStart_[c + 1], kNone};
     regions = denseRegions(water.region, s.region_, s.scratch_);
+    // The union-find over those regions, by size, through which S7 merges them.
+    s.parent_.resize(regions);
+    std::iota(s.parent_.begin(), s.parent_.end(), std::uint32_t{0});
+    s.regionSize_.assign(regions, 0);
+    for (std::uint32_t r : s.region_) ++s.regionSize_[r];
     s.node_.resize(n);
     for (std::uint32_t i = 0; i < n; ++i) {
       Node& nd = s.node_[s.slot_[i]];
@@ -455,14 +461,9 @@ void FastStepper::localPairPhase(Particles& water, const Params& params) {
   const PairConstants c(params, kLocalSlackOfD1);
   const double alpha = c.alpha, d1 = c.d1, d2 = c.d2, rest2 = c.rest2;
   const double reach = c.reach, slack2 = c.slack2;
-  std::uint32_t regions = 0;
-  SweepGrid sweep(*this, water, reach, kLocalCellOfReach, regions);
+  SweepGrid sweep(*this, water, reach, kLocalCellOfReach);
   const std::uint32_t n = sweep.n;
-  parent_.resize(regions);
-  std::iota(parent_.begin(), parent_.end(), std::uint32_t{0});
-  std::vector<std::uint32_t>& size = scratch_;  // per region, for union by size
-  size.assign(regions, 0);
-  for (std::uint32_t r : region_) ++size[r];
+  std::vector<std::uint32_t>& size = regionSize_;
   auto anyRegion = [](const Node&) { return true; };
 
   // Candidates: index << 32 | node, sorted by index. A particle that has left the cell it
@@ -544,13 +545,11 @@ void FastStepper::unboundedPairPhase(Particles& water, const Params& params) {
   const double alpha = c.alpha, d1 = c.d1, rest2 = c.rest2;
   const double reach = c.reach, slack2 = c.slack2;
   constexpr std::uint32_t kEnd = kNone;  // ends a region list
-  std::uint32_t regions = 0;
-  SweepGrid sweep(*this, water, reach, kCellOfReach, regions);
+  SweepGrid sweep(*this, water, reach, kCellOfReach);
+  const std::uint32_t regions = sweep.regions;
   const std::uint32_t n = sweep.n;
 
-  // Regions at the start of the step and the lists of their particles, in index order.
-  parent_.resize(regions);
-  std::iota(parent_.begin(), parent_.end(), std::uint32_t{0});
+  // The lists of the regions' particles at the start of the step, in index order.
   regionHead_.assign(regions, kEnd);
   std::vector<std::uint32_t>& tail = scratch_;
   tail.assign(regions, kEnd);
@@ -564,10 +563,7 @@ void FastStepper::unboundedPairPhase(Particles& water, const Params& params) {
     }
     tail[r] = si;
   }
-  // From here on scratch_ holds region sizes, for union by size.
-  std::vector<std::uint32_t>& size = scratch_;
-  size.assign(regions, 0);
-  for (std::uint32_t r : region_) ++size[r];
+  std::vector<std::uint32_t>& size = regionSize_;
 
   auto indexOf = [&](std::uint32_t slot) { return slot == kEnd ? n : node_[slot].index; };
 

@@ -61,6 +61,7 @@ class FastStepper final : public Stepper {
   std::vector<std::uint32_t> slot_;        // per particle index: its node
   std::vector<std::uint32_t> region_;      // each particle's region at the step's start
   std::vector<std::uint32_t> parent_;      // union-find over those regions (S7 merges)
+  std::vector<std::uint32_t> regionSize_;  // and their sizes, for union by size
   std::vector<std::uint32_t> regionHead_;  // per label: its first node not yet swept (unbounded)
   std::vector<std::uint32_t> scratch_;     // list tails, region sizes, cell fill points
   std::vector<std::uint32_t> overflowNext_, overflowPrev_;
