@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <random>
 #include <string>
@@ -211,6 +212,46 @@ TEST_P(FastStepperMatches, ReferenceOnOtherParameters) {
       if (HasFatalFailure()) return;
     }
   }
+}
+
+// Phase 3 (the split) where its grid's cells matter: lattices with diagonal neighbours at
+// d2 apart, give or take rounding; pairs of one region just over d2 apart, which must
+// split wherever they lie across the cells; clusters so far apart that the grids grow
+// wider cells.
+TEST_P(FastStepperMatches, ReferenceWhereTheSplitGridMatters) {
+  const Params params = with();
+  const double d2 = params.secondActionDistance;
+  unsigned seed = 500;
+  for (double gap : {d2 * std::sqrt(0.5), d2 * std::sqrt(0.5) * (1 - 1e-4), d2 / 2, d2}) {
+    Particles w;
+    for (int y = 0; y < 10; ++y) {
+      for (int x = 0; x < 10; ++x) w.add(Vec2(7 + x * gap, 3 + y * gap), (x + y) % 3);
+    }
+    ++seed;
+    expectSameAsReference(w, params, 50, seed, "lattice gap " + std::to_string(gap));
+    if (HasFatalFailure()) return;
+  }
+  // Pairs of one region just over d2 apart diagonally, and further than d1 from the rest
+  // (packed closely enough for the grid to keep its cells small): with S8 within d2
+  // nothing moves them, and each must split in two, wherever it lies across the cells.
+  Particles pairs;
+  const double g = d2 * std::sqrt(0.5) * (1 + 1e-12);
+  for (int k = 0; k < 40; ++k) {
+    const Vec2 at(18.0 * (k % 8) + 0.37 * k, 18.0 * (k / 8) + 0.23 * k);
+    pairs.add(at, 2 * k);
+    pairs.add(at + Vec2(g, k % 2 == 0 ? g : -g), 2 * k);
+  }
+  expectSameAsReference(pairs, params, 5, 520, "diagonal pairs");
+  if (HasFatalFailure()) return;
+  Particles sparse;
+  for (int cluster = 0; cluster < 6; ++cluster) {
+    const Particles drop = randomWater(40, 20, 20, 600 + cluster, 4);
+    for (std::size_t i = 0; i < drop.size(); ++i) {
+      sparse.add(drop.position[i] + Vec2(1e7 * cluster, -3e6 * (cluster % 2)),
+                 drop.region[i] + 10 * cluster);
+    }
+  }
+  expectSameAsReference(sparse, params, 50, 610, "clusters far apart");
 }
 
 // Labels as files or other code may leave them: not canonical, sparse, huge.
