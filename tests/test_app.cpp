@@ -97,13 +97,14 @@ class AppTest : public ::testing::Test {
     e.button.y = static_cast<Sint32>(std::lround(s.y()));
     push(e);
   }
-  void mouseMotion(const Vec2& canvas, Uint32 which = 0) {
+  // `buttons`: the buttons held during the move, as SDL reports them.
+  void mouseMotion(const Vec2& canvas, Uint32 which = 0, Uint32 buttons = SDL_BUTTON_LMASK) {
     const Vec2 s = screenOf(canvas);
     SDL_Event e{};
     e.type = SDL_MOUSEMOTION;
     e.motion.windowID = SDL_GetWindowID(window_.sdl());
     e.motion.which = which;
-    e.motion.state = SDL_BUTTON_LMASK;
+    e.motion.state = buttons;
     e.motion.x = static_cast<Sint32>(std::lround(s.x()));
     e.motion.y = static_cast<Sint32>(std::lround(s.y()));
     push(e);
@@ -119,6 +120,13 @@ class AppTest : public ::testing::Test {
     e.tfinger.y = static_cast<float>(s.y() / size.height);
     e.tfinger.pressure = 1;
     e.tfinger.windowID = SDL_GetWindowID(window_.sdl());
+    push(e);
+  }
+  void windowEvent(SDL_WindowEventID what) {
+    SDL_Event e{};
+    e.type = SDL_WINDOWEVENT;
+    e.window.windowID = SDL_GetWindowID(window_.sdl());
+    e.window.event = static_cast<Uint8>(what);
     push(e);
   }
   void keyEvent(Uint32 type, SDL_Keycode sym, Uint16 mod = 0) {
@@ -164,6 +172,71 @@ class AppTest : public ::testing::Test {
       app().autosaver().flush();
     }
     return std::filesystem::exists(app().autosaver().path());
+  }
+
+  // Particles within the brush (and a little) of the segment a-b.
+  std::size_t waterNear(const Vec2& a, const Vec2& b) {
+    std::size_t count = 0;
+    for (const Vec2& p : water().position) count += toSegment(p, a, b) <= app().brush().radius + 2;
+    return count;
+  }
+  // A mouse stroke on open canvas: pressed at a in the frame that the pointer arrives there
+  // (as a quick hand does), then moved towards b over `moves` frames; the button stays down.
+  void pressAndMove(const Vec2& a, const Vec2& b, int moves) {
+    mouseMotion(a, 0, 0);
+    mouseButton(SDL_MOUSEBUTTONDOWN, a);
+    frame();
+    for (int i = 1; i <= moves; ++i) {
+      mouseMotion(a + (b - a) * (static_cast<double>(i) / moves));
+      frame();
+    }
+  }
+
+  // A mouse stroke and a finger's stroke under way: from (500, 300) and (500, 600) to x 600.
+  void strokeWithMouseAndFinger(SDL_FingerID id) {
+    pressAndMove(Vec2(500, 300), Vec2(600, 300), 3);
+    finger(SDL_FINGERDOWN, id, Vec2(500, 600));
+    frame();
+    finger(SDL_FINGERMOTION, id, Vec2(600, 600));
+    frame();
+  }
+  // Both go on to x 800 and lift there; checks that they painted nothing past x 600.
+  void moveOnAndExpectNoPaint(SDL_FingerID id, const std::string& why) {
+    for (int i = 1; i <= 4; ++i) {
+      mouseMotion(Vec2(600 + 50 * i, 300));
+      finger(SDL_FINGERMOTION, id, Vec2(600 + 50 * i, 600));
+      frame();
+    }
+    mouseButton(SDL_MOUSEBUTTONUP, Vec2(800, 300));
+    finger(SDL_FINGERUP, id, Vec2(800, 600));
+    frame();
+    const double past = 600 + 2 * app().brush().radius + 10;  // beyond what was painted
+    EXPECT_GT(waterNear(Vec2(500, 300), Vec2(600, 300)), 0u) << "kept what it painted";
+    EXPECT_GT(waterNear(Vec2(500, 600), Vec2(600, 600)), 0u);
+    EXPECT_EQ(waterNear(Vec2(past, 300), Vec2(800, 300)), 0u) << "the mouse painted " << why;
+    EXPECT_EQ(waterNear(Vec2(past, 600), Vec2(800, 600)), 0u) << "the finger painted " << why;
+  }
+  // A stroke from (500, 300) leaves the window at the top, and the pointer comes back at
+  // (700, 400) and moves on to (790, 400) with `buttons` held.
+  void leaveAndComeBack(Uint32 buttons) {
+    pressAndMove(Vec2(500, 300), Vec2(600, 300), 3);
+    mouseMotion(Vec2(600, -40));
+    windowEvent(SDL_WINDOWEVENT_LEAVE);
+    frame();
+    windowEvent(SDL_WINDOWEVENT_ENTER);
+    for (int i = 0; i <= 3; ++i) {
+      mouseMotion(Vec2(700 + 30 * i, 400), 0, buttons);
+      frame();
+    }
+  }
+  // The next stroke on open canvas paints, and is undo step `undoSteps`.
+  void expectTheNextStrokePaints(std::size_t undoSteps) {
+    const std::size_t before = water().size();
+    pressAndMove(Vec2(500, 450), Vec2(700, 450), 3);
+    mouseButton(SDL_MOUSEBUTTONUP, Vec2(700, 450));
+    frame();
+    EXPECT_GT(water().size(), before) << "the next stroke painted";
+    EXPECT_EQ(app().session().history.undoCount(), undoSteps);
   }
 
   const Particles& water() {
@@ -808,6 +881,174 @@ TEST_F(AppTest, AStrokeReleasedOverAPanelDoesNotLoseTheNext) {
   app().sim().waitIdle();
   EXPECT_EQ(water().size(), before);
   EXPECT_EQ(app().session().history.undoCount(), 2u);
+}
+
+// Issue 13's audit of every pointer path. A stroke that starts on open canvas paints, and
+// is one undo step, wherever the button comes up: over the menu bar, over a panel, outside
+// the window (SDL holds the pointer while a button is down, so the release still comes).
+// And the stroke after each paints too.
+TEST_F(AppTest, AStrokeEndsWhereverTheButtonComesUp) {
+  startEmpty(dir_.file("p.json"));
+  const Vec2 ends[] = {{700, 8}, {100, 60}, {700, -40}, {1400, 400}, {-30, 300}};
+  std::size_t strokes = 0;
+  for (const Vec2& end : ends) {
+    const double y = 150 + 110.0 * strokes + (strokes >= 3 ? 60 : 0);  // not at y 450
+    const std::size_t before = water().size();
+    pressAndMove(Vec2(500, y), Vec2(800, y), 5);
+    mouseMotion(end);
+    frame();
+    mouseButton(SDL_MOUSEBUTTONUP, end);
+    frame();
+    ++strokes;
+    EXPECT_GT(water().size(), before) << "the stroke released at " << end.transpose();
+    EXPECT_EQ(app().session().history.undoCount(), strokes) << "released at " << end.transpose();
+    EXPECT_GT(waterNear(Vec2(500, y), Vec2(800, y)), 0u);
+  }
+  expectTheNextStrokePaints(strokes + 1);
+}
+
+// The pointer leaves the window mid-stroke and comes back with the button still down: one
+// stroke, painted before and after.
+TEST_F(AppTest, ThePointerLeavingMidStrokeAndComingBackPaintsOn) {
+  startEmpty(dir_.file("p.json"));
+  leaveAndComeBack(SDL_BUTTON_LMASK);
+  mouseButton(SDL_MOUSEBUTTONUP, Vec2(790, 400));
+  frame();
+  EXPECT_GT(waterNear(Vec2(500, 300), Vec2(600, 300)), 0u);
+  EXPECT_GT(waterNear(Vec2(700, 400), Vec2(790, 400)), 0u) << "painted after coming back";
+  EXPECT_EQ(app().session().history.undoCount(), 1u) << "one stroke";
+}
+
+// The button came up outside the window where the app never saw it (another program held
+// the pointer): the next move, without the button, ends the stroke; hovering paints
+// nothing, and the next press is a stroke and an undo step of its own.
+TEST_F(AppTest, AReleaseTheAppNeverSawEndsTheStroke) {
+  startEmpty(dir_.file("p.json"));
+  leaveAndComeBack(0);
+  EXPECT_EQ(waterNear(Vec2(680, 400), Vec2(800, 400)), 0u) << "hovering paints nothing";
+  EXPECT_EQ(app().session().history.undoCount(), 1u);
+  expectTheNextStrokePaints(2);
+}
+
+// Another window takes the focus mid-stroke: the mouse's and every finger's stroke end
+// there, keep what they painted, and paint nothing more until a new press.
+TEST_F(AppTest, LosingTheFocusMidStrokeEndsIt) {
+  startEmpty(dir_.file("p.json"));
+  strokeWithMouseAndFinger(4);
+  windowEvent(SDL_WINDOWEVENT_FOCUS_LOST);
+  frame();
+  windowEvent(SDL_WINDOWEVENT_FOCUS_GAINED);  // back before the button comes up
+  moveOnAndExpectNoPaint(4, "on");
+  EXPECT_EQ(app().session().history.undoCount(), 1u);
+  expectTheNextStrokePaints(2);
+}
+
+// A press over a panel belongs to the panel, however far the drag then goes onto the
+// canvas: by the mouse or by a finger.
+TEST_F(AppTest, APressOverAPanelDraggedOntoTheCanvasPaintsNothing) {
+  startEmpty(dir_.file("p.json"));
+  const ImVec2 overBrushPanel(100, 60);
+  const Vec2 start(overBrushPanel.x, overBrushPanel.y);
+  frames(2, overBrushPanel);
+  mouseMotion(start, 0, 0);
+  mouseButton(SDL_MOUSEBUTTONDOWN, start);
+  frame(overBrushPanel, true);
+  for (int i = 1; i <= 6; ++i) {
+    const Vec2 p = start + (Vec2(800, 400) - start) * (i / 6.0);
+    mouseMotion(p);
+    frame(ImVec2(static_cast<float>(p.x()), static_cast<float>(p.y())), true);
+  }
+  mouseButton(SDL_MOUSEBUTTONUP, Vec2(800, 400));
+  frame(ImVec2(800, 400), false);
+  finger(SDL_FINGERDOWN, 5, start);
+  frame();
+  for (int i = 1; i <= 6; ++i) {
+    finger(SDL_FINGERMOTION, 5, start + (Vec2(800, 600) - start) * (i / 6.0));
+    frame();
+  }
+  finger(SDL_FINGERUP, 5, Vec2(800, 600));
+  frame();
+  EXPECT_EQ(water().size(), 0u);
+  EXPECT_EQ(app().session().history.undoCount(), 0u);
+}
+
+// Two strokes quick enough to come within one frame, while the simulation plays: two
+// strokes, two undo steps, and undoing the second leaves all of the first (its last
+// samples were still waiting for the next step when the second began).
+TEST_F(AppTest, TwoStrokesWithinOneFrameAreTwoUndoSteps) {
+  startEmpty(dir_.file("p.json"));
+  app().sim().setStepsPerSecond(2);  // slow: samples wait long for their step
+  app().sim().setPlaying(true);
+  const Vec2 a0(500, 300), a1(800, 300), b0(500, 500), b1(800, 500);
+  mouseMotion(a0, 0, 0);
+  mouseButton(SDL_MOUSEBUTTONDOWN, a0);
+  mouseMotion(a1);
+  mouseButton(SDL_MOUSEBUTTONUP, a1);
+  mouseMotion(b0, 0, 0);
+  mouseButton(SDL_MOUSEBUTTONDOWN, b0);
+  mouseMotion(b1);
+  mouseButton(SDL_MOUSEBUTTONUP, b1);
+  frame();
+  app().sim().setPlaying(false);  // and what is still waiting goes in at once
+  app().sim().waitIdle();
+  const std::size_t first = waterNear(a0, a1), second = waterNear(b0, b1);
+  EXPECT_GT(first, 0u);
+  EXPECT_GT(second, 0u);
+  EXPECT_EQ(first + second, water().size());
+  EXPECT_EQ(app().session().history.undoCount(), 2u);
+  key(SDLK_z, KMOD_LCTRL);
+  frame();
+  EXPECT_EQ(water().size(), first) << "undo took the second stroke, and only it";
+  EXPECT_EQ(waterNear(a0, a1), first);
+}
+
+// Fingers: each ends its own stroke wherever it lifts, over a panel too, while another
+// paints on; the painting's stroke (one undo step) lasts until the last finger lifts.
+TEST_F(AppTest, AFingerLiftedOverAPanelLeavesTheOthersPainting) {
+  startEmpty(dir_.file("p.json"));
+  finger(SDL_FINGERDOWN, 1, Vec2(500, 300));
+  finger(SDL_FINGERDOWN, 2, Vec2(500, 600));
+  frame();
+  finger(SDL_FINGERMOTION, 1, Vec2(600, 300));
+  finger(SDL_FINGERMOTION, 2, Vec2(600, 600));
+  frame();
+  finger(SDL_FINGERMOTION, 1, Vec2(100, 60));  // onto the Brush panel, and lifted there
+  frame();
+  finger(SDL_FINGERUP, 1, Vec2(100, 60));
+  frame();
+  for (int i = 1; i <= 4; ++i) {
+    finger(SDL_FINGERMOTION, 2, Vec2(600 + 50 * i, 600));
+    frame();
+  }
+  finger(SDL_FINGERUP, 2, Vec2(800, 600));
+  frame();
+  EXPECT_GT(waterNear(Vec2(500, 300), Vec2(600, 300)), 0u);
+  EXPECT_GT(waterNear(Vec2(650, 600), Vec2(800, 600)), 0u) << "the other finger painted on";
+  EXPECT_EQ(app().session().history.undoCount(), 1u);
+  finger(SDL_FINGERDOWN, 3, Vec2(500, 450));
+  frame();
+  finger(SDL_FINGERMOTION, 3, Vec2(700, 450));
+  frame();
+  finger(SDL_FINGERUP, 3, Vec2(700, 450));
+  frame();
+  EXPECT_GT(waterNear(Vec2(500, 450), Vec2(700, 450)), 0u) << "the next touch paints";
+  EXPECT_EQ(app().session().history.undoCount(), 2u);
+}
+
+// A dialog that opens mid-stroke (here Ctrl+O, which first asks about unsaved changes)
+// takes the pointer: the stroke ends with what it painted and paints nothing under the
+// dialog; once the dialog is answered, the next stroke paints.
+TEST_F(AppTest, ADialogOpenedMidStrokeEndsTheStroke) {
+  startEmpty(dir_.file("p.json"));
+  strokeWithMouseAndFinger(6);
+  key(SDLK_o, KMOD_LCTRL);
+  frame();
+  ASSERT_TRUE(app().askingUnsaved());
+  moveOnAndExpectNoPaint(6, "under the dialog");
+  EXPECT_EQ(app().session().history.undoCount(), 1u);
+  app().answerUnsaved(UnsavedAnswer::Cancel);
+  frames(2);
+  expectTheNextStrokePaints(2);
 }
 
 TEST_F(AppTest, TheCohesionChoiceIsOneUndoStepAndIsSaved) {

@@ -289,7 +289,7 @@ void App::autosaveIfDue() {
 }
 
 void App::loadIntoSim() {
-  input_.cancelAll(*sim_);
+  input_.upAll(*sim_);
   const Painting& p = session_.document.painting;
   sim_->replace(p.water, p.params, p.step);
   renderer_->setDocumentFolder(session_.folder());
@@ -443,7 +443,14 @@ bool App::saveAs(const std::string& file) {
 }
 
 void App::recordHistory() {
-  if (!sim_->playing()) sim_->waitIdle();
+  // The state before this change, with every sample handed over so far in it: a stroke
+  // that ended just before may still have samples waiting for the next step, and undoing
+  // this change must not take them too.
+  if (sim_->playing()) {
+    sim_->waitForSamples();
+  } else {
+    sim_->waitIdle();
+  }
   session_.history.record(snapshotOf(*sim_->current()));
   session_.dirty = true;
 }
@@ -519,6 +526,12 @@ void App::handleEvent(const SDL_Event& e) {
           e.window.windowID == SDL_GetWindowID(window_.sdl())) {
         requestQuit();
       }
+      // Another window took the keyboard and, from now on, the pointer: strokes end here,
+      // and a release that then comes elsewhere, or never, costs nothing.
+      if (e.window.event == SDL_WINDOWEVENT_FOCUS_LOST) {
+        endAllStrokes();
+        panning_ = false;
+      }
       break;
     case SDL_DROPFILE: {
       const std::string file = e.drop.file ? e.drop.file : "";
@@ -550,6 +563,12 @@ void App::handleEvent(const SDL_Event& e) {
     case SDL_MOUSEMOTION: {
       if (e.motion.which == SDL_TOUCH_MOUSEID) break;
       hover_ = Vec2(e.motion.x, e.motion.y);
+      // The button came up where the app could not see it (outside the window while
+      // another program held the pointer): the stroke, or the pan, ended there.
+      if (!(e.motion.state & SDL_BUTTON_LMASK) && input_.has(kMousePointer)) {
+        pointerUp(kMousePointer);
+      }
+      if (!(e.motion.state & SDL_BUTTON_MMASK)) panning_ = false;
       if (panning_) {
         view().centerX -= e.motion.xrel / view().zoom;
         view().centerY -= e.motion.yrel / view().zoom;
@@ -671,8 +690,13 @@ void App::pointerMove(PointerId id, const Vec2& screenPoint) {
 }
 
 void App::pointerUp(PointerId id) {
-  input_.up(id, *sim_);
-  if (!input_.active()) strokeEnded_ = true;
+  if (input_.up(id, *sim_)) strokeEnded_ = true;
+}
+
+void App::endAllStrokes() {
+  if (!input_.active()) return;
+  input_.upAll(*sim_);
+  strokeEnded_ = true;
 }
 
 // Whether the panels, not the canvas, take a press (or the wheel) at screen point p: over
@@ -757,6 +781,9 @@ void App::buildUi() {
   drawModals();
   drawBrushOutline();
   modalOpen_ = ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId);
+  // A popup or modal opened mid-stroke (a shortcut, a finished job) takes the pointer: the
+  // stroke ends with what it painted, rather than painting on under the dialog.
+  if (modalOpen_) endAllStrokes();
   if (!ImGui::IsAnyItemActive()) paramEditOpen_ = false;
 }
 
@@ -958,8 +985,7 @@ void App::fileChosen(FileBrowser::Purpose purpose, const std::string& file) {
 }
 
 void App::drawBrushOutline() {
-  const ImGuiIO& io = ImGui::GetIO();
-  hoverOnCanvas_ = !io.WantCaptureMouse && hover_.x() > -1e8;
+  hoverOnCanvas_ = !panelsTake(hover_) && hover_.x() > -1e8;
   if (!hoverOnCanvas_) return;
   const float r = static_cast<float>(brush().radius * view().zoom);
   const ImU32 color = brush().tool == BrushMode::Erase  ? IM_COL32(220, 70, 60, 220)

@@ -148,6 +148,7 @@ class App {
   void pointerDown(PointerId id, const Vec2& screenPoint);
   void pointerMove(PointerId id, const Vec2& screenPoint);
   void pointerUp(PointerId id);
+  void endAllStrokes();
   bool overPanel(const Vec2& screenPoint) const;
   bool panelsTake(const Vec2& screenPoint) const;
   void applyParams(const Params& params);

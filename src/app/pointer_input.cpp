@@ -35,7 +35,7 @@ bool PointerInput::up(PointerId id, SimThread& sim) {
   return pointers_.empty();
 }
 
-void PointerInput::cancelAll(SimThread& sim) {
+void PointerInput::upAll(SimThread& sim) {
   for (const auto& entry : pointers_) sim.releaseBrush(entry.first);
   pointers_.clear();
 }

@@ -22,7 +22,8 @@ class PointerInput {
   void move(PointerId id, const Vec2& canvasPoint, SimThread& sim);
   // True when this was the last pointer down: the painting's stroke has ended.
   bool up(PointerId id, SimThread& sim);
-  void cancelAll(SimThread& sim);
+  // Every pointer up at once, keeping what each has painted.
+  void upAll(SimThread& sim);
 
   bool has(PointerId id) const { return pointers_.count(id) != 0; }
   bool active() const { return !pointers_.empty(); }

@@ -100,6 +100,7 @@ void SimThread::setPlaying(bool playing) {
       accumulatorTime_ = Clock::now();
     }
     playing_ = playing;
+    stepNow_ = false;
   }
   wake_.notify_all();
 }
@@ -151,6 +152,15 @@ void SimThread::waitIdle() {
   idle_.wait(lock, [this] { return idleLocked() && queued_.empty(); });
 }
 
+void SimThread::waitForSamples() {
+  std::unique_lock lock(mutex_);
+  if (playing_ && !queued_.empty()) {
+    stepNow_ = true;
+    wake_.notify_all();
+  }
+  idle_.wait(lock, [this] { return queued_.empty() && !samplesInStep_; });
+}
+
 double SimThread::msPerStep() const {
   std::lock_guard lock(mutex_);
   return msPerStep_;
@@ -180,6 +190,7 @@ void SimThread::stepLocked(std::unique_lock<std::mutex>& lock) {
   }
   const std::shared_ptr<const SimState> start = current_;
   busy_ = true;
+  samplesInStep_ = !moved.empty();
   lock.unlock();
 
   const auto t0 = Clock::now();
@@ -190,6 +201,7 @@ void SimThread::stepLocked(std::unique_lock<std::mutex>& lock) {
 
   lock.lock();
   busy_ = false;
+  samplesInStep_ = false;
   msPerStep_ = msPerStep_ == 0 ? ms : 0.8 * msPerStep_ + 0.2 * ms;
   if (current_->generation != start->generation) return;  // replaced meanwhile: drop it
   next->params = current_->params;  // parameters changed during the step apply from the next
@@ -202,6 +214,7 @@ void SimThread::applyNowLocked(std::unique_lock<std::mutex>& lock) {
   queued_.clear();
   const std::shared_ptr<const SimState> start = current_;
   busy_ = true;
+  samplesInStep_ = true;
   lock.unlock();
 
   Particles water = start->water;
@@ -210,6 +223,7 @@ void SimThread::applyNowLocked(std::unique_lock<std::mutex>& lock) {
 
   lock.lock();
   busy_ = false;
+  samplesInStep_ = false;
   if (current_->generation != start->generation) return;
   next->params = current_->params;
   // No time passed: nothing to blend from.
@@ -231,8 +245,9 @@ void SimThread::run() {
     if (requested_ > 0) {
       --requested_;
       stepLocked(lock);
-    } else if (playing_ && accumulator_ >= 1) {
-      accumulator_ -= 1;
+    } else if (playing_ && (accumulator_ >= 1 || stepNow_)) {
+      accumulator_ -= 1;  // below 0 after a step taken early: the next one waits longer
+      stepNow_ = false;
       stepLocked(lock);
     } else if (!playing_ && !queued_.empty()) {
       applyNowLocked(lock);

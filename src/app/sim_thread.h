@@ -72,6 +72,11 @@ class SimThread {
 
   // Blocks until every sample, requested step and replacement handed over so far is done.
   void waitIdle();
+  // Blocks until every sample handed over so far is in the published water. While playing,
+  // samples wait for the next step: that step is taken now (a little early, so later steps
+  // come a little later: the pace stays the same), not at its time, which at a slow speed
+  // may be seconds away.
+  void waitForSamples();
   double msPerStep() const;
 
  private:
@@ -94,8 +99,10 @@ class SimThread {
   std::unique_ptr<Stepper> stepper_;  // used by the thread only
   bool stepperChanged_ = false;
   unsigned requested_ = 0;
-  bool busy_ = false;       // a step or brush edit is running outside the lock
-  double accumulator_ = 0;  // steps owed, in [0, 1) while the thread keeps up
+  bool busy_ = false;           // a step or brush edit is running outside the lock
+  bool samplesInStep_ = false;  // and it has taken samples, not yet published
+  bool stepNow_ = false;        // waitForSamples asks for the next step at once
+  double accumulator_ = 0;      // steps owed, in [0, 1) while the thread keeps up
   Clock::time_point accumulatorTime_;
   double msPerStep_ = 0;
   std::uint64_t nextGeneration_ = 1;
