@@ -1046,8 +1046,9 @@ TEST_F(AppTest, ADialogOpenedMidStrokeEndsTheStroke) {
   ASSERT_TRUE(app().askingUnsaved());
   moveOnAndExpectNoPaint(6, "under the dialog");
   EXPECT_EQ(app().session().history.undoCount(), 1u);
-  app().answerUnsaved(UnsavedAnswer::Cancel);
+  key(SDLK_ESCAPE, 0);  // Escape is Cancel, however quickly it is pressed and released
   frames(2);
+  EXPECT_FALSE(app().askingUnsaved());
   expectTheNextStrokePaints(2);
 }
 

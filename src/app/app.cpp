@@ -545,7 +545,14 @@ void App::handleEvent(const SDL_Event& e) {
       break;
     }
     case SDL_KEYDOWN:
-      if (!io.WantTextInput && !modalOpen_) handleKey(e.key);
+      // Escape answers the unsaved-changes question with Cancel: the painting stays as it
+      // is. Taken from the event, not from ImGui's key state, which a press and release
+      // within one frame never changes.
+      if (e.key.keysym.sym == SDLK_ESCAPE && askUnsaved_) {
+        answerUnsaved(UnsavedAnswer::Cancel);
+      } else if (!io.WantTextInput && !modalOpen_) {
+        handleKey(e.key);
+      }
       break;
     case SDL_MOUSEBUTTONDOWN: {
       if (e.button.which == SDL_TOUCH_MOUSEID) break;  // a touch: it comes as a finger too
