@@ -139,6 +139,14 @@ class AppTest : public ::testing::Test {
     e.key.keysym.mod = mod;
     push(e);
   }
+  void typeText(const std::string& text) {
+    SDL_Event e{};
+    e.type = SDL_TEXTINPUT;
+    e.text.windowID = SDL_GetWindowID(window_.sdl());
+    ASSERT_LT(text.size(), sizeof(e.text.text));
+    std::copy(text.begin(), text.end(), e.text.text);
+    push(e);
+  }
   void key(SDL_Keycode sym, Uint16 mod) {
     keyEvent(SDL_KEYDOWN, sym, mod);
     keyEvent(SDL_KEYUP, sym, mod);
@@ -596,6 +604,47 @@ TEST_F(AppTest, ImportingAContourPicturePreviewsThenAddsItsParticles) {
             std::filesystem::absolute(picture).lexically_normal().string());
   app().undo();
   EXPECT_EQ(water().size(), 0u);
+}
+
+// The file browser takes a typed name at once, as every file dialog does: no click on the
+// name field first. Enter confirms, however quickly it is pressed and released; a
+// folder's name and Enter go into the folder.
+TEST_F(AppTest, ATypedFileNameAndEnterOpenAndImport) {
+  startEmpty(dir_.file("p.json"));
+  std::filesystem::create_directory(dir_.file("pictures"));
+  std::filesystem::copy_file(std::string(WATERPAINT_ASSETS) + "/contour-fish.png",
+                             dir_.file("pictures/fish.png"));
+  Document other;
+  other.painting.water = test::makeWater({{10, 10, 0}, {40, 10, 1}});
+  std::string error;
+  ASSERT_TRUE(saveDocument(dir_.file("other.json"), other, error)) << error;
+
+  key(SDLK_o, KMOD_LCTRL);
+  frames(2);
+  ASSERT_TRUE(app().browsing());
+  typeText("other.json");
+  frame();
+  key(SDLK_RETURN, 0);  // down and up within one frame
+  frames(3);
+  EXPECT_FALSE(app().browsing());
+  EXPECT_EQ(app().session().path, dir_.file("other.json"));
+  EXPECT_EQ(water().size(), 2u);
+
+  app().browseToImport();
+  frames(2);
+  ASSERT_TRUE(app().browsing());
+  typeText("pictures");
+  frame();
+  key(SDLK_RETURN, 0);
+  frames(2);
+  ASSERT_TRUE(app().browsing()) << "into the folder, still browsing";
+  typeText("fish.png");
+  frame();
+  key(SDLK_RETURN, 0);
+  frames(3);
+  EXPECT_FALSE(app().browsing());
+  EXPECT_TRUE(app().contourImport().active()) << app().message();
+  EXPECT_GT(app().contourImport().preview().particleCount(), 20u);
 }
 
 TEST_F(AppTest, ExportWritesAPngOfTheCanvasAtTheChosenScale) {

@@ -395,6 +395,9 @@ void App::openPainting(const std::string& file) {
 void App::browseToOpen() {
   request(Action::Browse);
 }
+void App::browseToImport() {
+  browser_.show(FileBrowser::Purpose::Import, session_.folder());
+}
 void App::requestQuit() {
   request(Action::Quit);
 }
@@ -502,18 +505,30 @@ bool App::applyOneEdit(const Params& params) {
 void App::processEvents() {
   SDL_Event e;
   eventsThisFrame_ = false;
+  // Keys released in the frame they were pressed in, held back from that frame: ImGui 1.86
+  // reads each key's state once a frame, so a quick press and release (Enter, Escape or
+  // Backspace typed fast, or sent by a tool) would never be seen. They come first now.
+  std::vector<SDL_Event> releases;
+  releases.swap(keyUpsHeldBack_);
+  for (const SDL_Event& up : releases) handleEvent(up);
+  eventsThisFrame_ = !releases.empty();
+  std::vector<SDL_Scancode> pressed;
+  auto take = [&](const SDL_Event& event) {
+    eventsThisFrame_ = true;
+    if (event.type == SDL_KEYDOWN) pressed.push_back(event.key.keysym.scancode);
+    if (event.type == SDL_KEYUP &&
+        std::find(pressed.begin(), pressed.end(), event.key.keysym.scancode) != pressed.end()) {
+      keyUpsHeldBack_.push_back(event);
+      return;
+    }
+    handleEvent(event);
+  };
   // Idle: wait for input rather than draw the same picture again, which on a CPU
   // rasterizer keeps every core busy. Never long, so that what runs on the clock
   // (autosave, a step the simulation finishes while paused) still shows soon.
-  waited_ = waitWhenIdle_ && idle();
-  if (waited_ && SDL_WaitEventTimeout(&e, 100)) {
-    handleEvent(e);
-    eventsThisFrame_ = true;
-  }
-  while (SDL_PollEvent(&e)) {
-    handleEvent(e);
-    eventsThisFrame_ = true;
-  }
+  waited_ = waitWhenIdle_ && idle() && releases.empty();
+  if (waited_ && SDL_WaitEventTimeout(&e, 100)) take(e);
+  while (SDL_PollEvent(&e)) take(e);
 }
 
 void App::handleEvent(const SDL_Event& e) {
@@ -812,9 +827,7 @@ void App::drawMenu() {
       exportScale_ = 2.0;
       browser_.show(FileBrowser::Purpose::Export, {}, "painting.png");
     }
-    if (ImGui::MenuItem("Import contour picture...")) {
-      browser_.show(FileBrowser::Purpose::Import, {});
-    }
+    if (ImGui::MenuItem("Import contour picture...")) browseToImport();
     ImGui::Separator();
     if (ImGui::MenuItem("Quit")) requestQuit();
     ImGui::EndMenu();

@@ -81,6 +81,7 @@ class App {
   void newPainting();
   void openPainting(const std::string& file);
   void browseToOpen();
+  void browseToImport();  // the file browser for a contour picture
   bool save();
   bool saveAs(const std::string& file);
   void undo();
@@ -211,6 +212,7 @@ class App {
                                           // settles hover and popups within two)
   bool waitWhenIdle_ = true;
   bool eventsThisFrame_ = false, waited_ = false;
+  std::vector<SDL_Event> keyUpsHeldBack_;  // for the next frame (processEvents)
   int quietFrames_ = 0;
   std::shared_ptr<const SimState> lastShown_;  // held, so that its address stays its own
   std::string title_;

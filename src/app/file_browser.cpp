@@ -20,6 +20,11 @@ bool listed(FileBrowser::Purpose purpose, const fs::path& file) {
   return file.extension() == ".json";
 }
 
+// A typed name: a path of its own when absolute, else one in `folder`.
+fs::path inFolder(const std::string& folder, const std::string& name) {
+  return fs::path(name).is_absolute() ? fs::path(name) : fs::path(folder) / name;
+}
+
 }  // namespace
 
 void FileBrowser::show(Purpose purpose, const std::string& folder, const std::string& fileName) {
@@ -90,7 +95,20 @@ std::optional<std::string> FileBrowser::draw() {
   ImGui::EndChild();
   if (!enter.empty()) folder_ = enter;
 
-  ImGui::InputText("File name", &name_);
+  // The name field has the keyboard from the start, as in every file dialog: a typed name
+  // and Enter confirm it (a folder's name enters the folder).
+  if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+  if (ImGui::InputText("File name", &name_, ImGuiInputTextFlags_EnterReturnsTrue)) {
+    std::error_code dirError;
+    const fs::path typed = inFolder(folder_, name_);
+    if (!name_.empty() && fs::is_directory(typed, dirError)) {
+      folder_ = typed.lexically_normal().string();
+      name_.clear();
+    } else {
+      confirm = true;
+    }
+    ImGui::SetKeyboardFocusHere(-1);  // keep typing there
+  }
   if (!error_.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", error_.c_str());
   if (ImGui::Button(saving ? "Save" : purpose_ == Purpose::Import ? "Import" : "Open"))
     confirm = true;
@@ -102,7 +120,7 @@ std::optional<std::string> FileBrowser::draw() {
     if (name_.empty()) {
       error_ = "Choose a file or type its name.";
     } else {
-      fs::path p = fs::path(name_).is_absolute() ? fs::path(name_) : fs::path(folder_) / name_;
+      fs::path p = inFolder(folder_, name_);
       if (saving && p.extension().empty()) p += purpose_ == Purpose::Export ? ".png" : ".json";
       chosen = p.string();
     }
