@@ -647,6 +647,60 @@ TEST_F(AppTest, ATypedFileNameAndEnterOpenAndImport) {
   EXPECT_GT(app().contourImport().preview().particleCount(), 20u);
 }
 
+// File > Open Recent: what was opened or saved, newest first, kept across starts; a file
+// that has gone says so, once, and leaves the list.
+TEST_F(AppTest, OpenRecentReopensAndDropsWhatIsGone) {
+  startEmpty(dir_.file("first.json"));
+  drag(Vec2(450, 300), Vec2(650, 300), 5);
+  ASSERT_TRUE(app().save());
+  frames(2);
+  ASSERT_TRUE(app().saveAs(dir_.file("second.json")));
+  frames(2);
+  const std::vector<std::string> both = {dir_.file("second.json"), dir_.file("first.json")};
+  EXPECT_EQ(app().recentFiles().files(), both);
+
+  app().openRecent(dir_.file("first.json"));
+  frames(2);
+  EXPECT_EQ(app().session().path, dir_.file("first.json"));
+  EXPECT_EQ(app().recentFiles().files().front(), dir_.file("first.json"));
+  EXPECT_GT(water().size(), 0u);
+
+  std::filesystem::remove(dir_.file("second.json"));
+  app().openRecent(dir_.file("second.json"));
+  frames(2);
+  EXPECT_NE(app().message().find("no longer there"), std::string::npos) << app().message();
+  EXPECT_EQ(app().session().path, dir_.file("first.json")) << "the painting stays";
+  EXPECT_EQ(app().recentFiles().files(), std::vector<std::string>{dir_.file("first.json")});
+
+  app_.reset();  // the next start finds the list
+  app_.emplace(window_, options_);
+  EXPECT_EQ(app().recentFiles().files(), std::vector<std::string>{dir_.file("first.json")});
+}
+
+// Help > Shortcuts, tools and parameters, or F1: a window that lists them, a panel like
+// the others (a press over it paints nothing); F1 again closes it.
+TEST_F(AppTest, F1ShowsTheHelpWindow) {
+  startEmpty(dir_.file("p.json"));
+  EXPECT_FALSE(app().helpShown());
+  holdKey(SDLK_F1);
+  ASSERT_TRUE(app().helpShown());
+  frames(2);
+  ImGuiWindow* help = ImGui::FindWindowByName("Help");
+  ASSERT_NE(help, nullptr);
+  EXPECT_TRUE(help->WasActive);
+  const ImVec2 inside(help->Pos.x + help->Size.x * 0.5f, help->Pos.y + help->Size.y * 0.5f);
+  const Vec2 p(inside.x, inside.y);  // canvas = screen at zoom 1
+  mouseButton(SDL_MOUSEBUTTONDOWN, p);
+  frame(inside, true);
+  mouseMotion(p + Vec2(30, 0));
+  frame(ImVec2(inside.x + 30, inside.y), true);
+  mouseButton(SDL_MOUSEBUTTONUP, p + Vec2(30, 0));
+  frame(ImVec2(inside.x + 30, inside.y), false);
+  EXPECT_EQ(water().size(), 0u);
+  holdKey(SDLK_F1);
+  EXPECT_FALSE(app().helpShown());
+}
+
 TEST_F(AppTest, ExportWritesAPngOfTheCanvasAtTheChosenScale) {
   startEmpty(dir_.file("p.json"));
   drag(Vec2(450, 300), Vec2(850, 300), 10);

@@ -14,9 +14,11 @@ add_library(waterpaint_app_core
   contour_import.cpp
   document_session.cpp
   file_browser.cpp
+  help.cpp
   history.cpp
   method_panel.cpp
   pointer_input.cpp
+  recent_files.cpp
   sim_thread.cpp
   stroke.cpp
   view.cpp

@@ -1,5 +1,7 @@
 #include "app/app.h"
 
+#include "app/help.h"
+
 #include "io/painting_file.h"
 #include "render/gl.h"
 #include "render/render_image.h"
@@ -49,6 +51,7 @@ App::App(Window& window, const AppOptions& options)
   sim_->setStepsPerSecond(options.stepsPerSecond);
   recoveryFolder_ = options.recoveryFolder.empty() ? recoveryFolder() : options.recoveryFolder;
   autosave_ = std::make_unique<Autosaver>(RecoveryFile(recoveryFolder_));
+  recent_ = std::make_unique<RecentFiles>((fs::path(recoveryFolder_) / "recent.txt").string());
   autosaveIntervalMs_ = static_cast<Uint64>(std::max(0.1, options.autosaveSeconds) * 1000);
   backgroundFileBytes_ = options.backgroundFileBytes;
   waitWhenIdle_ = options.waitWhenIdle;
@@ -395,6 +398,16 @@ void App::openPainting(const std::string& file) {
 void App::browseToOpen() {
   request(Action::Browse);
 }
+void App::openRecent(const std::string& file) {
+  std::error_code ec;
+  if (!fs::exists(file, ec)) {
+    recent_->remove(file);
+    showMessage(file + " is no longer there (moved or deleted), so it was taken off Open Recent.");
+    return;
+  }
+  openPainting(file);
+}
+
 void App::browseToImport() {
   browser_.show(FileBrowser::Purpose::Import, session_.folder());
 }
@@ -654,6 +667,7 @@ void App::handleKey(const SDL_KeyboardEvent& key) {
     case SDLK_RIGHTBRACKET:
       brush().radius = std::clamp(brush().radius * 1.2, kMinRadius, kMaxRadius);
       break;
+    case SDLK_F1: helpOpen_ = !helpOpen_; break;
     case SDLK_1: brush().tool = BrushMode::Paint; break;
     case SDLK_2: brush().tool = BrushMode::Push; break;
     case SDLK_3: brush().tool = BrushMode::Erase; break;
@@ -782,6 +796,14 @@ void App::endFrame() {
   quietFrames_ = still ? quietFrames_ + 1 : 0;
   lastShown_ = f.current;
 
+  // Opened or saved under a name: the painting goes to the front of Open Recent.
+  if (session_.path != recentNoted_) {
+    std::error_code ec;
+    if (!session_.path.empty() && fs::exists(session_.path, ec)) {
+      recent_->add(session_.path);
+      recentNoted_ = session_.path;
+    }
+  }
   const std::string title = session_.title();
   if (title != title_) {
     SDL_SetWindowTitle(window_.sdl(), title.c_str());
@@ -799,6 +821,7 @@ void App::buildUi() {
   drawMenu();
   drawPanels();
   drawImportPanel();
+  drawHelpWindow(&helpOpen_, [this] { notePanel(); });
   drawJob();
   drawModals();
   drawBrushOutline();
@@ -815,6 +838,14 @@ void App::drawMenu() {
   if (ImGui::BeginMenu("File")) {
     if (ImGui::MenuItem("New", "Ctrl+N")) newPainting();
     if (ImGui::MenuItem("Open...", "Ctrl+O")) browseToOpen();
+    if (ImGui::BeginMenu("Open Recent", !recent_->files().empty())) {
+      std::string chosen;
+      for (const std::string& f : recent_->files()) {
+        if (ImGui::MenuItem(f.c_str())) chosen = f;
+      }
+      ImGui::EndMenu();
+      if (!chosen.empty()) openRecent(chosen);
+    }
     if (ImGui::MenuItem("Save", "Ctrl+S")) save();
     if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S"))
       browser_.show(FileBrowser::Purpose::Save, {}, "painting.json");
@@ -835,6 +866,10 @@ void App::drawMenu() {
   if (ImGui::BeginMenu("Edit")) {
     if (ImGui::MenuItem("Undo", "Ctrl+Z", false, session_.history.undoCount() > 0)) undo();
     if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, session_.history.redoCount() > 0)) redo();
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Help")) {
+    if (ImGui::MenuItem("Shortcuts, tools and parameters", "F1")) showHelp();
     ImGui::EndMenu();
   }
   ImGui::EndMainMenuBar();

@@ -9,6 +9,7 @@
 #include "app/file_browser.h"
 #include "app/method_panel.h"
 #include "app/pointer_input.h"
+#include "app/recent_files.h"
 #include "app/sim_thread.h"
 #include "app/view.h"
 #include "app/window.h"
@@ -82,6 +83,10 @@ class App {
   void openPainting(const std::string& file);
   void browseToOpen();
   void browseToImport();  // the file browser for a contour picture
+  // File > Open Recent: opens `file` (asking first about unsaved changes); one that is no
+  // longer there says so and leaves the list.
+  void openRecent(const std::string& file);
+  const RecentFiles& recentFiles() const { return *recent_; }
   bool save();
   bool saveAs(const std::string& file);
   void undo();
@@ -91,6 +96,8 @@ class App {
   // What the file browser's confirm does with the file chosen for `purpose`.
   void fileChosen(FileBrowser::Purpose purpose, const std::string& file);
   bool browsing() const { return browser_.visible(); }
+  void showHelp() { helpOpen_ = true; }  // Help > Shortcuts, tools and parameters (F1)
+  bool helpShown() const { return helpOpen_; }
   // The Method panel's edit of one field: applied (one undo step per drag) when valid.
   bool editMethod(MethodField field, double value);
   // As a click on the Method panel's cohesion choice: one undo step.
@@ -212,6 +219,9 @@ class App {
                                           // settles hover and popups within two)
   bool waitWhenIdle_ = true;
   bool eventsThisFrame_ = false, waited_ = false;
+  bool helpOpen_ = false;
+  std::unique_ptr<RecentFiles> recent_;    // in the recovery folder
+  std::string recentNoted_;                // the session's path when last put in the list
   std::vector<SDL_Event> keyUpsHeldBack_;  // for the next frame (processEvents)
   int quietFrames_ = 0;
   std::shared_ptr<const SimState> lastShown_;  // held, so that its address stays its own

@@ -2,6 +2,8 @@
 
 #include <imgui.h>
 
+#include <iterator>
+
 namespace wp {
 namespace {
 
@@ -22,19 +24,47 @@ struct FieldUi {
   MethodField field;
   const char* label;
   double speed, min, max;
+  const char* effect;  // what the value does to the water, as a painter sees it
 };
 
 constexpr FieldUi kFields[] = {
-    {MethodField::FirstActionDistance, "d1 first action distance", 0.05, 0.0, 200.0},
-    {MethodField::SecondActionDistance, "d2 second action distance", 0.05, 0.0, 200.0},
-    {MethodField::FirstRestDistance, "L1 first rest distance", 0.05, 0.0, 200.0},
-    {MethodField::SecondRestDistance, "L2 second rest distance", 0.05, 0.0, 200.0},
-    {MethodField::Stiffness, "k stiffness", 0.05, 0.0, 1000.0},
-    {MethodField::Interval, "dt interval", 0.001, 0.0, 10.0},
-    {MethodField::ParticleRadius, "rp particle radius", 0.02, 0.0, 100.0},
+    {MethodField::FirstActionDistance, "d1 first action distance", 0.05, 0.0, 200.0,
+     "Separate bodies of water closer than d1 pull weakly towards each other. Larger: drops "
+     "reach further and join more readily."},
+    {MethodField::SecondActionDistance, "d2 second action distance", 0.05, 0.0, 200.0,
+     "Two bodies pulled closer than d2 merge into one. Inside a body, particles closer than "
+     "d2 pull hard together (within d2), and a body splits where it is pulled further apart."},
+    {MethodField::FirstRestDistance, "L1 first rest distance", 0.05, 0.0, 200.0,
+     "How close the weak pull between two bodies tries to bring them: within L1 they merge."},
+    {MethodField::SecondRestDistance, "L2 second rest distance", 0.05, 0.0, 200.0,
+     "How tightly the water inside a body packs. Smaller: denser water, smaller drops."},
+    {MethodField::Stiffness, "k stiffness", 0.05, 0.0, 1000.0,
+     "The stiffness of every spring. With dt it sets alpha = k*dt^2, the share of a "
+     "stretch closed in one step (at most 0.5): larger, the water moves faster."},
+    {MethodField::Interval, "dt interval", 0.001, 0.0, 10.0,
+     "Simulated seconds a step; with k it sets alpha = k*dt^2."},
+    {MethodField::ParticleRadius, "rp particle radius", 0.02, 0.0, 100.0,
+     "The size of one particle: how far the brush reaches past its rim, and how big the "
+     "water is drawn."},
 };
+// kFields[i] is field i's: methodFieldLabel and methodFieldEffect index it so.
+constexpr bool inFieldOrder() {
+  for (int i = 0; i < kMethodFieldCount; ++i) {
+    if (kFields[i].field != static_cast<MethodField>(i)) return false;
+  }
+  return std::size(kFields) == kMethodFieldCount;
+}
+static_assert(inFieldOrder());
 
 }  // namespace
+
+const char* methodFieldLabel(MethodField field) {
+  return kFields[static_cast<int>(field)].label;
+}
+
+const char* methodFieldEffect(MethodField field) {
+  return kFields[static_cast<int>(field)].effect;
+}
 
 const char* methodFieldName(MethodField field) {
   switch (field) {
@@ -91,6 +121,13 @@ bool drawMethodPanel(MethodEdit& edit, const Params& live, Params& applied) {
     const bool changed = ImGui::DragScalar(f.label, ImGuiDataType_Double, &value,
                                            static_cast<float>(f.speed), &f.min, &f.max, "%.3f");
     if (bad) ImGui::PopStyleColor();
+    if (ImGui::IsItemHovered()) {
+      ImGui::BeginTooltip();
+      ImGui::PushTextWrapPos(ImGui::GetFontSize() * 28);
+      ImGui::TextUnformatted(f.effect);
+      ImGui::PopTextWrapPos();
+      ImGui::EndTooltip();
+    }
     if (changed && edit.set(f.field, value, applied)) apply = true;
   }
   // S8's range: the two readings of the method, each with what it does to the water.

@@ -20,7 +20,9 @@ enum class MethodField {
 };
 inline constexpr int kMethodFieldCount = 7;
 
-const char* methodFieldName(MethodField field);  // as in files and wp::validate's messages
+const char* methodFieldName(MethodField field);    // as in files and wp::validate's messages
+const char* methodFieldLabel(MethodField field);   // as the panel shows it
+const char* methodFieldEffect(MethodField field);  // what it does to the water (its tooltip)
 
 class MethodEdit {
  public:

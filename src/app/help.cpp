@@ -1,0 +1,99 @@
+#include "app/help.h"
+
+#include "app/method_panel.h"
+
+#include <imgui.h>
+
+namespace wp {
+namespace {
+
+struct Row {
+  const char* what;
+  const char* does;
+};
+
+// Two columns, the first as wide as its longest entry.
+template <std::size_t N>
+void table(const char* id, const Row (&rows)[N]) {
+  if (!ImGui::BeginTable(id, 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) return;
+  ImGui::TableSetupColumn("what", ImGuiTableColumnFlags_WidthFixed);
+  ImGui::TableSetupColumn("does", ImGuiTableColumnFlags_WidthStretch);
+  for (const Row& r : rows) {
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(r.what);
+    ImGui::TableNextColumn();
+    ImGui::TextWrapped("%s", r.does);
+  }
+  ImGui::EndTable();
+}
+
+constexpr Row kTools[] = {
+    {"Paint (1)", "lays water along the stroke; it beads into drops"},
+    {"Push (2)", "pushes the water out of the brush, to its rim"},
+    {"Erase (3)", "removes the water under the brush"},
+};
+
+constexpr Row kShortcuts[] = {
+    {"left drag", "paint with the tool (a stroke starts on open canvas only)"},
+    {"fingers", "each finger paints; or pans and pinches (View panel)"},
+    {"[  ]  or wheel", "brush radius"},
+    {"Ctrl+wheel", "zoom about the pointer"},
+    {"middle drag", "pan"},
+    {"Space", "play / pause the simulation"},
+    {"Ctrl+Z", "undo (a stroke, or a parameter change)"},
+    {"Ctrl+Shift+Z, Ctrl+Y", "redo"},
+    {"Ctrl+N", "new painting"},
+    {"Ctrl+O", "open a painting (File > Open Recent: the last ones)"},
+    {"Ctrl+S, Ctrl+Shift+S", "save, save as"},
+    {"F1", "this window"},
+    {"Escape", "cancel a file dialog or the unsaved-changes question"},
+};
+
+constexpr Row kFiles[] = {
+    {"Save",
+     "a painting file (.json) keeps the water, the parameters and every panel's "
+     "settings: it reopens exactly as it was, editable"},
+    {"Autosave", "unsaved work is kept on the side; after a crash the app offers it back"},
+    {"Import",
+     "File > Import contour picture: its outlines become rows of drops, previewed "
+     "before Apply"},
+    {"Export", "File > Export PNG: the picture as drawn, at the canvas size or twice it"},
+};
+
+}  // namespace
+
+void drawHelpWindow(bool* open, const std::function<void()>& inside) {
+  if (!*open) return;
+  ImGui::SetNextWindowSize(ImVec2(560, 520), ImGuiCond_FirstUseEver);
+  const bool expanded = ImGui::Begin("Help", open);
+  inside();
+  if (!expanded) {
+    ImGui::End();
+    return;
+  }
+  ImGui::TextWrapped(
+      "Waterpaint simulates drops of water on a smooth sheet. Paint water, push it, erase "
+      "it; it keeps moving while the simulation plays (Space), and beads, joins and splits "
+      "as water does.");
+  if (ImGui::CollapsingHeader("Tools", ImGuiTreeNodeFlags_DefaultOpen)) table("tools", kTools);
+  if (ImGui::CollapsingHeader("Mouse, touch and keys", ImGuiTreeNodeFlags_DefaultOpen))
+    table("keys", kShortcuts);
+  if (ImGui::CollapsingHeader("The method's parameters (Method panel)")) {
+    ImGui::TextWrapped(
+        "Each body of water is a set of particles. Bodies attract within d1 and merge within "
+        "d2; inside a body, springs pull the particles to L2 apart. Hover a field for this "
+        "text too.");
+    for (int i = 0; i < kMethodFieldCount; ++i) {
+      const auto field = static_cast<MethodField>(i);
+      ImGui::BulletText("%s", methodFieldLabel(field));
+      ImGui::Indent();
+      ImGui::TextWrapped("%s", methodFieldEffect(field));
+      ImGui::Unindent();
+    }
+  }
+  if (ImGui::CollapsingHeader("Files")) table("files", kFiles);
+  ImGui::End();
+}
+
+}  // namespace wp
