@@ -23,6 +23,25 @@ TEST(BrushScript, SamplesGroupByStepInListOrder) {
   EXPECT_EQ(s.at(2)[1].center, Vec2(6, 7));
 }
 
+// A paint sample releases one particle at its centre: its radius, when given, is ignored
+// (0 and negative included, as the README says), but it must still be a number.
+TEST(BrushScript, PaintSamplesIgnoreTheirRadius) {
+  BrushScript s;
+  std::string error;
+  ASSERT_TRUE(parseBrushScript(R"({"samples": [
+      {"step": 0, "x": 4, "y": 5, "radius": 0, "mode": "paint"},
+      {"step": 0, "x": 6, "y": 5, "radius": -3, "mode": "paint"},
+      {"step": 0, "x": 8, "y": 5, "mode": "paint"}]})",
+                               s, error))
+      << error;
+  ASSERT_EQ(s.at(0).size(), 3u);
+  EXPECT_EQ(s.at(0)[0].radius, s.at(0)[2].radius);
+  EXPECT_EQ(s.at(0)[1].radius, s.at(0)[2].radius);
+  EXPECT_FALSE(parseBrushScript(
+      R"({"samples": [{"step": 0, "x": 4, "y": 5, "radius": "big", "mode": "paint"}]})", s, error));
+  EXPECT_NE(error.find("samples[0].radius"), std::string::npos) << error;
+}
+
 TEST(BrushScript, BadScriptsSayWhatAndWhere) {
   const std::pair<const char*, const char*> cases[] = {
       {"[", "not valid JSON"},

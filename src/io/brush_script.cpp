@@ -43,10 +43,15 @@ BrushScript readScript(const Json& root) {
     const auto parsed = parseBrushMode(mode);
     if (!parsed) fail(join(path, "mode"), "unknown mode \"" + mode + "\" (push, paint or erase)");
     b.mode = *parsed;
-    // Painting releases one particle at the centre and needs no radius.
-    if (b.mode != BrushMode::Paint || s.contains("radius")) {
+    // Painting releases one particle at the centre and needs no radius: a paint sample's
+    // radius, when given, must be a number (the file is malformed otherwise) and is then
+    // ignored, 0 or any other value (README, "The command line"), as brushes are saved
+    // from the app with whatever radius the brush had.
+    if (b.mode != BrushMode::Paint) {
       b.radius = numberField(s, path, "radius");
       if (!(b.radius > 0)) fail(join(path, "radius"), "must be greater than 0");
+    } else if (s.contains("radius")) {
+      numberField(s, path, "radius");
     }
     if (!(std::abs(b.center.x()) <= 1e9) || !(std::abs(b.center.y()) <= 1e9) ||
         !(b.radius <= 1e9)) {
