@@ -517,7 +517,6 @@ bool App::applyOneEdit(const Params& params) {
 
 void App::processEvents() {
   SDL_Event e;
-  eventsThisFrame_ = false;
   // Keys released in the frame they were pressed in, held back from that frame: ImGui 1.86
   // reads each key's state once a frame, so a quick press and release (Enter, Escape or
   // Backspace typed fast, or sent by a tool) would never be seen. They come first now.
@@ -573,14 +572,7 @@ void App::handleEvent(const SDL_Event& e) {
       break;
     }
     case SDL_KEYDOWN:
-      // Escape answers the unsaved-changes question with Cancel: the painting stays as it
-      // is. Taken from the event, not from ImGui's key state, which a press and release
-      // within one frame never changes.
-      if (e.key.keysym.sym == SDLK_ESCAPE && askUnsaved_) {
-        answerUnsaved(UnsavedAnswer::Cancel);
-      } else if (!io.WantTextInput && !modalOpen_) {
-        handleKey(e.key);
-      }
+      if (!io.WantTextInput && !modalOpen_) handleKey(e.key);
       break;
     case SDL_MOUSEBUTTONDOWN: {
       if (e.button.which == SDL_TOUCH_MOUSEID) break;  // a touch: it comes as a finger too
@@ -796,18 +788,17 @@ void App::endFrame() {
   quietFrames_ = still ? quietFrames_ + 1 : 0;
   lastShown_ = f.current;
 
-  // Opened or saved under a name: the painting goes to the front of Open Recent.
-  if (session_.path != recentNoted_) {
-    std::error_code ec;
-    if (!session_.path.empty() && fs::exists(session_.path, ec)) {
-      recent_->add(session_.path);
-      recentNoted_ = session_.path;
-    }
-  }
   const std::string title = session_.title();
   if (title != title_) {
     SDL_SetWindowTitle(window_.sdl(), title.c_str());
     title_ = title;
+    // Opened, or saved under a name (either changes the title: its name, or its unsaved
+    // mark): the painting goes to the front of Open Recent, once it is on disk.
+    std::error_code ec;
+    if (session_.path != recentNoted_ && !session_.path.empty() && fs::exists(session_.path, ec)) {
+      recent_->add(session_.path);
+      recentNoted_ = session_.path;
+    }
   }
 }
 
@@ -984,7 +975,10 @@ void App::drawModals() {
     ImGui::SameLine();
     if (ImGui::Button("Don't save")) answerUnsaved(UnsavedAnswer::Discard);
     ImGui::SameLine();
-    if (ImGui::Button("Cancel")) answerUnsaved(UnsavedAnswer::Cancel);
+    // Escape is Cancel, as in the file browser (processEvents makes sure ImGui sees a
+    // quick press): the painting stays as it is.
+    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
+      answerUnsaved(UnsavedAnswer::Cancel);
     if (!askUnsaved_) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
