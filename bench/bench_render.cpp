@@ -38,8 +38,29 @@ double processCpuMs() {
          (u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-3;
 }
 
-enum class Scene { Beaded, Scattered };
+enum class Scene { Beaded, Scattered, BeadedCovering, PaintedCovering };
 enum class Target { FramebufferObject, Window };
+
+// The share of the frame's pixels that show water: rendered once with the water and once
+// without, and compared.
+double wetShare(const wp::Document& doc) {
+  wp::WaterRenderer renderer;
+  wp::Image wet, dry;
+  std::string error;
+  wp::Document empty = doc;
+  empty.painting.water.clear();
+  if (!wp::renderToImage(renderer, doc, kWidth, kHeight, wet, error) ||
+      !wp::renderToImage(renderer, empty, kWidth, kHeight, dry, error))
+    return -1;
+  std::size_t changed = 0;
+  for (std::size_t i = 0; i < wet.rgba.size(); i += 4)
+    for (int c = 0; c < 3; ++c)
+      if (std::abs(int(wet.rgba[i + c]) - int(dry.rgba[i + c])) > 8) {
+        ++changed;
+        break;
+      }
+  return static_cast<double>(changed) / static_cast<double>(wet.rgba.size() / 4);
+}
 
 void renderFrame(benchmark::State& state, Scene scene, Target into) {
   const std::size_t n = static_cast<std::size_t>(state.range(0));
@@ -50,16 +71,25 @@ void renderFrame(benchmark::State& state, Scene scene, Target into) {
     return;
   }
   wp::Document doc;
-  doc.painting.water = scene == Scene::Beaded
-                           ? wp::test::beadedWater(n, kWidth, kHeight, 3)
-                           : [&] {  // every particle a drop of its own, as just painted
-                               wp::Particles w;
-                               std::mt19937 rng(3);
-                               std::uniform_real_distribution<double> x(0, kWidth), y(0, kHeight);
-                               for (std::size_t i = 0; i < n; ++i)
-                                 w.add(wp::Vec2(x(rng), y(rng)), static_cast<wp::RegionId>(i));
-                               return w;
-                             }();
+  // The covering scenes put the water on a canvas as large as it covers at the density it
+  // is painted at (16 units² a particle), fitted into the frame: water over most of it,
+  // the canvas zoomed in (20,000) or out (100,000).
+  const double side = std::sqrt(16.0 * static_cast<double>(n) / (kWidth * kHeight));
+  if (scene == Scene::BeadedCovering || scene == Scene::PaintedCovering)
+    doc.painting.canvas = {static_cast<int>(kWidth * side), static_cast<int>(kHeight * side)};
+  const double cw = doc.painting.canvas.width, ch = doc.painting.canvas.height;
+  switch (scene) {
+    case Scene::Beaded:
+    case Scene::BeadedCovering: doc.painting.water = wp::test::beadedWater(n, cw, ch, 3); break;
+    case Scene::PaintedCovering: doc.painting.water = wp::test::paintedWater(n, cw, ch, 3); break;
+    case Scene::Scattered: {  // every particle a drop of its own, as just painted
+      std::mt19937 rng(3);
+      std::uniform_real_distribution<double> x(0, cw), y(0, ch);
+      for (std::size_t i = 0; i < n; ++i)
+        doc.painting.water.add(wp::Vec2(x(rng), y(rng)), static_cast<wp::RegionId>(i));
+      break;
+    }
+  }
   const wp::Particles before = jittered(doc.painting.water);
   doc.view = wp::fitCanvasView(doc.painting.canvas, kWidth, kHeight);
   wp::WaterRenderer renderer;
@@ -93,6 +123,7 @@ void renderFrame(benchmark::State& state, Scene scene, Target into) {
   // processes on these shared cores, for comparing two versions run one after the other.
   state.counters["fastest_ms"] = fastest;
   state.counters["particles"] = static_cast<double>(n);
+  state.counters["wet_share"] = wetShare(doc);
   state.counters["regions"] = static_cast<double>(wp::countRegions(doc.painting.water));
   state.SetLabel(renderer.path() == wp::RenderPath::Water ? "water" : "discs");
 }
@@ -108,7 +139,13 @@ void sizes(benchmark::internal::Benchmark* b) {
 BENCHMARK_CAPTURE(renderFrame, beaded, Scene::Beaded, Target::FramebufferObject)->Apply(sizes);
 BENCHMARK_CAPTURE(renderFrame, scattered, Scene::Scattered, Target::FramebufferObject)
     ->Apply(sizes);
+BENCHMARK_CAPTURE(renderFrame, beaded_covering, Scene::BeadedCovering, Target::FramebufferObject)
+    ->Apply(sizes);
+BENCHMARK_CAPTURE(renderFrame, painted_covering, Scene::PaintedCovering, Target::FramebufferObject)
+    ->Apply(sizes);
 BENCHMARK_CAPTURE(renderFrame, beaded_window, Scene::Beaded, Target::Window)->Apply(sizes);
+BENCHMARK_CAPTURE(renderFrame, covering_window, Scene::BeadedCovering, Target::Window)
+    ->Apply(sizes);
 BENCHMARK_CAPTURE(renderFrame, scattered_window, Scene::Scattered, Target::Window)->Apply(sizes);
 
 BENCHMARK_MAIN();

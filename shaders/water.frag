@@ -1,9 +1,9 @@
 #version 330 core
 // The sheet (colour, grain, underlay) and, where the water field passes the threshold,
-// water: the sheet seen bent through it, a tint, a Fresnel rim, a sharp highlight, a dark
-// meniscus line at its edge and a soft contact shadow offset away from the light. The
-// water's colour and the shadow come worked out at half resolution, in one texture
-// (surface.frag); what needs every pixel (the crisp edge and its meniscus line) is done here.
+// water: the sheet seen bent through it, its graded rim, a Fresnel sky, a sharp highlight
+// and a soft contact shadow offset away from the light. The water's colour and the
+// shadow come worked out at half resolution, in one texture (surface.frag); what needs
+// every pixel (the crisp, antialiased edge) is done here.
 // Built in variants (the renderer adds #defines after the #version line): SHEET_ONLY
 // draws the sheet alone, which the renderer keeps until the view or the sheet changes;
 // UNDERLAY adds the image; SHADOW_ONLY darkens the sheet where only a shadow falls;
@@ -66,19 +66,20 @@ void main() {
   fragColor = vec4(0.0, 0.0, 0.0, 1.0 - texture(uSurface, vField).g);
 #else
   vec4 s = texture(uSurface, vField);  // 8-bit encoded (surface.frag)
-  vec3 water = s.gba;
-  float signedHeight = (s.r - 0.5) * 2.0 * uHeightCap;
-  float aa = max(fwidth(signedHeight), 1e-4);
-  float inside = signedHeight / aa;  // about the distance inside the edge, pixels (2x, near it)
+  // How far inside the water's edge this pixel lies, in pixels (twice that right at it):
+  // the encoded height over its change across one pixel.
+  float inside = (s.r - 0.5) / max(fwidth(s.r), 1e-5);
   float mask = clamp(inside + 0.5, 0.0, 1.0);
   float lit = s.g;  // outside the water, what the shadow leaves of the sheet's light
-  // The thin dark meniscus line where the water meets the sheet.
-  water *= 1.0 - 0.5 * (1.0 - smoothstep(1.0, 4.0, inside));
+  // Where the water meets the sheet its surface stands steepest: the rim's darkest, thin
+  // line, fading inwards over a few pixels (the half-resolution colour grades it further,
+  // by slope and side).
+  vec3 water = s.gba * (0.7 + 0.3 * clamp(inside * 0.4, 0.0, 1.0));
   // Water where the mask is, the sheet darkened by the shadow elsewhere: over the sheet
   // already in the framebuffer, blended (ONE, ONE_MINUS_SRC_ALPHA), or with it read here.
 #ifdef WHOLE_FRAME
   vec3 under = texelFetch(uSheet, ivec2(vPixel), 0).rgb;
-  fragColor = vec4(water * mask + under * (lit * (1.0 - mask)), 1.0);
+  fragColor = vec4(mix(under * lit, water, mask), 1.0);
 #else
   fragColor = vec4(water * mask, 1.0 - lit * (1.0 - mask));
 #endif

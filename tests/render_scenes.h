@@ -41,4 +41,22 @@ inline Particles beadedWater(std::size_t n, double width, double height, unsigne
   return w;
 }
 
+// About `n` particles as a painted, unsettled sheet of water covering a width x height
+// canvas: strokes 24 units wide, 8 apart, each one region, their particles on the paint
+// brush's lattice (4 units: 2·rp at flow 1), nudged a little.
+inline Particles paintedWater(std::size_t n, double width, double height, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> nudge(-0.5, 0.5);
+  Particles w;
+  RegionId r = 0;
+  for (double top = 4; w.size() < n; top += 32) {
+    const double y0 = std::fmod(top, height - 24);
+    for (double x = 4; x < width - 4 && w.size() < n; x += 4)
+      for (double y = y0; y < y0 + 24 && w.size() < n; y += 4)
+        w.add(Vec2(x + nudge(rng), y + nudge(rng)), r);
+    ++r;
+  }
+  return w;
+}
+
 }  // namespace wp::test

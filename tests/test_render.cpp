@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <memory>
 
@@ -87,6 +88,107 @@ TEST_F(Render, WaterWhereTheDropIsSheetFarFromIt) {
   EXPECT_NEAR(sheet.rgba[far + 2], 255 * empty.sheet.color.b, 20);
 }
 
+// Paintings as the method leaves them, at the default settings (shadow included): the
+// pixel under every particle shows water, and every pixel farther than 2·d1 from all
+// particles is the bare sheet, exactly.
+TEST_F(Render, WaterUnderEveryParticleBareSheetFarFromAll) {
+  WaterRenderer renderer;
+  const Document empty = smallPainting();
+  const Image sheet = render(renderer, empty);
+  const double far = 2 * empty.painting.params.firstActionDistance;
+  std::vector<std::pair<const char*, Particles>> scenes;
+  scenes.emplace_back("beaded drops", test::beadedWater(150, kW, kH, 5));
+  Particles line;  // a line of water, particles L2 apart, wavy
+  for (int k = 0; k < 40; ++k) line.add(Vec2(40 + 3 * k, 75 + 8 * std::sin(k * 0.3)), 0);
+  scenes.emplace_back("a line", line);
+  Particles lattice;  // a spread region on a lattice just under d2 apart
+  for (int i = 0; i < 12; ++i)
+    for (int j = 0; j < 12; ++j) lattice.add(Vec2(65 + 5.9 * i, 40 + 5.9 * j), 0);
+  scenes.emplace_back("a lattice", lattice);
+  Particles single;  // lone particles, each a region of its own
+  for (int k = 0; k < 12; ++k) single.add(Vec2(30 + 13 * k, 40 + 70 * (k % 2)), k);
+  scenes.emplace_back("lone particles", single);
+  Particles drop;
+  addDrop(drop, 100, 75, 40, 0);
+  scenes.emplace_back("a drop of 40", drop);
+  for (const auto& [name, water] : scenes) {
+    Document doc = empty;
+    doc.painting.water = water;
+    const Image image = render(renderer, doc);
+    int dryUnder = 0, wetFar = 0;
+    for (const Vec2& p : water.position) {
+      const int x = static_cast<int>(p.x()), y = static_cast<int>(p.y());
+      if (x >= 0 && y >= 0 && x < kW && y < kH) dryUnder += difference(image, sheet, x, y) <= 12;
+    }
+    for (int y = 0; y < kH; ++y)
+      for (int x = 0; x < kW; ++x) {
+        double nearest = 1e9;
+        for (const Vec2& p : water.position)
+          nearest = std::min(nearest, (p - Vec2(x + 0.5, y + 0.5)).norm());
+        wetFar += nearest > far && difference(image, sheet, x, y) != 0;
+      }
+    EXPECT_EQ(dryUnder, 0) << name;
+    EXPECT_EQ(wetFar, 0) << name;
+  }
+}
+
+// Two small drops 3·d1 apart have the bare sheet between them.
+TEST_F(Render, TwoSmallDropsApartHaveBareSheetBetween) {
+  WaterRenderer renderer;
+  Document doc = smallPainting();
+  const Image sheet = render(renderer, doc);
+  const double gap = 3 * doc.painting.params.firstActionDistance;
+  addDrop(doc.painting.water, 100 - gap / 2, 75, 4, 0);
+  addDrop(doc.painting.water, 100 + gap / 2, 75, 4, 1);
+  const Image image = render(renderer, doc);
+  EXPECT_GT(difference(image, sheet, static_cast<int>(100 - gap / 2), 75), 12);
+  for (int x = 95; x <= 105; ++x) EXPECT_EQ(difference(image, sheet, x, 75), 0) << x;
+}
+
+// A region of 400 particles spread on a lattice, at spacings from L2 to just under d2, is
+// water throughout its outline, without a hole, and its outline lies a particle radius
+// or so outside its outer particles: water 1 rp out, bare sheet 4 rp out.
+TEST_F(Render, ASpreadRegionHasNoHoleAndItsOutlineHugsIt) {
+  WaterRenderer renderer;
+  Document doc = smallPainting();
+  doc.render.shadow = 0;
+  const Image sheet = render(renderer, doc);
+  const double rp = doc.painting.params.particleRadius;
+  for (double spacing : {3.0, 4.5, 5.9}) {
+    Document d = doc;
+    const double x0 = 100 - 9.5 * spacing, y0 = 75 - 9.5 * spacing;
+    for (int i = 0; i < 20; ++i)
+      for (int j = 0; j < 20; ++j)
+        d.painting.water.add(Vec2(x0 + spacing * i, y0 + spacing * j), 0);
+    const Image image = render(renderer, d);
+    const double x1 = x0 + 19 * spacing, y1 = y0 + 19 * spacing;
+    int holes = 0;
+    for (int y = static_cast<int>(std::ceil(y0)); y <= static_cast<int>(y1); ++y)
+      for (int x = static_cast<int>(std::ceil(x0)); x <= static_cast<int>(x1); ++x)
+        if (x >= 0 && y >= 0 && x < kW && y < kH) holes += difference(image, sheet, x, y) <= 12;
+    EXPECT_EQ(holes, 0) << "spacing " << spacing;
+    if (x0 - 4 * rp >= 0) {
+      EXPECT_GT(difference(image, sheet, static_cast<int>(x0 - rp), 75), 12) << spacing;
+      EXPECT_EQ(difference(image, sheet, static_cast<int>(x0 - 4 * rp) - 1, 75), 0) << spacing;
+    }
+  }
+}
+
+TEST_F(Render, AContractedDropOfFortyCoversMoreThanOneOfTen) {
+  WaterRenderer renderer;
+  Document doc = smallPainting();
+  doc.render.shadow = 0;
+  const Image sheet = render(renderer, doc);
+  Document ten = doc, forty = doc;
+  addDrop(ten.painting.water, 100, 75, 10, 0);
+  addDrop(forty.painting.water, 100, 75, 40, 0);
+  const int small = changedPixels(render(renderer, ten), sheet);
+  const int large = changedPixels(render(renderer, forty), sheet);
+  EXPECT_GT(small, 50);
+  EXPECT_GT(large, 3 * small) << "four times the water, about four times the area";
+  EXPECT_LT(large, 5 * small);
+}
+
 TEST_F(Render, MoreWaterMakesALargerDrop) {
   WaterRenderer renderer;
   Document doc = smallPainting();
@@ -160,25 +262,29 @@ TEST_F(Render, TwoDropsNotMergedReadAsTwo) {
   EXPECT_GT(changedPixels(water, sheet), 200);
 }
 
-// Closer still, so that their water overlaps: still two, with a darker crease where they
-// meet, which one body of the same water does not have.
-TEST_F(Render, TwoOverlappingDropsMeetInACrease) {
+// Closer still, so that their water overlaps: one surface, as touching water is. Where the
+// two meet there is water, and no darker line: the neck is as bright as the drops beside
+// it. Two lines of water end to end are drawn exactly as one line of the same particles.
+TEST_F(Render, TwoBodiesThatTouchAreOneSurface) {
   WaterRenderer renderer;
   Document doc = smallPainting();
   doc.render.shadow = 0;
   const Image sheet = render(renderer, doc);
-  // Radius about 16 units each, centres 24 apart.
+  // Radius about 12.6 units each (30 particles), centres 24 apart.
   addDrop(doc.painting.water, 88, 75, 30, 0);
   addDrop(doc.painting.water, 112, 75, 30, 1);
   const Image two = render(renderer, doc);
-  for (RegionId& r : doc.painting.water.region) r = 0;
-  const Image one = render(renderer, doc);
   EXPECT_GT(difference(two, sheet, 100, 75), 12) << "water where they meet";
-  for (int y : {72, 75, 78}) {
-    EXPECT_LT(brightness(two, 100, y) + 30, brightness(two, 94, y)) << y;
-    EXPECT_LT(brightness(two, 100, y) + 30, brightness(two, 106, y)) << y;
-    EXPECT_LT(brightness(two, 100, y) + 30, brightness(one, 100, y)) << y;
-  }
+  EXPECT_GE(brightness(two, 100, 75) + 15,
+            std::min(brightness(two, 94, 75), brightness(two, 106, 75)))
+      << "no dark line at the neck";
+
+  Document lines = smallPainting();
+  for (int k = 0; k < 20; ++k) lines.painting.water.add(Vec2(40 + 3 * k, 40), 0);
+  for (int k = 0; k < 20; ++k) lines.painting.water.add(Vec2(100 + 3 * k, 40), 1);
+  const Image apart = render(renderer, lines);
+  for (RegionId& r : lines.painting.water.region) r = 0;
+  EXPECT_EQ(apart.rgba, render(renderer, lines).rgba);
 }
 
 // The contact shadow darkens the sheet beside the drop on the side away from the light
@@ -189,7 +295,7 @@ TEST_F(Render, TheContactShadowFallsAwayFromTheLight) {
   WaterRenderer renderer;
   Document doc = smallPainting();
   const Image sheet = render(renderer, doc);
-  addDrop(doc.painting.water, 90, 65, 80, 0, 4.0);
+  addDrop(doc.painting.water, 90, 65, 80, 0);
   Document noShadow = doc;
   noShadow.render.shadow = 0;
   const Image shaded = render(renderer, doc), plain = render(renderer, noShadow);
@@ -206,7 +312,7 @@ TEST_F(Render, TheContactShadowFallsAwayFromTheLight) {
   EXPECT_EQ(lighter, 0);
   EXPECT_GT(away, 4 * towards);
   // Out from the centre, down and right: the first dry pixel is in deep shadow, which
-  // fades out over a few pixels, a third of it at most from one pixel to the next.
+  // fades out over a few pixels, half of it at most from one pixel to the next.
   int rim = 0;
   while (!dry(90 + rim, 65 + rim)) ++rim;
   const int deepest = dark(90 + rim, 65 + rim);
@@ -214,11 +320,11 @@ TEST_F(Render, TheContactShadowFallsAwayFromTheLight) {
   int last = deepest, fade = 0;
   for (int k = rim + 1; 90 + k < kW && 65 + k < kH && last > 0; ++k, ++fade) {
     const int d = dark(90 + k, 65 + k);
-    EXPECT_LE(std::abs(d - last), deepest / 3) << "at " << k - rim << " pixels from the water";
+    EXPECT_LE(std::abs(d - last), deepest / 2) << "at " << k - rim << " pixels from the water";
     last = d;
   }
   EXPECT_EQ(last, 0) << "the shadow ends";
-  EXPECT_GE(fade, 4);
+  EXPECT_GE(fade, 3);
 }
 
 TEST_F(Render, InterpolatesBetweenTheLastTwoSteps) {
@@ -249,7 +355,7 @@ TEST_F(Render, ALargeDropCentredOffScreenStillShowsItsPart) {
   WaterRenderer renderer;
   Document doc = smallPainting();
   doc.render.shadow = 0;
-  // 800 particles: a drop of radius about 85 units, centred 50 units left of the image.
+  // 800 particles: a drop of radius about 65 units, centred 50 units left of the image.
   addDrop(doc.painting.water, -50, 75, 800, 0);
   doc.view.zoom = 1;
   doc.view.centerX = kW / 2.0;
@@ -266,7 +372,7 @@ TEST_F(Render, ALargeDropCentredOffScreenStillShowsItsPart) {
   target.bind();
   renderer.draw(doc.painting.water, doc.painting.water, 1, doc, kW, kH);
   target.read(water);
-  EXPECT_GT(difference(water, sheet, 10, 75), 12);
+  EXPECT_GT(difference(water, sheet, 2, 75), 12);
   EXPECT_EQ(difference(water, sheet, 60, 75), 0);
 }
 

@@ -18,10 +18,10 @@ struct Rgb {
 
 // The sheet the water lies on, and an optional image under the water.
 struct SheetSettings {
-  Rgb color{0.93f, 0.92f, 0.89f};
-  float texture = 0.35f;         // strength of the sheet's grain, 0 (flat) to 1
-  std::string underlay;          // path of an image drawn under the water; empty: none
-  float underlayOpacity = 0.5f;  // 0 to 1
+  Rgb color{0.9f, 0.89f, 0.86f};  // a warm off-white, which lets the light clear water focuses show
+  float texture = 0.35f;          // strength of the sheet's grain, 0 (flat) to 1
+  std::string underlay;           // path of an image drawn under the water; empty: none
+  float underlayOpacity = 0.5f;   // 0 to 1
   // Where the underlay lies: canvas units per picture pixel and the canvas position of its
   // top-left corner; a scale of 0 fits it into the canvas (fitPicture in sim/painting.h).
   // An imported contour picture stays exactly under the particles seeded from it.
@@ -34,13 +34,14 @@ struct SheetSettings {
 struct RenderSettings {
   float lightX = -0.4f, lightY = -0.6f, lightZ = 0.7f;  // direction towards the light
   Rgb tint{0.55f, 0.75f, 0.95f};                        // colour of the water
-  float tintStrength = 0.25f;                           // 0 (clear) to 1 (opaque tint)
+  float tintStrength = 0.0f;                            // 0 (clear) to 1 (opaque tint)
   float refraction = 1.0f;  // how far the sheet is bent through the water
   float specular = 1.0f;    // brightness of the highlight
   float shadow = 0.5f;      // darkness of the contact shadow
   // Radius of the water one particle holds, in particle radii (Params::particleRadius):
   // a drop of n particles covers n times the area of one (radius × √n).
-  float dropSize = 1.5f;
+  // 1.15: a drop covers about the area its water covered as painted ((2 rp)² a particle).
+  float dropSize = 1.15f;
   bool operator==(const RenderSettings&) const = default;
 };
 

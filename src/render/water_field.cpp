@@ -18,14 +18,8 @@ inline float waterHeight(float f, float fh, float edge, float cap) {
   return cap * h / std::sqrt(1.0f + h * h);  // a tanh-like knee
 }
 
-constexpr std::uint32_t kNobody = 0xffffffffu;
-
 // A texel of surface() with no water, as one little-endian word (red in the low byte).
 constexpr std::uint32_t kDryTexel = 0x80800000u;
-
-// Where two bodies overlap, a crease marks the line where their fields are equal, this
-// many texels wide on either side: thin, whatever the size of the drops.
-constexpr float kCreaseWidth = 1.5f;
 
 }  // namespace
 
@@ -34,27 +28,22 @@ void WaterField::resize(int width, int height) {
   width_ = width;
   height_ = height;
   const std::size_t n = static_cast<std::size_t>(width) * height;
-  best_.assign(n, 0);
-  bestHeight_.assign(n, 0);
-  second_.assign(n, 0);
-  sum_.assign(n, 0);
-  sumHeight_.assign(n, 0);
-  owner_.assign(n, kNobody);
-  plain_.assign(n, -1e9f);  // stale everywhere: written_ below says so
-  gap_.assign(n, 1.0f);
+  field_.assign(n, 0);
+  fieldHeight_.assign(n, 0);
+  plain_.assign(n, -1e9f);    // stale everywhere: written_ below says so
   surface_.assign(4 * n, 0);  // surfaceWritten_ below: cleared to dry on the first build
   written_.assign(static_cast<std::size_t>(height), std::pair{0, width});
   surfaceWritten_.assign(static_cast<std::size_t>(height), std::pair{0, width});
-  shadow_.assign(n / 16, 0);
   wetBlocks_.assign(n / 16, 0);
   spanBegin_.assign(static_cast<std::size_t>(height), width);
   spanEnd_.assign(static_cast<std::size_t>(height), 0);
 }
 
 // Calls row(start, x0, x1, kernel) for each row of texels in [rowFrom, rowTo) whose
-// centres the splat's support covers: texels start + x for x0 ≤ x < x1 (texel centres at
-// whole + ½; the kernel is at least one texel wide, so that a drop smaller than a texel
-// still shows, as a point of GL's would); kernel(x) is the kernel's value at texel x.
+// centres the splat's support covers: texels start + x for x0 ≤ x < x1, the columns of
+// the support's bounding box (texel centres at whole + ½; the kernel is at least one
+// texel wide, so that a drop smaller than a texel still shows, as a point of GL's
+// would); kernel(x) is the kernel's value at texel x, 0 outside the support.
 template <typename Row>
 void WaterField::splat(const FieldSplat& s, const FieldMapping& map, int rowFrom, int rowTo,
                        Row&& row) {
@@ -64,14 +53,15 @@ void WaterField::splat(const FieldSplat& s, const FieldMapping& map, int rowFrom
   const int y0 = std::max(rowFrom, static_cast<int>(std::ceil(cy - r - 0.5f)));
   const int y1 = std::min(rowTo - 1, static_cast<int>(std::floor(cy + r - 0.5f)));
   const float inv = 1.0f / (r * r);
+  // The support's bounding columns: the kernel is 0 at the corners, and the few texels
+  // there cost less than finding each row's own ends.
+  const int x0 = std::max(0, static_cast<int>(std::ceil(cx - r - 0.5f)));
+  const int x1 = std::min(width_, static_cast<int>(std::floor(cx + r - 0.5f)) + 1);
+  if (x0 >= x1) return;
   for (int y = y0; y <= y1; ++y) {
     const float dy = static_cast<float>(y) + 0.5f - cy;
     const float rowLeft = 1.0f - dy * dy * inv;
     if (rowLeft <= 0) continue;
-    const float half = r * std::sqrt(rowLeft);
-    const int x0 = std::max(0, static_cast<int>(std::ceil(cx - half - 0.5f)));
-    const int x1 = std::min(width_, static_cast<int>(std::floor(cx + half - 0.5f)) + 1);
-    if (x0 >= x1) continue;
     spanBegin_[y] = std::min(spanBegin_[y], x0);
     spanEnd_[y] = std::max(spanEnd_[y], x1);
     const float base = 0.5f - cx, weight = s.weight;
@@ -123,150 +113,98 @@ void WaterField::onBothBands(const std::function<void(int)>& phase) {
   done_.wait(lock, [this] { return job_ == nullptr; });
 }
 
-void WaterField::build(const std::vector<FieldSplat>& splats,
-                       const std::vector<std::uint32_t>& first, const FieldMapping& map,
+void WaterField::build(const std::vector<FieldSplat>& splats, const FieldMapping& map,
                        float heightCap) {
   // Two bands of rows, one for each of two threads (the GL's own threads wait meanwhile),
   // split at a whole 4x4 block so that each block belongs to one band.
   const int split = (height_ / 8) * 4;
   const int from[2] = {0, split}, to[2] = {split, height_};
-  onBothBands([&](int b) { splatBand(splats, first, map, from[b], to[b], touched_[b]); });
-  onBothBands([&](int b) { heightsBand(heightCap, from[b], to[b]); });
+  sortIntoStrips(splats, map);
+  onBothBands([&](int b) {
+    splatBand(map, from[b], to[b]);
+    heightsBand(heightCap, from[b], to[b]);
+  });
   onBothBands([&](int b) {
     surfaceBand(map, heightCap, from[b], to[b]);
     blocksBand(from[b] / 4, to[b] / 4, blockMost_[b]);
   });
 }
 
-void WaterField::splatBand(const std::vector<FieldSplat>& splats,
-                           const std::vector<std::uint32_t>& first, const FieldMapping& map,
-                           int from, int to, std::vector<std::uint32_t>& touched) {
-  float* const best = best_.data();
-  float* const bestHeight = bestHeight_.data();
-  float* const second = second_.data();
+// The splats sorted by the strip of kStripRows texel rows their centre lies in (a
+// counting sort): one strip's splats touch the same few rows, which stay in the cache. In
+// the order given, spread over the frame, nearly every row a splat touched was a cache
+// miss (100,000 splats cost about 10 ms of CPU a frame), and so was the splat itself
+// when only its index was sorted.
+void WaterField::sortIntoStrips(const std::vector<FieldSplat>& splats, const FieldMapping& map) {
+  const int strips = height_ / kStripRows + 1;
+  stripStart_.assign(static_cast<std::size_t>(strips) + 1, 0);
+  stripOf_.resize(splats.size());
+  for (std::size_t i = 0; i < splats.size(); ++i) {
+    const float row = static_cast<float>(height_) - (splats[i].y * map.scale + map.offsetY);
+    const int strip = std::clamp(static_cast<int>(row) / kStripRows, 0, strips - 1);
+    stripOf_[i] = static_cast<std::uint32_t>(strip);
+    ++stripStart_[static_cast<std::size_t>(strip) + 1];
+  }
+  for (int k = 0; k < strips; ++k) stripStart_[k + 1] += stripStart_[k];
+  sorted_.resize(splats.size());
+  for (std::size_t i = 0; i < splats.size(); ++i) sorted_[stripStart_[stripOf_[i]]++] = splats[i];
+}
+
+void WaterField::splatBand(const FieldMapping& map, int from, int to) {
+  float* const field = field_.data();
+  float* const fieldHeight = fieldHeight_.data();
   // Clear what the last frame wrote, row by row.
   for (int y = from; y < to; ++y) {
     const std::size_t at = static_cast<std::size_t>(y) * width_;
     if (spanBegin_[y] < spanEnd_[y]) {
-      std::fill(best + at + spanBegin_[y], best + at + spanEnd_[y], 0.0f);
-      std::fill(bestHeight + at + spanBegin_[y], bestHeight + at + spanEnd_[y], 0.0f);
-      std::fill(second + at + spanBegin_[y], second + at + spanEnd_[y], 0.0f);
+      std::fill(field + at + spanBegin_[y], field + at + spanEnd_[y], 0.0f);
+      std::fill(fieldHeight + at + spanBegin_[y], fieldHeight + at + spanEnd_[y], 0.0f);
     }
     spanBegin_[y] = width_;
     spanEnd_[y] = 0;
   }
-
-  // A body's total at a texel against the bodies before it: the larger wins, the smaller
-  // is the runner-up. Written as selects on plain loads, so that the compiler does four
-  // texels at once.
-  // (GCC 12 vectorizes one select per condition, hence the blend by `wins`.)
-  auto keep = [](float& b, float& bh, float& s, float field, float fieldHeight) {
-    const float b0 = b, bh0 = bh, s0 = s;
-    const float higher = field > b0 ? field : b0, lower = field > b0 ? b0 : field;
-    const float wins = static_cast<float>(field > b0);
-    b = higher;
-    bh = bh0 + wins * (fieldHeight - bh0);
-    s = lower > s0 ? lower : s0;
-  };
-  const std::size_t bodies = first.empty() ? 0 : first.size() - 1;
-  std::uint32_t* const owner = owner_.data();
-  float* const sum = sum_.data();
-  float* const sumHeight = sumHeight_.data();
-  for (std::size_t b = 0; b < bodies; ++b) {
-    const std::uint32_t begin = first[b], end = first[b + 1];
-    if (b == 0) {  // the first body finds the field empty: its sum goes straight in
-      for (std::uint32_t i = begin; i < end; ++i) {
-        const float h = splats[i].height;
-        splat(splats[i], map, from, to, [&](std::size_t row, int x0, int x1, auto&& kernel) {
-          float* __restrict rowBest = best + row;
-          float* __restrict rowHeight = bestHeight + row;
-          for (int x = x0; x < x1; ++x) {
-            const float k = kernel(x);
-            rowBest[x] += k;
-            rowHeight[x] += k * h;
-          }
-        });
+  // Every splat adds into one field: water is one surface wherever it runs together.
+  for (const FieldSplat& s : sorted_) {
+    const float h = s.height;
+    splat(s, map, from, to, [&](std::size_t row, int x0, int x1, auto&& kernel) {
+      float* __restrict rowField = field + row;
+      float* __restrict rowHeight = fieldHeight + row;
+      for (int x = x0; x < x1; ++x) {
+        const float k = kernel(x);
+        rowField[x] += k;
+        rowHeight[x] += k * h;
       }
-      continue;
-    }
-    if (end == begin + 1) {  // most bodies are one drop: nothing to sum
-      const float h = splats[begin].height;
-      splat(splats[begin], map, from, to, [&](std::size_t row, int x0, int x1, auto&& kernel) {
-        float* __restrict rowBest = best + row;
-        float* __restrict rowHeight = bestHeight + row;
-        float* __restrict rowSecond = second + row;
-        for (int x = x0; x < x1; ++x) {
-          const float k = kernel(x);
-          keep(rowBest[x], rowHeight[x], rowSecond[x], k, k * h);
-        }
-      });
-      continue;
-    }
-    touched.clear();
-    const auto body = static_cast<std::uint32_t>(b);
-    for (std::uint32_t i = begin; i < end; ++i) {
-      const float h = splats[i].height;
-      splat(splats[i], map, from, to, [&](std::size_t row, int x0, int x1, auto&& kernel) {
-        for (int x = x0; x < x1; ++x) {
-          const std::size_t t = row + static_cast<std::size_t>(x);
-          const float k = kernel(x);
-          if (owner[t] != body) {
-            owner[t] = body;
-            sum[t] = 0;
-            sumHeight[t] = 0;
-            touched.push_back(static_cast<std::uint32_t>(t));
-          }
-          sum[t] += k;
-          sumHeight[t] += k * h;
-        }
-      });
-    }
-    // The stamps are body numbers: clear them as they are used, so that a later frame's
-    // bodies (numbered from 0 again) never match a stale one.
-    for (std::uint32_t t : touched) {
-      keep(best[t], bestHeight[t], second[t], sum[t], sumHeight[t]);
-      owner[t] = kNobody;
-    }
+    });
   }
 }
 
-// The surface: the best body's height (outside the water, the shortfall below the
-// threshold), and where a runner-up overlaps it, the gap between their fields.
+// The surface: the water's height where the field passes the threshold, and outside the
+// water the field's shortfall below it (so that interpolating finds the edge).
 void WaterField::heightsBand(float heightCap, int from, int to) {
-  const float* const best = best_.data();
-  const float* const bestHeight = bestHeight_.data();
-  const float* const second = second_.data();
+  const float* const field = field_.data();
+  const float* const fieldHeight = fieldHeight_.data();
   const float edge = std::sqrt(std::sqrt(kThreshold));
   const float outside = heightCap / kThreshold;
   float* const plain = plain_.data();
-  float* const gap = gap_.data();
   for (int y = from; y < to; ++y) {
     const std::size_t at = static_cast<std::size_t>(y) * width_;
     // One texel either side of the water too: the slopes read them.
     const int x0 = std::max(0, spanBegin_[y] - 1), x1 = std::min(width_, spanEnd_[y] + 1);
     std::fill(plain + at + written_[y].first, plain + at + written_[y].second, -heightCap);
-    std::fill(gap + at + written_[y].first, gap + at + written_[y].second, 1.0f);
     written_[y] = x0 < x1 ? std::pair{x0, x1} : std::pair{0, 0};
     for (int x = x0; x < x1; ++x) {
       const std::size_t t = at + static_cast<std::size_t>(x);
-      const float f = std::max(best[t], kThreshold);
-      const float inside = waterHeight(f, bestHeight[t], edge, heightCap) + 1e-3f;
-      const float h = best[t] >= kThreshold ? inside : (best[t] - kThreshold) * outside;
-      plain[t] = h;
-    }
-    for (int x = spanBegin_[y]; x < spanEnd_[y]; ++x) {  // few texels have two bodies
-      const std::size_t t = at + static_cast<std::size_t>(x);
-      if (second[t] < kThreshold) continue;
-      gap[t] = (best[t] - second[t]) / (best[t] + second[t]);
+      const float f = std::max(field[t], kThreshold);
+      const float inside = waterHeight(f, fieldHeight[t], edge, heightCap) + 1e-3f;
+      plain[t] = field[t] >= kThreshold ? inside : (field[t] - kThreshold) * outside;
     }
   }
 }
 
-// Per texel: the height, the crease, and the slope (canvas units per canvas unit, y down)
+// Per texel: the height and the slope (canvas units per canvas unit, y down)
 // of the surface above the sheet, by central differences.
 void WaterField::surfaceBand(const FieldMapping& map, float heightCap, int from, int to) {
   const float* const plain = plain_.data();
-  const float* const gap = gap_.data();
   std::uint8_t* const out = surface_.data();
   const float perTexel = 0.5f * map.scale;
   const float perHeight = 0.5f / heightCap;
@@ -276,14 +214,14 @@ void WaterField::surfaceBand(const FieldMapping& map, float heightCap, int from,
   for (int y = from; y < to; ++y) {
     const std::size_t at = static_cast<std::size_t>(y) * width_;
     const int x0 = std::max(1, written_[y].first), x1 = std::min(width_ - 1, written_[y].second);
-    // No water: −heightCap, no crease, flat (red 0, green 0, blue and alpha 128).
+    // No water: −heightCap, flat (red 0, green 0, blue and alpha 128).
     std::fill(reinterpret_cast<std::uint32_t*>(out) + at + surfaceWritten_[y].first,
               reinterpret_cast<std::uint32_t*>(out) + at + surfaceWritten_[y].second, kDryTexel);
     surfaceWritten_[y] = {0, 0};
     if (x0 >= x1 || y == 0 || y == height_ - 1) continue;
     surfaceWritten_[y] = {x0, x1};
     // Height and slope, four texels at a time (written as one 32-bit word, little-endian:
-    // red first), then the few creases.
+    // red first; green is unused).
     std::uint32_t* __restrict word = reinterpret_cast<std::uint32_t*>(out) + at;
     const float* __restrict row = plain + at;
     const float* __restrict up = row + width_;  // rows run bottom-up: the smaller canvas y
@@ -296,45 +234,28 @@ void WaterField::surfaceBand(const FieldMapping& map, float heightCap, int from,
       const std::uint32_t a = byte(0.5f + 0.25f * dy * perTexel);
       word[x] = r | b << 16 | a << 24;
     }
-    for (int x = x0; x < x1; ++x) {
-      const std::size_t t = at + static_cast<std::size_t>(x);
-      if (gap[t] >= 1.0f) continue;
-      // The crease: how near (in texels) the line where the two bodies' fields are equal
-      // is, from the gap between them and how fast it grows. The gap is |f1 − f2| / (f1 +
-      // f2), with a kink on that line: the steeper one-sided difference is its slope
-      // (only towards neighbours where the two overlap too: elsewhere the gap is 1).
-      auto change = [&](std::size_t n) { return gap[n] < 1.0f ? std::abs(gap[n] - gap[t]) : 0.0f; };
-      auto steeper = [&](std::size_t step) { return std::max(change(t + step), change(t - step)); };
-      const float gx = steeper(1), gy = steeper(static_cast<std::size_t>(width_));
-      const float growth = std::sqrt(gx * gx + gy * gy);
-      out[4 * t + 1] = byte(1.0f - gap[t] / std::max(growth * kCreaseWidth, 1e-6f));
-    }
   }
 }
 
-// The shadow's field, and which blocks hold water: the mean of each 4x4 block, and any
-// texel near the threshold in the block or its one-texel border (a pixel reads its
+// Which blocks hold water, or the field's tail that the shadow is made of: any texel at
+// 0.15 of the threshold or more in the block or its one-texel border (a pixel reads its
 // texels bilinearly).
 void WaterField::blocksBand(int fromBlock, int toBlock, std::vector<float>& most) {
   const int bw = width_ / 4;
-  const float* const best = best_.data();
-  const float nearEdge = 0.5f * kThreshold;
+  const float* const field = field_.data();
+  const float nearEdge = 0.15f * kThreshold;  // where the shadow starts (shaders/surface.frag)
   most.resize(static_cast<std::size_t>(bw));
   for (int by = fromBlock; by < toBlock; ++by) {
-    float* shade = shadow_.data() + static_cast<std::size_t>(by) * bw;
     std::uint8_t* wet = wetBlocks_.data() + static_cast<std::size_t>(by) * bw;
-    std::fill(shade, shade + bw, 0.0f);
     std::fill(most.begin(), most.end(), 0.0f);
     for (int y = std::max(0, 4 * by - 1); y < std::min(height_, 4 * by + 5); ++y) {
       if (spanBegin_[y] >= spanEnd_[y]) continue;
-      const float* row = best + static_cast<std::size_t>(y) * width_;
+      const float* row = field + static_cast<std::size_t>(y) * width_;
       // The blocks the row's water reaches, and one either side for the border texel.
       const int b0 = std::max(0, spanBegin_[y] / 4 - 1);
       const int b1 = std::min(bw, (spanEnd_[y] + 3) / 4 + 1);
-      const bool own = y >= 4 * by && y < 4 * by + 4;
       for (int bx = b0; bx < b1; ++bx) {
         const float* q = row + 4 * bx;
-        if (own) shade[bx] += (q[0] + q[1] + q[2] + q[3]) * (1.0f / 16.0f);
         // The block's four texels and the one either side of them.
         const float left = bx > 0 ? q[-1] : 0.0f, right = bx + 1 < bw ? q[4] : 0.0f;
         const float m =

@@ -2,10 +2,10 @@
 // the droplet renderer (water_renderer.cpp draws what this computes). No GL here.
 //
 // Each splat adds the smooth compact kernel w·(1 − r²/R²)³ (and w·h·kernel, so that the
-// field's height-weighted mean gives the water's height). Splats of one body of water
-// (region) add up; bodies do not: each texel keeps the largest body's sum and the
-// runner-up's, so two drops the simulation has not merged stay two, with a crease where
-// they meet, however close they come.
+// field's height-weighted mean gives the water's height) into one field: where the
+// splats of two bodies of water (regions) overlap, they run together as one surface,
+// with a neck between them, as touching water does; where they do not, the sheet shows
+// between them.
 //
 // Why the CPU: llvmpipe pays about 0.5 µs per point sprite before it fills a pixel, so
 // 20,000 splats cost 10 ms as points, and under 2 ms summed here.
@@ -45,53 +45,46 @@ class WaterField {
   // The field's threshold: where the field passes it, there is water.
   static constexpr float kThreshold = 0.1f;
 
-  // Sizes the field (texels; both multiples of 4, for the shadow grid).
+  // Sizes the field (texels; both multiples of 4, for the blocks).
   void resize(int width, int height);
   int width() const { return width_; }
   int height() const { return height_; }
 
-  // Splats, body by body: body b's splats are splats[first[b] .. first[b + 1]), so `first`
-  // holds one more entry than there are bodies. Put the body of most splats first: it is
-  // summed the fastest. heightCap: the height that large drops
-  // flatten to (canvas units).
-  void build(const std::vector<FieldSplat>& splats, const std::vector<std::uint32_t>& first,
-             const FieldMapping& map, float heightCap);
+  // Builds the field from the splats (in any order: the sum does not depend on it).
+  // heightCap: the height that large drops flatten to (canvas units).
+  void build(const std::vector<FieldSplat>& splats, const FieldMapping& map, float heightCap);
 
   // Per texel, row by row from the bottom, four bytes (RGBA8 as GL reads them): the
   // signed height of the surface, 0.5 + 0.5 h / heightCap: zero height at the water's
   // edge, the height inside, the field's shortfall outside (down to −heightCap where
-  // there is no water); a crease where two bodies meet, 1 on the line where their fields
-  // are equal, fading to 0 within a texel and a half; the slope of the surface (dh/dx,
-  // dh/dy, canvas axes, y down), 0.5 + slope / 4.
+  // there is no water); 0 (unused); the slope of the surface (dh/dx, dh/dy, canvas
+  // axes, y down), 0.5 + slope / 4.
   const std::vector<std::uint8_t>& surface() const { return surface_; }
-  // A quarter of the field's resolution each way: the mean field of each 4x4 block, what
-  // the soft contact shadow is made of.
-  const std::vector<float>& shadowField() const { return shadow_; }
-  // Per 4x4 block of texels, as the shadow field: whether the water's edge (its
-  // antialiased border included) may show in a pixel that reads this block's texels.
+  // Per 4x4 block of texels (a quarter of the field's resolution each way): whether the
+  // water's edge (its antialiased border included), or the field's tail just outside it
+  // that the contact shadow is made of, may show in a pixel that reads this block's
+  // texels.
   const std::vector<std::uint8_t>& wetBlocks() const { return wetBlocks_; }
 
  private:
   int width_ = 0, height_ = 0;
-  // Per texel: the largest body's field and field x height, the runner-up's field.
-  std::vector<float> best_, bestHeight_, second_;
-  // The body being summed now: its field, field x height and which body wrote the texel
-  // last (a stamp, so nothing is cleared between bodies), and the texels it touched.
-  std::vector<float> sum_, sumHeight_;
-  std::vector<std::uint32_t> owner_;
+  // Per texel: the field and field x height.
+  std::vector<float> field_, fieldHeight_;
   std::vector<float> plain_;  // the signed height
-  std::vector<float> gap_;    // (best − second) / (best + second) where two overlap, else 1
   std::vector<std::uint8_t> surface_;
-  std::vector<float> shadow_;
-  // Per row, the texels of plain_/gap_ and of surface_ written last time: [first, second).
+  // Per row, the texels of plain_ and of surface_ written last time: [first, second).
   std::vector<std::pair<int, int>> written_, surfaceWritten_;
   std::vector<std::uint8_t> wetBlocks_;
   std::vector<float> blockMost_[2];  // per band: the most field near each block of a row
   // Per row, the texels that splats reached: [begin, end), what needs clearing next time.
   std::vector<int> spanBegin_, spanEnd_;
 
+  // The splats sorted by strips of rows (sortIntoStrips), and the sort's scratch.
+  static constexpr int kStripRows = 8;
+  std::vector<FieldSplat> sorted_;
+  std::vector<std::uint32_t> stripOf_, stripStart_;
+
   // The field is built in two bands of rows at once, each phase on both before the next.
-  std::vector<std::uint32_t> touched_[2];
   std::mutex mutex_;
   std::condition_variable wake_, done_;
   const std::function<void(int)>* job_ = nullptr;  // the helper's band is 1
@@ -102,8 +95,8 @@ class WaterField {
 
   template <typename Row>
   void splat(const FieldSplat& s, const FieldMapping& map, int rowFrom, int rowTo, Row&& row);
-  void splatBand(const std::vector<FieldSplat>& splats, const std::vector<std::uint32_t>& first,
-                 const FieldMapping& map, int from, int to, std::vector<std::uint32_t>& touched);
+  void sortIntoStrips(const std::vector<FieldSplat>& splats, const FieldMapping& map);
+  void splatBand(const FieldMapping& map, int from, int to);
   void heightsBand(float heightCap, int from, int to);
   void surfaceBand(const FieldMapping& map, float heightCap, int from, int to);
   void blocksBand(int fromBlock, int toBlock, std::vector<float>& most);

@@ -11,7 +11,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <unordered_map>
 
 namespace wp {
 namespace {
@@ -30,14 +29,23 @@ const float kEdgeAt = std::sqrt(1.0f - std::cbrt(kThreshold));
 constexpr int kFieldDownscale = 2;
 constexpr int kMinFieldMargin = 8, kMaxFieldMargin = 256;
 
-// A spread body of water (a pool just painted, a line) is drawn particle by particle; a
-// compact one (after S8 has pulled it within about L2) as one drop of area ∝ count.
-// Between the two, by the region's spread / its drop radius, both fade across.
-// The spread is the region's RMS distance from its centre beyond L2 (how far S8 leaves a
-// drop's particles), over its drop radius; the band is narrow, since two pictures of one
-// body faded into each other show both.
-constexpr float kCompactSpread = 0.25f;
-constexpr float kSpreadSpread = 0.45f;
+// A body whose particles all lie within d2 of each other (a compact drop, which S8
+// contracts to about L2 across) is drawn as one drop whose area grows with its count; any
+// other (a pool just painted, a line of water) particle by particle, so that its outline
+// follows its particles. All lie within d2 of each other when none is farther than d2/2
+// from their centre; between kCompactReach and kSpreadReach (the farthest particle's
+// distance from the centre, in d2) both pictures fade across, so that a drop forming
+// does not jump. A lone particle is a drop of one.
+constexpr float kCompactReach = 0.5f;
+constexpr float kSpreadReach = 0.7f;
+
+// A particle's splat of spread water reaches the larger of these: kParticleSupportD2·d2
+// is what leaves no hole between particles d2 apart (a square lattice at d2: four
+// kernels at d2/√2 sum to 0.22, over the threshold of 0.1), and kParticleSupportRp·rp
+// puts a lone particle's edge at about 2 rp, a line's a particle radius or two beyond
+// its outer particles.
+constexpr float kParticleSupportD2 = 0.9f;
+constexpr float kParticleSupportRp = 2.5f;
 
 struct Disc {
   float x, y, radius, r, g, b;
@@ -186,11 +194,10 @@ void makeRenderTexture(GLuint texture, GLuint framebuffer, int width, int height
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
 }
 
-constexpr std::uint32_t kNoSlot = 0xffffffffu;
-
 // One body of water as the renderer sees it this frame.
 struct Body {
-  double n = 0, sx = 0, sy = 0, sxx = 0;
+  double n = 0, sx = 0, sy = 0;
+  float reach = 0;   // the largest squared distance of a particle from the centre
   float spread = 0;  // 0: drawn as one drop, 1: particle by particle
 };
 
@@ -213,10 +220,10 @@ struct WaterRenderer::Gl {
   // the whole-frame pass) each frame.
   GLuint sheetTexture = 0, sheetFramebuffer = 0;
   std::string sheetKey;
-  // The surface (height, crease, slope) and the shadow's field, made on the CPU
-  // (water_field.h), and their textures.
+  // The surface (height, slope), made on the CPU (water_field.h), and its texture, which
+  // the surface pass reads texel by texel, and bilinearly for the shadow.
   WaterField field;
-  GLuint heightTexture = 0, shadowTexture = 0;
+  GLuint heightTexture = 0;
   GLuint surfaceTexture = 0, surfaceFramebuffer = 0;  // surface.frag's
   GLuint emptyVao = 0;
   int fieldWidth = 0, fieldHeight = 0;
@@ -228,12 +235,10 @@ struct WaterRenderer::Gl {
   float maxPointSize = 64;
   // Scratch, kept between frames to avoid reallocating.
   std::vector<float> x, y;
-  std::vector<std::uint32_t> slot, regionSlot;
+  std::vector<std::uint32_t> slot, scratch;  // each particle's body (denseRegions)
   std::vector<Body> bodies;
   std::vector<RegionId> bodyRegion;
-  std::vector<std::uint32_t> bodyFirst, bodyNext, byBody;  // each body's particles, sorted
   std::vector<FieldSplat> splats;
-  std::vector<std::uint32_t> splatFirst;  // each body's splats (WaterField::build)
   std::vector<Disc> discs;
   std::vector<std::uint8_t> tileKind;            // kDry, kShade or kWet per tile
   std::vector<std::uint8_t> rowKind, grownKind;  // the same grown by a field texel
@@ -310,7 +315,6 @@ WaterRenderer::WaterRenderer(const ShaderSources& sources) : gl_(std::make_uniqu
   setSampling(GL_LINEAR_MIPMAP_LINEAR, GL_REPEAT);
 
   glGenTextures(1, &g.heightTexture);
-  glGenTextures(1, &g.shadowTexture);
   glGenTextures(1, &g.surfaceTexture);
   glGenFramebuffers(1, &g.surfaceFramebuffer);
   glGenTextures(1, &g.sheetTexture);
@@ -324,9 +328,9 @@ WaterRenderer::~WaterRenderer() {
   for (GLuint p : {g.surfaceProgram[0], g.surfaceProgram[1], g.discProgram, g.sheetProgram[0],
                    g.sheetProgram[1], g.waterProgram[0], g.waterProgram[1], g.wholeFrameProgram})
     if (p) glDeleteProgram(p);
-  const GLuint textures[] = {g.heightTexture, g.shadowTexture, g.surfaceTexture,
-                             g.sheetTexture,  g.grainTexture,  g.underlayTexture};
-  glDeleteTextures(6, textures);
+  const GLuint textures[] = {g.heightTexture, g.surfaceTexture, g.sheetTexture, g.grainTexture,
+                             g.underlayTexture};
+  glDeleteTextures(5, textures);
   const GLuint framebuffers[] = {g.surfaceFramebuffer, g.sheetFramebuffer};
   glDeleteFramebuffers(2, framebuffers);
   const GLuint buffers[] = {g.discBuffer, g.tileBuffer};
@@ -436,15 +440,19 @@ Light unitLight(const RenderSettings& rs) {
   return {rs.lightX / norm, rs.lightY / norm, lz / norm};
 }
 
-// How far (canvas units) the shadow falls from the water: farther for a lower light.
+// How far (canvas units) the shadow falls from the water: farther for a lower light. A
+// fraction of the tallest water's height: a sessile drop's shadow reaches past its rim
+// by less than its top's, and water far from a drop never shows it.
+constexpr float kShadowReach = 0.45f;
 float shadowReach(const Light& light, float heightCap) {
-  return heightCap * 0.9f / std::max(light.z, 0.2f);
+  return heightCap * kShadowReach / std::max(light.z, 0.2f);
 }
 
 // Marks the tiles where water may show (from the field's wet blocks: one tile of 8x8
 // pixels is one 4x4 block of field texels) and those where only its shadow may (the
-// shadow field read `shift` texels away, bilinearly, by the surface pass, itself read
-// bilinearly), and lists both kinds as rectangles in one vertex array.
+// surface pass reads the field's height 0.4 to 1.6 times `shift` texels away,
+// bilinearly, and the water pass reads the surface bilinearly: a wet block within a texel
+// or two of the shifted tile), and lists both kinds as rectangles in one vertex array.
 void buildTiles(WaterRenderer::Gl& g, int width, int height, int margin, float shiftX,
                 float shiftY) {
   static_assert(kTile == 4 * kFieldDownscale, "a tile is one block of the field");
@@ -453,17 +461,17 @@ void buildTiles(WaterRenderer::Gl& g, int width, int height, int margin, float s
   const WaterField& field = g.field;
   const int bw = field.width() / 4, bh = field.height() / 4;
   const std::vector<std::uint8_t>& wet = field.wetBlocks();
-  const std::vector<float>& shade = field.shadowField();
-  // The shadow shows where its field passes 0.3 of the threshold (shaders/surface.frag).
-  const float shadowFrom = 0.3f * kThreshold;
+  auto blockOf = [](float texel, int blocks) {
+    return std::clamp(static_cast<int>(std::floor(texel / 4)), 0, blocks - 1);
+  };
   for (int j = 0; j < th; ++j) {
-    // Texel rows bottom-up: the tile's block row, and the rows its pixels read.
+    // Texel rows bottom-up: the tile's block row, and the blocks its shadow reads.
     const int rowBottom = field.height() - margin - 4 * (j + 1);
     const int by = rowBottom / 4;
     const int sy0 =
-        std::max(0, static_cast<int>(std::floor((rowBottom - 0.5f + shiftY) / 4 - 0.5f)));
+        blockOf(static_cast<float>(rowBottom) - 2 + std::min(0.4f * shiftY, 1.6f * shiftY), bh);
     const int sy1 =
-        std::min(bh - 1, static_cast<int>(std::floor((rowBottom + 4.5f + shiftY) / 4 - 0.5f)) + 1);
+        blockOf(static_cast<float>(rowBottom) + 6 + std::max(0.4f * shiftY, 1.6f * shiftY), bh);
     std::uint8_t* row = g.tileKind.data() + static_cast<std::size_t>(j) * tw;
     for (int i = 0; i < tw; ++i) {
       const int columnLeft = margin + 4 * i;
@@ -473,12 +481,12 @@ void buildTiles(WaterRenderer::Gl& g, int width, int height, int margin, float s
         continue;
       }
       const int sx0 =
-          std::max(0, static_cast<int>(std::floor((columnLeft - 0.5f + shiftX) / 4 - 0.5f)));
-      const int sx1 = std::min(
-          bw - 1, static_cast<int>(std::floor((columnLeft + 4.5f + shiftX) / 4 - 0.5f)) + 1);
+          blockOf(static_cast<float>(columnLeft) - 2 + std::min(0.4f * shiftX, 1.6f * shiftX), bw);
+      const int sx1 =
+          blockOf(static_cast<float>(columnLeft) + 6 + std::max(0.4f * shiftX, 1.6f * shiftX), bw);
       for (int y = sy0; y <= sy1 && row[i] == kDry; ++y)
         for (int x = sx0; x <= sx1; ++x)
-          if (shade[static_cast<std::size_t>(y) * bw + x] > shadowFrom) {
+          if (wet[static_cast<std::size_t>(y) * bw + x]) {
             row[i] = kShade;
             break;
           }
@@ -515,9 +523,15 @@ void buildTiles(WaterRenderer::Gl& g, int width, int height, int margin, float s
   std::vector<float>(&out)[4] = g.tileLists;
   for (std::vector<float>& list : out) list.clear();
   using Run = WaterRenderer::Gl::Run;
+  // The surface pass's rectangles (first == 2) reach a field texel past the frame's edges:
+  // the water pass reads them bilinearly, and a texel left unshaded there darkened the
+  // last pixels of water that runs off the frame.
   auto emit = [&](const Run& r, int j1, int first) {
-    const float x0 = static_cast<float>(r.i0 * kTile), x1 = static_cast<float>(r.i1 * kTile);
-    const float y0 = static_cast<float>(r.j0 * kTile), y1 = static_cast<float>(j1 * kTile);
+    const float past = first == 2 ? static_cast<float>(kFieldDownscale) : 0.0f;
+    const float x0 = static_cast<float>(r.i0 * kTile) - (r.i0 == 0 ? past : 0.0f);
+    const float x1 = static_cast<float>(r.i1 * kTile) + (r.i1 == tw ? past : 0.0f);
+    const float y0 = static_cast<float>(r.j0 * kTile) - (r.j0 == 0 ? past : 0.0f);
+    const float y1 = static_cast<float>(j1 * kTile) + (j1 == th ? past : 0.0f);
     const float v[] = {x0, y0, x1, y0, x0, y1, x0, y1, x1, y0, x1, y1};
     std::vector<float>& list = out[first + (r.kind == kWet ? 0 : 1)];
     list.insert(list.end(), std::begin(v), std::end(v));
@@ -659,95 +673,52 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
     g.y[i] = static_cast<float>(p.y());
   }
 
-  // Bodies of water: count, centre and spread of each region, in order of first particle
-  // (so that the draw order, and with it the picture, never depends on hashing).
-  g.slot.resize(n);
-  g.bodies.clear();
-  g.bodyRegion.clear();
-  RegionId maxId = 0;
-  for (RegionId r : current.region) maxId = std::max(maxId, r);
-  auto assign = [&](std::size_t i, std::uint32_t& slot) {
-    if (slot == kNoSlot) {
-      slot = static_cast<std::uint32_t>(g.bodies.size());
-      g.bodies.emplace_back();
-      g.bodyRegion.push_back(current.region[i]);
-    }
-    g.slot[i] = slot;
-  };
-  if (maxId < 4 * n + 1024) {  // IDs are usually small (files relabel them 0, 1, 2, ...)
-    g.regionSlot.assign(static_cast<std::size_t>(maxId) + 1, kNoSlot);
-    for (std::size_t i = 0; i < n; ++i) assign(i, g.regionSlot[current.region[i]]);
-  } else {
-    std::unordered_map<RegionId, std::uint32_t> index;
-    index.reserve(n);
-    for (std::size_t i = 0; i < n; ++i)
-      assign(i, index.try_emplace(current.region[i], kNoSlot).first->second);
-  }
+  // Bodies of water: count, centre and reach of each region, numbered in order of first
+  // particle (so that the picture never depends on hashing).
+  const std::size_t bodies = denseRegions(current.region, g.slot, g.scratch);
+  g.bodies.assign(bodies, Body{});
+  g.bodyRegion.resize(bodies);
   for (std::size_t i = 0; i < n; ++i) {
     Body& b = g.bodies[g.slot[i]];
+    if (b.n == 0) g.bodyRegion[g.slot[i]] = current.region[i];
     b.n += 1;
     b.sx += g.x[i];
     b.sy += g.y[i];
   }
   for (std::size_t i = 0; i < n; ++i) {
-    const Body& b = g.bodies[g.slot[i]];
+    Body& b = g.bodies[g.slot[i]];
     const double dx = g.x[i] - b.sx / b.n, dy = g.y[i] - b.sy / b.n;
-    g.bodies[g.slot[i]].sxx += dx * dx + dy * dy;
+    b.reach = std::max(b.reach, static_cast<float>(dx * dx + dy * dy));
   }
-  const float rp = static_cast<float>(doc.painting.params.particleRadius);
+  const Params& params = doc.painting.params;
+  const float rp = static_cast<float>(params.particleRadius);
   const float oneDrop = doc.render.dropSize * rp;  // visible radius of one particle's water
   const float heightCap = 2.2f * oneDrop;
   auto dropRadius = [&](double count) { return oneDrop * static_cast<float>(std::sqrt(count)); };
-  const float restInside = static_cast<float>(doc.painting.params.secondRestDistance);
+  const float d2 = static_cast<float>(params.secondActionDistance);
   for (Body& b : g.bodies) {
-    const float sigma = static_cast<float>(std::sqrt(b.sxx / b.n));
-    const float beyond = std::max(0.0f, sigma - restInside);
-    const float s = (beyond / dropRadius(b.n) - kCompactSpread) / (kSpreadSpread - kCompactSpread);
-    const float c = std::clamp(s, 0.0f, 1.0f);
-    b.spread = c * c * (3 - 2 * c);
+    const float reach = std::sqrt(b.reach) / d2;
+    const float c =
+        std::clamp((reach - kCompactReach) / (kSpreadReach - kCompactReach), 0.0f, 1.0f);
+    b.spread = b.n < 2 ? 0.0f : c * c * (3 - 2 * c);
   }
 
-  // Each body's particles, in order: a counting sort by body.
-  g.bodyFirst.assign(g.bodies.size() + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) ++g.bodyFirst[g.slot[i] + 1];
-  for (std::size_t b = 0; b < g.bodies.size(); ++b) g.bodyFirst[b + 1] += g.bodyFirst[b];
-  g.byBody.resize(n);
-  g.bodyNext.assign(g.bodyFirst.begin(), g.bodyFirst.end() - 1);
-  for (std::size_t i = 0; i < n; ++i)
-    g.byBody[g.bodyNext[g.slot[i]]++] = static_cast<std::uint32_t>(i);
-
-  // Splats: one per compact drop (radius ∝ √count), one per particle of spread water. A
-  // particle of spread water reaches further than one lone particle's drop, so that
-  // neighbours about 2 rp apart join into one surface.
-  // Grouped for WaterField::build: the drops of two or more particles each on their own,
-  // so that two of them stay two however close they are; all the rest (spread water,
-  // lone particles) in one group that runs together as it touches, as the method will
-  // soon merge it.
-  const float particleSupport = std::max(3.0f * rp, oneDrop / kEdgeAt);
+  // Splats: one per compact drop (radius ∝ √count, so that its area grows with its water),
+  // one per particle of spread water, reaching far enough that particles d2 apart run into
+  // one surface without a hole between them (kParticleSupport).
+  const float particleSupport = std::max(kParticleSupportRp * rp, kParticleSupportD2 * d2);
   g.splats.clear();
-  g.splatFirst.clear();
-  auto addSplats = [&](std::size_t k) {
+  for (std::size_t k = 0; k < bodies; ++k) {
     const Body& b = g.bodies[k];
-    if (b.spread < 1.0f) {
-      const float r = dropRadius(b.n);
-      g.splats.push_back({static_cast<float>(b.sx / b.n), static_cast<float>(b.sy / b.n),
-                          r / kEdgeAt, 1.0f - b.spread, 0.45f * r});
-    }
-    if (b.spread > 0.0f)
-      for (std::uint32_t j = g.bodyFirst[k]; j < g.bodyFirst[k + 1]; ++j)
-        g.splats.push_back(
-            {g.x[g.byBody[j]], g.y[g.byBody[j]], particleSupport, b.spread, heightCap});
-  };
-  auto ownDrop = [&](const Body& b) { return b.spread <= 0.0f && b.n >= 2; };
-  g.splatFirst.push_back(0);
-  for (std::size_t k = 0; k < g.bodies.size(); ++k)
-    if (!ownDrop(g.bodies[k])) addSplats(k);
-  for (std::size_t k = 0; k < g.bodies.size(); ++k) {
-    if (!ownDrop(g.bodies[k])) continue;
-    g.splatFirst.push_back(static_cast<std::uint32_t>(g.splats.size()));
-    addSplats(k);
+    if (b.spread >= 1.0f) continue;
+    const float r = dropRadius(b.n);
+    g.splats.push_back({static_cast<float>(b.sx / b.n), static_cast<float>(b.sy / b.n), r / kEdgeAt,
+                        1.0f - b.spread, std::min(0.45f * r, heightCap)});
   }
-  g.splatFirst.push_back(static_cast<std::uint32_t>(g.splats.size()));
+  for (std::size_t i = 0; i < n; ++i) {
+    const float spread = g.bodies[g.slot[i]].spread;
+    if (spread > 0.0f) g.splats.push_back({g.x[i], g.y[i], particleSupport, spread, heightCap});
+  }
 
   const ViewSettings& view = doc.view;
   const bool showWater = view.showWater || !view.showParticles;
@@ -767,7 +738,7 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
     const int fw = ((width + 1) / 2 + 2 * margin + 3) / 4 * 4;
     const int fh = ((height + 1) / 2 + 2 * margin + 3) / 4 * 4;
 
-    // Pass 1, on the CPU: the water's height and the shadow's field.
+    // Pass 1, on the CPU: the water's height and slope.
     g.field.resize(fw, fh);
     FieldMapping map;
     map.scale = zoom * fieldScale;
@@ -777,29 +748,20 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
     map.offsetY =
         (0.5f * static_cast<float>(height) - static_cast<float>(view.centerY) * zoom) * fieldScale +
         static_cast<float>(margin);
-    if (!showWater) {  // the debug view's particles alone: an empty field
-      g.splats.clear();
-      g.splatFirst.clear();
-    }
-    g.field.build(g.splats, g.splatFirst, map, heightCap);
+    if (!showWater) g.splats.clear();  // the debug view's particles alone: an empty field
+    g.field.build(g.splats, map, heightCap);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
     glBindTexture(GL_TEXTURE_2D, g.heightTexture);
     if (fw != g.fieldWidth || fh != g.fieldHeight) {
       g.fieldWidth = fw;
       g.fieldHeight = fh;
       glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, fw, fh, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-      setSampling(GL_NEAREST, GL_CLAMP_TO_EDGE);
-      glBindTexture(GL_TEXTURE_2D, g.shadowTexture);
-      glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, fw / 4, fh / 4, 0, GL_RED, GL_FLOAT, nullptr);
       setSampling(GL_LINEAR, GL_CLAMP_TO_EDGE);
       makeRenderTexture(g.surfaceTexture, g.surfaceFramebuffer, fw, fh);
       glBindTexture(GL_TEXTURE_2D, g.heightTexture);
     }
     glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, fw, fh, GL_RGBA, GL_UNSIGNED_BYTE,
                     g.field.surface().data());
-    glBindTexture(GL_TEXTURE_2D, g.shadowTexture);
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, fw / 4, fh / 4, GL_RED, GL_FLOAT,
-                    g.field.shadowField().data());
 
     // Pass 2: the sheet, drawn again only when what it shows changed.
     drawSheet(g, doc, width, height);
@@ -813,8 +775,6 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
            static_cast<GLsizeiptr>(g.tileVertices.size() * sizeof(float)));
     glBindFramebuffer(GL_FRAMEBUFFER, g.surfaceFramebuffer);
     glViewport(0, 0, fw, fh);
-    glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D, g.shadowTexture);
     glActiveTexture(GL_TEXTURE2);
     glBindTexture(GL_TEXTURE_2D, g.sheetTexture);
     glActiveTexture(GL_TEXTURE0);
@@ -830,8 +790,6 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
       if (g.tileCount[2 + k] == 0) continue;
       glUseProgram(p);
       glUniform1i(glGetUniformLocation(p, "uHeight"), 0);
-      glUniform1i(glGetUniformLocation(p, "uShadowField"), 1);
-      glUniform1f(glGetUniformLocation(p, "uThreshold"), kThreshold);
       glUniform1f(glGetUniformLocation(p, "uHeightCap"), heightCap);
       glUniform2f(glGetUniformLocation(p, "uShadowShift"), shiftX / static_cast<float>(fw),
                   shiftY / static_cast<float>(fh));

@@ -122,46 +122,6 @@ GridShape shapeGrid(std::size_t n, PointOf point, double minCell, double maxCell
   return g;
 }
 
-// Regions of `labels` numbered 0, 1, ... into `dense`; returns how many there are. Labels
-// that are already canonical (as every stepper leaves them) are taken as they are.
-std::uint32_t denseRegions(const std::vector<RegionId>& labels, std::vector<std::uint32_t>& dense,
-                           std::vector<std::uint32_t>& scratch) {
-  const std::size_t n = labels.size();
-  dense.resize(n);
-  std::uint32_t next = 0;
-  bool canonical = true;
-  for (RegionId r : labels) {
-    if (r == next) {
-      ++next;
-    } else if (r > next) {
-      canonical = false;
-      break;
-    }
-  }
-  if (canonical) {
-    std::copy(labels.begin(), labels.end(), dense.begin());
-    return next;
-  }
-  next = 0;
-  const RegionId maxLabel = *std::max_element(labels.begin(), labels.end());
-  if (maxLabel < 4 * n + 1024) {
-    scratch.assign(static_cast<std::size_t>(maxLabel) + 1, kNone);
-    for (std::size_t i = 0; i < n; ++i) {
-      std::uint32_t& d = scratch[labels[i]];
-      if (d == kNone) d = next++;
-      dense[i] = d;
-    }
-    return next;
-  }
-  std::unordered_map<RegionId, std::uint32_t> map;
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto [it, inserted] = map.try_emplace(labels[i], next);
-    if (inserted) ++next;
-    dense[i] = it->second;
-  }
-  return next;
-}
-
 // Fills `entries` with one entry per particle, cell after cell, ascending within a cell
 // (a counting sort); cellStart[c] .. cellStart[c + 1] are cell c's entries.
 template <class PointOf, class RegionOf>

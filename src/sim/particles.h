@@ -59,6 +59,12 @@ void canonicalLabels(const std::vector<Id>& ids, std::vector<RegionId>& labels) 
 // in place). The partition is unchanged; labels of equal partitions can be compared directly.
 void canonicalizeRegions(std::vector<RegionId>& region);
 
+// The regions of `labels` numbered 0, 1, ... in order of first appearance into `dense`;
+// returns how many there are. Labels that are already so numbered (as every stepper and
+// the file reader leave them) are copied as they are; `scratch` is reused between calls.
+std::uint32_t denseRegions(const std::vector<RegionId>& labels, std::vector<std::uint32_t>& dense,
+                           std::vector<std::uint32_t>& scratch);
+
 // True when the two labelings group the particles the same way.
 bool samePartition(const std::vector<RegionId>& a, const std::vector<RegionId>& b);
 
