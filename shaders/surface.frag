@@ -35,11 +35,8 @@ void main() {
   // 0.5·field/threshold outside the water: the shadow fades in from where the field is
   // 0.3 of the threshold, just outside the water's edge, to just inside it (a soft edge
   // as wide as the kernel's tail there: the wider, the larger the drop).
-  // Three reads, short of the shift, at it and past it, soften it further along the light.
-  float shade = texture(uHeight, vField + 0.4 * uShadowShift).r +
-                texture(uHeight, vField + uShadowShift).r +
-                texture(uHeight, vField + 1.6 * uShadowShift).r;
-  float shadow = uShadow * 0.45 * smoothstep(0.45, 1.68, shade);
+  float shade = texture(uHeight, vField + uShadowShift).r;
+  float shadow = uShadow * 0.45 * smoothstep(0.15, 0.56, shade);
 #ifdef SHADOW_ONLY
   fragSurface = vec4(0.0, vec3(1.0 - shadow));
 #else
@@ -74,8 +71,8 @@ void main() {
   // The side towards the light bends it away from the eye, and reads a little dimmer:
   // the ground its highlight stands out against.
   float near = clamp(towards, 0.0, 1.0) * smoothstep(0.02, 0.3, steep);
-  float lens = 0.06 * focus + 0.35 * away * thick * smoothstep(0.02, 0.25, steep) - 0.12 * near;
-  water = water * (1.0 + lens) + 0.04 * focus;
+  float lens = 0.05 * focus + 0.35 * away * thick * smoothstep(0.02, 0.25, steep) - 0.12 * near;
+  water = water * (1.0 + lens) + 0.015 * focus;
   water *= 1.0 - (0.35 + 0.2 * away) * smoothstep(0.15, 0.75, steep);
 
   // Fresnel (Schlick, R0 = 0.02 for water): the far rim reflects a soft, bright sky (the

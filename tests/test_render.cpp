@@ -2,6 +2,7 @@
 // offscreen driver): pixels of small known paintings, the shader fallback, determinism,
 // and `waterpaint-cli render` as a user runs it.
 #include "io/painting_file.h"
+#include "render/looks.h"
 #include "render/offscreen_gl.h"
 #include "render/render_image.h"
 #include "render/water_renderer.h"
@@ -465,6 +466,38 @@ TEST_F(Render, UnderlayIsDrawnAndAMissingOneIsReported) {
 
 const std::string kCli = WATERPAINT_CLI;
 
+// Each look sets the sheet and the water's tint; a painting saved with it reopens with it.
+// Ink tints the water and leaves the bare sheet alone; a coloured card changes both.
+TEST_F(Render, LooksChangeThePictureAndThePaintingKeepsThem) {
+  WaterRenderer renderer;
+  Document doc = smallPainting();
+  addDrop(doc.painting.water, 100, 75, 30, 0);
+  const Image clear = render(renderer, doc);
+  EXPECT_EQ(doc.sheet.color, kLooks[0].sheet) << "the first look is a new painting's";
+  TempDir dir;
+  for (const Look& look : kLooks) {
+    Document d = doc;
+    applyLook(look, d.sheet, d.render);
+    std::string error;
+    ASSERT_TRUE(saveDocument(dir.file("look.json"), d, error)) << error;
+    Document back;
+    ASSERT_TRUE(loadDocument(dir.file("look.json"), back, error)) << error;
+    EXPECT_EQ(back.sheet.color, look.sheet) << look.name;
+    EXPECT_EQ(back.render.tint, look.tint) << look.name;
+    EXPECT_EQ(back.render.tintStrength, look.tintStrength) << look.name;
+    const Image image = render(renderer, back);
+    if (std::string(look.name) == "ink") {
+      EXPECT_GT(difference(image, clear, 100, 75), 30) << "tinted water";
+      EXPECT_EQ(difference(image, clear, 10, 10), 0) << "the same bare sheet";
+    }
+    if (std::string(look.name) == "coloured") {
+      EXPECT_GT(difference(image, clear, 10, 10), 30);
+    }
+  }
+  EXPECT_EQ(findLook("ink"), &kLooks[3]);
+  EXPECT_EQ(findLook("sepia"), nullptr);
+}
+
 TEST(CliRender, WritesAPngAndPrintsOneJsonLine) {
   TempDir dir;
   Document doc = smallPainting();
@@ -502,7 +535,8 @@ TEST(CliRender, BadInputExitsOneWithOneErrorLineAndKeepsTheOutput) {
   ASSERT_TRUE(saveDocument(dir.file("ok.json"), doc, error)) << error;
   for (const std::string& args :
        {dir.file("missing.json"), dir.file("bad.json"), dir.file("ok.json") + " --width 0",
-        dir.file("ok.json") + " --scale -1", dir.file("ok.json") + " --width 100000"}) {
+        dir.file("ok.json") + " --scale -1", dir.file("ok.json") + " --width 100000",
+        dir.file("ok.json") + " --preset sepia"}) {
     const auto r = runCommand(kCli + " render " + args + " -o " + dir.file("out.png"), dir);
     EXPECT_EQ(r.exitCode, 1) << args << "\n" << r.err;
     EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;

@@ -2,6 +2,7 @@
 // GL context, written as PNG (the same path as the app's "Export PNG").
 #include "cli/commands.h"
 #include "io/atomic_file.h"
+#include "render/looks.h"
 #include "render/offscreen_gl.h"
 #include "render/render_image.h"
 #include "render/water_renderer.h"
@@ -17,14 +18,22 @@
 namespace wp::cli {
 
 int runRender(const std::vector<std::string>& args) {
-  const CommandLine cl(args, {"-o", "--width", "--height", "--scale", "--frames"}, {});
+  const CommandLine cl(args, {"-o", "--width", "--height", "--scale", "--frames", "--preset"}, {});
   const std::string in = cl.onlyPositional("input painting IN");
   const std::string out = cl.required("-o");
   const int frames = static_cast<int>(cl.integer("--frames", 1, 1000).value_or(5));
   const double scale = cl.number("--scale").value_or(1.0);
   if (!(scale > 0 && scale <= 64)) throw InputError("--scale must be above 0 and at most 64");
 
-  const Document doc = loadOrThrow(in);
+  const Look* look = nullptr;
+  if (const auto name = cl.value("--preset"); name && !(look = findLook(*name))) {
+    std::string names;
+    for (const Look& l : kLooks) names += std::string(names.empty() ? "" : ", ") + l.name;
+    throw InputError("--preset must be one of " + names + ", not '" + *name + "'");
+  }
+
+  Document doc = loadOrThrow(in);
+  if (look) applyLook(*look, doc.sheet, doc.render);
   const Canvas& canvas = doc.painting.canvas;
   const auto width = cl.integer("--width", 1, kMaxRenderSide);
   const auto height = cl.integer("--height", 1, kMaxRenderSide);

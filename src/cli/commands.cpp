@@ -24,7 +24,8 @@ const std::vector<Command>& commands() {
        "[--edge-strength E] [--scale S [--left X] [--top Y]] "
        "[--cohesion second_action_distance|unbounded] [-o OUT]",
        runSeed},
-      {"render", "IN -o OUT.png [--width W] [--height H] [--scale S] [--frames N]", runRender},
+      {"render", "IN -o OUT.png [--width W] [--height H] [--scale S] [--frames N] [--preset P]",
+       runRender},
   };
   return all;
 }

@@ -1,5 +1,7 @@
 #include "render/render_panel.h"
 
+#include "render/looks.h"
+
 #include <imgui.h>
 
 #include <cmath>
@@ -10,6 +12,15 @@ namespace wp {
 // set, a file can hold.
 bool renderPanel(SheetSettings& sheet, RenderSettings& render, ViewSettings& view) {
   bool changed = false;
+  if (ImGui::CollapsingHeader("Looks", ImGuiTreeNodeFlags_DefaultOpen)) {
+    for (const Look& look : kLooks) {
+      if (ImGui::Button(look.label, ImVec2(-1, 0))) {
+        applyLook(look, sheet, render);
+        changed = true;
+      }
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", look.description);
+    }
+  }
   if (ImGui::CollapsingHeader("Sheet", ImGuiTreeNodeFlags_DefaultOpen)) {
     changed |= ImGui::ColorEdit3("Colour##sheet", &sheet.color.r);
     changed |= ImGui::SliderFloat("Texture", &sheet.texture, 0.0f, 1.0f);

@@ -450,9 +450,9 @@ float shadowReach(const Light& light, float heightCap) {
 
 // Marks the tiles where water may show (from the field's wet blocks: one tile of 8x8
 // pixels is one 4x4 block of field texels) and those where only its shadow may (the
-// surface pass reads the field's height 0.4 to 1.6 times `shift` texels away,
-// bilinearly, and the water pass reads the surface bilinearly: a wet block within a texel
-// or two of the shifted tile), and lists both kinds as rectangles in one vertex array.
+// surface pass reads the field's height `shift` texels away, bilinearly, and the water
+// pass reads the surface bilinearly: a wet block within a texel or two of the tile or of
+// the tile shifted), and lists both kinds as rectangles in one vertex array.
 void buildTiles(WaterRenderer::Gl& g, int width, int height, int margin, float shiftX,
                 float shiftY) {
   static_assert(kTile == 4 * kFieldDownscale, "a tile is one block of the field");
@@ -468,10 +468,8 @@ void buildTiles(WaterRenderer::Gl& g, int width, int height, int margin, float s
     // Texel rows bottom-up: the tile's block row, and the blocks its shadow reads.
     const int rowBottom = field.height() - margin - 4 * (j + 1);
     const int by = rowBottom / 4;
-    const int sy0 =
-        blockOf(static_cast<float>(rowBottom) - 2 + std::min(0.4f * shiftY, 1.6f * shiftY), bh);
-    const int sy1 =
-        blockOf(static_cast<float>(rowBottom) + 6 + std::max(0.4f * shiftY, 1.6f * shiftY), bh);
+    const int sy0 = blockOf(static_cast<float>(rowBottom) - 2 + std::min(0.0f, shiftY), bh);
+    const int sy1 = blockOf(static_cast<float>(rowBottom) + 6 + std::max(0.0f, shiftY), bh);
     std::uint8_t* row = g.tileKind.data() + static_cast<std::size_t>(j) * tw;
     for (int i = 0; i < tw; ++i) {
       const int columnLeft = margin + 4 * i;
@@ -480,10 +478,8 @@ void buildTiles(WaterRenderer::Gl& g, int width, int height, int margin, float s
         row[i] = kWet;
         continue;
       }
-      const int sx0 =
-          blockOf(static_cast<float>(columnLeft) - 2 + std::min(0.4f * shiftX, 1.6f * shiftX), bw);
-      const int sx1 =
-          blockOf(static_cast<float>(columnLeft) + 6 + std::max(0.4f * shiftX, 1.6f * shiftX), bw);
+      const int sx0 = blockOf(static_cast<float>(columnLeft) - 2 + std::min(0.0f, shiftX), bw);
+      const int sx1 = blockOf(static_cast<float>(columnLeft) + 6 + std::max(0.0f, shiftX), bw);
       for (int y = sy0; y <= sy1 && row[i] == kDry; ++y)
         for (int x = sx0; x <= sx1; ++x)
           if (wet[static_cast<std::size_t>(y) * bw + x]) {
