@@ -8,6 +8,7 @@
 #include "render/gl.h"
 #include "render/offscreen_gl.h"
 #include "render/render_image.h"
+#include "render/water_field.h"
 #include "render/water_renderer.h"
 
 #include <benchmark/benchmark.h>
@@ -134,8 +135,29 @@ void sizes(benchmark::internal::Benchmark* b) {
   b->Arg(20000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 }
 
+// The CPU half alone (WaterField::build, on its two threads): the painted covering scene's
+// 20,000 particles as splats of spread water (support 5.4 units, as the renderer gives
+// them at the default parameters), at the zoom that scene is drawn at.
+void fieldBuild(benchmark::State& state) {
+  const std::size_t n = static_cast<std::size_t>(state.range(0));
+  const double side = std::sqrt(16.0 * static_cast<double>(n) / (kWidth * kHeight));
+  const wp::Particles water = wp::test::paintedWater(n, kWidth * side, kHeight * side, 3);
+  std::vector<wp::FieldSplat> splats;
+  for (const wp::Vec2& p : water.position)
+    splats.push_back({static_cast<float>(p.x()), static_cast<float>(p.y()), 5.4f, 1.0f, 5.0f});
+  wp::WaterField field;
+  const int fw = kWidth / 2 + 32, fh = kHeight / 2 + 32;
+  field.resize(fw, fh);
+  wp::FieldMapping map;
+  map.scale = static_cast<float>(0.5 / side);
+  map.offsetX = map.offsetY = 16;
+  for (auto _ : state) field.build(splats, map, 5.0f);
+  state.counters["splats"] = static_cast<double>(splats.size());
+}
+
 }  // namespace
 
+BENCHMARK(fieldBuild)->Arg(20000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(renderFrame, beaded, Scene::Beaded, Target::FramebufferObject)->Apply(sizes);
 BENCHMARK_CAPTURE(renderFrame, scattered, Scene::Scattered, Target::FramebufferObject)
     ->Apply(sizes);
