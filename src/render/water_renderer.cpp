@@ -572,11 +572,12 @@ void buildTiles(WaterRenderer::Gl& g, int width, int height, int margin, float s
       cost += (k == 0 ? 1.0 : 0.5) * (v[i + 2] - v[i]) * (v[i + 5] - v[i + 1]) + kRectanglePixels;
   }
   g.wholeFrame = cost > static_cast<double>(tw) * kTile * th * kTile;
+  // The surface pass keeps its tiles either way: in one pass over the whole frame, the
+  // texels between them are read too, and hold the surface framebuffer's clear value.
   if (g.wholeFrame) {
-    for (std::vector<float>& list : out) list.clear();
-    const Run all{0, tw, kWet, 0};
-    emit(all, th, 0);
-    emit(all, th, 2);
+    out[0].clear();
+    out[1].clear();
+    emit(Run{0, tw, kWet, 0}, th, 0);
   }
   // One array: wet, shaded, wet grown, shaded grown.
   g.tileVertices.clear();
@@ -771,6 +772,10 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
            static_cast<GLsizeiptr>(g.tileVertices.size() * sizeof(float)));
     glBindFramebuffer(GL_FRAMEBUFFER, g.surfaceFramebuffer);
     glViewport(0, 0, fw, fh);
+    if (g.wholeFrame) {  // dry, unshaded texels: no height (red 0), the sheet's full light
+      glClearColor(0, 1, 1, 1);
+      glClear(GL_COLOR_BUFFER_BIT);
+    }
     glActiveTexture(GL_TEXTURE2);
     glBindTexture(GL_TEXTURE_2D, g.sheetTexture);
     glActiveTexture(GL_TEXTURE0);
