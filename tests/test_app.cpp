@@ -596,6 +596,18 @@ TEST_F(AppTest, ImportingAContourPicturePreviewsThenAddsItsParticles) {
   EXPECT_LT(wider, previewed * 3 / 4);
   EXPECT_GT(wider, previewed / 3);
 
+  // The preview shows the picture under its particles, where Apply will keep it, or
+  // only the particles when it is not to be kept.
+  const SimState state = *app().sim().current();
+  Document shown = app().shownDocument(state);
+  EXPECT_EQ(shown.sheet.underlay, app().contourImport().path());
+  EXPECT_EQ(shown.sheet.underlayScale, app().contourImport().preview().scale);
+  EXPECT_TRUE(app().session().document.sheet.underlay.empty()) << "not yet the painting's";
+  app().contourImport().keepAsUnderlay = false;
+  EXPECT_TRUE(app().shownDocument(state).sheet.underlay.empty());
+  app().contourImport().keepAsUnderlay = true;
+  frames(2);
+
   ASSERT_TRUE(app().applyImport());
   EXPECT_EQ(water().size(), wider);
   EXPECT_EQ(countRegions(water()), wider);  // each particle a region of its own
@@ -675,6 +687,47 @@ TEST_F(AppTest, OpenRecentReopensAndDropsWhatIsGone) {
   app_.reset();  // the next start finds the list
   app_.emplace(window_, options_);
   EXPECT_EQ(app().recentFiles().files(), std::vector<std::string>{dir_.file("first.json")});
+}
+
+// Started without a painting (as from a desktop icon), the app offers the last painting
+// worked on; Open opens it, Escape keeps the demo. A painting that has gone is not offered,
+// and neither is anything when a painting is named at start.
+TEST_F(AppTest, TheLastPaintingIsOfferedAtStart) {
+  startEmpty(dir_.file("yesterday.json"));
+  drag(Vec2(450, 300), Vec2(650, 300), 5);
+  ASSERT_TRUE(app().save());
+  frames(2);
+  const std::size_t painted = water().size();
+  ASSERT_GT(painted, 0u);
+  EXPECT_TRUE(app().offeredLast().empty()) << "a painting was named at start";
+
+  app_.reset();
+  app_.emplace(window_, options_);
+  app().start("");
+  frames(2);
+  EXPECT_EQ(app().offeredLast(), dir_.file("yesterday.json"));
+  EXPECT_NE(ImGui::FindWindowByName("Welcome back"), nullptr);
+  key(SDLK_ESCAPE, 0);
+  frames(2);
+  EXPECT_TRUE(app().offeredLast().empty());
+  EXPECT_TRUE(app().session().path.empty()) << "the demo stays";
+
+  app_.reset();
+  app_.emplace(window_, options_);
+  app().start("");
+  frames(2);
+  ASSERT_EQ(app().offeredLast(), dir_.file("yesterday.json"));
+  app().answerOfferedLast(true);
+  frames(2);
+  EXPECT_EQ(app().session().path, dir_.file("yesterday.json"));
+  EXPECT_EQ(water().size(), painted);
+
+  app_.reset();
+  std::filesystem::remove(dir_.file("yesterday.json"));
+  app_.emplace(window_, options_);
+  app().start("");
+  frames(2);
+  EXPECT_TRUE(app().offeredLast().empty()) << "a painting that has gone";
 }
 
 // Help > Shortcuts, tools and parameters, or F1: a window that lists them, a panel like

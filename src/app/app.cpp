@@ -94,6 +94,18 @@ void App::start(const std::string& file) {
   loadIntoSim();
   // A painting a crashed or killed Waterpaint left behind is offered back (drawModals).
   orphans_ = findOrphanedRecoveries(recoveryFolder_);
+  // Started without a painting: the last one worked on is offered (after the question
+  // about a crashed one, which comes first).
+  std::error_code ec;
+  if (file.empty() && !recent_->files().empty() && fs::exists(recent_->files().front(), ec))
+    offeredLast_ = recent_->files().front();
+}
+
+void App::answerOfferedLast(bool open) {
+  if (offeredLast_.empty()) return;
+  const std::string file = std::move(offeredLast_);
+  offeredLast_.clear();
+  if (open) openRecent(file);
 }
 
 void App::answerRestore(bool restore) {
@@ -135,6 +147,26 @@ bool App::exportPng(const std::string& file, double scale) {
   const bool ok = renderToPng(*renderer_, d, w, h, file, error);
   if (!ok) showMessage("The picture was not exported. " + error);
   return ok;
+}
+
+Document App::shownDocument(const SimState& state, double pixelsPerPoint) const {
+  // The renderer's zoom is in framebuffer pixels, the app's in window points (high DPI).
+  // The settings only: the water comes from the simulation's states.
+  Document shown;
+  shown.painting.canvas = session_.document.painting.canvas;
+  shown.painting.params = state.params;
+  shown.sheet = session_.document.sheet;
+  shown.render = session_.document.render;
+  shown.view = session_.document.view;
+  shown.view.zoom *= pixelsPerPoint;
+  if (import_.active() && import_.keepAsUnderlay && import_.preview().scale > 0) {
+    // The picture under its preview, where Apply will keep it.
+    shown.sheet.underlay = import_.path();
+    shown.sheet.underlayScale = import_.preview().scale;
+    shown.sheet.underlayX = import_.preview().offset.x();
+    shown.sheet.underlayY = import_.preview().offset.y();
+  }
+  return shown;
 }
 
 bool App::startImport(const std::string& file) {
@@ -236,16 +268,23 @@ void App::drawImportPanel() {
   notePanel();
   ImGui::End();
   if (!open) import_.cancel();
-  // The preview: every particle that Apply would add, over the canvas.
+  // The preview: every particle that Apply would add, over the canvas. Small dots are
+  // squares and larger ones octagons: on llvmpipe every triangle costs about half a
+  // microsecond before it fills a pixel, and ImGui's own circles of 12 or more segments
+  // made 3,500 dots cost 20 ms a frame.
   if (import_.active()) {
     ImDrawList* draw = ImGui::GetBackgroundDrawList();
     const float r = static_cast<float>(
         std::max(1.5, session_.document.painting.params.particleRadius * view().zoom));
+    const ImU32 colour = IM_COL32(30, 110, 220, 200);
     for (const SeedLine& line : import_.preview().lines) {
       for (const Vec2& c : line.particles) {
         const Vec2 p = canvasToScreen(view(), screen(), c);
-        draw->AddCircleFilled(ImVec2(static_cast<float>(p.x()), static_cast<float>(p.y())), r,
-                              IM_COL32(30, 110, 220, 200));
+        const ImVec2 at(static_cast<float>(p.x()), static_cast<float>(p.y()));
+        if (r <= 3.0f)
+          draw->AddRectFilled(ImVec2(at.x - r, at.y - r), ImVec2(at.x + r, at.y + r), colour);
+        else
+          draw->AddCircleFilled(at, r, colour, 8);
       }
     }
   }
@@ -769,15 +808,7 @@ void App::endFrame() {
   const double pixelsPerPoint = fbw / screen().width;
   glViewport(0, 0, fbw, fbh);
   const SimFrame f = sim_->frame();
-  // The renderer's zoom is in framebuffer pixels, the app's in window points (high DPI).
-  // The settings only: the water comes from the simulation's states.
-  Document shown;
-  shown.painting.canvas = session_.document.painting.canvas;
-  shown.painting.params = f.current->params;
-  shown.sheet = session_.document.sheet;
-  shown.render = session_.document.render;
-  shown.view = view();
-  shown.view.zoom *= pixelsPerPoint;
+  const Document shown = shownDocument(*f.current, pixelsPerPoint);
   const bool blend = f.previous->generation == f.current->generation;
   renderer_->draw(blend ? f.previous->water : f.current->water, f.current->water,
                   static_cast<float>(f.blend), shown, fbw, fbh);
@@ -995,6 +1026,23 @@ void App::drawModals() {
     ImGui::SameLine();
     if (ImGui::Button("Discard")) answerRestore(false);
     if (orphans_.empty()) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+
+  if (!offeredLast_.empty() && orphans_.empty() && !askUnsaved_ &&
+      !ImGui::IsPopupOpen("Welcome back")) {
+    ImGui::OpenPopup("Welcome back");
+  }
+  if (ImGui::BeginPopupModal("Welcome back", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    const std::string name = fs::path(offeredLast_).filename().string();
+    ImGui::Text("Last time you worked on %s.", name.c_str());
+    ImGui::TextDisabled("%s", offeredLast_.c_str());
+    if (ImGui::Button(("Open " + name).c_str())) answerOfferedLast(true);
+    ImGui::SameLine();
+    // Escape, as in every other question: the demo painting stays.
+    if (ImGui::Button("Not now") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
+      answerOfferedLast(false);
+    if (offeredLast_.empty()) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
 

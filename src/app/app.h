@@ -86,6 +86,10 @@ class App {
   // File > Open Recent: opens `file` (asking first about unsaved changes); one that is no
   // longer there says so and leaves the list.
   void openRecent(const std::string& file);
+  // Started without a painting, the last one opened or saved is offered ("Welcome back"):
+  // its path while the question is up, else empty; open: as File > Open Recent.
+  const std::string& offeredLast() const { return offeredLast_; }
+  void answerOfferedLast(bool open);
   const RecentFiles& recentFiles() const { return *recent_; }
   bool save();
   bool saveAs(const std::string& file);
@@ -132,6 +136,9 @@ class App {
   bool exportPng(const std::string& file, double scale);
   bool applyImport();
   ContourImport& contourImport() { return import_; }
+  // What the window draws for `state`: the painting's settings, and while an import is
+  // previewed with "keep the picture under the water", its picture as the underlay.
+  Document shownDocument(const SimState& state, double pixelsPerPoint = 1) const;
   // The View panel's "fingers pan and pinch": fingers navigate instead of painting.
   bool& fingersNavigate() { return touchNavigates_; }
 
@@ -193,6 +200,7 @@ class App {
   std::string afterSaveFile_;
   std::string recoveryFolder_;
   std::vector<RecoveryInfo> orphans_;
+  std::string offeredLast_;  // the painting offered at start (answerOfferedLast)
   Uint64 autosaveIntervalMs_ = 30000;
   Uint64 nextAutosave_ = 0;   // SDL_GetTicks64 time of the next autosave while dirty
   bool strokeEnded_ = false;  // a stroke just ended: autosave soon
