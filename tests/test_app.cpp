@@ -690,8 +690,8 @@ TEST_F(AppTest, OpenRecentReopensAndDropsWhatIsGone) {
 }
 
 // Started without a painting (as from a desktop icon), the app offers the last painting
-// worked on; Open opens it, Escape keeps the demo. A painting that has gone is not offered,
-// and neither is anything when a painting is named at start.
+// worked on; Open (or Enter) opens it, Escape keeps the demo. A painting that has gone is not
+// offered, and neither is anything when a painting is named at start.
 TEST_F(AppTest, TheLastPaintingIsOfferedAtStart) {
   startEmpty(dir_.file("yesterday.json"));
   drag(Vec2(450, 300), Vec2(650, 300), 5);
@@ -717,7 +717,7 @@ TEST_F(AppTest, TheLastPaintingIsOfferedAtStart) {
   app().start("");
   frames(2);
   ASSERT_EQ(app().offeredLast(), dir_.file("yesterday.json"));
-  app().answerOfferedLast(true);
+  key(SDLK_RETURN, 0);  // Enter opens it
   frames(2);
   EXPECT_EQ(app().session().path, dir_.file("yesterday.json"));
   EXPECT_EQ(water().size(), painted);

@@ -1037,7 +1037,9 @@ void App::drawModals() {
     const std::string name = fs::path(offeredLast_).filename().string();
     ImGui::Text("Last time you worked on %s.", name.c_str());
     ImGui::TextDisabled("%s", offeredLast_.c_str());
-    if (ImGui::Button(("Open " + name).c_str())) answerOfferedLast(true);
+    if (ImGui::Button(("Open " + name + " (Enter)").c_str()) ||
+        ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter)))
+      answerOfferedLast(true);
     ImGui::SameLine();
     // Escape, as in every other question: the demo painting stays.
     if (ImGui::Button("Not now") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
