@@ -730,6 +730,23 @@ TEST_F(AppTest, TheLastPaintingIsOfferedAtStart) {
   EXPECT_TRUE(app().offeredLast().empty()) << "a painting that has gone";
 }
 
+// The Render panel starts folded, out of the painting's way: one click on its title
+// unfolds it (not only its small arrow or a double click), and the click paints nothing.
+TEST_F(AppTest, AClickOnAFoldedPanelsTitleUnfoldsIt) {
+  startEmpty(dir_.file("p.json"));
+  frames(2);
+  ImGuiWindow* render = ImGui::FindWindowByName("Render");
+  ASSERT_NE(render, nullptr);
+  ASSERT_TRUE(render->Collapsed);
+  const ImVec2 title(render->Pos.x + render->Size.x * 0.5f, render->Pos.y + 8);
+  frame(title, false);
+  frame(title, true);
+  frame(title, false);
+  frames(2, title);
+  EXPECT_FALSE(render->Collapsed);
+  EXPECT_EQ(water().size(), 0u);
+}
+
 // Help > Shortcuts, tools and parameters, or F1: a window that lists them, a panel like
 // the others (a press over it paints nothing); F1 again closes it.
 TEST_F(AppTest, F1ShowsTheHelpWindow) {

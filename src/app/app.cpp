@@ -836,6 +836,13 @@ void App::endFrame() {
 void App::notePanel() {
   const ImVec2 p = ImGui::GetWindowPos(), s = ImGui::GetWindowSize();
   panelRects_.push_back(ImVec4(p.x, p.y, p.x + s.x, p.y + s.y));
+  // A click on a folded panel's title unfolds it (ImGui unfolds only on its arrow or a
+  // double click, which a newcomer does not find); a drag still moves it.
+  const ImGuiIO& io = ImGui::GetIO();
+  if (ImGui::IsWindowCollapsed() && ImGui::IsWindowHovered() &&
+      ImGui::IsMouseReleased(ImGuiMouseButton_Left) &&
+      io.MouseDragMaxDistanceSqr[ImGuiMouseButton_Left] < 9.0f)
+    ImGui::SetWindowCollapsed(false);
 }
 
 void App::buildUi() {
