@@ -4,6 +4,7 @@
 #include "test_util.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -146,6 +147,28 @@ TEST(CliSeed, BadPicturesGiveOneMessageAndWriteNothing) {
   expectInputError(dir.file("ok.png") + " --spacing 0", "spacing", dir);
   expectInputError(dir.file("ok.png") + " --spacing 8 --threshold 300", "--threshold", dir);
   expectInputError(dir.file("ok.png") + " --spacing 8 --width 0", "--width", dir);
+  expectInputError(dir.file("ok.png") + " --spacing 8 --fill solid", "--fill", dir);
+}
+
+// A filled bar 200 x 60 seeds its outline by default and its centre line with --fill
+// skeleton; the choice is printed.
+TEST(CliSeed, FillChoosesOutlinesOrCentreLines) {
+  TempDir dir;
+  cv::Mat m(300, 300, CV_8U, cv::Scalar(255));
+  cv::rectangle(m, cv::Point(50, 120), cv::Point(249, 179), cv::Scalar(0), cv::FILLED);
+  ASSERT_TRUE(cv::imwrite(dir.file("bar.png"), m));
+  std::size_t particles[2] = {};
+  int k = 0;
+  for (const char* fill : {"auto", "skeleton"}) {
+    const test::CommandResult r =
+        runCommand(kCli + " seed " + dir.file("bar.png") + " --spacing 5 --fill " + fill, dir);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto line = nlohmann::json::parse(r.out);
+    EXPECT_EQ(line["fill"], fill);
+    particles[k++] = line["particles"].get<std::size_t>();
+  }
+  EXPECT_NEAR(static_cast<double>(particles[0]), 2 * (200 + 60) / 5.0, 8) << "the outline";
+  EXPECT_LT(particles[1], 200 / 5u) << "one centre line, shorter than the bar";
 }
 
 TEST(CliSeed, ScaleAndCornerPlaceThePicture) {
@@ -183,7 +206,8 @@ TEST(CliSeed, ScaleAndCornerPlaceThePicture) {
 TEST(CliSeed, WrongUsageShowsTheUsage) {
   TempDir dir;
   for (const char* args : {"", " --spacing 8", " a.png", " a.png b.png --spacing 8",
-                           " a.png --spacing 8 --edges --threshold 100", " a.png --spacing"}) {
+                           " a.png --spacing 8 --edges --threshold 100",
+                           " a.png --spacing 8 --edges --fill outline", " a.png --spacing"}) {
     const test::CommandResult r = runCommand(kCli + " seed" + args, dir);
     EXPECT_EQ(r.exitCode, 2) << args;
     EXPECT_NE(r.err.find("usage:"), std::string::npos) << r.err;

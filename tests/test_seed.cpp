@@ -90,6 +90,101 @@ TEST(Seed, ThickStraightLineGivesOneRowOnItsCentre) {
   }
 }
 
+// How far each pixel of `m` is from the edge of its ink (a pixel of ink next to paper),
+// in pixels; looked up at a particle's pixel.
+struct InkEdge {
+  cv::Mat distance;
+  explicit InkEdge(const cv::Mat& m) {
+    cv::Mat ink = m < 128, eroded;
+    cv::erode(ink, eroded, cv::Mat());
+    cv::Mat edge = ink & ~eroded;
+    cv::distanceTransform(~edge, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  }
+  double at(const Vec2& p) const {
+    return distance.at<float>(static_cast<int>(p.y()), static_cast<int>(p.x()));
+  }
+};
+
+// A filled disc with a white bar through it (two filled halves) seeds their outlines:
+// every particle within 1.5 px of the ink's edge, none inside, and the whole edge has
+// particles along it. Forced to centre lines (SeedFill::Skeleton), the inside has them.
+TEST(Seed, AFilledShapeSeedsItsOutline) {
+  cv::Mat m = whiteSheet(500, 500);
+  cv::circle(m, cv::Point(250, 250), 150, cv::Scalar(0), cv::FILLED, cv::LINE_8);
+  cv::rectangle(m, cv::Point(60, 240), cv::Point(440, 259), cv::Scalar(255), cv::FILLED);
+  const InkEdge edge(m);
+  const double spacing = 5;
+  const SeedResult r = seedOrFail(m, optionsFor(m, spacing));
+  Worst worst;
+  std::size_t count = 0;
+  for (const SeedLine& line : r.lines)
+    for (const Vec2& p : line.particles) {
+      EXPECT_LE(edge.at(p), 1.5) << p.transpose();
+      worst.see("off_outline_px", edge.at(p));
+      ++count;
+    }
+  // Along the whole edge: the edge's length over S particles, give or take a tenth.
+  const double outline = 2 * (3.14159265 * 150 - 2 * std::asin(10.0 / 150) * 150) + 2 * 298;
+  EXPECT_NEAR(static_cast<double>(count), outline / spacing, 0.1 * outline / spacing);
+  // Every edge pixel of the ink has a particle within a spacing.
+  cv::Mat ink = m < 128, eroded;
+  cv::erode(ink, eroded, cv::Mat());
+  int uncovered = 0;
+  for (int y = 0; y < m.rows; y += 3)
+    for (int x = 0; x < m.cols; x += 3) {
+      if (!ink.at<std::uint8_t>(y, x) || eroded.at<std::uint8_t>(y, x)) continue;
+      double nearest = 1e9;
+      for (const SeedLine& line : r.lines)
+        for (const Vec2& p : line.particles) nearest = std::min(nearest, (p - drawn(x, y)).norm());
+      uncovered += nearest > spacing;
+    }
+  EXPECT_EQ(uncovered, 0);
+
+  SeedOptions skeleton = optionsFor(m, spacing);
+  skeleton.fill = SeedFill::Skeleton;
+  int inside = 0;
+  for (const SeedLine& line : seedOrFail(m, skeleton).lines)
+    for (const Vec2& p : line.particles) inside += edge.at(p) > 10;
+  EXPECT_GT(inside, 20) << "a stick figure when asked for";
+}
+
+// One drawing, two treatments: a filled square gets its outline, the thin lines that leave
+// it their centre lines (one row each, on the middle of the line). Forced to outlines
+// (SeedFill::Outline), a thin line gets both its sides.
+TEST(Seed, AFilledShapeAndThinLinesEachGetTheirOwn) {
+  cv::Mat m = whiteSheet(500, 500);
+  cv::rectangle(m, cv::Point(150, 150), cv::Point(300, 300), cv::Scalar(0), cv::FILLED);
+  cv::line(m, cv::Point(300, 225), cv::Point(460, 225), cv::Scalar(0), 3);
+  cv::line(m, cv::Point(40, 400), cv::Point(460, 400), cv::Scalar(0), 5);
+  const InkEdge edge(m);
+  const double spacing = 5;
+  const SeedResult r = seedOrFail(m, optionsFor(m, spacing));
+  int onSquare = 0, onLines = 0;
+  for (const SeedLine& line : r.lines)
+    for (const Vec2& p : line.particles) {
+      if (p.x() < 306 && p.y() > 140 && p.y() < 310) {  // the square, its edge
+        EXPECT_LE(edge.at(p), 1.5) << p.transpose();
+        ++onSquare;
+      } else if (std::abs(p.y() - 225.5) < 4) {  // the 3 px line leaving it
+        EXPECT_LE(std::abs(p.y() - 225.5), 1.5) << p.transpose();
+        ++onLines;
+      } else if (std::abs(p.y() - 400.5) < 6) {  // the 5 px line on its own
+        EXPECT_LE(std::abs(p.y() - 400.5), 1.0) << p.transpose();
+        ++onLines;
+      }
+    }
+  EXPECT_NEAR(onSquare, 4 * 150 / spacing, 12);
+  EXPECT_NEAR(onLines, (160 + 420) / spacing, 8);
+
+  SeedOptions outline = optionsFor(m, spacing);
+  outline.fill = SeedFill::Outline;
+  int sides = 0;
+  for (const SeedLine& line : seedOrFail(m, outline).lines)
+    for (const Vec2& p : line.particles)
+      if (p.x() > 100 && p.x() < 400 && std::abs(p.y() - 400.5) < 6) sides += 1;
+  EXPECT_NEAR(sides, 2 * 300 / spacing, 12) << "both sides of the 5 px line";
+}
+
 TEST(Seed, CircleGivesAClosedRingWithoutGapOrPileUp) {
   Worst worst;
   for (const int radius : {15, 40, 100, 180}) {

@@ -221,6 +221,16 @@ void App::drawImportPanel() {
         changed = true;
       }
       if (!automatic) changed |= ImGui::SliderInt("threshold", &o.threshold, 0, 254);
+      // Filled areas (a silhouette, a logo): their outline where the ink is wide, or forced.
+      int fill = static_cast<int>(o.fill);
+      ImGui::TextUnformatted("filled areas:");
+      ImGui::SameLine();
+      changed |= ImGui::RadioButton("auto", &fill, static_cast<int>(SeedFill::Auto));
+      ImGui::SameLine();
+      changed |= ImGui::RadioButton("outline", &fill, static_cast<int>(SeedFill::Outline));
+      ImGui::SameLine();
+      changed |= ImGui::RadioButton("centre lines", &fill, static_cast<int>(SeedFill::Skeleton));
+      o.fill = static_cast<SeedFill>(fill);
       bool light = o.polarity == LinePolarity::LightOnDark;
       if (ImGui::Checkbox("light lines on dark", &light)) {
         o.polarity = light ? LinePolarity::LightOnDark : LinePolarity::Auto;

@@ -21,7 +21,7 @@ constexpr double kMaxSeedScale = 1000, kMaxSeedOffset = 1e6;
 int runSeed(const std::vector<std::string>& args) {
   const CommandLine cl(args,
                        {"--spacing", "--width", "--height", "--threshold", "--edge-strength",
-                        "--scale", "--left", "--top", "--cohesion", "-o"},
+                        "--scale", "--left", "--top", "--cohesion", "--fill", "-o"},
                        {"--invert", "--edges"});
   const std::string in = cl.onlyPositional("picture IMAGE");
   cl.required("--spacing");
@@ -32,6 +32,18 @@ int runSeed(const std::vector<std::string>& args) {
   options.threshold = static_cast<int>(cl.integer("--threshold", 0, 254).value_or(-1));
   if (cl.value("--threshold") && options.mode == SeedMode::Edges)
     throw UsageError("--threshold is for outline drawings, not with --edges");
+  if (const std::optional<std::string> fill = cl.value("--fill")) {
+    if (options.mode == SeedMode::Edges)
+      throw UsageError("--fill is for outline drawings, not with --edges");
+    if (*fill == "auto")
+      options.fill = SeedFill::Auto;
+    else if (*fill == "outline")
+      options.fill = SeedFill::Outline;
+    else if (*fill == "skeleton")
+      options.fill = SeedFill::Skeleton;
+    else
+      throw InputError("--fill must be auto, outline or skeleton, not '" + *fill + "'");
+  }
   options.edgeStrength = cl.number("--edge-strength").value_or(options.edgeStrength);
   if (cl.value("--edge-strength") && options.mode != SeedMode::Edges)
     throw UsageError("--edge-strength goes with --edges");
@@ -93,6 +105,9 @@ int runSeed(const std::vector<std::string>& args) {
   if (options.mode == SeedMode::Outline) {
     line["threshold"] = seed.threshold;
     line["lines_are"] = seed.lightLines ? "light" : "dark";
+    line["fill"] = options.fill == SeedFill::Outline    ? "outline"
+                   : options.fill == SeedFill::Skeleton ? "skeleton"
+                                                        : "auto";
   }
   line["written"] = out.has_value();
   printJsonLine(line.dump());

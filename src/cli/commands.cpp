@@ -20,7 +20,8 @@ const std::vector<Command>& commands() {
        runSimulate},
       {"info", "IN", runInfo},
       {"seed",
-       "IMAGE --spacing S [--width W] [--height H] [--threshold T] [--invert] [--edges] "
+       "IMAGE --spacing S [--width W] [--height H] [--threshold T] [--invert] "
+       "[--fill auto|outline|skeleton] [--edges] "
        "[--edge-strength E] [--scale S [--left X] [--top Y]] "
        "[--cohesion second_action_distance|unbounded] [-o OUT]",
        runSeed},

@@ -150,6 +150,52 @@ void edgeMask(const GreyImage& image, const SeedOptions& options, double spacing
 
 // How far from p, along the unit vector d, the line ends: the first point outside it, in
 // quarter-pixel steps; -1 when it goes on beyond `limit`.
+// Filled areas of ink hollowed to their outlines (SeedFill): where the ink is locally
+// wider than 3 spacings (its distance transform passes 1.5 S, over at least the area of a
+// disc of radius S), that part of the ink is an area. Its pixels within 1.5 S of such a core are
+// removed from the mask, all but those next to the paper, a ring one or two pixels wide that
+// thinning turns into the outline; thinner lines that leave the area stay as they are and join the
+// ring. A marker line 14 pixels wide at the default spacing (5) stays one line: its half width, 7,
+// is under 1.5 S = 7.5. With SeedFill::Outline all the ink is area.
+void hollowFilledAreas(seed::Mask& mask, SeedFill fill, double spacingPx) {
+  if (fill == SeedFill::Skeleton) return;
+  const int w = mask.width, h = mask.height;
+  cv::Mat ink(h, w, CV_8U);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) ink.at<std::uint8_t>(y, x) = mask.at(x, y) ? 255 : 0;
+  cv::Mat area;
+  if (fill == SeedFill::Outline) {
+    area = ink;
+  } else {
+    cv::Mat inside;
+    cv::distanceTransform(ink, inside, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+    // Cores: the parts over 1.5 S from the paper, each at least a disc of radius S. Where
+    // thick lines cross, the ink is a little wider too, but only over a few pixels.
+    cv::Mat wide = inside > 1.5 * spacingPx, labels, stats, centroids;
+    cv::connectedComponentsWithStats(wide, labels, stats, centroids, 8, CV_32S);
+    const double least = 3.14159265 * spacingPx * spacingPx;
+    cv::Mat core(h, w, CV_8U, cv::Scalar(0));
+    bool any = false;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        if (const int l = labels.at<int>(y, x);
+            l > 0 && stats.at<int>(l, cv::CC_STAT_AREA) >= least) {
+          core.at<std::uint8_t>(y, x) = 255;
+          any = true;
+        }
+    if (!any) return;
+    const int r = static_cast<int>(std::ceil(1.5 * spacingPx));
+    cv::dilate(core, area,
+               cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1)));
+    area &= ink;
+  }
+  cv::Mat paper = ~ink, nearPaper;
+  cv::dilate(paper, nearPaper, cv::Mat(), cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, 255);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      if (area.at<std::uint8_t>(y, x) && !nearPaper.at<std::uint8_t>(y, x)) mask.at(x, y) = 0;
+}
+
 double distanceToEdge(const seed::Mask& m, const Vec2& p, const Vec2& d, double limit) {
   for (double t = 0; t <= limit; t += 0.25) {
     const Vec2 q = p + t * d;
@@ -446,10 +492,11 @@ bool seedFromImage(const GreyImage& image, const SeedOptions& options, SeedResul
   } else {
     edgeMask(image, options, spacing, mask);
   }
-  const std::size_t area = countLine(mask);
   const bool outline = options.mode == SeedMode::Outline;
+  if (outline) hollowFilledAreas(mask, options.fill, spacing);
+  const std::size_t area = countLine(mask);
   seed::Mask drawnLines;
-  if (outline) drawnLines = mask;
+  if (outline) drawnLines = mask;  // what particles are centred across: the outlines too
   seed::thinToCentreLines(mask);
   const std::size_t centre = countLine(mask);
   // Line width from area = length x width; thinning leaves spurs about that long at the

@@ -2,7 +2,8 @@
 // particle every `spacing` along the middle of each drawn line, each in a region of its own.
 //
 // The pipeline: grey -> lines (a threshold for outline drawings, Canny edges for photos) ->
-// one-pixel centre lines -> polylines (open lines and loops; junctions joined straight on)
+// filled areas hollowed to their outlines (SeedFill) -> one-pixel centre lines -> polylines (open
+// lines and loops; junctions joined straight on)
 // -> particles evenly along each polyline -> the picture fitted into the canvas.
 // The result is plain data, so an app can preview it over the picture and apply it later.
 #pragma once
@@ -27,6 +28,13 @@ enum class LinePolarity {
   LightOnDark,
 };
 
+// What a filled area of ink (a silhouette, a logo, a thick blot) seeds.
+enum class SeedFill {
+  Auto,      // its outline where the ink is locally wider than 3 spacings, else centre lines
+  Outline,   // the outline of all the ink, thin lines included (each gets both its sides)
+  Skeleton,  // centre lines everywhere, filled areas too (a stick figure)
+};
+
 // Where the picture goes on the canvas. Canvas point = offset + scale * picture point, in
 // canvas units, picture points in pixels (pixel (x, y) has its centre at (x+0.5, y+0.5)).
 struct SeedPlacement {
@@ -44,6 +52,7 @@ struct SeedOptions {
   SeedMode mode = SeedMode::Outline;
   LinePolarity polarity = LinePolarity::Auto;
   int threshold = -1;  // Outline: grey level 0..254 (line side <= T for dark lines); -1: Otsu
+  SeedFill fill = SeedFill::Auto;  // Outline: filled areas as outlines or centre lines
   // Edges: a step between parts of about this many grey levels is an edge (Canny's upper
   // threshold; the lower one is half of it). Larger: fewer, stronger edges.
   double edgeStrength = 30.0;
