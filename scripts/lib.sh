@@ -9,7 +9,7 @@ WATERPAINT_PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
   libsdl2-dev libimgui-dev libgl-dev libegl-dev libgl1-mesa-dri libegl-mesa0
-  xvfb xauth xdotool imagemagick
+  xvfb xauth xdotool imagemagick fonts-dejavu-core
   python3
 )
 

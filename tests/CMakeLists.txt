@@ -34,10 +34,13 @@ set_tests_properties(Oracle.EdgeScenesAgreeBitForBit PROPERTIES
 add_executable(waterpaint_seed_tests test_cli_seed.cpp test_grey_image.cpp test_seed.cpp
   test_skeleton.cpp)
 target_link_libraries(waterpaint_seed_tests PRIVATE waterpaint_seed waterpaint_io opencv_core
-  opencv_imgproc opencv_imgcodecs GTest::gtest_main)
+  opencv_imgproc opencv_imgcodecs ${WATERPAINT_STB_LIBRARY} GTest::gtest_main)
+# Text for the seeding tests is drawn with a real font (Debian's fonts-dejavu-core, in the
+# package list) by stb_truetype.
 target_compile_definitions(waterpaint_seed_tests PRIVATE
   WATERPAINT_CLI="$<TARGET_FILE:waterpaint-cli>"
-  WATERPAINT_ASSETS="${PROJECT_SOURCE_DIR}/assets")
+  WATERPAINT_ASSETS="${PROJECT_SOURCE_DIR}/assets"
+  WATERPAINT_FONT="/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")
 add_dependencies(waterpaint_seed_tests waterpaint-cli)
 waterpaint_warnings(waterpaint_seed_tests)
 gtest_discover_tests(waterpaint_seed_tests DISCOVERY_TIMEOUT 60)

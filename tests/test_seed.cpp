@@ -1,11 +1,16 @@
 // Seeding on pictures with known lines: where the particles land, how far apart, how many,
 // and what happens at rings and junctions (issue 6, "Quality").
 #include "seed/seed.h"
+#include "seed/skeleton.h"
 #include "seed_test_util.h"
 
 #include <gtest/gtest.h>
 
+#include <stb/stb_truetype.h>
 #include <opencv2/imgproc.hpp>
+
+#include <fstream>
+#include <iterator>
 
 #include <map>
 #include <numbers>
@@ -104,6 +109,80 @@ struct InkEdge {
     return distance.at<float>(static_cast<int>(p.y()), static_cast<int>(p.x()));
   }
 };
+
+// `text` drawn dark on white with a real font (DejaVu Sans) at `pixels` per em, stb_truetype's
+// antialiased coverage as grey levels.
+cv::Mat textPicture(const std::string& text, float pixels) {
+  std::ifstream in(WATERPAINT_FONT, std::ios::binary);
+  const std::vector<unsigned char> font((std::istreambuf_iterator<char>(in)),
+                                        std::istreambuf_iterator<char>());
+  stbtt_fontinfo info;
+  EXPECT_TRUE(!font.empty() && stbtt_InitFont(&info, font.data(), 0)) << WATERPAINT_FONT;
+  const float scale = stbtt_ScaleForPixelHeight(&info, pixels);
+  int ascent = 0, descent = 0, gap = 0;
+  stbtt_GetFontVMetrics(&info, &ascent, &descent, &gap);
+  const int baseline = static_cast<int>(pixels) + 4;
+  cv::Mat m = whiteSheet(static_cast<int>(pixels * text.size() * 0.8f) + 20,
+                         static_cast<int>(pixels * 1.6f) + 8);
+  float x = 8;
+  for (const char c : text) {
+    int advance = 0, bearing = 0, x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    stbtt_GetCodepointHMetrics(&info, c, &advance, &bearing);
+    stbtt_GetCodepointBitmapBox(&info, c, scale, scale, &x0, &y0, &x1, &y1);
+    const int w = x1 - x0, h = y1 - y0;
+    if (w > 0 && h > 0) {
+      std::vector<unsigned char> glyph(static_cast<std::size_t>(w * h));
+      stbtt_MakeCodepointBitmap(&info, glyph.data(), w, h, w, scale, scale, c);
+      for (int j = 0; j < h; ++j)
+        for (int i = 0; i < w; ++i) {
+          std::uint8_t& p = m.at<std::uint8_t>(baseline + y0 + j, static_cast<int>(x) + x0 + i);
+          p = static_cast<std::uint8_t>(
+              std::min<int>(p, 255 - glyph[static_cast<std::size_t>(j * w + i)]));
+        }
+    }
+    x += static_cast<float>(advance) * scale;
+  }
+  return m;
+}
+
+// Letters with stems and crossbars, in a real font at a small and a larger size: every
+// stroke keeps particles on its centre line. "Every stroke" is measured on the letters'
+// own thinned centre lines (the seed library's thinning of the threshold): no pixel of them
+// is farther than 1.5 spacings from a particle, so no stem or bar is lost, and every
+// particle is on the ink within 1.5 px of a centre line pixel.
+TEST(Seed, EveryStrokeOfSmallTextKeepsItsParticles) {
+  for (const float pixels : {20.0f, 40.0f}) {
+    const cv::Mat m = textPicture("bdhkltfpq", pixels);
+    const double spacing = pixels / 8;  // 2.5 px at 20 px an em, letters 15 px tall
+    SCOPED_TRACE(testing::Message() << pixels << " px an em, spacing " << spacing);
+    const SeedResult r = seedOrFail(m, optionsFor(m, spacing));
+    std::vector<Vec2> particles;
+    for (const SeedLine& line : r.lines)
+      particles.insert(particles.end(), line.particles.begin(), line.particles.end());
+    cv::Mat ink = m < r.threshold + 1, centre;
+    seed::Mask mask(m.cols, m.rows);
+    for (int y = 0; y < m.rows; ++y)
+      for (int x = 0; x < m.cols; ++x) mask.at(x, y) = ink.at<std::uint8_t>(y, x) ? 1 : 0;
+    seed::thinToCentreLines(mask);
+    std::vector<Vec2> skeleton;
+    for (int y = 0; y < m.rows; ++y)
+      for (int x = 0; x < m.cols; ++x)
+        if (mask.at(x, y)) skeleton.push_back(drawn(x, y));
+    auto nearest = [](const Vec2& p, const std::vector<Vec2>& to) {
+      double d = 1e9;
+      for (const Vec2& q : to) d = std::min(d, (p - q).norm());
+      return d;
+    };
+    int lost = 0;
+    for (const Vec2& p : skeleton) {
+      const bool far = nearest(p, particles) > 1.5 * spacing;
+      lost += far;
+      if (far && lost <= 5) ADD_FAILURE() << "no particle near the stroke at " << p.transpose();
+    }
+    EXPECT_EQ(lost, 0);
+    for (const Vec2& p : particles) EXPECT_LE(nearest(p, skeleton), 1.5) << p.transpose();
+  }
+}
 
 // A filled disc with a white bar through it (two filled halves) seeds their outlines:
 // every particle within 1.5 px of the ink's edge, none inside, and the whole edge has

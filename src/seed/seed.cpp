@@ -196,6 +196,14 @@ void hollowFilledAreas(seed::Mask& mask, SeedFill fill, double spacingPx) {
       if (area.at<std::uint8_t>(y, x) && !nearPaper.at<std::uint8_t>(y, x)) mask.at(x, y) = 0;
 }
 
+// Each pixel's distance to the paper (0 off the line), laid out as Mask::value.
+std::vector<float> reachToPaper(const seed::Mask& mask) {
+  cv::Mat ink(mask.height + 2, mask.stride, CV_8U, const_cast<std::uint8_t*>(mask.value.data()));
+  cv::Mat inside;
+  cv::distanceTransform(ink != 0, inside, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  return std::vector<float>(inside.begin<float>(), inside.end<float>());
+}
+
 double distanceToEdge(const seed::Mask& m, const Vec2& p, const Vec2& d, double limit) {
   for (double t = 0; t <= limit; t += 0.25) {
     const Vec2 q = p + t * d;
@@ -503,7 +511,10 @@ bool seedFromImage(const GreyImage& image, const SeedOptions& options, SeedResul
   // corners of thick strokes.
   const double lineWidth =
       centre > 0 ? static_cast<double>(area) / static_cast<double>(centre) : 1.0;
-  std::vector<seed::PixelLine> lines = seed::traceCentreLines(mask, lineWidth + 2.0);
+  std::vector<float> reach;
+  if (outline) reach = reachToPaper(drawnLines);
+  std::vector<seed::PixelLine> lines =
+      seed::traceCentreLines(mask, lineWidth + 2.0, outline ? &reach : nullptr);
 
   const double minLength = (options.minLineLength >= 0
                                 ? options.minLineLength

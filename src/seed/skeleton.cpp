@@ -188,10 +188,10 @@ class Tracer {
   explicit Tracer(const Mask& m)
       : m_(m), off_(neighbourOffsets(m.stride)), mark_(m.value.size(), 0) {}
 
-  std::vector<PixelLine> run(double spurLength) {
+  std::vector<PixelLine> run(double spurLength, const std::vector<float>* reach) {
     findNodes();
     traceEdges();
-    pruneSpurs(spurLength);
+    pruneSpurs(spurLength, reach);
     linkAtJunctions(spurLength);
     return chain();
   }
@@ -337,14 +337,26 @@ class Tracer {
     return d;
   }
 
-  void pruneSpurs(double spurLength) {
+  // A branch that ends freely at a junction is a thinning spur when it is no longer than
+  // the line's own reach there: thinning a thick stroke leaves spurs from its centre line
+  // to its corners, about √2 times the stroke's half width long, while a real branch (the
+  // stem of a small d) reaches beyond. With `reach` (each pixel's distance to the paper),
+  // a spur is at most 1.5 times the reach at its junction plus a pixel; without it, at
+  // most spurLength.
+  void pruneSpurs(double spurLength, const std::vector<float>* reach) {
     const std::vector<int> d = degrees();
     for (Edge& e : edges_) {
       if (e.node[0] < 0 || e.node[1] < 0) continue;
       const int d0 = d[static_cast<std::size_t>(e.node[0])],
                 d1 = d[static_cast<std::size_t>(e.node[1])];
       const bool spur = (d0 == 1 && d1 >= 3) || (d1 == 1 && d0 >= 3);
-      if (spur && pixelLength(e.pixels, m_.stride) <= spurLength) e.alive = false;
+      if (!spur) continue;
+      double longest = spurLength;
+      if (reach && !e.pixels.empty()) {
+        const std::size_t atJunction = d0 >= 3 ? e.pixels.front() : e.pixels.back();
+        longest = 1.5 * (*reach)[atJunction] + 1.0;
+      }
+      if (pixelLength(e.pixels, m_.stride) <= longest) e.alive = false;
     }
   }
 
@@ -488,9 +500,10 @@ class Tracer {
 
 }  // namespace
 
-std::vector<PixelLine> traceCentreLines(const Mask& thinned, double spurLength) {
+std::vector<PixelLine> traceCentreLines(const Mask& thinned, double spurLength,
+                                        const std::vector<float>* reach) {
   if (thinned.width <= 0 || thinned.height <= 0) return {};
-  return Tracer(thinned).run(spurLength);
+  return Tracer(thinned).run(spurLength, reach);
 }
 
 }  // namespace wp::seed

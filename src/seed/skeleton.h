@@ -48,10 +48,15 @@ struct PixelLine {
   std::array<bool, 2> freeEnd = {false, false};
 };
 
-// Traces a thinned mask into lines. Branches shorter than `spurLength` that end freely at a
-// junction are thinning artefacts (the corners of thick strokes) and are dropped. At a
-// junction the branches that continue each other most straightly (deflection under 60°)
-// are joined into one line, so that a drawn stroke crossing another stays one line.
-std::vector<PixelLine> traceCentreLines(const Mask& thinned, double spurLength);
+// Traces a thinned mask into lines. Branches that end freely at a junction and are no
+// longer than thinning leaves at the corners of thick strokes are dropped: with `reach`
+// (per mask pixel, as Mask::value, the drawn line's distance to the paper there), those
+// up to 1.5 times the reach at their junction plus a pixel; without it, those up to
+// `spurLength`. At a junction the branches that continue each other most straightly
+// (deflection under 60°) are joined into one line, so that a drawn stroke crossing
+// another stays one line; `spurLength` is also how far along a branch its direction is
+// judged.
+std::vector<PixelLine> traceCentreLines(const Mask& thinned, double spurLength,
+                                        const std::vector<float>* reach = nullptr);
 
 }  // namespace wp::seed
