@@ -35,14 +35,9 @@ int runSeed(const std::vector<std::string>& args) {
   if (const std::optional<std::string> fill = cl.value("--fill")) {
     if (options.mode == SeedMode::Edges)
       throw UsageError("--fill is for outline drawings, not with --edges");
-    if (*fill == "auto")
-      options.fill = SeedFill::Auto;
-    else if (*fill == "outline")
-      options.fill = SeedFill::Outline;
-    else if (*fill == "skeleton")
-      options.fill = SeedFill::Skeleton;
-    else
-      throw InputError("--fill must be auto, outline or skeleton, not '" + *fill + "'");
+    const std::optional<SeedFill> parsed = parseSeedFill(*fill);
+    if (!parsed) throw InputError("--fill must be auto, outline or skeleton, not '" + *fill + "'");
+    options.fill = *parsed;
   }
   options.edgeStrength = cl.number("--edge-strength").value_or(options.edgeStrength);
   if (cl.value("--edge-strength") && options.mode != SeedMode::Edges)
@@ -105,9 +100,7 @@ int runSeed(const std::vector<std::string>& args) {
   if (options.mode == SeedMode::Outline) {
     line["threshold"] = seed.threshold;
     line["lines_are"] = seed.lightLines ? "light" : "dark";
-    line["fill"] = options.fill == SeedFill::Outline    ? "outline"
-                   : options.fill == SeedFill::Skeleton ? "skeleton"
-                                                        : "auto";
+    line["fill"] = seedFillName(options.fill);
   }
   line["written"] = out.has_value();
   printJsonLine(line.dump());

@@ -1,5 +1,7 @@
 #include "render/water_field.h"
 
+#include "sim/counting_sort.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -137,17 +139,16 @@ void WaterField::build(const std::vector<FieldSplat>& splats, const FieldMapping
 // when only its index was sorted.
 void WaterField::sortIntoStrips(const std::vector<FieldSplat>& splats, const FieldMapping& map) {
   const int strips = height_ / kStripRows + 1;
-  stripStart_.assign(static_cast<std::size_t>(strips) + 1, 0);
-  stripOf_.resize(splats.size());
-  for (std::size_t i = 0; i < splats.size(); ++i) {
-    const float row = static_cast<float>(height_) - (splats[i].y * map.scale + map.offsetY);
-    const int strip = std::clamp(static_cast<int>(row) / kStripRows, 0, strips - 1);
-    stripOf_[i] = static_cast<std::uint32_t>(strip);
-    ++stripStart_[static_cast<std::size_t>(strip) + 1];
-  }
-  for (int k = 0; k < strips; ++k) stripStart_[k + 1] += stripStart_[k];
   sorted_.resize(splats.size());
-  for (std::size_t i = 0; i < splats.size(); ++i) sorted_[stripStart_[stripOf_[i]]++] = splats[i];
+  countingSort(
+      splats.size(), static_cast<std::size_t>(strips),
+      [&](std::size_t i) {
+        const float row = static_cast<float>(height_) - (splats[i].y * map.scale + map.offsetY);
+        return static_cast<std::size_t>(
+            std::clamp(static_cast<int>(row) / kStripRows, 0, strips - 1));
+      },
+      [&](std::uint32_t slot, std::size_t i) { sorted_[slot] = splats[i]; }, stripStart_,
+      stripNext_);
 }
 
 void WaterField::splatBand(const FieldMapping& map, int from, int to) {

@@ -82,7 +82,7 @@ class WaterField {
   // The splats sorted by strips of rows (sortIntoStrips), and the sort's scratch.
   static constexpr int kStripRows = 8;
   std::vector<FieldSplat> sorted_;
-  std::vector<std::uint32_t> stripOf_, stripStart_;
+  std::vector<std::uint32_t> stripStart_, stripNext_;
 
   // The field is built in two bands of rows at once, each phase on both before the next.
   std::mutex mutex_;

@@ -148,8 +148,11 @@ void edgeMask(const GreyImage& image, const SeedOptions& options, double spacing
   }
 }
 
-// How far from p, along the unit vector d, the line ends: the first point outside it, in
-// quarter-pixel steps; -1 when it goes on beyond `limit`.
+// The mask with its frame as an OpenCV image (a view, no copy; read only).
+cv::Mat framed(const seed::Mask& mask) {
+  return cv::Mat(mask.height + 2, mask.stride, CV_8U, const_cast<std::uint8_t*>(mask.value.data()));
+}
+
 // Filled areas of ink hollowed to their outlines (SeedFill): where the ink is locally
 // wider than 3 spacings (its distance transform passes 1.5 S, over at least the area of a
 // disc of radius S), that part of the ink is an area. Its pixels within 1.5 S of such a core are
@@ -160,9 +163,7 @@ void edgeMask(const GreyImage& image, const SeedOptions& options, double spacing
 void hollowFilledAreas(seed::Mask& mask, SeedFill fill, double spacingPx) {
   if (fill == SeedFill::Skeleton) return;
   const int w = mask.width, h = mask.height;
-  cv::Mat ink(h, w, CV_8U);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) ink.at<std::uint8_t>(y, x) = mask.at(x, y) ? 255 : 0;
+  const cv::Mat ink = framed(mask)(cv::Rect(1, 1, w, h)) != 0;  // 255 on the lines
   cv::Mat area;
   if (fill == SeedFill::Outline) {
     area = ink;
@@ -198,12 +199,13 @@ void hollowFilledAreas(seed::Mask& mask, SeedFill fill, double spacingPx) {
 
 // Each pixel's distance to the paper (0 off the line), laid out as Mask::value.
 std::vector<float> reachToPaper(const seed::Mask& mask) {
-  cv::Mat ink(mask.height + 2, mask.stride, CV_8U, const_cast<std::uint8_t*>(mask.value.data()));
   cv::Mat inside;
-  cv::distanceTransform(ink != 0, inside, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  cv::distanceTransform(framed(mask) != 0, inside, cv::DIST_L2, cv::DIST_MASK_PRECISE);
   return std::vector<float>(inside.begin<float>(), inside.end<float>());
 }
 
+// How far from p, along the unit vector d, the line ends: the first point outside it, in
+// quarter-pixel steps; -1 when it goes on beyond `limit`.
 double distanceToEdge(const seed::Mask& m, const Vec2& p, const Vec2& d, double limit) {
   for (double t = 0; t <= limit; t += 0.25) {
     const Vec2 q = p + t * d;
@@ -439,6 +441,21 @@ std::vector<Placed> enforceMinDistance(const std::vector<Placed>& in, int width,
 }
 
 }  // namespace
+
+const char* seedFillName(SeedFill fill) {
+  switch (fill) {
+    case SeedFill::Outline: return "outline";
+    case SeedFill::Skeleton: return "skeleton";
+    case SeedFill::Auto: break;
+  }
+  return "auto";
+}
+
+std::optional<SeedFill> parseSeedFill(std::string_view name) {
+  for (const SeedFill f : {SeedFill::Auto, SeedFill::Outline, SeedFill::Skeleton})
+    if (name == seedFillName(f)) return f;
+  return std::nullopt;
+}
 
 std::size_t SeedResult::particleCount() const {
   std::size_t n = 0;

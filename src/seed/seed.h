@@ -12,7 +12,9 @@
 #include "sim/painting.h"
 
 #include <cstddef>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace wp {
@@ -34,6 +36,11 @@ enum class SeedFill {
   Outline,   // the outline of all the ink, thin lines included (each gets both its sides)
   Skeleton,  // centre lines everywhere, filled areas too (a stick figure)
 };
+
+// Its name on the command line and in the figures `seed` prints ("auto", "outline",
+// "skeleton"), and back; nullopt for an unknown name.
+const char* seedFillName(SeedFill fill);
+std::optional<SeedFill> parseSeedFill(std::string_view name);
 
 // Where the picture goes on the canvas. Canvas point = offset + scale * picture point, in
 // canvas units, picture points in pixels (pixel (x, y) has its centre at (x+0.5, y+0.5)).

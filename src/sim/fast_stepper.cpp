@@ -1,5 +1,6 @@
 #include "sim/fast_stepper.h"
 
+#include "sim/counting_sort.h"
 #include "sim/disjoint_sets.h"
 #include "sim/reference_stepper.h"
 #include "sim/spring.h"
@@ -128,16 +129,15 @@ template <class PointOf, class RegionOf>
 void fillCells(const GridShape& grid, std::size_t n, PointOf point, RegionOf region,
                std::vector<FastStepper::Entry>& entries, std::vector<std::uint32_t>& cellStart,
                std::vector<std::uint32_t>& fill) {
-  cellStart.assign(static_cast<std::size_t>(grid.cells()) + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) ++cellStart[grid.cell(point(i).x(), point(i).y()) + 1];
-  std::partial_sum(cellStart.begin(), cellStart.end(), cellStart.begin());
-  fill.assign(cellStart.begin(), cellStart.end() - 1);
   entries.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2& p = point(i);
-    entries[fill[grid.cell(p.x(), p.y())]++] =
-        FastStepper::Entry{p.x(), p.y(), static_cast<std::uint32_t>(i), region(i)};
-  }
+  countingSort(
+      n, static_cast<std::size_t>(grid.cells()),
+      [&](std::size_t i) { return grid.cell(point(i).x(), point(i).y()); },
+      [&](std::uint32_t slot, std::size_t i) {
+        const Vec2& p = point(i);
+        entries[slot] = FastStepper::Entry{p.x(), p.y(), static_cast<std::uint32_t>(i), region(i)};
+      },
+      cellStart, fill);
 }
 
 // Union-find's find with path halving, over a parent array.
@@ -250,15 +250,11 @@ struct FastStepper::SweepGrid {
     grid = shapeGrid(
         n, [&](std::size_t i) -> const Vec2& { return water.position[i]; }, cellOfReach* reach,
         std::max(2.0 * n, 1024.0));
-    s.cellStart_.assign(static_cast<std::size_t>(grid.cells()) + 1, 0);
-    for (const Vec2& p : water.position) ++s.cellStart_[grid.cell(p.x(), p.y()) + 1];
-    std::partial_sum(s.cellStart_.begin(), s.cellStart_.end(), s.cellStart_.begin());
-    s.scratch_.assign(s.cellStart_.begin(), s.cellStart_.end() - 1);
     s.slot_.resize(n);
-    for (std::uint32_t i = 0; i < n; ++i) {
-      const Vec2& p = water.position[i];
-      s.slot_[i] = s.scratch_[grid.cell(p.x(), p.y())]++;
-    }
+    countingSort(
+        n, static_cast<std::size_t>(grid.cells()),
+        [&](std::size_t i) { return grid.cell(water.position[i].x(), water.position[i].y()); },
+        [&](std::uint32_t slot, std::size_t i) { s.slot_[i] = slot; }, s.cellStart_, s.scratch_);
     s.sweepCells_.resize(grid.cells());
     for (std::uint32_t c = 0; c < grid.cells(); ++c)
       s.sweepCells_[c] = {s.cellStart_[c], s.cellStart_[c + 1], kNone};
