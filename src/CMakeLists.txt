@@ -3,11 +3,13 @@
 #   io      files: paintings, brush scripts, recovery files
 #   seed    paintings from contour pictures (OpenCV, stb_image)
 #   render  the droplet renderer (GL), its offscreen context (SDL), its panel (ImGui)
+#   video   time-lapse files: H.264 MP4, animated WebP, GIF (FFmpeg's libraries)
 #   cli     waterpaint-cli
 #   app     waterpaint, the painting app (SDL2, OpenGL, Dear ImGui)
 add_subdirectory(sim)
 add_subdirectory(io)
 add_subdirectory(seed)
 add_subdirectory(render)
+add_subdirectory(video)
 add_subdirectory(cli)
 add_subdirectory(app)

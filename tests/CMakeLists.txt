@@ -77,3 +77,10 @@ if(TARGET waterpaint_app_core)
   gtest_discover_tests(waterpaint_app_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
     "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 endif()
+
+# Time-lapse files. The MP4 and GIF checks read the files back with ffprobe (Debian's
+# ffmpeg, in the package list).
+add_executable(waterpaint_video_tests test_video.cpp)
+target_link_libraries(waterpaint_video_tests PRIVATE waterpaint_video GTest::gtest_main)
+waterpaint_warnings(waterpaint_video_tests)
+gtest_discover_tests(waterpaint_video_tests DISCOVERY_TIMEOUT 60)

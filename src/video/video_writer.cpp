@@ -1,0 +1,412 @@
+#include "video/video_writer.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <vector>
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+#include <libavutil/error.h>
+#include <libavutil/log.h>
+#include <libswscale/swscale.h>
+}
+
+namespace wp {
+namespace {
+
+// What each format is made of in FFmpeg's terms.
+struct FormatSpec {
+  VideoFormat format;
+  const char* extension;
+  const char* name;
+  const char* muxer;
+  const char* encoder;   // preferred encoder, by name
+  AVCodecID fallback;    // any encoder of this codec when the preferred one is missing
+  AVPixelFormat pixels;  // what the encoder is fed
+};
+
+// WebP gets BGRA rather than YUV so that libwebp converts the colours itself; GIF gets RGB 3-3-2, a
+// fixed palette the gif encoder takes as is.
+constexpr FormatSpec kFormats[] = {
+    {VideoFormat::Mp4, ".mp4", "MP4", "mp4", "libx264", AV_CODEC_ID_H264, AV_PIX_FMT_YUV420P},
+    {VideoFormat::WebP, ".webp", "WebP", "webp", "libwebp_anim", AV_CODEC_ID_WEBP, AV_PIX_FMT_BGRA},
+    {VideoFormat::Gif, ".gif", "GIF", "gif", "gif", AV_CODEC_ID_GIF, AV_PIX_FMT_RGB8},
+};
+
+const FormatSpec& specOf(VideoFormat format) {
+  for (const FormatSpec& spec : kFormats)
+    if (spec.format == format) return spec;
+  return kFormats[0];
+}
+
+std::string ffmpegError(int code) {
+  char text[AV_ERROR_MAX_STRING_SIZE] = {};
+  av_strerror(code, text, sizeof text);
+  return text;
+}
+
+std::string folderOf(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  if (slash == std::string::npos) return ".";
+  if (slash == 0) return "/";
+  return path.substr(0, slash);
+}
+
+std::string fileNameOf(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+// Why `folder` cannot take a new file, or empty when it looks as if it can.
+std::string folderProblem(const std::string& folder) {
+  struct stat info {};
+  if (::stat(folder.c_str(), &info) != 0) {
+    if (errno == ENOENT) return "the folder " + folder + " does not exist";
+    return "cannot reach the folder " + folder + " (" + std::strerror(errno) + ")";
+  }
+  if (!S_ISDIR(info.st_mode)) return folder + " is not a folder";
+  if (::access(folder.c_str(), W_OK) != 0) return "the folder " + folder + " is not writable";
+  return {};
+}
+
+std::string sizeProblem(const FormatSpec& spec, int width, int height) {
+  const std::string size = std::to_string(width) + "x" + std::to_string(height);
+  if (width < 1 || height < 1 || width > kMaxVideoSide || height > kMaxVideoSide)
+    return "the size " + size + " is out of range (1 to " + std::to_string(kMaxVideoSide) +
+           " pixels a side)";
+  // 4:2:0 chroma has one sample per 2x2 pixels, so H.264 in yuv420p needs even sides.
+  if (spec.format == VideoFormat::Mp4 && (width % 2 != 0 || height % 2 != 0))
+    return "an MP4 needs an even width and height, and " + size + " is not";
+  return {};
+}
+
+std::string fpsProblem(const FormatSpec& spec, double fps) {
+  const double most = spec.format == VideoFormat::Gif ? kMaxGifFps : kMaxVideoFps;
+  if (fps > 0 && fps <= most) return {};
+  char text[96];
+  std::snprintf(text, sizeof text, "%g frames a second is out of range (above 0, at most %g%s)",
+                fps, most, spec.format == VideoFormat::Gif ? " for a GIF" : "");
+  return text;
+}
+
+}  // namespace
+
+std::optional<VideoFormat> videoFormatOf(const std::string& path) {
+  const std::size_t dot = path.find_last_of("./");
+  if (dot == std::string::npos || path[dot] != '.') return std::nullopt;
+  std::string extension = path.substr(dot);
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (const FormatSpec& spec : kFormats)
+    if (extension == spec.extension) return spec.format;
+  return std::nullopt;
+}
+
+const char* videoFormatName(VideoFormat format) {
+  return specOf(format).name;
+}
+
+// Everything of one video being written. Its destructor frees the FFmpeg objects and
+// removes the temporary file, so every way out of a failure is simply dropping it.
+struct VideoWriter::Encoder {
+  std::string path;     // the target
+  std::string partial;  // the temporary file beside it
+  VideoFormat format = VideoFormat::Mp4;
+  bool trailerDue = false;  // the header is written and the trailer not yet tried
+  int fd = -1;              // kept open on `partial` for the final fsync
+  AVCodecContext* codec = nullptr;
+  AVFormatContext* muxer = nullptr;
+  AVStream* stream = nullptr;
+  SwsContext* scaler = nullptr;
+  AVFrame* frame = nullptr;
+  AVPacket* packet = nullptr;
+  int width = 0;
+  int height = 0;
+  std::int64_t nextPts = 0;
+
+  ~Encoder() {
+    // FFmpeg 5.1's GIF muxer holds the last packet until the next one or the trailer and
+    // frees it only in the trailer (it has no deinit), so a cancelled GIF gets its trailer,
+    // into the file about to be removed. Not MP4: its trailer rewrites the whole file.
+    if (trailerDue && format == VideoFormat::Gif) av_write_trailer(muxer);
+    if (muxer != nullptr) {
+      if (muxer->pb != nullptr) avio_closep(&muxer->pb);
+      avformat_free_context(muxer);
+    }
+    avcodec_free_context(&codec);
+    sws_freeContext(scaler);
+    av_frame_free(&frame);
+    av_packet_free(&packet);
+    if (fd >= 0) ::close(fd);
+    if (!partial.empty()) ::unlink(partial.c_str());
+  }
+
+  std::string cannot(const std::string& why) const { return "cannot write " + path + ": " + why; }
+
+  // avio keeps the first write failure (a full disk, say) in its error field rather than
+  // returning it from every call.
+  int writeError() const { return muxer != nullptr && muxer->pb != nullptr ? muxer->pb->error : 0; }
+
+  // Sends `input` (nullptr: end of stream) and writes every packet the encoder gives back.
+  bool encode(const AVFrame* input, std::string& error) {
+    int result = avcodec_send_frame(codec, input);
+    if (result < 0) {
+      error = cannot("the encoder refused a frame (" + ffmpegError(result) + ")");
+      return false;
+    }
+    while ((result = avcodec_receive_packet(codec, packet)) >= 0) {
+      av_packet_rescale_ts(packet, codec->time_base, stream->time_base);
+      packet->stream_index = stream->index;
+      result = av_interleaved_write_frame(muxer, packet);  // takes the packet's data
+      if (result >= 0) result = writeError();
+      if (result < 0) {
+        error = cannot(ffmpegError(result));
+        return false;
+      }
+    }
+    if (result != AVERROR(EAGAIN) && result != AVERROR_EOF) {
+      error = cannot("the encoder failed (" + ffmpegError(result) + ")");
+      return false;
+    }
+    return true;
+  }
+};
+
+VideoWriter::VideoWriter() = default;
+VideoWriter::~VideoWriter() = default;
+
+bool VideoWriter::isOpen() const {
+  return encoder_ != nullptr;
+}
+int VideoWriter::frames() const {
+  return encoder_ ? static_cast<int>(encoder_->nextPts) : 0;
+}
+void VideoWriter::cancel() {
+  encoder_.reset();
+}
+
+namespace {
+
+// The encoder's settings for each format.
+void configureCodec(const FormatSpec& spec, AVCodecContext& codec, AVDictionary*& options) {
+  codec.pix_fmt = spec.pixels;
+  if (spec.format == VideoFormat::Mp4) {
+    // crf 20: between x264's default 23 and 18, which is about visually lossless. "fast"
+    // against "medium": a fifth less time for 2% more bytes (1280x800, synthetic painting).
+    // BT.709, limited range, tagged, is what players assume for HD material anyway.
+    av_dict_set(&options, "crf", "20", 0);
+    av_dict_set(&options, "preset", "fast", 0);
+    codec.color_range = AVCOL_RANGE_MPEG;
+    codec.colorspace = AVCOL_SPC_BT709;
+    codec.color_primaries = AVCOL_PRI_BT709;
+    codec.color_trc = AVCOL_TRC_BT709;
+  }
+  if (spec.format == VideoFormat::WebP) av_dict_set(&options, "quality", "80", 0);
+}
+
+}  // namespace
+
+bool VideoWriter::open(const std::string& path, int width, int height, double fps,
+                       std::string& error) {
+  if (encoder_) {
+    error = "cannot start " + path + ": a video is already being written";
+    return false;
+  }
+  const std::optional<VideoFormat> format = videoFormatOf(path);
+  if (!format) {
+    error = "cannot write " + path + ": a video's name must end in .mp4, .webp or .gif";
+    return false;
+  }
+  const FormatSpec& spec = specOf(*format);
+  const std::string folder = folderOf(path);
+  std::string problem = sizeProblem(spec, width, height);
+  if (problem.empty()) problem = fpsProblem(spec, fps);
+  if (problem.empty()) problem = folderProblem(folder);
+  struct stat target {};
+  if (problem.empty() && ::stat(path.c_str(), &target) == 0 && S_ISDIR(target.st_mode))
+    problem = "it is a folder";
+  if (!problem.empty()) {
+    error = "cannot write " + path + ": " + problem;
+    return false;
+  }
+  // Our own messages say what went wrong; FFmpeg's chatter would only clutter stderr.
+  av_log_set_level(AV_LOG_ERROR);
+
+  auto encoder = std::make_unique<Encoder>();
+  Encoder& e = *encoder;
+  e.path = path;
+  e.format = spec.format;
+  e.width = width;
+  e.height = height;
+
+  std::string pattern = folder + "/." + fileNameOf(path) + ".partial-XXXXXX";
+  std::vector<char> name(pattern.begin(), pattern.end());
+  name.push_back('\0');
+  e.fd = ::mkstemp(name.data());
+  if (e.fd < 0) {
+    error = e.cannot("no temporary file could be made in " + folder + " (" + std::strerror(errno) +
+                     ")");
+    return false;
+  }
+  e.partial = name.data();
+  // mkstemp makes the file 0600; a video is an ordinary document.
+  ::fchmod(e.fd, 0644);
+
+  const AVCodec* codec = avcodec_find_encoder_by_name(spec.encoder);
+  if (codec == nullptr) codec = avcodec_find_encoder(spec.fallback);
+  if (codec == nullptr) {
+    error = e.cannot(std::string("this FFmpeg has no ") + spec.name + " encoder");
+    return false;
+  }
+  e.codec = avcodec_alloc_context3(codec);
+  e.frame = av_frame_alloc();
+  e.packet = av_packet_alloc();
+  if (e.codec == nullptr || e.frame == nullptr || e.packet == nullptr) {
+    error = e.cannot("out of memory");
+    return false;
+  }
+  // The time base is one frame, so frame n has pts n.
+  const AVRational frameRate = av_d2q(fps, 1001000);
+  e.codec->width = width;
+  e.codec->height = height;
+  e.codec->framerate = frameRate;
+  e.codec->time_base = av_inv_q(frameRate);
+
+  int result = avformat_alloc_output_context2(&e.muxer, nullptr, spec.muxer, e.partial.c_str());
+  if (result < 0 || e.muxer == nullptr) {
+    error = e.cannot(std::string("no ") + spec.name + " muxer (" + ffmpegError(result) + ")");
+    return false;
+  }
+  // MP4 keeps codec headers in its sample description, not in the stream.
+  if (e.muxer->oformat->flags & AVFMT_GLOBALHEADER) e.codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+
+  AVDictionary* codecOptions = nullptr;
+  configureCodec(spec, *e.codec, codecOptions);
+  result = avcodec_open2(e.codec, codec, &codecOptions);
+  av_dict_free(&codecOptions);
+  if (result < 0) {
+    error = e.cannot(std::string("the ") + spec.name + " encoder would not start (" +
+                     ffmpegError(result) + ")");
+    return false;
+  }
+
+  e.stream = avformat_new_stream(e.muxer, nullptr);
+  if (e.stream == nullptr) {
+    error = e.cannot("out of memory");
+    return false;
+  }
+  e.stream->time_base = e.codec->time_base;  // a hint; the muxer may choose its own
+  e.stream->avg_frame_rate = frameRate;
+  result = avcodec_parameters_from_context(e.stream->codecpar, e.codec);
+  if (result >= 0) result = avio_open(&e.muxer->pb, e.partial.c_str(), AVIO_FLAG_WRITE);
+  if (result < 0) {
+    error = e.cannot(ffmpegError(result));
+    return false;
+  }
+  AVDictionary* muxerOptions = nullptr;
+  // Loop forever, as an animation on a web page is expected to. For MP4, the index goes
+  // first so that a player can start before the whole file has arrived.
+  if (spec.format == VideoFormat::Mp4) av_dict_set(&muxerOptions, "movflags", "+faststart", 0);
+  if (spec.format != VideoFormat::Mp4) av_dict_set(&muxerOptions, "loop", "0", 0);
+  result = avformat_write_header(e.muxer, &muxerOptions);
+  av_dict_free(&muxerOptions);
+  e.trailerDue = result >= 0;
+  if (result >= 0) result = e.writeError();
+  if (result < 0) {
+    error = e.cannot(ffmpegError(result));
+    return false;
+  }
+
+  // Alpha is dropped: RGB0 reads the fourth byte as padding (and a BGRA target gets 255).
+  e.scaler = sws_getContext(width, height, AV_PIX_FMT_RGB0, width, height, spec.pixels,
+                            SWS_BICUBIC | SWS_ACCURATE_RND, nullptr, nullptr, nullptr);
+  if (e.scaler == nullptr) {
+    error = e.cannot("no conversion from RGBA to the encoder's pixels");
+    return false;
+  }
+  if (spec.format == VideoFormat::Mp4) {
+    // The matrix the stream is tagged with (see configureCodec); swscale's default is BT.601.
+    const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
+    sws_setColorspaceDetails(e.scaler, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
+  }
+  e.frame->format = spec.pixels;
+  e.frame->width = width;
+  e.frame->height = height;
+  result = av_frame_get_buffer(e.frame, 0);
+  if (result < 0) {
+    error = e.cannot(ffmpegError(result));
+    return false;
+  }
+  encoder_ = std::move(encoder);
+  return true;
+}
+
+bool VideoWriter::addFrame(const std::uint8_t* rgba, std::string& error) {
+  if (!encoder_) {
+    error = "cannot add a frame: no video is being written";
+    return false;
+  }
+  Encoder& e = *encoder_;
+  // The encoder may still hold the previous frame's buffer (GIF compares against it).
+  int result = av_frame_make_writable(e.frame);
+  if (result < 0) {
+    error = e.cannot(ffmpegError(result));
+    encoder_.reset();
+    return false;
+  }
+  const std::uint8_t* source[1] = {rgba};
+  const int sourceStride[1] = {e.width * 4};
+  sws_scale(e.scaler, source, sourceStride, 0, e.height, e.frame->data, e.frame->linesize);
+  e.frame->pts = e.nextPts++;
+  if (!e.encode(e.frame, error)) {
+    encoder_.reset();
+    return false;
+  }
+  return true;
+}
+
+bool VideoWriter::finish(std::string& error) {
+  if (!encoder_) {
+    error = "cannot finish: no video is being written";
+    return false;
+  }
+  // Dropped on every way out: on success the temporary file has become the target.
+  const std::unique_ptr<Encoder> owned = std::move(encoder_);
+  Encoder& e = *owned;
+  if (e.nextPts == 0) {
+    error = e.cannot("no frames were added");
+    return false;
+  }
+  if (!e.encode(nullptr, error)) return false;
+  e.trailerDue = false;
+  int result = av_write_trailer(e.muxer);
+  if (result >= 0) result = e.writeError();
+  if (result >= 0) result = avio_closep(&e.muxer->pb);
+  if (result < 0) {
+    error = e.cannot(ffmpegError(result));
+    return false;
+  }
+  if (::fsync(e.fd) != 0) {
+    error = e.cannot(std::string("flushing it to disk failed (") + std::strerror(errno) + ")");
+    return false;
+  }
+  if (::rename(e.partial.c_str(), e.path.c_str()) != 0) {
+    error = e.cannot(std::strerror(errno));
+    return false;
+  }
+  e.partial.clear();  // it is the target now: the destructor must leave it
+  // Make the rename itself durable.
+  const int dir = ::open(folderOf(e.path).c_str(), O_RDONLY | O_DIRECTORY);
+  if (dir >= 0) {
+    ::fsync(dir);
+    ::close(dir);
+  }
+  return true;
+}
+
+}  // namespace wp
