@@ -4,6 +4,7 @@
 #   seed    paintings from contour pictures (OpenCV, stb_image)
 #   render  the droplet renderer (GL), its offscreen context (SDL), its panel (ImGui)
 #   video   time-lapse files: H.264 MP4, animated WebP, GIF (FFmpeg's libraries)
+#   replay  the time-lapse: a painting's history replayed, drawn and encoded
 #   cli     waterpaint-cli
 #   app     waterpaint, the painting app (SDL2, OpenGL, Dear ImGui)
 add_subdirectory(sim)
@@ -11,5 +12,6 @@ add_subdirectory(io)
 add_subdirectory(seed)
 add_subdirectory(render)
 add_subdirectory(video)
+add_subdirectory(replay)
 add_subdirectory(cli)
 add_subdirectory(app)

@@ -2,9 +2,9 @@
 // through the app's real event loop (SDL's offscreen video driver: a real Mesa GL context,
 // no display), and the tests check what the painting holds afterwards.
 #include "app/app.h"
-#include "app/history.h"
 #include "app/sim_thread.h"
 #include "app/stroke.h"
+#include "app/undo_history.h"
 #include "io/painting_file.h"
 #include "io/recovery.h"
 #include "sim/reference_stepper.h"
@@ -244,7 +244,7 @@ class AppTest : public ::testing::Test {
     mouseButton(SDL_MOUSEBUTTONUP, Vec2(700, 450));
     frame();
     EXPECT_GT(water().size(), before) << "the next stroke painted";
-    EXPECT_EQ(app().session().history.undoCount(), undoSteps);
+    EXPECT_EQ(app().session().undo.undoCount(), undoSteps);
   }
 
   const Particles& water() {
@@ -355,7 +355,7 @@ TEST_F(AppTest, TwoFingersPaintTwoStrokesAndOneUndoStep) {
   EXPECT_GT(top, 100u);
   EXPECT_EQ(top, bottom);
   EXPECT_EQ(top + bottom, w.size());
-  EXPECT_EQ(app().session().history.undoCount(), 1u);  // both fingers: one stroke
+  EXPECT_EQ(app().session().undo.undoCount(), 1u);  // both fingers: one stroke
 }
 
 TEST_F(AppTest, WithFingersNavigatingTwoFingersPinchToZoomAndPaintNothing) {
@@ -413,7 +413,7 @@ TEST_F(AppTest, AStrokeOverAPanelPaintsNothing) {
   finger(SDL_FINGERUP, 3, a + Vec2(0, 20));
   frames(2, inside);
   EXPECT_EQ(water().size(), 0u);
-  EXPECT_EQ(app().session().history.undoCount(), 0u);
+  EXPECT_EQ(app().session().undo.undoCount(), 0u);
 }
 
 TEST_F(AppTest, AClickOnAPanelInTheFrameTheMouseArrivesPaintsNothing) {
@@ -1029,7 +1029,7 @@ TEST_F(AppTest, AStrokeReleasedOverAPanelDoesNotLoseTheNext) {
   ASSERT_TRUE(ImGui::GetIO().WantCaptureMouse) << "ImGui's mouse rests over the panel";
   const std::size_t painted = water().size();
   EXPECT_GT(painted, 0u) << "the first stroke painted";
-  EXPECT_EQ(app().session().history.undoCount(), 1u);
+  EXPECT_EQ(app().session().undo.undoCount(), 1u);
 
   // What a user does next: move onto open canvas and press at once (one frame), paint.
   mouseMotion(Vec2(700, 500));
@@ -1043,7 +1043,7 @@ TEST_F(AppTest, AStrokeReleasedOverAPanelDoesNotLoseTheNext) {
   frame();
   app().sim().waitIdle();
   EXPECT_GT(water().size(), painted) << "the second stroke painted too";
-  EXPECT_EQ(app().session().history.undoCount(), 2u) << "and is an undo step of its own";
+  EXPECT_EQ(app().session().undo.undoCount(), 2u) << "and is an undo step of its own";
 
   // A press over the panel still belongs to the panel.
   const std::size_t before = water().size();
@@ -1053,7 +1053,7 @@ TEST_F(AppTest, AStrokeReleasedOverAPanelDoesNotLoseTheNext) {
   frame(overBrushPanel, false);
   app().sim().waitIdle();
   EXPECT_EQ(water().size(), before);
-  EXPECT_EQ(app().session().history.undoCount(), 2u);
+  EXPECT_EQ(app().session().undo.undoCount(), 2u);
 }
 
 // Issue 13's audit of every pointer path. A stroke that starts on open canvas paints, and
@@ -1074,7 +1074,7 @@ TEST_F(AppTest, AStrokeEndsWhereverTheButtonComesUp) {
     frame();
     ++strokes;
     EXPECT_GT(water().size(), before) << "the stroke released at " << end.transpose();
-    EXPECT_EQ(app().session().history.undoCount(), strokes) << "released at " << end.transpose();
+    EXPECT_EQ(app().session().undo.undoCount(), strokes) << "released at " << end.transpose();
     EXPECT_GT(waterNear(Vec2(500, y), Vec2(800, y)), 0u);
   }
   expectTheNextStrokePaints(strokes + 1);
@@ -1089,7 +1089,7 @@ TEST_F(AppTest, ThePointerLeavingMidStrokeAndComingBackPaintsOn) {
   frame();
   EXPECT_GT(waterNear(Vec2(500, 300), Vec2(600, 300)), 0u);
   EXPECT_GT(waterNear(Vec2(700, 400), Vec2(790, 400)), 0u) << "painted after coming back";
-  EXPECT_EQ(app().session().history.undoCount(), 1u) << "one stroke";
+  EXPECT_EQ(app().session().undo.undoCount(), 1u) << "one stroke";
 }
 
 // The button came up outside the window where the app never saw it (another program held
@@ -1099,7 +1099,7 @@ TEST_F(AppTest, AReleaseTheAppNeverSawEndsTheStroke) {
   startEmpty(dir_.file("p.json"));
   leaveAndComeBack(0);
   EXPECT_EQ(waterNear(Vec2(680, 400), Vec2(800, 400)), 0u) << "hovering paints nothing";
-  EXPECT_EQ(app().session().history.undoCount(), 1u);
+  EXPECT_EQ(app().session().undo.undoCount(), 1u);
   expectTheNextStrokePaints(2);
 }
 
@@ -1112,7 +1112,7 @@ TEST_F(AppTest, LosingTheFocusMidStrokeEndsIt) {
   frame();
   windowEvent(SDL_WINDOWEVENT_FOCUS_GAINED);  // back before the button comes up
   moveOnAndExpectNoPaint(4, "on");
-  EXPECT_EQ(app().session().history.undoCount(), 1u);
+  EXPECT_EQ(app().session().undo.undoCount(), 1u);
   expectTheNextStrokePaints(2);
 }
 
@@ -1142,7 +1142,7 @@ TEST_F(AppTest, APressOverAPanelDraggedOntoTheCanvasPaintsNothing) {
   finger(SDL_FINGERUP, 5, Vec2(800, 600));
   frame();
   EXPECT_EQ(water().size(), 0u);
-  EXPECT_EQ(app().session().history.undoCount(), 0u);
+  EXPECT_EQ(app().session().undo.undoCount(), 0u);
 }
 
 // Two strokes quick enough to come within one frame, while the simulation plays: two
@@ -1168,7 +1168,7 @@ TEST_F(AppTest, TwoStrokesWithinOneFrameAreTwoUndoSteps) {
   EXPECT_GT(first, 0u);
   EXPECT_GT(second, 0u);
   EXPECT_EQ(first + second, water().size());
-  EXPECT_EQ(app().session().history.undoCount(), 2u);
+  EXPECT_EQ(app().session().undo.undoCount(), 2u);
   key(SDLK_z, KMOD_LCTRL);
   frame();
   EXPECT_EQ(water().size(), first) << "undo took the second stroke, and only it";
@@ -1197,7 +1197,7 @@ TEST_F(AppTest, AFingerLiftedOverAPanelLeavesTheOthersPainting) {
   frame();
   EXPECT_GT(waterNear(Vec2(500, 300), Vec2(600, 300)), 0u);
   EXPECT_GT(waterNear(Vec2(650, 600), Vec2(800, 600)), 0u) << "the other finger painted on";
-  EXPECT_EQ(app().session().history.undoCount(), 1u);
+  EXPECT_EQ(app().session().undo.undoCount(), 1u);
   finger(SDL_FINGERDOWN, 3, Vec2(500, 450));
   frame();
   finger(SDL_FINGERMOTION, 3, Vec2(700, 450));
@@ -1205,7 +1205,7 @@ TEST_F(AppTest, AFingerLiftedOverAPanelLeavesTheOthersPainting) {
   finger(SDL_FINGERUP, 3, Vec2(700, 450));
   frame();
   EXPECT_GT(waterNear(Vec2(500, 450), Vec2(700, 450)), 0u) << "the next touch paints";
-  EXPECT_EQ(app().session().history.undoCount(), 2u);
+  EXPECT_EQ(app().session().undo.undoCount(), 2u);
 }
 
 // A dialog that opens mid-stroke (here Ctrl+O, which first asks about unsaved changes)
@@ -1218,7 +1218,7 @@ TEST_F(AppTest, ADialogOpenedMidStrokeEndsTheStroke) {
   frame();
   ASSERT_TRUE(app().askingUnsaved());
   moveOnAndExpectNoPaint(6, "under the dialog");
-  EXPECT_EQ(app().session().history.undoCount(), 1u);
+  EXPECT_EQ(app().session().undo.undoCount(), 1u);
   key(SDLK_ESCAPE, 0);  // Escape is Cancel, however quickly it is pressed and released
   frames(2);
   EXPECT_FALSE(app().askingUnsaved());
@@ -1229,11 +1229,11 @@ TEST_F(AppTest, TheCohesionChoiceIsOneUndoStepAndIsSaved) {
   startEmpty(dir_.file("p.json"));
   EXPECT_EQ(app().sim().current()->params.cohesion, Cohesion::SecondActionDistance)
       << "a new painting has the default cohesion";
-  const std::size_t undos = app().session().history.undoCount();
+  const std::size_t undos = app().session().undo.undoCount();
   EXPECT_TRUE(app().editCohesion(Cohesion::Unbounded));
   frames(2);
   EXPECT_EQ(app().sim().current()->params.cohesion, Cohesion::Unbounded);
-  EXPECT_EQ(app().session().history.undoCount(), undos + 1);
+  EXPECT_EQ(app().session().undo.undoCount(), undos + 1);
   EXPECT_TRUE(app().session().dirty);
   key(SDLK_z, KMOD_LCTRL);
   frame();
@@ -1297,7 +1297,8 @@ TEST(SimThread, StepsGiveTheSameBitsAsTheStepperAndBrushesActInPhaseTwo) {
   const Particles start = test::randomWater(60, 200, 200, 5, 6);
   Painting painting;
   painting.water = start;
-  SimThread sim(painting, StepperKind::Reference);  // paused
+  SimThread sim(painting, historyStartingAt(painting.water, painting.params, 0),
+                StepperKind::Reference);  // paused
   const BrushSample paint{Vec2(50, 50), 10, BrushMode::Paint};
   const BrushSample push{Vec2(100, 100), 15, BrushMode::Push};
   sim.addSamples(1, std::span(&paint, 1));  // paused: acts at once, no step
@@ -1318,10 +1319,13 @@ TEST(SimThread, StepsGiveTheSameBitsAsTheStepperAndBrushesActInPhaseTwo) {
 TEST(SimThread, AReplacementDropsPendingWorkAndIsNeverBlendedAcross) {
   Painting painting;
   painting.water = test::randomWater(40, 100, 100, 2);
-  SimThread sim(painting, StepperKind::Fast, true);
+  SimThread sim(painting, historyStartingAt(painting.water, painting.params, 0), StepperKind::Fast,
+                true);
   sim.setStepsPerSecond(500);
-  const Particles other = test::makeWater({{1, 2, 0}});
-  for (int i = 0; i < 20; ++i) sim.replace(other, Params{}, 7);
+  Painting other;
+  other.water = test::makeWater({{1, 2, 0}});
+  other.step = 7;
+  for (int i = 0; i < 20; ++i) sim.reset(other, historyStartingAt(other.water, other.params, 7));
   sim.setPlaying(false);
   sim.waitIdle();
   const SimFrame f = sim.frame();
@@ -1358,20 +1362,20 @@ TEST(StrokeSampler, PaintLaysTheSameWaterHoweverThePathIsCut) {
   EXPECT_EQ(ka, kb);
 }
 
-TEST(History, KeepsAtLeastFiftyStepsAndCapsMemory) {
-  History h;
+TEST(UndoHistory, KeepsAtLeastFiftyStepsAndCapsMemory) {
+  UndoHistory h;
   for (int i = 0; i < 120; ++i)
-    h.record(Snapshot{test::makeWater({{double(i), 0, 0}}), Params{}, 0});
+    h.record(Snapshot{test::makeWater({{double(i), 0, 0}}), Params{}, 0, 0, {}});
   EXPECT_EQ(h.undoCount(), 100u);
   Snapshot s;
   ASSERT_TRUE(h.undo(Snapshot{}, s));
   EXPECT_EQ(s.water.position[0].x(), 119);
 
-  HistoryLimits tight;
+  UndoLimits tight;
   tight.maxBytes = 10 * (sizeof(Snapshot) + 1000 * (sizeof(Vec2) + sizeof(RegionId)));
-  History capped(tight);
+  UndoHistory capped(tight);
   for (int i = 0; i < 30; ++i)
-    capped.record(Snapshot{test::randomWater(1000, 10, 10, i), Params{}, 0});
+    capped.record(Snapshot{test::randomWater(1000, 10, 10, i), Params{}, 0, 0, {}});
   EXPECT_LE(capped.bytes(), tight.maxBytes);
   EXPECT_EQ(capped.undoCount(), 10u);
 }

@@ -60,8 +60,8 @@ TEST(Cli, NewAndInfoTakeAndTellTheCohesion) {
 }
 
 // A version-1 file (no cohesion) is simulated unbounded, as it always was; what simulate
-// writes is version 2 and says so.
-TEST(Cli, AVersion1FileIsSimulatedUnboundedAndWrittenAsVersion2) {
+// writes is the current version and says so.
+TEST(Cli, AVersion1FileIsSimulatedUnboundedAndWrittenAsTheCurrentVersion) {
   TempDir dir;
   writeText(dir.file("v1.json"),
             R"({"format": "waterpaint", "version": 1, "canvas": {"width": 100, "height": 100},
@@ -75,7 +75,7 @@ TEST(Cli, AVersion1FileIsSimulatedUnboundedAndWrittenAsVersion2) {
   std::string error;
   ASSERT_TRUE(loadDocument(dir.file("out.json"), d, error)) << error;
   EXPECT_EQ(d.painting.params.cohesion, Cohesion::Unbounded);
-  EXPECT_NE(readText(dir.file("out.json")).find(R"("version": 2)"), std::string::npos);
+  EXPECT_NE(readText(dir.file("out.json")).find(R"("version": 3)"), std::string::npos);
   // S8 at D = 50: each end moved α(50 − 3) = 4.7 (within d2 it would not have moved).
   EXPECT_DOUBLE_EQ(d.painting.water.position[0].x(), 4.7);
 }

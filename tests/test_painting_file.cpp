@@ -214,9 +214,9 @@ TEST(PaintingFile, CohesionIsReadFromVersion2AndVersion1OpensUnbounded) {
   EXPECT_EQ(d.painting.params.cohesion, Cohesion::SecondActionDistance);
   ASSERT_TRUE(parseDocument(version2With(R"("unbounded")"), d, error)) << error;
   EXPECT_EQ(d.painting.params.cohesion, Cohesion::Unbounded);
-  // What is written is version 2 with the cohesion, whatever was read.
+  // What is written is the current version with the cohesion, whatever was read.
   const std::string text = serializeDocument(d);
-  EXPECT_NE(text.find(R"("version": 2)"), std::string::npos);
+  EXPECT_NE(text.find(R"("version": 3)"), std::string::npos);
   EXPECT_NE(text.find(R"("cohesion": "unbounded")"), std::string::npos);
   EXPECT_NE(serializeDocument(Document{}).find(R"("cohesion": "second_action_distance")"),
             std::string::npos);
@@ -234,7 +234,7 @@ TEST(PaintingFile, BadFilesAreRefusedWithTheReasonAndChangeNothing) {
       {std::string("\x89PNG\r\n\x1a\n\0\0\xff", 11), "not valid JSON"},
       {"[1, 2]", "top level must be an object"},
       {"{\"format\": \"photoshop\"}", "not a Waterpaint painting"},
-      {paintingWith("version", "3"), "newer Waterpaint (format version 3)"},
+      {paintingWith("version", "4"), "newer Waterpaint (format version 4)"},
       {version2With(""), "params.cohesion: missing"},
       {version2With("5"), "params.cohesion: must be a string, not a whole number"},
       {version2With("null"), "params.cohesion: must be a string, not null"},

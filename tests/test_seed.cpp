@@ -1,6 +1,7 @@
 // Seeding on pictures with known lines: where the particles land, how far apart, how many,
 // and what happens at rings and junctions (issue 6, "Quality").
 #include "seed/seed.h"
+#include "sim/history.h"
 #include "seed/skeleton.h"
 #include "seed_test_util.h"
 
@@ -470,7 +471,7 @@ TEST(Seed, EveryParticleStartsInARegionOfItsOwn) {
   const SeedResult r = seedOrFail(m, optionsFor(m, 8));
   Particles water;
   water.add(Vec2(1, 1), 0);
-  addSeedToWater(r, water);
+  appendWater(water, seedWater(r));
   EXPECT_EQ(water.size(), r.particleCount() + 1);
   EXPECT_EQ(countRegions(water), water.size());
   EXPECT_EQ(water.position[1], r.lines[0].particles[0]);

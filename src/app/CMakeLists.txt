@@ -15,7 +15,7 @@ add_library(waterpaint_app_core
   document_session.cpp
   file_browser.cpp
   help.cpp
-  history.cpp
+  undo_history.cpp
   method_panel.cpp
   pointer_input.cpp
   recent_files.cpp

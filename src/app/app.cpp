@@ -47,7 +47,8 @@ std::string defaultPaintingPath() {
 
 App::App(Window& window, const AppOptions& options)
     : window_(window),
-      sim_(std::make_unique<SimThread>(Painting{}, options.stepper, options.playing)) {
+      sim_(std::make_unique<SimThread>(Painting{}, PaintingHistory{}, options.stepper,
+                                       options.playing)) {
   sim_->setStepsPerSecond(options.stepsPerSecond);
   recoveryFolder_ = options.recoveryFolder.empty() ? recoveryFolder() : options.recoveryFolder;
   autosave_ = std::make_unique<Autosaver>(RecoveryFile(recoveryFolder_));
@@ -139,7 +140,7 @@ void App::answerRestore(bool restore) {
 
 bool App::exportPng(const std::string& file, double scale) {
   if (!sim_->playing()) sim_->waitIdle();
-  const Document d = session_.withLive(*sim_->current());
+  const Document d = session_.withLive(*sim_);
   const Canvas& c = d.painting.canvas;
   const int w = std::max(1, static_cast<int>(std::lround(c.width * scale)));
   const int h = std::max(1, static_cast<int>(std::lround(c.height * scale)));
@@ -181,10 +182,7 @@ bool App::startImport(const std::string& file) {
 bool App::applyImport() {
   if (!import_.active() || import_.preview().particleCount() == 0) return false;
   recordHistory();  // one undo step: the water before the import
-  const std::shared_ptr<const SimState> live = sim_->current();
-  Particles water = live->water;
-  addSeedToWater(import_.preview(), water);
-  sim_->replace(water, live->params, live->step);
+  sim_->addWater(seedWater(import_.preview()));
   if (import_.keepAsUnderlay) {
     SheetSettings& sheet = session_.document.sheet;
     sheet.underlay = import_.path();
@@ -336,14 +334,13 @@ void App::autosaveIfDue() {
     strokeEnded_ = false;
   }
   if (!session_.dirty || now < nextAutosave_) return;
-  autosave_->save(session_.withLive(*sim_->current()), session_.path);
+  autosave_->save(session_.withLive(*sim_), session_.path);
   nextAutosave_ = now + autosaveIntervalMs_;
 }
 
 void App::loadIntoSim() {
   input_.upAll(*sim_);
-  const Painting& p = session_.document.painting;
-  sim_->replace(p.water, p.params, p.step);
+  sim_->reset(session_.document.painting, historyOf(session_.document));
   renderer_->setDocumentFolder(session_.folder());
 }
 
@@ -478,7 +475,7 @@ bool App::saveAs(const std::string& file) {
   const std::shared_ptr<const SimState> live = sim_->current();
   // About 48 bytes a particle in the file (serializeDocument).
   if (live->water.size() * 48 >= backgroundFileBytes_) {
-    auto doc = std::make_shared<Document>(session_.withLive(*live));
+    auto doc = std::make_shared<Document>(session_.withLive(*sim_));
     startJob("Saving " + fs::path(file).filename().string(),
              static_cast<double>(live->water.size()) / 1e6,
              [this, doc, file]() -> std::function<void()> {
@@ -499,7 +496,7 @@ bool App::saveAs(const std::string& file) {
     return false;  // not saved yet
   }
   // A failed save says why; the painting and any old file stay as they were.
-  if (!session_.save(file, *sim_->current(), error)) {
+  if (!session_.save(file, *sim_, error)) {
     showMessage("The painting was not saved. " + error);
     return false;
   }
@@ -516,24 +513,26 @@ void App::recordHistory() {
   } else {
     sim_->waitIdle();
   }
-  session_.history.record(snapshotOf(*sim_->current()));
+  session_.undo.record(sim_->snapshot());
   session_.dirty = true;
 }
 
 void App::undo() {
-  moveInHistory(&History::undo);
+  if (input_.active() || !session_.undo.nextUndo()) return;
+  if (!sim_->playing()) sim_->waitIdle();
+  // What is undone goes to the redo list with its events of the history, to put back.
+  Snapshot restore;
+  session_.undo.undo(sim_->snapshot(session_.undo.nextUndo()->historyLength), restore);
+  sim_->restore(restore);
+  session_.dirty = true;
 }
 
 void App::redo() {
-  moveInHistory(&History::redo);
-}
-
-void App::moveInHistory(bool (History::*move)(Snapshot, Snapshot&)) {
   if (input_.active()) return;
   if (!sim_->playing()) sim_->waitIdle();
   Snapshot restore;
-  if ((session_.history.*move)(snapshotOf(*sim_->current()), restore)) {
-    sim_->replace(restore.water, restore.params, restore.step);
+  if (session_.undo.redo(sim_->snapshot(), restore)) {
+    sim_->restore(restore);
     session_.dirty = true;
   }
 }
@@ -903,8 +902,8 @@ void App::drawMenu() {
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Edit")) {
-    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, session_.history.undoCount() > 0)) undo();
-    if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, session_.history.redoCount() > 0)) redo();
+    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, session_.undo.undoCount() > 0)) undo();
+    if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, session_.undo.redoCount() > 0)) redo();
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Help")) {
@@ -982,7 +981,7 @@ void App::drawPanels() {
       ImGui::TextUnformatted("fps        idle");
     else
       ImGui::Text("fps        %.1f (%.1f ms)", frameMs_ > 0 ? 1000.0 / frameMs_ : 0.0, frameMs_);
-    ImGui::Text("undo       %zu", session_.history.undoCount());
+    ImGui::Text("undo       %zu", session_.undo.undoCount());
   }
   notePanel();
   ImGui::End();

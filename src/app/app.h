@@ -169,7 +169,6 @@ class App {
   void applyParams(const Params& params);
   bool applyOneEdit(const Params& params);  // applyParams as an undo step of its own; true
   void recordHistory();
-  void moveInHistory(bool (History::*move)(Snapshot, Snapshot&));
 
   void buildUi();
   void drawMenu();

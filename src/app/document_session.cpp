@@ -10,7 +10,7 @@ void DocumentSession::reset() {
   document = Document{};
   path.clear();
   dirty = false;
-  history.clear();
+  undo.clear();
 }
 
 void DocumentSession::resetAs(const std::string& file) {
@@ -29,23 +29,24 @@ void DocumentSession::adopt(Document loaded, const std::string& file) {
   document = std::move(loaded);
   path = file;
   dirty = false;
-  history.clear();
+  undo.clear();
 }
 
 std::string DocumentSession::folder() const {
   return path.empty() ? std::string() : std::filesystem::path(path).parent_path().string();
 }
 
-Document DocumentSession::withLive(const SimState& live) const {
+Document DocumentSession::withLive(const SimThread& sim) const {
   Document d = document;
-  d.painting.water = live.water;
-  d.painting.params = live.params;
-  d.painting.step = live.step;
+  const std::shared_ptr<const SimState> live = sim.current(d.history);
+  d.painting.water = live->water;
+  d.painting.params = live->params;
+  d.painting.step = live->step;
   return d;
 }
 
-bool DocumentSession::save(const std::string& file, const SimState& live, std::string& error) {
-  Document d = withLive(live);
+bool DocumentSession::save(const std::string& file, const SimThread& sim, std::string& error) {
+  Document d = withLive(sim);
   if (!saveDocument(file, d, error)) return false;
   document = std::move(d);
   path = file;
@@ -57,10 +58,6 @@ std::string DocumentSession::title() const {
   const std::string name =
       path.empty() ? std::string("Untitled") : std::filesystem::path(path).filename().string();
   return name + (dirty ? "*" : "") + " - Waterpaint";
-}
-
-Snapshot snapshotOf(const SimState& state) {
-  return Snapshot{state.water, state.params, state.step};
 }
 
 }  // namespace wp

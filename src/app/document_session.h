@@ -4,7 +4,7 @@
 // thread; `document.painting` holds them as of the last open or save.
 #pragma once
 
-#include "app/history.h"
+#include "app/undo_history.h"
 #include "app/sim_thread.h"
 #include "io/document.h"
 
@@ -17,7 +17,7 @@ class DocumentSession {
   Document document;
   std::string path;  // empty: not saved yet
   bool dirty = false;
-  History history;
+  UndoHistory undo;
 
   // An empty canvas with the default parameters and settings.
   void reset();
@@ -28,20 +28,19 @@ class DocumentSession {
   // Starts a new painting that will be saved to `file` (a FILE given on the command line
   // that does not exist yet).
   void resetAs(const std::string& file);
-  // Writes the document with `live`'s water, parameters and step to `file` (atomically). On
-  // failure returns false with the reason; the session and any old file are untouched.
-  bool save(const std::string& file, const SimState& live, std::string& error);
+  // Writes the document with the simulation's water, parameters, step and history to `file`
+  // (atomically). On failure returns false with the reason; the session and any old file
+  // are untouched.
+  bool save(const std::string& file, const SimThread& sim, std::string& error);
 
   // The folder of the painting's file; empty while it has none.
   std::string folder() const;
 
   // The document as it would be saved now.
-  Document withLive(const SimState& live) const;
+  Document withLive(const SimThread& sim) const;
 
   // "name.json* - Waterpaint": the file's name and a mark while there are unsaved changes.
   std::string title() const;
 };
-
-Snapshot snapshotOf(const SimState& state);
 
 }  // namespace wp

@@ -11,21 +11,26 @@ namespace {
 constexpr double kMaxOwedSteps = 2.0;
 
 std::shared_ptr<SimState> makeState(Particles water, const Params& params, std::uint64_t step,
-                                    std::uint64_t generation) {
+                                    std::uint64_t generation, std::size_t historyLength) {
   auto s = std::make_shared<SimState>();
   s->water = std::move(water);
   s->params = params;
   s->step = step;
   s->regions = countRegions(s->water);
   s->generation = generation;
+  s->historyLength = historyLength;
   return s;
 }
 
 }  // namespace
 
-SimThread::SimThread(const Painting& painting, StepperKind stepper, bool playing)
-    : previous_(makeState(painting.water, painting.params, painting.step, 0)),
+SimThread::SimThread(const Painting& painting, PaintingHistory history, StepperKind stepper,
+                     bool playing)
+    : previous_(
+          makeState(painting.water, painting.params, painting.step, 0, history.events.size())),
       current_(previous_),
+      start_(std::move(history.start)),
+      log_(std::move(history.events)),
       playing_(playing),
       kind_(stepper),
       stepper_(makeStepper(stepper)),
@@ -44,6 +49,22 @@ SimThread::~SimThread() {
 std::shared_ptr<const SimState> SimThread::current() const {
   std::lock_guard lock(mutex_);
   return current_;
+}
+
+std::shared_ptr<const SimState> SimThread::current(PaintingHistory& history) const {
+  std::lock_guard lock(mutex_);
+  history.start = start_;
+  history.events = log_;  // log_ leads to current_, always
+  return current_;
+}
+
+Snapshot SimThread::snapshot(std::size_t tailFrom) const {
+  std::lock_guard lock(mutex_);
+  Snapshot s{current_->water, current_->params, current_->step, current_->historyLength, {}};
+  if (tailFrom < log_.size()) {
+    s.tail.assign(log_.begin() + static_cast<std::ptrdiff_t>(tailFrom), log_.end());
+  }
+  return s;
 }
 
 SimFrame SimThread::frame() const {
@@ -77,17 +98,70 @@ void SimThread::releaseBrush(PointerId pointer) {
 
 void SimThread::setParams(const Params& params) {
   std::lock_guard lock(mutex_);
-  auto next = std::make_shared<SimState>(*current_);
-  next->params = params;
-  current_ = next;  // a step running now publishes its water with these parameters
+  pendingParams_ = params;
+  // A step running now was started with the old parameters: its state, and its event in
+  // the history, come first.
+  if (!busy_) applyPendingParamsLocked();
 }
 
-void SimThread::replace(const Particles& water, const Params& params, std::uint64_t step) {
+void SimThread::applyPendingParamsLocked() {
+  if (!pendingParams_) return;
+  const Params params = *pendingParams_;
+  pendingParams_.reset();
+  if (params == current_->params) return;
+  HistoryEvent e;
+  e.kind = HistoryEventKind::Params;
+  e.step = current_->step;
+  e.params = params;
+  log_.push_back(std::move(e));
+  auto next = std::make_shared<SimState>(*current_);
+  next->params = params;
+  next->historyLength = log_.size();
+  current_ = next;  // no time passed: the previous state stays what it was
+}
+
+void SimThread::replaceLocked(Particles water, const Params& params, std::uint64_t step) {
+  queued_.clear();
+  held_.clear();
+  pendingParams_.reset();
+  previous_ = current_ = makeState(std::move(water), params, step, nextGeneration_++, log_.size());
+}
+
+void SimThread::reset(const Painting& painting, PaintingHistory history) {
   {
     std::lock_guard lock(mutex_);
-    queued_.clear();
-    held_.clear();
-    previous_ = current_ = makeState(water, params, step, nextGeneration_++);
+    start_ = std::move(history.start);
+    log_ = std::move(history.events);
+    replaceLocked(painting.water, painting.params, painting.step);
+  }
+  idle_.notify_all();
+}
+
+void SimThread::restore(const Snapshot& snapshot) {
+  {
+    std::lock_guard lock(mutex_);
+    // The snapshot was taken from this history: its first historyLength - tail events are
+    // still the first events of the log.
+    const std::size_t keep = snapshot.historyLength - snapshot.tail.size();
+    log_.erase(log_.begin() + static_cast<std::ptrdiff_t>(std::min(keep, log_.size())), log_.end());
+    log_.insert(log_.end(), snapshot.tail.begin(), snapshot.tail.end());
+    replaceLocked(snapshot.water, snapshot.params, snapshot.step);
+  }
+  idle_.notify_all();
+}
+
+void SimThread::addWater(const Particles& added) {
+  {
+    std::lock_guard lock(mutex_);
+    applyPendingParamsLocked();  // a step running now is dropped: its parameters stay
+    Particles water = current_->water;
+    appendWater(water, added);
+    HistoryEvent e;
+    e.kind = HistoryEventKind::AddWater;
+    e.step = current_->step;
+    e.water = std::make_shared<const Particles>(added);
+    log_.push_back(std::move(e));
+    replaceLocked(std::move(water), current_->params, current_->step);
   }
   idle_.notify_all();
 }
@@ -197,15 +271,21 @@ void SimThread::stepLocked(std::unique_lock<std::mutex>& lock) {
   Particles water = start->water;
   stepper_->step(water, start->params, brushes);
   const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-  auto next = makeState(std::move(water), start->params, start->step + 1, start->generation);
+  auto next = makeState(std::move(water), start->params, start->step + 1, start->generation, 0);
 
   lock.lock();
   busy_ = false;
   samplesInStep_ = false;
   msPerStep_ = msPerStep_ == 0 ? ms : 0.8 * msPerStep_ + 0.2 * ms;
   if (current_->generation != start->generation) return;  // replaced meanwhile: drop it
-  next->params = current_->params;  // parameters changed during the step apply from the next
+  HistoryEvent e;
+  e.kind = HistoryEventKind::Step;
+  e.step = start->step;
+  e.brushes = std::move(brushes);
+  log_.push_back(std::move(e));
+  next->historyLength = log_.size();
   publishLocked(std::move(next));
+  applyPendingParamsLocked();  // parameters changed during the step apply from the next
 }
 
 void SimThread::applyNowLocked(std::unique_lock<std::mutex>& lock) {
@@ -219,16 +299,22 @@ void SimThread::applyNowLocked(std::unique_lock<std::mutex>& lock) {
 
   Particles water = start->water;
   for (const BrushSample& b : brushes) applyBrush(water, b, start->params);
-  auto next = makeState(std::move(water), start->params, start->step, start->generation);
+  auto next = makeState(std::move(water), start->params, start->step, start->generation, 0);
 
   lock.lock();
   busy_ = false;
   samplesInStep_ = false;
   if (current_->generation != start->generation) return;
-  next->params = current_->params;
+  HistoryEvent e;
+  e.kind = HistoryEventKind::Edit;
+  e.step = start->step;
+  e.brushes = std::move(brushes);
+  log_.push_back(std::move(e));
+  next->historyLength = log_.size();
   // No time passed: nothing to blend from.
   current_ = next;
   previous_ = current_;
+  applyPendingParamsLocked();
 }
 
 void SimThread::run() {

@@ -3,9 +3,15 @@
 // samples the UI hands it for the next step (they act in phase 2, in the order given), and
 // publishes every finished state as an immutable snapshot. The UI only ever reads
 // published snapshots, so a slow step never blocks input, panels or drawing.
+//
+// It also keeps the painting's history (sim/history.h): every step with the brushes it
+// applied, every paused edit, parameter change and added water, appended as it is
+// published, so that the history always leads exactly to the published state.
 #pragma once
 
+#include "app/undo_history.h"
 #include "sim/brush.h"
+#include "sim/history.h"
 #include "sim/painting.h"
 #include "sim/stepper.h"
 
@@ -15,6 +21,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <span>
 #include <thread>
 #include <utility>
@@ -25,9 +32,10 @@ namespace wp {
 struct SimState {
   Particles water;
   Params params;
-  std::uint64_t step = 0;        // steps simulated since the painting was made
-  std::size_t regions = 0;       // bodies of water (countRegions)
-  std::uint64_t generation = 0;  // changes when the painting is replaced: never blend across
+  std::uint64_t step = 0;         // steps simulated since the painting was made
+  std::size_t regions = 0;        // bodies of water (countRegions)
+  std::uint64_t generation = 0;   // changes when the painting is replaced: never blend across
+  std::size_t historyLength = 0;  // the events of the history that lead to this state
 };
 
 // What the renderer needs: the last two states and how far real time has moved from the
@@ -41,12 +49,19 @@ using PointerId = std::int64_t;
 
 class SimThread {
  public:
-  SimThread(const Painting& painting, StepperKind stepper, bool playing = false);
+  // `history` leads to `painting` (historyStartingAt it, for a painting without one).
+  SimThread(const Painting& painting, PaintingHistory history, StepperKind stepper,
+            bool playing = false);
   ~SimThread();
   SimThread(const SimThread&) = delete;
   SimThread& operator=(const SimThread&) = delete;
 
   std::shared_ptr<const SimState> current() const;
+  // The current state and the history that leads to it, read together (for saving).
+  std::shared_ptr<const SimState> current(PaintingHistory& history) const;
+  // The current state for the undo history; with `tailFrom`, also the events from there on
+  // (a redo step's tail).
+  Snapshot snapshot(std::size_t tailFrom = SIZE_MAX) const;
   SimFrame frame() const;
 
   // Samples of one pointer's stroke, for the next step. While paused they act at once
@@ -56,10 +71,16 @@ class SimThread {
   void holdBrush(PointerId pointer, const BrushSample& sample);
   void releaseBrush(PointerId pointer);
 
-  // New parameters for the next steps (the caller has validated them).
+  // New parameters for the next steps (the caller has validated them). While a step is
+  // running they take effect when it is published, so that the history has them after it.
   void setParams(const Params& params);
-  // Replaces the painting (open, new, undo): pending samples are dropped.
-  void replace(const Particles& water, const Params& params, std::uint64_t step);
+  // Replaces the painting and its history (open, new): pending samples are dropped.
+  void reset(const Painting& painting, PaintingHistory history);
+  // Goes back or forward to a snapshot (undo, redo): the history is cut back to its
+  // length and its tail, if any, appended.
+  void restore(const Snapshot& snapshot);
+  // Adds water as new bodies (an imported contour picture), as an event of the history.
+  void addWater(const Particles& added);
 
   void setPlaying(bool playing);
   bool playing() const;
@@ -85,6 +106,8 @@ class SimThread {
   void publishLocked(std::shared_ptr<SimState> next);
   void stepLocked(std::unique_lock<std::mutex>& lock);
   void applyNowLocked(std::unique_lock<std::mutex>& lock);
+  void applyPendingParamsLocked();
+  void replaceLocked(Particles water, const Params& params, std::uint64_t step);
 
   using Clock = std::chrono::steady_clock;
 
@@ -93,6 +116,9 @@ class SimThread {
   std::shared_ptr<const SimState> previous_, current_;
   std::vector<std::pair<PointerId, BrushSample>> queued_;
   std::map<PointerId, BrushSample> held_;
+  HistoryStart start_;
+  std::vector<HistoryEvent> log_;        // the history's events, up to current_
+  std::optional<Params> pendingParams_;  // set while a step ran: applied when it is published
   bool playing_;
   double stepsPerSecond_ = 20;
   StepperKind kind_;

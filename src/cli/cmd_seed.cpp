@@ -3,6 +3,7 @@
 #include "cli/commands.h"
 #include "io/painting_file.h"
 #include "seed/seed.h"
+#include "sim/history.h"
 
 #include <nlohmann/json.hpp>
 
@@ -83,7 +84,7 @@ int runSeed(const std::vector<std::string>& args) {
 
   SeedResult seed;
   if (!seedFromImage(image, options, seed, error)) throw InputError(in + ": " + error);
-  addSeedToWater(seed, painting.water);
+  appendWater(painting.water, seedWater(seed));
   if (out) saveOrThrow(*out, document);
 
   std::size_t rings = 0;

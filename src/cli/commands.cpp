@@ -2,6 +2,7 @@
 
 #include "io/brush_script.h"
 #include "io/painting_file.h"
+#include "sim/history.h"
 #include "sim/stepper.h"
 
 #include <nlohmann/json.hpp>
@@ -27,6 +28,10 @@ const std::vector<Command>& commands() {
        runSeed},
       {"render", "IN -o OUT.png [--width W] [--height H] [--scale S] [--frames N] [--preset P]",
        runRender},
+      {"replay",
+       "IN --check | IN --params PARAMS.json -o NEW.json | "
+       "IN -o OUT.mp4|.webp|.gif [--fps F] [--speed S] [--width W] [--height H]",
+       runReplay},
   };
   return all;
 }
@@ -114,10 +119,16 @@ int runSimulate(const std::vector<std::string>& args) {
     if (!loadBrushScript(*brush, script, error)) throw InputError(error);
   }
 
+  // What it does goes into the painting's history, so that a script makes a painting that
+  // replays (waterpaint-cli replay) like one made in the app.
+  document.history = historyOf(document);
+  std::vector<HistoryEvent>& events = document.history.events;
   const auto stepper = makeStepper(*kind);
   const auto start = std::chrono::steady_clock::now();
   for (std::int64_t s = 0; s < steps; ++s) {
-    stepper->step(painting.water, painting.params, script.at(static_cast<std::uint64_t>(s)));
+    const auto brushes = script.at(static_cast<std::uint64_t>(s));
+    stepper->step(painting.water, painting.params, brushes);
+    appendStep(events, painting.step + static_cast<std::uint64_t>(s), brushes);
   }
   const auto stop = std::chrono::steady_clock::now();
   painting.step += static_cast<std::uint64_t>(steps);

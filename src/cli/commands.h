@@ -24,6 +24,7 @@ int runSimulate(const std::vector<std::string>& args);
 int runInfo(const std::vector<std::string>& args);
 int runSeed(const std::vector<std::string>& args);    // cmd_seed.cpp
 int runRender(const std::vector<std::string>& args);  // cmd_render.cpp
+int runReplay(const std::vector<std::string>& args);  // cmd_replay.cpp
 
 // Helpers the commands share.
 Document loadOrThrow(const std::string& path);

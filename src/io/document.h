@@ -5,6 +5,7 @@
 #pragma once
 
 #include "sim/brush.h"
+#include "sim/history.h"
 #include "sim/painting.h"
 
 #include <string>
@@ -63,10 +64,21 @@ struct ViewSettings {
 
 struct Document {
   Painting painting;
+  // How the painting was made: replaying it from its start gives `painting.water` (bit for
+  // bit), its parameters and its step.
+  // With no events it is just where it starts (painting files without a history, a new
+  // or seeded painting): historyOf gives it in full.
+  PaintingHistory history;
   SheetSettings sheet;
   RenderSettings render;
   BrushSettings brush;
   ViewSettings view;
 };
+
+// The document's history; one with no events starts at the document's painting.
+inline PaintingHistory historyOf(const Document& d) {
+  if (!d.history.events.empty()) return d.history;
+  return historyStartingAt(d.painting.water, d.painting.params, d.painting.step);
+}
 
 }  // namespace wp

@@ -34,23 +34,26 @@ constexpr ParamField kParamFields[] = {
 
 // A version-1 file has no cohesion: it was simulated with S8 at any distance, so it opens
 // as unbounded and goes on exactly as it would have. From version 2 the field is required.
-Params readParams(const Json& root, std::int64_t version) {
-  const Json& j = objectField(root, "", "params");
+}  // namespace
+
+Params readParams(const Json& parent, const std::string& parentPath, std::int64_t version) {
+  const Json& j = objectField(parent, parentPath, "params");
+  const std::string path = join(parentPath, "params");
   Params p;
-  for (const ParamField& f : kParamFields) p.*f.member = numberField(j, "params", f.key);
+  for (const ParamField& f : kParamFields) p.*f.member = numberField(j, path, f.key);
   if (version < 2) {
     p.cohesion = Cohesion::Unbounded;
   } else {
-    const std::string name = stringField(j, "params", "cohesion");
+    const std::string name = stringField(j, path, "cohesion");
     const auto cohesion = parseCohesion(name);
     if (!cohesion) {
-      fail("params.cohesion",
+      fail(join(path, "cohesion"),
            "unknown cohesion \"" + name + "\" (second_action_distance or unbounded)");
     }
     p.cohesion = *cohesion;
   }
   const std::string problem = validate(p);
-  if (!problem.empty()) fail("params", problem);
+  if (!problem.empty()) fail(path, problem);
   return p;
 }
 
@@ -62,9 +65,12 @@ Canvas readCanvas(const Json& root) {
   return c;
 }
 
-std::vector<double> readCoordinates(const Json& particles, const char* key) {
-  const Json& array = arrayField(particles, "particles", key);
-  const std::string path = join("particles", key);
+namespace {
+
+std::vector<double> readCoordinates(const Json& particles, const std::string& particlesPath,
+                                    const char* key) {
+  const Json& array = arrayField(particles, particlesPath, key);
+  const std::string path = join(particlesPath, key);
   if (array.size() > kMaxParticles) {
     fail(path, std::to_string(array.size()) + " particles, more than the limit of " +
                    std::to_string(kMaxParticles));
@@ -81,22 +87,24 @@ std::vector<double> readCoordinates(const Json& particles, const char* key) {
   return values;
 }
 
-Particles readParticles(const Json& root) {
-  const Json& j = objectField(root, "", "particles");
-  const std::vector<double> x = readCoordinates(j, "x");
-  const std::vector<double> y = readCoordinates(j, "y");
-  const Json& region = arrayField(j, "particles", "region");
+}  // namespace
+
+Particles readParticles(const Json& parent, const std::string& parentPath, const char* key) {
+  const Json& j = objectField(parent, parentPath, key);
+  const std::string path = join(parentPath, key);
+  const std::vector<double> x = readCoordinates(j, path, "x");
+  const std::vector<double> y = readCoordinates(j, path, "y");
+  const Json& region = arrayField(j, path, "region");
   if (y.size() != x.size() || region.size() != x.size()) {
-    fail("particles", "x, y and region must have equal lengths, but have " +
-                          std::to_string(x.size()) + ", " + std::to_string(y.size()) + " and " +
-                          std::to_string(region.size()));
+    fail(path, "x, y and region must have equal lengths, but have " + std::to_string(x.size()) +
+                   ", " + std::to_string(y.size()) + " and " + std::to_string(region.size()));
   }
   // The file's IDs may be any non-negative integers; they are relabelled below, so a
   // temporary 64-bit copy keeps distinct values distinct.
   std::vector<std::int64_t> ids(region.size());
   for (std::size_t i = 0; i < region.size(); ++i) {
-    ids[i] =
-        integer(region[i], at("particles.region", i), 0, std::numeric_limits<std::int64_t>::max());
+    ids[i] = integer(region[i], at(join(path, "region"), i), 0,
+                     std::numeric_limits<std::int64_t>::max());
   }
   Particles water;
   water.position.reserve(x.size());
@@ -104,6 +112,8 @@ Particles readParticles(const Json& root) {
   canonicalLabels(ids, water.region);  // first appearance order, as the format promises
   return water;
 }
+
+namespace {
 
 // The settings sections. Each `visit` lists a struct's fields once, with their names in
 // files and their valid ranges; the reader and the writer below both walk these lists.
@@ -222,12 +232,13 @@ Document readDocument(const Json& root) {
   Document d;
   Painting& p = d.painting;
   p.canvas = readCanvas(root);
-  p.params = readParams(root, version);
-  p.water = readParticles(root);
+  p.params = readParams(root, "", version);
+  p.water = readParticles(root, "", "particles");
   if (root.contains("step")) {
     p.step = static_cast<std::uint64_t>(
         integerField(root, "", "step", 0, std::numeric_limits<std::int64_t>::max()));
   }
+  d.history = readHistory(root, p, version);
   d.sheet = readSection<SheetSettings>(root, "sheet");
   d.render = readSection<RenderSettings>(root, "render");
   d.brush = readSection<BrushSettings>(root, "brush");
@@ -349,6 +360,47 @@ bool readPaintingFile(const std::string& path, Document& out, std::string& error
   return true;
 }
 
+bool loadParamsChange(const std::string& path, ParamsChange& out, std::string& error) {
+  std::string text;
+  if (!readFile(path, kMaxPaintingFileBytes, text, error)) return false;
+  try {
+    const Json root = parse(text);
+    if (!root.is_object()) fail("", std::string("must be an object, not ") + typeName(root));
+    ParamsChange change;
+    if (root.contains("format")) {  // a painting: all of its parameters
+      const std::int64_t version = integerField(root, "", "version", 1, kPaintingFormatVersion);
+      const Params p = readParams(root, "", version);
+      for (const ParamField& f : kParamFields) change.values.emplace_back(f.member, p.*f.member);
+      change.cohesion = p.cohesion;
+    } else {
+      for (const auto& [key, value] : root.items()) {
+        if (key == "cohesion") {
+          const std::string name = stringField(root, "", "cohesion");
+          change.cohesion = parseCohesion(name);
+          if (!change.cohesion) {
+            fail("cohesion",
+                 "unknown cohesion \"" + name + "\" (second_action_distance or unbounded)");
+          }
+          continue;
+        }
+        const ParamField* field = nullptr;
+        for (const ParamField& f : kParamFields) {
+          if (key == f.key) field = &f;
+        }
+        if (!field) fail(key, "not a parameter (first_action_distance, ..., cohesion)");
+        change.values.emplace_back(field->member, number(value, key));
+      }
+    }
+    out = std::move(change);
+    return true;
+  } catch (const FieldError& e) {
+    error = path + ": " + e.what();
+  } catch (const std::exception& e) {
+    error = path + ": cannot read the parameters: " + e.what();
+  }
+  return false;
+}
+
 std::string missingUnderlay(const std::string& paintingPath, const SheetSettings& sheet) {
   if (sheet.underlay.empty()) return {};
   const std::string image = resolveUnderlay(paintingPath, sheet.underlay);
@@ -377,15 +429,8 @@ std::string resolveUnderlay(const std::string& paintingPath, const std::string& 
   return (std::filesystem::path(paintingPath).parent_path() / image).lexically_normal().string();
 }
 
-std::string serializeDocument(const Document& document, const std::string& extraFields) {
-  const Painting& painting = document.painting;
-  const Params& p = painting.params;
-  std::string out;
-  out.reserve(128 + painting.water.size() * 48);
-  out += "{\n  \"format\": \"waterpaint\",\n  \"version\": ";
-  out += std::to_string(kPaintingFormatVersion);
-  out += ",\n  \"canvas\": {\"width\": " + std::to_string(painting.canvas.width) +
-         ", \"height\": " + std::to_string(painting.canvas.height) + "},\n  \"params\": {";
+void appendParams(std::string& out, const Params& p) {
+  out += '{';
   bool first = true;
   for (const ParamField& f : kParamFields) {
     out += first ? "\"" : ", \"";
@@ -396,29 +441,59 @@ std::string serializeDocument(const Document& document, const std::string& extra
   }
   out += ", \"cohesion\": ";
   appendString(out, cohesionName(p.cohesion));
-  out += "},\n  \"step\": " + std::to_string(painting.step);
+  out += '}';
+}
+
+void appendParticles(std::string& out, const Particles& w, const char* indent,
+                     const char* closing) {
+  out += "{";
+  out += indent;
+  out += "\"x\": [";
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    if (i) out += ',';
+    appendNumber(out, w.position[i].x());
+  }
+  out += "],";
+  out += indent;
+  out += "\"y\": [";
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    if (i) out += ',';
+    appendNumber(out, w.position[i].y());
+  }
+  out += "],";
+  out += indent;
+  out += "\"region\": [";
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    if (i) out += ',';
+    out += std::to_string(w.region[i]);
+  }
+  out += "]";
+  out += closing;
+  out += "}";
+}
+
+std::string serializeDocument(const Document& document, const std::string& extraFields) {
+  const Painting& painting = document.painting;
+  std::string out;
+  out.reserve(128 + painting.water.size() * 48);
+  out += "{\n  \"format\": \"waterpaint\",\n  \"version\": ";
+  out += std::to_string(kPaintingFormatVersion);
+  out += ",\n  \"canvas\": {\"width\": " + std::to_string(painting.canvas.width) +
+         ", \"height\": " + std::to_string(painting.canvas.height) + "},\n  \"params\": ";
+  appendParams(out, painting.params);
+  out += ",\n  \"step\": " + std::to_string(painting.step);
   writeSection(out, "sheet", document.sheet);
   writeSection(out, "render", document.render);
   writeSection(out, "brush", document.brush);
   writeSection(out, "view", document.view);
   if (!extraFields.empty()) out += ",\n  " + extraFields;
-  out += ",\n  \"particles\": {\n    \"x\": [";
-  const Particles& w = painting.water;
-  for (std::size_t i = 0; i < w.size(); ++i) {
-    if (i) out += ',';
-    appendNumber(out, w.position[i].x());
+  if (!document.history.events.empty()) {
+    out += ",\n  \"history\": ";
+    appendHistory(out, document.history);
   }
-  out += "],\n    \"y\": [";
-  for (std::size_t i = 0; i < w.size(); ++i) {
-    if (i) out += ',';
-    appendNumber(out, w.position[i].y());
-  }
-  out += "],\n    \"region\": [";
-  for (std::size_t i = 0; i < w.size(); ++i) {
-    if (i) out += ',';
-    out += std::to_string(w.region[i]);
-  }
-  out += "]\n  }\n}\n";
+  out += ",\n  \"particles\": ";
+  appendParticles(out, painting.water, "\n    ", "\n  ");
+  out += "\n}\n";
   return out;
 }
 

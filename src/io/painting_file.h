@@ -1,4 +1,4 @@
-// Painting files, format "waterpaint" version 2 (version 1 still reads): JSON, numbers written so
+// Painting files, format "waterpaint" version 3 (versions 1 and 2 still read): JSON, numbers written so
 // that they read back bit for bit. README.md ("The painting file") documents every field.
 #pragma once
 
@@ -11,7 +11,8 @@
 namespace wp {
 
 // Version 2 added params.cohesion; a version-1 file opens with unbounded cohesion.
-inline constexpr int kPaintingFormatVersion = 2;
+// Version 3 added the history; a file without one starts its history at its water.
+inline constexpr int kPaintingFormatVersion = 3;
 
 // Limits that protect memory; a file beyond them is refused with a message.
 inline constexpr std::size_t kMaxPaintingFileBytes = std::size_t{1} << 30;  // 1 GiB
@@ -46,6 +47,11 @@ std::string resolveUnderlay(const std::string& paintingPath, const std::string& 
 // Serializes and writes atomically (see writeFileAtomically): on failure the old file and
 // `document` are untouched. Refuses water that is not finite rather than write it.
 bool saveDocument(const std::string& path, const Document& document, std::string& error);
+
+// A file of parameters to change: a JSON object with any of the painting file's `params`
+// fields, or a painting file, whose parameters are taken whole. Unknown fields are refused.
+// On failure returns false with the reason and leaves `out` untouched.
+bool loadParamsChange(const std::string& path, ParamsChange& out, std::string& error);
 
 // Appends the shortest text that reads back as exactly `value` (JSON number syntax).
 void appendNumber(std::string& out, double value);

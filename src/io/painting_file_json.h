@@ -1,11 +1,13 @@
 // The painting reader for formats of this library that are a painting file with members of
-// their own (recovery files; serializeDocument's `extraFields` writes them). Internal to
-// waterpaint_io, whose nlohmann-json is private: other code includes painting_file.h.
+// their own (recovery files; serializeDocument's `extraFields` writes them), and the pieces
+// of the painting format that its history section (history_json.cpp) uses again. Internal
+// to waterpaint_io, whose nlohmann-json is private: other code includes painting_file.h.
 #pragma once
 
 #include "io/document.h"
 #include "io/json_fields.h"
 
+#include <cstdint>
 #include <functional>
 #include <string>
 
@@ -17,5 +19,22 @@ namespace wp {
 // returns false with a message that starts with the path, and leaves `out` untouched.
 bool readPaintingFile(const std::string& path, Document& out, std::string& error,
                       const std::function<void(const json_fields::Json& root)>& more = {});
+
+// `parent.params` and `parent.<key>` (x, y and region arrays); they throw
+// json_fields::FieldError naming the field. Regions come out canonical.
+Params readParams(const json_fields::Json& parent, const std::string& parentPath,
+                  std::int64_t version);
+Particles readParticles(const json_fields::Json& parent, const std::string& parentPath,
+                        const char* key);
+void appendParams(std::string& out, const Params& params);
+// {x, y, region}, each array after `indent` (e.g. "\n    "), the brace after `closing`.
+void appendParticles(std::string& out, const Particles& water, const char* indent,
+                     const char* closing);
+
+// The history section (history_json.cpp). A file without one starts its history at its
+// painting. The history read must replay to the painting's step (checkHistory too).
+PaintingHistory readHistory(const json_fields::Json& root, const Painting& painting,
+                            std::int64_t version);
+void appendHistory(std::string& out, const PaintingHistory& history);
 
 }  // namespace wp

@@ -584,11 +584,13 @@ bool seedFromImage(const GreyImage& image, const SeedOptions& options, SeedResul
   return true;
 }
 
-void addSeedToWater(const SeedResult& seed, Particles& water) {
-  RegionId region = freshRegionId(water);
+Particles seedWater(const SeedResult& seed) {
+  Particles water;
+  RegionId region = 0;
   for (const SeedLine& line : seed.lines) {
     for (const Vec2& p : line.particles) water.add(p, region++);
   }
+  return water;
 }
 
 }  // namespace wp

@@ -100,8 +100,8 @@ std::string validate(const SeedOptions& options);
 bool seedFromImage(const GreyImage& image, const SeedOptions& options, SeedResult& out,
                    std::string& error);
 
-// Adds the seeded particles to the water, line by line, each in a new region of its own
-// (as the method starts: S7 merges them once they touch).
-void addSeedToWater(const SeedResult& seed, Particles& water);
+// The seeded particles as water, line by line, each in a region of its own (as the method
+// starts: S7 merges them once they touch); appendWater (sim/history.h) adds it to a painting.
+Particles seedWater(const SeedResult& seed);
 
 }  // namespace wp

@@ -1,6 +1,7 @@
 add_library(waterpaint_sim
   brush.cpp
   fast_stepper.cpp
+  history.cpp
   params.cpp
   particles.cpp
   reference_stepper.cpp

@@ -4,6 +4,8 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 namespace wp {
 
@@ -32,6 +34,7 @@ struct Params {
   double interval = 0.1;              // Δt: simulated seconds per step
   double particleRadius = 2.0;        // rp: size of one particle (brush, renderer)
   Cohesion cohesion = Cohesion::SecondActionDistance;  // S8 within d2, or at any distance
+  bool operator==(const Params&) const = default;
 };
 
 // True when S8 acts on two particles of one region at distance d (computed as S1 does).
@@ -47,6 +50,17 @@ inline double springFactor(const Params& p) {
 // The largest α that keeps a step stable: two ends moving α(D − L) each close at most
 // the whole stretch, never overshoot past the rest length.
 inline constexpr double kMaxSpringFactor = 0.5;
+
+// Some of the parameters, to put in place of a painting's (a re-flow, sim/history.h).
+struct ParamsChange {
+  std::vector<std::pair<double Params::*, double>> values;
+  std::optional<Cohesion> cohesion;
+  Params applied(Params p) const {
+    for (const auto& [member, value] : values) p.*member = value;
+    if (cohesion) p.cohesion = *cohesion;
+    return p;
+  }
+};
 
 // Empty when the parameters are valid; otherwise one sentence that names the broken
 // relation (`d1 > d2 > L1 > L2 > 0`, `k·Δt² ≤ 0.5`, ...) and the values that break it.

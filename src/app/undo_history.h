@@ -1,14 +1,16 @@
 // Undo and redo: whole snapshots of what an edit can change (the water and the method's
 // parameters), taken before each stroke or parameter change. Exact: restoring a snapshot
-// gives back the particles bit for bit.
+// gives back the particles bit for bit, and the painting's history as it was then.
 #pragma once
 
+#include "sim/history.h"
 #include "sim/params.h"
 #include "sim/particles.h"
 
 #include <cstddef>
 #include <cstdint>
 #include <deque>
+#include <vector>
 
 namespace wp {
 
@@ -16,16 +18,21 @@ struct Snapshot {
   Particles water;
   Params params;
   std::uint64_t step = 0;
+  // How many events of the painting's history lead to this state. Undo cuts the history
+  // back to them; a redo step also keeps the events it cut (`tail`, the last of those
+  // `historyLength`), so that redo puts them back.
+  std::size_t historyLength = 0;
+  std::vector<HistoryEvent> tail;
 };
 
-struct HistoryLimits {
+struct UndoLimits {
   std::size_t maxEntries = 100;                 // undo steps kept (the issue asks for 50)
   std::size_t maxBytes = std::size_t{1} << 30;  // all snapshots together; the oldest go first
 };
 
-class History {
+class UndoHistory {
  public:
-  explicit History(HistoryLimits limits = {}) : limits_(limits) {}
+  explicit UndoHistory(UndoLimits limits = {}) : limits_(limits) {}
 
   // An edit is about to change `before`: it becomes the newest undo step; redo is cleared.
   void record(Snapshot before);
@@ -35,6 +42,8 @@ class History {
   bool redo(Snapshot current, Snapshot& out);
   void clear();
 
+  // The state the next undo restores; null when there is none.
+  const Snapshot* nextUndo() const { return undo_.empty() ? nullptr : &undo_.back(); }
   std::size_t undoCount() const { return undo_.size(); }
   std::size_t redoCount() const { return redo_.size(); }
   std::size_t bytes() const { return bytes_; }
@@ -42,7 +51,7 @@ class History {
  private:
   void trim();
 
-  HistoryLimits limits_;
+  UndoLimits limits_;
   std::deque<Snapshot> undo_, redo_;
   std::size_t bytes_ = 0;
 };

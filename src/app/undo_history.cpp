@@ -1,4 +1,4 @@
-#include "app/history.h"
+#include "app/undo_history.h"
 
 #include <utility>
 
@@ -6,12 +6,14 @@ namespace wp {
 namespace {
 
 std::size_t sizeOf(const Snapshot& s) {
-  return sizeof(Snapshot) + s.water.size() * (sizeof(Vec2) + sizeof(RegionId));
+  std::size_t bytes = sizeof(Snapshot) + s.water.size() * (sizeof(Vec2) + sizeof(RegionId));
+  for (const HistoryEvent& e : s.tail) bytes += sizeof(e) + e.brushes.size() * sizeof(BrushSample);
+  return bytes;
 }
 
 }  // namespace
 
-void History::record(Snapshot before) {
+void UndoHistory::record(Snapshot before) {
   for (const Snapshot& s : redo_) bytes_ -= sizeOf(s);
   redo_.clear();
   bytes_ += sizeOf(before);
@@ -19,7 +21,7 @@ void History::record(Snapshot before) {
   trim();
 }
 
-bool History::undo(Snapshot current, Snapshot& out) {
+bool UndoHistory::undo(Snapshot current, Snapshot& out) {
   if (undo_.empty()) return false;
   bytes_ += sizeOf(current);
   redo_.push_back(std::move(current));
@@ -29,8 +31,9 @@ bool History::undo(Snapshot current, Snapshot& out) {
   return true;
 }
 
-bool History::redo(Snapshot current, Snapshot& out) {
+bool UndoHistory::redo(Snapshot current, Snapshot& out) {
   if (redo_.empty()) return false;
+  current.tail.clear();  // an undo step needs no events: undo only cuts the history back
   bytes_ += sizeOf(current);
   undo_.push_back(std::move(current));
   bytes_ -= sizeOf(redo_.back());
@@ -40,13 +43,13 @@ bool History::redo(Snapshot current, Snapshot& out) {
   return true;
 }
 
-void History::clear() {
+void UndoHistory::clear() {
   undo_.clear();
   redo_.clear();
   bytes_ = 0;
 }
 
-void History::trim() {
+void UndoHistory::trim() {
   // The oldest undo steps go first; the newest one always stays, whatever its size.
   while (undo_.size() > 1 && (undo_.size() > limits_.maxEntries || bytes_ > limits_.maxBytes)) {
     bytes_ -= sizeOf(undo_.front());
