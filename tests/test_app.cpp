@@ -7,6 +7,7 @@
 #include "app/undo_history.h"
 #include "io/painting_file.h"
 #include "io/recovery.h"
+#include "sim/history.h"
 #include "sim/reference_stepper.h"
 #include "test_util.h"
 
@@ -16,10 +17,12 @@
 
 #include <sys/wait.h>
 #include <unistd.h>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <optional>
+#include <thread>
 
 namespace wp {
 namespace {
@@ -1279,6 +1282,131 @@ TEST_F(AppTest, TheSimulationRunsOnItsOwnThreadWhileTheUserPaints) {
   EXPECT_TRUE(test::sameBits(water(), paused));
 }
 
+// The painting's history (issue 16) leads exactly to what is on screen: replaying it from
+// its start gives the live water bit for bit, its parameters and its step.
+void expectReplayGivesTheLiveState(const SimThread& sim, const std::string& when) {
+  PaintingHistory history;
+  const std::shared_ptr<const SimState> live = sim.current(history);
+  ASSERT_EQ(checkHistory(history), "") << when;
+  Replay replay(history);
+  replay.runToEnd();
+  EXPECT_TRUE(test::sameBits(replay.water(), live->water)) << when;
+  EXPECT_TRUE(samePartition(replay.water().region, live->water.region)) << when;
+  EXPECT_EQ(replay.params(), live->params) << when;
+  EXPECT_EQ(replay.step(), live->step) << when;
+}
+
+TEST_F(AppTest, AHistoryMadeInTheAppReplaysToWhatIsOnScreen) {
+  startEmpty(dir_.file("p.json"));
+  drag(Vec2(450, 300), Vec2(750, 300), 10);  // paint while paused: edits, no time
+  app().sim().requestSteps(3);
+  app().brush().tool = BrushMode::Push;
+  drag(Vec2(600, 250), Vec2(600, 350), 6);  // held: acts in the steps while it is down
+  app().sim().requestSteps(2);
+  ASSERT_TRUE(app().editMethod(MethodField::SecondActionDistance, 7));
+  ASSERT_TRUE(app().editCohesion(Cohesion::Unbounded));
+  app().sim().requestSteps(4);
+  ASSERT_TRUE(app().startImport(std::string(WATERPAINT_ASSETS) + "/contour-circles.png"));
+  ASSERT_TRUE(app().applyImport());
+  app().sim().requestSteps(2);
+  app().brush().tool = BrushMode::Erase;
+  drag(Vec2(500, 300), Vec2(560, 300), 3);
+  app().sim().waitIdle();
+  expectReplayGivesTheLiveState(app().sim(), "after strokes, steps, parameters and an import");
+
+  for (int i = 0; i < 3; ++i) {
+    key(SDLK_z, KMOD_LCTRL);
+    frame();
+  }
+  app().sim().waitIdle();
+  expectReplayGivesTheLiveState(app().sim(), "after three undos");
+  key(SDLK_y, KMOD_LCTRL);
+  frame();
+  app().sim().waitIdle();
+  expectReplayGivesTheLiveState(app().sim(), "after a redo");
+  app().brush().tool = BrushMode::Paint;
+  drag(Vec2(450, 500), Vec2(750, 520), 8);  // a new stroke drops what could be redone
+  app().sim().requestSteps(3);
+  app().sim().waitIdle();
+  expectReplayGivesTheLiveState(app().sim(), "after a stroke following the undos");
+
+  // Saved and read back, the file's history replays to the file's water.
+  ASSERT_TRUE(app().saveAs(dir_.file("p.json")));
+  Document saved;
+  std::string error;
+  ASSERT_TRUE(loadDocument(dir_.file("p.json"), saved, error)) << error;
+  Replay replay(saved.history);
+  replay.runToEnd();
+  EXPECT_TRUE(test::sameBits(replay.water(), saved.painting.water));
+  EXPECT_TRUE(samePartition(replay.water().region, saved.painting.water.region));
+  EXPECT_EQ(replay.params(), saved.painting.params);
+}
+
+TEST_F(AppTest, AHistoryMadeWhilePlayingReplaysExactly) {
+  startEmpty(dir_.file("p.json"));
+  app().sim().setStepsPerSecond(300);
+  key(SDLK_SPACE, 0);  // play
+  frame();
+  ASSERT_TRUE(app().sim().playing());
+  const auto stroke = [&](BrushMode tool, const Vec2& a, const Vec2& b) {
+    app().brush().tool = tool;
+    mouseButton(SDL_MOUSEBUTTONDOWN, a);
+    frame();
+    for (int i = 1; i <= 12; ++i) {
+      mouseMotion(a + (b - a) * (i / 12.0));
+      frame();
+      SDL_Delay(2);  // steps happen during the stroke
+    }
+    mouseButton(SDL_MOUSEBUTTONUP, b);
+    frame();
+  };
+  stroke(BrushMode::Paint, Vec2(450, 400), Vec2(850, 400));
+  stroke(BrushMode::Paint, Vec2(450, 430), Vec2(850, 430));
+  ASSERT_TRUE(app().editMethod(MethodField::Stiffness, 12));  // while steps run
+  stroke(BrushMode::Push, Vec2(650, 350), Vec2(650, 480));
+  key(SDLK_z, KMOD_LCTRL);  // undo while playing
+  frame();
+  stroke(BrushMode::Erase, Vec2(500, 400), Vec2(540, 430));
+  key(SDLK_z, KMOD_LCTRL);
+  frame();
+  key(SDLK_y, KMOD_LCTRL);
+  frame();
+  for (int i = 0; i < 2000 && app().sim().current()->step < 40; ++i) frame();
+  key(SDLK_SPACE, 0);  // pause
+  frame();
+  app().sim().waitIdle();
+  ASSERT_GE(app().sim().current()->step, 40u);
+  expectReplayGivesTheLiveState(app().sim(), "after playing");
+}
+
+TEST_F(AppTest, SavedReopenedAndPaintedOnTheHistoryStillReplays) {
+  const std::string file = dir_.file("p.json");
+  startEmpty(file);
+  drag(Vec2(450, 300), Vec2(750, 300), 10);
+  app().sim().requestSteps(5);
+  ASSERT_TRUE(app().saveAs(file));
+  app().openPainting(file);
+  frames(2);
+  drag(Vec2(450, 500), Vec2(750, 500), 10);
+  app().sim().requestSteps(5);
+  key(SDLK_z, KMOD_LCTRL);  // undo reaches back to what was opened, no further
+  frame();
+  key(SDLK_z, KMOD_LCTRL);
+  frame();
+  drag(Vec2(450, 600), Vec2(750, 600), 10);
+  app().sim().requestSteps(3);
+  app().sim().waitIdle();
+  expectReplayGivesTheLiveState(app().sim(), "after reopening and painting on");
+  ASSERT_TRUE(app().saveAs(file));
+  Document saved;
+  std::string error;
+  ASSERT_TRUE(loadDocument(file, saved, error)) << error;
+  EXPECT_EQ(saved.history.start.water.size(), 0u) << "the history still starts empty";
+  Replay replay(saved.history);
+  replay.runToEnd();
+  EXPECT_TRUE(test::sameBits(replay.water(), saved.painting.water));
+}
+
 TEST_F(AppTest, RadiusByBracketsAndWheel) {
   startEmpty(dir_.file("p.json"));
   const double r = app().brush().radius;
@@ -1332,6 +1460,28 @@ TEST(SimThread, AReplacementDropsPendingWorkAndIsNeverBlendedAcross) {
   EXPECT_EQ(f.current->generation, f.previous->generation);
   EXPECT_EQ(f.current->water.size(), 1u);
   EXPECT_GE(f.current->step, 7u);
+}
+
+// A step runs with the parameters it started with; a change that comes while it runs
+// acts from the next step, and the history says so (else a replay would differ).
+TEST(SimThread, AParameterChangeDuringAStepComesAfterItInTheHistory) {
+  Painting painting;
+  painting.water = test::randomWater(30000, 1200, 800, 3);  // a step of several ms
+  SimThread sim(painting, historyStartingAt(painting.water, painting.params, 0), StepperKind::Fast);
+  Params stiffer = painting.params;
+  stiffer.stiffness = 20;
+  sim.requestSteps(1);
+  std::this_thread::sleep_for(std::chrono::milliseconds(2));  // the step is running
+  sim.setParams(stiffer);
+  sim.requestSteps(1);
+  sim.waitIdle();
+  PaintingHistory history;
+  const std::shared_ptr<const SimState> live = sim.current(history);
+  ASSERT_EQ(live->step, 2u);
+  EXPECT_EQ(live->params, stiffer);
+  Replay replay(history);
+  replay.runToEnd();
+  EXPECT_TRUE(test::sameBits(replay.water(), live->water));
 }
 
 TEST(StrokeSampler, PushSamplesAreEvenlySpacedWhateverTheMoves) {

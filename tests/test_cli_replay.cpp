@@ -1,0 +1,193 @@
+// waterpaint-cli replay as a user runs it (issue 16): the real binary on paintings made by
+// `simulate` with a brush script, checked, edited by hand, re-flowed and exported as video.
+// Here, not in test_cli.cpp, because the export draws through Mesa (see CMakeLists.txt).
+#include "io/painting_file.h"
+#include "test_util.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+namespace wp {
+namespace {
+
+using test::readText;
+using test::runCommand;
+using test::TempDir;
+using test::writeText;
+
+const std::string kCli = WATERPAINT_CLI;
+
+// 60 steps: a line of paint in the first 20 (three drops a step), a push across it at
+// step 40, then the water settles. Returns the painting's path.
+std::string makeScriptedPainting(const TempDir& dir) {
+  std::string samples;
+  for (int s = 0; s < 20; ++s) {
+    for (int k = 0; k < 3; ++k) {
+      if (!samples.empty()) samples += ",";
+      samples += R"({"step": )" + std::to_string(s) + R"(, "x": )" +
+                 std::to_string(40 + 4 * (3 * s + k)) +
+                 R"(, "y": 75, "radius": 6, "mode": "paint"})";
+    }
+  }
+  samples += R"(, {"step": 40, "x": 120, "y": 60, "radius": 14, "mode": "push"})";
+  writeText(dir.file("script.json"), R"({"samples": [)" + samples + "]}");
+  test::CommandResult r =
+      runCommand(kCli + " new --width 320 --height 160 -o " + dir.file("empty.json"), dir);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  r = runCommand(kCli + " simulate " + dir.file("empty.json") + " --steps 60 --brush " +
+                     dir.file("script.json") + " -o " + dir.file("painted.json"),
+                 dir);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  return dir.file("painted.json");
+}
+
+// `text` with the first `from` after `after` replaced by `to`.
+std::string edited(std::string text, const std::string& after, const std::string& from,
+                   const std::string& to) {
+  const std::size_t at = text.find(from, text.find(after));
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+TEST(CliReplay, APaintingMadeByScriptReplaysToItsSavedWater) {
+  TempDir dir;
+  const std::string painted = makeScriptedPainting(dir);
+  const test::CommandResult r = runCommand(kCli + " replay " + painted + " --check", dir);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find(R"("matches_saved":true)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(R"("steps":60)"), std::string::npos) << r.out;
+  Document d;
+  std::string error;
+  ASSERT_TRUE(loadDocument(painted, d, error)) << error;
+  EXPECT_EQ(d.painting.water.size(), 60u);
+  EXPECT_EQ(d.history.start.water.size(), 0u) << "the history starts at the empty painting";
+}
+
+TEST(CliReplay, AHistoryEditedByHandIsRefusedWithTheEventNamedOrDoesNotMatch) {
+  TempDir dir;
+  const std::string text = readText(makeScriptedPainting(dir));
+  struct Case {
+    std::string text, expected;
+  };
+  const Case cases[] = {
+      // A brush moved by a unit: the history replays, to other water.
+      {edited(text, R"("events")", R"("xy": [40,)", R"("xy": [41,)"), R"("matches_saved":false)"},
+      {edited(text, R"("events")", R"({"step": 1,)", R"({"step": 7,)"),
+       "history: events[1]: step 7 is out of order: the painting is at step 1 there"},
+      {edited(text, R"("events")", R"("brushes")", R"("smudges")"),
+       "history.events[0]: an unknown event"},
+      {edited(text, R"("events")", R"("mode": "paint")", R"("mode": "spray")"),
+       "history.events[0].brushes[0].mode: unknown mode \"spray\""},
+      {edited(text, R"("events")", R"("radius": 12,)", R"("radius": -12,)"),
+       "history.events[0].brushes[0].radius: must be greater than 0"},
+      {edited(text, R"("events")", R"("steps": 19})", R"("steps": 18})"),
+       "history: it ends at step 59 but the painting is at step 60"},
+  };
+  for (const Case& c : cases) {
+    writeText(dir.file("edited.json"), c.text);
+    const test::CommandResult r =
+        runCommand(kCli + " replay " + dir.file("edited.json") + " --check", dir);
+    EXPECT_EQ(r.exitCode, 1) << c.expected;
+    EXPECT_NE((r.out + r.err).find(c.expected), std::string::npos) << r.out << r.err;
+  }
+}
+
+TEST(CliReplay, AReflowUnderAnotherD2IsANewDifferentPaintingAndTheOldStays) {
+  TempDir dir;
+  const std::string painted = makeScriptedPainting(dir);
+  const std::string before = readText(painted);
+  writeText(dir.file("d2.json"), R"({"second_action_distance": 9, "first_action_distance": 15})");
+  test::CommandResult r = runCommand(kCli + " replay " + painted + " --params " +
+                                         dir.file("d2.json") + " -o " + dir.file("new.json"),
+                                     dir);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(readText(painted), before) << "the old painting is left untouched";
+  Document old, reflowed;
+  std::string error;
+  ASSERT_TRUE(loadDocument(painted, old, error)) << error;
+  ASSERT_TRUE(loadDocument(dir.file("new.json"), reflowed, error)) << error;
+  EXPECT_EQ(reflowed.painting.params.secondActionDistance, 9);
+  EXPECT_EQ(reflowed.history.start.params.secondActionDistance, 9);
+  EXPECT_EQ(reflowed.painting.water.size(), old.painting.water.size()) << "the same drops";
+  EXPECT_FALSE(test::sameBits(reflowed.painting.water, old.painting.water)) << "flowed otherwise";
+  r = runCommand(kCli + " replay " + dir.file("new.json") + " --check", dir);
+  EXPECT_NE(r.out.find(R"("matches_saved":true)"), std::string::npos) << r.out << r.err;
+
+  // Parameters that break d1 > d2 are refused, and so is writing over the old painting.
+  writeText(dir.file("bad.json"), R"({"second_action_distance": 20})");
+  r = runCommand(kCli + " replay " + painted + " --params " + dir.file("bad.json") + " -o " +
+                     dir.file("bad-out.json"),
+                 dir);
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("d1 > d2"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("bad-out.json")));
+  r = runCommand(
+      kCli + " replay " + painted + " --params " + dir.file("d2.json") + " -o " + painted, dir);
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_EQ(readText(painted), before);
+}
+
+std::string probe(const std::string& file) {
+  return runCommand(
+             "ffprobe -v error -select_streams v:0 -count_frames -show_entries "
+             "stream=codec_name,width,height,nb_read_frames -of default=nw=1 " +
+                 file,
+             TempDir())
+      .out;
+}
+
+TEST(CliReplay, TheTimeLapseIsAnH264VideoWithEveryFrame) {
+  TempDir dir;
+  const std::string painted = makeScriptedPainting(dir);
+  // 60 ticks at 20 a second times 5, 10 frames a second: one frame every 10 ticks, the
+  // start and 6 more, then a second (10 frames) of the finished painting.
+  const test::CommandResult r = runCommand(
+      kCli + " replay " + painted + " -o " + dir.file("t.mp4") + " --fps 10 --speed 5", dir);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find(R"("frames":17)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(R"("steps":60)"), std::string::npos) << r.out;
+  const std::string info = probe(dir.file("t.mp4"));
+  EXPECT_NE(info.find("codec_name=h264"), std::string::npos) << info;
+  EXPECT_NE(info.find("width=320"), std::string::npos) << info;
+  EXPECT_NE(info.find("height=160"), std::string::npos) << info;
+  EXPECT_NE(info.find("nb_read_frames=17"), std::string::npos) << info;
+
+  const test::CommandResult sized = runCommand(
+      kCli + " replay " + painted + " -o " + dir.file("s.mp4") + " --width 160 --speed 50", dir);
+  ASSERT_EQ(sized.exitCode, 0) << sized.err;
+  EXPECT_NE(probe(dir.file("s.mp4")).find("height=80"), std::string::npos) << "the canvas's aspect";
+  const test::CommandResult webp =
+      runCommand(kCli + " replay " + painted + " -o " + dir.file("t.webp") + " --speed 50", dir);
+  ASSERT_EQ(webp.exitCode, 0) << webp.err;
+  EXPECT_EQ(readText(dir.file("t.webp")).substr(0, 4), "RIFF");
+}
+
+TEST(CliReplay, AFailedExportLeavesNothingBehindAndTheOldFileAsItWas) {
+  TempDir dir;
+  const std::string painted = makeScriptedPainting(dir);
+  test::CommandResult r =
+      runCommand(kCli + " replay " + painted + " -o " + dir.file("gone/t.mp4"), dir);
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("does not exist"), std::string::npos) << r.err;
+  writeText(dir.file("old.mp4"), "an old video");
+  r = runCommand(kCli + " replay " + painted + " -o " + dir.file("old.mp4") + " --width 161", dir);
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("even width and height"), std::string::npos) << r.err;
+  EXPECT_EQ(readText(dir.file("old.mp4")), "an old video");
+  // A disk that fills up during the export (a file size limit): no partial file.
+  r = runCommand("trap '' XFSZ; ulimit -f 8; " + kCli + " replay " + painted + " -o " +
+                     dir.file("old.mp4") + " --speed 0.5",
+                 dir);
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_EQ(readText(dir.file("old.mp4")), "an old video");
+  std::size_t files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path())) {
+    files += entry.path().filename().string().find("partial") != std::string::npos;
+  }
+  EXPECT_EQ(files, 0u) << "no temporary file is left";
+}
+
+}  // namespace
+}  // namespace wp
