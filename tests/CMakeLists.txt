@@ -7,6 +7,7 @@ add_executable(waterpaint_tests
   test_cli.cpp
   test_fuzz_regressions.cpp
   test_fast_stepper.cpp
+  test_history.cpp
   test_painting_file.cpp
   test_params.cpp
   test_particles.cpp
@@ -52,7 +53,7 @@ target_link_libraries(waterpaint_seed_preview PRIVATE waterpaint_seed opencv_cor
 waterpaint_warnings(waterpaint_seed_preview)
 # The renderer's tests need a real GL context (Mesa llvmpipe, no display: SDL's offscreen
 # driver), so they are a separate executable.
-add_executable(waterpaint_gl_tests test_render.cpp test_water_field.cpp)
+add_executable(waterpaint_gl_tests test_cli_replay.cpp test_render.cpp test_water_field.cpp)
 target_link_libraries(waterpaint_gl_tests PRIVATE waterpaint_render waterpaint_offscreen
   GTest::gtest_main)
 target_compile_definitions(waterpaint_gl_tests PRIVATE WATERPAINT_CLI="$<TARGET_FILE:waterpaint-cli>")

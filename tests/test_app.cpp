@@ -1407,6 +1407,89 @@ TEST_F(AppTest, SavedReopenedAndPaintedOnTheHistoryStillReplays) {
   EXPECT_TRUE(test::sameBits(replay.water(), saved.painting.water));
 }
 
+TEST_F(AppTest, FileReplayPlaysTheHistoryAndLeavingShowsThePaintingAsItWas) {
+  startEmpty(dir_.file("p.json"));
+  drag(Vec2(450, 300), Vec2(750, 300), 10);
+  app().sim().requestSteps(30);
+  drag(Vec2(450, 400), Vec2(750, 400), 10);
+  app().sim().requestSteps(30);
+  app().sim().waitIdle();
+  const std::shared_ptr<const SimState> painting = app().sim().current();
+  app().startReplay();
+  ASSERT_NE(app().replayPlayer(), nullptr);
+  ReplayPlayer& r = *app().replayPlayer();
+  EXPECT_EQ(r.water().size(), 0u) << "from the start: the empty sheet";
+  r.speed = 50;
+  for (int i = 0; i < 500 && r.moving(); ++i) frame();
+  EXPECT_EQ(r.tick(), r.totalTicks());
+  EXPECT_TRUE(test::sameBits(r.water(), painting->water)) << "played to the end: the painting";
+  r.seek(r.totalTicks() / 2);
+  frames(3);
+  EXPECT_LT(r.water().size(), painting->water.size()) << "halfway: the second stroke not yet";
+  r.seek(0);
+  frame();
+  EXPECT_EQ(r.water().size(), 0u);
+  drag(Vec2(450, 500), Vec2(750, 500), 5);  // a stroke during the replay paints nothing
+  key(SDLK_ESCAPE, 0);
+  frame();
+  EXPECT_EQ(app().replayPlayer(), nullptr);
+  EXPECT_EQ(app().sim().current(), painting) << "the painting as it was";
+}
+
+TEST_F(AppTest, TheTimeLapseExportsBehindAProgressBarAndCancelLeavesNothing) {
+  startEmpty(dir_.file("p.json"));
+  drag(Vec2(450, 300), Vec2(750, 300), 10);
+  app().sim().requestSteps(40);
+  app().sim().waitIdle();
+  ASSERT_TRUE(app().startVideoExport(dir_.file("cancelled.mp4")));
+  frame();
+  EXPECT_TRUE(app().exportingVideo());
+  app().cancelVideoExport();
+  frame();
+  EXPECT_FALSE(std::filesystem::exists(dir_.file("cancelled.mp4")));
+  for (const auto& entry : std::filesystem::directory_iterator(dir_.path()))
+    EXPECT_EQ(entry.path().filename().string().find("partial"), std::string::npos);
+
+  ASSERT_TRUE(app().startVideoExport(dir_.file("t.mp4")));
+  for (int i = 0; i < 2000 && app().exportingVideo(); ++i) frame();
+  EXPECT_FALSE(app().exportingVideo());
+  EXPECT_NE(app().message().find("t.mp4"), std::string::npos) << app().message();
+  const test::CommandResult probe = test::runCommand(
+      "ffprobe -v error -select_streams v:0 -show_entries stream=codec_name,width,height -of "
+      "default=nw=1 " +
+          dir_.file("t.mp4"),
+      dir_);
+  EXPECT_NE(probe.out.find("codec_name=h264"), std::string::npos) << probe.out << probe.err;
+  EXPECT_NE(probe.out.find("width=1280"), std::string::npos) << probe.out;
+}
+
+TEST_F(AppTest, ReflowingUnderAnotherD2GivesANewPaintingAndLeavesTheFile) {
+  const std::string file = dir_.file("p.json");
+  startEmpty(file);
+  drag(Vec2(450, 300), Vec2(750, 300), 10);
+  app().sim().requestSteps(40);
+  ASSERT_TRUE(app().saveAs(file));
+  const std::string saved = test::readText(file);
+  const Particles before = water();
+  ASSERT_TRUE(app().editMethod(MethodField::FirstActionDistance, 16));
+  ASSERT_TRUE(app().editMethod(MethodField::SecondActionDistance, 10));
+  app().reflow();
+  frame();
+  ASSERT_TRUE(app().askingUnsaved()) << "the parameter change is not saved yet";
+  app().answerUnsaved(UnsavedAnswer::Discard);
+  for (int i = 0; i < 500 && app().busy(); ++i) frame();
+  frames(2);
+  EXPECT_TRUE(app().session().path.empty()) << "a new, untitled painting";
+  EXPECT_EQ(test::readText(file), saved) << "the old file stays as it was";
+  EXPECT_EQ(app().sim().current()->params.secondActionDistance, 10);
+  EXPECT_EQ(water().size(), before.size());
+  EXPECT_FALSE(test::sameBits(water(), before)) << "the same drops, flowed otherwise";
+  PaintingHistory history;
+  app().sim().current(history);
+  EXPECT_EQ(history.start.params.secondActionDistance, 10);
+  expectReplayGivesTheLiveState(app().sim(), "after the re-flow");
+}
+
 TEST_F(AppTest, RadiusByBracketsAndWheel) {
   startEmpty(dir_.file("p.json"));
   const double r = app().brush().radius;

@@ -19,6 +19,7 @@ add_library(waterpaint_app_core
   method_panel.cpp
   pointer_input.cpp
   recent_files.cpp
+  replay_player.cpp
   sim_thread.cpp
   stroke.cpp
   view.cpp
@@ -26,7 +27,7 @@ add_library(waterpaint_app_core
 )
 target_include_directories(waterpaint_app_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(waterpaint_app_core
-  PUBLIC waterpaint_io waterpaint_seed waterpaint_render waterpaint_render_panel SDL2::SDL2 PkgConfig::IMGUI OpenGL::GL
+  PUBLIC waterpaint_io waterpaint_seed waterpaint_render waterpaint_render_panel waterpaint_replay SDL2::SDL2 PkgConfig::IMGUI OpenGL::GL
          Threads::Threads)
 # The default painting: assets/ next to the program (an installed copy), else the source
 # tree's assets/ (a build tree). See README.md, "The app".

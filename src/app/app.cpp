@@ -408,7 +408,113 @@ void App::perform(Action action, const std::string& file) {
       autosave_->discard();  // a clean exit leaves nothing to recover
       running_ = false;
       break;
+    case Action::Reflow: startReflow(); break;
   }
+}
+
+// ---- replay, time-lapse, re-flow (issue 16) ------------------------------------------
+
+void App::startReplay() {
+  if (replay_ || job_ || video_) return;
+  endAllStrokes();
+  playAfterReplay_ = sim_->playing();
+  sim_->setPlaying(false);
+  sim_->waitIdle();
+  PaintingHistory history;
+  const std::shared_ptr<const SimState> live = sim_->current(history);
+  replay_ = std::make_unique<ReplayPlayer>(std::move(history), live->water.size());
+}
+
+void App::leaveReplay() {
+  if (!replay_) return;
+  replay_.reset();
+  sim_->setPlaying(playAfterReplay_);
+}
+
+bool App::startVideoExport(const std::string& file) {
+  if (video_) return false;
+  endAllStrokes();
+  if (!sim_->playing()) sim_->waitIdle();
+  TimeLapseOptions options;
+  if (replay_) options.speed = replay_->speed;  // as the replay plays
+  auto video = std::make_unique<TimeLapse>();
+  std::string error;
+  if (!video->open(session_.withLive(*sim_), session_.folder(), file, options, error)) {
+    showMessage("The time-lapse was not exported. " + error);
+    return false;
+  }
+  video_ = std::move(video);
+  videoPath_ = file;
+  return true;
+}
+
+void App::cancelVideoExport() {
+  if (!video_) return;
+  video_->cancel();
+  video_.reset();
+}
+
+void App::exportSomeFrames() {
+  if (!video_) return;
+  // A few frames a UI frame: the window stays responsive, and Cancel is a click away.
+  const Uint64 start = SDL_GetTicks64();
+  std::string error;
+  while (!video_->done() && SDL_GetTicks64() - start < 40) {
+    if (!video_->next(error)) {
+      cancelVideoExport();
+      return showMessage("The time-lapse was not exported. " + error);
+    }
+  }
+  if (!video_->done()) return;
+  const std::uint64_t frames = video_->framesDone();
+  const bool ok = video_->finish(error);
+  video_.reset();
+  if (!ok) return showMessage("The time-lapse was not exported. " + error);
+  showMessage("The time-lapse is in " + videoPath_ + " (" + std::to_string(frames) + " frames).");
+}
+
+void App::drawVideoExport() {
+  if (!video_) return;
+  if (!ImGui::IsPopupOpen("Exporting")) ImGui::OpenPopup("Exporting");
+  if (ImGui::BeginPopupModal("Exporting", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    const auto total = video_->schedule().frames();
+    const auto done = video_->framesDone();
+    ImGui::Text("The time-lapse, frame %llu of %llu", static_cast<unsigned long long>(done),
+                static_cast<unsigned long long>(total));
+    ImGui::ProgressBar(static_cast<float>(done) / static_cast<float>(total), ImVec2(320, 0));
+    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+      cancelVideoExport();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+}
+
+void App::reflow() {
+  request(Action::Reflow);
+}
+
+void App::startReflow() {
+  if (!sim_->playing()) sim_->waitIdle();
+  auto reflowed = std::make_shared<Document>(session_.withLive(*sim_));
+  const Params now = reflowed->painting.params;
+  const double expected = static_cast<double>(reflowed->painting.step) * sim_->msPerStep() / 1e3;
+  startJob("Re-flowing the painting", expected, [reflowed, now, this]() -> std::function<void()> {
+    reflowed->history = withParams(historyOf(*reflowed), [&](const Params&) { return now; });
+    Replay replay(reflowed->history);
+    replay.runToEnd();
+    reflowed->painting.water = replay.water();
+    reflowed->painting.params = replay.params();
+    reflowed->painting.step = replay.step();
+    return [this, reflowed] {
+      leaveReplay();
+      session_.reset();
+      session_.document = std::move(*reflowed);
+      session_.dirty = true;  // new and untitled: Save asks where
+      autosave_->discard();
+      loadIntoSim();
+    };
+  });
 }
 
 void App::answerUnsaved(UnsavedAnswer answer) {
@@ -518,7 +624,7 @@ void App::recordHistory() {
 }
 
 void App::undo() {
-  if (input_.active() || !session_.undo.nextUndo()) return;
+  if (input_.active() || replay_ || !session_.undo.nextUndo()) return;
   if (!sim_->playing()) sim_->waitIdle();
   // What is undone goes to the redo list with its events of the history, to put back.
   Snapshot restore;
@@ -528,7 +634,7 @@ void App::undo() {
 }
 
 void App::redo() {
-  if (input_.active()) return;
+  if (input_.active() || replay_) return;
   if (!sim_->playing()) sim_->waitIdle();
   Snapshot restore;
   if (session_.undo.redo(sim_->snapshot(), restore)) {
@@ -700,7 +806,14 @@ void App::handleKey(const SDL_KeyboardEvent& key) {
     case SDLK_y:
       if (ctrl) redo();
       break;
-    case SDLK_SPACE: sim_->setPlaying(!sim_->playing()); break;
+    case SDLK_SPACE:
+      if (replay_) {
+        replay_->playing = !replay_->playing;
+      } else {
+        sim_->setPlaying(!sim_->playing());
+      }
+      break;
+    case SDLK_ESCAPE: leaveReplay(); break;
     case SDLK_LEFTBRACKET:
       brush().radius = std::clamp(brush().radius / 1.2, kMinRadius, kMaxRadius);
       break;
@@ -755,6 +868,7 @@ void App::handleFinger(const SDL_TouchFingerEvent& f) {
 }
 
 void App::pointerDown(PointerId id, const Vec2& screenPoint) {
+  if (replay_) return;                    // the replay is to watch: the painting waits unchanged
   if (!input_.active()) recordHistory();  // the state before this stroke is one undo step
   const Vec2 c = screenToCanvas(view(), screen(), screenPoint);
   input_.down(id, c, brush(), sim_->current()->params, *sim_);
@@ -794,7 +908,8 @@ bool App::overPanel(const Vec2& p) const {
 // ---- frame ----------------------------------------------------------------------------
 
 bool App::nothingToDraw() const {
-  return waited_ && !eventsThisFrame_ && !job_ && sim_->current() == lastShown_;
+  return waited_ && !eventsThisFrame_ && !job_ && !video_ && !(replay_ && replay_->moving()) &&
+         sim_->current() == lastShown_;
 }
 
 void App::beginFrame() {
@@ -808,6 +923,8 @@ void App::endFrame() {
   lastFrame_ = now;
   if (!waited_) frameMs_ = frameMs_ == 0 ? ms : 0.9 * frameMs_ + 0.1 * ms;  // drawing time
 
+  exportSomeFrames();  // GL work of its own, before this frame's drawing
+  if (replay_) replay_->update(ms / 1000.0);
   ImGui::NewFrame();
   buildUi();
   ImGui::Render();
@@ -817,14 +934,20 @@ void App::endFrame() {
   const double pixelsPerPoint = fbw / screen().width;
   glViewport(0, 0, fbw, fbh);
   const SimFrame f = sim_->frame();
-  const Document shown = shownDocument(*f.current, pixelsPerPoint);
-  const bool blend = f.previous->generation == f.current->generation;
-  renderer_->draw(blend ? f.previous->water : f.current->water, f.current->water,
-                  static_cast<float>(f.blend), shown, fbw, fbh);
+  Document shown = shownDocument(*f.current, pixelsPerPoint);
+  if (replay_) {
+    shown.painting.params = replay_->params();
+    renderer_->draw(replay_->water(), replay_->water(), 1.0f, shown, fbw, fbh);
+  } else {
+    const bool blend = f.previous->generation == f.current->generation;
+    renderer_->draw(blend ? f.previous->water : f.current->water, f.current->water,
+                    static_cast<float>(f.blend), shown, fbw, fbh);
+  }
   window_.present();
   autosaveIfDue();
   const bool still = !sim_->playing() && !input_.active() && !job_ && !eventsThisFrame_ &&
-                     f.current == lastShown_ && !ImGui::IsAnyItemActive();
+                     f.current == lastShown_ && !ImGui::IsAnyItemActive() && !video_ &&
+                     !(replay_ && replay_->moving());
   quietFrames_ = still ? quietFrames_ + 1 : 0;
   lastShown_ = f.current;
 
@@ -860,7 +983,9 @@ void App::buildUi() {
   drawPanels();
   drawImportPanel();
   drawHelpWindow(&helpOpen_, [this] { notePanel(); });
+  drawReplayPanel();
   drawJob();
+  drawVideoExport();
   drawModals();
   drawBrushOutline();
   modalOpen_ = ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId);
@@ -868,6 +993,48 @@ void App::buildUi() {
   // stroke ends with what it painted, rather than painting on under the dialog.
   if (modalOpen_) endAllStrokes();
   if (!ImGui::IsAnyItemActive()) paramEditOpen_ = false;
+}
+
+void App::drawReplayPanel() {
+  if (!replay_) return;
+  const ScreenSize s = screen();
+  ImGui::SetNextWindowPos(
+      ImVec2(static_cast<float>(s.width * 0.5), static_cast<float>(s.height) - 10),
+      ImGuiCond_Always, ImVec2(0.5f, 1));
+  ImGui::SetNextWindowSize(ImVec2(520, 0));
+  if (ImGui::Begin("Replay", nullptr, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoMove)) {
+    ReplayPlayer& r = *replay_;
+    const bool atEnd = r.tick() >= r.totalTicks();
+    if (ImGui::Button(r.playing ? "Pause (Space)" : atEnd ? "Play again" : "Play (Space)")) {
+      if (!r.playing && atEnd) r.seek(0);
+      r.playing = !r.playing;
+    }
+    ImGui::SameLine();
+    const double minSpeed = 1, maxSpeed = 50;
+    ImGui::SetNextItemWidth(160);
+    ImGui::SliderScalar("speed", ImGuiDataType_Double, &r.speed, &minSpeed, &maxSpeed, "%.0fx",
+                        ImGuiSliderFlags_Logarithmic);
+    ImGui::SameLine();
+    if (ImGui::Button("Leave (Esc)")) leaveReplay();
+    if (!replay_) {
+      notePanel();
+      ImGui::End();
+      return;
+    }
+    std::uint64_t tick = r.tick();
+    const std::uint64_t zero = 0, total = r.totalTicks();
+    ImGui::SetNextItemWidth(-1);
+    if (ImGui::SliderScalar("##when", ImGuiDataType_U64, &tick, &zero, &total, "tick %llu")) {
+      r.seek(tick);
+    }
+    ImGui::Text("step %llu, %zu particles", static_cast<unsigned long long>(r.step()),
+                r.water().size());
+    ImGui::SameLine();
+    if (ImGui::Button("Export time-lapse..."))
+      browser_.show(FileBrowser::Purpose::ExportVideo, {}, "painting.mp4");
+  }
+  notePanel();
+  ImGui::End();
 }
 
 void App::drawMenu() {
@@ -897,6 +1064,17 @@ void App::drawMenu() {
       browser_.show(FileBrowser::Purpose::Export, {}, "painting.png");
     }
     if (ImGui::MenuItem("Import contour picture...")) browseToImport();
+    ImGui::Separator();
+    const bool hasHistory = sim_->current()->historyLength > 0;
+    if (ImGui::MenuItem("Replay", nullptr, replay_ != nullptr, hasHistory || replay_)) {
+      if (replay_) {
+        leaveReplay();
+      } else {
+        startReplay();
+      }
+    }
+    if (ImGui::MenuItem("Export time-lapse...", nullptr, false, hasHistory))
+      browser_.show(FileBrowser::Purpose::ExportVideo, {}, "painting.mp4");
     ImGui::Separator();
     if (ImGui::MenuItem("Quit")) requestQuit();
     ImGui::EndMenu();
@@ -943,6 +1121,7 @@ void App::drawPanels() {
   ImGui::SetNextWindowPos(ImVec2(10, 160), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSizeConstraints(ImVec2(kPanelWidth, 0), ImVec2(kPanelWidth, 10000));
   if (ImGui::Begin("Simulation", nullptr, flags)) {
+    ImGui::BeginDisabled(replay_ != nullptr);  // the painting waits while the replay plays
     const bool playing = sim_->playing();
     if (ImGui::Button(playing ? "Pause (Space)" : "Play (Space)")) sim_->setPlaying(!playing);
     ImGui::SameLine();
@@ -957,6 +1136,7 @@ void App::drawPanels() {
     const char* kinds[] = {"reference", "fast"};
     if (ImGui::Combo("stepper", &kind, kinds, 2))
       sim_->setStepper(kind == 0 ? StepperKind::Reference : StepperKind::Fast);
+    ImGui::EndDisabled();
   }
   notePanel();
   ImGui::End();
@@ -965,7 +1145,15 @@ void App::drawPanels() {
   ImGui::SetNextWindowSizeConstraints(ImVec2(kPanelWidth, 0), ImVec2(kPanelWidth, 10000));
   if (ImGui::Begin("Method", nullptr, flags)) {
     Params applied;
-    if (drawMethodPanel(method_, live->params, applied)) applyParams(applied);
+    if (drawMethodPanel(method_, live->params, applied) && !replay_) applyParams(applied);
+    // The same gestures again under the parameters above (issue 16): a new painting.
+    ImGui::BeginDisabled(live->historyLength == 0 || replay_ != nullptr);
+    if (ImGui::Button("Re-flow the whole painting with these")) reflow();
+    ImGui::EndDisabled();
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+      ImGui::SetTooltip(
+          "Replays every stroke and step from the start under these parameters,\n"
+          "as a new untitled painting. The painting's file stays as it is.");
   }
   notePanel();
   ImGui::End();
@@ -1094,6 +1282,8 @@ void App::fileChosen(FileBrowser::Purpose purpose, const std::string& file) {
     startImport(file);
   } else if (purpose == FileBrowser::Purpose::Export) {
     exportPng(file, exportScale_);
+  } else if (purpose == FileBrowser::Purpose::ExportVideo) {
+    startVideoExport(file);
   } else {
     openPainting(file);
   }

@@ -10,10 +10,12 @@
 #include "app/method_panel.h"
 #include "app/pointer_input.h"
 #include "app/recent_files.h"
+#include "app/replay_player.h"
 #include "app/sim_thread.h"
 #include "app/view.h"
 #include "app/window.h"
 #include "render/water_renderer.h"
+#include "replay/time_lapse.h"
 
 #include <SDL.h>
 #include <imgui.h>
@@ -139,11 +141,27 @@ class App {
   // What the window draws for `state`: the painting's settings, and while an import is
   // previewed with "keep the picture under the water", its picture as the underlay.
   Document shownDocument(const SimState& state, double pixelsPerPoint = 1) const;
+  // File > Replay: the painting's history plays in the window (ReplayPlayer); the painting
+  // waits, paused, and is shown again as it was on leaving.
+  void startReplay();
+  void leaveReplay();
+  ReplayPlayer* replayPlayer() { return replay_.get(); }
+  // File > Export time-lapse: the whole history as a video (MP4, WebP or GIF by the name's
+  // extension) at the canvas size, drawn frame by frame behind a progress bar that can be
+  // cancelled; a cancelled or failed export leaves no file.
+  bool startVideoExport(const std::string& file);
+  bool exportingVideo() const { return video_ != nullptr; }
+  void cancelVideoExport();
+  // The Method panel's re-flow: the whole history replayed under the parameters now in
+  // effect, as a new, untitled painting (asking first about unsaved changes); the old file
+  // is left as it is.
+  void reflow();
+
   // The View panel's "fingers pan and pinch": fingers navigate instead of painting.
   bool& fingersNavigate() { return touchNavigates_; }
 
  private:
-  enum class Action { None, New, Open, Browse, Quit };
+  enum class Action { None, New, Open, Browse, Quit, Reflow };
   void request(Action action, const std::string& file = {});
   void perform(Action action, const std::string& file);
   void performAfterSave();     // what the unsaved-changes question was for, once saved
@@ -157,6 +175,10 @@ class App {
                 std::function<std::function<void()>()> work);
   void drawJob();
   void drawImportPanel();
+  void drawReplayPanel();
+  void drawVideoExport();
+  void exportSomeFrames();  // the next frames of a video export, for a few milliseconds
+  void startReflow();
 
   void handleKey(const SDL_KeyboardEvent& key);
   void handleFinger(const SDL_TouchFingerEvent& finger);
@@ -186,6 +208,10 @@ class App {
   std::unique_ptr<WaterRenderer> renderer_;
   std::unique_ptr<Autosaver> autosave_;
   ContourImport import_;
+  std::unique_ptr<ReplayPlayer> replay_;
+  bool playAfterReplay_ = false;
+  std::unique_ptr<TimeLapse> video_;
+  std::string videoPath_;
   double exportScale_ = 1.0;
   struct Job {
     std::string label;

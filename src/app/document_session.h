@@ -4,8 +4,8 @@
 // thread; `document.painting` holds them as of the last open or save.
 #pragma once
 
-#include "app/undo_history.h"
 #include "app/sim_thread.h"
+#include "app/undo_history.h"
 #include "io/document.h"
 
 #include <string>

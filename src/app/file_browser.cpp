@@ -17,6 +17,9 @@ namespace {
 bool listed(FileBrowser::Purpose purpose, const fs::path& file) {
   if (purpose == FileBrowser::Purpose::Import) return isPicture(file.string());
   if (purpose == FileBrowser::Purpose::Export) return file.extension() == ".png";
+  if (purpose == FileBrowser::Purpose::ExportVideo) {
+    return file.extension() == ".mp4" || file.extension() == ".webp" || file.extension() == ".gif";
+  }
   return file.extension() == ".json";
 }
 
@@ -37,9 +40,12 @@ void FileBrowser::show(Purpose purpose, const std::string& folder, const std::st
 }
 
 std::optional<std::string> FileBrowser::draw() {
-  const bool saving = purpose_ == Purpose::Save || purpose_ == Purpose::Export;
+  const bool saving =
+      purpose_ == Purpose::Save || purpose_ == Purpose::Export || purpose_ == Purpose::ExportVideo;
   const char* title = purpose_ == Purpose::Save     ? "Save painting as"
                       : purpose_ == Purpose::Export ? "Export the picture as PNG"
+                      : purpose_ == Purpose::ExportVideo
+                          ? "Export the time-lapse (.mp4, .webp, .gif)"
                       : purpose_ == Purpose::Import ? "Import a contour picture"
                                                     : "Open painting";
   if (pendingOpen_) {
@@ -121,7 +127,11 @@ std::optional<std::string> FileBrowser::draw() {
       error_ = "Choose a file or type its name.";
     } else {
       fs::path p = inFolder(folder_, name_);
-      if (saving && p.extension().empty()) p += purpose_ == Purpose::Export ? ".png" : ".json";
+      if (saving && p.extension().empty()) {
+        p += purpose_ == Purpose::Export        ? ".png"
+             : purpose_ == Purpose::ExportVideo ? ".mp4"
+                                                : ".json";
+      }
       chosen = p.string();
     }
   }

@@ -161,7 +161,9 @@ void appendHistory(std::string& out, const PaintingHistory& history) {
     if (brushless(e)) {
       // A run of steps without a brush, however it was recorded (one event a step live).
       std::uint64_t count = 0;
-      for (; i < events.size() && brushless(events[i]); ++i) count += events[i].count;
+      for (; i < events.size() && brushless(events[i]); ++i) {
+        count += events[i].kind == HistoryEventKind::Steps ? events[i].count : 1;
+      }
       out += ", \"steps\": " + std::to_string(count) + "}";
       continue;
     }

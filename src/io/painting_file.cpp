@@ -368,6 +368,7 @@ bool loadParamsChange(const std::string& path, ParamsChange& out, std::string& e
     if (!root.is_object()) fail("", std::string("must be an object, not ") + typeName(root));
     ParamsChange change;
     if (root.contains("format")) {  // a painting: all of its parameters
+      if (root["format"] != "waterpaint") fail("format", "not a Waterpaint painting");
       const std::int64_t version = integerField(root, "", "version", 1, kPaintingFormatVersion);
       const Params p = readParams(root, "", version);
       for (const ParamField& f : kParamFields) change.values.emplace_back(f.member, p.*f.member);
@@ -503,6 +504,27 @@ bool saveDocument(const std::string& path, const Document& document, std::string
     const Vec2& q = painting.water.position[i];
     if (!std::isfinite(q.x()) || !std::isfinite(q.y())) {
       error = "cannot save: particle " + std::to_string(i) + " has a position that is not finite";
+      return false;
+    }
+  }
+  // A history that would not read back is refused rather than written: the file must open.
+  if (!document.history.events.empty()) {
+    std::string problem = checkHistory(document.history);
+    if (problem.empty() && historyEndStep(document.history) != painting.step) {
+      problem = "it does not end at the painting's step";
+    }
+    if (problem.empty()) {
+      for (const HistoryEvent& e : document.history.events) {
+        for (const BrushSample& b : e.brushes) {
+          if (!(std::abs(b.center.x()) <= kMaxCoordinate &&
+                std::abs(b.center.y()) <= kMaxCoordinate && b.radius <= kMaxCoordinate)) {
+            problem = "a brush lies out of range";
+          }
+        }
+      }
+    }
+    if (!problem.empty()) {
+      error = "cannot save: the painting's history: " + problem;
       return false;
     }
   }

@@ -22,7 +22,7 @@ inline constexpr double kReplayTicksPerSecond = 20;
 
 struct TimeLapseOptions {
   double fps = 30;
-  double speed = 1;           // times kReplayTicksPerSecond
+  double speed = 4;           // times kReplayTicksPerSecond: a time-lapse
   int width = 0, height = 0;  // 0: from the canvas (as `render` sizes its image)
   double holdSeconds = 1;     // the finished painting stays on screen this long at the end
 };

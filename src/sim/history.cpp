@@ -183,6 +183,15 @@ bool Replay::tick() {
   return true;
 }
 
+void Replay::moveTo(const Position& p) {
+  water_ = p.water;
+  params_ = p.params;
+  step_ = p.step;
+  ticks_ = p.ticks;
+  stepsDone_ = p.stepsDone;
+  next_ = p.next;
+}
+
 void Replay::runToEnd() {
   while (tick()) {
   }

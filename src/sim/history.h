@@ -90,6 +90,16 @@ class Replay {
   // Runs ticks until the history has ended.
   void runToEnd();
 
+  // Where the replay is: kept, it can be gone back to (the app's scrubber).
+  struct Position {
+    Particles water;
+    Params params;
+    std::uint64_t step = 0, ticks = 0, stepsDone = 0;
+    std::size_t next = 0;
+  };
+  Position position() const { return {water_, params_, step_, ticks_, stepsDone_, next_}; }
+  void moveTo(const Position& p);
+
   bool done() const { return next_ == events_.size(); }
   std::uint64_t ticks() const { return ticks_; }  // ticks run so far
   const Particles& water() const { return water_; }
