@@ -104,6 +104,16 @@ void SimThread::setParams(const Params& params) {
   if (!busy_) applyPendingParamsLocked();
 }
 
+std::size_t SimThread::logBrushesLocked(HistoryEventKind kind, std::uint64_t step,
+                                        std::vector<BrushSample> brushes) {
+  HistoryEvent e;
+  e.kind = kind;
+  e.step = step;
+  e.brushes = std::move(brushes);
+  log_.push_back(std::move(e));
+  return log_.size();
+}
+
 void SimThread::applyPendingParamsLocked() {
   if (!pendingParams_) return;
   const Params params = *pendingParams_;
@@ -278,12 +288,7 @@ void SimThread::stepLocked(std::unique_lock<std::mutex>& lock) {
   samplesInStep_ = false;
   msPerStep_ = msPerStep_ == 0 ? ms : 0.8 * msPerStep_ + 0.2 * ms;
   if (current_->generation != start->generation) return;  // replaced meanwhile: drop it
-  HistoryEvent e;
-  e.kind = HistoryEventKind::Step;
-  e.step = start->step;
-  e.brushes = std::move(brushes);
-  log_.push_back(std::move(e));
-  next->historyLength = log_.size();
+  next->historyLength = logBrushesLocked(HistoryEventKind::Step, start->step, std::move(brushes));
   publishLocked(std::move(next));
   applyPendingParamsLocked();  // parameters changed during the step apply from the next
 }
@@ -305,12 +310,7 @@ void SimThread::applyNowLocked(std::unique_lock<std::mutex>& lock) {
   busy_ = false;
   samplesInStep_ = false;
   if (current_->generation != start->generation) return;
-  HistoryEvent e;
-  e.kind = HistoryEventKind::Edit;
-  e.step = start->step;
-  e.brushes = std::move(brushes);
-  log_.push_back(std::move(e));
-  next->historyLength = log_.size();
+  next->historyLength = logBrushesLocked(HistoryEventKind::Edit, start->step, std::move(brushes));
   // No time passed: nothing to blend from.
   current_ = next;
   previous_ = current_;

@@ -107,6 +107,9 @@ class SimThread {
   void stepLocked(std::unique_lock<std::mutex>& lock);
   void applyNowLocked(std::unique_lock<std::mutex>& lock);
   void applyPendingParamsLocked();
+  // Appends a step or edit with its brushes to the history; returns the history's length.
+  std::size_t logBrushesLocked(HistoryEventKind kind, std::uint64_t step,
+                               std::vector<BrushSample> brushes);
   void replaceLocked(Particles water, const Params& params, std::uint64_t step);
 
   using Clock = std::chrono::steady_clock;
