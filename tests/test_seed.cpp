@@ -1,9 +1,9 @@
 // Seeding on pictures with known lines: where the particles land, how far apart, how many,
 // and what happens at rings and junctions (issue 6, "Quality").
 #include "seed/seed.h"
-#include "sim/history.h"
 #include "seed/skeleton.h"
 #include "seed_test_util.h"
+#include "sim/history.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,6 @@
-// Painting files, format "waterpaint" version 3 (versions 1 and 2 still read): JSON, numbers written so
-// that they read back bit for bit. README.md ("The painting file") documents every field.
+// Painting files, format "waterpaint" version 3 (versions 1 and 2 still read): JSON, numbers
+// written so that they read back bit for bit. README.md ("The painting file") documents every
+// field.
 #pragma once
 
 #include "io/document.h"
