@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -72,6 +73,19 @@ std::string probe(const fs::path& path) {
       "ffprobe -v error -select_streams v:0 -count_frames -show_entries "
       "stream=codec_name,width,height,nb_read_frames,pix_fmt,r_frame_rate -of default=nw=1 '" +
       path.string() + "' 2>&1";
+  std::string output;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (pipe == nullptr) return "popen failed";
+  char buffer[256];
+  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) output += buffer;
+  ::pclose(pipe);
+  return output;
+}
+
+// The MD5 of every frame decoded to RGB: equal for two videos that show the same pictures.
+std::string decodedMd5(const fs::path& path) {
+  const std::string command =
+      "ffmpeg -v error -i '" + path.string() + "' -f rawvideo -pix_fmt rgb24 -f md5 - 2>&1";
   std::string output;
   FILE* pipe = ::popen(command.c_str(), "r");
   if (pipe == nullptr) return "popen failed";
@@ -194,6 +208,80 @@ TEST_F(VideoTest, GifHasEveryFrame) {
   EXPECT_NE(info.find("nb_read_frames=20\n"), std::string::npos) << info;
   // NETSCAPE2.0 is the application extension that makes a GIF loop.
   EXPECT_NE(readAll(path).find("NETSCAPE2.0"), std::string::npos);
+}
+
+// The time-lapse reads GL's pixels (bottom row first) straight into the writer's buffer; the
+// video is the same as from top-down rows handed over with a copy. The copy is taken at
+// once: the caller may draw the next frame into its pixels while the thread encodes.
+TEST_F(VideoTest, FramesGivenBottomUpInTheWritersBufferMakeTheSameVideo) {
+  const int width = 160, height = 100, frames = 12;
+  for (const char* extension : {".mp4", ".gif", ".webp"}) {
+    SCOPED_TRACE(extension);
+    const fs::path copied = folder_ / (std::string("copied") + extension);
+    const fs::path direct = folder_ / (std::string("direct") + extension);
+    std::string error;
+    VideoWriter a, b;
+    ASSERT_TRUE(a.open(copied.string(), width, height, 10, error)) << error;
+    ASSERT_TRUE(b.open(direct.string(), width, height, 10, error)) << error;
+    Pixels reused;
+    const std::size_t row = static_cast<std::size_t>(width) * 4;
+    for (int i = 0; i < frames; ++i) {
+      reused = movingPicture(width, height, i);
+      ASSERT_TRUE(a.addFrame(reused.data(), error)) << error;
+      std::uint8_t* buffer = b.frameBuffer(error);
+      ASSERT_NE(buffer, nullptr) << error;
+      EXPECT_EQ(b.frameBuffer(error), buffer) << "the same buffer until it is handed over";
+      for (int y = 0; y < height; ++y)
+        std::memcpy(buffer + static_cast<std::size_t>(height - 1 - y) * row,
+                    reused.data() + static_cast<std::size_t>(y) * row, row);
+      ASSERT_TRUE(b.addFrame(RowOrder::BottomUp, error)) << error;
+      EXPECT_EQ(b.frames(), i + 1);
+    }
+    ASSERT_TRUE(a.finish(error)) << error;
+    ASSERT_TRUE(b.finish(error)) << error;
+    if (std::string(extension) == ".webp") {  // FFmpeg 5.1 cannot decode animated WebP
+      EXPECT_TRUE(readAll(copied) == readAll(direct)) << "the two WebP files differ";
+      continue;
+    }
+    const std::string md5 = decodedMd5(copied);
+    EXPECT_NE(md5.find("MD5="), std::string::npos) << md5;
+    EXPECT_EQ(md5, decodedMd5(direct));
+    EXPECT_NE(probe(direct).find("nb_read_frames=" + std::to_string(frames) + "\n"),
+              std::string::npos);
+  }
+}
+
+// Frames are handed over faster than they are encoded, so addFrame waits for a buffer; every
+// frame arrives, once and in order. Frame i is a flat grey of 20 + 3i, read back from the
+// decoded video at the centre.
+TEST_F(VideoTest, FramesHandedOverFasterThanEncodedAllArriveInOrder) {
+  const int width = 320, height = 200, frames = 64;
+  const fs::path path = folder_ / "greys.mp4";
+  std::string error;
+  VideoWriter writer;
+  ASSERT_TRUE(writer.open(path.string(), width, height, 30, error)) << error;
+  for (int i = 0; i < frames; ++i) {
+    Pixels grey(static_cast<std::size_t>(width) * height * 4,
+                static_cast<std::uint8_t>(20 + 3 * i));
+    ASSERT_TRUE(writer.addFrame(grey.data(), error)) << error;
+  }
+  ASSERT_TRUE(writer.finish(error)) << error;
+  const std::string command =
+      "ffmpeg -v error -i '" + path.string() + "' -f rawvideo -pix_fmt gray - 2>/dev/null";
+  FILE* pipe = ::popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string decoded;
+  char buffer[65536];
+  std::size_t got = 0;
+  while ((got = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) decoded.append(buffer, got);
+  ::pclose(pipe);
+  const std::size_t frameBytes = static_cast<std::size_t>(width) * height;
+  ASSERT_EQ(decoded.size(), frameBytes * frames);
+  for (int i = 0; i < frames; ++i) {
+    const int centre = static_cast<std::uint8_t>(
+        decoded[static_cast<std::size_t>(i) * frameBytes + frameBytes / 2 + width / 2]);
+    EXPECT_NEAR(centre, 20 + 3 * i, 1) << "frame " << i;
+  }
 }
 
 TEST_F(VideoTest, OpenRefusesWhatWillNotDoAndCreatesNothing) {

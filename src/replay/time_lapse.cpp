@@ -1,5 +1,7 @@
 #include "replay/time_lapse.h"
 
+#include "render/gl.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -85,8 +87,15 @@ bool TimeLapse::next(std::string& error) {
   shown_.painting.params = replay_->params();
   target_.bind();
   renderer_->draw(shown_.painting.water, shown_.painting.water, 1.0f, shown_, width_, height_);
-  target_.read(image_);
-  if (!writer_.addFrame(image_.rgba.data(), error)) return false;
+  // The pixels go straight into the writer's buffer, bottom row first as GL gives them; the
+  // writer encodes them on its own thread while the next frame is replayed and drawn.
+  std::uint8_t* pixels = writer_.frameBuffer(error);
+  if (pixels == nullptr) return false;
+  target_.bind();  // the renderer may have left another framebuffer bound
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (!writer_.addFrame(RowOrder::BottomUp, error)) return false;
   ++frame_;
   return true;
 }

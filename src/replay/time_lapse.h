@@ -66,7 +66,6 @@ class TimeLapse {
   std::unique_ptr<FrameSchedule> schedule_;
   std::unique_ptr<WaterRenderer> renderer_;
   RenderTarget target_;
-  Image image_;
   VideoWriter writer_;
   int width_ = 0, height_ = 0;
   std::uint64_t frame_ = 0;

@@ -3,10 +3,16 @@
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <condition_variable>
 #include <cstdio>
 #include <cstring>
+#include <deque>
+#include <mutex>
+#include <system_error>
+#include <thread>
 #include <vector>
 
 extern "C" {
@@ -111,8 +117,13 @@ const char* videoFormatName(VideoFormat format) {
   return specOf(format).name;
 }
 
-// Everything of one video being written. Its destructor frees the FFmpeg objects and
-// removes the temporary file, so every way out of a failure is simply dropping it.
+// Everything of one video being written. Its destructor stops the encoding thread, frees
+// the FFmpeg objects and removes the temporary file, so every way out of a failure is
+// simply dropping it.
+//
+// The FFmpeg objects belong to the encoding thread from open() until the thread is joined
+// (finish, or the destructor); the caller and the thread share only the buffers and the
+// queue, under `mutex`.
 struct VideoWriter::Encoder {
   std::string path;     // the target
   std::string partial;  // the temporary file beside it
@@ -127,9 +138,30 @@ struct VideoWriter::Encoder {
   AVPacket* packet = nullptr;
   int width = 0;
   int height = 0;
-  std::int64_t nextPts = 0;
+  std::int64_t nextPts = 0;  // the encoding thread's
+
+  // The pipeline. RGBA buffers: the one the caller fills (`filling`), and those queued for
+  // the thread; the thread gives a buffer back as soon as it has converted it, before the
+  // encoder runs.
+  struct Queued {
+    int buffer;
+    RowOrder rows;
+  };
+  std::vector<std::vector<std::uint8_t>> buffers;
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::vector<int> freeBuffers;  // under mutex
+  std::deque<Queued> queue;      // under mutex
+  bool closing = false;          // under mutex: no more frames; the thread ends when drained
+  bool stopping = false;         // under mutex: cancelled; the thread ends at once
+  bool failed = false;           // under mutex: the thread stopped early, for `failure`
+  std::string failure;           // under mutex
+  int filling = -1;              // the caller's
+  int added = 0;                 // the caller's: frames handed over
+  std::thread worker;
 
   ~Encoder() {
+    stopThread();
     // FFmpeg 5.1's GIF muxer holds the last packet until the next one or the trailer and
     // frees it only in the trailer (it has no deinit), so a cancelled GIF gets its trailer,
     // into the file about to be removed. Not MP4: its trailer rewrites the whole file.
@@ -175,6 +207,109 @@ struct VideoWriter::Encoder {
     }
     return true;
   }
+
+  // Converts one RGBA frame into the encoder's pixels, in `frame`.
+  bool convert(const std::uint8_t* rgba, RowOrder rows, std::string& error) {
+    // The encoder may still hold the previous frame's buffer (GIF compares against it).
+    const int result = av_frame_make_writable(frame);
+    if (result < 0) {
+      error = cannot(ffmpegError(result));
+      return false;
+    }
+    const int stride = width * 4;
+    // Bottom-up rows are read from the last row up, by a negative stride.
+    const std::uint8_t* source[1] = {
+        rows == RowOrder::TopDown ? rgba : rgba + static_cast<std::size_t>(height - 1) * stride};
+    const int sourceStride[1] = {rows == RowOrder::TopDown ? stride : -stride};
+    sws_scale(scaler, source, sourceStride, 0, height, frame->data, frame->linesize);
+    frame->pts = nextPts++;
+    return true;
+  }
+
+  // The encoding thread: converts and encodes the queued frames in order until the queue is
+  // closed and drained, or until it is stopped or a frame fails.
+  void run() {
+    std::string error;
+    for (;;) {
+      Queued next{};
+      {
+        std::unique_lock lock(mutex);
+        changed.wait(lock, [&] { return stopping || closing || !queue.empty(); });
+        if (stopping || queue.empty()) return;
+        next = queue.front();
+        queue.pop_front();
+      }
+      const bool converted =
+          convert(buffers[static_cast<std::size_t>(next.buffer)].data(), next.rows, error);
+      {
+        std::lock_guard lock(mutex);
+        freeBuffers.push_back(next.buffer);
+      }
+      changed.notify_all();
+      if (!converted || !encode(frame, error)) {
+        {
+          std::lock_guard lock(mutex);
+          failed = true;
+          failure = error;
+        }
+        changed.notify_all();
+        return;
+      }
+    }
+  }
+
+  bool startThread(std::string& error) {
+    const std::size_t bytes =
+        static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4;
+    // One for the caller to fill, and the queued ones.
+    buffers.resize(kQueuedVideoFrames + 1);
+    for (std::size_t i = 0; i < buffers.size(); ++i) {
+      buffers[i].resize(bytes);
+      freeBuffers.push_back(static_cast<int>(i));
+    }
+    try {
+      worker = std::thread([this] { run(); });
+    } catch (const std::system_error& e) {
+      error = cannot(std::string("no thread to encode on (") + e.what() + ")");
+      return false;
+    }
+    return true;
+  }
+
+  // Ends the thread: at once when `drain` is false, else after the queued frames.
+  void stopThread(bool drain = false) {
+    if (!worker.joinable()) return;
+    {
+      std::lock_guard lock(mutex);
+      (drain ? closing : stopping) = true;
+    }
+    changed.notify_all();
+    worker.join();
+  }
+
+  // The buffer to fill next; -1 with the thread's failure in `error` when it has stopped.
+  int bufferToFill(std::string& error) {
+    if (filling >= 0) return filling;
+    std::unique_lock lock(mutex);
+    changed.wait(lock, [&] { return failed || !freeBuffers.empty(); });
+    if (failed) {
+      error = failure;
+      return -1;
+    }
+    filling = freeBuffers.back();
+    freeBuffers.pop_back();
+    return filling;
+  }
+
+  void submit(RowOrder rows) {
+    {
+      std::lock_guard lock(mutex);
+      queue.push_back({filling, rows});
+    }
+    changed.notify_all();
+    filling = -1;
+    ++added;
+  }
 };
 
 VideoWriter::VideoWriter() = default;
@@ -184,7 +319,7 @@ bool VideoWriter::isOpen() const {
   return encoder_ != nullptr;
 }
 int VideoWriter::frames() const {
-  return encoder_ ? static_cast<int>(encoder_->nextPts) : 0;
+  return encoder_ ? encoder_->added : 0;
 }
 void VideoWriter::cancel() {
   encoder_.reset();
@@ -196,11 +331,17 @@ namespace {
 void configureCodec(const FormatSpec& spec, AVCodecContext& codec, AVDictionary*& options) {
   codec.pix_fmt = spec.pixels;
   if (spec.format == VideoFormat::Mp4) {
-    // crf 20: between x264's default 23 and 18, which is about visually lossless. "fast"
-    // against "medium": a fifth less time for 2% more bytes (1280x800, synthetic painting).
-    // BT.709, limited range, tagged, is what players assume for HD material anyway.
+    // crf 20: between x264's default 23 and 18, which is about visually lossless.
+    // "veryfast": the encoder's time is what the export adds to drawing (issue 16: at most
+    // 5 ms a frame more than the render), and on a time-lapse of a 20,000-particle painting
+    // at 1280x800 x264 takes 5.6 ms a frame on one core against 11 for "fast", for a file
+    // no larger (a PSNR of 46 dB against the frames, 50 for "fast").
     av_dict_set(&options, "crf", "20", 0);
-    av_dict_set(&options, "preset", "fast", 0);
+    av_dict_set(&options, "preset", "veryfast", 0);
+    // The writer's own thread calls the encoder; x264's threads besides it are worth their
+    // cost (7% more CPU time on one thread's work) only on the cores the drawing leaves: all
+    // but one. On two cores that is none, and x264 works on the writer's thread alone.
+    codec.thread_count = static_cast<int>(std::max(2u, std::thread::hardware_concurrency()) - 1);
     codec.color_range = AVCOL_RANGE_MPEG;
     codec.colorspace = AVCOL_SPC_BT709;
     codec.color_primaries = AVCOL_PRI_BT709;
@@ -342,31 +483,35 @@ bool VideoWriter::open(const std::string& path, int width, int height, double fp
     error = e.cannot(ffmpegError(result));
     return false;
   }
+  if (!e.startThread(error)) return false;
   encoder_ = std::move(encoder);
   return true;
 }
 
-bool VideoWriter::addFrame(const std::uint8_t* rgba, std::string& error) {
+std::uint8_t* VideoWriter::frameBuffer(std::string& error) {
   if (!encoder_) {
     error = "cannot add a frame: no video is being written";
-    return false;
+    return nullptr;
   }
-  Encoder& e = *encoder_;
-  // The encoder may still hold the previous frame's buffer (GIF compares against it).
-  int result = av_frame_make_writable(e.frame);
-  if (result < 0) {
-    error = e.cannot(ffmpegError(result));
+  const int buffer = encoder_->bufferToFill(error);
+  if (buffer < 0) {
     encoder_.reset();
-    return false;
+    return nullptr;
   }
-  const std::uint8_t* source[1] = {rgba};
-  const int sourceStride[1] = {e.width * 4};
-  sws_scale(e.scaler, source, sourceStride, 0, e.height, e.frame->data, e.frame->linesize);
-  e.frame->pts = e.nextPts++;
-  if (!e.encode(e.frame, error)) {
-    encoder_.reset();
-    return false;
-  }
+  return encoder_->buffers[static_cast<std::size_t>(buffer)].data();
+}
+
+bool VideoWriter::addFrame(RowOrder rows, std::string& error) {
+  if (frameBuffer(error) == nullptr) return false;
+  encoder_->submit(rows);
+  return true;
+}
+
+bool VideoWriter::addFrame(const std::uint8_t* rgba, std::string& error) {
+  std::uint8_t* buffer = frameBuffer(error);
+  if (buffer == nullptr) return false;
+  std::memcpy(buffer, rgba, encoder_->buffers.front().size());
+  encoder_->submit(RowOrder::TopDown);
   return true;
 }
 
@@ -378,8 +523,14 @@ bool VideoWriter::finish(std::string& error) {
   // Dropped on every way out: on success the temporary file has become the target.
   const std::unique_ptr<Encoder> owned = std::move(encoder_);
   Encoder& e = *owned;
-  if (e.nextPts == 0) {
+  if (e.added == 0) {
     error = e.cannot("no frames were added");
+    return false;
+  }
+  // The frames still queued are encoded; then the FFmpeg objects are this thread's again.
+  e.stopThread(true);
+  if (e.failed) {
+    error = e.failure;
     return false;
   }
   if (!e.encode(nullptr, error)) return false;
