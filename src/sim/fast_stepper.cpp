@@ -6,6 +6,7 @@
 #include "sim/spring.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -30,12 +31,11 @@ constexpr double kSlackOfD1 = 0.25;  // how far i may move before its candidates
 // and a smaller reach means fewer particles tested per query: about 20 % faster than 0.25
 // on 20,000 scattered drops.
 constexpr double kLocalSlackOfD1 = 0.1;
-// The sweep grid's cells as a fraction of the query's reach: larger cells mean fewer cells
-// and more particles tested per query. With S8 within d2 every particle near i is asked
-// for, and 0.75 measured about 15 % faster than 0.5 (and than 1.0) on 20,000 scattered
-// drops and on the pool; unbounded, where only other regions are asked for, 0.5 is faster.
-constexpr double kLocalCellOfReach = 0.75;
-constexpr double kCellOfReach = 0.5;
+// The sweep grid's cells as a multiple of the query's reach: larger cells mean fewer cells
+// per query and more particles tested in them. A query then meets about four cells. On
+// 20,000 scattered drops (2026-12-16, both cohesions) 2.0 measured 20-25 % faster than
+// 0.75 and 0.5, and on the pool 10 %; 1.0 was between, 3.0 and 4.0 slower on the pool.
+constexpr double kCellOfReach = 2.0;
 // A same-region particle at most this many indices ahead is reached by testing every
 // particle in between directly, instead of asking the grid.
 constexpr std::uint32_t kDirectGap = 24;
@@ -188,9 +188,9 @@ void FastStepper::step(Particles& water, const Params& params,
 std::size_t FastStepper::workspaceBytes() const {
   return capacityBytes(node_) + capacityBytes(slot_) + capacityBytes(region_) +
          capacityBytes(parent_) + capacityBytes(regionSize_) + capacityBytes(regionHead_) +
-         capacityBytes(scratch_) + capacityBytes(sweepCells_) + capacityBytes(overflowNext_) +
-         capacityBytes(overflowPrev_) + capacityBytes(candidates_) + capacityBytes(entries_) +
-         capacityBytes(cellStart_) + capacityBytes(partLabel_);
+         capacityBytes(scratch_) + capacityBytes(sweepCells_) + capacityBytes(homeCell_) +
+         capacityBytes(overflowNext_) + capacityBytes(overflowPrev_) + capacityBytes(candidates_) +
+         capacityBytes(entries_) + capacityBytes(cellStart_) + capacityBytes(partLabel_);
 }
 
 // Phase 1, S1–S8: which pairs must be visited depends on S8's range (Params::cohesion).
@@ -242,13 +242,13 @@ struct FastStepper::SweepGrid {
   std::uint32_t n;
   std::uint32_t regions = 0;  // at the start of the step, numbered densely (region_)
 
-  // Nodes for `water` in cells at least cellOfReach · reach wide; each node's label is its
+  // Nodes for `water` in cells at least kCellOfReach · reach wide; each node's label is its
   // region's dense number (region_), its regionNext kNone; parent_ and regionSize_ the
   // union-find over the regions, each of them on its own.
-  SweepGrid(FastStepper& stepper, const Particles& water, double reach, double cellOfReach)
+  SweepGrid(FastStepper& stepper, const Particles& water, double reach)
       : s(stepper), n(static_cast<std::uint32_t>(water.size())) {
     grid = shapeGrid(
-        n, [&](std::size_t i) -> const Vec2& { return water.position[i]; }, cellOfReach* reach,
+        n, [&](std::size_t i) -> const Vec2& { return water.position[i]; }, kCellOfReach* reach,
         std::max(2.0 * n, 1024.0));
     s.slot_.resize(n);
     countingSort(
@@ -256,8 +256,11 @@ struct FastStepper::SweepGrid {
         [&](std::size_t i) { return grid.cell(water.position[i].x(), water.position[i].y()); },
         [&](std::uint32_t slot, std::size_t i) { s.slot_[i] = slot; }, s.cellStart_, s.scratch_);
     s.sweepCells_.resize(grid.cells());
-    for (std::uint32_t c = 0; c < grid.cells(); ++c)
+    s.homeCell_.resize(n);
+    for (std::uint32_t c = 0; c < grid.cells(); ++c) {
       s.sweepCells_[c] = {s.cellStart_[c], s.cellStart_[c + 1], kNone};
+      for (std::uint32_t e = s.cellStart_[c]; e < s.cellStart_[c + 1]; ++e) s.homeCell_[e] = c;
+    }
     regions = denseRegions(water.region, s.region_, s.scratch_);
     // The union-find over those regions, by size, through which S7 merges them.
     s.parent_.resize(regions);
@@ -325,33 +328,52 @@ struct FastStepper::SweepGrid {
     }
   }
 
-  // The sweep of node `si` starts: it leaves the grid (its stored place: by index).
+  // The sweep of node `si` starts: it leaves the grid. Its stored place is passed over at
+  // once: every particle before it in its home cell has a smaller index and has been swept
+  // already, so si is its cell's first, and a query never reads a swept node.
   void leave(std::uint32_t si) {
     if (s.node_[si].cell & kListed) unlink(si);
+    SweepCell& home = s.sweepCells_[s.homeCell_[si]];
+    assert(home.first == si);
+    home.first = si + 1;
   }
 
   // The sweep goes in index order, which for scattered water jumps about the grid: ask
-  // the memory for the next particles' nodes and grid rows before they are needed.
+  // the memory for what the next sweeps will read before they need it, in three stages
+  // (each reads only what the one before fetched): the node of i + 16; the cells around
+  // i + 8; the nodes stored in the cells around i + 4. The box of cells is the query's
+  // bounding box, which holds its disc.
   void prefetch(std::uint32_t i, double reach) const {
     if (i + 16 < n) __builtin_prefetch(&s.node_[s.slot_[i + 16]]);
-    if (i + 4 >= n) return;
-    const Vec2& p = s.node_[s.slot_[i + 4]].p;
-    grid.forCellsNear(p.x(), p.y(), reach, [&](std::uint32_t y, std::uint32_t xa, std::uint32_t) {
-      const Node* row = &s.node_[std::min(s.sweepCells_[y * grid.w + xa].first, n - 1)];
-      __builtin_prefetch(row);
-      __builtin_prefetch(row + 1);
+    auto rows = [&](std::uint32_t ahead, auto fn) {
+      if (i + ahead >= n) return;
+      const Vec2& p = s.node_[s.slot_[i + ahead]].p;
+      const std::uint32_t xa = grid.cx(p.x() - reach), xb = grid.cx(p.x() + reach);
+      for (std::uint32_t y = grid.cy(p.y() - reach); y <= grid.cy(p.y() + reach); ++y)
+        fn(y * grid.w + xa, y * grid.w + xb);
+    };
+    rows(8, [&](std::uint32_t a, std::uint32_t b) {
+      __builtin_prefetch(&s.sweepCells_[a]);
+      __builtin_prefetch(&s.sweepCells_[b]);
+    });
+    rows(4, [&](std::uint32_t a, std::uint32_t b) {
+      const Node* from = s.node_.data() + s.sweepCells_[a].first;
+      const Node* to = s.node_.data() + s.sweepCells_[b].end;
+      for (const char* line = reinterpret_cast<const char*>(from);
+           line < reinterpret_cast<const char*>(to); line += 64)
+        __builtin_prefetch(line);
     });
   }
 
-  // During the sweep of i: every particle j > last not yet swept that `wanted` accepts,
+  // During a sweep: every particle j > last not yet swept that `wanted` accepts,
   // with |q − p_j|² < reach², as index << 32 | node, sorted by index (in s.candidates_,
   // which keeps the largest size it has needed). The test is written without branches
   // (each node is stored, and kept when it passes), as most nodes of dense water are
   // tested and many pass. (Merging the sorted runs that cells give, instead of sorting,
   // measured no faster.)
   template <class Wanted>
-  std::span<const std::uint64_t> gather(std::uint32_t i, std::uint32_t last, const Vec2& q,
-                                        double reach, Wanted wanted) {
+  std::span<const std::uint64_t> gather(std::uint32_t last, const Vec2& q, double reach,
+                                        Wanted wanted) {
     const double reach2 = reach * reach;
     std::vector<std::uint64_t>& cand = s.candidates_;
     std::uint32_t count = 0;
@@ -367,11 +389,9 @@ struct FastStepper::SweepGrid {
     grid.forCellsNear(
         q.x(), q.y(), reach, [&](std::uint32_t y, std::uint32_t xa, std::uint32_t xb) {
           for (std::uint32_t c = y * grid.w + xa; c <= y * grid.w + xb; ++c) {
-            SweepCell& cell = s.sweepCells_[c];
+            const SweepCell& cell = s.sweepCells_[c];
             std::uint32_t e = cell.first;
             const std::uint32_t end = cell.end;
-            while (e < end && s.node_[e].index <= i) ++e;
-            cell.first = e;
             room(end - e);
             for (; e < end; ++e) offer(e);
             for (std::uint32_t o = cell.overflow; o != kNone; o = s.overflowNext_[o]) {
@@ -380,7 +400,16 @@ struct FastStepper::SweepGrid {
             }
           }
         });
-    std::sort(cand.begin(), cand.begin() + count);
+    if (count <= 64) {  // the common case: an insertion sort, without std::sort's set-up
+      for (std::uint32_t a = 1; a < count; ++a) {
+        const std::uint64_t v = cand[a];
+        std::uint32_t b = a;
+        for (; b > 0 && cand[b - 1] > v; --b) cand[b] = cand[b - 1];
+        cand[b] = v;
+      }
+    } else {
+      std::sort(cand.begin(), cand.begin() + count);
+    }
     std::vector<std::uint64_t>* from = &cand;
     return {from->data(), count};
   }
@@ -417,7 +446,8 @@ void FastStepper::localPairPhase(Particles& water, const Params& params) {
   const PairConstants c(params, kLocalSlackOfD1);
   const double alpha = c.alpha, d1 = c.d1, d2 = c.d2, rest2 = c.rest2;
   const double reach = c.reach, slack2 = c.slack2;
-  SweepGrid sweep(*this, water, reach, kLocalCellOfReach);
+  const double farD1Squared = d1 * d1 * (1.0 + kRoundingGuard);
+  SweepGrid sweep(*this, water, reach);
   const std::uint32_t n = sweep.n;
   std::vector<std::uint32_t>& size = regionSize_;
   auto anyRegion = [](const Node&) { return true; };
@@ -431,7 +461,7 @@ void FastStepper::localPairPhase(Particles& water, const Params& params) {
     Vec2& pi = node_[si].p;
     Vec2 q = pi;
     std::uint32_t last = i;  // the last j visited
-    std::span<const std::uint64_t> cand = sweep.gather(i, last, q, reach, anyRegion);
+    std::span<const std::uint64_t> cand = sweep.gather(last, q, reach, anyRegion);
     // i's region: it changes only through a merge of i's own (S7 below).
     std::uint32_t ri = find(parent_, node_[si].label);
     std::size_t k = 0;
@@ -440,7 +470,7 @@ void FastStepper::localPairPhase(Particles& water, const Params& params) {
       // more from q, ask again at its position, for the j after the last one visited.
       if (squaredDistance(pi, q) >= slack2) {
         q = pi;
-        cand = sweep.gather(i, last, q, reach, anyRegion);
+        cand = sweep.gather(last, q, reach, anyRegion);
         k = 0;
       }
       if (k == cand.size()) break;
@@ -450,8 +480,11 @@ void FastStepper::localPairPhase(Particles& water, const Params& params) {
       if (j <= last) continue;
       last = j;
       Node& nj = node_[sj];
+      // Nothing for either kind of pair at D ≥ d1 (d2 < d1). A squared distance beyond
+      // d1²(1 + guard) has a computed D ≥ d1 too, so its square root is not taken.
+      if (!(squaredDistance(pi, nj.p) < farD1Squared)) continue;
       const double d = distance(pi, nj.p);  // S1
-      if (!(d < d1)) continue;              // nothing for either kind of pair (d2 < d1)
+      if (!(d < d1)) continue;
       const std::uint32_t rj = find(parent_, nj.label);
       if (ri == rj) {  // S2: same region
         if (d < d2) {  // S8, within d2
@@ -501,7 +534,7 @@ void FastStepper::unboundedPairPhase(Particles& water, const Params& params) {
   const double alpha = c.alpha, d1 = c.d1, rest2 = c.rest2;
   const double reach = c.reach, slack2 = c.slack2;
   constexpr std::uint32_t kEnd = kNone;  // ends a region list
-  SweepGrid sweep(*this, water, reach, kCellOfReach);
+  SweepGrid sweep(*this, water, reach);
   const std::uint32_t regions = sweep.regions;
   const std::uint32_t n = sweep.n;
 
@@ -582,7 +615,7 @@ void FastStepper::unboundedPairPhase(Particles& water, const Params& params) {
           if (j == sIndex) sj = s;
         } else {
           q = pi;
-          cand = sweep.gather(i, last, q, reach, [&](const Node& no) { return no.label != root; });
+          cand = sweep.gather(last, q, reach, [&](const Node& no) { return no.label != root; });
           asked = true;
           k = 0;
         }

@@ -66,6 +66,7 @@ class FastStepper final : public Stepper {
   std::vector<std::uint32_t> scratch_;     // list tails, region sizes, cell fill points
   std::vector<std::uint32_t> overflowNext_, overflowPrev_;
   std::vector<SweepCell> sweepCells_;      // phase 1's cells
+  std::vector<std::uint32_t> homeCell_;    // per node: the cell it is stored in
   std::vector<std::uint64_t> candidates_;  // particles that a sweep may reach (S3)
   // The grid's cells: cellStart_[c] .. cellStart_[c + 1] are cell c's nodes (phase 1) or
   // entries (phase 3).
