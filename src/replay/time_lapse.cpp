@@ -67,6 +67,7 @@ bool TimeLapse::open(const Document& doc, const std::string& folder, const std::
 
   shown_ = exportView(doc, width_, height_);
   shown_.history = {};
+  shown_.painting.water = {};  // drawn from the replay's water
   replay_ = std::make_unique<Replay>(history_);
   schedule_ = std::make_unique<FrameSchedule>(replayTicks(history_.events), options);
   frame_ = 0;
@@ -80,13 +81,19 @@ bool TimeLapse::done() const {
 bool TimeLapse::next(std::string& error) {
   if (done() || !writer_.isOpen()) return false;
   const std::uint64_t tick = schedule_->tickOf(frame_);
-  while (replay_->ticks() < tick && replay_->tick()) {
+  // A frame that shows the tick the last one showed (the hold at the end, or a speed of
+  // less than a tick a frame) is the same picture, which the target still holds.
+  const bool moved = frame_ == 0 || tick != drawnTick_;
+  if (moved) {
+    while (replay_->ticks() < tick && replay_->tick()) {
+    }
+    if (tick == schedule_->totalTicks) replay_->runToEnd();  // and what follows the last tick
+    shown_.painting.params = replay_->params();
+    target_.bind();
+    // The renderer takes the water as an argument; the document gives it the rest.
+    renderer_->draw(replay_->water(), replay_->water(), 1.0f, shown_, width_, height_);
+    drawnTick_ = tick;
   }
-  if (tick == schedule_->totalTicks) replay_->runToEnd();  // and what follows the last tick
-  shown_.painting.water = replay_->water();
-  shown_.painting.params = replay_->params();
-  target_.bind();
-  renderer_->draw(shown_.painting.water, shown_.painting.water, 1.0f, shown_, width_, height_);
   // The pixels go straight into the writer's buffer, bottom row first as GL gives them; the
   // writer encodes them on its own thread while the next frame is replayed and drawn.
   std::uint8_t* pixels = writer_.frameBuffer(error);

@@ -61,7 +61,7 @@ class TimeLapse {
 
  private:
   PaintingHistory history_;
-  Document shown_;  // the document's settings, with no history: its water is set each frame
+  Document shown_;  // the document's settings, with no history and no water: the replay's is drawn
   std::unique_ptr<Replay> replay_;
   std::unique_ptr<FrameSchedule> schedule_;
   std::unique_ptr<WaterRenderer> renderer_;
@@ -69,6 +69,7 @@ class TimeLapse {
   VideoWriter writer_;
   int width_ = 0, height_ = 0;
   std::uint64_t frame_ = 0;
+  std::uint64_t drawnTick_ = 0;  // the tick the target shows
 };
 
 }  // namespace wp

@@ -133,7 +133,9 @@ struct VideoWriter::Encoder {
   AVCodecContext* codec = nullptr;
   AVFormatContext* muxer = nullptr;
   AVStream* stream = nullptr;
-  SwsContext* scaler = nullptr;
+  SwsContext* scaler = nullptr;  // RGBA (or, for MP4, the packed RGB) to the encoder's pixels
+  SwsContext* packer = nullptr;  // MP4: RGBA to packed 24-bit BGR first
+  std::vector<std::uint8_t> packed;
   AVFrame* frame = nullptr;
   AVPacket* packet = nullptr;
   int width = 0;
@@ -172,6 +174,7 @@ struct VideoWriter::Encoder {
     }
     avcodec_free_context(&codec);
     sws_freeContext(scaler);
+    sws_freeContext(packer);
     av_frame_free(&frame);
     av_packet_free(&packet);
     if (fd >= 0) ::close(fd);
@@ -221,7 +224,15 @@ struct VideoWriter::Encoder {
     const std::uint8_t* source[1] = {
         rows == RowOrder::TopDown ? rgba : rgba + static_cast<std::size_t>(height - 1) * stride};
     const int sourceStride[1] = {rows == RowOrder::TopDown ? stride : -stride};
-    sws_scale(scaler, source, sourceStride, 0, height, frame->data, frame->linesize);
+    if (packer != nullptr) {
+      std::uint8_t* bgr[1] = {packed.data()};
+      const int bgrStride[1] = {width * 3};
+      sws_scale(packer, source, sourceStride, 0, height, bgr, bgrStride);
+      const std::uint8_t* bgrSource[1] = {packed.data()};
+      sws_scale(scaler, bgrSource, bgrStride, 0, height, frame->data, frame->linesize);
+    } else {
+      sws_scale(scaler, source, sourceStride, 0, height, frame->data, frame->linesize);
+    }
     frame->pts = nextPts++;
     return true;
   }
@@ -464,9 +475,20 @@ bool VideoWriter::open(const std::string& path, int width, int height, double fp
   }
 
   // Alpha is dropped: RGB0 reads the fourth byte as padding (and a BGRA target gets 255).
-  e.scaler = sws_getContext(width, height, AV_PIX_FMT_RGB0, width, height, spec.pixels,
-                            SWS_BICUBIC | SWS_ACCURATE_RND, nullptr, nullptr, nullptr);
-  if (e.scaler == nullptr) {
+  // MP4 goes through packed BGR: swscale has fast paths from RGB0 to BGR24 and from BGR24 to
+  // yuv420p (the latter without SWS_ACCURATE_RND), 1.8 ms a 1280x800 frame in all against
+  // 3.3 for RGB0 to yuv420p directly, and the same pixels within 1 (its chroma is the mean
+  // of each 2x2 block, but in the last two rows, which take one pixel's).
+  const bool viaBgr = spec.format == VideoFormat::Mp4;
+  e.scaler = sws_getContext(
+      width, height, viaBgr ? AV_PIX_FMT_BGR24 : AV_PIX_FMT_RGB0, width, height, spec.pixels,
+      viaBgr ? SWS_BICUBIC : SWS_BICUBIC | SWS_ACCURATE_RND, nullptr, nullptr, nullptr);
+  if (viaBgr) {
+    e.packer = sws_getContext(width, height, AV_PIX_FMT_RGB0, width, height, AV_PIX_FMT_BGR24,
+                              SWS_POINT, nullptr, nullptr, nullptr);
+    e.packed.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3);
+  }
+  if (e.scaler == nullptr || (viaBgr && e.packer == nullptr)) {
     error = e.cannot("no conversion from RGBA to the encoder's pixels");
     return false;
   }
