@@ -235,7 +235,7 @@ struct WaterRenderer::Gl {
   float maxPointSize = 64;
   // Scratch, kept between frames to avoid reallocating.
   std::vector<float> x, y;
-  std::vector<std::uint32_t> slot, scratch;  // each particle's body (denseRegions)
+  std::vector<std::uint32_t> slot, scratch;  // each particle's body (canonicalLabels)
   std::vector<Body> bodies;
   std::vector<RegionId> bodyRegion;
   std::vector<FieldSplat> splats;
@@ -672,7 +672,7 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
 
   // Bodies of water: count, centre and reach of each region, numbered in order of first
   // particle (so that the picture never depends on hashing).
-  const std::size_t bodies = denseRegions(current.region, g.slot, g.scratch);
+  const std::size_t bodies = canonicalLabels(current.region, g.slot, g.scratch);
   g.bodies.assign(bodies, Body{});
   g.bodyRegion.resize(bodies);
   for (std::size_t i = 0; i < n; ++i) {

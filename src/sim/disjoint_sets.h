@@ -1,4 +1,6 @@
-// Union-find with path halving and union by size: the connected parts of phase 3.
+// Union-find with path halving and union by weight: the regions that S7 merges in phase 1
+// (weighted by their particles) and the connected parts of phase 3 (one element each).
+// The project's one union-find.
 #pragma once
 
 #include <cstddef>
@@ -11,9 +13,18 @@ namespace wp {
 
 class DisjointSets {
  public:
-  explicit DisjointSets(std::size_t n) : parent_(n), size_(n, 1) {
+  DisjointSets() = default;
+  explicit DisjointSets(std::size_t n) { reset(n); }
+
+  // n sets of one element each, each of the given weight; the buffers keep their capacity.
+  void reset(std::size_t n, std::uint32_t weight = 1) {
+    parent_.resize(n);
     std::iota(parent_.begin(), parent_.end(), std::uint32_t{0});
+    weight_.assign(n, weight);
   }
+  // Root x stands for `more` things more (a region: its particles), which union by weight
+  // compares.
+  void addWeight(std::uint32_t x, std::uint32_t more) { weight_[x] += more; }
 
   std::uint32_t find(std::uint32_t x) {
     while (parent_[x] != x) {
@@ -23,18 +34,28 @@ class DisjointSets {
     return x;
   }
 
+  // Joins the sets of two different roots, the lighter under the heavier (on a tie, b under
+  // a); returns the root of the joined set.
+  std::uint32_t joinRoots(std::uint32_t a, std::uint32_t b) {
+    if (weight_[a] < weight_[b]) std::swap(a, b);
+    parent_[b] = a;
+    weight_[a] += weight_[b];
+    return a;
+  }
+
   void unite(std::uint32_t a, std::uint32_t b) {
     a = find(a);
     b = find(b);
-    if (a == b) return;
-    if (size_[a] < size_[b]) std::swap(a, b);
-    parent_[b] = a;
-    size_[a] += size_[b];
+    if (a != b) joinRoots(a, b);
+  }
+
+  std::size_t capacityBytes() const {
+    return (parent_.capacity() + weight_.capacity()) * sizeof(std::uint32_t);
   }
 
  private:
   std::vector<std::uint32_t> parent_;
-  std::vector<std::uint32_t> size_;
+  std::vector<std::uint32_t> weight_;
 };
 
 }  // namespace wp

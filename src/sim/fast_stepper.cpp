@@ -9,8 +9,6 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
-#include <numeric>
-#include <unordered_map>
 
 namespace wp {
 namespace {
@@ -140,15 +138,6 @@ void fillCells(const GridShape& grid, std::size_t n, PointOf point, RegionOf reg
       cellStart, fill);
 }
 
-// Union-find's find with path halving, over a parent array.
-std::uint32_t find(std::vector<std::uint32_t>& parent, std::uint32_t r) {
-  while (parent[r] != r) {
-    parent[r] = parent[parent[r]];
-    r = parent[r];
-  }
-  return r;
-}
-
 // S9–S14 as applyBrush does it, with a cheaper test first: a particle whose squared
 // distance to the centre is clearly beyond (rb + rp)² has a computed D > rb + rp too, and
 // pushParticle would leave it alone (S10). Every other particle goes through pushParticle.
@@ -187,10 +176,10 @@ void FastStepper::step(Particles& water, const Params& params,
 
 std::size_t FastStepper::workspaceBytes() const {
   return capacityBytes(node_) + capacityBytes(slot_) + capacityBytes(region_) +
-         capacityBytes(parent_) + capacityBytes(regionSize_) + capacityBytes(regionHead_) +
+         regions_.capacityBytes() + parts_.capacityBytes() + capacityBytes(regionHead_) +
          capacityBytes(scratch_) + capacityBytes(sweepCells_) + capacityBytes(homeCell_) +
          capacityBytes(overflowNext_) + capacityBytes(overflowPrev_) + capacityBytes(candidates_) +
-         capacityBytes(entries_) + capacityBytes(cellStart_) + capacityBytes(partLabel_);
+         capacityBytes(entries_) + capacityBytes(cellStart_);
 }
 
 // Phase 1, S1–S8: which pairs must be visited depends on S8's range (Params::cohesion).
@@ -243,7 +232,7 @@ struct FastStepper::SweepGrid {
   std::uint32_t regions = 0;  // at the start of the step, numbered densely (region_)
 
   // Nodes for `water` in cells at least kCellOfReach · reach wide; each node's label is its
-  // region's dense number (region_), its regionNext kNone; parent_ and regionSize_ the
+  // region's dense number (region_), its regionNext kNone; regions_ the
   // union-find over the regions, each of them on its own.
   SweepGrid(FastStepper& stepper, const Particles& water, double reach)
       : s(stepper), n(static_cast<std::uint32_t>(water.size())) {
@@ -261,12 +250,10 @@ struct FastStepper::SweepGrid {
       s.sweepCells_[c] = {s.cellStart_[c], s.cellStart_[c + 1], kNone};
       for (std::uint32_t e = s.cellStart_[c]; e < s.cellStart_[c + 1]; ++e) s.homeCell_[e] = c;
     }
-    regions = denseRegions(water.region, s.region_, s.scratch_);
+    regions = canonicalLabels(water.region, s.region_, s.scratch_);
     // The union-find over those regions, by size, through which S7 merges them.
-    s.parent_.resize(regions);
-    std::iota(s.parent_.begin(), s.parent_.end(), std::uint32_t{0});
-    s.regionSize_.assign(regions, 0);
-    for (std::uint32_t r : s.region_) ++s.regionSize_[r];
+    s.regions_.reset(regions, 0);
+    for (std::uint32_t r : s.region_) s.regions_.addWeight(r, 1);
     s.node_.resize(n);
     for (std::uint32_t i = 0; i < n; ++i) {
       Node& nd = s.node_[s.slot_[i]];
@@ -320,11 +307,11 @@ struct FastStepper::SweepGrid {
     return distance(pi, s.node_[sj].p) < c.d2;  // S6
   }
 
-  // Phase 1 is over: the nodes' positions and regions (through parent_) into `water`.
+  // Phase 1 is over: the nodes' positions and regions (through regions_) into `water`.
   void writeBack(Particles& water) {
     for (const Node& nd : s.node_) {
       water.position[nd.index] = nd.p;
-      water.region[nd.index] = find(s.parent_, nd.label);
+      water.region[nd.index] = s.regions_.find(nd.label);
     }
   }
 
@@ -449,7 +436,6 @@ void FastStepper::localPairPhase(Particles& water, const Params& params) {
   const double farD1Squared = d1 * d1 * (1.0 + kRoundingGuard);
   SweepGrid sweep(*this, water, reach);
   const std::uint32_t n = sweep.n;
-  std::vector<std::uint32_t>& size = regionSize_;
   auto anyRegion = [](const Node&) { return true; };
 
   // Candidates: index << 32 | node, sorted by index. A particle that has left the cell it
@@ -463,7 +449,7 @@ void FastStepper::localPairPhase(Particles& water, const Params& params) {
     std::uint32_t last = i;  // the last j visited
     std::span<const std::uint64_t> cand = sweep.gather(last, q, reach, anyRegion);
     // i's region: it changes only through a merge of i's own (S7 below).
-    std::uint32_t ri = find(parent_, node_[si].label);
+    std::uint32_t ri = regions_.find(node_[si].label);
     std::size_t k = 0;
     for (;;) {
       // Checked before every visit and before the sweep ends: once i has moved slack or
@@ -485,17 +471,14 @@ void FastStepper::localPairPhase(Particles& water, const Params& params) {
       if (!(squaredDistance(pi, nj.p) < farD1Squared)) continue;
       const double d = distance(pi, nj.p);  // S1
       if (!(d < d1)) continue;
-      const std::uint32_t rj = find(parent_, nj.label);
+      const std::uint32_t rj = regions_.find(nj.label);
       if (ri == rj) {  // S2: same region
         if (d < d2) {  // S8, within d2
           applySpring(pi, nj.p, d, rest2, alpha);
           sweep.moved(sj);
         }
       } else if (sweep.attract(pi, sj, d, c)) {  // S3 (d < d1) to S6; S7: union by size
-        const auto [from, to] = size[ri] < size[rj] ? std::pair(ri, rj) : std::pair(rj, ri);
-        parent_[from] = to;
-        size[to] += size[from];
-        ri = to;
+        ri = regions_.joinRoots(ri, rj);
       }
     }
   }
@@ -552,7 +535,6 @@ void FastStepper::unboundedPairPhase(Particles& water, const Params& params) {
     }
     tail[r] = si;
   }
-  std::vector<std::uint32_t>& size = regionSize_;
 
   auto indexOf = [&](std::uint32_t slot) { return slot == kEnd ? n : node_[slot].index; };
 
@@ -560,18 +542,13 @@ void FastStepper::unboundedPairPhase(Particles& water, const Params& params) {
   // not yet swept is the sorted merge of both lists (i's list starts at i). The smaller
   // region (by size) takes the larger's label; its particles not yet swept are relabelled
   // (small into large: O(n log n) a step at worst), so a region test is one load; swept
-  // ones are found through parent_ at the end. Returns the label.
+  // ones are found through regions_ at the end. Returns the label.
   auto merge = [&](std::uint32_t si, std::uint32_t ri, std::uint32_t rj) {
     std::uint32_t a = node_[si].regionNext;
     std::uint32_t b = regionHead_[rj];
-    std::uint32_t from = rj, to = ri, m = b;
-    if (size[ri] < size[rj]) {
-      std::swap(from, to);
-      m = si;
-    }
-    for (; m != kEnd; m = node_[m].regionNext) node_[m].label = to;
-    parent_[from] = to;
-    size[to] += size[from];
+    const std::uint32_t to = regions_.joinRoots(ri, rj);
+    for (std::uint32_t m = to == ri ? b : si; m != kEnd; m = node_[m].regionNext)
+      node_[m].label = to;
     regionHead_[to] = si;
     std::uint32_t last = si;
     while (a != kEnd && b != kEnd) {
@@ -676,12 +653,12 @@ void FastStepper::splitPhase(Particles& water, const Params& params) {
   // distance() is symmetric to the bit) joins two parts. The order of joins does not
   // change the parts, so cells are walked in memory order: each cell against itself and
   // its four neighbours ahead (right, and the three below), so each pair is seen once.
-  DisjointSets parts(n);
+  parts_.reset(n);
   auto join = [&](const Entry& a, const Entry& b) {
     const Vec2 pa(a.x, a.y), pb(b.x, b.y);
     if (a.region != b.region || !(squaredDistance(pa, pb) < near2)) return;
-    if (parts.find(a.index) == parts.find(b.index)) return;
-    if (distance(pa, pb) < d2) parts.unite(a.index, b.index);
+    const std::uint32_t ra = parts_.find(a.index), rb = parts_.find(b.index);
+    if (ra != rb && distance(pa, pb) < d2) parts_.joinRoots(ra, rb);
   };
   for (std::uint32_t y = 0; y < grid.h; ++y) {
     for (std::uint32_t x = 0; x < grid.w; ++x) {
@@ -705,14 +682,8 @@ void FastStepper::splitPhase(Particles& water, const Params& params) {
       }
     }
   }
-  partLabel_.resize(n);
-  std::fill(partLabel_.begin(), partLabel_.end(), kNone);
-  std::uint32_t next = 0;
-  for (std::uint32_t i = 0; i < n; ++i) {
-    std::uint32_t& label = partLabel_[parts.find(i)];
-    if (label == kNone) label = next++;
-    water.region[i] = label;
-  }
+  for (std::uint32_t i = 0; i < n; ++i) water.region[i] = parts_.find(i);
+  canonicalLabels(water.region, water.region, scratch_);
 }
 
 }  // namespace wp

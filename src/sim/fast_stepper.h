@@ -7,6 +7,7 @@
 #pragma once
 
 #include "sim/brush.h"
+#include "sim/disjoint_sets.h"
 #include "sim/params.h"
 #include "sim/particles.h"
 #include "sim/stepper.h"
@@ -60,8 +61,7 @@ class FastStepper final : public Stepper {
   std::vector<Node> node_;                 // cell after cell of the grid
   std::vector<std::uint32_t> slot_;        // per particle index: its node
   std::vector<std::uint32_t> region_;      // each particle's region at the step's start
-  std::vector<std::uint32_t> parent_;      // union-find over those regions (S7 merges)
-  std::vector<std::uint32_t> regionSize_;  // and their sizes, for union by size
+  DisjointSets regions_;                   // union-find over those regions (S7 merges)
   std::vector<std::uint32_t> regionHead_;  // per label: its first node not yet swept (unbounded)
   std::vector<std::uint32_t> scratch_;     // list tails, region sizes, cell fill points
   std::vector<std::uint32_t> overflowNext_, overflowPrev_;
@@ -73,7 +73,7 @@ class FastStepper final : public Stepper {
   std::vector<Entry> entries_;
   std::vector<std::uint32_t> cellStart_;
   // Phase 3.
-  std::vector<std::uint32_t> partLabel_;
+  DisjointSets parts_;  // each region's connected parts under d2
 };
 
 }  // namespace wp

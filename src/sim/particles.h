@@ -2,10 +2,12 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <type_traits>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace wp {
@@ -40,30 +42,64 @@ RegionId freshRegionId(const Particles& water);
 // How many bodies of water there are.
 std::size_t countRegions(const Particles& water);
 
-// Labels 0, 1, 2, ... in order of each ID's first appearance: equal IDs get equal labels and
-// distinct IDs distinct ones, so the partition is kept and equal partitions get equal
-// labels. Any integer ID type (a painting file's IDs are read as 64-bit: painting_file.cpp).
-// `labels` may be `ids` itself (each ID is read before its label is written).
+// Labels 0, 1, 2, ... in order of each ID's first appearance, into `labels`; returns how
+// many there are. Equal IDs get equal labels and distinct IDs distinct ones, so the
+// partition is kept and equal partitions get equal labels. The one relabelling of the
+// project: the steppers, phase 3, the file reader and the renderer all number regions so.
+// Any integer ID type (a painting file's IDs are read as 64-bit: painting_file.cpp).
+// `labels` may be `ids` itself (each ID is read before its label is written); `scratch`
+// keeps its capacity between calls. IDs already so numbered, as every stepper and the file
+// reader leave them, are copied as they are; small IDs go through a table, others a map.
 template <class Id>
-void canonicalLabels(const std::vector<Id>& ids, std::vector<RegionId>& labels) {
+std::uint32_t canonicalLabels(const std::vector<Id>& ids, std::vector<RegionId>& labels,
+                              std::vector<std::uint32_t>& scratch) {
   static_assert(std::is_integral_v<Id>, "region IDs are integers");
+  const std::size_t n = ids.size();
+  std::uint32_t next = 0;
+  bool canonical = true;
+  for (Id id : ids) {
+    if (std::cmp_equal(id, next)) {
+      ++next;
+    } else if (!std::cmp_less(id, next)) {
+      canonical = false;
+      break;
+    }
+  }
+  if (canonical) {
+    if (static_cast<const void*>(&ids) != static_cast<const void*>(&labels))
+      labels.assign(ids.begin(), ids.end());
+    return next;
+  }
+  labels.resize(n);
+  next = 0;
+  const auto [lo, hi] = std::minmax_element(ids.begin(), ids.end());
+  constexpr std::uint32_t kUnlabelled = ~std::uint32_t{0};
+  if (std::cmp_greater_equal(*lo, 0) && std::cmp_less(*hi, 4 * n + 1024)) {
+    scratch.assign(static_cast<std::size_t>(*hi) + 1, kUnlabelled);
+    for (std::size_t i = 0; i < n; ++i) {
+      std::uint32_t& label = scratch[static_cast<std::size_t>(ids[i])];
+      if (label == kUnlabelled) label = next++;
+      labels[i] = label;
+    }
+    return next;
+  }
   std::unordered_map<Id, RegionId> label;
-  label.reserve(ids.size());
-  labels.resize(ids.size());
-  for (std::size_t i = 0; i < ids.size(); ++i) {
+  label.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
     labels[i] = label.try_emplace(ids[i], static_cast<RegionId>(label.size())).first->second;
   }
+  return static_cast<std::uint32_t>(label.size());
+}
+
+template <class Id>
+std::uint32_t canonicalLabels(const std::vector<Id>& ids, std::vector<RegionId>& labels) {
+  std::vector<std::uint32_t> scratch;
+  return canonicalLabels(ids, labels, scratch);
 }
 
 // Relabels regions 0, 1, 2, ... in order of each region's first particle (canonicalLabels
 // in place). The partition is unchanged; labels of equal partitions can be compared directly.
 void canonicalizeRegions(std::vector<RegionId>& region);
-
-// The regions of `labels` numbered 0, 1, ... in order of first appearance into `dense`;
-// returns how many there are. Labels that are already so numbered (as every stepper and
-// the file reader leave them) are copied as they are; `scratch` is reused between calls.
-std::uint32_t denseRegions(const std::vector<RegionId>& labels, std::vector<std::uint32_t>& dense,
-                           std::vector<std::uint32_t>& scratch);
 
 // True when the two labelings group the particles the same way.
 bool samePartition(const std::vector<RegionId>& a, const std::vector<RegionId>& b);
