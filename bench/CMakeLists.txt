@@ -14,3 +14,9 @@ add_executable(waterpaint_render_bench bench_render.cpp)
 target_link_libraries(waterpaint_render_bench PRIVATE waterpaint_render waterpaint_offscreen
   benchmark::benchmark)
 waterpaint_warnings(waterpaint_render_bench)
+
+# Replay against the bare stepper, and the time-lapse export against its replay and drawing.
+add_executable(waterpaint_bench_replay bench_replay.cpp)
+target_link_libraries(waterpaint_bench_replay PRIVATE waterpaint_replay waterpaint_offscreen
+  waterpaint_io waterpaint_sim benchmark::benchmark)
+waterpaint_warnings(waterpaint_bench_replay)
