@@ -4,6 +4,7 @@
 #include "io/json_fields.h"
 #include "io/painting_file_json.h"
 
+#include <cassert>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -110,6 +111,7 @@ Particles readParticles(const Json& parent, const std::string& parentPath, const
   water.position.reserve(x.size());
   for (std::size_t i = 0; i < x.size(); ++i) water.position.emplace_back(x[i], y[i]);
   canonicalLabels(ids, water.region);  // first appearance order, as the format promises
+  assert(isCanonical(water.region));
   return water;
 }
 

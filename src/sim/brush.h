@@ -1,4 +1,4 @@
-// What a brush does in phase 2 of a step (shared/METHOD.md, "Phase 2 — brushes").
+// What a brush does in phase 2 of a step (docs/method.md, "Phase 2: brushes").
 #pragma once
 
 #include "sim/params.h"

@@ -26,6 +26,8 @@ class DisjointSets {
   // compares.
   void addWeight(std::uint32_t x, std::uint32_t more) { weight_[x] += more; }
 
+  std::uint32_t weight(std::uint32_t root) const { return weight_[root]; }
+
   std::uint32_t find(std::uint32_t x) {
     while (parent_[x] != x) {
       parent_[x] = parent_[parent_[x]];

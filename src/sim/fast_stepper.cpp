@@ -177,9 +177,9 @@ void FastStepper::step(Particles& water, const Params& params,
 std::size_t FastStepper::workspaceBytes() const {
   return capacityBytes(node_) + capacityBytes(slot_) + capacityBytes(region_) +
          regions_.capacityBytes() + parts_.capacityBytes() + capacityBytes(regionHead_) +
-         capacityBytes(scratch_) + capacityBytes(sweepCells_) + capacityBytes(homeCell_) +
-         capacityBytes(overflowNext_) + capacityBytes(overflowPrev_) + capacityBytes(candidates_) +
-         capacityBytes(entries_) + capacityBytes(cellStart_);
+         capacityBytes(regionTail_) + capacityBytes(scratch_) + capacityBytes(sweepCells_) +
+         capacityBytes(homeCell_) + capacityBytes(overflowNext_) + capacityBytes(overflowPrev_) +
+         capacityBytes(candidates_) + capacityBytes(entries_) + capacityBytes(cellStart_);
 }
 
 // Phase 1, S1–S8: which pairs must be visited depends on S8's range (Params::cohesion).
@@ -265,6 +265,26 @@ struct FastStepper::SweepGrid {
     }
     s.overflowNext_.resize(n);
     s.overflowPrev_.resize(n);
+    assert(invariantsHold());
+  }
+
+  // What the sweep relies on, checked in debug builds (the sanitizer build runs them):
+  // every node in its home cell, each cell's nodes in ascending index (so that swept
+  // nodes lead it and SweepCell::first can pass them), every region label below
+  // `regions`, and the regions' weights adding up to the particles.
+  bool invariantsHold() const {
+    for (std::uint32_t c = 0; c < grid.cells(); ++c) {
+      for (std::uint32_t e = s.cellStart_[c]; e < s.cellStart_[c + 1]; ++e) {
+        if (s.homeCell_[e] != c || (s.node_[e].cell & ~kListed) != c) return false;
+        if (e > s.cellStart_[c] && s.node_[e - 1].index >= s.node_[e].index) return false;
+      }
+    }
+    std::size_t weight = 0;
+    for (std::uint32_t r = 0; r < regions; ++r) weight += s.regions_.weight(r);
+    for (std::uint32_t i = 0; i < n; ++i) {
+      if (s.region_[i] >= regions || s.node_[s.slot_[i]].index != i) return false;
+    }
+    return weight == n && s.cellStart_[grid.cells()] == n;
   }
 
   // Node::cell is the cell the particle is in now; kListed marks one that has left the
@@ -486,6 +506,56 @@ void FastStepper::localPairPhase(Particles& water, const Params& params) {
   sweep.writeBack(water);
 }
 
+namespace {
+constexpr std::uint32_t kEnd = kNone;  // ends a region list
+}  // namespace
+
+// Unbounded cohesion: the lists of the regions' particles at the start of the step, in
+// index order, linked through Node::regionNext from regionHead_.
+void FastStepper::listRegions(std::uint32_t regions) {
+  regionHead_.assign(regions, kEnd);
+  regionTail_.assign(regions, kEnd);
+  for (std::uint32_t i = 0; i < slot_.size(); ++i) {
+    const std::uint32_t si = slot_[i];
+    const std::uint32_t r = region_[i];
+    if (regionHead_[r] == kEnd) {
+      regionHead_[r] = si;
+    } else {
+      assert(node_[regionTail_[r]].index < i);
+      node_[regionTail_[r]].regionNext = si;
+    }
+    regionTail_[r] = si;
+  }
+}
+
+// S7 for the region `ri` of node si (being swept) and another region `rj`: one region,
+// whose list of particles not yet swept is the sorted merge of both lists (i's list starts
+// at si). The smaller region (by size) takes the larger's label; its particles not yet
+// swept are relabelled (small into large: O(n log n) a step at worst), so a region test is
+// one load; swept ones are found through regions_ at the end. Returns the label.
+std::uint32_t FastStepper::mergeRegions(std::uint32_t si, std::uint32_t ri, std::uint32_t rj) {
+  std::uint32_t a = node_[si].regionNext;
+  std::uint32_t b = regionHead_[rj];
+  const std::uint32_t to = regions_.joinRoots(ri, rj);
+  for (std::uint32_t m = to == ri ? b : si; m != kEnd; m = node_[m].regionNext) node_[m].label = to;
+  regionHead_[to] = si;
+  std::uint32_t last = si;
+  while (a != kEnd && b != kEnd) {
+    assert(node_[last].index < std::min(node_[a].index, node_[b].index));  // lists ascend
+    if (node_[a].index < node_[b].index) {
+      node_[last].regionNext = a;
+      last = a;
+      a = node_[a].regionNext;
+    } else {
+      node_[last].regionNext = b;
+      last = b;
+      b = node_[b].regionNext;
+    }
+  }
+  node_[last].regionNext = a != kEnd ? a : b;
+  return to;
+}
+
 // Phase 1 with S8 at any distance (unbounded cohesion, version-1 paintings).
 //
 // What must be visited. Pair (i, j) does something only if i and j are in one region when
@@ -516,55 +586,11 @@ void FastStepper::unboundedPairPhase(Particles& water, const Params& params) {
   const PairConstants c(params, kSlackOfD1);
   const double alpha = c.alpha, d1 = c.d1, rest2 = c.rest2;
   const double reach = c.reach, slack2 = c.slack2;
-  constexpr std::uint32_t kEnd = kNone;  // ends a region list
   SweepGrid sweep(*this, water, reach);
-  const std::uint32_t regions = sweep.regions;
   const std::uint32_t n = sweep.n;
 
-  // The lists of the regions' particles at the start of the step, in index order.
-  regionHead_.assign(regions, kEnd);
-  std::vector<std::uint32_t>& tail = scratch_;
-  tail.assign(regions, kEnd);
-  for (std::uint32_t i = 0; i < n; ++i) {
-    const std::uint32_t si = slot_[i];
-    const std::uint32_t r = region_[i];
-    if (regionHead_[r] == kEnd) {
-      regionHead_[r] = si;
-    } else {
-      node_[tail[r]].regionNext = si;
-    }
-    tail[r] = si;
-  }
-
+  listRegions(sweep.regions);
   auto indexOf = [&](std::uint32_t slot) { return slot == kEnd ? n : node_[slot].index; };
-
-  // S7 for i's region `ri` and another region `rj`: one region, whose list of particles
-  // not yet swept is the sorted merge of both lists (i's list starts at i). The smaller
-  // region (by size) takes the larger's label; its particles not yet swept are relabelled
-  // (small into large: O(n log n) a step at worst), so a region test is one load; swept
-  // ones are found through regions_ at the end. Returns the label.
-  auto merge = [&](std::uint32_t si, std::uint32_t ri, std::uint32_t rj) {
-    std::uint32_t a = node_[si].regionNext;
-    std::uint32_t b = regionHead_[rj];
-    const std::uint32_t to = regions_.joinRoots(ri, rj);
-    for (std::uint32_t m = to == ri ? b : si; m != kEnd; m = node_[m].regionNext)
-      node_[m].label = to;
-    regionHead_[to] = si;
-    std::uint32_t last = si;
-    while (a != kEnd && b != kEnd) {
-      if (node_[a].index < node_[b].index) {
-        node_[last].regionNext = a;
-        last = a;
-        a = node_[a].regionNext;
-      } else {
-        node_[last].regionNext = b;
-        last = b;
-        b = node_[b].regionNext;
-      }
-    }
-    node_[last].regionNext = a != kEnd ? a : b;
-    return to;
-  };
 
   std::span<const std::uint64_t> cand;  // index << 32 | slot, by index
   for (std::uint32_t i = 0; i < n; ++i) {
@@ -615,7 +641,7 @@ void FastStepper::unboundedPairPhase(Particles& water, const Params& params) {
         sIndex = indexOf(s);
       } else if (d < d1) {                  // S3
         if (sweep.attract(pi, sj, d, c)) {  // S4 to S6; S7
-          root = merge(si, root, nj.label);
+          root = mergeRegions(si, root, nj.label);
           s = nj.regionNext;
           sIndex = indexOf(s);
         }
@@ -684,6 +710,7 @@ void FastStepper::splitPhase(Particles& water, const Params& params) {
   }
   for (std::uint32_t i = 0; i < n; ++i) water.region[i] = parts_.find(i);
   canonicalLabels(water.region, water.region, scratch_);
+  assert(isCanonical(water.region));
 }
 
 }  // namespace wp

@@ -55,6 +55,8 @@ class FastStepper final : public Stepper {
   void pairPhase(Particles& water, const Params& params);           // S1–S8, either cohesion
   void localPairPhase(Particles& water, const Params& params);      // S8 within d2
   void unboundedPairPhase(Particles& water, const Params& params);  // S8 at any distance
+  void listRegions(std::uint32_t regions);  // unbounded: each region's particles, in order
+  std::uint32_t mergeRegions(std::uint32_t si, std::uint32_t ri, std::uint32_t rj);  // S7
   void splitPhase(Particles& water, const Params& params);
 
   // Phase 1.
@@ -63,7 +65,8 @@ class FastStepper final : public Stepper {
   std::vector<std::uint32_t> region_;      // each particle's region at the step's start
   DisjointSets regions_;                   // union-find over those regions (S7 merges)
   std::vector<std::uint32_t> regionHead_;  // per label: its first node not yet swept (unbounded)
-  std::vector<std::uint32_t> scratch_;     // list tails, region sizes, cell fill points
+  std::vector<std::uint32_t> regionTail_;  // per label: its last node (listRegions)
+  std::vector<std::uint32_t> scratch_;     // counting sorts' fill points, relabelling
   std::vector<std::uint32_t> overflowNext_, overflowPrev_;
   std::vector<SweepCell> sweepCells_;      // phase 1's cells
   std::vector<std::uint32_t> homeCell_;    // per node: the cell it is stored in

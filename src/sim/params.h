@@ -1,4 +1,4 @@
-// The method's parameters (shared/METHOD.md, "Parameters") and their validation.
+// The method's parameters (docs/method.md, "Parameters") and their validation.
 #pragma once
 
 #include <optional>
@@ -9,7 +9,8 @@
 
 namespace wp {
 
-// S8's range (shared/METHOD.md, S8): which pairs of one region pull at each other.
+// S8's range (docs/method.md, "S8 and the two readings"): which pairs of one region
+// pull at each other.
 enum class Cohesion {
   // Only pairs closer than d2, as the patent's description says ([0029], [0047]): water
   // moves locally and stays where it was put. The default for everything new.

@@ -20,6 +20,15 @@ void canonicalizeRegions(std::vector<RegionId>& region) {
   canonicalLabels(region, region);
 }
 
+bool isCanonical(const std::vector<RegionId>& labels) {
+  RegionId next = 0;
+  for (RegionId r : labels) {
+    if (r > next) return false;
+    if (r == next) ++next;
+  }
+  return true;
+}
+
 bool samePartition(const std::vector<RegionId>& a, const std::vector<RegionId>& b) {
   if (a.size() != b.size()) return false;
   std::vector<RegionId> ca = a, cb = b;

@@ -1,4 +1,4 @@
-// The water: particles with positions and region IDs (shared/METHOD.md, "What is simulated").
+// The water: particles with positions and region IDs (docs/method.md, "Water as particles").
 #pragma once
 
 #include <Eigen/Core>
@@ -96,6 +96,10 @@ std::uint32_t canonicalLabels(const std::vector<Id>& ids, std::vector<RegionId>&
   std::vector<std::uint32_t> scratch;
   return canonicalLabels(ids, labels, scratch);
 }
+
+// True when the labels are 0, 1, 2, ... in order of first appearance, as canonicalLabels
+// leaves them (what every stepper and the file reader promise; checked in debug builds).
+bool isCanonical(const std::vector<RegionId>& labels);
 
 // Relabels regions 0, 1, 2, ... in order of each region's first particle (canonicalLabels
 // in place). The partition is unchanged; labels of equal partitions can be compared directly.

@@ -1,4 +1,4 @@
-// The method as written: a plain transcription of shared/METHOD.md, O(n²) per step.
+// The method as written: a plain transcription of the method (docs/method.md), O(n²) per step.
 // It is the oracle that every faster stepper is tested against, bit for bit, so it stays
 // simple: no grids, no caches, doubles throughout.
 #pragma once

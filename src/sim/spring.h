@@ -1,6 +1,7 @@
 // The patent's "displacement formula": a linear spring between equal masses
-// (shared/METHOD.md, "The spring"). Every stepper moves particles through these two
-// functions and nothing else, so that all of them compute the same bits.
+// (docs/method.md, "The spring"). Every stepper's springs go through these two functions,
+// so that all of them compute the same bits; the only other move is S14's, onto the
+// brush's rim (brush.cpp).
 #pragma once
 
 #include "sim/particles.h"

@@ -1,4 +1,4 @@
-"""Independent transcription of shared/METHOD.md (stdlib only), written without reading src/."""
+"""Independent transcription of the method (docs/method.md) (stdlib only), written without reading src/."""
 import math
 
 
