@@ -85,3 +85,9 @@ add_executable(waterpaint_video_tests test_video.cpp)
 target_link_libraries(waterpaint_video_tests PRIVATE waterpaint_video GTest::gtest_main)
 waterpaint_warnings(waterpaint_video_tests)
 gtest_discover_tests(waterpaint_video_tests DISCOVERY_TIMEOUT 60)
+
+# The renderer's CPU stages (bodies and splats: src/render/water_field.h), without GL.
+add_executable(waterpaint_field_tests test_render_bodies.cpp)
+target_link_libraries(waterpaint_field_tests PRIVATE waterpaint_field GTest::gtest_main)
+waterpaint_warnings(waterpaint_field_tests)
+gtest_discover_tests(waterpaint_field_tests DISCOVERY_TIMEOUT 60)

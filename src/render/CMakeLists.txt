@@ -1,5 +1,6 @@
-# The droplet renderer (GL only), its offscreen context (SDL) and its ImGui panel, as three
-# targets, so that the renderer itself needs neither SDL nor ImGui.
+# The droplet renderer (GL only), its CPU half (no GL), its offscreen context (SDL) and its
+# ImGui panel, as four targets, so that the renderer itself needs neither SDL nor ImGui,
+# and its CPU half (bodies, splats, the field) is tested without a GL context.
 set(OpenGL_GL_PREFERENCE GLVND)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL)
 find_package(SDL2 REQUIRED)
@@ -21,15 +22,20 @@ add_custom_command(
   COMMENT "Embedding shaders/"
   VERBATIM)
 
+find_package(Threads REQUIRED)
+add_library(waterpaint_field water_field.cpp)
+target_link_libraries(waterpaint_field PUBLIC waterpaint_sim Threads::Threads)
+waterpaint_warnings(waterpaint_field)
+
 add_library(waterpaint_render
   render_image.cpp
   shader_sources.cpp
-  water_field.cpp
   water_renderer.cpp
   ${embedded}
 )
 target_include_directories(waterpaint_render PRIVATE ${STB_INCLUDE_DIR})
-target_link_libraries(waterpaint_render PUBLIC waterpaint_io OpenGL::GL PRIVATE ${STB_LIBRARY})
+target_link_libraries(waterpaint_render PUBLIC waterpaint_field waterpaint_io OpenGL::GL
+  PRIVATE ${STB_LIBRARY})
 waterpaint_warnings(waterpaint_render)
 
 add_library(waterpaint_offscreen offscreen_gl.cpp)

@@ -268,4 +268,67 @@ void WaterField::blocksBand(int fromBlock, int toBlock, std::vector<float>& most
   }
 }
 
+void framePositions(const Particles& previous, const Particles& current, float blend,
+                    FrameWater& water) {
+  const std::size_t n = current.size();
+  const bool interpolate = previous.size() == n && blend < 1.0f;
+  const float t = std::clamp(blend, 0.0f, 1.0f);
+  water.x.resize(n);
+  water.y.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec2 p = current.position[i];
+    if (interpolate) p = previous.position[i] + (p - previous.position[i]) * t;
+    water.x[i] = static_cast<float>(p.x());
+    water.y[i] = static_cast<float>(p.y());
+  }
+}
+
+void buildBodies(const std::vector<RegionId>& region, const SplatSizes& sizes, FrameWater& water) {
+  const std::size_t n = region.size();
+  const std::vector<float>& x = water.x;
+  const std::vector<float>& y = water.y;
+  const std::size_t count = canonicalLabels(region, water.bodyOf, water.scratch);
+  water.bodies.assign(count, Body{});
+  // Count and centre, then the reach of each.
+  for (std::size_t i = 0; i < n; ++i) {
+    Body& b = water.bodies[water.bodyOf[i]];
+    if (b.n == 0) b.region = region[i];
+    b.n += 1;
+    b.sx += x[i];
+    b.sy += y[i];
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    Body& b = water.bodies[water.bodyOf[i]];
+    const double dx = x[i] - b.sx / b.n, dy = y[i] - b.sy / b.n;
+    b.reach = std::max(b.reach, static_cast<float>(dx * dx + dy * dy));
+  }
+  const float d2 = sizes.secondActionDistance;
+  for (Body& b : water.bodies) {
+    const float reach = std::sqrt(b.reach) / d2;
+    const float c =
+        std::clamp((reach - kCompactReach) / (kSpreadReach - kCompactReach), 0.0f, 1.0f);
+    b.spread = b.n < 2 ? 0.0f : c * c * (3 - 2 * c);
+  }
+}
+
+void buildSplats(const SplatSizes& sizes, FrameWater& water) {
+  const float heightCap = sizes.heightCap();
+  const float particleSupport = std::max(kParticleSupportRp * sizes.particleRadius,
+                                         kParticleSupportD2 * sizes.secondActionDistance);
+  std::vector<FieldSplat>& splats = water.splats;
+  splats.clear();
+  for (const Body& b : water.bodies) {
+    if (b.spread >= 1.0f) continue;
+    const float r = sizes.oneDrop * static_cast<float>(std::sqrt(b.n));
+    splats.push_back({static_cast<float>(b.sx / b.n), static_cast<float>(b.sy / b.n), r / kEdgeAt,
+                      1.0f - b.spread, std::min(0.45f * r, heightCap)});
+  }
+  const std::size_t n = water.bodyOf.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const float spread = water.bodies[water.bodyOf[i]].spread;
+    if (spread > 0.0f)
+      splats.push_back({water.x[i], water.y[i], particleSupport, spread, heightCap});
+  }
+}
+
 }  // namespace wp

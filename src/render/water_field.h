@@ -1,5 +1,6 @@
-// The water's surface height, worked out on the CPU from kernel splats: the first half of
-// the droplet renderer (water_renderer.cpp draws what this computes). No GL here.
+// The renderer's CPU half, no GL here: the bodies of water and their kernel splats
+// (buildBodies, buildSplats), and the water's surface height worked out from the splats
+// (WaterField). water_renderer.cpp draws what this computes.
 //
 // Each splat adds the smooth compact kernel w·(1 − r²/R²)³ (and w·h·kernel, so that the
 // field's height-weighted mean gives the water's height) into one field: where the
@@ -11,6 +12,9 @@
 // 20,000 splats cost 10 ms as points, and under 2 ms summed here.
 #pragma once
 
+#include "sim/particles.h"
+
+#include <cmath>
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
@@ -101,5 +105,71 @@ class WaterField {
   void surfaceBand(const FieldMapping& map, float heightCap, int from, int to);
   void blocksBand(int fromBlock, int toBlock, std::vector<float>& most);
 };
+
+// Where one kernel (1 − r²/R²)³ of peak 1 passes the threshold T (the water's edge):
+// at r = R·√(1 − ∛T), so a drop's support radius is its visible radius / kEdgeAt. A low
+// threshold keeps the kernel's support (what each splat fills) not much larger than the
+// water it shows.
+inline const float kEdgeAt = std::sqrt(1.0f - std::cbrt(WaterField::kThreshold));
+
+// The lengths that size the water's splats, canvas units: from the method's parameters
+// (Params) and the render settings (RenderSettings::dropSize).
+struct SplatSizes {
+  float particleRadius = 2;        // rp
+  float secondActionDistance = 6;  // d2
+  float oneDrop = 2.3f;            // visible radius of one particle's water: dropSize · rp
+  // The height large drops flatten to.
+  float heightCap() const { return 2.2f * oneDrop; }
+};
+
+// One body of water (a region) as the renderer sees it this frame.
+struct Body {
+  double n = 0, sx = 0, sy = 0;  // its particle count, and the sums of their x and y
+  float reach = 0;               // the largest squared distance of a particle from the centre
+  float spread = 0;              // 0: drawn as one drop, 1: particle by particle
+  RegionId region = 0;           // its ID in the painting (the debug view's colour)
+};
+
+// What the CPU makes of the water for one frame, kept between frames so that nothing is
+// reallocated: the positions drawn, the bodies and the splats.
+struct FrameWater {
+  std::vector<float> x, y;             // each particle's position this frame (framePositions)
+  std::vector<std::uint32_t> bodyOf;   // each particle's body (buildBodies)
+  std::vector<Body> bodies;            // numbered in order of their first particle
+  std::vector<FieldSplat> splats;      // buildSplats
+  std::vector<std::uint32_t> scratch;  // canonicalLabels'
+};
+
+// Stage 1: the positions drawn, interpolated by index between the last two steps by
+// `blend` (0: previous, 1: current, clamped) when both hold as many particles and blend
+// is under 1; otherwise current's.
+void framePositions(const Particles& previous, const Particles& current, float blend,
+                    FrameWater& water);
+
+// Stage 2: the bodies of water, one per region of `region` (current's), numbered by
+// canonicalLabels (in order of first particle, so that the picture never depends on
+// hashing): count, centre, reach and spread of each. A body whose particles all lie
+// within d2 of each other (a compact drop, which S8 contracts to about L2 across) gets
+// spread 0 and is drawn as one drop whose area grows with its count; any other (a pool
+// just painted, a line of water) spread 1, drawn particle by particle so that its outline
+// follows its particles. All lie within d2 of each other when none is farther than d2/2
+// from their centre; between kCompactReach and kSpreadReach (the farthest particle's
+// distance from the centre, in d2) the two pictures fade across, so that a drop forming
+// does not jump. A lone particle is a drop of one. Needs framePositions first.
+inline constexpr float kCompactReach = 0.5f;
+inline constexpr float kSpreadReach = 0.7f;
+void buildBodies(const std::vector<RegionId>& region, const SplatSizes& sizes, FrameWater& water);
+
+// Stage 3: the splats, into water.splats: first one per body that is not wholly spread,
+// in body order (a drop: radius oneDrop·√count, so that its area grows with its water;
+// weight 1 − spread), then one per particle of a body with some spread, in particle order
+// (weight spread), reaching the larger of kParticleSupportD2·d2, which leaves no hole
+// between particles d2 apart (a square lattice at d2: four kernels at d2/√2 sum to 0.22,
+// over the threshold of 0.1), and kParticleSupportRp·rp, which puts a lone particle's edge
+// at about 2 rp, a line's a particle radius or two beyond its outer particles. Needs
+// buildBodies first.
+inline constexpr float kParticleSupportD2 = 0.9f;
+inline constexpr float kParticleSupportRp = 2.5f;
+void buildSplats(const SplatSizes& sizes, FrameWater& water);
 
 }  // namespace wp

@@ -6,50 +6,185 @@
 #include <stb_image.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <utility>
 
 namespace wp {
 namespace {
-
-// The field value at the water's edge. With one kernel (1 − r²/R²)³ of peak 1, the edge
-// lies at r = R·√(1 − ∛T), so a drop's support radius is its visible radius / kEdgeAt.
-// A low threshold keeps the kernel's support (what each splat fills) not much larger than
-// the water it shows.
-constexpr float kThreshold = WaterField::kThreshold;
-const float kEdgeAt = std::sqrt(1.0f - std::cbrt(kThreshold));
 
 // The field has one texel per 2x2 pixels (fill rate is the cost on a CPU rasterizer),
 // and a margin around the framebuffer's area as wide as the shadow's reach and its blur,
 // so that water just off screen still casts its shadow in; in steps of 8 texels, so that
 // the field is not reallocated at every frame.
 constexpr int kFieldDownscale = 2;
+constexpr float kFieldScale = 1.0f / kFieldDownscale;  // field texels per pixel
 constexpr int kMinFieldMargin = 8, kMaxFieldMargin = 256;
 
-// A body whose particles all lie within d2 of each other (a compact drop, which S8
-// contracts to about L2 across) is drawn as one drop whose area grows with its count; any
-// other (a pool just painted, a line of water) particle by particle, so that its outline
-// follows its particles. All lie within d2 of each other when none is farther than d2/2
-// from their centre; between kCompactReach and kSpreadReach (the farthest particle's
-// distance from the centre, in d2) both pictures fade across, so that a drop forming
-// does not jump. A lone particle is a drop of one.
-constexpr float kCompactReach = 0.5f;
-constexpr float kSpreadReach = 0.7f;
+// The screen is shaded in 8x8 tiles: those water may touch get the full shaders, those only
+// its shadow reaches the shadow-only variants, the rest none (the sheet is copied in);
+// where water is nearly everywhere, one pass over the whole frame (kSheetCopyShare).
+constexpr int kTile = 8;
+constexpr std::uint8_t kDry = 0, kShade = 1, kWet = 2;  // what may touch a tile
+constexpr double kRectanglePixels = 200;
+constexpr double kSheetCopyShare = 0.4;
 
-// A particle's splat of spread water reaches the larger of these: kParticleSupportD2·d2
-// is what leaves no hole between particles d2 apart (a square lattice at d2: four
-// kernels at d2/√2 sum to 0.22, over the threshold of 0.1), and kParticleSupportRp·rp
-// puts a lone particle's edge at about 2 rp, a line's a particle radius or two beyond
-// its outer particles.
-constexpr float kParticleSupportD2 = 0.9f;
-constexpr float kParticleSupportRp = 2.5f;
-
-struct Disc {
-  float x, y, radius, r, g, b;
+// Every program the renderer draws with, one per shader variant: a pair of files, and
+// the #defines inserted after the fragment shader's #version line. A CPU rasterizer runs
+// every branch of a shader, so variants, not ifs, keep each pass cheap (water.frag and
+// surface.frag say what each does). In the order they are compiled (shaderLog()).
+enum class Shader {
+  Disc,               // plain discs: the fallback's water, the debug view's particles
+  Surface,            // the surface pass on tiles that water may touch
+  SurfaceShadowOnly,  // the surface pass on tiles that only its shadow reaches
+  Sheet,              // the sheet alone
+  SheetUnderlay,      // the sheet with the underlay image
+  Water,              // the water pass on tiles that water may touch, over the sheet
+  WaterShadowOnly,    // the water pass on tiles that only its shadow reaches
+  WaterWholeFrame,    // the water pass over the whole frame, reading the sheet itself
 };
+constexpr int kShaderCount = static_cast<int>(Shader::WaterWholeFrame) + 1;
+
+struct ShaderVariant {
+  Shader shader;
+  const char* vertex;
+  const char* fragment;
+  const char* defines;
+};
+constexpr ShaderVariant kShaderVariants[] = {
+    {Shader::Disc, "disc.vert", "disc.frag", ""},
+    {Shader::Surface, "tiles.vert", "surface.frag", ""},
+    {Shader::SurfaceShadowOnly, "tiles.vert", "surface.frag", "#define SHADOW_ONLY 1\n"},
+    {Shader::Sheet, "fullscreen.vert", "water.frag", "#define SHEET_ONLY 1\n"},
+    {Shader::SheetUnderlay, "fullscreen.vert", "water.frag",
+     "#define SHEET_ONLY 1\n#define UNDERLAY 1\n"},
+    {Shader::Water, "tiles.vert", "water.frag", ""},
+    {Shader::WaterShadowOnly, "tiles.vert", "water.frag", "#define SHADOW_ONLY 1\n"},
+    {Shader::WaterWholeFrame, "tiles.vert", "water.frag", "#define WHOLE_FRAME 1\n"},
+};
+
+// True when `table` lists every value of its enum once, in the enum's order, so that it can
+// be indexed by the enum.
+template <typename Row, std::size_t N>
+constexpr bool listsInOrder(const Row (&table)[N], int count, auto key) {
+  if (static_cast<int>(N) != count) return false;
+  for (std::size_t i = 0; i < N; ++i)
+    if (static_cast<std::size_t>(key(table[i])) != i) return false;
+  return true;
+}
+static_assert(listsInOrder(kShaderVariants, kShaderCount,
+                           [](const ShaderVariant& v) { return v.shader; }));
+
+// Every uniform of the shaders, each program's locations looked up once when it is linked
+// (a program without one gets -1, which GL ignores).
+enum class Uniform {
+  // The view (disc.vert, water.frag).
+  Center,
+  Zoom,
+  Framebuffer,
+  MaxPointSize,
+  // Where tiles lie (tiles.vert).
+  FramebufferHeight,
+  TargetSize,
+  Scale,
+  Offset,
+  FieldScale,
+  Margin,
+  FieldSize,
+  // The surface and the water (surface.frag, water.frag).
+  HeightCap,
+  ShadowShift,
+  Shadow,
+  LightFlat,
+  Halfway,
+  Specular,
+  Tint,
+  TintStrength,
+  Refraction,
+  // The sheet (water.frag's SHEET_ONLY).
+  GrainSize,
+  GrainLod,
+  UnderlayLod,
+  UnderlayOpacity,
+  UnderlayOrigin,
+  UnderlaySize,
+  SheetColor,
+  Texture,
+  // Samplers, each bound to its texture unit once (kTextureUnits).
+  HeightSampler,
+  SurfaceSampler,
+  SheetSampler,
+  GrainSampler,
+  UnderlaySampler,
+};
+constexpr int kUniformCount = static_cast<int>(Uniform::UnderlaySampler) + 1;
+constexpr std::pair<Uniform, const char*> kUniformNames[] = {
+    {Uniform::Center, "uCenter"},
+    {Uniform::Zoom, "uZoom"},
+    {Uniform::Framebuffer, "uFramebuffer"},
+    {Uniform::MaxPointSize, "uMaxPointSize"},
+    {Uniform::FramebufferHeight, "uFramebufferHeight"},
+    {Uniform::TargetSize, "uTargetSize"},
+    {Uniform::Scale, "uScale"},
+    {Uniform::Offset, "uOffset"},
+    {Uniform::FieldScale, "uFieldScale"},
+    {Uniform::Margin, "uMargin"},
+    {Uniform::FieldSize, "uFieldSize"},
+    {Uniform::HeightCap, "uHeightCap"},
+    {Uniform::ShadowShift, "uShadowShift"},
+    {Uniform::Shadow, "uShadow"},
+    {Uniform::LightFlat, "uLightFlat"},
+    {Uniform::Halfway, "uHalfway"},
+    {Uniform::Specular, "uSpecular"},
+    {Uniform::Tint, "uTint"},
+    {Uniform::TintStrength, "uTintStrength"},
+    {Uniform::Refraction, "uRefraction"},
+    {Uniform::GrainSize, "uGrainSize"},
+    {Uniform::GrainLod, "uGrainLod"},
+    {Uniform::UnderlayLod, "uUnderlayLod"},
+    {Uniform::UnderlayOpacity, "uUnderlayOpacity"},
+    {Uniform::UnderlayOrigin, "uUnderlayOrigin"},
+    {Uniform::UnderlaySize, "uUnderlaySize"},
+    {Uniform::SheetColor, "uSheetColor"},
+    {Uniform::Texture, "uTexture"},
+    {Uniform::HeightSampler, "uHeight"},
+    {Uniform::SurfaceSampler, "uSurface"},
+    {Uniform::SheetSampler, "uSheet"},
+    {Uniform::GrainSampler, "uGrain"},
+    {Uniform::UnderlaySampler, "uUnderlay"},
+};
+static_assert(listsInOrder(kUniformNames, kUniformCount,
+                           [](const std::pair<Uniform, const char*>& u) { return u.first; }));
+
+// The texture unit each sampler reads: the field's height (surface pass) and the surface
+// (water pass) at 0 and 1, the sheet as drawn at 2; the sheet's own pass reads the grain
+// at 1 and the underlay at 2.
+constexpr GLint kHeightUnit = 0, kSurfaceUnit = 1, kSheetUnit = 2, kGrainUnit = 1,
+                kUnderlayUnit = 2;
+constexpr std::pair<Uniform, GLint> kTextureUnits[] = {
+    {Uniform::HeightSampler, kHeightUnit},     {Uniform::SurfaceSampler, kSurfaceUnit},
+    {Uniform::SheetSampler, kSheetUnit},       {Uniform::GrainSampler, kGrainUnit},
+    {Uniform::UnderlaySampler, kUnderlayUnit},
+};
+
+struct Program {
+  GLuint id = 0;  // 0: it did not compile or link
+  std::array<GLint, kUniformCount> location{};
+};
+
+void set(const Program& p, Uniform u, float a) {
+  glUniform1f(p.location[static_cast<int>(u)], a);
+}
+void set(const Program& p, Uniform u, float a, float b) {
+  glUniform2f(p.location[static_cast<int>(u)], a, b);
+}
+void set(const Program& p, Uniform u, float a, float b, float c) {
+  glUniform3f(p.location[static_cast<int>(u)], a, b, c);
+}
 
 // The GLSL compiler's or linker's message for a shader or program object: `getInfo` and
 // `getLog` are glGetShaderiv and glGetShaderInfoLog, or their program counterparts.
@@ -194,88 +329,157 @@ void makeRenderTexture(GLuint texture, GLuint framebuffer, int width, int height
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
 }
 
-// One body of water as the renderer sees it this frame.
-struct Body {
-  double n = 0, sx = 0, sy = 0;
-  float reach = 0;   // the largest squared distance of a particle from the centre
-  float spread = 0;  // 0: drawn as one drop, 1: particle by particle
+// The program of one variant, its uniform locations looked up and its samplers bound to
+// their texture units; id 0 with the GLSL messages appended to `log` on failure.
+Program makeProgram(Shader shader, const ShaderSources& sources, std::string& log) {
+  const ShaderVariant& v = kShaderVariants[static_cast<int>(shader)];
+  Program p;
+  p.id = program(v.vertex, v.fragment, sources, log, v.defines);
+  p.location.fill(-1);
+  if (!p.id) return p;
+  for (int u = 0; u < kUniformCount; ++u)
+    p.location[u] = glGetUniformLocation(p.id, kUniformNames[u].second);
+  glUseProgram(p.id);
+  for (const auto& [sampler, unit] : kTextureUnits)
+    glUniform1i(p.location[static_cast<int>(sampler)], unit);
+  glUseProgram(0);
+  return p;
+}
+
+struct Disc {
+  float x, y, radius, r, g, b;
 };
 
-}  // namespace
+// Towards the light, unit length; its height above the sheet at least 0.05 of its length
+// (a light at the horizon would cast an endless shadow).
+struct Light {
+  float x, y, z;
+};
+Light unitLight(const RenderSettings& rs) {
+  const float lz = std::max(rs.lightZ, 0.05f);
+  const float norm = std::hypot(rs.lightX, rs.lightY, lz);
+  return {rs.lightX / norm, rs.lightY / norm, lz / norm};
+}
 
-// The screen is shaded in 8x8 tiles: those water may touch get the full shaders, those only
-// its shadow reaches the shadow-only variants, the rest none (the sheet is copied in);
-// where water is nearly everywhere, one pass over the whole frame (kSheetCopyShare).
-constexpr int kTile = 8;
-constexpr std::uint8_t kDry = 0, kShade = 1, kWet = 2;  // what may touch a tile
-constexpr double kRectanglePixels = 200;
-constexpr double kSheetCopyShare = 0.4;
+// How far (canvas units) the shadow falls from the water: farther for a lower light. A
+// fraction of the tallest water's height: a sessile drop's shadow reaches past its rim
+// by less than its top's, and water far from a drop never shows it.
+constexpr float kShadowReach = 0.45f;
+float shadowReach(const Light& light, float heightCap) {
+  return heightCap * kShadowReach / std::max(light.z, 0.2f);
+}
 
-struct WaterRenderer::Gl {
-  GLuint discProgram = 0;
-  GLuint surfaceProgram[2] = {0, 0}, waterProgram[2] = {0, 0};  // [shadow only]
-  GLuint wholeFrameProgram = 0;                                 // water.frag's WHOLE_FRAME variant
-  GLuint sheetProgram[2] = {0, 0};                              // [with an underlay]
-  // The sheet, drawn only when what it shows changes (sheetKey), then copied in (or read by
-  // the whole-frame pass) each frame.
-  GLuint sheetTexture = 0, sheetFramebuffer = 0;
-  std::string sheetKey;
-  // The surface (height, slope), made on the CPU (water_field.h), and its texture, which
-  // the surface pass reads texel by texel, and bilinearly for the shadow.
-  WaterField field;
-  GLuint heightTexture = 0;
-  GLuint surfaceTexture = 0, surfaceFramebuffer = 0;  // surface.frag's
-  GLuint emptyVao = 0;
-  int fieldWidth = 0, fieldHeight = 0;
-  GLuint grainTexture = 0, underlayTexture = 0;
-  bool hasUnderlay = false;
-  GLuint discVao = 0, discBuffer = 0;
-  GLuint tileVao = 0, tileBuffer = 0;
-  GLsizeiptr discCapacity = 0, tileCapacity = 0;  // bytes
-  float maxPointSize = 64;
-  // Scratch, kept between frames to avoid reallocating.
-  std::vector<float> x, y;
-  std::vector<std::uint32_t> slot, scratch;  // each particle's body (canonicalLabels)
-  std::vector<Body> bodies;
-  std::vector<RegionId> bodyRegion;
-  std::vector<FieldSplat> splats;
-  std::vector<Disc> discs;
-  std::vector<std::uint8_t> tileKind;            // kDry, kShade or kWet per tile
+// The lengths that size the splats, from the method's parameters and the render settings.
+SplatSizes splatSizes(const Document& doc) {
+  SplatSizes s;
+  s.particleRadius = static_cast<float>(doc.painting.params.particleRadius);
+  s.secondActionDistance = static_cast<float>(doc.painting.params.secondActionDistance);
+  s.oneDrop = doc.render.dropSize * s.particleRadius;
+  return s;
+}
+
+// Where this frame's field lies, and how far the shadow falls in it.
+struct FrameLayout {
+  int width = 0, height = 0;  // the framebuffer, pixels
+  float zoom = 1;             // framebuffer pixels per canvas unit
+  float heightCap = 1;        // the height large drops flatten to (SplatSizes)
+  Light light{};
+  // The shadow of water at p falls at p − shift (towards the light, farther for a lower
+  // light): `shift` field texels, y up as the field's rows run.
+  float shiftX = 0, shiftY = 0;
+  int margin = 0;                       // field texels around the framebuffer's area
+  int fieldWidth = 0, fieldHeight = 0;  // texels, multiples of 4
+  FieldMapping map;                     // canvas to field texels
+};
+
+FrameLayout layOutFrame(const Document& doc, int width, int height, float heightCap) {
+  const ViewSettings& view = doc.view;
+  FrameLayout f;
+  f.width = width;
+  f.height = height;
+  f.zoom = static_cast<float>(view.zoom);
+  f.heightCap = heightCap;
+  f.light = unitLight(doc.render);
+  const float reach = shadowReach(f.light, heightCap) * f.zoom * kFieldScale;
+  f.shiftX = f.light.x * reach;
+  f.shiftY = -f.light.y * reach;
+  f.margin =
+      std::clamp((static_cast<int>(reach) + 8 + 7) / 8 * 8, kMinFieldMargin, kMaxFieldMargin);
+  f.fieldWidth = ((width + 1) / 2 + 2 * f.margin + 3) / 4 * 4;
+  f.fieldHeight = ((height + 1) / 2 + 2 * f.margin + 3) / 4 * 4;
+  f.map.scale = f.zoom * kFieldScale;
+  f.map.offsetX =
+      (0.5f * static_cast<float>(width) - static_cast<float>(view.centerX) * f.zoom) * kFieldScale +
+      static_cast<float>(f.margin);
+  f.map.offsetY = (0.5f * static_cast<float>(height) - static_cast<float>(view.centerY) * f.zoom) *
+                      kFieldScale +
+                  static_cast<float>(f.margin);
+  return f;
+}
+
+// The lists of tile rectangles (two triangles each, corners in pixels), one after the
+// other in one vertex array: the water pass's (wet, shaded) and the surface pass's, each
+// kind grown by a field texel.
+enum TileList { kWetTiles, kShadedTiles, kWetGrown, kShadedGrown, kTileLists };
+
+struct Tiles {
+  std::vector<std::uint8_t> kind;                // kDry, kShade or kWet per tile
   std::vector<std::uint8_t> rowKind, grownKind;  // the same grown by a field texel
-  std::vector<float> tileLists[4];               // wet, shaded, wet grown, shaded grown
-  std::vector<float> tileVertices;               // the four, one after the other
+  std::vector<float> lists[kTileLists];
+  std::vector<float> vertices;  // the lists, one after the other
+  GLint first[kTileLists] = {};
+  GLsizei count[kTileLists] = {};
+  // One rectangle over the whole framebuffer instead (in kWetTiles), water.frag's WHOLE_FRAME.
+  bool wholeFrame = false;
   struct Run {  // a run of tiles [i0, i1) of one kind on a row, its rectangle from row j0
     int i0, i1;
     std::uint8_t kind;
     int j0;
   };
   std::vector<Run> openRuns, nextRuns;
-  bool wholeFrame = false;  // one rectangle over the whole framebuffer, water.frag's WHOLE_FRAME
-  GLint tileFirst[4] = {};
-  GLsizei tileCount[4] = {};
+};
+
+}  // namespace
+
+struct WaterRenderer::Gl {
+  // The programs, one per variant, and GL's objects.
+  std::array<Program, kShaderCount> programs;
+  const Program& operator[](Shader s) const { return programs[static_cast<int>(s)]; }
+  GLuint emptyVao = 0;
+  GLuint discVao = 0, discBuffer = 0;
+  GLuint tileVao = 0, tileBuffer = 0;
+  GLuint grainTexture = 0, underlayTexture = 0;
+  GLuint heightTexture = 0;  // the field's surface (height, slope), made on the CPU
+  GLuint surfaceTexture = 0, surfaceFramebuffer = 0;  // surface.frag's
+  GLuint sheetTexture = 0, sheetFramebuffer = 0;
+  float maxPointSize = 64;
+
+  // What the GL objects hold now. The sheet is drawn only when what it shows changes
+  // (sheetKey), then copied in (or read by the whole-frame pass) each frame.
+  std::string sheetKey;
   int sheetWidth = 0, sheetHeight = 0;
-  int underlayWidth = 1, underlayHeight = 1;  // pixels
+  int fieldWidth = 0, fieldHeight = 0;
+  bool hasUnderlay = false;
+  int underlayWidth = 1, underlayHeight = 1;      // pixels
+  GLsizeiptr discCapacity = 0, tileCapacity = 0;  // bytes
+
+  // The frame's CPU work, its buffers kept between frames so as not to reallocate.
+  FrameWater water;  // positions, bodies, splats (water_field.h)
+  WaterField field;  // the surface the surface pass reads, texel by texel, and bilinearly
+  Tiles tiles;
+  std::vector<Disc> discs;
+  const std::vector<FieldSplat> noSplats;  // the debug view's particles alone: an empty field
 };
 
 WaterRenderer::WaterRenderer(const ShaderSources& sources) : gl_(std::make_unique<Gl>()) {
   Gl& g = *gl_;
   std::string log;
-  g.discProgram = program("disc.vert", "disc.frag", sources, log);
-  const std::string shadowOnly = "#define SHADOW_ONLY 1\n";
-  g.surfaceProgram[0] = program("tiles.vert", "surface.frag", sources, log);
-  g.surfaceProgram[1] = program("tiles.vert", "surface.frag", sources, log, shadowOnly);
-  g.sheetProgram[0] =
-      program("fullscreen.vert", "water.frag", sources, log, "#define SHEET_ONLY 1\n");
-  g.sheetProgram[1] = program("fullscreen.vert", "water.frag", sources, log,
-                              "#define SHEET_ONLY 1\n#define UNDERLAY 1\n");
-  g.waterProgram[0] = program("tiles.vert", "water.frag", sources, log);
-  g.waterProgram[1] = program("tiles.vert", "water.frag", sources, log, shadowOnly);
-  g.wholeFrameProgram =
-      program("tiles.vert", "water.frag", sources, log, "#define WHOLE_FRAME 1\n");
+  for (int s = 0; s < kShaderCount; ++s) g.programs[s] = makeProgram(Shader(s), sources, log);
   shaderLog_ = log;
-  const bool all = g.surfaceProgram[0] && g.surfaceProgram[1] && g.sheetProgram[0] &&
-                   g.sheetProgram[1] && g.waterProgram[0] && g.waterProgram[1] &&
-                   g.wholeFrameProgram;
+  // The water needs every program but the discs'.
+  bool all = true;
+  for (int s = 0; s < kShaderCount; ++s)
+    if (Shader(s) != Shader::Disc && !g.programs[s].id) all = false;
   path_ = all ? RenderPath::Water : RenderPath::Discs;
 
   GLfloat range[2] = {1, 64};
@@ -325,9 +529,8 @@ WaterRenderer::WaterRenderer(const ShaderSources& sources) : gl_(std::make_uniqu
 
 WaterRenderer::~WaterRenderer() {
   Gl& g = *gl_;
-  for (GLuint p : {g.surfaceProgram[0], g.surfaceProgram[1], g.discProgram, g.sheetProgram[0],
-                   g.sheetProgram[1], g.waterProgram[0], g.waterProgram[1], g.wholeFrameProgram})
-    if (p) glDeleteProgram(p);
+  for (const Program& p : g.programs)
+    if (p.id) glDeleteProgram(p.id);
   const GLuint textures[] = {g.heightTexture, g.surfaceTexture, g.sheetTexture, g.grainTexture,
                              g.underlayTexture};
   glDeleteTextures(5, textures);
@@ -391,33 +594,25 @@ void WaterRenderer::updateUnderlay(const SheetSettings& sheet) {
 
 namespace {
 
-void setViewUniforms(GLuint p, const ViewSettings& view, int width, int height, float maxPoint) {
-  glUniform2f(glGetUniformLocation(p, "uCenter"), static_cast<float>(view.centerX),
-              static_cast<float>(view.centerY));
-  glUniform1f(glGetUniformLocation(p, "uZoom"), static_cast<float>(view.zoom));
-  glUniform2f(glGetUniformLocation(p, "uFramebuffer"), static_cast<float>(width),
-              static_cast<float>(height));
-  glUniform1f(glGetUniformLocation(p, "uMaxPointSize"), maxPoint);
+void setViewUniforms(const Program& p, const ViewSettings& view, int width, int height,
+                     float maxPoint) {
+  set(p, Uniform::Center, static_cast<float>(view.centerX), static_cast<float>(view.centerY));
+  set(p, Uniform::Zoom, static_cast<float>(view.zoom));
+  set(p, Uniform::Framebuffer, static_cast<float>(width), static_cast<float>(height));
+  set(p, Uniform::MaxPointSize, maxPoint);
 }
-
-}  // namespace
-
-namespace {
 
 // tiles.vert's mapping: corners (framebuffer pixels) into a target of targetWidth x
 // targetHeight texels at `scale` texels per pixel plus `offset`, and into the field.
-void setTileUniforms(GLuint p, int targetWidth, int targetHeight, float scale, float offset,
-                     float fieldScale, float margin, int fieldWidth, int fieldHeight,
-                     int framebufferHeight) {
-  glUniform1f(glGetUniformLocation(p, "uFramebufferHeight"), static_cast<float>(framebufferHeight));
-  glUniform2f(glGetUniformLocation(p, "uTargetSize"), static_cast<float>(targetWidth),
-              static_cast<float>(targetHeight));
-  glUniform1f(glGetUniformLocation(p, "uScale"), scale);
-  glUniform1f(glGetUniformLocation(p, "uOffset"), offset);
-  glUniform1f(glGetUniformLocation(p, "uFieldScale"), fieldScale);
-  glUniform1f(glGetUniformLocation(p, "uMargin"), margin);
-  glUniform2f(glGetUniformLocation(p, "uFieldSize"), static_cast<float>(fieldWidth),
-              static_cast<float>(fieldHeight));
+void setTileUniforms(const Program& p, int targetWidth, int targetHeight, float scale, float offset,
+                     const FrameLayout& f) {
+  set(p, Uniform::FramebufferHeight, static_cast<float>(f.height));
+  set(p, Uniform::TargetSize, static_cast<float>(targetWidth), static_cast<float>(targetHeight));
+  set(p, Uniform::Scale, scale);
+  set(p, Uniform::Offset, offset);
+  set(p, Uniform::FieldScale, kFieldScale);
+  set(p, Uniform::Margin, static_cast<float>(f.margin));
+  set(p, Uniform::FieldSize, static_cast<float>(f.fieldWidth), static_cast<float>(f.fieldHeight));
 }
 
 // Uploads `bytes` into the bound array buffer, reallocating only when it must grow.
@@ -429,168 +624,41 @@ void upload(GLsizeiptr& capacity, const void* data, GLsizeiptr bytes) {
   glBufferSubData(GL_ARRAY_BUFFER, 0, bytes, data);
 }
 
-// Towards the light, unit length; its height above the sheet at least 0.05 of its length
-// (a light at the horizon would cast an endless shadow).
-struct Light {
-  float x, y, z;
-};
-Light unitLight(const RenderSettings& rs) {
-  const float lz = std::max(rs.lightZ, 0.05f);
-  const float norm = std::hypot(rs.lightX, rs.lightY, lz);
-  return {rs.lightX / norm, rs.lightY / norm, lz / norm};
+// Stage: the frame's GL state, the same whatever the caller left; returns the framebuffer
+// the frame is drawn into (the one bound when draw was called).
+GLuint beginFrame() {
+  GLint target = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_CULL_FACE);
+  glEnable(GL_PROGRAM_POINT_SIZE);
+  return static_cast<GLuint>(target);
 }
 
-// How far (canvas units) the shadow falls from the water: farther for a lower light. A
-// fraction of the tallest water's height: a sessile drop's shadow reaches past its rim
-// by less than its top's, and water far from a drop never shows it.
-constexpr float kShadowReach = 0.45f;
-float shadowReach(const Light& light, float heightCap) {
-  return heightCap * kShadowReach / std::max(light.z, 0.2f);
+// Stage, on the CPU: the water's height and slope (water_field.h), uploaded as the height
+// texture; the surface pass's target is sized with it.
+void fieldPass(WaterRenderer::Gl& g, const FrameLayout& f, const std::vector<FieldSplat>& splats) {
+  const int fw = f.fieldWidth, fh = f.fieldHeight;
+  g.field.resize(fw, fh);
+  g.field.build(splats, f.map, f.heightCap);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glBindTexture(GL_TEXTURE_2D, g.heightTexture);
+  if (fw != g.fieldWidth || fh != g.fieldHeight) {
+    g.fieldWidth = fw;
+    g.fieldHeight = fh;
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, fw, fh, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    setSampling(GL_LINEAR, GL_CLAMP_TO_EDGE);
+    makeRenderTexture(g.surfaceTexture, g.surfaceFramebuffer, fw, fh);
+    glBindTexture(GL_TEXTURE_2D, g.heightTexture);
+  }
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, fw, fh, GL_RGBA, GL_UNSIGNED_BYTE,
+                  g.field.surface().data());
 }
 
-// Marks the tiles where water may show (from the field's wet blocks: one tile of 8x8
-// pixels is one 4x4 block of field texels) and those where only its shadow may (the
-// surface pass reads the field's height `shift` texels away, bilinearly, and the water
-// pass reads the surface bilinearly: a wet block within a texel or two of the tile or of
-// the tile shifted), and lists both kinds as rectangles in one vertex array.
-void buildTiles(WaterRenderer::Gl& g, int width, int height, int margin, float shiftX,
-                float shiftY) {
-  static_assert(kTile == 4 * kFieldDownscale, "a tile is one block of the field");
-  const int tw = (width + kTile - 1) / kTile, th = (height + kTile - 1) / kTile;
-  g.tileKind.assign(static_cast<std::size_t>(tw) * th, kDry);
-  const WaterField& field = g.field;
-  const int bw = field.width() / 4, bh = field.height() / 4;
-  const std::vector<std::uint8_t>& wet = field.wetBlocks();
-  auto blockOf = [](float texel, int blocks) {
-    return std::clamp(static_cast<int>(std::floor(texel / 4)), 0, blocks - 1);
-  };
-  for (int j = 0; j < th; ++j) {
-    // Texel rows bottom-up: the tile's block row, and the blocks its shadow reads.
-    const int rowBottom = field.height() - margin - 4 * (j + 1);
-    const int by = rowBottom / 4;
-    const int sy0 = blockOf(static_cast<float>(rowBottom) - 2 + std::min(0.0f, shiftY), bh);
-    const int sy1 = blockOf(static_cast<float>(rowBottom) + 6 + std::max(0.0f, shiftY), bh);
-    std::uint8_t* row = g.tileKind.data() + static_cast<std::size_t>(j) * tw;
-    for (int i = 0; i < tw; ++i) {
-      const int columnLeft = margin + 4 * i;
-      const int bx = columnLeft / 4;
-      if (wet[static_cast<std::size_t>(by) * bw + bx]) {
-        row[i] = kWet;
-        continue;
-      }
-      const int sx0 = blockOf(static_cast<float>(columnLeft) - 2 + std::min(0.0f, shiftX), bw);
-      const int sx1 = blockOf(static_cast<float>(columnLeft) + 6 + std::max(0.0f, shiftX), bw);
-      for (int y = sy0; y <= sy1 && row[i] == kDry; ++y)
-        for (int x = sx0; x <= sx1; ++x)
-          if (wet[static_cast<std::size_t>(y) * bw + x]) {
-            row[i] = kShade;
-            break;
-          }
-    }
-  }
-  // The surface pass's tiles: each kind grown by a field texel (in whole tiles), wet over
-  // shaded, for the water pass's bilinear reads. Separable: along rows, then columns.
-  const int grow = 1;
-  g.rowKind.resize(g.tileKind.size());
-  g.grownKind.resize(g.tileKind.size());
-  for (int j = 0; j < th; ++j) {
-    const std::uint8_t* in = g.tileKind.data() + static_cast<std::size_t>(j) * tw;
-    std::uint8_t* row = g.rowKind.data() + static_cast<std::size_t>(j) * tw;
-    for (int i = 0; i < tw; ++i) {
-      std::uint8_t k = kDry;
-      for (int d = std::max(0, i - grow); d <= std::min(tw - 1, i + grow); ++d)
-        k = std::max(k, in[d]);
-      row[i] = k;
-    }
-  }
-  for (int j = 0; j < th; ++j) {
-    std::uint8_t* row = g.grownKind.data() + static_cast<std::size_t>(j) * tw;
-    std::fill_n(row, tw, kDry);
-    for (int d = std::max(0, j - grow); d <= std::min(th - 1, j + grow); ++d) {
-      const std::uint8_t* in = g.rowKind.data() + static_cast<std::size_t>(d) * tw;
-      for (int i = 0; i < tw; ++i) row[i] = std::max(row[i], in[i]);
-    }
-  }
-  // Rectangles of tiles of one kind, each drawn as two triangles (x, y of each corner, in
-  // pixels, y down): runs along each row, a run carried down while the rows below it have
-  // the same run. On a CPU rasterizer each primitive costs about as much as shading a
-  // hundred pixels, so few and large ones are what is cheap; Mesa's llvmpipe shades an
-  // axis-aligned pair of triangles as one rectangle, without going over the diagonal twice.
-  std::vector<float>(&out)[4] = g.tileLists;
-  for (std::vector<float>& list : out) list.clear();
-  using Run = WaterRenderer::Gl::Run;
-  // The surface pass's rectangles (first == 2) reach a field texel past the frame's edges:
-  // the water pass reads them bilinearly, and a texel left unshaded there darkened the
-  // last pixels of water that runs off the frame.
-  auto emit = [&](const Run& r, int j1, int first) {
-    const float past = first == 2 ? static_cast<float>(kFieldDownscale) : 0.0f;
-    const float x0 = static_cast<float>(r.i0 * kTile) - (r.i0 == 0 ? past : 0.0f);
-    const float x1 = static_cast<float>(r.i1 * kTile) + (r.i1 == tw ? past : 0.0f);
-    const float y0 = static_cast<float>(r.j0 * kTile) - (r.j0 == 0 ? past : 0.0f);
-    const float y1 = static_cast<float>(j1 * kTile) + (j1 == th ? past : 0.0f);
-    const float v[] = {x0, y0, x1, y0, x0, y1, x0, y1, x1, y0, x1, y1};
-    std::vector<float>& list = out[first + (r.kind == kWet ? 0 : 1)];
-    list.insert(list.end(), std::begin(v), std::end(v));
-  };
-  auto rectangles = [&](const std::vector<std::uint8_t>& kinds, int first) {
-    std::vector<Run>& open = g.openRuns;
-    std::vector<Run>& next = g.nextRuns;
-    open.clear();
-    for (int j = 0; j <= th; ++j) {
-      next.clear();
-      const std::uint8_t* row = j < th ? kinds.data() + static_cast<std::size_t>(j) * tw : nullptr;
-      for (int i = 0; row && i < tw;) {
-        const std::uint8_t kind = row[i];
-        int end = i + 1;
-        while (end < tw && row[end] == kind) ++end;
-        if (kind != kDry) next.push_back({i, end, kind, j});
-        i = end;
-      }
-      // Runs that match one above carry its rectangle on; the others above end here.
-      std::size_t a = 0;
-      for (Run& r : next) {
-        while (a < open.size() && open[a].i0 < r.i0) emit(open[a++], j, first);
-        if (a < open.size() && open[a].i0 == r.i0 && open[a].i1 == r.i1 && open[a].kind == r.kind)
-          r.j0 = open[a++].j0;
-      }
-      while (a < open.size()) emit(open[a++], j, first);
-      std::swap(open, next);
-    }
-  };
-  rectangles(g.tileKind, 0);
-  rectangles(g.grownKind, 2);
-  // Where water or shadow is nearly everywhere (drops all over the sheet), one rectangle
-  // over the whole framebuffer costs less than many: on llvmpipe a rectangle costs about
-  // what shading kRectanglePixels pixels does, and a shadow-only pixel half a wet one.
-  // Tiles also need the sheet copied in first, which one pass over the whole frame reads
-  // itself: a copy into a window costs llvmpipe about kSheetCopyShare of such a pass (into
-  // a framebuffer object of our own format, less: a plain memory copy).
-  double cost = kSheetCopyShare * static_cast<double>(tw) * kTile * th * kTile;
-  for (int k = 0; k < 2; ++k) {
-    const std::vector<float>& v = out[k];
-    for (std::size_t i = 0; i + 12 <= v.size(); i += 12)
-      cost += (k == 0 ? 1.0 : 0.5) * (v[i + 2] - v[i]) * (v[i + 5] - v[i + 1]) + kRectanglePixels;
-  }
-  g.wholeFrame = cost > static_cast<double>(tw) * kTile * th * kTile;
-  // The surface pass keeps its tiles either way: in one pass over the whole frame, the
-  // texels between them are read too, and hold the surface framebuffer's clear value.
-  if (g.wholeFrame) {
-    out[0].clear();
-    out[1].clear();
-    emit(Run{0, tw, kWet, 0}, th, 0);
-  }
-  // One array: wet, shaded, wet grown, shaded grown.
-  g.tileVertices.clear();
-  for (int k = 0; k < 4; ++k) {
-    g.tileFirst[k] = static_cast<GLint>(g.tileVertices.size() / 2);
-    g.tileCount[k] = static_cast<GLsizei>(out[k].size() / 2);
-    g.tileVertices.insert(g.tileVertices.end(), out[k].begin(), out[k].end());
-  }
-}
-
-// Draws the sheet (colour, grain, underlay) for this view into the kept sheet texture,
+// Stage: the sheet (colour, grain, underlay) for this view into the kept sheet texture,
 // unless what it shows is unchanged since the last frame.
-void drawSheet(WaterRenderer::Gl& g, const Document& doc, int width, int height) {
+void sheetPass(WaterRenderer::Gl& g, const Document& doc, int width, int height) {
   const ViewSettings& view = doc.view;
   const SheetSettings& sheet = doc.sheet;
   // Where the underlay lies on the canvas: as saved with the sheet, or fitted into it.
@@ -613,274 +681,350 @@ void drawSheet(WaterRenderer::Gl& g, const Document& doc, int width, int height)
   g.sheetKey = key;
   glBindFramebuffer(GL_FRAMEBUFFER, g.sheetFramebuffer);
   glViewport(0, 0, width, height);
-  const GLuint p = g.sheetProgram[g.hasUnderlay ? 1 : 0];
-  glUseProgram(p);
+  const Program& p = g[g.hasUnderlay ? Shader::SheetUnderlay : Shader::Sheet];
+  glUseProgram(p.id);
   setViewUniforms(p, view, width, height, g.maxPointSize);
-  glActiveTexture(GL_TEXTURE1);
+  glActiveTexture(GL_TEXTURE0 + kGrainUnit);
   glBindTexture(GL_TEXTURE_2D, g.grainTexture);
-  glActiveTexture(GL_TEXTURE2);
+  glActiveTexture(GL_TEXTURE0 + kUnderlayUnit);
   glBindTexture(GL_TEXTURE_2D, g.underlayTexture);
   glActiveTexture(GL_TEXTURE0);
-  glUniform1i(glGetUniformLocation(p, "uGrain"), 1);
-  glUniform1i(glGetUniformLocation(p, "uUnderlay"), 2);
-  glUniform1f(glGetUniformLocation(p, "uGrainSize"), static_cast<float>(kGrainSize));
+  set(p, Uniform::GrainSize, static_cast<float>(kGrainSize));
   // One grain texel per canvas unit: coarser levels when zoomed out.
-  glUniform1f(glGetUniformLocation(p, "uGrainLod"),
-              std::max(0.0f, -std::log2(static_cast<float>(view.zoom))));
+  set(p, Uniform::GrainLod, std::max(0.0f, -std::log2(static_cast<float>(view.zoom))));
   // One picture pixel covers scale * zoom framebuffer pixels: coarser levels below one.
-  glUniform1f(glGetUniformLocation(p, "uUnderlayLod"),
-              std::max(0.0f, -std::log2(static_cast<float>(placed.scale * view.zoom))));
-  glUniform1f(glGetUniformLocation(p, "uUnderlayOpacity"), sheet.underlayOpacity);
-  glUniform2f(glGetUniformLocation(p, "uUnderlayOrigin"), static_cast<float>(placed.offset.x()),
-              static_cast<float>(placed.offset.y()));
-  glUniform2f(glGetUniformLocation(p, "uUnderlaySize"),
-              static_cast<float>(placed.scale * g.underlayWidth),
-              static_cast<float>(placed.scale * g.underlayHeight));
-  glUniform3f(glGetUniformLocation(p, "uSheetColor"), sheet.color.r, sheet.color.g, sheet.color.b);
-  glUniform1f(glGetUniformLocation(p, "uTexture"), sheet.texture);
+  set(p, Uniform::UnderlayLod,
+      std::max(0.0f, -std::log2(static_cast<float>(placed.scale * view.zoom))));
+  set(p, Uniform::UnderlayOpacity, sheet.underlayOpacity);
+  set(p, Uniform::UnderlayOrigin, static_cast<float>(placed.offset.x()),
+      static_cast<float>(placed.offset.y()));
+  set(p, Uniform::UnderlaySize, static_cast<float>(placed.scale * g.underlayWidth),
+      static_cast<float>(placed.scale * g.underlayHeight));
+  set(p, Uniform::SheetColor, sheet.color.r, sheet.color.g, sheet.color.b);
+  set(p, Uniform::Texture, sheet.texture);
   glBindVertexArray(g.emptyVao);
   glDrawArrays(GL_TRIANGLES, 0, 3);
 }
 
-}  // namespace
-
-void WaterRenderer::draw(const Particles& previous, const Particles& current, float blend,
-                         const Document& doc, int width, int height) {
-  if (width <= 0 || height <= 0) return;
-  Gl& g = *gl_;
-  updateUnderlay(doc.sheet);
-
-  GLint target = 0;
-  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
-  glDisable(GL_DEPTH_TEST);
-  glDisable(GL_SCISSOR_TEST);
-  glDisable(GL_CULL_FACE);
-  glEnable(GL_PROGRAM_POINT_SIZE);
-
-  // Positions of this frame: interpolated by index between the last two steps.
-  const std::size_t n = current.size();
-  const bool interpolate = previous.size() == n && blend < 1.0f;
-  const float t = std::clamp(blend, 0.0f, 1.0f);
-  g.x.resize(n);
-  g.y.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    Vec2 p = current.position[i];
-    if (interpolate) p = previous.position[i] + (p - previous.position[i]) * t;
-    g.x[i] = static_cast<float>(p.x());
-    g.y[i] = static_cast<float>(p.y());
-  }
-
-  // Bodies of water: count, centre and reach of each region, numbered in order of first
-  // particle (so that the picture never depends on hashing).
-  const std::size_t bodies = canonicalLabels(current.region, g.slot, g.scratch);
-  g.bodies.assign(bodies, Body{});
-  g.bodyRegion.resize(bodies);
-  for (std::size_t i = 0; i < n; ++i) {
-    Body& b = g.bodies[g.slot[i]];
-    if (b.n == 0) g.bodyRegion[g.slot[i]] = current.region[i];
-    b.n += 1;
-    b.sx += g.x[i];
-    b.sy += g.y[i];
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    Body& b = g.bodies[g.slot[i]];
-    const double dx = g.x[i] - b.sx / b.n, dy = g.y[i] - b.sy / b.n;
-    b.reach = std::max(b.reach, static_cast<float>(dx * dx + dy * dy));
-  }
-  const Params& params = doc.painting.params;
-  const float rp = static_cast<float>(params.particleRadius);
-  const float oneDrop = doc.render.dropSize * rp;  // visible radius of one particle's water
-  const float heightCap = 2.2f * oneDrop;
-  auto dropRadius = [&](double count) { return oneDrop * static_cast<float>(std::sqrt(count)); };
-  const float d2 = static_cast<float>(params.secondActionDistance);
-  for (Body& b : g.bodies) {
-    const float reach = std::sqrt(b.reach) / d2;
-    const float c =
-        std::clamp((reach - kCompactReach) / (kSpreadReach - kCompactReach), 0.0f, 1.0f);
-    b.spread = b.n < 2 ? 0.0f : c * c * (3 - 2 * c);
-  }
-
-  // Splats: one per compact drop (radius ∝ √count, so that its area grows with its water),
-  // one per particle of spread water, reaching far enough that particles d2 apart run into
-  // one surface without a hole between them (kParticleSupport).
-  const float particleSupport = std::max(kParticleSupportRp * rp, kParticleSupportD2 * d2);
-  g.splats.clear();
-  for (std::size_t k = 0; k < bodies; ++k) {
-    const Body& b = g.bodies[k];
-    if (b.spread >= 1.0f) continue;
-    const float r = dropRadius(b.n);
-    g.splats.push_back({static_cast<float>(b.sx / b.n), static_cast<float>(b.sy / b.n), r / kEdgeAt,
-                        1.0f - b.spread, std::min(0.45f * r, heightCap)});
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    const float spread = g.bodies[g.slot[i]].spread;
-    if (spread > 0.0f) g.splats.push_back({g.x[i], g.y[i], particleSupport, spread, heightCap});
-  }
-
-  const ViewSettings& view = doc.view;
-  const bool showWater = view.showWater || !view.showParticles;
-  const Rgb& sheet = doc.sheet.color;
-
-  if (path_ == RenderPath::Water) {
-    const RenderSettings& rs = doc.render;
-    const float zoom = static_cast<float>(view.zoom);
-    const float fieldScale = 1.0f / kFieldDownscale;
-    // The shadow of water at p falls at p − shift (towards the light, farther for a lower
-    // light): `shift` field texels, y up as the field's rows run.
-    const Light light = unitLight(rs);
-    const float reach = shadowReach(light, heightCap) * zoom * fieldScale;
-    const float shiftX = light.x * reach, shiftY = -light.y * reach;
-    const int margin =
-        std::clamp((static_cast<int>(reach) + 8 + 7) / 8 * 8, kMinFieldMargin, kMaxFieldMargin);
-    const int fw = ((width + 1) / 2 + 2 * margin + 3) / 4 * 4;
-    const int fh = ((height + 1) / 2 + 2 * margin + 3) / 4 * 4;
-
-    // Pass 1, on the CPU: the water's height and slope.
-    g.field.resize(fw, fh);
-    FieldMapping map;
-    map.scale = zoom * fieldScale;
-    map.offsetX =
-        (0.5f * static_cast<float>(width) - static_cast<float>(view.centerX) * zoom) * fieldScale +
-        static_cast<float>(margin);
-    map.offsetY =
-        (0.5f * static_cast<float>(height) - static_cast<float>(view.centerY) * zoom) * fieldScale +
-        static_cast<float>(margin);
-    if (!showWater) g.splats.clear();  // the debug view's particles alone: an empty field
-    g.field.build(g.splats, map, heightCap);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    glBindTexture(GL_TEXTURE_2D, g.heightTexture);
-    if (fw != g.fieldWidth || fh != g.fieldHeight) {
-      g.fieldWidth = fw;
-      g.fieldHeight = fh;
-      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, fw, fh, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-      setSampling(GL_LINEAR, GL_CLAMP_TO_EDGE);
-      makeRenderTexture(g.surfaceTexture, g.surfaceFramebuffer, fw, fh);
-      glBindTexture(GL_TEXTURE_2D, g.heightTexture);
+// Stage, on the CPU: marks the tiles where water may show (from the field's wet blocks: one
+// tile of 8x8 pixels is one 4x4 block of field texels) and those where only its shadow may
+// (the surface pass reads the field's height `shift` texels away, bilinearly, and the water
+// pass reads the surface bilinearly: a wet block within a texel or two of the tile or of
+// the tile shifted), and lists both kinds as rectangles in one vertex array.
+void buildTiles(Tiles& t, const WaterField& field, const FrameLayout& f) {
+  static_assert(kTile == 4 * kFieldDownscale, "a tile is one block of the field");
+  const int tw = (f.width + kTile - 1) / kTile, th = (f.height + kTile - 1) / kTile;
+  const int margin = f.margin;
+  const float shiftX = f.shiftX, shiftY = f.shiftY;
+  t.kind.assign(static_cast<std::size_t>(tw) * th, kDry);
+  const int bw = field.width() / 4, bh = field.height() / 4;
+  const std::vector<std::uint8_t>& wet = field.wetBlocks();
+  auto blockOf = [](float texel, int blocks) {
+    return std::clamp(static_cast<int>(std::floor(texel / 4)), 0, blocks - 1);
+  };
+  for (int j = 0; j < th; ++j) {
+    // Texel rows bottom-up: the tile's block row, and the blocks its shadow reads.
+    const int rowBottom = field.height() - margin - 4 * (j + 1);
+    const int by = rowBottom / 4;
+    const int sy0 = blockOf(static_cast<float>(rowBottom) - 2 + std::min(0.0f, shiftY), bh);
+    const int sy1 = blockOf(static_cast<float>(rowBottom) + 6 + std::max(0.0f, shiftY), bh);
+    std::uint8_t* row = t.kind.data() + static_cast<std::size_t>(j) * tw;
+    for (int i = 0; i < tw; ++i) {
+      const int columnLeft = margin + 4 * i;
+      const int bx = columnLeft / 4;
+      if (wet[static_cast<std::size_t>(by) * bw + bx]) {
+        row[i] = kWet;
+        continue;
+      }
+      const int sx0 = blockOf(static_cast<float>(columnLeft) - 2 + std::min(0.0f, shiftX), bw);
+      const int sx1 = blockOf(static_cast<float>(columnLeft) + 6 + std::max(0.0f, shiftX), bw);
+      for (int y = sy0; y <= sy1 && row[i] == kDry; ++y)
+        for (int x = sx0; x <= sx1; ++x)
+          if (wet[static_cast<std::size_t>(y) * bw + x]) {
+            row[i] = kShade;
+            break;
+          }
     }
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, fw, fh, GL_RGBA, GL_UNSIGNED_BYTE,
-                    g.field.surface().data());
+  }
+  // The surface pass's tiles: each kind grown by a field texel (in whole tiles), wet over
+  // shaded, for the water pass's bilinear reads. Separable: along rows, then columns.
+  const int grow = 1;
+  t.rowKind.resize(t.kind.size());
+  t.grownKind.resize(t.kind.size());
+  for (int j = 0; j < th; ++j) {
+    const std::uint8_t* in = t.kind.data() + static_cast<std::size_t>(j) * tw;
+    std::uint8_t* row = t.rowKind.data() + static_cast<std::size_t>(j) * tw;
+    for (int i = 0; i < tw; ++i) {
+      std::uint8_t k = kDry;
+      for (int d = std::max(0, i - grow); d <= std::min(tw - 1, i + grow); ++d)
+        k = std::max(k, in[d]);
+      row[i] = k;
+    }
+  }
+  for (int j = 0; j < th; ++j) {
+    std::uint8_t* row = t.grownKind.data() + static_cast<std::size_t>(j) * tw;
+    std::fill_n(row, tw, kDry);
+    for (int d = std::max(0, j - grow); d <= std::min(th - 1, j + grow); ++d) {
+      const std::uint8_t* in = t.rowKind.data() + static_cast<std::size_t>(d) * tw;
+      for (int i = 0; i < tw; ++i) row[i] = std::max(row[i], in[i]);
+    }
+  }
+  // Rectangles of tiles of one kind, each drawn as two triangles (x, y of each corner, in
+  // pixels, y down): runs along each row, a run carried down while the rows below it have
+  // the same run. On a CPU rasterizer each primitive costs about as much as shading a
+  // hundred pixels, so few and large ones are what is cheap; Mesa's llvmpipe shades an
+  // axis-aligned pair of triangles as one rectangle, without going over the diagonal twice.
+  std::vector<float>(&out)[kTileLists] = t.lists;
+  for (std::vector<float>& list : out) list.clear();
+  using Run = Tiles::Run;
+  // The surface pass's rectangles (first == kWetGrown) reach a field texel past the frame's edges:
+  // the water pass reads them bilinearly, and a texel left unshaded there darkened the
+  // last pixels of water that runs off the frame.
+  auto emit = [&](const Run& r, int j1, int first) {
+    const float past = first == kWetGrown ? static_cast<float>(kFieldDownscale) : 0.0f;
+    const float x0 = static_cast<float>(r.i0 * kTile) - (r.i0 == 0 ? past : 0.0f);
+    const float x1 = static_cast<float>(r.i1 * kTile) + (r.i1 == tw ? past : 0.0f);
+    const float y0 = static_cast<float>(r.j0 * kTile) - (r.j0 == 0 ? past : 0.0f);
+    const float y1 = static_cast<float>(j1 * kTile) + (j1 == th ? past : 0.0f);
+    const float v[] = {x0, y0, x1, y0, x0, y1, x0, y1, x1, y0, x1, y1};
+    std::vector<float>& list = out[first + (r.kind == kWet ? 0 : 1)];  // wet, then shaded
+    list.insert(list.end(), std::begin(v), std::end(v));
+  };
+  auto rectangles = [&](const std::vector<std::uint8_t>& kinds, int first) {
+    std::vector<Run>& open = t.openRuns;
+    std::vector<Run>& next = t.nextRuns;
+    open.clear();
+    for (int j = 0; j <= th; ++j) {
+      next.clear();
+      const std::uint8_t* row = j < th ? kinds.data() + static_cast<std::size_t>(j) * tw : nullptr;
+      for (int i = 0; row && i < tw;) {
+        const std::uint8_t kind = row[i];
+        int end = i + 1;
+        while (end < tw && row[end] == kind) ++end;
+        if (kind != kDry) next.push_back({i, end, kind, j});
+        i = end;
+      }
+      // Runs that match one above carry its rectangle on; the others above end here.
+      std::size_t a = 0;
+      for (Run& r : next) {
+        while (a < open.size() && open[a].i0 < r.i0) emit(open[a++], j, first);
+        if (a < open.size() && open[a].i0 == r.i0 && open[a].i1 == r.i1 && open[a].kind == r.kind)
+          r.j0 = open[a++].j0;
+      }
+      while (a < open.size()) emit(open[a++], j, first);
+      std::swap(open, next);
+    }
+  };
+  rectangles(t.kind, kWetTiles);
+  rectangles(t.grownKind, kWetGrown);
+  // Where water or shadow is nearly everywhere (drops all over the sheet), one rectangle
+  // over the whole framebuffer costs less than many: on llvmpipe a rectangle costs about
+  // what shading kRectanglePixels pixels does, and a shadow-only pixel half a wet one.
+  // Tiles also need the sheet copied in first, which one pass over the whole frame reads
+  // itself: a copy into a window costs llvmpipe about kSheetCopyShare of such a pass (into
+  // a framebuffer object of our own format, less: a plain memory copy).
+  double cost = kSheetCopyShare * static_cast<double>(tw) * kTile * th * kTile;
+  for (int k : {kWetTiles, kShadedTiles}) {
+    const std::vector<float>& v = out[k];
+    for (std::size_t i = 0; i + 12 <= v.size(); i += 12)
+      cost += (k == kWetTiles ? 1.0 : 0.5) * (v[i + 2] - v[i]) * (v[i + 5] - v[i + 1]) +
+              kRectanglePixels;
+  }
+  t.wholeFrame = cost > static_cast<double>(tw) * kTile * th * kTile;
+  // The surface pass keeps its tiles either way: in one pass over the whole frame, the
+  // texels between them are read too, and hold the surface framebuffer's clear value.
+  if (t.wholeFrame) {
+    out[kWetTiles].clear();
+    out[kShadedTiles].clear();
+    emit(Run{0, tw, kWet, 0}, th, kWetTiles);
+  }
+  // One array: wet, shaded, wet grown, shaded grown.
+  t.vertices.clear();
+  for (int k = 0; k < kTileLists; ++k) {
+    t.first[k] = static_cast<GLint>(t.vertices.size() / 2);
+    t.count[k] = static_cast<GLsizei>(out[k].size() / 2);
+    t.vertices.insert(t.vertices.end(), out[k].begin(), out[k].end());
+  }
+}
 
-    // Pass 2: the sheet, drawn again only when what it shows changed.
-    drawSheet(g, doc, width, height);
+// Stage: the tiles' rectangles into the tile buffer, for the surface and water passes.
+void uploadTiles(WaterRenderer::Gl& g) {
+  glBindVertexArray(g.tileVao);
+  glBindBuffer(GL_ARRAY_BUFFER, g.tileBuffer);
+  upload(g.tileCapacity, g.tiles.vertices.data(),
+         static_cast<GLsizeiptr>(g.tiles.vertices.size() * sizeof(float)));
+}
 
-    // Pass 3: the surface's height, shadow and colour, at the field's resolution, on the
-    // tiles that water may touch; the shadow alone on those only its shadow may touch.
-    buildTiles(g, width, height, margin, shiftX, shiftY);
-    glBindVertexArray(g.tileVao);
-    glBindBuffer(GL_ARRAY_BUFFER, g.tileBuffer);
-    upload(g.tileCapacity, g.tileVertices.data(),
-           static_cast<GLsizeiptr>(g.tileVertices.size() * sizeof(float)));
-    glBindFramebuffer(GL_FRAMEBUFFER, g.surfaceFramebuffer);
-    glViewport(0, 0, fw, fh);
-    if (g.wholeFrame) {  // dry, unshaded texels: no height (red 0), the sheet's full light
-      glClearColor(0, 1, 1, 1);
-      glClear(GL_COLOR_BUFFER_BIT);
-    }
-    glActiveTexture(GL_TEXTURE2);
-    glBindTexture(GL_TEXTURE_2D, g.sheetTexture);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, g.heightTexture);
-    // The light's directions, worked out once here rather than at every pixel.
-    const float flat = std::max(std::hypot(rs.lightX, rs.lightY), 1e-5f);
-    const float lightFlatX = rs.lightX / flat, lightFlatY = rs.lightY / flat;
-    float halfway[3] = {light.x, light.y, light.z + 1.0f};
-    const float halfwayNorm = std::hypot(halfway[0], halfway[1], halfway[2]);
-    for (float& c : halfway) c /= halfwayNorm;
-    for (int k : {1, 0}) {
-      const GLuint p = g.surfaceProgram[k];
-      if (g.tileCount[2 + k] == 0) continue;
-      glUseProgram(p);
-      glUniform1i(glGetUniformLocation(p, "uHeight"), 0);
-      glUniform1f(glGetUniformLocation(p, "uHeightCap"), heightCap);
-      glUniform2f(glGetUniformLocation(p, "uShadowShift"), shiftX / static_cast<float>(fw),
-                  shiftY / static_cast<float>(fh));
-      glUniform1f(glGetUniformLocation(p, "uShadow"), rs.shadow);
-      glUniform2f(glGetUniformLocation(p, "uLightFlat"), lightFlatX, lightFlatY);
-      glUniform3f(glGetUniformLocation(p, "uHalfway"), halfway[0], halfway[1], halfway[2]);
-      glUniform1f(glGetUniformLocation(p, "uSpecular"), rs.specular);
-      setTileUniforms(p, fw, fh, fieldScale, static_cast<float>(margin), fieldScale,
-                      static_cast<float>(margin), fw, fh, height);
-      glUniform1i(glGetUniformLocation(p, "uSheet"), 2);
-      glUniform1f(glGetUniformLocation(p, "uZoom"), zoom);
-      glUniform3f(glGetUniformLocation(p, "uTint"), rs.tint.r, rs.tint.g, rs.tint.b);
-      glUniform1f(glGetUniformLocation(p, "uTintStrength"), rs.tintStrength);
-      glUniform1f(glGetUniformLocation(p, "uRefraction"), rs.refraction);
-      glDrawArrays(GL_TRIANGLES, g.tileFirst[2 + k], g.tileCount[2 + k]);
-    }
-
-    // Pass 4: water, and shadow alone, on the same tiles over the sheet, copied in first,
-    // premultiplied, and the framebuffer's alpha stays as it is; or all of it in one pass
-    // over the whole frame, the sheet read by the shader.
-    if (!g.wholeFrame) {
-      glBindFramebuffer(GL_READ_FRAMEBUFFER, g.sheetFramebuffer);
-      glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(target));
-      glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    }
-    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
-    glViewport(0, 0, width, height);
-    glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D, g.surfaceTexture);
-    glActiveTexture(GL_TEXTURE0);
-    glBindVertexArray(g.tileVao);
-    if (!g.wholeFrame) {
-      glEnable(GL_BLEND);
-      glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
-    }
-    for (int k : {0, 1}) {
-      const GLuint p = g.wholeFrame ? g.wholeFrameProgram : g.waterProgram[k];
-      if (g.tileCount[k] == 0) continue;
-      glUseProgram(p);
-      setViewUniforms(p, view, width, height, g.maxPointSize);
-      setTileUniforms(p, width, height, 1.0f, 0.0f, fieldScale, static_cast<float>(margin), fw, fh,
-                      height);
-      glUniform1i(glGetUniformLocation(p, "uSurface"), 1);
-      glUniform1i(glGetUniformLocation(p, "uSheet"), 2);  // still bound there (pass 3)
-      glUniform1f(glGetUniformLocation(p, "uHeightCap"), heightCap);
-      glDrawArrays(GL_TRIANGLES, g.tileFirst[k], g.tileCount[k]);
-    }
-    glDisable(GL_BLEND);
-    glViewport(0, 0, width, height);
-  } else {
-    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
-    glViewport(0, 0, width, height);
-    glClearColor(sheet.r, sheet.g, sheet.b, 1.0f);
+// Stage: the surface's height, shadow and colour (surface.frag), at the field's
+// resolution, on the tiles that water may touch; the shadow alone on those only its shadow
+// may touch.
+void surfacePass(WaterRenderer::Gl& g, const RenderSettings& rs, const FrameLayout& f) {
+  const Tiles& t = g.tiles;
+  const int fw = f.fieldWidth, fh = f.fieldHeight;
+  glBindFramebuffer(GL_FRAMEBUFFER, g.surfaceFramebuffer);
+  glViewport(0, 0, fw, fh);
+  if (t.wholeFrame) {  // dry, unshaded texels: no height (red 0), the sheet's full light
+    glClearColor(0, 1, 1, 1);
     glClear(GL_COLOR_BUFFER_BIT);
   }
+  glActiveTexture(GL_TEXTURE0 + kSheetUnit);
+  glBindTexture(GL_TEXTURE_2D, g.sheetTexture);
+  glActiveTexture(GL_TEXTURE0 + kHeightUnit);
+  glBindTexture(GL_TEXTURE_2D, g.heightTexture);
+  // The light's directions, worked out once here rather than at every pixel.
+  const Light& light = f.light;
+  const float flat = std::max(std::hypot(rs.lightX, rs.lightY), 1e-5f);
+  const float lightFlatX = rs.lightX / flat, lightFlatY = rs.lightY / flat;
+  float halfway[3] = {light.x, light.y, light.z + 1.0f};
+  const float halfwayNorm = std::hypot(halfway[0], halfway[1], halfway[2]);
+  for (float& c : halfway) c /= halfwayNorm;
+  for (const auto& [list, shader] : {std::pair{kShadedGrown, Shader::SurfaceShadowOnly},
+                                     std::pair{kWetGrown, Shader::Surface}}) {
+    if (t.count[list] == 0) continue;
+    const Program& p = g[shader];
+    glUseProgram(p.id);
+    set(p, Uniform::HeightCap, f.heightCap);
+    set(p, Uniform::ShadowShift, f.shiftX / static_cast<float>(fw),
+        f.shiftY / static_cast<float>(fh));
+    set(p, Uniform::Shadow, rs.shadow);
+    set(p, Uniform::LightFlat, lightFlatX, lightFlatY);
+    set(p, Uniform::Halfway, halfway[0], halfway[1], halfway[2]);
+    set(p, Uniform::Specular, rs.specular);
+    setTileUniforms(p, fw, fh, kFieldScale, static_cast<float>(f.margin), f);
+    set(p, Uniform::Zoom, f.zoom);
+    set(p, Uniform::Tint, rs.tint.r, rs.tint.g, rs.tint.b);
+    set(p, Uniform::TintStrength, rs.tintStrength);
+    set(p, Uniform::Refraction, rs.refraction);
+    glDrawArrays(GL_TRIANGLES, t.first[list], t.count[list]);
+  }
+}
 
-  // Plain discs: the fallback's water, and the debug view's particles.
-  g.discs.clear();
-  if (path_ == RenderPath::Discs && showWater) {
+// Stage: the water, and the shadow alone, at full resolution (water.frag) into `target`:
+// on the tiles, over the sheet copied in first, premultiplied, the framebuffer's alpha
+// left as it is; or all of it in one pass over the whole frame, the sheet read by the
+// shader.
+void waterPass(WaterRenderer::Gl& g, const ViewSettings& view, const FrameLayout& f,
+               GLuint target) {
+  const Tiles& t = g.tiles;
+  const int width = f.width, height = f.height;
+  if (!t.wholeFrame) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, g.sheetFramebuffer);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
+    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, target);
+  glViewport(0, 0, width, height);
+  glActiveTexture(GL_TEXTURE0 + kSurfaceUnit);
+  glBindTexture(GL_TEXTURE_2D, g.surfaceTexture);
+  glActiveTexture(GL_TEXTURE0);
+  glBindVertexArray(g.tileVao);
+  if (!t.wholeFrame) {
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+  }
+  // The sheet is still bound to its unit (surfacePass).
+  for (const auto& [list, shader] :
+       {std::pair{kWetTiles, t.wholeFrame ? Shader::WaterWholeFrame : Shader::Water},
+        std::pair{kShadedTiles, Shader::WaterShadowOnly}}) {
+    if (t.count[list] == 0) continue;
+    const Program& p = g[shader];
+    glUseProgram(p.id);
+    setViewUniforms(p, view, width, height, g.maxPointSize);
+    setTileUniforms(p, width, height, 1.0f, 0.0f, f);
+    set(p, Uniform::HeightCap, f.heightCap);
+    glDrawArrays(GL_TRIANGLES, t.first[list], t.count[list]);
+  }
+  glDisable(GL_BLEND);
+  glViewport(0, 0, width, height);
+}
+
+// Stage, instead of the water's passes when a shader failed: the plain sheet colour.
+void clearToSheet(GLuint target, const Rgb& sheet, int width, int height) {
+  glBindFramebuffer(GL_FRAMEBUFFER, target);
+  glViewport(0, 0, width, height);
+  glClearColor(sheet.r, sheet.g, sheet.b, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+}
+
+// Stage, on the CPU: plain discs, the fallback's water (`splatsAsDiscs`: one per splat,
+// in the sheet colour tinted) and the debug view's particles (coloured by region).
+void buildDiscs(std::vector<Disc>& discs, const FrameWater& water, const Document& doc,
+                const SplatSizes& sizes, bool splatsAsDiscs) {
+  discs.clear();
+  if (splatsAsDiscs) {
+    const Rgb& sheet = doc.sheet.color;
     const Rgb& tint = doc.render.tint;
     const float k = std::max(doc.render.tintStrength, 0.35f);
     const float r = sheet.r + (tint.r * 0.7f - sheet.r) * k;
     const float gr = sheet.g + (tint.g * 0.7f - sheet.g) * k;
     const float b = sheet.b + (tint.b * 0.7f - sheet.b) * k;
-    for (const FieldSplat& s : g.splats)
-      g.discs.push_back(
-          {s.x, s.y, s.radius * kEdgeAt * (s.weight >= 1.0f ? 1.0f : 0.8f), r, gr, b});
+    for (const FieldSplat& s : water.splats)
+      discs.push_back({s.x, s.y, s.radius * kEdgeAt * (s.weight >= 1.0f ? 1.0f : 0.8f), r, gr, b});
   }
-  if (view.showParticles) {
-    for (std::size_t i = 0; i < n; ++i) {
-      Disc d{g.x[i], g.y[i], rp, 0, 0, 0};
-      regionColor(g.bodyRegion[g.slot[i]], d.r, d.g, d.b);
-      g.discs.push_back(d);
+  if (doc.view.showParticles) {
+    for (std::size_t i = 0; i < water.x.size(); ++i) {
+      Disc d{water.x[i], water.y[i], sizes.particleRadius, 0, 0, 0};
+      regionColor(water.bodies[water.bodyOf[i]].region, d.r, d.g, d.b);
+      discs.push_back(d);
     }
   }
-  if (!g.discs.empty() && g.discProgram) {
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    glUseProgram(g.discProgram);
-    setViewUniforms(g.discProgram, view, width, height, g.maxPointSize);
-    glBindVertexArray(g.discVao);
-    glBindBuffer(GL_ARRAY_BUFFER, g.discBuffer);
-    upload(g.discCapacity, g.discs.data(), static_cast<GLsizeiptr>(g.discs.size() * sizeof(Disc)));
-    glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(g.discs.size()));
-    glDisable(GL_BLEND);
-  }
+}
 
+// Stage: the discs, point sprites blended over the frame.
+void discPass(WaterRenderer::Gl& g, const ViewSettings& view, int width, int height) {
+  const Program& p = g[Shader::Disc];
+  if (g.discs.empty() || !p.id) return;
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glUseProgram(p.id);
+  setViewUniforms(p, view, width, height, g.maxPointSize);
+  glBindVertexArray(g.discVao);
+  glBindBuffer(GL_ARRAY_BUFFER, g.discBuffer);
+  upload(g.discCapacity, g.discs.data(), static_cast<GLsizeiptr>(g.discs.size() * sizeof(Disc)));
+  glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(g.discs.size()));
+  glDisable(GL_BLEND);
+}
+
+void endFrame() {
   glBindVertexArray(0);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
   glUseProgram(0);
+}
+
+}  // namespace
+
+// A frame, stage by stage: on the CPU the positions, bodies and splats (water_field.h);
+// then for the water the field (CPU) and its upload, the sheet, the tiles (CPU), the
+// surface pass and the water pass; the discs last.
+void WaterRenderer::draw(const Particles& previous, const Particles& current, float blend,
+                         const Document& doc, int width, int height) {
+  if (width <= 0 || height <= 0) return;
+  Gl& g = *gl_;
+  updateUnderlay(doc.sheet);
+  const GLuint target = beginFrame();
+
+  const SplatSizes sizes = splatSizes(doc);
+  framePositions(previous, current, blend, g.water);
+  buildBodies(current.region, sizes, g.water);
+  buildSplats(sizes, g.water);
+
+  const ViewSettings& view = doc.view;
+  const bool showWater = view.showWater || !view.showParticles;
+  if (path_ == RenderPath::Water) {
+    const FrameLayout frame = layOutFrame(doc, width, height, sizes.heightCap());
+    fieldPass(g, frame, showWater ? g.water.splats : g.noSplats);
+    sheetPass(g, doc, width, height);
+    buildTiles(g.tiles, g.field, frame);
+    uploadTiles(g);
+    surfacePass(g, doc.render, frame);
+    waterPass(g, view, frame, target);
+  } else {
+    clearToSheet(target, doc.sheet.color, width, height);
+  }
+
+  buildDiscs(g.discs, g.water, doc, sizes, path_ == RenderPath::Discs && showWater);
+  discPass(g, view, width, height);
+  endFrame();
 }
 
 ViewSettings fitCanvasView(const Canvas& canvas, int width, int height) {
