@@ -575,6 +575,11 @@ bool App::save() {
   return saveAs(session_.path);
 }
 
+// The wheel and [ ] resize the brush by a factor, within the Brush panel's slider range.
+void App::scaleBrushRadius(double factor) {
+  brush().radius = std::clamp(brush().radius * factor, kMinRadius, kMaxRadius);
+}
+
 bool App::saveAs(const std::string& file) {
   std::string error;
   if (!sim_->playing()) sim_->waitIdle();  // the stroke just painted is in the file
@@ -763,7 +768,7 @@ void App::handleEvent(const SDL_Event& e) {
       if (ctrlDown(SDL_GetModState())) {
         zoomAt(view(), screen(), hover_, std::pow(1.15, steps));
       } else {
-        brush().radius = std::clamp(brush().radius * std::pow(1.1, steps), kMinRadius, kMaxRadius);
+        scaleBrushRadius(std::pow(1.1, steps));
       }
       break;
     }
@@ -814,12 +819,8 @@ void App::handleKey(const SDL_KeyboardEvent& key) {
       }
       break;
     case SDLK_ESCAPE: leaveReplay(); break;
-    case SDLK_LEFTBRACKET:
-      brush().radius = std::clamp(brush().radius / 1.2, kMinRadius, kMaxRadius);
-      break;
-    case SDLK_RIGHTBRACKET:
-      brush().radius = std::clamp(brush().radius * 1.2, kMinRadius, kMaxRadius);
-      break;
+    case SDLK_LEFTBRACKET: scaleBrushRadius(1.0 / 1.2); break;
+    case SDLK_RIGHTBRACKET: scaleBrushRadius(1.2); break;
     case SDLK_F1: helpOpen_ = !helpOpen_; break;
     case SDLK_1: brush().tool = BrushMode::Paint; break;
     case SDLK_2: brush().tool = BrushMode::Push; break;

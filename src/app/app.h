@@ -113,6 +113,7 @@ class App {
   DocumentSession& session() { return session_; }
   const MethodEdit& method() const { return method_; }
   BrushSettings& brush() { return session_.document.brush; }
+  void scaleBrushRadius(double factor);
   ViewSettings& view() { return session_.document.view; }
   ScreenSize screen() const;
   // The message shown in the app's message box (why a file did not open or save); empty
