@@ -31,9 +31,11 @@ add_test(NAME Oracle.EdgeScenesAgreeBitForBit
 set_tests_properties(Oracle.EdgeScenesAgreeBitForBit PROPERTIES
   ENVIRONMENT "WPCLI=$<TARGET_FILE:waterpaint-cli>" TIMEOUT 300)
 
-# Seeding from pictures.
-add_executable(waterpaint_seed_tests test_cli_seed.cpp test_grey_image.cpp test_seed.cpp
-  test_skeleton.cpp)
+# Seeding from pictures. GoldenSeed (test_golden_seed.cpp) and GoldenRender
+# (test_golden_render.cpp, below) compare hashes of fixed outputs with tests/golden/hashes.txt;
+# scripts/update-golden makes them again when a change is meant.
+add_executable(waterpaint_seed_tests test_cli_seed.cpp test_golden_seed.cpp test_grey_image.cpp
+  test_seed.cpp test_skeleton.cpp)
 target_link_libraries(waterpaint_seed_tests PRIVATE waterpaint_seed waterpaint_io opencv_core
   opencv_imgproc opencv_imgcodecs ${WATERPAINT_STB_LIBRARY} GTest::gtest_main)
 # Text for the seeding tests is drawn with a real font (Debian's fonts-dejavu-core, in the
@@ -41,6 +43,7 @@ target_link_libraries(waterpaint_seed_tests PRIVATE waterpaint_seed waterpaint_i
 target_compile_definitions(waterpaint_seed_tests PRIVATE
   WATERPAINT_CLI="$<TARGET_FILE:waterpaint-cli>"
   WATERPAINT_ASSETS="${PROJECT_SOURCE_DIR}/assets"
+  WATERPAINT_TESTS="${PROJECT_SOURCE_DIR}/tests"
   WATERPAINT_FONT="/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")
 add_dependencies(waterpaint_seed_tests waterpaint-cli)
 waterpaint_warnings(waterpaint_seed_tests)
@@ -53,10 +56,13 @@ target_link_libraries(waterpaint_seed_preview PRIVATE waterpaint_seed opencv_cor
 waterpaint_warnings(waterpaint_seed_preview)
 # The renderer's tests need a real GL context (Mesa llvmpipe, no display: SDL's offscreen
 # driver), so they are a separate executable.
-add_executable(waterpaint_gl_tests test_cli_replay.cpp test_render.cpp test_water_field.cpp)
+add_executable(waterpaint_gl_tests test_cli_replay.cpp test_golden_render.cpp test_render.cpp
+  test_water_field.cpp)
 target_link_libraries(waterpaint_gl_tests PRIVATE waterpaint_render waterpaint_offscreen
   GTest::gtest_main)
-target_compile_definitions(waterpaint_gl_tests PRIVATE WATERPAINT_CLI="$<TARGET_FILE:waterpaint-cli>")
+target_compile_definitions(waterpaint_gl_tests PRIVATE WATERPAINT_CLI="$<TARGET_FILE:waterpaint-cli>"
+  WATERPAINT_ASSETS="${PROJECT_SOURCE_DIR}/assets"
+  WATERPAINT_TESTS="${PROJECT_SOURCE_DIR}/tests")
 add_dependencies(waterpaint_gl_tests waterpaint-cli)
 waterpaint_warnings(waterpaint_gl_tests)
 # Mesa's GL driver (dlopen'ed by EGL, unloaded again at exit) leaves allocations that

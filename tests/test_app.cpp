@@ -150,6 +150,23 @@ class AppTest : public ::testing::Test {
     std::copy(text.begin(), text.end(), e.text.text);
     push(e);
   }
+  // The mouse wheel turned `notches` clicks (positive away from the user) with the pointer
+  // at `canvas`, or a touchpad's scroll of `precise` notches (a fraction, with no whole
+  // click), as SDL reports them: the pointer's move there (no button held), then the wheel.
+  void wheel(const Vec2& canvas, int notches, std::optional<float> precise = std::nullopt) {
+    mouseMotion(canvas, 0, 0);
+    const Vec2 s = screenOf(canvas);
+    SDL_Event e{};
+    e.type = SDL_MOUSEWHEEL;
+    e.wheel.windowID = SDL_GetWindowID(window_.sdl());
+    e.wheel.which = 0;
+    e.wheel.y = notches;
+    e.wheel.preciseY = precise ? *precise : static_cast<float>(notches);
+    e.wheel.direction = SDL_MOUSEWHEEL_NORMAL;
+    e.wheel.mouseX = static_cast<Sint32>(std::lround(s.x()));
+    e.wheel.mouseY = static_cast<Sint32>(std::lround(s.y()));
+    push(e);
+  }
   void key(SDL_Keycode sym, Uint16 mod) {
     keyEvent(SDL_KEYDOWN, sym, mod);
     keyEvent(SDL_KEYUP, sym, mod);
@@ -1500,6 +1517,44 @@ TEST_F(AppTest, RadiusByBracketsAndWheel) {
   key(SDLK_LEFTBRACKET, 0);
   frame();
   EXPECT_LT(app().brush().radius, r);
+
+  // The wheel over open canvas: each notch away from the user makes the brush 1.1 times
+  // larger, each towards the user 1.1 times smaller; a touchpad's fraction of a notch, that
+  // fraction's power of 1.1. Several in one frame all count.
+  const Vec2 canvas(640, 400);
+  const double w = app().brush().radius;
+  wheel(canvas, 1);
+  frame();
+  EXPECT_DOUBLE_EQ(app().brush().radius, w * 1.1) << "one notch up";
+  wheel(canvas, -1);
+  frame();
+  EXPECT_DOUBLE_EQ(app().brush().radius, w) << "one notch down";
+  wheel(canvas, -1);
+  wheel(canvas, -1);
+  frame();
+  EXPECT_DOUBLE_EQ(app().brush().radius, w / 1.1 / 1.1) << "two notches down in one frame";
+  wheel(canvas, 2);
+  frame();
+  EXPECT_DOUBLE_EQ(app().brush().radius, w) << "a turn of two notches up";
+  wheel(canvas, 0, 0.5f);
+  frame();
+  EXPECT_DOUBLE_EQ(app().brush().radius, w * std::sqrt(1.1)) << "half a notch on a touchpad";
+
+  // Clamped to the app's limits (app.cpp's kMinRadius and kMaxRadius, the Brush panel's
+  // slider range), and the wheel works on from there.
+  constexpr double kMin = 1.0, kMax = 400.0;
+  for (int i = 0; i < 80; ++i) wheel(canvas, 1);  // 1.1^80 times: far past the largest
+  frame();
+  EXPECT_EQ(app().brush().radius, kMax);
+  wheel(canvas, -1);
+  frame();
+  EXPECT_DOUBLE_EQ(app().brush().radius, kMax / 1.1);
+  for (int i = 0; i < 100; ++i) wheel(canvas, -1);  // 1.1^-100 times: far past the smallest
+  frame();
+  EXPECT_EQ(app().brush().radius, kMin);
+  wheel(canvas, 1);
+  frame();
+  EXPECT_DOUBLE_EQ(app().brush().radius, kMin * 1.1);
 }
 
 // ---- the parts below the window -----------------------------------------------------------
