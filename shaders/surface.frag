@@ -26,8 +26,8 @@ uniform vec3 uTint;
 uniform float uTintStrength;
 uniform float uRefraction;
 uniform float uSpecular;
-in vec2 vField;  // this texel's place in the field's textures (tiles.vert)
-in vec2 vPixel;  // and in the framebuffer, pixels, y up
+noperspective in vec2 vField;  // this texel's place in the field's textures (tiles.vert)
+noperspective in vec2 vPixel;  // and in the framebuffer, pixels, y up
 out vec4 fragSurface;
 
 void main() {

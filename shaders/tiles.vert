@@ -5,7 +5,8 @@
 // shadow may be, since a CPU rasterizer shades every pixel it is given, and every branch
 // of a shader. vField is where the corner lies in the field's textures, vPixel in the
 // framebuffer; interpolated, they cost a CPU rasterizer far less than working them out
-// from gl_FragCoord.
+// from gl_FragCoord. Interpolated without perspective: w is 1 at every corner, so the values
+// are those perspective-correct interpolation gives, without a division at every pixel.
 layout(location = 0) in vec2 aCorner;
 uniform vec2 uTargetSize;  // texels
 uniform float uScale;
@@ -14,8 +15,8 @@ uniform float uFieldScale;  // field texels per framebuffer pixel
 uniform float uMargin;      // field texels around the framebuffer's area
 uniform vec2 uFieldSize;    // texels
 uniform float uFramebufferHeight;  // pixels
-out vec2 vField;
-out vec2 vPixel;  // the framebuffer pixel, y up as gl_FragCoord's
+noperspective out vec2 vField;
+noperspective out vec2 vPixel;  // the framebuffer pixel, y up as gl_FragCoord's
 
 void main() {
   vec2 t = aCorner * uScale + uOffset;

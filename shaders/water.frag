@@ -9,8 +9,14 @@
 // UNDERLAY adds the image; SHADOW_ONLY darkens the sheet where only a shadow falls;
 // WHOLE_FRAME, for water nearly everywhere, draws every pixel in one pass, reading the
 // sheet here instead of having it copied in first (on llvmpipe a copy into a window
-// costs nearly as much as a pass).
+// costs nearly as much as a pass); with SHEET_IN_FRAMEBUFFER, into a framebuffer object of
+// the sheet's own format, the sheet is copied in first (there a plain memory copy) and read
+// back from the framebuffer (EXT_shader_framebuffer_fetch): on llvmpipe a texture read
+// gathers its texels one lane at a time, the framebuffer is read a block at a time.
 // A CPU rasterizer runs every branch of a shader, so variants, not ifs, keep each pass cheap.
+#ifdef SHEET_IN_FRAMEBUFFER
+#extension GL_EXT_shader_framebuffer_fetch : require
+#endif
 
 uniform sampler2D uSurface;  // signed height; water colour or the shadow's light (surface.frag)
 uniform sampler2D uGrain;    // tileable grain of the sheet, one texel per canvas unit
@@ -30,16 +36,20 @@ uniform vec2 uCenter;       // canvas point at the framebuffer's centre
 uniform float uZoom;        // framebuffer pixels per canvas unit
 uniform vec2 uFramebuffer;  // pixels
 #ifndef SHEET_ONLY
-in vec2 vField;  // this pixel's place in the field's textures (tiles.vert)
+noperspective in vec2 vField;  // this pixel's place in the field's textures (tiles.vert)
 #endif
 #ifdef WHOLE_FRAME
-in vec2 vPixel;            // the framebuffer pixel (tiles.vert)
+noperspective in vec2 vPixel;  // the framebuffer pixel (tiles.vert)
 uniform sampler2D uSheet;  // the sheet as drawn for this view, a texel per pixel
 #endif
 
 uniform float uHeightCap;  // the height large drops flatten to, canvas units
 
+#ifdef SHEET_IN_FRAMEBUFFER
+inout vec4 fragColor;  // the sheet, copied in, read here
+#else
 out vec4 fragColor;
+#endif
 
 #ifdef SHEET_ONLY
 vec3 sheet(vec2 p) {
@@ -77,7 +87,10 @@ void main() {
   vec3 water = s.gba * (0.7 + 0.3 * clamp(inside * 0.4, 0.0, 1.0));
   // Water where the mask is, the sheet darkened by the shadow elsewhere: over the sheet
   // already in the framebuffer, blended (ONE, ONE_MINUS_SRC_ALPHA), or with it read here.
-#ifdef WHOLE_FRAME
+#if defined(SHEET_IN_FRAMEBUFFER)
+  vec3 under = fragColor.rgb;
+  fragColor = vec4(mix(under * lit, water, mask), 1.0);
+#elif defined(WHOLE_FRAME)
   vec3 under = texelFetch(uSheet, ivec2(vPixel), 0).rgb;
   fragColor = vec4(mix(under * lit, water, mask), 1.0);
 #else

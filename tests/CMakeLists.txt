@@ -92,8 +92,9 @@ target_link_libraries(waterpaint_video_tests PRIVATE waterpaint_video GTest::gte
 waterpaint_warnings(waterpaint_video_tests)
 gtest_discover_tests(waterpaint_video_tests DISCOVERY_TIMEOUT 60)
 
-# The renderer's CPU stages (bodies and splats: src/render/water_field.h), without GL.
-add_executable(waterpaint_field_tests test_render_bodies.cpp)
+# The renderer's CPU stages (bodies, splats, the field's fast loops against their reference:
+# src/render/water_field.h), without GL.
+add_executable(waterpaint_field_tests test_render_bodies.cpp test_render_field.cpp)
 target_link_libraries(waterpaint_field_tests PRIVATE waterpaint_field GTest::gtest_main)
 waterpaint_warnings(waterpaint_field_tests)
 gtest_discover_tests(waterpaint_field_tests DISCOVERY_TIMEOUT 60)

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace wp {
 namespace {
@@ -22,6 +23,63 @@ inline float waterHeight(float f, float fh, float edge, float cap) {
 
 // A texel of surface() with no water, as one little-endian word (red in the low byte).
 constexpr std::uint32_t kDryTexel = 0x80800000u;
+
+// Eight texels of a row at once (GCC's vector extensions): the splat loop, and with it the
+// others, built for AVX2 as well as the plain x86-64 (target_clones, picked when the
+// program starts). Without AVX2 eight lanes cost more than the plain loop, which then runs.
+constexpr int kLanes = 8;
+bool haveEightLanes() {
+#if defined(__x86_64__)
+  static const bool avx2 = [] {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx2") != 0;
+  }();
+  return avx2;
+#else
+  return false;
+#endif
+}
+using Floats = float __attribute__((vector_size(4 * kLanes)));
+using Ints = std::int32_t __attribute__((vector_size(4 * kLanes)));
+
+// One row of one splat's kernel: its value at texel x is weight·q³ where
+// q = rowLeft − (x + base)²·inv is above 0, and 0 elsewhere.
+struct SplatKernel {
+  float rowLeft, base, inv, weight;
+
+  float operator()(int x) const {
+    const float dx = static_cast<float>(x) + base;
+    const float q = rowLeft - dx * dx * inv;
+    const float k = weight * q * q * q;
+    return q > 0 ? k : 0.0f;
+  }
+
+  // Adds the kernel, and the kernel times h, into texels [x0, x1) of a row of the field and
+  // of its heights, with the same sums as operator() gives: `vectors` of eight texels from
+  // texel `start`, the texels outside [x0, x1) getting +0, which leaves every value as it
+  // is (the field and its heights are never −0).
+  [[gnu::always_inline]] void addEight(float* field, float* heights, int start, int vectors, int x0,
+                                       int x1, float h) const {
+    Ints x = {0, 1, 2, 3, 4, 5, 6, 7};
+    x += start;
+    for (int v = 0; v < vectors; ++v, x += kLanes) {
+      const Floats dx = __builtin_convertvector(x, Floats) + base;
+      const Floats q = rowLeft - dx * dx * inv;
+      const Floats k = weight * q * q * q;
+      const Ints keep = (q > 0.0f) & (x >= x0) & (x < x1);
+      const Floats add = reinterpret_cast<Floats>(reinterpret_cast<Ints>(k) & keep);  // k, or +0
+      float* f = field + start + kLanes * v;
+      float* fh = heights + start + kLanes * v;
+      Floats sum, sumHeight;
+      std::memcpy(&sum, f, sizeof sum);
+      std::memcpy(&sumHeight, fh, sizeof sumHeight);
+      sum += add;
+      sumHeight += add * h;
+      std::memcpy(f, &sum, sizeof sum);
+      std::memcpy(fh, &sumHeight, sizeof sumHeight);
+    }
+  }
+};
 
 }  // namespace
 
@@ -45,10 +103,11 @@ void WaterField::resize(int width, int height) {
 // centres the splat's support covers: texels start + x for x0 ≤ x < x1, the columns of
 // the support's bounding box (texel centres at whole + ½; the kernel is at least one
 // texel wide, so that a drop smaller than a texel still shows, as a point of GL's
-// would); kernel(x) is the kernel's value at texel x, 0 outside the support.
+// would); kernel(x) is the kernel's value at texel x, 0 outside the support
+// (SplatKernel).
 template <typename Row>
-void WaterField::splat(const FieldSplat& s, const FieldMapping& map, int rowFrom, int rowTo,
-                       Row&& row) {
+[[gnu::always_inline]] inline void WaterField::splat(const FieldSplat& s, const FieldMapping& map,
+                                                     int rowFrom, int rowTo, Row&& row) {
   const float cx = s.x * map.scale + map.offsetX;
   const float cy = static_cast<float>(height_) - (s.y * map.scale + map.offsetY);
   const float r = std::max(s.radius * map.scale, 1.0f);
@@ -66,13 +125,8 @@ void WaterField::splat(const FieldSplat& s, const FieldMapping& map, int rowFrom
     if (rowLeft <= 0) continue;
     spanBegin_[y] = std::min(spanBegin_[y], x0);
     spanEnd_[y] = std::max(spanEnd_[y], x1);
-    const float base = 0.5f - cx, weight = s.weight;
-    row(static_cast<std::size_t>(y) * static_cast<std::size_t>(width_), x0, x1, [=](int x) {
-      const float dx = static_cast<float>(x) + base;
-      const float q = rowLeft - dx * dx * inv;
-      const float k = weight * q * q * q;
-      return q > 0 ? k : 0.0f;
-    });
+    row(static_cast<std::size_t>(y) * static_cast<std::size_t>(width_), x0, x1,
+        SplatKernel{rowLeft, 0.5f - cx, inv, s.weight});
   }
 }
 
@@ -151,7 +205,7 @@ void WaterField::sortIntoStrips(const std::vector<FieldSplat>& splats, const Fie
       stripNext_);
 }
 
-void WaterField::splatBand(const FieldMapping& map, int from, int to) {
+WATERPAINT_AVX2_CLONES void WaterField::splatBand(const FieldMapping& map, int from, int to) {
   float* const field = field_.data();
   float* const fieldHeight = fieldHeight_.data();
   // Clear what the last frame wrote, row by row.
@@ -164,24 +218,36 @@ void WaterField::splatBand(const FieldMapping& map, int from, int to) {
     spanBegin_[y] = width_;
     spanEnd_[y] = 0;
   }
-  // Every splat adds into one field: water is one surface wherever it runs together.
+  // Every splat adds into one field: water is one surface wherever it runs together. The
+  // same sums, in the same order, as the plain loop: eight texels at a time, a whole number
+  // of vectors over the splat's columns, inside the row; the texels outside them get +0,
+  // which leaves every value as it is (the field and its heights are never −0).
+  const bool eightLanes = haveEightLanes();
   for (const FieldSplat& s : sorted_) {
     const float h = s.height;
-    splat(s, map, from, to, [&](std::size_t row, int x0, int x1, auto&& kernel) {
-      float* __restrict rowField = field + row;
-      float* __restrict rowHeight = fieldHeight + row;
-      for (int x = x0; x < x1; ++x) {
-        const float k = kernel(x);
-        rowField[x] += k;
-        rowHeight[x] += k * h;
+    splat(s, map, from, to, [&](std::size_t row, int x0, int x1, const SplatKernel& kernel) {
+      // Vectors at whole multiples of eight texels into the row: a load then finds what the
+      // splat before stored at the same place whole, from the store buffer.
+      const int start = x0 / kLanes * kLanes;
+      const int vectors = (x1 - start + kLanes - 1) / kLanes;
+      if (referenceKernels_ || !eightLanes || start + vectors * kLanes > width_) {
+        float* __restrict rowField = field + row;
+        float* __restrict rowHeight = fieldHeight + row;
+        for (int x = x0; x < x1; ++x) {
+          const float k = kernel(x);
+          rowField[x] += k;
+          rowHeight[x] += k * h;
+        }
+        return;
       }
+      kernel.addEight(field + row, fieldHeight + row, start, vectors, x0, x1, h);
     });
   }
 }
 
 // The surface: the water's height where the field passes the threshold, and outside the
 // water the field's shortfall below it (so that interpolating finds the edge).
-void WaterField::heightsBand(float heightCap, int from, int to) {
+WATERPAINT_AVX2_CLONES void WaterField::heightsBand(float heightCap, int from, int to) {
   const float* const field = field_.data();
   const float* const fieldHeight = fieldHeight_.data();
   const float edge = std::sqrt(std::sqrt(kThreshold));
@@ -204,7 +270,8 @@ void WaterField::heightsBand(float heightCap, int from, int to) {
 
 // Per texel: the height and the slope (canvas units per canvas unit, y down)
 // of the surface above the sheet, by central differences.
-void WaterField::surfaceBand(const FieldMapping& map, float heightCap, int from, int to) {
+WATERPAINT_AVX2_CLONES void WaterField::surfaceBand(const FieldMapping& map, float heightCap,
+                                                    int from, int to) {
   const float* const plain = plain_.data();
   std::uint8_t* const out = surface_.data();
   const float perTexel = 0.5f * map.scale;
@@ -241,7 +308,8 @@ void WaterField::surfaceBand(const FieldMapping& map, float heightCap, int from,
 // Which blocks hold water, or the field's tail that the shadow is made of: any texel at
 // 0.15 of the threshold or more in the block or its one-texel border (a pixel reads its
 // texels bilinearly).
-void WaterField::blocksBand(int fromBlock, int toBlock, std::vector<float>& most) {
+WATERPAINT_AVX2_CLONES void WaterField::blocksBand(int fromBlock, int toBlock,
+                                                   std::vector<float>& most) {
   const int bw = width_ / 4;
   const float* const field = field_.data();
   const float nearEdge = 0.15f * kThreshold;  // where the shadow starts (shaders/surface.frag)

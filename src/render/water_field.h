@@ -23,6 +23,14 @@
 #include <utility>
 #include <vector>
 
+// The field's band loops are built twice, for AVX2 and for plain x86-64, and the one to
+// run is picked when the program starts (GCC's and Clang's target_clones; water_field.cpp).
+#if defined(__x86_64__)
+#define WATERPAINT_AVX2_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define WATERPAINT_AVX2_CLONES
+#endif
+
 namespace wp {
 
 // One kernel, in canvas units: centre, support radius, peak value, height of the water.
@@ -70,6 +78,13 @@ class WaterField {
   // texels.
   const std::vector<std::uint8_t>& wetBlocks() const { return wetBlocks_; }
 
+  // The field itself and field x height, per texel as surface() (for tests).
+  const std::vector<float>& field() const { return field_; }
+  const std::vector<float>& fieldHeight() const { return fieldHeight_; }
+  // Builds with the plain scalar loops instead of the vectorized ones: the reference the
+  // fast ones are tested against (bit for bit).
+  void useReferenceKernels(bool on) { referenceKernels_ = on; }
+
  private:
   int width_ = 0, height_ = 0;
   // Per texel: the field and field x height.
@@ -97,13 +112,15 @@ class WaterField {
   void helperLoop();
   void onBothBands(const std::function<void(int)>& phase);
 
+  bool referenceKernels_ = false;
   template <typename Row>
   void splat(const FieldSplat& s, const FieldMapping& map, int rowFrom, int rowTo, Row&& row);
   void sortIntoStrips(const std::vector<FieldSplat>& splats, const FieldMapping& map);
-  void splatBand(const FieldMapping& map, int from, int to);
-  void heightsBand(float heightCap, int from, int to);
-  void surfaceBand(const FieldMapping& map, float heightCap, int from, int to);
-  void blocksBand(int fromBlock, int toBlock, std::vector<float>& most);
+  WATERPAINT_AVX2_CLONES void splatBand(const FieldMapping& map, int from, int to);
+  WATERPAINT_AVX2_CLONES void heightsBand(float heightCap, int from, int to);
+  WATERPAINT_AVX2_CLONES void surfaceBand(const FieldMapping& map, float heightCap, int from,
+                                          int to);
+  WATERPAINT_AVX2_CLONES void blocksBand(int fromBlock, int toBlock, std::vector<float>& most);
 };
 
 // Where one kernel (1 − r²/R²)³ of peak 1 passes the threshold T (the water's edge):

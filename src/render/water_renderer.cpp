@@ -46,8 +46,14 @@ enum class Shader {
   Water,              // the water pass on tiles that water may touch, over the sheet
   WaterShadowOnly,    // the water pass on tiles that only its shadow reaches
   WaterWholeFrame,    // the water pass over the whole frame, reading the sheet itself
+  // Optional (EXT_shader_framebuffer_fetch; without it, or when it fails, WaterWholeFrame):
+  // the water pass over the whole frame, the sheet copied into the framebuffer first.
+  WaterOverSheet,
 };
-constexpr int kShaderCount = static_cast<int>(Shader::WaterWholeFrame) + 1;
+constexpr int kShaderCount = static_cast<int>(Shader::WaterOverSheet) + 1;
+constexpr bool optional(Shader s) {
+  return s == Shader::WaterOverSheet;
+}
 
 struct ShaderVariant {
   Shader shader;
@@ -65,6 +71,8 @@ constexpr ShaderVariant kShaderVariants[] = {
     {Shader::Water, "tiles.vert", "water.frag", ""},
     {Shader::WaterShadowOnly, "tiles.vert", "water.frag", "#define SHADOW_ONLY 1\n"},
     {Shader::WaterWholeFrame, "tiles.vert", "water.frag", "#define WHOLE_FRAME 1\n"},
+    {Shader::WaterOverSheet, "tiles.vert", "water.frag",
+     "#define WHOLE_FRAME 1\n#define SHEET_IN_FRAMEBUFFER 1\n"},
 };
 
 // True when `table` lists every value of its enum once, in the enum's order, so that it can
@@ -474,12 +482,14 @@ struct WaterRenderer::Gl {
 WaterRenderer::WaterRenderer(const ShaderSources& sources) : gl_(std::make_unique<Gl>()) {
   Gl& g = *gl_;
   std::string log;
-  for (int s = 0; s < kShaderCount; ++s) g.programs[s] = makeProgram(Shader(s), sources, log);
+  std::string optionalLog;  // an optional variant that fails is not used, and not reported
+  for (int s = 0; s < kShaderCount; ++s)
+    g.programs[s] = makeProgram(Shader(s), sources, optional(Shader(s)) ? optionalLog : log);
   shaderLog_ = log;
-  // The water needs every program but the discs'.
+  // The water needs every program but the discs' and the optional ones.
   bool all = true;
   for (int s = 0; s < kShaderCount; ++s)
-    if (Shader(s) != Shader::Disc && !g.programs[s].id) all = false;
+    if (Shader(s) != Shader::Disc && !optional(Shader(s)) && !g.programs[s].id) all = false;
   path_ = all ? RenderPath::Water : RenderPath::Discs;
 
   GLfloat range[2] = {1, 64};
@@ -624,16 +634,50 @@ void upload(GLsizeiptr& capacity, const void* data, GLsizeiptr bytes) {
   glBufferSubData(GL_ARRAY_BUFFER, 0, bytes, data);
 }
 
+// The framebuffer a frame is drawn into: the one bound when draw was called.
+struct Target {
+  GLuint framebuffer = 0;
+  // A framebuffer object with 8-bit RGBA colour, as the sheet's texture has: a blit of the
+  // sheet into it is a plain copy, and what a shader reads back from it is the sheet's
+  // texels as a texture read gives them.
+  bool sheetFormat = false;
+};
+
+// Whether the bound draw framebuffer is an object of the sheet's format (Target).
+bool drawFramebufferHasSheetFormat() {
+  GLint bound = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &bound);
+  if (bound == 0) return false;  // a window's: its format is the window system's
+  GLint buffer = GL_NONE;
+  glGetIntegerv(GL_DRAW_BUFFER0, &buffer);
+  if (buffer != GL_COLOR_ATTACHMENT0) return false;
+  auto parameter = [](GLenum name) {
+    GLint v = 0;
+    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, name, &v);
+    return v;
+  };
+  return parameter(GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE) != GL_NONE &&
+         parameter(GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE) == GL_UNSIGNED_NORMALIZED &&
+         parameter(GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING) == GL_LINEAR &&
+         parameter(GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE) == 8 &&
+         parameter(GL_FRAMEBUFFER_ATTACHMENT_GREEN_SIZE) == 8 &&
+         parameter(GL_FRAMEBUFFER_ATTACHMENT_BLUE_SIZE) == 8 &&
+         parameter(GL_FRAMEBUFFER_ATTACHMENT_ALPHA_SIZE) == 8;
+}
+
 // Stage: the frame's GL state, the same whatever the caller left; returns the framebuffer
-// the frame is drawn into (the one bound when draw was called).
-GLuint beginFrame() {
-  GLint target = 0;
-  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
+// the frame is drawn into.
+Target beginFrame() {
+  Target t;
+  GLint bound = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &bound);
+  t.framebuffer = static_cast<GLuint>(bound);
+  t.sheetFormat = drawFramebufferHasSheetFormat();
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_SCISSOR_TEST);
   glDisable(GL_CULL_FACE);
   glEnable(GL_PROGRAM_POINT_SIZE);
-  return static_cast<GLuint>(target);
+  return t;
 }
 
 // Stage, on the CPU: the water's height and slope (water_field.h), uploaded as the height
@@ -902,17 +946,19 @@ void surfacePass(WaterRenderer::Gl& g, const RenderSettings& rs, const FrameLayo
 // Stage: the water, and the shadow alone, at full resolution (water.frag) into `target`:
 // on the tiles, over the sheet copied in first, premultiplied, the framebuffer's alpha
 // left as it is; or all of it in one pass over the whole frame, the sheet read by the
-// shader.
+// shader: from its texture, or, where the copy is a plain one (Target::sheetFormat) and
+// the GL reads framebuffers in shaders, from the framebuffer, copied in first.
 void waterPass(WaterRenderer::Gl& g, const ViewSettings& view, const FrameLayout& f,
-               GLuint target) {
+               const Target& target) {
   const Tiles& t = g.tiles;
   const int width = f.width, height = f.height;
-  if (!t.wholeFrame) {
+  const bool overSheet = t.wholeFrame && target.sheetFormat && g[Shader::WaterOverSheet].id;
+  if (!t.wholeFrame || overSheet) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, g.sheetFramebuffer);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer);
     glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   }
-  glBindFramebuffer(GL_FRAMEBUFFER, target);
+  glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
   glViewport(0, 0, width, height);
   glActiveTexture(GL_TEXTURE0 + kSurfaceUnit);
   glBindTexture(GL_TEXTURE_2D, g.surfaceTexture);
@@ -923,9 +969,11 @@ void waterPass(WaterRenderer::Gl& g, const ViewSettings& view, const FrameLayout
     glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
   }
   // The sheet is still bound to its unit (surfacePass).
+  const Shader wet = !t.wholeFrame ? Shader::Water
+                     : overSheet   ? Shader::WaterOverSheet
+                                   : Shader::WaterWholeFrame;
   for (const auto& [list, shader] :
-       {std::pair{kWetTiles, t.wholeFrame ? Shader::WaterWholeFrame : Shader::Water},
-        std::pair{kShadedTiles, Shader::WaterShadowOnly}}) {
+       {std::pair{kWetTiles, wet}, std::pair{kShadedTiles, Shader::WaterShadowOnly}}) {
     if (t.count[list] == 0) continue;
     const Program& p = g[shader];
     glUseProgram(p.id);
@@ -1001,7 +1049,7 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
   if (width <= 0 || height <= 0) return;
   Gl& g = *gl_;
   updateUnderlay(doc.sheet);
-  const GLuint target = beginFrame();
+  const Target target = beginFrame();
 
   const SplatSizes sizes = splatSizes(doc);
   framePositions(previous, current, blend, g.water);
@@ -1019,7 +1067,7 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
     surfacePass(g, doc.render, frame);
     waterPass(g, view, frame, target);
   } else {
-    clearToSheet(target, doc.sheet.color, width, height);
+    clearToSheet(target.framebuffer, doc.sheet.color, width, height);
   }
 
   buildDiscs(g.discs, g.water, doc, sizes, path_ == RenderPath::Discs && showWater);
