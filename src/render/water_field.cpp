@@ -21,6 +21,10 @@ inline float waterHeight(float f, float fh, float edge, float cap) {
   return cap * h / std::sqrt(1.0f + h * h);  // a tanh-like knee
 }
 
+// Where the field's tail, that the shadow is made of, starts: a share of the threshold
+// (shaders/surface.frag).
+constexpr float kNearEdge = 0.15f;
+
 // A texel of surface() with no water, as one little-endian word (red in the low byte).
 constexpr std::uint32_t kDryTexel = 0x80800000u;
 
@@ -95,6 +99,7 @@ void WaterField::resize(int width, int height) {
   written_.assign(static_cast<std::size_t>(height), std::pair{0, width});
   surfaceWritten_.assign(static_cast<std::size_t>(height), std::pair{0, width});
   wetBlocks_.assign(n / 16, 0);
+  nearRows_.assign(static_cast<std::size_t>(height) * (width / 4), 0);
   spanBegin_.assign(static_cast<std::size_t>(height), width);
   spanEnd_.assign(static_cast<std::size_t>(height), 0);
 }
@@ -178,11 +183,11 @@ void WaterField::build(const std::vector<FieldSplat>& splats, const FieldMapping
   sortIntoStrips(splats, map);
   onBothBands([&](int b) {
     splatBand(map, from[b], to[b]);
-    heightsBand(heightCap, from[b], to[b]);
+    heightsBand(heightCap, from[b], to[b], nearTexels_[b]);
   });
   onBothBands([&](int b) {
     surfaceBand(map, heightCap, from[b], to[b]);
-    blocksBand(from[b] / 4, to[b] / 4, blockMost_[b]);
+    blocksBand(from[b] / 4, to[b] / 4);
   });
 }
 
@@ -247,12 +252,18 @@ WATERPAINT_AVX2_CLONES void WaterField::splatBand(const FieldMapping& map, int f
 
 // The surface: the water's height where the field passes the threshold, and outside the
 // water the field's shortfall below it (so that interpolating finds the edge).
-WATERPAINT_AVX2_CLONES void WaterField::heightsBand(float heightCap, int from, int to) {
+WATERPAINT_AVX2_CLONES void WaterField::heightsBand(float heightCap, int from, int to,
+                                                    std::vector<std::uint8_t>& nearTexels) {
   const float* const field = field_.data();
   const float* const fieldHeight = fieldHeight_.data();
   const float edge = std::sqrt(std::sqrt(kThreshold));
   const float outside = heightCap / kThreshold;
   float* const plain = plain_.data();
+  const int bw = width_ / 4;
+  const float nearEdge = kNearEdge * kThreshold;
+  // nearTexels[1 + x]: texel x of the row is at nearEdge or more; 0 before texel 0 and after
+  // the last, and 8 bytes to spare, so that a block's six bytes are one 64-bit read.
+  nearTexels.assign(static_cast<std::size_t>(width_) + 8, 0);
   for (int y = from; y < to; ++y) {
     const std::size_t at = static_cast<std::size_t>(y) * width_;
     // One texel either side of the water too: the slopes read them.
@@ -265,6 +276,23 @@ WATERPAINT_AVX2_CLONES void WaterField::heightsBand(float heightCap, int from, i
       const float inside = waterHeight(f, fieldHeight[t], edge, heightCap) + 1e-3f;
       plain[t] = field[t] >= kThreshold ? inside : (field[t] - kThreshold) * outside;
     }
+    // The row's part of the wet blocks (blocksBand): a block's columns and the texel either
+    // side. Outside the splats' span the field is 0.
+    std::uint8_t* near = nearRows_.data() + static_cast<std::size_t>(y) * bw;
+    const int s0 = spanBegin_[y], s1 = spanEnd_[y];
+    if (s0 >= s1) {
+      std::fill(near, near + bw, 0);
+      continue;
+    }
+    std::uint8_t* __restrict hot = nearTexels.data() + 1;
+    const float* __restrict row = field + at;
+    for (int x = s0; x < s1; ++x) hot[x] = row[x] >= nearEdge ? 1 : 0;
+    for (int bx = 0; bx < bw; ++bx) {
+      std::uint64_t six;  // the texels 4 bx − 1 to 4 bx + 4
+      std::memcpy(&six, hot + 4 * bx - 1, sizeof six);
+      near[bx] = (six & 0xffffffffffffull) != 0 ? 1 : 0;  // the first six bytes, little-endian
+    }
+    std::fill(hot + s0, hot + s1, 0);
   }
 }
 
@@ -307,32 +335,17 @@ WATERPAINT_AVX2_CLONES void WaterField::surfaceBand(const FieldMapping& map, flo
 
 // Which blocks hold water, or the field's tail that the shadow is made of: any texel at
 // 0.15 of the threshold or more in the block or its one-texel border (a pixel reads its
-// texels bilinearly).
-WATERPAINT_AVX2_CLONES void WaterField::blocksBand(int fromBlock, int toBlock,
-                                                   std::vector<float>& most) {
+// texels bilinearly): the rows' parts (heightsBand) of the block's rows and the row either
+// side.
+WATERPAINT_AVX2_CLONES void WaterField::blocksBand(int fromBlock, int toBlock) {
   const int bw = width_ / 4;
-  const float* const field = field_.data();
-  const float nearEdge = 0.15f * kThreshold;  // where the shadow starts (shaders/surface.frag)
-  most.resize(static_cast<std::size_t>(bw));
   for (int by = fromBlock; by < toBlock; ++by) {
-    std::uint8_t* wet = wetBlocks_.data() + static_cast<std::size_t>(by) * bw;
-    std::fill(most.begin(), most.end(), 0.0f);
+    std::uint8_t* __restrict wet = wetBlocks_.data() + static_cast<std::size_t>(by) * bw;
+    std::fill(wet, wet + bw, 0);
     for (int y = std::max(0, 4 * by - 1); y < std::min(height_, 4 * by + 5); ++y) {
-      if (spanBegin_[y] >= spanEnd_[y]) continue;
-      const float* row = field + static_cast<std::size_t>(y) * width_;
-      // The blocks the row's water reaches, and one either side for the border texel.
-      const int b0 = std::max(0, spanBegin_[y] / 4 - 1);
-      const int b1 = std::min(bw, (spanEnd_[y] + 3) / 4 + 1);
-      for (int bx = b0; bx < b1; ++bx) {
-        const float* q = row + 4 * bx;
-        // The block's four texels and the one either side of them.
-        const float left = bx > 0 ? q[-1] : 0.0f, right = bx + 1 < bw ? q[4] : 0.0f;
-        const float m =
-            std::max(std::max(std::max(q[0], q[1]), std::max(q[2], q[3])), std::max(left, right));
-        most[bx] = std::max(most[bx], m);
-      }
+      const std::uint8_t* __restrict near = nearRows_.data() + static_cast<std::size_t>(y) * bw;
+      for (int bx = 0; bx < bw; ++bx) wet[bx] |= near[bx];
     }
-    for (int bx = 0; bx < bw; ++bx) wet[bx] = most[bx] >= nearEdge ? 1 : 0;
   }
 }
 

@@ -94,7 +94,11 @@ class WaterField {
   // Per row, the texels of plain_ and of surface_ written last time: [first, second).
   std::vector<std::pair<int, int>> written_, surfaceWritten_;
   std::vector<std::uint8_t> wetBlocks_;
-  std::vector<float> blockMost_[2];  // per band: the most field near each block of a row
+  // Per row of texels, per block: whether a texel of the row in the block's columns or
+  // the one either side holds the field's tail or more (blocksBand); and per band, the
+  // row's texels that do, one byte each, with a zero before and after.
+  std::vector<std::uint8_t> nearRows_;
+  std::vector<std::uint8_t> nearTexels_[2];
   // Per row, the texels that splats reached: [begin, end), what needs clearing next time.
   std::vector<int> spanBegin_, spanEnd_;
 
@@ -117,10 +121,11 @@ class WaterField {
   void splat(const FieldSplat& s, const FieldMapping& map, int rowFrom, int rowTo, Row&& row);
   void sortIntoStrips(const std::vector<FieldSplat>& splats, const FieldMapping& map);
   WATERPAINT_AVX2_CLONES void splatBand(const FieldMapping& map, int from, int to);
-  WATERPAINT_AVX2_CLONES void heightsBand(float heightCap, int from, int to);
+  WATERPAINT_AVX2_CLONES void heightsBand(float heightCap, int from, int to,
+                                          std::vector<std::uint8_t>& nearTexels);
   WATERPAINT_AVX2_CLONES void surfaceBand(const FieldMapping& map, float heightCap, int from,
                                           int to);
-  WATERPAINT_AVX2_CLONES void blocksBand(int fromBlock, int toBlock, std::vector<float>& most);
+  WATERPAINT_AVX2_CLONES void blocksBand(int fromBlock, int toBlock);
 };
 
 // Where one kernel (1 − r²/R²)³ of peak 1 passes the threshold T (the water's edge):
