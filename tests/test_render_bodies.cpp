@@ -75,8 +75,9 @@ TEST(BuildBodies, OneBodyPerRegionInOrderOfFirstParticle) {
   EXPECT_EQ(w.bodies[1].region, 3u);
   EXPECT_EQ(w.bodies[2].region, 9u);
   EXPECT_EQ(w.bodies[0].n, 2);
-  EXPECT_EQ(w.bodies[0].sx / w.bodies[0].n, 11);
-  EXPECT_EQ(w.bodies[0].sy / w.bodies[0].n, 10);
+  EXPECT_EQ(w.bodies[0].cx, 11);
+  EXPECT_EQ(w.bodies[0].cy, 10);
+  EXPECT_EQ(w.bodies[0].cx, w.bodies[0].sx / w.bodies[0].n);
   EXPECT_FLOAT_EQ(w.bodies[0].reach, 1) << "squared distance of the farthest from the centre";
   EXPECT_EQ(w.bodies[2].n, 1);
 }

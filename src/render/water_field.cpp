@@ -378,9 +378,13 @@ void buildBodies(const std::vector<RegionId>& region, const SplatSizes& sizes, F
     b.sx += x[i];
     b.sy += y[i];
   }
+  for (Body& b : water.bodies) {
+    b.cx = b.sx / b.n;
+    b.cy = b.sy / b.n;
+  }
   for (std::size_t i = 0; i < n; ++i) {
     Body& b = water.bodies[water.bodyOf[i]];
-    const double dx = x[i] - b.sx / b.n, dy = y[i] - b.sy / b.n;
+    const double dx = x[i] - b.cx, dy = y[i] - b.cy;
     b.reach = std::max(b.reach, static_cast<float>(dx * dx + dy * dy));
   }
   const float d2 = sizes.secondActionDistance;
@@ -401,7 +405,7 @@ void buildSplats(const SplatSizes& sizes, FrameWater& water) {
   for (const Body& b : water.bodies) {
     if (b.spread >= 1.0f) continue;
     const float r = sizes.oneDrop * static_cast<float>(std::sqrt(b.n));
-    splats.push_back({static_cast<float>(b.sx / b.n), static_cast<float>(b.sy / b.n), r / kEdgeAt,
+    splats.push_back({static_cast<float>(b.cx), static_cast<float>(b.cy), r / kEdgeAt,
                       1.0f - b.spread, std::min(0.45f * r, heightCap)});
   }
   const std::size_t n = water.bodyOf.size();

@@ -147,6 +147,7 @@ struct SplatSizes {
 // One body of water (a region) as the renderer sees it this frame.
 struct Body {
   double n = 0, sx = 0, sy = 0;  // its particle count, and the sums of their x and y
+  double cx = 0, cy = 0;         // its centre: sx / n, sy / n
   float reach = 0;               // the largest squared distance of a particle from the centre
   float spread = 0;              // 0: drawn as one drop, 1: particle by particle
   RegionId region = 0;           // its ID in the painting (the debug view's colour)
