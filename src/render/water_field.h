@@ -25,7 +25,9 @@
 
 // The field's band loops are built twice, for AVX2 and for plain x86-64, and the one to
 // run is picked when the program starts (GCC's and Clang's target_clones; water_field.cpp).
-#if defined(__x86_64__)
+// Not under ThreadSanitizer: target_clones' resolvers (ifuncs) run before TSan's runtime
+// is set up, and the program crashes at start (CI's TSan build of the app tests did).
+#if defined(__x86_64__) && !defined(__SANITIZE_THREAD__)
 #define WATERPAINT_AVX2_CLONES __attribute__((target_clones("avx2", "default")))
 #else
 #define WATERPAINT_AVX2_CLONES
