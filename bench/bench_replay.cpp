@@ -11,8 +11,8 @@
 // Run: build/release/bench/waterpaint_bench_replay (a painting of 200 steps, to be quick);
 // the figure: --steps=2000. --steps=2000 --write_painting=PATH saves that painting
 // (format 3, with its history) for `waterpaint-cli replay PATH --check` and `-o OUT.mp4`.
-#include "io/document.h"
 #include "io/painting_file.h"
+#include "model/document.h"
 #include "render/gl.h"
 #include "render/offscreen_gl.h"
 #include "render/render_image.h"

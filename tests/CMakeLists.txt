@@ -23,6 +23,10 @@ add_dependencies(waterpaint_tests waterpaint-cli)
 waterpaint_warnings(waterpaint_tests)
 gtest_discover_tests(waterpaint_tests DISCOVERY_TIMEOUT 60)
 
+# Headers internal to a library (src/*/internal/) are not included from outside it.
+add_test(NAME Layout.InternalHeadersStayInside
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layout.cmake)
+
 # The independent reading of the method (tests/oracle, Python's standard library only)
 # against `waterpaint-cli simulate`: its hand-made edge scenes must agree bit for bit.
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
@@ -58,7 +62,7 @@ waterpaint_warnings(waterpaint_seed_preview)
 # driver), so they are a separate executable.
 add_executable(waterpaint_gl_tests test_cli_replay.cpp test_golden_render.cpp test_render.cpp
   test_water_field.cpp)
-target_link_libraries(waterpaint_gl_tests PRIVATE waterpaint_render waterpaint_offscreen
+target_link_libraries(waterpaint_gl_tests PRIVATE waterpaint_render waterpaint_offscreen waterpaint_io
   GTest::gtest_main)
 target_compile_definitions(waterpaint_gl_tests PRIVATE WATERPAINT_CLI="$<TARGET_FILE:waterpaint-cli>"
   WATERPAINT_ASSETS="${PROJECT_SOURCE_DIR}/assets"

@@ -1540,9 +1540,10 @@ TEST_F(AppTest, RadiusByBracketsAndWheel) {
   frame();
   EXPECT_DOUBLE_EQ(app().brush().radius, w * std::sqrt(1.1)) << "half a notch on a touchpad";
 
-  // Clamped to the app's limits (app.cpp's kMinRadius and kMaxRadius, the Brush panel's
-  // slider range), and the wheel works on from there.
+  // Clamped to the brush's range (model/document.h, the Brush panel's slider range), and
+  // the wheel works on from there.
   constexpr double kMin = 1.0, kMax = 400.0;
+  static_assert(kMin == kMinBrushRadius && kMax == kMaxBrushRadius);
   for (int i = 0; i < 80; ++i) wheel(canvas, 1);  // 1.1^80 times: far past the largest
   frame();
   EXPECT_EQ(app().brush().radius, kMax);

@@ -294,6 +294,8 @@ TEST(PaintingFile, BadFilesAreRefusedWithTheReasonAndChangeNothing) {
        "sheet.underlay: must be a string"},
       {paintingWith("", "").insert(1, R"("brush": {"tool": "smudge"}, )"),
        "brush.tool: unknown tool \"smudge\""},
+      {paintingWith("", "").insert(1, R"("brush": {"radius": "big"}, )"),
+       "brush.radius: must be a number, not string"},
       {paintingWith("", "").insert(1, R"("view": {"zoom": 0}, )"), "view.zoom: must be from"},
       {paintingWith("", "").insert(1, R"("view": {"show_particles": 1}, )"),
        "view.show_particles: must be true or false"},
@@ -306,6 +308,40 @@ TEST(PaintingFile, BadFilesAreRefusedWithTheReasonAndChangeNothing) {
     EXPECT_NE(error.find(c.expected), std::string::npos) << c.text << "\n gave: " << error;
     EXPECT_EQ(d.painting.water.size(), 1u) << "a failed load must leave the painting untouched";
   }
+}
+
+// The brush's radius and flow have one range each, the app's (model/document.h). A file
+// with a value outside it (older versions wrote and read radius 0.5 to 1000, flow 0.01 to
+// 100) opens with the value clamped into the range, and saves it so.
+TEST(PaintingFile, BrushOutsideTheAppsRangeOpensClamped) {
+  struct Case {
+    const char* brush;
+    double radius, flow;
+  };
+  const Case cases[] = {
+      {R"({"radius": 0.5, "flow": 0.01})", kMinBrushRadius, kMinBrushFlow},
+      {R"({"radius": 1000, "flow": 100})", kMaxBrushRadius, kMaxBrushFlow},
+      {R"({"radius": -3, "flow": 1e300})", kMinBrushRadius, kMaxBrushFlow},
+      {R"({"radius": 33.3, "flow": 2.5})", 33.3, 2.5},  // within: as it is
+      {R"({"radius": 1, "flow": 4})", 1.0, 4.0},        // the ends are in the range
+  };
+  for (const Case& c : cases) {
+    const std::string text =
+        paintingWith("", "").insert(1, std::string(R"("brush": )") + c.brush + ", ");
+    Document d;
+    std::string error;
+    ASSERT_TRUE(parseDocument(text, d, error)) << c.brush << ": " << error;
+    EXPECT_EQ(d.brush.radius, c.radius) << c.brush;
+    EXPECT_EQ(d.brush.flow, c.flow) << c.brush;
+    Document again;
+    ASSERT_TRUE(parseDocument(serializeDocument(d), again, error)) << error;
+    EXPECT_EQ(again.brush, d.brush) << "what was clamped saves and reads back as clamped";
+  }
+  EXPECT_EQ(clampBrushRadius(1e9), kMaxBrushRadius);
+  EXPECT_EQ(clampBrushFlow(0.0), kMinBrushFlow);
+  const BrushSettings defaults;
+  EXPECT_EQ(clampBrushRadius(defaults.radius), defaults.radius) << "the default is in range";
+  EXPECT_EQ(clampBrushFlow(defaults.flow), defaults.flow);
 }
 
 TEST(PaintingFile, MissingAndOversizedFiles) {

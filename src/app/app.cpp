@@ -21,7 +21,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kMinRadius = 1.0, kMaxRadius = 400.0;
 constexpr float kPanelWidth = 390.0f;
 
 bool ctrlDown(Uint16 mod) {
@@ -575,9 +574,10 @@ bool App::save() {
   return saveAs(session_.path);
 }
 
-// The wheel and [ ] resize the brush by a factor, within the Brush panel's slider range.
+// The wheel and [ ] resize the brush by a factor, within the Brush panel's slider range
+// (model/document.h).
 void App::scaleBrushRadius(double factor) {
-  brush().radius = std::clamp(brush().radius * factor, kMinRadius, kMaxRadius);
+  brush().radius = clampBrushRadius(brush().radius * factor);
 }
 
 bool App::saveAs(const std::string& file) {
@@ -1108,13 +1108,12 @@ void App::drawPanels() {
     ImGui::RadioButton("Erase (3)", &tool, static_cast<int>(BrushMode::Erase));
     brush().tool = static_cast<BrushMode>(tool);
     double radius = brush().radius;
-    if (ImGui::SliderScalar("radius ([ ])", ImGuiDataType_Double, &radius, &kMinRadius, &kMaxRadius,
-                            "%.1f", ImGuiSliderFlags_Logarithmic)) {
+    if (ImGui::SliderScalar("radius ([ ])", ImGuiDataType_Double, &radius, &kMinBrushRadius,
+                            &kMaxBrushRadius, "%.1f", ImGuiSliderFlags_Logarithmic)) {
       brush().radius = radius;
     }
-    const double minFlow = 0.1, maxFlow = 4.0;
-    ImGui::SliderScalar("flow", ImGuiDataType_Double, &brush().flow, &minFlow, &maxFlow, "%.2f",
-                        ImGuiSliderFlags_Logarithmic);
+    ImGui::SliderScalar("flow", ImGuiDataType_Double, &brush().flow, &kMinBrushFlow, &kMaxBrushFlow,
+                        "%.2f", ImGuiSliderFlags_Logarithmic);
   }
   notePanel();
   ImGui::End();

@@ -6,7 +6,7 @@
 
 #include "app/sim_thread.h"
 #include "app/undo_history.h"
-#include "io/document.h"
+#include "model/document.h"
 
 #include <string>
 

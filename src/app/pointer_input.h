@@ -5,7 +5,7 @@
 
 #include "app/sim_thread.h"
 #include "app/stroke.h"
-#include "io/document.h"
+#include "model/document.h"
 
 #include <limits>
 #include <map>

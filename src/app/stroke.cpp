@@ -14,7 +14,7 @@ std::uint64_t latticeKey(long long i, long long j) {
 }  // namespace
 
 double paintSpacing(const BrushSettings& brush, const Params& params) {
-  const double flow = std::clamp(brush.flow, 0.05, 16.0);
+  const double flow = clampBrushFlow(brush.flow);  // model/document.h's one range
   return 2.0 * params.particleRadius / std::sqrt(flow);
 }
 

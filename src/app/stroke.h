@@ -2,7 +2,7 @@
 // pointer's speed (a fast drag and a slow one release the same water).
 #pragma once
 
-#include "io/document.h"
+#include "model/document.h"
 #include "sim/brush.h"
 
 #include <cstdint>

@@ -2,7 +2,7 @@
 // Screen points are window coordinates in SDL's units (not framebuffer pixels).
 #pragma once
 
-#include "io/document.h"
+#include "model/document.h"
 
 namespace wp {
 

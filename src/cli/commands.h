@@ -3,7 +3,7 @@
 #pragma once
 
 #include "cli/command_line.h"
-#include "io/document.h"
+#include "model/document.h"
 
 #include <string>
 #include <vector>

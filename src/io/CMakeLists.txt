@@ -1,9 +1,19 @@
+# Whole files written atomically and read with a size limit, in no format: below the
+# formats here and the renderer's PNG export, which needs no JSON.
+add_library(waterpaint_files atomic_file.cpp)
+target_include_directories(waterpaint_files PUBLIC ${PROJECT_SOURCE_DIR}/src)
+waterpaint_warnings(waterpaint_files)
+
+# The file formats (nlohmann-json, private). internal/ holds the headers that only these
+# .cpp files include, by their bare names; nothing outside io reaches them
+# (Layout.InternalHeadersStayInside, tests/check_layout.cmake, checks).
 add_library(waterpaint_io
-  atomic_file.cpp
   recovery.cpp
   brush_script.cpp
   history_json.cpp
   painting_file.cpp
 )
-target_link_libraries(waterpaint_io PUBLIC waterpaint_sim PRIVATE nlohmann_json::nlohmann_json)
+target_include_directories(waterpaint_io PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/internal)
+target_link_libraries(waterpaint_io PUBLIC waterpaint_model waterpaint_files
+  PRIVATE nlohmann_json::nlohmann_json)
 waterpaint_warnings(waterpaint_io)

@@ -1,7 +1,7 @@
 #include "io/brush_script.h"
 
 #include "io/atomic_file.h"
-#include "io/json_fields.h"
+#include "json_fields.h"
 
 #include <algorithm>
 #include <cmath>

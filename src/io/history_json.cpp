@@ -11,9 +11,9 @@
 // One event a line. Brushes come in groups of one mode and radius, their centres as x, y
 // pairs, so that a long evening of painting stays a few MB. Runs of steps without a brush
 // are one event. docs/file-format.md documents every field.
-#include "io/json_fields.h"
 #include "io/painting_file.h"
-#include "io/painting_file_json.h"
+#include "json_fields.h"
+#include "painting_file_json.h"
 
 #include <cmath>
 #include <limits>
@@ -35,7 +35,7 @@ std::vector<BrushSample> readBrushes(const Json& groups, const std::string& path
     const auto mode = parseBrushMode(modeName);
     if (!mode) fail(join(here, "mode"), "unknown mode \"" + modeName + "\" (push, paint or erase)");
     const double radius = numberField(group, here, "radius");
-    if (!(radius > 0 && radius <= kMaxCoordinate)) {
+    if (!(radius > 0 && radius <= kMaxCanvasCoordinate)) {
       fail(join(here, "radius"), "must be greater than 0 and at most 1e9");
     }
     const Json& xy = arrayField(group, here, "xy");
@@ -48,7 +48,7 @@ std::vector<BrushSample> readBrushes(const Json& groups, const std::string& path
       b.radius = radius;
       for (std::size_t c = 0; c < 2; ++c) {
         const double v = number(xy[i + c], at(xyPath, i + c));
-        if (!(std::abs(v) <= kMaxCoordinate)) {
+        if (!(std::abs(v) <= kMaxCanvasCoordinate)) {
           fail(at(xyPath, i + c), "coordinate out of range (at most 1e9 from the origin)");
         }
         b.center[static_cast<Eigen::Index>(c)] = v;

@@ -1,9 +1,10 @@
 #include "io/painting_file.h"
 
 #include "io/atomic_file.h"
-#include "io/json_fields.h"
-#include "io/painting_file_json.h"
+#include "json_fields.h"
+#include "painting_file_json.h"
 
+#include <algorithm>
 #include <cassert>
 #include <charconv>
 #include <cmath>
@@ -80,7 +81,7 @@ std::vector<double> readCoordinates(const Json& particles, const std::string& pa
   values.reserve(array.size());
   for (std::size_t i = 0; i < array.size(); ++i) {
     const double v = number(array[i], at(path, i));
-    if (!(std::abs(v) <= kMaxCoordinate)) {
+    if (!(std::abs(v) <= kMaxCanvasCoordinate)) {
       fail(at(path, i), "coordinate out of range (at most 1e9 from the origin)");
     }
     values.push_back(v);
@@ -119,6 +120,11 @@ namespace {
 
 // The settings sections. Each `visit` lists a struct's fields once, with their names in
 // files and their valid ranges; the reader and the writer below both walk these lists.
+// A number outside its range is refused, except where the range is ClampedTo: then it is
+// clamped into it.
+struct ClampedTo {
+  double lo, hi;
+};
 template <class V>
 void visit(SheetSettings& s, V&& v) {
   v("color", s.color);
@@ -126,8 +132,8 @@ void visit(SheetSettings& s, V&& v) {
   v("underlay", s.underlay);
   v("underlay_opacity", s.underlayOpacity, 0.0, 1.0);
   v("underlay_scale", s.underlayScale, 0.0, 1000.0);
-  v("underlay_x", s.underlayX, -kMaxCoordinate, kMaxCoordinate);
-  v("underlay_y", s.underlayY, -kMaxCoordinate, kMaxCoordinate);
+  v("underlay_x", s.underlayX, -kMaxCanvasCoordinate, kMaxCanvasCoordinate);
+  v("underlay_y", s.underlayY, -kMaxCanvasCoordinate, kMaxCanvasCoordinate);
 }
 template <class V>
 void visit(RenderSettings& s, V&& v) {
@@ -144,14 +150,16 @@ void visit(RenderSettings& s, V&& v) {
 template <class V>
 void visit(BrushSettings& s, V&& v) {
   v("tool", s.tool);
-  v("radius", s.radius, 0.5, 1000.0);
-  v("flow", s.flow, 0.01, 100.0);
+  // The app's ranges (model/document.h), clamped: files of older versions, which accepted
+  // radius 0.5 to 1000 and flow 0.01 to 100, still open.
+  v("radius", s.radius, ClampedTo{kMinBrushRadius, kMaxBrushRadius});
+  v("flow", s.flow, ClampedTo{kMinBrushFlow, kMaxBrushFlow});
 }
 template <class V>
 void visit(ViewSettings& s, V&& v) {
   v("zoom", s.zoom, 1.0 / 64, 64.0);
-  v("center_x", s.centerX, -kMaxCoordinate, kMaxCoordinate);
-  v("center_y", s.centerY, -kMaxCoordinate, kMaxCoordinate);
+  v("center_x", s.centerX, -kMaxCanvasCoordinate, kMaxCanvasCoordinate);
+  v("center_y", s.centerY, -kMaxCanvasCoordinate, kMaxCanvasCoordinate);
   v("show_particles", s.showParticles);
   v("show_water", s.showWater);
 }
@@ -174,6 +182,10 @@ struct FieldReader {
       fail(join(path, key), "must be from " + std::to_string(lo) + " to " + std::to_string(hi));
     }
     out = static_cast<T>(v);
+  }
+  void operator()(const char* key, double& out, ClampedTo range) const {
+    if (const Json* j = find(key))
+      out = std::clamp(number(*j, join(path, key)), range.lo, range.hi);
   }
   void operator()(const char* key, bool& out) const {
     const Json* j = find(key);
@@ -291,6 +303,10 @@ struct FieldWriter {
     appendShortest(out, v);
   }
   void operator()(const char* name, const double& v, double, double) {
+    key(name);
+    appendNumber(out, v);
+  }
+  void operator()(const char* name, const double& v, ClampedTo) {
     key(name);
     appendNumber(out, v);
   }
@@ -518,8 +534,9 @@ bool saveDocument(const std::string& path, const Document& document, std::string
     if (problem.empty()) {
       for (const HistoryEvent& e : document.history.events) {
         for (const BrushSample& b : e.brushes) {
-          if (!(std::abs(b.center.x()) <= kMaxCoordinate &&
-                std::abs(b.center.y()) <= kMaxCoordinate && b.radius <= kMaxCoordinate)) {
+          if (!(std::abs(b.center.x()) <= kMaxCanvasCoordinate &&
+                std::abs(b.center.y()) <= kMaxCanvasCoordinate &&
+                b.radius <= kMaxCanvasCoordinate)) {
             problem = "a brush lies out of range";
           }
         }

@@ -1,9 +1,9 @@
 // Painting files, format "waterpaint" version 3 (versions 1 and 2 still read): JSON, numbers
-// written so that they read back bit for bit. README.md ("The painting file") documents every
-// field.
+// written so that they read back bit for bit. docs/file-format.md documents every field.
 #pragma once
 
-#include "io/document.h"
+#include "model/document.h"
+#include "model/limits.h"
 
 #include <cstddef>
 #include <string>
@@ -15,11 +15,10 @@ namespace wp {
 // Version 3 added the history; a file without one starts its history at its water.
 inline constexpr int kPaintingFormatVersion = 3;
 
-// Limits that protect memory; a file beyond them is refused with a message.
+// A file larger than this is refused before it is parsed: the text and nlohmann-json's
+// tree of it take several times its size in memory. The painting's own limits (particles,
+// canvas side, coordinates) are in model/limits.h; a file beyond them is refused too.
 inline constexpr std::size_t kMaxPaintingFileBytes = std::size_t{1} << 30;  // 1 GiB
-inline constexpr std::size_t kMaxParticles = 10'000'000;
-inline constexpr int kMaxCanvasSide = 16384;
-inline constexpr double kMaxCoordinate = 1e9;  // |x|, |y| in canvas units
 
 // Parses a painting file. On failure returns false, says what is wrong and where (a field
 // path such as `particles.x[12]`), and leaves `out` untouched. Regions come out canonical

@@ -1,9 +1,9 @@
 #include "io/recovery.h"
 
 #include "io/atomic_file.h"
-#include "io/json_fields.h"
 #include "io/painting_file.h"
-#include "io/painting_file_json.h"
+#include "json_fields.h"
+#include "painting_file_json.h"
 
 #include <unistd.h>
 #include <algorithm>

@@ -5,7 +5,7 @@
 // "recovery", that says which file the painting came from.
 #pragma once
 
-#include "io/document.h"
+#include "model/document.h"
 
 #include <string>
 #include <vector>

@@ -34,8 +34,8 @@ add_library(waterpaint_render
   ${embedded}
 )
 target_include_directories(waterpaint_render PRIVATE ${STB_INCLUDE_DIR})
-target_link_libraries(waterpaint_render PUBLIC waterpaint_field waterpaint_io OpenGL::GL
-  PRIVATE ${STB_LIBRARY})
+target_link_libraries(waterpaint_render PUBLIC waterpaint_field waterpaint_model OpenGL::GL
+  PRIVATE waterpaint_files ${STB_LIBRARY})
 waterpaint_warnings(waterpaint_render)
 
 add_library(waterpaint_offscreen offscreen_gl.cpp)
@@ -44,7 +44,7 @@ target_include_directories(waterpaint_offscreen PUBLIC ${PROJECT_SOURCE_DIR}/src
 waterpaint_warnings(waterpaint_offscreen)
 
 add_library(waterpaint_render_panel render_panel.cpp)
-target_link_libraries(waterpaint_render_panel PUBLIC waterpaint_io PRIVATE PkgConfig::IMGUI)
+target_link_libraries(waterpaint_render_panel PUBLIC waterpaint_model PRIVATE PkgConfig::IMGUI)
 waterpaint_warnings(waterpaint_render_panel)
 # The field's splat loops are written to vectorize, which GCC does at -O3 (its -O2 leaves
 # loops of unknown trip count alone), and only if sqrt need not set errno nor the float

@@ -4,7 +4,7 @@
 // stored, so a tweaked look is simply the painting's own settings).
 #pragma once
 
-#include "io/document.h"
+#include "model/document.h"
 
 #include <array>
 #include <string>

@@ -3,7 +3,7 @@
 // "Export PNG" both go through renderToPng.
 #pragma once
 
-#include "io/document.h"
+#include "model/document.h"
 #include "render/water_renderer.h"
 
 #include <cstdint>

@@ -2,7 +2,7 @@
 // app calls it inside its own ImGui::Begin/End.
 #pragma once
 
-#include "io/document.h"
+#include "model/document.h"
 
 namespace wp {
 

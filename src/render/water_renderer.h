@@ -3,7 +3,7 @@
 // "Rendering", says how it works). Needs a current GL context; knows nothing of windows.
 #pragma once
 
-#include "io/document.h"
+#include "model/document.h"
 #include "render/shader_sources.h"
 #include "sim/particles.h"
 

@@ -4,7 +4,7 @@
 // can show a progress bar and stay responsive, and cancel; the command line just loops.
 #pragma once
 
-#include "io/document.h"
+#include "model/document.h"
 #include "render/render_image.h"
 #include "render/water_renderer.h"
 #include "sim/history.h"

@@ -16,13 +16,6 @@ namespace {
 constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 constexpr std::uint32_t kListed = 1u << 31;  // see Node::cell (cells are fewer than 2^31)
 
-// Inputs outside these bounds (or not finite) are stepped by the reference itself, so that
-// `fast` is exact for every input: grid arithmetic below assumes finite, moderate
-// coordinates. Painting files hold coordinates within 1e9 of the origin, so in practice the
-// fast path is always taken. Within one step positions stay finite: a spring moves each
-// end by at most half the distance towards the other, or by at most L/2 apart.
-constexpr double kMaxCoordinate = 1e12;
-
 // Phase-1 geometry, as fractions of d1 (see "Why a skipped pair is out of reach" below).
 constexpr double kSlackOfD1 = 0.25;  // how far i may move before its candidates go stale
 // The same for S8 within d2, where i moves little in its sweep (its springs reach only d2)
@@ -43,7 +36,8 @@ constexpr double kRoundingGuard = 1e-9;
 
 bool tame(const Particles& water) {
   for (const Vec2& p : water.position) {
-    if (!(std::abs(p.x()) <= kMaxCoordinate && std::abs(p.y()) <= kMaxCoordinate)) return false;
+    if (!(std::abs(p.x()) <= kMaxFastPathCoordinate && std::abs(p.y()) <= kMaxFastPathCoordinate))
+      return false;
   }
   return true;
 }

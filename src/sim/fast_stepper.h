@@ -19,6 +19,14 @@
 
 namespace wp {
 
+// Water with a coordinate beyond this (or not finite) is stepped by the reference itself,
+// so that `fast` is exact for every input: the sweep grid's arithmetic assumes finite,
+// moderate coordinates. Not a limit of paintings: files hold coordinates within
+// kMaxCanvasCoordinate (model/limits.h, 1e9), a thousand times less, so in practice the
+// fast path is always taken. Within one step positions stay finite: a spring moves each
+// end by at most half the distance towards the other, or by at most L/2 apart.
+inline constexpr double kMaxFastPathCoordinate = 1e12;
+
 class FastStepper final : public Stepper {
  public:
   // One whole step (phases 1, 2, 3), bit for bit what referenceStep gives, regions

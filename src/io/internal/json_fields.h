@@ -1,5 +1,6 @@
 // Reading typed fields out of parsed JSON with messages that name the field's path.
-// Shared by every JSON format we read (paintings, brush scripts).
+// Shared by every JSON format we read (paintings, brush scripts). Internal to waterpaint_io
+// (its .cpp files include it by its bare name; nlohmann-json is private to io).
 #pragma once
 
 #include <nlohmann/json.hpp>

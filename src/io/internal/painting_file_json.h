@@ -4,8 +4,8 @@
 // to waterpaint_io, whose nlohmann-json is private: other code includes painting_file.h.
 #pragma once
 
-#include "io/document.h"
-#include "io/json_fields.h"
+#include "json_fields.h"
+#include "model/document.h"
 
 #include <cstdint>
 #include <functional>

@@ -1,13 +1,15 @@
-// Everything a painting file holds: the painting (canvas, parameters, water, step count)
-// and the settings that make it look and feel as it did when it was saved — the sheet,
-// the renderer, the brush and the view. Plain structs with defaults; the file format
-// (painting_file.cpp) reads and writes every field listed in the tables there.
+// A painting and how it looks and feels: the painting (canvas, parameters, water, step
+// count, history) and the settings that make it look and feel as it did when it was saved
+// — the sheet, the renderer, the brush and the view. Plain structs with defaults, used by
+// the renderer, the app, the command line and the file format alike; the file format
+// (io/painting_file.cpp) reads and writes every field listed in its `visit` tables.
 #pragma once
 
 #include "sim/brush.h"
 #include "sim/history.h"
 #include "sim/painting.h"
 
+#include <algorithm>
 #include <string>
 
 namespace wp {
@@ -49,9 +51,25 @@ struct RenderSettings {
 struct BrushSettings {
   BrushMode tool = BrushMode::Paint;
   double radius = 12.0;  // canvas units
-  double flow = 1.0;     // how much water a paint stroke releases (the app defines the scale)
+  double flow = 1.0;     // how much water a paint stroke releases (stroke.h: the lattice)
   bool operator==(const BrushSettings&) const = default;
 };
+
+// The brush's radius and flow, in one range each for the Brush panel's sliders, the wheel
+// and [ ], the strokes, and painting files. A file may hold a value outside them (versions
+// before these ranges were shared accepted radius 0.5 to 1000 and flow 0.01 to 100): it
+// still opens, with the value clamped into the range (clampBrushRadius, clampBrushFlow), so that
+// every brush the app holds is one its sliders can show. What is clamped is only how the brush
+// starts out; the water and its history are as they were painted.
+inline constexpr double kMinBrushRadius = 1.0, kMaxBrushRadius = 400.0;  // canvas units
+inline constexpr double kMinBrushFlow = 0.1, kMaxBrushFlow = 4.0;
+
+inline double clampBrushRadius(double radius) {
+  return std::clamp(radius, kMinBrushRadius, kMaxBrushRadius);
+}
+inline double clampBrushFlow(double flow) {
+  return std::clamp(flow, kMinBrushFlow, kMaxBrushFlow);
+}
 
 struct ViewSettings {
   double zoom = 1.0;       // screen pixels per canvas unit
