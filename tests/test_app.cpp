@@ -937,6 +937,49 @@ TEST_F(AppTest, SavingAnUntitledPaintingFromTheUnsavedQuestionThenGoesOn) {
   EXPECT_TRUE(test::sameBits(saved.painting.water, painted));
 }
 
+// Save As is one command (FileCommands::browseToSaveAs) from the menu and from Ctrl+Shift+S:
+// the browser opens at the painting's folder, offering its name; for a painting never
+// saved, at the working folder, offering painting.json, as Save does.
+TEST_F(AppTest, SaveAsFromTheShortcutAndTheMenuIsOneCommand) {
+  const std::string file = dir_.file("p.json");
+  startEmpty(file);
+  ASSERT_TRUE(app().saveAs(file));
+  key(SDLK_s, KMOD_LCTRL | KMOD_LSHIFT);
+  frames(2);
+  ASSERT_TRUE(app().browsing());
+  const FileBrowser& browser = app().files().browser();
+  EXPECT_EQ(browser.purpose(), FileBrowser::Purpose::Save);
+  EXPECT_EQ(browser.folder(), std::filesystem::path(file).parent_path().string());
+  EXPECT_EQ(browser.fileName(), "p.json");
+  holdKey(SDLK_ESCAPE);
+  ASSERT_FALSE(app().browsing());
+
+  app().browseToSaveAs();  // what File > Save As... calls
+  frames(2);
+  ASSERT_TRUE(app().browsing());
+  EXPECT_EQ(browser.folder(), std::filesystem::path(file).parent_path().string());
+  EXPECT_EQ(browser.fileName(), "p.json");
+  app().fileChosen(FileBrowser::Purpose::Save, dir_.file("copy.json"));  // as its OK does
+  EXPECT_EQ(app().session().path, dir_.file("copy.json"));
+  EXPECT_TRUE(std::filesystem::exists(dir_.file("copy.json")));
+  holdKey(SDLK_ESCAPE);  // the browser, still up (its OK was not pressed), goes
+  ASSERT_FALSE(app().browsing());
+
+  app().session().path.clear();  // never saved: Save and Save As ask alike
+  app().save();
+  frames(2);
+  ASSERT_TRUE(app().browsing());
+  const std::string saveFolder = browser.folder(), saveName = browser.fileName();
+  holdKey(SDLK_ESCAPE);
+  key(SDLK_s, KMOD_LCTRL | KMOD_LSHIFT);
+  frames(2);
+  ASSERT_TRUE(app().browsing());
+  EXPECT_EQ(browser.folder(), saveFolder);
+  EXPECT_EQ(browser.fileName(), saveName);
+  EXPECT_EQ(saveName, "painting.json");
+  holdKey(SDLK_ESCAPE);
+}
+
 // The app waits for input (AppOptions::waitWhenIdle) only when nothing moves and nothing
 // is asked: paused, no stroke held, no new state from the simulation, no events.
 TEST_F(AppTest, TheAppIsIdleOnlyWhenNothingMoves) {

@@ -14,9 +14,11 @@ add_library(waterpaint_app_core
   contour_import.cpp
   document_session.cpp
   file_browser.cpp
+  file_commands.cpp
   help.cpp
   undo_history.cpp
   method_panel.cpp
+  panels.cpp
   pointer_input.cpp
   recent_files.cpp
   replay_player.cpp

@@ -5,14 +5,12 @@
 #include "io/painting_file.h"
 #include "render/gl.h"
 #include "render/render_image.h"
-#include "render/render_panel.h"
 #include "sim/stepper.h"
 
 #include <backends/imgui_impl_sdl.h>
 
 #include <algorithm>
 #include <cctype>
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 
@@ -20,8 +18,6 @@ namespace wp {
 namespace fs = std::filesystem;
 
 namespace {
-
-constexpr float kPanelWidth = 390.0f;
 
 bool ctrlDown(Uint16 mod) {
   return (mod & KMOD_CTRL) != 0;
@@ -53,7 +49,18 @@ App::App(Window& window, const AppOptions& options)
   autosave_ = std::make_unique<Autosaver>(RecoveryFile(recoveryFolder_));
   recent_ = std::make_unique<RecentFiles>((fs::path(recoveryFolder_) / "recent.txt").string());
   autosaveIntervalMs_ = static_cast<Uint64>(std::max(0.1, options.autosaveSeconds) * 1000);
-  backgroundFileBytes_ = options.backgroundFileBytes;
+  files_ = std::make_unique<FileCommands>(
+      session_, *sim_, *autosave_, options.backgroundFileBytes,
+      FileCommands::Hooks{
+          .message = [this](const std::string& text) { showMessage(text); },
+          .loaded = [this] { loadIntoSim(); },
+          .fitView = [this] { fitToWindow(view(), screen(), session_.document.painting.canvas); },
+          .quit = [this] { running_ = false; },
+          .reflow = [this] { startReflow(); },
+          .importPicture = [this](const std::string& file) { startImport(file); },
+          .exportPng = [this](const std::string& file, double scale) { exportPng(file, scale); },
+          .exportVideo = [this](const std::string& file) { startVideoExport(file); },
+      });
   waitWhenIdle_ = options.waitWhenIdle;
   nextAutosave_ = SDL_GetTicks64() + autosaveIntervalMs_;
   renderer_ = std::make_unique<WaterRenderer>();
@@ -88,7 +95,7 @@ void App::start(const std::string& file) {
       fitToWindow(view(), screen(), session_.document.painting.canvas);
     } else {
       session_.reset();
-      perform(Action::Open, file);  // a big file opens behind a progress bar
+      files_->perform(FileCommands::Command::Open, file);  // a big one behind a progress bar
     }
   }
   loadIntoSim();
@@ -195,136 +202,6 @@ bool App::applyImport() {
   return true;
 }
 
-void App::drawImportPanel() {
-  if (!import_.active()) return;
-  ImGui::SetNextWindowPos(ImVec2(420, 30), ImGuiCond_FirstUseEver);
-  bool open = true;
-  if (ImGui::Begin("Import contour picture", &open, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::TextUnformatted(fs::path(import_.path()).filename().string().c_str());
-    SeedOptions& o = import_.options;
-    bool changed = false;
-    const double minSpacing = 2, maxSpacing = 40;
-    changed |= ImGui::SliderScalar("spacing", ImGuiDataType_Double, &o.spacing, &minSpacing,
-                                   &maxSpacing, "%.1f");
-    int mode = o.mode == SeedMode::Edges ? 1 : 0;
-    changed |= ImGui::RadioButton("outline drawing", &mode, 0);
-    ImGui::SameLine();
-    changed |= ImGui::RadioButton("photo (edges)", &mode, 1);
-    o.mode = mode == 1 ? SeedMode::Edges : SeedMode::Outline;
-    if (o.mode == SeedMode::Outline) {
-      bool automatic = o.threshold < 0;
-      if (ImGui::Checkbox("automatic threshold", &automatic)) {
-        o.threshold = automatic ? -1 : std::max(0, import_.preview().threshold);
-        changed = true;
-      }
-      if (!automatic) changed |= ImGui::SliderInt("threshold", &o.threshold, 0, 254);
-      // Filled areas (a silhouette, a logo): their outline where the ink is wide, or forced.
-      int fill = static_cast<int>(o.fill);
-      ImGui::TextUnformatted("filled areas:");
-      ImGui::SameLine();
-      changed |= ImGui::RadioButton("auto", &fill, static_cast<int>(SeedFill::Auto));
-      ImGui::SameLine();
-      changed |= ImGui::RadioButton("outline", &fill, static_cast<int>(SeedFill::Outline));
-      ImGui::SameLine();
-      changed |= ImGui::RadioButton("centre lines", &fill, static_cast<int>(SeedFill::Skeleton));
-      o.fill = static_cast<SeedFill>(fill);
-      bool light = o.polarity == LinePolarity::LightOnDark;
-      if (ImGui::Checkbox("light lines on dark", &light)) {
-        o.polarity = light ? LinePolarity::LightOnDark : LinePolarity::Auto;
-        changed = true;
-      }
-    } else {
-      const double minStrength = 5, maxStrength = 200;
-      changed |= ImGui::SliderScalar("edge strength", ImGuiDataType_Double, &o.edgeStrength,
-                                     &minStrength, &maxStrength, "%.0f");
-    }
-    bool fit = o.placement.fit;
-    if (ImGui::Checkbox("fit into the canvas", &fit)) {
-      o.placement.fit = fit;
-      if (!fit) {
-        o.placement.scale = import_.preview().scale;
-        o.placement.offset = import_.preview().offset;
-      }
-      changed = true;
-    }
-    if (!o.placement.fit) {
-      const double minScale = 0.05, maxScale = 20;
-      changed |= ImGui::SliderScalar("scale", ImGuiDataType_Double, &o.placement.scale, &minScale,
-                                     &maxScale, "%.3f", ImGuiSliderFlags_Logarithmic);
-      float offset[2] = {static_cast<float>(o.placement.offset.x()),
-                         static_cast<float>(o.placement.offset.y())};
-      if (ImGui::DragFloat2("position", offset, 1.0f)) {
-        o.placement.offset = Vec2(offset[0], offset[1]);
-        changed = true;
-      }
-    }
-    ImGui::Checkbox("keep the picture under the water", &import_.keepAsUnderlay);
-    if (changed) import_.update();
-    if (!import_.error().empty()) {
-      ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", import_.error().c_str());
-    } else {
-      ImGui::Text("%zu particles on %zu lines", import_.preview().particleCount(),
-                  import_.preview().lines.size());
-    }
-    ImGui::BeginDisabled(import_.preview().particleCount() == 0);
-    if (ImGui::Button("Apply")) applyImport();
-    ImGui::EndDisabled();
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel")) open = false;
-  }
-  notePanel();
-  ImGui::End();
-  if (!open) import_.cancel();
-  // The preview: every particle that Apply would add, over the canvas. Small dots are
-  // squares and larger ones octagons: on llvmpipe every triangle costs about half a
-  // microsecond before it fills a pixel, and ImGui's own circles of 12 or more segments
-  // made 3,500 dots cost 20 ms a frame.
-  if (import_.active()) {
-    ImDrawList* draw = ImGui::GetBackgroundDrawList();
-    const float r = static_cast<float>(
-        std::max(1.5, session_.document.painting.params.particleRadius * view().zoom));
-    const ImU32 colour = IM_COL32(30, 110, 220, 200);
-    for (const SeedLine& line : import_.preview().lines) {
-      for (const Vec2& c : line.particles) {
-        const Vec2 p = canvasToScreen(view(), screen(), c);
-        const ImVec2 at(static_cast<float>(p.x()), static_cast<float>(p.y()));
-        if (r <= 3.0f)
-          draw->AddRectFilled(ImVec2(at.x - r, at.y - r), ImVec2(at.x + r, at.y + r), colour);
-        else
-          draw->AddCircleFilled(at, r, colour, 8);
-      }
-    }
-  }
-}
-
-void App::startJob(std::string label, double expectedSeconds,
-                   std::function<std::function<void()>()> work) {
-  if (job_) return;  // one at a time; the modal blocks asking for another
-  job_ = Job{std::move(label), std::max(0.2, expectedSeconds), SDL_GetTicks64(),
-             std::async(std::launch::async, std::move(work))};
-}
-
-void App::drawJob() {
-  if (!job_) return;
-  if (!ImGui::IsPopupOpen("Working")) ImGui::OpenPopup("Working");
-  if (ImGui::BeginPopupModal("Working", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    const double elapsed = static_cast<double>(SDL_GetTicks64() - job_->started) / 1000.0;
-    ImGui::TextUnformatted((job_->label + "...").c_str());
-    // The readers report no progress of their own: the bar follows the expected time.
-    ImGui::ProgressBar(static_cast<float>(std::min(0.95, elapsed / job_->expectedSeconds)),
-                       ImVec2(320, 0));
-    const bool ready = job_->done.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
-    std::function<void()> finish;
-    if (ready) {
-      finish = job_->done.get();
-      job_.reset();
-      ImGui::CloseCurrentPopup();
-    }
-    ImGui::EndPopup();
-    if (finish) finish();
-  }
-}
-
 void App::autosaveIfDue() {
   const Uint64 now = SDL_GetTicks64();
   if (strokeEnded_) {
@@ -348,73 +225,10 @@ void App::showMessage(const std::string& text) {
   messageShown_ = false;
 }
 
-// ---- commands -------------------------------------------------------------------------
-
-void App::request(Action action, const std::string& file) {
-  if (session_.dirty && action != Action::None) {
-    pending_ = action;
-    pendingFile_ = file;
-    askUnsaved_ = true;
-    return;
-  }
-  perform(action, file);
-}
-
-void App::perform(Action action, const std::string& file) {
-  switch (action) {
-    case Action::None: break;
-    case Action::New:
-      autosave_->discard();
-      session_.reset();
-      fitToWindow(view(), screen(), session_.document.painting.canvas);
-      loadIntoSim();
-      break;
-    case Action::Open: {
-      std::error_code ec;
-      const std::uintmax_t bytes = fs::file_size(file, ec);
-      if (!ec && bytes >= backgroundFileBytes_) {
-        // A big painting: read on a worker, the window stays alive behind a progress bar.
-        startJob("Opening " + fs::path(file).filename().string(), static_cast<double>(bytes) / 15e6,
-                 [this, file]() -> std::function<void()> {
-                   auto loaded = std::make_shared<Document>();
-                   std::string error;
-                   const bool ok = loadDocument(file, *loaded, error);
-                   return [this, loaded, ok, error, file] {
-                     if (!ok) return showMessage(error);  // the painting on screen stays
-                     session_.adopt(std::move(*loaded), file);
-                     autosave_->discard();
-                     loadIntoSim();
-                   };
-                 });
-        break;
-      }
-      std::string error;
-      // On failure the session, and so the painting on screen, stay as they were.
-      if (session_.open(file, error)) {
-        autosave_->discard();
-        loadIntoSim();
-      } else {
-        showMessage(error);
-      }
-      break;
-    }
-    case Action::Browse: {
-      const std::string folder = session_.folder();
-      browser_.show(FileBrowser::Purpose::Open, folder);
-      break;
-    }
-    case Action::Quit:
-      autosave_->discard();  // a clean exit leaves nothing to recover
-      running_ = false;
-      break;
-    case Action::Reflow: startReflow(); break;
-  }
-}
-
 // ---- replay, time-lapse, re-flow (issue 16) ------------------------------------------
 
 void App::startReplay() {
-  if (replay_ || job_ || video_) return;
+  if (replay_ || busy() || video_) return;
   endAllStrokes();
   playAfterReplay_ = sim_->playing();
   sim_->setPlaying(false);
@@ -489,66 +303,30 @@ void App::drawVideoExport() {
   }
 }
 
-void App::reflow() {
-  request(Action::Reflow);
-}
-
 void App::startReflow() {
   if (!sim_->playing()) sim_->waitIdle();
   auto reflowed = std::make_shared<Document>(session_.withLive(*sim_));
   const Params now = reflowed->painting.params;
   const double expected = static_cast<double>(reflowed->painting.step) * sim_->msPerStep() / 1e3;
-  startJob("Re-flowing the painting", expected, [reflowed, now, this]() -> std::function<void()> {
-    reflowed->history = withParams(historyOf(*reflowed), [&](const Params&) { return now; });
-    Replay replay(reflowed->history);
-    replay.runToEnd();
-    reflowed->painting.water = replay.water();
-    reflowed->painting.params = replay.params();
-    reflowed->painting.step = replay.step();
-    return [this, reflowed] {
-      leaveReplay();
-      session_.reset();
-      session_.document = std::move(*reflowed);
-      session_.dirty = true;  // new and untitled: Save asks where
-      autosave_->discard();
-      loadIntoSim();
-    };
-  });
+  files_->startJob(
+      "Re-flowing the painting", expected, [reflowed, now, this]() -> std::function<void()> {
+        reflowed->history = withParams(historyOf(*reflowed), [&](const Params&) { return now; });
+        Replay replay(reflowed->history);
+        replay.runToEnd();
+        reflowed->painting.water = replay.water();
+        reflowed->painting.params = replay.params();
+        reflowed->painting.step = replay.step();
+        return [this, reflowed] {
+          leaveReplay();
+          session_.reset();
+          session_.document = std::move(*reflowed);
+          session_.dirty = true;  // new and untitled: Save asks where
+          autosave_->discard();
+          loadIntoSim();
+        };
+      });
 }
 
-void App::answerUnsaved(UnsavedAnswer answer) {
-  askUnsaved_ = false;
-  const Action action = pending_;
-  pending_ = Action::None;
-  if (answer == UnsavedAnswer::Cancel) return;
-  if (answer == UnsavedAnswer::Save && !save()) {
-    // Not saved yet: a painting never saved asks for its file first, and a big save runs
-    // on behind a progress bar. Either way the action goes on once the painting is saved,
-    // and is dropped, with the painting kept, if the save is cancelled or fails.
-    if (job_ || browser_.visible()) {
-      afterSave_ = action;
-      afterSaveFile_ = pendingFile_;
-    }
-    return;
-  }
-  perform(action, pendingFile_);
-}
-
-void App::performAfterSave() {
-  const Action then = afterSave_;
-  afterSave_ = Action::None;
-  perform(then, afterSaveFile_);
-}
-
-void App::newPainting() {
-  request(Action::New);
-}
-void App::openPainting(const std::string& file) {
-  request(Action::Open, file);
-}
-void App::browseToOpen() {
-  request(Action::Browse);
-}
 void App::openRecent(const std::string& file) {
   std::error_code ec;
   if (!fs::exists(file, ec)) {
@@ -559,60 +337,10 @@ void App::openRecent(const std::string& file) {
   openPainting(file);
 }
 
-void App::browseToImport() {
-  browser_.show(FileBrowser::Purpose::Import, session_.folder());
-}
-void App::requestQuit() {
-  request(Action::Quit);
-}
-
-bool App::save() {
-  if (session_.path.empty()) {
-    browser_.show(FileBrowser::Purpose::Save, {}, "painting.json");
-    return false;
-  }
-  return saveAs(session_.path);
-}
-
 // The wheel and [ ] resize the brush by a factor, within the Brush panel's slider range
 // (model/document.h).
 void App::scaleBrushRadius(double factor) {
   brush().radius = clampBrushRadius(brush().radius * factor);
-}
-
-bool App::saveAs(const std::string& file) {
-  std::string error;
-  if (!sim_->playing()) sim_->waitIdle();  // the stroke just painted is in the file
-  const std::shared_ptr<const SimState> live = sim_->current();
-  // About 48 bytes a particle in the file (serializeDocument).
-  if (live->water.size() * 48 >= backgroundFileBytes_) {
-    auto doc = std::make_shared<Document>(session_.withLive(*sim_));
-    startJob("Saving " + fs::path(file).filename().string(),
-             static_cast<double>(live->water.size()) / 1e6,
-             [this, doc, file]() -> std::function<void()> {
-               std::string failure;
-               const bool ok = saveDocument(file, *doc, failure);
-               return [this, doc, ok, failure, file] {
-                 if (!ok) {
-                   afterSave_ = Action::None;
-                   return showMessage("The painting was not saved. " + failure);
-                 }
-                 session_.document = std::move(*doc);
-                 session_.path = file;
-                 session_.dirty = false;  // the progress bar kept the painting still
-                 autosave_->discard();
-                 performAfterSave();
-               };
-             });
-    return false;  // not saved yet
-  }
-  // A failed save says why; the painting and any old file stay as they were.
-  if (!session_.save(file, *sim_, error)) {
-    showMessage("The painting was not saved. " + error);
-    return false;
-  }
-  autosave_->discard();  // the file holds it now
-  return true;
 }
 
 void App::recordHistory() {
@@ -755,10 +483,7 @@ void App::handleEvent(const SDL_Event& e) {
         pointerUp(kMousePointer);
       }
       if (!(e.motion.state & SDL_BUTTON_MMASK)) panning_ = false;
-      if (panning_) {
-        view().centerX -= e.motion.xrel / view().zoom;
-        view().centerY -= e.motion.yrel / view().zoom;
-      }
+      if (panning_) panBy(view(), Vec2(e.motion.xrel, e.motion.yrel));
       pointerMove(kMousePointer, hover_);
       break;
     }
@@ -794,9 +519,7 @@ void App::handleKey(const SDL_KeyboardEvent& key) {
       break;
     case SDLK_s:
       if (ctrl && shift) {
-        browser_.show(
-            FileBrowser::Purpose::Save, session_.folder(),
-            session_.path.empty() ? "painting.json" : fs::path(session_.path).filename().string());
+        browseToSaveAs();
       } else if (ctrl) {
         save();
       }
@@ -841,8 +564,7 @@ void App::handleFinger(const SDL_TouchFingerEvent& f) {
       touches_.erase(id);
     } else if (auto it = touches_.find(id); it != touches_.end()) {
       if (touches_.size() == 1) {
-        view().centerX -= (p.x() - it->second.x()) / view().zoom;
-        view().centerY -= (p.y() - it->second.y()) / view().zoom;
+        panBy(view(), p - it->second);
       } else if (touches_.size() == 2) {
         auto other = touches_.begin();
         if (other->first == id) ++other;
@@ -850,8 +572,7 @@ void App::handleFinger(const SDL_TouchFingerEvent& f) {
         const double before = (it->second - q).norm(), after = (p - q).norm();
         const Vec2 mid0 = (it->second + q) * 0.5, mid1 = (p + q) * 0.5;
         if (before > 1 && after > 1) zoomAt(view(), s, mid0, after / before);
-        view().centerX -= (mid1.x() - mid0.x()) / view().zoom;
-        view().centerY -= (mid1.y() - mid0.y()) / view().zoom;
+        panBy(view(), mid1 - mid0);
       }
       it->second = p;
     }
@@ -900,16 +621,13 @@ bool App::panelsTake(const Vec2& p) const {
 }
 
 bool App::overPanel(const Vec2& p) const {
-  for (const ImVec4& r : panelRects_) {
-    if (p.x() >= r.x && p.x() < r.z && p.y() >= r.y && p.y() < r.w) return true;
-  }
-  return false;
+  return panelRects_.contain(p);
 }
 
 // ---- frame ----------------------------------------------------------------------------
 
 bool App::nothingToDraw() const {
-  return waited_ && !eventsThisFrame_ && !job_ && !video_ && !(replay_ && replay_->moving()) &&
+  return waited_ && !eventsThisFrame_ && !busy() && !video_ && !(replay_ && replay_->moving()) &&
          sim_->current() == lastShown_;
 }
 
@@ -946,7 +664,7 @@ void App::endFrame() {
   }
   window_.present();
   autosaveIfDue();
-  const bool still = !sim_->playing() && !input_.active() && !job_ && !eventsThisFrame_ &&
+  const bool still = !sim_->playing() && !input_.active() && !busy() && !eventsThisFrame_ &&
                      f.current == lastShown_ && !ImGui::IsAnyItemActive() && !video_ &&
                      !(replay_ && replay_->moving());
   quietFrames_ = still ? quietFrames_ + 1 : 0;
@@ -966,29 +684,18 @@ void App::endFrame() {
   }
 }
 
-void App::notePanel() {
-  const ImVec2 p = ImGui::GetWindowPos(), s = ImGui::GetWindowSize();
-  panelRects_.push_back(ImVec4(p.x, p.y, p.x + s.x, p.y + s.y));
-  // A click on a folded panel's title unfolds it (ImGui unfolds only on its arrow or a
-  // double click, which a newcomer does not find); a drag still moves it.
-  const ImGuiIO& io = ImGui::GetIO();
-  if (ImGui::IsWindowCollapsed() && ImGui::IsWindowHovered() &&
-      ImGui::IsMouseReleased(ImGuiMouseButton_Left) &&
-      io.MouseDragMaxDistanceSqr[ImGuiMouseButton_Left] < 9.0f)
-    ImGui::SetWindowCollapsed(false);
-}
-
 void App::buildUi() {
   panelRects_.clear();
   drawMenu();
   drawPanels();
-  drawImportPanel();
-  drawHelpWindow(&helpOpen_, [this] { notePanel(); });
-  drawReplayPanel();
-  drawJob();
+  drawImport();
+  drawHelpWindow(&helpOpen_, [this] { panelRects_.note(); });
+  drawReplay();
+  files_->drawJob();
   drawVideoExport();
   drawModals();
-  drawBrushOutline();
+  hoverOnCanvas_ = !panelsTake(hover_) && hover_.x() > -1e8;
+  if (hoverOnCanvas_) drawBrushOutline(brush(), view(), hover_);
   modalOpen_ = ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId);
   // A popup or modal opened mid-stroke (a shortcut, a finished job) takes the pointer: the
   // stroke ends with what it painted, rather than painting on under the dialog.
@@ -996,229 +703,73 @@ void App::buildUi() {
   if (!ImGui::IsAnyItemActive()) paramEditOpen_ = false;
 }
 
-void App::drawReplayPanel() {
-  if (!replay_) return;
-  const ScreenSize s = screen();
-  ImGui::SetNextWindowPos(
-      ImVec2(static_cast<float>(s.width * 0.5), static_cast<float>(s.height) - 10),
-      ImGuiCond_Always, ImVec2(0.5f, 1));
-  ImGui::SetNextWindowSize(ImVec2(520, 0));
-  if (ImGui::Begin("Replay", nullptr, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoMove)) {
-    ReplayPlayer& r = *replay_;
-    const bool atEnd = r.tick() >= r.totalTicks();
-    if (ImGui::Button(r.playing ? "Pause (Space)" : atEnd ? "Play again" : "Play (Space)")) {
-      if (!r.playing && atEnd) r.seek(0);
-      r.playing = !r.playing;
-    }
-    ImGui::SameLine();
-    const double minSpeed = 1, maxSpeed = 50;
-    ImGui::SetNextItemWidth(160);
-    ImGui::SliderScalar("speed", ImGuiDataType_Double, &r.speed, &minSpeed, &maxSpeed, "%.0fx",
-                        ImGuiSliderFlags_Logarithmic);
-    ImGui::SameLine();
-    if (ImGui::Button("Leave (Esc)")) leaveReplay();
-    if (!replay_) {
-      notePanel();
-      ImGui::End();
-      return;
-    }
-    std::uint64_t tick = r.tick();
-    const std::uint64_t zero = 0, total = r.totalTicks();
-    ImGui::SetNextItemWidth(-1);
-    if (ImGui::SliderScalar("##when", ImGuiDataType_U64, &tick, &zero, &total, "tick %llu")) {
-      r.seek(tick);
-    }
-    ImGui::Text("step %llu, %zu particles", static_cast<unsigned long long>(r.step()),
-                r.water().size());
-    ImGui::SameLine();
-    if (ImGui::Button("Export time-lapse..."))
-      browser_.show(FileBrowser::Purpose::ExportVideo, {}, "painting.mp4");
-  }
-  notePanel();
-  ImGui::End();
-}
-
 void App::drawMenu() {
-  if (!ImGui::BeginMainMenuBar()) return;
-  notePanel();
-  if (ImGui::BeginMenu("File")) {
-    if (ImGui::MenuItem("New", "Ctrl+N")) newPainting();
-    if (ImGui::MenuItem("Open...", "Ctrl+O")) browseToOpen();
-    if (ImGui::BeginMenu("Open Recent", !recent_->files().empty())) {
-      std::string chosen;
-      for (const std::string& f : recent_->files()) {
-        if (ImGui::MenuItem(f.c_str())) chosen = f;
-      }
-      ImGui::EndMenu();
-      if (!chosen.empty()) openRecent(chosen);
-    }
-    if (ImGui::MenuItem("Save", "Ctrl+S")) save();
-    if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S"))
-      browser_.show(FileBrowser::Purpose::Save, {}, "painting.json");
-    ImGui::Separator();
-    if (ImGui::MenuItem("Export PNG (canvas size)...")) {
-      exportScale_ = 1.0;
-      browser_.show(FileBrowser::Purpose::Export, {}, "painting.png");
-    }
-    if (ImGui::MenuItem("Export PNG (twice the size)...")) {
-      exportScale_ = 2.0;
-      browser_.show(FileBrowser::Purpose::Export, {}, "painting.png");
-    }
-    if (ImGui::MenuItem("Import contour picture...")) browseToImport();
-    ImGui::Separator();
-    const bool hasHistory = sim_->current()->historyLength > 0;
-    if (ImGui::MenuItem("Replay", nullptr, replay_ != nullptr, hasHistory || replay_)) {
+  const MenuChoice choice = drawMenuBar(
+      MenuState{recent_->files(), sim_->current()->historyLength > 0, replay_ != nullptr,
+                session_.undo.undoCount(), session_.undo.redoCount()},
+      panelRects_);
+  switch (choice.command) {
+    case MenuCommand::None: break;
+    case MenuCommand::New: newPainting(); break;
+    case MenuCommand::Open: browseToOpen(); break;
+    case MenuCommand::OpenRecent: openRecent(choice.file); break;
+    case MenuCommand::Save: save(); break;
+    case MenuCommand::SaveAs: browseToSaveAs(); break;
+    case MenuCommand::ExportPng: files_->browseToExportPng(1.0); break;
+    case MenuCommand::ExportPngTwice: files_->browseToExportPng(2.0); break;
+    case MenuCommand::Import: browseToImport(); break;
+    case MenuCommand::ToggleReplay:
       if (replay_) {
         leaveReplay();
       } else {
         startReplay();
       }
-    }
-    if (ImGui::MenuItem("Export time-lapse...", nullptr, false, hasHistory))
-      browser_.show(FileBrowser::Purpose::ExportVideo, {}, "painting.mp4");
-    ImGui::Separator();
-    if (ImGui::MenuItem("Quit")) requestQuit();
-    ImGui::EndMenu();
+      break;
+    case MenuCommand::ExportTimeLapse: files_->browseToExportVideo(); break;
+    case MenuCommand::Quit: requestQuit(); break;
+    case MenuCommand::Undo: undo(); break;
+    case MenuCommand::Redo: redo(); break;
+    case MenuCommand::Help: showHelp(); break;
   }
-  if (ImGui::BeginMenu("Edit")) {
-    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, session_.undo.undoCount() > 0)) undo();
-    if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, session_.undo.redoCount() > 0)) redo();
-    ImGui::EndMenu();
-  }
-  if (ImGui::BeginMenu("Help")) {
-    if (ImGui::MenuItem("Shortcuts, tools and parameters", "F1")) showHelp();
-    ImGui::EndMenu();
-  }
-  ImGui::EndMainMenuBar();
 }
 
 void App::drawPanels() {
-  const ImGuiWindowFlags flags = ImGuiWindowFlags_AlwaysAutoResize;
   const ScreenSize s = screen();
   const std::shared_ptr<const SimState> live = sim_->current();
+  const bool replaying = replay_ != nullptr;
+  drawBrushPanel(brush(), panelRects_);
+  drawSimulationPanel(*sim_, replaying, panelRects_);
+  const MethodChoice method = drawMethodWindow(method_, *live, replaying, panelRects_);
+  if (method.apply) applyParams(method.params);
+  if (method.reflow) reflow();
+  drawStatsPanel(Stats{live->water.size(), live->regions, live->step, sim_->msPerStep(),
+                       idle() && waitWhenIdle_, frameMs_, session_.undo.undoCount()},
+                 s, panelRects_);
+  drawViewPanel(view(), s, session_.document.painting.canvas, touchNavigates_, panelRects_);
+  drawRenderWindow(session_.document.sheet, session_.document.render, view(), s, panelRects_);
+}
 
-  ImGui::SetNextWindowPos(ImVec2(10, 30), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSizeConstraints(ImVec2(kPanelWidth, 0), ImVec2(kPanelWidth, 10000));
-  if (ImGui::Begin("Brush", nullptr, flags)) {
-    int tool = static_cast<int>(brush().tool);
-    ImGui::RadioButton("Paint (1)", &tool, static_cast<int>(BrushMode::Paint));
-    ImGui::SameLine();
-    ImGui::RadioButton("Push (2)", &tool, static_cast<int>(BrushMode::Push));
-    ImGui::SameLine();
-    ImGui::RadioButton("Erase (3)", &tool, static_cast<int>(BrushMode::Erase));
-    brush().tool = static_cast<BrushMode>(tool);
-    double radius = brush().radius;
-    if (ImGui::SliderScalar("radius ([ ])", ImGuiDataType_Double, &radius, &kMinBrushRadius,
-                            &kMaxBrushRadius, "%.1f", ImGuiSliderFlags_Logarithmic)) {
-      brush().radius = radius;
-    }
-    ImGui::SliderScalar("flow", ImGuiDataType_Double, &brush().flow, &kMinBrushFlow, &kMaxBrushFlow,
-                        "%.2f", ImGuiSliderFlags_Logarithmic);
+void App::drawImport() {
+  if (!import_.active()) return;
+  const ImportChoice choice = drawImportPanel(import_, panelRects_);
+  if (choice == ImportChoice::Apply) applyImport();
+  if (choice == ImportChoice::Cancel) import_.cancel();
+  if (import_.active()) {
+    drawImportPreview(import_, view(), screen(), session_.document.painting.params.particleRadius);
   }
-  notePanel();
-  ImGui::End();
+}
 
-  ImGui::SetNextWindowPos(ImVec2(10, 160), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSizeConstraints(ImVec2(kPanelWidth, 0), ImVec2(kPanelWidth, 10000));
-  if (ImGui::Begin("Simulation", nullptr, flags)) {
-    ImGui::BeginDisabled(replay_ != nullptr);  // the painting waits while the replay plays
-    const bool playing = sim_->playing();
-    if (ImGui::Button(playing ? "Pause (Space)" : "Play (Space)")) sim_->setPlaying(!playing);
-    ImGui::SameLine();
-    if (ImGui::Button("Step")) sim_->requestSteps(1);
-    double speed = sim_->stepsPerSecond();
-    const double minSpeed = 0.5, maxSpeed = 240;
-    if (ImGui::SliderScalar("steps/s", ImGuiDataType_Double, &speed, &minSpeed, &maxSpeed, "%.1f",
-                            ImGuiSliderFlags_Logarithmic)) {
-      sim_->setStepsPerSecond(speed);
-    }
-    int kind = sim_->stepper() == StepperKind::Reference ? 0 : 1;
-    const char* kinds[] = {"reference", "fast"};
-    if (ImGui::Combo("stepper", &kind, kinds, 2))
-      sim_->setStepper(kind == 0 ? StepperKind::Reference : StepperKind::Fast);
-    ImGui::EndDisabled();
-  }
-  notePanel();
-  ImGui::End();
-
-  ImGui::SetNextWindowPos(ImVec2(10, 290), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSizeConstraints(ImVec2(kPanelWidth, 0), ImVec2(kPanelWidth, 10000));
-  if (ImGui::Begin("Method", nullptr, flags)) {
-    Params applied;
-    if (drawMethodPanel(method_, live->params, applied) && !replay_) applyParams(applied);
-    // The same gestures again under the parameters above (issue 16): a new painting.
-    ImGui::BeginDisabled(live->historyLength == 0 || replay_ != nullptr);
-    if (ImGui::Button("Re-flow the whole painting with these")) reflow();
-    ImGui::EndDisabled();
-    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-      ImGui::SetTooltip(
-          "Replays every stroke and step from the start under these parameters,\n"
-          "as a new untitled painting. The painting's file stays as it is.");
-  }
-  notePanel();
-  ImGui::End();
-
-  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(s.width) - 10, 30), ImGuiCond_FirstUseEver,
-                          ImVec2(1, 0));
-  if (ImGui::Begin("Stats", nullptr, flags)) {
-    ImGui::Text("particles  %zu", live->water.size());
-    ImGui::Text("regions    %zu", live->regions);
-    ImGui::Text("step       %llu", static_cast<unsigned long long>(live->step));
-    ImGui::Text("ms/step    %.2f", sim_->msPerStep());
-    if (idle() && waitWhenIdle_)
-      ImGui::TextUnformatted("fps        idle");
-    else
-      ImGui::Text("fps        %.1f (%.1f ms)", frameMs_ > 0 ? 1000.0 / frameMs_ : 0.0, frameMs_);
-    ImGui::Text("undo       %zu", session_.undo.undoCount());
-  }
-  notePanel();
-  ImGui::End();
-
-  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(s.width) - 10, 190), ImGuiCond_FirstUseEver,
-                          ImVec2(1, 0));
-  if (ImGui::Begin("View", nullptr, flags)) {
-    double zoom = view().zoom;
-    if (ImGui::SliderScalar("zoom", ImGuiDataType_Double, &zoom, &kMinZoom, &kMaxZoom, "%.2f",
-                            ImGuiSliderFlags_Logarithmic)) {
-      zoomAt(view(), s, Vec2(s.width * 0.5, s.height * 0.5), zoom / view().zoom);
-    }
-    if (ImGui::Button("Fit to window")) fitToWindow(view(), s, session_.document.painting.canvas);
-    ImGui::Checkbox("particles by region", &view().showParticles);
-    ImGui::Checkbox("fingers pan and pinch", &touchNavigates_);
-    ImGui::TextDisabled("Ctrl+wheel zoom, middle drag pan");
-  }
-  notePanel();
-  ImGui::End();
-
-  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(s.width) - 10, 350), ImGuiCond_FirstUseEver,
-                          ImVec2(1, 0));
-  ImGui::SetNextWindowSizeConstraints(ImVec2(kPanelWidth, 0), ImVec2(kPanelWidth, 10000));
-  ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);  // out of the painting's way
-  if (ImGui::Begin("Render", nullptr, flags)) {
-    renderPanel(session_.document.sheet, session_.document.render, view());
-  }
-  notePanel();
-  ImGui::End();
+void App::drawReplay() {
+  if (!replay_) return;
+  const ReplayChoice choice = drawReplayPanel(*replay_, screen(), panelRects_);
+  if (choice.leave) leaveReplay();
+  if (choice.exportTimeLapse) files_->browseToExportVideo();
 }
 
 void App::drawModals() {
-  if (askUnsaved_ && !ImGui::IsPopupOpen("Unsaved changes")) ImGui::OpenPopup("Unsaved changes");
-  if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::Text("%s has unsaved changes.",
-                session_.path.empty() ? "This painting" : session_.path.c_str());
-    if (ImGui::Button("Save")) answerUnsaved(UnsavedAnswer::Save);
-    ImGui::SameLine();
-    if (ImGui::Button("Don't save")) answerUnsaved(UnsavedAnswer::Discard);
-    ImGui::SameLine();
-    // Escape is Cancel, as in the file browser (processEvents makes sure ImGui sees a
-    // quick press): the painting stays as it is.
-    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
-      answerUnsaved(UnsavedAnswer::Cancel);
-    if (!askUnsaved_) ImGui::CloseCurrentPopup();
-    ImGui::EndPopup();
-  }
+  files_->drawUnsavedQuestion();
 
-  if (!orphans_.empty() && !askUnsaved_ && !ImGui::IsPopupOpen("Restore painting")) {
+  if (!orphans_.empty() && !askingUnsaved() && !ImGui::IsPopupOpen("Restore painting")) {
     ImGui::OpenPopup("Restore painting");
   }
   if (ImGui::BeginPopupModal("Restore painting", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
@@ -1233,7 +784,7 @@ void App::drawModals() {
     ImGui::EndPopup();
   }
 
-  if (!offeredLast_.empty() && orphans_.empty() && !askUnsaved_ &&
+  if (!offeredLast_.empty() && orphans_.empty() && !askingUnsaved() &&
       !ImGui::IsPopupOpen("Welcome back")) {
     ImGui::OpenPopup("Welcome back");
   }
@@ -1268,36 +819,7 @@ void App::drawModals() {
     ImGui::EndPopup();
   }
 
-  const FileBrowser::Purpose purpose = browser_.purpose();
-  if (const auto chosen = browser_.draw()) fileChosen(purpose, *chosen);
-  // The save that the unsaved-changes question asked for was cancelled (or failed, and
-  // said why): what it was for is dropped.
-  if (afterSave_ != Action::None && !job_ && !browser_.visible()) afterSave_ = Action::None;
-}
-
-void App::fileChosen(FileBrowser::Purpose purpose, const std::string& file) {
-  if (purpose == FileBrowser::Purpose::Save) {
-    if (saveAs(file)) performAfterSave();  // none asked: performs nothing
-  } else if (purpose == FileBrowser::Purpose::Import) {
-    startImport(file);
-  } else if (purpose == FileBrowser::Purpose::Export) {
-    exportPng(file, exportScale_);
-  } else if (purpose == FileBrowser::Purpose::ExportVideo) {
-    startVideoExport(file);
-  } else {
-    openPainting(file);
-  }
-}
-
-void App::drawBrushOutline() {
-  hoverOnCanvas_ = !panelsTake(hover_) && hover_.x() > -1e8;
-  if (!hoverOnCanvas_) return;
-  const float r = static_cast<float>(brush().radius * view().zoom);
-  const ImU32 color = brush().tool == BrushMode::Erase  ? IM_COL32(220, 70, 60, 220)
-                      : brush().tool == BrushMode::Push ? IM_COL32(240, 170, 40, 220)
-                                                        : IM_COL32(40, 90, 200, 220);
-  ImGui::GetBackgroundDrawList()->AddCircle(
-      ImVec2(static_cast<float>(hover_.x()), static_cast<float>(hover_.y())), r, color, 0, 1.5f);
+  files_->drawBrowser();
 }
 
 }  // namespace wp

@@ -1,13 +1,16 @@
 // The painting app: one window, the simulation thread, brushes by mouse and touch, the
-// panels, files and history. Everything but main() lives here so that tests drive the very
-// same code with synthetic SDL events (tests/test_app.cpp).
+// panels (panels.h), the file commands (file_commands.h) and history. Everything but main()
+// lives here so that tests drive the very same code with synthetic SDL events
+// (tests/test_app.cpp).
 #pragma once
 
 #include "app/autosave.h"
 #include "app/contour_import.h"
 #include "app/document_session.h"
 #include "app/file_browser.h"
+#include "app/file_commands.h"
 #include "app/method_panel.h"
+#include "app/panels.h"
 #include "app/pointer_input.h"
 #include "app/recent_files.h"
 #include "app/replay_player.h"
@@ -20,8 +23,6 @@
 #include <SDL.h>
 #include <imgui.h>
 
-#include <functional>
-#include <future>
 #include <map>
 #include <memory>
 #include <optional>
@@ -47,8 +48,6 @@ struct AppOptions {
 // The painting that shows off the method, opened when the app starts without a file:
 // assets/demo.json next to the program, else in the source tree the build came from.
 std::string defaultPaintingPath();
-
-enum class UnsavedAnswer { Save, Discard, Cancel };
 
 class App {
  public:
@@ -80,11 +79,12 @@ class App {
   }
   void handleEvent(const SDL_Event& event);
 
-  // Commands of the menu and the shortcuts. Those that would drop unsaved changes ask first.
-  void newPainting();
-  void openPainting(const std::string& file);
-  void browseToOpen();
-  void browseToImport();  // the file browser for a contour picture
+  // Commands of the menu and the shortcuts (FileCommands). Those that would drop unsaved
+  // changes ask first.
+  void newPainting() { files_->request(FileCommands::Command::New); }
+  void openPainting(const std::string& file) { files_->request(FileCommands::Command::Open, file); }
+  void browseToOpen() { files_->browseToOpen(); }
+  void browseToImport() { files_->browseToImport(); }  // the browser for a contour picture
   // File > Open Recent: opens `file` (asking first about unsaved changes); one that is no
   // longer there says so and leaves the list.
   void openRecent(const std::string& file);
@@ -93,15 +93,19 @@ class App {
   const std::string& offeredLast() const { return offeredLast_; }
   void answerOfferedLast(bool open);
   const RecentFiles& recentFiles() const { return *recent_; }
-  bool save();
-  bool saveAs(const std::string& file);
+  bool save() { return files_->save(); }
+  bool saveAs(const std::string& file) { return files_->saveAs(file); }
+  void browseToSaveAs() { files_->browseToSaveAs(); }  // File > Save As, Ctrl+Shift+S
   void undo();
   void redo();
-  void requestQuit();
-  void answerUnsaved(UnsavedAnswer answer);
+  void requestQuit() { files_->request(FileCommands::Command::Quit); }
+  void answerUnsaved(UnsavedAnswer answer) { files_->answerUnsaved(answer); }
   // What the file browser's confirm does with the file chosen for `purpose`.
-  void fileChosen(FileBrowser::Purpose purpose, const std::string& file);
-  bool browsing() const { return browser_.visible(); }
+  void fileChosen(FileBrowser::Purpose purpose, const std::string& file) {
+    files_->fileChosen(purpose, file);
+  }
+  bool browsing() const { return files_->browsing(); }
+  FileCommands& files() { return *files_; }
   void showHelp() { helpOpen_ = true; }  // Help > Shortcuts, tools and parameters (F1)
   bool helpShown() const { return helpOpen_; }
   // The Method panel's edit of one field: applied (one undo step per drag) when valid.
@@ -120,7 +124,7 @@ class App {
   // when none is shown.
   const std::string& message() const { return message_; }
   void dismissMessage() { message_.clear(); }
-  bool askingUnsaved() const { return askUnsaved_; }
+  bool askingUnsaved() const { return files_->askingUnsaved(); }
   // Nothing has moved or been asked for a few frames: the next processEvents() waits for
   // input (up to a tenth of a second) when AppOptions::waitWhenIdle is set.
   bool idle() const { return quietFrames_ >= kQuietFrames; }
@@ -128,7 +132,7 @@ class App {
   // to restore the newest one (asked at start).
   bool askingRestore() const { return !orphans_.empty(); }
   // A big open or save running in the background (the progress bar is up).
-  bool busy() const { return job_.has_value(); }
+  bool busy() const { return files_->busy(); }
   void answerRestore(bool restore);
   Autosaver& autosaver() { return *autosave_; }
   // Importing a contour picture: a preview of its particles over the canvas, whose options
@@ -156,27 +160,16 @@ class App {
   // The Method panel's re-flow: the whole history replayed under the parameters now in
   // effect, as a new, untitled painting (asking first about unsaved changes); the old file
   // is left as it is.
-  void reflow();
+  void reflow() { files_->request(FileCommands::Command::Reflow); }
 
   // The View panel's "fingers pan and pinch": fingers navigate instead of painting.
   bool& fingersNavigate() { return touchNavigates_; }
 
  private:
-  enum class Action { None, New, Open, Browse, Quit, Reflow };
-  void request(Action action, const std::string& file = {});
-  void perform(Action action, const std::string& file);
-  void performAfterSave();     // what the unsaved-changes question was for, once saved
   bool nothingToDraw() const;  // idle, woken by nothing, no new state (frame())
   void loadIntoSim();
   void showMessage(const std::string& text);
   void autosaveIfDue();
-  // Runs `work` on a worker thread behind a modal progress bar; what it returns runs on
-  // the UI thread when it is done.
-  void startJob(std::string label, double expectedSeconds,
-                std::function<std::function<void()>()> work);
-  void drawJob();
-  void drawImportPanel();
-  void drawReplayPanel();
   void drawVideoExport();
   void exportSomeFrames();  // the next frames of a video export, for a few milliseconds
   void startReflow();
@@ -196,34 +189,23 @@ class App {
   void buildUi();
   void drawMenu();
   void drawPanels();
+  void drawImport();
+  void drawReplay();
   void drawModals();
-  void drawBrushOutline();
-  void notePanel();
 
   Window& window_;
   DocumentSession session_;
   std::unique_ptr<SimThread> sim_;
   PointerInput input_;
   MethodEdit method_;
-  FileBrowser browser_;
   std::unique_ptr<WaterRenderer> renderer_;
   std::unique_ptr<Autosaver> autosave_;
+  std::unique_ptr<FileCommands> files_;  // after the session, the simulation, the autosaver
   ContourImport import_;
   std::unique_ptr<ReplayPlayer> replay_;
   bool playAfterReplay_ = false;
   std::unique_ptr<TimeLapse> video_;
   std::string videoPath_;
-  double exportScale_ = 1.0;
-  struct Job {
-    std::string label;
-    double expectedSeconds = 1;
-    Uint64 started = 0;
-    std::future<std::function<void()>> done;
-  };
-  std::optional<Job> job_;
-  std::uint64_t backgroundFileBytes_ = 16u << 20;
-  Action afterSave_ = Action::None;  // what the unsaved-changes question was for
-  std::string afterSaveFile_;
   std::string recoveryFolder_;
   std::vector<RecoveryInfo> orphans_;
   std::string offeredLast_;  // the painting offered at start (answerOfferedLast)
@@ -232,9 +214,6 @@ class App {
   bool strokeEnded_ = false;  // a stroke just ended: autosave soon
 
   bool running_ = true;
-  Action pending_ = Action::None;
-  std::string pendingFile_;
-  bool askUnsaved_ = false;
   std::string message_;
   bool messageShown_ = false;
   bool paramEditOpen_ = false;
@@ -245,7 +224,7 @@ class App {
   bool panning_ = false;
   bool touchNavigates_ = false;        // View panel: fingers pan and pinch instead of painting
   std::map<PointerId, Vec2> touches_;  // fingers down while navigating, screen points
-  std::vector<ImVec4> panelRects_;     // x0, y0, x1, y1 of every panel drawn last frame
+  PanelRects panelRects_;              // every panel drawn last frame
 
   double frameMs_ = 0;
   Uint64 lastFrame_ = 0;

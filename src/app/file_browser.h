@@ -16,6 +16,9 @@ class FileBrowser {
   void show(Purpose purpose, const std::string& folder, const std::string& fileName = {});
   bool visible() const { return visible_ || pendingOpen_; }
   Purpose purpose() const { return purpose_; }
+  // Where it opened, and the file name it offers (tests).
+  const std::string& folder() const { return folder_; }
+  const std::string& fileName() const { return name_; }
   // Draws it when visible; returns the chosen path once, when the user confirms.
   std::optional<std::string> draw();
 

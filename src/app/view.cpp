@@ -22,6 +22,11 @@ void zoomAt(ViewSettings& view, const ScreenSize& screen, const Vec2& s, double 
   view.centerY += anchor.y() - moved.y();
 }
 
+void panBy(ViewSettings& view, const Vec2& screenDelta) {
+  view.centerX -= screenDelta.x() / view.zoom;
+  view.centerY -= screenDelta.y() / view.zoom;
+}
+
 void fitToWindow(ViewSettings& view, const ScreenSize& screen, const Canvas& canvas) {
   const double margin = 0.95;
   view.zoom =

@@ -2,6 +2,7 @@
 // picture").
 #include "cli/commands.h"
 #include "io/painting_file.h"
+#include "model/limits.h"
 #include "seed/seed.h"
 #include "sim/history.h"
 

@@ -2,6 +2,7 @@
 
 #include "io/brush_script.h"
 #include "io/painting_file.h"
+#include "model/limits.h"
 #include "sim/history.h"
 #include "sim/stepper.h"
 

@@ -1,0 +1,111 @@
+// The app's file commands, in one unit: New, Open (browsed, recent, dropped), Save, Save As,
+// Quit and the re-flow, each asked about unsaved changes first when it would drop them; the
+// file browser and what its choice does (a painting to open or save as, a picture to import,
+// a PNG or time-lapse to export); and the background jobs (a big open or save, the re-flow)
+// behind a modal progress bar. The command that waits on the unsaved-changes question, or
+// on the save that its answer asked for, is stored here once.
+#pragma once
+
+#include "app/autosave.h"
+#include "app/document_session.h"
+#include "app/file_browser.h"
+#include "app/sim_thread.h"
+
+#include <SDL.h>
+
+#include <cstdint>
+#include <functional>
+#include <future>
+#include <optional>
+#include <string>
+
+namespace wp {
+
+enum class UnsavedAnswer { Save, Discard, Cancel };
+
+class FileCommands {
+ public:
+  // What the commands ask of the app around them.
+  struct Hooks {
+    std::function<void(const std::string&)> message;  // why a file did not open or save
+    std::function<void()> loaded;   // the session holds another painting: simulate that one
+    std::function<void()> fitView;  // a new painting: the whole canvas in the window
+    std::function<void()> quit;
+    std::function<void()> reflow;  // the re-flow, once no unsaved changes stand in its way
+    std::function<void(const std::string&)> importPicture;
+    std::function<void(const std::string&, double scale)> exportPng;
+    std::function<void(const std::string&)> exportVideo;
+  };
+  // The commands that replace the painting on screen, and so ask first.
+  enum class Command { None, New, Open, Browse, Quit, Reflow };
+
+  // Files of at least `backgroundFileBytes` open, and paintings whose file would be that
+  // large save, as background jobs.
+  FileCommands(DocumentSession& session, SimThread& sim, Autosaver& autosave,
+               std::uint64_t backgroundFileBytes, Hooks hooks);
+
+  // Runs `command` (`file`: the painting for Open), or, while there are unsaved changes,
+  // asks first (askingUnsaved) and runs it once answered.
+  void request(Command command, const std::string& file = {});
+  // Runs `command` now, without asking.
+  void perform(Command command, const std::string& file = {});
+  bool askingUnsaved() const { return pending_ && !pending_->saving; }
+  void answerUnsaved(UnsavedAnswer answer);
+
+  // Saves to the painting's file; a painting never saved asks where (browseToSaveAs). True
+  // when saved now (false also while a big save runs on in the background).
+  bool save();
+  bool saveAs(const std::string& file);
+  // File > Save As and Ctrl+Shift+S: the browser at the painting's folder, with its name.
+  void browseToSaveAs();
+  void browseToOpen() { request(Command::Browse); }
+  void browseToImport();
+  void browseToExportPng(double scale);  // the whole canvas at `scale` pixels a unit
+  void browseToExportVideo();
+  bool browsing() const { return browser_.visible(); }
+  const FileBrowser& browser() const { return browser_; }
+  // What the browser's confirm does with the file chosen for `purpose`.
+  void fileChosen(FileBrowser::Purpose purpose, const std::string& file);
+
+  // Runs `work` on a worker thread behind a modal progress bar; what it returns runs on the
+  // UI thread when it is done. One at a time: asked for while one runs, it does nothing.
+  void startJob(std::string label, double expectedSeconds,
+                std::function<std::function<void()>()> work);
+  bool busy() const { return job_.has_value(); }
+
+  // Each frame, in the app's order of modals: the progress bar (finishing a job that is
+  // done), the unsaved-changes question, the file browser.
+  void drawJob();
+  void drawUnsavedQuestion();
+  void drawBrowser();
+
+ private:
+  // The command waiting on the question (saving false), or on the save its answer asked
+  // for (saving true: a file to choose first, or a big save running on). Dropped when that
+  // save is cancelled or fails.
+  struct Pending {
+    Command command = Command::None;
+    std::string file;
+    bool saving = false;
+  };
+  void open(const std::string& file);
+  void performAfterSave();  // the command the question was for, once saved
+
+  DocumentSession& session_;
+  SimThread& sim_;
+  Autosaver& autosave_;
+  std::uint64_t backgroundFileBytes_;
+  Hooks hooks_;
+  FileBrowser browser_;
+  double exportScale_ = 1.0;
+  std::optional<Pending> pending_;
+  struct Job {
+    std::string label;
+    double expectedSeconds = 1;
+    Uint64 started = 0;
+    std::future<std::function<void()>> done;
+  };
+  std::optional<Job> job_;
+};
+
+}  // namespace wp

@@ -1,0 +1,360 @@
+#include "app/panels.h"
+
+#include "render/render_panel.h"
+
+#include <algorithm>
+#include <filesystem>
+
+namespace wp {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr float kPanelWidth = 390.0f;
+
+}  // namespace
+
+void PanelRects::note() {
+  const ImVec2 p = ImGui::GetWindowPos(), s = ImGui::GetWindowSize();
+  rects_.push_back(ImVec4(p.x, p.y, p.x + s.x, p.y + s.y));
+  // A click on a folded panel's title unfolds it (ImGui unfolds only on its arrow or a
+  // double click, which a newcomer does not find); a drag still moves it.
+  const ImGuiIO& io = ImGui::GetIO();
+  if (ImGui::IsWindowCollapsed() && ImGui::IsWindowHovered() &&
+      ImGui::IsMouseReleased(ImGuiMouseButton_Left) &&
+      io.MouseDragMaxDistanceSqr[ImGuiMouseButton_Left] < 9.0f)
+    ImGui::SetWindowCollapsed(false);
+}
+
+bool PanelRects::contain(const Vec2& p) const {
+  for (const ImVec4& r : rects_) {
+    if (p.x() >= r.x && p.x() < r.z && p.y() >= r.y && p.y() < r.w) return true;
+  }
+  return false;
+}
+
+// ---- the menu bar ---------------------------------------------------------------------
+
+MenuChoice drawMenuBar(const MenuState& state, PanelRects& rects) {
+  MenuChoice choice;
+  if (!ImGui::BeginMainMenuBar()) return choice;
+  rects.note();
+  auto pick = [&](MenuCommand command) { choice.command = command; };
+  if (ImGui::BeginMenu("File")) {
+    if (ImGui::MenuItem("New", "Ctrl+N")) pick(MenuCommand::New);
+    if (ImGui::MenuItem("Open...", "Ctrl+O")) pick(MenuCommand::Open);
+    if (ImGui::BeginMenu("Open Recent", !state.recentFiles.empty())) {
+      for (const std::string& f : state.recentFiles) {
+        if (ImGui::MenuItem(f.c_str())) {
+          pick(MenuCommand::OpenRecent);
+          choice.file = f;
+        }
+      }
+      ImGui::EndMenu();
+    }
+    if (ImGui::MenuItem("Save", "Ctrl+S")) pick(MenuCommand::Save);
+    if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) pick(MenuCommand::SaveAs);
+    ImGui::Separator();
+    if (ImGui::MenuItem("Export PNG (canvas size)...")) pick(MenuCommand::ExportPng);
+    if (ImGui::MenuItem("Export PNG (twice the size)...")) pick(MenuCommand::ExportPngTwice);
+    if (ImGui::MenuItem("Import contour picture...")) pick(MenuCommand::Import);
+    ImGui::Separator();
+    if (ImGui::MenuItem("Replay", nullptr, state.replaying, state.hasHistory || state.replaying))
+      pick(MenuCommand::ToggleReplay);
+    if (ImGui::MenuItem("Export time-lapse...", nullptr, false, state.hasHistory))
+      pick(MenuCommand::ExportTimeLapse);
+    ImGui::Separator();
+    if (ImGui::MenuItem("Quit")) pick(MenuCommand::Quit);
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Edit")) {
+    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, state.undoCount > 0)) pick(MenuCommand::Undo);
+    if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, state.redoCount > 0))
+      pick(MenuCommand::Redo);
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Help")) {
+    if (ImGui::MenuItem("Shortcuts, tools and parameters", "F1")) pick(MenuCommand::Help);
+    ImGui::EndMenu();
+  }
+  ImGui::EndMainMenuBar();
+  return choice;
+}
+
+// ---- the side panels ------------------------------------------------------------------
+
+void drawBrushPanel(BrushSettings& brush, PanelRects& rects) {
+  ImGui::SetNextWindowPos(ImVec2(10, 30), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSizeConstraints(ImVec2(kPanelWidth, 0), ImVec2(kPanelWidth, 10000));
+  if (ImGui::Begin("Brush", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    int tool = static_cast<int>(brush.tool);
+    ImGui::RadioButton("Paint (1)", &tool, static_cast<int>(BrushMode::Paint));
+    ImGui::SameLine();
+    ImGui::RadioButton("Push (2)", &tool, static_cast<int>(BrushMode::Push));
+    ImGui::SameLine();
+    ImGui::RadioButton("Erase (3)", &tool, static_cast<int>(BrushMode::Erase));
+    brush.tool = static_cast<BrushMode>(tool);
+    double radius = brush.radius;
+    if (ImGui::SliderScalar("radius ([ ])", ImGuiDataType_Double, &radius, &kMinBrushRadius,
+                            &kMaxBrushRadius, "%.1f", ImGuiSliderFlags_Logarithmic)) {
+      brush.radius = radius;
+    }
+    ImGui::SliderScalar("flow", ImGuiDataType_Double, &brush.flow, &kMinBrushFlow, &kMaxBrushFlow,
+                        "%.2f", ImGuiSliderFlags_Logarithmic);
+  }
+  rects.note();
+  ImGui::End();
+}
+
+void drawSimulationPanel(SimThread& sim, bool replaying, PanelRects& rects) {
+  ImGui::SetNextWindowPos(ImVec2(10, 160), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSizeConstraints(ImVec2(kPanelWidth, 0), ImVec2(kPanelWidth, 10000));
+  if (ImGui::Begin("Simulation", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::BeginDisabled(replaying);  // the painting waits while the replay plays
+    const bool playing = sim.playing();
+    if (ImGui::Button(playing ? "Pause (Space)" : "Play (Space)")) sim.setPlaying(!playing);
+    ImGui::SameLine();
+    if (ImGui::Button("Step")) sim.requestSteps(1);
+    double speed = sim.stepsPerSecond();
+    const double minSpeed = 0.5, maxSpeed = 240;
+    if (ImGui::SliderScalar("steps/s", ImGuiDataType_Double, &speed, &minSpeed, &maxSpeed, "%.1f",
+                            ImGuiSliderFlags_Logarithmic)) {
+      sim.setStepsPerSecond(speed);
+    }
+    int kind = sim.stepper() == StepperKind::Reference ? 0 : 1;
+    const char* kinds[] = {"reference", "fast"};
+    if (ImGui::Combo("stepper", &kind, kinds, 2))
+      sim.setStepper(kind == 0 ? StepperKind::Reference : StepperKind::Fast);
+    ImGui::EndDisabled();
+  }
+  rects.note();
+  ImGui::End();
+}
+
+MethodChoice drawMethodWindow(MethodEdit& method, const SimState& live, bool replaying,
+                              PanelRects& rects) {
+  MethodChoice choice;
+  ImGui::SetNextWindowPos(ImVec2(10, 290), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSizeConstraints(ImVec2(kPanelWidth, 0), ImVec2(kPanelWidth, 10000));
+  if (ImGui::Begin("Method", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    choice.apply = drawMethodPanel(method, live.params, choice.params) && !replaying;
+    // The same gestures again under the parameters above (issue 16): a new painting.
+    ImGui::BeginDisabled(live.historyLength == 0 || replaying);
+    choice.reflow = ImGui::Button("Re-flow the whole painting with these");
+    ImGui::EndDisabled();
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+      ImGui::SetTooltip(
+          "Replays every stroke and step from the start under these parameters,\n"
+          "as a new untitled painting. The painting's file stays as it is.");
+  }
+  rects.note();
+  ImGui::End();
+  return choice;
+}
+
+void drawStatsPanel(const Stats& stats, const ScreenSize& screen, PanelRects& rects) {
+  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(screen.width) - 10, 30), ImGuiCond_FirstUseEver,
+                          ImVec2(1, 0));
+  if (ImGui::Begin("Stats", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("particles  %zu", stats.particles);
+    ImGui::Text("regions    %zu", stats.regions);
+    ImGui::Text("step       %llu", static_cast<unsigned long long>(stats.step));
+    ImGui::Text("ms/step    %.2f", stats.msPerStep);
+    if (stats.idle)
+      ImGui::TextUnformatted("fps        idle");
+    else
+      ImGui::Text("fps        %.1f (%.1f ms)", stats.frameMs > 0 ? 1000.0 / stats.frameMs : 0.0,
+                  stats.frameMs);
+    ImGui::Text("undo       %zu", stats.undoCount);
+  }
+  rects.note();
+  ImGui::End();
+}
+
+void drawViewPanel(ViewSettings& view, const ScreenSize& s, const Canvas& canvas,
+                   bool& fingersNavigate, PanelRects& rects) {
+  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(s.width) - 10, 190), ImGuiCond_FirstUseEver,
+                          ImVec2(1, 0));
+  if (ImGui::Begin("View", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    double zoom = view.zoom;
+    if (ImGui::SliderScalar("zoom", ImGuiDataType_Double, &zoom, &kMinZoom, &kMaxZoom, "%.2f",
+                            ImGuiSliderFlags_Logarithmic)) {
+      zoomAt(view, s, Vec2(s.width * 0.5, s.height * 0.5), zoom / view.zoom);
+    }
+    if (ImGui::Button("Fit to window")) fitToWindow(view, s, canvas);
+    ImGui::Checkbox("particles by region", &view.showParticles);
+    ImGui::Checkbox("fingers pan and pinch", &fingersNavigate);
+    ImGui::TextDisabled("Ctrl+wheel zoom, middle drag pan");
+  }
+  rects.note();
+  ImGui::End();
+}
+
+void drawRenderWindow(SheetSettings& sheet, RenderSettings& render, ViewSettings& view,
+                      const ScreenSize& s, PanelRects& rects) {
+  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(s.width) - 10, 350), ImGuiCond_FirstUseEver,
+                          ImVec2(1, 0));
+  ImGui::SetNextWindowSizeConstraints(ImVec2(kPanelWidth, 0), ImVec2(kPanelWidth, 10000));
+  ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);  // out of the painting's way
+  if (ImGui::Begin("Render", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    renderPanel(sheet, render, view);
+  }
+  rects.note();
+  ImGui::End();
+}
+
+// ---- panels that come and go ----------------------------------------------------------
+
+ImportChoice drawImportPanel(ContourImport& import, PanelRects& rects) {
+  ImportChoice choice = ImportChoice::None;
+  ImGui::SetNextWindowPos(ImVec2(420, 30), ImGuiCond_FirstUseEver);
+  bool open = true;
+  if (ImGui::Begin("Import contour picture", &open, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::TextUnformatted(fs::path(import.path()).filename().string().c_str());
+    SeedOptions& o = import.options;
+    bool changed = false;
+    const double minSpacing = 2, maxSpacing = 40;
+    changed |= ImGui::SliderScalar("spacing", ImGuiDataType_Double, &o.spacing, &minSpacing,
+                                   &maxSpacing, "%.1f");
+    int mode = o.mode == SeedMode::Edges ? 1 : 0;
+    changed |= ImGui::RadioButton("outline drawing", &mode, 0);
+    ImGui::SameLine();
+    changed |= ImGui::RadioButton("photo (edges)", &mode, 1);
+    o.mode = mode == 1 ? SeedMode::Edges : SeedMode::Outline;
+    if (o.mode == SeedMode::Outline) {
+      bool automatic = o.threshold < 0;
+      if (ImGui::Checkbox("automatic threshold", &automatic)) {
+        o.threshold = automatic ? -1 : std::max(0, import.preview().threshold);
+        changed = true;
+      }
+      if (!automatic) changed |= ImGui::SliderInt("threshold", &o.threshold, 0, 254);
+      // Filled areas (a silhouette, a logo): their outline where the ink is wide, or forced.
+      int fill = static_cast<int>(o.fill);
+      ImGui::TextUnformatted("filled areas:");
+      ImGui::SameLine();
+      changed |= ImGui::RadioButton("auto", &fill, static_cast<int>(SeedFill::Auto));
+      ImGui::SameLine();
+      changed |= ImGui::RadioButton("outline", &fill, static_cast<int>(SeedFill::Outline));
+      ImGui::SameLine();
+      changed |= ImGui::RadioButton("centre lines", &fill, static_cast<int>(SeedFill::Skeleton));
+      o.fill = static_cast<SeedFill>(fill);
+      bool light = o.polarity == LinePolarity::LightOnDark;
+      if (ImGui::Checkbox("light lines on dark", &light)) {
+        o.polarity = light ? LinePolarity::LightOnDark : LinePolarity::Auto;
+        changed = true;
+      }
+    } else {
+      const double minStrength = 5, maxStrength = 200;
+      changed |= ImGui::SliderScalar("edge strength", ImGuiDataType_Double, &o.edgeStrength,
+                                     &minStrength, &maxStrength, "%.0f");
+    }
+    bool fit = o.placement.fit;
+    if (ImGui::Checkbox("fit into the canvas", &fit)) {
+      o.placement.fit = fit;
+      if (!fit) {
+        o.placement.scale = import.preview().scale;
+        o.placement.offset = import.preview().offset;
+      }
+      changed = true;
+    }
+    if (!o.placement.fit) {
+      const double minScale = 0.05, maxScale = 20;
+      changed |= ImGui::SliderScalar("scale", ImGuiDataType_Double, &o.placement.scale, &minScale,
+                                     &maxScale, "%.3f", ImGuiSliderFlags_Logarithmic);
+      float offset[2] = {static_cast<float>(o.placement.offset.x()),
+                         static_cast<float>(o.placement.offset.y())};
+      if (ImGui::DragFloat2("position", offset, 1.0f)) {
+        o.placement.offset = Vec2(offset[0], offset[1]);
+        changed = true;
+      }
+    }
+    ImGui::Checkbox("keep the picture under the water", &import.keepAsUnderlay);
+    if (changed) import.update();
+    if (!import.error().empty()) {
+      ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", import.error().c_str());
+    } else {
+      ImGui::Text("%zu particles on %zu lines", import.preview().particleCount(),
+                  import.preview().lines.size());
+    }
+    ImGui::BeginDisabled(import.preview().particleCount() == 0);
+    if (ImGui::Button("Apply")) choice = ImportChoice::Apply;
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) open = false;
+  }
+  rects.note();
+  ImGui::End();
+  if (!open && choice == ImportChoice::None) choice = ImportChoice::Cancel;
+  return choice;
+}
+
+void drawImportPreview(const ContourImport& import, const ViewSettings& view,
+                       const ScreenSize& screen, double particleRadius) {
+  // Small dots are squares and larger ones octagons: on llvmpipe every triangle costs about
+  // half a microsecond before it fills a pixel, and ImGui's own circles of 12 or more
+  // segments made 3,500 dots cost 20 ms a frame.
+  ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  const float r = static_cast<float>(std::max(1.5, particleRadius * view.zoom));
+  const ImU32 colour = IM_COL32(30, 110, 220, 200);
+  for (const SeedLine& line : import.preview().lines) {
+    for (const Vec2& c : line.particles) {
+      const Vec2 p = canvasToScreen(view, screen, c);
+      const ImVec2 at(static_cast<float>(p.x()), static_cast<float>(p.y()));
+      if (r <= 3.0f)
+        draw->AddRectFilled(ImVec2(at.x - r, at.y - r), ImVec2(at.x + r, at.y + r), colour);
+      else
+        draw->AddCircleFilled(at, r, colour, 8);
+    }
+  }
+}
+
+ReplayChoice drawReplayPanel(ReplayPlayer& r, const ScreenSize& s, PanelRects& rects) {
+  ReplayChoice choice;
+  ImGui::SetNextWindowPos(
+      ImVec2(static_cast<float>(s.width * 0.5), static_cast<float>(s.height) - 10),
+      ImGuiCond_Always, ImVec2(0.5f, 1));
+  ImGui::SetNextWindowSize(ImVec2(520, 0));
+  if (ImGui::Begin("Replay", nullptr, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoMove)) {
+    const bool atEnd = r.tick() >= r.totalTicks();
+    if (ImGui::Button(r.playing ? "Pause (Space)" : atEnd ? "Play again" : "Play (Space)")) {
+      if (!r.playing && atEnd) r.seek(0);
+      r.playing = !r.playing;
+    }
+    ImGui::SameLine();
+    const double minSpeed = 1, maxSpeed = 50;
+    ImGui::SetNextItemWidth(160);
+    ImGui::SliderScalar("speed", ImGuiDataType_Double, &r.speed, &minSpeed, &maxSpeed, "%.0fx",
+                        ImGuiSliderFlags_Logarithmic);
+    ImGui::SameLine();
+    if (ImGui::Button("Leave (Esc)")) {
+      choice.leave = true;  // the player goes: nothing more of it is drawn
+      rects.note();
+      ImGui::End();
+      return choice;
+    }
+    std::uint64_t tick = r.tick();
+    const std::uint64_t zero = 0, total = r.totalTicks();
+    ImGui::SetNextItemWidth(-1);
+    if (ImGui::SliderScalar("##when", ImGuiDataType_U64, &tick, &zero, &total, "tick %llu")) {
+      r.seek(tick);
+    }
+    ImGui::Text("step %llu, %zu particles", static_cast<unsigned long long>(r.step()),
+                r.water().size());
+    ImGui::SameLine();
+    choice.exportTimeLapse = ImGui::Button("Export time-lapse...");
+  }
+  rects.note();
+  ImGui::End();
+  return choice;
+}
+
+void drawBrushOutline(const BrushSettings& brush, const ViewSettings& view, const Vec2& at) {
+  const float r = static_cast<float>(brush.radius * view.zoom);
+  const ImU32 color = brush.tool == BrushMode::Erase  ? IM_COL32(220, 70, 60, 220)
+                      : brush.tool == BrushMode::Push ? IM_COL32(240, 170, 40, 220)
+                                                      : IM_COL32(40, 90, 200, 220);
+  ImGui::GetBackgroundDrawList()->AddCircle(
+      ImVec2(static_cast<float>(at.x()), static_cast<float>(at.y())), r, color, 0, 1.5f);
+}
+
+}  // namespace wp

@@ -1,0 +1,121 @@
+// The app's panels and its menu bar, in one unit: each is drawn (Dear ImGui) from the state
+// it is handed and says what the user asked for; the App does it (README.md, "Panels").
+// Settings that a widget edits in place (the brush, the view, the render settings, the
+// simulation's speed) are edited here directly.
+#pragma once
+
+#include "app/contour_import.h"
+#include "app/method_panel.h"
+#include "app/replay_player.h"
+#include "app/sim_thread.h"
+#include "app/view.h"
+#include "model/document.h"
+
+#include <imgui.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace wp {
+
+// Where the panels were drawn this frame: a press or a finger over one goes to the panel,
+// not the canvas (ImGui 1.86 does not see fingers).
+class PanelRects {
+ public:
+  void clear() { rects_.clear(); }
+  // Notes the current ImGui window's rectangle (call it before its End). A click on a
+  // folded panel's title also unfolds it.
+  void note();
+  bool contain(const Vec2& screenPoint) const;
+
+ private:
+  std::vector<ImVec4> rects_;  // x0, y0, x1, y1
+};
+
+// ---- the menu bar ---------------------------------------------------------------------
+
+enum class MenuCommand {
+  None,
+  New,
+  Open,
+  OpenRecent,  // MenuChoice::file
+  Save,
+  SaveAs,
+  ExportPng,        // at the canvas size
+  ExportPngTwice,   // at twice the size
+  Import,           // a contour picture
+  ToggleReplay,     // File > Replay: start it, or leave it
+  ExportTimeLapse,  //
+  Quit,
+  Undo,
+  Redo,
+  Help,
+};
+struct MenuChoice {
+  MenuCommand command = MenuCommand::None;
+  std::string file;  // OpenRecent's
+};
+struct MenuState {
+  const std::vector<std::string>& recentFiles;
+  bool hasHistory = false;  // the painting has something to replay
+  bool replaying = false;
+  std::size_t undoCount = 0, redoCount = 0;
+};
+MenuChoice drawMenuBar(const MenuState& state, PanelRects& rects);
+
+// ---- the side panels ------------------------------------------------------------------
+
+// Brush: tool, radius and flow (within model/document.h's ranges).
+void drawBrushPanel(BrushSettings& brush, PanelRects& rects);
+// Simulation: play/pause, a single step, speed, stepper; disabled while `replaying` (the
+// painting waits).
+void drawSimulationPanel(SimThread& sim, bool replaying, PanelRects& rects);
+// Method: the method's parameters (method_panel.h) and the re-flow button.
+struct MethodChoice {
+  bool apply = false;  // `params` hold a valid edit
+  Params params;
+  bool reflow = false;  // "Re-flow the whole painting with these"
+};
+MethodChoice drawMethodWindow(MethodEdit& method, const SimState& live, bool replaying,
+                              PanelRects& rects);
+// Stats: particles, regions, step, ms per step, frames per second ("idle" while the app
+// waits for input), undo steps.
+struct Stats {
+  std::size_t particles = 0, regions = 0;
+  std::uint64_t step = 0;
+  double msPerStep = 0;
+  bool idle = false;
+  double frameMs = 0;
+  std::size_t undoCount = 0;
+};
+void drawStatsPanel(const Stats& stats, const ScreenSize& screen, PanelRects& rects);
+// View: zoom (about the window's centre), fit to window, particles by region, and
+// `fingersNavigate` (fingers pan and pinch instead of painting).
+void drawViewPanel(ViewSettings& view, const ScreenSize& screen, const Canvas& canvas,
+                   bool& fingersNavigate, PanelRects& rects);
+// Render: the renderer's settings (render/render_panel.h), folded at first.
+void drawRenderWindow(SheetSettings& sheet, RenderSettings& render, ViewSettings& view,
+                      const ScreenSize& screen, PanelRects& rects);
+
+// ---- panels that come and go ----------------------------------------------------------
+
+// The Import panel, while `import` is active.
+enum class ImportChoice { None, Apply, Cancel };
+ImportChoice drawImportPanel(ContourImport& import, PanelRects& rects);
+// The preview of an active import: every particle that Apply would add, over the canvas.
+void drawImportPreview(const ContourImport& import, const ViewSettings& view,
+                       const ScreenSize& screen, double particleRadius);
+
+// The Replay panel: play, speed, leave, the scrubber, export.
+struct ReplayChoice {
+  bool leave = false;
+  bool exportTimeLapse = false;
+};
+ReplayChoice drawReplayPanel(ReplayPlayer& replay, const ScreenSize& screen, PanelRects& rects);
+
+// The brush's outline at screen point `at`, coloured by its tool.
+void drawBrushOutline(const BrushSettings& brush, const ViewSettings& view, const Vec2& at);
+
+}  // namespace wp
