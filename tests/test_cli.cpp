@@ -7,12 +7,7 @@
 namespace wp {
 namespace {
 
-using test::readText;
-using test::runCommand;
-using test::TempDir;
-using test::writeText;
-
-const std::string kCli = WATERPAINT_CLI;
+using namespace test;  // test_util.h: TempDir, runCli, readText, ...
 
 std::string quoted(const std::string& s) {
   return "'" + s + "'";
@@ -31,7 +26,7 @@ std::string makePainting(const TempDir& dir, const std::string& name, std::size_
 TEST(Cli, NewWritesAnEmptyPaintingWithDefaults) {
   TempDir dir;
   const test::CommandResult r =
-      runCommand(kCli + " new --width 300 --height 200 -o " + quoted(dir.file("n.json")), dir);
+      runCli("new --width 300 --height 200 -o " + quoted(dir.file("n.json")), dir);
   ASSERT_EQ(r.exitCode, 0) << r.err;
   Document d;
   std::string error;
@@ -50,9 +45,9 @@ TEST(Cli, NewAndInfoTakeAndTellTheCohesion) {
   for (const char* cohesion : {"unbounded", "second_action_distance"}) {
     const std::string file = dir.file(std::string(cohesion) + ".json");
     test::CommandResult r =
-        runCommand(kCli + " new --cohesion " + cohesion + " -o " + quoted(file), dir);
+        runCli(std::string("new --cohesion ") + cohesion + " -o " + quoted(file), dir);
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    r = runCommand(kCli + " info " + quoted(file), dir);
+    r = runCli("info " + quoted(file), dir);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find("\"cohesion\":\"" + std::string(cohesion) + "\""), std::string::npos)
         << r.out;
@@ -68,8 +63,8 @@ TEST(Cli, AVersion1FileIsSimulatedUnboundedAndWrittenAsTheCurrentVersion) {
       "params": {"first_action_distance": 12, "second_action_distance": 6, "first_rest_distance": 5,
                  "second_rest_distance": 3, "stiffness": 10, "interval": 0.1, "particle_radius": 2},
       "particles": {"x": [0, 50], "y": [0, 0], "region": [1, 1]}})");
-  const test::CommandResult r = runCommand(
-      kCli + " simulate " + dir.file("v1.json") + " --steps 1 -o " + dir.file("out.json"), dir);
+  const test::CommandResult r =
+      runCli("simulate " + dir.file("v1.json") + " --steps 1 -o " + dir.file("out.json"), dir);
   ASSERT_EQ(r.exitCode, 0) << r.err;
   Document d;
   std::string error;
@@ -83,7 +78,7 @@ TEST(Cli, AVersion1FileIsSimulatedUnboundedAndWrittenAsTheCurrentVersion) {
 TEST(Cli, InfoPrintsOneJsonLine) {
   TempDir dir;
   const std::string in = makePainting(dir, "in.json", 20);
-  const test::CommandResult r = runCommand(kCli + " info " + in, dir);
+  const test::CommandResult r = runCli("info " + in, dir);
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1);
   EXPECT_NE(r.out.find("\"particles\":20"), std::string::npos) << r.out;
@@ -102,9 +97,9 @@ TEST(Cli, SimulateWithBrushesIsDeterministic) {
   for (const char* stepper : {"reference", "fast"}) {
     for (const char* out : {"a.json", "b.json"}) {
       const test::CommandResult r =
-          runCommand(kCli + " simulate " + in + " --steps 5 --stepper " + stepper + " --brush " +
-                         dir.file("brush.json") + " -o " + dir.file(out),
-                     dir);
+          runCli("simulate " + in + " --steps 5 --stepper " + stepper + " --brush " +
+                     dir.file("brush.json") + " -o " + dir.file(out),
+                 dir);
       ASSERT_EQ(r.exitCode, 0) << r.err;
       EXPECT_NE(r.out.find("\"ms_per_step\":"), std::string::npos) << r.out;
       EXPECT_NE(r.out.find("\"regions\":"), std::string::npos) << r.out;
@@ -179,7 +174,7 @@ TEST(Cli, BadInputFailsCleanlyAndLeavesTheOutputAlone) {
   };
   for (const Bad& c : cases) {
     writeText(out, "precious");
-    const test::CommandResult r = runCommand(kCli + " " + c.args, dir);
+    const test::CommandResult r = runCli("" + c.args, dir);
     EXPECT_EQ(r.exitCode, c.exitCode) << c.args << "\n" << r.err;
     EXPECT_NE(r.err.find(c.expected), std::string::npos) << c.args << "\n gave: " << r.err;
     if (c.exitCode == 1) {

@@ -12,12 +12,7 @@
 namespace wp {
 namespace {
 
-using test::readText;
-using test::runCommand;
-using test::TempDir;
-using test::writeText;
-
-const std::string kCli = WATERPAINT_CLI;
+using namespace test;  // test_util.h: TempDir, runCli, readText, ...
 
 // 60 steps: a line of paint in the first 20 (three drops a step), a push across it at
 // step 40, then the water settles. Returns the painting's path.
@@ -33,12 +28,11 @@ std::string makeScriptedPainting(const TempDir& dir) {
   }
   samples += R"(, {"step": 40, "x": 120, "y": 60, "radius": 14, "mode": "push"})";
   writeText(dir.file("script.json"), R"({"samples": [)" + samples + "]}");
-  test::CommandResult r =
-      runCommand(kCli + " new --width 320 --height 160 -o " + dir.file("empty.json"), dir);
+  test::CommandResult r = runCli("new --width 320 --height 160 -o " + dir.file("empty.json"), dir);
   EXPECT_EQ(r.exitCode, 0) << r.err;
-  r = runCommand(kCli + " simulate " + dir.file("empty.json") + " --steps 60 --brush " +
-                     dir.file("script.json") + " -o " + dir.file("painted.json"),
-                 dir);
+  r = runCli("simulate " + dir.file("empty.json") + " --steps 60 --brush " +
+                 dir.file("script.json") + " -o " + dir.file("painted.json"),
+             dir);
   EXPECT_EQ(r.exitCode, 0) << r.err;
   return dir.file("painted.json");
 }
@@ -54,7 +48,7 @@ std::string edited(std::string text, const std::string& after, const std::string
 TEST(CliReplay, APaintingMadeByScriptReplaysToItsSavedWater) {
   TempDir dir;
   const std::string painted = makeScriptedPainting(dir);
-  const test::CommandResult r = runCommand(kCli + " replay " + painted + " --check", dir);
+  const test::CommandResult r = runCli("replay " + painted + " --check", dir);
   EXPECT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find(R"("matches_saved":true)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find(R"("steps":60)"), std::string::npos) << r.out;
@@ -87,8 +81,7 @@ TEST(CliReplay, AHistoryEditedByHandIsRefusedWithTheEventNamedOrDoesNotMatch) {
   };
   for (const Case& c : cases) {
     writeText(dir.file("edited.json"), c.text);
-    const test::CommandResult r =
-        runCommand(kCli + " replay " + dir.file("edited.json") + " --check", dir);
+    const test::CommandResult r = runCli("replay " + dir.file("edited.json") + " --check", dir);
     EXPECT_EQ(r.exitCode, 1) << c.expected;
     EXPECT_NE((r.out + r.err).find(c.expected), std::string::npos) << r.out << r.err;
   }
@@ -99,9 +92,9 @@ TEST(CliReplay, AReflowUnderAnotherD2IsANewDifferentPaintingAndTheOldStays) {
   const std::string painted = makeScriptedPainting(dir);
   const std::string before = readText(painted);
   writeText(dir.file("d2.json"), R"({"second_action_distance": 9, "first_action_distance": 15})");
-  test::CommandResult r = runCommand(kCli + " replay " + painted + " --params " +
-                                         dir.file("d2.json") + " -o " + dir.file("new.json"),
-                                     dir);
+  test::CommandResult r = runCli(
+      "replay " + painted + " --params " + dir.file("d2.json") + " -o " + dir.file("new.json"),
+      dir);
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(readText(painted), before) << "the old painting is left untouched";
   Document old, reflowed;
@@ -112,19 +105,18 @@ TEST(CliReplay, AReflowUnderAnotherD2IsANewDifferentPaintingAndTheOldStays) {
   EXPECT_EQ(reflowed.history.start.params.secondActionDistance, 9);
   EXPECT_EQ(reflowed.painting.water.size(), old.painting.water.size()) << "the same drops";
   EXPECT_FALSE(test::sameBits(reflowed.painting.water, old.painting.water)) << "flowed otherwise";
-  r = runCommand(kCli + " replay " + dir.file("new.json") + " --check", dir);
+  r = runCli("replay " + dir.file("new.json") + " --check", dir);
   EXPECT_NE(r.out.find(R"("matches_saved":true)"), std::string::npos) << r.out << r.err;
 
   // Parameters that break d1 > d2 are refused, and so is writing over the old painting.
   writeText(dir.file("bad.json"), R"({"second_action_distance": 20})");
-  r = runCommand(kCli + " replay " + painted + " --params " + dir.file("bad.json") + " -o " +
-                     dir.file("bad-out.json"),
-                 dir);
+  r = runCli(
+      "replay " + painted + " --params " + dir.file("bad.json") + " -o " + dir.file("bad-out.json"),
+      dir);
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.err.find("d1 > d2"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir.file("bad-out.json")));
-  r = runCommand(
-      kCli + " replay " + painted + " --params " + dir.file("d2.json") + " -o " + painted, dir);
+  r = runCli("replay " + painted + " --params " + dir.file("d2.json") + " -o " + painted, dir);
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_EQ(readText(painted), before);
 }
@@ -143,8 +135,8 @@ TEST(CliReplay, TheTimeLapseIsAnH264VideoWithEveryFrame) {
   const std::string painted = makeScriptedPainting(dir);
   // 60 ticks at 20 a second times 5, 10 frames a second: one frame every 10 ticks, the
   // start and 6 more, then a second (10 frames) of the finished painting.
-  const test::CommandResult r = runCommand(
-      kCli + " replay " + painted + " -o " + dir.file("t.mp4") + " --fps 10 --speed 5", dir);
+  const test::CommandResult r =
+      runCli("replay " + painted + " -o " + dir.file("t.mp4") + " --fps 10 --speed 5", dir);
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find(R"("frames":17)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find(R"("steps":60)"), std::string::npos) << r.out;
@@ -154,12 +146,12 @@ TEST(CliReplay, TheTimeLapseIsAnH264VideoWithEveryFrame) {
   EXPECT_NE(info.find("height=160"), std::string::npos) << info;
   EXPECT_NE(info.find("nb_read_frames=17"), std::string::npos) << info;
 
-  const test::CommandResult sized = runCommand(
-      kCli + " replay " + painted + " -o " + dir.file("s.mp4") + " --width 160 --speed 50", dir);
+  const test::CommandResult sized =
+      runCli("replay " + painted + " -o " + dir.file("s.mp4") + " --width 160 --speed 50", dir);
   ASSERT_EQ(sized.exitCode, 0) << sized.err;
   EXPECT_NE(probe(dir.file("s.mp4")).find("height=80"), std::string::npos) << "the canvas's aspect";
   const test::CommandResult webp =
-      runCommand(kCli + " replay " + painted + " -o " + dir.file("t.webp") + " --speed 50", dir);
+      runCli("replay " + painted + " -o " + dir.file("t.webp") + " --speed 50", dir);
   ASSERT_EQ(webp.exitCode, 0) << webp.err;
   EXPECT_EQ(readText(dir.file("t.webp")).substr(0, 4), "RIFF");
 }
@@ -167,12 +159,11 @@ TEST(CliReplay, TheTimeLapseIsAnH264VideoWithEveryFrame) {
 TEST(CliReplay, AFailedExportLeavesNothingBehindAndTheOldFileAsItWas) {
   TempDir dir;
   const std::string painted = makeScriptedPainting(dir);
-  test::CommandResult r =
-      runCommand(kCli + " replay " + painted + " -o " + dir.file("gone/t.mp4"), dir);
+  test::CommandResult r = runCli("replay " + painted + " -o " + dir.file("gone/t.mp4"), dir);
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.err.find("does not exist"), std::string::npos) << r.err;
   writeText(dir.file("old.mp4"), "an old video");
-  r = runCommand(kCli + " replay " + painted + " -o " + dir.file("old.mp4") + " --width 161", dir);
+  r = runCli("replay " + painted + " -o " + dir.file("old.mp4") + " --width 161", dir);
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.err.find("even width and height"), std::string::npos) << r.err;
   EXPECT_EQ(readText(dir.file("old.mp4")), "an old video");

@@ -12,12 +12,8 @@
 namespace wp {
 namespace {
 
-using test::readText;
-using test::runCommand;
-using test::TempDir;
-using test::writeText;
+using namespace test;  // test_util.h: TempDir, runCli, readText, ...
 
-const std::string kCli = WATERPAINT_CLI;
 const std::string kAssets = WATERPAINT_ASSETS;
 
 std::string asset(const std::string& name) {
@@ -26,9 +22,8 @@ std::string asset(const std::string& name) {
 
 TEST(CliSeed, SeedsAnOutlineDrawingIntoAPainting) {
   TempDir dir;
-  const test::CommandResult r = runCommand(
-      kCli + " seed " + asset("contour-circles.png") + " --spacing 8 -o " + dir.file("s.json"),
-      dir);
+  const test::CommandResult r =
+      runCli("seed " + asset("contour-circles.png") + " --spacing 8 -o " + dir.file("s.json"), dir);
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1);
   EXPECT_NE(r.out.find("\"lines\":4,\"rings\":4"), std::string::npos) << r.out;
@@ -50,15 +45,15 @@ TEST(CliSeed, EveryAssetSeeds) {
   TempDir dir;
   for (const char* name : {"contour-flower.png", "contour-fish.png", "contour-house.png",
                            "contour-circles.png", "contour-spiral.png"}) {
-    const test::CommandResult r = runCommand(kCli + " seed " + asset(name) + " --spacing 10", dir);
+    const test::CommandResult r = runCli("seed " + asset(name) + " --spacing 10", dir);
     EXPECT_EQ(r.exitCode, 0) << name << ": " << r.err;
     EXPECT_NE(r.out.find("\"particles\":"), std::string::npos) << r.out;
   }
   // The spiral is light on dark: found without being told, and the same when told.
   const test::CommandResult a =
-      runCommand(kCli + " seed " + asset("contour-spiral.png") + " --spacing 10", dir);
+      runCli("seed " + asset("contour-spiral.png") + " --spacing 10", dir);
   const test::CommandResult b =
-      runCommand(kCli + " seed " + asset("contour-spiral.png") + " --spacing 10 --invert", dir);
+      runCli("seed " + asset("contour-spiral.png") + " --spacing 10 --invert", dir);
   EXPECT_NE(a.out.find("\"lines\":1,"), std::string::npos) << a.out;
   EXPECT_NE(a.out.find("\"lines_are\":\"light\""), std::string::npos) << a.out;
   EXPECT_EQ(a.out, b.out);
@@ -67,9 +62,9 @@ TEST(CliSeed, EveryAssetSeeds) {
 TEST(CliSeed, FitsThePictureIntoTheCanvasAsked) {
   TempDir dir;
   const test::CommandResult r =
-      runCommand(kCli + " seed " + asset("contour-house.png") +
-                     " --spacing 8 --width 1024 --height 1024 -o " + dir.file("h.json"),
-                 dir);
+      runCli("seed " + asset("contour-house.png") + " --spacing 8 --width 1024 --height 1024 -o " +
+                 dir.file("h.json"),
+             dir);
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("\"scale\":2"), std::string::npos) << r.out;
   Document d;
@@ -104,9 +99,8 @@ TEST(CliSeed, EdgesModeSeedsAPhoto) {
   cv::rectangle(photo, {60, 50}, {240, 150}, cv::Scalar(40, 60, 90), cv::FILLED);
   cv::GaussianBlur(photo, photo, cv::Size(0, 0), 1.5);
   ASSERT_TRUE(cv::imwrite(dir.file("photo.jpg"), photo));
-  const test::CommandResult r = runCommand(
-      kCli + " seed " + dir.file("photo.jpg") + " --spacing 8 --edges -o " + dir.file("p.json"),
-      dir);
+  const test::CommandResult r = runCli(
+      "seed " + dir.file("photo.jpg") + " --spacing 8 --edges -o " + dir.file("p.json"), dir);
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("\"mode\":\"edges\""), std::string::npos) << r.out;
   Document d;
@@ -120,7 +114,7 @@ TEST(CliSeed, EdgesModeSeedsAPhoto) {
 void expectInputError(const std::string& args, const std::string& words, const TempDir& dir) {
   const std::string out = dir.file("out.json");
   writeText(out, "precious");
-  const test::CommandResult r = runCommand(kCli + " seed " + args + " -o " + out, dir);
+  const test::CommandResult r = runCli("seed " + args + " -o " + out, dir);
   EXPECT_EQ(r.exitCode, 1) << args << ": " << r.out;
   EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
@@ -161,7 +155,7 @@ TEST(CliSeed, FillChoosesOutlinesOrCentreLines) {
   int k = 0;
   for (const char* fill : {"auto", "skeleton"}) {
     const test::CommandResult r =
-        runCommand(kCli + " seed " + dir.file("bar.png") + " --spacing 5 --fill " + fill, dir);
+        runCli("seed " + dir.file("bar.png") + " --spacing 5 --fill " + fill, dir);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const auto line = nlohmann::json::parse(r.out);
     EXPECT_EQ(line["fill"], fill);
@@ -177,10 +171,10 @@ TEST(CliSeed, ScaleAndCornerPlaceThePicture) {
   cv::circle(m, {50, 50}, 30, cv::Scalar(0), 3);
   ASSERT_TRUE(cv::imwrite(dir.file("ring.png"), m));
   const test::CommandResult r =
-      runCommand(kCli + " seed " + dir.file("ring.png") +
-                     " --spacing 8 --width 400 --height 400 --scale 2 --left 10 --top 20 -o " +
-                     dir.file("s.json"),
-                 dir);
+      runCli("seed " + dir.file("ring.png") +
+                 " --spacing 8 --width 400 --height 400 --scale 2 --left 10 --top 20 -o " +
+                 dir.file("s.json"),
+             dir);
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("\"scale\":2"), std::string::npos) << r.out;
   Document d;
@@ -199,7 +193,7 @@ TEST(CliSeed, ScaleAndCornerPlaceThePicture) {
   expectInputError(dir.file("ring.png") + " --spacing 8 --scale 0", "--scale", dir);
   expectInputError(dir.file("ring.png") + " --spacing 8 --scale 2 --left 1e9", "--left", dir);
   const test::CommandResult lone =
-      runCommand(kCli + " seed " + dir.file("ring.png") + " --spacing 8 --left 5", dir);
+      runCli("seed " + dir.file("ring.png") + " --spacing 8 --left 5", dir);
   EXPECT_EQ(lone.exitCode, 2) << "--left without --scale";
 }
 
@@ -208,7 +202,7 @@ TEST(CliSeed, WrongUsageShowsTheUsage) {
   for (const char* args : {"", " --spacing 8", " a.png", " a.png b.png --spacing 8",
                            " a.png --spacing 8 --edges --threshold 100",
                            " a.png --spacing 8 --edges --fill outline", " a.png --spacing"}) {
-    const test::CommandResult r = runCommand(kCli + " seed" + args, dir);
+    const test::CommandResult r = runCli(std::string("seed") + args, dir);
     EXPECT_EQ(r.exitCode, 2) << args;
     EXPECT_NE(r.err.find("usage:"), std::string::npos) << r.err;
   }

@@ -38,21 +38,8 @@ BrushSample brush(BrushMode mode, double x, double y, double radius) {
   return b;
 }
 
-bool sameDouble(double a, double b) {
-  return std::memcmp(&a, &b, sizeof(double)) == 0;
-}
-
-// Every parameter the same, the numbers bit for bit.
-bool sameParams(const Params& a, const Params& b) {
-  const double Params::*numbers[] = {&Params::firstActionDistance, &Params::secondActionDistance,
-                                     &Params::firstRestDistance,   &Params::secondRestDistance,
-                                     &Params::stiffness,           &Params::interval,
-                                     &Params::particleRadius};
-  for (auto m : numbers) {
-    if (!sameDouble(a.*m, b.*m)) return false;
-  }
-  return a.cohesion == b.cohesion;
-}
+using test::sameDouble;
+using test::sameParams;
 
 bool sameBrushes(const std::vector<BrushSample>& a, const std::vector<BrushSample>& b) {
   if (a.size() != b.size()) return false;

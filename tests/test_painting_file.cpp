@@ -15,17 +15,7 @@
 namespace wp {
 namespace {
 
-// Every parameter the same, the numbers bit for bit.
-bool sameParams(const Params& a, const Params& b) {
-  const double Params::*numbers[] = {&Params::firstActionDistance, &Params::secondActionDistance,
-                                     &Params::firstRestDistance,   &Params::secondRestDistance,
-                                     &Params::stiffness,           &Params::interval,
-                                     &Params::particleRadius};
-  for (auto m : numbers) {
-    if (std::memcmp(&(a.*m), &(b.*m), sizeof(double)) != 0) return false;
-  }
-  return a.cohesion == b.cohesion;
-}
+using test::sameParams;
 
 Document awkwardDocument() {
   Document d;

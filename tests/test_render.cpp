@@ -19,7 +19,7 @@ namespace wp {
 namespace {
 
 using test::addDrop;
-using test::runCommand;
+using test::runCli;
 using test::TempDir;
 
 constexpr int kW = 200, kH = 150;
@@ -464,8 +464,6 @@ TEST_F(Render, UnderlayIsDrawnAndAMissingOneIsReported) {
   EXPECT_EQ(back.rgba, under.rgba);
 }
 
-const std::string kCli = WATERPAINT_CLI;
-
 // Each look sets the sheet and the water's tint; a painting saved with it reopens with it.
 // Ink tints the water and leaves the bare sheet alone; a coloured card changes both.
 TEST_F(Render, LooksChangeThePictureAndThePaintingKeepsThem) {
@@ -504,9 +502,9 @@ TEST(CliRender, WritesAPngAndPrintsOneJsonLine) {
   doc.painting.water = test::beadedWater(300, kW, kH, 2);
   std::string error;
   ASSERT_TRUE(saveDocument(dir.file("in.json"), doc, error)) << error;
-  const auto r = runCommand(kCli + " render " + dir.file("in.json") + " -o " + dir.file("out.png") +
-                                " --scale 2 --frames 2",
-                            dir);
+  const auto r = runCli(
+      "render " + dir.file("in.json") + " -o " + dir.file("out.png") + " --scale 2 --frames 2",
+      dir);
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1);
   EXPECT_NE(r.out.find("\"ms_per_frame\":"), std::string::npos) << r.out;
@@ -537,13 +535,13 @@ TEST(CliRender, BadInputExitsOneWithOneErrorLineAndKeepsTheOutput) {
        {dir.file("missing.json"), dir.file("bad.json"), dir.file("ok.json") + " --width 0",
         dir.file("ok.json") + " --scale -1", dir.file("ok.json") + " --width 100000",
         dir.file("ok.json") + " --preset sepia"}) {
-    const auto r = runCommand(kCli + " render " + args + " -o " + dir.file("out.png"), dir);
+    const auto r = runCli("render " + args + " -o " + dir.file("out.png"), dir);
     EXPECT_EQ(r.exitCode, 1) << args << "\n" << r.err;
     EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_EQ(test::readText(dir.file("out.png")), "old");
   }
-  const auto usage = runCommand(kCli + " render " + dir.file("ok.json"), dir);  // no -o
+  const auto usage = runCli("render " + dir.file("ok.json"), dir);  // no -o
   EXPECT_EQ(usage.exitCode, 2);
 }
 

@@ -1,6 +1,7 @@
 // The renderer's CPU stages before the field (src/render/water_field.h): the positions
 // drawn, the bodies of water and their splats. No GL: these run in waterpaint_field_tests.
 #include "render/water_field.h"
+#include "test_util.h"
 
 #include <gtest/gtest.h>
 
@@ -31,11 +32,8 @@ void addRing(Particles& water, double x, double y, double reach, int count, Regi
 }
 
 TEST(FramePositions, InterpolatesByIndexBetweenTheLastTwoSteps) {
-  Particles before, now;
-  before.add(Vec2(0, 0), 0);
-  before.add(Vec2(10, 20), 0);
-  now.add(Vec2(4, 8), 0);
-  now.add(Vec2(10, 10), 0);
+  const Particles before = test::makeWater({{0, 0, 0}, {10, 20, 0}});
+  const Particles now = test::makeWater({{4, 8, 0}, {10, 10, 0}});
   FrameWater w;
   framePositions(before, now, 0.25f, w);
   EXPECT_EQ(w.x, (std::vector<float>{1, 10}));
@@ -49,10 +47,8 @@ TEST(FramePositions, InterpolatesByIndexBetweenTheLastTwoSteps) {
 }
 
 TEST(FramePositions, DrawsTheCurrentStepWhenTheCountsDiffer) {
-  Particles before, now;
-  before.add(Vec2(0, 0), 0);
-  now.add(Vec2(4, 8), 0);
-  now.add(Vec2(6, 2), 1);
+  const Particles before = test::makeWater({{0, 0, 0}});
+  const Particles now = test::makeWater({{4, 8, 0}, {6, 2, 1}});
   FrameWater w;
   framePositions(before, now, 0.5f, w);
   EXPECT_EQ(w.x, (std::vector<float>{4, 6}));

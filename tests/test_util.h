@@ -1,7 +1,8 @@
 // Small helpers shared by the tests: building water by hand, scratch folders, running
-// the real command line.
+// commands and the real command line (runCli).
 #pragma once
 
+#include "sim/params.h"
 #include "sim/particles.h"
 
 #include <sys/wait.h>
@@ -45,6 +46,23 @@ inline bool sameBits(const Particles& a, const Particles& b) {
   if (a.size() != b.size()) return false;
   return a.size() == 0 ||
          std::memcmp(a.position.data(), b.position.data(), a.size() * sizeof(Vec2)) == 0;
+}
+
+// The same double, bit for bit (negative zero is not zero, NaN is itself).
+inline bool sameDouble(double a, double b) {
+  return std::memcmp(&a, &b, sizeof(double)) == 0;
+}
+
+// Every parameter the same, the numbers bit for bit.
+inline bool sameParams(const Params& a, const Params& b) {
+  const double Params::*numbers[] = {&Params::firstActionDistance, &Params::secondActionDistance,
+                                     &Params::firstRestDistance,   &Params::secondRestDistance,
+                                     &Params::stiffness,           &Params::interval,
+                                     &Params::particleRadius};
+  for (auto m : numbers) {
+    if (!sameDouble(a.*m, b.*m)) return false;
+  }
+  return a.cohesion == b.cohesion;
 }
 
 // A scratch folder, removed with everything in it when the test ends.
@@ -93,5 +111,16 @@ inline CommandResult runCommand(const std::string& commandLine, const TempDir& s
   r.err = readText(err);
   return r;
 }
+
+#ifdef WATERPAINT_CLI
+// The waterpaint-cli this build made (the test executables that run it define
+// WATERPAINT_CLI: tests/CMakeLists.txt).
+inline const std::string kCli = WATERPAINT_CLI;
+
+// Runs `waterpaint-cli ARGS` (split as a shell splits them), capturing stdout and stderr.
+inline CommandResult runCli(const std::string& args, const TempDir& scratch) {
+  return runCommand(kCli + " " + args, scratch);
+}
+#endif
 
 }  // namespace wp::test

@@ -13,6 +13,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <iterator>
 #include <random>
 #include <set>
@@ -44,6 +45,14 @@ Pixels movingPicture(int width, int height, int frame) {
   return rgba;
 }
 
+// Opens `writer` at `path` (64x48, 30 fps) and hands it `frames` frames of movingPicture.
+void startVideo(VideoWriter& writer, const fs::path& path, int frames) {
+  std::string error;
+  ASSERT_TRUE(writer.open(path.string(), 64, 48, 30, error)) << error;
+  for (int i = 0; i < frames; ++i)
+    ASSERT_TRUE(writer.addFrame(movingPicture(64, 48, i).data(), error)) << error;
+}
+
 // Random pixels, which no encoder can make small.
 Pixels noise(int width, int height, std::mt19937& random) {
   Pixels rgba(static_cast<std::size_t>(width) * height * 4);
@@ -67,32 +76,38 @@ std::set<std::string> entriesOf(const fs::path& folder) {
   return names;
 }
 
-// What ffprobe says of the file's first video stream, "key=value" lines.
-std::string probe(const fs::path& path) {
-  const std::string command =
-      "ffprobe -v error -select_streams v:0 -count_frames -show_entries "
-      "stream=codec_name,width,height,nb_read_frames,pix_fmt,r_frame_rate -of default=nw=1 '" +
-      path.string() + "' 2>&1";
-  std::string output;
+// Everything a shell command line writes to its stdout, bytes as they come.
+std::string commandOutput(const std::string& command) {
   FILE* pipe = ::popen(command.c_str(), "r");
   if (pipe == nullptr) return "popen failed";
-  char buffer[256];
-  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) output += buffer;
+  std::string output;
+  char buffer[65536];
+  std::size_t got = 0;
+  while ((got = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) output.append(buffer, got);
   ::pclose(pipe);
   return output;
 }
 
+// What ffprobe says of the file's first video stream, "key=value" lines.
+std::string probe(const fs::path& path) {
+  return commandOutput(
+      "ffprobe -v error -select_streams v:0 -count_frames -show_entries "
+      "stream=codec_name,width,height,nb_read_frames,pix_fmt,r_frame_rate -of default=nw=1 '" +
+      path.string() + "' 2>&1");
+}
+
+// Each of `lines` ("width=320") is a line of what ffprobe says of the file.
+void expectProbed(const fs::path& path, std::initializer_list<const char*> lines) {
+  const std::string info = probe(path);
+  for (const char* line : lines) {
+    EXPECT_NE(info.find(std::string(line) + "\n"), std::string::npos) << line << " in\n" << info;
+  }
+}
+
 // The MD5 of every frame decoded to RGB: equal for two videos that show the same pictures.
 std::string decodedMd5(const fs::path& path) {
-  const std::string command =
-      "ffmpeg -v error -i '" + path.string() + "' -f rawvideo -pix_fmt rgb24 -f md5 - 2>&1";
-  std::string output;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return "popen failed";
-  char buffer[256];
-  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) output += buffer;
-  ::pclose(pipe);
-  return output;
+  return commandOutput("ffmpeg -v error -i '" + path.string() +
+                       "' -f rawvideo -pix_fmt rgb24 -f md5 - 2>&1");
 }
 
 // An animated WebP, read from its RIFF chunks (FFmpeg 5.1 cannot decode animated WebP).
@@ -174,13 +189,8 @@ TEST_F(VideoTest, Mp4IsH264WithEveryFrame) {
   const fs::path path = folder_ / "lapse.mp4";
   std::string error;
   ASSERT_TRUE(writeVideo(path, 320, 200, 24, 48, error)) << error;
-  const std::string info = probe(path);
-  EXPECT_NE(info.find("codec_name=h264\n"), std::string::npos) << info;
-  EXPECT_NE(info.find("width=320\n"), std::string::npos) << info;
-  EXPECT_NE(info.find("height=200\n"), std::string::npos) << info;
-  EXPECT_NE(info.find("pix_fmt=yuv420p\n"), std::string::npos) << info;
-  EXPECT_NE(info.find("r_frame_rate=24/1\n"), std::string::npos) << info;
-  EXPECT_NE(info.find("nb_read_frames=48\n"), std::string::npos) << info;
+  expectProbed(path, {"codec_name=h264", "width=320", "height=200", "pix_fmt=yuv420p",
+                      "r_frame_rate=24/1", "nb_read_frames=48"});
   EXPECT_EQ(entriesOf(folder_), std::set<std::string>{"lapse.mp4"});
 }
 
@@ -201,11 +211,7 @@ TEST_F(VideoTest, GifHasEveryFrame) {
   const fs::path path = folder_ / "lapse.gif";
   std::string error;
   ASSERT_TRUE(writeVideo(path, 160, 100, 10, 20, error)) << error;
-  const std::string info = probe(path);
-  EXPECT_NE(info.find("codec_name=gif\n"), std::string::npos) << info;
-  EXPECT_NE(info.find("width=160\n"), std::string::npos) << info;
-  EXPECT_NE(info.find("height=100\n"), std::string::npos) << info;
-  EXPECT_NE(info.find("nb_read_frames=20\n"), std::string::npos) << info;
+  expectProbed(path, {"codec_name=gif", "width=160", "height=100", "nb_read_frames=20"});
   // NETSCAPE2.0 is the application extension that makes a GIF loop.
   EXPECT_NE(readAll(path).find("NETSCAPE2.0"), std::string::npos);
 }
@@ -266,15 +272,8 @@ TEST_F(VideoTest, FramesHandedOverFasterThanEncodedAllArriveInOrder) {
     ASSERT_TRUE(writer.addFrame(grey.data(), error)) << error;
   }
   ASSERT_TRUE(writer.finish(error)) << error;
-  const std::string command =
-      "ffmpeg -v error -i '" + path.string() + "' -f rawvideo -pix_fmt gray - 2>/dev/null";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string decoded;
-  char buffer[65536];
-  std::size_t got = 0;
-  while ((got = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) decoded.append(buffer, got);
-  ::pclose(pipe);
+  const std::string decoded = commandOutput("ffmpeg -v error -i '" + path.string() +
+                                            "' -f rawvideo -pix_fmt gray - 2>/dev/null");
   const std::size_t frameBytes = static_cast<std::size_t>(width) * height;
   ASSERT_EQ(decoded.size(), frameBytes * frames);
   for (int i = 0; i < frames; ++i) {
@@ -360,10 +359,7 @@ TEST_F(VideoTest, CancelLeavesNothingAndKeepsTheOldFile) {
   for (const char* name : {"lapse.mp4", "lapse.webp", "lapse.gif", "kept.gif"}) {
     SCOPED_TRACE(name);
     VideoWriter writer;
-    std::string error;
-    ASSERT_TRUE(writer.open((folder_ / name).string(), 64, 48, 30, error)) << error;
-    for (int i = 0; i < 5; ++i)
-      ASSERT_TRUE(writer.addFrame(movingPicture(64, 48, i).data(), error));
+    ASSERT_NO_FATAL_FAILURE(startVideo(writer, folder_ / name, 5));
     writer.cancel();
     EXPECT_FALSE(writer.isOpen());
     EXPECT_EQ(writer.frames(), 0);
@@ -377,10 +373,7 @@ TEST_F(VideoTest, DestroyingAnUnfinishedWriterLeavesNothing) {
     SCOPED_TRACE(name);
     {
       VideoWriter writer;
-      std::string error;
-      ASSERT_TRUE(writer.open((folder_ / name).string(), 64, 48, 30, error)) << error;
-      for (int i = 0; i < 5; ++i)
-        ASSERT_TRUE(writer.addFrame(movingPicture(64, 48, i).data(), error));
+      ASSERT_NO_FATAL_FAILURE(startVideo(writer, folder_ / name, 5));
     }
     EXPECT_TRUE(entriesOf(folder_).empty());
   }
