@@ -2,8 +2,9 @@
 // The sheet (colour, grain, underlay) and, where the water field passes the threshold,
 // water: the sheet seen bent through it, its graded rim, a Fresnel sky, a sharp highlight
 // and a soft contact shadow offset away from the light. The water's colour and the
-// shadow come worked out at half resolution, in one texture (surface.frag); what needs
-// every pixel (the crisp, antialiased edge) is done here.
+// shadow come worked out at half resolution on the CPU, in one texture (WaterField::shade,
+// src/render/water_field.cpp); what needs every pixel (the crisp, antialiased edge) is done
+// here.
 // Built in variants (the renderer adds #defines after the #version line): SHEET_ONLY
 // draws the sheet alone, which the renderer keeps until the view or the sheet changes;
 // UNDERLAY adds the image; SHADOW_ONLY darkens the sheet where only a shadow falls;
@@ -18,7 +19,7 @@
 #extension GL_EXT_shader_framebuffer_fetch : require
 #endif
 
-uniform sampler2D uSurface;  // signed height; water colour or the shadow's light (surface.frag)
+uniform sampler2D uSurface;  // signed height; water colour or the shadow's light (WaterField::shaded)
 uniform sampler2D uGrain;    // tileable grain of the sheet, one texel per canvas unit
 uniform float uGrainSize;    // its side, texels
 uniform float uGrainLod;     // mipmap level of the grain for this zoom
@@ -42,8 +43,6 @@ noperspective in vec2 vField;  // this pixel's place in the field's textures (ti
 noperspective in vec2 vPixel;  // the framebuffer pixel (tiles.vert)
 uniform sampler2D uSheet;  // the sheet as drawn for this view, a texel per pixel
 #endif
-
-uniform float uHeightCap;  // the height large drops flatten to, canvas units
 
 #ifdef SHEET_IN_FRAMEBUFFER
 inout vec4 fragColor;  // the sheet, copied in, read here
@@ -75,7 +74,7 @@ void main() {
 #elif defined(SHADOW_ONLY)
   fragColor = vec4(0.0, 0.0, 0.0, 1.0 - texture(uSurface, vField).g);
 #else
-  vec4 s = texture(uSurface, vField);  // 8-bit encoded (surface.frag)
+  vec4 s = texture(uSurface, vField);  // 8-bit encoded (WaterField::shaded)
   // How far inside the water's edge this pixel lies, in pixels (twice that right at it):
   // the encoded height over its change across one pixel.
   float inside = (s.r - 0.5) / max(fwidth(s.r), 1e-5);

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <vector>
 
 namespace wp {
@@ -77,6 +78,98 @@ TEST(WaterField, MoreWaterSpreadsFurther) {
   }
   EXPECT_GT(wetSmall, 2);
   EXPECT_GT(wetLarge, 2 * wetSmall);
+}
+
+// Shading (WaterField::shade): the field 64x48 texels over a framebuffer of 128x96 pixels
+// (two per texel, no margin), the sheet one grey, the light straight above unless a test
+// says otherwise.
+struct Shaded {
+  int red, r, g, b;  // the texel's bytes: signed height, then colour or the shadow's light
+};
+
+Shaded shadedAt(const WaterField& field, int x, int y) {
+  const std::size_t t = (static_cast<std::size_t>(kH - 1 - y) * kW + x) * 4;
+  const std::vector<std::uint8_t>& s = field.shaded();
+  return {s[t], s[t + 1], s[t + 2], s[t + 3]};
+}
+
+void shade(WaterField& field, const SurfaceLook& look, BlockShade everywhere) {
+  static const std::vector<std::uint8_t> grey(std::size_t{128} * 96 * 4, 128);
+  field.shade(look, SheetPixels{grey.data(), 128, 96},
+              std::vector<BlockShade>(static_cast<std::size_t>(kW / 4) * (kH / 4), everywhere));
+}
+
+SurfaceLook overhead() {
+  SurfaceLook look;
+  look.heightCap = kCap;
+  look.specular = 0;  // no highlight, so that the sheet seen is what is measured
+  look.framebufferHeight = 96;
+  return look;
+}
+
+TEST(WaterField, BlocksNotShadedAreBareSheetInFullLight) {
+  WaterField field;
+  build(field, {{20.5f, 20.5f, 12, 1, 6}});
+  shade(field, overhead(), BlockShade::None);
+  for (int x : {0, 20, 63}) {
+    const Shaded s = shadedAt(field, x, 20);
+    EXPECT_EQ(s.red, 0) << x;
+    EXPECT_EQ(s.r, 255) << x;
+    EXPECT_EQ(s.g, 255) << x;
+    EXPECT_EQ(s.b, 255) << x;
+  }
+}
+
+// On a level top the sheet shows through a little brighter (the light the drop gathers:
+// × 1.05 + 0.015, and 2 % of a sky reflected, Schlick's R0): grey 128 comes out between 3 %
+// and 10 % brighter, and grey.
+TEST(WaterField, ClearWaterShowsTheSheetThroughItAndAddsNoColour) {
+  WaterField field;
+  build(field, {{24.5f, 24.5f, 16, 1, 12}});
+  shade(field, overhead(), BlockShade::Water);
+  const Shaded top = shadedAt(field, 24, 24);
+  EXPECT_EQ(top.red, at(field, 24, 24).height) << "the signed height as the field's";
+  EXPECT_GT(top.red, 128);
+  EXPECT_GT(top.g, 128 * 1.03);
+  EXPECT_LT(top.g, 128 * 1.10);
+  EXPECT_EQ(top.r, top.g);
+  EXPECT_EQ(top.b, top.g);
+  // Towards the rim the surface steepens and darkens.
+  int rim = 255;
+  for (int x = 24; x < kW && shadedAt(field, x, 24).red > 128; ++x)
+    rim = std::min(rim, shadedAt(field, x, 24).g);
+  EXPECT_LT(rim, 120);
+  // Tinted water takes the tint's colour, the deeper the more.
+  SurfaceLook ink = overhead();
+  ink.tint[1] = ink.tint[2] = 0.3f;
+  ink.tintStrength = 1;
+  shade(field, ink, BlockShade::Water);
+  const Shaded inked = shadedAt(field, 24, 24);
+  EXPECT_EQ(inked.r, top.r) << "a tint of full red keeps red";
+  EXPECT_LT(inked.g, 60);
+  EXPECT_EQ(inked.g, inked.b);
+}
+
+// The shadow falls away from the light: the light towards +x (the water shading a point
+// lies `shift` texels towards it), so the sheet left of the drop is darker, right of it lit.
+TEST(WaterField, TheShadowFallsAwayFromTheLight) {
+  WaterField field;
+  build(field, {{32.5f, 24.5f, 8, 1, 6}});
+  SurfaceLook look = overhead();
+  look.shiftX = 5;
+  shade(field, look, BlockShade::Water);
+  int left = 0, right = 0;  // the first dry texel either side of the drop
+  for (int x = 32; x > 0 && !left; --x)
+    if (shadedAt(field, x, 24).red <= 128) left = x;
+  for (int x = 32; x < kW && !right; ++x)
+    if (shadedAt(field, x, 24).red <= 128) right = x;
+  EXPECT_LT(shadedAt(field, left - 1, 24).g, 225) << "in the shadow";
+  EXPECT_EQ(shadedAt(field, right + 1, 24).g, 255) << "in full light";
+  EXPECT_EQ(shadedAt(field, 2, 24).g, 255) << "far from the water";
+  // Where only a shadow can fall, the shadow alone, with no height.
+  shade(field, look, BlockShade::ShadowOnly);
+  EXPECT_EQ(shadedAt(field, left - 1, 24).red, 0);
+  EXPECT_LT(shadedAt(field, left - 1, 24).g, 225);
 }
 
 }  // namespace

@@ -85,6 +85,47 @@ struct SplatKernel {
   }
 };
 
+// GLSL's smoothstep: 0 below e0, 1 above e1, a cubic between.
+// The edges are constants: a multiplication by 1 / (e1 − e0) instead of a division.
+[[gnu::always_inline]] inline float smoothstep(float e0, float e1, float x) {
+  const float t = std::clamp((x - e0) * (1.0f / (e1 - e0)), 0.0f, 1.0f);
+  return t * t * (3.0f - 2.0f * t);
+}
+
+// 0 to 1 into 0 to 255, rounded, as GL stores a colour into an 8-bit target.
+[[gnu::always_inline]] inline std::uint32_t unorm8(float v) {
+  return static_cast<std::uint32_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f);
+}
+
+// The surface's normal and thickness at texels [x0, x1) of a row (`here`: surface()'s
+// words), and where the sheet is seen through it, bent (the index of its pixel).
+[[gnu::always_inline]] inline void surfaceNormals(const std::uint32_t* __restrict here,
+                                                  float* __restrict nx, float* __restrict ny,
+                                                  float* __restrict nz, float* __restrict thick,
+                                                  std::int32_t* __restrict sheetAt, int x0, int x1,
+                                                  int margin, float bendScale, float pixelY, int sw,
+                                                  int sh) {
+  const float inv255 = 1.0f / 255.0f;
+  for (int x = x0; x < x1; ++x) {
+    const std::int32_t word = static_cast<std::int32_t>(here[x]);
+    const float red = static_cast<float>(word & 0xff) * inv255;
+    const float sx = (0.5f - static_cast<float>((word >> 16) & 0xff) * inv255) * 4.0f;
+    const float sy = (0.5f - static_cast<float>((word >> 24) & 0xff) * inv255) * 4.0f;
+    const float norm = 1.0f / std::sqrt(sx * sx + sy * sy + 1.0f);
+    nx[x] = sx * norm;
+    ny[x] = sy * norm;
+    nz[x] = norm;
+    const float h = std::max((red - 0.5f) * 2.0f, 0.0f);  // in heightCaps
+    thick[x] = std::min(h, 1.0f);
+    // Refraction: the sheet seen displaced towards the drop's centre, as through a lens.
+    const float pixelX = 2.0f * (static_cast<float>(x - margin) + 0.5f);
+    const float bend = h * bendScale;
+    const int px = std::clamp(static_cast<int>(pixelX - sx * norm * bend), 0, sw - 1);
+    const int py = std::clamp(static_cast<int>(pixelY + sy * norm * bend), 0, sh - 1);
+    sheetAt[x] = py * sw + px;
+  }
+}
+
 }  // namespace
 
 void WaterField::resize(int width, int height) {
@@ -96,6 +137,7 @@ void WaterField::resize(int width, int height) {
   fieldHeight_.assign(n, 0);
   plain_.assign(n, -1e9f);    // stale everywhere: written_ below says so
   surface_.assign(4 * n, 0);  // surfaceWritten_ below: cleared to dry on the first build
+  shaded_.assign(4 * n, 0);
   written_.assign(static_cast<std::size_t>(height), std::pair{0, width});
   surfaceWritten_.assign(static_cast<std::size_t>(height), std::pair{0, width});
   wetBlocks_.assign(n / 16, 0);
@@ -177,10 +219,16 @@ void WaterField::onBothBands(const std::function<void(int)>& phase) {
 void WaterField::build(const std::vector<FieldSplat>& splats, const FieldMapping& map,
                        float heightCap) {
   // Two bands of rows, one for each of two threads (the GL's own threads wait meanwhile),
-  // split at a whole 4x4 block so that each block belongs to one band.
-  const int split = (height_ / 8) * 4;
-  const int from[2] = {0, split}, to[2] = {split, height_};
+  // with about as many splats each (most of the work is theirs), split between two strips
+  // (whole 4x4 blocks, so that each block belongs to one band).
   sortIntoStrips(splats, map);
+  int split = (height_ / 8) * 4;
+  if (!splats.empty()) {
+    const auto half = static_cast<std::uint32_t>(splats.size() / 2);
+    const auto strip = std::lower_bound(stripStart_.begin(), stripStart_.end(), half);
+    split = std::min(height_, static_cast<int>(strip - stripStart_.begin()) * kStripRows);
+  }
+  const int from[2] = {0, split}, to[2] = {split, height_};
   onBothBands([&](int b) {
     splatBand(map, from[b], to[b]);
     heightsBand(heightCap, from[b], to[b], nearTexels_[b]);
@@ -345,6 +393,150 @@ WATERPAINT_AVX2_CLONES void WaterField::blocksBand(int fromBlock, int toBlock) {
     for (int y = std::max(0, 4 * by - 1); y < std::min(height_, 4 * by + 5); ++y) {
       const std::uint8_t* __restrict near = nearRows_.data() + static_cast<std::size_t>(y) * bw;
       for (int bx = 0; bx < bw; ++bx) wet[bx] |= near[bx];
+    }
+  }
+}
+
+void WaterField::shade(const SurfaceLook& look, const SheetPixels& sheet,
+                       const std::vector<BlockShade>& blocks) {
+  // Two bands of block rows with about as many shaded blocks each.
+  const int bw = width_ / 4, bh = height_ / 4;
+  std::size_t total = 0;
+  for (BlockShade b : blocks) total += b != BlockShade::None;
+  int split = 0;
+  for (std::size_t counted = 0; split < bh && 2 * counted < total; ++split)
+    for (int bx = 0; bx < bw; ++bx)
+      counted += blocks[static_cast<std::size_t>(split) * bw + bx] != BlockShade::None;
+  onBothBands([&](int b) {
+    shadeBand(look, sheet, blocks, b == 0 ? 0 : 4 * split, b == 0 ? 4 * split : height_,
+              shadeRows_[b]);
+  });
+}
+
+// Texels [x0, x1) of row y, all of which are shaded: the surface's colour where it is
+// water, the shadow's light elsewhere. Loops without branches, over arrays, so that they
+// vectorize; the sheet is read texel by texel between them.
+WATERPAINT_AVX2_CLONES void WaterField::shadeBand(const SurfaceLook& look, const SheetPixels& sheet,
+                                                  const std::vector<BlockShade>& blocks, int from,
+                                                  int to, ShadeRow& row) {
+  const int bw = width_ / 4, w = width_;
+  const std::uint32_t* const surface = reinterpret_cast<const std::uint32_t*>(surface_.data());
+  std::uint32_t* const out = reinterpret_cast<std::uint32_t*>(shaded_.data());
+  for (std::vector<float>* v : {&row.shade, &row.nx, &row.ny, &row.nz, &row.thick})
+    v->resize(static_cast<std::size_t>(w));
+  row.at.resize(static_cast<std::size_t>(w));
+  // The shadow: the surface's red read bilinearly `shift` texels away (clamped to the
+  // field's edges), as GL's linear filtering reads it.
+  const float fx = std::floor(look.shiftX), fy = std::floor(look.shiftY);
+  const float wx = look.shiftX - fx, wy = look.shiftY - fy;
+  const int dx = static_cast<int>(fx), dy = static_cast<int>(fy);
+  const float shadowDepth = look.shadow * 0.45f;
+  const float bendScale = look.heightCap * look.refraction * 1.4f * look.zoom;
+  const float inv255 = 1.0f / 255.0f;
+  const int sw = sheet.width, sh = sheet.height, margin = look.margin;
+  const std::uint8_t* const sheetRgba = sheet.rgba;
+  const float tintR = look.tint[0] - 1.0f, tintG = look.tint[1] - 1.0f, tintB = look.tint[2] - 1.0f;
+  const float tintStrength = look.tintStrength, specular = look.specular;
+  const float lightX = look.lightFlatX, lightY = look.lightFlatY;
+  const float hx = look.halfway[0], hy = look.halfway[1], hz = look.halfway[2];
+  constexpr std::uint32_t kDryShaded = 0xffffff00u;  // red 0, the sheet's full light
+  for (int y = from; y < to; ++y) {
+    const std::size_t at = static_cast<std::size_t>(y) * w;
+    const BlockShade* marks = blocks.data() + static_cast<std::size_t>(y / 4) * bw;
+    const std::uint32_t* __restrict r0 =
+        surface + static_cast<std::size_t>(std::clamp(y + dy, 0, height_ - 1)) * w;
+    const std::uint32_t* __restrict r1 =
+        surface + static_cast<std::size_t>(std::clamp(y + dy + 1, 0, height_ - 1)) * w;
+    const std::uint32_t* __restrict here = surface + at;
+    std::uint32_t* __restrict dst = out + at;
+    // The framebuffer pixel at this row's texel centres, y up (tiles.vert's vPixel).
+    const float pixelY = static_cast<float>(look.framebufferHeight) -
+                         2.0f * (static_cast<float>(height_ - y - margin) - 0.5f);
+    std::fill(dst, dst + w, kDryShaded);
+    // Runs of blocks that need the same.
+    for (int b0 = 0; b0 < bw;) {
+      const BlockShade kind = marks[b0];
+      int b1 = b0 + 1;
+      while (b1 < bw && marks[b1] == kind) ++b1;
+      const int x0 = 4 * b0, x1 = 4 * b1;
+      b0 = b1;
+      if (kind == BlockShade::None) continue;
+      float* __restrict shade = row.shade.data();
+      if (x0 + dx >= 0 && x1 + dx + 1 <= w) {
+        for (int x = x0; x < x1; ++x) {
+          const float a = static_cast<float>(r0[x + dx] & 0xff);
+          const float b = static_cast<float>(r0[x + dx + 1] & 0xff);
+          const float c = static_cast<float>(r1[x + dx] & 0xff);
+          const float d = static_cast<float>(r1[x + dx + 1] & 0xff);
+          shade[x] = ((1 - wy) * ((1 - wx) * a + wx * b) + wy * ((1 - wx) * c + wx * d)) * inv255;
+        }
+      } else {  // at the field's edge
+        for (int x = x0; x < x1; ++x) {
+          const int c0 = std::clamp(x + dx, 0, w - 1), c1 = std::clamp(x + dx + 1, 0, w - 1);
+          const float a = static_cast<float>(r0[c0] & 0xff), b = static_cast<float>(r0[c1] & 0xff);
+          const float c = static_cast<float>(r1[c0] & 0xff), d = static_cast<float>(r1[c1] & 0xff);
+          shade[x] = ((1 - wy) * ((1 - wx) * a + wx * b) + wy * ((1 - wx) * c + wx * d)) * inv255;
+        }
+      }
+      if (kind == BlockShade::ShadowOnly) {
+        for (int x = x0; x < x1; ++x) {
+          const std::uint32_t grey =
+              unorm8(1.0f - shadowDepth * smoothstep(0.15f, 0.56f, shade[x]));
+          dst[x] = grey << 8 | grey << 16 | grey << 24;
+        }
+        continue;
+      }
+      float* __restrict nx = row.nx.data();
+      float* __restrict ny = row.ny.data();
+      float* __restrict nz = row.nz.data();
+      float* __restrict thick = row.thick.data();
+      std::int32_t* __restrict sheetAt = row.at.data();
+      surfaceNormals(here, nx, ny, nz, thick, sheetAt, x0, x1, margin, bendScale, pixelY, sw, sh);
+      // The sheet at the bent places, texel by texel.
+      for (int x = x0; x < x1; ++x)
+        std::memcpy(&sheetAt[x], sheetRgba + 4 * static_cast<std::size_t>(sheetAt[x]), 4);
+      for (int x = x0; x < x1; ++x) {
+        const std::uint32_t word = here[x];
+        const std::uint32_t red = word & 0xff;
+        const std::uint32_t grey = unorm8(1.0f - shadowDepth * smoothstep(0.15f, 0.56f, shade[x]));
+        const std::uint32_t seen = static_cast<std::uint32_t>(sheetAt[x]);
+        const float n0 = nx[x], n1 = ny[x], n2 = nz[x], t = thick[x];
+        // Clear water adds no colour of its own: tinted only when a tint is asked for.
+        const float k = tintStrength * (0.4f + 0.6f * t);
+        float cr = static_cast<float>(seen & 0xff) * inv255 * (1.0f + tintR * k);
+        float cg = static_cast<float>((seen >> 8) & 0xff) * inv255 * (1.0f + tintG * k);
+        float cb = static_cast<float>((seen >> 16) & 0xff) * inv255 * (1.0f + tintB * k);
+        // The lens: light gathered into the far side (away from the light), a little
+        // everywhere level; the rim darker where steep, most on the shadow's side.
+        const float flat = 1.0f / std::sqrt(std::max(n0 * n0 + n1 * n1, 1e-8f));
+        const float towards = (n0 * lightX + n1 * lightY) * flat;
+        const float away = std::clamp(-towards, 0.0f, 1.0f);
+        const float steep = 1.0f - n2;
+        const float focus = std::min(5.0f * t, 1.0f) * (1.0f - smoothstep(0.05f, 0.5f, steep));
+        const float near = std::clamp(towards, 0.0f, 1.0f) * smoothstep(0.02f, 0.3f, steep);
+        const float lens =
+            0.05f * focus + 0.35f * away * t * smoothstep(0.02f, 0.25f, steep) - 0.12f * near;
+        const float rim = 1.0f - (0.35f + 0.2f * away) * smoothstep(0.15f, 0.75f, steep);
+        cr = (cr * (1.0f + lens) + 0.015f * focus) * rim;
+        cg = (cg * (1.0f + lens) + 0.015f * focus) * rim;
+        cb = (cb * (1.0f + lens) + 0.015f * focus) * rim;
+        // Fresnel (Schlick, R0 = 0.02): the far rim reflects a soft bright sky, the near
+        // one the dim room.
+        const float m = 1.0f - n2, m2 = m * m;
+        const float fresnel = std::clamp(0.02f + 0.98f * m2 * m2 * m, 0.0f, 1.0f);
+        const float s = smoothstep(-0.2f, 0.8f, away);
+        cr += (0.3f + 0.67f * s - cr) * fresnel;
+        cg += (0.31f + 0.67f * s - cg) * fresnel;
+        cb += (0.33f + 0.67f * s - cb) * fresnel;
+        // One small sharp highlight (Blinn-Phong, exponent 128) and a faint glow round it.
+        const float nh = std::max(n0 * hx + n1 * hy + n2 * hz, 0.0f);
+        const float p2 = nh * nh, p4 = p2 * p2, p8 = p4 * p4, p16 = p8 * p8, p32 = p16 * p16;
+        const float p64 = p32 * p32, p128 = p64 * p64;
+        const float glint = specular * (4.0f * p128 + 0.2f * p32 * t);
+        const std::uint32_t wet =
+            red | unorm8(cr + glint) << 8 | unorm8(cg + glint) << 16 | unorm8(cb + glint) << 24;
+        dst[x] = red > 127 ? wet : (red | grey << 8 | grey << 16 | grey << 24);
+      }
     }
   }
 }

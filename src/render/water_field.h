@@ -48,6 +48,33 @@ struct FieldMapping {
   float offsetY = 0;  // texel y, counted downwards, of canvas y = 0
 };
 
+// How the water's surface is lit and what is seen through it, for one frame: the
+// render settings and the light worked out into the units WaterField::shade works in.
+struct SurfaceLook {
+  float heightCap = 1;                   // the height large drops flatten to, canvas units
+  float zoom = 1;                        // framebuffer pixels per canvas unit
+  float shiftX = 0, shiftY = 0;          // field texels from a point to the water that shades it
+  float shadow = 0.5f;                   // the shadow's darkness, 0 to 1
+  float lightFlatX = 0, lightFlatY = 1;  // towards the light along the sheet, unit (y down)
+  float halfway[3] = {0, 0, 1};          // unit, halfway between the light and the eye
+  float tint[3] = {1, 1, 1};
+  float tintStrength = 0;
+  float refraction = 1;
+  float specular = 1;
+  int margin = 0;             // field texels around the framebuffer's area
+  int framebufferHeight = 0;  // pixels
+};
+
+// The sheet as drawn for this view: a texel per framebuffer pixel, RGBA8, rows bottom-up.
+struct SheetPixels {
+  const std::uint8_t* rgba = nullptr;
+  int width = 0, height = 0;
+};
+
+// What a block of 4x4 field texels needs shaded (WaterField::shade): nothing, the shadow
+// alone (no water can reach it), or the water and its shadow.
+enum class BlockShade : std::uint8_t { None, ShadowOnly, Water };
+
 class WaterField {
  public:
   // Starts the helper thread that builds half of the field.
@@ -80,6 +107,17 @@ class WaterField {
   // texels.
   const std::vector<std::uint8_t>& wetBlocks() const { return wetBlocks_; }
 
+  // Shades the surface built last (build) into shaded(), on both threads, block by block
+  // as `blocks` says (one per 4x4 block of texels, row by row from the bottom).
+  void shade(const SurfaceLook& look, const SheetPixels& sheet,
+             const std::vector<BlockShade>& blocks);
+  // Per texel as surface(), four bytes: red the signed height as surface()'s (0 where only
+  // the shadow was shaded); green, blue, alpha: inside the water (red over 0.5) its colour,
+  // the sheet seen through it bent, lit, tinted; outside it the light the contact shadow
+  // leaves, 1 − darkness, as grey. Blocks not shaded hold red 0 and the sheet's full light.
+  // What the water pass reads (shaders/water.frag).
+  const std::vector<std::uint8_t>& shaded() const { return shaded_; }
+
   // The field itself and field x height, per texel as surface() (for tests).
   const std::vector<float>& field() const { return field_; }
   const std::vector<float>& fieldHeight() const { return fieldHeight_; }
@@ -93,6 +131,13 @@ class WaterField {
   std::vector<float> field_, fieldHeight_;
   std::vector<float> plain_;  // the signed height
   std::vector<std::uint8_t> surface_;
+  std::vector<std::uint8_t> shaded_;
+  // Per band, a row's scratch for shadeBand.
+  struct ShadeRow {
+    std::vector<float> shade, nx, ny, nz, thick;
+    std::vector<std::int32_t> at;
+  };
+  ShadeRow shadeRows_[2];
   // Per row, the texels of plain_ and of surface_ written last time: [first, second).
   std::vector<std::pair<int, int>> written_, surfaceWritten_;
   std::vector<std::uint8_t> wetBlocks_;
@@ -128,6 +173,9 @@ class WaterField {
   WATERPAINT_AVX2_CLONES void surfaceBand(const FieldMapping& map, float heightCap, int from,
                                           int to);
   WATERPAINT_AVX2_CLONES void blocksBand(int fromBlock, int toBlock);
+  WATERPAINT_AVX2_CLONES void shadeBand(const SurfaceLook& look, const SheetPixels& sheet,
+                                        const std::vector<BlockShade>& blocks, int from, int to,
+                                        ShadeRow& scratch);
 };
 
 // Where one kernel (1 − r²/R²)³ of peak 1 passes the threshold T (the water's edge):

@@ -35,17 +35,15 @@ constexpr double kSheetCopyShare = 0.4;
 
 // Every program the renderer draws with, one per shader variant: a pair of files, and
 // the #defines inserted after the fragment shader's #version line. A CPU rasterizer runs
-// every branch of a shader, so variants, not ifs, keep each pass cheap (water.frag and
-// surface.frag say what each does). In the order they are compiled (shaderLog()).
+// every branch of a shader, so variants, not ifs, keep each pass cheap (water.frag says
+// what each does). In the order they are compiled (shaderLog()).
 enum class Shader {
-  Disc,               // plain discs: the fallback's water, the debug view's particles
-  Surface,            // the surface pass on tiles that water may touch
-  SurfaceShadowOnly,  // the surface pass on tiles that only its shadow reaches
-  Sheet,              // the sheet alone
-  SheetUnderlay,      // the sheet with the underlay image
-  Water,              // the water pass on tiles that water may touch, over the sheet
-  WaterShadowOnly,    // the water pass on tiles that only its shadow reaches
-  WaterWholeFrame,    // the water pass over the whole frame, reading the sheet itself
+  Disc,             // plain discs: the fallback's water, the debug view's particles
+  Sheet,            // the sheet alone
+  SheetUnderlay,    // the sheet with the underlay image
+  Water,            // the water pass on tiles that water may touch, over the sheet
+  WaterShadowOnly,  // the water pass on tiles that only its shadow reaches
+  WaterWholeFrame,  // the water pass over the whole frame, reading the sheet itself
   // Optional (EXT_shader_framebuffer_fetch; without it, or when it fails, WaterWholeFrame):
   // the water pass over the whole frame, the sheet copied into the framebuffer first.
   WaterOverSheet,
@@ -63,8 +61,6 @@ struct ShaderVariant {
 };
 constexpr ShaderVariant kShaderVariants[] = {
     {Shader::Disc, "disc.vert", "disc.frag", ""},
-    {Shader::Surface, "tiles.vert", "surface.frag", ""},
-    {Shader::SurfaceShadowOnly, "tiles.vert", "surface.frag", "#define SHADOW_ONLY 1\n"},
     {Shader::Sheet, "fullscreen.vert", "water.frag", "#define SHEET_ONLY 1\n"},
     {Shader::SheetUnderlay, "fullscreen.vert", "water.frag",
      "#define SHEET_ONLY 1\n#define UNDERLAY 1\n"},
@@ -103,16 +99,6 @@ enum class Uniform {
   FieldScale,
   Margin,
   FieldSize,
-  // The surface and the water (surface.frag, water.frag).
-  HeightCap,
-  ShadowShift,
-  Shadow,
-  LightFlat,
-  Halfway,
-  Specular,
-  Tint,
-  TintStrength,
-  Refraction,
   // The sheet (water.frag's SHEET_ONLY).
   GrainSize,
   GrainLod,
@@ -123,7 +109,6 @@ enum class Uniform {
   SheetColor,
   Texture,
   // Samplers, each bound to its texture unit once (kTextureUnits).
-  HeightSampler,
   SurfaceSampler,
   SheetSampler,
   GrainSampler,
@@ -142,15 +127,6 @@ constexpr std::pair<Uniform, const char*> kUniformNames[] = {
     {Uniform::FieldScale, "uFieldScale"},
     {Uniform::Margin, "uMargin"},
     {Uniform::FieldSize, "uFieldSize"},
-    {Uniform::HeightCap, "uHeightCap"},
-    {Uniform::ShadowShift, "uShadowShift"},
-    {Uniform::Shadow, "uShadow"},
-    {Uniform::LightFlat, "uLightFlat"},
-    {Uniform::Halfway, "uHalfway"},
-    {Uniform::Specular, "uSpecular"},
-    {Uniform::Tint, "uTint"},
-    {Uniform::TintStrength, "uTintStrength"},
-    {Uniform::Refraction, "uRefraction"},
     {Uniform::GrainSize, "uGrainSize"},
     {Uniform::GrainLod, "uGrainLod"},
     {Uniform::UnderlayLod, "uUnderlayLod"},
@@ -159,7 +135,6 @@ constexpr std::pair<Uniform, const char*> kUniformNames[] = {
     {Uniform::UnderlaySize, "uUnderlaySize"},
     {Uniform::SheetColor, "uSheetColor"},
     {Uniform::Texture, "uTexture"},
-    {Uniform::HeightSampler, "uHeight"},
     {Uniform::SurfaceSampler, "uSurface"},
     {Uniform::SheetSampler, "uSheet"},
     {Uniform::GrainSampler, "uGrain"},
@@ -168,14 +143,13 @@ constexpr std::pair<Uniform, const char*> kUniformNames[] = {
 static_assert(listsInOrder(kUniformNames, kUniformCount,
                            [](const std::pair<Uniform, const char*>& u) { return u.first; }));
 
-// The texture unit each sampler reads: the field's height (surface pass) and the surface
-// (water pass) at 0 and 1, the sheet as drawn at 2; the sheet's own pass reads the grain
-// at 1 and the underlay at 2.
-constexpr GLint kHeightUnit = 0, kSurfaceUnit = 1, kSheetUnit = 2, kGrainUnit = 1,
-                kUnderlayUnit = 2;
+// The texture unit each sampler reads: the surface (water pass) at 1, the sheet as drawn at
+// 2; the sheet's own pass reads the grain at 1 and the underlay at 2.
+constexpr GLint kSurfaceUnit = 1, kSheetUnit = 2, kGrainUnit = 1, kUnderlayUnit = 2;
 constexpr std::pair<Uniform, GLint> kTextureUnits[] = {
-    {Uniform::HeightSampler, kHeightUnit},     {Uniform::SurfaceSampler, kSurfaceUnit},
-    {Uniform::SheetSampler, kSheetUnit},       {Uniform::GrainSampler, kGrainUnit},
+    {Uniform::SurfaceSampler, kSurfaceUnit},
+    {Uniform::SheetSampler, kSheetUnit},
+    {Uniform::GrainSampler, kGrainUnit},
     {Uniform::UnderlaySampler, kUnderlayUnit},
 };
 
@@ -426,9 +400,8 @@ FrameLayout layOutFrame(const Document& doc, int width, int height, float height
 }
 
 // The lists of tile rectangles (two triangles each, corners in pixels), one after the
-// other in one vertex array: the water pass's (wet, shaded) and the surface pass's, each
-// kind grown by a field texel.
-enum TileList { kWetTiles, kShadedTiles, kWetGrown, kShadedGrown, kTileLists };
+// other in one vertex array: the water pass's, wet and shaded.
+enum TileList { kWetTiles, kShadedTiles, kTileLists };
 
 struct Tiles {
   std::vector<std::uint8_t> kind;                // kDry, kShade or kWet per tile
@@ -457,8 +430,7 @@ struct WaterRenderer::Gl {
   GLuint discVao = 0, discBuffer = 0;
   GLuint tileVao = 0, tileBuffer = 0;
   GLuint grainTexture = 0, underlayTexture = 0;
-  GLuint heightTexture = 0;  // the field's surface (height, slope), made on the CPU
-  GLuint surfaceTexture = 0, surfaceFramebuffer = 0;  // surface.frag's
+  GLuint surfaceTexture = 0;  // the shaded surface, made on the CPU (WaterField::shaded)
   GLuint sheetTexture = 0, sheetFramebuffer = 0;
   float maxPointSize = 64;
 
@@ -466,6 +438,7 @@ struct WaterRenderer::Gl {
   // (sheetKey), then copied in (or read by the whole-frame pass) each frame.
   std::string sheetKey;
   int sheetWidth = 0, sheetHeight = 0;
+  std::vector<std::uint8_t> sheetPixels;  // the sheet as drawn, read back for the shading
   int fieldWidth = 0, fieldHeight = 0;
   bool hasUnderlay = false;
   int underlayWidth = 1, underlayHeight = 1;      // pixels
@@ -473,8 +446,9 @@ struct WaterRenderer::Gl {
 
   // The frame's CPU work, its buffers kept between frames so as not to reallocate.
   FrameWater water;  // positions, bodies, splats (water_field.h)
-  WaterField field;  // the surface the surface pass reads, texel by texel, and bilinearly
+  WaterField field;  // the surface, and its shading
   Tiles tiles;
+  std::vector<BlockShade> blocks;  // the field's blocks to shade
   std::vector<Disc> discs;
   const std::vector<FieldSplat> noSplats;  // the debug view's particles alone: an empty field
 };
@@ -528,9 +502,7 @@ WaterRenderer::WaterRenderer(const ShaderSources& sources) : gl_(std::make_uniqu
   glGenerateMipmap(GL_TEXTURE_2D);
   setSampling(GL_LINEAR_MIPMAP_LINEAR, GL_REPEAT);
 
-  glGenTextures(1, &g.heightTexture);
   glGenTextures(1, &g.surfaceTexture);
-  glGenFramebuffers(1, &g.surfaceFramebuffer);
   glGenTextures(1, &g.sheetTexture);
   glGenFramebuffers(1, &g.sheetFramebuffer);
   glGenTextures(1, &g.underlayTexture);
@@ -541,11 +513,9 @@ WaterRenderer::~WaterRenderer() {
   Gl& g = *gl_;
   for (const Program& p : g.programs)
     if (p.id) glDeleteProgram(p.id);
-  const GLuint textures[] = {g.heightTexture, g.surfaceTexture, g.sheetTexture, g.grainTexture,
-                             g.underlayTexture};
-  glDeleteTextures(5, textures);
-  const GLuint framebuffers[] = {g.surfaceFramebuffer, g.sheetFramebuffer};
-  glDeleteFramebuffers(2, framebuffers);
+  const GLuint textures[] = {g.surfaceTexture, g.sheetTexture, g.grainTexture, g.underlayTexture};
+  glDeleteTextures(4, textures);
+  glDeleteFramebuffers(1, &g.sheetFramebuffer);
   const GLuint buffers[] = {g.discBuffer, g.tileBuffer};
   glDeleteBuffers(2, buffers);
   const GLuint arrays[] = {g.emptyVao, g.discVao, g.tileVao};
@@ -680,28 +650,14 @@ Target beginFrame() {
   return t;
 }
 
-// Stage, on the CPU: the water's height and slope (water_field.h), uploaded as the height
-// texture; the surface pass's target is sized with it.
+// Stage, on the CPU: the water's height and slope (water_field.h).
 void fieldPass(WaterRenderer::Gl& g, const FrameLayout& f, const std::vector<FieldSplat>& splats) {
-  const int fw = f.fieldWidth, fh = f.fieldHeight;
-  g.field.resize(fw, fh);
+  g.field.resize(f.fieldWidth, f.fieldHeight);
   g.field.build(splats, f.map, f.heightCap);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  glBindTexture(GL_TEXTURE_2D, g.heightTexture);
-  if (fw != g.fieldWidth || fh != g.fieldHeight) {
-    g.fieldWidth = fw;
-    g.fieldHeight = fh;
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, fw, fh, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-    setSampling(GL_LINEAR, GL_CLAMP_TO_EDGE);
-    makeRenderTexture(g.surfaceTexture, g.surfaceFramebuffer, fw, fh);
-    glBindTexture(GL_TEXTURE_2D, g.heightTexture);
-  }
-  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, fw, fh, GL_RGBA, GL_UNSIGNED_BYTE,
-                  g.field.surface().data());
 }
 
 // Stage: the sheet (colour, grain, underlay) for this view into the kept sheet texture,
-// unless what it shows is unchanged since the last frame.
+// and read back for the shading, unless what it shows is unchanged since the last frame.
 void sheetPass(WaterRenderer::Gl& g, const Document& doc, int width, int height) {
   const ViewSettings& view = doc.view;
   const SheetSettings& sheet = doc.sheet;
@@ -748,13 +704,17 @@ void sheetPass(WaterRenderer::Gl& g, const Document& doc, int width, int height)
   set(p, Uniform::Texture, sheet.texture);
   glBindVertexArray(g.emptyVao);
   glDrawArrays(GL_TRIANGLES, 0, 3);
+  g.sheetPixels.resize(static_cast<std::size_t>(width) * height * 4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, g.sheetPixels.data());
 }
 
 // Stage, on the CPU: marks the tiles where water may show (from the field's wet blocks: one
 // tile of 8x8 pixels is one 4x4 block of field texels) and those where only its shadow may
-// (the surface pass reads the field's height `shift` texels away, bilinearly, and the water
-// pass reads the surface bilinearly: a wet block within a texel or two of the tile or of
-// the tile shifted), and lists both kinds as rectangles in one vertex array.
+// (the shading reads the field's height `shift` texels away, bilinearly, and the water
+// pass reads the shaded surface bilinearly: a wet block within a texel or two of the tile
+// or of the tile shifted), and lists both kinds as rectangles in one vertex array; and the
+// field's blocks to shade, each kind grown by a field texel.
 void buildTiles(Tiles& t, const WaterField& field, const FrameLayout& f) {
   static_assert(kTile == 4 * kFieldDownscale, "a tile is one block of the field");
   const int tw = (f.width + kTile - 1) / kTile, th = (f.height + kTile - 1) / kTile;
@@ -790,7 +750,7 @@ void buildTiles(Tiles& t, const WaterField& field, const FrameLayout& f) {
           }
     }
   }
-  // The surface pass's tiles: each kind grown by a field texel (in whole tiles), wet over
+  // The blocks to shade: each kind grown by a field texel (in whole tiles), wet over
   // shaded, for the water pass's bilinear reads. Separable: along rows, then columns.
   const int grow = 1;
   t.rowKind.resize(t.kind.size());
@@ -821,15 +781,9 @@ void buildTiles(Tiles& t, const WaterField& field, const FrameLayout& f) {
   std::vector<float>(&out)[kTileLists] = t.lists;
   for (std::vector<float>& list : out) list.clear();
   using Run = Tiles::Run;
-  // The surface pass's rectangles (first == kWetGrown) reach a field texel past the frame's edges:
-  // the water pass reads them bilinearly, and a texel left unshaded there darkened the
-  // last pixels of water that runs off the frame.
   auto emit = [&](const Run& r, int j1, int first) {
-    const float past = first == kWetGrown ? static_cast<float>(kFieldDownscale) : 0.0f;
-    const float x0 = static_cast<float>(r.i0 * kTile) - (r.i0 == 0 ? past : 0.0f);
-    const float x1 = static_cast<float>(r.i1 * kTile) + (r.i1 == tw ? past : 0.0f);
-    const float y0 = static_cast<float>(r.j0 * kTile) - (r.j0 == 0 ? past : 0.0f);
-    const float y1 = static_cast<float>(j1 * kTile) + (j1 == th ? past : 0.0f);
+    const float x0 = static_cast<float>(r.i0 * kTile), x1 = static_cast<float>(r.i1 * kTile);
+    const float y0 = static_cast<float>(r.j0 * kTile), y1 = static_cast<float>(j1 * kTile);
     const float v[] = {x0, y0, x1, y0, x0, y1, x0, y1, x1, y0, x1, y1};
     std::vector<float>& list = out[first + (r.kind == kWet ? 0 : 1)];  // wet, then shaded
     list.insert(list.end(), std::begin(v), std::end(v));
@@ -860,7 +814,6 @@ void buildTiles(Tiles& t, const WaterField& field, const FrameLayout& f) {
     }
   };
   rectangles(t.kind, kWetTiles);
-  rectangles(t.grownKind, kWetGrown);
   // Where water or shadow is nearly everywhere (drops all over the sheet), one rectangle
   // over the whole framebuffer costs less than many: on llvmpipe a rectangle costs about
   // what shading kRectanglePixels pixels does, and a shadow-only pixel half a wet one.
@@ -875,14 +828,14 @@ void buildTiles(Tiles& t, const WaterField& field, const FrameLayout& f) {
               kRectanglePixels;
   }
   t.wholeFrame = cost > static_cast<double>(tw) * kTile * th * kTile;
-  // The surface pass keeps its tiles either way: in one pass over the whole frame, the
-  // texels between them are read too, and hold the surface framebuffer's clear value.
+  // The shading keeps its blocks either way: in one pass over the whole frame, the texels
+  // between them are read too, and hold the light of a sheet without shadow.
   if (t.wholeFrame) {
     out[kWetTiles].clear();
     out[kShadedTiles].clear();
     emit(Run{0, tw, kWet, 0}, th, kWetTiles);
   }
-  // One array: wet, shaded, wet grown, shaded grown.
+  // One array: wet, then shaded.
   t.vertices.clear();
   for (int k = 0; k < kTileLists; ++k) {
     t.first[k] = static_cast<GLint>(t.vertices.size() / 2);
@@ -899,48 +852,67 @@ void uploadTiles(WaterRenderer::Gl& g) {
          static_cast<GLsizeiptr>(g.tiles.vertices.size() * sizeof(float)));
 }
 
-// Stage: the surface's height, shadow and colour (surface.frag), at the field's
-// resolution, on the tiles that water may touch; the shadow alone on those only its shadow
-// may touch.
-void surfacePass(WaterRenderer::Gl& g, const RenderSettings& rs, const FrameLayout& f) {
-  const Tiles& t = g.tiles;
-  const int fw = f.fieldWidth, fh = f.fieldHeight;
-  glBindFramebuffer(GL_FRAMEBUFFER, g.surfaceFramebuffer);
-  glViewport(0, 0, fw, fh);
-  if (t.wholeFrame) {  // dry, unshaded texels: no height (red 0), the sheet's full light
-    glClearColor(0, 1, 1, 1);
-    glClear(GL_COLOR_BUFFER_BIT);
-  }
-  glActiveTexture(GL_TEXTURE0 + kSheetUnit);
-  glBindTexture(GL_TEXTURE_2D, g.sheetTexture);
-  glActiveTexture(GL_TEXTURE0 + kHeightUnit);
-  glBindTexture(GL_TEXTURE_2D, g.heightTexture);
-  // The light's directions, worked out once here rather than at every pixel.
-  const Light& light = f.light;
+// Stage, on the CPU: the field's blocks to shade, from the tiles grown (buildTiles): a tile
+// of 8x8 pixels is one block of 4x4 field texels; the blocks just past the frame's edges
+// as the tiles at its edges, since the water pass reads the texels there bilinearly (a
+// texel left unshaded there darkened the last pixels of water running off the frame).
+void markBlocks(std::vector<BlockShade>& blocks, const Tiles& t, const FrameLayout& f) {
+  const int bw = f.fieldWidth / 4, bh = f.fieldHeight / 4;
+  const int tw = (f.width + kTile - 1) / kTile, th = (f.height + kTile - 1) / kTile;
+  blocks.assign(static_cast<std::size_t>(bw) * bh, BlockShade::None);
+  const int left = f.margin / 4, top = (f.fieldHeight - f.margin) / 4 - 1;  // tile (0, 0)
+  for (int j = -1; j <= th; ++j)
+    for (int i = -1; i <= tw; ++i) {
+      const int bx = left + i, by = top - j;
+      if (bx < 0 || bx >= bw || by < 0 || by >= bh) continue;
+      const std::uint8_t kind =
+          t.grownKind[static_cast<std::size_t>(std::clamp(j, 0, th - 1)) * tw +
+                      std::clamp(i, 0, tw - 1)];
+      blocks[static_cast<std::size_t>(by) * bw + bx] = kind == kWet     ? BlockShade::Water
+                                                       : kind == kShade ? BlockShade::ShadowOnly
+                                                                        : BlockShade::None;
+    }
+}
+
+// Stage, on the CPU: the surface's colour and shadow (WaterField::shade), on the blocks
+// water or its shadow may touch, uploaded as the surface texture the water pass reads.
+void shadePass(WaterRenderer::Gl& g, const RenderSettings& rs, const FrameLayout& f) {
+  SurfaceLook look;
+  look.heightCap = f.heightCap;
+  look.zoom = f.zoom;
+  look.shiftX = f.shiftX;
+  look.shiftY = f.shiftY;
+  look.shadow = rs.shadow;
+  // The light's directions, worked out once here rather than at every texel.
   const float flat = std::max(std::hypot(rs.lightX, rs.lightY), 1e-5f);
-  const float lightFlatX = rs.lightX / flat, lightFlatY = rs.lightY / flat;
-  float halfway[3] = {light.x, light.y, light.z + 1.0f};
+  look.lightFlatX = rs.lightX / flat;
+  look.lightFlatY = rs.lightY / flat;
+  const Light& light = f.light;
+  const float halfway[3] = {light.x, light.y, light.z + 1.0f};
   const float halfwayNorm = std::hypot(halfway[0], halfway[1], halfway[2]);
-  for (float& c : halfway) c /= halfwayNorm;
-  for (const auto& [list, shader] : {std::pair{kShadedGrown, Shader::SurfaceShadowOnly},
-                                     std::pair{kWetGrown, Shader::Surface}}) {
-    if (t.count[list] == 0) continue;
-    const Program& p = g[shader];
-    glUseProgram(p.id);
-    set(p, Uniform::HeightCap, f.heightCap);
-    set(p, Uniform::ShadowShift, f.shiftX / static_cast<float>(fw),
-        f.shiftY / static_cast<float>(fh));
-    set(p, Uniform::Shadow, rs.shadow);
-    set(p, Uniform::LightFlat, lightFlatX, lightFlatY);
-    set(p, Uniform::Halfway, halfway[0], halfway[1], halfway[2]);
-    set(p, Uniform::Specular, rs.specular);
-    setTileUniforms(p, fw, fh, kFieldScale, static_cast<float>(f.margin), f);
-    set(p, Uniform::Zoom, f.zoom);
-    set(p, Uniform::Tint, rs.tint.r, rs.tint.g, rs.tint.b);
-    set(p, Uniform::TintStrength, rs.tintStrength);
-    set(p, Uniform::Refraction, rs.refraction);
-    glDrawArrays(GL_TRIANGLES, t.first[list], t.count[list]);
+  for (int i = 0; i < 3; ++i) look.halfway[i] = halfway[i] / halfwayNorm;
+  look.tint[0] = rs.tint.r;
+  look.tint[1] = rs.tint.g;
+  look.tint[2] = rs.tint.b;
+  look.tintStrength = rs.tintStrength;
+  look.refraction = rs.refraction;
+  look.specular = rs.specular;
+  look.margin = f.margin;
+  look.framebufferHeight = f.height;
+  markBlocks(g.blocks, g.tiles, f);
+  g.field.shade(look, SheetPixels{g.sheetPixels.data(), g.sheetWidth, g.sheetHeight}, g.blocks);
+
+  const int fw = f.fieldWidth, fh = f.fieldHeight;
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glBindTexture(GL_TEXTURE_2D, g.surfaceTexture);
+  if (fw != g.fieldWidth || fh != g.fieldHeight) {
+    g.fieldWidth = fw;
+    g.fieldHeight = fh;
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, fw, fh, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    setSampling(GL_LINEAR, GL_CLAMP_TO_EDGE);
   }
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, fw, fh, GL_RGBA, GL_UNSIGNED_BYTE,
+                  g.field.shaded().data());
 }
 
 // Stage: the water, and the shadow alone, at full resolution (water.frag) into `target`:
@@ -952,7 +924,7 @@ void waterPass(WaterRenderer::Gl& g, const ViewSettings& view, const FrameLayout
                const Target& target) {
   const Tiles& t = g.tiles;
   const int width = f.width, height = f.height;
-  const bool overSheet = t.wholeFrame && target.sheetFormat && g[Shader::WaterOverSheet].id;
+  const bool overSheet = !getenv("WP_NOFETCH") && t.wholeFrame && target.sheetFormat && g[Shader::WaterOverSheet].id;
   if (!t.wholeFrame || overSheet) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, g.sheetFramebuffer);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer);
@@ -968,7 +940,9 @@ void waterPass(WaterRenderer::Gl& g, const ViewSettings& view, const FrameLayout
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
   }
-  // The sheet is still bound to its unit (surfacePass).
+  glActiveTexture(GL_TEXTURE0 + kSheetUnit);
+  glBindTexture(GL_TEXTURE_2D, g.sheetTexture);
+  glActiveTexture(GL_TEXTURE0);
   const Shader wet = !t.wholeFrame ? Shader::Water
                      : overSheet   ? Shader::WaterOverSheet
                                    : Shader::WaterWholeFrame;
@@ -979,7 +953,6 @@ void waterPass(WaterRenderer::Gl& g, const ViewSettings& view, const FrameLayout
     glUseProgram(p.id);
     setViewUniforms(p, view, width, height, g.maxPointSize);
     setTileUniforms(p, width, height, 1.0f, 0.0f, f);
-    set(p, Uniform::HeightCap, f.heightCap);
     glDrawArrays(GL_TRIANGLES, t.first[list], t.count[list]);
   }
   glDisable(GL_BLEND);
@@ -1042,8 +1015,8 @@ void endFrame() {
 }  // namespace
 
 // A frame, stage by stage: on the CPU the positions, bodies and splats (water_field.h);
-// then for the water the field (CPU) and its upload, the sheet, the tiles (CPU), the
-// surface pass and the water pass; the discs last.
+// then for the water the field (CPU), the sheet, the tiles (CPU), the surface's shading
+// (CPU) and its upload, and the water pass; the discs last.
 void WaterRenderer::draw(const Particles& previous, const Particles& current, float blend,
                          const Document& doc, int width, int height) {
   if (width <= 0 || height <= 0) return;
@@ -1063,8 +1036,8 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
     fieldPass(g, frame, showWater ? g.water.splats : g.noSplats);
     sheetPass(g, doc, width, height);
     buildTiles(g.tiles, g.field, frame);
+    shadePass(g, doc.render, frame);
     uploadTiles(g);
-    surfacePass(g, doc.render, frame);
     waterPass(g, view, frame, target);
   } else {
     clearToSheet(target.framebuffer, doc.sheet.color, width, height);
