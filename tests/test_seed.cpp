@@ -112,31 +112,34 @@ struct InkEdge {
 };
 
 // `text` drawn dark on white with a real font (DejaVu Sans) at `pixels` per em, stb_truetype's
-// antialiased coverage as grey levels.
-cv::Mat textPicture(const std::string& text, float pixels) {
+// antialiased coverage as grey levels. With `factor` > 1 the same picture `factor` times
+// finer: every glyph at the same place (its origin at `factor` times the integer origin it
+// has at factor 1), so that pixel (x, y) of the fine picture is the point
+// ((x + 0.5) / factor, (y + 0.5) / factor) of the plain one.
+cv::Mat textPicture(const std::string& text, float pixels, int factor = 1) {
   std::ifstream in(WATERPAINT_FONT, std::ios::binary);
   const std::vector<unsigned char> font((std::istreambuf_iterator<char>(in)),
                                         std::istreambuf_iterator<char>());
   stbtt_fontinfo info;
   EXPECT_TRUE(!font.empty() && stbtt_InitFont(&info, font.data(), 0)) << WATERPAINT_FONT;
   const float scale = stbtt_ScaleForPixelHeight(&info, pixels);
-  int ascent = 0, descent = 0, gap = 0;
-  stbtt_GetFontVMetrics(&info, &ascent, &descent, &gap);
+  const float fine = stbtt_ScaleForPixelHeight(&info, pixels * static_cast<float>(factor));
   const int baseline = static_cast<int>(pixels) + 4;
-  cv::Mat m = whiteSheet(static_cast<int>(pixels * text.size() * 0.8f) + 20,
-                         static_cast<int>(pixels * 1.6f) + 8);
+  cv::Mat m = whiteSheet(factor * (static_cast<int>(pixels * text.size() * 0.8f) + 20),
+                         factor * (static_cast<int>(pixels * 1.6f) + 8));
   float x = 8;
   for (const char c : text) {
     int advance = 0, bearing = 0, x0 = 0, y0 = 0, x1 = 0, y1 = 0;
     stbtt_GetCodepointHMetrics(&info, c, &advance, &bearing);
-    stbtt_GetCodepointBitmapBox(&info, c, scale, scale, &x0, &y0, &x1, &y1);
+    stbtt_GetCodepointBitmapBox(&info, c, fine, fine, &x0, &y0, &x1, &y1);
     const int w = x1 - x0, h = y1 - y0;
     if (w > 0 && h > 0) {
       std::vector<unsigned char> glyph(static_cast<std::size_t>(w * h));
-      stbtt_MakeCodepointBitmap(&info, glyph.data(), w, h, w, scale, scale, c);
+      stbtt_MakeCodepointBitmap(&info, glyph.data(), w, h, w, fine, fine, c);
       for (int j = 0; j < h; ++j)
         for (int i = 0; i < w; ++i) {
-          std::uint8_t& p = m.at<std::uint8_t>(baseline + y0 + j, static_cast<int>(x) + x0 + i);
+          std::uint8_t& p =
+              m.at<std::uint8_t>(factor * baseline + y0 + j, factor * static_cast<int>(x) + x0 + i);
           p = static_cast<std::uint8_t>(
               std::min<int>(p, 255 - glyph[static_cast<std::size_t>(j * w + i)]));
         }
@@ -146,43 +149,163 @@ cv::Mat textPicture(const std::string& text, float pixels) {
   return m;
 }
 
-// Letters with stems and crossbars, in a real font at a small and a larger size: every
-// stroke keeps particles on its centre line. "Every stroke" is measured on the letters'
-// own thinned centre lines (the seed library's thinning of the threshold): no pixel of them
-// is farther than 1.5 spacings from a particle, so no stem or bar is lost, and every
-// particle is on the ink within 1.5 px of a centre line pixel.
-TEST(Seed, EveryStrokeOfSmallTextKeepsItsParticles) {
-  for (const float pixels : {20.0f, 40.0f}) {
-    const cv::Mat m = textPicture("bdhkltfpq", pixels);
-    const double spacing = pixels / 8;  // 2.5 px at 20 px an em, letters 15 px tall
-    SCOPED_TRACE(testing::Message() << pixels << " px an em, spacing " << spacing);
-    const SeedResult r = seedOrFail(m, optionsFor(m, spacing));
-    std::vector<Vec2> particles;
-    for (const SeedLine& line : r.lines)
-      particles.insert(particles.end(), line.particles.begin(), line.particles.end());
-    cv::Mat ink = m < r.threshold + 1, centre;
-    seed::Mask mask(m.cols, m.rows);
-    for (int y = 0; y < m.rows; ++y)
-      for (int x = 0; x < m.cols; ++x) mask.at(x, y) = ink.at<std::uint8_t>(y, x) ? 1 : 0;
-    seed::thinToCentreLines(mask);
-    std::vector<Vec2> skeleton;
-    for (int y = 0; y < m.rows; ++y)
-      for (int x = 0; x < m.cols; ++x)
-        if (mask.at(x, y)) skeleton.push_back(drawn(x, y));
-    auto nearest = [](const Vec2& p, const std::vector<Vec2>& to) {
-      double d = 1e9;
-      for (const Vec2& q : to) d = std::min(d, (p - q).norm());
-      return d;
-    };
-    int lost = 0;
-    for (const Vec2& p : skeleton) {
-      const bool far = nearest(p, particles) > 1.5 * spacing;
-      lost += far;
-      if (far && lost <= 5) ADD_FAILURE() << "no particle near the stroke at " << p.transpose();
-    }
-    EXPECT_EQ(lost, 0);
-    for (const Vec2& p : particles) EXPECT_LE(nearest(p, skeleton), 1.5) << p.transpose();
+// Points found by position: the nearest of them to a point, exactly, within `radius`.
+class NearPoints {
+ public:
+  NearPoints(const std::vector<Vec2>& points, double radius) : cell_(radius) {
+    for (const Vec2& p : points) cells_[cellOf(p)].push_back(p);
   }
+  // The distance to the nearest point, or a number over the radius when none is within it.
+  double nearest(const Vec2& p) const {
+    double best = 1e9;
+    const auto [cx, cy] = cellOf(p);
+    for (int y = cy - 1; y <= cy + 1; ++y)
+      for (int x = cx - 1; x <= cx + 1; ++x)
+        if (const auto it = cells_.find({x, y}); it != cells_.end())
+          for (const Vec2& q : it->second) best = std::min(best, (p - q).norm());
+    return best;
+  }
+
+ private:
+  std::pair<int, int> cellOf(const Vec2& p) const {
+    return {static_cast<int>(std::floor(p.x() / cell_)),
+            static_cast<int>(std::floor(p.y() / cell_))};
+  }
+  double cell_;
+  std::map<std::pair<int, int>, std::vector<Vec2>> cells_;
+};
+
+// The glyphs' own centre lines, from a picture of them `factor` times finer than the one
+// seeded: its ink (coverage of half or more) thinned, in the seeded picture's pixels. `all`
+// gets every point of them; `strokes` the points that are strokes, without what thinning adds
+// and what may go: an end branch no longer than twice the ink's half width at its junction (a
+// spur into a corner, as thinning leaves at square ends and outer corners), a point less than
+// half the usual half width deep in the ink (the hook a thinned line makes into a corner of a
+// slanted end), and a piece (connected) shorter than 1.5 spacings (the dot of an i).
+void glyphCentreLines(const cv::Mat& fine, int factor, double spacing, std::vector<Vec2>& all,
+                      std::vector<Vec2>& strokes) {
+  seed::Mask mask(fine.cols, fine.rows);
+  for (int y = 0; y < fine.rows; ++y)
+    for (int x = 0; x < fine.cols; ++x) mask.at(x, y) = fine.at<std::uint8_t>(y, x) < 128;
+  seed::thinToCentreLines(mask);
+  cv::Mat depth, lines(fine.rows, fine.cols, CV_8U, cv::Scalar(0)), labels, stats, centroids;
+  cv::distanceTransform(fine < 128, depth, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  std::vector<float> depths;
+  for (int y = 0; y < fine.rows; ++y)
+    for (int x = 0; x < fine.cols; ++x)
+      if (mask.at(x, y)) {
+        lines.at<std::uint8_t>(y, x) = 255;
+        depths.push_back(depth.at<float>(y, x));
+      }
+  ASSERT_FALSE(depths.empty());
+  std::nth_element(depths.begin(), depths.begin() + depths.size() / 2, depths.end());
+  const float usual = depths[depths.size() / 2];
+  cv::connectedComponentsWithStats(lines, labels, stats, centroids, 8, CV_32S);
+  auto neighbours = [&](int x, int y) {
+    int n = 0;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) n += (dx || dy) && mask.at(x + dx, y + dy);
+    return n;
+  };
+  // End branches: from each end along the line to the first junction.
+  cv::Mat spur(fine.rows, fine.cols, CV_8U, cv::Scalar(0));
+  for (int y = 0; y < fine.rows; ++y)
+    for (int x = 0; x < fine.cols; ++x) {
+      if (!mask.at(x, y) || neighbours(x, y) != 1) continue;
+      std::vector<cv::Point> path = {{x, y}};
+      double length = 0;
+      cv::Point prev(-2, -2), cur(x, y);
+      bool junction = false;
+      while (!junction) {
+        cv::Point next(-1, -1);
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const cv::Point q(cur.x + dx, cur.y + dy);
+            if ((dx || dy) && q != prev && mask.at(q.x, q.y) && next.x < 0) next = q;
+          }
+        if (next.x < 0) break;  // a line with two free ends
+        length += std::hypot(next.x - cur.x, next.y - cur.y);
+        prev = cur;
+        cur = next;
+        junction = neighbours(cur.x, cur.y) >= 3;
+        if (!junction) path.push_back(cur);
+        if (neighbours(cur.x, cur.y) == 1) break;
+      }
+      if (junction && length <= 2 * depth.at<float>(cur.y, cur.x))
+        for (const cv::Point& q : path) spur.at<std::uint8_t>(q.y, q.x) = 1;
+    }
+  for (int y = 0; y < fine.rows; ++y)
+    for (int x = 0; x < fine.cols; ++x) {
+      if (!mask.at(x, y)) continue;
+      const Vec2 p = Vec2(x + 0.5, y + 0.5) / factor;
+      all.push_back(p);
+      const int l = labels.at<int>(y, x);
+      if (stats.at<int>(l, cv::CC_STAT_AREA) >= 1.5 * spacing * factor &&
+          !spur.at<std::uint8_t>(y, x) && depth.at<float>(y, x) >= 0.5f * usual)
+        strokes.push_back(p);
+    }
+}
+
+// Every stroke of `text` at `pixels` an em, seeded at `spacing`, keeps particles on its centre
+// line, measured on the glyphs' own centre lines (glyphCentreLines, four times finer), not the
+// seeder's: no point of a stroke is farther than 1.5 spacings from a particle (no stem, arm,
+// bar or descender lost), every particle is within 1.5 px of a centre line, and no two
+// particles are closer than half the spacing.
+void expectEveryStrokeKept(const std::string& text, float pixels, double spacing) {
+  SCOPED_TRACE(testing::Message() << '"' << text << "\" at " << pixels << " px an em, spacing "
+                                  << spacing);
+  constexpr int kFine = 4;
+  const cv::Mat m = textPicture(text, pixels);
+  const SeedResult r = seedOrFail(m, optionsFor(m, spacing));
+  std::vector<Vec2> particles;
+  for (const SeedLine& line : r.lines)
+    particles.insert(particles.end(), line.particles.begin(), line.particles.end());
+  std::vector<Vec2> all, centre;
+  glyphCentreLines(textPicture(text, pixels, kFine), kFine, spacing, all, centre);
+  ASSERT_FALSE(centre.empty());
+
+  const NearPoints nearParticle(particles, 1.5 * spacing), nearCentre(all, 1.5);
+  int lost = 0, off = 0;
+  double farthest = 0, worstOff = 0;
+  for (const Vec2& p : centre) {
+    const double d = nearParticle.nearest(p);
+    farthest = std::max(farthest, std::min(d, 1e3));
+    if (d > 1.5 * spacing && ++lost <= 8)
+      ADD_FAILURE() << "no particle near the stroke at " << p.transpose();
+  }
+  for (const Vec2& p : particles) {
+    const double d = nearCentre.nearest(p);
+    worstOff = std::max(worstOff, std::min(d, 1e3));
+    if (d > 1.5 && ++off <= 8) ADD_FAILURE() << "a particle off the strokes at " << p.transpose();
+  }
+  EXPECT_EQ(lost, 0) << "of " << centre.size() << " centre line points; farthest " << farthest;
+  EXPECT_EQ(off, 0) << "of " << particles.size() << " particles; worst " << worstOff << " px";
+  double closest = 1e9;  // any two, neighbours along a line included
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    for (std::size_t j = i + 1; j < particles.size(); ++j)
+      closest = std::min(closest, (particles[i] - particles[j]).norm());
+  EXPECT_GE(closest, 0.5 * spacing);
+  Worst worst;
+  worst.see("text_farthest_from_a_particle_of_spacing", farthest / spacing);
+  worst.see("text_off_centre_px", worstOff);
+  worst.see("text_closest_of_spacing", -closest / spacing);
+}
+
+// Letters with stems, arms, bars and descenders in a real font: at 20 and 40 px an em
+// (spacing an eighth of the em: 2.5 px at 20, letters 15 px tall), and at 15 and 16 px an em
+// at 2.5 px (letters about 11 px tall, stems under two pixels: the arms of the k, the stems
+// of b, d, h, the descenders of p and q).
+TEST(Seed, EveryStrokeOfSmallTextKeepsItsParticles) {
+  for (const float pixels : {20.0f, 40.0f}) expectEveryStrokeKept("bdhkltfpq", pixels, pixels / 8);
+  for (const float pixels : {15.0f, 16.0f})
+    expectEveryStrokeKept("detestable bdhkpqt flight", pixels, 2.5);
+}
+
+// A whole line of text, large, at the default spacing: no piece of any stroke lost.
+TEST(Seed, ALargeLineOfTextLosesNoPieceOfAStroke) {
+  const std::string line = "The quick brown fox jumps over the lazy dog 0123456789";
+  expectEveryStrokeKept(line, 100, 5);  // stems 8 px wide: 1.6 spacings
+  expectEveryStrokeKept(line, 64, 4);
 }
 
 // A filled disc with a white bar through it (two filled halves) seeds their outlines:

@@ -220,34 +220,49 @@ Vec2 perpendicular(const Vec2& d) {
   return {-d.y(), d.x()};
 }
 
-// Thinning eats into the round end of a thick stroke: the centre line stops short of the
-// stroke's end by up to half its width. Where a line ends freely, it is carried on
-// straight to half a width short of the drawn end, which is where the stroke's centre
-// line ends (for a round cap, exactly).
-void extendFreeEnds(seed::PixelLine& line, const seed::Mask& drawnLines, double lineWidth) {
+// Thinning eats into the end of a thick stroke: the centre line stops short of the stroke's
+// end by up to half its width, and where the stroke is cut off at a slant its last pixels
+// bend away into a corner of the cut. Where a line ends freely, those last pixels (the ones
+// nearer the paper than three quarters of the line's half width there, and a pixel nearer
+// at least) are taken off, and
+// the line is carried on straight, the way it went, to half a width short of the drawn end,
+// which is where the stroke's centre line ends (for a round cap, exactly).
+void extendFreeEnds(seed::PixelLine& line, const seed::Mask& drawnLines,
+                    const std::vector<float>& reach, double lineWidth) {
   const double limit = 3 * lineWidth + 4;
+  auto reachAt = [&](const Vec2& q) {
+    return reach[drawnLines.index(static_cast<int>(q.x()), static_cast<int>(q.y()))];
+  };
   for (int side = 0; side < 2; ++side) {
     std::vector<Vec2>& p = line.points;
     if (!line.freeEnd[static_cast<std::size_t>(side)] || p.size() < 3) continue;
     const std::size_t n = p.size();
     const std::size_t back =
         std::min(n - 1, static_cast<std::size_t>(std::max(2.0, 1.5 * lineWidth)));
-    const Vec2 end = side == 0 ? p.front() : p.back();
-    const Vec2 inside = side == 0 ? p[back] : p[n - 1 - back];
+    auto at = [&](std::size_t k) -> const Vec2& { return side == 0 ? p[k] : p[n - 1 - k]; };
+    float halfWidth = 0;
+    for (std::size_t k = 0; k <= back; ++k) halfWidth = std::max(halfWidth, reachAt(at(k)));
+    std::size_t bent = 0;  // the pixels that bend off at the end
+    while (bent < back / 2 && reachAt(at(bent)) < std::min(0.75f * halfWidth, halfWidth - 1))
+      ++bent;
+    const std::size_t inner = std::min(n - 1, bent + back);
+    const Vec2 end = at(bent), inside = at(inner);
     if ((end - inside).norm() == 0) continue;
     const Vec2 d = (end - inside).normalized();
-    const double reach = distanceToEdge(drawnLines, end, d, limit);
+    const double ahead = distanceToEdge(drawnLines, end, d, limit);
     const double a = distanceToEdge(drawnLines, inside, perpendicular(d), limit);
     const double b = distanceToEdge(drawnLines, inside, -perpendicular(d), limit);
-    if (reach < 0 || a < 0 || b < 0) continue;
-    const double extension = std::min(reach - 0.5 * (a + b), lineWidth);
-    if (extension < 0.5) continue;
+    if (ahead < 0 || a < 0 || b < 0) continue;
+    const double extension = std::max(0.0, std::min(ahead - 0.5 * (a + b), lineWidth));
+    if (bent == 0 && extension < 0.5) continue;
     std::vector<Vec2> more;
     for (double t = 1; t < extension; t += 1) more.push_back(end + t * d);
-    more.push_back(end + extension * d);
+    if (extension > 0) more.push_back(end + extension * d);
     if (side == 0) {
+      p.erase(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(bent));
       p.insert(p.begin(), more.rbegin(), more.rend());
     } else {
+      p.erase(p.end() - static_cast<std::ptrdiff_t>(bent), p.end());
       p.insert(p.end(), more.begin(), more.end());
     }
   }
@@ -539,7 +554,7 @@ bool seedFromImage(const GreyImage& image, const SeedOptions& options, SeedResul
                            result.scale;
   std::vector<std::pair<double, std::size_t>> byLength;
   for (std::size_t i = 0; i < lines.size(); ++i) {
-    if (outline) extendFreeEnds(lines[i], drawnLines, lineWidth);
+    if (outline) extendFreeEnds(lines[i], drawnLines, reach, lineWidth);
     smooth(lines[i].points, lines[i].closed);
     std::vector<double> s = arcLengths(lines[i].points);
     double length = s.back();

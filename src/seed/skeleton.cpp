@@ -37,6 +37,9 @@ bool bit(unsigned code, int k) {
 // Zhang & Suen (1984): a pixel is removed when it has 2 to 6 neighbours, exactly one 0 -> 1
 // transition around its neighbours, and (first sub-iteration) it lies on a south or east
 // border or a north-west corner, (second) on a north or west border or a south-east corner.
+// With Lü & Wang's (1986) amendment, 3 to 6 neighbours: a pixel with two is the tip of a line
+// two pixels wide, which Zhang-Suen would eat away from its ends (at 15 px an em, the
+// diagonal arms of a k vanished whole); kept, the line thins to one pixel and keeps its length.
 struct ThinningTables {
   std::array<std::array<bool, 256>, 2> zhangSuen{};
   std::array<bool, 256> staircaseCorner{};
@@ -47,7 +50,7 @@ struct ThinningTables {
       int transitions = 0;
       for (int k = 0; k < 8; ++k) transitions += !bit(c, k) && bit(c, (k + 1) % 8);
       const bool n = bit(c, kN), e = bit(c, kE), s = bit(c, kS), w = bit(c, kW);
-      const bool base = b >= 2 && b <= 6 && transitions == 1;
+      const bool base = b >= 3 && b <= 6 && transitions == 1;
       zhangSuen[0][c] = base && !(n && e && s) && !(e && s && w);
       zhangSuen[1][c] = base && !(n && e && w) && !(n && s && w);
       // Yokoi's connectivity number for 8-connected line: 1 exactly when removing the pixel
@@ -337,26 +340,60 @@ class Tracer {
     return d;
   }
 
-  // A branch that ends freely at a junction is a thinning spur when it is no longer than
-  // the line's own reach there: thinning a thick stroke leaves spurs from its centre line
-  // to its corners, about √2 times the stroke's half width long, while a real branch (the
-  // stem of a small d) reaches beyond. With `reach` (each pixel's distance to the paper),
-  // a spur is at most 1.5 times the reach at its junction plus a pixel; without it, at
-  // most spurLength.
+  // How far the ink goes on beyond a branch's free end, along the branch (the direction of
+  // its last three pixels), to the first point on the paper: thinning stops a stroke's
+  // centre line short of where it was drawn (a stroke two pixels wide loses its last
+  // pixel), while a spur to a corner ends at the paper.
+  double beyondTip(const Edge& e, bool tipAtBack, const std::vector<float>& reach,
+                   double limit) const {
+    const std::size_t n = e.pixels.size();
+    const std::size_t k = std::min<std::size_t>(n - 1, 3);
+    const Vec2 tip = centre(tipAtBack ? e.pixels[n - 1] : e.pixels[0]);
+    const Vec2 d = tip - centre(tipAtBack ? e.pixels[n - 1 - k] : e.pixels[k]);
+    if (d.norm() == 0) return 0;
+    const Vec2 u = d.normalized();
+    for (double t = 0.25; t <= limit; t += 0.25) {
+      const Vec2 q = tip + t * u;
+      const int x = static_cast<int>(std::floor(q.x())), y = static_cast<int>(std::floor(q.y()));
+      // The frame of zeros stops the walk before it leaves the mask.
+      if (reach[static_cast<std::size_t>(y + 1) * static_cast<std::size_t>(m_.stride) +
+                static_cast<std::size_t>(x + 1)] <= 0)
+        return t - 0.125;
+    }
+    return limit;
+  }
+
+  // A branch that ends freely at a junction is a thinning spur when it reaches no farther
+  // than the line's own reach there: thinning a thick stroke leaves spurs from its centre
+  // line to its corners, about √2 times the stroke's half width long, while a real branch
+  // (the stem of a small d, the leg of a k) reaches beyond. With `reach` (each pixel's
+  // distance to the paper), a spur is, with the ink beyond its tip, at most 1.5 times the
+  // reach at its junction plus a pixel; where the branch is thinner than its junction (a
+  // thin bar leaving a blot, the middle bar of a small 3), its own half width (the largest
+  // reach along it, the junction pixel left out) plus half a pixel stands for the junction's,
+  // since a spur is as thick as the stroke it leaves at first. Without `reach`, a spur is at
+  // most spurLength long.
   void pruneSpurs(double spurLength, const std::vector<float>* reach) {
     const std::vector<int> d = degrees();
     for (Edge& e : edges_) {
-      if (e.node[0] < 0 || e.node[1] < 0) continue;
+      if (e.node[0] < 0 || e.node[1] < 0 || e.pixels.empty()) continue;
       const int d0 = d[static_cast<std::size_t>(e.node[0])],
                 d1 = d[static_cast<std::size_t>(e.node[1])];
       const bool spur = (d0 == 1 && d1 >= 3) || (d1 == 1 && d0 >= 3);
       if (!spur) continue;
-      double longest = spurLength;
-      if (reach && !e.pixels.empty()) {
-        const std::size_t atJunction = d0 >= 3 ? e.pixels.front() : e.pixels.back();
-        longest = 1.5 * (*reach)[atJunction] + 1.0;
+      double length = pixelLength(e.pixels, m_.stride), longest = spurLength;
+      if (reach) {
+        const double atJunction = (*reach)[d0 >= 3 ? e.pixels.front() : e.pixels.back()];
+        // The branch's own half width: the largest reach along it, its junction pixel left
+        // out.
+        double own = 0;
+        for (std::size_t q = 0; q + 1 < e.pixels.size(); ++q)
+          own = std::max<double>(own, (*reach)[e.pixels[d0 >= 3 ? q + 1 : q]]);
+        longest = 1.5 * std::min(atJunction, own + 0.5) + 1.0;
+        const double beyond = beyondTip(e, d0 >= 3, *reach, longest);
+        length += beyond;
       }
-      if (pixelLength(e.pixels, m_.stride) <= longest) e.alive = false;
+      if (length <= longest) e.alive = false;
     }
   }
 

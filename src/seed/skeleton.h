@@ -33,10 +33,11 @@ struct Mask {
 };
 
 // Thins every line to its one-pixel centre line, keeping the topology (a loop stays a loop,
-// a line keeps its ends). Zhang–Suen thinning, then pixels that only cut a corner of a
-// staircase are removed, so that a line pixel has exactly two neighbours, an end one, and
-// only a junction three or more. Only pixels next to background are ever examined, so the
-// cost follows the amount of line, not the size of the picture.
+// a line keeps its ends, a line two pixels wide keeps its length). Zhang–Suen thinning with
+// Lü–Wang's amendment (a pixel needs three neighbours to go), then pixels that only cut a corner of
+// a staircase are removed, so that a line pixel has exactly two neighbours, an end one, and only a
+// junction three or more. Only pixels next to background are ever examined, so the cost follows the
+// amount of line, not the size of the picture.
 void thinToCentreLines(Mask& mask);
 
 // A traced centre line: pixel centres in picture coordinates (pixel (x, y) has its centre
@@ -51,11 +52,12 @@ struct PixelLine {
 // Traces a thinned mask into lines. Branches that end freely at a junction and are no
 // longer than thinning leaves at the corners of thick strokes are dropped: with `reach`
 // (per mask pixel, as Mask::value, the drawn line's distance to the paper there), those
-// up to 1.5 times the reach at their junction plus a pixel; without it, those up to
-// `spurLength`. At a junction the branches that continue each other most straightly
-// (deflection under 60°) are joined into one line, so that a drawn stroke crossing
-// another stays one line; `spurLength` is also how far along a branch its direction is
-// judged.
+// that, with the ink beyond their tip, reach up to 1.5 times the reach at their junction
+// plus a pixel (for a branch thinner than its junction, its own half width plus half a pixel
+// instead of the junction's); without it, those up to `spurLength`. At a junction the branches that
+// continue each other most straightly (deflection under 60°) are joined into one line, so that a
+// drawn stroke crossing another stays one line; `spurLength` is also how far along a branch its
+// direction is judged.
 std::vector<PixelLine> traceCentreLines(const Mask& thinned, double spurLength,
                                         const std::vector<float>* reach = nullptr);
 
