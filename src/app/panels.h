@@ -43,11 +43,11 @@ enum class MenuCommand {
   OpenRecent,  // MenuChoice::file
   Save,
   SaveAs,
-  ExportPng,        // at the canvas size
-  ExportPngTwice,   // at twice the size
-  Import,           // a contour picture
-  ToggleReplay,     // File > Replay: start it, or leave it
-  ExportTimeLapse,  //
+  ExportPng,       // at the canvas size
+  ExportPngTwice,  // at twice the size
+  Import,          // a contour picture
+  ToggleReplay,    // File > Replay: start it, or leave it
+  ExportTimeLapse,
   Quit,
   Undo,
   Redo,
