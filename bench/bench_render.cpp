@@ -40,7 +40,9 @@ double processCpuMs() {
 }
 
 enum class Scene { Beaded, Scattered, BeadedCovering, PaintedCovering };
-enum class Target { FramebufferObject, Window };
+// Panning: into the window, the view moved by a pixel each frame (one way, then back), as
+// while the painting is dragged, so that the sheet is drawn (and read back) every frame.
+enum class Target { FramebufferObject, Window, Panning };
 
 // The share of the frame's pixels that show water: rendered once with the water and once
 // without, and compared.
@@ -104,12 +106,14 @@ void renderFrame(benchmark::State& state, Scene scene, Target into) {
   double fastest = 1e9;
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
-    if (into == Target::Window)
+    if (into == Target::Panning)
+      doc.view.centerX += (state.iterations() % 2 == 0 ? 1.0 : -1.0) / doc.view.zoom;
+    if (into != Target::FramebufferObject)
       glBindFramebuffer(GL_FRAMEBUFFER, 0);
     else
       target.bind();
     renderer.draw(before, doc.painting.water, blend, doc, kWidth, kHeight);
-    if (into == Target::Window) context.swap();
+    if (into != Target::FramebufferObject) context.swap();
     glFinish();
     fastest = std::min(
         fastest, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
@@ -169,5 +173,7 @@ BENCHMARK_CAPTURE(renderFrame, beaded_window, Scene::Beaded, Target::Window)->Ap
 BENCHMARK_CAPTURE(renderFrame, covering_window, Scene::BeadedCovering, Target::Window)
     ->Apply(sizes);
 BENCHMARK_CAPTURE(renderFrame, scattered_window, Scene::Scattered, Target::Window)->Apply(sizes);
+BENCHMARK_CAPTURE(renderFrame, painted_panning, Scene::PaintedCovering, Target::Panning)
+    ->Apply(sizes);
 
 BENCHMARK_MAIN();

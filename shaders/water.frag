@@ -33,10 +33,9 @@ uniform vec2 uUnderlayOrigin;  // canvas position of its top-left corner
 uniform vec2 uUnderlaySize;    // its size on the canvas, canvas units
 #endif
 
-uniform vec2 uCenter;       // canvas point at the framebuffer's centre
-uniform float uZoom;        // framebuffer pixels per canvas unit
-uniform vec2 uFramebuffer;  // pixels
-#ifndef SHEET_ONLY
+#ifdef SHEET_ONLY
+noperspective in vec2 vCanvas;  // this pixel's canvas point (fullscreen.vert)
+#else
 noperspective in vec2 vField;  // this pixel's place in the field's textures (tiles.vert)
 #endif
 #ifdef WHOLE_FRAME
@@ -68,9 +67,7 @@ vec3 sheet(vec2 p) {
 
 void main() {
 #if defined(SHEET_ONLY)
-  vec2 screen = vec2(gl_FragCoord.x, uFramebuffer.y - gl_FragCoord.y);  // y down
-  vec2 canvas = uCenter + (screen - 0.5 * uFramebuffer) / uZoom;
-  fragColor = vec4(sheet(canvas), 1.0);
+  fragColor = vec4(sheet(vCanvas), 1.0);
 #elif defined(SHADOW_ONLY)
   fragColor = vec4(0.0, 0.0, 0.0, 1.0 - texture(uSurface, vField).g);
 #else

@@ -656,6 +656,14 @@ void fieldPass(WaterRenderer::Gl& g, const FrameLayout& f, const std::vector<Fie
   g.field.build(splats, f.map, f.heightCap);
 }
 
+// The bound mipmapped texture's minifying filter for reads at level `lod`: at level 0
+// (zoomed in) trilinear filtering weighs level 1 by 0, so bilinear filtering of level 0
+// gives the same values from half the texels (on llvmpipe, half the sheet's cost).
+void filterForLevel(float lod) {
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER,
+                  lod > 0 ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+}
+
 // Stage: the sheet (colour, grain, underlay) for this view into the kept sheet texture,
 // and read back for the shading, unless what it shows is unchanged since the last frame.
 void sheetPass(WaterRenderer::Gl& g, const Document& doc, int width, int height) {
@@ -684,17 +692,21 @@ void sheetPass(WaterRenderer::Gl& g, const Document& doc, int width, int height)
   const Program& p = g[g.hasUnderlay ? Shader::SheetUnderlay : Shader::Sheet];
   glUseProgram(p.id);
   setViewUniforms(p, view, width, height, g.maxPointSize);
+  // One grain texel per canvas unit: coarser levels when zoomed out. One picture pixel
+  // covers scale * zoom framebuffer pixels: coarser levels below one.
+  const float grainLod = std::max(0.0f, -std::log2(static_cast<float>(view.zoom)));
+  const float underlayLod =
+      std::max(0.0f, -std::log2(static_cast<float>(placed.scale * view.zoom)));
   glActiveTexture(GL_TEXTURE0 + kGrainUnit);
   glBindTexture(GL_TEXTURE_2D, g.grainTexture);
+  filterForLevel(grainLod);
   glActiveTexture(GL_TEXTURE0 + kUnderlayUnit);
   glBindTexture(GL_TEXTURE_2D, g.underlayTexture);
+  if (g.hasUnderlay) filterForLevel(underlayLod);
   glActiveTexture(GL_TEXTURE0);
   set(p, Uniform::GrainSize, static_cast<float>(kGrainSize));
-  // One grain texel per canvas unit: coarser levels when zoomed out.
-  set(p, Uniform::GrainLod, std::max(0.0f, -std::log2(static_cast<float>(view.zoom))));
-  // One picture pixel covers scale * zoom framebuffer pixels: coarser levels below one.
-  set(p, Uniform::UnderlayLod,
-      std::max(0.0f, -std::log2(static_cast<float>(placed.scale * view.zoom))));
+  set(p, Uniform::GrainLod, grainLod);
+  set(p, Uniform::UnderlayLod, underlayLod);
   set(p, Uniform::UnderlayOpacity, sheet.underlayOpacity);
   set(p, Uniform::UnderlayOrigin, static_cast<float>(placed.offset.x()),
       static_cast<float>(placed.offset.y()));
@@ -924,7 +936,8 @@ void waterPass(WaterRenderer::Gl& g, const ViewSettings& view, const FrameLayout
                const Target& target) {
   const Tiles& t = g.tiles;
   const int width = f.width, height = f.height;
-  const bool overSheet = !getenv("WP_NOFETCH") && t.wholeFrame && target.sheetFormat && g[Shader::WaterOverSheet].id;
+  const bool overSheet =
+      !getenv("WP_NOFETCH") && t.wholeFrame && target.sheetFormat && g[Shader::WaterOverSheet].id;
   if (!t.wholeFrame || overSheet) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, g.sheetFramebuffer);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer);
