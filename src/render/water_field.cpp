@@ -120,8 +120,12 @@ struct SplatKernel {
     // Refraction: the sheet seen displaced towards the drop's centre, as through a lens.
     const float pixelX = 2.0f * (static_cast<float>(x - margin) + 0.5f);
     const float bend = h * bendScale;
-    const int px = std::clamp(static_cast<int>(pixelX - sx * norm * bend), 0, sw - 1);
-    const int py = std::clamp(static_cast<int>(pixelY + sy * norm * bend), 0, sh - 1);
+    // Clamped before the conversion (the same pixels as GLSL's clamp of ivec2(...)), so that
+    // no value is out of an int's range.
+    const int px =
+        static_cast<int>(std::clamp(pixelX - sx * norm * bend, 0.0f, static_cast<float>(sw - 1)));
+    const int py =
+        static_cast<int>(std::clamp(pixelY + sy * norm * bend, 0.0f, static_cast<float>(sh - 1)));
     sheetAt[x] = py * sw + px;
   }
 }
