@@ -251,11 +251,19 @@ void glyphCentreLines(const cv::Mat& fine, int factor, double spacing, std::vect
 // seeder's: no point of a stroke is farther than 1.5 spacings from a particle (no stem, arm,
 // bar or descender lost), every particle is within 1.5 px of a centre line, and no two
 // particles are closer than half the spacing.
-void expectEveryStrokeKept(const std::string& text, float pixels, double spacing) {
+// With `dimmed`, the picture seeded is lit unevenly: its greys scaled from `dimmed` of
+// themselves at the left edge to all of them at the right (paper 255 x dimmed to 255).
+void expectEveryStrokeKept(const std::string& text, float pixels, double spacing,
+                           double dimmed = 1.0) {
   SCOPED_TRACE(testing::Message() << '"' << text << "\" at " << pixels << " px an em, spacing "
-                                  << spacing);
+                                  << spacing << ", light from " << dimmed << " to 1");
   constexpr int kFine = 4;
-  const cv::Mat m = textPicture(text, pixels);
+  cv::Mat m = textPicture(text, pixels);
+  for (int y = 0; y < m.rows; ++y)
+    for (int x = 0; x < m.cols; ++x) {
+      const double light = dimmed + (1 - dimmed) * x / (m.cols - 1);
+      m.at<std::uint8_t>(y, x) = cv::saturate_cast<std::uint8_t>(light * m.at<std::uint8_t>(y, x));
+    }
   const SeedResult r = seedOrFail(m, optionsFor(m, spacing));
   std::vector<Vec2> particles;
   for (const SeedLine& line : r.lines)
@@ -306,6 +314,14 @@ TEST(Seed, ALargeLineOfTextLosesNoPieceOfAStroke) {
   const std::string line = "The quick brown fox jumps over the lazy dog 0123456789";
   expectEveryStrokeKept(line, 100, 5);  // stems 8 px wide: 1.6 spacings
   expectEveryStrokeKept(line, 64, 4);
+}
+
+// A page lit unevenly, its paper from 90 at one side to 255 at the other, darker than the
+// ink on the bright side in part of it: no one grey parts ink from paper, but the light is
+// evened out first, and every stroke keeps its particles, none on the dark paper.
+TEST(Seed, TextOnUnevenlyLitPaperKeepsItsStrokes) {
+  expectEveryStrokeKept("detestable bdhkpqt flight", 20, 2.5, 90.0 / 255);
+  expectEveryStrokeKept("The quick brown fox jumps over the lazy dog", 40, 4, 90.0 / 255);
 }
 
 // A filled disc with a white bar through it (two filled halves) seeds their outlines:

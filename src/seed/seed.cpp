@@ -80,10 +80,65 @@ cv::Mat wrap(const GreyImage& image) {
                  const_cast<std::uint8_t*>(image.pixels.data()));  // NOLINT
 }
 
+// A scan lit unevenly (darker towards a side or a corner) has no one grey that parts its ink
+// from its paper everywhere. The paper's grey is measured in cells of an eighth of the
+// picture's shorter side (at least 16 pixels): the 90th percentile of each, which is paper
+// wherever there is some. Where it changes by kMinUnevenLight grey levels or more across the
+// picture, but smoothly (no two neighbouring cells differ by more than a third of that, as
+// the light of a lamp does and the edge of a filled shape does not), the picture is divided
+// by the paper's grey, interpolated between the cells' centres, so that the paper is white
+// everywhere. Otherwise (even paper, a silhouette, a logo) it is left as it is.
+constexpr double kMinUnevenLight = 48.0;
+
+bool evenOutLight(const cv::Mat& grey, cv::Mat& evened) {
+  const int side = std::max(16, std::min(grey.cols, grey.rows) / 8);
+  const int cols = (grey.cols + side - 1) / side, rows = (grey.rows + side - 1) / side;
+  if (cols * rows < 4) return false;
+  cv::Mat paper(rows, cols, CV_32F);
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c) {
+      const cv::Mat cell = grey(cv::Rect(c * side, r * side, std::min(side, grey.cols - c * side),
+                                         std::min(side, grey.rows - r * side)));
+      std::array<int, 256> histogram{};
+      for (int y = 0; y < cell.rows; ++y) {
+        const std::uint8_t* row = cell.ptr<std::uint8_t>(y);
+        for (int x = 0; x < cell.cols; ++x) ++histogram[row[x]];
+      }
+      int v = 255;
+      for (int below = static_cast<int>(cell.total()); v > 0; --v) {
+        below -= histogram[static_cast<std::size_t>(v)];
+        if (below <= 0.9 * static_cast<double>(cell.total())) break;
+      }
+      paper.at<float>(r, c) = static_cast<float>(std::max(v, 1));
+    }
+  double lo = 0, hi = 0;
+  cv::minMaxLoc(paper, &lo, &hi);
+  float jump = 0;
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c) {
+      if (c + 1 < cols)
+        jump = std::max(jump, std::abs(paper.at<float>(r, c + 1) - paper.at<float>(r, c)));
+      if (r + 1 < rows)
+        jump = std::max(jump, std::abs(paper.at<float>(r + 1, c) - paper.at<float>(r, c)));
+    }
+  if (hi - lo < kMinUnevenLight || jump > (hi - lo) / 3) return false;
+  cv::Mat light, g;
+  cv::resize(paper, light, grey.size(), 0, 0, cv::INTER_LINEAR);
+  grey.convertTo(g, CV_32F);
+  cv::divide(g, light, g, 255.0);
+  g.convertTo(evened, CV_8U);  // saturating: paper lighter than its cell's measure is white
+  return true;
+}
+
 // Outline drawings: the line side of a threshold. Returns false when nothing stands out.
 bool outlineMask(const GreyImage& image, const SeedOptions& options, seed::Mask& mask,
                  int& threshold, bool& lightLines, std::string& error) {
-  const cv::Mat grey = wrap(image);
+  cv::Mat grey = wrap(image);
+  // Uneven light is evened out only for the automatic threshold of dark lines (a threshold
+  // given by hand is a grey of the picture as it is).
+  if (cv::Mat evened; options.threshold < 0 && options.polarity != LinePolarity::LightOnDark &&
+                      evenOutLight(grey, evened))
+    grey = evened;
   int t = options.threshold;
   if (t < 0) {
     cv::Mat ignored;
@@ -91,7 +146,8 @@ bool outlineMask(const GreyImage& image, const SeedOptions& options, seed::Mask&
   }
   // Sizes and mean grey of the two sides: dark (<= t) and light (> t).
   std::array<double, 256> histogram{};
-  for (const std::uint8_t v : image.pixels) histogram[v] += 1;
+  for (int y = 0; y < grey.rows; ++y)
+    for (int x = 0; x < grey.cols; ++x) histogram[grey.at<std::uint8_t>(y, x)] += 1;
   double dark = 0, light = 0, darkSum = 0, lightSum = 0;
   for (int v = 0; v < 256; ++v) {
     (v <= t ? dark : light) += histogram[static_cast<std::size_t>(v)];
@@ -112,8 +168,7 @@ bool outlineMask(const GreyImage& image, const SeedOptions& options, seed::Mask&
   threshold = t;
   mask = seed::Mask(image.width, image.height);
   for (int y = 0; y < image.height; ++y) {
-    const std::uint8_t* row =
-        image.pixels.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width);
+    const std::uint8_t* row = grey.ptr<std::uint8_t>(y);
     std::uint8_t* m = &mask.at(0, y);
     for (int x = 0; x < image.width; ++x) m[x] = (row[x] > t) == lightLines;
   }

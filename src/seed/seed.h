@@ -1,7 +1,8 @@
 // Seeding a painting from a contour picture (the patent's way to start a painting): a
 // particle every `spacing` along the middle of each drawn line, each in a region of its own.
 //
-// The pipeline: grey -> lines (a threshold for outline drawings, Canny edges for photos) ->
+// The pipeline: grey (an unevenly lit scan evened out) -> lines (a threshold for outline
+// drawings, Canny edges for photos) ->
 // filled areas hollowed to their outlines (SeedFill) -> one-pixel centre lines -> polylines (open
 // lines and loops; junctions joined straight on)
 // -> particles evenly along each polyline -> the picture fitted into the canvas.
