@@ -22,7 +22,7 @@ inline float waterHeight(float f, float fh, float edge, float cap) {
 }
 
 // Where the field's tail, that the shadow is made of, starts: a share of the threshold
-// (shaders/surface.frag).
+// (below where shadowLight's shadow begins, 0.3 of it).
 constexpr float kNearEdge = 0.15f;
 
 // A texel of surface() with no water, as one little-endian word (red in the low byte).
@@ -90,6 +90,15 @@ struct SplatKernel {
 [[gnu::always_inline]] inline float smoothstep(float e0, float e1, float x) {
   const float t = std::clamp((x - e0) * (1.0f / (e1 - e0)), 0.0f, 1.0f);
   return t * t * (3.0f - 2.0f * t);
+}
+
+// The light the contact shadow leaves on the sheet, 1 − darkness, from `shade`: the
+// surface's red read where the water that shades this point lies (0.5 · field / threshold
+// outside the water). The shadow fades in from where the field is 0.3 of the threshold,
+// just outside the water's edge, to just inside it: a soft edge as wide as the kernel's
+// tail there (the wider, the larger the drop).
+[[gnu::always_inline]] inline float shadowLight(float depth, float shade) {
+  return 1.0f - depth * smoothstep(0.15f, 0.56f, shade);
 }
 
 // 0 to 1 into 0 to 255, rounded, as GL stores a colour into an 8-bit target.
@@ -484,8 +493,7 @@ WATERPAINT_AVX2_CLONES void WaterField::shadeBand(const SurfaceLook& look, const
       }
       if (kind == BlockShade::ShadowOnly) {
         for (int x = x0; x < x1; ++x) {
-          const std::uint32_t grey =
-              unorm8(1.0f - shadowDepth * smoothstep(0.15f, 0.56f, shade[x]));
+          const std::uint32_t grey = unorm8(shadowLight(shadowDepth, shade[x]));
           dst[x] = grey << 8 | grey << 16 | grey << 24;
         }
         continue;
@@ -502,7 +510,7 @@ WATERPAINT_AVX2_CLONES void WaterField::shadeBand(const SurfaceLook& look, const
       for (int x = x0; x < x1; ++x) {
         const std::uint32_t word = here[x];
         const std::uint32_t red = word & 0xff;
-        const std::uint32_t grey = unorm8(1.0f - shadowDepth * smoothstep(0.15f, 0.56f, shade[x]));
+        const std::uint32_t grey = unorm8(shadowLight(shadowDepth, shade[x]));
         const std::uint32_t seen = static_cast<std::uint32_t>(sheetAt[x]);
         const float n0 = nx[x], n1 = ny[x], n2 = nz[x], t = thick[x];
         // Clear water adds no colour of its own: tinted only when a tint is asked for.
