@@ -475,6 +475,32 @@ std::vector<Placed> placeAlongLines(std::vector<seed::PixelLine>& lines, int wid
   return placed;
 }
 
+// Dots: a blot of ink too small to have a line of a spacing's length (the dot of an i or a
+// full stop in small text) but covering at least a quarter of a spacing squared gets one particle
+// at its centre, where no line's particle is within three quarters of a spacing of it (the dot
+// stands apart from the stem of its i). Smaller specks (noise in a
+// scan) are dropped.
+void addDots(std::vector<Placed>& placed, const seed::Mask& drawnLines, double spacing) {
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(framed(drawnLines) != 0, labels, stats, centroids,
+                                                 8, CV_32S);
+  PointGrid grid(drawnLines.width + 2, drawnLines.height + 2, spacing);
+  for (const Placed& line : placed)
+    for (const Vec2& p : line.particles) grid.add(p + Vec2(1, 1), 0, 0);
+  const auto none = [](int, int) { return false; };
+  for (int l = 1; l < n; ++l) {
+    const int w = stats.at<int>(l, cv::CC_STAT_WIDTH), h = stats.at<int>(l, cv::CC_STAT_HEIGHT);
+    if (stats.at<int>(l, cv::CC_STAT_AREA) < 0.25 * spacing * spacing ||
+        std::max(w, h) > 2 * spacing)
+      continue;
+    // Centroids are of pixel indices in the framed mask: pixel (x, y) of the picture is
+    // (x + 1, y + 1) there, its centre at (x + 0.5, y + 0.5) in picture coordinates.
+    const Vec2 framedCentre(centroids.at<double>(l, 0) + 0.5, centroids.at<double>(l, 1) + 0.5);
+    if (grid.anyCloser(framedCentre, 0.75 * spacing, none)) continue;
+    placed.push_back({{framedCentre - Vec2(1, 1)}, false});
+  }
+}
+
 // The promise, kept whatever the drawing: no two particles closer than `minDistance` except
 // neighbours along a line. A line that folds back on itself is cut where it would break it.
 std::vector<Placed> enforceMinDistance(const std::vector<Placed>& in, int width, int height,
@@ -627,6 +653,7 @@ bool seedFromImage(const GreyImage& image, const SeedOptions& options, SeedResul
   std::vector<Placed> along = placeAlongLines(kept, image.width, image.height, spacing, keepOut);
   if (outline) {
     for (Placed& p : along) centreAcross(p.particles, p.closed, drawnLines, lineWidth);
+    addDots(along, drawnLines, spacing);
   }
   const std::vector<Placed> placed =
       enforceMinDistance(along, image.width, image.height, 0.5 * spacing);
