@@ -324,6 +324,25 @@ TEST(Seed, TextOnUnevenlyLitPaperKeepsItsStrokes) {
   expectEveryStrokeKept("The quick brown fox jumps over the lazy dog", 40, 4, 90.0 / 255);
 }
 
+// Dots: a blot too small for a line a spacing long but a quarter of S² or more in area (the
+// dot of an i) gets one particle at its centre; a speck of a pixel or two gets none.
+TEST(Seed, ADotGetsOneParticleAndASpeckNone) {
+  cv::Mat m = whiteSheet(200, 100);
+  cv::circle(m, {50, 40}, 2, cv::Scalar(0), cv::FILLED);
+  cv::circle(m, {100, 40}, 2, cv::Scalar(0), cv::FILLED);
+  m.at<std::uint8_t>(40, 150) = 0;  // a speck
+  cv::line(m, {20, 80}, {180, 80}, cv::Scalar(0), 3);
+  const SeedResult r = seedOrFail(m, optionsFor(m, 5));
+  std::vector<Vec2> dots, specks;
+  for (const SeedLine& line : r.lines)
+    for (const Vec2& p : line.particles)
+      if (p.y() < 60) (p.x() < 125 ? dots : specks).push_back(p);
+  ASSERT_EQ(dots.size(), 2u);
+  EXPECT_LE((dots[0] - drawn(50, 40)).norm(), 0.5);
+  EXPECT_LE((dots[1] - drawn(100, 40)).norm(), 0.5);
+  EXPECT_TRUE(specks.empty());
+}
+
 // A filled disc with a white bar through it (two filled halves) seeds their outlines:
 // every particle within 1.5 px of the ink's edge, none inside, and the whole edge has
 // particles along it. Forced to centre lines (SeedFill::Skeleton), the inside has them.
