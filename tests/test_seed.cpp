@@ -324,6 +324,27 @@ TEST(Seed, TextOnUnevenlyLitPaperKeepsItsStrokes) {
   expectEveryStrokeKept("The quick brown fox jumps over the lazy dog", 40, 4, 90.0 / 255);
 }
 
+// On unevenly lit paper the threshold is a grey of the evened picture whether it is found or
+// given: the automatic one given back by hand (as the import panel's hand-set threshold
+// starts) seeds the same particles.
+TEST(Seed, AThresholdGivenByHandMeansWhatTheAutomaticOneMeant) {
+  cv::Mat m = textPicture("detestable bdhkpqt flight", 20);
+  for (int y = 0; y < m.rows; ++y)
+    for (int x = 0; x < m.cols; ++x) {
+      const double light = 90.0 / 255 + (1 - 90.0 / 255) * x / (m.cols - 1);
+      m.at<std::uint8_t>(y, x) = cv::saturate_cast<std::uint8_t>(light * m.at<std::uint8_t>(y, x));
+    }
+  SeedOptions options = optionsFor(m, 2.5);
+  const SeedResult automatic = seedOrFail(m, options);
+  ASSERT_GE(automatic.threshold, 0);
+  options.threshold = automatic.threshold;
+  const SeedResult byHand = seedOrFail(m, options);
+  EXPECT_EQ(byHand.threshold, automatic.threshold);
+  ASSERT_EQ(byHand.lines.size(), automatic.lines.size());
+  for (std::size_t i = 0; i < byHand.lines.size(); ++i)
+    EXPECT_EQ(byHand.lines[i].particles, automatic.lines[i].particles) << "line " << i;
+}
+
 // Dots: a blot too small for a line a spacing long but a quarter of S² or more in area (the
 // dot of an i) gets one particle at its centre; a speck of a pixel or two gets none.
 TEST(Seed, ADotGetsOneParticleAndASpeckNone) {

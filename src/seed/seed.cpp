@@ -1,6 +1,6 @@
 #include "seed/seed.h"
 
-#include "io/painting_file.h"
+#include "model/limits.h"
 #include "seed/skeleton.h"
 
 #include <opencv2/core.hpp>
@@ -134,10 +134,11 @@ bool evenOutLight(const cv::Mat& grey, cv::Mat& evened) {
 bool outlineMask(const GreyImage& image, const SeedOptions& options, seed::Mask& mask,
                  int& threshold, bool& lightLines, std::string& error) {
   cv::Mat grey = wrap(image);
-  // Uneven light is evened out only for the automatic threshold of dark lines (a threshold
-  // given by hand is a grey of the picture as it is).
-  if (cv::Mat evened; options.threshold < 0 && options.polarity != LinePolarity::LightOnDark &&
-                      evenOutLight(grey, evened))
+  // Uneven light is evened out for dark lines, with the automatic threshold and with one
+  // given by hand alike: a threshold is always a grey of the same picture, so that the
+  // automatic one, which the import panel offers as the start of a hand-set one (and the
+  // command line prints), gives the same lines when it is given by hand.
+  if (cv::Mat evened; options.polarity != LinePolarity::LightOnDark && evenOutLight(grey, evened))
     grey = evened;
   int t = options.threshold;
   if (t < 0) {
