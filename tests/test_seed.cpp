@@ -367,6 +367,31 @@ TEST(Seed, ADotGetsOneParticleAndASpeckNone) {
 // A filled disc with a white bar through it (two filled halves) seeds their outlines:
 // every particle within 1.5 px of the ink's edge, none inside, and the whole edge has
 // particles along it. Forced to centre lines (SeedFill::Skeleton), the inside has them.
+// A logo that fills most of its picture, on white (python3-skimage's logo.png is a disc
+// over 78 % of it): the white round it holds the picture's edge, so it is the ground and
+// the disc's outline is seeded; not the white, whose outline would run along the picture's
+// edge. A dark drawing with white lines inside it (the edge all dark) still gets them.
+TEST(Seed, TheSideThatHoldsThePicturesEdgeIsTheGround) {
+  cv::Mat m = whiteSheet(400, 400);
+  cv::circle(m, cv::Point(200, 200), 190, cv::Scalar(60), cv::FILLED, cv::LINE_8);
+  const SeedResult r = seedOrFail(m, optionsFor(m, 5));
+  EXPECT_FALSE(r.lightLines);
+  int onTheEdge = 0, onTheDisc = 0;
+  for (const SeedLine& line : r.lines)
+    for (const Vec2& p : line.particles) {
+      const Vec2 q = p - drawn(200, 200);
+      onTheDisc += std::abs(q.norm() - 190) <= 2;
+      const Vec2 c = p - drawn(0, 0);
+      onTheEdge += std::min({c.x(), c.y(), 400 - c.x(), 400 - c.y()}) < 5;
+    }
+  EXPECT_EQ(onTheEdge, 0);
+  EXPECT_GT(onTheDisc, 0.9 * 2 * 3.14159265 * 190 / 5);
+  cv::Mat dark(300, 300, CV_8U, cv::Scalar(30));
+  cv::line(dark, {40, 150}, {260, 150}, cv::Scalar(230), 3);
+  const SeedResult lines = seedOrFail(dark, optionsFor(dark, 5));
+  EXPECT_TRUE(lines.lightLines);
+}
+
 TEST(Seed, AFilledShapeSeedsItsOutline) {
   cv::Mat m = whiteSheet(500, 500);
   cv::circle(m, cv::Point(250, 250), 150, cv::Scalar(0), cv::FILLED, cv::LINE_8);

@@ -21,6 +21,10 @@ constexpr int kSmoothingPasses = 4;
 // Two classes of grey closer than this are one ground with noise, not lines on a ground.
 constexpr double kMinContrast = 24.0;
 
+// The share of the picture's edge pixels on one side of the threshold that makes that side
+// the ground (linesAreLight).
+constexpr double kGroundEdgeShare = 0.9;
+
 // Points in picture pixels, found by position: a uniform grid of linked lists.
 class PointGrid {
  public:
@@ -130,6 +134,30 @@ bool evenOutLight(const cv::Mat& grey, cv::Mat& evened) {
   return true;
 }
 
+// Which side of the threshold `t` the lines are when nobody says: the other side from the
+// one that holds nearly all of the picture's edge (the paper round a drawing, the white
+// round a logo or a silhouette, however much of the picture the shape fills); when the
+// edge is mixed (a drawing cut off by the picture's edge), the side that covers less of
+// the picture. `light` and `dark`: how many pixels each side holds.
+bool linesAreLight(const cv::Mat& grey, int t, double light, double dark) {
+  double edge = 0, lightEdge = 0;
+  auto see = [&](int x, int y) {
+    edge += 1;
+    lightEdge += grey.at<std::uint8_t>(y, x) > t ? 1 : 0;
+  };
+  for (int x = 0; x < grey.cols; ++x) {
+    see(x, 0);
+    see(x, grey.rows - 1);
+  }
+  for (int y = 1; y + 1 < grey.rows; ++y) {
+    see(0, y);
+    see(grey.cols - 1, y);
+  }
+  if (lightEdge >= kGroundEdgeShare * edge) return false;
+  if (lightEdge <= (1 - kGroundEdgeShare) * edge) return true;
+  return light < dark;
+}
+
 // Outline drawings: the line side of a threshold. Returns false when nothing stands out.
 bool outlineMask(const GreyImage& image, const SeedOptions& options, seed::Mask& mask,
                  int& threshold, bool& lightLines, std::string& error) {
@@ -162,7 +190,7 @@ bool outlineMask(const GreyImage& image, const SeedOptions& options, seed::Mask&
     return false;
   }
   switch (options.polarity) {
-    case LinePolarity::Auto: lightLines = light < dark; break;
+    case LinePolarity::Auto: lightLines = linesAreLight(grey, t, light, dark); break;
     case LinePolarity::DarkOnLight: lightLines = false; break;
     case LinePolarity::LightOnDark: lightLines = true; break;
   }
