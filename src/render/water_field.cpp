@@ -426,9 +426,10 @@ void WaterField::shade(const SurfaceLook& look, const SheetPixels& sheet,
   });
 }
 
-// Texels [x0, x1) of row y, all of which are shaded: the surface's colour where it is
-// water, the shadow's light elsewhere. Loops without branches, over arrays, so that they
-// vectorize; the sheet is read texel by texel between them.
+// Rows [from, to) of shaded(): on each run of blocks that need the same, the shadow's light,
+// and on water blocks the surface's colour where it is water. Loops without branches, over
+// arrays, so that they vectorize (the shadow's read has a plain copy for runs that reach the
+// field's edge, whose clamped reads do not); the sheet is read texel by texel between them.
 WATERPAINT_AVX2_CLONES void WaterField::shadeBand(const SurfaceLook& look, const SheetPixels& sheet,
                                                   const std::vector<BlockShade>& blocks, int from,
                                                   int to, ShadeRow& row) {
