@@ -48,7 +48,7 @@ target_compile_definitions(waterpaint_seed_tests PRIVATE
   WATERPAINT_CLI="$<TARGET_FILE:waterpaint-cli>"
   WATERPAINT_ASSETS="${PROJECT_SOURCE_DIR}/assets"
   WATERPAINT_TESTS="${PROJECT_SOURCE_DIR}/tests"
-  WATERPAINT_FONT="/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")
+  WATERPAINT_FONTS="/usr/share/fonts/truetype/dejavu/")
 add_dependencies(waterpaint_seed_tests waterpaint-cli)
 waterpaint_warnings(waterpaint_seed_tests)
 gtest_discover_tests(waterpaint_seed_tests DISCOVERY_TIMEOUT 60)

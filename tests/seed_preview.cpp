@@ -1,6 +1,6 @@
 // A debug view for seeding, to judge by eye: the picture in grey, each seeded line in its
 // own colour, a dot per particle, rings drawn closed. Not a test; not installed.
-//   waterpaint_seed_preview IMAGE SPACING OUT.png [edges] [zoom]
+//   waterpaint_seed_preview IMAGE SPACING OUT.png [edges] [zoom] [dot radius, picture pixels]
 #include "seed/seed.h"
 
 #include <opencv2/imgcodecs.hpp>
@@ -12,7 +12,7 @@
 
 int main(int argc, char** argv) {
   if (argc < 4) {
-    std::fprintf(stderr, "usage: %s IMAGE SPACING OUT.png [edges] [zoom]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s IMAGE SPACING OUT.png [edges] [zoom] [dot radius]\n", argv[0]);
     return 2;
   }
   wp::GreyImage image;
@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   options.canvas = {image.width, image.height};
   if (argc > 4 && std::string(argv[4]) == "edges") options.mode = wp::SeedMode::Edges;
   const double zoom = argc > 5 ? std::atof(argv[5]) : 1.0;
+  const double dot = argc > 6 ? std::atof(argv[6]) : 1.5;
   wp::SeedResult seed;
   if (!wp::seedFromImage(image, options, seed, error)) {
     std::fprintf(stderr, "error: %s\n", error.c_str());
@@ -53,7 +54,7 @@ int main(int argc, char** argv) {
       cv::line(view, at(line.particles.back()), at(line.particles.front()), colour, 1, cv::LINE_AA,
                shift);
     for (const wp::Vec2& p : line.particles)
-      cv::circle(view, at(p), static_cast<int>(1.5 * zoom * (1 << shift)), colour, cv::FILLED,
+      cv::circle(view, at(p), static_cast<int>(dot * zoom * (1 << shift)), colour, cv::FILLED,
                  cv::LINE_AA, shift);
   }
   cv::imwrite(argv[3], view);

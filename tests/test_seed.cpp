@@ -111,17 +111,24 @@ struct InkEdge {
   }
 };
 
-// `text` drawn dark on white with a real font (DejaVu Sans) at `pixels` per em, stb_truetype's
-// antialiased coverage as grey levels. With `factor` > 1 the same picture `factor` times
-// finer: every glyph at the same place (its origin at `factor` times the integer origin it
-// has at factor 1), so that pixel (x, y) of the fine picture is the point
+// Fonts of Debian's fonts-dejavu-core.
+constexpr const char* kSans = "DejaVuSans.ttf";
+constexpr const char* kSansBold = "DejaVuSans-Bold.ttf";
+constexpr const char* kSerifBold = "DejaVuSerif-Bold.ttf";
+
+// `text` drawn dark on white with a real font (`font`, a file of WATERPAINT_FONTS) at `pixels`
+// per em, stb_truetype's antialiased coverage as grey levels. With `factor` > 1 the same picture
+// `factor` times finer: every glyph at the same place (its origin at `factor` times the integer
+// origin it has at factor 1), so that pixel (x, y) of the fine picture is the point
 // ((x + 0.5) / factor, (y + 0.5) / factor) of the plain one.
-cv::Mat textPicture(const std::string& text, float pixels, int factor = 1) {
-  std::ifstream in(WATERPAINT_FONT, std::ios::binary);
+cv::Mat textPicture(const std::string& text, float pixels, int factor = 1,
+                    const char* fontFile = kSans) {
+  const std::string path = std::string(WATERPAINT_FONTS) + fontFile;
+  std::ifstream in(path, std::ios::binary);
   const std::vector<unsigned char> font((std::istreambuf_iterator<char>(in)),
                                         std::istreambuf_iterator<char>());
   stbtt_fontinfo info;
-  EXPECT_TRUE(!font.empty() && stbtt_InitFont(&info, font.data(), 0)) << WATERPAINT_FONT;
+  EXPECT_TRUE(!font.empty() && stbtt_InitFont(&info, font.data(), 0)) << path;
   const float scale = stbtt_ScaleForPixelHeight(&info, pixels);
   const float fine = stbtt_ScaleForPixelHeight(&info, pixels * static_cast<float>(factor));
   const int baseline = static_cast<int>(pixels) + 4;
@@ -254,11 +261,12 @@ void glyphCentreLines(const cv::Mat& fine, int factor, double spacing, std::vect
 // With `dimmed`, the picture seeded is lit unevenly: its greys scaled from `dimmed` of
 // themselves at the left edge to all of them at the right (paper 255 x dimmed to 255).
 void expectEveryStrokeKept(const std::string& text, float pixels, double spacing,
-                           double dimmed = 1.0) {
-  SCOPED_TRACE(testing::Message() << '"' << text << "\" at " << pixels << " px an em, spacing "
-                                  << spacing << ", light from " << dimmed << " to 1");
+                           double dimmed = 1.0, const char* font = kSans) {
+  SCOPED_TRACE(testing::Message() << '"' << text << "\" in " << font << " at " << pixels
+                                  << " px an em, spacing " << spacing << ", light from " << dimmed
+                                  << " to 1");
   constexpr int kFine = 4;
-  cv::Mat m = textPicture(text, pixels);
+  cv::Mat m = textPicture(text, pixels, 1, font);
   for (int y = 0; y < m.rows; ++y)
     for (int x = 0; x < m.cols; ++x) {
       const double light = dimmed + (1 - dimmed) * x / (m.cols - 1);
@@ -269,22 +277,22 @@ void expectEveryStrokeKept(const std::string& text, float pixels, double spacing
   for (const SeedLine& line : r.lines)
     particles.insert(particles.end(), line.particles.begin(), line.particles.end());
   std::vector<Vec2> all, centre;
-  glyphCentreLines(textPicture(text, pixels, kFine), kFine, spacing, all, centre);
+  glyphCentreLines(textPicture(text, pixels, kFine, font), kFine, spacing, all, centre);
   ASSERT_FALSE(centre.empty());
 
   const NearPoints nearParticle(particles, 1.5 * spacing), nearCentre(all, 1.5);
   int lost = 0, off = 0;
   double farthest = 0, worstOff = 0;
   for (const Vec2& p : centre) {
-    const double d = nearParticle.nearest(p);
-    farthest = std::max(farthest, std::min(d, 1e3));
-    if (d > 1.5 * spacing && ++lost <= 8)
-      ADD_FAILURE() << "no particle near the stroke at " << p.transpose();
+      const double d = nearParticle.nearest(p);
+      farthest = std::max(farthest, std::min(d, 1e3));
+      if (d > 1.5 * spacing && ++lost <= 8)
+        ADD_FAILURE() << "no particle near the stroke at " << p.transpose();
   }
   for (const Vec2& p : particles) {
-    const double d = nearCentre.nearest(p);
-    worstOff = std::max(worstOff, std::min(d, 1e3));
-    if (d > 1.5 && ++off <= 8) ADD_FAILURE() << "a particle off the strokes at " << p.transpose();
+      const double d = nearCentre.nearest(p);
+      worstOff = std::max(worstOff, std::min(d, 1e3));
+      if (d > 1.5 && ++off <= 8) ADD_FAILURE() << "a particle off the strokes at " << p.transpose();
   }
   EXPECT_EQ(lost, 0) << "of " << centre.size() << " centre line points; farthest " << farthest;
   EXPECT_EQ(off, 0) << "of " << particles.size() << " particles; worst " << worstOff << " px";
@@ -314,6 +322,45 @@ TEST(Seed, ALargeLineOfTextLosesNoPieceOfAStroke) {
   const std::string line = "The quick brown fox jumps over the lazy dog 0123456789";
   expectEveryStrokeKept(line, 100, 5);  // stems 8 px wide: 1.6 spacings
   expectEveryStrokeKept(line, 64, 4);
+}
+
+// Bold faces, their strokes about two spacings wide: every stroke kept. (At 32 and 40 px an
+// em, strokes near 3 spacings, the hook of the f, the foot of the t and the serifs of the
+// serif face lose their particles: see docs/seeding.md.)
+TEST(Seed, EveryStrokeOfBoldTextKeepsItsParticles) {
+  for (const char* font : {kSansBold, kSerifBold})
+    expectEveryStrokeKept("detestable bdhkpqt flight", 24, 2.5, 1.0, font);
+}
+
+// The crossbar of a bold t is two arms hardly longer than the stem is wide, as short as the
+// spurs that thinning leaves at the corners of a thick stroke's end; but each goes on straight
+// from the other, and both keep water.
+TEST(Seed, TheCrossbarOfABoldTKeepsBothArms) {
+  for (const float pixels : {32.0f, 40.0f}) {
+    SCOPED_TRACE(testing::Message() << pixels << " px an em");
+    const cv::Mat m = textPicture("t", pixels, 1, kSansBold);
+    // The stem: the ink's columns a quarter of the way up from the picture's lowest ink; the
+    // bar: the rows where the ink is widest.
+    int top = m.rows, bottom = 0, barRow = 0, barWidth = 0;
+    for (int y = 0; y < m.rows; ++y) {
+      const int width = cv::countNonZero(m.row(y) < 128);
+      if (width > 0) top = std::min(top, y), bottom = y;
+      if (width > barWidth) barWidth = width, barRow = y;
+    }
+    const cv::Mat stemRow = m.row(bottom - (bottom - top) / 4) < 128;
+    int stemLeft = m.cols, stemRight = 0;
+    for (int x = 0; x < m.cols; ++x)
+      if (stemRow.at<std::uint8_t>(0, x)) stemLeft = std::min(stemLeft, x), stemRight = x;
+    int left = 0, right = 0;
+    for (const SeedLine& line : seedOrFail(m, optionsFor(m, 2.5)).lines)
+      for (const Vec2& p : line.particles) {
+        if (std::abs(p.y() - (barRow + 0.5)) > 3) continue;
+        left += p.x() < stemLeft;
+        right += p.x() > stemRight + 1;
+      }
+    EXPECT_GE(left, 1);
+    EXPECT_GE(right, 1);
+  }
 }
 
 // A page lit unevenly, its paper from 90 at one side to 255 at the other, darker than the
@@ -554,6 +601,56 @@ TEST(Seed, WhereLinesMeetNoTwoParticlesAreCloserThanHalfTheSpacing) {
         SCOPED_TRACE("Y");
         checkJunctions({{{200, 200}, {200, 360}}, {{200, 200}, {60, 60}}, {{200, 200}, {340, 60}}},
                        thickness, spacing, worst);
+      }
+    }
+  }
+}
+
+// Where a stroke meets another one, its water reaches the other's: every point of the drawn
+// centre lines has a particle within a spacing, at T and L joins and crossings of lines up to
+// 3 spacings wide, the joins included (a line's free end may stop short: half its width, and
+// up to 3/4 S beyond its last particle). Lines 2.4 spacings wide, as in bold text, used to
+// be taken for areas where they meet, and lost two spacings of water there.
+TEST(Seed, WhereStrokesMeetTheWaterHasNoGap) {
+  const std::vector<std::vector<Segment>> drawings = {
+      {{{50, 100}, {350, 100}}, {{200, 100}, {200, 350}}},                              // T
+      {{{50, 200}, {350, 200}}, {{200, 50}, {200, 350}}},                               // cross
+      {{{60, 60}, {60, 300}}, {{60, 300}, {300, 300}}},                                 // L
+      {{{100, 100}, {300, 100}}, {{300, 100}, {300, 300}}, {{300, 300}, {100, 300}}}};  // U
+  Worst worst;
+  for (const int thickness : {3, 5, 7, 9}) {
+    for (const double spacing : {2.5, 4.0, 6.0}) {
+      // cv::line draws thickness + 1 pixels wide; wider than 3 spacings, it is an area,
+      // whose outline is seeded.
+      if (thickness + 1 > 3 * spacing) continue;
+      for (std::size_t d = 0; d < drawings.size(); ++d) {
+        const std::vector<Segment>& drawing = drawings[d];
+        cv::Mat m = whiteSheet(400, 400);
+        for (const Segment& s : drawing)
+          cv::line(m, s.a, s.b, cv::Scalar(0), thickness, cv::LINE_8);
+        const SeedResult r = seedOrFail(m, optionsFor(m, spacing));
+        std::vector<Vec2> particles;
+        for (const SeedLine& line : r.lines)
+          particles.insert(particles.end(), line.particles.begin(), line.particles.end());
+        const NearPoints near(particles, 3 * spacing);
+        const auto freeEnd = [&](const Vec2& p) {
+          for (const Segment& s : drawing)
+            if (distanceToSegment(p, drawn(s.a.x, s.a.y), drawn(s.b.x, s.b.y)) > 1) return false;
+          return true;  // on no other segment: the only one near p
+        };
+        double farthest = 0;
+        for (const Segment& s : drawing) {
+          const Vec2 a = drawn(s.a.x, s.a.y), b = drawn(s.b.x, s.b.y);
+          for (double t = 0; t <= 1; t += 0.25 / (b - a).norm()) {
+            const Vec2 p = a + t * (b - a);
+            const bool nearAnEnd = std::min((p - a).norm(), (p - b).norm()) < thickness;
+            if (nearAnEnd && freeEnd(p)) continue;
+            farthest = std::max(farthest, near.nearest(p) / spacing);
+          }
+        }
+        EXPECT_LE(farthest, 1.0) << "thickness " << thickness << ", spacing " << spacing
+                                 << ", drawing " << d;
+        worst.see("join_gap_of_spacing", farthest);
       }
     }
   }

@@ -238,12 +238,15 @@ cv::Mat framed(const seed::Mask& mask) {
 }
 
 // Filled areas of ink hollowed to their outlines (SeedFill): where the ink is locally
-// wider than 3 spacings (its distance transform passes 1.5 S, over at least the area of a
-// disc of radius S), that part of the ink is an area. Its pixels within 1.5 S of such a core are
-// removed from the mask, all but those next to the paper, a ring one or two pixels wide that
-// thinning turns into the outline; thinner lines that leave the area stay as they are and join the
-// ring. A marker line 14 pixels wide at the default spacing (5) stays one line: its half width, 7,
-// is under 1.5 S = 7.5. With SeedFill::Outline all the ink is area.
+// wider than 3 spacings (its distance transform passes 1.5 S + 0.5, over at least the area of
+// a disc of radius S), that part of the ink is an area. The distance transform measures to
+// the centre of the nearest paper pixel, half a pixel beyond the ink's edge: a line 7 pixels
+// wide reaches 4 in its middle pixel, and at a spacing of 2.5 (bold text) it is 2.8 spacings
+// wide, a line. Its pixels within 1.5 S of such a core are removed from the mask, all but
+// those next to the paper, a ring one or two pixels wide that thinning turns into the outline;
+// thinner lines that leave the area stay as they are and join the ring. A marker line 14 pixels
+// wide at the default spacing (5) stays one line: it reaches 7 (its middle pixels), under
+// 1.5 S + 0.5 = 8. With SeedFill::Outline all the ink is area.
 void hollowFilledAreas(seed::Mask& mask, SeedFill fill, double spacingPx) {
   if (fill == SeedFill::Skeleton) return;
   const int w = mask.width, h = mask.height;
@@ -254,9 +257,9 @@ void hollowFilledAreas(seed::Mask& mask, SeedFill fill, double spacingPx) {
   } else {
     cv::Mat inside;
     cv::distanceTransform(ink, inside, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-    // Cores: the parts over 1.5 S from the paper, each at least a disc of radius S. Where
-    // thick lines cross, the ink is a little wider too, but only over a few pixels.
-    cv::Mat wide = inside > 1.5 * spacingPx, labels, stats, centroids;
+    // Cores: the parts over 1.5 S from the paper's edge, each at least a disc of radius S.
+    // Where thick lines cross, the ink is a little wider too, but only over a few pixels.
+    cv::Mat wide = inside > 1.5 * spacingPx + 0.5, labels, stats, centroids;
     cv::connectedComponentsWithStats(wide, labels, stats, centroids, 8, CV_32S);
     const double least = 3.14159265 * spacingPx * spacingPx;
     cv::Mat core(h, w, CV_8U, cv::Scalar(0));
@@ -269,7 +272,9 @@ void hollowFilledAreas(seed::Mask& mask, SeedFill fill, double spacingPx) {
           any = true;
         }
     if (!any) return;
-    const int r = static_cast<int>(std::ceil(1.5 * spacingPx));
+    // Grown back by 1.5 S and a pixel: what the core's measure left out (half a pixel) and
+    // the pixel grid of the disc (half a pixel), so that the sharp corners of an area are in it.
+    const int r = static_cast<int>(std::ceil(1.5 * spacingPx + 1.0));
     cv::dilate(core, area,
                cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1)));
     area &= ink;
@@ -414,16 +419,34 @@ Vec2 pointAt(const std::vector<Vec2>& p, const std::vector<double>& s, double at
   return p[segment] + t * (p[segment + 1] - p[segment]);
 }
 
-// Particles exactly `spacing` apart along [from, to] of the polyline, n = round(length / S)
-// of them, centred: each stands for S of line, and the piece's ends are a quarter to three
-// quarters of a spacing beyond the first and last. Exact spacing even on a short piece,
-// which equal division (length / n) could not give: 1.5 S in two would be 0.75 S apart.
+// Particles exactly `spacing` apart along [from, to] of the polyline, as many as fit with
+// the room each end asks for beyond the last particle. A free end, where the stroke stops,
+// gets a quarter to three quarters of a spacing: each particle stands for S of line, so a
+// piece with two free ends gets n = round(length / S), centred. An end that is `held` (it
+// meets a junction, or was cut where the line comes near particles already placed) gets at
+// most half a spacing, down to none: the water must reach the line it joins, and a piece cut
+// at a junction starts 0.5 S + 1 px from that line's particles already, which a centred
+// placement would push up to three quarters of a spacing farther (a gap of nearly two
+// spacings where a thick stem meets a bowl). Exact spacing even on a short piece, which
+// equal division (length / n) could not give: 1.5 S in two would be 0.75 S apart.
 std::vector<Vec2> evenlyOnPiece(const std::vector<Vec2>& p, const std::vector<double>& s,
-                                double from, double to, double spacing) {
+                                double from, double to, double spacing,
+                                std::array<bool, 2> held = {false, false}) {
   if (p.size() == 1) return {p[0]};
   const double length = to - from;
-  const int n = std::max(1, static_cast<int>(std::lround(length / spacing)));
-  const double first = from + 0.5 * (length - (n - 1) * spacing);
+  // The least and most room beyond the first particle (index 0) and the last (1).
+  std::array<double, 2> least{}, most{};
+  for (int end = 0; end < 2; ++end) {
+    least[static_cast<std::size_t>(end)] =
+        held[static_cast<std::size_t>(end)] ? 0.0 : 0.25 * spacing;
+    most[static_cast<std::size_t>(end)] =
+        held[static_cast<std::size_t>(end)] ? 0.5 * spacing : 0.75 * spacing;
+  }
+  const int n =
+      std::max(1, static_cast<int>(std::floor((length - least[0] - least[1]) / spacing)) + 1);
+  const double rest = length - (n - 1) * spacing;  // shared by the two ends
+  const double lo = std::max(least[0], rest - most[1]), hi = std::min(most[0], rest - least[1]);
+  const double first = from + (lo <= hi ? 0.5 * (lo + hi) : 0.5 * rest);
   std::vector<Vec2> out;
   out.reserve(static_cast<std::size_t>(n));
   std::size_t segment = 0;
@@ -490,7 +513,12 @@ std::vector<Placed> placeAlongLines(std::vector<seed::PixelLine>& lines, int wid
         }
         std::size_t j = i;
         while (j + 1 < open.size() && openFree[j + 1]) ++j;
-        pieces.push_back({evenlyOnPiece(open, s, s[i], s[j], spacing), false});
+        // Held: cut (a point next to it is near particles placed), or where the line meets
+        // a junction. A ring cut open starts and ends at cuts.
+        const bool heldAtFirst = i > 0 || line.closed;
+        const bool heldAtLast = j + 1 < open.size() || line.closed;
+        pieces.push_back(
+            {evenlyOnPiece(open, s, s[i], s[j], spacing, {heldAtFirst, heldAtLast}), false});
         i = j + 1;
       }
     }

@@ -170,6 +170,10 @@ void thinToCentreLines(Mask& mask) {
 
 namespace {
 
+// A spur candidate whose direction out of its junction is within 30° of straight on from
+// another branch's is a bar's arm (Tracer::pruneSpurs): cos 30°.
+constexpr double kBarStraightness = 0.866;
+
 struct Edge {
   std::vector<std::size_t> pixels;
   int node[2] = {-1, -1};  // the node at each end; -1 for none (a loop)
@@ -373,14 +377,33 @@ class Tracer {
   // reach along it, the junction pixel left out) plus half a pixel stands for the junction's,
   // since a spur is as thick as the stroke it leaves at first. Without `reach`, a spur is at
   // most spurLength long.
+  // A branch that goes on straight from one other branch across its junction (within 30°,
+  // kBarStraightness) is never a spur, however short: the two arms of a bar through a stroke,
+  // such as the crossbar of a bold t, are hardly longer than the stem is wide. A spur leaves
+  // the line it is a corner of at 45° or more (a square end's two spurs, the one into an
+  // outer corner), or goes on straight from two branches at once: the spur into the tip where
+  // two strokes meet at a sharp angle (the middle of a w) halves that angle.
   void pruneSpurs(double spurLength, const std::vector<float>* reach) {
     const std::vector<int> d = degrees();
+    std::vector<std::vector<std::pair<std::size_t, int>>> at(static_cast<std::size_t>(nodes_));
+    for (std::size_t i = 0; i < edges_.size(); ++i)
+      for (int s = 0; s < 2; ++s)
+        if (edges_[i].alive && edges_[i].node[s] >= 0)
+          at[static_cast<std::size_t>(edges_[i].node[s])].push_back({i, s});
+    auto goesOnStraight = [&](const Edge& e, int side) {
+      const Vec2 out = direction(e, side, spurLength);
+      int straight = 0;
+      for (const auto& [other, otherSide] : at[static_cast<std::size_t>(e.node[side])])
+        straight += &edges_[other] != &e &&
+                    out.dot(direction(edges_[other], otherSide, spurLength)) < -kBarStraightness;
+      return straight == 1;
+    };
     for (Edge& e : edges_) {
       if (e.node[0] < 0 || e.node[1] < 0 || e.pixels.empty()) continue;
       const int d0 = d[static_cast<std::size_t>(e.node[0])],
                 d1 = d[static_cast<std::size_t>(e.node[1])];
       const bool spur = (d0 == 1 && d1 >= 3) || (d1 == 1 && d0 >= 3);
-      if (!spur) continue;
+      if (!spur || goesOnStraight(e, d0 >= 3 ? 0 : 1)) continue;
       double length = pixelLength(e.pixels, m_.stride), longest = spurLength;
       if (reach) {
         const double atJunction = (*reach)[d0 >= 3 ? e.pixels.front() : e.pixels.back()];
