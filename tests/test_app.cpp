@@ -601,6 +601,19 @@ TEST_F(AppTest, SavingOrQuittingCleanlyLeavesNoRecoveryFile) {
   EXPECT_FALSE(std::filesystem::exists(app().autosaver().path()));
 }
 
+// `waterpaint PICTURE`: a new painting with the picture's import panel open, its preview
+// ready, as when the picture is dropped on the window; nothing is added until Apply.
+TEST_F(AppTest, APictureGivenAtStartIsImported) {
+  const std::string picture = std::string(WATERPAINT_ASSETS) + "/contour-house.png";
+  app().start(picture);
+  frames(2);
+  EXPECT_TRUE(app().contourImport().active()) << app().message();
+  EXPECT_GT(app().contourImport().preview().particleCount(), 20u);
+  EXPECT_EQ(water().size(), 0u);
+  EXPECT_TRUE(app().session().path.empty()) << "the picture is not the painting's file";
+  EXPECT_FALSE(app().session().dirty);
+}
+
 TEST_F(AppTest, ImportingAContourPicturePreviewsThenAddsItsParticles) {
   startEmpty(dir_.file("p.json"));
   const std::string picture = std::string(WATERPAINT_ASSETS) + "/contour-circles.png";

@@ -284,15 +284,15 @@ void expectEveryStrokeKept(const std::string& text, float pixels, double spacing
   int lost = 0, off = 0;
   double farthest = 0, worstOff = 0;
   for (const Vec2& p : centre) {
-      const double d = nearParticle.nearest(p);
-      farthest = std::max(farthest, std::min(d, 1e3));
-      if (d > 1.5 * spacing && ++lost <= 8)
-        ADD_FAILURE() << "no particle near the stroke at " << p.transpose();
+    const double d = nearParticle.nearest(p);
+    farthest = std::max(farthest, std::min(d, 1e3));
+    if (d > 1.5 * spacing && ++lost <= 8)
+      ADD_FAILURE() << "no particle near the stroke at " << p.transpose();
   }
   for (const Vec2& p : particles) {
-      const double d = nearCentre.nearest(p);
-      worstOff = std::max(worstOff, std::min(d, 1e3));
-      if (d > 1.5 && ++off <= 8) ADD_FAILURE() << "a particle off the strokes at " << p.transpose();
+    const double d = nearCentre.nearest(p);
+    worstOff = std::max(worstOff, std::min(d, 1e3));
+    if (d > 1.5 && ++off <= 8) ADD_FAILURE() << "a particle off the strokes at " << p.transpose();
   }
   EXPECT_EQ(lost, 0) << "of " << centre.size() << " centre line points; farthest " << farthest;
   EXPECT_EQ(off, 0) << "of " << particles.size() << " particles; worst " << worstOff << " px";
@@ -384,9 +384,13 @@ TEST(Seed, AThresholdGivenByHandMeansWhatTheAutomaticOneMeant) {
   SeedOptions options = optionsFor(m, 2.5);
   const SeedResult automatic = seedOrFail(m, options);
   ASSERT_GE(automatic.threshold, 0);
+  EXPECT_TRUE(automatic.lightEvened) << "what the import panel and the command line say";
   options.threshold = automatic.threshold;
   const SeedResult byHand = seedOrFail(m, options);
   EXPECT_EQ(byHand.threshold, automatic.threshold);
+  EXPECT_TRUE(byHand.lightEvened);
+  const cv::Mat even = textPicture("detestable bdhkpqt flight", 20);
+  EXPECT_FALSE(seedOrFail(even, optionsFor(even, 2.5)).lightEvened);
   ASSERT_EQ(byHand.lines.size(), automatic.lines.size());
   for (std::size_t i = 0; i < byHand.lines.size(); ++i)
     EXPECT_EQ(byHand.lines[i].particles, automatic.lines[i].particles) << "line " << i;

@@ -88,6 +88,12 @@ void App::start(const std::string& file) {
       session_.reset();
       showMessage(error);
     }
+  } else if (isPicture(file)) {
+    // A picture given on the command line is imported as contours into a new painting, as
+    // one dropped on the window is.
+    session_.reset();
+    fitToWindow(view(), screen(), session_.document.painting.canvas);
+    startImport(file);
   } else {
     std::error_code ec;
     if (!fs::exists(file, ec)) {

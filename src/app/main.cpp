@@ -9,7 +9,7 @@ int main(int argc, char** argv) {
       (argc == 2 && (std::string(argv[1]) == "-h" || std::string(argv[1]) == "--help"))) {
     std::fprintf(stderr,
                  "usage: waterpaint [FILE]\n  FILE: a painting to open (or to create when it does "
-                 "not exist)\n");
+                 "not exist), or a picture to import as contours\n");
     return argc > 2 ? 2 : 0;
   }
   wp::Window window;

@@ -228,6 +228,10 @@ ImportChoice drawImportPanel(ContourImport& import, PanelRects& rects) {
         changed = true;
       }
       if (!automatic) changed |= ImGui::SliderInt("threshold", &o.threshold, 0, 254);
+      if (import.preview().lightEvened)
+        ImGui::TextDisabled(
+            "uneven light evened out first: the threshold is a grey of the\n"
+            "picture with its paper made white everywhere");
       // Filled areas (a silhouette, a logo): their outline where the ink is wide, or forced.
       int fill = static_cast<int>(o.fill);
       ImGui::TextUnformatted("filled areas:");

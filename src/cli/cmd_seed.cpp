@@ -102,6 +102,7 @@ int runSeed(const std::vector<std::string>& args) {
   if (options.mode == SeedMode::Outline) {
     line["threshold"] = seed.threshold;
     line["lines_are"] = seed.lightLines ? "light" : "dark";
+    line["light_evened"] = seed.lightEvened;
     line["fill"] = seedFillName(options.fill);
   }
   line["written"] = out.has_value();

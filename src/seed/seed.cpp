@@ -160,14 +160,16 @@ bool linesAreLight(const cv::Mat& grey, int t, double light, double dark) {
 
 // Outline drawings: the line side of a threshold. Returns false when nothing stands out.
 bool outlineMask(const GreyImage& image, const SeedOptions& options, seed::Mask& mask,
-                 int& threshold, bool& lightLines, std::string& error) {
+                 SeedResult& result, std::string& error) {
   cv::Mat grey = wrap(image);
   // Uneven light is evened out for dark lines, with the automatic threshold and with one
   // given by hand alike: a threshold is always a grey of the same picture, so that the
   // automatic one, which the import panel offers as the start of a hand-set one (and the
   // command line prints), gives the same lines when it is given by hand.
-  if (cv::Mat evened; options.polarity != LinePolarity::LightOnDark && evenOutLight(grey, evened))
+  if (cv::Mat evened; options.polarity != LinePolarity::LightOnDark && evenOutLight(grey, evened)) {
     grey = evened;
+    result.lightEvened = true;
+  }
   int t = options.threshold;
   if (t < 0) {
     cv::Mat ignored;
@@ -189,12 +191,14 @@ bool outlineMask(const GreyImage& image, const SeedOptions& options, seed::Mask&
         std::string(options.threshold < 0 ? " (or nearly)" : " on either side of the threshold");
     return false;
   }
+  bool lightLines = false;
   switch (options.polarity) {
     case LinePolarity::Auto: lightLines = linesAreLight(grey, t, light, dark); break;
     case LinePolarity::DarkOnLight: lightLines = false; break;
     case LinePolarity::LightOnDark: lightLines = true; break;
   }
-  threshold = t;
+  result.threshold = t;
+  result.lightLines = lightLines;
   mask = seed::Mask(image.width, image.height);
   for (int y = 0; y < image.height; ++y) {
     const std::uint8_t* row = grey.ptr<std::uint8_t>(y);
@@ -665,8 +669,7 @@ bool seedFromImage(const GreyImage& image, const SeedOptions& options, SeedResul
 
   seed::Mask mask;
   if (options.mode == SeedMode::Outline) {
-    if (!outlineMask(image, options, mask, result.threshold, result.lightLines, error))
-      return false;
+    if (!outlineMask(image, options, mask, result, error)) return false;
   } else {
     edgeMask(image, options, spacing, mask);
   }

@@ -83,6 +83,9 @@ struct SeedResult {
   Vec2 offset = Vec2(0, 0);
   int threshold = -1;       // the grey threshold used (Outline), -1 for Edges
   bool lightLines = false;  // the lines were lighter than the ground (Outline)
+  // The paper's uneven light was evened out before the threshold (Outline): the threshold
+  // is a grey of the evened picture, not of the picture as it is.
+  bool lightEvened = false;
 
   std::size_t particleCount() const;
 };
