@@ -324,12 +324,16 @@ TEST(Seed, ALargeLineOfTextLosesNoPieceOfAStroke) {
   expectEveryStrokeKept(line, 64, 4);
 }
 
-// Bold faces, their strokes about two spacings wide: every stroke kept. (At 32 and 40 px an
-// em, strokes near 3 spacings, the hook of the f, the foot of the t and the serifs of the
-// serif face lose their particles: see docs/seeding.md.)
+// Bold faces at S 2.5, their strokes two to three spacings wide (up to 7 px at 40 px an em):
+// every stroke kept, the crossbar and the foot of the t and the hook of the f included.
+// DejaVu Serif Bold at 32 px is left out: the flags of its serifs and the tip of its t's tail
+// are two pixels thin there, their last pixel a pixel from the paper, as a line's hook into a
+// corner of its stroke's end is (see docs/seeding.md).
 TEST(Seed, EveryStrokeOfBoldTextKeepsItsParticles) {
-  for (const char* font : {kSansBold, kSerifBold})
-    expectEveryStrokeKept("detestable bdhkpqt flight", 24, 2.5, 1.0, font);
+  for (const float pixels : {24.0f, 32.0f, 40.0f})
+    expectEveryStrokeKept("detestable bdhkpqt flight", pixels, 2.5, 1.0, kSansBold);
+  for (const float pixels : {24.0f, 40.0f})
+    expectEveryStrokeKept("detestable bdhkpqt flight", pixels, 2.5, 1.0, kSerifBold);
 }
 
 // The crossbar of a bold t is two arms hardly longer than the stem is wide, as short as the

@@ -313,6 +313,10 @@ Vec2 perpendicular(const Vec2& d) {
   return {-d.y(), d.x()};
 }
 
+// A line's last pixel this far from the paper, or farther, is the end of a stroke, not a hook
+// into a corner (extendFreeEnds).
+constexpr float kThinStrokeEnd = 2.0f;
+
 // Thinning eats into the end of a thick stroke: the centre line stops short of the stroke's
 // end by up to half its width, and where the stroke is cut off at a slant its last pixels
 // bend away into a corner of the cut. Where a line ends freely, those last pixels (the ones
@@ -338,6 +342,10 @@ void extendFreeEnds(seed::PixelLine& line, const seed::Mask& drawnLines,
     std::size_t bent = 0;  // the pixels that bend off at the end
     while (bent < back / 2 && reachAt(at(bent)) < std::min(0.75f * halfWidth, halfWidth - 1))
       ++bent;
+    // A line that ends a pixel from the paper has bent into a corner of its stroke's end;
+    // one that ends farther in (two pixels or more) ends a thinner stroke of its own, which
+    // stays whole: the foot of a t, the hook of an f, in bold text about 4 pixels thick.
+    if (reachAt(at(0)) >= kThinStrokeEnd) bent = 0;
     const std::size_t inner = std::min(n - 1, bent + back);
     const Vec2 end = at(bent), inside = at(inner);
     if ((end - inside).norm() == 0) continue;
