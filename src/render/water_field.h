@@ -72,7 +72,9 @@ struct SheetPixels {
 };
 
 // What a block of 4x4 field texels needs shaded (WaterField::shade): nothing, the shadow
-// alone (no water can reach it), or the water and its shadow.
+// alone (no water can reach it), or the water and its shadow; the renderer marks its 8x8
+// tiles of pixels (one block each) with the same. In order of what each covers, so that
+// the larger of two (std::max) is what shading both asks for.
 enum class BlockShade : std::uint8_t { None, ShadowOnly, Water };
 
 class WaterField {

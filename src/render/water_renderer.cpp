@@ -27,9 +27,9 @@ constexpr int kMinFieldMargin = 8, kMaxFieldMargin = 256;
 
 // The screen is shaded in 8x8 tiles: those water may touch get the full shaders, those only
 // its shadow reaches the shadow-only variants, the rest none (the sheet is copied in);
-// where water is nearly everywhere, one pass over the whole frame (kSheetCopyShare).
+// where water is nearly everywhere, one pass over the whole frame (kSheetCopyShare). What
+// may touch a tile is a BlockShade (water_field.h), as for the field's blocks under it.
 constexpr int kTile = 8;
-constexpr std::uint8_t kDry = 0, kShade = 1, kWet = 2;  // what may touch a tile
 constexpr double kRectanglePixels = 200;
 constexpr double kSheetCopyShare = 0.4;
 
@@ -404,8 +404,8 @@ FrameLayout layOutFrame(const Document& doc, int width, int height, float height
 enum TileList { kWetTiles, kShadedTiles, kTileLists };
 
 struct Tiles {
-  std::vector<std::uint8_t> kind;                // kDry, kShade or kWet per tile
-  std::vector<std::uint8_t> rowKind, grownKind;  // the same grown by a field texel
+  std::vector<BlockShade> kind;                // what may touch each tile
+  std::vector<BlockShade> rowKind, grownKind;  // the same grown by a field texel
   std::vector<float> lists[kTileLists];
   std::vector<float> vertices;  // the lists, one after the other
   GLint first[kTileLists] = {};
@@ -414,7 +414,7 @@ struct Tiles {
   bool wholeFrame = false;
   struct Run {  // a run of tiles [i0, i1) of one kind on a row, its rectangle from row j0
     int i0, i1;
-    std::uint8_t kind;
+    BlockShade kind;
     int j0;
   };
   std::vector<Run> openRuns, nextRuns;
@@ -732,7 +732,7 @@ void buildTiles(Tiles& t, const WaterField& field, const FrameLayout& f) {
   const int tw = (f.width + kTile - 1) / kTile, th = (f.height + kTile - 1) / kTile;
   const int margin = f.margin;
   const float shiftX = f.shiftX, shiftY = f.shiftY;
-  t.kind.assign(static_cast<std::size_t>(tw) * th, kDry);
+  t.kind.assign(static_cast<std::size_t>(tw) * th, BlockShade::None);
   const int bw = field.width() / 4, bh = field.height() / 4;
   const std::vector<std::uint8_t>& wet = field.wetBlocks();
   auto blockOf = [](float texel, int blocks) {
@@ -744,20 +744,20 @@ void buildTiles(Tiles& t, const WaterField& field, const FrameLayout& f) {
     const int by = rowBottom / 4;
     const int sy0 = blockOf(static_cast<float>(rowBottom) - 2 + std::min(0.0f, shiftY), bh);
     const int sy1 = blockOf(static_cast<float>(rowBottom) + 6 + std::max(0.0f, shiftY), bh);
-    std::uint8_t* row = t.kind.data() + static_cast<std::size_t>(j) * tw;
+    BlockShade* row = t.kind.data() + static_cast<std::size_t>(j) * tw;
     for (int i = 0; i < tw; ++i) {
       const int columnLeft = margin + 4 * i;
       const int bx = columnLeft / 4;
       if (wet[static_cast<std::size_t>(by) * bw + bx]) {
-        row[i] = kWet;
+        row[i] = BlockShade::Water;
         continue;
       }
       const int sx0 = blockOf(static_cast<float>(columnLeft) - 2 + std::min(0.0f, shiftX), bw);
       const int sx1 = blockOf(static_cast<float>(columnLeft) + 6 + std::max(0.0f, shiftX), bw);
-      for (int y = sy0; y <= sy1 && row[i] == kDry; ++y)
+      for (int y = sy0; y <= sy1 && row[i] == BlockShade::None; ++y)
         for (int x = sx0; x <= sx1; ++x)
           if (wet[static_cast<std::size_t>(y) * bw + x]) {
-            row[i] = kShade;
+            row[i] = BlockShade::ShadowOnly;
             break;
           }
     }
@@ -768,20 +768,20 @@ void buildTiles(Tiles& t, const WaterField& field, const FrameLayout& f) {
   t.rowKind.resize(t.kind.size());
   t.grownKind.resize(t.kind.size());
   for (int j = 0; j < th; ++j) {
-    const std::uint8_t* in = t.kind.data() + static_cast<std::size_t>(j) * tw;
-    std::uint8_t* row = t.rowKind.data() + static_cast<std::size_t>(j) * tw;
+    const BlockShade* in = t.kind.data() + static_cast<std::size_t>(j) * tw;
+    BlockShade* row = t.rowKind.data() + static_cast<std::size_t>(j) * tw;
     for (int i = 0; i < tw; ++i) {
-      std::uint8_t k = kDry;
+      BlockShade k = BlockShade::None;
       for (int d = std::max(0, i - grow); d <= std::min(tw - 1, i + grow); ++d)
         k = std::max(k, in[d]);
       row[i] = k;
     }
   }
   for (int j = 0; j < th; ++j) {
-    std::uint8_t* row = t.grownKind.data() + static_cast<std::size_t>(j) * tw;
-    std::fill_n(row, tw, kDry);
+    BlockShade* row = t.grownKind.data() + static_cast<std::size_t>(j) * tw;
+    std::fill_n(row, tw, BlockShade::None);
     for (int d = std::max(0, j - grow); d <= std::min(th - 1, j + grow); ++d) {
-      const std::uint8_t* in = t.rowKind.data() + static_cast<std::size_t>(d) * tw;
+      const BlockShade* in = t.rowKind.data() + static_cast<std::size_t>(d) * tw;
       for (int i = 0; i < tw; ++i) row[i] = std::max(row[i], in[i]);
     }
   }
@@ -797,21 +797,22 @@ void buildTiles(Tiles& t, const WaterField& field, const FrameLayout& f) {
     const float x0 = static_cast<float>(r.i0 * kTile), x1 = static_cast<float>(r.i1 * kTile);
     const float y0 = static_cast<float>(r.j0 * kTile), y1 = static_cast<float>(j1 * kTile);
     const float v[] = {x0, y0, x1, y0, x0, y1, x0, y1, x1, y0, x1, y1};
-    std::vector<float>& list = out[first + (r.kind == kWet ? 0 : 1)];  // wet, then shaded
+    // Wet, then shaded.
+    std::vector<float>& list = out[first + (r.kind == BlockShade::Water ? 0 : 1)];
     list.insert(list.end(), std::begin(v), std::end(v));
   };
-  auto rectangles = [&](const std::vector<std::uint8_t>& kinds, int first) {
+  auto rectangles = [&](const std::vector<BlockShade>& kinds, int first) {
     std::vector<Run>& open = t.openRuns;
     std::vector<Run>& next = t.nextRuns;
     open.clear();
     for (int j = 0; j <= th; ++j) {
       next.clear();
-      const std::uint8_t* row = j < th ? kinds.data() + static_cast<std::size_t>(j) * tw : nullptr;
+      const BlockShade* row = j < th ? kinds.data() + static_cast<std::size_t>(j) * tw : nullptr;
       for (int i = 0; row && i < tw;) {
-        const std::uint8_t kind = row[i];
+        const BlockShade kind = row[i];
         int end = i + 1;
         while (end < tw && row[end] == kind) ++end;
-        if (kind != kDry) next.push_back({i, end, kind, j});
+        if (kind != BlockShade::None) next.push_back({i, end, kind, j});
         i = end;
       }
       // Runs that match one above carry its rectangle on; the others above end here.
@@ -845,7 +846,7 @@ void buildTiles(Tiles& t, const WaterField& field, const FrameLayout& f) {
   if (t.wholeFrame) {
     out[kWetTiles].clear();
     out[kShadedTiles].clear();
-    emit(Run{0, tw, kWet, 0}, th, kWetTiles);
+    emit(Run{0, tw, BlockShade::Water, 0}, th, kWetTiles);
   }
   // One array: wet, then shaded.
   t.vertices.clear();
@@ -865,9 +866,10 @@ void uploadTiles(WaterRenderer::Gl& g) {
 }
 
 // Stage, on the CPU: the field's blocks to shade, from the tiles grown (buildTiles): a tile
-// of 8x8 pixels is one block of 4x4 field texels; the blocks just past the frame's edges
-// as the tiles at its edges, since the water pass reads the texels there bilinearly (a
-// texel left unshaded there darkened the last pixels of water running off the frame).
+// of 8x8 pixels is one block of 4x4 field texels, shaded as the tile is marked; the blocks
+// just past the frame's edges as the tiles at its edges, since the water pass reads the
+// texels there bilinearly (a texel left unshaded there darkened the last pixels of water
+// running off the frame).
 void markBlocks(std::vector<BlockShade>& blocks, const Tiles& t, const FrameLayout& f) {
   const int bw = f.fieldWidth / 4, bh = f.fieldHeight / 4;
   const int tw = (f.width + kTile - 1) / kTile, th = (f.height + kTile - 1) / kTile;
@@ -877,12 +879,9 @@ void markBlocks(std::vector<BlockShade>& blocks, const Tiles& t, const FrameLayo
     for (int i = -1; i <= tw; ++i) {
       const int bx = left + i, by = top - j;
       if (bx < 0 || bx >= bw || by < 0 || by >= bh) continue;
-      const std::uint8_t kind =
+      blocks[static_cast<std::size_t>(by) * bw + bx] =
           t.grownKind[static_cast<std::size_t>(std::clamp(j, 0, th - 1)) * tw +
                       std::clamp(i, 0, tw - 1)];
-      blocks[static_cast<std::size_t>(by) * bw + bx] = kind == kWet     ? BlockShade::Water
-                                                       : kind == kShade ? BlockShade::ShadowOnly
-                                                                        : BlockShade::None;
     }
 }
 
