@@ -388,6 +388,76 @@ TEST_F(Render, SamePaintingRendersIdentically) {
   EXPECT_EQ(a.rgba, c.rgba);
 }
 
+// A pan of whole pixels moves the sheet drawn already and draws only the strips it uncovers
+// (sheetPass in water_renderer.cpp), so a frame of a pan is not quite what a fresh renderer
+// draws at the same view: the pixels kept were drawn for another centre, and where the
+// canvas point, interpolated in float, rounds the other way, the grain differs by a level.
+// At zooms and centres that are no round binary numbers, zoomed in (the grain bilinear) and
+// out (trilinear), with the grain at its strongest: a few pixels in ten thousand differ, by
+// at most 2 levels (measured at 1280x800: at most 356 of 1,024,000 pixels of a frame); the
+// first frame at rest draws the sheet whole again, and is the fresh renderer's byte for
+// byte. A pan of part of a pixel, or a new zoom, draws the sheet whole.
+TEST_F(Render, APannedFrameIsWithinTwoLevelsOfOneDrawnAfreshAndAtRestTheSame) {
+  for (const double zoom : {1.37, 0.61}) {
+    SCOPED_TRACE(testing::Message() << "zoom " << zoom);
+    Document doc = smallPainting();
+    doc.painting.water = test::beadedWater(400, kW, kH, 5);
+    doc.sheet.texture = 1;  // the grain at its strongest: a sheet pixel out of place shows
+    doc.view.zoom = zoom;
+    doc.view.centerX = 93.3;
+    doc.view.centerY = 71.9;
+    RenderTarget target;
+    std::string error;
+    ASSERT_TRUE(target.create(kW, kH, error)) << error;
+    auto draw = [&](WaterRenderer& renderer) {
+      target.bind();
+      renderer.draw(doc.painting.water, doc.painting.water, 1, doc, kW, kH);
+      Image image;
+      target.read(image);
+      return image;
+    };
+    auto drawAfresh = [&] {
+      WaterRenderer fresh;
+      return draw(fresh);
+    };
+    const std::size_t whole = static_cast<std::size_t>(kW) * kH;
+    WaterRenderer panned;
+    draw(panned);
+    EXPECT_EQ(panned.sheetPixelsDrawn(), whole);
+    // Right, up, left and down, a pixel at a time, and far (a sixth of the frame's height).
+    const int pans[][2] = {{3, 0}, {0, -5}, {-7, 2}, {1, 1}, {1, 1}, {-40, 25}, {12, -9}};
+    for (const auto& [dx, dy] : pans) {
+      SCOPED_TRACE(testing::Message() << "pan " << dx << ", " << dy);
+      doc.view.centerX += dx / doc.view.zoom;
+      doc.view.centerY += dy / doc.view.zoom;
+      const Image moved = draw(panned);
+      EXPECT_EQ(panned.sheetPixelsDrawn(),
+                static_cast<std::size_t>(std::abs(dx) * kH + std::abs(dy) * (kW - std::abs(dx))));
+      const Image afresh = drawAfresh();
+      int differ = 0, most = 0;
+      for (int y = 0; y < kH; ++y)
+        for (int x = 0; x < kW; ++x) {
+          const int d = difference(moved, afresh, x, y);
+          differ += d > 0;
+          most = std::max(most, d);
+        }
+      EXPECT_LE(most, 2);
+      EXPECT_LE(differ, kW * kH / 1000);
+    }
+    const Image still = draw(panned);
+    EXPECT_EQ(panned.sheetPixelsDrawn(), whole);
+    EXPECT_EQ(still.rgba, drawAfresh().rgba);
+    draw(panned);
+    EXPECT_EQ(panned.sheetPixelsDrawn(), 0u);
+    doc.view.centerX += 0.5 / doc.view.zoom;
+    EXPECT_EQ(draw(panned).rgba, drawAfresh().rgba);
+    EXPECT_EQ(panned.sheetPixelsDrawn(), whole);
+    doc.view.zoom *= 1.1;
+    draw(panned);
+    EXPECT_EQ(panned.sheetPixelsDrawn(), whole);
+  }
+}
+
 TEST_F(Render, BrokenShaderFallsBackToDiscsAndKeepsTheLog) {
   ShaderSources broken = embeddedShaderSources();
   ASSERT_TRUE(broken.count("water.frag"));

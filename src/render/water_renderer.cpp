@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <utility>
 
@@ -432,13 +433,21 @@ struct WaterRenderer::Gl {
   GLuint grainTexture = 0, underlayTexture = 0;
   GLuint surfaceTexture = 0;  // the shaded surface, made on the CPU (WaterField::shaded)
   GLuint sheetTexture = 0, sheetFramebuffer = 0;
+  // Where a panned sheet is put together (sheetPass), then swapped with the sheet's.
+  GLuint spareSheetTexture = 0, spareSheetFramebuffer = 0;
   float maxPointSize = 64;
 
   // What the GL objects hold now. The sheet is drawn only when what it shows changes
-  // (sheetKey), then copied in (or read by the whole-frame pass) each frame.
-  std::string sheetKey;
+  // (sheetKey, and the view's centre), then copied in (or read by the whole-frame pass)
+  // each frame.
+  std::string sheetKey;  // all that the sheet shows but the view's centre
   int sheetWidth = 0, sheetHeight = 0;
-  std::vector<std::uint8_t> sheetPixels;  // the sheet as drawn, read back for the shading
+  double sheetCenterX = 0, sheetCenterY = 0;  // the view's centre it shows
+  double sheetAnchorX = 0, sheetAnchorY = 0;  // the centre it was last drawn whole for
+  int sheetShiftX = 0, sheetShiftY = 0;       // pixels moved since (GL's axes, y up)
+  bool sheetPanned = false;                   // moved since, keeping pixels drawn before
+  std::size_t sheetPixelsDrawn = 0;           // by the last frame (sheetPixelsDrawn())
+  std::vector<std::uint8_t> sheetPixels;      // the sheet as drawn, read back for the shading
   int fieldWidth = 0, fieldHeight = 0;
   bool hasUnderlay = false;
   int underlayWidth = 1, underlayHeight = 1;      // pixels
@@ -505,6 +514,8 @@ WaterRenderer::WaterRenderer(const ShaderSources& sources) : gl_(std::make_uniqu
   glGenTextures(1, &g.surfaceTexture);
   glGenTextures(1, &g.sheetTexture);
   glGenFramebuffers(1, &g.sheetFramebuffer);
+  glGenTextures(1, &g.spareSheetTexture);
+  glGenFramebuffers(1, &g.spareSheetFramebuffer);
   glGenTextures(1, &g.underlayTexture);
   glBindTexture(GL_TEXTURE_2D, 0);
 }
@@ -513,9 +524,11 @@ WaterRenderer::~WaterRenderer() {
   Gl& g = *gl_;
   for (const Program& p : g.programs)
     if (p.id) glDeleteProgram(p.id);
-  const GLuint textures[] = {g.surfaceTexture, g.sheetTexture, g.grainTexture, g.underlayTexture};
-  glDeleteTextures(4, textures);
-  glDeleteFramebuffers(1, &g.sheetFramebuffer);
+  const GLuint textures[] = {g.surfaceTexture, g.sheetTexture, g.spareSheetTexture, g.grainTexture,
+                             g.underlayTexture};
+  glDeleteTextures(5, textures);
+  const GLuint framebuffers[] = {g.sheetFramebuffer, g.spareSheetFramebuffer};
+  glDeleteFramebuffers(2, framebuffers);
   const GLuint buffers[] = {g.discBuffer, g.tileBuffer};
   glDeleteBuffers(2, buffers);
   const GLuint arrays[] = {g.emptyVao, g.discVao, g.tileVao};
@@ -664,31 +677,12 @@ void filterForLevel(float lod) {
                   lod > 0 ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
 }
 
-// Stage: the sheet (colour, grain, underlay) for this view into the kept sheet texture,
-// and read back for the shading, unless what it shows is unchanged since the last frame.
-void sheetPass(WaterRenderer::Gl& g, const Document& doc, int width, int height) {
+// The sheet (colour, grain, underlay) for this view, drawn into the bound framebuffer
+// (viewport 0, 0, width, height; where the scissor lets it, when that is on).
+void drawSheet(const WaterRenderer::Gl& g, const Document& doc, const PicturePlacement& placed,
+               int width, int height) {
   const ViewSettings& view = doc.view;
   const SheetSettings& sheet = doc.sheet;
-  // Where the underlay lies on the canvas: as saved with the sheet, or fitted into it.
-  const PicturePlacement placed =
-      sheet.underlayScale > 0
-          ? PicturePlacement{sheet.underlayScale, Vec2(sheet.underlayX, sheet.underlayY)}
-          : fitPicture(doc.painting.canvas, g.underlayWidth, g.underlayHeight);
-  char key[320];
-  std::snprintf(key, sizeof key, "%d %d %.17g %.17g %.17g %a %a %a %a %a %d %d %d %a %a %a", width,
-                height, view.zoom, view.centerX, view.centerY, sheet.color.r, sheet.color.g,
-                sheet.color.b, sheet.texture, sheet.underlayOpacity, g.hasUnderlay ? 1 : 0,
-                doc.painting.canvas.width, doc.painting.canvas.height, placed.scale,
-                placed.offset.x(), placed.offset.y());
-  if (g.sheetKey == key) return;
-  if (g.sheetKey.empty() || g.sheetWidth != width || g.sheetHeight != height) {
-    makeRenderTexture(g.sheetTexture, g.sheetFramebuffer, width, height);
-    g.sheetWidth = width;
-    g.sheetHeight = height;
-  }
-  g.sheetKey = key;
-  glBindFramebuffer(GL_FRAMEBUFFER, g.sheetFramebuffer);
-  glViewport(0, 0, width, height);
   const Program& p = g[g.hasUnderlay ? Shader::SheetUnderlay : Shader::Sheet];
   glUseProgram(p.id);
   setViewUniforms(p, view, width, height, g.maxPointSize);
@@ -716,6 +710,146 @@ void sheetPass(WaterRenderer::Gl& g, const Document& doc, int width, int height)
   set(p, Uniform::Texture, sheet.texture);
   glBindVertexArray(g.emptyVao);
   glDrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+// How far from a whole number of pixels a pan may be and still move the sheet drawn
+// already (sheetPass): the view's centre is a double, moved by pixels over the zoom, so a
+// pan of whole pixels lands within about 1e-12 px of one; a millionth of a pixel is far
+// below what the sheet's own float arithmetic resolves.
+constexpr double kWholePixel = 1e-6;
+
+// When the view's centre has moved by a whole number of pixels since the sheet was last
+// drawn whole, and at least half of the sheet drawn now stays on screen: true, with how far
+// to move it, (sx, sy) in pixels, GL's axes (y up): pixel (x, y) takes what (x + sx, y + sy)
+// holds. Reckoned from the centre it was drawn whole for, so that rounding does not add up
+// over many pans.
+bool wholePixelPan(const WaterRenderer::Gl& g, const ViewSettings& view, int& sx, int& sy) {
+  const double px = (view.centerX - g.sheetAnchorX) * view.zoom;
+  const double py = -(view.centerY - g.sheetAnchorY) * view.zoom;  // canvas y runs down
+  const double rx = std::round(px), ry = std::round(py);
+  if (!(std::abs(px - rx) <= kWholePixel && std::abs(py - ry) <= kWholePixel)) return false;
+  if (std::abs(rx) > 1e9 || std::abs(ry) > 1e9) return false;
+  sx = static_cast<int>(rx) - g.sheetShiftX;
+  sy = static_cast<int>(ry) - g.sheetShiftY;
+  const double kept = static_cast<double>(std::max(0, g.sheetWidth - std::abs(sx))) *
+                      std::max(0, g.sheetHeight - std::abs(sy));
+  return kept >= 0.5 * g.sheetWidth * g.sheetHeight;
+}
+
+// Moves an RGBA image of width x height (rows bottom-up) so that pixel (x, y) holds what
+// (x + sx, y + sy) held; the pixels that come from outside it keep what they held.
+void shiftPixels(std::vector<std::uint8_t>& rgba, int width, int height, int sx, int sy) {
+  const int x0 = std::max(0, -sx), x1 = std::min(width, width - sx);
+  const int y0 = std::max(0, -sy), y1 = std::min(height, height - sy);
+  if (x1 <= x0 || y1 <= y0) return;
+  const std::size_t bytes = static_cast<std::size_t>(x1 - x0) * 4;
+  auto moveRow = [&](int y) {
+    std::uint8_t* to = rgba.data() + (static_cast<std::size_t>(y) * width + x0) * 4;
+    const std::uint8_t* from =
+        rgba.data() + (static_cast<std::size_t>(y + sy) * width + x0 + sx) * 4;
+    std::memmove(to, from, bytes);
+  };
+  // Each row read before it is written over: from the side the rows come from.
+  if (sy > 0)
+    for (int y = y0; y < y1; ++y) moveRow(y);
+  else
+    for (int y = y1 - 1; y >= y0; --y) moveRow(y);
+}
+
+// The sheet drawn already, moved by (sx, sy) (wholePixelPan): on the GL copied from its
+// texture into the spare one, which becomes the sheet's (a copy within one texture is
+// undefined where the two parts overlap), on the CPU moved in place; then the strips it
+// does not cover drawn, as a whole sheet's pixels are (the same triangle, the same
+// uniforms, through the scissor), and read back.
+void shiftSheet(WaterRenderer::Gl& g, const Document& doc, const PicturePlacement& placed, int sx,
+                int sy) {
+  const int width = g.sheetWidth, height = g.sheetHeight;
+  const int x0 = std::max(0, -sx), x1 = std::min(width, width - sx);
+  const int y0 = std::max(0, -sy), y1 = std::min(height, height - sy);
+  std::swap(g.sheetTexture, g.spareSheetTexture);
+  std::swap(g.sheetFramebuffer, g.spareSheetFramebuffer);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, g.spareSheetFramebuffer);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, g.sheetFramebuffer);
+  glBlitFramebuffer(x0 + sx, y0 + sy, x1 + sx, y1 + sy, x0, y0, x1, y1, GL_COLOR_BUFFER_BIT,
+                    GL_NEAREST);
+  shiftPixels(g.sheetPixels, width, height, sx, sy);
+  // The columns uncovered, whole; then the rows uncovered, between them.
+  struct Strip {
+    int x, y, w, h;
+  };
+  Strip strips[2];
+  int count = 0;
+  if (sx != 0) strips[count++] = {sx > 0 ? x1 : 0, 0, sx > 0 ? width - x1 : x0, height};
+  if (sy != 0) strips[count++] = {x0, sy > 0 ? y1 : 0, x1 - x0, sy > 0 ? height - y1 : y0};
+  glBindFramebuffer(GL_FRAMEBUFFER, g.sheetFramebuffer);
+  glViewport(0, 0, width, height);
+  glEnable(GL_SCISSOR_TEST);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glPixelStorei(GL_PACK_ROW_LENGTH, width);
+  for (int i = 0; i < count; ++i) {
+    const Strip& s = strips[i];
+    glScissor(s.x, s.y, s.w, s.h);
+    g.sheetPixelsDrawn += static_cast<std::size_t>(s.w) * s.h;
+    drawSheet(g, doc, placed, width, height);
+    glReadPixels(s.x, s.y, s.w, s.h, GL_RGBA, GL_UNSIGNED_BYTE,
+                 g.sheetPixels.data() + (static_cast<std::size_t>(s.y) * width + s.x) * 4);
+  }
+  glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+  glDisable(GL_SCISSOR_TEST);
+}
+
+// Stage: the sheet for this view into the kept sheet texture, and read back for the
+// shading, unless what it shows is unchanged since the last frame; when only the view's
+// centre moved, by whole pixels (as while the painting is dragged), the sheet drawn
+// already is moved and only the strips it uncovers are drawn (shiftSheet): at 1280x800 the
+// sheet drawn whole cost 5.8 ms (the grain, read at every pixel) and its read back 0.5, a
+// pan of a pixel moved and drawn 0.9 all told (each timed with a glFinish either side).
+void sheetPass(WaterRenderer::Gl& g, const Document& doc, int width, int height) {
+  const ViewSettings& view = doc.view;
+  const SheetSettings& sheet = doc.sheet;
+  // Where the underlay lies on the canvas: as saved with the sheet, or fitted into it.
+  const PicturePlacement placed =
+      sheet.underlayScale > 0
+          ? PicturePlacement{sheet.underlayScale, Vec2(sheet.underlayX, sheet.underlayY)}
+          : fitPicture(doc.painting.canvas, g.underlayWidth, g.underlayHeight);
+  char key[320];
+  std::snprintf(key, sizeof key, "%d %d %.17g %a %a %a %a %a %d %d %d %a %a %a", width, height,
+                view.zoom, sheet.color.r, sheet.color.g, sheet.color.b, sheet.texture,
+                sheet.underlayOpacity, g.hasUnderlay ? 1 : 0, doc.painting.canvas.width,
+                doc.painting.canvas.height, placed.scale, placed.offset.x(), placed.offset.y());
+  const bool sameSheet = g.sheetKey == key;
+  const bool sameCentre = view.centerX == g.sheetCenterX && view.centerY == g.sheetCenterY;
+  g.sheetPixelsDrawn = 0;
+  // A view at rest shows the sheet as drawn whole for it, as a fresh renderer draws it: the
+  // pixels a pan kept were drawn for another centre, and a few in ten thousand differ by a
+  // level or two from this one's (the canvas point, interpolated in float, rounds
+  // differently), so the first frame that does not move draws it whole again.
+  if (sameSheet && sameCentre && !g.sheetPanned) return;
+  g.sheetCenterX = view.centerX;
+  g.sheetCenterY = view.centerY;
+  int sx = 0, sy = 0;
+  if (sameSheet && !sameCentre && wholePixelPan(g, view, sx, sy)) {
+    shiftSheet(g, doc, placed, sx, sy);
+    g.sheetShiftX += sx;
+    g.sheetShiftY += sy;
+    g.sheetPanned = true;
+    return;
+  }
+  if (g.sheetKey.empty() || g.sheetWidth != width || g.sheetHeight != height) {
+    makeRenderTexture(g.sheetTexture, g.sheetFramebuffer, width, height);
+    makeRenderTexture(g.spareSheetTexture, g.spareSheetFramebuffer, width, height);
+    g.sheetWidth = width;
+    g.sheetHeight = height;
+  }
+  g.sheetKey = key;
+  g.sheetAnchorX = view.centerX;
+  g.sheetAnchorY = view.centerY;
+  g.sheetShiftX = g.sheetShiftY = 0;
+  g.sheetPanned = false;
+  g.sheetPixelsDrawn = static_cast<std::size_t>(width) * height;
+  glBindFramebuffer(GL_FRAMEBUFFER, g.sheetFramebuffer);
+  glViewport(0, 0, width, height);
+  drawSheet(g, doc, placed, width, height);
   g.sheetPixels.resize(static_cast<std::size_t>(width) * height * 4);
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, g.sheetPixels.data());
@@ -1058,6 +1192,10 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
   buildDiscs(g.discs, g.water, doc, sizes, path_ == RenderPath::Discs && showWater);
   discPass(g, view, width, height);
   endFrame();
+}
+
+std::size_t WaterRenderer::sheetPixelsDrawn() const {
+  return gl_->sheetPixelsDrawn;
 }
 
 ViewSettings fitCanvasView(const Canvas& canvas, int width, int height) {

@@ -7,6 +7,7 @@
 #include "render/shader_sources.h"
 #include "sim/particles.h"
 
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -41,6 +42,10 @@ class WaterRenderer {
             int framebufferWidth, int framebufferHeight);
 
   RenderPath path() const { return path_; }
+  // How many pixels of the sheet the last frame drew: none when it kept the sheet, the
+  // whole frame's when it drew it whole, the strips' when it moved it for a pan of whole
+  // pixels (a frame panned is the same picture as one drawn afresh; tests check both).
+  std::size_t sheetPixelsDrawn() const;
   // The GLSL compiler's and linker's messages for the shaders that failed; empty when all
   // compiled.
   const std::string& shaderLog() const { return shaderLog_; }
