@@ -322,6 +322,7 @@ TEST(Seed, ALargeLineOfTextLosesNoPieceOfAStroke) {
   const std::string line = "The quick brown fox jumps over the lazy dog 0123456789";
   expectEveryStrokeKept(line, 100, 5);  // stems 8 px wide: 1.6 spacings
   expectEveryStrokeKept(line, 64, 4);
+  expectEveryStrokeKept(line, 48, 2.5);  // the points of the w, 1.6 px off when smoothed
 }
 
 // Bold faces at S 2.5, their strokes two to three spacings wide (up to 7 px at 40 px an em):

@@ -18,6 +18,11 @@ namespace {
 // corner within a pixel of where it was drawn.
 constexpr int kSmoothingPasses = 4;
 
+// A corner that smoothing leaves where it is (smooth): the line turns by more than 75° between
+// its directions 3 points (pixels) either side.
+constexpr std::size_t kCornerReach = 3;
+constexpr double kCornerTurn = 75.0 * 3.14159265358979 / 180.0;
+
 // Two classes of grey closer than this are one ground with noise, not lines on a ground.
 constexpr double kMinContrast = 24.0;
 
@@ -400,11 +405,29 @@ std::size_t countLine(const seed::Mask& mask) {
 void smooth(std::vector<Vec2>& p, bool closed) {
   const std::size_t n = p.size();
   if (n < 3) return;
+  // Sharp corners (the points of a w, a V, a Z) stay where they are, as the ends of an open
+  // line do: smoothing across one cuts it, by up to 2 pixels on strokes 4 to 6 pixels wide.
+  // A corner turns by more than kCornerTurn between the directions kCornerReach points
+  // either side of it, and by more than its neighbours do.
+  std::vector<double> turn(n, 0.0);
+  const std::size_t k = kCornerReach;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!closed && (i < k || i + k >= n)) continue;
+    const Vec2 in = p[i] - p[(i + n - k) % n], out = p[(i + k) % n] - p[i];
+    if (in.norm() == 0 || out.norm() == 0) continue;
+    turn[i] = std::acos(std::clamp(in.normalized().dot(out.normalized()), -1.0, 1.0));
+  }
+  std::vector<bool> fixed(n, false);
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool end = !closed && (i == 0 || i == n - 1);
+    const double before = turn[(i + n - 1) % n], after = turn[(i + 1) % n];
+    fixed[i] = end || (turn[i] > kCornerTurn && turn[i] >= before && turn[i] > after);
+  }
   std::vector<Vec2> q(n);
   for (int pass = 0; pass < kSmoothingPasses; ++pass) {
     for (std::size_t i = 0; i < n; ++i) {
-      if (!closed && (i == 0 || i == n - 1)) {
-        q[i] = p[i];  // the ends of an open line stay where they are
+      if (fixed[i]) {
+        q[i] = p[i];
         continue;
       }
       const Vec2& a = p[(i + n - 1) % n];
