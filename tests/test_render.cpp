@@ -424,8 +424,10 @@ TEST_F(Render, APannedFrameIsWithinTwoLevelsOfOneDrawnAfreshAndAtRestTheSame) {
     WaterRenderer panned;
     draw(panned);
     EXPECT_EQ(panned.sheetPixelsDrawn(), whole);
-    // Right, up, left and down, a pixel at a time, and far (a sixth of the frame's height).
-    const int pans[][2] = {{3, 0}, {0, -5}, {-7, 2}, {1, 1}, {1, 1}, {-40, 25}, {12, -9}};
+    // Every way (each sign of each axis, and none on one), a pixel at a time, and far (a
+    // sixth of the frame's height).
+    const int pans[][2] = {{3, 0},   {0, -5}, {-7, 2}, {1, 1},   {1, 1}, {-40, 25},
+                           {12, -9}, {-4, 0}, {0, 6},  {-2, -3}, {2, 3}};
     for (const auto& [dx, dy] : pans) {
       SCOPED_TRACE(testing::Message() << "pan " << dx << ", " << dy);
       doc.view.centerX += dx / doc.view.zoom;
@@ -444,6 +446,12 @@ TEST_F(Render, APannedFrameIsWithinTwoLevelsOfOneDrawnAfreshAndAtRestTheSame) {
       EXPECT_LE(most, 2);
       EXPECT_LE(differ, kW * kH / 1000);
     }
+    // A pan that uncovers more than half the frame draws the sheet whole.
+    doc.view.centerX += (kW * 2 / 3) / doc.view.zoom;
+    EXPECT_EQ(draw(panned).rgba, drawAfresh().rgba);
+    EXPECT_EQ(panned.sheetPixelsDrawn(), whole);
+    doc.view.centerX -= 5 / doc.view.zoom;
+    draw(panned);
     const Image still = draw(panned);
     EXPECT_EQ(panned.sheetPixelsDrawn(), whole);
     EXPECT_EQ(still.rgba, drawAfresh().rgba);

@@ -127,13 +127,16 @@ cv::Mat textPicture(const std::string& text, float pixels, int factor = 1,
   std::ifstream in(path, std::ios::binary);
   const std::vector<unsigned char> font((std::istreambuf_iterator<char>(in)),
                                         std::istreambuf_iterator<char>());
+  cv::Mat m = whiteSheet(factor * (static_cast<int>(pixels * text.size() * 0.8f) + 20),
+                         factor * (static_cast<int>(pixels * 1.6f) + 8));
   stbtt_fontinfo info;
-  EXPECT_TRUE(!font.empty() && stbtt_InitFont(&info, font.data(), 0)) << path;
+  if (font.empty() || !stbtt_InitFont(&info, font.data(), 0)) {
+    ADD_FAILURE() << "no font at " << path << " (fonts-dejavu-core)";
+    return m;  // a blank picture: seeding it fails too, and nothing reads the font
+  }
   const float scale = stbtt_ScaleForPixelHeight(&info, pixels);
   const float fine = stbtt_ScaleForPixelHeight(&info, pixels * static_cast<float>(factor));
   const int baseline = static_cast<int>(pixels) + 4;
-  cv::Mat m = whiteSheet(factor * (static_cast<int>(pixels * text.size() * 0.8f) + 20),
-                         factor * (static_cast<int>(pixels * 1.6f) + 8));
   float x = 8;
   for (const char c : text) {
     int advance = 0, bearing = 0, x0 = 0, y0 = 0, x1 = 0, y1 = 0;
@@ -349,13 +352,22 @@ TEST(Seed, TheCrossbarOfABoldTKeepsBothArms) {
     int top = m.rows, bottom = 0, barRow = 0, barWidth = 0;
     for (int y = 0; y < m.rows; ++y) {
       const int width = cv::countNonZero(m.row(y) < 128);
-      if (width > 0) top = std::min(top, y), bottom = y;
-      if (width > barWidth) barWidth = width, barRow = y;
+      if (width > 0) {
+        top = std::min(top, y);
+        bottom = y;
+      }
+      if (width > barWidth) {
+        barWidth = width;
+        barRow = y;
+      }
     }
     const cv::Mat stemRow = m.row(bottom - (bottom - top) / 4) < 128;
     int stemLeft = m.cols, stemRight = 0;
     for (int x = 0; x < m.cols; ++x)
-      if (stemRow.at<std::uint8_t>(0, x)) stemLeft = std::min(stemLeft, x), stemRight = x;
+      if (stemRow.at<std::uint8_t>(0, x)) {
+        stemLeft = std::min(stemLeft, x);
+        stemRight = x;
+      }
     int left = 0, right = 0;
     for (const SeedLine& line : seedOrFail(m, optionsFor(m, 2.5)).lines)
       for (const Vec2& p : line.particles) {
@@ -427,6 +439,30 @@ TEST(Seed, ADotGetsOneParticleAndASpeckNone) {
 // over 78 % of it): the white round it holds the picture's edge, so it is the ground and
 // the disc's outline is seeded; not the white, whose outline would run along the picture's
 // edge. A dark drawing with white lines inside it (the edge all dark) still gets them.
+// A square blot 2 to 5 spacings across thins to nothing a spacing long (or to an X of
+// spurs), and no line gives it water: it used to seed nothing at all ("no lines long
+// enough"). Up to 3 spacings across it is one drop at its centre; wider, its outline.
+TEST(Seed, ABlotIsNeverLost) {
+  for (const double spacing : {2.5, 4.0, 6.0})
+    for (const int side : {3, 5, 6, 7, 8, 10, 12}) {
+      SCOPED_TRACE(testing::Message() << "a square of " << side << " px at S " << spacing);
+      cv::Mat m = whiteSheet(60, 60);
+      cv::rectangle(m, cv::Point(20, 20), cv::Point(20 + side - 1, 20 + side - 1), cv::Scalar(0),
+                    cv::FILLED);
+      const SeedResult r = seedOrFail(m, optionsFor(m, spacing));
+      const Vec2 centre(20 + 0.5 * side, 20 + 0.5 * side);
+      if (side <= 3 * spacing) {
+        ASSERT_EQ(r.particleCount(), 1u);
+        EXPECT_LT((r.lines[0].particles[0] - centre).norm(), 1.0);
+      } else {
+        const InkEdge edge(m);
+        EXPECT_GE(r.particleCount(), 4u * side / static_cast<std::size_t>(2 * spacing));
+        for (const SeedLine& line : r.lines)
+          for (const Vec2& p : line.particles) EXPECT_LE(edge.at(p), 1.5) << p.transpose();
+      }
+    }
+}
+
 TEST(Seed, TheSideThatHoldsThePicturesEdgeIsTheGround) {
   cv::Mat m = whiteSheet(400, 400);
   cv::circle(m, cv::Point(200, 200), 190, cv::Scalar(60), cv::FILLED, cv::LINE_8);
@@ -642,10 +678,11 @@ TEST(Seed, WhereStrokesMeetTheWaterHasNoGap) {
         for (const SeedLine& line : r.lines)
           particles.insert(particles.end(), line.particles.begin(), line.particles.end());
         const NearPoints near(particles, 3 * spacing);
-        const auto freeEnd = [&](const Vec2& p) {
+        const auto freeEnd = [&](const Vec2& p) {  // on one segment only: not at a join
+          int on = 0;
           for (const Segment& s : drawing)
-            if (distanceToSegment(p, drawn(s.a.x, s.a.y), drawn(s.b.x, s.b.y)) > 1) return false;
-          return true;  // on no other segment: the only one near p
+            on += distanceToSegment(p, drawn(s.a.x, s.a.y), drawn(s.b.x, s.b.y)) <= 1;
+          return on == 1;
         };
         double farthest = 0;
         for (const Segment& s : drawing) {

@@ -1167,6 +1167,7 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
                          const Document& doc, int width, int height) {
   if (width <= 0 || height <= 0) return;
   Gl& g = *gl_;
+  g.sheetPixelsDrawn = 0;  // the fallback (discs) draws no sheet of its own
   updateUnderlay(doc.sheet);
   const Target target = beginFrame();
 

@@ -44,7 +44,8 @@ class WaterRenderer {
   RenderPath path() const { return path_; }
   // How many pixels of the sheet the last frame drew: none when it kept the sheet, the
   // whole frame's when it drew it whole, the strips' when it moved it for a pan of whole
-  // pixels (a frame panned is the same picture as one drawn afresh; tests check both).
+  // pixels (a frame panned is within two levels of one drawn afresh, and the first frame
+  // at rest the same picture; tests check both).
   std::size_t sheetPixelsDrawn() const;
   // The GLSL compiler's and linker's messages for the shaders that failed; empty when all
   // compiled.

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 
 namespace wp {
 namespace {
@@ -21,7 +22,7 @@ constexpr int kSmoothingPasses = 4;
 // A corner that smoothing leaves where it is (smooth): the line turns by more than 75° between
 // its directions 3 points (pixels) either side.
 constexpr std::size_t kCornerReach = 3;
-constexpr double kCornerTurn = 75.0 * 3.14159265358979 / 180.0;
+constexpr double kCornerTurn = 75.0 * std::numbers::pi / 180.0;
 
 // Two classes of grey closer than this are one ground with noise, not lines on a ground.
 constexpr double kMinContrast = 24.0;
@@ -251,8 +252,8 @@ cv::Mat framed(const seed::Mask& mask) {
 // a disc of radius S), that part of the ink is an area. The distance transform measures to
 // the centre of the nearest paper pixel, half a pixel beyond the ink's edge: a line 7 pixels
 // wide reaches 4 in its middle pixel, and at a spacing of 2.5 (bold text) it is 2.8 spacings
-// wide, a line. Its pixels within 1.5 S of such a core are removed from the mask, all but
-// those next to the paper, a ring one or two pixels wide that thinning turns into the outline;
+// wide, a line. Its pixels within 1.5 S and a pixel of such a core are removed from the mask, all
+// but those next to the paper, a ring one or two pixels wide that thinning turns into the outline;
 // thinner lines that leave the area stay as they are and join the ring. A marker line 14 pixels
 // wide at the default spacing (5) stays one line: it reaches 7 (its middle pixels), under
 // 1.5 S + 0.5 = 8. With SeedFill::Outline all the ink is area.
@@ -324,9 +325,9 @@ constexpr float kThinStrokeEnd = 2.0f;
 
 // Thinning eats into the end of a thick stroke: the centre line stops short of the stroke's
 // end by up to half its width, and where the stroke is cut off at a slant its last pixels
-// bend away into a corner of the cut. Where a line ends freely, those last pixels (the ones
-// nearer the paper than three quarters of the line's half width there, and a pixel nearer
-// at least) are taken off, and
+// bend away into a corner of the cut. Where a line ends freely a pixel from the paper (in
+// such a corner; kThinStrokeEnd), those last pixels (the ones nearer the paper than three
+// quarters of the line's half width there, and a pixel nearer at least) are taken off, and
 // the line is carried on straight, the way it went, to half a width short of the drawn end,
 // which is where the stroke's centre line ends (for a round cap, exactly).
 void extendFreeEnds(seed::PixelLine& line, const seed::Mask& drawnLines,
@@ -408,20 +409,25 @@ void smooth(std::vector<Vec2>& p, bool closed) {
   // Sharp corners (the points of a w, a V, a Z) stay where they are, as the ends of an open
   // line do: smoothing across one cuts it, by up to 2 pixels on strokes 4 to 6 pixels wide.
   // A corner turns by more than kCornerTurn between the directions kCornerReach points
-  // either side of it, and by more than its neighbours do.
-  std::vector<double> turn(n, 0.0);
+  // either side of it, by more than its neighbours do, and by not much more (half as much
+  // again) between the directions twice as far either side: a bend of a curve (a small
+  // ring, a letter's counter) turns twice as much over twice the length, a corner as much.
   const std::size_t k = kCornerReach;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!closed && (i < k || i + k >= n)) continue;
-    const Vec2 in = p[i] - p[(i + n - k) % n], out = p[(i + k) % n] - p[i];
-    if (in.norm() == 0 || out.norm() == 0) continue;
-    turn[i] = std::acos(std::clamp(in.normalized().dot(out.normalized()), -1.0, 1.0));
-  }
+  auto turnOver = [&](std::size_t i, std::size_t reach) {
+    if (closed ? n < 4 * k + 1 : (i < reach || i + reach >= n)) return 0.0;
+    const Vec2 in = p[i] - p[(i + n - reach) % n], out = p[(i + reach) % n] - p[i];
+    if (in.norm() == 0 || out.norm() == 0) return 0.0;
+    return std::acos(std::clamp(in.normalized().dot(out.normalized()), -1.0, 1.0));
+  };
+  std::vector<double> turn(n);
+  for (std::size_t i = 0; i < n; ++i) turn[i] = turnOver(i, k);
   std::vector<bool> fixed(n, false);
   for (std::size_t i = 0; i < n; ++i) {
     const bool end = !closed && (i == 0 || i == n - 1);
     const double before = turn[(i + n - 1) % n], after = turn[(i + 1) % n];
-    fixed[i] = end || (turn[i] > kCornerTurn && turn[i] >= before && turn[i] > after);
+    const double wide = turnOver(i, 2 * k);  // 0 where the line is too short to tell
+    fixed[i] = end || (turn[i] > kCornerTurn && turn[i] >= before && turn[i] > after && wide > 0 &&
+                       wide < 1.5 * turn[i]);
   }
   std::vector<Vec2> q(n);
   for (int pass = 0; pass < kSmoothingPasses; ++pass) {
@@ -457,13 +463,16 @@ Vec2 pointAt(const std::vector<Vec2>& p, const std::vector<double>& s, double at
 // Particles exactly `spacing` apart along [from, to] of the polyline, as many as fit with
 // the room each end asks for beyond the last particle. A free end, where the stroke stops,
 // gets a quarter to three quarters of a spacing: each particle stands for S of line, so a
-// piece with two free ends gets n = round(length / S), centred. An end that is `held` (it
-// meets a junction, or was cut where the line comes near particles already placed) gets at
-// most half a spacing, down to none: the water must reach the line it joins, and a piece cut
-// at a junction starts 0.5 S + 1 px from that line's particles already, which a centred
-// placement would push up to three quarters of a spacing farther (a gap of nearly two
-// spacings where a thick stem meets a bowl). Exact spacing even on a short piece, which
-// equal division (length / n) could not give: 1.5 S in two would be 0.75 S apart.
+// piece with two free ends gets n = round(length / S), centred. An end that is `held` (cut
+// where the line comes near particles already placed: it meets or crosses a longer line)
+// gets at most half a spacing, down to none, and a piece held at both ends floor(length / S)
+// + 1: the water must reach the line it joins, and a piece cut there starts 0.5 S + 1 px from
+// that line's particles already, which a centred placement would push up to three quarters
+// of a spacing farther. (The end of a line placed first at a junction is not held: nothing is
+// there yet to reach.) Two pieces of one line either side of a short cut may each put a
+// particle at their end; enforceMinDistance keeps one of two closer than S/2. Exact spacing
+// even on a short piece, which equal division (length / n) could not give: 1.5 S in two
+// would be 0.75 S apart.
 std::vector<Vec2> evenlyOnPiece(const std::vector<Vec2>& p, const std::vector<double>& s,
                                 double from, double to, double spacing,
                                 std::array<bool, 2> held = {false, false}) {
@@ -548,8 +557,8 @@ std::vector<Placed> placeAlongLines(std::vector<seed::PixelLine>& lines, int wid
         }
         std::size_t j = i;
         while (j + 1 < open.size() && openFree[j + 1]) ++j;
-        // Held: cut (a point next to it is near particles placed), or where the line meets
-        // a junction. A ring cut open starts and ends at cuts.
+        // Held where cut: the point next to the piece's end is near particles placed. A
+        // ring cut open starts and ends at cuts.
         const bool heldAtFirst = i > 0 || line.closed;
         const bool heldAtLast = j + 1 < open.size() || line.closed;
         pieces.push_back(
@@ -570,27 +579,57 @@ std::vector<Placed> placeAlongLines(std::vector<seed::PixelLine>& lines, int wid
 // Dots: a blot of ink too small to have a line of a spacing's length (the dot of an i or a
 // full stop in small text) but covering at least a quarter of a spacing squared gets one particle
 // at its centre, where no line's particle is within three quarters of a spacing of it (the dot
-// stands apart from the stem of its i). Smaller specks (noise in a
-// scan) are dropped.
-void addDots(std::vector<Placed>& placed, const seed::Mask& drawnLines, double spacing) {
+// stands apart from the stem of its i). Smaller specks (noise in a scan) are dropped. A blot
+// wider than that which no line gave any water (a square 2 to 4 spacings across thins to
+// nothing a spacing long, or to an X of spurs) is not lost either: up to 3 S across, a line's
+// width, one particle at its centre; wider, its outline as a ring.
+void addDots(std::vector<Placed>& placed, const seed::Mask& drawnLines, double spacing,
+             double keepOut) {
   cv::Mat labels, stats, centroids;
   const int n = cv::connectedComponentsWithStats(framed(drawnLines) != 0, labels, stats, centroids,
                                                  8, CV_32S);
   PointGrid grid(drawnLines.width + 2, drawnLines.height + 2, spacing);
+  std::vector<bool> watered(static_cast<std::size_t>(n), false);
   for (const Placed& line : placed)
-    for (const Vec2& p : line.particles) grid.add(p + Vec2(1, 1), 0, 0);
+    for (const Vec2& p : line.particles) {
+      const Vec2 q = p + Vec2(1, 1);  // in the framed mask
+      grid.add(q, 0, 0);
+      const int x = std::clamp(static_cast<int>(q.x()), 0, labels.cols - 1);
+      const int y = std::clamp(static_cast<int>(q.y()), 0, labels.rows - 1);
+      watered[static_cast<std::size_t>(labels.at<int>(y, x))] = true;
+    }
   const auto none = [](int, int) { return false; };
+  std::vector<seed::PixelLine> outlines;
   for (int l = 1; l < n; ++l) {
     const int w = stats.at<int>(l, cv::CC_STAT_WIDTH), h = stats.at<int>(l, cv::CC_STAT_HEIGHT);
-    if (stats.at<int>(l, cv::CC_STAT_AREA) < 0.25 * spacing * spacing ||
-        std::max(w, h) > 2 * spacing)
-      continue;
+    if (stats.at<int>(l, cv::CC_STAT_AREA) < 0.25 * spacing * spacing) continue;
+    const bool dot = std::max(w, h) <= 2 * spacing;
+    const bool dry = !watered[static_cast<std::size_t>(l)];
+    if (!dot && !dry) continue;
     // Centroids are of pixel indices in the framed mask: pixel (x, y) of the picture is
     // (x + 1, y + 1) there, its centre at (x + 0.5, y + 0.5) in picture coordinates.
     const Vec2 framedCentre(centroids.at<double>(l, 0) + 0.5, centroids.at<double>(l, 1) + 0.5);
-    if (grid.anyCloser(framedCentre, 0.75 * spacing, none)) continue;
-    placed.push_back({{framedCentre - Vec2(1, 1)}, false});
+    if (dot || std::max(w, h) <= 3 * spacing) {
+      if (!dry && grid.anyCloser(framedCentre, 0.75 * spacing, none)) continue;
+      placed.push_back({{framedCentre - Vec2(1, 1)}, false});
+      continue;
+    }
+    const cv::Rect box(stats.at<int>(l, cv::CC_STAT_LEFT), stats.at<int>(l, cv::CC_STAT_TOP), w, h);
+    std::vector<std::vector<cv::Point>> contours;
+    cv::findContours(labels(box) == l, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+    const auto longest =
+        std::max_element(contours.begin(), contours.end(),
+                         [](const auto& a, const auto& b) { return a.size() < b.size(); });
+    if (longest == contours.end()) continue;
+    seed::PixelLine ring;
+    ring.closed = true;
+    for (const cv::Point& c : *longest)  // pixel centres, in picture coordinates
+      ring.points.push_back(Vec2(box.x + c.x - 1 + 0.5, box.y + c.y - 1 + 0.5));
+    outlines.push_back(std::move(ring));
   }
+  for (Placed& ring :
+       placeAlongLines(outlines, drawnLines.width, drawnLines.height, spacing, keepOut))
+    placed.push_back(std::move(ring));
 }
 
 // The promise, kept whatever the drawing: no two particles closer than `minDistance` except
@@ -744,7 +783,7 @@ bool seedFromImage(const GreyImage& image, const SeedOptions& options, SeedResul
   std::vector<Placed> along = placeAlongLines(kept, image.width, image.height, spacing, keepOut);
   if (outline) {
     for (Placed& p : along) centreAcross(p.particles, p.closed, drawnLines, lineWidth);
-    addDots(along, drawnLines, spacing);
+    addDots(along, drawnLines, spacing, keepOut);
   }
   const std::vector<Placed> placed =
       enforceMinDistance(along, image.width, image.height, 0.5 * spacing);

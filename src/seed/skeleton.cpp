@@ -377,33 +377,26 @@ class Tracer {
   // reach along it, the junction pixel left out) plus half a pixel stands for the junction's,
   // since a spur is as thick as the stroke it leaves at first. Without `reach`, a spur is at
   // most spurLength long.
-  // A branch that goes on straight from one other branch across its junction (within 30°,
-  // kBarStraightness) is never a spur, however short: the two arms of a bar through a stroke,
-  // such as the crossbar of a bold t, are hardly longer than the stem is wide. A spur leaves
-  // the line it is a corner of at 45° or more (a square end's two spurs, the one into an
-  // outer corner), or goes on straight from two branches at once: the spur into the tip where
-  // two strokes meet at a sharp angle (the middle of a w) halves that angle.
+  // A short branch that goes on straight from one other branch across its junction (within
+  // 30°, kBarStraightness), where a longer branch leaves the junction too, is never a spur:
+  // the two arms of a bar through a stroke, such as the crossbar of a bold t, are hardly
+  // longer than the stem is wide. A spur leaves the line it is a corner of at 45° or more (a
+  // square end's two spurs, the one into an outer corner), or goes on straight from two
+  // branches at once: the spur into the tip where two strokes meet at a sharp angle (the
+  // middle of a w) halves that angle. A blot thinned to an X has no longer branch: its four
+  // short ones are spurs.
   void pruneSpurs(double spurLength, const std::vector<float>* reach) {
     const std::vector<int> d = degrees();
-    std::vector<std::vector<std::pair<std::size_t, int>>> at(static_cast<std::size_t>(nodes_));
-    for (std::size_t i = 0; i < edges_.size(); ++i)
-      for (int s = 0; s < 2; ++s)
-        if (edges_[i].alive && edges_[i].node[s] >= 0)
-          at[static_cast<std::size_t>(edges_[i].node[s])].push_back({i, s});
-    auto goesOnStraight = [&](const Edge& e, int side) {
-      const Vec2 out = direction(e, side, spurLength);
-      int straight = 0;
-      for (const auto& [other, otherSide] : at[static_cast<std::size_t>(e.node[side])])
-        straight += &edges_[other] != &e &&
-                    out.dot(direction(edges_[other], otherSide, spurLength)) < -kBarStraightness;
-      return straight == 1;
-    };
-    for (Edge& e : edges_) {
+    // Which branches are short enough to be spurs, by their length alone.
+    std::vector<bool> isShort(edges_.size(), false);
+    std::vector<int> junctionSide(edges_.size(), -1);  // the end at the junction
+    for (std::size_t i = 0; i < edges_.size(); ++i) {
+      const Edge& e = edges_[i];
       if (e.node[0] < 0 || e.node[1] < 0 || e.pixels.empty()) continue;
       const int d0 = d[static_cast<std::size_t>(e.node[0])],
                 d1 = d[static_cast<std::size_t>(e.node[1])];
-      const bool spur = (d0 == 1 && d1 >= 3) || (d1 == 1 && d0 >= 3);
-      if (!spur || goesOnStraight(e, d0 >= 3 ? 0 : 1)) continue;
+      if (!((d0 == 1 && d1 >= 3) || (d1 == 1 && d0 >= 3))) continue;
+      junctionSide[i] = d0 >= 3 ? 0 : 1;
       double length = pixelLength(e.pixels, m_.stride), longest = spurLength;
       if (reach) {
         const double atJunction = (*reach)[d0 >= 3 ? e.pixels.front() : e.pixels.back()];
@@ -416,8 +409,30 @@ class Tracer {
         const double beyond = beyondTip(e, d0 >= 3, *reach, longest);
         length += beyond;
       }
-      if (length <= longest) e.alive = false;
+      isShort[i] = length <= longest;
     }
+    std::vector<std::vector<std::pair<std::size_t, int>>> at(static_cast<std::size_t>(nodes_));
+    for (std::size_t i = 0; i < edges_.size(); ++i)
+      for (int s = 0; s < 2; ++s)
+        if (edges_[i].alive && edges_[i].node[s] >= 0)
+          at[static_cast<std::size_t>(edges_[i].node[s])].push_back({i, s});
+    // A bar's arm: at a junction that a longer branch also leaves (the stem the bar
+    // crosses), it goes on straight from exactly one other branch.
+    auto barArm = [&](std::size_t i) {
+      const int side = junctionSide[i];
+      const auto& ends = at[static_cast<std::size_t>(edges_[i].node[side])];
+      const Vec2 out = direction(edges_[i], side, spurLength);
+      int straight = 0;
+      bool stem = false;
+      for (const auto& [other, otherSide] : ends) {
+        if (other == i) continue;
+        stem = stem || !isShort[other];
+        straight += out.dot(direction(edges_[other], otherSide, spurLength)) < -kBarStraightness;
+      }
+      return stem && straight == 1;
+    };
+    for (std::size_t i = 0; i < edges_.size(); ++i)
+      if (isShort[i] && !barArm(i)) edges_[i].alive = false;
   }
 
   // Where a branch leaves its node, looking a few pixels along it (the first pixels next
