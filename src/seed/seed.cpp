@@ -609,8 +609,8 @@ void addDots(std::vector<Placed>& placed, const seed::Mask& drawnLines, double s
     // Centroids are of pixel indices in the framed mask: pixel (x, y) of the picture is
     // (x + 1, y + 1) there, its centre at (x + 0.5, y + 0.5) in picture coordinates.
     const Vec2 framedCentre(centroids.at<double>(l, 0) + 0.5, centroids.at<double>(l, 1) + 0.5);
+    if (dot && grid.anyCloser(framedCentre, 0.75 * spacing, none)) continue;
     if (dot || std::max(w, h) <= 3 * spacing) {
-      if (!dry && grid.anyCloser(framedCentre, 0.75 * spacing, none)) continue;
       placed.push_back({{framedCentre - Vec2(1, 1)}, false});
       continue;
     }
