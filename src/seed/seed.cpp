@@ -580,7 +580,7 @@ std::vector<Placed> placeAlongLines(std::vector<seed::PixelLine>& lines, int wid
 // full stop in small text) but covering at least a quarter of a spacing squared gets one particle
 // at its centre, where no line's particle is within three quarters of a spacing of it (the dot
 // stands apart from the stem of its i). Smaller specks (noise in a scan) are dropped. A blot
-// wider than that which no line gave any water (a square 2 to 4 spacings across thins to
+// wider than that which no line gave any water (a square 2 to 5 spacings across thins to
 // nothing a spacing long, or to an X of spurs) is not lost either: up to 3 S across, a line's
 // width, one particle at its centre; wider, its outline as a ring.
 void addDots(std::vector<Placed>& placed, const seed::Mask& drawnLines, double spacing,

@@ -170,8 +170,9 @@ void thinToCentreLines(Mask& mask) {
 
 namespace {
 
-// A spur candidate whose direction out of its junction is within 30° of straight on from
-// another branch's is a bar's arm (Tracer::pruneSpurs): cos 30°.
+// A short branch whose direction out of its junction is within 30° of straight on from
+// another branch's, where a longer branch leaves too, is a bar's arm (Tracer::pruneSpurs):
+// cos 30°.
 constexpr double kBarStraightness = 0.866;
 
 struct Edge {
