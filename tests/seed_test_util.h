@@ -37,6 +37,14 @@ inline double distanceToSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
   return (p - (a + t * ab)).norm();
 }
 
+// Every particle of a seed, line after line.
+inline std::vector<Vec2> allParticles(const SeedResult& r) {
+  std::vector<Vec2> all;
+  for (const SeedLine& line : r.lines)
+    all.insert(all.end(), line.particles.begin(), line.particles.end());
+  return all;
+}
+
 // Distances between neighbours along each line (the closure of a ring included).
 inline std::vector<double> neighbourGaps(const SeedLine& line) {
   std::vector<double> gaps;

@@ -20,6 +20,7 @@
 namespace wp {
 namespace {
 
+using test::allParticles;
 using test::closestNonNeighbours;
 using test::distanceToSegment;
 using test::drawn;
@@ -159,6 +160,17 @@ cv::Mat textPicture(const std::string& text, float pixels, int factor = 1,
   return m;
 }
 
+// A picture lit unevenly: its greys scaled from `dimmed` of themselves at the left edge to all
+// of them at the right (white paper from 255 x dimmed to 255).
+cv::Mat litFromTheRight(cv::Mat m, double dimmed) {
+  for (int y = 0; y < m.rows; ++y)
+    for (int x = 0; x < m.cols; ++x) {
+      const double light = dimmed + (1 - dimmed) * x / (m.cols - 1);
+      m.at<std::uint8_t>(y, x) = cv::saturate_cast<std::uint8_t>(light * m.at<std::uint8_t>(y, x));
+    }
+  return m;
+}
+
 // Points found by position: the nearest of them to a point, exactly, within `radius`.
 class NearPoints {
  public:
@@ -269,16 +281,8 @@ void expectEveryStrokeKept(const std::string& text, float pixels, double spacing
                                   << " px an em, spacing " << spacing << ", light from " << dimmed
                                   << " to 1");
   constexpr int kFine = 4;
-  cv::Mat m = textPicture(text, pixels, 1, font);
-  for (int y = 0; y < m.rows; ++y)
-    for (int x = 0; x < m.cols; ++x) {
-      const double light = dimmed + (1 - dimmed) * x / (m.cols - 1);
-      m.at<std::uint8_t>(y, x) = cv::saturate_cast<std::uint8_t>(light * m.at<std::uint8_t>(y, x));
-    }
-  const SeedResult r = seedOrFail(m, optionsFor(m, spacing));
-  std::vector<Vec2> particles;
-  for (const SeedLine& line : r.lines)
-    particles.insert(particles.end(), line.particles.begin(), line.particles.end());
+  const cv::Mat m = litFromTheRight(textPicture(text, pixels, 1, font), dimmed);
+  const std::vector<Vec2> particles = allParticles(seedOrFail(m, optionsFor(m, spacing)));
   std::vector<Vec2> all, centre;
   glyphCentreLines(textPicture(text, pixels, kFine, font), kFine, spacing, all, centre);
   ASSERT_FALSE(centre.empty());
@@ -392,12 +396,7 @@ TEST(Seed, TextOnUnevenlyLitPaperKeepsItsStrokes) {
 // given: the automatic one given back by hand (as the import panel's hand-set threshold
 // starts) seeds the same particles.
 TEST(Seed, AThresholdGivenByHandMeansWhatTheAutomaticOneMeant) {
-  cv::Mat m = textPicture("detestable bdhkpqt flight", 20);
-  for (int y = 0; y < m.rows; ++y)
-    for (int x = 0; x < m.cols; ++x) {
-      const double light = 90.0 / 255 + (1 - 90.0 / 255) * x / (m.cols - 1);
-      m.at<std::uint8_t>(y, x) = cv::saturate_cast<std::uint8_t>(light * m.at<std::uint8_t>(y, x));
-    }
+  const cv::Mat m = litFromTheRight(textPicture("detestable bdhkpqt flight", 20), 90.0 / 255);
   SeedOptions options = optionsFor(m, 2.5);
   const SeedResult automatic = seedOrFail(m, options);
   ASSERT_GE(automatic.threshold, 0);
@@ -673,11 +672,7 @@ TEST(Seed, WhereStrokesMeetTheWaterHasNoGap) {
         cv::Mat m = whiteSheet(400, 400);
         for (const Segment& s : drawing)
           cv::line(m, s.a, s.b, cv::Scalar(0), thickness, cv::LINE_8);
-        const SeedResult r = seedOrFail(m, optionsFor(m, spacing));
-        std::vector<Vec2> particles;
-        for (const SeedLine& line : r.lines)
-          particles.insert(particles.end(), line.particles.begin(), line.particles.end());
-        const NearPoints near(particles, 3 * spacing);
+        const NearPoints near(allParticles(seedOrFail(m, optionsFor(m, spacing))), 3 * spacing);
         const auto freeEnd = [&](const Vec2& p) {  // on one segment only: not at a join
           int on = 0;
           for (const Segment& s : drawing)

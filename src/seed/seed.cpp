@@ -479,13 +479,10 @@ std::vector<Vec2> evenlyOnPiece(const std::vector<Vec2>& p, const std::vector<do
   if (p.size() == 1) return {p[0]};
   const double length = to - from;
   // The least and most room beyond the first particle (index 0) and the last (1).
-  std::array<double, 2> least{}, most{};
-  for (int end = 0; end < 2; ++end) {
-    least[static_cast<std::size_t>(end)] =
-        held[static_cast<std::size_t>(end)] ? 0.0 : 0.25 * spacing;
-    most[static_cast<std::size_t>(end)] =
-        held[static_cast<std::size_t>(end)] ? 0.5 * spacing : 0.75 * spacing;
-  }
+  auto leastAt = [&](bool h) { return h ? 0.0 : 0.25 * spacing; };
+  auto mostAt = [&](bool h) { return h ? 0.5 * spacing : 0.75 * spacing; };
+  const std::array<double, 2> least = {leastAt(held[0]), leastAt(held[1])};
+  const std::array<double, 2> most = {mostAt(held[0]), mostAt(held[1])};
   const int n =
       std::max(1, static_cast<int>(std::floor((length - least[0] - least[1]) / spacing)) + 1);
   const double rest = length - (n - 1) * spacing;  // shared by the two ends

@@ -412,11 +412,7 @@ class Tracer {
       }
       isShort[i] = length <= longest;
     }
-    std::vector<std::vector<std::pair<std::size_t, int>>> at(static_cast<std::size_t>(nodes_));
-    for (std::size_t i = 0; i < edges_.size(); ++i)
-      for (int s = 0; s < 2; ++s)
-        if (edges_[i].alive && edges_[i].node[s] >= 0)
-          at[static_cast<std::size_t>(edges_[i].node[s])].push_back({i, s});
+    const std::vector<std::vector<End>> at = endsAtNodes();
     // A bar's arm: at a junction that a longer branch also leaves (the stem the bar
     // crosses), it goes on straight from exactly one other branch.
     auto barArm = [&](std::size_t i) {
@@ -425,10 +421,11 @@ class Tracer {
       const Vec2 out = direction(edges_[i], side, spurLength);
       int straight = 0;
       bool stem = false;
-      for (const auto& [other, otherSide] : ends) {
-        if (other == i) continue;
-        stem = stem || !isShort[other];
-        straight += out.dot(direction(edges_[other], otherSide, spurLength)) < -kBarStraightness;
+      for (const End& other : ends) {
+        if (other.edge == i) continue;
+        stem = stem || !isShort[other.edge];
+        straight +=
+            out.dot(direction(edges_[other.edge], other.side, spurLength)) < -kBarStraightness;
       }
       return stem && straight == 1;
     };
@@ -446,11 +443,12 @@ class Tracer {
     return d.norm() > 0 ? Vec2(d.normalized()) : Vec2(0, 0);
   }
 
-  void linkAtJunctions(double reach) {
-    struct End {
-      std::size_t edge;
-      int side;
-    };
+  // The ends of the living edges at each node, in edge order.
+  struct End {
+    std::size_t edge;
+    int side;
+  };
+  std::vector<std::vector<End>> endsAtNodes() const {
     std::vector<std::vector<End>> at(static_cast<std::size_t>(nodes_));
     for (std::size_t i = 0; i < edges_.size(); ++i) {
       if (!edges_[i].alive) continue;
@@ -459,6 +457,11 @@ class Tracer {
           at[static_cast<std::size_t>(edges_[i].node[s])].push_back({i, s});
       }
     }
+    return at;
+  }
+
+  void linkAtJunctions(double reach) {
+    const std::vector<std::vector<End>> at = endsAtNodes();
     link_.assign(edges_.size(), {{{-1, -1}, {-1, -1}}});
     for (const std::vector<End>& ends : at) {
       if (ends.size() < 2) continue;
