@@ -81,7 +81,10 @@ gtest_discover_tests(waterpaint_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRON
 if(TARGET waterpaint_app_core)
   add_executable(waterpaint_app_tests test_app.cpp)
   target_link_libraries(waterpaint_app_tests PRIVATE waterpaint_app_core GTest::gtest_main)
-  target_compile_definitions(waterpaint_app_tests PRIVATE WATERPAINT_ASSETS="${PROJECT_SOURCE_DIR}/assets")
+  # WATERPAINT_APP: the program itself, for its command line's exit codes.
+  target_compile_definitions(waterpaint_app_tests PRIVATE
+    WATERPAINT_ASSETS="${PROJECT_SOURCE_DIR}/assets" WATERPAINT_APP="$<TARGET_FILE:waterpaint>")
+  add_dependencies(waterpaint_app_tests waterpaint)
   waterpaint_warnings(waterpaint_app_tests)
   # The tests pick SDL's offscreen driver themselves. Leak checking is off as for the GL
   # tests (Mesa's unloaded driver, see above).

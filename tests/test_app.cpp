@@ -2,6 +2,7 @@
 // through the app's real event loop (SDL's offscreen video driver: a real Mesa GL context,
 // no display), and the tests check what the painting holds afterwards.
 #include "app/app.h"
+#include "app/app_args.h"
 #include "app/sim_thread.h"
 #include "app/stroke.h"
 #include "app/undo_history.h"
@@ -23,6 +24,8 @@
 #include <filesystem>
 #include <optional>
 #include <thread>
+#include <utility>
+#include <vector>
 
 namespace wp {
 namespace {
@@ -612,6 +615,21 @@ TEST_F(AppTest, APictureGivenAtStartIsImported) {
   EXPECT_EQ(water().size(), 0u);
   EXPECT_TRUE(app().session().path.empty()) << "the picture is not the painting's file";
   EXPECT_FALSE(app().session().dirty);
+}
+
+// `waterpaint --shading cpu|gpu` (AppOptions::shading): the window's renderer runs that
+// backend, whatever the GL, and draws frames with it.
+TEST_F(AppTest, TheShadingAskedForAtStartIsTheRenderersBackend) {
+  for (const auto& [choice, expected] :
+       {std::pair(ShadingChoice::Cpu, Shading::Cpu), std::pair(ShadingChoice::Gpu, Shading::Gpu)}) {
+    app_.reset();
+    options_.shading = choice;
+    app_.emplace(window_, options_);
+    startEmpty(dir_.file("p.json"));
+    EXPECT_EQ(app().renderer().shading(), expected) << shadingName(expected);
+    EXPECT_EQ(app().renderer().path(), RenderPath::Water) << app().renderer().shaderLog();
+    EXPECT_TRUE(app().running());
+  }
 }
 
 TEST_F(AppTest, ImportingAContourPicturePreviewsThenAddsItsParticles) {
@@ -1677,6 +1695,64 @@ TEST(SimThread, AParameterChangeDuringAStepComesAfterItInTheHistory) {
   Replay replay(history);
   replay.runToEnd();
   EXPECT_TRUE(test::sameBits(replay.water(), live->water));
+}
+
+// The app's command line (app_args.h): `waterpaint [--shading auto|cpu|gpu] [FILE]`.
+TEST(AppArgs, ShadingAndTheFileAreReadInAnyOrder) {
+  std::string error;
+  auto args = parseAppArgs({}, error);
+  ASSERT_TRUE(args) << error;
+  EXPECT_EQ(args->shading, ShadingChoice::Auto);
+  EXPECT_TRUE(args->file.empty());
+  EXPECT_FALSE(args->help);
+  args = parseAppArgs({"--shading", "cpu", "p.json"}, error);
+  ASSERT_TRUE(args) << error;
+  EXPECT_EQ(args->shading, ShadingChoice::Cpu);
+  EXPECT_EQ(args->file, "p.json");
+  args = parseAppArgs({"p.json", "--shading", "gpu"}, error);
+  ASSERT_TRUE(args) << error;
+  EXPECT_EQ(args->shading, ShadingChoice::Gpu);
+  EXPECT_EQ(args->file, "p.json");
+  args = parseAppArgs({"--shading", "auto"}, error);
+  ASSERT_TRUE(args) << error;
+  EXPECT_EQ(args->shading, ShadingChoice::Auto);
+  for (const char* help : {"-h", "--help"}) {
+    args = parseAppArgs({help}, error);
+    ASSERT_TRUE(args) << error;
+    EXPECT_TRUE(args->help);
+  }
+  EXPECT_NE(std::string(kAppUsage).find("--shading auto|cpu|gpu"), std::string::npos);
+}
+
+TEST(AppArgs, ABadShadingAnUnknownOptionOrASecondFileIsRefusedSayingWhy) {
+  const std::pair<std::vector<std::string>, std::string> cases[] = {
+      {{"--shading", "bogus"}, "--shading must be one of auto, cpu, gpu, not 'bogus'"},
+      {{"--shading"}, "--shading needs a value: auto, cpu or gpu"},
+      {{"--shading", "cpu", "--shading", "gpu"}, "--shading given twice"},
+      {{"--bogus"}, "unknown option --bogus"},
+      {{"a.json", "b.json"}, "unexpected argument b.json (one FILE at most)"},
+  };
+  for (const auto& [args, message] : cases) {
+    std::string error;
+    EXPECT_FALSE(parseAppArgs(args, error)) << message;
+    EXPECT_EQ(error, message);
+  }
+}
+
+// The real program: wrong usage is one line on stderr and exit 2, before any window opens
+// (`timeout` ends it should it open one after all); --help names the flag.
+TEST(AppArgs, TheProgramExitsTwoOnABadShadingAndItsHelpNamesTheFlag) {
+  TempDir dir;
+  const std::string app = std::string("SDL_VIDEODRIVER=offscreen timeout 20 ") + WATERPAINT_APP;
+  const test::CommandResult bad = test::runCommand(app + " --shading bogus", dir);
+  EXPECT_EQ(bad.exitCode, 2) << bad.err;
+  EXPECT_EQ(bad.err,
+            "waterpaint: --shading must be one of auto, cpu, gpu, not 'bogus' (waterpaint --help "
+            "for usage)\n");
+  EXPECT_EQ(test::runCommand(app + " --no-such-flag", dir).exitCode, 2);
+  const test::CommandResult help = test::runCommand(app + " --help", dir);
+  EXPECT_EQ(help.exitCode, 0) << help.err;
+  EXPECT_EQ(help.out, kAppUsage);
 }
 
 TEST(StrokeSampler, PushSamplesAreEvenlySpacedWhateverTheMoves) {

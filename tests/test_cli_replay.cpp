@@ -180,5 +180,64 @@ TEST(CliReplay, AFailedExportLeavesNothingBehindAndTheOldFileAsItWas) {
   EXPECT_EQ(files, 0u) << "no temporary file is left";
 }
 
+// --shading (render, and replay's video) picks the renderer's backend, and the JSON line
+// says which one drew. On llvmpipe the GPU backend runs too, only slower.
+TEST(CliRender, TheShadingAskedForIsTheOneNamedInTheJsonLine) {
+  TempDir dir;
+  const std::string painted = makeScriptedPainting(dir);
+  for (const std::string shading : {"cpu", "gpu"}) {
+    const std::string png = dir.file(shading + ".png");
+    const test::CommandResult r =
+        runCli("render " + painted + " -o " + png + " --frames 1 --shading " + shading, dir);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find(R"("shading":")" + shading + R"(")"), std::string::npos) << r.out;
+    EXPECT_EQ(readText(png).substr(1, 3), "PNG");
+  }
+  // Auto (the default, and said outright) chooses one of the two and names it.
+  for (const std::string flag : {"", " --shading auto"}) {
+    const test::CommandResult r =
+        runCli("render " + painted + " -o " + dir.file("auto.png") + " --frames 1" + flag, dir);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(r.out.find(R"("shading":"cpu")") != std::string::npos ||
+                r.out.find(R"("shading":"gpu")") != std::string::npos)
+        << r.out;
+  }
+}
+
+TEST(CliReplay, TheTimeLapseIsDrawnByTheShadingAskedFor) {
+  TempDir dir;
+  const std::string painted = makeScriptedPainting(dir);
+  for (const std::string shading : {"cpu", "gpu"}) {
+    const std::string gif = dir.file(shading + ".gif");
+    const test::CommandResult r =
+        runCli("replay " + painted + " -o " + gif + " --speed 50 --shading " + shading, dir);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find(R"("shading":")" + shading + R"(")"), std::string::npos) << r.out;
+    EXPECT_EQ(readText(gif).substr(0, 3), "GIF");
+  }
+}
+
+// A --shading that is none of the three is wrong input: exit 1, one line naming the flag
+// and its values, and no file written.
+TEST(CliRender, AnUnknownShadingIsRefusedWithItsValuesAndWritesNothing) {
+  TempDir dir;
+  const std::string painted = makeScriptedPainting(dir);
+  for (const std::string& command :
+       {"render " + painted + " -o " + dir.file("out.png"),
+        "replay " + painted + " -o " + dir.file("out.gif") + " --speed 50"}) {
+    const test::CommandResult r = runCli(command + " --shading bogus", dir);
+    EXPECT_EQ(r.exitCode, 1) << command;
+    EXPECT_EQ(r.err, "error: --shading must be one of auto, cpu, gpu, not 'bogus'\n") << command;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir.file("out.png")));
+  EXPECT_FALSE(std::filesystem::exists(dir.file("out.gif")));
+  // Both commands' usage names the flag.
+  const test::CommandResult help = runCli("--help", dir);
+  EXPECT_EQ(help.exitCode, 0);
+  EXPECT_NE(help.out.find("--preset P] [--shading auto|cpu|gpu]"), std::string::npos) << help.out;
+  EXPECT_NE(help.out.find("--height H] [--shading auto|cpu|gpu]"), std::string::npos) << help.out;
+}
+
 }  // namespace
 }  // namespace wp

@@ -3,6 +3,11 @@
 // render tests check what a picture shows and that one process renders it the same twice;
 // these fail when any pixel changes at all. A change that is meant: scripts/update-golden.
 //
+// Each painting is drawn by both backends (the CPU's shading and the GPU's shaders, both
+// of which run on llvmpipe), each with hashes of its own ("render.cpu.NAME",
+// "render.gpu.NAME"), and the two pictures must agree: within 3 levels on at least 99 % of
+// the pixels (docs/rendering.md says where they differ and why).
+//
 // One set of hashes serves every build type: the pixels come from Mesa's llvmpipe, which is
 // deterministic for one Mesa build (Debian 12's 22.3.6; any number of its threads), and
 // from the renderer's CPU side (bodies, splats), which the project builds with
@@ -18,6 +23,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <optional>
 #include <string>
 
@@ -39,27 +45,62 @@ Document load(const std::string& path) {
   return doc;
 }
 
+// The share of pixels on which two pictures of one size differ by more than `levels` in
+// any channel.
+double shareApart(const Image& a, const Image& b, int levels) {
+  std::size_t apart = 0;
+  for (std::size_t i = 0; i < a.rgba.size(); i += 4)
+    for (std::size_t c = 0; c < 3; ++c)
+      if (std::abs(int(a.rgba[i + c]) - int(b.rgba[i + c])) > levels) {
+        ++apart;
+        break;
+      }
+  return static_cast<double>(apart) / static_cast<double>(a.rgba.size() / 4);
+}
+
 class GoldenRender : public ::testing::Test {
  protected:
   void SetUp() override {
     std::string error;
     ASSERT_TRUE(context_.create(error)) << error;
-    renderer_.emplace();  // in the context
-    ASSERT_EQ(renderer_->path(), RenderPath::Water) << renderer_->shaderLog();
+    for (Shading s : {Shading::Cpu, Shading::Gpu}) {  // in the context
+      auto& r = renderers_[static_cast<int>(s)];
+      r.emplace(loadShaderSources(), s == Shading::Gpu ? ShadingChoice::Gpu : ShadingChoice::Cpu);
+      ASSERT_EQ(r->path(), RenderPath::Water) << r->shaderLog();
+      ASSERT_EQ(r->shading(), s) << r->shaderLog();
+    }
+  }
+
+  // `name` ("render.X") with the backend's name after "render.".
+  static std::string named(const std::string& name, Shading s) {
+    return "render." + std::string(shadingName(s)) + name.substr(name.find('.'));
+  }
+
+  // Both backends' pictures of the same frame: golden each, and within 3 levels of each
+  // other on 99 % of the pixels.
+  void expectBoth(const std::string& name, const Image (&images)[2]) {
+    for (Shading s : {Shading::Cpu, Shading::Gpu})
+      golden::expectHash(named(name, s), hashImage(images[static_cast<int>(s)]));
+    const double apart = shareApart(images[0], images[1], 3);
+    EXPECT_LE(apart, 0.01) << name << ": the backends differ by more than 3 levels on "
+                           << 100 * apart << " % of the pixels";
+    RecordProperty(name + ".backends_apart_percent", std::to_string(100 * apart));
   }
 
   // The whole canvas fitted into width x height, as `waterpaint-cli render` draws it.
   void expectRender(const std::string& name, const Document& doc, int width, int height) {
     SCOPED_TRACE(name + ", drawn by " + context_.description());  // Mesa's version matters
-    Image image;
-    std::string error;
-    ASSERT_TRUE(renderToImage(*renderer_, doc, width, height, image, error)) << error;
-    ASSERT_EQ(image.rgba.size(), static_cast<std::size_t>(width) * height * 4);
-    golden::expectHash(name, hashImage(image));
+    Image images[2];
+    for (int b = 0; b < 2; ++b) {
+      std::string error;
+      ASSERT_TRUE(renderToImage(*renderers_[b], doc, width, height, images[b], error)) << error;
+      ASSERT_EQ(images[b].rgba.size(), static_cast<std::size_t>(width) * height * 4);
+    }
+    expectBoth(name, images);
   }
 
   OffscreenGl context_;
-  std::optional<WaterRenderer> renderer_;  // gone before the context
+  std::optional<WaterRenderer> renderers_[2];  // by Shading; gone before the context
 };
 
 const std::string kAssets = WATERPAINT_ASSETS, kTests = WATERPAINT_TESTS;
@@ -99,12 +140,14 @@ TEST_F(GoldenRender, AFrameBetweenTwoStepsRendersAsBefore) {
   std::string error;
   ASSERT_TRUE(target.create(kW, kH, error)) << error;
   const Document view = exportView(doc, kW, kH);
-  target.bind();
-  renderer_->draw(before, doc.painting.water, 0.5f, view, kW, kH);
-  Image image;
-  target.read(image);
+  Image images[2];
+  for (int b = 0; b < 2; ++b) {
+    target.bind();
+    renderers_[b]->draw(before, doc.painting.water, 0.5f, view, kW, kH);
+    target.read(images[b]);
+  }
   SCOPED_TRACE(context_.description());
-  golden::expectHash("render.render-sample.halfway", hashImage(image));
+  expectBoth("render.render-sample.halfway", images);
 }
 
 }  // namespace

@@ -39,6 +39,15 @@ Document smallPainting() {
   return d;
 }
 
+// Clear water on a level top is the sheet as it is, so the tests that look for water at
+// every pixel of it tint it strongly: then every pixel of water differs from the sheet.
+Document tintedPainting() {
+  Document d = smallPainting();
+  d.render.tint = {0.2f, 0.5f, 1.0f};
+  d.render.tintStrength = 1;
+  return d;
+}
+
 Image render(WaterRenderer& renderer, const Document& doc) {
   Image image;
   std::string error;
@@ -89,12 +98,12 @@ TEST_F(Render, WaterWhereTheDropIsSheetFarFromIt) {
   EXPECT_NEAR(sheet.rgba[far + 2], 255 * empty.sheet.color.b, 20);
 }
 
-// Paintings as the method leaves them, at the default settings (shadow included): the
-// pixel under every particle shows water, and every pixel farther than 2·d1 from all
-// particles is the bare sheet, exactly.
+// Paintings as the method leaves them, at the default settings (shadow included) but a
+// strong tint: the pixel under every particle shows water, and every pixel farther than
+// 2·d1 from all particles is the bare sheet, exactly.
 TEST_F(Render, WaterUnderEveryParticleBareSheetFarFromAll) {
   WaterRenderer renderer;
-  const Document empty = smallPainting();
+  const Document empty = tintedPainting();
   const Image sheet = render(renderer, empty);
   const double far = 2 * empty.painting.params.firstActionDistance;
   std::vector<std::pair<const char*, Particles>> scenes;
@@ -151,7 +160,7 @@ TEST_F(Render, TwoSmallDropsApartHaveBareSheetBetween) {
 // or so outside its outer particles: water 1 rp out, bare sheet 4 rp out.
 TEST_F(Render, ASpreadRegionHasNoHoleAndItsOutlineHugsIt) {
   WaterRenderer renderer;
-  Document doc = smallPainting();
+  Document doc = tintedPainting();
   doc.render.shadow = 0;
   const Image sheet = render(renderer, doc);
   const double rp = doc.painting.params.particleRadius;
@@ -321,7 +330,8 @@ TEST_F(Render, TheContactShadowFallsAwayFromTheLight) {
   int last = deepest, fade = 0;
   for (int k = rim + 1; 90 + k < kW && 65 + k < kH && last > 0; ++k, ++fade) {
     const int d = dark(90 + k, 65 + k);
-    EXPECT_LE(std::abs(d - last), deepest / 2) << "at " << k - rim << " pixels from the water";
+    EXPECT_LE(std::abs(d - last), deepest / 2)
+        << "at " << k - rim << " pixels from the water: " << last << " then " << d;
     last = d;
   }
   EXPECT_EQ(last, 0) << "the shadow ends";
@@ -354,7 +364,7 @@ TEST_F(Render, InterpolatesBetweenTheLastTwoSteps) {
 
 TEST_F(Render, ALargeDropCentredOffScreenStillShowsItsPart) {
   WaterRenderer renderer;
-  Document doc = smallPainting();
+  Document doc = tintedPainting();
   doc.render.shadow = 0;
   // 800 particles: a drop of radius about 65 units, centred 50 units left of the image.
   addDrop(doc.painting.water, -50, 75, 800, 0);

@@ -80,32 +80,32 @@ TEST(WaterField, MoreWaterSpreadsFurther) {
   EXPECT_GT(wetLarge, 2 * wetSmall);
 }
 
-// Shading (WaterField::shade): the field 64x48 texels over a framebuffer of 128x96 pixels
-// (two per texel, no margin), the sheet one grey, the light straight above unless a test
-// says otherwise.
+// Shading (WaterField::shade): the field 64x48 texels, the light above and towards +y
+// (down the canvas) unless a test says otherwise.
 struct Shaded {
-  int red, r, g, b;  // the texel's bytes: signed height, then colour or the shadow's light
+  int red, r, g, b;             // shaded(): the signed height, the sheet's gain (170 is 1)
+  int bendX, bendY, add, line;  // optics(): the bend (128 is none), the light added, the line
 };
 
 Shaded shadedAt(const WaterField& field, int x, int y) {
   const std::size_t t = (static_cast<std::size_t>(kH - 1 - y) * kW + x) * 4;
   const std::vector<std::uint8_t>& s = field.shaded();
-  return {s[t], s[t + 1], s[t + 2], s[t + 3]};
+  const std::vector<std::uint8_t>& o = field.optics();
+  return {s[t], s[t + 1], s[t + 2], s[t + 3], o[t], o[t + 1], o[t + 2], o[t + 3]};
 }
 
 void shade(WaterField& field, const SurfaceLook& look, BlockShade everywhere) {
-  static const std::vector<std::uint8_t> grey(std::size_t{128} * 96 * 4, 128);
-  field.shade(look, SheetPixels{grey.data(), 128, 96},
+  field.shade(look,
               std::vector<BlockShade>(static_cast<std::size_t>(kW / 4) * (kH / 4), everywhere));
 }
 
 SurfaceLook overhead() {
   SurfaceLook look;
-  look.heightCap = kCap;
   look.specular = 0;  // no highlight, so that the sheet seen is what is measured
-  look.framebufferHeight = 96;
   return look;
 }
+
+constexpr int kFullGain = 170;  // 1 over kSheetGainRange, as a byte
 
 TEST(WaterField, BlocksNotShadedAreBareSheetInFullLight) {
   WaterField field;
@@ -114,15 +114,18 @@ TEST(WaterField, BlocksNotShadedAreBareSheetInFullLight) {
   for (int x : {0, 20, 63}) {
     const Shaded s = shadedAt(field, x, 20);
     EXPECT_EQ(s.red, 0) << x;
-    EXPECT_EQ(s.r, 255) << x;
-    EXPECT_EQ(s.g, 255) << x;
-    EXPECT_EQ(s.b, 255) << x;
+    EXPECT_EQ(s.r, kFullGain) << x;
+    EXPECT_EQ(s.g, kFullGain) << x;
+    EXPECT_EQ(s.b, kFullGain) << x;
+    EXPECT_EQ(s.bendX, 128) << x;
+    EXPECT_EQ(s.bendY, 128) << x;
+    EXPECT_EQ(s.add, 0) << x;
   }
 }
 
-// On a level top the sheet shows through a little brighter (the light the drop gathers:
-// × 1.05 + 0.015, and 2 % of a sky reflected, Schlick's R0): grey 128 comes out between 3 %
-// and 10 % brighter, and grey.
+// On a level top the sheet shows through as it is (within 2 %: clear water reflects nothing
+// there and adds no colour); towards the rim away from the light the surface darkens, the
+// rim facing the light mirrors the bright sky, and the sheet is seen bent.
 TEST(WaterField, ClearWaterShowsTheSheetThroughItAndAddsNoColour) {
   WaterField field;
   build(field, {{24.5f, 24.5f, 16, 1, 12}});
@@ -130,15 +133,31 @@ TEST(WaterField, ClearWaterShowsTheSheetThroughItAndAddsNoColour) {
   const Shaded top = shadedAt(field, 24, 24);
   EXPECT_EQ(top.red, at(field, 24, 24).height) << "the signed height as the field's";
   EXPECT_GT(top.red, 128);
-  EXPECT_GT(top.g, 128 * 1.03);
-  EXPECT_LT(top.g, 128 * 1.10);
+  EXPECT_NEAR(top.g, kFullGain, 0.02 * kFullGain);
+  EXPECT_LE(top.add, 0.02 * 255);
   EXPECT_EQ(top.r, top.g);
   EXPECT_EQ(top.b, top.g);
-  // Towards the rim the surface steepens and darkens.
-  int rim = 255;
-  for (int x = 24; x < kW && shadedAt(field, x, 24).red > 128; ++x)
-    rim = std::min(rim, shadedAt(field, x, 24).g);
-  EXPECT_LT(rim, 120);
+  EXPECT_NEAR(top.bendX, 128, 1) << "level: not bent";
+  // Along y: towards the light (+y) and away from it (−y).
+  int darkestAway = 255, darkestLit = 255, skyAway = 0, skyLit = 0, bent = 0;
+  int lineAway = 0, lineLit = 0;  // at the last texel of water
+  for (int y = 24; y < kH && shadedAt(field, 24, y).red > 128; ++y) {
+    lineLit = shadedAt(field, 24, y).line;
+    darkestLit = std::min(darkestLit, shadedAt(field, 24, y).g);
+    skyLit = std::max(skyLit, shadedAt(field, 24, y).add);
+    bent = std::max(bent, std::abs(shadedAt(field, 24, y).bendY - 128));
+  }
+  for (int y = 24; y >= 0 && shadedAt(field, 24, y).red > 128; --y) {
+    lineAway = shadedAt(field, 24, y).line;
+    darkestAway = std::min(darkestAway, shadedAt(field, 24, y).g);
+    skyAway = std::max(skyAway, shadedAt(field, 24, y).add);
+  }
+  EXPECT_LT(darkestAway, 0.6 * kFullGain) << "the dark band away from the light";
+  EXPECT_LT(darkestAway, darkestLit);
+  EXPECT_GT(skyLit, 0.35 * 255) << "the sky mirrored on the rim facing the light";
+  EXPECT_GT(skyLit, 2 * skyAway);
+  EXPECT_GT(bent, 10) << "the sheet seen bent near the rim";
+  EXPECT_GT(lineAway, lineLit + 50) << "the contact line darker away from the light";
   // Tinted water takes the tint's colour, the deeper the more.
   SurfaceLook ink = overhead();
   ink.tint[1] = ink.tint[2] = 0.3f;
@@ -146,7 +165,7 @@ TEST(WaterField, ClearWaterShowsTheSheetThroughItAndAddsNoColour) {
   shade(field, ink, BlockShade::Water);
   const Shaded inked = shadedAt(field, 24, 24);
   EXPECT_EQ(inked.r, top.r) << "a tint of full red keeps red";
-  EXPECT_LT(inked.g, 60);
+  EXPECT_LT(inked.g, 0.4 * top.g);
   EXPECT_EQ(inked.g, inked.b);
 }
 
@@ -163,13 +182,13 @@ TEST(WaterField, TheShadowFallsAwayFromTheLight) {
     if (shadedAt(field, x, 24).red <= 128) left = x;
   for (int x = 32; x < kW && !right; ++x)
     if (shadedAt(field, x, 24).red <= 128) right = x;
-  EXPECT_LT(shadedAt(field, left - 1, 24).g, 225) << "in the shadow";
-  EXPECT_EQ(shadedAt(field, right + 1, 24).g, 255) << "in full light";
-  EXPECT_EQ(shadedAt(field, 2, 24).g, 255) << "far from the water";
+  EXPECT_LT(shadedAt(field, left - 1, 24).g, kFullGain - 10) << "in the shadow";
+  EXPECT_EQ(shadedAt(field, right + 1, 24).g, kFullGain) << "in full light";
+  EXPECT_EQ(shadedAt(field, 2, 24).g, kFullGain) << "far from the water";
   // Where only a shadow can fall, the shadow alone, with no height.
   shade(field, look, BlockShade::ShadowOnly);
   EXPECT_EQ(shadedAt(field, left - 1, 24).red, 0);
-  EXPECT_LT(shadedAt(field, left - 1, 24).g, 225);
+  EXPECT_LT(shadedAt(field, left - 1, 24).g, kFullGain - 10);
 }
 
 }  // namespace

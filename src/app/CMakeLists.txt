@@ -10,6 +10,7 @@ find_package(Threads REQUIRED)
 
 add_library(waterpaint_app_core
   app.cpp
+  app_args.cpp
   autosave.cpp
   contour_import.cpp
   document_session.cpp

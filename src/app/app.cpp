@@ -63,7 +63,10 @@ App::App(Window& window, const AppOptions& options)
       });
   waitWhenIdle_ = options.waitWhenIdle;
   nextAutosave_ = SDL_GetTicks64() + autosaveIntervalMs_;
-  renderer_ = std::make_unique<WaterRenderer>();
+  shadingChoice_ = options.shading;
+  renderer_ = std::make_unique<WaterRenderer>(loadShaderSources(), shadingChoice_);
+  if (const GLubyte* name = glGetString(GL_RENDERER))
+    glRenderer_ = reinterpret_cast<const char*>(name);
   // A shader that does not build leaves plain discs on screen; the user should know why.
   if (!renderer_->shaderLog().empty())
     showMessage("The water is drawn as plain discs: " + renderer_->shaderLog());
@@ -256,6 +259,7 @@ bool App::startVideoExport(const std::string& file) {
   if (!sim_->playing()) sim_->waitIdle();
   TimeLapseOptions options;
   if (replay_) options.speed = replay_->speed;  // as the replay plays
+  options.shading = shadingChoice_;             // drawn as the window draws
   auto video = std::make_unique<TimeLapse>();
   std::string error;
   if (!video->open(session_.withLive(*sim_), session_.folder(), file, options, error)) {
@@ -749,7 +753,8 @@ void App::drawPanels() {
   if (method.apply) applyParams(method.params);
   if (method.reflow) reflow();
   drawStatsPanel(Stats{live->water.size(), live->regions, live->step, sim_->msPerStep(),
-                       idle() && waitWhenIdle_, frameMs_, session_.undo.undoCount()},
+                       idle() && waitWhenIdle_, frameMs_, session_.undo.undoCount(),
+                       renderer_->shading(), glRenderer_},
                  s, panelRects_);
   drawViewPanel(view(), s, session_.document.painting.canvas, touchNavigates_, panelRects_);
   drawRenderWindow(session_.document.sheet, session_.document.render, view(), s, panelRects_);

@@ -42,6 +42,8 @@ struct AppOptions {
   // When nothing moves and nothing is asked (paused, no stroke, no job, no events for a few
   // frames), wait for input instead of drawing the same picture again at full speed.
   bool waitWhenIdle = true;
+  // The renderer's backend (waterpaint --shading), for the window and the exports alike.
+  ShadingChoice shading = ShadingChoice::Auto;
 };
 
 // The painting that shows off the method, opened when the app starts without a file:
@@ -161,6 +163,9 @@ class App {
   // is left as it is.
   void reflow() { files_->request(FileCommands::Command::Reflow); }
 
+  // The window's renderer (its backend: shading()).
+  const WaterRenderer& renderer() const { return *renderer_; }
+
   // The View panel's "fingers pan and pinch": fingers navigate instead of painting.
   bool& fingersNavigate() { return touchNavigates_; }
 
@@ -198,6 +203,8 @@ class App {
   PointerInput input_;
   MethodEdit method_;
   std::unique_ptr<WaterRenderer> renderer_;
+  ShadingChoice shadingChoice_ = ShadingChoice::Auto;  // AppOptions::shading, for the video
+  std::string glRenderer_;                             // GL_RENDERER, for the Stats panel
   std::unique_ptr<Autosaver> autosave_;
   std::unique_ptr<FileCommands> files_;  // after the session, the simulation, the autosaver
   ContourImport import_;

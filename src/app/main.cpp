@@ -1,25 +1,32 @@
-// waterpaint [FILE]: the painting app. Everything but this loop is in waterpaint_app_core.
+// waterpaint [--shading auto|cpu|gpu] [FILE]: the painting app. Everything but this loop is
+// in waterpaint_app_core (the arguments: app_args.h).
 #include "app/app.h"
+#include "app/app_args.h"
 
 #include <cstdio>
 #include <string>
+#include <vector>
 
 int main(int argc, char** argv) {
-  if (argc > 2 ||
-      (argc == 2 && (std::string(argv[1]) == "-h" || std::string(argv[1]) == "--help"))) {
-    std::fprintf(stderr,
-                 "usage: waterpaint [FILE]\n  FILE: a painting to open (or to create when it does "
-                 "not exist), or a picture to import as contours\n");
-    return argc > 2 ? 2 : 0;
+  std::string error;
+  const auto args = wp::parseAppArgs(std::vector<std::string>(argv + 1, argv + argc), error);
+  if (!args) {  // wrong usage: one line, exit 2, no window
+    std::fprintf(stderr, "waterpaint: %s (waterpaint --help for usage)\n", error.c_str());
+    return 2;
+  }
+  if (args->help) {
+    std::fputs(wp::kAppUsage, stdout);
+    return 0;
   }
   wp::Window window;
-  std::string error;
   if (!window.open("Waterpaint", 1280, 800, error)) {
     std::fprintf(stderr, "error: %s\n", error.c_str());
     return 1;
   }
-  wp::App app(window);
-  app.start(argc == 2 ? argv[1] : "");
+  wp::AppOptions options;
+  options.shading = args->shading;
+  wp::App app(window, options);
+  app.start(args->file);
   while (app.running()) app.frame();
   return 0;
 }

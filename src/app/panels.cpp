@@ -166,6 +166,10 @@ void drawStatsPanel(const Stats& stats, const ScreenSize& screen, PanelRects& re
       ImGui::Text("fps        %.1f (%.1f ms)", stats.frameMs > 0 ? 1000.0 / stats.frameMs : 0.0,
                   stats.frameMs);
     ImGui::Text("undo       %zu", stats.undoCount);
+    // Which backend shades the water (waterpaint --shading), and on what: a software GL
+    // such as llvmpipe is why Auto chose the CPU.
+    ImGui::Text("shading    %s", stats.shading == Shading::Gpu ? "GPU" : "CPU");
+    ImGui::Text("GL         %s", stats.glRenderer.c_str());
   }
   rects.note();
   ImGui::End();

@@ -10,6 +10,7 @@
 #include "app/sim_thread.h"
 #include "app/view.h"
 #include "model/document.h"
+#include "render/water_renderer.h"
 
 #include <imgui.h>
 
@@ -81,7 +82,7 @@ struct MethodChoice {
 MethodChoice drawMethodWindow(MethodEdit& method, const SimState& live, bool replaying,
                               PanelRects& rects);
 // Stats: particles, regions, step, ms per step, frames per second ("idle" while the app
-// waits for input), undo steps.
+// waits for input), undo steps, the renderer's backend and the GL it runs on.
 struct Stats {
   std::size_t particles = 0, regions = 0;
   std::uint64_t step = 0;
@@ -89,6 +90,8 @@ struct Stats {
   bool idle = false;
   double frameMs = 0;
   std::size_t undoCount = 0;
+  Shading shading = Shading::Cpu;
+  std::string glRenderer;  // GL_RENDERER
 };
 void drawStatsPanel(const Stats& stats, const ScreenSize& screen, PanelRects& rects);
 // View: zoom (about the window's centre), fit to window, particles by region, and

@@ -18,7 +18,8 @@
 namespace wp::cli {
 
 int runRender(const std::vector<std::string>& args) {
-  const CommandLine cl(args, {"-o", "--width", "--height", "--scale", "--frames", "--preset"}, {});
+  const CommandLine cl(
+      args, {"-o", "--width", "--height", "--scale", "--frames", "--preset", "--shading"}, {});
   const std::string in = cl.onlyPositional("input painting IN");
   const std::string out = cl.required("-o");
   const int frames = static_cast<int>(cl.integer("--frames", 1, 1000).value_or(5));
@@ -31,6 +32,7 @@ int runRender(const std::vector<std::string>& args) {
     for (const Look& l : kLooks) names += std::string(names.empty() ? "" : ", ") + l.name;
     throw InputError("--preset must be one of " + names + ", not '" + *name + "'");
   }
+  const ShadingChoice shading = shadingOption(cl);
 
   Document doc = loadOrThrow(in);
   if (look) applyLook(*look, doc.sheet, doc.render);
@@ -56,7 +58,7 @@ int runRender(const std::vector<std::string>& args) {
   std::string error;
   OffscreenGl context;
   if (!context.create(error)) throw InputError(error);
-  WaterRenderer renderer;
+  WaterRenderer renderer(loadShaderSources(), shading);
   renderer.setDocumentFolder(std::filesystem::path(in).parent_path().string());
   RenderTarget target;
   if (!target.create(iw, ih, error)) throw InputError(error);
@@ -91,6 +93,7 @@ int runRender(const std::vector<std::string>& args) {
                                  {"ms_per_frame", ms[ms.size() / 2]},
                                  {"cpu_ms_per_frame", cpuMs[cpuMs.size() / 2]},
                                  {"path", renderer.path() == RenderPath::Water ? "water" : "discs"},
+                                 {"shading", shadingName(renderer.shading())},
                                  {"gl", context.description()}};
   if (!renderer.shaderLog().empty()) line["shader_log"] = renderer.shaderLog();
   if (!renderer.underlayError().empty()) line["underlay_error"] = renderer.underlayError();

@@ -108,6 +108,7 @@ int exportVideo(const std::string& in, const Document& d, const CommandLine& cl,
   options.speed = cl.number("--speed").value_or(options.speed);
   options.width = static_cast<int>(cl.integer("--width", 1, kMaxVideoSide).value_or(0));
   options.height = static_cast<int>(cl.integer("--height", 1, kMaxVideoSide).value_or(0));
+  options.shading = shadingOption(cl);
   if (!videoFormatOf(out)) {
     throw InputError("-o " + out + ": a video must end in .mp4, .webp or .gif (or use --check " +
                      "or --params)");
@@ -147,6 +148,7 @@ int exportVideo(const std::string& in, const Document& d, const CommandLine& cl,
                                  {"steps", video.steps()},
                                  {"seconds", seconds},
                                  {"ms_per_frame", 1000 * seconds / video.framesDone()},
+                                 {"shading", shadingName(video.shading())},
                                  {"path", out}};
   printJsonLine(line.dump());
   return 0;
@@ -155,7 +157,8 @@ int exportVideo(const std::string& in, const Document& d, const CommandLine& cl,
 }  // namespace
 
 int runReplay(const std::vector<std::string>& args) {
-  const CommandLine cl(args, {"-o", "--params", "--fps", "--speed", "--width", "--height"},
+  const CommandLine cl(args,
+                       {"-o", "--params", "--fps", "--speed", "--width", "--height", "--shading"},
                        {"--check"});
   const std::string in = cl.onlyPositional("input painting IN");
   const Document d = loadOrThrow(in);

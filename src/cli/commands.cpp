@@ -27,11 +27,14 @@ const std::vector<Command>& commands() {
        "[--edge-strength E] [--scale S [--left X] [--top Y]] "
        "[--cohesion second_action_distance|unbounded] [-o OUT]",
        runSeed},
-      {"render", "IN -o OUT.png [--width W] [--height H] [--scale S] [--frames N] [--preset P]",
+      {"render",
+       "IN -o OUT.png [--width W] [--height H] [--scale S] [--frames N] [--preset P] "
+       "[--shading auto|cpu|gpu]",
        runRender},
       {"replay",
        "IN --check | IN --params PARAMS.json -o NEW.json | "
-       "IN -o OUT.mp4|.webp|.gif [--fps F] [--speed S] [--width W] [--height H]",
+       "IN -o OUT.mp4|.webp|.gif [--fps F] [--speed S] [--width W] [--height H] "
+       "[--shading auto|cpu|gpu]",
        runReplay},
   };
   return all;
@@ -57,6 +60,14 @@ Cohesion cohesionOption(const CommandLine& cl) {
     throw InputError("--cohesion '" + *text + "' is not second_action_distance or unbounded");
   }
   return *cohesion;
+}
+
+ShadingChoice shadingOption(const CommandLine& cl) {
+  const auto text = cl.value("--shading");
+  if (!text) return ShadingChoice::Auto;
+  const auto choice = parseShadingChoice(*text);
+  if (!choice) throw InputError("--shading must be one of auto, cpu, gpu, not '" + *text + "'");
+  return *choice;
 }
 
 void printJsonLine(const std::string& json) {

@@ -4,6 +4,7 @@
 
 #include "cli/command_line.h"
 #include "model/document.h"
+#include "render/water_renderer.h"
 
 #include <string>
 #include <vector>
@@ -31,6 +32,9 @@ Document loadOrThrow(const std::string& path);
 void saveOrThrow(const std::string& path, const Document& document);
 // --cohesion second_action_distance|unbounded (new paintings: the former by default).
 Cohesion cohesionOption(const CommandLine& cl);
+// --shading auto|cpu|gpu: which renderer backend draws (render, replay's video); Auto when
+// not given. Another value is wrong input.
+ShadingChoice shadingOption(const CommandLine& cl);
 // Prints one JSON object on one line to stdout.
 void printJsonLine(const std::string& json);
 

@@ -21,9 +21,18 @@ inline float waterHeight(float f, float fh, float edge, float cap) {
   return cap * h / std::sqrt(1.0f + h * h);  // a tanh-like knee
 }
 
+// How steeply water may rise from its edge: height over distance to the edge (about 50°).
+// The field alone gives a spread pool a cliff at its rim, narrower than a texel in places
+// and wider in others along one straight edge, and the rim's shading, sampled texel by
+// texel, came out dashed; limited to this slope, every rim rises over the same distance
+// for the same height, so a pool's rim is a thin even band, a small drop's a dome's.
+constexpr float kContactSlope = 1.2f;
+// 1 − the normal's z at that slope: the steepest the surface gets.
+const float kSteepest = 1.0f - 1.0f / std::sqrt(1.0f + kContactSlope * kContactSlope);
+
 // Where the field's tail, that the shadow is made of, starts: a share of the threshold
-// (below where shadowLight's shadow begins, 0.3 of it).
-constexpr float kNearEdge = 0.15f;
+// (below where shadowLight's shadow begins, 0.16 of it).
+constexpr float kNearEdge = 0.12f;
 
 // A texel of surface() with no water, as one little-endian word (red in the low byte).
 constexpr std::uint32_t kDryTexel = 0x80800000u;
@@ -94,11 +103,11 @@ struct SplatKernel {
 
 // The light the contact shadow leaves on the sheet, 1 − darkness, from `shade`: the
 // surface's red read where the water that shades this point lies (0.5 · field / threshold
-// outside the water). The shadow fades in from where the field is 0.3 of the threshold,
+// outside the water). The shadow fades in from where the field is 0.16 of the threshold,
 // just outside the water's edge, to just inside it: a soft edge as wide as the kernel's
 // tail there (the wider, the larger the drop).
 [[gnu::always_inline]] inline float shadowLight(float depth, float shade) {
-  return 1.0f - depth * smoothstep(0.15f, 0.56f, shade);
+  return 1.0f - depth * smoothstep(0.08f, 0.56f, shade);
 }
 
 // 0 to 1 into 0 to 255, rounded, as GL stores a colour into an 8-bit target.
@@ -107,13 +116,11 @@ struct SplatKernel {
 }
 
 // The surface's normal and thickness at texels [x0, x1) of a row (`here`: surface()'s
-// words), and where the sheet is seen through it, bent (the index of its pixel).
+// words).
 [[gnu::always_inline]] inline void surfaceNormals(const std::uint32_t* __restrict here,
                                                   float* __restrict nx, float* __restrict ny,
                                                   float* __restrict nz, float* __restrict thick,
-                                                  std::int32_t* __restrict sheetAt, int x0, int x1,
-                                                  int margin, float bendScale, float pixelY, int sw,
-                                                  int sh) {
+                                                  int x0, int x1) {
   const float inv255 = 1.0f / 255.0f;
   for (int x = x0; x < x1; ++x) {
     const std::int32_t word = static_cast<std::int32_t>(here[x]);
@@ -124,19 +131,13 @@ struct SplatKernel {
     nx[x] = sx * norm;
     ny[x] = sy * norm;
     nz[x] = norm;
-    const float h = std::max((red - 0.5f) * 2.0f, 0.0f);  // in heightCaps
-    thick[x] = std::min(h, 1.0f);
-    // Refraction: the sheet seen displaced towards the drop's centre, as through a lens.
-    const float pixelX = 2.0f * (static_cast<float>(x - margin) + 0.5f);
-    const float bend = h * bendScale;
-    // Clamped before the conversion (the same pixels as GLSL's clamp of ivec2(...)), so that
-    // no value is out of an int's range.
-    const int px =
-        static_cast<int>(std::clamp(pixelX - sx * norm * bend, 0.0f, static_cast<float>(sw - 1)));
-    const int py =
-        static_cast<int>(std::clamp(pixelY + sy * norm * bend, 0.0f, static_cast<float>(sh - 1)));
-    sheetAt[x] = py * sw + px;
+    thick[x] = std::clamp((red - 0.5f) * 2.0f, 0.0f, 1.0f);  // in heightCaps
   }
+}
+
+// A bend of −1 to 1 into 128 + 127·b, rounded (0 is 128 exactly).
+[[gnu::always_inline]] inline std::uint32_t bend8(float b) {
+  return static_cast<std::uint32_t>(128.0f + 127.0f * std::clamp(b, -1.0f, 1.0f) + 0.5f);
 }
 
 }  // namespace
@@ -151,6 +152,7 @@ void WaterField::resize(int width, int height) {
   plain_.assign(n, -1e9f);    // stale everywhere: written_ below says so
   surface_.assign(4 * n, 0);  // surfaceWritten_ below: cleared to dry on the first build
   shaded_.assign(4 * n, 0);
+  optics_.assign(4 * n, 0);
   written_.assign(static_cast<std::size_t>(height), std::pair{0, width});
   surfaceWritten_.assign(static_cast<std::size_t>(height), std::pair{0, width});
   wetBlocks_.assign(n / 16, 0);
@@ -242,10 +244,9 @@ void WaterField::build(const std::vector<FieldSplat>& splats, const FieldMapping
     split = std::min(height_, static_cast<int>(strip - stripStart_.begin()) * kStripRows);
   }
   const int from[2] = {0, split}, to[2] = {split, height_};
-  onBothBands([&](int b) {
-    splatBand(map, from[b], to[b]);
-    heightsBand(heightCap, from[b], to[b], nearTexels_[b]);
-  });
+  onBothBands([&](int b) { splatBand(map, from[b], to[b]); });
+  // The heights read the field of the rows either side, which may be the other band's.
+  onBothBands([&](int b) { heightsBand(map, heightCap, from[b], to[b], nearTexels_[b]); });
   onBothBands([&](int b) {
     surfaceBand(map, heightCap, from[b], to[b]);
     blocksBand(from[b] / 4, to[b] / 4);
@@ -313,7 +314,8 @@ WATERPAINT_AVX2_CLONES void WaterField::splatBand(const FieldMapping& map, int f
 
 // The surface: the water's height where the field passes the threshold, and outside the
 // water the field's shortfall below it (so that interpolating finds the edge).
-WATERPAINT_AVX2_CLONES void WaterField::heightsBand(float heightCap, int from, int to,
+WATERPAINT_AVX2_CLONES void WaterField::heightsBand(const FieldMapping& map, float heightCap,
+                                                    int from, int to,
                                                     std::vector<std::uint8_t>& nearTexels) {
   const float* const field = field_.data();
   const float* const fieldHeight = fieldHeight_.data();
@@ -331,10 +333,21 @@ WATERPAINT_AVX2_CLONES void WaterField::heightsBand(float heightCap, int from, i
     const int x0 = std::max(0, spanBegin_[y] - 1), x1 = std::min(width_, spanEnd_[y] + 1);
     std::fill(plain + at + written_[y].first, plain + at + written_[y].second, -heightCap);
     written_[y] = x0 < x1 ? std::pair{x0, x1} : std::pair{0, 0};
+    // The rows either side (clamped at the field's edges), for the field's gradient.
+    const float* __restrict up =
+        field + static_cast<std::size_t>(std::min(y + 1, height_ - 1)) * width_;
+    const float* __restrict down = field + static_cast<std::size_t>(std::max(y - 1, 0)) * width_;
     for (int x = x0; x < x1; ++x) {
       const std::size_t t = at + static_cast<std::size_t>(x);
       const float f = std::max(field[t], kThreshold);
-      const float inside = waterHeight(f, fieldHeight[t], edge, heightCap) + 1e-3f;
+      // The distance to the edge, canvas units: how far the field is above the threshold
+      // over how fast it falls (its gradient by central differences, per texel).
+      const float gx = field[at + std::min(x + 1, width_ - 1)] - field[at + std::max(x - 1, 0)];
+      const float gy = up[x] - down[x];
+      const float fall = 0.5f * std::sqrt(gx * gx + gy * gy) * map.scale;
+      const float toEdge = (f - kThreshold) / std::max(fall, 1e-12f);
+      const float inside =
+          std::min(waterHeight(f, fieldHeight[t], edge, heightCap), kContactSlope * toEdge) + 1e-3f;
       plain[t] = field[t] >= kThreshold ? inside : (field[t] - kThreshold) * outside;
     }
     // The row's part of the wet blocks (blocksBand): a block's columns and the texel either
@@ -395,7 +408,7 @@ WATERPAINT_AVX2_CLONES void WaterField::surfaceBand(const FieldMapping& map, flo
 }
 
 // Which blocks hold water, or the field's tail that the shadow is made of: any texel at
-// 0.15 of the threshold or more in the block or its one-texel border (a pixel reads its
+// kNearEdge of the threshold or more in the block or its one-texel border (a pixel reads its
 // texels bilinearly): the rows' parts (heightsBand) of the block's rows and the row either
 // side.
 WATERPAINT_AVX2_CLONES void WaterField::blocksBand(int fromBlock, int toBlock) {
@@ -410,8 +423,7 @@ WATERPAINT_AVX2_CLONES void WaterField::blocksBand(int fromBlock, int toBlock) {
   }
 }
 
-void WaterField::shade(const SurfaceLook& look, const SheetPixels& sheet,
-                       const std::vector<BlockShade>& blocks) {
+void WaterField::shade(const SurfaceLook& look, const std::vector<BlockShade>& blocks) {
   // Two bands of block rows with about as many shaded blocks each.
   const int bw = width_ / 4, bh = height_ / 4;
   std::size_t total = 0;
@@ -421,39 +433,38 @@ void WaterField::shade(const SurfaceLook& look, const SheetPixels& sheet,
     for (int bx = 0; bx < bw; ++bx)
       counted += blocks[static_cast<std::size_t>(split) * bw + bx] != BlockShade::None;
   onBothBands([&](int b) {
-    shadeBand(look, sheet, blocks, b == 0 ? 0 : 4 * split, b == 0 ? 4 * split : height_,
-              shadeRows_[b]);
+    shadeBand(look, blocks, b == 0 ? 0 : 4 * split, b == 0 ? 4 * split : height_, shadeRows_[b]);
   });
 }
 
-// Rows [from, to) of shaded(): on each run of blocks that need the same, the shadow's light,
-// and on water blocks the surface's colour where it is water. Loops without branches, over
-// arrays, so that they vectorize (the shadow's read has a plain copy for runs that reach the
-// field's edge, whose clamped reads do not); the sheet is read texel by texel between them.
-WATERPAINT_AVX2_CLONES void WaterField::shadeBand(const SurfaceLook& look, const SheetPixels& sheet,
+// Rows [from, to) of shaded() and optics(): on each run of blocks that need the same, the
+// shadow's light, and on water blocks the surface's optics where it is water. Loops without
+// branches, over arrays, so that they vectorize (the shadow's read has a plain copy for runs
+// that reach the field's edge, whose clamped reads do not). shaders/surface.frag is the same
+// for the GPU backend, line for line.
+WATERPAINT_AVX2_CLONES void WaterField::shadeBand(const SurfaceLook& look,
                                                   const std::vector<BlockShade>& blocks, int from,
                                                   int to, ShadeRow& row) {
   const int bw = width_ / 4, w = width_;
   const std::uint32_t* const surface = reinterpret_cast<const std::uint32_t*>(surface_.data());
   std::uint32_t* const out = reinterpret_cast<std::uint32_t*>(shaded_.data());
+  std::uint32_t* const outOptics = reinterpret_cast<std::uint32_t*>(optics_.data());
   for (std::vector<float>* v : {&row.shade, &row.nx, &row.ny, &row.nz, &row.thick})
     v->resize(static_cast<std::size_t>(w));
-  row.at.resize(static_cast<std::size_t>(w));
   // The shadow: the surface's red read bilinearly `shift` texels away (clamped to the
   // field's edges), as GL's linear filtering reads it.
   const float fx = std::floor(look.shiftX), fy = std::floor(look.shiftY);
   const float wx = look.shiftX - fx, wy = look.shiftY - fy;
   const int dx = static_cast<int>(fx), dy = static_cast<int>(fy);
-  const float shadowDepth = look.shadow * 0.45f;
-  const float bendScale = look.heightCap * look.refraction * 1.4f * look.zoom;
-  const float inv255 = 1.0f / 255.0f;
-  const int sw = sheet.width, sh = sheet.height, margin = look.margin;
-  const std::uint8_t* const sheetRgba = sheet.rgba;
+  const float shadowDepth = look.shadow * kShadowDepth;
+  const float inv255 = 1.0f / 255.0f, toGain = 1.0f / kSheetGainRange;
   const float tintR = look.tint[0] - 1.0f, tintG = look.tint[1] - 1.0f, tintB = look.tint[2] - 1.0f;
   const float tintStrength = look.tintStrength, specular = look.specular;
   const float lightX = look.lightFlatX, lightY = look.lightFlatY;
   const float hx = look.halfway[0], hy = look.halfway[1], hz = look.halfway[2];
-  constexpr std::uint32_t kDryShaded = 0xffffff00u;  // red 0, the sheet's full light
+  const std::uint32_t fullLight = unorm8(toGain);
+  const std::uint32_t dryShaded = fullLight << 8 | fullLight << 16 | fullLight << 24;  // red 0
+  constexpr std::uint32_t kDryOptics = 0x00008080u;  // no bend, nothing reflected, no line
   for (int y = from; y < to; ++y) {
     const std::size_t at = static_cast<std::size_t>(y) * w;
     const BlockShade* marks = blocks.data() + static_cast<std::size_t>(y / 4) * bw;
@@ -463,10 +474,9 @@ WATERPAINT_AVX2_CLONES void WaterField::shadeBand(const SurfaceLook& look, const
         surface + static_cast<std::size_t>(std::clamp(y + dy + 1, 0, height_ - 1)) * w;
     const std::uint32_t* __restrict here = surface + at;
     std::uint32_t* __restrict dst = out + at;
-    // The framebuffer pixel at this row's texel centres, y up (tiles.vert's vPixel).
-    const float pixelY = static_cast<float>(look.framebufferHeight) -
-                         2.0f * (static_cast<float>(height_ - y - margin) - 0.5f);
-    std::fill(dst, dst + w, kDryShaded);
+    std::uint32_t* __restrict dstOptics = outOptics + at;
+    std::fill(dst, dst + w, dryShaded);
+    std::fill(dstOptics, dstOptics + w, kDryOptics);
     // Runs of blocks that need the same.
     for (int b0 = 0; b0 < bw;) {
       const BlockShade kind = marks[b0];
@@ -494,7 +504,7 @@ WATERPAINT_AVX2_CLONES void WaterField::shadeBand(const SurfaceLook& look, const
       }
       if (kind == BlockShade::ShadowOnly) {
         for (int x = x0; x < x1; ++x) {
-          const std::uint32_t grey = unorm8(shadowLight(shadowDepth, shade[x]));
+          const std::uint32_t grey = unorm8(shadowLight(shadowDepth, shade[x]) * toGain);
           dst[x] = grey << 8 | grey << 16 | grey << 24;
         }
         continue;
@@ -503,52 +513,47 @@ WATERPAINT_AVX2_CLONES void WaterField::shadeBand(const SurfaceLook& look, const
       float* __restrict ny = row.ny.data();
       float* __restrict nz = row.nz.data();
       float* __restrict thick = row.thick.data();
-      std::int32_t* __restrict sheetAt = row.at.data();
-      surfaceNormals(here, nx, ny, nz, thick, sheetAt, x0, x1, margin, bendScale, pixelY, sw, sh);
-      // The sheet at the bent places, texel by texel.
-      for (int x = x0; x < x1; ++x)
-        std::memcpy(&sheetAt[x], sheetRgba + 4 * static_cast<std::size_t>(sheetAt[x]), 4);
+      surfaceNormals(here, nx, ny, nz, thick, x0, x1);
       for (int x = x0; x < x1; ++x) {
-        const std::uint32_t word = here[x];
-        const std::uint32_t red = word & 0xff;
-        const std::uint32_t grey = unorm8(shadowLight(shadowDepth, shade[x]));
-        const std::uint32_t seen = static_cast<std::uint32_t>(sheetAt[x]);
+        const std::uint32_t red = here[x] & 0xff;
+        const std::uint32_t grey = unorm8(shadowLight(shadowDepth, shade[x]) * toGain);
         const float n0 = nx[x], n1 = ny[x], n2 = nz[x], t = thick[x];
-        // Clear water adds no colour of its own: tinted only when a tint is asked for.
-        const float k = tintStrength * (0.4f + 0.6f * t);
-        float cr = static_cast<float>(seen & 0xff) * inv255 * (1.0f + tintR * k);
-        float cg = static_cast<float>((seen >> 8) & 0xff) * inv255 * (1.0f + tintG * k);
-        float cb = static_cast<float>((seen >> 16) & 0xff) * inv255 * (1.0f + tintB * k);
-        // The lens: light gathered into the far side (away from the light), a little
-        // everywhere level; the rim darker where steep, most on the shadow's side.
+        // Which way the surface faces: towards the light along the sheet (1), away (−1).
         const float flat = 1.0f / std::sqrt(std::max(n0 * n0 + n1 * n1, 1e-8f));
         const float towards = (n0 * lightX + n1 * lightY) * flat;
         const float away = std::clamp(-towards, 0.0f, 1.0f);
-        const float steep = 1.0f - n2;
-        const float focus = std::min(5.0f * t, 1.0f) * (1.0f - smoothstep(0.05f, 0.5f, steep));
-        const float near = std::clamp(towards, 0.0f, 1.0f) * smoothstep(0.02f, 0.3f, steep);
-        const float lens =
-            0.05f * focus + 0.35f * away * t * smoothstep(0.02f, 0.25f, steep) - 0.12f * near;
-        const float rim = 1.0f - (0.35f + 0.2f * away) * smoothstep(0.15f, 0.75f, steep);
-        cr = (cr * (1.0f + lens) + 0.015f * focus) * rim;
-        cg = (cg * (1.0f + lens) + 0.015f * focus) * rim;
-        cb = (cb * (1.0f + lens) + 0.015f * focus) * rim;
-        // Fresnel (Schlick, R0 = 0.02): the far rim reflects a soft bright sky, the near
-        // one the dim room.
-        const float m = 1.0f - n2, m2 = m * m;
-        const float fresnel = std::clamp(0.02f + 0.98f * m2 * m2 * m, 0.0f, 1.0f);
-        const float s = smoothstep(-0.2f, 0.8f, away);
-        cr += (0.3f + 0.67f * s - cr) * fresnel;
-        cg += (0.31f + 0.67f * s - cg) * fresnel;
-        cb += (0.33f + 0.67f * s - cb) * fresnel;
-        // One small sharp highlight (Blinn-Phong, exponent 128) and a faint glow round it.
+        // 0 where the surface is level, 1 at the contact line, where it is steepest.
+        const float rim = smoothstep(0.0f, kSteepest, 1.0f - n2);
+        const float rim2 = rim * rim;
+        // The rim away from the light refracts the dark room beyond it: a dark band, sharp
+        // at the contact line and graded inwards (on the lit side only a little).
+        const float dark = rim2 * rim * (0.12f + 0.65f * away);
+        // Just inside it, the light the drop focuses: a bright crescent, away from the light.
+        const float crescent = away * std::min(4.0f * t, 1.0f) * smoothstep(0.05f, 0.25f, rim) *
+                               (1.0f - smoothstep(0.3f, 0.6f, rim));
+        // Fresnel: the surface mirrors more at grazing angles, near the rim; what it mirrors
+        // there is what lies beyond that rim, the bright sky on the side facing the light,
+        // the dim room on the far one; where it is level, the sky above, as bright as the
+        // sheet, so that level water shows the sheet as it is.
+        const float fresnel = 0.5f * rim * std::sqrt(rim);
+        const float beyond = 0.1f + 1.8f * smoothstep(-0.4f, 0.9f, towards);
+        const float sky = 1.0f + (beyond - 1.0f) * rim;
+        // Clear water adds no colour of its own: tinted only when a tint is asked for.
+        const float k = tintStrength * (0.4f + 0.6f * t);
+        const float gain = (1.0f - dark) * (1.0f + 0.8f * crescent) * (1.0f - fresnel) * toGain;
+        // One small sharp highlight (Blinn-Phong) and a faint glow round it.
         const float nh = std::max(n0 * hx + n1 * hy + n2 * hz, 0.0f);
         const float p2 = nh * nh, p4 = p2 * p2, p8 = p4 * p4, p16 = p8 * p8, p32 = p16 * p16;
-        const float p64 = p32 * p32, p128 = p64 * p64;
-        const float glint = specular * (4.0f * p128 + 0.2f * p32 * t);
-        const std::uint32_t wet =
-            red | unorm8(cr + glint) << 8 | unorm8(cg + glint) << 16 | unorm8(cb + glint) << 24;
+        const float p64 = p32 * p32;
+        const float reflected = fresnel * sky + specular * (2.5f * p64 + 0.3f * p16 * t);
+        const std::uint32_t wet = red | unorm8(gain * (1.0f + tintR * k)) << 8 |
+                                  unorm8(gain * (1.0f + tintG * k)) << 16 |
+                                  unorm8(gain * (1.0f + tintB * k)) << 24;
+        // The bend: the sheet seen displaced towards the drop's middle, as through a lens.
+        const std::uint32_t optics = bend8(-n0 * t) | bend8(-n1 * t) << 8 |
+                                     unorm8(reflected) << 16 | unorm8(0.06f + 0.4f * away) << 24;
         dst[x] = red > 127 ? wet : (red | grey << 8 | grey << 16 | grey << 24);
+        dstOptics[x] = red > 127 ? optics : kDryOptics;
       }
     }
   }

@@ -48,28 +48,26 @@ struct FieldMapping {
   float offsetY = 0;  // texel y, counted downwards, of canvas y = 0
 };
 
-// How the water's surface is lit and what is seen through it, for one frame: the
-// render settings and the light worked out into the units WaterField::shade works in.
+// How the water's surface is lit, for one frame: the render settings and the light worked
+// out into the units WaterField::shade works in.
 struct SurfaceLook {
-  float heightCap = 1;                   // the height large drops flatten to, canvas units
-  float zoom = 1;                        // framebuffer pixels per canvas unit
   float shiftX = 0, shiftY = 0;          // field texels from a point to the water that shades it
   float shadow = 0.5f;                   // the shadow's darkness, 0 to 1
   float lightFlatX = 0, lightFlatY = 1;  // towards the light along the sheet, unit (y down)
   float halfway[3] = {0, 0, 1};          // unit, halfway between the light and the eye
   float tint[3] = {1, 1, 1};
   float tintStrength = 0;
-  float refraction = 1;
   float specular = 1;
-  int margin = 0;             // field texels around the framebuffer's area
-  int framebufferHeight = 0;  // pixels
 };
 
-// The sheet as drawn for this view: a texel per framebuffer pixel, RGBA8, rows bottom-up.
-struct SheetPixels {
-  const std::uint8_t* rgba = nullptr;
-  int width = 0, height = 0;
-};
+// How the shaded textures encode what the water pass reads (shaders/water.frag decodes
+// the same): the sheet's gain in 0 to kSheetGainRange (1 exactly representable: 170),
+// and the bend as 128 + 127·b for b in −1 to 1 (0 exactly: 128).
+inline constexpr float kSheetGainRange = 1.5f;
+
+// The contact shadow's darkness at its deepest, a share of RenderSettings::shadow: faint,
+// as a shadow under clear water is.
+inline constexpr float kShadowDepth = 0.3f;
 
 // What a block of 4x4 field texels needs shaded (WaterField::shade): nothing, the shadow
 // alone (no water can reach it), or the water and its shadow; the renderer marks its 8x8
@@ -109,16 +107,23 @@ class WaterField {
   // texels.
   const std::vector<std::uint8_t>& wetBlocks() const { return wetBlocks_; }
 
-  // Shades the surface built last (build) into shaded(), on both threads, block by block
-  // as `blocks` says (one per 4x4 block of texels, row by row from the bottom).
-  void shade(const SurfaceLook& look, const SheetPixels& sheet,
-             const std::vector<BlockShade>& blocks);
+  // Shades the surface built last (build) into shaded() and optics(), on both threads,
+  // block by block as `blocks` says (one per 4x4 block of texels, row by row from the
+  // bottom). The water pass (shaders/water.frag) reads both: what a pixel shows is the
+  // sheet, seen at the bent place, times the gain, plus the light the surface reflects.
+  void shade(const SurfaceLook& look, const std::vector<BlockShade>& blocks);
   // Per texel as surface(), four bytes: red the signed height as surface()'s (0 where only
-  // the shadow was shaded); green, blue, alpha: inside the water (red over 0.5) its colour,
-  // the sheet seen through it bent, lit, tinted; outside it the light the contact shadow
-  // leaves, 1 − darkness, as grey. Blocks not shaded hold red 0 and the sheet's full light.
-  // What the water pass reads (shaders/water.frag).
+  // the shadow was shaded); green, blue, alpha the gain of the sheet seen there, over
+  // kSheetGainRange: inside the water (red over 0.5) what the lens, the rim, the
+  // reflection's share and the tint leave of it, outside the light the contact shadow
+  // leaves (grey). Blocks not shaded hold red 0 and the sheet's full light.
   const std::vector<std::uint8_t>& shaded() const { return shaded_; }
+  // Per texel, four bytes: red and green where the sheet is seen through the water, bent
+  // (a unit of the bend along x and along y, canvas axes, y down; the water pass scales it
+  // by the refraction and the zoom); blue the light reflected off the surface (the sky,
+  // the highlight), added; alpha how dark the contact line is drawn here. Outside the water
+  // and where not shaded: no bend, nothing reflected, no line.
+  const std::vector<std::uint8_t>& optics() const { return optics_; }
 
   // The field itself and field x height, per texel as surface() (for tests).
   const std::vector<float>& field() const { return field_; }
@@ -133,11 +138,10 @@ class WaterField {
   std::vector<float> field_, fieldHeight_;
   std::vector<float> plain_;  // the signed height
   std::vector<std::uint8_t> surface_;
-  std::vector<std::uint8_t> shaded_;
+  std::vector<std::uint8_t> shaded_, optics_;
   // Per band, a row's scratch for shadeBand.
   struct ShadeRow {
     std::vector<float> shade, nx, ny, nz, thick;
-    std::vector<std::int32_t> at;
   };
   ShadeRow shadeRows_[2];
   // Per row, the texels of plain_ and of surface_ written last time: [first, second).
@@ -170,12 +174,12 @@ class WaterField {
   void splat(const FieldSplat& s, const FieldMapping& map, int rowFrom, int rowTo, Row&& row);
   void sortIntoStrips(const std::vector<FieldSplat>& splats, const FieldMapping& map);
   WATERPAINT_AVX2_CLONES void splatBand(const FieldMapping& map, int from, int to);
-  WATERPAINT_AVX2_CLONES void heightsBand(float heightCap, int from, int to,
-                                          std::vector<std::uint8_t>& nearTexels);
+  WATERPAINT_AVX2_CLONES void heightsBand(const FieldMapping& map, float heightCap, int from,
+                                          int to, std::vector<std::uint8_t>& nearTexels);
   WATERPAINT_AVX2_CLONES void surfaceBand(const FieldMapping& map, float heightCap, int from,
                                           int to);
   WATERPAINT_AVX2_CLONES void blocksBand(int fromBlock, int toBlock);
-  WATERPAINT_AVX2_CLONES void shadeBand(const SurfaceLook& look, const SheetPixels& sheet,
+  WATERPAINT_AVX2_CLONES void shadeBand(const SurfaceLook& look,
                                         const std::vector<BlockShade>& blocks, int from, int to,
                                         ShadeRow& scratch);
 };

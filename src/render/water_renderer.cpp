@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -45,13 +47,14 @@ enum class Shader {
   Water,            // the water pass on tiles that water may touch, over the sheet
   WaterShadowOnly,  // the water pass on tiles that only its shadow reaches
   WaterWholeFrame,  // the water pass over the whole frame, reading the sheet itself
-  // Optional (EXT_shader_framebuffer_fetch; without it, or when it fails, WaterWholeFrame):
-  // the water pass over the whole frame, the sheet copied into the framebuffer first.
-  WaterOverSheet,
+  // The GPU backend's own (without them, the CPU backend draws):
+  Splat,         // the splats into the float field
+  FieldSurface,  // the surface's height and slope from the field
+  FieldOptics,   // the optics from the surface
 };
-constexpr int kShaderCount = static_cast<int>(Shader::WaterOverSheet) + 1;
-constexpr bool optional(Shader s) {
-  return s == Shader::WaterOverSheet;
+constexpr int kShaderCount = static_cast<int>(Shader::FieldOptics) + 1;
+constexpr bool gpuBackendOnly(Shader s) {
+  return s == Shader::Splat || s == Shader::FieldSurface || s == Shader::FieldOptics;
 }
 
 struct ShaderVariant {
@@ -68,8 +71,9 @@ constexpr ShaderVariant kShaderVariants[] = {
     {Shader::Water, "tiles.vert", "water.frag", ""},
     {Shader::WaterShadowOnly, "tiles.vert", "water.frag", "#define SHADOW_ONLY 1\n"},
     {Shader::WaterWholeFrame, "tiles.vert", "water.frag", "#define WHOLE_FRAME 1\n"},
-    {Shader::WaterOverSheet, "tiles.vert", "water.frag",
-     "#define WHOLE_FRAME 1\n#define SHEET_IN_FRAMEBUFFER 1\n"},
+    {Shader::Splat, "splat.vert", "splat.frag", ""},
+    {Shader::FieldSurface, "fullscreen.vert", "field.frag", ""},
+    {Shader::FieldOptics, "fullscreen.vert", "surface.frag", ""},
 };
 
 // True when `table` lists every value of its enum once, in the enum's order, so that it can
@@ -109,13 +113,29 @@ enum class Uniform {
   UnderlaySize,
   SheetColor,
   Texture,
+  // The water pass (water.frag).
+  Bend,
+  // The GPU backend's field, surface and optics (splat.vert, field.frag, surface.frag).
+  Map,
+  HeightCap,
+  CanvasScale,
+  Shift,
+  ShadowDepth,
+  LightFlat,
+  Halfway,
+  Tint,
+  TintStrength,
+  Specular,
   // Samplers, each bound to its texture unit once (kTextureUnits).
   SurfaceSampler,
   SheetSampler,
+  OpticsSampler,
   GrainSampler,
   UnderlaySampler,
+  FieldSampler,
+  HeightsSampler,
 };
-constexpr int kUniformCount = static_cast<int>(Uniform::UnderlaySampler) + 1;
+constexpr int kUniformCount = static_cast<int>(Uniform::HeightsSampler) + 1;
 constexpr std::pair<Uniform, const char*> kUniformNames[] = {
     {Uniform::Center, "uCenter"},
     {Uniform::Zoom, "uZoom"},
@@ -136,22 +156,38 @@ constexpr std::pair<Uniform, const char*> kUniformNames[] = {
     {Uniform::UnderlaySize, "uUnderlaySize"},
     {Uniform::SheetColor, "uSheetColor"},
     {Uniform::Texture, "uTexture"},
+    {Uniform::Bend, "uBend"},
+    {Uniform::Map, "uMap"},
+    {Uniform::HeightCap, "uHeightCap"},
+    {Uniform::CanvasScale, "uCanvasScale"},
+    {Uniform::Shift, "uShift"},
+    {Uniform::ShadowDepth, "uShadowDepth"},
+    {Uniform::LightFlat, "uLightFlat"},
+    {Uniform::Halfway, "uHalfway"},
+    {Uniform::Tint, "uTint"},
+    {Uniform::TintStrength, "uTintStrength"},
+    {Uniform::Specular, "uSpecular"},
     {Uniform::SurfaceSampler, "uSurface"},
     {Uniform::SheetSampler, "uSheet"},
+    {Uniform::OpticsSampler, "uOptics"},
     {Uniform::GrainSampler, "uGrain"},
     {Uniform::UnderlaySampler, "uUnderlay"},
+    {Uniform::FieldSampler, "uField"},
+    {Uniform::HeightsSampler, "uHeights"},
 };
 static_assert(listsInOrder(kUniformNames, kUniformCount,
                            [](const std::pair<Uniform, const char*>& u) { return u.first; }));
 
-// The texture unit each sampler reads: the surface (water pass) at 1, the sheet as drawn at
-// 2; the sheet's own pass reads the grain at 1 and the underlay at 2.
-constexpr GLint kSurfaceUnit = 1, kSheetUnit = 2, kGrainUnit = 1, kUnderlayUnit = 2;
+// The texture unit each sampler reads: the water pass the shaded surface at 1, the sheet
+// as drawn at 2 and the optics at 3; the sheet's own pass the grain at 1 and the underlay
+// at 2; the GPU backend's surface pass the field at 1, its optics pass the surface at 1.
+constexpr GLint kSurfaceUnit = 1, kSheetUnit = 2, kOpticsUnit = 3, kGrainUnit = 1,
+                kUnderlayUnit = 2, kFieldUnit = 1, kHeightsUnit = 1;
 constexpr std::pair<Uniform, GLint> kTextureUnits[] = {
-    {Uniform::SurfaceSampler, kSurfaceUnit},
-    {Uniform::SheetSampler, kSheetUnit},
-    {Uniform::GrainSampler, kGrainUnit},
-    {Uniform::UnderlaySampler, kUnderlayUnit},
+    {Uniform::SurfaceSampler, kSurfaceUnit},   {Uniform::SheetSampler, kSheetUnit},
+    {Uniform::OpticsSampler, kOpticsUnit},     {Uniform::GrainSampler, kGrainUnit},
+    {Uniform::UnderlaySampler, kUnderlayUnit}, {Uniform::FieldSampler, kFieldUnit},
+    {Uniform::HeightsSampler, kHeightsUnit},
 };
 
 struct Program {
@@ -167,6 +203,9 @@ void set(const Program& p, Uniform u, float a, float b) {
 }
 void set(const Program& p, Uniform u, float a, float b, float c) {
   glUniform3f(p.location[static_cast<int>(u)], a, b, c);
+}
+void set(const Program& p, Uniform u, const float (&v)[3]) {
+  set(p, u, v[0], v[1], v[2]);
 }
 
 // The GLSL compiler's or linker's message for a shader or program object: `getInfo` and
@@ -303,11 +342,24 @@ void setSampling(GLenum minFilter, GLenum wrap) {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, static_cast<GLint>(wrap));
 }
 
-// (Re)allocates `texture` at width x height and attaches it to `framebuffer`.
-void makeRenderTexture(GLuint texture, GLuint framebuffer, int width, int height) {
+// (Re)allocates `texture` at width x height, RGBA8 (or `format`, sampled nearest).
+void allocateTexture(GLuint texture, int width, int height, GLenum format = GL_RGBA8) {
   glBindTexture(GL_TEXTURE_2D, texture);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-  setSampling(GL_LINEAR, GL_CLAMP_TO_EDGE);
+  if (format == GL_RGBA8) {
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    setSampling(GL_LINEAR, GL_CLAMP_TO_EDGE);
+  } else {
+    glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(format), width, height, 0, GL_RG, GL_FLOAT,
+                 nullptr);
+    setSampling(GL_NEAREST, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  }
+}
+
+// (Re)allocates `texture` at width x height and attaches it to `framebuffer`.
+void makeRenderTexture(GLuint texture, GLuint framebuffer, int width, int height,
+                       GLenum format = GL_RGBA8) {
+  allocateTexture(texture, width, height, format);
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
 }
@@ -431,7 +483,13 @@ struct WaterRenderer::Gl {
   GLuint discVao = 0, discBuffer = 0;
   GLuint tileVao = 0, tileBuffer = 0;
   GLuint grainTexture = 0, underlayTexture = 0;
-  GLuint surfaceTexture = 0;  // the shaded surface, made on the CPU (WaterField::shaded)
+  // What the water pass reads (WaterField::shaded and ::optics), uploaded by the CPU
+  // backend, drawn into (shadeFramebuffer, both at once) by the GPU backend.
+  GLuint surfaceTexture = 0, opticsTexture = 0, shadeFramebuffer = 0;
+  // The GPU backend's splats (one instance each, over a quad), field (RG32F) and surface.
+  GLuint splatVao = 0, splatBuffer = 0, quadBuffer = 0;
+  GLuint fieldTexture = 0, fieldFramebuffer = 0, heightsTexture = 0, heightsFramebuffer = 0;
+  GLsizeiptr splatCapacity = 0;  // bytes
   GLuint sheetTexture = 0, sheetFramebuffer = 0;
   // Where a panned sheet is put together (sheetPass), then swapped with the sheet's.
   GLuint spareSheetTexture = 0, spareSheetFramebuffer = 0;
@@ -447,7 +505,6 @@ struct WaterRenderer::Gl {
   int sheetShiftX = 0, sheetShiftY = 0;       // pixels moved since (GL's axes, y up)
   bool sheetPanned = false;                   // moved since, keeping pixels drawn before
   std::size_t sheetPixelsDrawn = 0;           // by the last frame (sheetPixelsDrawn())
-  std::vector<std::uint8_t> sheetPixels;      // the sheet as drawn, read back for the shading
   int fieldWidth = 0, fieldHeight = 0;
   bool hasUnderlay = false;
   int underlayWidth = 1, underlayHeight = 1;      // pixels
@@ -462,18 +519,58 @@ struct WaterRenderer::Gl {
   const std::vector<FieldSplat> noSplats;  // the debug view's particles alone: an empty field
 };
 
-WaterRenderer::WaterRenderer(const ShaderSources& sources) : gl_(std::make_unique<Gl>()) {
+const char* shadingName(Shading shading) {
+  return shading == Shading::Gpu ? "gpu" : "cpu";
+}
+
+std::optional<ShadingChoice> parseShadingChoice(std::string_view text) {
+  if (text == "auto") return ShadingChoice::Auto;
+  if (text == "cpu") return ShadingChoice::Cpu;
+  if (text == "gpu") return ShadingChoice::Gpu;
+  return std::nullopt;
+}
+
+bool isSoftwareRasterizer(std::string_view glRenderer) {
+  std::string lower(glRenderer);
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (const char* name : {"llvmpipe", "softpipe", "swrast", "swiftshader"})
+    if (lower.find(name) != std::string::npos) return true;
+  return false;
+}
+
+Shading chooseShading(ShadingChoice choice, std::string_view glRenderer) {
+  if (choice == ShadingChoice::Cpu) return Shading::Cpu;
+  if (choice == ShadingChoice::Gpu) return Shading::Gpu;
+  if (const char* env = std::getenv("WATERPAINT_SHADING")) {
+    if (std::string_view(env) == "cpu") return Shading::Cpu;
+    if (std::string_view(env) == "gpu") return Shading::Gpu;
+  }
+  return isSoftwareRasterizer(glRenderer) ? Shading::Cpu : Shading::Gpu;
+}
+
+WaterRenderer::WaterRenderer(const ShaderSources& sources, ShadingChoice shading)
+    : gl_(std::make_unique<Gl>()) {
   Gl& g = *gl_;
+  const char* glRenderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  shading_ = chooseShading(shading, glRenderer ? glRenderer : "");
   std::string log;
-  std::string optionalLog;  // an optional variant that fails is not used, and not reported
-  for (int s = 0; s < kShaderCount; ++s)
-    g.programs[s] = makeProgram(Shader(s), sources, optional(Shader(s)) ? optionalLog : log);
+  for (int s = 0; s < kShaderCount; ++s) {
+    if (gpuBackendOnly(Shader(s)) && shading_ != Shading::Gpu) continue;
+    g.programs[s] = makeProgram(Shader(s), sources, log);
+  }
   shaderLog_ = log;
-  // The water needs every program but the discs' and the optional ones.
-  bool all = true;
-  for (int s = 0; s < kShaderCount; ++s)
-    if (Shader(s) != Shader::Disc && !optional(Shader(s)) && !g.programs[s].id) all = false;
+  // The water needs every program but the discs'; the GPU backend its own too, and without
+  // them the CPU backend draws.
+  bool all = true, gpu = shading_ == Shading::Gpu;
+  for (int s = 0; s < kShaderCount; ++s) {
+    if (Shader(s) == Shader::Disc || g.programs[s].id) continue;
+    if (gpuBackendOnly(Shader(s)))
+      gpu = false;
+    else
+      all = false;
+  }
   path_ = all ? RenderPath::Water : RenderPath::Discs;
+  if (shading_ == Shading::Gpu && !gpu) shading_ = Shading::Cpu;
 
   GLfloat range[2] = {1, 64};
   glGetFloatv(GL_POINT_SIZE_RANGE, range);
@@ -512,6 +609,33 @@ WaterRenderer::WaterRenderer(const ShaderSources& sources) : gl_(std::make_uniqu
   setSampling(GL_LINEAR_MIPMAP_LINEAR, GL_REPEAT);
 
   glGenTextures(1, &g.surfaceTexture);
+  glGenTextures(1, &g.opticsTexture);
+  glGenFramebuffers(1, &g.shadeFramebuffer);
+  glGenTextures(1, &g.fieldTexture);
+  glGenFramebuffers(1, &g.fieldFramebuffer);
+  glGenTextures(1, &g.heightsTexture);
+  glGenFramebuffers(1, &g.heightsFramebuffer);
+  // The splats: a quad's four corners, and one instance per splat (FieldSplat's floats).
+  glGenVertexArrays(1, &g.splatVao);
+  glGenBuffers(1, &g.quadBuffer);
+  glGenBuffers(1, &g.splatBuffer);
+  glBindVertexArray(g.splatVao);
+  const float quad[] = {-1, -1, 1, -1, -1, 1, 1, 1};
+  glBindBuffer(GL_ARRAY_BUFFER, g.quadBuffer);
+  glBufferData(GL_ARRAY_BUFFER, sizeof quad, quad, GL_STATIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+  glBindBuffer(GL_ARRAY_BUFFER, g.splatBuffer);
+  static_assert(sizeof(FieldSplat) == 5 * sizeof(float), "a splat is five floats");
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(FieldSplat), nullptr);
+  glVertexAttribDivisor(1, 1);
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, sizeof(FieldSplat),
+                        reinterpret_cast<const void*>(4 * sizeof(float)));
+  glVertexAttribDivisor(2, 1);
+  glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
   glGenTextures(1, &g.sheetTexture);
   glGenFramebuffers(1, &g.sheetFramebuffer);
   glGenTextures(1, &g.spareSheetTexture);
@@ -524,15 +648,17 @@ WaterRenderer::~WaterRenderer() {
   Gl& g = *gl_;
   for (const Program& p : g.programs)
     if (p.id) glDeleteProgram(p.id);
-  const GLuint textures[] = {g.surfaceTexture, g.sheetTexture, g.spareSheetTexture, g.grainTexture,
-                             g.underlayTexture};
-  glDeleteTextures(5, textures);
-  const GLuint framebuffers[] = {g.sheetFramebuffer, g.spareSheetFramebuffer};
-  glDeleteFramebuffers(2, framebuffers);
-  const GLuint buffers[] = {g.discBuffer, g.tileBuffer};
-  glDeleteBuffers(2, buffers);
-  const GLuint arrays[] = {g.emptyVao, g.discVao, g.tileVao};
-  glDeleteVertexArrays(3, arrays);
+  const GLuint textures[] = {g.surfaceTexture, g.opticsTexture,  g.fieldTexture,
+                             g.heightsTexture, g.sheetTexture,   g.spareSheetTexture,
+                             g.grainTexture,   g.underlayTexture};
+  glDeleteTextures(std::size(textures), textures);
+  const GLuint framebuffers[] = {g.sheetFramebuffer, g.spareSheetFramebuffer, g.shadeFramebuffer,
+                                 g.fieldFramebuffer, g.heightsFramebuffer};
+  glDeleteFramebuffers(std::size(framebuffers), framebuffers);
+  const GLuint buffers[] = {g.discBuffer, g.tileBuffer, g.quadBuffer, g.splatBuffer};
+  glDeleteBuffers(std::size(buffers), buffers);
+  const GLuint arrays[] = {g.emptyVao, g.discVao, g.tileVao, g.splatVao};
+  glDeleteVertexArrays(std::size(arrays), arrays);
 }
 
 void WaterRenderer::setDocumentFolder(const std::string& folder) {
@@ -617,50 +743,16 @@ void upload(GLsizeiptr& capacity, const void* data, GLsizeiptr bytes) {
   glBufferSubData(GL_ARRAY_BUFFER, 0, bytes, data);
 }
 
-// The framebuffer a frame is drawn into: the one bound when draw was called.
-struct Target {
-  GLuint framebuffer = 0;
-  // A framebuffer object with 8-bit RGBA colour, as the sheet's texture has: a blit of the
-  // sheet into it is a plain copy, and what a shader reads back from it is the sheet's
-  // texels as a texture read gives them.
-  bool sheetFormat = false;
-};
-
-// Whether the bound draw framebuffer is an object of the sheet's format (Target).
-bool drawFramebufferHasSheetFormat() {
-  GLint bound = 0;
-  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &bound);
-  if (bound == 0) return false;  // a window's: its format is the window system's
-  GLint buffer = GL_NONE;
-  glGetIntegerv(GL_DRAW_BUFFER0, &buffer);
-  if (buffer != GL_COLOR_ATTACHMENT0) return false;
-  auto parameter = [](GLenum name) {
-    GLint v = 0;
-    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, name, &v);
-    return v;
-  };
-  return parameter(GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE) != GL_NONE &&
-         parameter(GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE) == GL_UNSIGNED_NORMALIZED &&
-         parameter(GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING) == GL_LINEAR &&
-         parameter(GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE) == 8 &&
-         parameter(GL_FRAMEBUFFER_ATTACHMENT_GREEN_SIZE) == 8 &&
-         parameter(GL_FRAMEBUFFER_ATTACHMENT_BLUE_SIZE) == 8 &&
-         parameter(GL_FRAMEBUFFER_ATTACHMENT_ALPHA_SIZE) == 8;
-}
-
 // Stage: the frame's GL state, the same whatever the caller left; returns the framebuffer
-// the frame is drawn into.
-Target beginFrame() {
-  Target t;
+// the frame is drawn into (the one bound when draw was called).
+GLuint beginFrame() {
   GLint bound = 0;
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &bound);
-  t.framebuffer = static_cast<GLuint>(bound);
-  t.sheetFormat = drawFramebufferHasSheetFormat();
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_SCISSOR_TEST);
   glDisable(GL_CULL_FACE);
   glEnable(GL_PROGRAM_POINT_SIZE);
-  return t;
+  return static_cast<GLuint>(bound);
 }
 
 // Stage, on the CPU: the water's height and slope (water_field.h).
@@ -736,31 +828,10 @@ bool wholePixelPan(const WaterRenderer::Gl& g, const ViewSettings& view, int& sx
   return kept >= 0.5 * g.sheetWidth * g.sheetHeight;
 }
 
-// Moves an RGBA image of width x height (rows bottom-up) so that pixel (x, y) holds what
-// (x + sx, y + sy) held; the pixels that come from outside it keep what they held.
-void shiftPixels(std::vector<std::uint8_t>& rgba, int width, int height, int sx, int sy) {
-  const int x0 = std::max(0, -sx), x1 = std::min(width, width - sx);
-  const int y0 = std::max(0, -sy), y1 = std::min(height, height - sy);
-  if (x1 <= x0 || y1 <= y0) return;
-  const std::size_t bytes = static_cast<std::size_t>(x1 - x0) * 4;
-  auto moveRow = [&](int y) {
-    std::uint8_t* to = rgba.data() + (static_cast<std::size_t>(y) * width + x0) * 4;
-    const std::uint8_t* from =
-        rgba.data() + (static_cast<std::size_t>(y + sy) * width + x0 + sx) * 4;
-    std::memmove(to, from, bytes);
-  };
-  // Each row read before it is written over: from the side the rows come from.
-  if (sy > 0)
-    for (int y = y0; y < y1; ++y) moveRow(y);
-  else
-    for (int y = y1 - 1; y >= y0; --y) moveRow(y);
-}
-
-// The sheet drawn already, moved by (sx, sy) (wholePixelPan): on the GL copied from its
-// texture into the spare one, which becomes the sheet's (a copy within one texture is
-// undefined where the two parts overlap), on the CPU moved in place; then the strips it
-// does not cover drawn, as a whole sheet's pixels are (the same triangle, the same
-// uniforms, through the scissor), and read back.
+// The sheet drawn already, moved by (sx, sy) (wholePixelPan): copied from its texture into
+// the spare one, which becomes the sheet's (a copy within one texture is undefined where
+// the two parts overlap); then the strips it does not cover drawn, as a whole sheet's
+// pixels are (the same triangle, the same uniforms, through the scissor).
 void shiftSheet(WaterRenderer::Gl& g, const Document& doc, const PicturePlacement& placed, int sx,
                 int sy) {
   const int width = g.sheetWidth, height = g.sheetHeight;
@@ -772,7 +843,6 @@ void shiftSheet(WaterRenderer::Gl& g, const Document& doc, const PicturePlacemen
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, g.sheetFramebuffer);
   glBlitFramebuffer(x0 + sx, y0 + sy, x1 + sx, y1 + sy, x0, y0, x1, y1, GL_COLOR_BUFFER_BIT,
                     GL_NEAREST);
-  shiftPixels(g.sheetPixels, width, height, sx, sy);
   // The columns uncovered, whole; then the rows uncovered, between them.
   struct Strip {
     int x, y, w, h;
@@ -784,26 +854,20 @@ void shiftSheet(WaterRenderer::Gl& g, const Document& doc, const PicturePlacemen
   glBindFramebuffer(GL_FRAMEBUFFER, g.sheetFramebuffer);
   glViewport(0, 0, width, height);
   glEnable(GL_SCISSOR_TEST);
-  glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  glPixelStorei(GL_PACK_ROW_LENGTH, width);
   for (int i = 0; i < count; ++i) {
     const Strip& s = strips[i];
     glScissor(s.x, s.y, s.w, s.h);
     g.sheetPixelsDrawn += static_cast<std::size_t>(s.w) * s.h;
     drawSheet(g, doc, placed, width, height);
-    glReadPixels(s.x, s.y, s.w, s.h, GL_RGBA, GL_UNSIGNED_BYTE,
-                 g.sheetPixels.data() + (static_cast<std::size_t>(s.y) * width + s.x) * 4);
   }
-  glPixelStorei(GL_PACK_ROW_LENGTH, 0);
   glDisable(GL_SCISSOR_TEST);
 }
 
-// Stage: the sheet for this view into the kept sheet texture, and read back for the
-// shading, unless what it shows is unchanged since the last frame; when only the view's
-// centre moved, by whole pixels (as while the painting is dragged), the sheet drawn
-// already is moved and only the strips it uncovers are drawn (shiftSheet): at 1280x800 the
-// sheet drawn whole cost 5.8 ms (the grain, read at every pixel) and its read back 0.5, a
-// pan of a pixel moved and drawn 0.9 all told (each timed with a glFinish either side).
+// Stage: the sheet for this view into the kept sheet texture, unless what it shows is
+// unchanged since the last frame; when only the view's centre moved, by whole pixels (as
+// while the painting is dragged), the sheet drawn already is moved and only the strips it
+// uncovers are drawn (shiftSheet): on llvmpipe at 1280x800 the sheet drawn whole costs
+// about 6 ms (the grain, read at every pixel).
 void sheetPass(WaterRenderer::Gl& g, const Document& doc, int width, int height) {
   const ViewSettings& view = doc.view;
   const SheetSettings& sheet = doc.sheet;
@@ -850,9 +914,6 @@ void sheetPass(WaterRenderer::Gl& g, const Document& doc, int width, int height)
   glBindFramebuffer(GL_FRAMEBUFFER, g.sheetFramebuffer);
   glViewport(0, 0, width, height);
   drawSheet(g, doc, placed, width, height);
-  g.sheetPixels.resize(static_cast<std::size_t>(width) * height * 4);
-  glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, g.sheetPixels.data());
 }
 
 // Stage, on the CPU: marks the tiles where water may show (from the field's wet blocks: one
@@ -1019,16 +1080,13 @@ void markBlocks(std::vector<BlockShade>& blocks, const Tiles& t, const FrameLayo
     }
 }
 
-// Stage, on the CPU: the surface's colour and shadow (WaterField::shade), on the blocks
-// water or its shadow may touch, uploaded as the surface texture the water pass reads.
-void shadePass(WaterRenderer::Gl& g, const RenderSettings& rs, const FrameLayout& f) {
+// The light and the looks of the water worked out once a frame, for either backend's
+// optics (WaterField::shade, surface.frag).
+SurfaceLook surfaceLook(const RenderSettings& rs, const FrameLayout& f) {
   SurfaceLook look;
-  look.heightCap = f.heightCap;
-  look.zoom = f.zoom;
   look.shiftX = f.shiftX;
   look.shiftY = f.shiftY;
   look.shadow = rs.shadow;
-  // The light's directions, worked out once here rather than at every texel.
   const float flat = std::max(std::hypot(rs.lightX, rs.lightY), 1e-5f);
   look.lightFlatX = rs.lightX / flat;
   look.lightFlatY = rs.lightY / flat;
@@ -1040,58 +1098,142 @@ void shadePass(WaterRenderer::Gl& g, const RenderSettings& rs, const FrameLayout
   look.tint[1] = rs.tint.g;
   look.tint[2] = rs.tint.b;
   look.tintStrength = rs.tintStrength;
-  look.refraction = rs.refraction;
   look.specular = rs.specular;
-  look.margin = f.margin;
-  look.framebufferHeight = f.height;
-  markBlocks(g.blocks, g.tiles, f);
-  g.field.shade(look, SheetPixels{g.sheetPixels.data(), g.sheetWidth, g.sheetHeight}, g.blocks);
+  return look;
+}
 
-  const int fw = f.fieldWidth, fh = f.fieldHeight;
+// The shaded surface and the optics textures at the field's size, and the GPU backend's
+// framebuffer that draws both at once.
+void sizeShadeTextures(WaterRenderer::Gl& g, const FrameLayout& f) {
+  if (f.fieldWidth == g.fieldWidth && f.fieldHeight == g.fieldHeight) return;
+  g.fieldWidth = f.fieldWidth;
+  g.fieldHeight = f.fieldHeight;
+  allocateTexture(g.surfaceTexture, f.fieldWidth, f.fieldHeight);
+  allocateTexture(g.opticsTexture, f.fieldWidth, f.fieldHeight);
+  glBindFramebuffer(GL_FRAMEBUFFER, g.shadeFramebuffer);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, g.surfaceTexture, 0);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, g.opticsTexture, 0);
+  const GLenum both[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+  glDrawBuffers(2, both);
+  makeRenderTexture(g.fieldTexture, g.fieldFramebuffer, f.fieldWidth, f.fieldHeight, GL_RG32F);
+  makeRenderTexture(g.heightsTexture, g.heightsFramebuffer, f.fieldWidth, f.fieldHeight);
+}
+
+// Stage, on the CPU: the surface's optics and shadow (WaterField::shade), on the blocks
+// water or its shadow may touch, uploaded as the two textures the water pass reads.
+void shadePass(WaterRenderer::Gl& g, const RenderSettings& rs, const FrameLayout& f) {
+  markBlocks(g.blocks, g.tiles, f);
+  g.field.shade(surfaceLook(rs, f), g.blocks);
+}
+
+// Stage: the CPU backend's shading into its textures.
+void uploadShading(WaterRenderer::Gl& g, const FrameLayout& f) {
+  sizeShadeTextures(g, f);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  glBindTexture(GL_TEXTURE_2D, g.surfaceTexture);
-  if (fw != g.fieldWidth || fh != g.fieldHeight) {
-    g.fieldWidth = fw;
-    g.fieldHeight = fh;
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, fw, fh, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-    setSampling(GL_LINEAR, GL_CLAMP_TO_EDGE);
+  for (const auto& [texture, texels] : {std::pair{g.surfaceTexture, &g.field.shaded()},
+                                        std::pair{g.opticsTexture, &g.field.optics()}}) {
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, f.fieldWidth, f.fieldHeight, GL_RGBA, GL_UNSIGNED_BYTE,
+                    texels->data());
   }
-  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, fw, fh, GL_RGBA, GL_UNSIGNED_BYTE,
-                  g.field.shaded().data());
+}
+
+// Binds `framebuffer` and a viewport over the field.
+void bindFieldTarget(GLuint framebuffer, const FrameLayout& f) {
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+  glViewport(0, 0, f.fieldWidth, f.fieldHeight);
+}
+
+// Stage, GPU backend: the splats uploaded and added into the float field, one instanced
+// quad each (splat.vert, splat.frag); then the surface's height and slope from it
+// (field.frag); then the optics (surface.frag), into the two textures the water pass reads.
+void gpuShadingPass(WaterRenderer::Gl& g, const RenderSettings& rs, const FrameLayout& f,
+                    const std::vector<FieldSplat>& splats) {
+  sizeShadeTextures(g, f);
+  bindFieldTarget(g.fieldFramebuffer, f);
+  glClearColor(0, 0, 0, 0);
+  glClear(GL_COLOR_BUFFER_BIT);
+  if (!splats.empty()) {
+    const Program& p = g[Shader::Splat];
+    glUseProgram(p.id);
+    set(p, Uniform::Map, f.map.scale, f.map.offsetX, f.map.offsetY);
+    set(p, Uniform::FieldSize, static_cast<float>(f.fieldWidth), static_cast<float>(f.fieldHeight));
+    glBindVertexArray(g.splatVao);
+    glBindBuffer(GL_ARRAY_BUFFER, g.splatBuffer);
+    upload(g.splatCapacity, splats.data(),
+           static_cast<GLsizeiptr>(splats.size() * sizeof(FieldSplat)));
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE);
+    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(splats.size()));
+    glDisable(GL_BLEND);
+  }
+  glBindVertexArray(g.emptyVao);
+  bindFieldTarget(g.heightsFramebuffer, f);
+  const Program& surface = g[Shader::FieldSurface];
+  glUseProgram(surface.id);
+  set(surface, Uniform::HeightCap, f.heightCap);
+  set(surface, Uniform::CanvasScale, f.map.scale);
+  glActiveTexture(GL_TEXTURE0 + kFieldUnit);
+  glBindTexture(GL_TEXTURE_2D, g.fieldTexture);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+
+  bindFieldTarget(g.shadeFramebuffer, f);
+  const SurfaceLook look = surfaceLook(rs, f);
+  const Program& optics = g[Shader::FieldOptics];
+  glUseProgram(optics.id);
+  set(optics, Uniform::Shift, look.shiftX, look.shiftY);
+  set(optics, Uniform::ShadowDepth, look.shadow * kShadowDepth);
+  set(optics, Uniform::LightFlat, look.lightFlatX, look.lightFlatY);
+  set(optics, Uniform::Halfway, look.halfway);
+  set(optics, Uniform::Tint, look.tint);
+  set(optics, Uniform::TintStrength, look.tintStrength);
+  set(optics, Uniform::Specular, look.specular);
+  glActiveTexture(GL_TEXTURE0 + kHeightsUnit);
+  glBindTexture(GL_TEXTURE_2D, g.heightsTexture);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glActiveTexture(GL_TEXTURE0);
+}
+
+// The GPU backend's water pass: one rectangle over the whole frame (no tiles: the GPU
+// shades every pixel for little, and the CPU's work stays the same at any size).
+void wholeFrameTiles(Tiles& t, const FrameLayout& f) {
+  const float w = static_cast<float>(f.width), h = static_cast<float>(f.height);
+  t.vertices.assign({0, 0, w, 0, 0, h, 0, h, w, 0, w, h});
+  t.first[kWetTiles] = 0;
+  t.count[kWetTiles] = 6;
+  t.first[kShadedTiles] = 6;
+  t.count[kShadedTiles] = 0;
+  t.wholeFrame = true;
 }
 
 // Stage: the water, and the shadow alone, at full resolution (water.frag) into `target`:
 // on the tiles, over the sheet copied in first, premultiplied, the framebuffer's alpha
 // left as it is; or all of it in one pass over the whole frame, the sheet read by the
-// shader: from its texture, or, where the copy is a plain one (Target::sheetFormat) and
-// the GL reads framebuffers in shaders, from the framebuffer, copied in first.
-void waterPass(WaterRenderer::Gl& g, const ViewSettings& view, const FrameLayout& f,
-               const Target& target) {
+// shader. `bend`: framebuffer pixels of the sheet's displacement for a bend of 1.
+void waterPass(WaterRenderer::Gl& g, const ViewSettings& view, const FrameLayout& f, GLuint target,
+               float bend) {
   const Tiles& t = g.tiles;
   const int width = f.width, height = f.height;
-  const bool overSheet =
-      !getenv("WP_NOFETCH") && t.wholeFrame && target.sheetFormat && g[Shader::WaterOverSheet].id;
-  if (!t.wholeFrame || overSheet) {
+  if (!t.wholeFrame) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, g.sheetFramebuffer);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
     glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   }
-  glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
+  glBindFramebuffer(GL_FRAMEBUFFER, target);
   glViewport(0, 0, width, height);
-  glActiveTexture(GL_TEXTURE0 + kSurfaceUnit);
-  glBindTexture(GL_TEXTURE_2D, g.surfaceTexture);
+  for (const auto& [unit, texture] :
+       {std::pair{kSurfaceUnit, g.surfaceTexture}, std::pair{kOpticsUnit, g.opticsTexture},
+        std::pair{kSheetUnit, g.sheetTexture}}) {
+    glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit));
+    glBindTexture(GL_TEXTURE_2D, texture);
+  }
   glActiveTexture(GL_TEXTURE0);
   glBindVertexArray(g.tileVao);
   if (!t.wholeFrame) {
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
   }
-  glActiveTexture(GL_TEXTURE0 + kSheetUnit);
-  glBindTexture(GL_TEXTURE_2D, g.sheetTexture);
-  glActiveTexture(GL_TEXTURE0);
-  const Shader wet = !t.wholeFrame ? Shader::Water
-                     : overSheet   ? Shader::WaterOverSheet
-                                   : Shader::WaterWholeFrame;
+  const Shader wet = t.wholeFrame ? Shader::WaterWholeFrame : Shader::Water;
   for (const auto& [list, shader] :
        {std::pair{kWetTiles, wet}, std::pair{kShadedTiles, Shader::WaterShadowOnly}}) {
     if (t.count[list] == 0) continue;
@@ -1099,6 +1241,7 @@ void waterPass(WaterRenderer::Gl& g, const ViewSettings& view, const FrameLayout
     glUseProgram(p.id);
     setViewUniforms(p, view, width, height, g.maxPointSize);
     setTileUniforms(p, width, height, 1.0f, 0.0f, f);
+    set(p, Uniform::Bend, bend);
     glDrawArrays(GL_TRIANGLES, t.first[list], t.count[list]);
   }
   glDisable(GL_BLEND);
@@ -1158,41 +1301,72 @@ void endFrame() {
   glUseProgram(0);
 }
 
+// Milliseconds since `start`, and `start` moved to now.
+double lap(std::chrono::steady_clock::time_point& start) {
+  const auto now = std::chrono::steady_clock::now();
+  const double ms = std::chrono::duration<double, std::milli>(now - start).count();
+  start = now;
+  return ms;
+}
+
 }  // namespace
 
 // A frame, stage by stage: on the CPU the positions, bodies and splats (water_field.h);
-// then for the water the field (CPU), the sheet, the tiles (CPU), the surface's shading
-// (CPU) and its upload, and the water pass; the discs last.
+// then for the water, on the CPU backend the field (CPU), the sheet, the tiles (CPU), the
+// surface's shading (CPU) and its upload, and the water pass; on the GPU backend the
+// sheet, the splats, the surface and its optics drawn by shaders, and the water pass over
+// the whole frame. The discs last.
 void WaterRenderer::draw(const Particles& previous, const Particles& current, float blend,
                          const Document& doc, int width, int height) {
   if (width <= 0 || height <= 0) return;
   Gl& g = *gl_;
+  frameTimes_ = {};
+  auto clock = std::chrono::steady_clock::now();
   g.sheetPixelsDrawn = 0;  // the fallback (discs) draws no sheet of its own
   updateUnderlay(doc.sheet);
-  const Target target = beginFrame();
+  const GLuint target = beginFrame();
 
   const SplatSizes sizes = splatSizes(doc);
   framePositions(previous, current, blend, g.water);
   buildBodies(current.region, sizes, g.water);
   buildSplats(sizes, g.water);
+  frameTimes_.stagesMs += lap(clock);
 
   const ViewSettings& view = doc.view;
   const bool showWater = view.showWater || !view.showParticles;
+  const std::vector<FieldSplat>& splats = showWater ? g.water.splats : g.noSplats;
   if (path_ == RenderPath::Water) {
     const FrameLayout frame = layOutFrame(doc, width, height, sizes.heightCap());
-    fieldPass(g, frame, showWater ? g.water.splats : g.noSplats);
-    sheetPass(g, doc, width, height);
-    buildTiles(g.tiles, g.field, frame);
-    shadePass(g, doc.render, frame);
-    uploadTiles(g);
-    waterPass(g, view, frame, target);
+    const float bend = frame.heightCap * doc.render.refraction * 1.4f * frame.zoom;
+    if (shading_ == Shading::Gpu) {
+      sheetPass(g, doc, width, height);
+      gpuShadingPass(g, doc.render, frame, splats);
+      wholeFrameTiles(g.tiles, frame);
+      uploadTiles(g);
+      waterPass(g, view, frame, target, bend);
+      frameTimes_.callsMs += lap(clock);
+    } else {
+      fieldPass(g, frame, splats);
+      frameTimes_.stagesMs += lap(clock);
+      sheetPass(g, doc, width, height);
+      frameTimes_.callsMs += lap(clock);
+      buildTiles(g.tiles, g.field, frame);
+      shadePass(g, doc.render, frame);
+      frameTimes_.stagesMs += lap(clock);
+      uploadShading(g, frame);
+      uploadTiles(g);
+      waterPass(g, view, frame, target, bend);
+      frameTimes_.callsMs += lap(clock);
+    }
   } else {
-    clearToSheet(target.framebuffer, doc.sheet.color, width, height);
+    clearToSheet(target, doc.sheet.color, width, height);
   }
 
   buildDiscs(g.discs, g.water, doc, sizes, path_ == RenderPath::Discs && showWater);
+  frameTimes_.stagesMs += lap(clock);
   discPass(g, view, width, height);
   endFrame();
+  frameTimes_.callsMs += lap(clock);
 }
 
 std::size_t WaterRenderer::sheetPixelsDrawn() const {

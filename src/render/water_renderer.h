@@ -11,7 +11,9 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace wp {
@@ -20,13 +22,44 @@ namespace wp {
 // compile or link (shaderLog() says why).
 enum class RenderPath { Water, Discs };
 
+// Where the water's field, heights and optics are worked out (docs/rendering.md, "Two
+// backends"): in shaders on the GPU, or in vectorized loops on the CPU, which is what a
+// software rasteriser (Mesa's llvmpipe) does fastest. Both draw the same picture.
+enum class Shading { Cpu, Gpu };
+// What was asked for: Auto chooses from the GL (chooseShading), the others force one.
+enum class ShadingChoice { Auto, Cpu, Gpu };
+
+// "cpu" or "gpu": what the Stats panel and the render's JSON say.
+const char* shadingName(Shading shading);
+// "auto", "cpu" or "gpu" (--shading's values); nullopt for anything else.
+std::optional<ShadingChoice> parseShadingChoice(std::string_view text);
+// True for the GL_RENDERER strings of software rasterisers: llvmpipe, softpipe, swrast and
+// SwiftShader (any case).
+bool isSoftwareRasterizer(std::string_view glRenderer);
+// The backend for `choice` on the GL named `glRenderer`: Cpu or Gpu as forced; for Auto,
+// $WATERPAINT_SHADING when it is "cpu" or "gpu" (how the tests run under both), else the
+// CPU on a software rasteriser and the GPU on everything else.
+Shading chooseShading(ShadingChoice choice, std::string_view glRenderer);
+
+// What the last frame's own CPU work took, apart from the GL's (bench_render reads it):
+// positions, bodies and splats; for the CPU backend also the field, tiles and shading;
+// and the time spent in the GL calls that upload and draw, which on a real GPU only queue
+// work (on llvmpipe some of them also rasterise).
+struct FrameTimes {
+  double stagesMs = 0;  // the renderer's own stages on the CPU
+  double callsMs = 0;   // uploads and draw calls
+};
+
 class WaterRenderer {
  public:
   // Compiles the shaders (by default the ones embedded by the build, each overridable by
   // a file in $WATERPAINT_SHADERS) and creates the GL objects. Needs a current GL 3.3 core
   // context, and must be destroyed while that context is still current. Never throws for
   // a bad shader: the renderer then draws plain discs and shaderLog() holds the GLSL log.
-  explicit WaterRenderer(const ShaderSources& sources = loadShaderSources());
+  // `shading` picks the backend (chooseShading); when the GPU's shaders fail to build there,
+  // the CPU backend draws instead, and shaderLog() says why.
+  explicit WaterRenderer(const ShaderSources& sources = loadShaderSources(),
+                         ShadingChoice shading = ShadingChoice::Auto);
   ~WaterRenderer();
   WaterRenderer(const WaterRenderer&) = delete;
   WaterRenderer& operator=(const WaterRenderer&) = delete;
@@ -42,6 +75,8 @@ class WaterRenderer {
             int framebufferWidth, int framebufferHeight);
 
   RenderPath path() const { return path_; }
+  Shading shading() const { return shading_; }
+  const FrameTimes& frameTimes() const { return frameTimes_; }
   // How many pixels of the sheet the last frame drew: none when it kept the sheet, the
   // whole frame's when it drew it whole, the strips' when it moved it for a pan of whole
   // pixels (a frame panned is within two levels of one drawn afresh, and the first frame
@@ -64,6 +99,8 @@ class WaterRenderer {
  private:
   std::unique_ptr<Gl> gl_;
   RenderPath path_ = RenderPath::Discs;
+  Shading shading_ = Shading::Cpu;
+  FrameTimes frameTimes_;
   std::string shaderLog_;
   std::string documentFolder_;
   std::string underlayPath_;                        // what is loaded (or failed to load) now

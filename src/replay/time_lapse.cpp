@@ -60,7 +60,7 @@ bool TimeLapse::open(const Document& doc, const std::string& folder, const std::
             "; each side must be at most " + std::to_string(kMaxRenderSide);
     return false;
   }
-  renderer_ = std::make_unique<WaterRenderer>();
+  renderer_ = std::make_unique<WaterRenderer>(loadShaderSources(), options.shading);
   renderer_->setDocumentFolder(folder);
   if (!target_.create(width_, height_, error)) return false;
   if (!writer_.open(path, width_, height_, options.fps, error)) return false;

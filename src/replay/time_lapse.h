@@ -25,6 +25,7 @@ struct TimeLapseOptions {
   double speed = 4;           // times kReplayTicksPerSecond: a time-lapse
   int width = 0, height = 0;  // 0: from the canvas (as `render` sizes its image)
   double holdSeconds = 1;     // the finished painting stays on screen this long at the end
+  ShadingChoice shading = ShadingChoice::Auto;  // the renderer's backend (chooseShading)
 };
 
 // Which tick each frame shows: frame 0 the start, then one every `ticksPerFrame`, the last
@@ -58,6 +59,8 @@ class TimeLapse {
   std::uint64_t framesDone() const { return frame_; }
   const FrameSchedule& schedule() const { return *schedule_; }
   std::uint64_t steps() const;  // steps replayed so far
+  // The backend that draws the frames (after open; Cpu before).
+  Shading shading() const { return renderer_ ? renderer_->shading() : Shading::Cpu; }
 
  private:
   PaintingHistory history_;

@@ -1,0 +1,78 @@
+#version 330 core
+// The GPU backend's optics: per field texel, from the surface (field.frag), the gain of the
+// sheet seen through the water, its bend, the light reflected and the contact line's
+// darkness, and outside the water the light the contact shadow leaves; encoded as
+// WaterField::shaded() and ::optics() hold them. WaterField::shadeBand
+// (src/render/water_field.cpp) is the same on the CPU, line for line: change both.
+uniform sampler2D uHeights;  // the surface: signed height, -, slope x, slope y (field.frag)
+uniform vec2 uShift;         // field texels from a point to the water that shades it
+uniform float uShadowDepth;
+uniform vec2 uLightFlat;     // towards the light along the sheet, unit (canvas axes, y down)
+uniform vec3 uHalfway;       // unit, halfway between the light and the eye
+uniform vec3 uTint;
+uniform float uTintStrength;
+uniform float uSpecular;
+layout(location = 0) out vec4 shaded;
+layout(location = 1) out vec4 optics;
+
+const float kSheetGainRange = 1.5;
+const float kSteepest = 1.0 - 1.0 / sqrt(1.0 + 1.2 * 1.2);  // kContactSlope's
+const float inv255 = 1.0 / 255.0;
+
+float q8(float v) {  // as 8 bits, rounded as the CPU rounds
+  return floor(clamp(v, 0.0, 1.0) * 255.0 + 0.5) * inv255;
+}
+float bend8(float b) {  // 128 + 127·b
+  return floor(128.0 + 127.0 * clamp(b, -1.0, 1.0) + 0.5) * inv255;
+}
+float sstep(float e0, float e1, float x) {  // smoothstep, as water_field.cpp's
+  float t = clamp((x - e0) * (1.0 / (e1 - e0)), 0.0, 1.0);
+  return t * t * (3.0 - 2.0 * t);
+}
+vec4 bytesAt(ivec2 p) {  // the surface's bytes, 0 to 255
+  return floor(texelFetch(uHeights, clamp(p, ivec2(0), textureSize(uHeights, 0) - 1), 0) * 255.0 + 0.5);
+}
+
+void main() {
+  ivec2 p = ivec2(gl_FragCoord.xy);
+  // The shadow: the surface's red read bilinearly uShift texels away.
+  vec2 f = floor(uShift);
+  vec2 w = uShift - f;
+  ivec2 d = ivec2(f);
+  float a = bytesAt(p + d).r, b = bytesAt(p + d + ivec2(1, 0)).r;
+  float c = bytesAt(p + d + ivec2(0, 1)).r, e = bytesAt(p + d + ivec2(1, 1)).r;
+  float shade = ((1.0 - w.y) * ((1.0 - w.x) * a + w.x * b) + w.y * ((1.0 - w.x) * c + w.x * e)) * inv255;
+  float toGain = 1.0 / kSheetGainRange;
+  float grey = q8((1.0 - uShadowDepth * sstep(0.08, 0.56, shade)) * toGain);
+  vec4 here = bytesAt(p);
+  float red = here.r * inv255;
+  if (here.r <= 127.0) {
+    shaded = vec4(red, grey, grey, grey);
+    optics = vec4(128.0 * inv255, 128.0 * inv255, 0.0, 0.0);
+    return;
+  }
+  float sx = (0.5 - here.b * inv255) * 4.0;
+  float sy = (0.5 - here.a * inv255) * 4.0;
+  float norm = 1.0 / sqrt(sx * sx + sy * sy + 1.0);
+  float n0 = sx * norm, n1 = sy * norm, n2 = norm;
+  float t = clamp((red - 0.5) * 2.0, 0.0, 1.0);
+  float level = 1.0 / sqrt(max(n0 * n0 + n1 * n1, 1e-8));
+  float towards = (n0 * uLightFlat.x + n1 * uLightFlat.y) * level;
+  float away = clamp(-towards, 0.0, 1.0);
+  float rim = sstep(0.0, kSteepest, 1.0 - n2);
+  float rim2 = rim * rim;
+  float dark = rim2 * rim * (0.12 + 0.65 * away);
+  float crescent = away * min(4.0 * t, 1.0) * sstep(0.05, 0.25, rim) * (1.0 - sstep(0.3, 0.6, rim));
+  float fresnel = 0.5 * rim * sqrt(rim);
+  float beyond = 0.1 + 1.8 * sstep(-0.4, 0.9, towards);
+  float sky = 1.0 + (beyond - 1.0) * rim;
+  float k = uTintStrength * (0.4 + 0.6 * t);
+  float gain = (1.0 - dark) * (1.0 + 0.8 * crescent) * (1.0 - fresnel) * toGain;
+  float nh = max(n0 * uHalfway.x + n1 * uHalfway.y + n2 * uHalfway.z, 0.0);
+  float p2 = nh * nh, p4 = p2 * p2, p8 = p4 * p4, p16 = p8 * p8, p32 = p16 * p16;
+  float p64 = p32 * p32;
+  float reflected = fresnel * sky + uSpecular * (2.5 * p64 + 0.3 * p16 * t);
+  shaded = vec4(red, q8(gain * (1.0 + (uTint.r - 1.0) * k)), q8(gain * (1.0 + (uTint.g - 1.0) * k)),
+                q8(gain * (1.0 + (uTint.b - 1.0) * k)));
+  optics = vec4(bend8(-n0 * t), bend8(-n1 * t), q8(reflected), q8(0.06 + 0.4 * away));
+}

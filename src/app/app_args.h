@@ -1,0 +1,27 @@
+// The app's command line, `waterpaint [--shading auto|cpu|gpu] [FILE]`, parsed apart from
+// main() so that the tests check it.
+#pragma once
+
+#include "render/water_renderer.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace wp {
+
+struct AppArgs {
+  std::string file;                             // empty: the demo painting (App::start)
+  ShadingChoice shading = ShadingChoice::Auto;  // the renderer's backend (chooseShading)
+  bool help = false;                            // -h or --help: the usage, and nothing else
+};
+
+// The arguments after the program's name. nullopt, with `error` saying what is wrong, for
+// an unknown option, --shading without a value or with one not auto, cpu or gpu, or a
+// second FILE: main() prints it and exits 2 before opening a window.
+std::optional<AppArgs> parseAppArgs(const std::vector<std::string>& args, std::string& error);
+
+// The usage text that -h and --help print.
+extern const char* const kAppUsage;
+
+}  // namespace wp
