@@ -161,6 +161,62 @@ void fieldBuild(benchmark::State& state) {
 
 }  // namespace
 
+// The renderer's own CPU work per frame, apart from the GL driver's (WaterRenderer::
+// frameTimes): its stages (positions, bodies, splats; for the CPU backend also the field,
+// tiles and shading) and the time spent in its GL calls (uploads, draws; on a real GPU
+// these only queue work, on llvmpipe some also rasterise). Args: particles, frame width,
+// height, backend (0 CPU, 1 GPU). With the GPU backend the stages must not grow with the
+// frame: 1280x800 against 3840x2160.
+void rendererCpuStages(benchmark::State& state) {
+  const std::size_t n = static_cast<std::size_t>(state.range(0));
+  const int width = static_cast<int>(state.range(1)), height = static_cast<int>(state.range(2));
+  const bool gpu = state.range(3) != 0;
+  wp::OffscreenGl context;
+  std::string error;
+  if (!context.create(error)) {
+    state.SkipWithError(error.c_str());
+    return;
+  }
+  wp::Document doc;
+  // As the painted covering scene: water over most of the frame at the density it is
+  // painted at, the same painting at both sizes (the larger frame zoomed in on it).
+  const double side = std::sqrt(16.0 * static_cast<double>(n) / (kWidth * kHeight));
+  doc.painting.canvas = {static_cast<int>(kWidth * side), static_cast<int>(kHeight * side)};
+  doc.painting.water =
+      wp::test::paintedWater(n, doc.painting.canvas.width, doc.painting.canvas.height, 3);
+  const wp::Particles before = jittered(doc.painting.water);
+  doc.view = wp::fitCanvasView(doc.painting.canvas, width, height);
+  wp::WaterRenderer renderer(wp::loadShaderSources(),
+                             gpu ? wp::ShadingChoice::Gpu : wp::ShadingChoice::Cpu);
+  wp::RenderTarget target;
+  if (!target.create(width, height, error)) {
+    state.SkipWithError(error.c_str());
+    return;
+  }
+  double stages = 0, calls = 0;
+  float blend = 0;
+  for (auto _ : state) {
+    target.bind();
+    renderer.draw(before, doc.painting.water, blend, doc, width, height);
+    stages += renderer.frameTimes().stagesMs;
+    calls += renderer.frameTimes().callsMs;
+    glFinish();
+    blend = blend > 0.9f ? 0.0f : blend + 0.25f;
+  }
+  const double frames = static_cast<double>(state.iterations());
+  state.counters["stages_ms"] = stages / frames;
+  state.counters["calls_ms"] = calls / frames;
+  state.counters["particles"] = static_cast<double>(n);
+  state.SetLabel(wp::shadingName(renderer.shading()));
+}
+
+BENCHMARK(rendererCpuStages)
+    ->ArgsProduct({{20000, 100000}, {1280}, {800}, {0, 1}})
+    ->ArgsProduct({{20000, 100000}, {3840}, {2160}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(20);
+
 BENCHMARK(fieldBuild)->Arg(20000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(renderFrame, beaded, Scene::Beaded, Target::FramebufferObject)->Apply(sizes);
 BENCHMARK_CAPTURE(renderFrame, scattered, Scene::Scattered, Target::FramebufferObject)

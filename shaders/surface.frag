@@ -63,15 +63,15 @@ void main() {
   float rim2 = rim * rim;
   float dark = rim2 * rim * (0.12 + 0.65 * away);
   float crescent = away * min(4.0 * t, 1.0) * sstep(0.05, 0.25, rim) * (1.0 - sstep(0.3, 0.6, rim));
-  float fresnel = 0.5 * rim * sqrt(rim);
-  float beyond = 0.1 + 1.8 * sstep(-0.4, 0.9, towards);
+  float fresnel = 0.4 * rim * sqrt(rim);
+  float beyond = 0.1 + 1.05 * sstep(-0.4, 0.9, towards);
   float sky = 1.0 + (beyond - 1.0) * rim;
   float k = uTintStrength * (0.4 + 0.6 * t);
   float gain = (1.0 - dark) * (1.0 + 0.8 * crescent) * (1.0 - fresnel) * toGain;
   float nh = max(n0 * uHalfway.x + n1 * uHalfway.y + n2 * uHalfway.z, 0.0);
   float p2 = nh * nh, p4 = p2 * p2, p8 = p4 * p4, p16 = p8 * p8, p32 = p16 * p16;
-  float p64 = p32 * p32;
-  float reflected = fresnel * sky + uSpecular * (2.5 * p64 + 0.3 * p16 * t);
+  float p64 = p32 * p32, p128 = p64 * p64;
+  float reflected = fresnel * sky + uSpecular * (3.0 * p128 + 0.2 * p32 * t);
   shaded = vec4(red, q8(gain * (1.0 + (uTint.r - 1.0) * k)), q8(gain * (1.0 + (uTint.g - 1.0) * k)),
                 q8(gain * (1.0 + (uTint.b - 1.0) * k)));
   optics = vec4(bend8(-n0 * t), bend8(-n1 * t), q8(reflected), q8(0.06 + 0.4 * away));

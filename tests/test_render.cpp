@@ -186,7 +186,7 @@ TEST_F(Render, ASpreadRegionHasNoHoleAndItsOutlineHugsIt) {
 
 TEST_F(Render, AContractedDropOfFortyCoversMoreThanOneOfTen) {
   WaterRenderer renderer;
-  Document doc = smallPainting();
+  Document doc = tintedPainting();
   doc.render.shadow = 0;
   const Image sheet = render(renderer, doc);
   Document ten = doc, forty = doc;
@@ -201,7 +201,7 @@ TEST_F(Render, AContractedDropOfFortyCoversMoreThanOneOfTen) {
 
 TEST_F(Render, MoreWaterMakesALargerDrop) {
   WaterRenderer renderer;
-  Document doc = smallPainting();
+  Document doc = tintedPainting();
   doc.render.shadow = 0;  // count the water, not its shadow
   const Image sheet = render(renderer, doc);
   int covered[3] = {};
@@ -222,7 +222,7 @@ TEST_F(Render, MoreWaterMakesALargerDrop) {
 // up to the image's edges.
 TEST_F(Render, APoolIsWaterThroughoutItsInterior) {
   WaterRenderer renderer;
-  Document doc = smallPainting();
+  Document doc = tintedPainting();
   doc.render.shadow = 0;
   const Image sheet = render(renderer, doc);
   // Rows of particles 2 units apart, a region each (so each is drawn particle by
@@ -244,7 +244,7 @@ TEST_F(Render, APoolIsWaterThroughoutItsInterior) {
 // sheet, grain and all, as drawn with no water at all.
 TEST_F(Render, TheSheetShowsThroughAHoleInWaterThatCoversTheFrame) {
   WaterRenderer renderer;
-  Document doc = smallPainting();
+  Document doc = tintedPainting();
   doc.render.shadow = 0;
   const Image sheet = render(renderer, doc);
   for (double y = -10; y <= kH + 10; y += 2)
@@ -277,7 +277,7 @@ TEST_F(Render, TwoDropsNotMergedReadAsTwo) {
 // it. Two lines of water end to end are drawn exactly as one line of the same particles.
 TEST_F(Render, TwoBodiesThatTouchAreOneSurface) {
   WaterRenderer renderer;
-  Document doc = smallPainting();
+  Document doc = tintedPainting();
   doc.render.shadow = 0;
   const Image sheet = render(renderer, doc);
   // Radius about 12.6 units each (30 particles), centres 24 apart.
@@ -303,7 +303,7 @@ TEST_F(Render, TwoBodiesThatTouchAreOneSurface) {
 // lightens the sheet.
 TEST_F(Render, TheContactShadowFallsAwayFromTheLight) {
   WaterRenderer renderer;
-  Document doc = smallPainting();
+  Document doc = tintedPainting();
   const Image sheet = render(renderer, doc);
   addDrop(doc.painting.water, 90, 65, 80, 0);
   Document noShadow = doc;

@@ -535,8 +535,8 @@ WATERPAINT_AVX2_CLONES void WaterField::shadeBand(const SurfaceLook& look,
         // there is what lies beyond that rim, the bright sky on the side facing the light,
         // the dim room on the far one; where it is level, the sky above, as bright as the
         // sheet, so that level water shows the sheet as it is.
-        const float fresnel = 0.5f * rim * std::sqrt(rim);
-        const float beyond = 0.1f + 1.8f * smoothstep(-0.4f, 0.9f, towards);
+        const float fresnel = 0.4f * rim * std::sqrt(rim);
+        const float beyond = 0.1f + 1.05f * smoothstep(-0.4f, 0.9f, towards);
         const float sky = 1.0f + (beyond - 1.0f) * rim;
         // Clear water adds no colour of its own: tinted only when a tint is asked for.
         const float k = tintStrength * (0.4f + 0.6f * t);
@@ -544,8 +544,8 @@ WATERPAINT_AVX2_CLONES void WaterField::shadeBand(const SurfaceLook& look,
         // One small sharp highlight (Blinn-Phong) and a faint glow round it.
         const float nh = std::max(n0 * hx + n1 * hy + n2 * hz, 0.0f);
         const float p2 = nh * nh, p4 = p2 * p2, p8 = p4 * p4, p16 = p8 * p8, p32 = p16 * p16;
-        const float p64 = p32 * p32;
-        const float reflected = fresnel * sky + specular * (2.5f * p64 + 0.3f * p16 * t);
+        const float p64 = p32 * p32, p128 = p64 * p64;
+        const float reflected = fresnel * sky + specular * (3.0f * p128 + 0.2f * p32 * t);
         const std::uint32_t wet = red | unorm8(gain * (1.0f + tintR * k)) << 8 |
                                   unorm8(gain * (1.0f + tintG * k)) << 16 |
                                   unorm8(gain * (1.0f + tintB * k)) << 24;
