@@ -22,7 +22,7 @@ const float inv255 = 1.0 / 255.0;
 float q8(float v) {  // as 8 bits, rounded as the CPU rounds
   return floor(clamp(v, 0.0, 1.0) * 255.0 + 0.5) * inv255;
 }
-float bend8(float b) {  // 128 + 127·b
+float signed8(float b) {  // 128 + 127·b
   return floor(128.0 + 127.0 * clamp(b, -1.0, 1.0) + 0.5) * inv255;
 }
 float sstep(float e0, float e1, float x) {  // smoothstep, as water_field.cpp's
@@ -51,8 +51,8 @@ void main() {
     optics = vec4(128.0 * inv255, 128.0 * inv255, 0.0, 0.0);
     return;
   }
-  float sx = (0.5 - here.b * inv255) * 4.0;
-  float sy = (0.5 - here.a * inv255) * 4.0;
+  float sx = (128.0 - here.b) * (1.0 / 63.5);
+  float sy = (128.0 - here.a) * (1.0 / 63.5);
   float norm = 1.0 / sqrt(sx * sx + sy * sy + 1.0);
   float n0 = sx * norm, n1 = sy * norm, n2 = norm;
   float t = clamp((red - 0.5) * 2.0, 0.0, 1.0);
@@ -70,9 +70,12 @@ void main() {
   float gain = (1.0 - dark) * (1.0 + 0.8 * crescent) * (1.0 - fresnel) * toGain;
   float nh = max(n0 * uHalfway.x + n1 * uHalfway.y + n2 * uHalfway.z, 0.0);
   float p2 = nh * nh, p4 = p2 * p2, p8 = p4 * p4, p16 = p8 * p8, p32 = p16 * p16;
-  float p64 = p32 * p32, p128 = p64 * p64;
-  float reflected = fresnel * sky + uSpecular * (3.0 * p128 + 0.2 * p32 * t);
+
+  float hz2 = uHalfway.z * uHalfway.z, hz4 = hz2 * hz2, hz8 = hz4 * hz4, hz16 = hz8 * hz8;
+  float level64 = hz16 * hz16 * hz16 * hz16;
+  float glint = max(p32 * p32 - level64, 0.0);
+  float reflected = fresnel * sky + uSpecular * 2.0 * glint;
   shaded = vec4(red, q8(gain * (1.0 + (uTint.r - 1.0) * k)), q8(gain * (1.0 + (uTint.g - 1.0) * k)),
                 q8(gain * (1.0 + (uTint.b - 1.0) * k)));
-  optics = vec4(bend8(-n0 * t), bend8(-n1 * t), q8(reflected), q8(0.06 + 0.4 * away));
+  optics = vec4(signed8(-n0 * t), signed8(-n1 * t), q8(reflected), q8(0.06 + 0.4 * away));
 }

@@ -145,7 +145,7 @@ TEST_F(Render, WaterUnderEveryParticleBareSheetFarFromAll) {
 // Two small drops 3·d1 apart have the bare sheet between them.
 TEST_F(Render, TwoSmallDropsApartHaveBareSheetBetween) {
   WaterRenderer renderer;
-  Document doc = smallPainting();
+  Document doc = tintedPainting();
   const Image sheet = render(renderer, doc);
   const double gap = 3 * doc.painting.params.firstActionDistance;
   addDrop(doc.painting.water, 100 - gap / 2, 75, 4, 0);

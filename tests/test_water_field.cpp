@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace wp {
@@ -167,6 +168,30 @@ TEST(WaterField, ClearWaterShowsTheSheetThroughItAndAddsNoColour) {
   EXPECT_EQ(inked.r, top.r) << "a tint of full red keeps red";
   EXPECT_LT(inked.g, 0.4 * top.g);
   EXPECT_EQ(inked.g, inked.b);
+}
+
+// The highlight, on: a level surface shows none of it (the sheet as it is), a dome shows it
+// on the side towards the light, as one bright spot.
+TEST(WaterField, LevelWaterShowsNoHighlightADomeOneTowardsTheLight) {
+  WaterField field;
+  build(field, {{24.5f, 24.5f, 16, 1, 12}});
+  SurfaceLook look;  // the highlight on; the light up the canvas (−y) and above
+  const float lx = 0, ly = -0.6f, lz = 0.8f, hn = std::hypot(lx, ly, lz + 1);
+  look.lightFlatX = 0;
+  look.lightFlatY = -1;
+  look.halfway[0] = lx / hn;
+  look.halfway[1] = ly / hn;
+  look.halfway[2] = (lz + 1) / hn;
+  shade(field, look, BlockShade::Water);
+  EXPECT_LE(shadedAt(field, 24, 24).add, 0.02 * 255) << "level top";
+  int brightest = 0, at = 0;
+  for (int y = 0; y < kH; ++y)
+    if (shadedAt(field, 24, y).red > 128 && shadedAt(field, 24, y).add > brightest) {
+      brightest = shadedAt(field, 24, y).add;
+      at = y;
+    }
+  EXPECT_GT(brightest, 0.8 * 255);
+  EXPECT_LT(at, 24) << "towards the light, up the canvas";
 }
 
 // The shadow falls away from the light: the light towards +x (the water shading a point

@@ -125,8 +125,9 @@ struct SplatKernel {
   for (int x = x0; x < x1; ++x) {
     const std::int32_t word = static_cast<std::int32_t>(here[x]);
     const float red = static_cast<float>(word & 0xff) * inv255;
-    const float sx = (0.5f - static_cast<float>((word >> 16) & 0xff) * inv255) * 4.0f;
-    const float sy = (0.5f - static_cast<float>((word >> 24) & 0xff) * inv255) * 4.0f;
+    // Minus the slope (surface()'s encoding: 128 + 63.5 · slope).
+    const float sx = (128.0f - static_cast<float>((word >> 16) & 0xff)) * (1.0f / 63.5f);
+    const float sy = (128.0f - static_cast<float>((word >> 24) & 0xff)) * (1.0f / 63.5f);
     const float norm = 1.0f / std::sqrt(sx * sx + sy * sy + 1.0f);
     nx[x] = sx * norm;
     ny[x] = sy * norm;
@@ -135,8 +136,8 @@ struct SplatKernel {
   }
 }
 
-// A bend of −1 to 1 into 128 + 127·b, rounded (0 is 128 exactly).
-[[gnu::always_inline]] inline std::uint32_t bend8(float b) {
+// −1 to 1 into 128 + 127·b, rounded (0 is 128 exactly): a bend, or half a slope.
+[[gnu::always_inline]] inline std::uint32_t signed8(float b) {
   return static_cast<std::uint32_t>(128.0f + 127.0f * std::clamp(b, -1.0f, 1.0f) + 0.5f);
 }
 
@@ -370,8 +371,13 @@ WATERPAINT_AVX2_CLONES void WaterField::heightsBand(const FieldMapping& map, flo
   }
 }
 
-// Per texel: the height and the slope (canvas units per canvas unit, y down)
-// of the surface above the sheet, by central differences.
+// Per texel: the height, and the slope (canvas units per canvas unit, y down) of the
+// surface above the sheet smoothed over a texel either way: the central difference of the
+// height blurred by [1 2 1] ⊗ [1 2 1] / 16, in one 5x5 stencil. Water's surface is smooth
+// at the scale of its particles (surface tension); unsmoothed, the scallops a spread pool's
+// particles leave along its edge, two texels apart, tilted the normal back and forth and
+// the rim's light came out dashed, and the lattice's small bumps inside it glinted. The
+// outermost two texels of the field are dry, flat: the stencil does not fit there.
 WATERPAINT_AVX2_CLONES void WaterField::surfaceBand(const FieldMapping& map, float heightCap,
                                                     int from, int to) {
   const float* const plain = plain_.data();
@@ -383,26 +389,28 @@ WATERPAINT_AVX2_CLONES void WaterField::surfaceBand(const FieldMapping& map, flo
   };
   for (int y = from; y < to; ++y) {
     const std::size_t at = static_cast<std::size_t>(y) * width_;
-    const int x0 = std::max(1, written_[y].first), x1 = std::min(width_ - 1, written_[y].second);
+    const int x0 = std::max(2, written_[y].first), x1 = std::min(width_ - 2, written_[y].second);
     // No water: −heightCap, flat (red 0, green 0, blue and alpha 128).
     std::fill(reinterpret_cast<std::uint32_t*>(out) + at + surfaceWritten_[y].first,
               reinterpret_cast<std::uint32_t*>(out) + at + surfaceWritten_[y].second, kDryTexel);
     surfaceWritten_[y] = {0, 0};
-    if (x0 >= x1 || y == 0 || y == height_ - 1) continue;
+    if (x0 >= x1 || y < 2 || y > height_ - 3) continue;
     surfaceWritten_[y] = {x0, x1};
-    // Height and slope, four texels at a time (written as one 32-bit word, little-endian:
-    // red first; green is unused).
     std::uint32_t* __restrict word = reinterpret_cast<std::uint32_t*>(out) + at;
-    const float* __restrict row = plain + at;
-    const float* __restrict up = row + width_;  // rows run bottom-up: the smaller canvas y
-    const float* __restrict down = row - width_;
+    // Rows y − 2 to y + 2 (rows run bottom-up: row y + 1 is the smaller canvas y).
+    const float* __restrict r[5];
+    for (int j = 0; j < 5; ++j) r[j] = plain + at + static_cast<std::ptrdiff_t>(j - 2) * width_;
     for (int x = x0; x < x1; ++x) {
-      const std::uint32_t r = byte(0.5f + row[x] * perHeight);
-      const float dx = std::max(row[x + 1], 0.0f) - std::max(row[x - 1], 0.0f);
-      const float dy = std::max(down[x], 0.0f) - std::max(up[x], 0.0f);
-      const std::uint32_t b = byte(0.5f + 0.25f * dx * perTexel);
-      const std::uint32_t a = byte(0.5f + 0.25f * dy * perTexel);
-      word[x] = r | b << 16 | a << 24;
+      auto p = [&](int j, int i) { return std::max(r[j][x + i], 0.0f); };
+      // Along x: [1 2 1] down the rows, [1 2 0 −2 −1] along them; along y the same turned.
+      auto across = [&](int j) { return p(j, 2) + 2.0f * p(j, 1) - 2.0f * p(j, -1) - p(j, -2); };
+      auto down = [&](int i) { return p(0, i) + 2.0f * p(1, i) - 2.0f * p(3, i) - p(4, i); };
+      const float dx = (across(1) + 2.0f * across(2) + across(3)) * (1.0f / 16.0f);
+      const float dy = (down(-1) + 2.0f * down(0) + down(1)) * (1.0f / 16.0f);
+      const std::uint32_t red = byte(0.5f + r[2][x] * perHeight);
+      const std::uint32_t b = signed8(0.5f * dx * perTexel);
+      const std::uint32_t a = signed8(0.5f * dy * perTexel);
+      word[x] = red | b << 16 | a << 24;
     }
   }
 }
@@ -462,6 +470,8 @@ WATERPAINT_AVX2_CLONES void WaterField::shadeBand(const SurfaceLook& look,
   const float tintStrength = look.tintStrength, specular = look.specular;
   const float lightX = look.lightFlatX, lightY = look.lightFlatY;
   const float hx = look.halfway[0], hy = look.halfway[1], hz = look.halfway[2];
+  const float hz2 = hz * hz, hz4 = hz2 * hz2, hz8 = hz4 * hz4, hz16 = hz8 * hz8;
+  const float level64 = hz16 * hz16 * hz16 * hz16;  // what a level surface gives
   const std::uint32_t fullLight = unorm8(toGain);
   const std::uint32_t dryShaded = fullLight << 8 | fullLight << 16 | fullLight << 24;  // red 0
   constexpr std::uint32_t kDryOptics = 0x00008080u;  // no bend, nothing reflected, no line
@@ -541,16 +551,18 @@ WATERPAINT_AVX2_CLONES void WaterField::shadeBand(const SurfaceLook& look,
         // Clear water adds no colour of its own: tinted only when a tint is asked for.
         const float k = tintStrength * (0.4f + 0.6f * t);
         const float gain = (1.0f - dark) * (1.0f + 0.8f * crescent) * (1.0f - fresnel) * toGain;
-        // One small sharp highlight (Blinn-Phong) and a faint glow round it.
+        // The highlight: the light mirrored where the surface faces halfway between it and
+        // the eye (Blinn-Phong, exponent 64), less what a level surface would give, so that
+        // level water shows none and a scalloped rim one even line, not a glint per scallop.
         const float nh = std::max(n0 * hx + n1 * hy + n2 * hz, 0.0f);
         const float p2 = nh * nh, p4 = p2 * p2, p8 = p4 * p4, p16 = p8 * p8, p32 = p16 * p16;
-        const float p64 = p32 * p32, p128 = p64 * p64;
-        const float reflected = fresnel * sky + specular * (3.0f * p128 + 0.2f * p32 * t);
+        const float glint = std::max(p32 * p32 - level64, 0.0f);
+        const float reflected = fresnel * sky + specular * 2.0f * glint;
         const std::uint32_t wet = red | unorm8(gain * (1.0f + tintR * k)) << 8 |
                                   unorm8(gain * (1.0f + tintG * k)) << 16 |
                                   unorm8(gain * (1.0f + tintB * k)) << 24;
         // The bend: the sheet seen displaced towards the drop's middle, as through a lens.
-        const std::uint32_t optics = bend8(-n0 * t) | bend8(-n1 * t) << 8 |
+        const std::uint32_t optics = signed8(-n0 * t) | signed8(-n1 * t) << 8 |
                                      unorm8(reflected) << 16 | unorm8(0.06f + 0.4f * away) << 24;
         dst[x] = red > 127 ? wet : (red | grey << 8 | grey << 16 | grey << 24);
         dstOptics[x] = red > 127 ? optics : kDryOptics;

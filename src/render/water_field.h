@@ -99,7 +99,7 @@ class WaterField {
   // signed height of the surface, 0.5 + 0.5 h / heightCap: zero height at the water's
   // edge, the height inside, the field's shortfall outside (down to −heightCap where
   // there is no water); 0 (unused); the slope of the surface (dh/dx, dh/dy, canvas
-  // axes, y down), 0.5 + slope / 4.
+  // axes, y down), 128 + 63.5 · slope (a level surface is 128 exactly; slopes to ±2).
   const std::vector<std::uint8_t>& surface() const { return surface_; }
   // Per 4x4 block of texels (a quarter of the field's resolution each way): whether the
   // water's edge (its antialiased border included), or the field's tail just outside it

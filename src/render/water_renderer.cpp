@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <tuple>
 #include <utility>
 
 namespace wp {
@@ -49,12 +50,14 @@ enum class Shader {
   WaterWholeFrame,  // the water pass over the whole frame, reading the sheet itself
   // The GPU backend's own (without them, the CPU backend draws):
   Splat,         // the splats into the float field
-  FieldSurface,  // the surface's height and slope from the field
+  FieldHeights,  // the water's signed height from the field
+  FieldSurface,  // the surface: the height and its slope, as bytes
   FieldOptics,   // the optics from the surface
 };
 constexpr int kShaderCount = static_cast<int>(Shader::FieldOptics) + 1;
 constexpr bool gpuBackendOnly(Shader s) {
-  return s == Shader::Splat || s == Shader::FieldSurface || s == Shader::FieldOptics;
+  return s == Shader::Splat || s == Shader::FieldHeights || s == Shader::FieldSurface ||
+         s == Shader::FieldOptics;
 }
 
 struct ShaderVariant {
@@ -72,6 +75,7 @@ constexpr ShaderVariant kShaderVariants[] = {
     {Shader::WaterShadowOnly, "tiles.vert", "water.frag", "#define SHADOW_ONLY 1\n"},
     {Shader::WaterWholeFrame, "tiles.vert", "water.frag", "#define WHOLE_FRAME 1\n"},
     {Shader::Splat, "splat.vert", "splat.frag", ""},
+    {Shader::FieldHeights, "fullscreen.vert", "heights.frag", ""},
     {Shader::FieldSurface, "fullscreen.vert", "field.frag", ""},
     {Shader::FieldOptics, "fullscreen.vert", "surface.frag", ""},
 };
@@ -133,6 +137,7 @@ enum class Uniform {
   GrainSampler,
   UnderlaySampler,
   FieldSampler,
+  PlainSampler,
   HeightsSampler,
 };
 constexpr int kUniformCount = static_cast<int>(Uniform::HeightsSampler) + 1;
@@ -173,6 +178,7 @@ constexpr std::pair<Uniform, const char*> kUniformNames[] = {
     {Uniform::GrainSampler, "uGrain"},
     {Uniform::UnderlaySampler, "uUnderlay"},
     {Uniform::FieldSampler, "uField"},
+    {Uniform::PlainSampler, "uPlain"},
     {Uniform::HeightsSampler, "uHeights"},
 };
 static_assert(listsInOrder(kUniformNames, kUniformCount,
@@ -180,14 +186,15 @@ static_assert(listsInOrder(kUniformNames, kUniformCount,
 
 // The texture unit each sampler reads: the water pass the shaded surface at 1, the sheet
 // as drawn at 2 and the optics at 3; the sheet's own pass the grain at 1 and the underlay
-// at 2; the GPU backend's surface pass the field at 1, its optics pass the surface at 1.
+// at 2; the GPU backend's height pass the field at 1, its surface pass the height at 1,
+// its optics pass the surface at 1.
 constexpr GLint kSurfaceUnit = 1, kSheetUnit = 2, kOpticsUnit = 3, kGrainUnit = 1,
-                kUnderlayUnit = 2, kFieldUnit = 1, kHeightsUnit = 1;
+                kUnderlayUnit = 2, kFieldUnit = 1, kPlainUnit = 1, kHeightsUnit = 1;
 constexpr std::pair<Uniform, GLint> kTextureUnits[] = {
     {Uniform::SurfaceSampler, kSurfaceUnit},   {Uniform::SheetSampler, kSheetUnit},
     {Uniform::OpticsSampler, kOpticsUnit},     {Uniform::GrainSampler, kGrainUnit},
     {Uniform::UnderlaySampler, kUnderlayUnit}, {Uniform::FieldSampler, kFieldUnit},
-    {Uniform::HeightsSampler, kHeightsUnit},
+    {Uniform::PlainSampler, kPlainUnit},       {Uniform::HeightsSampler, kHeightsUnit},
 };
 
 struct Program {
@@ -342,15 +349,16 @@ void setSampling(GLenum minFilter, GLenum wrap) {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, static_cast<GLint>(wrap));
 }
 
-// (Re)allocates `texture` at width x height, RGBA8 (or `format`, sampled nearest).
+// (Re)allocates `texture` at width x height, RGBA8 (or GL_R32F or GL_RG32F, sampled
+// nearest).
 void allocateTexture(GLuint texture, int width, int height, GLenum format = GL_RGBA8) {
   glBindTexture(GL_TEXTURE_2D, texture);
   if (format == GL_RGBA8) {
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
     setSampling(GL_LINEAR, GL_CLAMP_TO_EDGE);
   } else {
-    glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(format), width, height, 0, GL_RG, GL_FLOAT,
-                 nullptr);
+    glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(format), width, height, 0,
+                 format == GL_R32F ? GL_RED : GL_RG, GL_FLOAT, nullptr);
     setSampling(GL_NEAREST, GL_CLAMP_TO_EDGE);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   }
@@ -488,8 +496,10 @@ struct WaterRenderer::Gl {
   GLuint surfaceTexture = 0, opticsTexture = 0, shadeFramebuffer = 0;
   // The GPU backend's splats (one instance each, over a quad), field (RG32F) and surface.
   GLuint splatVao = 0, splatBuffer = 0, quadBuffer = 0;
-  GLuint fieldTexture = 0, fieldFramebuffer = 0, heightsTexture = 0, heightsFramebuffer = 0;
-  GLsizeiptr splatCapacity = 0;  // bytes
+  GLuint fieldTexture = 0, fieldFramebuffer = 0;      // RG32F: the field, field x height
+  GLuint plainTexture = 0, plainFramebuffer = 0;      // R32F: the signed height
+  GLuint heightsTexture = 0, heightsFramebuffer = 0;  // RGBA8: WaterField::surface()
+  GLsizeiptr splatCapacity = 0;                       // bytes
   GLuint sheetTexture = 0, sheetFramebuffer = 0;
   // Where a panned sheet is put together (sheetPass), then swapped with the sheet's.
   GLuint spareSheetTexture = 0, spareSheetFramebuffer = 0;
@@ -613,6 +623,8 @@ WaterRenderer::WaterRenderer(const ShaderSources& sources, ShadingChoice shading
   glGenFramebuffers(1, &g.shadeFramebuffer);
   glGenTextures(1, &g.fieldTexture);
   glGenFramebuffers(1, &g.fieldFramebuffer);
+  glGenTextures(1, &g.plainTexture);
+  glGenFramebuffers(1, &g.plainFramebuffer);
   glGenTextures(1, &g.heightsTexture);
   glGenFramebuffers(1, &g.heightsFramebuffer);
   // The splats: a quad's four corners, and one instance per splat (FieldSplat's floats).
@@ -648,12 +660,12 @@ WaterRenderer::~WaterRenderer() {
   Gl& g = *gl_;
   for (const Program& p : g.programs)
     if (p.id) glDeleteProgram(p.id);
-  const GLuint textures[] = {g.surfaceTexture, g.opticsTexture,  g.fieldTexture,
-                             g.heightsTexture, g.sheetTexture,   g.spareSheetTexture,
-                             g.grainTexture,   g.underlayTexture};
+  const GLuint textures[] = {g.surfaceTexture,    g.opticsTexture,  g.fieldTexture,
+                             g.plainTexture,      g.heightsTexture, g.sheetTexture,
+                             g.spareSheetTexture, g.grainTexture,   g.underlayTexture};
   glDeleteTextures(std::size(textures), textures);
   const GLuint framebuffers[] = {g.sheetFramebuffer, g.spareSheetFramebuffer, g.shadeFramebuffer,
-                                 g.fieldFramebuffer, g.heightsFramebuffer};
+                                 g.fieldFramebuffer, g.plainFramebuffer,      g.heightsFramebuffer};
   glDeleteFramebuffers(std::size(framebuffers), framebuffers);
   const GLuint buffers[] = {g.discBuffer, g.tileBuffer, g.quadBuffer, g.splatBuffer};
   glDeleteBuffers(std::size(buffers), buffers);
@@ -1116,6 +1128,7 @@ void sizeShadeTextures(WaterRenderer::Gl& g, const FrameLayout& f) {
   const GLenum both[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
   glDrawBuffers(2, both);
   makeRenderTexture(g.fieldTexture, g.fieldFramebuffer, f.fieldWidth, f.fieldHeight, GL_RG32F);
+  makeRenderTexture(g.plainTexture, g.plainFramebuffer, f.fieldWidth, f.fieldHeight, GL_R32F);
   makeRenderTexture(g.heightsTexture, g.heightsFramebuffer, f.fieldWidth, f.fieldHeight);
 }
 
@@ -1145,8 +1158,9 @@ void bindFieldTarget(GLuint framebuffer, const FrameLayout& f) {
 }
 
 // Stage, GPU backend: the splats uploaded and added into the float field, one instanced
-// quad each (splat.vert, splat.frag); then the surface's height and slope from it
-// (field.frag); then the optics (surface.frag), into the two textures the water pass reads.
+// quad each (splat.vert, splat.frag); then the water's height from it (heights.frag) and
+// the surface's bytes, the height and its slope (field.frag); then the optics (surface.frag), into
+// the two textures the water pass reads.
 void gpuShadingPass(WaterRenderer::Gl& g, const RenderSettings& rs, const FrameLayout& f,
                     const std::vector<FieldSplat>& splats) {
   sizeShadeTextures(g, f);
@@ -1168,14 +1182,19 @@ void gpuShadingPass(WaterRenderer::Gl& g, const RenderSettings& rs, const FrameL
     glDisable(GL_BLEND);
   }
   glBindVertexArray(g.emptyVao);
-  bindFieldTarget(g.heightsFramebuffer, f);
-  const Program& surface = g[Shader::FieldSurface];
-  glUseProgram(surface.id);
-  set(surface, Uniform::HeightCap, f.heightCap);
-  set(surface, Uniform::CanvasScale, f.map.scale);
-  glActiveTexture(GL_TEXTURE0 + kFieldUnit);
-  glBindTexture(GL_TEXTURE_2D, g.fieldTexture);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
+  // The height, then the surface from it.
+  for (const auto& [shader, framebuffer, unit, input] :
+       {std::tuple{Shader::FieldHeights, g.plainFramebuffer, kFieldUnit, g.fieldTexture},
+        std::tuple{Shader::FieldSurface, g.heightsFramebuffer, kPlainUnit, g.plainTexture}}) {
+    bindFieldTarget(framebuffer, f);
+    const Program& p = g[shader];
+    glUseProgram(p.id);
+    set(p, Uniform::HeightCap, f.heightCap);
+    set(p, Uniform::CanvasScale, f.map.scale);
+    glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit));
+    glBindTexture(GL_TEXTURE_2D, input);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+  }
 
   bindFieldTarget(g.shadeFramebuffer, f);
   const SurfaceLook look = surfaceLook(rs, f);
