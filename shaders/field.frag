@@ -16,14 +16,15 @@ float signed8(float s) {  // 128 + 127·s, as water_field.cpp's signed8
 }
 
 ivec2 at;  // this texel
-// The height above the sheet at (i, j) texels from this one (0 outside the water).
+// The height above the sheet at (i, j − 2) texels from this one (0 outside the water).
 float p(int j, int i) {
   return max(texelFetch(uPlain, at + ivec2(i, j - 2), 0).r, 0.0);
 }
-float across(int j) {
-  return p(j, 2) + 2.0 * p(j, 1) - 2.0 * p(j, -1) - p(j, -2);
+// Down the rows at column i: [1 2 1] (for the slope along x), [1 2 0 −2 −1] (along y).
+float blurred(int i) {
+  return p(1, i) + 2.0 * p(2, i) + p(3, i);
 }
-float down(int i) {
+float across(int i) {
   return p(0, i) + 2.0 * p(1, i) - 2.0 * p(3, i) - p(4, i);
 }
 
@@ -37,8 +38,8 @@ void main() {
   }
   float perTexel = 0.5 * uCanvasScale;
   float perHeight = 0.5 / uHeightCap;
-  float dx = (across(1) + 2.0 * across(2) + across(3)) * (1.0 / 16.0);
-  float dy = (down(-1) + 2.0 * down(0) + down(1)) * (1.0 / 16.0);
+  float dx = (blurred(2) + 2.0 * blurred(1) - 2.0 * blurred(-1) - blurred(-2)) * (1.0 / 16.0);
+  float dy = (across(-1) + 2.0 * across(0) + across(1)) * (1.0 / 16.0);
   float h = texelFetch(uPlain, at, 0).r;
   fragColor = vec4(q8(0.5 + h * perHeight), 0.0, signed8(0.5 * dx * perTexel),
                    signed8(0.5 * dy * perTexel));

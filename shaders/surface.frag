@@ -1,8 +1,8 @@
 #version 330 core
 // The GPU backend's optics: per field texel, from the surface (field.frag), the gain of the
-// sheet seen through the water, its bend, the light reflected and the contact line's
-// darkness, and outside the water the light the contact shadow leaves; encoded as
-// WaterField::shaded() and ::optics() hold them. WaterField::shadeBand
+// sheet seen through the water with the light reflected added as a gain of the sheet's
+// colour, and outside the water the light the contact shadow leaves; encoded as
+// WaterField::shaded() holds them. WaterField::shadeBand
 // (src/render/water_field.cpp) is the same on the CPU, line for line: change both.
 uniform sampler2D uHeights;  // the surface: signed height, -, slope x, slope y (field.frag)
 uniform vec2 uShift;         // field texels from a point to the water that shades it
@@ -12,18 +12,15 @@ uniform vec3 uHalfway;       // unit, halfway between the light and the eye
 uniform vec3 uTint;
 uniform float uTintStrength;
 uniform float uSpecular;
-layout(location = 0) out vec4 shaded;
-layout(location = 1) out vec4 optics;
+uniform vec3 uSheetColor;
+out vec4 shaded;
 
-const float kSheetGainRange = 1.5;
-const float kSteepest = 1.0 - 1.0 / sqrt(1.0 + 1.2 * 1.2);  // kContactSlope's
+const float kSheetGainRange = 3.0;
+const float kSteepest = 1.0 - 1.0 / sqrt(1.0 + 0.8 * 0.8);  // water_field.cpp's kRimSlope
 const float inv255 = 1.0 / 255.0;
 
 float q8(float v) {  // as 8 bits, rounded as the CPU rounds
   return floor(clamp(v, 0.0, 1.0) * 255.0 + 0.5) * inv255;
-}
-float signed8(float b) {  // 128 + 127·b
-  return floor(128.0 + 127.0 * clamp(b, -1.0, 1.0) + 0.5) * inv255;
 }
 float sstep(float e0, float e1, float x) {  // smoothstep, as water_field.cpp's
   float t = clamp((x - e0) * (1.0 / (e1 - e0)), 0.0, 1.0);
@@ -48,7 +45,6 @@ void main() {
   float red = here.r * inv255;
   if (here.r <= 127.0) {
     shaded = vec4(red, grey, grey, grey);
-    optics = vec4(128.0 * inv255, 128.0 * inv255, 0.0, 0.0);
     return;
   }
   float sx = (128.0 - here.b) * (1.0 / 63.5);
@@ -70,12 +66,11 @@ void main() {
   float gain = (1.0 - dark) * (1.0 + 0.8 * crescent) * (1.0 - fresnel) * toGain;
   float nh = max(n0 * uHalfway.x + n1 * uHalfway.y + n2 * uHalfway.z, 0.0);
   float p2 = nh * nh, p4 = p2 * p2, p8 = p4 * p4, p16 = p8 * p8, p32 = p16 * p16;
-
   float hz2 = uHalfway.z * uHalfway.z, hz4 = hz2 * hz2, hz8 = hz4 * hz4, hz16 = hz8 * hz8;
   float level64 = hz16 * hz16 * hz16 * hz16;
   float glint = max(p32 * p32 - level64, 0.0);
   float reflected = fresnel * sky + uSpecular * 2.0 * glint;
-  shaded = vec4(red, q8(gain * (1.0 + (uTint.r - 1.0) * k)), q8(gain * (1.0 + (uTint.g - 1.0) * k)),
-                q8(gain * (1.0 + (uTint.b - 1.0) * k)));
-  optics = vec4(signed8(-n0 * t), signed8(-n1 * t), q8(reflected), q8(0.06 + 0.4 * away));
+  vec3 perSheet = 1.0 / max(uSheetColor, vec3(0.1));
+  vec3 tinted = gain * (1.0 + (uTint - 1.0) * k) + reflected * perSheet * toGain;
+  shaded = vec4(red, q8(tinted.r), q8(tinted.g), q8(tinted.b));
 }

@@ -1,12 +1,12 @@
 #version 330 core
 // The sheet (colour, grain, underlay) and, where the water field passes the threshold,
-// water: the sheet seen bent through it at this pixel, times the gain the lens, the rim and
-// the tint leave of it, plus the light its surface reflects (the sky near the rim facing
-// the light, the highlight); the contact line, darker on the side away from the light; and
-// outside the water the soft contact shadow. The gain, the bend and the reflected light
-// come worked out at half resolution, in two textures (WaterField::shade on the CPU, or
-// surface.frag on the GPU); what needs every pixel (the sheet seen through the water, the
-// crisp antialiased edge) is done here.
+// water: the sheet seen through it at this pixel, bent by the surface's slope, times the
+// gain (what the lens, the rim and the tint leave of it, and the light the surface
+// reflects: the sky near the rim facing the light, the highlight); the contact line,
+// darker where the rim is dark (away from the light); and outside the water the soft
+// contact shadow. The height and the gain come worked out at half resolution, in one
+// texture (WaterField::shade on the CPU, or surface.frag on the GPU); what needs every
+// pixel (the sheet seen through the water, the crisp antialiased edge) is done here.
 // Built in variants (the renderer adds #defines after the #version line): SHEET_ONLY
 // draws the sheet alone, which the renderer keeps until the view or the sheet changes;
 // UNDERLAY adds the image; SHADOW_ONLY darkens the sheet where only a shadow falls;
@@ -15,13 +15,13 @@
 // A CPU rasterizer runs every branch of a shader, so variants, not ifs, keep each pass cheap.
 
 uniform sampler2D uSurface;  // signed height; the sheet's gain, or the shadow's light (shaded)
-uniform sampler2D uOptics;   // the bend; the light reflected; the contact line's darkness
 uniform sampler2D uGrain;    // tileable grain of the sheet, one texel per canvas unit
 uniform float uGrainSize;    // its side, texels
 uniform float uGrainLod;     // mipmap level of the grain for this zoom
 uniform vec3 uSheetColor;
 uniform float uTexture;      // grain strength, 0 to 1
-uniform float uBend;         // framebuffer pixels of the sheet's displacement for a bend of 1
+uniform float uBend;         // framebuffer pixels the sheet is displaced by under a full height
+uniform float uHeightSlope;  // the slope of the surface per unit of its encoded height a pixel
 #ifdef UNDERLAY
 uniform sampler2D uUnderlay;  // the image under the water
 uniform float uUnderlayLod;
@@ -40,11 +40,8 @@ uniform sampler2D uSheet;  // the sheet as drawn for this view, a texel per pixe
 
 out vec4 fragColor;
 
-// The encodings of WaterField::shaded and ::optics (water_field.h).
-const float kSheetGainRange = 1.5;
-vec2 decodeBend(vec2 b) {
-  return (b * 255.0 - 128.0) / 127.0;
-}
+// The encoding of WaterField::shaded (water_field.h).
+const float kSheetGainRange = 3.0;
 
 #ifdef SHEET_ONLY
 vec3 sheet(vec2 p) {
@@ -69,21 +66,26 @@ void main() {
   fragColor = vec4(0.0, 0.0, 0.0, 1.0 - kSheetGainRange * texture(uSurface, vField).g);
 #else
   vec4 s = texture(uSurface, vField);
-  vec4 o = texture(uOptics, vField);
-  // How far inside the water's edge this pixel lies, in pixels (twice that right at it):
-  // the encoded height over its change across one pixel.
-  float inside = (s.r - 0.5) / max(fwidth(s.r), 1e-5);
+  // The encoded height's change across a pixel: how far inside the water's edge this pixel
+  // lies, in pixels (twice that right at it), and the surface's slope.
+  vec2 change = vec2(dFdx(s.r), dFdy(s.r));
+  float inside = (s.r - 0.5) / max(abs(change.x) + abs(change.y), 1e-5);
   float mask = clamp(inside + 0.5, 0.0, 1.0);
   vec3 gain = kSheetGainRange * s.gba;  // outside the water, the light the shadow leaves
-  // The sheet seen through the water, bent (canvas y runs down, the framebuffer's up); no
-  // bend at the edge and outside, where this is the sheet at this pixel.
-  vec2 bend = decodeBend(o.rg) * uBend;
-  ivec2 at = clamp(ivec2(vPixel + vec2(bend.x, -bend.y)), ivec2(0), textureSize(uSheet, 0) - 1);
+  // The sheet seen through the water, displaced towards the drop's middle as through a
+  // lens, by the surface's tilt times its height (none at the edge and outside, where this
+  // is the sheet at this pixel). Framebuffer axes: y up.
+  vec2 slope = change * uHeightSlope;
+  float thick = clamp((s.r - 0.5) * 2.0, 0.0, 1.0);
+  vec2 bend = slope * (thick * uBend / sqrt(1.0 + dot(slope, slope)));
+  ivec2 at = clamp(ivec2(vPixel + bend), ivec2(0), textureSize(uSheet, 0) - 1);
   vec3 seen = texelFetch(uSheet, at, 0).rgb;
   // The contact line: the surface at its steepest, a thin line fading inwards over a few
-  // pixels, as dark as o.a says (dark away from the light, faint towards it).
-  float line = 1.0 - o.a * (1.0 - clamp(inside * 0.4, 0.0, 1.0));
-  vec3 water = (seen * gain + o.b) * line;
+  // pixels, as dark as the rim is (dark away from the light, faint towards it, where the
+  // sky's light is added).
+  float rimDark = clamp(0.62 - 0.55 * dot(gain, vec3(1.0 / 3.0)), 0.06, 0.46);
+  float line = 1.0 - rimDark * (1.0 - clamp(inside * 0.4, 0.0, 1.0));
+  vec3 water = seen * gain * line;
 #if defined(WHOLE_FRAME)
   fragColor = vec4(mix(seen * gain.g, water, mask), 1.0);
 #else

@@ -84,15 +84,13 @@ TEST(WaterField, MoreWaterSpreadsFurther) {
 // Shading (WaterField::shade): the field 64x48 texels, the light above and towards +y
 // (down the canvas) unless a test says otherwise.
 struct Shaded {
-  int red, r, g, b;             // shaded(): the signed height, the sheet's gain (170 is 1)
-  int bendX, bendY, add, line;  // optics(): the bend (128 is none), the light added, the line
+  int red, r, g, b;  // shaded(): the signed height, the sheet's gain (85 is 1)
 };
 
 Shaded shadedAt(const WaterField& field, int x, int y) {
   const std::size_t t = (static_cast<std::size_t>(kH - 1 - y) * kW + x) * 4;
   const std::vector<std::uint8_t>& s = field.shaded();
-  const std::vector<std::uint8_t>& o = field.optics();
-  return {s[t], s[t + 1], s[t + 2], s[t + 3], o[t], o[t + 1], o[t + 2], o[t + 3]};
+  return {s[t], s[t + 1], s[t + 2], s[t + 3]};
 }
 
 void shade(WaterField& field, const SurfaceLook& look, BlockShade everywhere) {
@@ -106,7 +104,7 @@ SurfaceLook overhead() {
   return look;
 }
 
-constexpr int kFullGain = 170;  // 1 over kSheetGainRange, as a byte
+constexpr int kFullGain = 85;  // 1 over kSheetGainRange, as a byte
 
 TEST(WaterField, BlocksNotShadedAreBareSheetInFullLight) {
   WaterField field;
@@ -118,49 +116,40 @@ TEST(WaterField, BlocksNotShadedAreBareSheetInFullLight) {
     EXPECT_EQ(s.r, kFullGain) << x;
     EXPECT_EQ(s.g, kFullGain) << x;
     EXPECT_EQ(s.b, kFullGain) << x;
-    EXPECT_EQ(s.bendX, 128) << x;
-    EXPECT_EQ(s.bendY, 128) << x;
-    EXPECT_EQ(s.add, 0) << x;
   }
 }
 
 // On a level top the sheet shows through as it is (within 2 %: clear water reflects nothing
-// there and adds no colour); towards the rim away from the light the surface darkens, the
-// rim facing the light mirrors the bright sky, and the sheet is seen bent.
+// there and adds no colour); towards the rim away from the light the surface darkens, and
+// the rim facing the light mirrors the bright sky (its gain over 1: light added).
 TEST(WaterField, ClearWaterShowsTheSheetThroughItAndAddsNoColour) {
   WaterField field;
   build(field, {{24.5f, 24.5f, 16, 1, 12}});
-  shade(field, overhead(), BlockShade::Water);
+  SurfaceLook look = overhead();
+  look.sheet[0] = look.sheet[1] = look.sheet[2] = 0.5f;  // a mid-grey sheet, under a bright sky
+  shade(field, look, BlockShade::Water);
   const Shaded top = shadedAt(field, 24, 24);
   EXPECT_EQ(top.red, at(field, 24, 24).height) << "the signed height as the field's";
   EXPECT_GT(top.red, 128);
   EXPECT_NEAR(top.g, kFullGain, 0.02 * kFullGain);
-  EXPECT_LE(top.add, 0.02 * 255);
   EXPECT_EQ(top.r, top.g);
   EXPECT_EQ(top.b, top.g);
-  EXPECT_NEAR(top.bendX, 128, 1) << "level: not bent";
   // Along y: towards the light (+y) and away from it (−y).
-  int darkestAway = 255, darkestLit = 255, skyAway = 0, skyLit = 0, bent = 0;
-  int lineAway = 0, lineLit = 0;  // at the last texel of water
+  int darkestAway = 255, darkestLit = 255, brightestAway = 0, brightestLit = 0;
   for (int y = 24; y < kH && shadedAt(field, 24, y).red > 128; ++y) {
-    lineLit = shadedAt(field, 24, y).line;
     darkestLit = std::min(darkestLit, shadedAt(field, 24, y).g);
-    skyLit = std::max(skyLit, shadedAt(field, 24, y).add);
-    bent = std::max(bent, std::abs(shadedAt(field, 24, y).bendY - 128));
+    brightestLit = std::max(brightestLit, shadedAt(field, 24, y).g);
   }
   for (int y = 24; y >= 0 && shadedAt(field, 24, y).red > 128; --y) {
-    lineAway = shadedAt(field, 24, y).line;
     darkestAway = std::min(darkestAway, shadedAt(field, 24, y).g);
-    skyAway = std::max(skyAway, shadedAt(field, 24, y).add);
+    brightestAway = std::max(brightestAway, shadedAt(field, 24, y).g);
   }
   EXPECT_LT(darkestAway, 0.6 * kFullGain) << "the dark band away from the light";
   EXPECT_LT(darkestAway, darkestLit);
-  EXPECT_GT(skyLit, 0.35 * 255) << "the sky mirrored on the rim facing the light";
-  EXPECT_GT(skyLit, 2 * skyAway);
-  EXPECT_GT(bent, 10) << "the sheet seen bent near the rim";
-  EXPECT_GT(lineAway, lineLit + 50) << "the contact line darker away from the light";
+  EXPECT_GT(brightestLit, 1.15 * kFullGain) << "the sky mirrored on the rim facing the light";
+  EXPECT_GT(brightestLit, brightestAway);
   // Tinted water takes the tint's colour, the deeper the more.
-  SurfaceLook ink = overhead();
+  SurfaceLook ink = look;
   ink.tint[1] = ink.tint[2] = 0.3f;
   ink.tintStrength = 1;
   shade(field, ink, BlockShade::Water);
@@ -183,14 +172,14 @@ TEST(WaterField, LevelWaterShowsNoHighlightADomeOneTowardsTheLight) {
   look.halfway[1] = ly / hn;
   look.halfway[2] = (lz + 1) / hn;
   shade(field, look, BlockShade::Water);
-  EXPECT_LE(shadedAt(field, 24, 24).add, 0.02 * 255) << "level top";
+  EXPECT_LE(shadedAt(field, 24, 24).g, 1.02 * kFullGain) << "level top";
   int brightest = 0, at = 0;
   for (int y = 0; y < kH; ++y)
-    if (shadedAt(field, 24, y).red > 128 && shadedAt(field, 24, y).add > brightest) {
-      brightest = shadedAt(field, 24, y).add;
+    if (shadedAt(field, 24, y).red > 128 && shadedAt(field, 24, y).g > brightest) {
+      brightest = shadedAt(field, 24, y).g;
       at = y;
     }
-  EXPECT_GT(brightest, 0.8 * 255);
+  EXPECT_GT(brightest, 1.5 * kFullGain);
   EXPECT_LT(at, 24) << "towards the light, up the canvas";
 }
 

@@ -27,8 +27,10 @@ inline float waterHeight(float f, float fh, float edge, float cap) {
 // texel, came out dashed; limited to this slope, every rim rises over the same distance
 // for the same height, so a pool's rim is a thin even band, a small drop's a dome's.
 constexpr float kContactSlope = 1.2f;
-// 1 − the normal's z at that slope: the steepest the surface gets.
-const float kSteepest = 1.0f - 1.0f / std::sqrt(1.0f + kContactSlope * kContactSlope);
+// 1 − the normal's z at the steepest the shaded surface gets: its slope smoothed over a
+// texel either way (surfaceBand) rises to about 0.8 at the contact line.
+constexpr float kRimSlope = 0.8f;
+const float kSteepest = 1.0f - 1.0f / std::sqrt(1.0f + kRimSlope * kRimSlope);
 
 // Where the field's tail, that the shadow is made of, starts: a share of the threshold
 // (below where shadowLight's shadow begins, 0.16 of it).
@@ -153,7 +155,6 @@ void WaterField::resize(int width, int height) {
   plain_.assign(n, -1e9f);    // stale everywhere: written_ below says so
   surface_.assign(4 * n, 0);  // surfaceWritten_ below: cleared to dry on the first build
   shaded_.assign(4 * n, 0);
-  optics_.assign(4 * n, 0);
   written_.assign(static_cast<std::size_t>(height), std::pair{0, width});
   surfaceWritten_.assign(static_cast<std::size_t>(height), std::pair{0, width});
   wetBlocks_.assign(n / 16, 0);
@@ -249,7 +250,7 @@ void WaterField::build(const std::vector<FieldSplat>& splats, const FieldMapping
   // The heights read the field of the rows either side, which may be the other band's.
   onBothBands([&](int b) { heightsBand(map, heightCap, from[b], to[b], nearTexels_[b]); });
   onBothBands([&](int b) {
-    surfaceBand(map, heightCap, from[b], to[b]);
+    surfaceBand(map, heightCap, from[b], to[b], surfaceRows_[b]);
     blocksBand(from[b] / 4, to[b] / 4);
   });
 }
@@ -338,19 +339,27 @@ WATERPAINT_AVX2_CLONES void WaterField::heightsBand(const FieldMapping& map, flo
     const float* __restrict up =
         field + static_cast<std::size_t>(std::min(y + 1, height_ - 1)) * width_;
     const float* __restrict down = field + static_cast<std::size_t>(std::max(y - 1, 0)) * width_;
-    for (int x = x0; x < x1; ++x) {
-      const std::size_t t = at + static_cast<std::size_t>(x);
-      const float f = std::max(field[t], kThreshold);
+    const float* __restrict here = field + at;
+    const float* __restrict heights = fieldHeight + at;
+    float* __restrict out = plain + at;
+    // The texel at x, its neighbours along the row at xl and xr (clamped at the field's edges).
+    auto height = [&](int x, int xl, int xr) {
+      const float f0 = here[x];
+      const float f = std::max(f0, kThreshold);
       // The distance to the edge, canvas units: how far the field is above the threshold
       // over how fast it falls (its gradient by central differences, per texel).
-      const float gx = field[at + std::min(x + 1, width_ - 1)] - field[at + std::max(x - 1, 0)];
-      const float gy = up[x] - down[x];
+      const float gx = here[xr] - here[xl], gy = up[x] - down[x];
       const float fall = 0.5f * std::sqrt(gx * gx + gy * gy) * map.scale;
       const float toEdge = (f - kThreshold) / std::max(fall, 1e-12f);
       const float inside =
-          std::min(waterHeight(f, fieldHeight[t], edge, heightCap), kContactSlope * toEdge) + 1e-3f;
-      plain[t] = field[t] >= kThreshold ? inside : (field[t] - kThreshold) * outside;
-    }
+          std::min(waterHeight(f, heights[x], edge, heightCap), kContactSlope * toEdge) + 1e-3f;
+      out[x] = f0 >= kThreshold ? inside : (f0 - kThreshold) * outside;
+    };
+    // The field's first and last texels apart, so that the loop between them vectorizes.
+    const int xa = std::max(x0, 1), xb = std::min(x1, width_ - 1);
+    if (x0 == 0 && x1 > 0) height(0, 0, std::min(1, width_ - 1));
+    for (int x = xa; x < xb; ++x) height(x, x - 1, x + 1);
+    if (x1 == width_ && xb < x1) height(width_ - 1, std::max(width_ - 2, 0), width_ - 1);
     // The row's part of the wet blocks (blocksBand): a block's columns and the texel either
     // side. Outside the splats' span the field is 0.
     std::uint8_t* near = nearRows_.data() + static_cast<std::size_t>(y) * bw;
@@ -379,11 +388,13 @@ WATERPAINT_AVX2_CLONES void WaterField::heightsBand(const FieldMapping& map, flo
 // the rim's light came out dashed, and the lattice's small bumps inside it glinted. The
 // outermost two texels of the field are dry, flat: the stencil does not fit there.
 WATERPAINT_AVX2_CLONES void WaterField::surfaceBand(const FieldMapping& map, float heightCap,
-                                                    int from, int to) {
+                                                    int from, int to, SurfaceRow& scratch) {
   const float* const plain = plain_.data();
   std::uint8_t* const out = surface_.data();
   const float perTexel = 0.5f * map.scale;
   const float perHeight = 0.5f / heightCap;
+  scratch.blurred.resize(static_cast<std::size_t>(width_));
+  scratch.across.resize(static_cast<std::size_t>(width_));
   auto byte = [](float v) {  // 0 to 1 into 0 to 255, rounded
     return static_cast<std::uint32_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f);
   };
@@ -397,17 +408,31 @@ WATERPAINT_AVX2_CLONES void WaterField::surfaceBand(const FieldMapping& map, flo
     if (x0 >= x1 || y < 2 || y > height_ - 3) continue;
     surfaceWritten_[y] = {x0, x1};
     std::uint32_t* __restrict word = reinterpret_cast<std::uint32_t*>(out) + at;
-    // Rows y − 2 to y + 2 (rows run bottom-up: row y + 1 is the smaller canvas y).
-    const float* __restrict r[5];
-    for (int j = 0; j < 5; ++j) r[j] = plain + at + static_cast<std::ptrdiff_t>(j - 2) * width_;
+    // Rows y − 2 to y + 2 (rows run bottom-up: row y + 1 is the smaller canvas y), above
+    // the sheet (0 outside the water).
+    const float* __restrict r0 = plain + at - 2 * static_cast<std::size_t>(width_);
+    const float* __restrict r1 = r0 + width_;
+    const float* __restrict r2 = r1 + width_;
+    const float* __restrict r3 = r2 + width_;
+    const float* __restrict r4 = r3 + width_;
+    // Separably: down the rows, [1 2 1] (for the slope along x) and [1 2 0 −2 −1] (along y)
+    // over columns x0 − 2 to x1 + 2; then along the row, [1 2 0 −2 −1] and [1 2 1].
+    float* __restrict blurred = scratch.blurred.data();
+    float* __restrict across = scratch.across.data();
+    for (int x = x0 - 2; x < x1 + 2; ++x) {
+      const float p0 = std::max(r0[x], 0.0f), p1 = std::max(r1[x], 0.0f);
+      const float p2 = std::max(r2[x], 0.0f), p3 = std::max(r3[x], 0.0f);
+      const float p4 = std::max(r4[x], 0.0f);
+      blurred[x] = p1 + 2.0f * p2 + p3;
+      across[x] = p0 + 2.0f * p1 - 2.0f * p3 - p4;
+    }
+    const float* __restrict height = r2;
     for (int x = x0; x < x1; ++x) {
-      auto p = [&](int j, int i) { return std::max(r[j][x + i], 0.0f); };
-      // Along x: [1 2 1] down the rows, [1 2 0 −2 −1] along them; along y the same turned.
-      auto across = [&](int j) { return p(j, 2) + 2.0f * p(j, 1) - 2.0f * p(j, -1) - p(j, -2); };
-      auto down = [&](int i) { return p(0, i) + 2.0f * p(1, i) - 2.0f * p(3, i) - p(4, i); };
-      const float dx = (across(1) + 2.0f * across(2) + across(3)) * (1.0f / 16.0f);
-      const float dy = (down(-1) + 2.0f * down(0) + down(1)) * (1.0f / 16.0f);
-      const std::uint32_t red = byte(0.5f + r[2][x] * perHeight);
+      const float dx =
+          (blurred[x + 2] + 2.0f * blurred[x + 1] - 2.0f * blurred[x - 1] - blurred[x - 2]) *
+          (1.0f / 16.0f);
+      const float dy = (across[x - 1] + 2.0f * across[x] + across[x + 1]) * (1.0f / 16.0f);
+      const std::uint32_t red = byte(0.5f + height[x] * perHeight);
       const std::uint32_t b = signed8(0.5f * dx * perTexel);
       const std::uint32_t a = signed8(0.5f * dy * perTexel);
       word[x] = red | b << 16 | a << 24;
@@ -445,8 +470,8 @@ void WaterField::shade(const SurfaceLook& look, const std::vector<BlockShade>& b
   });
 }
 
-// Rows [from, to) of shaded() and optics(): on each run of blocks that need the same, the
-// shadow's light, and on water blocks the surface's optics where it is water. Loops without
+// Rows [from, to) of shaded(): on each run of blocks that need the same, the shadow's
+// light, and on water blocks the surface's optics where it is water. Loops without
 // branches, over arrays, so that they vectorize (the shadow's read has a plain copy for runs
 // that reach the field's edge, whose clamped reads do not). shaders/surface.frag is the same
 // for the GPU backend, line for line.
@@ -456,7 +481,6 @@ WATERPAINT_AVX2_CLONES void WaterField::shadeBand(const SurfaceLook& look,
   const int bw = width_ / 4, w = width_;
   const std::uint32_t* const surface = reinterpret_cast<const std::uint32_t*>(surface_.data());
   std::uint32_t* const out = reinterpret_cast<std::uint32_t*>(shaded_.data());
-  std::uint32_t* const outOptics = reinterpret_cast<std::uint32_t*>(optics_.data());
   for (std::vector<float>* v : {&row.shade, &row.nx, &row.ny, &row.nz, &row.thick})
     v->resize(static_cast<std::size_t>(w));
   // The shadow: the surface's red read bilinearly `shift` texels away (clamped to the
@@ -474,7 +498,10 @@ WATERPAINT_AVX2_CLONES void WaterField::shadeBand(const SurfaceLook& look,
   const float level64 = hz16 * hz16 * hz16 * hz16;  // what a level surface gives
   const std::uint32_t fullLight = unorm8(toGain);
   const std::uint32_t dryShaded = fullLight << 8 | fullLight << 16 | fullLight << 24;  // red 0
-  constexpr std::uint32_t kDryOptics = 0x00008080u;  // no bend, nothing reflected, no line
+  // The light reflected, as a gain of the sheet's colour (not below a tenth: a black sheet).
+  const float perSheet[3] = {1.0f / std::max(look.sheet[0], 0.1f),
+                             1.0f / std::max(look.sheet[1], 0.1f),
+                             1.0f / std::max(look.sheet[2], 0.1f)};
   for (int y = from; y < to; ++y) {
     const std::size_t at = static_cast<std::size_t>(y) * w;
     const BlockShade* marks = blocks.data() + static_cast<std::size_t>(y / 4) * bw;
@@ -484,9 +511,7 @@ WATERPAINT_AVX2_CLONES void WaterField::shadeBand(const SurfaceLook& look,
         surface + static_cast<std::size_t>(std::clamp(y + dy + 1, 0, height_ - 1)) * w;
     const std::uint32_t* __restrict here = surface + at;
     std::uint32_t* __restrict dst = out + at;
-    std::uint32_t* __restrict dstOptics = outOptics + at;
     std::fill(dst, dst + w, dryShaded);
-    std::fill(dstOptics, dstOptics + w, kDryOptics);
     // Runs of blocks that need the same.
     for (int b0 = 0; b0 < bw;) {
       const BlockShade kind = marks[b0];
@@ -558,14 +583,11 @@ WATERPAINT_AVX2_CLONES void WaterField::shadeBand(const SurfaceLook& look,
         const float p2 = nh * nh, p4 = p2 * p2, p8 = p4 * p4, p16 = p8 * p8, p32 = p16 * p16;
         const float glint = std::max(p32 * p32 - level64, 0.0f);
         const float reflected = fresnel * sky + specular * 2.0f * glint;
-        const std::uint32_t wet = red | unorm8(gain * (1.0f + tintR * k)) << 8 |
-                                  unorm8(gain * (1.0f + tintG * k)) << 16 |
-                                  unorm8(gain * (1.0f + tintB * k)) << 24;
-        // The bend: the sheet seen displaced towards the drop's middle, as through a lens.
-        const std::uint32_t optics = signed8(-n0 * t) | signed8(-n1 * t) << 8 |
-                                     unorm8(reflected) << 16 | unorm8(0.06f + 0.4f * away) << 24;
+        const std::uint32_t wet =
+            red | unorm8(gain * (1.0f + tintR * k) + reflected * perSheet[0] * toGain) << 8 |
+            unorm8(gain * (1.0f + tintG * k) + reflected * perSheet[1] * toGain) << 16 |
+            unorm8(gain * (1.0f + tintB * k) + reflected * perSheet[2] * toGain) << 24;
         dst[x] = red > 127 ? wet : (red | grey << 8 | grey << 16 | grey << 24);
-        dstOptics[x] = red > 127 ? optics : kDryOptics;
       }
     }
   }

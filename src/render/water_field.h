@@ -58,12 +58,12 @@ struct SurfaceLook {
   float tint[3] = {1, 1, 1};
   float tintStrength = 0;
   float specular = 1;
+  float sheet[3] = {1, 1, 1};  // the sheet's colour: the light reflected is added as a gain of it
 };
 
-// How the shaded textures encode what the water pass reads (shaders/water.frag decodes
-// the same): the sheet's gain in 0 to kSheetGainRange (1 exactly representable: 170),
-// and the bend as 128 + 127·b for b in −1 to 1 (0 exactly: 128).
-inline constexpr float kSheetGainRange = 1.5f;
+// How the shaded texture encodes the gain of the sheet that the water pass reads
+// (shaders/water.frag decodes the same): 0 to kSheetGainRange (1 exactly: 85).
+inline constexpr float kSheetGainRange = 3.0f;
 
 // The contact shadow's darkness at its deepest, a share of RenderSettings::shadow: faint,
 // as a shadow under clear water is.
@@ -107,23 +107,18 @@ class WaterField {
   // texels.
   const std::vector<std::uint8_t>& wetBlocks() const { return wetBlocks_; }
 
-  // Shades the surface built last (build) into shaded() and optics(), on both threads,
-  // block by block as `blocks` says (one per 4x4 block of texels, row by row from the
-  // bottom). The water pass (shaders/water.frag) reads both: what a pixel shows is the
-  // sheet, seen at the bent place, times the gain, plus the light the surface reflects.
+  // Shades the surface built last (build) into shaded(), on both threads, block by block
+  // as `blocks` says (one per 4x4 block of texels, row by row from the bottom). The water
+  // pass (shaders/water.frag) reads it: what a pixel shows is the sheet, seen through the
+  // water at a place bent by the surface's slope, times the gain.
   void shade(const SurfaceLook& look, const std::vector<BlockShade>& blocks);
   // Per texel as surface(), four bytes: red the signed height as surface()'s (0 where only
   // the shadow was shaded); green, blue, alpha the gain of the sheet seen there, over
   // kSheetGainRange: inside the water (red over 0.5) what the lens, the rim, the
-  // reflection's share and the tint leave of it, outside the light the contact shadow
+  // reflection's share and the tint leave of it, plus the light the surface reflects (the
+  // sky, the highlight) over the sheet's colour; outside the light the contact shadow
   // leaves (grey). Blocks not shaded hold red 0 and the sheet's full light.
   const std::vector<std::uint8_t>& shaded() const { return shaded_; }
-  // Per texel, four bytes: red and green where the sheet is seen through the water, bent
-  // (a unit of the bend along x and along y, canvas axes, y down; the water pass scales it
-  // by the refraction and the zoom); blue the light reflected off the surface (the sky,
-  // the highlight), added; alpha how dark the contact line is drawn here. Outside the water
-  // and where not shaded: no bend, nothing reflected, no line.
-  const std::vector<std::uint8_t>& optics() const { return optics_; }
 
   // The field itself and field x height, per texel as surface() (for tests).
   const std::vector<float>& field() const { return field_; }
@@ -138,7 +133,7 @@ class WaterField {
   std::vector<float> field_, fieldHeight_;
   std::vector<float> plain_;  // the signed height
   std::vector<std::uint8_t> surface_;
-  std::vector<std::uint8_t> shaded_, optics_;
+  std::vector<std::uint8_t> shaded_;
   // Per band, a row's scratch for shadeBand.
   struct ShadeRow {
     std::vector<float> shade, nx, ny, nz, thick;
@@ -176,8 +171,14 @@ class WaterField {
   WATERPAINT_AVX2_CLONES void splatBand(const FieldMapping& map, int from, int to);
   WATERPAINT_AVX2_CLONES void heightsBand(const FieldMapping& map, float heightCap, int from,
                                           int to, std::vector<std::uint8_t>& nearTexels);
+  // Per band, a row's scratch for surfaceBand: the height blurred down the rows, and its
+  // difference down them.
+  struct SurfaceRow {
+    std::vector<float> blurred, across;
+  };
+  SurfaceRow surfaceRows_[2];
   WATERPAINT_AVX2_CLONES void surfaceBand(const FieldMapping& map, float heightCap, int from,
-                                          int to);
+                                          int to, SurfaceRow& scratch);
   WATERPAINT_AVX2_CLONES void blocksBand(int fromBlock, int toBlock);
   WATERPAINT_AVX2_CLONES void shadeBand(const SurfaceLook& look,
                                         const std::vector<BlockShade>& blocks, int from, int to,

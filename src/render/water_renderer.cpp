@@ -119,6 +119,7 @@ enum class Uniform {
   Texture,
   // The water pass (water.frag).
   Bend,
+  HeightSlope,
   // The GPU backend's field, surface and optics (splat.vert, field.frag, surface.frag).
   Map,
   HeightCap,
@@ -133,7 +134,6 @@ enum class Uniform {
   // Samplers, each bound to its texture unit once (kTextureUnits).
   SurfaceSampler,
   SheetSampler,
-  OpticsSampler,
   GrainSampler,
   UnderlaySampler,
   FieldSampler,
@@ -162,6 +162,7 @@ constexpr std::pair<Uniform, const char*> kUniformNames[] = {
     {Uniform::SheetColor, "uSheetColor"},
     {Uniform::Texture, "uTexture"},
     {Uniform::Bend, "uBend"},
+    {Uniform::HeightSlope, "uHeightSlope"},
     {Uniform::Map, "uMap"},
     {Uniform::HeightCap, "uHeightCap"},
     {Uniform::CanvasScale, "uCanvasScale"},
@@ -174,7 +175,6 @@ constexpr std::pair<Uniform, const char*> kUniformNames[] = {
     {Uniform::Specular, "uSpecular"},
     {Uniform::SurfaceSampler, "uSurface"},
     {Uniform::SheetSampler, "uSheet"},
-    {Uniform::OpticsSampler, "uOptics"},
     {Uniform::GrainSampler, "uGrain"},
     {Uniform::UnderlaySampler, "uUnderlay"},
     {Uniform::FieldSampler, "uField"},
@@ -185,16 +185,16 @@ static_assert(listsInOrder(kUniformNames, kUniformCount,
                            [](const std::pair<Uniform, const char*>& u) { return u.first; }));
 
 // The texture unit each sampler reads: the water pass the shaded surface at 1, the sheet
-// as drawn at 2 and the optics at 3; the sheet's own pass the grain at 1 and the underlay
+// as drawn at 2; the sheet's own pass the grain at 1 and the underlay
 // at 2; the GPU backend's height pass the field at 1, its surface pass the height at 1,
 // its optics pass the surface at 1.
-constexpr GLint kSurfaceUnit = 1, kSheetUnit = 2, kOpticsUnit = 3, kGrainUnit = 1,
-                kUnderlayUnit = 2, kFieldUnit = 1, kPlainUnit = 1, kHeightsUnit = 1;
+constexpr GLint kSurfaceUnit = 1, kSheetUnit = 2, kGrainUnit = 1, kUnderlayUnit = 2, kFieldUnit = 1,
+                kPlainUnit = 1, kHeightsUnit = 1;
 constexpr std::pair<Uniform, GLint> kTextureUnits[] = {
-    {Uniform::SurfaceSampler, kSurfaceUnit},   {Uniform::SheetSampler, kSheetUnit},
-    {Uniform::OpticsSampler, kOpticsUnit},     {Uniform::GrainSampler, kGrainUnit},
-    {Uniform::UnderlaySampler, kUnderlayUnit}, {Uniform::FieldSampler, kFieldUnit},
-    {Uniform::PlainSampler, kPlainUnit},       {Uniform::HeightsSampler, kHeightsUnit},
+    {Uniform::SurfaceSampler, kSurfaceUnit}, {Uniform::SheetSampler, kSheetUnit},
+    {Uniform::GrainSampler, kGrainUnit},     {Uniform::UnderlaySampler, kUnderlayUnit},
+    {Uniform::FieldSampler, kFieldUnit},     {Uniform::PlainSampler, kPlainUnit},
+    {Uniform::HeightsSampler, kHeightsUnit},
 };
 
 struct Program {
@@ -491,9 +491,9 @@ struct WaterRenderer::Gl {
   GLuint discVao = 0, discBuffer = 0;
   GLuint tileVao = 0, tileBuffer = 0;
   GLuint grainTexture = 0, underlayTexture = 0;
-  // What the water pass reads (WaterField::shaded and ::optics), uploaded by the CPU
-  // backend, drawn into (shadeFramebuffer, both at once) by the GPU backend.
-  GLuint surfaceTexture = 0, opticsTexture = 0, shadeFramebuffer = 0;
+  // What the water pass reads (WaterField::shaded), uploaded by the CPU backend, drawn
+  // into (shadeFramebuffer) by the GPU backend.
+  GLuint surfaceTexture = 0, shadeFramebuffer = 0;
   // The GPU backend's splats (one instance each, over a quad), field (RG32F) and surface.
   GLuint splatVao = 0, splatBuffer = 0, quadBuffer = 0;
   GLuint fieldTexture = 0, fieldFramebuffer = 0;      // RG32F: the field, field x height
@@ -619,7 +619,6 @@ WaterRenderer::WaterRenderer(const ShaderSources& sources, ShadingChoice shading
   setSampling(GL_LINEAR_MIPMAP_LINEAR, GL_REPEAT);
 
   glGenTextures(1, &g.surfaceTexture);
-  glGenTextures(1, &g.opticsTexture);
   glGenFramebuffers(1, &g.shadeFramebuffer);
   glGenTextures(1, &g.fieldTexture);
   glGenFramebuffers(1, &g.fieldFramebuffer);
@@ -660,9 +659,9 @@ WaterRenderer::~WaterRenderer() {
   Gl& g = *gl_;
   for (const Program& p : g.programs)
     if (p.id) glDeleteProgram(p.id);
-  const GLuint textures[] = {g.surfaceTexture,    g.opticsTexture,  g.fieldTexture,
-                             g.plainTexture,      g.heightsTexture, g.sheetTexture,
-                             g.spareSheetTexture, g.grainTexture,   g.underlayTexture};
+  const GLuint textures[] = {g.surfaceTexture, g.fieldTexture,   g.plainTexture,
+                             g.heightsTexture, g.sheetTexture,   g.spareSheetTexture,
+                             g.grainTexture,   g.underlayTexture};
   glDeleteTextures(std::size(textures), textures);
   const GLuint framebuffers[] = {g.sheetFramebuffer, g.spareSheetFramebuffer, g.shadeFramebuffer,
                                  g.fieldFramebuffer, g.plainFramebuffer,      g.heightsFramebuffer};
@@ -1094,7 +1093,8 @@ void markBlocks(std::vector<BlockShade>& blocks, const Tiles& t, const FrameLayo
 
 // The light and the looks of the water worked out once a frame, for either backend's
 // optics (WaterField::shade, surface.frag).
-SurfaceLook surfaceLook(const RenderSettings& rs, const FrameLayout& f) {
+SurfaceLook surfaceLook(const Document& doc, const FrameLayout& f) {
+  const RenderSettings& rs = doc.render;
   SurfaceLook look;
   look.shiftX = f.shiftX;
   look.shiftY = f.shiftY;
@@ -1111,44 +1111,38 @@ SurfaceLook surfaceLook(const RenderSettings& rs, const FrameLayout& f) {
   look.tint[2] = rs.tint.b;
   look.tintStrength = rs.tintStrength;
   look.specular = rs.specular;
+  look.sheet[0] = doc.sheet.color.r;
+  look.sheet[1] = doc.sheet.color.g;
+  look.sheet[2] = doc.sheet.color.b;
   return look;
 }
 
-// The shaded surface and the optics textures at the field's size, and the GPU backend's
-// framebuffer that draws both at once.
+// The shaded surface's texture at the field's size, and the GPU backend's framebuffers
+// and textures of the field, the height and the surface.
 void sizeShadeTextures(WaterRenderer::Gl& g, const FrameLayout& f) {
   if (f.fieldWidth == g.fieldWidth && f.fieldHeight == g.fieldHeight) return;
   g.fieldWidth = f.fieldWidth;
   g.fieldHeight = f.fieldHeight;
-  allocateTexture(g.surfaceTexture, f.fieldWidth, f.fieldHeight);
-  allocateTexture(g.opticsTexture, f.fieldWidth, f.fieldHeight);
-  glBindFramebuffer(GL_FRAMEBUFFER, g.shadeFramebuffer);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, g.surfaceTexture, 0);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, g.opticsTexture, 0);
-  const GLenum both[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-  glDrawBuffers(2, both);
+  makeRenderTexture(g.surfaceTexture, g.shadeFramebuffer, f.fieldWidth, f.fieldHeight);
   makeRenderTexture(g.fieldTexture, g.fieldFramebuffer, f.fieldWidth, f.fieldHeight, GL_RG32F);
   makeRenderTexture(g.plainTexture, g.plainFramebuffer, f.fieldWidth, f.fieldHeight, GL_R32F);
   makeRenderTexture(g.heightsTexture, g.heightsFramebuffer, f.fieldWidth, f.fieldHeight);
 }
 
 // Stage, on the CPU: the surface's optics and shadow (WaterField::shade), on the blocks
-// water or its shadow may touch, uploaded as the two textures the water pass reads.
-void shadePass(WaterRenderer::Gl& g, const RenderSettings& rs, const FrameLayout& f) {
+// water or its shadow may touch.
+void shadePass(WaterRenderer::Gl& g, const Document& doc, const FrameLayout& f) {
   markBlocks(g.blocks, g.tiles, f);
-  g.field.shade(surfaceLook(rs, f), g.blocks);
+  g.field.shade(surfaceLook(doc, f), g.blocks);
 }
 
-// Stage: the CPU backend's shading into its textures.
+// Stage: the CPU backend's shading into the surface texture the water pass reads.
 void uploadShading(WaterRenderer::Gl& g, const FrameLayout& f) {
   sizeShadeTextures(g, f);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  for (const auto& [texture, texels] : {std::pair{g.surfaceTexture, &g.field.shaded()},
-                                        std::pair{g.opticsTexture, &g.field.optics()}}) {
-    glBindTexture(GL_TEXTURE_2D, texture);
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, f.fieldWidth, f.fieldHeight, GL_RGBA, GL_UNSIGNED_BYTE,
-                    texels->data());
-  }
+  glBindTexture(GL_TEXTURE_2D, g.surfaceTexture);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, f.fieldWidth, f.fieldHeight, GL_RGBA, GL_UNSIGNED_BYTE,
+                  g.field.shaded().data());
 }
 
 // Binds `framebuffer` and a viewport over the field.
@@ -1161,7 +1155,7 @@ void bindFieldTarget(GLuint framebuffer, const FrameLayout& f) {
 // quad each (splat.vert, splat.frag); then the water's height from it (heights.frag) and
 // the surface's bytes, the height and its slope (field.frag); then the optics (surface.frag), into
 // the two textures the water pass reads.
-void gpuShadingPass(WaterRenderer::Gl& g, const RenderSettings& rs, const FrameLayout& f,
+void gpuShadingPass(WaterRenderer::Gl& g, const Document& doc, const FrameLayout& f,
                     const std::vector<FieldSplat>& splats) {
   sizeShadeTextures(g, f);
   bindFieldTarget(g.fieldFramebuffer, f);
@@ -1197,7 +1191,7 @@ void gpuShadingPass(WaterRenderer::Gl& g, const RenderSettings& rs, const FrameL
   }
 
   bindFieldTarget(g.shadeFramebuffer, f);
-  const SurfaceLook look = surfaceLook(rs, f);
+  const SurfaceLook look = surfaceLook(doc, f);
   const Program& optics = g[Shader::FieldOptics];
   glUseProgram(optics.id);
   set(optics, Uniform::Shift, look.shiftX, look.shiftY);
@@ -1207,6 +1201,7 @@ void gpuShadingPass(WaterRenderer::Gl& g, const RenderSettings& rs, const FrameL
   set(optics, Uniform::Tint, look.tint);
   set(optics, Uniform::TintStrength, look.tintStrength);
   set(optics, Uniform::Specular, look.specular);
+  set(optics, Uniform::SheetColor, look.sheet);
   glActiveTexture(GL_TEXTURE0 + kHeightsUnit);
   glBindTexture(GL_TEXTURE_2D, g.heightsTexture);
   glDrawArrays(GL_TRIANGLES, 0, 3);
@@ -1228,7 +1223,8 @@ void wholeFrameTiles(Tiles& t, const FrameLayout& f) {
 // Stage: the water, and the shadow alone, at full resolution (water.frag) into `target`:
 // on the tiles, over the sheet copied in first, premultiplied, the framebuffer's alpha
 // left as it is; or all of it in one pass over the whole frame, the sheet read by the
-// shader. `bend`: framebuffer pixels of the sheet's displacement for a bend of 1.
+// shader. The sheet is seen through the water displaced by its tilt times its height
+// times `bend` pixels (at the full height).
 void waterPass(WaterRenderer::Gl& g, const ViewSettings& view, const FrameLayout& f, GLuint target,
                float bend) {
   const Tiles& t = g.tiles;
@@ -1241,8 +1237,7 @@ void waterPass(WaterRenderer::Gl& g, const ViewSettings& view, const FrameLayout
   glBindFramebuffer(GL_FRAMEBUFFER, target);
   glViewport(0, 0, width, height);
   for (const auto& [unit, texture] :
-       {std::pair{kSurfaceUnit, g.surfaceTexture}, std::pair{kOpticsUnit, g.opticsTexture},
-        std::pair{kSheetUnit, g.sheetTexture}}) {
+       {std::pair{kSurfaceUnit, g.surfaceTexture}, std::pair{kSheetUnit, g.sheetTexture}}) {
     glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit));
     glBindTexture(GL_TEXTURE_2D, texture);
   }
@@ -1261,6 +1256,8 @@ void waterPass(WaterRenderer::Gl& g, const ViewSettings& view, const FrameLayout
     setViewUniforms(p, view, width, height, g.maxPointSize);
     setTileUniforms(p, width, height, 1.0f, 0.0f, f);
     set(p, Uniform::Bend, bend);
+    // The encoded height (0.5 + 0.5 h / cap) into the slope over a pixel of 1 / zoom units.
+    set(p, Uniform::HeightSlope, 2.0f * f.heightCap * f.zoom);
     glDrawArrays(GL_TRIANGLES, t.first[list], t.count[list]);
   }
   glDisable(GL_BLEND);
@@ -1359,7 +1356,7 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
     const float bend = frame.heightCap * doc.render.refraction * 1.4f * frame.zoom;
     if (shading_ == Shading::Gpu) {
       sheetPass(g, doc, width, height);
-      gpuShadingPass(g, doc.render, frame, splats);
+      gpuShadingPass(g, doc, frame, splats);
       wholeFrameTiles(g.tiles, frame);
       uploadTiles(g);
       waterPass(g, view, frame, target, bend);
@@ -1370,7 +1367,7 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
       sheetPass(g, doc, width, height);
       frameTimes_.callsMs += lap(clock);
       buildTiles(g.tiles, g.field, frame);
-      shadePass(g, doc.render, frame);
+      shadePass(g, doc, frame);
       frameTimes_.stagesMs += lap(clock);
       uploadShading(g, frame);
       uploadTiles(g);
