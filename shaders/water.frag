@@ -73,12 +73,13 @@ void main() {
   float mask = clamp(inside + 0.5, 0.0, 1.0);
   vec3 gain = kSheetGainRange * s.gba;  // outside the water, the light the shadow leaves
   // The sheet seen through the water, displaced towards the drop's middle as through a
-  // lens, by the surface's tilt times its height (none at the edge and outside, where this
-  // is the sheet at this pixel). Framebuffer axes: y up.
-  vec2 slope = change * uHeightSlope;
+  // lens, by the surface's slope times its height (none at the edge and outside, where
+  // this is the sheet at this pixel). Framebuffer axes: y up. The slope, not the normal's
+  // tilt (slope / √(1 + slope²)): the same where the surface is nearly level, a little more
+  // on the rim, and on llvmpipe the normalization cost the pass a tenth of its time.
   float thick = clamp((s.r - 0.5) * 2.0, 0.0, 1.0);
-  vec2 bend = slope * (thick * uBend / sqrt(1.0 + dot(slope, slope)));
-  ivec2 at = clamp(ivec2(vPixel + bend), ivec2(0), textureSize(uSheet, 0) - 1);
+  vec2 bend = change * (uHeightSlope * thick * uBend);
+  ivec2 at = ivec2(clamp(vPixel + bend, vec2(0.0), vec2(textureSize(uSheet, 0) - 1)));
   vec3 seen = texelFetch(uSheet, at, 0).rgb;
   // The contact line: the surface at its steepest, a thin line fading inwards over a few
   // pixels, as dark as the rim is (dark away from the light, faint towards it, where the
