@@ -10,10 +10,13 @@
 #include "test_util.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <memory>
+#include <thread>
 
 namespace wp {
 namespace {
@@ -545,11 +548,57 @@ TEST_F(Render, UnderlayIsDrawnAndAMissingOneIsReported) {
   EXPECT_NE(renderer.underlayError().find("missing.png"), std::string::npos);
   EXPECT_EQ(missing.rgba, plain.rgba);
 
-  // Put back while the painting is open: it shows from the next frame on.
+  // Put back while the painting is open: it shows within a second (the file is looked at
+  // once a second at most, not at every frame).
   test::writeText(dir.file("missing.png"), png);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));
   const Image back = render(renderer, doc);
   EXPECT_EQ(renderer.underlayError(), "");
   EXPECT_EQ(back.rgba, under.rgba);
+}
+
+// An underlay that names a FIFO (or a device) is refused as not a regular file, at once:
+// opening it for reading would wait for a writer for ever.
+TEST_F(Render, AnUnderlayThatIsNotARegularFileIsRefusedWithoutWaiting) {
+  TempDir dir;
+  ASSERT_EQ(::mkfifo(dir.file("pipe.png").c_str(), 0600), 0);
+  WaterRenderer renderer;
+  renderer.setDocumentFolder(dir.path().string());
+  Document doc = smallPainting();
+  doc.sheet.underlay = "pipe.png";
+  render(renderer, doc);
+  EXPECT_NE(renderer.underlayError().find("not a regular file"), std::string::npos)
+      << renderer.underlayError();
+}
+
+// A picture whose header declares more pixels than a picture may have (a decompression
+// bomb: 30000x30000 in a file of a few hundred bytes) is refused from its
+// header, before a pixel is decoded, with the limit named; the water is drawn on the bare
+// sheet.
+TEST_F(Render, AnUnderlayBeyondThePictureLimitsIsRefusedFromItsHeader) {
+  TempDir dir;
+  Image small;
+  small.width = small.height = 8;
+  small.rgba.assign(8 * 8 * 4, 255);
+  std::string png, error;
+  ASSERT_TRUE(encodePng(small, png, error)) << error;
+  // IHDR's width and height, big-endian, at bytes 16 and 20, and its colour type at 25:
+  // grey, one byte a pixel (900 MB decoded; stb_image itself refuses more than 1 GiB).
+  // stb_image does not check CRCs.
+  for (int at : {16, 20})
+    for (int i = 0; i < 4; ++i) png[at + i] = static_cast<char>((30000u >> (24 - 8 * i)) & 0xff);
+  png[25] = 0;
+  test::writeText(dir.file("bomb.png"), png);
+  WaterRenderer renderer;
+  renderer.setDocumentFolder(dir.path().string());
+  Document doc = smallPainting();
+  const Image plain = render(renderer, doc);
+  doc.sheet.underlay = "bomb.png";
+  const Image drawn = render(renderer, doc);
+  EXPECT_NE(renderer.underlayError().find("30000x30000 pixels, larger than the limit"),
+            std::string::npos)
+      << renderer.underlayError();
+  EXPECT_EQ(drawn.rgba, plain.rgba);
 }
 
 // Each look sets the sheet and the water's tint; a painting saved with it reopens with it.

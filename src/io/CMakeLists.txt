@@ -4,6 +4,13 @@ add_library(waterpaint_files atomic_file.cpp)
 target_include_directories(waterpaint_files PUBLIC ${PROJECT_SOURCE_DIR}/src)
 waterpaint_warnings(waterpaint_files)
 
+# Pictures (stb_image, whose implementation Debian's libstb holds): the one reader of every
+# picture the program opens, its header checked against the limits before decoding.
+add_library(waterpaint_picture picture.cpp)
+target_link_libraries(waterpaint_picture PUBLIC waterpaint_model
+  PRIVATE waterpaint_files ${WATERPAINT_STB_LIBRARY})
+waterpaint_warnings(waterpaint_picture)
+
 # The file formats (nlohmann-json, private). internal/ holds the headers that only these
 # .cpp files include, by their bare names; nothing outside io reaches them
 # (Layout.InternalHeadersStayInside, tests/check_layout.cmake, checks).

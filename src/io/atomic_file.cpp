@@ -86,7 +86,9 @@ bool writeFileAtomically(const std::string& path, std::string_view contents, std
 
 bool readFile(const std::string& path, std::size_t maxBytes, std::string& contents,
               std::string& error) {
-  const int fd = ::open(path.c_str(), O_RDONLY);
+  // Without blocking: opening a FIFO (or a device) for reading waits for a writer, and a
+  // painting could name one; it is refused below as not a regular file.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) {
     error = systemError("cannot open " + path);
     return false;

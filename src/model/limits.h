@@ -6,6 +6,7 @@
 #include "sim/fast_stepper.h"
 
 #include <cstddef>
+#include <cstdint>
 
 namespace wp {
 
@@ -32,5 +33,12 @@ inline constexpr int kMaxCanvasSide = 16384;
 inline constexpr double kMaxCanvasCoordinate = 1e9;
 static_assert(kMaxCanvasCoordinate * 1000 <= kMaxFastPathCoordinate,
               "water read from a file must be stepped by the fast path");
+
+// Pictures (seeded, imported, or under the water), checked from the header before a pixel
+// is decoded (io/picture.h): a side, the pixels (100 megapixels: 400 MB as RGBA), and the
+// file's bytes.
+inline constexpr int kMaxImageSide = 16384;
+inline constexpr std::int64_t kMaxImagePixels = 100'000'000;
+inline constexpr std::size_t kMaxImageFileBytes = std::size_t{256} << 20;  // 256 MiB
 
 }  // namespace wp

@@ -35,7 +35,7 @@ add_library(waterpaint_render
 )
 target_include_directories(waterpaint_render PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(waterpaint_render PUBLIC waterpaint_field waterpaint_model OpenGL::GL
-  PRIVATE waterpaint_files ${STB_LIBRARY})
+  PRIVATE waterpaint_files waterpaint_picture ${STB_LIBRARY})
 waterpaint_warnings(waterpaint_render)
 
 add_library(waterpaint_offscreen offscreen_gl.cpp)

@@ -1,9 +1,8 @@
 #include "render/water_renderer.h"
 
+#include "io/picture.h"
 #include "render/gl.h"
 #include "render/water_field.h"
-
-#include <stb_image.h>
 
 #include <algorithm>
 #include <array>
@@ -690,6 +689,11 @@ void WaterRenderer::updateUnderlay(const SheetSettings& sheet) {
     g.hasUnderlay = false;
     return;
   }
+  // The file's time, to see it changed, at most once a second (not at every frame), unless
+  // the path itself changed.
+  const auto now = std::chrono::steady_clock::now();
+  if (sheet.underlay == underlayPath_ && now - underlayLooked_ < std::chrono::seconds(1)) return;
+  underlayLooked_ = now;
   std::filesystem::path file(sheet.underlay);
   if (file.is_relative() && !documentFolder_.empty()) file = documentFolder_ / file;
   std::error_code missing;
@@ -702,24 +706,24 @@ void WaterRenderer::updateUnderlay(const SheetSettings& sheet) {
   underlayError_.clear();
   g.hasUnderlay = false;
   g.sheetKey.clear();
-  int w = 0, h = 0, channels = 0;
-  stbi_uc* pixels = stbi_load(file.string().c_str(), &w, &h, &channels, 4);
-  if (!pixels) {
-    const char* why = stbi_failure_reason();
-    underlayError_ =
-        "cannot show the underlay " + file.string() + ": " + (why ? why : "unreadable");
+  // The program's one picture reader: a picture beyond the limits is refused from its
+  // header, before a pixel is decoded.
+  Picture picture;
+  std::string why;
+  if (!loadPicture(file.string(), 4, picture, why)) {
+    underlayError_ = "cannot show the underlay: " + why;
     return;
   }
   glBindTexture(GL_TEXTURE_2D, g.underlayTexture);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, picture.width, picture.height, 0, GL_RGBA,
+               GL_UNSIGNED_BYTE, picture.pixels.data());
   glGenerateMipmap(GL_TEXTURE_2D);
   setSampling(GL_LINEAR_MIPMAP_LINEAR, GL_CLAMP_TO_EDGE);
   glBindTexture(GL_TEXTURE_2D, 0);
-  stbi_image_free(pixels);
   g.hasUnderlay = true;
-  g.underlayWidth = w;
-  g.underlayHeight = h;
+  g.underlayWidth = picture.width;
+  g.underlayHeight = picture.height;
 }
 
 namespace {

@@ -7,6 +7,7 @@
 #include "render/shader_sources.h"
 #include "sim/particles.h"
 
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -89,9 +90,10 @@ class WaterRenderer {
   // Relative underlay paths (doc.sheet.underlay) are resolved against this folder, which
   // should be the painting file's folder; empty (the default): the current directory.
   void setDocumentFolder(const std::string& folder);
-  // Why the underlay could not be shown (missing file, not an image); empty when it is
-  // shown or none is set. A failed underlay is skipped, never fatal. The file is looked at
-  // each frame: put back, or changed by an image editor, it shows as it is now.
+  // Why the underlay could not be shown (missing file, not an image, beyond the limits of
+  // a picture); empty when it is shown or none is set. A failed underlay is skipped, never
+  // fatal. The file's time is looked at once a second at most: put back, or changed by an
+  // image editor, it shows as it is now within a second.
   const std::string& underlayError() const { return underlayError_; }
 
   struct Gl;  // the GL objects and per-frame scratch (water_renderer.cpp)
@@ -105,6 +107,7 @@ class WaterRenderer {
   std::string documentFolder_;
   std::string underlayPath_;                        // what is loaded (or failed to load) now
   std::filesystem::file_time_type underlayTime_{};  // its file's time then (none: the minimum)
+  std::chrono::steady_clock::time_point underlayLooked_{};  // when its file was looked at
   std::string underlayError_;
   void updateUnderlay(const SheetSettings& sheet);
 };

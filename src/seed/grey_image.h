@@ -1,6 +1,8 @@
-// Reading pictures for seeding (PNG, JPEG, BMP and the other formats stb_image reads) as
-// 8-bit grey. The header is checked against the limits before any pixel is decoded.
+// Reading pictures for seeding as 8-bit grey, through the program's one picture reader
+// (io/picture.h), which checks the header against the limits before any pixel is decoded.
 #pragma once
+
+#include "model/limits.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -9,11 +11,6 @@
 #include <vector>
 
 namespace wp {
-
-// Limits that protect memory: a picture beyond them is refused from its header alone.
-inline constexpr int kMaxImageSide = 16384;
-inline constexpr std::int64_t kMaxImagePixels = 100'000'000;               // 100 megapixels
-inline constexpr std::size_t kMaxImageFileBytes = std::size_t{256} << 20;  // 256 MiB
 
 // Row-major 8-bit grey, 0 black to 255 white; pixel (x, y) covers [x, x+1) x [y, y+1).
 struct GreyImage {
@@ -30,7 +27,7 @@ struct GreyImage {
 // Decodes a picture held in memory. Colour becomes grey (Rec. 601 luma); transparent parts
 // are laid over white, so a drawing on a transparent sheet reads as a drawing on paper.
 // On failure returns false with one sentence in `error` and leaves `out` untouched: not an
-// image, a damaged or truncated one, 0x0, or larger than the limits above.
+// image, a damaged or truncated one, 0x0, or larger than the limits (model/limits.h).
 bool decodeGreyImage(std::string_view bytes, GreyImage& out, std::string& error);
 
 // The same for a file; messages start with the file's path.
