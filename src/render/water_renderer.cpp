@@ -1157,8 +1157,8 @@ void bindFieldTarget(GLuint framebuffer, const FrameLayout& f) {
 
 // Stage, GPU backend: the splats uploaded and added into the float field, one instanced
 // quad each (splat.vert, splat.frag); then the water's height from it (heights.frag) and
-// the surface's bytes, the height and its slope (field.frag); then the optics (surface.frag), into
-// the two textures the water pass reads.
+// the surface's bytes, the height and its slope (field.frag); then the optics (surface.frag),
+// into the texture the water pass reads.
 void gpuShadingPass(WaterRenderer::Gl& g, const Document& doc, const FrameLayout& f,
                     const std::vector<FieldSplat>& splats) {
   sizeShadeTextures(g, f);
