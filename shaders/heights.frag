@@ -7,8 +7,9 @@ uniform float uHeightCap;   // the height large drops flatten to, canvas units
 uniform float uCanvasScale;  // field texels per canvas unit
 out float fragHeight;
 
-const float kThreshold = 0.1;
-const float kContactSlope = 1.2;
+// WaterField's, defined by the renderer from water_field.h.
+const float kThreshold = K_THRESHOLD;
+const float kContactSlope = K_CONTACT_SLOPE;
 
 ivec2 clampToField(ivec2 p) {
   return clamp(p, ivec2(0), textureSize(uField, 0) - 1);

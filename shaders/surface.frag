@@ -15,8 +15,9 @@ uniform float uSpecular;
 uniform vec3 uSheetColor;
 out vec4 shaded;
 
-const float kSheetGainRange = 3.0;
-const float kSteepest = 1.0 - 1.0 / sqrt(1.0 + 0.8 * 0.8);  // water_field.cpp's kRimSlope
+// water_field.h's, defined by the renderer.
+const float kSheetGainRange = K_SHEET_GAIN_RANGE;
+const float kSteepest = 1.0 - 1.0 / sqrt(1.0 + K_RIM_SLOPE * K_RIM_SLOPE);
 const float inv255 = 1.0 / 255.0;
 
 float q8(float v) {  // as 8 bits, rounded as the CPU rounds

@@ -40,8 +40,8 @@ uniform sampler2D uSheet;  // the sheet as drawn for this view, a texel per pixe
 
 out vec4 fragColor;
 
-// The encoding of WaterField::shaded (water_field.h).
-const float kSheetGainRange = 3.0;
+// The encoding of WaterField::shaded (water_field.h's, defined by the renderer).
+const float kSheetGainRange = K_SHEET_GAIN_RANGE;
 
 #ifdef SHEET_ONLY
 vec3 sheet(vec2 p) {

@@ -65,8 +65,6 @@ App::App(Window& window, const AppOptions& options)
   nextAutosave_ = SDL_GetTicks64() + autosaveIntervalMs_;
   shadingChoice_ = options.shading;
   renderer_ = std::make_unique<WaterRenderer>(loadShaderSources(), shadingChoice_);
-  if (const GLubyte* name = glGetString(GL_RENDERER))
-    glRenderer_ = reinterpret_cast<const char*>(name);
   // A shader that does not build leaves plain discs on screen; the user should know why.
   if (!renderer_->shaderLog().empty())
     showMessage("The water is drawn as plain discs: " + renderer_->shaderLog());
@@ -754,7 +752,7 @@ void App::drawPanels() {
   if (method.reflow) reflow();
   drawStatsPanel(Stats{live->water.size(), live->regions, live->step, sim_->msPerStep(),
                        idle() && waitWhenIdle_, frameMs_, session_.undo.undoCount(),
-                       renderer_->shading(), glRenderer_},
+                       renderer_->shading(), renderer_->glRenderer()},
                  s, panelRects_);
   drawViewPanel(view(), s, session_.document.painting.canvas, touchNavigates_, panelRects_);
   drawRenderWindow(session_.document.sheet, session_.document.render, view(), s, panelRects_);

@@ -204,7 +204,6 @@ class App {
   MethodEdit method_;
   std::unique_ptr<WaterRenderer> renderer_;
   ShadingChoice shadingChoice_ = ShadingChoice::Auto;  // AppOptions::shading, for the video
-  std::string glRenderer_;                             // GL_RENDERER, for the Stats panel
   std::unique_ptr<Autosaver> autosave_;
   std::unique_ptr<FileCommands> files_;  // after the session, the simulation, the autosaver
   ContourImport import_;

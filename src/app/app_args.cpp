@@ -28,7 +28,7 @@ std::optional<AppArgs> parseAppArgs(const std::vector<std::string>& args, std::s
       const std::string& value = args[++i];
       const auto choice = parseShadingChoice(value);
       if (!choice) {
-        error = "--shading must be one of auto, cpu, gpu, not '" + value + "'";
+        error = badShadingChoice(value);
         return std::nullopt;
       }
       parsed.shading = *choice;

@@ -66,7 +66,7 @@ ShadingChoice shadingOption(const CommandLine& cl) {
   const auto text = cl.value("--shading");
   if (!text) return ShadingChoice::Auto;
   const auto choice = parseShadingChoice(*text);
-  if (!choice) throw InputError("--shading must be one of auto, cpu, gpu, not '" + *text + "'");
+  if (!choice) throw InputError(badShadingChoice(*text));
   return *choice;
 }
 

@@ -21,15 +21,7 @@ inline float waterHeight(float f, float fh, float edge, float cap) {
   return cap * h / std::sqrt(1.0f + h * h);  // a tanh-like knee
 }
 
-// How steeply water may rise from its edge: height over distance to the edge (about 50°).
-// The field alone gives a spread pool a cliff at its rim, narrower than a texel in places
-// and wider in others along one straight edge, and the rim's shading, sampled texel by
-// texel, came out dashed; limited to this slope, every rim rises over the same distance
-// for the same height, so a pool's rim is a thin even band, a small drop's a dome's.
-constexpr float kContactSlope = 1.2f;
-// 1 − the normal's z at the steepest the shaded surface gets: its slope smoothed over a
-// texel either way (surfaceBand) rises to about 0.8 at the contact line.
-constexpr float kRimSlope = 0.8f;
+// 1 − the normal's z at kRimSlope, the steepest the shaded surface gets.
 const float kSteepest = 1.0f - 1.0f / std::sqrt(1.0f + kRimSlope * kRimSlope);
 
 // Where the field's tail, that the shadow is made of, starts: a share of the threshold
@@ -395,9 +387,6 @@ WATERPAINT_AVX2_CLONES void WaterField::surfaceBand(const FieldMapping& map, flo
   const float perHeight = 0.5f / heightCap;
   scratch.blurred.resize(static_cast<std::size_t>(width_));
   scratch.across.resize(static_cast<std::size_t>(width_));
-  auto byte = [](float v) {  // 0 to 1 into 0 to 255, rounded
-    return static_cast<std::uint32_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f);
-  };
   for (int y = from; y < to; ++y) {
     const std::size_t at = static_cast<std::size_t>(y) * width_;
     const int x0 = std::max(2, written_[y].first), x1 = std::min(width_ - 2, written_[y].second);
@@ -432,7 +421,7 @@ WATERPAINT_AVX2_CLONES void WaterField::surfaceBand(const FieldMapping& map, flo
           (blurred[x + 2] + 2.0f * blurred[x + 1] - 2.0f * blurred[x - 1] - blurred[x - 2]) *
           (1.0f / 16.0f);
       const float dy = (across[x - 1] + 2.0f * across[x] + across[x + 1]) * (1.0f / 16.0f);
-      const std::uint32_t red = byte(0.5f + height[x] * perHeight);
+      const std::uint32_t red = unorm8(0.5f + height[x] * perHeight);
       const std::uint32_t b = signed8(0.5f * dx * perTexel);
       const std::uint32_t a = signed8(0.5f * dy * perTexel);
       word[x] = red | b << 16 | a << 24;

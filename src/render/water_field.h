@@ -65,6 +65,17 @@ struct SurfaceLook {
 // (shaders/water.frag decodes the same): 0 to kSheetGainRange (1 exactly: 85).
 inline constexpr float kSheetGainRange = 3.0f;
 
+// How steeply water may rise from its edge: height over distance to the edge (about 50°).
+// The field alone gives a spread pool a cliff at its rim, narrower than a texel in places
+// and wider in others along one straight edge, and the rim's shading, sampled texel by
+// texel, came out dashed; limited to this slope, every rim rises over the same distance
+// for the same height, so a pool's rim is a thin even band, a small drop's a dome's.
+inline constexpr float kContactSlope = 1.2f;
+// The steepest the shaded surface gets: its slope smoothed over a texel either way
+// (WaterField::surface) rises to about this at the contact line; the rim's shading is
+// graded up to it.
+inline constexpr float kRimSlope = 0.8f;
+
 // The contact shadow's darkness at its deepest, a share of RenderSettings::shadow: faint,
 // as a shadow under clear water is.
 inline constexpr float kShadowDepth = 0.3f;

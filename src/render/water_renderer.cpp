@@ -371,12 +371,32 @@ void makeRenderTexture(GLuint texture, GLuint framebuffer, int width, int height
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
 }
 
+// A float as a GLSL literal that reads back as the same float (with a point: "3" would be
+// an int).
+std::string glslFloat(float v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.9g", static_cast<double>(v));
+  std::string s = text;
+  if (s.find_first_of(".e") == std::string::npos) s += ".0";
+  return s;
+}
+
+// The constants the shaders share with WaterField (water_field.h), defined in every
+// fragment shader from the one definition, as #defines after its #version line.
+const std::string& sharedConstants() {
+  static const std::string defines =
+      "#define K_THRESHOLD " + glslFloat(WaterField::kThreshold) + "\n#define K_CONTACT_SLOPE " +
+      glslFloat(kContactSlope) + "\n#define K_RIM_SLOPE " + glslFloat(kRimSlope) +
+      "\n#define K_SHEET_GAIN_RANGE " + glslFloat(kSheetGainRange) + "\n";
+  return defines;
+}
+
 // The program of one variant, its uniform locations looked up and its samplers bound to
 // their texture units; id 0 with the GLSL messages appended to `log` on failure.
 Program makeProgram(Shader shader, const ShaderSources& sources, std::string& log) {
   const ShaderVariant& v = kShaderVariants[static_cast<int>(shader)];
   Program p;
-  p.id = program(v.vertex, v.fragment, sources, log, v.defines);
+  p.id = program(v.vertex, v.fragment, sources, log, v.defines + sharedConstants());
   p.location.fill(-1);
   if (!p.id) return p;
   for (int u = 0; u < kUniformCount; ++u)
@@ -539,6 +559,10 @@ std::optional<ShadingChoice> parseShadingChoice(std::string_view text) {
   return std::nullopt;
 }
 
+std::string badShadingChoice(std::string_view text) {
+  return "--shading must be one of auto, cpu, gpu, not '" + std::string(text) + "'";
+}
+
 bool isSoftwareRasterizer(std::string_view glRenderer) {
   std::string lower(glRenderer);
   for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -560,8 +584,9 @@ Shading chooseShading(ShadingChoice choice, std::string_view glRenderer) {
 WaterRenderer::WaterRenderer(const ShaderSources& sources, ShadingChoice shading)
     : gl_(std::make_unique<Gl>()) {
   Gl& g = *gl_;
-  const char* glRenderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-  shading_ = chooseShading(shading, glRenderer ? glRenderer : "");
+  if (const GLubyte* name = glGetString(GL_RENDERER))
+    glRenderer_ = reinterpret_cast<const char*>(name);
+  shading_ = chooseShading(shading, glRenderer_);
   std::string log;
   for (int s = 0; s < kShaderCount; ++s) {
     if (gpuBackendOnly(Shader(s)) && shading_ != Shading::Gpu) continue;
@@ -1121,13 +1146,14 @@ SurfaceLook surfaceLook(const Document& doc, const FrameLayout& f) {
   return look;
 }
 
-// The shaded surface's texture at the field's size, and the GPU backend's framebuffers
-// and textures of the field, the height and the surface.
-void sizeShadeTextures(WaterRenderer::Gl& g, const FrameLayout& f) {
+// The shaded surface's texture at the field's size, and for the GPU backend its
+// framebuffers and textures of the field, the height and the surface.
+void sizeShadeTextures(WaterRenderer::Gl& g, const FrameLayout& f, Shading shading) {
   if (f.fieldWidth == g.fieldWidth && f.fieldHeight == g.fieldHeight) return;
   g.fieldWidth = f.fieldWidth;
   g.fieldHeight = f.fieldHeight;
   makeRenderTexture(g.surfaceTexture, g.shadeFramebuffer, f.fieldWidth, f.fieldHeight);
+  if (shading != Shading::Gpu) return;
   makeRenderTexture(g.fieldTexture, g.fieldFramebuffer, f.fieldWidth, f.fieldHeight, GL_RG32F);
   makeRenderTexture(g.plainTexture, g.plainFramebuffer, f.fieldWidth, f.fieldHeight, GL_R32F);
   makeRenderTexture(g.heightsTexture, g.heightsFramebuffer, f.fieldWidth, f.fieldHeight);
@@ -1142,7 +1168,7 @@ void shadePass(WaterRenderer::Gl& g, const Document& doc, const FrameLayout& f) 
 
 // Stage: the CPU backend's shading into the surface texture the water pass reads.
 void uploadShading(WaterRenderer::Gl& g, const FrameLayout& f) {
-  sizeShadeTextures(g, f);
+  sizeShadeTextures(g, f, Shading::Cpu);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   glBindTexture(GL_TEXTURE_2D, g.surfaceTexture);
   glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, f.fieldWidth, f.fieldHeight, GL_RGBA, GL_UNSIGNED_BYTE,
@@ -1161,7 +1187,7 @@ void bindFieldTarget(GLuint framebuffer, const FrameLayout& f) {
 // into the texture the water pass reads.
 void gpuShadingPass(WaterRenderer::Gl& g, const Document& doc, const FrameLayout& f,
                     const std::vector<FieldSplat>& splats) {
-  sizeShadeTextures(g, f);
+  sizeShadeTextures(g, f, Shading::Gpu);
   bindFieldTarget(g.fieldFramebuffer, f);
   glClearColor(0, 0, 0, 0);
   glClear(GL_COLOR_BUFFER_BIT);

@@ -34,6 +34,9 @@ enum class ShadingChoice { Auto, Cpu, Gpu };
 const char* shadingName(Shading shading);
 // "auto", "cpu" or "gpu" (--shading's values); nullopt for anything else.
 std::optional<ShadingChoice> parseShadingChoice(std::string_view text);
+// What is wrong with a --shading value that parseShadingChoice refused (the app's and the
+// command line's message alike).
+std::string badShadingChoice(std::string_view text);
 // True for the GL_RENDERER strings of software rasterisers: llvmpipe, softpipe, swrast and
 // SwiftShader (any case).
 bool isSoftwareRasterizer(std::string_view glRenderer);
@@ -77,6 +80,8 @@ class WaterRenderer {
 
   RenderPath path() const { return path_; }
   Shading shading() const { return shading_; }
+  // The GL's GL_RENDERER, read when the backend was chosen (the Stats panel shows it).
+  const std::string& glRenderer() const { return glRenderer_; }
   const FrameTimes& frameTimes() const { return frameTimes_; }
   // How many pixels of the sheet the last frame drew: none when it kept the sheet, the
   // whole frame's when it drew it whole, the strips' when it moved it for a pan of whole
@@ -102,6 +107,7 @@ class WaterRenderer {
   std::unique_ptr<Gl> gl_;
   RenderPath path_ = RenderPath::Discs;
   Shading shading_ = Shading::Cpu;
+  std::string glRenderer_;
   FrameTimes frameTimes_;
   std::string shaderLog_;
   std::string documentFolder_;

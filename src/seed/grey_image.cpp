@@ -1,8 +1,6 @@
 #include "seed/grey_image.h"
 
-#include "io/atomic_file.h"
 #include "io/picture.h"
-#include "model/limits.h"
 
 namespace wp {
 namespace {
@@ -17,11 +15,8 @@ std::uint8_t overWhite(unsigned grey, unsigned alpha) {
   return static_cast<std::uint8_t>((grey * alpha + 255 * (255 - alpha) + 127) / 255);
 }
 
-}  // namespace
-
-bool decodeGreyImage(std::string_view bytes, GreyImage& out, std::string& error) {
-  Picture picture;
-  if (!decodePicture(bytes, 0, picture, error)) return false;
+// A picture as stored (1 to 4 channels) as grey.
+GreyImage toGrey(const Picture& picture) {
   const int n = picture.channels;
   GreyImage grey;
   grey.width = picture.width;
@@ -38,17 +33,22 @@ bool decodeGreyImage(std::string_view bytes, GreyImage& out, std::string& error)
       default: grey.pixels[i] = overWhite(luma(px[0], px[1], px[2]), px[3]); break;
     }
   }
-  out = std::move(grey);
+  return grey;
+}
+
+}  // namespace
+
+bool decodeGreyImage(std::string_view bytes, GreyImage& out, std::string& error) {
+  Picture picture;
+  if (!decodePicture(bytes, 0, picture, error)) return false;
+  out = toGrey(picture);
   return true;
 }
 
 bool loadGreyImage(const std::string& path, GreyImage& out, std::string& error) {
-  std::string bytes;
-  if (!readFile(path, kMaxImageFileBytes, bytes, error)) return false;
-  if (!decodeGreyImage(bytes, out, error)) {
-    error = path + ": " + error;
-    return false;
-  }
+  Picture picture;
+  if (!loadPicture(path, 0, picture, error)) return false;
+  out = toGrey(picture);
   return true;
 }
 
