@@ -905,6 +905,31 @@ TEST_F(AppTest, AFileThatCannotBeOpenedSaysWhyAndKeepsThePainting) {
   EXPECT_EQ(app().session().path, dir_.file("p.json"));
 }
 
+// A painting sent without its underlay picture opens: its water shows on the bare sheet,
+// its sheet still names the picture (put back, it shows again), and the message says which
+// picture is missing and where it was looked for. Saved, it keeps naming it.
+TEST_F(AppTest, APaintingWhosePictureIsMissingOpensWithItsWater) {
+  startEmpty(dir_.file("p.json"));
+  Document d;
+  d.painting.water = test::makeWater({{500, 300, 0}, {520, 300, 0}, {700, 400, 1}});
+  d.sheet.underlay = "outline.png";  // beside sent.json, where it is not
+  std::string error;
+  ASSERT_TRUE(saveDocument(dir_.file("sent.json"), d, error)) << error;
+  app().session().dirty = false;
+  app().openPainting(dir_.file("sent.json"));
+  frames(3);
+  EXPECT_EQ(app().session().path, dir_.file("sent.json"));
+  EXPECT_TRUE(test::sameBits(water(), d.painting.water));
+  EXPECT_EQ(app().session().document.sheet.underlay, "outline.png");
+  EXPECT_NE(app().message().find(dir_.file("outline.png")), std::string::npos) << app().message();
+  EXPECT_NE(app().message().find("bare sheet"), std::string::npos) << app().message();
+  app().saveAs(dir_.file("resaved.json"));
+  frames(2);
+  Document back;
+  ASSERT_TRUE(loadDocument(dir_.file("resaved.json"), back, error)) << error;
+  EXPECT_EQ(back.sheet.underlay, "outline.png");
+}
+
 TEST_F(AppTest, OpeningWithUnsavedChangesAsksFirst) {
   startEmpty(dir_.file("p.json"));
   drag(Vec2(450, 300), Vec2(650, 300), 5);

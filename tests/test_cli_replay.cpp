@@ -204,6 +204,54 @@ TEST(CliRender, TheShadingAskedForIsTheOneNamedInTheJsonLine) {
   }
 }
 
+// A painting sent without its underlay picture: every command that reads it carries on,
+// with one warning on stderr naming the picture, and renders the water on the bare sheet
+// (the same picture as the painting without an underlay at all); --strict refuses it
+// instead, exit 1, writing nothing.
+TEST(CliRender, APaintingWhosePictureIsMissingRendersWithAWarningUnlessStrict) {
+  TempDir dir;
+  const std::string painted = makeScriptedPainting(dir);
+  Document d;
+  std::string error;
+  ASSERT_TRUE(loadDocument(painted, d, error)) << error;
+  ASSERT_TRUE(saveDocument(dir.file("bare.json"), d, error)) << error;
+  d.sheet.underlay = "gone.png";
+  ASSERT_TRUE(saveDocument(dir.file("sent.json"), d, error)) << error;
+  const std::string sent = dir.file("sent.json");
+  const std::string fact = sent + ": sheet.underlay: the image \"gone.png\" is not there " +
+                           "(looked for " + dir.file("gone.png") + ")";
+  const std::string warning = "warning: " + fact + "; the water is drawn on the bare sheet\n";
+  const std::string commands[] = {
+      "info " + sent,
+      "simulate " + sent + " --steps 2 -o " + dir.file("on.json"),
+      "render " + sent + " -o " + dir.file("sent.png") + " --frames 1",
+      "replay " + sent + " --check",
+  };
+  for (const std::string& command : commands) {
+    const test::CommandResult r = runCli(command, dir);
+    EXPECT_EQ(r.exitCode, 0) << command << "\n" << r.err;
+    EXPECT_EQ(r.err, warning) << command;
+  }
+  ASSERT_TRUE(
+      runCli("render " + dir.file("bare.json") + " -o " + dir.file("bare.png") + " --frames 1", dir)
+          .exitCode == 0);
+  EXPECT_EQ(readText(dir.file("sent.png")), readText(dir.file("bare.png")));
+  Document simulated;
+  ASSERT_TRUE(loadDocument(dir.file("on.json"), simulated, error)) << error;
+  EXPECT_EQ(simulated.sheet.underlay, "gone.png") << "still named, to be put back";
+  for (const std::string& command : commands) {
+    std::filesystem::remove(dir.file("on.json"));
+    std::filesystem::remove(dir.file("sent.png"));
+    const test::CommandResult r = runCli(command + " --strict", dir);
+    EXPECT_EQ(r.exitCode, 1) << command;
+    EXPECT_EQ(r.err,
+              "error: " + fact + "; put it back, or leave out --strict to go on without it\n")
+        << command;
+    EXPECT_FALSE(std::filesystem::exists(dir.file("on.json")));
+    EXPECT_FALSE(std::filesystem::exists(dir.file("sent.png")));
+  }
+}
+
 TEST(CliReplay, TheTimeLapseIsDrawnByTheShadingAskedFor) {
   TempDir dir;
   const std::string painted = makeScriptedPainting(dir);

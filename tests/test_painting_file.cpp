@@ -348,21 +348,26 @@ TEST(PaintingFile, MissingAndOversizedFiles) {
   EXPECT_NE(error.find("more than the limit of 99"), std::string::npos) << error;
 }
 
-TEST(PaintingFile, AMissingUnderlayIsNamed) {
+// A painting whose underlay picture is missing opens, water and all, still naming the
+// picture, with a warning that says which and where it was looked for.
+TEST(PaintingFile, AMissingUnderlayIsNamedAndThePaintingOpens) {
   test::TempDir dir;
   Document d;
+  d.painting.water.add(Vec2(1, 1), 0);
+  d.painting.water.add(Vec2(7, 3), 1);
   d.sheet.underlay = "outline.png";
-  std::string error;
+  std::string error, warning;
   ASSERT_TRUE(saveDocument(dir.file("p.json"), d, error)) << error;
   Document opened;
-  opened.painting.water.add(Vec2(1, 1), 0);
-  EXPECT_FALSE(loadDocument(dir.file("p.json"), opened, error));
-  EXPECT_NE(error.find("sheet.underlay: the image \"outline.png\" is not there"), std::string::npos)
-      << error;
-  EXPECT_EQ(opened.painting.water.size(), 1u);
-  // Next to the painting, it is found.
+  ASSERT_TRUE(loadDocument(dir.file("p.json"), opened, error, &warning)) << error;
+  EXPECT_EQ(warning, dir.file("p.json") + ": sheet.underlay: the image \"outline.png\" is not " +
+                         "there (looked for " + dir.file("outline.png") + ")");
+  EXPECT_EQ(opened.painting.water.size(), 2u);
+  EXPECT_EQ(opened.sheet.underlay, "outline.png");
+  // Next to the painting, it is found: no warning.
   test::writeText(dir.file("outline.png"), "an image");
-  EXPECT_TRUE(loadDocument(dir.file("p.json"), opened, error)) << error;
+  EXPECT_TRUE(loadDocument(dir.file("p.json"), opened, error, &warning)) << error;
+  EXPECT_EQ(warning, "");
   EXPECT_EQ(resolveUnderlay(dir.file("p.json"), "outline.png"), dir.file("outline.png"));
   EXPECT_EQ(resolveUnderlay(dir.file("p.json"), "/abs/x.png"), "/abs/x.png");
   EXPECT_EQ(missingUnderlay(dir.file("p.json"), opened.sheet), "");

@@ -84,9 +84,11 @@ TEST(Recovery, AMissingUnderlayStillRestoresThePaintingWithAWarning) {
                               paintings.file("outline.png") + ")"),
             std::string::npos)
       << info.warning;
-  // Opening it as a plain painting is still refused (loadDocument, painting_file.h).
+  // Opened as a plain painting, it opens too, with the same picture named (loadDocument).
   Document plain;
-  EXPECT_FALSE(loadDocument(path, plain, error));
+  std::string warning;
+  EXPECT_TRUE(loadDocument(path, plain, error, &warning)) << error;
+  EXPECT_NE(warning.find("\"outline.png\" is not there"), std::string::npos) << warning;
 
   // Put back beside the painting (not in the recovery folder), it is found: no warning.
   test::writeText(paintings.file("outline.png"), "an image");

@@ -80,10 +80,10 @@ ScreenSize App::screen() const {
 }
 
 void App::start(const std::string& file) {
-  std::string error;
+  std::string error, warning;
   if (file.empty()) {
     const std::string demo = defaultPaintingPath();
-    if (session_.open(demo, error)) {
+    if (session_.open(demo, error, warning)) {
       session_.path.clear();  // the demo stays as it is: Save asks where to put the copy
     } else {
       session_.reset();

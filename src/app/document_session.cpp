@@ -18,9 +18,9 @@ void DocumentSession::resetAs(const std::string& file) {
   path = file;
 }
 
-bool DocumentSession::open(const std::string& file, std::string& error) {
+bool DocumentSession::open(const std::string& file, std::string& error, std::string& warning) {
   Document loaded;
-  if (!loadDocument(file, loaded, error)) return false;
+  if (!loadDocument(file, loaded, error, &warning)) return false;
   adopt(std::move(loaded), file);
   return true;
 }

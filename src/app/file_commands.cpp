@@ -48,6 +48,18 @@ void FileCommands::perform(Command command, const std::string& file) {
   }
 }
 
+namespace {
+
+// What the app says of a painting opened without its underlay picture (loadDocument's
+// warning).
+std::string missingPictureMessage(const std::string& warning) {
+  return warning +
+         ". The water is shown on the bare sheet; put the picture back there and open the "
+         "painting again to see it under the water.";
+}
+
+}  // namespace
+
 void FileCommands::open(const std::string& file) {
   std::error_code ec;
   const std::uintmax_t bytes = fs::file_size(file, ec);
@@ -56,22 +68,26 @@ void FileCommands::open(const std::string& file) {
     startJob("Opening " + fs::path(file).filename().string(), static_cast<double>(bytes) / 15e6,
              [this, file]() -> std::function<void()> {
                auto loaded = std::make_shared<Document>();
-               std::string error;
-               const bool ok = loadDocument(file, *loaded, error);
-               return [this, loaded, ok, error, file] {
+               std::string error, warning;
+               const bool ok = loadDocument(file, *loaded, error, &warning);
+               return [this, loaded, ok, error, warning, file] {
                  if (!ok) return hooks_.message(error);  // the painting on screen stays
                  session_.adopt(std::move(*loaded), file);
                  autosave_.discard();
                  hooks_.loaded();
+                 if (!warning.empty()) hooks_.message(missingPictureMessage(warning));
                };
              });
     return;
   }
-  std::string error;
-  // On failure the session, and so the painting on screen, stay as they were.
-  if (session_.open(file, error)) {
+  std::string error, warning;
+  // On failure the session, and so the painting on screen, stay as they were. Opened
+  // without its underlay picture, the painting shows its water, and the message says why
+  // the picture is not under it.
+  if (session_.open(file, error, warning)) {
     autosave_.discard();
     hooks_.loaded();
+    if (!warning.empty()) hooks_.message(missingPictureMessage(warning));
   } else {
     hooks_.message(error);
   }

@@ -27,7 +27,8 @@ class FileCommands {
  public:
   // What the commands ask of the app around them.
   struct Hooks {
-    std::function<void(const std::string&)> message;  // why a file did not open or save
+    // Why a file did not open or save, or what did not open with it (a missing picture).
+    std::function<void(const std::string&)> message;
     std::function<void()> loaded;   // the session holds another painting: simulate that one
     std::function<void()> fitView;  // a new painting: the whole canvas in the window
     std::function<void()> quit;

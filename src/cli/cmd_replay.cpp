@@ -159,9 +159,9 @@ int exportVideo(const std::string& in, const Document& d, const CommandLine& cl,
 int runReplay(const std::vector<std::string>& args) {
   const CommandLine cl(args,
                        {"-o", "--params", "--fps", "--speed", "--width", "--height", "--shading"},
-                       {"--check"});
+                       {"--check", "--strict"});
   const std::string in = cl.onlyPositional("input painting IN");
-  const Document d = loadOrThrow(in);
+  const Document d = loadOrThrow(in, cl);
   if (cl.flag("--check")) {
     if (cl.value("-o") || cl.value("--params")) {
       throw UsageError("--check replays without writing: no -o or --params with it");

@@ -18,9 +18,10 @@ const std::vector<Command>& commands() {
   static const std::vector<Command> all = {
       {"new", "[--width W] [--height H] [--cohesion second_action_distance|unbounded] -o OUT",
        runNew},
-      {"simulate", "IN --steps N [--stepper reference|fast] [--brush STROKES.json] -o OUT",
+      {"simulate",
+       "IN --steps N [--stepper reference|fast] [--brush STROKES.json] [--strict] -o OUT",
        runSimulate},
-      {"info", "IN", runInfo},
+      {"info", "IN [--strict]", runInfo},
       {"seed",
        "IMAGE --spacing S [--width W] [--height H] [--threshold T] [--invert] "
        "[--fill auto|outline|skeleton] [--edges] "
@@ -29,21 +30,26 @@ const std::vector<Command>& commands() {
        runSeed},
       {"render",
        "IN -o OUT.png [--width W] [--height H] [--scale S] [--frames N] [--preset P] "
-       "[--shading auto|cpu|gpu]",
+       "[--shading auto|cpu|gpu] [--strict]",
        runRender},
       {"replay",
        "IN --check | IN --params PARAMS.json -o NEW.json | "
        "IN -o OUT.mp4|.webp|.gif [--fps F] [--speed S] [--width W] [--height H] "
-       "[--shading auto|cpu|gpu]",
+       "[--shading auto|cpu|gpu] [--strict]",
        runReplay},
   };
   return all;
 }
 
-Document loadOrThrow(const std::string& path) {
+Document loadOrThrow(const std::string& path, const CommandLine& cl) {
   Document d;
-  std::string error;
-  if (!loadDocument(path, d, error)) throw InputError(error);
+  std::string error, warning;
+  if (!loadDocument(path, d, error, &warning)) throw InputError(error);
+  if (!warning.empty()) {
+    if (cl.flag("--strict"))
+      throw InputError(warning + "; put it back, or leave out --strict to go on without it");
+    std::fprintf(stderr, "warning: %s; the water is drawn on the bare sheet\n", warning.c_str());
+  }
   return d;
 }
 
@@ -114,7 +120,7 @@ int runNew(const std::vector<std::string>& args) {
 }
 
 int runSimulate(const std::vector<std::string>& args) {
-  const CommandLine cl(args, {"--steps", "--stepper", "--brush", "-o"}, {});
+  const CommandLine cl(args, {"--steps", "--stepper", "--brush", "-o"}, {"--strict"});
   const std::string in = cl.onlyPositional("input painting IN");
   const std::string out = cl.required("-o");
   cl.required("--steps");
@@ -123,7 +129,7 @@ int runSimulate(const std::vector<std::string>& args) {
   const auto kind = parseStepperKind(stepperText);
   if (!kind) throw InputError("unknown stepper '" + stepperText + "' (reference or fast)");
 
-  Document document = loadOrThrow(in);
+  Document document = loadOrThrow(in, cl);
   Painting& painting = document.painting;
   BrushScript script;
   if (const auto brush = cl.value("--brush")) {
@@ -158,8 +164,8 @@ int runSimulate(const std::vector<std::string>& args) {
 }
 
 int runInfo(const std::vector<std::string>& args) {
-  const CommandLine cl(args, {}, {});
-  const Painting p = loadOrThrow(cl.onlyPositional("input painting IN")).painting;
+  const CommandLine cl(args, {}, {"--strict"});
+  const Painting p = loadOrThrow(cl.onlyPositional("input painting IN"), cl).painting;
   nlohmann::ordered_json line = {
       {"particles", p.water.size()},
       {"regions", countRegions(p.water)},

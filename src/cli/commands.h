@@ -28,7 +28,9 @@ int runRender(const std::vector<std::string>& args);  // cmd_render.cpp
 int runReplay(const std::vector<std::string>& args);  // cmd_replay.cpp
 
 // Helpers the commands share.
-Document loadOrThrow(const std::string& path);
+// The painting at `path`; a missing underlay picture (loadDocument) is a warning on stderr,
+// or with `--strict` (a flag of every command that reads a painting) wrong input.
+Document loadOrThrow(const std::string& path, const CommandLine& cl);
 void saveOrThrow(const std::string& path, const Document& document);
 // --cohesion second_action_distance|unbounded (new paintings: the former by default).
 Cohesion cohesionOption(const CommandLine& cl);

@@ -428,15 +428,13 @@ std::string missingUnderlay(const std::string& paintingPath, const SheetSettings
   return "the image \"" + sheet.underlay + "\" is not there (looked for " + image + ")";
 }
 
-bool loadDocument(const std::string& path, Document& out, std::string& error) {
+bool loadDocument(const std::string& path, Document& out, std::string& error,
+                  std::string* warning) {
   Document d;
   if (!readPaintingFile(path, d, error)) return false;
-  // Refused rather than opened without its picture: refusing loses nothing (the file, and
-  // the painting on screen, stay as they were) and says what to put back. A recovery file
-  // is the exception, as it may be a painting's only copy (loadRecovery).
-  if (const std::string missing = missingUnderlay(path, d.sheet); !missing.empty()) {
-    error = path + ": sheet.underlay: " + missing + "; put it back or edit the file";
-    return false;
+  if (warning) {
+    const std::string missing = missingUnderlay(path, d.sheet);
+    *warning = missing.empty() ? std::string() : path + ": sheet.underlay: " + missing;
   }
   out = std::move(d);
   return true;

@@ -27,10 +27,14 @@ inline constexpr std::size_t kMaxPaintingFileBytes = std::size_t{1} << 30;  // 1
 // missing keeps its default. Unknown fields are ignored.
 bool parseDocument(std::string_view text, Document& out, std::string& error);
 
-// The same for a file; messages start with the file's path. A file whose underlay image
-// does not exist is refused too, naming the image (see missingUnderlay). That loses nothing:
-// the file stays as it is. A recovery file is restored anyway, with a warning (loadRecovery).
-bool loadDocument(const std::string& path, Document& out, std::string& error);
+// The same for a file; messages start with the file's path. A file whose underlay picture
+// is missing opens all the same, with the water on the bare sheet: the water is the
+// artist's work, and a painting sent alone must show it. Its sheet still names the picture
+// (put back, it shows again), and `warning`, when given, says which is missing and where it
+// was looked for (missingUnderlay), after the file's path; else it is cleared. The
+// commands' --strict refuses such a file instead.
+bool loadDocument(const std::string& path, Document& out, std::string& error,
+                  std::string* warning = nullptr);
 
 // Empty when `sheet` has no underlay or its image is there; else a message naming the image
 // and where it was looked for (resolveUnderlay of the painting's path).
