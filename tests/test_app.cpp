@@ -906,28 +906,67 @@ TEST_F(AppTest, AFileThatCannotBeOpenedSaysWhyAndKeepsThePainting) {
 }
 
 // A painting sent without its underlay picture opens: its water shows on the bare sheet,
-// its sheet still names the picture (put back, it shows again), and the message says which
-// picture is missing and where it was looked for. Saved, it keeps naming it.
-TEST_F(AppTest, APaintingWhosePictureIsMissingOpensWithItsWater) {
+// its sheet still names the picture, and the app says which picture is missing and where it
+// was looked for. Locate finds it through the file browser (named relative to the painting,
+// as it lies in the painting's folder); Forget clears it; Not now keeps the name.
+TEST_F(AppTest, APaintingWhosePictureIsMissingOpensWithItsWaterAndOffersToLocateIt) {
   startEmpty(dir_.file("p.json"));
   Document d;
   d.painting.water = test::makeWater({{500, 300, 0}, {520, 300, 0}, {700, 400, 1}});
   d.sheet.underlay = "outline.png";  // beside sent.json, where it is not
   std::string error;
   ASSERT_TRUE(saveDocument(dir_.file("sent.json"), d, error)) << error;
-  app().session().dirty = false;
-  app().openPainting(dir_.file("sent.json"));
-  frames(3);
-  EXPECT_EQ(app().session().path, dir_.file("sent.json"));
-  EXPECT_TRUE(test::sameBits(water(), d.painting.water));
-  EXPECT_EQ(app().session().document.sheet.underlay, "outline.png");
-  EXPECT_NE(app().message().find(dir_.file("outline.png")), std::string::npos) << app().message();
-  EXPECT_NE(app().message().find("bare sheet"), std::string::npos) << app().message();
+  auto openSent = [&] {
+    app().session().dirty = false;
+    app().openPainting(dir_.file("sent.json"));
+    frames(3);
+    EXPECT_EQ(app().session().path, dir_.file("sent.json"));
+    EXPECT_TRUE(test::sameBits(water(), d.painting.water));
+    EXPECT_EQ(app().session().document.sheet.underlay, "outline.png");
+    EXPECT_NE(app().missingPicture().find(dir_.file("outline.png")), std::string::npos)
+        << app().missingPicture();
+  };
+  openSent();
+  // Not now (Escape): the name stays, and a save keeps it.
+  key(SDLK_ESCAPE, 0);
+  frames(2);
+  EXPECT_EQ(app().missingPicture(), "");
+  EXPECT_FALSE(app().session().dirty);
   app().saveAs(dir_.file("resaved.json"));
   frames(2);
   Document back;
   ASSERT_TRUE(loadDocument(dir_.file("resaved.json"), back, error)) << error;
   EXPECT_EQ(back.sheet.underlay, "outline.png");
+
+  // Locate: the browser, at the painting's folder; the picture chosen in a folder inside it.
+  std::filesystem::create_directory(dir_.file("found"));
+  std::filesystem::copy_file(std::string(WATERPAINT_ASSETS) + "/contour-fish.png",
+                             dir_.file("found/fish.png"));
+  openSent();
+  app().answerMissingPicture(App::PictureAnswer::Locate);
+  frames(2);
+  ASSERT_TRUE(app().browsing());
+  typeText("found/fish.png");
+  frame();
+  key(SDLK_RETURN, 0);
+  frames(3);
+  EXPECT_FALSE(app().browsing());
+  EXPECT_EQ(app().session().document.sheet.underlay, "found/fish.png");
+  EXPECT_TRUE(app().session().dirty);
+  EXPECT_EQ(app().message(), "");
+
+  // Forget: no picture any more.
+  openSent();
+  app().answerMissingPicture(App::PictureAnswer::Forget);
+  frames(2);
+  EXPECT_EQ(app().session().document.sheet.underlay, "");
+  EXPECT_TRUE(app().session().dirty);
+  // A picture outside the painting's folder is named by its absolute path.
+  app().usePicture(std::string(WATERPAINT_ASSETS) + "/contour-fish.png");
+  EXPECT_EQ(app().session().document.sheet.underlay,
+            std::filesystem::path(std::string(WATERPAINT_ASSETS) + "/contour-fish.png")
+                .lexically_normal()
+                .string());
 }
 
 TEST_F(AppTest, OpeningWithUnsavedChangesAsksFirst) {

@@ -378,6 +378,20 @@ TEST(PaintingFile, AMissingUnderlayIsNamedAndThePaintingOpens) {
   EXPECT_EQ(missingUnderlay(dir.file("p.json"), opened.sheet), "");
 }
 
+// A picture the app names for a painting (Locate): relative to the painting's folder when
+// it lies inside it, so that the two move together; absolute otherwise.
+TEST(PaintingFile, APictureInThePaintingsFolderIsNamedRelativeToIt) {
+  EXPECT_EQ(underlayPathFor("/art/p.json", "/art/outline.png"), "outline.png");
+  EXPECT_EQ(underlayPathFor("/art/p.json", "/art/pictures/./fish.png"), "pictures/fish.png");
+  EXPECT_EQ(underlayPathFor("/art/p.json", "/photos/fish.png"), "/photos/fish.png");
+  EXPECT_EQ(underlayPathFor("/art/p.json", "/art/../photos/fish.png"), "/photos/fish.png");
+  EXPECT_EQ(underlayPathFor("/art/p.json", "/artist/fish.png"), "/artist/fish.png");
+  EXPECT_EQ(underlayPathFor("", "/art/outline.png"), "/art/outline.png") << "not saved yet";
+  // Resolved again, each is the picture it was made from.
+  for (const char* picture : {"/art/outline.png", "/art/pictures/fish.png", "/photos/fish.png"})
+    EXPECT_EQ(resolveUnderlay("/art/p.json", underlayPathFor("/art/p.json", picture)), picture);
+}
+
 TEST(AtomicWrite, FailureLeavesTheOldFileAndNoTemporary) {
   test::TempDir dir;
   const std::string target = dir.file("painting.json");

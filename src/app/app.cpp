@@ -60,6 +60,14 @@ App::App(Window& window, const AppOptions& options)
           .importPicture = [this](const std::string& file) { startImport(file); },
           .exportPng = [this](const std::string& file, double scale) { exportPng(file, scale); },
           .exportVideo = [this](const std::string& file) { startVideoExport(file); },
+          // Said for the artist, from the painting just opened: the picture, where it was
+          // looked for (the file's own path and field name are the commands' way).
+          .missingPicture =
+              [this](const std::string&) {
+                missingPicture_ = "The picture under this painting's water is missing: " +
+                                  missingUnderlay(session_.path, session_.document.sheet) + ".";
+              },
+          .locatedPicture = [this](const std::string& file) { usePicture(file); },
       });
   waitWhenIdle_ = options.waitWhenIdle;
   nextAutosave_ = SDL_GetTicks64() + autosaveIntervalMs_;
@@ -113,6 +121,21 @@ void App::start(const std::string& file) {
   std::error_code ec;
   if (file.empty() && !recent_->files().empty() && fs::exists(recent_->files().front(), ec))
     offeredLast_ = recent_->files().front();
+}
+
+void App::answerMissingPicture(PictureAnswer answer) {
+  if (missingPicture_.empty()) return;
+  missingPicture_.clear();
+  if (answer == PictureAnswer::Locate) files_->browseToLocatePicture();
+  if (answer == PictureAnswer::Forget) {
+    session_.document.sheet.underlay.clear();
+    session_.dirty = true;
+  }
+}
+
+void App::usePicture(const std::string& file) {
+  session_.document.sheet.underlay = underlayPathFor(session_.path, file);
+  session_.dirty = true;
 }
 
 void App::answerOfferedLast(bool open) {
@@ -809,6 +832,27 @@ void App::drawModals() {
     if (ImGui::Button("Not now") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
       answerOfferedLast(false);
     if (offeredLast_.empty()) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+
+  if (!missingPicture_.empty() && !askingUnsaved() && !ImGui::IsPopupOpen("Picture missing"))
+    ImGui::OpenPopup("Picture missing");
+  ImGui::SetNextWindowSize(ImVec2(520, 0), ImGuiCond_Appearing);
+  if (ImGui::BeginPopupModal("Picture missing", nullptr)) {
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextUnformatted(missingPicture_.c_str());
+    ImGui::TextUnformatted(
+        "The water is shown on the bare sheet. Find the picture, or paint "
+        "on without it (Not now keeps its name in the painting, so that "
+        "it shows again once it is put back).");
+    ImGui::PopTextWrapPos();
+    if (ImGui::Button("Locate...")) answerMissingPicture(PictureAnswer::Locate);
+    ImGui::SameLine();
+    if (ImGui::Button("Forget the picture")) answerMissingPicture(PictureAnswer::Forget);
+    ImGui::SameLine();
+    if (ImGui::Button("Not now") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
+      answerMissingPicture(PictureAnswer::Keep);
+    if (missingPicture_.empty()) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
 

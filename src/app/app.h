@@ -93,6 +93,14 @@ class App {
   // its path while the question is up, else empty; open: as File > Open Recent.
   const std::string& offeredLast() const { return offeredLast_; }
   void answerOfferedLast(bool open);
+  // A painting opened without its underlay picture: what is missing and where it was looked
+  // for, while the question "Picture missing" is up (else empty). Locate opens the browser
+  // for a picture (usePicture takes the one chosen); Forget clears sheet.underlay; Keep
+  // leaves the painting naming it, to be put back. Locate and Forget are changes to save.
+  enum class PictureAnswer { Locate, Forget, Keep };
+  const std::string& missingPicture() const { return missingPicture_; }
+  void answerMissingPicture(PictureAnswer answer);
+  void usePicture(const std::string& file);  // as the painting's underlay, from now on
   const RecentFiles& recentFiles() const { return *recent_; }
   bool save() { return files_->save(); }
   bool saveAs(const std::string& file) { return files_->saveAs(file); }
@@ -213,7 +221,8 @@ class App {
   std::string videoPath_;
   std::string recoveryFolder_;
   std::vector<RecoveryInfo> orphans_;
-  std::string offeredLast_;  // the painting offered at start (answerOfferedLast)
+  std::string offeredLast_;     // the painting offered at start (answerOfferedLast)
+  std::string missingPicture_;  // answerMissingPicture
   Uint64 autosaveIntervalMs_ = 30000;
   Uint64 nextAutosave_ = 0;   // SDL_GetTicks64 time of the next autosave while dirty
   bool strokeEnded_ = false;  // a stroke just ended: autosave soon

@@ -15,7 +15,8 @@ namespace fs = std::filesystem;
 namespace {
 
 bool listed(FileBrowser::Purpose purpose, const fs::path& file) {
-  if (purpose == FileBrowser::Purpose::Import) return isPicture(file.string());
+  if (purpose == FileBrowser::Purpose::Import || purpose == FileBrowser::Purpose::LocatePicture)
+    return isPicture(file.string());
   if (purpose == FileBrowser::Purpose::Export) return file.extension() == ".png";
   if (purpose == FileBrowser::Purpose::ExportVideo) {
     return file.extension() == ".mp4" || file.extension() == ".webp" || file.extension() == ".gif";
@@ -46,8 +47,9 @@ std::optional<std::string> FileBrowser::draw() {
                       : purpose_ == Purpose::Export ? "Export the picture as PNG"
                       : purpose_ == Purpose::ExportVideo
                           ? "Export the time-lapse (.mp4, .webp, .gif)"
-                      : purpose_ == Purpose::Import ? "Import a contour picture"
-                                                    : "Open painting";
+                      : purpose_ == Purpose::Import        ? "Import a contour picture"
+                      : purpose_ == Purpose::LocatePicture ? "Locate the missing picture"
+                                                           : "Open painting";
   if (pendingOpen_) {
     ImGui::OpenPopup(title);
     pendingOpen_ = false;
@@ -116,7 +118,10 @@ std::optional<std::string> FileBrowser::draw() {
     ImGui::SetKeyboardFocusHere(-1);  // keep typing there
   }
   if (!error_.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", error_.c_str());
-  if (ImGui::Button(saving ? "Save" : purpose_ == Purpose::Import ? "Import" : "Open"))
+  if (ImGui::Button(saving                               ? "Save"
+                    : purpose_ == Purpose::Import        ? "Import"
+                    : purpose_ == Purpose::LocatePicture ? "Use"
+                                                         : "Open"))
     confirm = true;
   ImGui::SameLine();
   // ImGui 1.86 takes the backend's key index here (a scancode), not an ImGuiKey.

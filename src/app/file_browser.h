@@ -9,10 +9,11 @@ namespace wp {
 
 class FileBrowser {
  public:
-  enum class Purpose { Open, Save, Import, Export, ExportVideo };
+  enum class Purpose { Open, Save, Import, Export, ExportVideo, LocatePicture };
   // Opens the browser at `folder` (the current painting's folder, or the working folder).
-  // Open and Save list painting files; Import lists pictures; Export lists PNG files;
-  // ExportVideo lists MP4, WebP and GIF files.
+  // Open and Save list painting files; Import and LocatePicture (a painting's missing
+  // underlay) list pictures; Export lists PNG files; ExportVideo lists MP4, WebP and GIF
+  // files.
   void show(Purpose purpose, const std::string& folder, const std::string& fileName = {});
   bool visible() const { return visible_ || pendingOpen_; }
   Purpose purpose() const { return purpose_; }

@@ -48,18 +48,6 @@ void FileCommands::perform(Command command, const std::string& file) {
   }
 }
 
-namespace {
-
-// What the app says of a painting opened without its underlay picture (loadDocument's
-// warning).
-std::string missingPictureMessage(const std::string& warning) {
-  return warning +
-         ". The water is shown on the bare sheet; put the picture back there and open the "
-         "painting again to see it under the water.";
-}
-
-}  // namespace
-
 void FileCommands::open(const std::string& file) {
   std::error_code ec;
   const std::uintmax_t bytes = fs::file_size(file, ec);
@@ -75,19 +63,19 @@ void FileCommands::open(const std::string& file) {
                  session_.adopt(std::move(*loaded), file);
                  autosave_.discard();
                  hooks_.loaded();
-                 if (!warning.empty()) hooks_.message(missingPictureMessage(warning));
+                 if (!warning.empty()) hooks_.missingPicture(warning);
                };
              });
     return;
   }
   std::string error, warning;
   // On failure the session, and so the painting on screen, stay as they were. Opened
-  // without its underlay picture, the painting shows its water, and the message says why
-  // the picture is not under it.
+  // without its underlay picture, the painting shows its water, and the app says why the
+  // picture is not under it, and offers to find it.
   if (session_.open(file, error, warning)) {
     autosave_.discard();
     hooks_.loaded();
-    if (!warning.empty()) hooks_.message(missingPictureMessage(warning));
+    if (!warning.empty()) hooks_.missingPicture(warning);
   } else {
     hooks_.message(error);
   }
@@ -136,6 +124,10 @@ void FileCommands::browseToSaveAs() {
 
 void FileCommands::browseToImport() {
   browser_.show(FileBrowser::Purpose::Import, session_.folder());
+}
+
+void FileCommands::browseToLocatePicture() {
+  browser_.show(FileBrowser::Purpose::LocatePicture, session_.folder());
 }
 
 void FileCommands::browseToExportPng(double scale) {
@@ -191,6 +183,7 @@ void FileCommands::fileChosen(FileBrowser::Purpose purpose, const std::string& f
     case FileBrowser::Purpose::Export: hooks_.exportPng(file, exportScale_); break;
     case FileBrowser::Purpose::ExportVideo: hooks_.exportVideo(file); break;
     case FileBrowser::Purpose::Open: request(Command::Open, file); break;
+    case FileBrowser::Purpose::LocatePicture: hooks_.locatedPicture(file); break;
   }
 }
 

@@ -36,6 +36,10 @@ class FileCommands {
     std::function<void(const std::string&)> importPicture;
     std::function<void(const std::string&, double scale)> exportPng;
     std::function<void(const std::string&)> exportVideo;
+    // A painting opened without its underlay picture (loadDocument's warning; the session
+    // holds the painting already); the picture the user found for it (browseToLocatePicture).
+    std::function<void(const std::string&)> missingPicture;
+    std::function<void(const std::string&)> locatedPicture;
   };
   // The commands that replace the painting on screen, and so ask first.
   enum class Command { None, New, Open, Browse, Quit, Reflow };
@@ -57,6 +61,8 @@ class FileCommands {
   // when saved now (false also while a big save runs on in the background).
   bool save();
   bool saveAs(const std::string& file);
+  // The browser for a picture to take the place of the painting's missing underlay.
+  void browseToLocatePicture();
   // File > Save As and Ctrl+Shift+S: the browser at the painting's folder, with its name.
   void browseToSaveAs();
   void browseToOpen() { request(Command::Browse); }

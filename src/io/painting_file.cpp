@@ -446,6 +446,17 @@ std::string resolveUnderlay(const std::string& paintingPath, const std::string& 
   return (std::filesystem::path(paintingPath).parent_path() / image).lexically_normal().string();
 }
 
+std::string underlayPathFor(const std::string& paintingPath, const std::string& picture) {
+  namespace fs = std::filesystem;
+  std::error_code ignored;
+  const fs::path absolute = fs::absolute(picture, ignored).lexically_normal();
+  if (paintingPath.empty()) return absolute.string();
+  const fs::path folder = fs::absolute(paintingPath, ignored).parent_path().lexically_normal();
+  const fs::path relative = absolute.lexically_relative(folder);
+  if (relative.empty() || *relative.begin() == "..") return absolute.string();
+  return relative.string();
+}
+
 void appendParams(std::string& out, const Params& p) {
   out += '{';
   bool first = true;

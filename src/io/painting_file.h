@@ -48,6 +48,11 @@ std::string serializeDocument(const Document& document, const std::string& extra
 // to the folder of the painting file (so a painting and its image can move together).
 std::string resolveUnderlay(const std::string& paintingPath, const std::string& underlay);
 
+// What a painting at `paintingPath` names `picture` by in sheet.underlay: relative to the
+// painting's folder when the picture lies in it (or a folder in it), so that the two can
+// move together; else its absolute path (also for a painting not saved yet, no path).
+std::string underlayPathFor(const std::string& paintingPath, const std::string& picture);
+
 // Serializes and writes atomically (see writeFileAtomically): on failure the old file and
 // `document` are untouched. Refuses water that is not finite rather than write it.
 bool saveDocument(const std::string& path, const Document& document, std::string& error);
