@@ -969,6 +969,39 @@ TEST_F(AppTest, APaintingWhosePictureIsMissingOpensWithItsWaterAndOffersToLocate
                 .string());
 }
 
+// A painting naming a picture outside its folder (as a stranger's may): the app asks once,
+// naming the picture, and until the answer is Show it neither draws nor exports it, nor
+// even opens its file; the painting keeps naming it. Show it: drawn from then on.
+TEST_F(AppTest, APictureOutsideThePaintingsFolderIsShownOnlyOnceAgreed) {
+  startEmpty(dir_.file("p.json"));
+  std::filesystem::create_directory(dir_.file("art"));
+  std::filesystem::copy_file(std::string(WATERPAINT_ASSETS) + "/contour-fish.png",
+                             dir_.file("photo.png"));
+  Document d;
+  d.painting.water = test::makeWater({{500, 300, 0}, {520, 300, 0}});
+  d.sheet.underlay = "../photo.png";
+  std::string error;
+  ASSERT_TRUE(saveDocument(dir_.file("art/sent.json"), d, error)) << error;
+  test::OpenWatch watch(dir_.file("photo.png"));
+  ASSERT_TRUE(watch.watching());
+  app().session().dirty = false;
+  app().openPainting(dir_.file("art/sent.json"));
+  frames(3);
+  EXPECT_EQ(app().session().path, dir_.file("art/sent.json"));
+  EXPECT_EQ(app().outsidePicture(), dir_.file("photo.png"));
+  EXPECT_EQ(app().shownDocument(*app().sim().current()).sheet.underlay, "");
+  ASSERT_TRUE(app().exportPng(dir_.file("export.png"), 0.25));
+  EXPECT_EQ(watch.opens(), 0) << "not opened before the user agrees";
+  EXPECT_EQ(app().session().document.sheet.underlay, "../photo.png") << "still named";
+
+  app().answerOutsidePicture(true);
+  frames(3);
+  EXPECT_EQ(app().outsidePicture(), "");
+  EXPECT_EQ(app().shownDocument(*app().sim().current()).sheet.underlay, "../photo.png");
+  EXPECT_GT(watch.opens(), 0) << "drawn now";
+  EXPECT_FALSE(app().session().dirty);
+}
+
 TEST_F(AppTest, OpeningWithUnsavedChangesAsksFirst) {
   startEmpty(dir_.file("p.json"));
   drag(Vec2(450, 300), Vec2(650, 300), 5);

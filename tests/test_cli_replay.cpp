@@ -252,6 +252,53 @@ TEST(CliRender, APaintingWhosePictureIsMissingRendersWithAWarningUnlessStrict) {
   }
 }
 
+// A stranger's painting naming a picture outside its folder: render and the time-lapse
+// draw the water on the bare sheet with a warning, and never open the picture (inotify
+// sees every open); --allow-outside-pictures reads and draws it.
+TEST(CliRender, APictureOutsideThePaintingsFolderIsNotOpenedWithoutConsent) {
+  TempDir dir;
+  const std::string painted = makeScriptedPainting(dir);
+  std::filesystem::create_directory(dir.file("art"));
+  std::filesystem::copy_file(std::string(WATERPAINT_ASSETS) + "/contour-fish.png",
+                             dir.file("photo.png"));
+  Document d;
+  std::string error;
+  ASSERT_TRUE(loadDocument(painted, d, error)) << error;
+  ASSERT_TRUE(saveDocument(dir.file("art/bare.json"), d, error)) << error;
+  d.sheet.underlay = "../photo.png";
+  d.sheet.underlayOpacity = 1;
+  const std::string sent = dir.file("art/sent.json");
+  ASSERT_TRUE(saveDocument(sent, d, error)) << error;
+  test::OpenWatch watch(dir.file("photo.png"));
+  ASSERT_TRUE(watch.watching());
+  const std::string warning = "warning: " + sent +
+                              ": sheet.underlay: \"../photo.png\" lies outside the painting's "
+                              "folder, so it is not read (--allow-outside-pictures reads it); "
+                              "the water is drawn on the bare sheet\n";
+  for (const std::string& command :
+       {"render " + sent + " -o " + dir.file("sent.png") + " --frames 1",
+        "replay " + sent + " -o " + dir.file("sent.gif") + " --speed 50"}) {
+    const test::CommandResult r = runCli(command, dir);
+    EXPECT_EQ(r.exitCode, 0) << command << "\n" << r.err;
+    EXPECT_EQ(r.err, warning) << command;
+  }
+  EXPECT_EQ(watch.opens(), 0);
+  ASSERT_EQ(
+      runCli("render " + dir.file("art/bare.json") + " -o " + dir.file("bare.png") + " --frames 1",
+             dir)
+          .exitCode,
+      0);
+  EXPECT_EQ(readText(dir.file("sent.png")), readText(dir.file("bare.png")));
+  // With consent: read, and drawn under the water.
+  const test::CommandResult r = runCli(
+      "render " + sent + " -o " + dir.file("allowed.png") + " --frames 1 --allow-outside-pictures",
+      dir);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  EXPECT_GT(watch.opens(), 0);
+  EXPECT_NE(readText(dir.file("allowed.png")), readText(dir.file("bare.png")));
+}
+
 TEST(CliReplay, TheTimeLapseIsDrawnByTheShadingAskedFor) {
   TempDir dir;
   const std::string painted = makeScriptedPainting(dir);

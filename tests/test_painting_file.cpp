@@ -392,6 +392,26 @@ TEST(PaintingFile, APictureInThePaintingsFolderIsNamedRelativeToIt) {
     EXPECT_EQ(resolveUnderlay("/art/p.json", underlayPathFor("/art/p.json", picture)), picture);
 }
 
+// A picture outside the painting's folder, however it is named: an absolute path elsewhere,
+// a relative one that climbs out, or a link inside the folder that leads out.
+TEST(PaintingFile, APictureOutsideThePaintingsFolderIsToldApartHoweverItIsNamed) {
+  test::TempDir dir;
+  std::filesystem::create_directories(dir.file("art/pictures"));
+  const std::string painting = dir.file("art/p.json");
+  test::writeText(dir.file("art/pictures/fish.png"), "a picture");
+  test::writeText(dir.file("elsewhere.png"), "a picture");
+  std::filesystem::create_symlink(dir.file("elsewhere.png"), dir.file("art/link.png"));
+  const std::string inside[] = {"pictures/fish.png", "./pictures/../pictures/fish.png",
+                                dir.file("art/pictures/fish.png"), "not-there.png"};
+  for (const std::string& name : inside)
+    EXPECT_FALSE(underlayOutsideFolder(painting, name)) << name;
+  const std::string outside[] = {"../elsewhere.png", dir.file("elsewhere.png"), "link.png",
+                                 "/etc/shadow", "pictures/../../elsewhere.png"};
+  for (const std::string& name : outside)
+    EXPECT_TRUE(underlayOutsideFolder(painting, name)) << name;
+  EXPECT_FALSE(underlayOutsideFolder(painting, "")) << "no picture";
+}
+
 TEST(AtomicWrite, FailureLeavesTheOldFileAndNoTemporary) {
   test::TempDir dir;
   const std::string target = dir.file("painting.json");

@@ -5,7 +5,9 @@
 #include "sim/params.h"
 #include "sim/particles.h"
 
+#include <sys/inotify.h>
 #include <sys/wait.h>
+#include <unistd.h>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -95,6 +97,38 @@ inline std::string readText(const std::string& path) {
   s << in.rdbuf();
   return s.str();
 }
+
+// Counts the times a file is opened, by anyone, from now on (inotify's IN_OPEN): to show
+// that a program did not open a file at all (not merely that it did not use it).
+class OpenWatch {
+ public:
+  explicit OpenWatch(const std::string& path)
+      : fd_(inotify_init1(IN_NONBLOCK | IN_CLOEXEC)),
+        watch_(fd_ >= 0 ? inotify_add_watch(fd_, path.c_str(), IN_OPEN) : -1) {}
+  ~OpenWatch() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  OpenWatch(const OpenWatch&) = delete;
+  OpenWatch& operator=(const OpenWatch&) = delete;
+  bool watching() const { return watch_ >= 0; }
+  // The opens seen since the last call.
+  int opens() {
+    int n = 0;
+    alignas(inotify_event) char buffer[4096];
+    for (ssize_t got; (got = ::read(fd_, buffer, sizeof buffer)) > 0;) {
+      for (char* p = buffer; p < buffer + got;) {
+        const auto* e = reinterpret_cast<const inotify_event*>(p);
+        n += (e->mask & IN_OPEN) != 0;
+        p += sizeof(inotify_event) + e->len;
+      }
+    }
+    return n;
+  }
+
+ private:
+  int fd_;
+  int watch_;
+};
 
 struct CommandResult {
   int exitCode = -1;

@@ -60,13 +60,7 @@ App::App(Window& window, const AppOptions& options)
           .importPicture = [this](const std::string& file) { startImport(file); },
           .exportPng = [this](const std::string& file, double scale) { exportPng(file, scale); },
           .exportVideo = [this](const std::string& file) { startVideoExport(file); },
-          // Said for the artist, from the painting just opened: the picture, where it was
-          // looked for (the file's own path and field name are the commands' way).
-          .missingPicture =
-              [this](const std::string&) {
-                missingPicture_ = "The picture under this painting's water is missing: " +
-                                  missingUnderlay(session_.path, session_.document.sheet) + ".";
-              },
+          .opened = [this] { checkPicture(); },
           .locatedPicture = [this](const std::string& file) { usePicture(file); },
       });
   waitWhenIdle_ = options.waitWhenIdle;
@@ -88,10 +82,10 @@ ScreenSize App::screen() const {
 }
 
 void App::start(const std::string& file) {
-  std::string error, warning;
+  std::string error;
   if (file.empty()) {
     const std::string demo = defaultPaintingPath();
-    if (session_.open(demo, error, warning)) {
+    if (session_.open(demo, error)) {
       session_.path.clear();  // the demo stays as it is: Save asks where to put the copy
     } else {
       session_.reset();
@@ -121,6 +115,37 @@ void App::start(const std::string& file) {
   std::error_code ec;
   if (file.empty() && !recent_->files().empty() && fs::exists(recent_->files().front(), ec))
     offeredLast_ = recent_->files().front();
+}
+
+// A painting just opened from its file: a missing picture is said (for the artist: the
+// picture and where it was looked for), and one outside the painting's folder is not drawn
+// (nor exported) until the user agrees (underlayOutsideFolder).
+void App::checkPicture() {
+  const SheetSettings& sheet = session_.document.sheet;
+  missingPicture_.clear();
+  hiddenPicture_.clear();
+  askingOutside_ = false;
+  if (const std::string missing = missingUnderlay(session_.path, sheet); !missing.empty()) {
+    missingPicture_ = "The picture under this painting's water is missing: " + missing + ".";
+  } else if (underlayOutsideFolder(session_.path, sheet.underlay)) {
+    hiddenPicture_ = resolveUnderlay(session_.path, sheet.underlay);
+    askingOutside_ = true;
+  }
+}
+
+std::string App::outsidePicture() const {
+  return askingOutside_ ? hiddenPicture_ : std::string();
+}
+
+void App::answerOutsidePicture(bool show) {
+  askingOutside_ = false;
+  if (show) hiddenPicture_.clear();
+}
+
+Document App::withoutHiddenPicture(Document d) const {
+  if (!hiddenPicture_.empty() && resolveUnderlay(session_.path, d.sheet.underlay) == hiddenPicture_)
+    d.sheet.underlay.clear();
+  return d;
 }
 
 void App::answerMissingPicture(PictureAnswer answer) {
@@ -176,7 +201,7 @@ void App::answerRestore(bool restore) {
 
 bool App::exportPng(const std::string& file, double scale) {
   if (!sim_->playing()) sim_->waitIdle();
-  const Document d = session_.withLive(*sim_);
+  const Document d = withoutHiddenPicture(session_.withLive(*sim_));
   const Canvas& c = d.painting.canvas;
   const int w = std::max(1, static_cast<int>(std::lround(c.width * scale)));
   const int h = std::max(1, static_cast<int>(std::lround(c.height * scale)));
@@ -203,7 +228,7 @@ Document App::shownDocument(const SimState& state, double pixelsPerPoint) const 
     shown.sheet.underlayX = import_.preview().offset.x();
     shown.sheet.underlayY = import_.preview().offset.y();
   }
-  return shown;
+  return withoutHiddenPicture(std::move(shown));
 }
 
 bool App::startImport(const std::string& file) {
@@ -221,10 +246,11 @@ bool App::applyImport() {
   sim_->addWater(seedWater(import_.preview()));
   if (import_.keepAsUnderlay) {
     SheetSettings& sheet = session_.document.sheet;
-    sheet.underlay = import_.path();
+    // Relative to the painting when it lies in the painting's folder (they move together).
+    sheet.underlay = underlayPathFor(session_.path, import_.path());
     sheet.underlayScale = import_.preview().scale;  // exactly under the seeded particles
     sheet.underlayX = import_.preview().offset.x();
-    sheet.underlayY = import_.preview().offset.y();  // an absolute path: no folder needed
+    sheet.underlayY = import_.preview().offset.y();
   }
   session_.dirty = true;
   strokeEnded_ = true;  // autosave soon, as after a stroke
@@ -283,7 +309,8 @@ bool App::startVideoExport(const std::string& file) {
   options.shading = shadingChoice_;             // drawn as the window draws
   auto video = std::make_unique<TimeLapse>();
   std::string error;
-  if (!video->open(session_.withLive(*sim_), session_.folder(), file, options, error)) {
+  if (!video->open(withoutHiddenPicture(session_.withLive(*sim_)), session_.folder(), file, options,
+                   error)) {
     showMessage("The time-lapse was not exported. " + error);
     return false;
   }
@@ -832,6 +859,25 @@ void App::drawModals() {
     if (ImGui::Button("Not now") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
       answerOfferedLast(false);
     if (offeredLast_.empty()) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+
+  if (askingOutside_ && !askingUnsaved() && !ImGui::IsPopupOpen("Picture from elsewhere"))
+    ImGui::OpenPopup("Picture from elsewhere");
+  ImGui::SetNextWindowSize(ImVec2(520, 0), ImGuiCond_Appearing);
+  if (ImGui::BeginPopupModal("Picture from elsewhere", nullptr)) {
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::Text("This painting shows a picture from outside its folder under the water:");
+    ImGui::TextUnformatted(outsidePicture().c_str());
+    ImGui::TextUnformatted(
+        "A painting from someone else could name any picture on this "
+        "computer, which would then be in what you export. Show it?");
+    ImGui::PopTextWrapPos();
+    if (ImGui::Button("Show it")) answerOutsidePicture(true);
+    ImGui::SameLine();
+    if (ImGui::Button("Not now") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
+      answerOutsidePicture(false);
+    if (!askingOutside_) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
 

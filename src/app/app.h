@@ -101,6 +101,12 @@ class App {
   const std::string& missingPicture() const { return missingPicture_; }
   void answerMissingPicture(PictureAnswer answer);
   void usePicture(const std::string& file);  // as the painting's underlay, from now on
+  // A painting opened whose picture lies outside its folder (underlayOutsideFolder): the
+  // picture's path while the question "Picture from elsewhere" is up, else empty. Until
+  // the user answers Show it, the picture is neither drawn nor exported (Not now: for as
+  // long as this painting is open; the painting keeps naming it).
+  std::string outsidePicture() const;
+  void answerOutsidePicture(bool show);
   const RecentFiles& recentFiles() const { return *recent_; }
   bool save() { return files_->save(); }
   bool saveAs(const std::string& file) { return files_->saveAs(file); }
@@ -223,6 +229,12 @@ class App {
   std::vector<RecoveryInfo> orphans_;
   std::string offeredLast_;     // the painting offered at start (answerOfferedLast)
   std::string missingPicture_;  // answerMissingPicture
+  // The opened painting's picture (resolveUnderlay), outside its folder and not agreed to:
+  // not drawn, however the painting names it (Save As elsewhere renames it).
+  std::string hiddenPicture_;
+  bool askingOutside_ = false;
+  void checkPicture();
+  Document withoutHiddenPicture(Document d) const;
   Uint64 autosaveIntervalMs_ = 30000;
   Uint64 nextAutosave_ = 0;   // SDL_GetTicks64 time of the next autosave while dirty
   bool strokeEnded_ = false;  // a stroke just ended: autosave soon

@@ -18,9 +18,9 @@ void DocumentSession::resetAs(const std::string& file) {
   path = file;
 }
 
-bool DocumentSession::open(const std::string& file, std::string& error, std::string& warning) {
+bool DocumentSession::open(const std::string& file, std::string& error) {
   Document loaded;
-  if (!loadDocument(file, loaded, error, &warning)) return false;
+  if (!loadDocument(file, loaded, error)) return false;
   adopt(std::move(loaded), file);
   return true;
 }
@@ -47,6 +47,10 @@ Document DocumentSession::withLive(const SimThread& sim) const {
 
 bool DocumentSession::save(const std::string& file, const SimThread& sim, std::string& error) {
   Document d = withLive(sim);
+  // The same picture, named for where the painting goes: relative to its new folder when
+  // inside it, else absolute (a relative name would point elsewhere from another folder).
+  if (!d.sheet.underlay.empty())
+    d.sheet.underlay = underlayPathFor(file, resolveUnderlay(path, d.sheet.underlay));
   if (!saveDocument(file, d, error)) return false;
   document = std::move(d);
   path = file;

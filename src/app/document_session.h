@@ -22,8 +22,8 @@ class DocumentSession {
   // An empty canvas with the default parameters and settings.
   void reset();
   // Opens `file`. On failure returns false with the reason; the session is untouched. A
-  // painting whose underlay picture is missing opens, with `warning` saying so (else empty).
-  bool open(const std::string& file, std::string& error, std::string& warning);
+  // painting whose underlay picture is missing opens too (loadDocument).
+  bool open(const std::string& file, std::string& error);
   // Takes a document already read from `file` (a load done in the background).
   void adopt(Document loaded, const std::string& file);
   // Starts a new painting that will be saved to `file` (a FILE given on the command line

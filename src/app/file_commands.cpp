@@ -56,26 +56,24 @@ void FileCommands::open(const std::string& file) {
     startJob("Opening " + fs::path(file).filename().string(), static_cast<double>(bytes) / 15e6,
              [this, file]() -> std::function<void()> {
                auto loaded = std::make_shared<Document>();
-               std::string error, warning;
-               const bool ok = loadDocument(file, *loaded, error, &warning);
-               return [this, loaded, ok, error, warning, file] {
+               std::string error;
+               const bool ok = loadDocument(file, *loaded, error);
+               return [this, loaded, ok, error, file] {
                  if (!ok) return hooks_.message(error);  // the painting on screen stays
                  session_.adopt(std::move(*loaded), file);
                  autosave_.discard();
                  hooks_.loaded();
-                 if (!warning.empty()) hooks_.missingPicture(warning);
+                 hooks_.opened();
                };
              });
     return;
   }
-  std::string error, warning;
-  // On failure the session, and so the painting on screen, stay as they were. Opened
-  // without its underlay picture, the painting shows its water, and the app says why the
-  // picture is not under it, and offers to find it.
-  if (session_.open(file, error, warning)) {
+  std::string error;
+  // On failure the session, and so the painting on screen, stay as they were.
+  if (session_.open(file, error)) {
     autosave_.discard();
     hooks_.loaded();
-    if (!warning.empty()) hooks_.missingPicture(warning);
+    hooks_.opened();
   } else {
     hooks_.message(error);
   }

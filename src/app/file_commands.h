@@ -36,9 +36,9 @@ class FileCommands {
     std::function<void(const std::string&)> importPicture;
     std::function<void(const std::string&, double scale)> exportPng;
     std::function<void(const std::string&)> exportVideo;
-    // A painting opened without its underlay picture (loadDocument's warning; the session
-    // holds the painting already); the picture the user found for it (browseToLocatePicture).
-    std::function<void(const std::string&)> missingPicture;
+    // A painting was opened from its file (after `loaded`): the app looks at its picture.
+    std::function<void()> opened;
+    // The picture the user found for a painting's missing one (browseToLocatePicture).
     std::function<void(const std::string&)> locatedPicture;
   };
   // The commands that replace the painting on screen, and so ask first.

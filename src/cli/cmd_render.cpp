@@ -20,7 +20,7 @@ namespace wp::cli {
 int runRender(const std::vector<std::string>& args) {
   const CommandLine cl(
       args, {"-o", "--width", "--height", "--scale", "--frames", "--preset", "--shading"},
-      {"--strict"});
+      {"--strict", "--allow-outside-pictures"});
   const std::string in = cl.onlyPositional("input painting IN");
   const std::string out = cl.required("-o");
   const int frames = static_cast<int>(cl.integer("--frames", 1, 1000).value_or(5));
@@ -36,6 +36,7 @@ int runRender(const std::vector<std::string>& args) {
   const ShadingChoice shading = shadingOption(cl);
 
   Document doc = loadOrThrow(in, cl);
+  keepPicturesInside(doc, in, cl);
   if (look) applyLook(*look, doc.sheet, doc.render);
   const Canvas& canvas = doc.painting.canvas;
   const auto width = cl.integer("--width", 1, kMaxRenderSide);

@@ -101,8 +101,8 @@ int reflow(const std::string& in, Document d, const std::string& paramsFile,
   return 0;
 }
 
-int exportVideo(const std::string& in, const Document& d, const CommandLine& cl,
-                const std::string& out) {
+int exportVideo(const std::string& in, Document d, const CommandLine& cl, const std::string& out) {
+  keepPicturesInside(d, in, cl);
   TimeLapseOptions options;
   options.fps = cl.number("--fps").value_or(options.fps);
   options.speed = cl.number("--speed").value_or(options.speed);
@@ -159,7 +159,7 @@ int exportVideo(const std::string& in, const Document& d, const CommandLine& cl,
 int runReplay(const std::vector<std::string>& args) {
   const CommandLine cl(args,
                        {"-o", "--params", "--fps", "--speed", "--width", "--height", "--shading"},
-                       {"--check", "--strict"});
+                       {"--check", "--strict", "--allow-outside-pictures"});
   const std::string in = cl.onlyPositional("input painting IN");
   const Document d = loadOrThrow(in, cl);
   if (cl.flag("--check")) {

@@ -30,12 +30,12 @@ const std::vector<Command>& commands() {
        runSeed},
       {"render",
        "IN -o OUT.png [--width W] [--height H] [--scale S] [--frames N] [--preset P] "
-       "[--shading auto|cpu|gpu] [--strict]",
+       "[--shading auto|cpu|gpu] [--strict] [--allow-outside-pictures]",
        runRender},
       {"replay",
        "IN --check | IN --params PARAMS.json -o NEW.json | "
        "IN -o OUT.mp4|.webp|.gif [--fps F] [--speed S] [--width W] [--height H] "
-       "[--shading auto|cpu|gpu] [--strict]",
+       "[--shading auto|cpu|gpu] [--strict] [--allow-outside-pictures]",
        runReplay},
   };
   return all;
@@ -51,6 +51,19 @@ Document loadOrThrow(const std::string& path, const CommandLine& cl) {
     std::fprintf(stderr, "warning: %s; the water is drawn on the bare sheet\n", warning.c_str());
   }
   return d;
+}
+
+void keepPicturesInside(Document& d, const std::string& path, const CommandLine& cl) {
+  if (cl.flag("--allow-outside-pictures") || !underlayOutsideFolder(path, d.sheet.underlay)) return;
+  // A missing one was warned of already (loadOrThrow), and there is nothing to read.
+  if (missingUnderlay(path, d.sheet).empty()) {
+    std::fprintf(stderr,
+                 "warning: %s: sheet.underlay: \"%s\" lies outside the painting's folder, so it "
+                 "is not read (--allow-outside-pictures reads it); the water is drawn on the "
+                 "bare sheet\n",
+                 path.c_str(), d.sheet.underlay.c_str());
+  }
+  d.sheet.underlay.clear();
 }
 
 void saveOrThrow(const std::string& path, const Document& document) {

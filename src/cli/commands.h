@@ -32,6 +32,10 @@ int runReplay(const std::vector<std::string>& args);  // cmd_replay.cpp
 // or with `--strict` (a flag of every command that reads a painting) wrong input.
 Document loadOrThrow(const std::string& path, const CommandLine& cl);
 void saveOrThrow(const std::string& path, const Document& document);
+// Before drawing `d` (read from `path`): an underlay picture outside the painting's folder
+// (underlayOutsideFolder) is left out, with a warning on stderr, unless the command line
+// has --allow-outside-pictures (a flag of the commands that draw).
+void keepPicturesInside(Document& d, const std::string& path, const CommandLine& cl);
 // --cohesion second_action_distance|unbounded (new paintings: the former by default).
 Cohesion cohesionOption(const CommandLine& cl);
 // --shading auto|cpu|gpu: which renderer backend draws (render, replay's video); Auto when

@@ -446,6 +446,19 @@ std::string resolveUnderlay(const std::string& paintingPath, const std::string& 
   return (std::filesystem::path(paintingPath).parent_path() / image).lexically_normal().string();
 }
 
+bool underlayOutsideFolder(const std::string& paintingPath, const std::string& underlay) {
+  namespace fs = std::filesystem;
+  if (underlay.empty()) return false;
+  std::error_code ignored;
+  // weakly_canonical follows links (stat, readlink: nothing is opened) as far as they exist.
+  const fs::path folder =
+      fs::weakly_canonical(fs::absolute(paintingPath, ignored).parent_path(), ignored);
+  const fs::path picture =
+      fs::weakly_canonical(fs::absolute(resolveUnderlay(paintingPath, underlay), ignored), ignored);
+  const fs::path relative = picture.lexically_relative(folder);
+  return relative.empty() || *relative.begin() == "..";
+}
+
 std::string underlayPathFor(const std::string& paintingPath, const std::string& picture) {
   namespace fs = std::filesystem;
   std::error_code ignored;

@@ -48,6 +48,14 @@ std::string serializeDocument(const Document& document, const std::string& extra
 // to the folder of the painting file (so a painting and its image can move together).
 std::string resolveUnderlay(const std::string& paintingPath, const std::string& underlay);
 
+// Whether `underlay` (sheet.underlay) names a picture outside the folder of the painting
+// at `paintingPath`: an absolute path elsewhere, a relative one that climbs out, or a link
+// that leads out (followed without opening anything). A stranger's painting could name any
+// file on the disk, to be drawn under the water and end up in a PNG or time-lapse that is
+// shared: the app asks before it reads such a picture, and the commands need
+// --allow-outside-pictures.
+bool underlayOutsideFolder(const std::string& paintingPath, const std::string& underlay);
+
 // What a painting at `paintingPath` names `picture` by in sheet.underlay: relative to the
 // painting's folder when the picture lies in it (or a folder in it), so that the two can
 // move together; else its absolute path (also for a painting not saved yet, no path).
