@@ -1002,6 +1002,25 @@ TEST_F(AppTest, APictureOutsideThePaintingsFolderIsShownOnlyOnceAgreed) {
   EXPECT_FALSE(app().session().dirty);
 }
 
+// A decompression bomb dropped on the window (or opened as a picture to import) is refused
+// from its header, the limit named, and the painting stays as it was.
+TEST_F(AppTest, ADecompressionBombIsNotImported) {
+  startEmpty(dir_.file("p.json"));
+  drag(Vec2(450, 300), Vec2(650, 300), 5);
+  const Particles before = water();
+  test::writeText(dir_.file("bomb.png"), test::pngDeclaring(30000, 30000));
+  test::writeText(dir_.file("bomb.jpg"), test::jpegDeclaring(30000, 30000));
+  for (const char* bomb : {"bomb.png", "bomb.jpg"}) {
+    app().dismissMessage();
+    EXPECT_FALSE(app().startImport(dir_.file(bomb)));
+    frames(2);
+    EXPECT_FALSE(app().contourImport().active());
+    EXPECT_NE(app().message().find("30000x30000 pixels, larger than the limit"), std::string::npos)
+        << bomb << ": " << app().message();
+    EXPECT_TRUE(test::sameBits(water(), before));
+  }
+}
+
 TEST_F(AppTest, OpeningWithUnsavedChangesAsksFirst) {
   startEmpty(dir_.file("p.json"));
   drag(Vec2(450, 300), Vec2(650, 300), 5);

@@ -144,6 +144,26 @@ TEST(CliSeed, BadPicturesGiveOneMessageAndWriteNothing) {
   expectInputError(dir.file("ok.png") + " --spacing 8 --fill solid", "--fill", dir);
 }
 
+// A decompression bomb (a PNG or JPEG of a few dozen bytes declaring 30000x30000 pixels)
+// is refused from its header: the limit named, nothing written, and no large allocation,
+// which the address-space limit here (300 MB; decoded, the picture needs 900 MB and more)
+// would have turned into another message.
+TEST(CliSeed, ADecompressionBombIsRefusedFromItsHeader) {
+  TempDir dir;
+  writeText(dir.file("bomb.png"), pngDeclaring(30000, 30000));
+  writeText(dir.file("bomb.jpg"), jpegDeclaring(30000, 30000));
+  for (const char* bomb : {"bomb.png", "bomb.jpg"}) {
+    const test::CommandResult r =
+        runCommand("ulimit -v 300000; '" + kCli + "' seed " + dir.file(bomb) + " --spacing 8 -o " +
+                       dir.file("out.json"),
+                   dir);
+    EXPECT_EQ(r.exitCode, 1) << bomb;
+    EXPECT_NE(r.err.find("30000x30000 pixels, larger than the limit"), std::string::npos)
+        << bomb << ": " << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir.file("out.json")));
+  }
+}
+
 // A filled bar 200 x 60 seeds its outline by default and its centre line with --fill
 // skeleton; the choice is printed.
 TEST(CliSeed, FillChoosesOutlinesOrCentreLines) {

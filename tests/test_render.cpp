@@ -572,33 +572,25 @@ TEST_F(Render, AnUnderlayThatIsNotARegularFileIsRefusedWithoutWaiting) {
 }
 
 // A picture whose header declares more pixels than a picture may have (a decompression
-// bomb: 30000x30000 in a file of a few hundred bytes) is refused from its
+// bomb: 30000x30000 in a file of a few dozen bytes), PNG or JPEG, is refused from its
 // header, before a pixel is decoded, with the limit named; the water is drawn on the bare
 // sheet.
 TEST_F(Render, AnUnderlayBeyondThePictureLimitsIsRefusedFromItsHeader) {
   TempDir dir;
-  Image small;
-  small.width = small.height = 8;
-  small.rgba.assign(8 * 8 * 4, 255);
-  std::string png, error;
-  ASSERT_TRUE(encodePng(small, png, error)) << error;
-  // IHDR's width and height, big-endian, at bytes 16 and 20, and its colour type at 25:
-  // grey, one byte a pixel (900 MB decoded; stb_image itself refuses more than 1 GiB).
-  // stb_image does not check CRCs.
-  for (int at : {16, 20})
-    for (int i = 0; i < 4; ++i) png[at + i] = static_cast<char>((30000u >> (24 - 8 * i)) & 0xff);
-  png[25] = 0;
-  test::writeText(dir.file("bomb.png"), png);
+  test::writeText(dir.file("bomb.png"), test::pngDeclaring(30000, 30000));
+  test::writeText(dir.file("bomb.jpg"), test::jpegDeclaring(30000, 30000));
   WaterRenderer renderer;
   renderer.setDocumentFolder(dir.path().string());
   Document doc = smallPainting();
   const Image plain = render(renderer, doc);
-  doc.sheet.underlay = "bomb.png";
-  const Image drawn = render(renderer, doc);
-  EXPECT_NE(renderer.underlayError().find("30000x30000 pixels, larger than the limit"),
-            std::string::npos)
-      << renderer.underlayError();
-  EXPECT_EQ(drawn.rgba, plain.rgba);
+  for (const char* bomb : {"bomb.png", "bomb.jpg"}) {
+    doc.sheet.underlay = bomb;
+    const Image drawn = render(renderer, doc);
+    EXPECT_NE(renderer.underlayError().find("30000x30000 pixels, larger than the limit"),
+              std::string::npos)
+        << bomb << ": " << renderer.underlayError();
+    EXPECT_EQ(drawn.rgba, plain.rgba) << bomb;
+  }
 }
 
 // Each look sets the sheet and the water's tint; a painting saved with it reopens with it.

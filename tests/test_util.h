@@ -8,6 +8,7 @@
 #include <sys/inotify.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -96,6 +97,38 @@ inline std::string readText(const std::string& path) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// Picture files of a few dozen bytes whose headers declare width x height pixels: a
+// decompression bomb when those are many (30000x30000: 900 MB and more, decoded). PNG: the
+// signature, IHDR (grey, 8 bits; the picture readers do not check CRCs) and an empty IEND.
+// JPEG: SOI and a baseline frame header of three channels.
+inline std::string pngDeclaring(std::uint32_t width, std::uint32_t height) {
+  std::string png("\x89PNG\r\n\x1a\n", 8);
+  auto be32 = [&png](std::uint32_t v) {
+    for (int i = 3; i >= 0; --i) png += static_cast<char>((v >> (8 * i)) & 0xff);
+  };
+  be32(13);
+  png += "IHDR";
+  be32(width);
+  be32(height);
+  png += std::string("\x08\x00\x00\x00\x00", 5);  // depth 8, grey, deflate, no filter, no interlace
+  be32(0);                                        // CRC
+  be32(0);
+  png += "IEND";
+  be32(0);
+  return png;
+}
+
+inline std::string jpegDeclaring(std::uint16_t width, std::uint16_t height) {
+  std::string jpeg("\xff\xd8\xff\xc0\x00\x11\x08", 7);  // SOI, SOF0, length 17, 8 bits
+  for (std::uint16_t v : {height, width}) {
+    jpeg += static_cast<char>(v >> 8);
+    jpeg += static_cast<char>(v & 0xff);
+  }
+  jpeg += std::string("\x03\x01\x11\x00\x02\x11\x01\x03\x11\x01", 10);  // Y, Cb, Cr
+  jpeg += std::string("\xff\xd9", 2);                                   // EOI
+  return jpeg;
 }
 
 // Counts the times a file is opened, by anyone, from now on (inotify's IN_OPEN): to show
