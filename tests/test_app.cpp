@@ -669,6 +669,51 @@ TEST_F(AppTest, ImportingAContourPicturePreviewsThenAddsItsParticles) {
   EXPECT_EQ(water().size(), 0u);
 }
 
+// An import that keeps its picture under the water carries the picture inside the
+// painting: saved once however many undo steps there are, reopened the same with the
+// picture file gone. The Render panel's Link to the file and Embed the picture switch.
+TEST_F(AppTest, AnImportedPictureTravelsInsideThePainting) {
+  startEmpty(dir_.file("p.json"));
+  std::filesystem::copy_file(std::string(WATERPAINT_ASSETS) + "/contour-circles.png",
+                             dir_.file("circles.png"));
+  ASSERT_TRUE(app().startImport(dir_.file("circles.png"))) << app().message();
+  frames(2);
+  ASSERT_TRUE(app().applyImport());
+  const SheetSettings& sheet = app().session().document.sheet;
+  EXPECT_EQ(sheet.underlay, "circles.png") << "in the painting's folder: relative";
+  ASSERT_TRUE(sheet.picture);
+  EXPECT_EQ(sheet.picture->bytes, test::readText(dir_.file("circles.png")));
+  for (int k = 0; k < 4; ++k) drag(Vec2(480 + 60 * k, 560), Vec2(510 + 60 * k, 620), 4);
+  app().undo();
+  EXPECT_GE(app().session().undo.undoCount(), 3u);
+  ASSERT_TRUE(app().save());
+  const std::string text = test::readText(dir_.file("p.json"));
+  const std::size_t first = text.find("\"base64\"");
+  ASSERT_NE(first, std::string::npos);
+  EXPECT_EQ(text.find("\"base64\"", first + 1), std::string::npos) << "the picture once";
+
+  std::filesystem::remove(dir_.file("circles.png"));
+  app().openPainting(dir_.file("p.json"));
+  frames(3);
+  EXPECT_EQ(app().missingPicture(), "") << "carried: nothing is missing";
+  ASSERT_TRUE(app().session().document.sheet.picture);
+  EXPECT_EQ(app().renderer().underlayError(), "");
+
+  app().linkPicture();
+  EXPECT_FALSE(app().session().document.sheet.picture);
+  EXPECT_TRUE(app().session().dirty);
+  frames(2);
+  EXPECT_NE(app().renderer().underlayError().find("circles.png"), std::string::npos)
+      << "linked to the file that has gone";
+  EXPECT_FALSE(app().embedPicture()) << "nothing to read";
+  EXPECT_NE(app().message().find("circles.png"), std::string::npos) << app().message();
+  app().dismissMessage();
+  std::filesystem::copy_file(std::string(WATERPAINT_ASSETS) + "/contour-circles.png",
+                             dir_.file("circles.png"));
+  EXPECT_TRUE(app().embedPicture());
+  EXPECT_TRUE(app().session().document.sheet.picture);
+}
+
 // The file browser takes a typed name at once, as every file dialog does: no click on the
 // name field first. Enter confirms, however quickly it is pressed and released; a
 // folder's name and Enter go into the folder.

@@ -224,7 +224,7 @@ TEST(PaintingFile, BadFilesAreRefusedWithTheReasonAndChangeNothing) {
       {std::string("\x89PNG\r\n\x1a\n\0\0\xff", 11), "not valid JSON"},
       {"[1, 2]", "top level must be an object"},
       {"{\"format\": \"photoshop\"}", "not a Waterpaint painting"},
-      {paintingWith("version", "4"), "newer Waterpaint (format version 4)"},
+      {paintingWith("version", "5"), "newer Waterpaint (format version 5)"},
       {version2With(""), "params.cohesion: missing"},
       {version2With("5"), "params.cohesion: must be a string, not a whole number"},
       {version2With("null"), "params.cohesion: must be a string, not null"},
@@ -410,6 +410,64 @@ TEST(PaintingFile, APictureOutsideThePaintingsFolderIsToldApartHoweverItIsNamed)
   for (const std::string& name : outside)
     EXPECT_TRUE(underlayOutsideFolder(painting, name)) << name;
   EXPECT_FALSE(underlayOutsideFolder(painting, "")) << "no picture";
+}
+
+// A painting that carries its picture: written as version 4 (every other painting stays
+// version 3), the picture's bytes exactly as they were, reopened bit for bit, saved again
+// byte for byte; the file grows by the bytes and base64's third, with the picture once.
+TEST(PaintingFile, APictureCarriedInsideRoundTripsByteForByte) {
+  test::TempDir dir;
+  Document d = awkwardDocument();
+  d.sheet.underlay = "fish.png";
+  std::string error;
+  ASSERT_TRUE(saveDocument(dir.file("linked.json"), d, error)) << error;
+  auto picture = std::make_shared<EmbeddedPicture>();
+  picture->type = "png";
+  picture->bytes = test::readText(std::string(WATERPAINT_ASSETS) + "/contour-fish.png");
+  picture->hash = pictureHash(picture->bytes);
+  d.sheet.picture = PictureRef{picture};
+  ASSERT_TRUE(saveDocument(dir.file("carried.json"), d, error)) << error;
+  const std::string text = test::readText(dir.file("carried.json"));
+  EXPECT_NE(text.find(R"("version": 4)"), std::string::npos);
+  EXPECT_NE(test::readText(dir.file("linked.json")).find(R"("version": 3)"), std::string::npos);
+  const double grown = static_cast<double>(text.size()) -
+                       static_cast<double>(test::readText(dir.file("linked.json")).size());
+  const double base64 = 4.0 * std::ceil(static_cast<double>(picture->bytes.size()) / 3);
+  EXPECT_GE(grown, base64);
+  EXPECT_LE(grown, base64 + 100) << "the picture once, with its type and hash";
+  Document back;
+  ASSERT_TRUE(loadDocument(dir.file("carried.json"), back, error)) << error;
+  ASSERT_TRUE(back.sheet.picture);
+  EXPECT_EQ(back.sheet.picture->bytes, picture->bytes);
+  EXPECT_EQ(back.sheet.picture->type, "png");
+  EXPECT_EQ(back.sheet, d.sheet);
+  ASSERT_TRUE(saveDocument(dir.file("again.json"), back, error)) << error;
+  EXPECT_EQ(test::readText(dir.file("again.json")), text);
+  // Carried, it is never missing, wherever the painting goes.
+  EXPECT_EQ(missingUnderlay(dir.file("carried.json"), back.sheet), "");
+
+  // A damaged picture is refused with the painting, saying where.
+  const std::size_t digits = text.find(R"("base64": ")") + 11;
+  std::string damaged = text;
+  damaged[digits + 40] = damaged[digits + 40] == 'A' ? 'B' : 'A';
+  Document untouched;
+  EXPECT_FALSE(parseDocument(damaged, untouched, error));
+  EXPECT_NE(error.find("picture.fnv1a64: does not match the picture's bytes"), std::string::npos)
+      << error;
+  damaged = text;
+  damaged[digits + 5] = '*';
+  EXPECT_FALSE(parseDocument(damaged, untouched, error));
+  EXPECT_NE(error.find("picture.base64: not base64"), std::string::npos) << error;
+  damaged = text;
+  damaged.replace(damaged.find(R"("type": "png")"), 13, R"("type": "jpeg")");
+  EXPECT_FALSE(parseDocument(damaged, untouched, error));
+  EXPECT_NE(error.find("picture.base64: the bytes are not a jpeg file"), std::string::npos)
+      << error;
+  damaged = text;
+  damaged.replace(damaged.find(R"("type": "png")"), 13, R"("type": "gif")");
+  EXPECT_FALSE(parseDocument(damaged, untouched, error));
+  EXPECT_NE(error.find("picture.type: \"gif\" is not png or jpeg"), std::string::npos) << error;
+  EXPECT_FALSE(untouched.sheet.picture);
 }
 
 TEST(AtomicWrite, FailureLeavesTheOldFileAndNoTemporary) {

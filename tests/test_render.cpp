@@ -2,6 +2,7 @@
 // offscreen driver): pixels of small known paintings, the shader fallback, determinism,
 // and `waterpaint-cli render` as a user runs it.
 #include "io/painting_file.h"
+#include "io/picture.h"
 #include "render/looks.h"
 #include "render/offscreen_gl.h"
 #include "render/render_image.h"
@@ -555,6 +556,33 @@ TEST_F(Render, UnderlayIsDrawnAndAMissingOneIsReported) {
   const Image back = render(renderer, doc);
   EXPECT_EQ(renderer.underlayError(), "");
   EXPECT_EQ(back.rgba, under.rgba);
+}
+
+// A painting that carries its picture draws it exactly as the linked file is drawn, and
+// goes on drawing it when the file is gone (a painting sent alone), also in a renderer of
+// its own folder. Link back to the missing file: the bare sheet, and the file's message.
+TEST_F(Render, APictureCarriedInsideIsDrawnAsTheLinkedFileWithoutTheFile) {
+  TempDir dir;
+  const std::string fish = std::string(WATERPAINT_ASSETS) + "/contour-fish.png";
+  std::filesystem::copy_file(fish, dir.file("fish.png"));
+  WaterRenderer renderer;
+  renderer.setDocumentFolder(dir.path().string());
+  Document doc = tintedPainting();
+  const Image plain = render(renderer, doc);
+  doc.sheet.underlay = "fish.png";
+  doc.sheet.underlayOpacity = 1.0f;
+  const Image linked = render(renderer, doc);
+  EXPECT_GT(changedPixels(linked, plain), 500);
+  std::string error;
+  ASSERT_TRUE(readEmbeddablePicture(dir.file("fish.png"), doc.sheet.picture, error)) << error;
+  std::filesystem::remove(dir.file("fish.png"));
+  EXPECT_EQ(render(renderer, doc).rgba, linked.rgba);
+  EXPECT_EQ(renderer.underlayError(), "");
+  WaterRenderer elsewhere;  // another renderer, no folder
+  EXPECT_EQ(render(elsewhere, doc).rgba, linked.rgba);
+  doc.sheet.picture = PictureRef{};
+  EXPECT_EQ(render(renderer, doc).rgba, plain.rgba);
+  EXPECT_NE(renderer.underlayError().find("fish.png"), std::string::npos);
 }
 
 // An underlay that names a FIFO (or a device) is refused as not a regular file, at once:

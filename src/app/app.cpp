@@ -3,6 +3,7 @@
 #include "app/help.h"
 
 #include "io/painting_file.h"
+#include "io/picture.h"
 #include "render/gl.h"
 #include "render/render_image.h"
 #include "sim/stepper.h"
@@ -127,7 +128,7 @@ void App::checkPicture() {
   askingOutside_ = false;
   if (const std::string missing = missingUnderlay(session_.path, sheet); !missing.empty()) {
     missingPicture_ = "The picture under this painting's water is missing: " + missing + ".";
-  } else if (underlayOutsideFolder(session_.path, sheet.underlay)) {
+  } else if (!sheet.picture && underlayOutsideFolder(session_.path, sheet.underlay)) {
     hiddenPicture_ = resolveUnderlay(session_.path, sheet.underlay);
     askingOutside_ = true;
   }
@@ -156,6 +157,28 @@ void App::answerMissingPicture(PictureAnswer answer) {
     session_.document.sheet.underlay.clear();
     session_.dirty = true;
   }
+}
+
+bool App::embedPicture() {
+  SheetSettings& sheet = session_.document.sheet;
+  if (sheet.underlay.empty() || sheet.picture) return false;
+  PictureRef picture;
+  std::string error;
+  if (!readEmbeddablePicture(resolveUnderlay(session_.path, sheet.underlay), picture, error)) {
+    showMessage("The picture was not embedded. " + error);
+    return false;
+  }
+  sheet.picture = std::move(picture);
+  hiddenPicture_.clear();  // asked for: read, and shown
+  session_.dirty = true;
+  return true;
+}
+
+void App::linkPicture() {
+  SheetSettings& sheet = session_.document.sheet;
+  if (!sheet.picture || sheet.underlay.empty()) return;
+  sheet.picture = PictureRef{};
+  session_.dirty = true;
 }
 
 void App::usePicture(const std::string& file) {
@@ -246,8 +269,14 @@ bool App::applyImport() {
   sim_->addWater(seedWater(import_.preview()));
   if (import_.keepAsUnderlay) {
     SheetSettings& sheet = session_.document.sheet;
-    // Relative to the painting when it lies in the painting's folder (they move together).
+    // Relative to the painting when it lies in the painting's folder (they move together),
+    // and carried inside it besides, so that the painting sent alone shows it (a picture
+    // that cannot be carried, not PNG or JPEG, stays linked).
     sheet.underlay = underlayPathFor(session_.path, import_.path());
+    PictureRef picture;
+    std::string unused;
+    sheet.picture =
+        readEmbeddablePicture(import_.path(), picture, unused) ? std::move(picture) : PictureRef{};
     sheet.underlayScale = import_.preview().scale;  // exactly under the seeded particles
     sheet.underlayX = import_.preview().offset.x();
     sheet.underlayY = import_.preview().offset.y();
@@ -805,7 +834,12 @@ void App::drawPanels() {
                        renderer_->shading(), renderer_->glRenderer()},
                  s, panelRects_);
   drawViewPanel(view(), s, session_.document.painting.canvas, touchNavigates_, panelRects_);
-  drawRenderWindow(session_.document.sheet, session_.document.render, view(), s, panelRects_);
+  switch (drawRenderWindow(session_.document.sheet, session_.document.render, view(), session_.path,
+                           s, panelRects_)) {
+    case PictureChoice::Embed: embedPicture(); break;
+    case PictureChoice::Link: linkPicture(); break;
+    case PictureChoice::None: break;
+  }
 }
 
 void App::drawImport() {

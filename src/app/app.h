@@ -101,6 +101,11 @@ class App {
   const std::string& missingPicture() const { return missingPicture_; }
   void answerMissingPicture(PictureAnswer answer);
   void usePicture(const std::string& file);  // as the painting's underlay, from now on
+  // The Render panel's Embed the picture (the linked file's bytes into the painting; false
+  // with a message when it cannot be read or carried) and Link to the file (back to the
+  // file sheet.underlay names). Both are changes to save.
+  bool embedPicture();
+  void linkPicture();
   // A painting opened whose picture lies outside its folder (underlayOutsideFolder): the
   // picture's path while the question "Picture from elsewhere" is up, else empty. Until
   // the user answers Show it, the picture is neither drawn nor exported (Not now: for as

@@ -1,5 +1,6 @@
 #include "app/panels.h"
 
+#include "io/painting_file.h"
 #include "render/render_panel.h"
 
 #include <algorithm>
@@ -194,17 +195,39 @@ void drawViewPanel(ViewSettings& view, const ScreenSize& s, const Canvas& canvas
   ImGui::End();
 }
 
-void drawRenderWindow(SheetSettings& sheet, RenderSettings& render, ViewSettings& view,
-                      const ScreenSize& s, PanelRects& rects) {
+PictureChoice drawRenderWindow(SheetSettings& sheet, RenderSettings& render, ViewSettings& view,
+                               const std::string& paintingPath, const ScreenSize& s,
+                               PanelRects& rects) {
+  PictureChoice choice = PictureChoice::None;
   ImGui::SetNextWindowPos(ImVec2(static_cast<float>(s.width) - 10, 350), ImGuiCond_FirstUseEver,
                           ImVec2(1, 0));
   ImGui::SetNextWindowSizeConstraints(ImVec2(kPanelWidth, 0), ImVec2(kPanelWidth, 10000));
   ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);  // out of the painting's way
   if (ImGui::Begin("Render", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     renderPanel(sheet, render, view);
+    if (sheet.picture) {
+      ImGui::Separator();
+      ImGui::TextWrapped(
+          "The picture is embedded in the painting (%s, %.0f KB): it goes "
+          "wherever the painting goes.",
+          sheet.picture->type == "png" ? "PNG" : "JPEG",
+          static_cast<double>(sheet.picture->bytes.size()) / 1024.0);
+      if (!sheet.underlay.empty() && ImGui::Button("Link to the file"))
+        choice = PictureChoice::Link;
+    } else if (!sheet.underlay.empty()) {
+      ImGui::Separator();
+      std::error_code ec;
+      const auto bytes = fs::file_size(resolveUnderlay(paintingPath, sheet.underlay), ec);
+      ImGui::TextWrapped(
+          "The picture is linked to its file (%s): send the file with the "
+          "painting, or embed it.",
+          ec ? "not there" : (std::to_string(bytes / 1024) + " KB").c_str());
+      if (ImGui::Button("Embed the picture")) choice = PictureChoice::Embed;
+    }
   }
   rects.note();
   ImGui::End();
+  return choice;
 }
 
 // ---- panels that come and go ----------------------------------------------------------

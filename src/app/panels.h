@@ -98,9 +98,13 @@ void drawStatsPanel(const Stats& stats, const ScreenSize& screen, PanelRects& re
 // `fingersNavigate` (fingers pan and pinch instead of painting).
 void drawViewPanel(ViewSettings& view, const ScreenSize& screen, const Canvas& canvas,
                    bool& fingersNavigate, PanelRects& rects);
-// Render: the renderer's settings (render/render_panel.h), folded at first.
-void drawRenderWindow(SheetSettings& sheet, RenderSettings& render, ViewSettings& view,
-                      const ScreenSize& screen, PanelRects& rects);
+// Render: the renderer's settings (render/render_panel.h), folded at first; and the picture
+// under the water: carried inside the painting or linked to its file, with its size, and
+// the button that changes which (what the user asked for is returned).
+enum class PictureChoice { None, Embed, Link };
+PictureChoice drawRenderWindow(SheetSettings& sheet, RenderSettings& render, ViewSettings& view,
+                               const std::string& paintingPath, const ScreenSize& screen,
+                               PanelRects& rects);
 
 // ---- panels that come and go ----------------------------------------------------------
 

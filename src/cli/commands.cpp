@@ -54,7 +54,9 @@ Document loadOrThrow(const std::string& path, const CommandLine& cl) {
 }
 
 void keepPicturesInside(Document& d, const std::string& path, const CommandLine& cl) {
-  if (cl.flag("--allow-outside-pictures") || !underlayOutsideFolder(path, d.sheet.underlay)) return;
+  if (d.sheet.picture || cl.flag("--allow-outside-pictures") ||
+      !underlayOutsideFolder(path, d.sheet.underlay))
+    return;  // a picture carried inside the painting is read from nowhere else
   // A missing one was warned of already (loadOrThrow), and there is nothing to read.
   if (missingUnderlay(path, d.sheet).empty()) {
     std::fprintf(stderr,

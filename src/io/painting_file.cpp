@@ -1,7 +1,9 @@
 #include "io/painting_file.h"
 
+#include "base64.h"
 #include "io/atomic_file.h"
 #include "json_fields.h"
+#include "model/limits.h"
 #include "painting_file_json.h"
 
 #include <algorithm>
@@ -229,6 +231,39 @@ S readSection(const Json& root, const char* name) {
   return settings;
 }
 
+// The picture a painting carries (version 4): its type, its bytes in base64 and their hash,
+// each checked: a damaged picture is refused with the painting, not drawn as garbage.
+std::string hashText(std::uint64_t hash) {
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash));
+  return text;
+}
+
+PictureRef readPicture(const Json& root) {
+  const Json& j = objectField(root, "", "picture");
+  const std::string type = stringField(j, "picture", "type");
+  if (type != "png" && type != "jpeg") fail("picture.type", "\"" + type + "\" is not png or jpeg");
+  const Json& text = member(j, "picture", "base64");
+  if (!text.is_string())
+    fail("picture.base64", std::string("must be a string, not ") + typeName(text));
+  const std::string& digits = text.get_ref<const std::string&>();
+  if (digits.size() / 4 * 3 > kMaxImageFileBytes + 2)
+    fail("picture.base64",
+         "more than the limit of " + std::to_string(kMaxImageFileBytes >> 20) + " MiB of picture");
+  std::optional<std::string> bytes = decodeBase64(digits);
+  if (!bytes) fail("picture.base64", "not base64");
+  if (pictureFileType(*bytes) != type)
+    fail("picture.base64", "the bytes are not a " + type + " file");
+  const std::uint64_t hash = pictureHash(*bytes);
+  if (stringField(j, "picture", "fnv1a64") != hashText(hash))
+    fail("picture.fnv1a64", "does not match the picture's bytes: the file is damaged");
+  auto picture = std::make_shared<EmbeddedPicture>();
+  picture->type = type;
+  picture->bytes = std::move(*bytes);
+  picture->hash = hash;
+  return PictureRef{std::move(picture)};
+}
+
 Document readDocument(const Json& root) {
   if (!root.is_object())
     fail("", std::string("not a painting: the top level must be an object, not ") + typeName(root));
@@ -257,6 +292,7 @@ Document readDocument(const Json& root) {
   d.render = readSection<RenderSettings>(root, "render");
   d.brush = readSection<BrushSettings>(root, "brush");
   d.view = readSection<ViewSettings>(root, "view");
+  if (root.contains("picture")) d.sheet.picture = readPicture(root);
   return d;
 }
 
@@ -421,7 +457,7 @@ bool loadParamsChange(const std::string& path, ParamsChange& out, std::string& e
 }
 
 std::string missingUnderlay(const std::string& paintingPath, const SheetSettings& sheet) {
-  if (sheet.underlay.empty()) return {};
+  if (sheet.underlay.empty() || sheet.picture) return {};
   const std::string image = resolveUnderlay(paintingPath, sheet.underlay);
   std::error_code ignored;
   if (std::filesystem::is_regular_file(image, ignored)) return {};
@@ -518,7 +554,9 @@ std::string serializeDocument(const Document& document, const std::string& extra
   std::string out;
   out.reserve(128 + painting.water.size() * 48);
   out += "{\n  \"format\": \"waterpaint\",\n  \"version\": ";
-  out += std::to_string(kPaintingFormatVersion);
+  // Version 4 only for a painting that carries its picture: any other opens in a
+  // Waterpaint that reads version 3 too.
+  out += std::to_string(document.sheet.picture ? kPaintingFormatVersion : 3);
   out += ",\n  \"canvas\": {\"width\": " + std::to_string(painting.canvas.width) +
          ", \"height\": " + std::to_string(painting.canvas.height) + "},\n  \"params\": ";
   appendParams(out, painting.params);
@@ -527,6 +565,12 @@ std::string serializeDocument(const Document& document, const std::string& extra
   writeSection(out, "render", document.render);
   writeSection(out, "brush", document.brush);
   writeSection(out, "view", document.view);
+  if (const PictureRef& picture = document.sheet.picture) {
+    out += ",\n  \"picture\": {\"type\": \"" + picture->type + "\", \"fnv1a64\": \"" +
+           hashText(picture->hash) + "\", \"base64\": \"";
+    appendBase64(out, picture->bytes);
+    out += "\"}";
+  }
   if (!extraFields.empty()) out += ",\n  " + extraFields;
   if (!document.history.events.empty()) {
     out += ",\n  \"history\": ";

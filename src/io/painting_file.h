@@ -13,7 +13,9 @@ namespace wp {
 
 // Version 2 added params.cohesion; a version-1 file opens with unbounded cohesion.
 // Version 3 added the history; a file without one starts its history at its water.
-inline constexpr int kPaintingFormatVersion = 3;
+// Version 4 added the picture a painting carries (sheet.picture), and is written only for a
+// painting that carries one: every other file is still version 3.
+inline constexpr int kPaintingFormatVersion = 4;
 
 // A file larger than this is refused before it is parsed: the text and nlohmann-json's
 // tree of it take several times its size in memory. The painting's own limits (particles,
@@ -36,8 +38,9 @@ bool parseDocument(std::string_view text, Document& out, std::string& error);
 bool loadDocument(const std::string& path, Document& out, std::string& error,
                   std::string* warning = nullptr);
 
-// Empty when `sheet` has no underlay or its image is there; else a message naming the image
-// and where it was looked for (resolveUnderlay of the painting's path).
+// Empty when `sheet` has no underlay, carries its picture, or its image is there; else a
+// message naming the image and where it was looked for (resolveUnderlay of the painting's
+// path).
 std::string missingUnderlay(const std::string& paintingPath, const SheetSettings& sheet);
 
 // `extraFields`, when given, is written as further top-level members (JSON text such as

@@ -128,6 +128,29 @@ bool decodePicture(std::string_view bytes, int channels, Picture& out, std::stri
   return true;
 }
 
+bool readEmbeddablePicture(const std::string& path, PictureRef& out, std::string& error) {
+  std::string bytes;
+  if (!readFile(path, kMaxImageFileBytes, bytes, error)) return false;
+  const std::string_view type = pictureFileType(bytes);
+  if (type.empty()) {
+    error = path +
+            ": only PNG and JPEG pictures can be carried inside a painting (this one "
+            "stays linked)";
+    return false;
+  }
+  Picture shown;
+  if (!decodePicture(bytes, 0, shown, error)) {
+    error = path + ": " + error;
+    return false;
+  }
+  auto picture = std::make_shared<EmbeddedPicture>();
+  picture->type = type;
+  picture->hash = pictureHash(bytes);
+  picture->bytes = std::move(bytes);
+  out = PictureRef{std::move(picture)};
+  return true;
+}
+
 bool loadPicture(const std::string& path, int channels, Picture& out, std::string& error) {
   std::string bytes;
   if (!readFile(path, kMaxImageFileBytes, bytes, error)) return false;

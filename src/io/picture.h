@@ -6,6 +6,8 @@
 // and BMP files, which stb_image would fill out with black, are refused too.
 #pragma once
 
+#include "model/document.h"
+
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -28,5 +30,10 @@ bool decodePicture(std::string_view bytes, int channels, Picture& out, std::stri
 // The same for a file (a regular file only, read up to kMaxImageFileBytes); messages start
 // with the file's path.
 bool loadPicture(const std::string& path, int channels, Picture& out, std::string& error);
+
+// A picture file's bytes as they are, to be carried inside a painting (sheet.picture):
+// PNG or JPEG only, and only a picture that loadPicture would read (it is decoded once, to
+// see). On failure returns false with one sentence starting with the path.
+bool readEmbeddablePicture(const std::string& path, PictureRef& out, std::string& error);
 
 }  // namespace wp

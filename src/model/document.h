@@ -10,7 +10,10 @@
 #include "sim/painting.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <memory>
 #include <string>
+#include <string_view>
 
 namespace wp {
 
@@ -19,12 +22,49 @@ struct Rgb {
   bool operator==(const Rgb&) const = default;
 };
 
+// A picture carried inside the painting (SheetSettings::picture): the picture file's own
+// bytes, PNG or JPEG, exactly as they were, so that a painting sent alone shows its picture.
+// Never changed once made: every copy of the settings (the renderer's frame, the autosave,
+// an undo step) shares the one.
+struct EmbeddedPicture {
+  std::string type;  // "png" or "jpeg" (pictureFileType)
+  std::string bytes;
+  std::uint64_t hash = 0;  // FNV-1a, 64 bits, of the bytes (pictureHash): kept in the file
+};
+
+// "png" or "jpeg" from a file's first bytes (the signature), or empty for anything else.
+inline std::string_view pictureFileType(std::string_view bytes) {
+  if (bytes.substr(0, 8) == std::string_view("\x89PNG\r\n\x1a\n", 8)) return "png";
+  if (bytes.substr(0, 3) == std::string_view("\xff\xd8\xff", 3)) return "jpeg";
+  return {};
+}
+
+inline std::uint64_t pictureHash(std::string_view bytes) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (const char c : bytes) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+  return h;
+}
+
+// A shared EmbeddedPicture, or none; two are equal when they hold the same bytes.
+struct PictureRef {
+  std::shared_ptr<const EmbeddedPicture> p;
+  explicit operator bool() const { return p != nullptr; }
+  const EmbeddedPicture* operator->() const { return p.get(); }
+  bool operator==(const PictureRef& o) const {
+    return p == o.p ||
+           (p && o.p && p->hash == o.p->hash && p->type == o.p->type && p->bytes == o.p->bytes);
+  }
+};
+
 // The sheet the water lies on, and an optional image under the water.
 struct SheetSettings {
   Rgb color{0.9f, 0.89f, 0.86f};  // a warm off-white, which lets the light clear water focuses show
   float texture = 0.35f;          // strength of the sheet's grain, 0 (flat) to 1
   std::string underlay;           // path of an image drawn under the water; empty: none
-  float underlayOpacity = 0.5f;   // 0 to 1
+  // The picture itself, carried in the painting: drawn instead of the file `underlay`
+  // names (which stays the picture's name, and the file to link to again).
+  PictureRef picture;
+  float underlayOpacity = 0.5f;  // 0 to 1
   // Where the underlay lies: canvas units per picture pixel and the canvas position of its
   // top-left corner; a scale of 0 fits it into the canvas (fitPicture in sim/painting.h).
   // An imported contour picture stays exactly under the particles seeded from it.

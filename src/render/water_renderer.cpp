@@ -705,8 +705,47 @@ void WaterRenderer::setDocumentFolder(const std::string& folder) {
   gl_->sheetKey.clear();
 }
 
+namespace {
+
+// The underlay's texture from its pixels (RGBA), mipmapped.
+void uploadUnderlay(WaterRenderer::Gl& g, const Picture& picture) {
+  glBindTexture(GL_TEXTURE_2D, g.underlayTexture);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, picture.width, picture.height, 0, GL_RGBA,
+               GL_UNSIGNED_BYTE, picture.pixels.data());
+  glGenerateMipmap(GL_TEXTURE_2D);
+  setSampling(GL_LINEAR_MIPMAP_LINEAR, GL_CLAMP_TO_EDGE);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  g.hasUnderlay = true;
+  g.underlayWidth = picture.width;
+  g.underlayHeight = picture.height;
+}
+
+}  // namespace
+
 void WaterRenderer::updateUnderlay(const SheetSettings& sheet) {
   Gl& g = *gl_;
+  // Another picture to show, or to fail to: the sheet is drawn again.
+  auto startOver = [&](std::string key) {
+    underlayPath_ = std::move(key);
+    underlayError_.clear();
+    g.hasUnderlay = false;
+    g.sheetKey.clear();
+  };
+  if (sheet.picture) {
+    // Carried in the painting: decoded once per picture (its hash is the key), no file read.
+    std::string key = "picture " + std::to_string(sheet.picture->hash);
+    if (key == underlayPath_) return;
+    startOver(std::move(key));
+    Picture picture;
+    std::string why;
+    if (!decodePicture(sheet.picture->bytes, 4, picture, why)) {
+      underlayError_ = "cannot show the picture the painting carries: " + why;
+      return;
+    }
+    uploadUnderlay(g, picture);
+    return;
+  }
   if (sheet.underlay.empty()) {
     if (g.hasUnderlay) g.sheetKey.clear();  // draw the sheet again, without it
     underlayPath_.clear();
@@ -726,11 +765,8 @@ void WaterRenderer::updateUnderlay(const SheetSettings& sheet) {
   if (missing) time = std::filesystem::file_time_type::min();
   // Loaded, or failed, already, from the file as it is.
   if (sheet.underlay == underlayPath_ && time == underlayTime_) return;
-  underlayPath_ = sheet.underlay;
+  startOver(sheet.underlay);
   underlayTime_ = time;
-  underlayError_.clear();
-  g.hasUnderlay = false;
-  g.sheetKey.clear();
   // The program's one picture reader: a picture beyond the limits is refused from its
   // header, before a pixel is decoded.
   Picture picture;
@@ -739,16 +775,7 @@ void WaterRenderer::updateUnderlay(const SheetSettings& sheet) {
     underlayError_ = "cannot show the underlay: " + why;
     return;
   }
-  glBindTexture(GL_TEXTURE_2D, g.underlayTexture);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, picture.width, picture.height, 0, GL_RGBA,
-               GL_UNSIGNED_BYTE, picture.pixels.data());
-  glGenerateMipmap(GL_TEXTURE_2D);
-  setSampling(GL_LINEAR_MIPMAP_LINEAR, GL_CLAMP_TO_EDGE);
-  glBindTexture(GL_TEXTURE_2D, 0);
-  g.hasUnderlay = true;
-  g.underlayWidth = picture.width;
-  g.underlayHeight = picture.height;
+  uploadUnderlay(g, picture);
 }
 
 namespace {
