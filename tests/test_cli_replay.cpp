@@ -2,6 +2,7 @@
 // `simulate` with a brush script, checked, edited by hand, re-flowed and exported as video.
 // Here, not in test_cli.cpp, because the export draws through Mesa (see CMakeLists.txt).
 #include "io/painting_file.h"
+#include "io/picture.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>
@@ -297,6 +298,37 @@ TEST(CliRender, APictureOutsideThePaintingsFolderIsNotOpenedWithoutConsent) {
   EXPECT_EQ(r.err, "");
   EXPECT_GT(watch.opens(), 0);
   EXPECT_NE(readText(dir.file("allowed.png")), readText(dir.file("bare.png")));
+}
+
+// A painting that carries its picture exports the PNG that the painting linking to the
+// file exports, byte for byte, and goes on doing so once the file has gone.
+TEST(CliRender, APaintingCarryingItsPictureExportsWhatTheLinkedOneDoes) {
+  TempDir dir;
+  const std::string painted = makeScriptedPainting(dir);
+  std::filesystem::copy_file(std::string(WATERPAINT_ASSETS) + "/contour-fish.png",
+                             dir.file("fish.png"));
+  Document d;
+  std::string error;
+  ASSERT_TRUE(loadDocument(painted, d, error)) << error;
+  d.sheet.underlay = "fish.png";
+  d.sheet.underlayOpacity = 1;
+  ASSERT_TRUE(saveDocument(dir.file("linked.json"), d, error)) << error;
+  ASSERT_TRUE(readEmbeddablePicture(dir.file("fish.png"), d.sheet.picture, error)) << error;
+  ASSERT_TRUE(saveDocument(dir.file("carried.json"), d, error)) << error;
+  for (const char* name : {"linked", "carried"}) {
+    const test::CommandResult r = runCli(
+        std::string("render ") + dir.file(name) + ".json -o " + dir.file(name) + ".png --frames 1",
+        dir);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(r.err, "") << name;
+  }
+  EXPECT_EQ(readText(dir.file("carried.png")), readText(dir.file("linked.png")));
+  std::filesystem::remove(dir.file("fish.png"));
+  const test::CommandResult r = runCli(
+      "render " + dir.file("carried.json") + " -o " + dir.file("alone.png") + " --frames 1", dir);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.err, "") << "nothing is missing";
+  EXPECT_EQ(readText(dir.file("alone.png")), readText(dir.file("linked.png")));
 }
 
 TEST(CliReplay, TheTimeLapseIsDrawnByTheShadingAskedFor) {

@@ -68,6 +68,28 @@ Document recoverable(const test::TempDir& recoveries, const test::TempDir& paint
   return d;
 }
 
+// A painting that carries its picture is restored with it, and nothing is missing even
+// with no file beside the painting.
+TEST(Recovery, ACarriedPictureComesBackWithThePainting) {
+  test::TempDir recoveries, paintings;
+  auto picture = std::make_shared<EmbeddedPicture>();
+  picture->type = "png";
+  picture->bytes = test::readText(std::string(WATERPAINT_ASSETS) + "/contour-flower.png");
+  picture->hash = pictureHash(picture->bytes);
+  Document d;
+  d.painting.water = test::randomWater(50, 400, 300, 2);
+  d.sheet.underlay = "flower.png";
+  d.sheet.picture = PictureRef{picture};
+  std::string error;
+  const RecoveryFile file(recoveries.path().string());
+  ASSERT_TRUE(file.write(d, paintings.file("p.json"), true, error)) << error;
+  Document back;
+  RecoveryInfo info;
+  ASSERT_TRUE(loadRecovery(file.path(), back, info, error)) << error;
+  EXPECT_EQ(back.sheet, d.sheet);
+  EXPECT_EQ(info.warning, "");
+}
+
 TEST(Recovery, AMissingUnderlayStillRestoresThePaintingWithAWarning) {
   test::TempDir recoveries, paintings;
   std::string path, error;

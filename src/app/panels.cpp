@@ -204,26 +204,25 @@ PictureChoice drawRenderWindow(SheetSettings& sheet, RenderSettings& render, Vie
   ImGui::SetNextWindowSizeConstraints(ImVec2(kPanelWidth, 0), ImVec2(kPanelWidth, 10000));
   ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);  // out of the painting's way
   if (ImGui::Begin("Render", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    renderPanel(sheet, render, view);
-    if (sheet.picture) {
-      ImGui::Separator();
-      ImGui::TextWrapped(
-          "The picture is embedded in the painting (%s, %.0f KB): it goes "
-          "wherever the painting goes.",
-          sheet.picture->type == "png" ? "PNG" : "JPEG",
-          static_cast<double>(sheet.picture->bytes.size()) / 1024.0);
-      if (!sheet.underlay.empty() && ImGui::Button("Link to the file"))
-        choice = PictureChoice::Link;
-    } else if (!sheet.underlay.empty()) {
-      ImGui::Separator();
-      std::error_code ec;
-      const auto bytes = fs::file_size(resolveUnderlay(paintingPath, sheet.underlay), ec);
-      ImGui::TextWrapped(
-          "The picture is linked to its file (%s): send the file with the "
-          "painting, or embed it.",
-          ec ? "not there" : (std::to_string(bytes / 1024) + " KB").c_str());
-      if (ImGui::Button("Embed the picture")) choice = PictureChoice::Embed;
-    }
+    // Right under the underlay's name: whether it travels with the painting.
+    renderPanel(sheet, render, view, [&] {
+      if (sheet.picture) {
+        ImGui::TextWrapped(
+            "Embedded in the painting (%s, %.0f KB): it goes wherever the "
+            "painting goes.",
+            sheet.picture->type == "png" ? "PNG" : "JPEG",
+            static_cast<double>(sheet.picture->bytes.size()) / 1024.0);
+        if (ImGui::Button("Link to the file")) choice = PictureChoice::Link;
+      } else {
+        std::error_code ec;
+        const auto bytes = fs::file_size(resolveUnderlay(paintingPath, sheet.underlay), ec);
+        ImGui::TextWrapped(
+            "Linked to its file (%s): send the file with the painting, or "
+            "embed it.",
+            ec ? "not there" : (std::to_string(bytes / 1024) + " KB").c_str());
+        if (ImGui::Button("Embed the picture")) choice = PictureChoice::Embed;
+      }
+    });
   }
   rects.note();
   ImGui::End();

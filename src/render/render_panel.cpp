@@ -10,7 +10,8 @@ namespace wp {
 
 // Ranges follow the `visit` lists in io/painting_file.cpp, so that what a slider can
 // set, a file can hold.
-bool renderPanel(SheetSettings& sheet, RenderSettings& render, ViewSettings& view) {
+bool renderPanel(SheetSettings& sheet, RenderSettings& render, ViewSettings& view,
+                 const std::function<void()>& aboutUnderlay) {
   bool changed = false;
   if (ImGui::CollapsingHeader("Looks", ImGuiTreeNodeFlags_DefaultOpen)) {
     for (const Look& look : kLooks) {
@@ -27,6 +28,7 @@ bool renderPanel(SheetSettings& sheet, RenderSettings& render, ViewSettings& vie
     if (!sheet.underlay.empty()) {
       ImGui::TextWrapped("Underlay: %s", sheet.underlay.c_str());
       changed |= ImGui::SliderFloat("Underlay opacity", &sheet.underlayOpacity, 0.0f, 1.0f);
+      if (aboutUnderlay) aboutUnderlay();
     }
   }
   if (ImGui::CollapsingHeader("Light", ImGuiTreeNodeFlags_DefaultOpen)) {

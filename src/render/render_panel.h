@@ -4,9 +4,13 @@
 
 #include "model/document.h"
 
+#include <functional>
+
 namespace wp {
 
-// Draws the widgets; true when the user changed any setting this frame.
-bool renderPanel(SheetSettings& sheet, RenderSettings& render, ViewSettings& view);
+// Draws the widgets; true when the user changed any setting this frame. `aboutUnderlay`,
+// when given, draws more about the underlay picture, after its own settings.
+bool renderPanel(SheetSettings& sheet, RenderSettings& render, ViewSettings& view,
+                 const std::function<void()>& aboutUnderlay = nullptr);
 
 }  // namespace wp
