@@ -16,6 +16,7 @@ add_executable(waterpaint_tests
 )
 target_link_libraries(waterpaint_tests PRIVATE waterpaint_io GTest::gtest_main)
 target_compile_definitions(waterpaint_tests PRIVATE
+  WATERPAINT_VERSION="${PROJECT_VERSION}"
   WATERPAINT_CLI="$<TARGET_FILE:waterpaint-cli>"
   WATERPAINT_ASSETS="${PROJECT_SOURCE_DIR}/assets"
   WATERPAINT_TESTS="${PROJECT_SOURCE_DIR}/tests")
@@ -83,7 +84,8 @@ if(TARGET waterpaint_app_core)
   target_link_libraries(waterpaint_app_tests PRIVATE waterpaint_app_core GTest::gtest_main)
   # WATERPAINT_APP: the program itself, for its command line's exit codes.
   target_compile_definitions(waterpaint_app_tests PRIVATE
-    WATERPAINT_ASSETS="${PROJECT_SOURCE_DIR}/assets" WATERPAINT_APP="$<TARGET_FILE:waterpaint>")
+    WATERPAINT_ASSETS="${PROJECT_SOURCE_DIR}/assets" WATERPAINT_APP="$<TARGET_FILE:waterpaint>"
+    WATERPAINT_VERSION="${PROJECT_VERSION}")
   add_dependencies(waterpaint_app_tests waterpaint)
   waterpaint_warnings(waterpaint_app_tests)
   # The tests pick SDL's offscreen driver themselves. Leak checking is off as for the GL

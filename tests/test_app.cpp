@@ -1132,6 +1132,45 @@ TEST_F(AppTest, SavingAnUntitledPaintingFromTheUnsavedQuestionThenGoesOn) {
 // Save As is one command (FileCommands::browseToSaveAs) from the menu and from Ctrl+Shift+S:
 // the browser opens at the painting's folder, offering its name; for a painting never
 // saved, at the working folder, offering painting.json, as Save does.
+// Paintings have their own file type: a name typed without an extension is saved as
+// .wpaint (JSON inside), and it opens again through the browser as .json paintings do.
+TEST_F(AppTest, SaveAddsWpaintAndBothKindsOfPaintingOpen) {
+  startEmpty(dir_.file("p.json"));
+  drag(Vec2(450, 300), Vec2(650, 300), 5);
+  const Particles painted = water();
+  app().browseToSaveAs();
+  frames(2);
+  ASSERT_TRUE(app().browsing());
+  for (std::size_t k = 0; k < std::string("p.json").size(); ++k) {  // the name offered, gone
+    key(SDLK_BACKSPACE, 0);
+    frame();
+  }
+  typeText("drops");
+  frame();
+  key(SDLK_RETURN, 0);
+  frames(3);
+  EXPECT_FALSE(app().browsing());
+  EXPECT_EQ(app().session().path, dir_.file("drops.wpaint"));
+  Document saved;
+  std::string error;
+  ASSERT_TRUE(loadDocument(dir_.file("drops.wpaint"), saved, error)) << error;
+  EXPECT_EQ(saved.painting.water.size(), painted.size());
+  EXPECT_EQ(test::readText(dir_.file("drops.wpaint")).rfind("{\n  \"format\": \"waterpaint\"", 0),
+            0u);
+
+  drag(Vec2(450, 500), Vec2(650, 500), 5);  // changed since, and the change dropped
+  app().session().dirty = false;
+  key(SDLK_o, KMOD_LCTRL);
+  frames(2);
+  ASSERT_TRUE(app().browsing());
+  typeText("drops.wpaint");
+  frame();
+  key(SDLK_RETURN, 0);
+  frames(3);
+  EXPECT_EQ(app().session().path, dir_.file("drops.wpaint"));
+  EXPECT_TRUE(test::sameBits(water(), painted));
+}
+
 TEST_F(AppTest, SaveAsFromTheShortcutAndTheMenuIsOneCommand) {
   const std::string file = dir_.file("p.json");
   startEmpty(file);
@@ -1168,7 +1207,7 @@ TEST_F(AppTest, SaveAsFromTheShortcutAndTheMenuIsOneCommand) {
   ASSERT_TRUE(app().browsing());
   EXPECT_EQ(browser.folder(), saveFolder);
   EXPECT_EQ(browser.fileName(), saveName);
-  EXPECT_EQ(saveName, "painting.json");
+  EXPECT_EQ(saveName, "painting.wpaint");
   holdKey(SDLK_ESCAPE);
 }
 
@@ -1914,6 +1953,11 @@ TEST(AppArgs, TheProgramExitsTwoOnABadShadingAndItsHelpNamesTheFlag) {
   const test::CommandResult help = test::runCommand(app + " --help", dir);
   EXPECT_EQ(help.exitCode, 0) << help.err;
   EXPECT_EQ(help.out, kAppUsage);
+  // --version: the project's version, and no window.
+  const test::CommandResult version = test::runCommand(app + " --version", dir);
+  EXPECT_EQ(version.exitCode, 0) << version.err;
+  EXPECT_EQ(version.out, "waterpaint " WATERPAINT_VERSION "\n");
+  EXPECT_EQ(test::runCommand(app + " --version --shading bogus", dir).exitCode, 2);
 }
 
 TEST(StrokeSampler, PushSamplesAreEvenlySpacedWhateverTheMoves) {

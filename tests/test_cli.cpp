@@ -188,6 +188,15 @@ TEST(Cli, BadInputFailsCleanlyAndLeavesTheOutputAlone) {
   }
 }
 
+// --version: the project's version (CMakeLists.txt), one line; the usage lists it.
+TEST(Cli, VersionPrintsTheProjectsVersion) {
+  TempDir dir;
+  const test::CommandResult r = runCli("--version", dir);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.out, "waterpaint-cli " WATERPAINT_VERSION "\n");
+  EXPECT_NE(runCli("--help", dir).out.find("waterpaint-cli --version"), std::string::npos);
+}
+
 TEST(Cli, AFullDiskLeavesTheOldOutputAndNoTemporary) {
   // RLIMIT_FSIZE makes writes past 4 KiB fail as they would on a full disk.
   TempDir dir;

@@ -152,11 +152,23 @@ TEST(CliSeed, ADecompressionBombIsRefusedFromItsHeader) {
   TempDir dir;
   writeText(dir.file("bomb.png"), pngDeclaring(30000, 30000));
   writeText(dir.file("bomb.jpg"), jpegDeclaring(30000, 30000));
+  // Not under a sanitizer, which reserves terabytes of address space for itself; there the
+  // message alone tells the header's refusal from a decode's failure.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  const std::string limit;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+  const std::string limit;
+#else
+  const std::string limit = "ulimit -v 300000; ";
+#endif
+#else
+  const std::string limit = "ulimit -v 300000; ";
+#endif
   for (const char* bomb : {"bomb.png", "bomb.jpg"}) {
-    const test::CommandResult r =
-        runCommand("ulimit -v 300000; '" + kCli + "' seed " + dir.file(bomb) + " --spacing 8 -o " +
-                       dir.file("out.json"),
-                   dir);
+    const test::CommandResult r = runCommand(
+        limit + "'" + kCli + "' seed " + dir.file(bomb) + " --spacing 8 -o " + dir.file("out.json"),
+        dir);
     EXPECT_EQ(r.exitCode, 1) << bomb;
     EXPECT_NE(r.err.find("30000x30000 pixels, larger than the limit"), std::string::npos)
         << bomb << ": " << r.err;

@@ -35,7 +35,7 @@ target_link_libraries(waterpaint_app_core
 # The default painting: assets/ next to the program (an installed copy), else the source
 # tree's assets/ (a build tree). See README.md, "The app".
 target_compile_definitions(waterpaint_app_core PRIVATE
-  WATERPAINT_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets")
+  WATERPAINT_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets" WATERPAINT_VERSION="${PROJECT_VERSION}")
 waterpaint_warnings(waterpaint_app_core)
 
 add_executable(waterpaint main.cpp)

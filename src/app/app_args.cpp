@@ -2,8 +2,11 @@
 
 namespace wp {
 
+const char* const kAppVersion = "waterpaint " WATERPAINT_VERSION "\n";
+
 const char* const kAppUsage =
     "usage: waterpaint [--shading auto|cpu|gpu] [FILE]\n"
+    "       waterpaint --version\n"
     "  FILE: a painting to open (or to create when it does not exist), or a picture to import\n"
     "        as contours\n"
     "  --shading: where the water is shaded: on the GPU, on the CPU (fastest with a software\n"
@@ -16,6 +19,8 @@ std::optional<AppArgs> parseAppArgs(const std::vector<std::string>& args, std::s
     const std::string& a = args[i];
     if (a == "-h" || a == "--help") {
       parsed.help = true;
+    } else if (a == "--version") {
+      parsed.version = true;
     } else if (a == "--shading") {
       if (i + 1 >= args.size()) {
         error = "--shading needs a value: auto, cpu or gpu";

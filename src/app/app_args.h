@@ -14,6 +14,7 @@ struct AppArgs {
   std::string file;                             // empty: the demo painting (App::start)
   ShadingChoice shading = ShadingChoice::Auto;  // the renderer's backend (chooseShading)
   bool help = false;                            // -h or --help: the usage, and nothing else
+  bool version = false;                         // --version: "waterpaint X.Y.Z", and nothing else
 };
 
 // The arguments after the program's name. nullopt, with `error` saying what is wrong, for
@@ -21,7 +22,8 @@ struct AppArgs {
 // second FILE: main() prints it and exits 2 before opening a window.
 std::optional<AppArgs> parseAppArgs(const std::vector<std::string>& args, std::string& error);
 
-// The usage text that -h and --help print.
+// The usage text that -h and --help print, and what --version prints.
 extern const char* const kAppUsage;
+extern const char* const kAppVersion;
 
 }  // namespace wp

@@ -40,7 +40,7 @@ class DocumentSession {
   // The document as it would be saved now.
   Document withLive(const SimThread& sim) const;
 
-  // "name.json* - Waterpaint": the file's name and a mark while there are unsaved changes.
+  // "name.wpaint* - Waterpaint": the file's name and a mark while there are unsaved changes.
   std::string title() const;
 };
 

@@ -21,7 +21,7 @@ bool listed(FileBrowser::Purpose purpose, const fs::path& file) {
   if (purpose == FileBrowser::Purpose::ExportVideo) {
     return file.extension() == ".mp4" || file.extension() == ".webp" || file.extension() == ".gif";
   }
-  return file.extension() == ".json";
+  return file.extension() == ".wpaint" || file.extension() == ".json";  // paintings, old and new
 }
 
 // A typed name: a path of its own when absolute, else one in `folder`.
@@ -135,7 +135,7 @@ std::optional<std::string> FileBrowser::draw() {
       if (saving && p.extension().empty()) {
         p += purpose_ == Purpose::Export        ? ".png"
              : purpose_ == Purpose::ExportVideo ? ".mp4"
-                                                : ".json";
+                                                : ".wpaint";
       }
       chosen = p.string();
     }

@@ -11,8 +11,9 @@ class FileBrowser {
  public:
   enum class Purpose { Open, Save, Import, Export, ExportVideo, LocatePicture };
   // Opens the browser at `folder` (the current painting's folder, or the working folder).
-  // Open and Save list painting files; Import and LocatePicture (a painting's missing
-  // underlay) list pictures; Export lists PNG files; ExportVideo lists MP4, WebP and GIF
+  // Open and Save list painting files (.wpaint, and .json as paintings were saved before;
+  // Save adds .wpaint to a name without an extension); Import and LocatePicture (a painting's
+  // missing underlay) list pictures; Export lists PNG files; ExportVideo lists MP4, WebP and GIF
   // files.
   void show(Purpose purpose, const std::string& folder, const std::string& fileName = {});
   bool visible() const { return visible_ || pendingOpen_; }

@@ -117,7 +117,7 @@ bool FileCommands::save() {
 void FileCommands::browseToSaveAs() {
   browser_.show(
       FileBrowser::Purpose::Save, session_.folder(),
-      session_.path.empty() ? "painting.json" : fs::path(session_.path).filename().string());
+      session_.path.empty() ? "painting.wpaint" : fs::path(session_.path).filename().string());
 }
 
 void FileCommands::browseToImport() {

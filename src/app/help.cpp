@@ -53,7 +53,8 @@ constexpr Row kShortcuts[] = {
 
 constexpr Row kFiles[] = {
     {"Save",
-     "a painting file (.json) keeps the water, the parameters and every panel's "
+     "a painting file (.wpaint: JSON inside; .json paintings open too) keeps the water, the "
+     "parameters and every panel's "
      "settings: it reopens exactly as it was, editable"},
     {"Autosave", "unsaved work is kept on the side; after a crash the app offers it back"},
     {"Import",

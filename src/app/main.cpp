@@ -18,6 +18,10 @@ int main(int argc, char** argv) {
     std::fputs(wp::kAppUsage, stdout);
     return 0;
   }
+  if (args->version) {
+    std::fputs(wp::kAppVersion, stdout);
+    return 0;
+  }
   wp::Window window;
   if (!window.open("Waterpaint", 1280, 800, error)) {
     std::fprintf(stderr, "error: %s\n", error.c_str());

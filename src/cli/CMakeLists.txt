@@ -8,4 +8,6 @@ add_executable(waterpaint-cli
 )
 target_link_libraries(waterpaint-cli PRIVATE waterpaint_io waterpaint_seed waterpaint_render
   waterpaint_offscreen waterpaint_replay nlohmann_json::nlohmann_json)
+# --version prints the project's version (CMakeLists.txt's project()).
+target_compile_definitions(waterpaint-cli PRIVATE WATERPAINT_VERSION="${PROJECT_VERSION}")
 waterpaint_warnings(waterpaint-cli)

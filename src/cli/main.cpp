@@ -12,6 +12,7 @@ namespace {
 
 void printUsage(std::FILE* to) {
   std::fprintf(to, "usage:\n");
+  std::fprintf(to, "  waterpaint-cli --version\n");
   for (const wp::cli::Command& c : wp::cli::commands()) {
     std::fprintf(to, "  waterpaint-cli %s %s\n", c.name, c.synopsis);
   }
@@ -28,6 +29,10 @@ int main(int argc, char** argv) {
   const std::string name = argv[1];
   if (name == "--help" || name == "-h" || name == "help") {
     printUsage(stdout);
+    return 0;
+  }
+  if (name == "--version") {
+    std::printf("waterpaint-cli %s\n", WATERPAINT_VERSION);
     return 0;
   }
   const std::vector<std::string> args(argv + 2, argv + argc);
