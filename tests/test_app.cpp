@@ -1171,6 +1171,29 @@ TEST_F(AppTest, SaveAddsWpaintAndBothKindsOfPaintingOpen) {
   EXPECT_TRUE(test::sameBits(water(), painted));
 }
 
+// Tab hides every panel and the menu bar, so the painting can be seen, and painted, alone:
+// a press where the Brush panel was paints; Tab again brings them back, and the panel takes
+// the press again.
+TEST_F(AppTest, TabHidesAndShowsThePanels) {
+  startEmpty(dir_.file("p.json"));
+  frames(2);
+  const Vec2 onBrushPanel(360, 66);  // the Brush panel's blank right end, top left
+  auto press = [&] { drag(onBrushPanel, onBrushPanel + Vec2(2, 0), 1); };
+  press();
+  EXPECT_EQ(water().size(), 0u) << "the panel took it";
+  key(SDLK_TAB, 0);
+  frames(2);
+  EXPECT_FALSE(app().panelsShown());
+  press();
+  const std::size_t painted = water().size();
+  EXPECT_GT(painted, 0u) << "painted where the panel was";
+  key(SDLK_TAB, 0);
+  frames(2);
+  EXPECT_TRUE(app().panelsShown());
+  press();
+  EXPECT_EQ(water().size(), painted) << "the panel takes the press again";
+}
+
 TEST_F(AppTest, SaveAsFromTheShortcutAndTheMenuIsOneCommand) {
   const std::string file = dir_.file("p.json");
   startEmpty(file);

@@ -632,6 +632,7 @@ void App::handleKey(const SDL_KeyboardEvent& key) {
     case SDLK_LEFTBRACKET: scaleBrushRadius(1.0 / 1.2); break;
     case SDLK_RIGHTBRACKET: scaleBrushRadius(1.2); break;
     case SDLK_F1: helpOpen_ = !helpOpen_; break;
+    case SDLK_TAB: panelsShown_ = !panelsShown_; break;
     case SDLK_1: brush().tool = BrushMode::Paint; break;
     case SDLK_2: brush().tool = BrushMode::Push; break;
     case SDLK_3: brush().tool = BrushMode::Erase; break;
@@ -773,8 +774,10 @@ void App::endFrame() {
 
 void App::buildUi() {
   panelRects_.clear();
-  drawMenu();
-  drawPanels();
+  if (panelsShown_) {  // Tab: the painting alone; what a task opens (import, replay) stays
+    drawMenu();
+    drawPanels();
+  }
   drawImport();
   drawHelpWindow(&helpOpen_, [this] { panelRects_.note(); });
   drawReplay();

@@ -128,6 +128,8 @@ class App {
   FileCommands& files() { return *files_; }
   void showHelp() { helpOpen_ = true; }  // Help > Shortcuts, tools and parameters (F1)
   bool helpShown() const { return helpOpen_; }
+  // Tab: the panels and the menu bar hidden (the painting alone), or shown.
+  bool panelsShown() const { return panelsShown_; }
   // The Method panel's edit of one field: applied (one undo step per drag) when valid.
   bool editMethod(MethodField field, double value);
   // As a click on the Method panel's cohesion choice: one undo step.
@@ -264,6 +266,7 @@ class App {
   bool waitWhenIdle_ = true;
   bool eventsThisFrame_ = false, waited_ = false;
   bool helpOpen_ = false;
+  bool panelsShown_ = true;
   std::unique_ptr<RecentFiles> recent_;    // in the recovery folder
   std::string recentNoted_;                // the session's path when last put in the list
   std::vector<SDL_Event> keyUpsHeldBack_;  // for the next frame (processEvents)

@@ -48,6 +48,7 @@ constexpr Row kShortcuts[] = {
     {"Ctrl+O", "open a painting (File > Open Recent: the last ones)"},
     {"Ctrl+S, Ctrl+Shift+S", "save, save as"},
     {"F1", "this window"},
+    {"Tab", "hide or show the panels and the menu bar: the painting alone"},
     {"Escape", "cancel a file dialog or the unsaved-changes question"},
 };
 
