@@ -421,11 +421,9 @@ TEST(PaintingFile, APictureCarriedInsideRoundTripsByteForByte) {
   d.sheet.underlay = "fish.png";
   std::string error;
   ASSERT_TRUE(saveDocument(dir.file("linked.json"), d, error)) << error;
-  auto picture = std::make_shared<EmbeddedPicture>();
-  picture->type = "png";
-  picture->bytes = test::readText(std::string(WATERPAINT_ASSETS) + "/contour-fish.png");
-  picture->hash = pictureHash(picture->bytes);
-  d.sheet.picture = PictureRef{picture};
+  const PictureRef picture =
+      carryPicture("png", test::readText(std::string(WATERPAINT_ASSETS) + "/contour-fish.png"));
+  d.sheet.picture = picture;
   ASSERT_TRUE(saveDocument(dir.file("carried.json"), d, error)) << error;
   const std::string text = test::readText(dir.file("carried.json"));
   EXPECT_NE(text.find(R"("version": 4)"), std::string::npos);

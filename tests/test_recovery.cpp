@@ -72,14 +72,12 @@ Document recoverable(const test::TempDir& recoveries, const test::TempDir& paint
 // with no file beside the painting.
 TEST(Recovery, ACarriedPictureComesBackWithThePainting) {
   test::TempDir recoveries, paintings;
-  auto picture = std::make_shared<EmbeddedPicture>();
-  picture->type = "png";
-  picture->bytes = test::readText(std::string(WATERPAINT_ASSETS) + "/contour-flower.png");
-  picture->hash = pictureHash(picture->bytes);
+  const PictureRef picture =
+      carryPicture("png", test::readText(std::string(WATERPAINT_ASSETS) + "/contour-flower.png"));
   Document d;
   d.painting.water = test::randomWater(50, 400, 300, 2);
   d.sheet.underlay = "flower.png";
-  d.sheet.picture = PictureRef{picture};
+  d.sheet.picture = picture;
   std::string error;
   const RecoveryFile file(recoveries.path().string());
   ASSERT_TRUE(file.write(d, paintings.file("p.json"), true, error)) << error;

@@ -24,6 +24,21 @@ bool ctrlDown(Uint16 mod) {
   return (mod & KMOD_CTRL) != 0;
 }
 
+// A question in a window of its own, 520 points wide, its text wrapped: opened while
+// asking() says so (when `mayOpen`: no other question is up), `body` draws its text and its
+// buttons, and an answer (asking() false after it) closes it.
+template <class Asking, class Body>
+void drawQuestion(const char* title, bool mayOpen, Asking asking, Body body) {
+  if (mayOpen && asking() && !ImGui::IsPopupOpen(title)) ImGui::OpenPopup(title);
+  ImGui::SetNextWindowSize(ImVec2(520, 0), ImGuiCond_Appearing);
+  if (!ImGui::BeginPopupModal(title, nullptr)) return;
+  ImGui::PushTextWrapPos(0.0f);
+  body();
+  ImGui::PopTextWrapPos();
+  if (!asking()) ImGui::CloseCurrentPopup();
+  ImGui::EndPopup();
+}
+
 }  // namespace
 
 std::string defaultPaintingPath() {
@@ -899,45 +914,34 @@ void App::drawModals() {
     ImGui::EndPopup();
   }
 
-  if (askingOutside_ && !askingUnsaved() && !ImGui::IsPopupOpen("Picture from elsewhere"))
-    ImGui::OpenPopup("Picture from elsewhere");
-  ImGui::SetNextWindowSize(ImVec2(520, 0), ImGuiCond_Appearing);
-  if (ImGui::BeginPopupModal("Picture from elsewhere", nullptr)) {
-    ImGui::PushTextWrapPos(0.0f);
-    ImGui::Text("This painting shows a picture from outside its folder under the water:");
-    ImGui::TextUnformatted(outsidePicture().c_str());
-    ImGui::TextUnformatted(
-        "A painting from someone else could name any picture on this "
-        "computer, which would then be in what you export. Show it?");
-    ImGui::PopTextWrapPos();
-    if (ImGui::Button("Show it")) answerOutsidePicture(true);
-    ImGui::SameLine();
-    if (ImGui::Button("Not now") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
-      answerOutsidePicture(false);
-    if (!askingOutside_) ImGui::CloseCurrentPopup();
-    ImGui::EndPopup();
-  }
-
-  if (!missingPicture_.empty() && !askingUnsaved() && !ImGui::IsPopupOpen("Picture missing"))
-    ImGui::OpenPopup("Picture missing");
-  ImGui::SetNextWindowSize(ImVec2(520, 0), ImGuiCond_Appearing);
-  if (ImGui::BeginPopupModal("Picture missing", nullptr)) {
-    ImGui::PushTextWrapPos(0.0f);
-    ImGui::TextUnformatted(missingPicture_.c_str());
-    ImGui::TextUnformatted(
-        "The water is shown on the bare sheet. Find the picture, or paint "
-        "on without it (Not now keeps its name in the painting, so that "
-        "it shows again once it is put back).");
-    ImGui::PopTextWrapPos();
-    if (ImGui::Button("Locate...")) answerMissingPicture(PictureAnswer::Locate);
-    ImGui::SameLine();
-    if (ImGui::Button("Forget the picture")) answerMissingPicture(PictureAnswer::Forget);
-    ImGui::SameLine();
-    if (ImGui::Button("Not now") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
-      answerMissingPicture(PictureAnswer::Keep);
-    if (missingPicture_.empty()) ImGui::CloseCurrentPopup();
-    ImGui::EndPopup();
-  }
+  drawQuestion(
+      "Picture from elsewhere", !askingUnsaved(), [this] { return askingOutside_; },
+      [this] {
+        ImGui::Text("This painting shows a picture from outside its folder under the water:");
+        ImGui::TextUnformatted(outsidePicture().c_str());
+        ImGui::TextUnformatted(
+            "A painting from someone else could name any picture on this "
+            "computer, which would then be in what you export. Show it?");
+        if (ImGui::Button("Show it")) answerOutsidePicture(true);
+        ImGui::SameLine();
+        if (ImGui::Button("Not now") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
+          answerOutsidePicture(false);
+      });
+  drawQuestion(
+      "Picture missing", !askingUnsaved(), [this] { return !missingPicture_.empty(); },
+      [this] {
+        ImGui::TextUnformatted(missingPicture_.c_str());
+        ImGui::TextUnformatted(
+            "The water is shown on the bare sheet. Find the picture, or paint "
+            "on without it (Not now keeps its name in the painting, so that "
+            "it shows again once it is put back).");
+        if (ImGui::Button("Locate...")) answerMissingPicture(PictureAnswer::Locate);
+        ImGui::SameLine();
+        if (ImGui::Button("Forget the picture")) answerMissingPicture(PictureAnswer::Forget);
+        ImGui::SameLine();
+        if (ImGui::Button("Not now") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
+          answerMissingPicture(PictureAnswer::Keep);
+      });
 
   if (!message_.empty() && !messageShown_) {
     ImGui::OpenPopup("Waterpaint");

@@ -254,14 +254,10 @@ PictureRef readPicture(const Json& root) {
   if (!bytes) fail("picture.base64", "not base64");
   if (pictureFileType(*bytes) != type)
     fail("picture.base64", "the bytes are not a " + type + " file");
-  const std::uint64_t hash = pictureHash(*bytes);
-  if (stringField(j, "picture", "fnv1a64") != hashText(hash))
+  PictureRef picture = carryPicture(type, std::move(*bytes));
+  if (stringField(j, "picture", "fnv1a64") != hashText(picture->hash))
     fail("picture.fnv1a64", "does not match the picture's bytes: the file is damaged");
-  auto picture = std::make_shared<EmbeddedPicture>();
-  picture->type = type;
-  picture->bytes = std::move(*bytes);
-  picture->hash = hash;
-  return PictureRef{std::move(picture)};
+  return picture;
 }
 
 Document readDocument(const Json& root) {

@@ -11,12 +11,6 @@
 namespace wp {
 namespace {
 
-bool isJpeg(std::string_view bytes) {
-  return bytes.size() >= 3 && static_cast<unsigned char>(bytes[0]) == 0xFF &&
-         static_cast<unsigned char>(bytes[1]) == 0xD8 &&
-         static_cast<unsigned char>(bytes[2]) == 0xFF;
-}
-
 // stb_image pads a JPEG that ends early with zeros and reports success, so a truncated
 // file would seed from half a picture. Its end-of-image marker (FF D9) cannot occur inside
 // the entropy-coded data (FF is stuffed there), so a whole file has one near its end.
@@ -98,7 +92,7 @@ bool decodePicture(std::string_view bytes, int channels, Picture& out, std::stri
             " pixels a side and " + std::to_string(kMaxImagePixels / 1'000'000) + " megapixels";
     return false;
   }
-  if (isJpeg(bytes) && !jpegHasEnd(bytes)) {
+  if (pictureFileType(bytes) == "jpeg" && !jpegHasEnd(bytes)) {
     error = "the JPEG image is truncated: it has no end-of-image marker";
     return false;
   }
@@ -143,11 +137,7 @@ bool readEmbeddablePicture(const std::string& path, PictureRef& out, std::string
     error = path + ": " + error;
     return false;
   }
-  auto picture = std::make_shared<EmbeddedPicture>();
-  picture->type = type;
-  picture->hash = pictureHash(bytes);
-  picture->bytes = std::move(bytes);
-  out = PictureRef{std::move(picture)};
+  out = carryPicture(type, std::move(bytes));
   return true;
 }
 

@@ -14,6 +14,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
 
 namespace wp {
 
@@ -55,6 +56,16 @@ struct PictureRef {
            (p && o.p && p->hash == o.p->hash && p->type == o.p->type && p->bytes == o.p->bytes);
   }
 };
+
+// The file `bytes` of a `type` (pictureFileType) as a picture to carry, its hash worked out:
+// the one way an EmbeddedPicture is made (a file read, a painting file's field).
+inline PictureRef carryPicture(std::string_view type, std::string bytes) {
+  auto picture = std::make_shared<EmbeddedPicture>();
+  picture->type = type;
+  picture->hash = pictureHash(bytes);
+  picture->bytes = std::move(bytes);
+  return PictureRef{std::move(picture)};
+}
 
 // The sheet the water lies on, and an optional image under the water.
 struct SheetSettings {
