@@ -50,6 +50,7 @@ class AppTest : public ::testing::Test {
     options_.playing = false;       // steps only when a test asks: exact, repeatable results
     options_.waitWhenIdle = false;  // every frame() runs at once
     options_.recoveryFolder = recovery_.path().string();  // never the user's own autosaves
+    options_.settingsFile = (recovery_.path() / "settings.json").string();  // nor settings
     app_.emplace(window_, options_);
   }
   void TearDown() override {
@@ -71,16 +72,31 @@ class AppTest : public ::testing::Test {
     frames(2);
   }
 
-  // One frame; `mouse` places ImGui's mouse (it does not follow pushed events).
-  void frame(std::optional<ImVec2> mouse = std::nullopt, bool down = false) {
+  // One frame; `mouse` places ImGui's mouse (it does not follow pushed events), `down`
+  // holds its `button` (0 left, 1 right).
+  void frame(std::optional<ImVec2> mouse = std::nullopt, bool down = false, int button = 0) {
     app().processEvents();
     app().beginFrame();
     if (mouse) {
       ImGuiIO& io = ImGui::GetIO();
       io.MousePos = *mouse;
-      io.MouseDown[0] = down;
+      io.MouseDown[button] = down;
     }
     app().endFrame();
+  }
+  // A click at screen point `at` (on a panel, the tool bar, a menu) as both see it: SDL's
+  // press and release for the app, ImGui's mouse for the panels.
+  void click(const ImVec2& at, int button = 0) {
+    const Vec2 c = screenToCanvas(app().view(), app().screen(), Vec2(at.x, at.y));
+    frames(2, at);
+    if (button == 0) mouseButton(SDL_MOUSEBUTTONDOWN, c);
+    frame(at, true, button);
+    if (button == 0) mouseButton(SDL_MOUSEBUTTONUP, c);
+    frame(at, false, button);
+    frames(2, at);
+  }
+  static ImVec2 centreOf(const ScreenRect& r) {
+    return ImVec2(static_cast<float>((r.x0 + r.x1) * 0.5), static_cast<float>((r.y0 + r.y1) * 0.5));
   }
   void frames(int n, std::optional<ImVec2> mouse = std::nullopt) {
     for (int i = 0; i < n; ++i) frame(mouse);
@@ -326,6 +342,7 @@ TEST_F(AppTest, PushMovesWaterOutOfTheBrush) {
   std::string error;
   ASSERT_TRUE(saveDocument(file, d, error)) << error;
   app().start(file);
+  app().view() = ViewSettings{};  // zoom 1: canvas points are screen points
   frames(2);
   app().brush().tool = BrushMode::Push;
   app().brush().radius = 20;
@@ -419,7 +436,7 @@ TEST_F(AppTest, TouchIsNotAlsoAMouseStroke) {
 
 TEST_F(AppTest, AStrokeOverAPanelPaintsNothing) {
   startEmpty(dir_.file("p.json"));
-  ImGuiWindow* panel = ImGui::FindWindowByName("Method");
+  ImGuiWindow* panel = ImGui::FindWindowByName("Panels (right)");  // the Method panel's column
   ASSERT_NE(panel, nullptr);
   const ImVec2 inside(panel->Pos.x + panel->Size.x * 0.5f, panel->Pos.y + panel->Size.y * 0.5f);
   frames(3, inside);  // ImGui's mouse over the panel: it wants the mouse
@@ -441,13 +458,14 @@ TEST_F(AppTest, AStrokeOverAPanelPaintsNothing) {
 
 TEST_F(AppTest, AClickOnAPanelInTheFrameTheMouseArrivesPaintsNothing) {
   startEmpty(dir_.file("p.json"));
-  ImGuiWindow* panel = ImGui::FindWindowByName("Brush");
+  ImGuiWindow* panel = ImGui::FindWindowByName("Tools");
   ASSERT_NE(panel, nullptr);
   // ImGui last saw the mouse over the canvas; the move and the click come in one frame.
   frames(2, ImVec2(700, 600));
   ASSERT_FALSE(ImGui::GetIO().WantCaptureMouse);
-  const Vec2 a = screenToCanvas(app().view(), app().screen(),
-                                Vec2(panel->Pos.x + 40, panel->Pos.y + panel->Size.y * 0.5));
+  const Vec2 a =
+      screenToCanvas(app().view(), app().screen(),
+                     Vec2(panel->Pos.x + panel->Size.x - 40, panel->Pos.y + panel->Size.y * 0.5));
   mouseMotion(a);
   mouseButton(SDL_MOUSEBUTTONDOWN, a);
   mouseMotion(a + Vec2(10, 0));
@@ -489,6 +507,7 @@ TEST_F(AppTest, OpenPaintSaveReopenFindsTheStroke) {
   std::string error;
   ASSERT_TRUE(saveDocument(file, d, error)) << error;
   app().start(file);
+  app().view() = ViewSettings{};  // zoom 1: canvas points are screen points
   frames(2);
   EXPECT_FALSE(app().session().dirty);
   const Vec2 a(450, 600), b(850, 600);
@@ -827,19 +846,15 @@ TEST_F(AppTest, TheLastPaintingIsOfferedAtStart) {
 }
 
 // The Render panel starts folded, out of the painting's way: one click on its title
-// unfolds it (not only its small arrow or a double click), and the click paints nothing.
+// unfolds it, and the click paints nothing.
 TEST_F(AppTest, AClickOnAFoldedPanelsTitleUnfoldsIt) {
   startEmpty(dir_.file("p.json"));
   frames(2);
-  ImGuiWindow* render = ImGui::FindWindowByName("Render");
-  ASSERT_NE(render, nullptr);
-  ASSERT_TRUE(render->Collapsed);
-  const ImVec2 title(render->Pos.x + render->Size.x * 0.5f, render->Pos.y + 8);
-  frame(title, false);
-  frame(title, true);
-  frame(title, false);
-  frames(2, title);
-  EXPECT_FALSE(render->Collapsed);
+  ASSERT_FALSE(app().workspace().layout()[PanelId::Render].open);
+  const ScreenRect title = app().workspace().headerRect(PanelId::Render);
+  ASSERT_GT(title.width(), 0);
+  click(centreOf(title));
+  EXPECT_TRUE(app().workspace().layout()[PanelId::Render].open);
   EXPECT_EQ(water().size(), 0u);
 }
 
@@ -1171,13 +1186,13 @@ TEST_F(AppTest, SaveAddsWpaintAndBothKindsOfPaintingOpen) {
   EXPECT_TRUE(test::sameBits(water(), painted));
 }
 
-// Tab hides every panel and the menu bar, so the painting can be seen, and painted, alone:
-// a press where the Brush panel was paints; Tab again brings them back, and the panel takes
-// the press again.
+// Tab hides every panel, the tool bar and the menu bar, so the painting can be seen, and
+// painted, alone: a press where the tool bar was paints; Tab again brings them back, and
+// the bar takes the press again.
 TEST_F(AppTest, TabHidesAndShowsThePanels) {
   startEmpty(dir_.file("p.json"));
   frames(2);
-  const Vec2 onBrushPanel(360, 66);  // the Brush panel's blank right end, top left
+  const Vec2 onBrushPanel(1200, app().workspace().menuBarHeight() + 10);  // the bar's blank end
   auto press = [&] { drag(onBrushPanel, onBrushPanel + Vec2(2, 0), 1); };
   press();
   EXPECT_EQ(water().size(), 0u) << "the panel took it";
@@ -1192,6 +1207,177 @@ TEST_F(AppTest, TabHidesAndShowsThePanels) {
   EXPECT_TRUE(app().panelsShown());
   press();
   EXPECT_EQ(water().size(), painted) << "the panel takes the press again";
+}
+
+// The tool bar, clicked as a user would: its tool buttons change the tool, its undo and
+// redo undo and redo a stroke, its play button plays; none of the clicks paints.
+TEST_F(AppTest, TheToolBarsButtonsChangeTheToolAndUndo) {
+  startEmpty(dir_.file("p.json"));
+  auto button = [&](ToolButton b) {
+    const ScreenRect r = app().toolButton(b);
+    EXPECT_GT(r.width(), 20) << static_cast<int>(b);
+    return centreOf(r);
+  };
+  EXPECT_EQ(app().brush().tool, BrushMode::Paint);
+  click(button(ToolButton::Push));
+  EXPECT_EQ(app().brush().tool, BrushMode::Push);
+  click(button(ToolButton::Erase));
+  EXPECT_EQ(app().brush().tool, BrushMode::Erase);
+  click(button(ToolButton::Paint));
+  EXPECT_EQ(app().brush().tool, BrushMode::Paint);
+  EXPECT_EQ(water().size(), 0u) << "the clicks painted";
+  drag(Vec2(450, 400), Vec2(750, 400), 10);
+  const Particles painted = water();
+  ASSERT_GT(painted.size(), 0u);
+  click(button(ToolButton::Undo));
+  EXPECT_EQ(water().size(), 0u);
+  click(button(ToolButton::Redo));
+  EXPECT_TRUE(test::sameBits(water(), painted));
+  ASSERT_FALSE(app().sim().playing());
+  click(button(ToolButton::Play));
+  EXPECT_TRUE(app().sim().playing());
+}
+
+// Fit to window (the View panel's button, or Ctrl+0) and the first view of a painting put
+// the whole canvas inside the area the bars and the docked column leave, centred there.
+TEST_F(AppTest, FitToWindowLeavesThePanelsAreaFree) {
+  startEmpty(dir_.file("p.json"));
+  const ScreenRect free = app().freeArea();
+  ImGuiWindow* column = ImGui::FindWindowByName("Panels (right)");
+  ASSERT_NE(column, nullptr);
+  EXPECT_NEAR(free.x1, column->Pos.x, 1) << "the free area ends where the column starts";
+  EXPECT_NEAR(free.y0, app().toolButton(ToolButton::Paint).y1, 12) << "it starts under the bar";
+  auto checkFitted = [&](const char* how) {
+    const Canvas& canvas = app().session().document.painting.canvas;
+    const Vec2 a = screenOf(Vec2(0, 0)), b = screenOf(Vec2(canvas.width, canvas.height));
+    EXPECT_GE(a.x(), free.x0) << how;
+    EXPECT_GE(a.y(), free.y0) << how;
+    EXPECT_LE(b.x(), free.x1) << how;
+    EXPECT_LE(b.y(), free.y1) << how;
+    EXPECT_NEAR((a.x() + b.x()) * 0.5, (free.x0 + free.x1) * 0.5, 1) << how;
+    EXPECT_NEAR((a.y() + b.y()) * 0.5, (free.y0 + free.y1) * 0.5, 1) << how;
+    // It fills the free area's tighter side, less a small margin.
+    EXPECT_GT(std::max((b.x() - a.x()) / free.width(), (b.y() - a.y()) / free.height()), 0.9)
+        << how;
+  };
+  app().view() = ViewSettings{};  // the whole window, under the column
+  key(SDLK_0, KMOD_LCTRL);
+  frame();
+  checkFitted("Ctrl+0");
+  // The View panel's button: unfold the panel, then click "Fit to window" in it.
+  app().view() = ViewSettings{};
+  click(centreOf(app().workspace().headerRect(PanelId::View)));
+  ASSERT_TRUE(app().workspace().layout()[PanelId::View].open);
+  frames(2);
+  const ScreenRect view = app().workspace().headerRect(PanelId::View);
+  // Under the header: the zoom slider, then the button (one frame height and a spacing each).
+  const float line = ImGui::GetFrameHeightWithSpacing();
+  click(ImVec2(static_cast<float>(view.x0) + 40, static_cast<float>(view.y1) + line * 1.5f + 4));
+  checkFitted("the View panel's button");
+  // A painting opened without a view of its own is fitted the same way.
+  const std::string file = dir_.file("no-view.json");
+  Document d;
+  d.painting.water = test::makeWater({{100, 100, 0}});
+  std::string error;
+  ASSERT_TRUE(saveDocument(file, d, error)) << error;
+  app().openPainting(file);
+  frames(2);
+  checkFitted("opened");
+}
+
+// The panels' layout is the user's: moved to the other edge (a right click on a panel's
+// title), unfolded, hidden, it comes back so after a restart, from the settings file.
+TEST_F(AppTest, ThePanelsLayoutSurvivesARestart) {
+  startEmpty(dir_.file("p.json"));
+  // Method to the left edge: right click its title, then the menu's first item.
+  click(centreOf(app().workspace().headerRect(PanelId::Method)), 1);
+  ImGuiContext& g = *ImGui::GetCurrentContext();
+  ASSERT_FALSE(g.OpenPopupStack.empty()) << "the right click opened the panel's menu";
+  ImGuiWindow* menu = g.OpenPopupStack.back().Window;
+  ASSERT_NE(menu, nullptr);
+  click(ImVec2(menu->Pos.x + menu->Size.x * 0.5f,
+               menu->Pos.y + ImGui::GetStyle().WindowPadding.y + ImGui::GetFontSize() * 0.5f));
+  EXPECT_EQ(app().workspace().layout()[PanelId::Method].edge, Edge::Left);
+  click(centreOf(app().workspace().headerRect(PanelId::Stats)));  // unfolds Stats
+  EXPECT_TRUE(app().workspace().layout()[PanelId::Stats].open);
+  const Layout chosen = app().workspace().layout();
+  EXPECT_LT(app().workspace().headerRect(PanelId::Method).x1, 640) << "drawn on the left";
+  EXPECT_GT(app().freeArea().x0, 100) << "the left column takes its room";
+  ASSERT_TRUE(std::filesystem::exists(options_.settingsFile));
+
+  app_.reset();
+  app_.emplace(window_, options_);
+  app().start(dir_.file("p.json"));
+  frames(3);
+  EXPECT_EQ(app().workspace().layout(), chosen);
+  EXPECT_LT(app().workspace().headerRect(PanelId::Method).x1, 640);
+  EXPECT_TRUE(app().workspace().layout()[PanelId::Stats].open);
+  // Panels > Reset the layout brings back the defaults, and that is kept too.
+  app().workspace().setLayout(Layout{});
+  frames(2);
+  Layout reread;
+  std::string error;
+  ASSERT_TRUE(loadLayout(options_.settingsFile, reread, error)) << error;
+  EXPECT_EQ(reread, Layout{});
+}
+
+// A settings file that makes no sense costs nothing: the default layout, and a message
+// that names the file and what is wrong; the app starts as ever.
+TEST_F(AppTest, ABadSettingsFileGivesTheDefaultLayout) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"not json", "not a JSON object"},
+      {R"({"version": 7, "panels": {}})", "not a version 1 settings file"},
+      {R"({"version": 1})", "no \"panels\" object"},
+      {R"({"version": 1, "panels": {"Method": {"edge": "top", "open": true, "shown": true}}})",
+       "panel Method's edge is \"top\""},
+      {R"({"version": 1, "panels": {"View": {"edge": "left"}}})", "panel View needs"},
+      {R"({"version": 1, "panels": {}, "right_width": 5})", "\"right_width\" is not a width"},
+  };
+  for (const auto& [text, why] : cases) {
+    test::writeText(options_.settingsFile, text);
+    Layout layout;
+    layout[PanelId::Stats].open = true;
+    std::string error;
+    EXPECT_FALSE(loadLayout(options_.settingsFile, layout, error)) << text;
+    EXPECT_NE(error.find(why), std::string::npos) << error;
+    EXPECT_NE(error.find(options_.settingsFile), std::string::npos) << error;
+    EXPECT_EQ(layout, Layout{});
+  }
+  app_.reset();
+  app_.emplace(window_, options_);
+  startEmpty(dir_.file("p.json"));
+  EXPECT_EQ(app().workspace().layout(), Layout{});
+  drag(Vec2(450, 400), Vec2(750, 400), 5);
+  EXPECT_GT(water().size(), 0u);
+}
+
+// The theme's font is DejaVu Sans (fonts-dejavu-core), rasterised at the size it is drawn
+// at; at --ui-scale 2 (a 192 DPI display) the text, the bars and the columns are twice as
+// large, and the text is rasterised at twice the size (sharp, not magnified).
+TEST_F(AppTest, AtUiScaleTwoTheTextAndTheBarsAreTwiceAsLarge) {
+  startEmpty(dir_.file("p.json"));
+  EXPECT_NE(window_.fontFile().find("DejaVuSans.ttf"), std::string::npos) << window_.fontFile();
+  const float font = ImGui::GetFontSize();
+  EXPECT_FLOAT_EQ(ImGui::GetIO().Fonts->Fonts[0]->FontSize, font);
+  const double menu = app().workspace().menuBarHeight(), bar = app().workspace().toolBarHeight();
+  const double column = app().workspace().columnWidth(Edge::Right);
+  const double button = app().toolButton(ToolButton::Paint).width();
+
+  app_.reset();
+  window_.close();
+  std::string error;
+  ASSERT_TRUE(window_.open("test", 1280, 800, error, 2.0f)) << error;
+  app_.emplace(window_, options_);
+  startEmpty(dir_.file("p.json"));
+  EXPECT_FLOAT_EQ(ImGui::GetFontSize(), 2 * font);
+  EXPECT_FLOAT_EQ(ImGui::GetIO().Fonts->Fonts[0]->FontSize, 2 * font);
+  EXPECT_DOUBLE_EQ(app().workspace().menuBarHeight(), 2 * menu);
+  EXPECT_DOUBLE_EQ(app().workspace().toolBarHeight(), 2 * bar);
+  EXPECT_DOUBLE_EQ(app().workspace().columnWidth(Edge::Right), 2 * column);
+  EXPECT_NEAR(app().toolButton(ToolButton::Paint).width(), 2 * button, 1);
+  ImGuiWindow* menuBar = ImGui::FindWindowByName("##MainMenuBar");
+  ASSERT_NE(menuBar, nullptr);
+  EXPECT_NEAR(menuBar->Size.y, app().workspace().menuBarHeight(), 1) << "as drawn";
 }
 
 TEST_F(AppTest, SaveAsFromTheShortcutAndTheMenuIsOneCommand) {
@@ -1945,6 +2131,12 @@ TEST(AppArgs, ShadingAndTheFileAreReadInAnyOrder) {
     EXPECT_TRUE(args->help);
   }
   EXPECT_NE(std::string(kAppUsage).find("--shading auto|cpu|gpu"), std::string::npos);
+  args = parseAppArgs({"--ui-scale", "1.5", "p.json"}, error);
+  ASSERT_TRUE(args) << error;
+  EXPECT_EQ(args->uiScale, 1.5f);
+  args = parseAppArgs({"--ui-scale", "auto"}, error);
+  ASSERT_TRUE(args) << error;
+  EXPECT_FALSE(args->uiScale);
 }
 
 TEST(AppArgs, ABadShadingAnUnknownOptionOrASecondFileIsRefusedSayingWhy) {
@@ -1954,6 +2146,10 @@ TEST(AppArgs, ABadShadingAnUnknownOptionOrASecondFileIsRefusedSayingWhy) {
       {{"--shading", "cpu", "--shading", "gpu"}, "--shading given twice"},
       {{"--bogus"}, "unknown option --bogus"},
       {{"a.json", "b.json"}, "unexpected argument b.json (one FILE at most)"},
+      {{"--ui-scale"}, "--ui-scale needs a value: auto, or a number from 0.5 to 4"},
+      {{"--ui-scale", "9"}, "--ui-scale 9: give auto, or a number from 0.5 to 4"},
+      {{"--ui-scale", "2x"}, "--ui-scale 2x: give auto, or a number from 0.5 to 4"},
+      {{"--ui-scale", "2", "--ui-scale", "1"}, "--ui-scale given twice"},
   };
   for (const auto& [args, message] : cases) {
     std::string error;

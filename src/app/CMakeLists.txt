@@ -25,12 +25,15 @@ add_library(waterpaint_app_core
   replay_player.cpp
   sim_thread.cpp
   stroke.cpp
+  theme.cpp
   view.cpp
+  tool_bar.cpp
   window.cpp
+  workspace.cpp
 )
 target_include_directories(waterpaint_app_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(waterpaint_app_core
-  PUBLIC waterpaint_io waterpaint_seed waterpaint_render waterpaint_render_panel waterpaint_replay SDL2::SDL2 PkgConfig::IMGUI OpenGL::GL
+  PUBLIC waterpaint_io waterpaint_seed waterpaint_render waterpaint_render_panel waterpaint_replay SDL2::SDL2 PkgConfig::IMGUI OpenGL::GL nlohmann_json::nlohmann_json
          Threads::Threads)
 # The default painting: assets/ next to the program (an installed copy), else the source
 # tree's assets/ (a build tree). See README.md, "The app".

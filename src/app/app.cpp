@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 namespace wp {
@@ -30,7 +31,7 @@ bool ctrlDown(Uint16 mod) {
 template <class Asking, class Body>
 void drawQuestion(const char* title, bool mayOpen, Asking asking, Body body) {
   if (mayOpen && asking() && !ImGui::IsPopupOpen(title)) ImGui::OpenPopup(title);
-  ImGui::SetNextWindowSize(ImVec2(520, 0), ImGuiCond_Appearing);
+  ImGui::SetNextWindowSize(ImVec2(ImGui::GetFontSize() * 36, 0), ImGuiCond_Appearing);
   if (!ImGui::BeginPopupModal(title, nullptr)) return;
   ImGui::PushTextWrapPos(0.0f);
   body();
@@ -70,16 +71,24 @@ App::App(Window& window, const AppOptions& options)
       FileCommands::Hooks{
           .message = [this](const std::string& text) { showMessage(text); },
           .loaded = [this] { loadIntoSim(); },
-          .fitView = [this] { fitToWindow(view(), screen(), session_.document.painting.canvas); },
+          .fitView = [this] { fitView(); },
           .quit = [this] { running_ = false; },
           .reflow = [this] { startReflow(); },
           .importPicture = [this](const std::string& file) { startImport(file); },
           .exportPng = [this](const std::string& file, double scale) { exportPng(file, scale); },
           .exportVideo = [this](const std::string& file) { startVideoExport(file); },
-          .opened = [this] { checkPicture(); },
+          .opened = [this] { opened(); },
           .locatedPicture = [this](const std::string& file) { usePicture(file); },
       });
   waitWhenIdle_ = options.waitWhenIdle;
+  workspace_ = Workspace(window.uiScale().scale);
+  settingsFile_ = options.settingsFile.empty() ? defaultSettingsPath() : options.settingsFile;
+  // A settings file that makes no sense costs nothing: the default layout, and why.
+  Layout layout;
+  if (std::string error; !loadLayout(settingsFile_, layout, error))
+    std::fprintf(stderr, "waterpaint: %s\n", error.c_str());
+  workspace_.setLayout(layout);
+  savedLayout_ = layout;
   nextAutosave_ = SDL_GetTicks64() + autosaveIntervalMs_;
   shadingChoice_ = options.shading;
   renderer_ = std::make_unique<WaterRenderer>(loadShaderSources(), shadingChoice_);
@@ -90,6 +99,19 @@ App::App(Window& window, const AppOptions& options)
 }
 
 App::~App() = default;
+
+void App::fitView() {
+  fitToWindow(view(), screen(), freeArea(), session_.document.painting.canvas);
+}
+
+void App::keepLayout() {
+  // Written once the user lets go (a column's resize is many frames of change).
+  if (workspace_.layout() == savedLayout_ || ImGui::IsMouseDown(ImGuiMouseButton_Left)) return;
+  savedLayout_ = workspace_.layout();
+  std::string error;
+  if (!saveLayout(settingsFile_, savedLayout_, error))
+    std::fprintf(stderr, "waterpaint: the panels' layout was not kept: %s\n", error.c_str());
+}
 
 ScreenSize App::screen() const {
   int w = 0, h = 0;
@@ -103,6 +125,7 @@ void App::start(const std::string& file) {
     const std::string demo = defaultPaintingPath();
     if (session_.open(demo, error)) {
       session_.path.clear();  // the demo stays as it is: Save asks where to put the copy
+      opened();
     } else {
       session_.reset();
       showMessage(error);
@@ -111,13 +134,13 @@ void App::start(const std::string& file) {
     // A picture given on the command line is imported as contours into a new painting, as
     // one dropped on the window is.
     session_.reset();
-    fitToWindow(view(), screen(), session_.document.painting.canvas);
+    fitView();
     startImport(file);
   } else {
     std::error_code ec;
     if (!fs::exists(file, ec)) {
       session_.resetAs(file);
-      fitToWindow(view(), screen(), session_.document.painting.canvas);
+      fitView();
     } else {
       session_.reset();
       files_->perform(FileCommands::Command::Open, file);  // a big one behind a progress bar
@@ -131,6 +154,16 @@ void App::start(const std::string& file) {
   std::error_code ec;
   if (file.empty() && !recent_->files().empty() && fs::exists(recent_->files().front(), ec))
     offeredLast_ = recent_->files().front();
+}
+
+void App::opened() {
+  // A painting saved with a view of its own is shown so; one without (the demo, a painting
+  // written by a script) is fitted into the free area.
+  const ViewSettings unviewed;
+  if (view().zoom == unviewed.zoom && view().centerX == unviewed.centerX &&
+      view().centerY == unviewed.centerY)
+    fitView();
+  checkPicture();
 }
 
 // A painting just opened from its file: a missing picture is said (for the artist: the
@@ -396,7 +429,8 @@ void App::drawVideoExport() {
     const auto done = video_->framesDone();
     ImGui::Text("The time-lapse, frame %llu of %llu", static_cast<unsigned long long>(done),
                 static_cast<unsigned long long>(total));
-    ImGui::ProgressBar(static_cast<float>(done) / static_cast<float>(total), ImVec2(320, 0));
+    ImGui::ProgressBar(static_cast<float>(done) / static_cast<float>(total),
+                       ImVec2(ImGui::GetFontSize() * 21, 0));
     if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
       cancelVideoExport();
       ImGui::CloseCurrentPopup();
@@ -636,6 +670,9 @@ void App::handleKey(const SDL_KeyboardEvent& key) {
     case SDLK_y:
       if (ctrl) redo();
       break;
+    case SDLK_0:
+      if (ctrl) fitView();
+      break;
     case SDLK_SPACE:
       if (replay_) {
         replay_->playing = !replay_->playing;
@@ -789,10 +826,13 @@ void App::endFrame() {
 
 void App::buildUi() {
   panelRects_.clear();
+  toolButtons_ = {};
   if (panelsShown_) {  // Tab: the painting alone; what a task opens (import, replay) stays
     drawMenu();
+    drawToolBar();
     drawPanels();
   }
+  keepLayout();
   drawImport();
   drawHelpWindow(&helpOpen_, [this] { panelRects_.note(); });
   drawReplay();
@@ -810,8 +850,8 @@ void App::buildUi() {
 
 void App::drawMenu() {
   const MenuChoice choice = drawMenuBar(
-      MenuState{recent_->files(), sim_->current()->historyLength > 0, replay_ != nullptr,
-                session_.undo.undoCount(), session_.undo.redoCount()},
+      MenuState{recent_->files(), workspace_, sim_->current()->historyLength > 0,
+                replay_ != nullptr, session_.undo.undoCount(), session_.undo.redoCount()},
       panelRects_);
   switch (choice.command) {
     case MenuCommand::None: break;
@@ -835,34 +875,59 @@ void App::drawMenu() {
     case MenuCommand::Undo: undo(); break;
     case MenuCommand::Redo: redo(); break;
     case MenuCommand::Help: showHelp(); break;
+    case MenuCommand::HidePanels: panelsShown_ = false; break;
   }
+}
+
+void App::drawToolBar() {
+  const ToolBarChoice choice = wp::drawToolBar(
+      brush(),
+      ToolBarState{sim_->playing(), replay_ != nullptr, session_.undo.undoCount(),
+                   session_.undo.redoCount()},
+      static_cast<float>(workspace_.menuBarHeight()), static_cast<float>(screen().width),
+      static_cast<float>(workspace_.toolBarHeight()), panelRects_);
+  toolButtons_ = choice.buttons;
+  if (choice.togglePlay) sim_->setPlaying(!sim_->playing());
+  if (choice.undo) undo();
+  if (choice.redo) redo();
 }
 
 void App::drawPanels() {
   const ScreenSize s = screen();
   const std::shared_ptr<const SimState> live = sim_->current();
   const bool replaying = replay_ != nullptr;
-  drawBrushPanel(brush(), panelRects_);
-  drawSimulationPanel(*sim_, replaying, panelRects_);
-  const MethodChoice method = drawMethodWindow(method_, *live, replaying, panelRects_);
-  if (method.apply) applyParams(method.params);
-  if (method.reflow) reflow();
-  drawStatsPanel(Stats{live->water.size(), live->regions, live->step, sim_->msPerStep(),
-                       idle() && waitWhenIdle_, frameMs_, session_.undo.undoCount(),
-                       renderer_->shading(), renderer_->glRenderer()},
-                 s, panelRects_);
-  drawViewPanel(view(), s, session_.document.painting.canvas, touchNavigates_, panelRects_);
-  switch (drawRenderWindow(session_.document.sheet, session_.document.render, view(), session_.path,
-                           s, panelRects_)) {
-    case PictureChoice::Embed: embedPicture(); break;
-    case PictureChoice::Link: linkPicture(); break;
-    case PictureChoice::None: break;
-  }
+  workspace_.drawColumns(s, panelRects_, [&](PanelId id) {
+    switch (id) {
+      case PanelId::Method: {
+        const MethodChoice method = drawMethodWindow(method_, *live, replaying);
+        if (method.apply) applyParams(method.params);
+        if (method.reflow) reflow();
+        break;
+      }
+      case PanelId::Simulation: drawSimulationPanel(*sim_, replaying); break;
+      case PanelId::View:
+        drawViewPanel(view(), s, freeArea(), session_.document.painting.canvas, touchNavigates_);
+        break;
+      case PanelId::Render:
+        switch (drawRenderWindow(session_.document.sheet, session_.document.render, view(),
+                                 session_.path)) {
+          case PictureChoice::Embed: embedPicture(); break;
+          case PictureChoice::Link: linkPicture(); break;
+          case PictureChoice::None: break;
+        }
+        break;
+      case PanelId::Stats:
+        drawStatsPanel(Stats{live->water.size(), live->regions, live->step, sim_->msPerStep(),
+                             idle() && waitWhenIdle_, frameMs_, session_.undo.undoCount(),
+                             renderer_->shading(), renderer_->glRenderer()});
+        break;
+    }
+  });
 }
 
 void App::drawImport() {
   if (!import_.active()) return;
-  const ImportChoice choice = drawImportPanel(import_, panelRects_);
+  const ImportChoice choice = drawImportPanel(import_, freeArea(), panelRects_);
   if (choice == ImportChoice::Apply) applyImport();
   if (choice == ImportChoice::Cancel) import_.cancel();
   if (import_.active()) {
@@ -872,7 +937,7 @@ void App::drawImport() {
 
 void App::drawReplay() {
   if (!replay_) return;
-  const ReplayChoice choice = drawReplayPanel(*replay_, screen(), panelRects_);
+  const ReplayChoice choice = drawReplayPanel(*replay_, freeArea(), panelRects_);
   if (choice.leave) leaveReplay();
   if (choice.exportTimeLapse) files_->browseToExportVideo();
 }
@@ -947,7 +1012,7 @@ void App::drawModals() {
     ImGui::OpenPopup("Waterpaint");
     messageShown_ = true;
   }
-  ImGui::SetNextWindowSize(ImVec2(520, 0), ImGuiCond_Appearing);
+  ImGui::SetNextWindowSize(ImVec2(ImGui::GetFontSize() * 36, 0), ImGuiCond_Appearing);
   if (ImGui::BeginPopupModal("Waterpaint", nullptr)) {
     ImGui::PushTextWrapPos(0.0f);
     ImGui::TextUnformatted(message_.c_str());

@@ -15,14 +15,17 @@
 #include "app/recent_files.h"
 #include "app/replay_player.h"
 #include "app/sim_thread.h"
+#include "app/tool_bar.h"
 #include "app/view.h"
 #include "app/window.h"
+#include "app/workspace.h"
 #include "render/water_renderer.h"
 #include "replay/time_lapse.h"
 
 #include <SDL.h>
 #include <imgui.h>
 
+#include <array>
 #include <map>
 #include <memory>
 #include <string>
@@ -44,6 +47,8 @@ struct AppOptions {
   bool waitWhenIdle = true;
   // The renderer's backend (waterpaint --shading), for the window and the exports alike.
   ShadingChoice shading = ShadingChoice::Auto;
+  // The app's settings (the panels' layout, workspace.h); empty: defaultSettingsPath().
+  std::string settingsFile;
 };
 
 // The painting that shows off the method, opened when the app starts without a file:
@@ -128,8 +133,17 @@ class App {
   FileCommands& files() { return *files_; }
   void showHelp() { helpOpen_ = true; }  // Help > Shortcuts, tools and parameters (F1)
   bool helpShown() const { return helpOpen_; }
-  // Tab: the panels and the menu bar hidden (the painting alone), or shown.
+  // Tab: the panels, the tool bar and the menu bar hidden (the painting alone), or shown.
   bool panelsShown() const { return panelsShown_; }
+  // The docked panels, where they are and which are folded (saved in the settings file
+  // whenever it changes), and the area they leave for the canvas.
+  Workspace& workspace() { return workspace_; }
+  ScreenRect freeArea() const { return workspace_.freeArea(screen(), panelsShown_); }
+  // Where the tool bar drew `button` last frame (nothing while the panels are hidden).
+  ScreenRect toolButton(ToolButton button) const { return toolButtons_[static_cast<int>(button)]; }
+  // View > Fit to window (Ctrl+0), and the first view of a painting: the whole canvas in the free
+  // area.
+  void fitView();
   // The Method panel's edit of one field: applied (one undo step per drag) when valid.
   bool editMethod(MethodField field, double value);
   // As a click on the Method panel's cohesion choice: one undo step.
@@ -213,6 +227,8 @@ class App {
 
   void buildUi();
   void drawMenu();
+  void drawToolBar();
+  void keepLayout();  // writes the settings file when the layout changed
   void drawPanels();
   void drawImport();
   void drawReplay();
@@ -240,6 +256,7 @@ class App {
   // not drawn, however the painting names it (Save As elsewhere renames it).
   std::string hiddenPicture_;
   bool askingOutside_ = false;
+  void opened();  // a painting just opened: its first view, its picture checked
   void checkPicture();
   Document withoutHiddenPicture(Document d) const;
   Uint64 autosaveIntervalMs_ = 30000;
@@ -267,6 +284,10 @@ class App {
   bool eventsThisFrame_ = false, waited_ = false;
   bool helpOpen_ = false;
   bool panelsShown_ = true;
+  Workspace workspace_;
+  std::array<ScreenRect, kToolButtonCount> toolButtons_{};
+  std::string settingsFile_;
+  Layout savedLayout_;                     // as the settings file has it
   std::unique_ptr<RecentFiles> recent_;    // in the recovery folder
   std::string recentNoted_;                // the session's path when last put in the list
   std::vector<SDL_Event> keyUpsHeldBack_;  // for the next frame (processEvents)

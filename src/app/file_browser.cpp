@@ -56,7 +56,8 @@ std::optional<std::string> FileBrowser::draw() {
     visible_ = true;
   }
   std::optional<std::string> chosen;
-  ImGui::SetNextWindowSize(ImVec2(560, 420), ImGuiCond_Appearing);
+  ImGui::SetNextWindowSize(ImVec2(ImGui::GetFontSize() * 38, ImGui::GetFontSize() * 28),
+                           ImGuiCond_Appearing);
   if (!ImGui::BeginPopupModal(title, nullptr)) {
     visible_ = false;
     return chosen;

@@ -200,7 +200,7 @@ void FileCommands::drawJob() {
     ImGui::TextUnformatted((job_->label + "...").c_str());
     // The readers report no progress of their own: the bar follows the expected time.
     ImGui::ProgressBar(static_cast<float>(std::min(0.95, elapsed / job_->expectedSeconds)),
-                       ImVec2(320, 0));
+                       ImVec2(ImGui::GetFontSize() * 21, 0));
     const bool ready = job_->done.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
     std::function<void()> finish;
     if (ready) {

@@ -40,6 +40,7 @@ constexpr Row kShortcuts[] = {
     {"[  ]  or wheel", "brush radius"},
     {"Ctrl+wheel", "zoom about the pointer"},
     {"middle drag", "pan"},
+    {"Ctrl+0", "fit the painting into the space the panels leave"},
     {"Space", "play / pause the simulation (the replay, in File > Replay)"},
     {"Escape", "leave the replay"},
     {"Ctrl+Z", "undo (a stroke, or a parameter change)"},
@@ -48,7 +49,8 @@ constexpr Row kShortcuts[] = {
     {"Ctrl+O", "open a painting (File > Open Recent: the last ones)"},
     {"Ctrl+S, Ctrl+Shift+S", "save, save as"},
     {"F1", "this window"},
-    {"Tab", "hide or show the panels and the menu bar: the painting alone"},
+    {"Tab", "hide or show the panels, the tool bar and the menu bar: the painting alone"},
+    {"right click a panel's title", "move it to the other edge, or hide it (Panels menu: all)"},
     {"Escape", "cancel a file dialog or the unsaved-changes question"},
 };
 
@@ -68,7 +70,8 @@ constexpr Row kFiles[] = {
 
 void drawHelpWindow(bool* open, const std::function<void()>& inside) {
   if (!*open) return;
-  ImGui::SetNextWindowSize(ImVec2(560, 520), ImGuiCond_FirstUseEver);
+  const float em = ImGui::GetFontSize();
+  ImGui::SetNextWindowSize(ImVec2(em * 38, em * 34), ImGuiCond_FirstUseEver);
   const bool expanded = ImGui::Begin("Help", open);
   inside();
   if (!expanded) {

@@ -1,5 +1,5 @@
-// waterpaint [--shading auto|cpu|gpu] [FILE]: the painting app. Everything but this loop is
-// in waterpaint_app_core (the arguments: app_args.h).
+// waterpaint [--shading auto|cpu|gpu] [--ui-scale S] [FILE]: the painting app. Everything but this
+// loop is in waterpaint_app_core (the arguments: app_args.h).
 #include "app/app.h"
 #include "app/app_args.h"
 
@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   wp::Window window;
-  if (!window.open("Waterpaint", 1280, 800, error)) {
+  if (!window.open("Waterpaint", 1280, 800, error, args->uiScale)) {
     std::fprintf(stderr, "error: %s\n", error.c_str());
     return 1;
   }

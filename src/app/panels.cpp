@@ -9,12 +9,6 @@
 namespace wp {
 namespace fs = std::filesystem;
 
-namespace {
-
-constexpr float kPanelWidth = 390.0f;
-
-}  // namespace
-
 void PanelRects::note() {
   const ImVec2 p = ImGui::GetWindowPos(), s = ImGui::GetWindowSize();
   rects_.push_back(ImVec4(p.x, p.y, p.x + s.x, p.y + s.y));
@@ -74,6 +68,12 @@ MenuChoice drawMenuBar(const MenuState& state, PanelRects& rects) {
       pick(MenuCommand::Redo);
     ImGui::EndMenu();
   }
+  if (ImGui::BeginMenu("Panels")) {
+    state.workspace.drawMenuItems();
+    ImGui::Separator();
+    if (ImGui::MenuItem("Hide the panels", "Tab")) pick(MenuCommand::HidePanels);
+    ImGui::EndMenu();
+  }
   if (ImGui::BeginMenu("Help")) {
     if (ImGui::MenuItem("Shortcuts, tools and parameters", "F1")) pick(MenuCommand::Help);
     ImGui::EndMenu();
@@ -84,156 +84,100 @@ MenuChoice drawMenuBar(const MenuState& state, PanelRects& rects) {
 
 // ---- the side panels ------------------------------------------------------------------
 
-void drawBrushPanel(BrushSettings& brush, PanelRects& rects) {
-  ImGui::SetNextWindowPos(ImVec2(10, 30), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSizeConstraints(ImVec2(kPanelWidth, 0), ImVec2(kPanelWidth, 10000));
-  if (ImGui::Begin("Brush", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    int tool = static_cast<int>(brush.tool);
-    ImGui::RadioButton("Paint (1)", &tool, static_cast<int>(BrushMode::Paint));
-    ImGui::SameLine();
-    ImGui::RadioButton("Push (2)", &tool, static_cast<int>(BrushMode::Push));
-    ImGui::SameLine();
-    ImGui::RadioButton("Erase (3)", &tool, static_cast<int>(BrushMode::Erase));
-    brush.tool = static_cast<BrushMode>(tool);
-    double radius = brush.radius;
-    if (ImGui::SliderScalar("radius ([ ])", ImGuiDataType_Double, &radius, &kMinBrushRadius,
-                            &kMaxBrushRadius, "%.1f", ImGuiSliderFlags_Logarithmic)) {
-      brush.radius = radius;
-    }
-    ImGui::SliderScalar("flow", ImGuiDataType_Double, &brush.flow, &kMinBrushFlow, &kMaxBrushFlow,
-                        "%.2f", ImGuiSliderFlags_Logarithmic);
+void drawSimulationPanel(SimThread& sim, bool replaying) {
+  ImGui::BeginDisabled(replaying);  // the painting waits while the replay plays
+  if (ImGui::Button("Step")) sim.requestSteps(1);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("One step of the method");
+  double speed = sim.stepsPerSecond();
+  const double minSpeed = 0.5, maxSpeed = 240;
+  if (ImGui::SliderScalar("steps/s", ImGuiDataType_Double, &speed, &minSpeed, &maxSpeed, "%.1f",
+                          ImGuiSliderFlags_Logarithmic)) {
+    sim.setStepsPerSecond(speed);
   }
-  rects.note();
-  ImGui::End();
+  int kind = sim.stepper() == StepperKind::Reference ? 0 : 1;
+  const char* kinds[] = {"reference", "fast"};
+  if (ImGui::Combo("stepper", &kind, kinds, 2))
+    sim.setStepper(kind == 0 ? StepperKind::Reference : StepperKind::Fast);
+  ImGui::EndDisabled();
 }
 
-void drawSimulationPanel(SimThread& sim, bool replaying, PanelRects& rects) {
-  ImGui::SetNextWindowPos(ImVec2(10, 160), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSizeConstraints(ImVec2(kPanelWidth, 0), ImVec2(kPanelWidth, 10000));
-  if (ImGui::Begin("Simulation", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::BeginDisabled(replaying);  // the painting waits while the replay plays
-    const bool playing = sim.playing();
-    if (ImGui::Button(playing ? "Pause (Space)" : "Play (Space)")) sim.setPlaying(!playing);
-    ImGui::SameLine();
-    if (ImGui::Button("Step")) sim.requestSteps(1);
-    double speed = sim.stepsPerSecond();
-    const double minSpeed = 0.5, maxSpeed = 240;
-    if (ImGui::SliderScalar("steps/s", ImGuiDataType_Double, &speed, &minSpeed, &maxSpeed, "%.1f",
-                            ImGuiSliderFlags_Logarithmic)) {
-      sim.setStepsPerSecond(speed);
-    }
-    int kind = sim.stepper() == StepperKind::Reference ? 0 : 1;
-    const char* kinds[] = {"reference", "fast"};
-    if (ImGui::Combo("stepper", &kind, kinds, 2))
-      sim.setStepper(kind == 0 ? StepperKind::Reference : StepperKind::Fast);
-    ImGui::EndDisabled();
-  }
-  rects.note();
-  ImGui::End();
-}
-
-MethodChoice drawMethodWindow(MethodEdit& method, const SimState& live, bool replaying,
-                              PanelRects& rects) {
+MethodChoice drawMethodWindow(MethodEdit& method, const SimState& live, bool replaying) {
   MethodChoice choice;
-  ImGui::SetNextWindowPos(ImVec2(10, 290), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSizeConstraints(ImVec2(kPanelWidth, 0), ImVec2(kPanelWidth, 10000));
-  if (ImGui::Begin("Method", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    choice.apply = drawMethodPanel(method, live.params, choice.params) && !replaying;
-    // The same gestures again under the parameters above (issue 16): a new painting.
-    ImGui::BeginDisabled(live.historyLength == 0 || replaying);
-    choice.reflow = ImGui::Button("Re-flow the whole painting with these");
-    ImGui::EndDisabled();
-    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-      ImGui::SetTooltip(
-          "Replays every stroke and step from the start under these parameters,\n"
-          "as a new untitled painting. The painting's file stays as it is.");
-  }
-  rects.note();
-  ImGui::End();
+  choice.apply = drawMethodPanel(method, live.params, choice.params) && !replaying;
+  // The same gestures again under the parameters above: a new painting.
+  ImGui::BeginDisabled(live.historyLength == 0 || replaying);
+  choice.reflow = ImGui::Button("Re-flow the whole painting with these");
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip(
+        "Replays every stroke and step from the start under these parameters,\n"
+        "as a new untitled painting. The painting's file stays as it is.");
   return choice;
 }
 
-void drawStatsPanel(const Stats& stats, const ScreenSize& screen, PanelRects& rects) {
-  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(screen.width) - 10, 30), ImGuiCond_FirstUseEver,
-                          ImVec2(1, 0));
-  if (ImGui::Begin("Stats", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::Text("particles  %zu", stats.particles);
-    ImGui::Text("regions    %zu", stats.regions);
-    ImGui::Text("step       %llu", static_cast<unsigned long long>(stats.step));
-    ImGui::Text("ms/step    %.2f", stats.msPerStep);
-    if (stats.idle)
-      ImGui::TextUnformatted("fps        idle");
-    else
-      ImGui::Text("fps        %.1f (%.1f ms)", stats.frameMs > 0 ? 1000.0 / stats.frameMs : 0.0,
-                  stats.frameMs);
-    ImGui::Text("undo       %zu", stats.undoCount);
-    // Which backend shades the water (waterpaint --shading), and on what: a software GL
-    // such as llvmpipe is why Auto chose the CPU.
-    ImGui::Text("shading    %s", stats.shading == Shading::Gpu ? "GPU" : "CPU");
-    ImGui::Text("GL         %s", stats.glRenderer.c_str());
-  }
-  rects.note();
-  ImGui::End();
+void drawStatsPanel(const Stats& stats) {
+  ImGui::Text("particles  %zu", stats.particles);
+  ImGui::Text("regions    %zu", stats.regions);
+  ImGui::Text("step       %llu", static_cast<unsigned long long>(stats.step));
+  ImGui::Text("ms/step    %.2f", stats.msPerStep);
+  if (stats.idle)
+    ImGui::TextUnformatted("fps        idle");
+  else
+    ImGui::Text("fps        %.1f (%.1f ms)", stats.frameMs > 0 ? 1000.0 / stats.frameMs : 0.0,
+                stats.frameMs);
+  ImGui::Text("undo       %zu", stats.undoCount);
+  // Which backend shades the water (waterpaint --shading), and on what: a software GL
+  // such as llvmpipe is why Auto chose the CPU.
+  ImGui::Text("shading    %s", stats.shading == Shading::Gpu ? "GPU" : "CPU");
+  ImGui::TextWrapped("GL         %s", stats.glRenderer.c_str());
 }
 
-void drawViewPanel(ViewSettings& view, const ScreenSize& s, const Canvas& canvas,
-                   bool& fingersNavigate, PanelRects& rects) {
-  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(s.width) - 10, 190), ImGuiCond_FirstUseEver,
-                          ImVec2(1, 0));
-  if (ImGui::Begin("View", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    double zoom = view.zoom;
-    if (ImGui::SliderScalar("zoom", ImGuiDataType_Double, &zoom, &kMinZoom, &kMaxZoom, "%.2f",
-                            ImGuiSliderFlags_Logarithmic)) {
-      zoomAt(view, s, Vec2(s.width * 0.5, s.height * 0.5), zoom / view.zoom);
-    }
-    if (ImGui::Button("Fit to window")) fitToWindow(view, s, canvas);
-    ImGui::Checkbox("particles by region", &view.showParticles);
-    ImGui::Checkbox("fingers pan and pinch", &fingersNavigate);
-    ImGui::TextDisabled("Ctrl+wheel zoom, middle drag pan");
+void drawViewPanel(ViewSettings& view, const ScreenSize& s, const ScreenRect& free,
+                   const Canvas& canvas, bool& fingersNavigate) {
+  double zoom = view.zoom;
+  if (ImGui::SliderScalar("zoom", ImGuiDataType_Double, &zoom, &kMinZoom, &kMaxZoom, "%.2f",
+                          ImGuiSliderFlags_Logarithmic)) {
+    zoomAt(view, s, Vec2((free.x0 + free.x1) * 0.5, (free.y0 + free.y1) * 0.5), zoom / view.zoom);
   }
-  rects.note();
-  ImGui::End();
+  if (ImGui::Button("Fit to window")) fitToWindow(view, s, free, canvas);
+  ImGui::Checkbox("particles by region", &view.showParticles);
+  ImGui::Checkbox("fingers pan and pinch", &fingersNavigate);
+  ImGui::TextDisabled("Ctrl+wheel zoom, middle drag pan");
 }
 
 PictureChoice drawRenderWindow(SheetSettings& sheet, RenderSettings& render, ViewSettings& view,
-                               const std::string& paintingPath, const ScreenSize& s,
-                               PanelRects& rects) {
+                               const std::string& paintingPath) {
   PictureChoice choice = PictureChoice::None;
-  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(s.width) - 10, 350), ImGuiCond_FirstUseEver,
-                          ImVec2(1, 0));
-  ImGui::SetNextWindowSizeConstraints(ImVec2(kPanelWidth, 0), ImVec2(kPanelWidth, 10000));
-  ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);  // out of the painting's way
-  if (ImGui::Begin("Render", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    // Right under the underlay's name: whether it travels with the painting.
-    renderPanel(sheet, render, view, [&] {
-      if (sheet.picture) {
-        ImGui::TextWrapped(
-            "Embedded in the painting (%s, %.0f KB): it goes wherever the "
-            "painting goes.",
-            sheet.picture->type == "png" ? "PNG" : "JPEG",
-            static_cast<double>(sheet.picture->bytes.size()) / 1024.0);
-        if (ImGui::Button("Link to the file")) choice = PictureChoice::Link;
-      } else {
-        std::error_code ec;
-        const auto bytes = fs::file_size(resolveUnderlay(paintingPath, sheet.underlay), ec);
-        ImGui::TextWrapped(
-            "Linked to its file (%s): send the file with the painting, or "
-            "embed it.",
-            ec ? "not there" : (std::to_string(bytes / 1024) + " KB").c_str());
-        if (ImGui::Button("Embed the picture")) choice = PictureChoice::Embed;
-      }
-    });
-  }
-  rects.note();
-  ImGui::End();
+  // Right under the underlay's name: whether it travels with the painting.
+  renderPanel(sheet, render, view, [&] {
+    if (sheet.picture) {
+      ImGui::TextWrapped(
+          "Embedded in the painting (%s, %.0f KB): it goes wherever the "
+          "painting goes.",
+          sheet.picture->type == "png" ? "PNG" : "JPEG",
+          static_cast<double>(sheet.picture->bytes.size()) / 1024.0);
+      if (ImGui::Button("Link to the file")) choice = PictureChoice::Link;
+    } else {
+      std::error_code ec;
+      const auto bytes = fs::file_size(resolveUnderlay(paintingPath, sheet.underlay), ec);
+      ImGui::TextWrapped(
+          "Linked to its file (%s): send the file with the painting, or "
+          "embed it.",
+          ec ? "not there" : (std::to_string(bytes / 1024) + " KB").c_str());
+      if (ImGui::Button("Embed the picture")) choice = PictureChoice::Embed;
+    }
+  });
   return choice;
 }
 
 // ---- panels that come and go ----------------------------------------------------------
 
-ImportChoice drawImportPanel(ContourImport& import, PanelRects& rects) {
+ImportChoice drawImportPanel(ContourImport& import, const ScreenRect& free, PanelRects& rects) {
   ImportChoice choice = ImportChoice::None;
-  ImGui::SetNextWindowPos(ImVec2(420, 30), ImGuiCond_FirstUseEver);
+  const float em = ImGui::GetFontSize();
+  ImGui::SetNextWindowPos(
+      ImVec2(static_cast<float>(free.x0) + em, static_cast<float>(free.y0) + em),
+      ImGuiCond_Appearing);
   bool open = true;
   if (ImGui::Begin("Import contour picture", &open, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::TextUnformatted(fs::path(import.path()).filename().string().c_str());
@@ -338,12 +282,13 @@ void drawImportPreview(const ContourImport& import, const ViewSettings& view,
   }
 }
 
-ReplayChoice drawReplayPanel(ReplayPlayer& r, const ScreenSize& s, PanelRects& rects) {
+ReplayChoice drawReplayPanel(ReplayPlayer& r, const ScreenRect& free, PanelRects& rects) {
   ReplayChoice choice;
-  ImGui::SetNextWindowPos(
-      ImVec2(static_cast<float>(s.width * 0.5), static_cast<float>(s.height) - 10),
-      ImGuiCond_Always, ImVec2(0.5f, 1));
-  ImGui::SetNextWindowSize(ImVec2(520, 0));
+  const float em = ImGui::GetFontSize();
+  ImGui::SetNextWindowPos(ImVec2(static_cast<float>((free.x0 + free.x1) * 0.5),
+                                 static_cast<float>(free.y1) - em * 0.7f),
+                          ImGuiCond_Always, ImVec2(0.5f, 1));
+  ImGui::SetNextWindowSize(ImVec2(std::min(em * 35, static_cast<float>(free.width())), 0));
   if (ImGui::Begin("Replay", nullptr, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoMove)) {
     const bool atEnd = r.tick() >= r.totalTicks();
     if (ImGui::Button(r.playing ? "Pause (Space)" : atEnd ? "Play again" : "Play (Space)")) {
@@ -352,7 +297,7 @@ ReplayChoice drawReplayPanel(ReplayPlayer& r, const ScreenSize& s, PanelRects& r
     }
     ImGui::SameLine();
     const double minSpeed = 1, maxSpeed = 50;
-    ImGui::SetNextItemWidth(160);
+    ImGui::SetNextItemWidth(em * 10);
     ImGui::SliderScalar("speed", ImGuiDataType_Double, &r.speed, &minSpeed, &maxSpeed, "%.0fx",
                         ImGuiSliderFlags_Logarithmic);
     ImGui::SameLine();

@@ -9,6 +9,7 @@
 #include "app/replay_player.h"
 #include "app/sim_thread.h"
 #include "app/view.h"
+#include "app/workspace.h"
 #include "model/document.h"
 #include "render/water_renderer.h"
 
@@ -53,6 +54,7 @@ enum class MenuCommand {
   Undo,
   Redo,
   Help,
+  HidePanels,  // Tab
 };
 struct MenuChoice {
   MenuCommand command = MenuCommand::None;
@@ -60,27 +62,25 @@ struct MenuChoice {
 };
 struct MenuState {
   const std::vector<std::string>& recentFiles;
+  Workspace& workspace;     // the Panels menu
   bool hasHistory = false;  // the painting has something to replay
   bool replaying = false;
   std::size_t undoCount = 0, redoCount = 0;
 };
 MenuChoice drawMenuBar(const MenuState& state, PanelRects& rects);
 
-// ---- the side panels ------------------------------------------------------------------
+// ---- the docked panels' contents (workspace.h docks and folds them) -------------------
 
-// Brush: tool, radius and flow (within model/document.h's ranges).
-void drawBrushPanel(BrushSettings& brush, PanelRects& rects);
-// Simulation: play/pause, a single step, speed, stepper; disabled while `replaying` (the
-// painting waits).
-void drawSimulationPanel(SimThread& sim, bool replaying, PanelRects& rects);
+// Simulation: a single step, speed, stepper; disabled while `replaying` (the painting
+// waits). Play and pause are on the tool bar.
+void drawSimulationPanel(SimThread& sim, bool replaying);
 // Method: the method's parameters (method_panel.h) and the re-flow button.
 struct MethodChoice {
   bool apply = false;  // `params` hold a valid edit
   Params params;
   bool reflow = false;  // "Re-flow the whole painting with these"
 };
-MethodChoice drawMethodWindow(MethodEdit& method, const SimState& live, bool replaying,
-                              PanelRects& rects);
+MethodChoice drawMethodWindow(MethodEdit& method, const SimState& live, bool replaying);
 // Stats: particles, regions, step, ms per step, frames per second ("idle" while the app
 // waits for input), undo steps, the renderer's backend and the GL it runs on.
 struct Stats {
@@ -93,24 +93,23 @@ struct Stats {
   Shading shading = Shading::Cpu;
   std::string glRenderer;  // GL_RENDERER
 };
-void drawStatsPanel(const Stats& stats, const ScreenSize& screen, PanelRects& rects);
-// View: zoom (about the window's centre), fit to window, particles by region, and
-// `fingersNavigate` (fingers pan and pinch instead of painting).
-void drawViewPanel(ViewSettings& view, const ScreenSize& screen, const Canvas& canvas,
-                   bool& fingersNavigate, PanelRects& rects);
-// Render: the renderer's settings (render/render_panel.h), folded at first; and the picture
-// under the water: carried inside the painting or linked to its file, with its size, and
-// the button that changes which (what the user asked for is returned).
+void drawStatsPanel(const Stats& stats);
+// View: zoom (about the free area's centre), fit into the free area, particles by region,
+// and `fingersNavigate` (fingers pan and pinch instead of painting).
+void drawViewPanel(ViewSettings& view, const ScreenSize& screen, const ScreenRect& free,
+                   const Canvas& canvas, bool& fingersNavigate);
+// Render: the renderer's settings (render/render_panel.h); and the picture under the
+// water: carried inside the painting or linked to its file, with its size, and the button
+// that changes which (what the user asked for is returned).
 enum class PictureChoice { None, Embed, Link };
 PictureChoice drawRenderWindow(SheetSettings& sheet, RenderSettings& render, ViewSettings& view,
-                               const std::string& paintingPath, const ScreenSize& screen,
-                               PanelRects& rects);
+                               const std::string& paintingPath);
 
 // ---- panels that come and go ----------------------------------------------------------
 
 // The Import panel, while `import` is active.
 enum class ImportChoice { None, Apply, Cancel };
-ImportChoice drawImportPanel(ContourImport& import, PanelRects& rects);
+ImportChoice drawImportPanel(ContourImport& import, const ScreenRect& free, PanelRects& rects);
 // The preview of an active import: every particle that Apply would add, over the canvas.
 void drawImportPreview(const ContourImport& import, const ViewSettings& view,
                        const ScreenSize& screen, double particleRadius);
@@ -120,7 +119,7 @@ struct ReplayChoice {
   bool leave = false;
   bool exportTimeLapse = false;
 };
-ReplayChoice drawReplayPanel(ReplayPlayer& replay, const ScreenSize& screen, PanelRects& rects);
+ReplayChoice drawReplayPanel(ReplayPlayer& replay, const ScreenRect& free, PanelRects& rects);
 
 // The brush's outline at screen point `at`, coloured by its tool.
 void drawBrushOutline(const BrushSettings& brush, const ViewSettings& view, const Vec2& at);

@@ -27,13 +27,16 @@ void panBy(ViewSettings& view, const Vec2& screenDelta) {
   view.centerY -= screenDelta.y() / view.zoom;
 }
 
-void fitToWindow(ViewSettings& view, const ScreenSize& screen, const Canvas& canvas) {
+void fitToWindow(ViewSettings& view, const ScreenSize& screen, const ScreenRect& area,
+                 const Canvas& canvas) {
   const double margin = 0.95;
+  const double w = std::max(area.width(), 1.0), h = std::max(area.height(), 1.0);
   view.zoom =
-      std::clamp(margin * std::min(screen.width / canvas.width, screen.height / canvas.height),
-                 kMinZoom, kMaxZoom);
-  view.centerX = canvas.width * 0.5;
-  view.centerY = canvas.height * 0.5;
+      std::clamp(margin * std::min(w / canvas.width, h / canvas.height), kMinZoom, kMaxZoom);
+  // The canvas's centre on the area's: canvasToScreen(centre) = area's centre.
+  view.centerX = canvas.width * 0.5 - ((area.x0 + area.x1) * 0.5 - screen.width * 0.5) / view.zoom;
+  view.centerY =
+      canvas.height * 0.5 - ((area.y0 + area.y1) * 0.5 - screen.height * 0.5) / view.zoom;
 }
 
 }  // namespace wp

@@ -12,6 +12,16 @@ struct ScreenSize {
   double width = 1280, height = 800;
 };
 
+// A rectangle in screen points.
+struct ScreenRect {
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  double width() const { return x1 - x0; }
+  double height() const { return y1 - y0; }
+  bool contains(const Vec2& p) const {
+    return p.x() >= x0 && p.x() < x1 && p.y() >= y0 && p.y() < y1;
+  }
+};
+
 Vec2 screenToCanvas(const ViewSettings& view, const ScreenSize& screen, const Vec2& s);
 Vec2 canvasToScreen(const ViewSettings& view, const ScreenSize& screen, const Vec2& c);
 
@@ -21,7 +31,9 @@ inline constexpr double kMinZoom = 0.05, kMaxZoom = 40.0;
 void zoomAt(ViewSettings& view, const ScreenSize& screen, const Vec2& s, double factor);
 // Moves the canvas with the pointer: what was under screen point s is under s + delta.
 void panBy(ViewSettings& view, const Vec2& screenDelta);
-// Shows the whole canvas, centred, with a small margin.
-void fitToWindow(ViewSettings& view, const ScreenSize& screen, const Canvas& canvas);
+// Shows the whole canvas centred in `area` (the part of the window the panels leave free,
+// Workspace::freeArea), with a small margin.
+void fitToWindow(ViewSettings& view, const ScreenSize& screen, const ScreenRect& area,
+                 const Canvas& canvas);
 
 }  // namespace wp

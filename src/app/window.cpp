@@ -6,13 +6,16 @@
 #include <backends/imgui_impl_sdl.h>
 #include <imgui.h>
 
+#include <algorithm>
+
 namespace wp {
 
 Window::~Window() {
   close();
 }
 
-bool Window::open(const std::string& title, int width, int height, std::string& error) {
+bool Window::open(const std::string& title, int width, int height, std::string& error,
+                  std::optional<float> uiScale) {
   if (SDL_Init(SDL_INIT_VIDEO | SDL_INIT_TIMER) != 0) {
     error = std::string("SDL_Init: ") + SDL_GetError();
     return false;
@@ -25,6 +28,18 @@ bool Window::open(const std::string& title, int width, int height, std::string& 
   // Touches arrive as finger events only; the app ignores SDL's mouse copies of them anyway.
   SDL_SetHint(SDL_HINT_TOUCH_MOUSE_EVENTS, "0");
   const Uint32 flags = SDL_WINDOW_OPENGL | SDL_WINDOW_RESIZABLE | SDL_WINDOW_ALLOW_HIGHDPI;
+  // On a dense display the window grows with the UI (the DPI of display 0, as the window
+  // will have it), but never past the display's usable area.
+  const float scale = uiScale ? *uiScale : displayScale(0);
+  SDL_Rect usable{};
+  if (scale > 1) {
+    width = static_cast<int>(static_cast<float>(width) * scale);
+    height = static_cast<int>(static_cast<float>(height) * scale);
+    if (SDL_GetDisplayUsableBounds(0, &usable) == 0 && usable.w > 0 && usable.h > 0) {
+      width = std::min(width, usable.w * 9 / 10);
+      height = std::min(height, usable.h * 9 / 10);
+    }
+  }
   window_ = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, width,
                              height, flags);
   if (!window_) {
@@ -45,7 +60,8 @@ bool Window::open(const std::string& title, int width, int height, std::string& 
   ImGui::CreateContext();
   imgui_ = true;
   ImGui::GetIO().IniFilename = nullptr;  // the layout is the app's, not a file in the cwd
-  ImGui::StyleColorsDark();
+  ui_ = uiScaleFor(window_, uiScale);
+  fontFile_ = applyTheme(ui_);
   if (!ImGui_ImplSDL2_InitForOpenGL(window_, context_) ||
       !ImGui_ImplOpenGL3_Init("#version 330 core")) {
     error = "Dear ImGui's SDL2/OpenGL3 backends failed to start";

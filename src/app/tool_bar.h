@@ -1,0 +1,35 @@
+// The tool bar, along the top under the menu bar: the tools (Paint, Push, Erase), play and
+// pause, undo and redo, and the brush's radius and flow. Its icons are vector shapes drawn
+// with ImGui's draw list: sharp at any UI scale, and no icon font to install. Every item's
+// tooltip gives its shortcut.
+#pragma once
+
+#include "app/view.h"
+#include "model/document.h"
+
+#include <array>
+
+#include <cstddef>
+
+namespace wp {
+
+class PanelRects;
+
+struct ToolBarState {
+  bool playing = false;
+  bool replaying = false;  // the painting waits: play, undo and redo are off
+  std::size_t undoCount = 0, redoCount = 0;
+};
+enum class ToolButton { Paint, Push, Erase, Play, Undo, Redo };
+inline constexpr int kToolButtonCount = 6;
+struct ToolBarChoice {
+  bool togglePlay = false, undo = false, redo = false;
+  std::array<ScreenRect, kToolButtonCount> buttons{};  // where each was drawn, by ToolButton
+};
+
+// Draws the bar at `top` (screen points), the window's `width` wide and `height` high;
+// the tool, radius and flow are edited in `brush` directly.
+ToolBarChoice drawToolBar(BrushSettings& brush, const ToolBarState& state, float top, float width,
+                          float height, PanelRects& rects);
+
+}  // namespace wp
