@@ -65,3 +65,46 @@ if(WATERPAINT_BENCH)
     add_subdirectory(bench)
   endif()
 endif()
+
+# ---- installing and packaging -----------------------------------------------------------
+# `cmake --install build/release --prefix P`: the programs in P/bin, the assets in
+# P/share/waterpaint/assets (where the app looks beside its bin/), and what a desktop
+# wants: the desktop entry, the icon (SVG and PNG sizes), the .wpaint file type, the
+# AppStream metainfo and the man pages. `cpack -G DEB` (in the build folder) makes a Debian
+# package of the same, its dependencies found by dpkg-shlibdeps. tests/check_install.sh
+# checks both.
+include(GNUInstallDirs)
+install(TARGETS waterpaint waterpaint-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/waterpaint/assets
+  PATTERN desktop EXCLUDE)
+install(FILES assets/desktop/waterpaint.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+install(FILES assets/desktop/io.github.waterpaint.Waterpaint.metainfo.xml
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)
+install(FILES assets/desktop/waterpaint-mime.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages
+  RENAME waterpaint.xml)
+install(FILES assets/desktop/waterpaint.svg
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
+foreach(size 16 24 32 48 64 128 256)
+  install(FILES assets/desktop/icons/${size}/waterpaint.png
+    DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/${size}x${size}/apps)
+endforeach()
+install(FILES docs/man/waterpaint.1 docs/man/waterpaint-cli.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
+set(CPACK_PACKAGE_NAME waterpaint)
+set(CPACK_PACKAGE_VENDOR "The Waterpaint authors")
+set(CPACK_PACKAGE_CONTACT "The Waterpaint authors <waterpaint@users.noreply.github.com>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "paint with simulated drops of water that stay editable")
+set(CPACK_PACKAGE_DESCRIPTION
+  "Waterpaint simulates drops of water on a smooth sheet: they bead, join and split, so a
+water-drop painting stays editable. Paint, push and erase water; tune the method live;
+seed a painting from a picture; replay it and export a time-lapse.")
+set(CPACK_RESOURCE_FILE_LICENSE "${PROJECT_SOURCE_DIR}/LICENSE")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_STRIP_FILES ON)
+# What dpkg-shlibdeps cannot see: the UI font, loaded by path, and a GL driver.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "fonts-dejavu-core, libgl1-mesa-dri")
+include(CPack)

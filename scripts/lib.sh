@@ -10,6 +10,7 @@ WATERPAINT_PACKAGES=(
   clang libclang-rt-14-dev
   libsdl2-dev libimgui-dev libgl-dev libegl-dev libgl1-mesa-dri libegl-mesa0
   xvfb xauth xdotool imagemagick fonts-dejavu-core
+  desktop-file-utils appstream libxml2-utils dpkg-dev
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev ffmpeg
   python3
 )

@@ -107,3 +107,15 @@ add_executable(waterpaint_field_tests test_render_bodies.cpp test_render_field.c
 target_link_libraries(waterpaint_field_tests PRIVATE waterpaint_field GTest::gtest_main)
 waterpaint_warnings(waterpaint_field_tests)
 gtest_discover_tests(waterpaint_field_tests DISCOVERY_TIMEOUT 60)
+
+# Installing (the top-level CMakeLists.txt's install rules) into a temporary prefix, and
+# running what was installed from there.
+if(TARGET waterpaint)
+  add_test(NAME Install.IntoAPrefixRunsFromThere
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+            ${PROJECT_VERSION})
+  add_test(NAME Install.TheDebianPackageDeclaresItsDependencies
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_package.sh ${PROJECT_BINARY_DIR} ${PROJECT_VERSION})
+  set_tests_properties(Install.IntoAPrefixRunsFromThere Install.TheDebianPackageDeclaresItsDependencies
+    PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1" TIMEOUT 300)
+endif()

@@ -2172,10 +2172,13 @@ TEST(AppArgs, TheProgramExitsTwoOnABadShadingAndItsHelpNamesTheFlag) {
   const test::CommandResult help = test::runCommand(app + " --help", dir);
   EXPECT_EQ(help.exitCode, 0) << help.err;
   EXPECT_EQ(help.out, kAppUsage);
-  // --version: the project's version, and no window.
+  // --version: the project's version and where the assets are (a build tree: the
+  // source tree's), and no window.
   const test::CommandResult version = test::runCommand(app + " --version", dir);
   EXPECT_EQ(version.exitCode, 0) << version.err;
-  EXPECT_EQ(version.out, "waterpaint " WATERPAINT_VERSION "\n");
+  EXPECT_EQ(version.out, "waterpaint " WATERPAINT_VERSION "\nassets: " +
+                             std::filesystem::path(WATERPAINT_ASSETS).lexically_normal().string() +
+                             "\n");
   EXPECT_EQ(test::runCommand(app + " --version --shading bogus", dir).exitCode, 2);
 }
 

@@ -42,19 +42,25 @@ void drawQuestion(const char* title, bool mayOpen, Asking asking, Body body) {
 
 }  // namespace
 
-std::string defaultPaintingPath() {
+std::string assetsFolder() {
   std::vector<fs::path> candidates;
   if (char* base = SDL_GetBasePath()) {
-    candidates.push_back(fs::path(base) / "assets" / "demo.json");
-    candidates.push_back(fs::path(base) / ".." / "share" / "waterpaint" / "assets" / "demo.json");
+    candidates.push_back(fs::path(base) / "assets");
+    candidates.push_back(fs::path(base) / ".." / "share" / "waterpaint" / "assets");
     SDL_free(base);
   }
-  candidates.push_back(fs::path(WATERPAINT_SOURCE_ASSETS) / "demo.json");
+  candidates.push_back(fs::path(WATERPAINT_SOURCE_ASSETS));
   for (const fs::path& p : candidates) {
     std::error_code ec;
-    if (fs::is_regular_file(p, ec)) return p.lexically_normal().string();
+    if (fs::is_regular_file(p / "demo.json", ec)) return p.lexically_normal().string();
   }
-  return candidates.back().string();
+  return {};
+}
+
+std::string defaultPaintingPath() {
+  const std::string folder = assetsFolder();
+  return (fs::path(folder.empty() ? std::string(WATERPAINT_SOURCE_ASSETS) : folder) / "demo.json")
+      .string();
 }
 
 App::App(Window& window, const AppOptions& options)

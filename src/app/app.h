@@ -51,8 +51,12 @@ struct AppOptions {
   std::string settingsFile;
 };
 
+// The app's assets (the demo painting, the contour pictures): assets/ next to the program,
+// else share/waterpaint/assets/ beside its bin/ (an installed copy), else the source tree's
+// assets/ (a build tree). Empty when none holds demo.json.
+std::string assetsFolder();
 // The painting that shows off the method, opened when the app starts without a file:
-// assets/demo.json next to the program, else in the source tree the build came from.
+// demo.json in assetsFolder().
 std::string defaultPaintingPath();
 
 class App {

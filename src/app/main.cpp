@@ -18,8 +18,10 @@ int main(int argc, char** argv) {
     std::fputs(wp::kAppUsage, stdout);
     return 0;
   }
-  if (args->version) {
+  if (args->version) {  // the version, then where the demo painting and pictures are
     std::fputs(wp::kAppVersion, stdout);
+    const std::string assets = wp::assetsFolder();
+    std::printf("assets: %s\n", assets.empty() ? "not found" : assets.c_str());
     return 0;
   }
   wp::Window window;
