@@ -1298,6 +1298,8 @@ TEST_F(AppTest, ThePanelsLayoutSurvivesARestart) {
   click(ImVec2(menu->Pos.x + menu->Size.x * 0.5f,
                menu->Pos.y + ImGui::GetStyle().WindowPadding.y + ImGui::GetFontSize() * 0.5f));
   EXPECT_EQ(app().workspace().layout()[PanelId::Method].edge, Edge::Left);
+  frames(2);
+  EXPECT_TRUE(app().workspace().layout()[PanelId::Method].open) << "moved, still unfolded";
   click(centreOf(app().workspace().headerRect(PanelId::Stats)));  // unfolds Stats
   EXPECT_TRUE(app().workspace().layout()[PanelId::Stats].open);
   const Layout chosen = app().workspace().layout();

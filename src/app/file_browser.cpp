@@ -68,6 +68,9 @@ std::optional<std::string> FileBrowser::draw() {
   std::vector<fs::directory_entry> dirs, files;
   std::error_code ec;
   for (fs::directory_iterator it(folder_, ec), end; !ec && it != end; it.increment(ec)) {
+    // Hidden folders and files (a dot first) are not listed, as in every desktop's dialog;
+    // typing one's name still opens or saves it.
+    if (it->path().filename().string().starts_with('.')) continue;
     std::error_code typeError;
     if (it->is_directory(typeError)) {
       dirs.push_back(*it);

@@ -72,6 +72,8 @@ void drawHelpWindow(bool* open, const std::function<void()>& inside) {
   if (!*open) return;
   const float em = ImGui::GetFontSize();
   ImGui::SetNextWindowSize(ImVec2(em * 38, em * 34), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_FirstUseEver,
+                          ImVec2(0.5f, 0.5f));
   const bool expanded = ImGui::Begin("Help", open);
   inside();
   if (!expanded) {

@@ -28,14 +28,17 @@ bool Window::open(const std::string& title, int width, int height, std::string& 
   // Touches arrive as finger events only; the app ignores SDL's mouse copies of them anyway.
   SDL_SetHint(SDL_HINT_TOUCH_MOUSE_EVENTS, "0");
   const Uint32 flags = SDL_WINDOW_OPENGL | SDL_WINDOW_RESIZABLE | SDL_WINDOW_ALLOW_HIGHDPI;
-  // On a dense display the window grows with the UI (the DPI of display 0, as the window
-  // will have it), but never past the display's usable area.
   const float scale = uiScale ? *uiScale : displayScale(0);
+  // The window grows with the UI on a dense display, and with the screen on a large one
+  // (most of it for the canvas, as painting apps open), but never past the usable area.
+  width = static_cast<int>(static_cast<float>(width) * std::max(scale, 1.f));
+  height = static_cast<int>(static_cast<float>(height) * std::max(scale, 1.f));
   SDL_Rect usable{};
-  if (scale > 1) {
-    width = static_cast<int>(static_cast<float>(width) * scale);
-    height = static_cast<int>(static_cast<float>(height) * scale);
-    if (SDL_GetDisplayUsableBounds(0, &usable) == 0 && usable.w > 0 && usable.h > 0) {
+  if (SDL_GetDisplayUsableBounds(0, &usable) == 0 && usable.w > 0 && usable.h > 0) {
+    if (usable.w * 85 / 100 > width && usable.h * 85 / 100 > height) {
+      width = usable.w * 85 / 100;
+      height = usable.h * 85 / 100;
+    } else if (scale > 1) {
       width = std::min(width, usable.w * 9 / 10);
       height = std::min(height, usable.h * 9 / 10);
     }

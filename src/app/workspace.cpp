@@ -145,21 +145,22 @@ ScreenRect Workspace::freeArea(const ScreenSize& screen, bool panelsShown) const
 void Workspace::drawColumns(const ScreenSize& screen, PanelRects& rects,
                             const std::function<void(PanelId)>& contents) {
   for (ScreenRect& h : headers_) h = ScreenRect{};
-  drawColumn(Edge::Left, screen, rects, contents);
-  drawColumn(Edge::Right, screen, rects, contents);
-  forceFolds_ = false;
+  // After a new layout, the columns take their widths from it.
+  const bool force = forceWidths_;
+  forceWidths_ = false;
+  drawColumn(Edge::Left, screen, rects, contents, force);
+  drawColumn(Edge::Right, screen, rects, contents, force);
 }
 
 void Workspace::drawColumn(Edge edge, const ScreenSize& screen, PanelRects& rects,
-                           const std::function<void(PanelId)>& contents) {
+                           const std::function<void(PanelId)>& contents, bool force) {
   if (!columnShown(edge)) return;
   const float top = static_cast<float>(menuBarHeight() + toolBarHeight());
   const float height = std::max(1.f, static_cast<float>(screen.height) - top);
   const float width = static_cast<float>(columnWidth(edge));
   const float x = edge == Edge::Left ? 0 : static_cast<float>(screen.width) - width;
   ImGui::SetNextWindowPos(ImVec2(x, top), ImGuiCond_Always);
-  ImGui::SetNextWindowSize(ImVec2(width, height),
-                           forceFolds_ ? ImGuiCond_Always : ImGuiCond_Appearing);
+  ImGui::SetNextWindowSize(ImVec2(width, height), force ? ImGuiCond_Always : ImGuiCond_Appearing);
   // Resizable on its inner side only in effect: the outer side is pinned to the edge, and
   // the height is the window's.
   ImGui::SetNextWindowSizeConstraints(ImVec2(kMinWidth * scale_, height),
@@ -176,7 +177,9 @@ void Workspace::drawColumn(Edge edge, const ScreenSize& screen, PanelRects& rect
     for (int i = 0; i < kPanelCount; ++i) {
       PanelPlace& place = layout_.panels[i];
       if (!place.shown || place.edge != edge) continue;
-      if (forceFolds_) ImGui::SetNextItemOpen(place.open, ImGuiCond_Always);
+      // The layout holds the fold, ImGui's own state follows it (a click still toggles it
+      // in the call): a panel moved to the other column, a new header there, stays as it was.
+      ImGui::SetNextItemOpen(place.open, ImGuiCond_Always);
       place.open = ImGui::CollapsingHeader(kNames[i]);
       const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
       headers_[i] = ScreenRect{a.x, a.y, b.x, b.y};

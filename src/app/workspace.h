@@ -62,7 +62,7 @@ class Workspace {
   // A layout to use from the next frame on (the settings file's; Panels > Reset the layout).
   void setLayout(const Layout& layout) {
     layout_ = layout;
-    forceFolds_ = true;
+    forceWidths_ = true;
   }
 
   // The menu bar's and the tool bar's height, from the style and font in use (screen points).
@@ -86,10 +86,10 @@ class Workspace {
 
  private:
   void drawColumn(Edge edge, const ScreenSize& screen, PanelRects& rects,
-                  const std::function<void(PanelId)>& contents);
+                  const std::function<void(PanelId)>& contents, bool force);
   float scale_;
   Layout layout_;
-  bool forceFolds_ = true;  // the next frame sets every header's fold from the layout
+  bool forceWidths_ = true;  // the next frame sizes the columns from the layout
   std::array<ScreenRect, kPanelCount> headers_{};
 };
 
