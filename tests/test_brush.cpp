@@ -3,6 +3,8 @@
 
 #include "test_util.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 namespace wp {
@@ -63,8 +65,88 @@ TEST(Erase, RemovesInsideAndKeepsTheOrderOfTheRest) {
   EXPECT_EQ(w.region, (std::vector<RegionId>{1, 3, 4}));
 }
 
+// The needle: inside its radius a particle moves by the motion times (1 - D/r)^2; on the
+// rim and beyond, not at all.
+TEST(Pull, MovesTheWaterUnderTheNeedleByAFallingShareOfTheMotion) {
+  Particles w;
+  for (double x : {0.0, 5.0, 10.0, 20.0}) w.add(Vec2(x, 0), 0);
+  applyBrush(w, BrushSample{Vec2(0, 0), 10, BrushMode::Pull, Vec2(4, -2)}, Params{});
+  EXPECT_EQ(w.position[0], Vec2(4, -2));                     // at the centre: all of it
+  EXPECT_EQ(w.position[1], Vec2(5 + 1.0, -0.5));             // half way: a quarter
+  EXPECT_EQ(w.position[2], Vec2(10, 0));                     // on the rim: nothing
+  EXPECT_EQ(w.position[3], Vec2(20, 0));                     // beyond
+  EXPECT_EQ(w.region, (std::vector<RegionId>{0, 0, 0, 0}));  // it moves, nothing more
+  Particles none;
+  applyBrush(none, BrushSample{Vec2(0, 0), 10, BrushMode::Pull, Vec2(4, -2)}, Params{});
+  EXPECT_TRUE(none.empty()) << "a pull over no water does nothing";
+}
+
+// A drop's particles: the `count` lattice points nearest its centre, a disc.
+TEST(Drop, LiesOnTheLatticeNearestItsCentre) {
+  const Vec2 c(100.5, 40);
+  const std::vector<Vec2> one = dropPoints(c, 1, 4);
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(one[0], c);
+  const std::vector<Vec2> five = dropPoints(c, 5, 4);
+  ASSERT_EQ(five.size(), 5u);
+  EXPECT_EQ(five[0], c);
+  for (std::size_t i = 1; i < 5; ++i) EXPECT_DOUBLE_EQ((five[i] - c).norm(), 4) << i;
+  const std::vector<Vec2> many = dropPoints(c, 400, 4);
+  ASSERT_EQ(many.size(), 400u);
+  double farthest = 0;
+  for (const Vec2& p : many) {
+    const Vec2 o = (p - c) / 4;  // whole lattice steps from the centre
+    EXPECT_EQ(o.x(), std::round(o.x()));
+    EXPECT_EQ(o.y(), std::round(o.y()));
+    farthest = std::max(farthest, (p - c).norm());
+  }
+  EXPECT_NEAR(farthest, dropRadius(400, 4), 4) << "a disc, not a square";
+}
+
+// Radial symmetry of 6: six copies, each the last turned by 60 degrees about the centre,
+// a pull's motion turned with it; mirror "both": four, in a fixed order.
+TEST(Symmetry, RadialSixGivesSixCopiesSixtyDegreesApart) {
+  Symmetry s;
+  s.kind = Symmetry::Kind::Radial;
+  s.folds = 6;
+  s.center = Vec2(300, 200);
+  const BrushSample pull{Vec2(350, 200), 8, BrushMode::Pull, Vec2(0, 10)};
+  std::vector<BrushSample> out;
+  appendSymmetric(pull, s, out);
+  ASSERT_EQ(out.size(), 6u);
+  ASSERT_EQ(symmetryCopies(s), 6);
+  EXPECT_EQ(out[0].center, pull.center);
+  const double pi = 3.14159265358979323846;
+  for (int k = 0; k < 6; ++k) {
+    const double t = pi / 3 * k;
+    EXPECT_NEAR(out[k].center.x(), 300 + 50 * std::cos(t), 1e-9) << k;
+    EXPECT_NEAR(out[k].center.y(), 200 + 50 * std::sin(t), 1e-9) << k;
+    EXPECT_NEAR(out[k].motion.x(), -10 * std::sin(t), 1e-9) << k;
+    EXPECT_NEAR(out[k].motion.y(), 10 * std::cos(t), 1e-9) << k;
+    EXPECT_EQ(out[k].radius, 8);
+    EXPECT_EQ(out[k].mode, BrushMode::Pull);
+  }
+  s.mirror = true;
+  out.clear();
+  appendSymmetric(pull, s, out);
+  EXPECT_EQ(out.size(), 12u);
+  EXPECT_NEAR(out[6].center.x(), 250, 1e-9) << "the first mirror image, about the vertical";
+
+  Symmetry both;
+  both.kind = Symmetry::Kind::Mirror;
+  both.axes = Symmetry::Axes::Both;
+  both.center = Vec2(100, 100);
+  out.clear();
+  appendSymmetric(BrushSample{Vec2(110, 130), 5, BrushMode::Paint}, both, out);
+  ASSERT_EQ(out.size(), 4u);
+  EXPECT_EQ(out[0].center, Vec2(110, 130));
+  EXPECT_EQ(out[1].center, Vec2(90, 130));
+  EXPECT_EQ(out[2].center, Vec2(110, 70));
+  EXPECT_EQ(out[3].center, Vec2(90, 70));
+}
+
 TEST(BrushMode, NamesRoundTrip) {
-  for (BrushMode m : {BrushMode::Push, BrushMode::Paint, BrushMode::Erase}) {
+  for (BrushMode m : {BrushMode::Push, BrushMode::Paint, BrushMode::Erase, BrushMode::Pull}) {
     EXPECT_EQ(parseBrushMode(brushModeName(m)), m);
   }
   EXPECT_FALSE(parseBrushMode("smudge"));

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace wp {
 namespace {
 
@@ -42,6 +44,40 @@ TEST(BrushScript, PaintSamplesIgnoreTheirRadius) {
   EXPECT_NE(error.find("samples[0].radius"), std::string::npos) << error;
 }
 
+// The needle, the dropper and symmetry in a script: a pull with its motion, a drop of n
+// particles as n paint samples on the lattice, every sample at its symmetric positions.
+TEST(BrushScript, PullsDropsAndSymmetry) {
+  BrushScript s;
+  std::string error;
+  ASSERT_TRUE(parseBrushScript(R"({"samples": [
+      {"step": 0, "x": 10, "y": 20, "radius": 6, "mode": "pull", "dx": 3, "dy": -1},
+      {"step": 1, "x": 50, "y": 50, "mode": "drop", "particles": 13, "spacing": 2}]})",
+                               s, error))
+      << error;
+  ASSERT_EQ(s.at(0).size(), 1u);
+  EXPECT_EQ(s.at(0)[0].mode, BrushMode::Pull);
+  EXPECT_EQ(s.at(0)[0].motion, Vec2(3, -1));
+  ASSERT_EQ(s.at(1).size(), 13u);
+  const std::vector<Vec2> points = dropPoints(Vec2(50, 50), 13, 2);
+  for (std::size_t i = 0; i < 13; ++i) {
+    EXPECT_EQ(s.at(1)[i].mode, BrushMode::Paint);
+    EXPECT_EQ(s.at(1)[i].center, points[i]);
+  }
+  ASSERT_TRUE(parseBrushScript(R"({"symmetry": {"kind": "radial", "folds": 6, "center": [0, 0]},
+      "samples": [{"step": 0, "x": 10, "y": 0, "mode": "paint"}]})",
+                               s, error))
+      << error;
+  ASSERT_EQ(s.at(0).size(), 6u);
+  EXPECT_NEAR(s.at(0)[1].center.x(), 5, 1e-12);
+  EXPECT_NEAR(s.at(0)[1].center.y(), 10 * std::sin(3.14159265358979323846 / 3), 1e-12);
+  ASSERT_TRUE(parseBrushScript(R"({"symmetry": {"kind": "mirror", "axes": "both", "center": [0, 0]},
+      "samples": [{"step": 0, "x": 10, "y": 5, "radius": 4, "mode": "push"}]})",
+                               s, error))
+      << error;
+  ASSERT_EQ(s.at(0).size(), 4u);
+  EXPECT_EQ(s.at(0)[3].center, Vec2(-10, -5));
+}
+
 TEST(BrushScript, BadScriptsSayWhatAndWhere) {
   const std::pair<const char*, const char*> cases[] = {
       {"[", "not valid JSON"},
@@ -63,6 +99,24 @@ TEST(BrushScript, BadScriptsSayWhatAndWhere) {
        "radius: must be greater than 0"},
       {R"({"samples": [{"step": 0, "x": 1e300, "y": 2, "radius": 1, "mode": "push"}]})",
        "at most 1e9"},
+      {R"({"samples": [{"step": 0, "x": 1, "y": 2, "mode": "drop", "particles": 0}]})",
+       "samples[0].particles: 0 is out of range"},
+      {R"({"samples": [{"step": 0, "x": 1, "y": 2, "mode": "drop", "particles": 5001}]})",
+       "samples[0].particles: 5001 is out of range"},
+      {R"({"samples": [{"step": 0, "x": 1, "y": 2, "mode": "drop"}]})",
+       "samples[0].particles: missing"},
+      {R"({"samples": [{"step": 0, "x": 1, "y": 2, "radius": 5, "mode": "pull", "dy": 1}]})",
+       "samples[0].dx: missing"},
+      {R"({"samples": [], "symmetry": {"kind": "spiral", "center": [0, 0]}})",
+       "symmetry.kind: unknown symmetry \"spiral\""},
+      {R"({"samples": [], "symmetry": {"kind": "radial", "folds": 1, "center": [0, 0]}})",
+       "symmetry.folds: 1 is out of range"},
+      {R"({"samples": [], "symmetry": {"kind": "radial", "folds": 13, "center": [0, 0]}})",
+       "symmetry.folds: 13 is out of range"},
+      {R"({"samples": [], "symmetry": {"kind": "mirror", "axes": "diagonal", "center": [0, 0]}})",
+       "symmetry.axes: unknown axes"},
+      {R"({"samples": [], "symmetry": {"kind": "mirror", "axes": "both"}})",
+       "symmetry.center: missing"},
   };
   for (const auto& [text, expected] : cases) {
     BrushScript s;

@@ -177,6 +177,31 @@ TEST_P(FastStepperMatches, ReferenceOnBrushBoundaries) {
   expectSameAsReference(w, params, script, "lattice under brushes");
 }
 
+// The needle's pulls (an action beside S9-S14, applied by both steppers in phase 2): over
+// water, at the canvas's edge and beyond it, over no water, and with the other brushes.
+TEST_P(FastStepperMatches, ReferenceWithTheNeedlesPulls) {
+  const Params params = with();
+  unsigned seed = 40;
+  for (SceneKind kind : {SceneKind::Scattered, SceneKind::Contour, SceneKind::Pool}) {
+    const Particles water = makeScene(kind, 300, seed, params);
+    Script script = randomScript(water, 40, seed);
+    std::mt19937_64 rng(seed++);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (std::size_t s = 0; s < script.size(); ++s) {
+      // A needle drawn across the scene, from its edge out past it, a small step a sample.
+      const Vec2 at = water.position[s % water.size()];
+      script[s].push_back(
+          BrushSample{at, 6 + 4 * std::abs(u(rng)), BrushMode::Pull, Vec2(3 * u(rng), 3 * u(rng))});
+      script[s].push_back(BrushSample{Vec2(-5.0 - static_cast<double>(s), 0), 8, BrushMode::Pull,
+                                      Vec2(-2, 1)});  // at and past the canvas's edge
+    }
+    expectSameAsReference(water, params, script, std::string("pulls on ") + sceneName(kind));
+    if (HasFatalFailure()) return;
+  }
+  Script overNothing(5, {BrushSample{Vec2(10, 10), 8, BrushMode::Pull, Vec2(1, 1)}});
+  expectSameAsReference(Particles{}, params, overNothing, "pulls over no water");
+}
+
 TEST_P(FastStepperMatches, ReferenceOnCoincidentParticles) {
   const Params params = with();
   std::mt19937_64 rng(5);

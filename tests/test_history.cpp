@@ -46,7 +46,9 @@ bool sameBrushes(const std::vector<BrushSample>& a, const std::vector<BrushSampl
   for (std::size_t i = 0; i < a.size(); ++i) {
     if (a[i].mode != b[i].mode || !sameDouble(a[i].radius, b[i].radius) ||
         !sameDouble(a[i].center.x(), b[i].center.x()) ||
-        !sameDouble(a[i].center.y(), b[i].center.y())) {
+        !sameDouble(a[i].center.y(), b[i].center.y()) ||
+        !sameDouble(a[i].motion.x(), b[i].motion.x()) ||
+        !sameDouble(a[i].motion.y(), b[i].motion.y())) {
       return false;
     }
   }
@@ -301,18 +303,24 @@ TEST(CheckHistory, NamesTheFirstEventThatCannotBeReplayed) {
       {"an edit with no brush", [](PaintingHistory& h) { h.events[3].brushes.clear(); },
        "events[3]: an edit with no brush"},
       {"a NaN centre", [](PaintingHistory& h) { h.events[2].brushes[1].center.y() = kNaN; },
-       "events[2]: brush 1 has a centre or radius that is not usable"},
+       "events[2]: brush 1 has a centre, radius or motion that is not usable"},
       {"an infinite centre",
        [](PaintingHistory& h) {
          h.events[3].brushes[0].center.x() = std::numeric_limits<double>::infinity();
        },
-       "events[3]: brush 0 has a centre or radius that is not usable"},
+       "events[3]: brush 0 has a centre, radius or motion that is not usable"},
       {"a zero radius", [](PaintingHistory& h) { h.events[2].brushes[0].radius = 0; },
-       "events[2]: brush 0 has a centre or radius that is not usable"},
+       "events[2]: brush 0 has a centre, radius or motion that is not usable"},
       {"a negative radius", [](PaintingHistory& h) { h.events[3].brushes[0].radius = -4; },
-       "events[3]: brush 0 has a centre or radius that is not usable"},
+       "events[3]: brush 0 has a centre, radius or motion that is not usable"},
       {"a NaN radius", [](PaintingHistory& h) { h.events[2].brushes[1].radius = kNaN; },
-       "events[2]: brush 1 has a centre or radius that is not usable"},
+       "events[2]: brush 1 has a centre, radius or motion that is not usable"},
+      {"a pull's NaN motion",
+       [](PaintingHistory& h) {
+         h.events[2].brushes[1].mode = BrushMode::Pull;
+         h.events[2].brushes[1].motion.x() = kNaN;
+       },
+       "events[2]: brush 1 has a centre, radius or motion that is not usable"},
       {"d2 greater than d1",
        [](PaintingHistory& h) { h.events[4].params.secondActionDistance = 13; },
        "events[4]: parameters: the distances must satisfy d1 > d2 > L1 > L2 > 0"},
@@ -422,6 +430,43 @@ TEST(HistoryFile, EveryEventRoundTripsAndTheReadHistoryReplaysToTheSavedWater) {
   // Written again and read again, it is the same text: nothing drifts from save to save.
   const std::string again = serializeDocument(back);
   EXPECT_EQ(serializeDocument(readBack(again)), again);
+}
+
+// The needle's pulls and a symmetry make a version 5 file (docs/file-format.md); the pulls
+// round-trip with their motions and replay to the saved water with both steppers. A
+// painting without them is written exactly as before, as version 3.
+TEST(HistoryFile, PullsAndASymmetryAreVersion5AndReplayBitForBit) {
+  ByHand h(randomWater(60, 60, 40, 13, 10), Params{}, 0);
+  h.steps(2);
+  BrushSample pull = brush(BrushMode::Pull, 30, 30, 9);
+  pull.motion = Vec2(1.25, -0.5);
+  BrushSample again = pull;
+  again.center = Vec2(31.25, 29.5);
+  again.motion = Vec2(0.1, 0.3);
+  h.stepWith({pull, again, brush(BrushMode::Paint, 20, 20, 4)});
+  h.edit({pull});
+  h.steps(3);
+  const Document plain = documentOf(everyKindOfGesture().history);
+  EXPECT_NE(serializeDocument(plain).find("\"version\": 3,"), std::string::npos);
+  Document saved = documentOf(h.history);
+  const std::string text = serializeDocument(saved);
+  EXPECT_NE(text.find("\"version\": 5,"), std::string::npos);
+  EXPECT_NE(text.find("\"dxy\": [1.25,-0.5,0.1,0.3]"), std::string::npos) << text;
+  const Document back = readBack(text);
+  expectSameEvents(back.history.events, saved.history.events);
+  for (StepperKind kind : {StepperKind::Reference, StepperKind::Fast}) {
+    Replay replay(back.history, kind);
+    replay.runToEnd();
+    EXPECT_TRUE(sameBits(replay.water(), saved.painting.water)) << stepperName(kind);
+  }
+  Document symmetric = plain;
+  symmetric.brush.symmetry.kind = Symmetry::Kind::Radial;
+  symmetric.brush.symmetry.folds = 6;
+  symmetric.brush.symmetry.mirror = true;
+  symmetric.brush.symmetry.center = Vec2(320.5, 200);
+  const std::string withSymmetry = serializeDocument(symmetric);
+  EXPECT_NE(withSymmetry.find("\"version\": 5,"), std::string::npos);
+  EXPECT_EQ(readBack(withSymmetry).brush.symmetry, symmetric.brush.symmetry);
 }
 
 TEST(HistoryFile, ConsecutiveBrushlessStepsAreWrittenAsOneRun) {

@@ -19,6 +19,7 @@ add_library(waterpaint_io
   brush_script.cpp
   history_json.cpp
   painting_file.cpp
+  symmetry_json.cpp
 )
 target_include_directories(waterpaint_io PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/internal)
 target_link_libraries(waterpaint_io PUBLIC waterpaint_model waterpaint_files

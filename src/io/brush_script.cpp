@@ -2,6 +2,7 @@
 
 #include "io/atomic_file.h"
 #include "json_fields.h"
+#include "symmetry_json.h"
 
 #include <algorithm>
 #include <cmath>
@@ -29,6 +30,10 @@ using namespace json_fields;
 
 BrushScript readScript(const Json& root) {
   const Json& samples = arrayField(root, "", "samples");
+  // Every sample is applied at its symmetric positions too, in a fixed order, the sample
+  // itself first (sim/brush.h, appendSymmetric).
+  const Symmetry symmetry =
+      root.contains("symmetry") ? readSymmetry(root["symmetry"], "symmetry") : Symmetry{};
   // Samples usually come in step order; collect, then sort stably in one pass.
   std::vector<std::pair<std::uint64_t, BrushSample>> list;
   list.reserve(samples.size());
@@ -40,24 +45,51 @@ BrushScript readScript(const Json& root) {
         integerField(s, path, "step", 0, std::numeric_limits<std::int64_t>::max()));
     b.center = Vec2(numberField(s, path, "x"), numberField(s, path, "y"));
     const std::string mode = stringField(s, path, "mode");
-    const auto parsed = parseBrushMode(mode);
-    if (!parsed) fail(join(path, "mode"), "unknown mode \"" + mode + "\" (push, paint or erase)");
-    b.mode = *parsed;
-    // Painting releases one particle at the centre and needs no radius: a paint sample's
-    // radius, when given, must be a number (the file is malformed otherwise) and is then
-    // ignored, 0 or any other value (README, "The command line"), as brushes are saved
-    // from the app with whatever radius the brush had.
-    if (b.mode != BrushMode::Paint) {
-      b.radius = numberField(s, path, "radius");
-      if (!(b.radius > 0)) fail(join(path, "radius"), "must be greater than 0");
-    } else if (s.contains("radius")) {
-      numberField(s, path, "radius");
+    if (!(std::abs(b.center.x()) <= 1e9) || !(std::abs(b.center.y()) <= 1e9))
+      fail(path, "x and y must be at most 1e9 in size");
+    std::vector<BrushSample> expanded;
+    if (mode == "drop") {
+      // A drop: `particles` paint samples on the paint brush's lattice (step `spacing`,
+      // 4 by default: 2 rp at the default rp and flow 1) in a disc about the centre.
+      const auto count = static_cast<std::size_t>(
+          integerField(s, path, "particles", 1, static_cast<std::int64_t>(kMaxDropParticles)));
+      double spacing = 4;
+      if (s.contains("spacing")) {
+        spacing = numberField(s, path, "spacing");
+        if (!(spacing > 0 && spacing <= 1000))
+          fail(join(path, "spacing"), "must be from 0 to 1000");
+      }
+      for (const Vec2& p : dropPoints(b.center, count, spacing))
+        expanded.push_back(BrushSample{p, spacing, BrushMode::Paint});
+    } else {
+      const auto parsed = parseBrushMode(mode);
+      if (!parsed)
+        fail(join(path, "mode"),
+             "unknown mode \"" + mode + "\" (push, paint, erase, pull or drop)");
+      b.mode = *parsed;
+      // Painting releases one particle at the centre and needs no radius: a paint sample's
+      // radius, when given, must be a number (the file is malformed otherwise) and is then
+      // ignored, 0 or any other value (README, "The command line"), as brushes are saved
+      // from the app with whatever radius the brush had.
+      if (b.mode != BrushMode::Paint) {
+        b.radius = numberField(s, path, "radius");
+        if (!(b.radius > 0)) fail(join(path, "radius"), "must be greater than 0");
+        if (!(b.radius <= 1e9)) fail(join(path, "radius"), "must be at most 1e9");
+      } else if (s.contains("radius")) {
+        numberField(s, path, "radius");
+      }
+      if (b.mode == BrushMode::Pull) {  // the needle's move: dx and dy, both needed
+        b.motion = Vec2(numberField(s, path, "dx"), numberField(s, path, "dy"));
+        if (!(std::abs(b.motion.x()) <= 1e9) || !(std::abs(b.motion.y()) <= 1e9))
+          fail(path, "dx and dy must be at most 1e9 in size");
+      }
+      expanded.push_back(b);
     }
-    if (!(std::abs(b.center.x()) <= 1e9) || !(std::abs(b.center.y()) <= 1e9) ||
-        !(b.radius <= 1e9)) {
-      fail(path, "x, y and radius must be at most 1e9 in size");
+    for (const BrushSample& e : expanded) {
+      std::vector<BrushSample> copies;
+      appendSymmetric(e, symmetry, copies);
+      for (const BrushSample& c : copies) list.emplace_back(step, c);
     }
-    list.emplace_back(step, b);
   }
   std::stable_sort(list.begin(), list.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });

@@ -33,7 +33,8 @@ std::vector<BrushSample> readBrushes(const Json& groups, const std::string& path
     const std::string here = at(path, g);
     const std::string modeName = stringField(group, here, "mode");
     const auto mode = parseBrushMode(modeName);
-    if (!mode) fail(join(here, "mode"), "unknown mode \"" + modeName + "\" (push, paint or erase)");
+    if (!mode)
+      fail(join(here, "mode"), "unknown mode \"" + modeName + "\" (push, paint, erase or pull)");
     const double radius = numberField(group, here, "radius");
     if (!(radius > 0 && radius <= kMaxCanvasCoordinate)) {
       fail(join(here, "radius"), "must be greater than 0 and at most 1e9");
@@ -42,17 +43,25 @@ std::vector<BrushSample> readBrushes(const Json& groups, const std::string& path
     const std::string xyPath = join(here, "xy");
     if (xy.size() % 2 != 0) fail(xyPath, "must hold x, y pairs, but has an odd length");
     if (xy.size() / 2 > kMaxParticles) fail(xyPath, "too many brush samples");
+    // A pull's motions (version 5), one dx, dy pair for each centre.
+    const Json* dxy = nullptr;
+    const std::string dxyPath = join(here, "dxy");
+    if (*mode == BrushMode::Pull) {
+      dxy = &arrayField(group, here, "dxy");
+      if (dxy->size() != xy.size()) fail(dxyPath, "must hold one dx, dy pair for each x, y pair");
+    }
+    auto coordinate = [](const Json& list, const std::string& listPath, std::size_t k) {
+      const double v = number(list[k], at(listPath, k));
+      if (!(std::abs(v) <= kMaxCanvasCoordinate))
+        fail(at(listPath, k), "coordinate out of range (at most 1e9 from the origin)");
+      return v;
+    };
     for (std::size_t i = 0; i < xy.size(); i += 2) {
       BrushSample b;
       b.mode = *mode;
       b.radius = radius;
-      for (std::size_t c = 0; c < 2; ++c) {
-        const double v = number(xy[i + c], at(xyPath, i + c));
-        if (!(std::abs(v) <= kMaxCanvasCoordinate)) {
-          fail(at(xyPath, i + c), "coordinate out of range (at most 1e9 from the origin)");
-        }
-        b.center[static_cast<Eigen::Index>(c)] = v;
-      }
+      b.center = Vec2(coordinate(xy, xyPath, i), coordinate(xy, xyPath, i + 1));
+      if (dxy) b.motion = Vec2(coordinate(*dxy, dxyPath, i), coordinate(*dxy, dxyPath, i + 1));
       brushes.push_back(b);
     }
   }
@@ -105,7 +114,18 @@ void appendBrushes(std::string& out, const std::vector<BrushSample>& brushes) {
       out += ',';
       appendNumber(out, brushes[k].center.y());
     }
-    out += "]}";
+    out += ']';
+    if (first.mode == BrushMode::Pull) {
+      out += ", \"dxy\": [";
+      for (std::size_t m = i; m < k; ++m) {
+        if (m != i) out += ',';
+        appendNumber(out, brushes[m].motion.x());
+        out += ',';
+        appendNumber(out, brushes[m].motion.y());
+      }
+      out += ']';
+    }
+    out += '}';
     i = k;
   }
   out += ']';

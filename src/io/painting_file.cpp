@@ -5,6 +5,7 @@
 #include "json_fields.h"
 #include "model/limits.h"
 #include "painting_file_json.h"
+#include "symmetry_json.h"
 
 #include <algorithm>
 #include <cassert>
@@ -216,7 +217,7 @@ struct FieldReader {
     if (!find(key)) return;
     const std::string name = stringField(section, path, key);
     const auto mode = parseBrushMode(name);
-    if (!mode) fail(join(path, key), "unknown tool \"" + name + "\" (push, paint or erase)");
+    if (!mode) fail(join(path, key), "unknown tool \"" + name + "\" (push, paint, erase or pull)");
     out = *mode;
   }
 };
@@ -289,6 +290,7 @@ Document readDocument(const Json& root) {
   d.brush = readSection<BrushSettings>(root, "brush");
   d.view = readSection<ViewSettings>(root, "view");
   if (root.contains("picture")) d.sheet.picture = readPicture(root);
+  if (root.contains("symmetry")) d.brush.symmetry = readSymmetry(root["symmetry"], "symmetry");
   return d;
 }
 
@@ -550,9 +552,16 @@ std::string serializeDocument(const Document& document, const std::string& extra
   std::string out;
   out.reserve(128 + painting.water.size() * 48);
   out += "{\n  \"format\": \"waterpaint\",\n  \"version\": ";
-  // Version 4 only for a painting that carries its picture: any other opens in a
-  // Waterpaint that reads version 3 too.
-  out += std::to_string(document.sheet.picture ? kPaintingFormatVersion : 3);
+  // The oldest version that holds the painting, so that it opens in every Waterpaint that
+  // can read it: 5 with the needle's pulls or a symmetry, 4 with a picture carried inside,
+  // else 3.
+  const bool pulls = std::any_of(
+      document.history.events.begin(), document.history.events.end(), [](const HistoryEvent& e) {
+        return std::any_of(e.brushes.begin(), e.brushes.end(),
+                           [](const BrushSample& b) { return b.mode == BrushMode::Pull; });
+      });
+  const bool symmetric = document.brush.symmetry.kind != Symmetry::Kind::None;
+  out += std::to_string(pulls || symmetric ? 5 : document.sheet.picture ? 4 : 3);
   out += ",\n  \"canvas\": {\"width\": " + std::to_string(painting.canvas.width) +
          ", \"height\": " + std::to_string(painting.canvas.height) + "},\n  \"params\": ";
   appendParams(out, painting.params);
@@ -567,6 +576,8 @@ std::string serializeDocument(const Document& document, const std::string& extra
     appendBase64(out, picture->bytes);
     out += "\"}";
   }
+  if (document.brush.symmetry.kind != Symmetry::Kind::None)
+    out += ",\n  \"symmetry\": " + symmetryJson(document.brush.symmetry);
   if (!extraFields.empty()) out += ",\n  " + extraFields;
   if (!document.history.events.empty()) {
     out += ",\n  \"history\": ";

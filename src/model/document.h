@@ -103,6 +103,7 @@ struct BrushSettings {
   BrushMode tool = BrushMode::Paint;
   double radius = 12.0;  // canvas units
   double flow = 1.0;     // how much water a paint stroke releases (stroke.h: the lattice)
+  Symmetry symmetry;     // every tool's, saved with the painting (version 5 when set)
   bool operator==(const BrushSettings&) const = default;
 };
 
