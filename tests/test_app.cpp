@@ -3,6 +3,7 @@
 // no display), and the tests check what the painting holds afterwards.
 #include "app/app.h"
 #include "app/app_args.h"
+#include "app/pointer_input.h"
 #include "app/sim_thread.h"
 #include "app/stroke.h"
 #include "app/undo_history.h"
@@ -131,7 +132,8 @@ class AppTest : public ::testing::Test {
     e.motion.y = static_cast<Sint32>(std::lround(s.y()));
     push(e);
   }
-  void finger(Uint32 type, SDL_FingerID id, const Vec2& canvas, SDL_TouchID touch = 1) {
+  void finger(Uint32 type, SDL_FingerID id, const Vec2& canvas, SDL_TouchID touch = 1,
+              float pressure = 1) {
     const Vec2 s = screenOf(canvas);
     const ScreenSize size = app().screen();
     SDL_Event e{};
@@ -140,7 +142,7 @@ class AppTest : public ::testing::Test {
     e.tfinger.fingerId = id;
     e.tfinger.x = static_cast<float>(s.x() / size.width);
     e.tfinger.y = static_cast<float>(s.y() / size.height);
-    e.tfinger.pressure = 1;
+    e.tfinger.pressure = pressure;
     e.tfinger.windowID = SDL_GetWindowID(window_.sdl());
     push(e);
   }
@@ -300,7 +302,7 @@ class AppTest : public ::testing::Test {
 
 TEST_F(AppTest, PaintStrokeAddsWaterAlongItsPath) {
   startEmpty(dir_.file("p.json"));
-  ASSERT_EQ(app().brush().tool, BrushMode::Paint);  // the default tool
+  ASSERT_EQ(app().brush().tool, Tool::Paint);  // the default tool
   const Vec2 a(450, 400), b(850, 420);
   drag(a, b, 10);
   const Particles& w = water();
@@ -344,7 +346,7 @@ TEST_F(AppTest, PushMovesWaterOutOfTheBrush) {
   app().start(file);
   app().view() = ViewSettings{};  // zoom 1: canvas points are screen points
   frames(2);
-  app().brush().tool = BrushMode::Push;
+  app().brush().tool = Tool::Push;
   app().brush().radius = 20;
   const Vec2 a(450, 400), b(750, 400);
   drag(a, b, 30);
@@ -363,13 +365,177 @@ TEST_F(AppTest, EraseRemovesTheWaterUnderTheBrush) {
   startEmpty(dir_.file("p.json"));
   drag(Vec2(450, 450), Vec2(950, 450), 20);
   const std::size_t painted = water().size();
-  app().brush().tool = BrushMode::Erase;
+  app().brush().tool = Tool::Erase;
   app().brush().radius = 40;
   drag(Vec2(700, 350), Vec2(700, 550), 10);
   const Particles& w = water();
   EXPECT_LT(w.size(), painted);
   EXPECT_GT(w.size(), painted / 3);
   for (const Vec2& p : w.position) EXPECT_GE(std::abs(p.x() - 700), 40 - 1e-9);
+}
+
+// The dropper (4): a drop on the paint brush's lattice, one particle at a quick click,
+// larger the longer the button is held, up to the brush's disc (dropCount).
+TEST_F(AppTest, TheDroppersDropGrowsWithTheTimeHeldUpToItsCap) {
+  startEmpty(dir_.file("p.json"));
+  key(SDLK_4, 0);
+  frame();
+  ASSERT_EQ(app().brush().tool, Tool::Dropper);
+  const Params params = app().sim().current()->params;
+  const std::size_t cap = dropCount(1e9, app().brush(), params);
+  EXPECT_EQ(cap, 28u) << "radius 12, lattice 4: floor(pi * 144 / 16)";
+  auto hold = [&](const Vec2& at, double seconds) {
+    const std::size_t before = water().size();
+    mouseButton(SDL_MOUSEBUTTONDOWN, at);
+    frame();
+    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (std::chrono::steady_clock::now() < until) {
+      frame();
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    mouseButton(SDL_MOUSEBUTTONUP, at);
+    frame();
+    return water().size() - before;
+  };
+  const std::size_t quick = hold(Vec2(500, 300), 0);
+  const std::size_t middling = hold(Vec2(700, 300), 0.6);
+  const std::size_t held = hold(Vec2(600, 500), kDropGrowSeconds + 0.5);
+  EXPECT_LE(quick, 4u);
+  EXPECT_GT(middling, quick);
+  EXPECT_LT(middling, cap);
+  EXPECT_EQ(held, cap);
+  // The long one's particles: the lattice points nearest where it was pressed.
+  const Particles& w = water();
+  const std::vector<Vec2> expected =
+      dropPoints(Vec2(600, 500), cap, paintSpacing(app().brush(), params));
+  ASSERT_GE(w.size(), cap);
+  for (std::size_t i = 0; i < cap; ++i) EXPECT_EQ(w.position[w.size() - cap + i], expected[i]) << i;
+  EXPECT_EQ(app().session().undo.undoCount(), 3u) << "each drop one undo step";
+}
+
+// The needle (5): dragged out of a drop, it draws the water under it along.
+TEST_F(AppTest, TheNeedleDrawsWaterOutOfADrop) {
+  startEmpty(dir_.file("p.json"));
+  app().brush().tool = Tool::Dropper;
+  mouseButton(SDL_MOUSEBUTTONDOWN, Vec2(600, 400));
+  frame();
+  std::this_thread::sleep_for(std::chrono::duration<double>(kDropGrowSeconds + 0.2));
+  mouseButton(SDL_MOUSEBUTTONUP, Vec2(600, 400));
+  frame();
+  const Particles drop = water();
+  ASSERT_GT(drop.size(), 20u);
+  double reach = 0;
+  for (const Vec2& p : drop.position) reach = std::max(reach, p.x());
+  key(SDLK_5, 0);
+  frame();
+  app().brush().radius = 10;
+  drag(Vec2(608, 400), Vec2(700, 400), 23);  // from inside the drop out to the right
+  const Particles& w = water();
+  ASSERT_EQ(w.size(), drop.size()) << "the needle neither adds nor removes water";
+  double pulled = 0;
+  for (const Vec2& p : w.position) pulled = std::max(pulled, p.x());
+  EXPECT_GT(pulled, reach + 40) << "water drawn out along the needle's path";
+  // Recorded as pulls, which replay to the same water.
+  PaintingHistory history;
+  app().sim().current(history);
+  Replay replay(history);
+  replay.runToEnd();
+  EXPECT_TRUE(test::sameBits(replay.water(), w));
+}
+
+// Symmetry through the real event loop: radial 6 makes six copies of a click's particle,
+// each turned by 60 degrees about the centre; mirror both makes four.
+TEST_F(AppTest, SymmetryLaysEveryStrokeAtItsCopies) {
+  startEmpty(dir_.file("p.json"));
+  Symmetry& s = app().brush().symmetry;
+  s.kind = Symmetry::Kind::Radial;
+  s.folds = 6;
+  s.center = Vec2(640, 400);
+  app().brush().radius = 1;  // narrower than the lattice: one particle a click
+  drag(Vec2(700, 400), Vec2(700, 400), 0);
+  const Particles six = water();
+  ASSERT_EQ(six.size(), 6u);
+  for (std::size_t k = 0; k < 6; ++k) {
+    const double t = 3.14159265358979323846 / 3 * static_cast<double>(k);
+    EXPECT_NEAR(six.position[k].x(), 640 + 60 * std::cos(t), 1e-9) << k;
+    EXPECT_NEAR(six.position[k].y(), 400 + 60 * std::sin(t), 1e-9) << k;
+  }
+  key(SDLK_z, KMOD_LCTRL);
+  frame();
+  s.kind = Symmetry::Kind::Mirror;
+  s.axes = Symmetry::Axes::Both;
+  drag(Vec2(700, 430), Vec2(700, 430), 0);
+  const Particles& four = water();
+  ASSERT_EQ(four.size(), 4u);
+  EXPECT_EQ(four.position[1], Vec2(580, 430));
+  EXPECT_EQ(four.position[2], Vec2(700, 370));
+  EXPECT_EQ(four.position[3], Vec2(580, 370));
+  // Saved with the painting.
+  ASSERT_TRUE(app().saveAs(dir_.file("sym.wpaint")));
+  Document saved;
+  std::string error;
+  ASSERT_TRUE(loadDocument(dir_.file("sym.wpaint"), saved, error)) << error;
+  EXPECT_EQ(saved.brush.symmetry, s);
+}
+
+// Shift+click draws a straight stroke from where the last one ended, with the tool.
+TEST_F(AppTest, ShiftClickDrawsAStraightLineFromTheLastStroke) {
+  startEmpty(dir_.file("p.json"));
+  drag(Vec2(450, 300), Vec2(500, 320), 5);
+  const std::size_t first = water().size();
+  ASSERT_EQ(app().lastStrokeEnd(), Vec2(500, 320));
+  keyEvent(SDL_KEYDOWN, SDLK_LSHIFT, KMOD_LSHIFT);
+  frame();
+  SDL_SetModState(KMOD_LSHIFT);
+  mouseButton(SDL_MOUSEBUTTONDOWN, Vec2(800, 500));
+  frame();
+  mouseButton(SDL_MOUSEBUTTONUP, Vec2(800, 500));
+  frame();
+  SDL_SetModState(KMOD_NONE);
+  keyEvent(SDL_KEYUP, SDLK_LSHIFT);
+  frame();
+  const Particles& w = water();
+  ASSERT_GT(w.size(), first + 40) << "the whole line, not a dot";
+  for (std::size_t i = first; i < w.size(); ++i)
+    EXPECT_LE(toSegment(w.position[i], Vec2(500, 320), Vec2(800, 500)), 12 + 1e-9) << i;
+  double far = 0;
+  for (std::size_t i = first; i < w.size(); ++i) far = std::max(far, w.position[i].x());
+  EXPECT_GT(far, 790);
+  EXPECT_EQ(app().session().undo.undoCount(), 2u);
+}
+
+// A touch's pressure, where the device reports one that varies, scales the brush's radius;
+// a device whose pressure never varies changes nothing.
+TEST_F(AppTest, TouchPressureScalesTheRadius) {
+  Document d;
+  for (int i = 0; i < 9; ++i) {
+    d.painting.water.add(Vec2(600 + 2 * i, 400), static_cast<RegionId>(i));
+    d.painting.water.add(Vec2(600 + 2 * i, 600), static_cast<RegionId>(9 + i));
+  }
+  std::string error;
+  ASSERT_TRUE(saveDocument(dir_.file("dots.json"), d, error)) << error;
+  app().start(dir_.file("dots.json"));
+  app().view() = ViewSettings{};
+  frames(2);
+  app().brush().tool = Tool::Erase;
+  app().brush().radius = 12;
+  auto tap = [&](SDL_TouchID device, const Vec2& at, float pressure) {
+    finger(SDL_FINGERDOWN, 5, at, device, pressure);
+    frame();
+    finger(SDL_FINGERUP, 5, at, device, pressure);
+    frame();
+  };
+  auto left = [&](double y) {
+    std::size_t n = 0;
+    for (const Vec2& p : water().position) n += p.y() == y;
+    return n;
+  };
+  tap(7, Vec2(100, 100), 1.0f);  // device 7 reports 1 ...
+  tap(7, Vec2(600, 400), 0.5f);  // ... then 0.5: it varies, the radius is 6
+  EXPECT_EQ(left(400), 6u) << "D < 6: x 600, 602, 604 erased";
+  tap(8, Vec2(100, 100), 0.5f);  // device 8 always reports 0.5: no pressure
+  tap(8, Vec2(600, 600), 0.5f);
+  EXPECT_EQ(left(600), 3u) << "the full radius 12: x 600 to 610 erased";
 }
 
 TEST_F(AppTest, TwoFingersPaintTwoStrokesAndOneUndoStep) {
@@ -1218,13 +1384,13 @@ TEST_F(AppTest, TheToolBarsButtonsChangeTheToolAndUndo) {
     EXPECT_GT(r.width(), 20) << static_cast<int>(b);
     return centreOf(r);
   };
-  EXPECT_EQ(app().brush().tool, BrushMode::Paint);
+  EXPECT_EQ(app().brush().tool, Tool::Paint);
   click(button(ToolButton::Push));
-  EXPECT_EQ(app().brush().tool, BrushMode::Push);
+  EXPECT_EQ(app().brush().tool, Tool::Push);
   click(button(ToolButton::Erase));
-  EXPECT_EQ(app().brush().tool, BrushMode::Erase);
+  EXPECT_EQ(app().brush().tool, Tool::Erase);
   click(button(ToolButton::Paint));
-  EXPECT_EQ(app().brush().tool, BrushMode::Paint);
+  EXPECT_EQ(app().brush().tool, Tool::Paint);
   EXPECT_EQ(water().size(), 0u) << "the clicks painted";
   drag(Vec2(450, 400), Vec2(750, 400), 10);
   const Particles painted = water();
@@ -1802,7 +1968,7 @@ TEST_F(AppTest, AHistoryMadeInTheAppReplaysToWhatIsOnScreen) {
   startEmpty(dir_.file("p.json"));
   drag(Vec2(450, 300), Vec2(750, 300), 10);  // paint while paused: edits, no time
   app().sim().requestSteps(3);
-  app().brush().tool = BrushMode::Push;
+  app().brush().tool = Tool::Push;
   drag(Vec2(600, 250), Vec2(600, 350), 6);  // held: acts in the steps while it is down
   app().sim().requestSteps(2);
   ASSERT_TRUE(app().editMethod(MethodField::SecondActionDistance, 7));
@@ -1811,7 +1977,7 @@ TEST_F(AppTest, AHistoryMadeInTheAppReplaysToWhatIsOnScreen) {
   ASSERT_TRUE(app().startImport(std::string(WATERPAINT_ASSETS) + "/contour-circles.png"));
   ASSERT_TRUE(app().applyImport());
   app().sim().requestSteps(2);
-  app().brush().tool = BrushMode::Erase;
+  app().brush().tool = Tool::Erase;
   drag(Vec2(500, 300), Vec2(560, 300), 3);
   app().sim().waitIdle();
   expectReplayGivesTheLiveState(app().sim(), "after strokes, steps, parameters and an import");
@@ -1826,7 +1992,7 @@ TEST_F(AppTest, AHistoryMadeInTheAppReplaysToWhatIsOnScreen) {
   frame();
   app().sim().waitIdle();
   expectReplayGivesTheLiveState(app().sim(), "after a redo");
-  app().brush().tool = BrushMode::Paint;
+  app().brush().tool = Tool::Paint;
   drag(Vec2(450, 500), Vec2(750, 520), 8);  // a new stroke drops what could be redone
   app().sim().requestSteps(3);
   app().sim().waitIdle();
@@ -1850,7 +2016,7 @@ TEST_F(AppTest, AHistoryMadeWhilePlayingReplaysExactly) {
   key(SDLK_SPACE, 0);  // play
   frame();
   ASSERT_TRUE(app().sim().playing());
-  const auto stroke = [&](BrushMode tool, const Vec2& a, const Vec2& b) {
+  const auto stroke = [&](Tool tool, const Vec2& a, const Vec2& b) {
     app().brush().tool = tool;
     mouseButton(SDL_MOUSEBUTTONDOWN, a);
     frame();
@@ -1862,13 +2028,13 @@ TEST_F(AppTest, AHistoryMadeWhilePlayingReplaysExactly) {
     mouseButton(SDL_MOUSEBUTTONUP, b);
     frame();
   };
-  stroke(BrushMode::Paint, Vec2(450, 400), Vec2(850, 400));
-  stroke(BrushMode::Paint, Vec2(450, 430), Vec2(850, 430));
+  stroke(Tool::Paint, Vec2(450, 400), Vec2(850, 400));
+  stroke(Tool::Paint, Vec2(450, 430), Vec2(850, 430));
   ASSERT_TRUE(app().editMethod(MethodField::Stiffness, 12));  // while steps run
-  stroke(BrushMode::Push, Vec2(650, 350), Vec2(650, 480));
+  stroke(Tool::Push, Vec2(650, 350), Vec2(650, 480));
   key(SDLK_z, KMOD_LCTRL);  // undo while playing
   frame();
-  stroke(BrushMode::Erase, Vec2(500, 400), Vec2(540, 430));
+  stroke(Tool::Erase, Vec2(500, 400), Vec2(540, 430));
   key(SDLK_z, KMOD_LCTRL);
   frame();
   key(SDLK_y, KMOD_LCTRL);
@@ -2056,7 +2222,7 @@ TEST(SimThread, StepsGiveTheSameBitsAsTheStepperAndBrushesActInPhaseTwo) {
   sim.addSamples(1, std::span(&paint, 1));  // paused: acts at once, no step
   sim.waitIdle();
   EXPECT_EQ(sim.current()->step, 0u);
-  sim.holdBrush(2, push);
+  sim.holdBrush(2, std::span(&push, 1));
   sim.requestSteps(3);
   sim.waitIdle();
 

@@ -47,7 +47,7 @@ Document awkwardDocument() {
   d.sheet.underlayY = -12.5;
   d.render.specular = 0.123456789f;
   d.render.lightX = -0.0f;  // a float setting keeps its sign too (found by the fuzzer)
-  d.brush.tool = BrushMode::Erase;
+  d.brush.tool = Tool::Erase;
   d.brush.radius = 33.3;
   d.view.zoom = 2.5;
   d.view.showParticles = true;

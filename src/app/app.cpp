@@ -354,7 +354,7 @@ void App::autosaveIfDue() {
 }
 
 void App::loadIntoSim() {
-  input_.upAll(*sim_);
+  input_.upAll(*sim_, seconds(), false);
   sim_->reset(session_.document.painting, historyOf(session_.document));
   renderer_->setDocumentFolder(session_.folder());
 }
@@ -607,7 +607,15 @@ void App::handleEvent(const SDL_Event& e) {
       if (e.button.which == SDL_TOUCH_MOUSEID) break;  // a touch: it comes as a finger too
       const Vec2 p(e.button.x, e.button.y);
       if (panelsTake(p)) break;
-      if (e.button.button == SDL_BUTTON_LEFT) pointerDown(kMousePointer, p);
+      if (e.button.button == SDL_BUTTON_LEFT) {
+        // Shift+click: a straight stroke from where the last one ended, with the tool.
+        if ((SDL_GetModState() & KMOD_SHIFT) && lastStrokeEnd_ && !input_.active()) {
+          pointerDown(kMousePointer, canvasToScreen(view(), screen(), *lastStrokeEnd_));
+          pointerMove(kMousePointer, p);
+        } else {
+          pointerDown(kMousePointer, p);
+        }
+      }
       if (e.button.button == SDL_BUTTON_MIDDLE) panning_ = true;
       break;
     }
@@ -691,9 +699,11 @@ void App::handleKey(const SDL_KeyboardEvent& key) {
     case SDLK_RIGHTBRACKET: scaleBrushRadius(1.2); break;
     case SDLK_F1: helpOpen_ = !helpOpen_; break;
     case SDLK_TAB: panelsShown_ = !panelsShown_; break;
-    case SDLK_1: brush().tool = BrushMode::Paint; break;
-    case SDLK_2: brush().tool = BrushMode::Push; break;
-    case SDLK_3: brush().tool = BrushMode::Erase; break;
+    case SDLK_1: brush().tool = Tool::Paint; break;
+    case SDLK_2: brush().tool = Tool::Push; break;
+    case SDLK_3: brush().tool = Tool::Erase; break;
+    case SDLK_4: brush().tool = Tool::Dropper; break;
+    case SDLK_5: brush().tool = Tool::Needle; break;
     default: break;
   }
 }
@@ -725,9 +735,15 @@ void App::handleFinger(const SDL_TouchFingerEvent& f) {
     return;
   }
   // Each finger is its own brush. ImGui 1.86 does not see fingers, so the panels' rectangles
-  // decide what is over a panel.
+  // decide what is over a panel. A device's pressure counts once it has varied: one that
+  // reports a fixed value (1, or anything else) changes nothing.
+  auto [first, seen] = firstPressure_.emplace(f.touchId, f.pressure);
+  if (!seen && first->second != f.pressure) pressureVaries_.insert(f.touchId);
+  const double pressure = pressureVaries_.count(f.touchId)
+                              ? std::clamp(static_cast<double>(f.pressure), 0.0, 1.0)
+                              : 1.0;
   if (f.type == SDL_FINGERDOWN) {
-    if (!overPanel(p) && !modalOpen_) pointerDown(id, p);
+    if (!overPanel(p) && !modalOpen_) pointerDown(id, p, pressure);
   } else if (f.type == SDL_FINGERMOTION) {
     pointerMove(id, p);
   } else {
@@ -735,11 +751,22 @@ void App::handleFinger(const SDL_TouchFingerEvent& f) {
   }
 }
 
-void App::pointerDown(PointerId id, const Vec2& screenPoint) {
+double App::seconds() {
+  return static_cast<double>(SDL_GetTicks64()) / 1000.0;
+}
+
+void App::pointerDown(PointerId id, const Vec2& screenPoint, double pressure) {
   if (replay_) return;                    // the replay is to watch: the painting waits unchanged
   if (!input_.active()) recordHistory();  // the state before this stroke is one undo step
   const Vec2 c = screenToCanvas(view(), screen(), screenPoint);
-  input_.down(id, c, brush(), sim_->current()->params, *sim_);
+  BrushSettings b = brush();
+  // A pen's or finger's pressure, where the device reports one that varies: the radius or
+  // the flow times the pressure (the View panel's choice), within their ranges.
+  if (pressure < 1 && pressureScales_ == PressureScales::Radius)
+    b.radius = clampBrushRadius(b.radius * std::max(pressure, 0.1));
+  if (pressure < 1 && pressureScales_ == PressureScales::Flow)
+    b.flow = clampBrushFlow(b.flow * std::max(pressure, 0.1));
+  input_.down(id, c, b, sim_->current()->params, *sim_, seconds());
 }
 
 void App::pointerMove(PointerId id, const Vec2& screenPoint) {
@@ -748,12 +775,14 @@ void App::pointerMove(PointerId id, const Vec2& screenPoint) {
 }
 
 void App::pointerUp(PointerId id) {
-  if (input_.up(id, *sim_)) strokeEnded_ = true;
+  if (id == kMousePointer && input_.has(id) && hover_.x() > -1e8)
+    lastStrokeEnd_ = screenToCanvas(view(), screen(), hover_);
+  if (input_.up(id, *sim_, seconds())) strokeEnded_ = true;
 }
 
 void App::endAllStrokes() {
   if (!input_.active()) return;
-  input_.upAll(*sim_);
+  input_.upAll(*sim_, seconds());
   strokeEnded_ = true;
 }
 
@@ -846,7 +875,13 @@ void App::buildUi() {
   drawVideoExport();
   drawModals();
   hoverOnCanvas_ = !panelsTake(hover_) && hover_.x() > -1e8;
-  if (hoverOnCanvas_) drawBrushOutline(brush(), view(), hover_);
+  if (const auto drop = input_.dropPreview(seconds())) {
+    // The dropper held: the size the drop will have, growing while it is held.
+    drawDropPreview(canvasToScreen(view(), screen(), drop->center), drop->radius * view().zoom);
+  } else if (hoverOnCanvas_) {
+    drawBrushOutline(brush(), view(), hover_);
+  }
+  if (panelsShown_) drawSymmetryGuides(brush().symmetry, view(), screen());
   modalOpen_ = ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId);
   // A popup or modal opened mid-stroke (a shortcut, a finished job) takes the pointer: the
   // stroke ends with what it painted, rather than painting on under the dialog.
@@ -889,7 +924,7 @@ void App::drawToolBar() {
   const ToolBarChoice choice = wp::drawToolBar(
       brush(),
       ToolBarState{sim_->playing(), replay_ != nullptr, session_.undo.undoCount(),
-                   session_.undo.redoCount()},
+                   session_.undo.redoCount(), session_.document.painting.canvas},
       static_cast<float>(workspace_.menuBarHeight()), static_cast<float>(screen().width),
       static_cast<float>(workspace_.toolBarHeight()), panelRects_);
   toolButtons_ = choice.buttons;
@@ -912,7 +947,8 @@ void App::drawPanels() {
       }
       case PanelId::Simulation: drawSimulationPanel(*sim_, replaying); break;
       case PanelId::View:
-        drawViewPanel(view(), s, freeArea(), session_.document.painting.canvas, touchNavigates_);
+        drawViewPanel(view(), s, freeArea(), session_.document.painting.canvas, touchNavigates_,
+                      pressureScales_);
         break;
       case PanelId::Render:
         switch (drawRenderWindow(session_.document.sheet, session_.document.render, view(),

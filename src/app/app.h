@@ -28,6 +28,8 @@
 #include <array>
 #include <map>
 #include <memory>
+#include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -207,6 +209,10 @@ class App {
 
   // The View panel's "fingers pan and pinch": fingers navigate instead of painting.
   bool& fingersNavigate() { return touchNavigates_; }
+  // The View panel's "pressure scales": what a touch's pressure changes.
+  PressureScales& pressureScales() { return pressureScales_; }
+  // Where the last mouse stroke ended (Shift+click draws a straight stroke from there).
+  const std::optional<Vec2>& lastStrokeEnd() const { return lastStrokeEnd_; }
 
  private:
   bool nothingToDraw() const;  // idle, woken by nothing, no new state (frame())
@@ -219,7 +225,9 @@ class App {
 
   void handleKey(const SDL_KeyboardEvent& key);
   void handleFinger(const SDL_TouchFingerEvent& finger);
-  void pointerDown(PointerId id, const Vec2& screenPoint);
+  // `pressure`: 1, or a touch's pressure where its device reports one that varies.
+  void pointerDown(PointerId id, const Vec2& screenPoint, double pressure = 1);
+  static double seconds();  // now, for the dropper
   void pointerMove(PointerId id, const Vec2& screenPoint);
   void pointerUp(PointerId id);
   void endAllStrokes();
@@ -278,7 +286,11 @@ class App {
   bool panning_ = false;
   bool touchNavigates_ = false;        // View panel: fingers pan and pinch instead of painting
   std::map<PointerId, Vec2> touches_;  // fingers down while navigating, screen points
-  PanelRects panelRects_;              // every panel drawn last frame
+  PressureScales pressureScales_ = PressureScales::Radius;
+  std::map<SDL_TouchID, float> firstPressure_;  // each touch device's first pressure
+  std::set<SDL_TouchID> pressureVaries_;        // devices whose pressure has varied
+  std::optional<Vec2> lastStrokeEnd_;           // canvas point
+  PanelRects panelRects_;                       // every panel drawn last frame
 
   double frameMs_ = 0;
   Uint64 lastFrame_ = 0;

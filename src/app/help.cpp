@@ -32,6 +32,9 @@ constexpr Row kTools[] = {
     {"Paint (1)", "lays water along the stroke; it beads into drops"},
     {"Push (2)", "pushes the water out of the brush, to its rim"},
     {"Erase (3)", "removes the water under the brush"},
+    {"Dropper (4)", "sets down one drop; hold longer for a larger one (up to the radius)"},
+    {"Needle (5)", "draws the water under it along: pull a line, a petal or a curl out of a drop"},
+    {"Symmetry", "the tool bar's last button: every tool mirrored, or turned 2 to 12 times"},
 };
 
 constexpr Row kShortcuts[] = {
@@ -40,6 +43,7 @@ constexpr Row kShortcuts[] = {
     {"[  ]  or wheel", "brush radius"},
     {"Ctrl+wheel", "zoom about the pointer"},
     {"middle drag", "pan"},
+    {"Shift+click", "a straight stroke from where the last one ended, with the tool"},
     {"Ctrl+0", "fit the painting into the space the panels leave"},
     {"Space", "play / pause the simulation (the replay, in File > Replay)"},
     {"Escape", "leave the replay"},

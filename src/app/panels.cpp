@@ -4,6 +4,7 @@
 #include "render/render_panel.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 namespace wp {
@@ -133,7 +134,7 @@ void drawStatsPanel(const Stats& stats) {
 }
 
 void drawViewPanel(ViewSettings& view, const ScreenSize& s, const ScreenRect& free,
-                   const Canvas& canvas, bool& fingersNavigate) {
+                   const Canvas& canvas, bool& fingersNavigate, PressureScales& pressure) {
   double zoom = view.zoom;
   if (ImGui::SliderScalar("zoom", ImGuiDataType_Double, &zoom, &kMinZoom, &kMaxZoom, "%.2f",
                           ImGuiSliderFlags_Logarithmic)) {
@@ -142,6 +143,12 @@ void drawViewPanel(ViewSettings& view, const ScreenSize& s, const ScreenRect& fr
   if (ImGui::Button("Fit to window")) fitToWindow(view, s, free, canvas);
   ImGui::Checkbox("particles by region", &view.showParticles);
   ImGui::Checkbox("fingers pan and pinch", &fingersNavigate);
+  int scales = static_cast<int>(pressure);
+  const char* choices[] = {"radius", "flow", "nothing"};
+  if (ImGui::Combo("pressure scales", &scales, choices, 3))
+    pressure = static_cast<PressureScales>(scales);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("A pen's or finger's pressure, where the touch device reports one");
   ImGui::TextDisabled("Ctrl+wheel zoom, middle drag pan");
 }
 
@@ -325,11 +332,46 @@ ReplayChoice drawReplayPanel(ReplayPlayer& r, const ScreenRect& free, PanelRects
 
 void drawBrushOutline(const BrushSettings& brush, const ViewSettings& view, const Vec2& at) {
   const float r = static_cast<float>(brush.radius * view.zoom);
-  const ImU32 color = brush.tool == BrushMode::Erase  ? IM_COL32(220, 70, 60, 220)
-                      : brush.tool == BrushMode::Push ? IM_COL32(240, 170, 40, 220)
-                                                      : IM_COL32(40, 90, 200, 220);
-  ImGui::GetBackgroundDrawList()->AddCircle(
-      ImVec2(static_cast<float>(at.x()), static_cast<float>(at.y())), r, color, 0, 1.5f);
+  ImU32 color = IM_COL32(40, 90, 200, 220);  // paint, dropper: the water's blue
+  if (brush.tool == Tool::Erase) color = IM_COL32(220, 70, 60, 220);
+  if (brush.tool == Tool::Push) color = IM_COL32(240, 170, 40, 220);
+  if (brush.tool == Tool::Needle) color = IM_COL32(150, 60, 190, 220);
+  const ImVec2 c(static_cast<float>(at.x()), static_cast<float>(at.y()));
+  ImDrawList* d = ImGui::GetBackgroundDrawList();
+  d->AddCircle(c, r, color, 0, 1.5f);
+  if (brush.tool == Tool::Needle || brush.tool == Tool::Dropper)
+    d->AddCircleFilled(c, 2.0f, color);  // their point
+}
+
+void drawDropPreview(const Vec2& at, double radius) {
+  const ImVec2 c(static_cast<float>(at.x()), static_cast<float>(at.y()));
+  const float r = std::max(2.0f, static_cast<float>(radius));
+  ImDrawList* d = ImGui::GetBackgroundDrawList();
+  d->AddCircleFilled(c, r, IM_COL32(60, 140, 210, 70), 48);
+  d->AddCircle(c, r, IM_COL32(40, 90, 200, 220), 48, 1.5f);
+}
+
+void drawSymmetryGuides(const Symmetry& s, const ViewSettings& view, const ScreenSize& screen) {
+  if (s.kind == Symmetry::Kind::None) return;
+  const Vec2 c = canvasToScreen(view, screen, s.center);
+  const ImVec2 at(static_cast<float>(c.x()), static_cast<float>(c.y()));
+  const float reach = static_cast<float>(screen.width + screen.height);
+  const ImU32 colour = IM_COL32(70, 130, 170, 90);
+  ImDrawList* d = ImGui::GetBackgroundDrawList();
+  auto line = [&](double angle, bool both) {
+    const ImVec2 u(static_cast<float>(std::cos(angle)), static_cast<float>(std::sin(angle)));
+    const float back = both ? reach : 0;
+    d->AddLine(ImVec2(at.x - u.x * back, at.y - u.y * back),
+               ImVec2(at.x + u.x * reach, at.y + u.y * reach), colour, 1.0f);
+  };
+  const double pi = 3.14159265358979323846;
+  if (s.kind == Symmetry::Kind::Mirror) {
+    if (s.axes != Symmetry::Axes::Horizontal) line(pi / 2, true);  // the vertical line
+    if (s.axes != Symmetry::Axes::Vertical) line(0, true);
+  } else {
+    for (int k = 0; k < s.folds; ++k) line(-pi / 2 + 2 * pi * k / s.folds, false);
+  }
+  d->AddCircle(at, 5, colour, 16, 1.5f);
 }
 
 }  // namespace wp

@@ -94,10 +94,12 @@ struct Stats {
   std::string glRenderer;  // GL_RENDERER
 };
 void drawStatsPanel(const Stats& stats);
+// What a touch's pressure scales, where the device reports one that varies.
+enum class PressureScales { Radius, Flow, Nothing };
 // View: zoom (about the free area's centre), fit into the free area, particles by region,
-// and `fingersNavigate` (fingers pan and pinch instead of painting).
+// `fingersNavigate` (fingers pan and pinch instead of painting), and what pressure scales.
 void drawViewPanel(ViewSettings& view, const ScreenSize& screen, const ScreenRect& free,
-                   const Canvas& canvas, bool& fingersNavigate);
+                   const Canvas& canvas, bool& fingersNavigate, PressureScales& pressure);
 // Render: the renderer's settings (render/render_panel.h); and the picture under the
 // water: carried inside the painting or linked to its file, with its size, and the button
 // that changes which (what the user asked for is returned).
@@ -123,5 +125,11 @@ ReplayChoice drawReplayPanel(ReplayPlayer& replay, const ScreenRect& free, Panel
 
 // The brush's outline at screen point `at`, coloured by its tool.
 void drawBrushOutline(const BrushSettings& brush, const ViewSettings& view, const Vec2& at);
+// The dropper held down: a filled circle of the size the drop will have.
+void drawDropPreview(const Vec2& at, double radius);
+// Faint guides of the brush's symmetry over the canvas: the mirror lines, or one spoke a
+// fold, through its centre.
+void drawSymmetryGuides(const Symmetry& symmetry, const ViewSettings& view,
+                        const ScreenSize& screen);
 
 }  // namespace wp

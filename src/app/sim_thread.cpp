@@ -86,9 +86,9 @@ void SimThread::addSamples(PointerId pointer, std::span<const BrushSample> sampl
   wake_.notify_all();
 }
 
-void SimThread::holdBrush(PointerId pointer, const BrushSample& sample) {
+void SimThread::holdBrush(PointerId pointer, std::span<const BrushSample> samples) {
   std::lock_guard lock(mutex_);
-  held_[pointer] = sample;
+  held_[pointer].assign(samples.begin(), samples.end());
 }
 
 void SimThread::releaseBrush(PointerId pointer) {
@@ -265,8 +265,8 @@ void SimThread::stepLocked(std::unique_lock<std::mutex>& lock) {
     moved.insert(pointer);
   }
   queued_.clear();
-  for (const auto& [pointer, sample] : held_) {
-    if (!moved.count(pointer)) brushes.push_back(sample);
+  for (const auto& [pointer, samples] : held_) {
+    if (!moved.count(pointer)) brushes.insert(brushes.end(), samples.begin(), samples.end());
   }
   if (stepperChanged_) {
     stepper_ = makeStepper(kind_);

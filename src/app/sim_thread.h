@@ -67,8 +67,9 @@ class SimThread {
   // Samples of one pointer's stroke, for the next step. While paused they act at once
   // (phase 2 alone: the water is edited, no time passes).
   void addSamples(PointerId pointer, std::span<const BrushSample> samples);
-  // A brush held down (push, erase): acts in every step in which its pointer gave no sample.
-  void holdBrush(PointerId pointer, const BrushSample& sample);
+  // A brush held down (push, erase): acts in every step in which its pointer gave no sample,
+  // as `samples` (the brush and its symmetric copies).
+  void holdBrush(PointerId pointer, std::span<const BrushSample> samples);
   void releaseBrush(PointerId pointer);
 
   // New parameters for the next steps (the caller has validated them). While a step is
@@ -118,7 +119,7 @@ class SimThread {
   std::condition_variable wake_, idle_;
   std::shared_ptr<const SimState> previous_, current_;
   std::vector<std::pair<PointerId, BrushSample>> queued_;
-  std::map<PointerId, BrushSample> held_;
+  std::map<PointerId, std::vector<BrushSample>> held_;
   HistoryStart start_;
   std::vector<HistoryEvent> log_;        // the history's events, up to current_
   std::optional<Params> pendingParams_;  // set while a step ran: applied when it is published

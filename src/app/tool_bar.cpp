@@ -54,6 +54,34 @@ void eraseIcon(ImDrawList* d, ImVec2 c, float s, ImU32 col) {
   d->AddQuad(at(0, -half), at(len, -half), at(len, half), at(0, half), col, s * 0.06f);
 }
 
+void dropperIcon(ImDrawList* d, ImVec2 c, float s, ImU32 col) {
+  // A pipette, tilted, and the drop at its tip.
+  const ImVec2 tip(c.x - s * 0.2f, c.y + s * 0.2f), top(c.x + s * 0.28f, c.y - s * 0.28f);
+  d->AddLine(tip, top, col, s * 0.1f);
+  d->AddCircleFilled(ImVec2(c.x + s * 0.3f, c.y - s * 0.3f), s * 0.1f, col);
+  d->AddCircleFilled(ImVec2(tip.x - s * 0.06f, tip.y + s * 0.12f), s * 0.09f, col);
+}
+
+void needleIcon(ImDrawList* d, ImVec2 c, float s, ImU32 col) {
+  // A needle drawing a curl of water out of a drop.
+  d->AddCircleFilled(ImVec2(c.x - s * 0.2f, c.y + s * 0.18f), s * 0.14f, col);
+  d->PathArcTo(ImVec2(c.x + s * 0.02f, c.y + s * 0.02f), s * 0.2f, 3.14159265f * 0.75f,
+               3.14159265f * 1.9f, 12);
+  d->PathStroke(col, 0, s * 0.07f);
+  d->AddLine(ImVec2(c.x + s * 0.2f, c.y - s * 0.05f), ImVec2(c.x + s * 0.38f, c.y - s * 0.38f), col,
+             s * 0.05f);
+}
+
+void symmetryIcon(ImDrawList* d, ImVec2 c, float s, ImU32 col) {
+  // Six petals round a centre.
+  for (int k = 0; k < 6; ++k) {
+    const float a = 3.14159265f * 2 * static_cast<float>(k) / 6;
+    d->AddCircleFilled(ImVec2(c.x + std::cos(a) * s * 0.24f, c.y + std::sin(a) * s * 0.24f),
+                       s * 0.08f, col);
+  }
+  d->AddCircle(c, s * 0.08f, col, 12, s * 0.04f);
+}
+
 void playIcon(ImDrawList* d, ImVec2 c, float s, ImU32 col) {
   d->AddTriangleFilled(ImVec2(c.x - s * 0.18f, c.y - s * 0.26f), ImVec2(c.x + s * 0.26f, c.y),
                        ImVec2(c.x - s * 0.18f, c.y + s * 0.26f), col);
@@ -150,24 +178,27 @@ ToolBarChoice drawToolBar(BrushSettings& brush, const ToolBarState& state, float
   ImGui::PushStyleColor(ImGuiCol_WindowBg, ImGui::GetStyleColorVec4(ImGuiCol_MenuBarBg));
   if (ImGui::Begin("Tools", nullptr, flags)) {
     auto rect = [&](ToolButton b) -> ScreenRect& { return choice.buttons[static_cast<int>(b)]; };
-    struct Tool {
+    struct ToolItem {
       ToolButton button;
-      BrushMode mode;
+      Tool tool;
       const char* id;
       Icon icon;
       const char* tooltip;
     };
-    const Tool tools[] = {
-        {ToolButton::Paint, BrushMode::Paint, "paint", dropIcon,
+    const ToolItem tools[] = {
+        {ToolButton::Paint, Tool::Paint, "paint", dropIcon,
          "Paint (1): lays water along the stroke"},
-        {ToolButton::Push, BrushMode::Push, "push", pushIcon,
+        {ToolButton::Push, Tool::Push, "push", pushIcon,
          "Push (2): the method's brush, which parts the water to its rim"},
-        {ToolButton::Erase, BrushMode::Erase, "erase", eraseIcon,
-         "Erase (3): takes the water away"},
+        {ToolButton::Erase, Tool::Erase, "erase", eraseIcon, "Erase (3): takes the water away"},
+        {ToolButton::Dropper, Tool::Dropper, "dropper", dropperIcon,
+         "Dropper (4): sets down one drop, larger the longer you hold (up to the radius)"},
+        {ToolButton::Needle, Tool::Needle, "needle", needleIcon,
+         "Needle (5): draws the water under it along, into a line, a petal or a curl"},
     };
-    for (const Tool& t : tools) {
-      if (iconButton(t.id, t.icon, t.tooltip, rect(t.button), brush.tool == t.mode))
-        brush.tool = t.mode;
+    for (const ToolItem& t : tools) {
+      if (iconButton(t.id, t.icon, t.tooltip, rect(t.button), brush.tool == t.tool))
+        brush.tool = t.tool;
     }
     gap();
     const bool live = !state.replaying;
@@ -195,6 +226,39 @@ ToolBarChoice drawToolBar(BrushSettings& brush, const ToolBarState& state, float
       brush.radius = radius;
     slider("flow", "##flow", &brush.flow, &kMinBrushFlow, &kMaxBrushFlow, "%.2f", em * 7,
            "How much water Paint lays along a stroke");
+    gap();
+    Symmetry& sym = brush.symmetry;
+    if (iconButton("symmetry", symmetryIcon,
+                   "Symmetry: every tool at mirror images or rotations about a centre",
+                   rect(ToolButton::Symmetry), sym.kind != Symmetry::Kind::None))
+      ImGui::OpenPopup("symmetry");
+    if (ImGui::BeginPopup("symmetry")) {
+      int kind = static_cast<int>(sym.kind);
+      ImGui::RadioButton("off", &kind, 0);
+      ImGui::SameLine();
+      ImGui::RadioButton("mirror", &kind, 1);
+      ImGui::SameLine();
+      ImGui::RadioButton("radial", &kind, 2);
+      sym.kind = static_cast<Symmetry::Kind>(kind);
+      ImGui::SetNextItemWidth(em * 10);
+      if (sym.kind == Symmetry::Kind::Mirror) {
+        int axes = static_cast<int>(sym.axes);
+        const char* names[] = {"vertical line", "horizontal line", "both lines"};
+        if (ImGui::Combo("about", &axes, names, 3)) sym.axes = static_cast<Symmetry::Axes>(axes);
+      } else if (sym.kind == Symmetry::Kind::Radial) {
+        ImGui::SliderInt("folds", &sym.folds, kMinSymmetryFolds, kMaxSymmetryFolds);
+        ImGui::Checkbox("mirrored too", &sym.mirror);
+      }
+      if (sym.kind != Symmetry::Kind::None) {
+        float c[2] = {static_cast<float>(sym.center.x()), static_cast<float>(sym.center.y())};
+        ImGui::SetNextItemWidth(em * 10);
+        if (ImGui::DragFloat2("centre", c, 1.0f)) sym.center = Vec2(c[0], c[1]);
+        if (ImGui::Button("Centre of the canvas"))
+          sym.center = Vec2(state.canvas.width * 0.5, state.canvas.height * 0.5);
+      }
+      rects.note();
+      ImGui::EndPopup();
+    }
   }
   rects.note();
   ImGui::End();

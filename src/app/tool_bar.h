@@ -1,7 +1,7 @@
-// The tool bar, along the top under the menu bar: the tools (Paint, Push, Erase), play and
-// pause, undo and redo, and the brush's radius and flow. Its icons are vector shapes drawn
-// with ImGui's draw list: sharp at any UI scale, and no icon font to install. Every item's
-// tooltip gives its shortcut.
+// The tool bar, along the top under the menu bar: the tools (Paint, Push, Erase, Dropper,
+// Needle), play and pause, undo and redo, the brush's radius and flow, and its symmetry. Its icons
+// are vector shapes drawn with ImGui's draw list: sharp at any UI scale, and no icon font to
+// install. Every item's tooltip gives its shortcut.
 #pragma once
 
 #include "app/view.h"
@@ -19,9 +19,10 @@ struct ToolBarState {
   bool playing = false;
   bool replaying = false;  // the painting waits: play, undo and redo are off
   std::size_t undoCount = 0, redoCount = 0;
+  Canvas canvas;  // for the symmetry's "Centre of the canvas"
 };
-enum class ToolButton { Paint, Push, Erase, Play, Undo, Redo };
-inline constexpr int kToolButtonCount = 6;
+enum class ToolButton { Paint, Push, Erase, Dropper, Needle, Play, Undo, Redo, Symmetry };
+inline constexpr int kToolButtonCount = 9;
 struct ToolBarChoice {
   bool togglePlay = false, undo = false, redo = false;
   std::array<ScreenRect, kToolButtonCount> buttons{};  // where each was drawn, by ToolButton

@@ -213,12 +213,13 @@ struct FieldReader {
       *channels[c] = static_cast<float>(v);
     }
   }
-  void operator()(const char* key, BrushMode& out) const {
+  void operator()(const char* key, Tool& out) const {
     if (!find(key)) return;
     const std::string name = stringField(section, path, key);
-    const auto mode = parseBrushMode(name);
-    if (!mode) fail(join(path, key), "unknown tool \"" + name + "\" (push, paint, erase or pull)");
-    out = *mode;
+    const auto tool = parseTool(name);
+    if (!tool)
+      fail(join(path, key), "unknown tool \"" + name + "\" (paint, push, erase, drop or pull)");
+    out = *tool;
   }
 };
 
@@ -363,9 +364,9 @@ struct FieldWriter {
     }
     out += ']';
   }
-  void operator()(const char* name, const BrushMode& v) {
+  void operator()(const char* name, const Tool& v) {
     key(name);
-    appendString(out, brushModeName(v));
+    appendString(out, toolName(v));
   }
 };
 
@@ -553,15 +554,17 @@ std::string serializeDocument(const Document& document, const std::string& extra
   out.reserve(128 + painting.water.size() * 48);
   out += "{\n  \"format\": \"waterpaint\",\n  \"version\": ";
   // The oldest version that holds the painting, so that it opens in every Waterpaint that
-  // can read it: 5 with the needle's pulls or a symmetry, 4 with a picture carried inside,
+  // can read it: 5 with the needle's pulls, a symmetry, or the dropper or the needle as the
+  // brush's tool, 4 with a picture carried inside,
   // else 3.
   const bool pulls = std::any_of(
       document.history.events.begin(), document.history.events.end(), [](const HistoryEvent& e) {
         return std::any_of(e.brushes.begin(), e.brushes.end(),
                            [](const BrushSample& b) { return b.mode == BrushMode::Pull; });
       });
-  const bool symmetric = document.brush.symmetry.kind != Symmetry::Kind::None;
-  out += std::to_string(pulls || symmetric ? 5 : document.sheet.picture ? 4 : 3);
+  const bool newTools = document.brush.symmetry.kind != Symmetry::Kind::None ||
+                        document.brush.tool == Tool::Dropper || document.brush.tool == Tool::Needle;
+  out += std::to_string(pulls || newTools ? 5 : document.sheet.picture ? 4 : 3);
   out += ",\n  \"canvas\": {\"width\": " + std::to_string(painting.canvas.width) +
          ", \"height\": " + std::to_string(painting.canvas.height) + "},\n  \"params\": ";
   appendParams(out, painting.params);

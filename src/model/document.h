@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -99,8 +100,42 @@ struct RenderSettings {
   bool operator==(const RenderSettings&) const = default;
 };
 
+// The app's tools: the three brush modes, the dropper (one drop of the size held down,
+// laid as paint samples: sim/brush.h, dropPoints) and the needle (BrushMode::Pull). Their
+// names are the painting file's "tool".
+enum class Tool { Paint, Push, Erase, Dropper, Needle };
+inline constexpr Tool kTools[] = {Tool::Paint, Tool::Push, Tool::Erase, Tool::Dropper,
+                                  Tool::Needle};
+inline const char* toolName(Tool t) {
+  switch (t) {
+    case Tool::Paint: return "paint";
+    case Tool::Push: return "push";
+    case Tool::Erase: return "erase";
+    case Tool::Dropper: return "drop";
+    case Tool::Needle: return "pull";
+  }
+  return "paint";
+}
+inline std::optional<Tool> parseTool(std::string_view name) {
+  for (Tool t : kTools) {
+    if (name == toolName(t)) return t;
+  }
+  return std::nullopt;
+}
+// The brush mode of a tool's samples (the dropper's are paint samples).
+inline BrushMode brushModeOf(Tool t) {
+  switch (t) {
+    case Tool::Paint:
+    case Tool::Dropper: return BrushMode::Paint;
+    case Tool::Push: return BrushMode::Push;
+    case Tool::Erase: return BrushMode::Erase;
+    case Tool::Needle: return BrushMode::Pull;
+  }
+  return BrushMode::Paint;
+}
+
 struct BrushSettings {
-  BrushMode tool = BrushMode::Paint;
+  Tool tool = Tool::Paint;
   double radius = 12.0;  // canvas units
   double flow = 1.0;     // how much water a paint stroke releases (stroke.h: the lattice)
   Symmetry symmetry;     // every tool's, saved with the painting (version 5 when set)

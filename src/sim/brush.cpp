@@ -40,8 +40,9 @@ void pushParticle(Vec2& p, const BrushSample& brush, const Params& params) {
 void pullParticle(Vec2& p, const BrushSample& brush) {
   const double d = distance(p, brush.center);
   if (!(d < brush.radius)) return;
-  const double fall = 1.0 - d / brush.radius;
-  const double w = fall * fall;
+  // All of the motion within half the radius (the water wetting the needle goes with it),
+  // falling linearly to nothing at the rim.
+  const double w = std::min(1.0, 2.0 * (1.0 - d / brush.radius));
   p = Vec2(p.x() + w * brush.motion.x(), p.y() + w * brush.motion.y());
 }
 

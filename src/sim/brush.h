@@ -14,9 +14,10 @@ enum class BrushMode {
   Push,   // the patent's brush, S9–S14: water is pushed to the brush's rim
   Paint,  // one new particle at the centre, in a region of its own
   Erase,  // every particle with D < radius is removed; the rest keep their order
-  // The needle, an action beside the patent's brush (docs/method.md, "The needle"): every
-  // particle with D < radius moves by `motion` times (1 - D/radius)^2, so the water under
-  // the needle follows it and the springs bring the rest of the body after it.
+  // The needle, an action beside the patent's brush (docs/method.md, "Phase 2"): every
+  // particle with D < radius moves by `motion` times min(1, 2 (1 - D/radius)), all of it
+  // within half the radius, so the water under the needle goes with it and the springs
+  // bring the rest of the body after it.
   Pull,
 };
 
