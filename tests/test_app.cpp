@@ -478,6 +478,25 @@ TEST_F(AppTest, SymmetryLaysEveryStrokeAtItsCopies) {
   EXPECT_EQ(saved.brush.symmetry, s);
 }
 
+// A beaded line (Paint or Dropper): drops of the brush's disc every beadSpacing along the
+// stroke, from where it starts, however the path is cut into moves, and nothing between.
+TEST_F(AppTest, ABeadedLineSetsDropsAtEvenSpacing) {
+  startEmpty(dir_.file("p.json"));
+  app().brush().radius = 6;
+  app().brush().beadSpacing = 40;
+  drag(Vec2(450, 400), Vec2(850, 400), 17);
+  const std::size_t bead =
+      dropCount(kDropGrowSeconds, app().brush(), app().sim().current()->params);
+  ASSERT_GT(bead, 3u);
+  const Particles& w = water();
+  ASSERT_EQ(w.size(), 11 * bead) << "beads at x = 450, 490, ..., 850";
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    const double x = w.position[i].x(), nearest = 450 + 40 * std::round((x - 450) / 40);
+    EXPECT_LE(std::hypot(x - nearest, w.position[i].y() - 400), 6 + 4) << i;
+  }
+  EXPECT_EQ(app().session().undo.undoCount(), 1u) << "one stroke, one undo step";
+}
+
 // Shift+click draws a straight stroke from where the last one ended, with the tool.
 TEST_F(AppTest, ShiftClickDrawsAStraightLineFromTheLastStroke) {
   startEmpty(dir_.file("p.json"));

@@ -34,6 +34,7 @@ constexpr Row kTools[] = {
     {"Erase (3)", "removes the water under the brush"},
     {"Dropper (4)", "sets down one drop; hold longer for a larger one (up to the radius)"},
     {"Needle (5)", "draws the water under it along: pull a line, a petal or a curl out of a drop"},
+    {"Beads", "Paint and Dropper: drops of the brush's size at even spacing along the stroke"},
     {"Symmetry", "the tool bar's last button: every tool mirrored, or turned 2 to 12 times"},
 };
 

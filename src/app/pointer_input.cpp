@@ -48,6 +48,10 @@ bool PointerInput::down(PointerId id, const Vec2& canvasPoint, const BrushSettin
                   canvasPoint, seconds});
   Pointer& p = it->second;
   scratch_.clear();
+  if (beaded(brush)) {  // a beaded line: its first drop where it starts
+    layBead(id, p, canvasPoint, sim);
+    return starts && inserted;
+  }
   // The needle acts only as it moves, the dropper when it is let go.
   if (brush.tool == Tool::Needle || brush.tool == Tool::Dropper) return starts && inserted;
   p.sampler.begin(canvasPoint, scratch_);
@@ -66,6 +70,18 @@ void PointerInput::move(PointerId id, const Vec2& canvasPoint, SimThread& sim) {
   if (it == pointers_.end()) return;
   Pointer& p = it->second;
   scratch_.clear();
+  if (beaded(p.brush)) {
+    // A drop every beadSpacing along the path, however it is cut into moves.
+    const Vec2 move = canvasPoint - p.last;
+    const double length = move.norm();
+    if (length == 0) return;
+    double at = p.brush.beadSpacing - p.carried;
+    for (; at <= length; at += p.brush.beadSpacing)
+      layBead(id, p, p.last + move * (at / length), sim);
+    p.carried = length - (at - p.brush.beadSpacing);
+    p.last = canvasPoint;
+    return;
+  }
   switch (p.brush.tool) {
     case Tool::Dropper: return;  // the drop stays where it was pressed
     case Tool::Needle: {
@@ -103,10 +119,19 @@ void PointerInput::layDrop(PointerId id, const Pointer& p, SimThread& sim, doubl
   handOver(id, p, sim);
 }
 
+void PointerInput::layBead(PointerId id, const Pointer& p, const Vec2& at, SimThread& sim) {
+  const std::size_t n = dropCount(kDropGrowSeconds, p.brush, p.params);  // the brush's disc
+  scratch_.clear();
+  for (const Vec2& c : dropPoints(at, n, paintSpacing(p.brush, p.params)))
+    scratch_.push_back(BrushSample{c, p.brush.radius, BrushMode::Paint});
+  handOver(id, p, sim);
+}
+
 bool PointerInput::up(PointerId id, SimThread& sim, double seconds) {
   auto it = pointers_.find(id);
   if (it == pointers_.end()) return false;
-  if (it->second.brush.tool == Tool::Dropper) layDrop(id, it->second, sim, seconds);
+  if (it->second.brush.tool == Tool::Dropper && !beaded(it->second.brush))
+    layDrop(id, it->second, sim, seconds);
   sim.releaseBrush(id);
   pointers_.erase(it);
   return pointers_.empty();
@@ -114,7 +139,7 @@ bool PointerInput::up(PointerId id, SimThread& sim, double seconds) {
 
 void PointerInput::upAll(SimThread& sim, double seconds, bool lay) {
   for (const auto& [id, p] : pointers_) {
-    if (lay && p.brush.tool == Tool::Dropper) layDrop(id, p, sim, seconds);
+    if (lay && p.brush.tool == Tool::Dropper && !beaded(p.brush)) layDrop(id, p, sim, seconds);
     sim.releaseBrush(id);
   }
   pointers_.clear();
@@ -125,7 +150,7 @@ std::optional<PointerInput::DropPreview> PointerInput::dropPreview(double second
   if (it == pointers_.end()) it = pointers_.begin();
   for (; it != pointers_.end(); ++it) {
     const Pointer& p = it->second;
-    if (p.brush.tool != Tool::Dropper) continue;
+    if (p.brush.tool != Tool::Dropper || beaded(p.brush)) continue;
     const std::size_t n = dropCount(seconds - p.downSeconds, p.brush, p.params);
     return DropPreview{p.last, dropRadius(n, paintSpacing(p.brush, p.params))};
   }

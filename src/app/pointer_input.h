@@ -54,9 +54,14 @@ class PointerInput {
     StrokeSampler sampler;
     Vec2 last;               // the needle's last sample
     double downSeconds = 0;  // the dropper's press
+    double carried = 0;      // a beaded line's path since its last bead
   };
   void handOver(PointerId id, const Pointer& p, SimThread& sim);
   void layDrop(PointerId id, const Pointer& p, SimThread& sim, double seconds);
+  void layBead(PointerId id, const Pointer& p, const Vec2& at, SimThread& sim);
+  static bool beaded(const BrushSettings& b) {
+    return b.beadSpacing > 0 && (b.tool == Tool::Paint || b.tool == Tool::Dropper);
+  }
   std::map<PointerId, Pointer> pointers_;
   std::vector<BrushSample> scratch_, copies_;
 };

@@ -226,6 +226,23 @@ ToolBarChoice drawToolBar(BrushSettings& brush, const ToolBarState& state, float
       brush.radius = radius;
     slider("flow", "##flow", &brush.flow, &kMinBrushFlow, &kMaxBrushFlow, "%.2f", em * 7,
            "How much water Paint lays along a stroke");
+    if (brush.tool == Tool::Paint || brush.tool == Tool::Dropper) {
+      // The beaded line: the dotted lines of water-drop art.
+      bool beads = brush.beadSpacing > 0;
+      const float y = ImGui::GetCursorPosY();
+      ImGui::SetCursorPosY(y + (buttonSide() - ImGui::GetFrameHeight()) * 0.5f);
+      if (ImGui::Checkbox("beads", &beads)) brush.beadSpacing = beads ? brush.radius * 3 : 0;
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip(
+            "A beaded line: drops of the brush's size at even spacing along the stroke");
+      ImGui::SameLine();
+      ImGui::SetCursorPosY(y);
+      if (beads) {
+        const double lo = 2, hi = 400;
+        slider("apart", "##apart", &brush.beadSpacing, &lo, &hi, "%.0f", em * 6,
+               "How far apart the beads are, in canvas units");
+      }
+    }
     gap();
     Symmetry& sym = brush.symmetry;
     if (iconButton("symmetry", symmetryIcon,

@@ -139,6 +139,10 @@ struct BrushSettings {
   double radius = 12.0;  // canvas units
   double flow = 1.0;     // how much water a paint stroke releases (stroke.h: the lattice)
   Symmetry symmetry;     // every tool's, saved with the painting (version 5 when set)
+  // Paint and Dropper: a beaded line, drops of the brush's disc every `beadSpacing` canvas
+  // units along the stroke (0: off). A way of laying water, not part of the painting: not
+  // saved (the drops are in its history).
+  double beadSpacing = 0;
   bool operator==(const BrushSettings&) const = default;
 };
 
