@@ -24,6 +24,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <optional>
+#include <set>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -422,25 +423,43 @@ TEST_F(AppTest, TheNeedleDrawsWaterOutOfADrop) {
   std::this_thread::sleep_for(std::chrono::duration<double>(kDropGrowSeconds + 0.2));
   mouseButton(SDL_MOUSEBUTTONUP, Vec2(600, 400));
   frame();
+  app().sim().requestSteps(20);  // the drop settles into one body
   const Particles drop = water();
   ASSERT_GT(drop.size(), 20u);
+  ASSERT_EQ(std::set<RegionId>(drop.region.begin(), drop.region.end()).size(), 1u);
   double reach = 0;
   for (const Vec2& p : drop.position) reach = std::max(reach, p.x());
   key(SDLK_5, 0);
   frame();
   app().brush().radius = 10;
-  drag(Vec2(608, 400), Vec2(700, 400), 23);  // from inside the drop out to the right
-  const Particles& w = water();
-  ASSERT_EQ(w.size(), drop.size()) << "the needle neither adds nor removes water";
-  double pulled = 0;
-  for (const Vec2& p : w.position) pulled = std::max(pulled, p.x());
-  EXPECT_GT(pulled, reach + 40) << "water drawn out along the needle's path";
+  // From inside the drop out to the right, a step of the water between moves, as while
+  // the simulation plays.
+  const Vec2 a(600, 400), b(632, 400);
+  mouseButton(SDL_MOUSEBUTTONDOWN, a);
+  frame();
+  for (int i = 1; i <= 16; ++i) {
+    mouseMotion(a + (b - a) * (i / 16.0));
+    frame();
+    app().sim().requestSteps(1);
+  }
+  mouseButton(SDL_MOUSEBUTTONUP, b);
+  frame();
+  const Particles pulled = water();
+  ASSERT_EQ(pulled.size(), drop.size()) << "the needle neither adds nor removes water";
   // Recorded as pulls, which replay to the same water.
   PaintingHistory history;
   app().sim().current(history);
   Replay replay(history);
   replay.runToEnd();
-  EXPECT_TRUE(test::sameBits(replay.water(), w));
+  EXPECT_TRUE(test::sameBits(replay.water(), pulled));
+  // Left to flow, the drawn-out tip stays joined to its drop: one body, a petal, not a
+  // satellite drop.
+  app().sim().requestSteps(30);
+  const Particles& flowed = water();
+  EXPECT_EQ(std::set<RegionId>(flowed.region.begin(), flowed.region.end()).size(), 1u);
+  double tip = 0;
+  for (const Vec2& p : flowed.position) tip = std::max(tip, p.x());
+  EXPECT_GT(tip, reach + 5) << "drawn out towards the needle";
 }
 
 // Symmetry through the real event loop: radial 6 makes six copies of a click's particle,

@@ -65,15 +65,15 @@ TEST(Erase, RemovesInsideAndKeepsTheOrderOfTheRest) {
   EXPECT_EQ(w.region, (std::vector<RegionId>{1, 3, 4}));
 }
 
-// The needle: a particle within half its radius moves by all of the motion, then by a
-// share falling linearly to nothing at the rim; on the rim and beyond, not at all.
+// The needle: a particle moves by three quarters of the motion at the centre, by a share
+// falling linearly to nothing at the rim; on the rim and beyond, not at all.
 TEST(Pull, MovesTheWaterUnderTheNeedleByAFallingShareOfTheMotion) {
   Particles w;
   for (double x : {0.0, 5.0, 7.5, 10.0, 20.0}) w.add(Vec2(x, 0), 0);
   applyBrush(w, BrushSample{Vec2(0, 0), 10, BrushMode::Pull, Vec2(4, -2)}, Params{});
-  EXPECT_EQ(w.position[0], Vec2(4, -2));                        // at the centre: all of it
-  EXPECT_EQ(w.position[1], Vec2(9, -2));                        // half way: still all of it
-  EXPECT_EQ(w.position[2], Vec2(9.5, -1));                      // three quarters: half
+  EXPECT_EQ(w.position[0], Vec2(3, -1.5));                      // at the centre: three quarters
+  EXPECT_EQ(w.position[1], Vec2(6.5, -0.75));                   // half way: three eighths
+  EXPECT_EQ(w.position[2], Vec2(8.25, -0.375));                 // three quarters: three sixteenths
   EXPECT_EQ(w.position[3], Vec2(10, 0));                        // on the rim: nothing
   EXPECT_EQ(w.position[4], Vec2(20, 0));                        // beyond
   EXPECT_EQ(w.region, (std::vector<RegionId>{0, 0, 0, 0, 0}));  // it moves, nothing more

@@ -40,9 +40,10 @@ void pushParticle(Vec2& p, const BrushSample& brush, const Params& params) {
 void pullParticle(Vec2& p, const BrushSample& brush) {
   const double d = distance(p, brush.center);
   if (!(d < brush.radius)) return;
-  // All of the motion within half the radius (the water wetting the needle goes with it),
-  // falling linearly to nothing at the rim.
-  const double w = std::min(1.0, 2.0 * (1.0 - d / brush.radius));
+  // Three quarters of the motion at the centre, falling linearly to nothing at the rim:
+  // the needle never carries water off whole; what it drags lags behind it, joined to the
+  // body by its springs, so a drop is drawn out into a tapered tip.
+  const double w = 0.75 * (1.0 - d / brush.radius);
   p = Vec2(p.x() + w * brush.motion.x(), p.y() + w * brush.motion.y());
 }
 

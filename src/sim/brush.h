@@ -15,9 +15,8 @@ enum class BrushMode {
   Paint,  // one new particle at the centre, in a region of its own
   Erase,  // every particle with D < radius is removed; the rest keep their order
   // The needle, an action beside the patent's brush (docs/method.md, "Phase 2"): every
-  // particle with D < radius moves by `motion` times min(1, 2 (1 - D/radius)), all of it
-  // within half the radius, so the water under the needle goes with it and the springs
-  // bring the rest of the body after it.
+  // particle with D < radius moves by `motion` times 0.75 (1 - D/radius), so the water
+  // under the needle is drawn along behind it and the springs bring the body after it.
   Pull,
 };
 
