@@ -25,7 +25,7 @@ bool ctrlDown(Uint16 mod) {
   return (mod & KMOD_CTRL) != 0;
 }
 
-// A question in a window of its own, 520 points wide, its text wrapped: opened while
+// A question in a window of its own, 36 ems wide, its text wrapped: opened while
 // asking() says so (when `mayOpen`: no other question is up), `body` draws its text and its
 // buttons, and an answer (asking() false after it) closes it.
 template <class Asking, class Body>

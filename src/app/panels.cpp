@@ -364,12 +364,11 @@ void drawSymmetryGuides(const Symmetry& s, const ViewSettings& view, const Scree
     d->AddLine(ImVec2(at.x - u.x * back, at.y - u.y * back),
                ImVec2(at.x + u.x * reach, at.y + u.y * reach), colour, 1.0f);
   };
-  const double pi = 3.14159265358979323846;
   if (s.kind == Symmetry::Kind::Mirror) {
-    if (s.axes != Symmetry::Axes::Horizontal) line(pi / 2, true);  // the vertical line
+    if (s.axes != Symmetry::Axes::Horizontal) line(kPi / 2, true);  // the vertical line
     if (s.axes != Symmetry::Axes::Vertical) line(0, true);
   } else {
-    for (int k = 0; k < s.folds; ++k) line(-pi / 2 + 2 * pi * k / s.folds, false);
+    for (int k = 0; k < s.folds; ++k) line(-kPi / 2 + 2 * kPi * k / s.folds, false);
   }
   d->AddCircle(at, 5, colour, 16, 1.5f);
 }

@@ -23,7 +23,7 @@ BrushSample onGrid(BrushSample b) {
 
 std::size_t dropCount(double seconds, const BrushSettings& brush, const Params& params) {
   const double spacing = paintSpacing(brush, params);
-  const double area = 3.14159265358979323846 * brush.radius * brush.radius;
+  const double area = kPi * brush.radius * brush.radius;
   const auto cap = static_cast<std::size_t>(std::clamp(std::floor(area / (spacing * spacing)), 1.0,
                                                        static_cast<double>(kMaxDropParticles)));
   const double share = std::clamp(seconds / kDropGrowSeconds, 0.0, 1.0);
@@ -72,13 +72,9 @@ void PointerInput::move(PointerId id, const Vec2& canvasPoint, SimThread& sim) {
   scratch_.clear();
   if (beaded(p.brush)) {
     // A drop every beadSpacing along the path, however it is cut into moves.
-    const Vec2 move = canvasPoint - p.last;
-    const double length = move.norm();
-    if (length == 0) return;
-    double at = p.brush.beadSpacing - p.carried;
-    for (; at <= length; at += p.brush.beadSpacing)
-      layBead(id, p, p.last + move * (at / length), sim);
-    p.carried = length - (at - p.brush.beadSpacing);
+    std::vector<Vec2> beads;
+    p.carried = pointsAlong(p.last, canvasPoint, p.brush.beadSpacing, p.carried, beads);
+    for (const Vec2& at : beads) layBead(id, p, at, sim);
     p.last = canvasPoint;
     return;
   }
@@ -146,13 +142,16 @@ void PointerInput::upAll(SimThread& sim, double seconds, bool lay) {
 }
 
 std::optional<PointerInput::DropPreview> PointerInput::dropPreview(double seconds) const {
-  auto it = pointers_.find(kMousePointer);
-  if (it == pointers_.end()) it = pointers_.begin();
-  for (; it != pointers_.end(); ++it) {
-    const Pointer& p = it->second;
-    if (p.brush.tool != Tool::Dropper || beaded(p.brush)) continue;
+  auto preview = [&](const Pointer& p) -> std::optional<DropPreview> {
+    if (p.brush.tool != Tool::Dropper || beaded(p.brush)) return std::nullopt;
     const std::size_t n = dropCount(seconds - p.downSeconds, p.brush, p.params);
     return DropPreview{p.last, dropRadius(n, paintSpacing(p.brush, p.params))};
+  };
+  if (auto it = pointers_.find(kMousePointer); it != pointers_.end()) {
+    if (auto d = preview(it->second)) return d;
+  }
+  for (const auto& [id, p] : pointers_) {
+    if (auto d = preview(p)) return d;
   }
   return std::nullopt;
 }

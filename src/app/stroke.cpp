@@ -41,14 +41,22 @@ void StrokeSampler::moveTo(const Vec2& to, std::vector<BrushSample>& out) {
     sweepPaint(from, to, out);
     return;
   }
+  points_.clear();
+  carried_ = pointsAlong(from, to, std::max(0.5, radius_ * 0.25), carried_, points_);
+  for (const Vec2& p : points_) out.push_back(sampleAt(p));
+}
+
+double pointsAlong(const Vec2& from, const Vec2& to, double spacing, double carried,
+                   std::vector<Vec2>& out) {
+  const double length = (to - from).norm();
+  if (length == 0) return carried;
   const Vec2 dir = (to - from) / length;
-  const double spacing = std::max(0.5, radius_ * 0.25);
-  double at = spacing - carried_;
+  double at = spacing - carried;
   while (at <= length) {
-    out.push_back(sampleAt(from + dir * at));
+    out.push_back(from + dir * at);
     at += spacing;
   }
-  carried_ = length - (at - spacing);
+  return length - (at - spacing);
 }
 
 void StrokeSampler::sweepPaint(const Vec2& from, const Vec2& to, std::vector<BrushSample>& out) {

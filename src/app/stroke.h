@@ -20,6 +20,13 @@ inline constexpr double kReach = 1e-7;
 // a flow of f puts f times as many particles on the same area.
 double paintSpacing(const BrushSettings& brush, const Params& params);
 
+// The points every `spacing` along the path from `from` to `to`, appended to `out`, the
+// first `spacing - carried` from `from` (`carried`: the path since the last point, from
+// the moves before). Returns the path after the last point, to carry into the next move:
+// the same points however a path is cut into moves.
+double pointsAlong(const Vec2& from, const Vec2& to, double spacing, double carried,
+                   std::vector<Vec2>& out);
+
 class StrokeSampler {
  public:
   // `spacing`: for paint, the lattice step of the released particles; push and erase
@@ -41,6 +48,7 @@ class StrokeSampler {
   double radius_, spacing_;
   Vec2 origin_ = Vec2::Zero(), last_ = Vec2::Zero();
   double carried_ = 0;                      // path length since the last push/erase sample
+  std::vector<Vec2> points_;                // scratch for pointsAlong
   std::unordered_set<std::uint64_t> laid_;  // lattice points this paint stroke has filled
 };
 

@@ -33,11 +33,10 @@ UiScale uiScaleFor(SDL_Window* window, std::optional<float> override);
 // font is used then, scaled: smaller and blurrier, but everything works).
 std::string applyTheme(const UiScale& scale);
 
-// The colours the app draws with itself (the tool bar's icons, guides, the brush outline).
+// The colours of the tool bar's icons, drawn by the app itself.
 namespace theme {
 inline constexpr ImU32 kIcon = IM_COL32(222, 226, 230, 255);
 inline constexpr ImU32 kIconDim = IM_COL32(140, 146, 152, 255);
-inline constexpr ImU32 kAccent = IM_COL32(92, 170, 196, 255);  // the water's blue-green
 // Sizes in design points (times UiScale::scale on screen).
 inline constexpr float kFontSize = 15;       // the UI text: a desktop app's
 inline constexpr float kPanelWidth = 360;    // a docked column's width, by default

@@ -11,7 +11,7 @@
 namespace wp {
 namespace {
 
-constexpr float kPi = 3.14159265f;
+constexpr float kPiF = static_cast<float>(kPi);
 
 // A button's side on screen: the theme's, scaled as the font is.
 float buttonSide() {
@@ -26,7 +26,7 @@ void dropIcon(ImDrawList* d, ImVec2 c, float s, ImU32 col) {
   const float r = s * 0.26f;
   const ImVec2 centre(c.x, c.y + s * 0.1f);
   d->PathLineTo(ImVec2(c.x, c.y - s * 0.36f));
-  d->PathArcTo(centre, r, -kPi * 0.22f, kPi * 1.22f, 20);
+  d->PathArcTo(centre, r, -kPiF * 0.22f, kPiF * 1.22f, 20);
   d->PathFillConvex(col);
 }
 
@@ -34,7 +34,7 @@ void pushIcon(ImDrawList* d, ImVec2 c, float s, ImU32 col) {
   // The method's brush: water parted to the rim, so a ring with four arrows outwards.
   d->AddCircle(c, s * 0.16f, col, 20, s * 0.06f);
   for (int i = 0; i < 4; ++i) {
-    const float a = kPi * 0.25f + kPi * 0.5f * static_cast<float>(i);
+    const float a = kPiF * 0.25f + kPiF * 0.5f * static_cast<float>(i);
     const ImVec2 u(std::cos(a), std::sin(a)), v(-u.y, u.x);
     const float tip = s * 0.44f, base = s * 0.27f, half = s * 0.09f;
     d->AddTriangleFilled(ImVec2(c.x + u.x * tip, c.y + u.y * tip),
@@ -65,8 +65,7 @@ void dropperIcon(ImDrawList* d, ImVec2 c, float s, ImU32 col) {
 void needleIcon(ImDrawList* d, ImVec2 c, float s, ImU32 col) {
   // A needle drawing a curl of water out of a drop.
   d->AddCircleFilled(ImVec2(c.x - s * 0.2f, c.y + s * 0.18f), s * 0.14f, col);
-  d->PathArcTo(ImVec2(c.x + s * 0.02f, c.y + s * 0.02f), s * 0.2f, 3.14159265f * 0.75f,
-               3.14159265f * 1.9f, 12);
+  d->PathArcTo(ImVec2(c.x + s * 0.02f, c.y + s * 0.02f), s * 0.2f, kPiF * 0.75f, kPiF * 1.9f, 12);
   d->PathStroke(col, 0, s * 0.07f);
   d->AddLine(ImVec2(c.x + s * 0.2f, c.y - s * 0.05f), ImVec2(c.x + s * 0.38f, c.y - s * 0.38f), col,
              s * 0.05f);
@@ -75,7 +74,7 @@ void needleIcon(ImDrawList* d, ImVec2 c, float s, ImU32 col) {
 void symmetryIcon(ImDrawList* d, ImVec2 c, float s, ImU32 col) {
   // Six petals round a centre.
   for (int k = 0; k < 6; ++k) {
-    const float a = 3.14159265f * 2 * static_cast<float>(k) / 6;
+    const float a = kPiF * 2 * static_cast<float>(k) / 6;
     d->AddCircleFilled(ImVec2(c.x + std::cos(a) * s * 0.24f, c.y + std::sin(a) * s * 0.24f),
                        s * 0.08f, col);
   }
@@ -97,7 +96,7 @@ void pauseIcon(ImDrawList* d, ImVec2 c, float s, ImU32 col) {
 void turnIcon(ImDrawList* d, ImVec2 c, float s, ImU32 col, float dir) {
   const float r = s * 0.22f;
   const ImVec2 centre(c.x, c.y + s * 0.06f);
-  d->PathArcTo(centre, r, dir < 0 ? kPi * 0.25f : kPi * 0.75f, dir < 0 ? -kPi : kPi * 2.0f, 20);
+  d->PathArcTo(centre, r, dir < 0 ? kPiF * 0.25f : kPiF * 0.75f, dir < 0 ? -kPiF : kPiF * 2.0f, 20);
   d->PathStroke(col, 0, s * 0.07f);
   const ImVec2 end(centre.x + dir * r, centre.y);
   const float h = s * 0.13f;

@@ -106,7 +106,7 @@ std::vector<Vec2> dropPoints(const Vec2& center, std::size_t count, double spaci
 }
 
 double dropRadius(std::size_t count, double spacing) {
-  return spacing * std::sqrt(static_cast<double>(count) / 3.14159265358979323846);
+  return spacing * std::sqrt(static_cast<double>(count) / kPi);
 }
 
 int symmetryCopies(const Symmetry& s) {
@@ -140,13 +140,13 @@ void appendSymmetric(const BrushSample& sample, const Symmetry& s, std::vector<B
     case Symmetry::Kind::Radial:
       out.push_back(sample);
       for (int k = 1; k < s.folds; ++k) {
-        const double t = 2 * 3.14159265358979323846 * k / s.folds;
+        const double t = 2 * kPi * k / s.folds;
         const double c = std::cos(t), n = std::sin(t);
         add(c, -n, n, c);
       }
       if (s.mirror) {
         for (int k = 0; k < s.folds; ++k) {  // each rotation of the vertical mirror image
-          const double t = 2 * 3.14159265358979323846 * k / s.folds;
+          const double t = 2 * kPi * k / s.folds;
           const double c = std::cos(t), n = std::sin(t);
           add(-c, -n, -n, c);
         }

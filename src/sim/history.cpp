@@ -24,7 +24,8 @@ std::string problemOf(const HistoryEvent& e) {
       for (std::size_t i = 0; i < e.brushes.size(); ++i) {
         const BrushSample& b = e.brushes[i];
         if (!finite(b.center) || !std::isfinite(b.radius) || !(b.radius > 0) || !finite(b.motion)) {
-          return "brush " + std::to_string(i) + " has a centre, radius or motion that is not usable";
+          return "brush " + std::to_string(i) +
+                 " has a centre, radius or motion that is not usable";
         }
       }
       return e.kind == HistoryEventKind::Edit && e.brushes.empty() ? "an edit with no brush" : "";

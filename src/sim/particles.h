@@ -14,6 +14,8 @@ namespace wp {
 
 using Vec2 = Eigen::Vector2d;
 
+inline constexpr double kPi = 3.14159265358979323846;
+
 // Particles that share a RegionId are one body of water. Only the partition matters;
 // the values carry no meaning.
 using RegionId = std::uint32_t;
