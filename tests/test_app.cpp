@@ -1693,6 +1693,169 @@ TEST_F(AppTest, AFailedSaveSaysSoAndKeepsThePainting) {
   EXPECT_TRUE(test::sameBits(water(), before));
 }
 
+// Issue 30, the disk says no: each refusal is one message that says why, the painting
+// stays open and unchanged, and after a failed save the app offers Save As.
+TEST_F(AppTest, SavingIntoAReadOnlyFolderSaysWhyAndOffersSaveAs) {
+  const test::SmallDisk readOnly(1 << 20, true);
+  if (!readOnly.ok()) GTEST_SKIP() << readOnly.why();
+  startEmpty(readOnly.file("p.wpaint"));
+  drag(Vec2(450, 300), Vec2(650, 300), 5);
+  const Particles before = water();
+  key(SDLK_s, KMOD_LCTRL);
+  frames(2);
+  const std::string& m = app().message();
+  EXPECT_EQ(m.find("The painting was not saved"), 0u) << m;
+  EXPECT_NE(m.find(readOnly.path().string()), std::string::npos) << m;
+  EXPECT_TRUE(m.find("read-only disk") != std::string::npos ||
+              m.find("may not write") != std::string::npos)
+      << m;
+  EXPECT_TRUE(app().messageOffersSaveAs());
+  EXPECT_TRUE(app().session().dirty);
+  EXPECT_TRUE(test::sameBits(water(), before));
+  EXPECT_TRUE(std::filesystem::is_empty(readOnly.path()));
+
+  // The offer taken with Save As's own shortcut: the browser, then a folder that can take it.
+  key(SDLK_s, static_cast<Uint16>(KMOD_LCTRL | KMOD_LSHIFT));
+  frames(2);
+  EXPECT_TRUE(app().message().empty());
+  ASSERT_TRUE(app().browsing());
+  EXPECT_EQ(app().files().browser().purpose(), FileBrowser::Purpose::Save);
+  app().fileChosen(FileBrowser::Purpose::Save, dir_.file("p.wpaint"));
+  frame();
+  EXPECT_FALSE(app().session().dirty);
+  Document saved;
+  std::string error;
+  ASSERT_TRUE(loadDocument(dir_.file("p.wpaint"), saved, error)) << error;
+  EXPECT_TRUE(test::sameBits(saved.painting.water, before));
+}
+
+TEST_F(AppTest, SavingToAFullDiskSaysSoAndKeepsTheOldFile) {
+  const test::SmallDisk disk(32 * 1024);
+  if (!disk.ok()) GTEST_SKIP() << disk.why();
+  const std::string file = disk.file("p.wpaint");
+  Document small;
+  small.painting.water = test::makeWater({{500, 300, 0}, {503, 300, 0}});
+  std::string error;
+  ASSERT_TRUE(saveDocument(file, small, error)) << error;
+  const std::string old = test::readText(file);
+  app().start(file);
+  app().view() = ViewSettings{};
+  frames(2);
+  // More water than the disk has room for (about 48 bytes a particle in the file).
+  app().brush().radius = 40;
+  for (int i = 0; i < 5; ++i) drag(Vec2(450, 150 + 100 * i), Vec2(950, 150 + 100 * i), 10);
+  const Particles before = water();
+  ASSERT_GT(before.size() * 48, 32u * 1024);
+  key(SDLK_s, KMOD_LCTRL);
+  frames(2);
+  EXPECT_NE(app().message().find("the disk is full"), std::string::npos) << app().message();
+  EXPECT_TRUE(app().messageOffersSaveAs());
+  EXPECT_TRUE(app().session().dirty);
+  EXPECT_TRUE(test::sameBits(water(), before));
+  EXPECT_EQ(test::readText(file), old) << "the old painting, byte for byte";
+  std::size_t entries = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(disk.path())) ++entries;
+  EXPECT_EQ(entries, 1u) << "no temporary file is left";
+}
+
+TEST_F(AppTest, APaintingsFileDeletedOrReplacedWhileOpenIsToldOnce) {
+  const std::string file = dir_.file("p.wpaint");
+  startEmpty(file);
+  drag(Vec2(450, 300), Vec2(650, 300), 5);
+  key(SDLK_s, KMOD_LCTRL);
+  frame();
+  ASSERT_FALSE(app().session().dirty);
+  const Particles before = water();
+  // The app looks at its file every second.
+  const auto frameUntilMessage = [this](int tries = 300) {
+    for (int i = 0; i < tries && app().message().empty(); ++i) {
+      frame();
+      SDL_Delay(10);
+    }
+    return !app().message().empty();
+  };
+
+  std::filesystem::remove(file);
+  ASSERT_TRUE(frameUntilMessage());
+  EXPECT_NE(app().message().find("p.wpaint was deleted"), std::string::npos) << app().message();
+  EXPECT_TRUE(app().session().dirty) << "the painting is no longer in a file";
+  EXPECT_TRUE(test::sameBits(water(), before));
+  app().dismissMessage();
+  EXPECT_FALSE(frameUntilMessage(120)) << "told once: " << app().message();
+  key(SDLK_s, KMOD_LCTRL);  // written again
+  frame();
+  EXPECT_FALSE(app().session().dirty);
+  Document saved;
+  std::string error;
+  ASSERT_TRUE(loadDocument(file, saved, error)) << error;
+  EXPECT_TRUE(test::sameBits(saved.painting.water, before));
+
+  // Another program writes another painting in its place.
+  Document other;
+  other.painting.water = test::makeWater({{10, 10, 0}});
+  ASSERT_TRUE(saveDocument(file, other, error)) << error;
+  ASSERT_TRUE(frameUntilMessage());
+  EXPECT_NE(app().message().find("p.wpaint was changed on disk"), std::string::npos)
+      << app().message();
+  EXPECT_TRUE(app().messageOffersSaveAs());
+  EXPECT_TRUE(app().session().dirty);
+  EXPECT_TRUE(test::sameBits(water(), before));
+  app().dismissMessage();
+  EXPECT_FALSE(frameUntilMessage(120)) << "told once: " << app().message();
+}
+
+TEST_F(AppTest, AnAutosaveFolderThatCannotBeWrittenIsToldOnce) {
+  const test::SmallDisk readOnly(1 << 20, true);
+  if (!readOnly.ok()) GTEST_SKIP() << readOnly.why();
+  app_.reset();
+  options_.recoveryFolder = readOnly.path().string();
+  app_.emplace(window_, options_);
+  startEmpty(dir_.file("p.wpaint"));
+  const auto frameUntilMessage = [this] {
+    for (int i = 0; i < 200 && app().message().empty(); ++i) {
+      frame();
+      SDL_Delay(10);
+      app().autosaver().flush();
+    }
+    return !app().message().empty();
+  };
+  drag(Vec2(450, 300), Vec2(650, 300), 5);  // autosaved shortly after
+  const Particles painted = water();
+  ASSERT_TRUE(frameUntilMessage());
+  EXPECT_EQ(app().message().find("Autosave is not working"), 0u) << app().message();
+  EXPECT_NE(app().message().find(readOnly.path().string()), std::string::npos) << app().message();
+  EXPECT_TRUE(test::sameBits(water(), painted));
+  app().dismissMessage();
+  drag(Vec2(450, 400), Vec2(650, 400), 5);
+  EXPECT_FALSE(frameUntilMessage()) << "told once: " << app().message();
+  key(SDLK_s, KMOD_LCTRL);  // saving by hand still works
+  frame();
+  EXPECT_FALSE(app().session().dirty);
+  EXPECT_TRUE(std::filesystem::exists(dir_.file("p.wpaint")));
+}
+
+TEST_F(AppTest, ATimeLapseThatRunsOutOfSpaceSaysSoAndLeavesNothing) {
+  const test::SmallDisk disk(1 << 20);
+  if (!disk.ok()) GTEST_SKIP() << disk.why();
+  // A disk with 16 KiB left.
+  test::writeText(disk.file("filler"), std::string((1 << 20) - 16 * 1024, 'x'));
+  startEmpty(dir_.file("p.wpaint"));
+  drag(Vec2(450, 300), Vec2(750, 300), 10);
+  app().sim().requestSteps(40);
+  app().sim().waitIdle();
+  const Particles before = water();
+  ASSERT_TRUE(app().startVideoExport(disk.file("film.mp4")));
+  for (int i = 0; i < 2000 && app().exportingVideo(); ++i) frame();
+  EXPECT_FALSE(app().exportingVideo());
+  EXPECT_EQ(app().message().find("The time-lapse was not exported"), 0u) << app().message();
+  EXPECT_NE(app().message().find("the disk is full"), std::string::npos) << app().message();
+  EXPECT_TRUE(test::sameBits(water(), before));
+  std::set<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(disk.path()))
+    names.insert(e.path().filename().string());
+  EXPECT_EQ(names, std::set<std::string>{"filler"});
+}
+
 TEST_F(AppTest, TheMethodPanelRefusesInvalidParametersWithTheReason) {
   startEmpty(dir_.file("p.json"));
   const Params before = app().sim().current()->params;

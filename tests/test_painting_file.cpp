@@ -11,6 +11,8 @@
 #include <sys/stat.h>
 #include <cmath>
 #include <limits>
+#include <set>
+#include <vector>
 
 namespace wp {
 namespace {
@@ -495,6 +497,42 @@ TEST(AtomicWrite, FailureLeavesTheOldFileAndNoTemporary) {
   EXPECT_EQ(files, 1u);
   EXPECT_TRUE(writeFileAtomically(target, "new", error)) << error;
   EXPECT_EQ(test::readText(target), "new");
+}
+
+// A process killed while it wrote leaves its temporary file (".NAME.tmp-PID-XXXXXX"); the
+// next write into that folder, or an open of a painting there, clears it away, but not a
+// temporary of a process that still runs (another app saving), nor anything else.
+TEST(AtomicWrite, TemporariesOfKilledProcessesAreClearedAway) {
+  test::TempDir dir;
+  const pid_t gone = ::fork();
+  if (gone == 0) ::_exit(0);
+  ::waitpid(gone, nullptr, 0);
+  const std::string dead = "." + std::string("p.wpaint.tmp-") + std::to_string(gone) + "-a1B2c3";
+  const std::string alive = ".p.wpaint.tmp-" + std::to_string(::getppid()) + "-a1B2c3";
+  const std::string deadVideo = ".film.mp4.tmp-" + std::to_string(gone) + "-XyZ123";
+  const std::vector<std::string> kept = {alive, "p.wpaint", "notes.tmp-" + std::to_string(gone),
+                                         ".hidden.tmp-" + std::to_string(gone) + "-short"};
+  for (const std::string& name : kept) test::writeText(dir.file(name), "x");
+  test::writeText(dir.file(dead), "half a painting");
+  test::writeText(dir.file(deadVideo), "half a video");
+  std::string error;
+  ASSERT_TRUE(writeFileAtomically(dir.file("other.json"), "{}", error)) << error;
+  std::set<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(dir.path()))
+    names.insert(e.path().filename().string());
+  std::set<std::string> expected(kept.begin(), kept.end());
+  expected.insert("other.json");
+  EXPECT_EQ(names, expected);
+}
+
+TEST(AtomicWrite, AFullDiskSaysSo) {
+  const test::SmallDisk disk(16 * 1024);
+  if (!disk.ok()) GTEST_SKIP() << disk.why();
+  std::string error;
+  EXPECT_FALSE(writeFileAtomically(disk.file("p.wpaint"), std::string(64 * 1024, 'x'), error));
+  EXPECT_EQ(error, "cannot write " + disk.file("p.wpaint") +
+                       ": the disk is full (no space left for it in " + disk.path().string() + ")");
+  EXPECT_TRUE(std::filesystem::is_empty(disk.path()));
 }
 
 TEST(PaintingFile, RefusesToSaveNonFiniteWater) {

@@ -6,6 +6,8 @@
 #include "sim/particles.h"
 
 #include <sys/inotify.h>
+#include <sys/mount.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <cstdint>
@@ -86,6 +88,35 @@ class TempDir {
 
  private:
   std::filesystem::path path_;
+};
+
+// A small file system of its own (tmpfs), to fill up, or read-only, as a real disk is.
+// Mounting needs root (CI runs as root); elsewhere a read-only one is a folder without
+// write permission, and ok() is false for a small one (the test is skipped: why()).
+class SmallDisk {
+ public:
+  explicit SmallDisk(std::size_t bytes, bool readOnly = false) {
+    const std::string options = "size=" + std::to_string(bytes);
+    mounted_ = ::mount("tmpfs", dir_.path().c_str(), "tmpfs", readOnly ? MS_RDONLY : 0,
+                       options.c_str()) == 0;
+    if (!mounted_) why_ = std::string("cannot mount a tmpfs: ") + std::strerror(errno);
+    if (!mounted_ && readOnly && ::chmod(dir_.path().c_str(), 0555) == 0 && ::geteuid() != 0)
+      why_.clear();  // not root: a folder without write permission says no as well
+  }
+  ~SmallDisk() {
+    if (mounted_) ::umount2(dir_.path().c_str(), MNT_DETACH);
+  }
+  SmallDisk(const SmallDisk&) = delete;
+  SmallDisk& operator=(const SmallDisk&) = delete;
+  bool ok() const { return why_.empty(); }
+  const std::string& why() const { return why_; }
+  std::string file(const std::string& name) const { return dir_.file(name); }
+  const std::filesystem::path& path() const { return dir_.path(); }
+
+ private:
+  TempDir dir_;
+  bool mounted_ = false;
+  std::string why_;
 };
 
 inline void writeText(const std::string& path, const std::string& text) {

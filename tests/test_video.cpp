@@ -350,7 +350,7 @@ TEST_F(VideoTest, WhileWritingOnlyAHiddenPartialFileExists) {
   EXPECT_EQ(writer.frames(), 1);
   const std::set<std::string> names = entriesOf(folder_);
   ASSERT_EQ(names.size(), 1u);
-  EXPECT_EQ(names.begin()->rfind(".lapse.mp4.partial-", 0), 0u) << *names.begin();
+  EXPECT_EQ(names.begin()->rfind(".lapse.mp4.tmp-", 0), 0u) << *names.begin();
 }
 
 TEST_F(VideoTest, CancelLeavesNothingAndKeepsTheOldFile) {

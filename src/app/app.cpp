@@ -76,6 +76,7 @@ App::App(Window& window, const AppOptions& options)
       session_, *sim_, *autosave_, options.backgroundFileBytes,
       FileCommands::Hooks{
           .message = [this](const std::string& text) { showMessage(text); },
+          .saveFailed = [this](const std::string& text) { showMessage(text, true); },
           .loaded = [this] { loadIntoSim(); },
           .fitView = [this] { fitView(); },
           .quit = [this] { running_ = false; },
@@ -254,10 +255,7 @@ void App::answerRestore(bool restore) {
     RecoveryInfo info;
     std::string error;
     if (loadRecovery(orphans_.front().path, d, info, error)) {
-      session_.reset();
-      session_.document = std::move(d);
-      session_.path = info.originalPath;
-      session_.dirty = true;  // what was restored is not in its file yet
+      session_.adopt(std::move(d), info.originalPath, false);  // not in its file yet
       loadIntoSim();
       // Ours now: written to this process's recovery file before the old one goes.
       autosave_->save(session_.document, session_.path);
@@ -341,16 +339,39 @@ bool App::applyImport() {
   return true;
 }
 
-void App::autosaveIfDue() {
+void App::keepPaintingSafe() {
   const Uint64 now = SDL_GetTicks64();
   if (strokeEnded_) {
     // Shortly after: the stroke's last samples are in a step by then.
     nextAutosave_ = std::min(nextAutosave_, now + 500);
     strokeEnded_ = false;
   }
-  if (!session_.dirty || now < nextAutosave_) return;
-  autosave_->save(session_.withLive(*sim_), session_.path);
-  nextAutosave_ = now + autosaveIntervalMs_;
+  if (session_.dirty && now >= nextAutosave_) {
+    autosave_->save(session_.withLive(*sim_), session_.path);
+    nextAutosave_ = now + autosaveIntervalMs_;
+  }
+  if (const std::string failed = autosave_->newFailure(); !failed.empty())
+    showMessage("Autosave is not working: " + failed +
+                ". Your painting is safe while Waterpaint runs, but a crash would lose what is "
+                "not saved: save it yourself (Ctrl+S).");
+  // Not while a save of ours may be renaming over it.
+  if (now < nextFileCheck_ || files_->busy()) return;
+  nextFileCheck_ = now + 1000;
+  if (!session_.fileChangedOnDisk()) return;
+  // The painting on screen is as the user left it; it now differs from its file.
+  const std::string name = fs::path(session_.path).filename().string();
+  session_.dirty = true;
+  strokeEnded_ = true;  // kept in the recovery file soon
+  if (!session_.stamp.exists) {
+    showMessage(name +
+                " was deleted or moved away by another program. The painting is still "
+                "open here, as it was: save it (Ctrl+S) to write the file again.");
+  } else {
+    showMessage(name +
+                    " was changed on disk by another program. The painting open here is "
+                    "as you left it: Save writes it over that file, Save As keeps both.",
+                true);
+  }
 }
 
 void App::loadIntoSim() {
@@ -359,9 +380,16 @@ void App::loadIntoSim() {
   renderer_->setDocumentFolder(session_.folder());
 }
 
-void App::showMessage(const std::string& text) {
+void App::showMessage(const std::string& text, bool offerSaveAs) {
   message_ = text;
   messageShown_ = false;
+  messageOffersSaveAs_ = offerSaveAs;
+}
+
+void App::answerMessage(bool saveAs) {
+  const bool offered = messageOffersSaveAs();
+  message_.clear();
+  if (saveAs && offered) files_->browseToSaveAs();
 }
 
 // ---- replay, time-lapse, re-flow (issue 16) ------------------------------------------
@@ -460,9 +488,7 @@ void App::startReflow() {
         reflowed->painting.step = replay.step();
         return [this, reflowed] {
           leaveReplay();
-          session_.reset();
-          session_.document = std::move(*reflowed);
-          session_.dirty = true;  // new and untitled: Save asks where
+          session_.adopt(std::move(*reflowed), "", false);  // new and untitled: Save asks where
           autosave_->discard();
           loadIntoSim();
         };
@@ -602,6 +628,10 @@ void App::handleEvent(const SDL_Event& e) {
     }
     case SDL_KEYDOWN:
       if (!io.WantTextInput && !modalOpen_) handleKey(e.key);
+      // Save As's shortcut answers a failed save's offer of it.
+      if (modalOpen_ && messageOffersSaveAs() && e.key.keysym.sym == SDLK_s &&
+          ctrlDown(e.key.keysym.mod) && (e.key.keysym.mod & KMOD_SHIFT) != 0)
+        answerMessage(true);
       break;
     case SDL_MOUSEBUTTONDOWN: {
       if (e.button.which == SDL_TOUCH_MOUSEID) break;  // a touch: it comes as a finger too
@@ -838,7 +868,7 @@ void App::endFrame() {
                     static_cast<float>(f.blend), shown, fbw, fbh);
   }
   window_.present();
-  autosaveIfDue();
+  keepPaintingSafe();
   const bool still = !sim_->playing() && !input_.active() && !busy() && !eventsThisFrame_ &&
                      f.current == lastShown_ && !ImGui::IsAnyItemActive() && !video_ &&
                      !(replay_ && replay_->moving());
@@ -1059,10 +1089,10 @@ void App::drawModals() {
     ImGui::PushTextWrapPos(0.0f);
     ImGui::TextUnformatted(message_.c_str());
     ImGui::PopTextWrapPos();
-    if (ImGui::Button("OK") || message_.empty()) {
-      message_.clear();
-      ImGui::CloseCurrentPopup();
-    }
+    if (messageOffersSaveAs_ && ImGui::Button("Save As... (Ctrl+Shift+S)")) answerMessage(true);
+    if (messageOffersSaveAs_) ImGui::SameLine();
+    if (ImGui::Button("OK")) answerMessage(false);
+    if (message_.empty()) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
 

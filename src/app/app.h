@@ -83,7 +83,7 @@ class App {
   void frame() {
     processEvents();
     if (nothingToDraw()) {
-      autosaveIfDue();
+      keepPaintingSafe();
       return;
     }
     beginFrame();
@@ -166,6 +166,9 @@ class App {
   // when none is shown.
   const std::string& message() const { return message_; }
   void dismissMessage() { message_.clear(); }
+  // A failed save's message offers Save As (its button; answerMessage(true) does the same).
+  bool messageOffersSaveAs() const { return !message_.empty() && messageOffersSaveAs_; }
+  void answerMessage(bool saveAs);
   bool askingUnsaved() const { return files_->askingUnsaved(); }
   // Nothing has moved or been asked for a few frames: the next processEvents() waits for
   // input (up to a tenth of a second) when AppOptions::waitWhenIdle is set.
@@ -217,8 +220,10 @@ class App {
  private:
   bool nothingToDraw() const;  // idle, woken by nothing, no new state (frame())
   void loadIntoSim();
-  void showMessage(const std::string& text);
-  void autosaveIfDue();
+  void showMessage(const std::string& text, bool offerSaveAs = false);
+  // Each frame: the autosave when due, and the user told when the autosave cannot write or
+  // another program replaced or deleted the painting's file (looked at every second).
+  void keepPaintingSafe();
   void drawVideoExport();
   void exportSomeFrames();  // the next frames of a video export, for a few milliseconds
   void startReflow();
@@ -274,10 +279,12 @@ class App {
   Uint64 autosaveIntervalMs_ = 30000;
   Uint64 nextAutosave_ = 0;   // SDL_GetTicks64 time of the next autosave while dirty
   bool strokeEnded_ = false;  // a stroke just ended: autosave soon
+  Uint64 nextFileCheck_ = 0;  // SDL_GetTicks64 time to look at the painting's file again
 
   bool running_ = true;
   std::string message_;
   bool messageShown_ = false;
+  bool messageOffersSaveAs_ = false;
   bool paramEditOpen_ = false;
   bool modalOpen_ = false;
 

@@ -1,10 +1,14 @@
 #include "app/autosave.h"
 
+#include "io/atomic_file.h"
+
 #include <utility>
 
 namespace wp {
 
-Autosaver::Autosaver(RecoveryFile file) : file_(std::move(file)), worker_([this] { run(); }) {}
+Autosaver::Autosaver(RecoveryFile file) : file_(std::move(file)), worker_([this] { run(); }) {
+  removeStaleTemporaries(folderOf(file_.path()));  // what a killed app was writing
+}
 
 Autosaver::~Autosaver() {
   {
@@ -40,6 +44,11 @@ std::string Autosaver::lastError() const {
   return lastError_;
 }
 
+std::string Autosaver::newFailure() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return std::exchange(unreported_, std::string());
+}
+
 void Autosaver::run() {
   std::unique_lock<std::mutex> lock(mutex_);
   for (;;) {
@@ -53,6 +62,7 @@ void Autosaver::run() {
     const bool ok = file_.write(job.document, job.originalPath, true, error);
     lock.lock();
     writing_ = false;
+    if (!ok && lastError_.empty()) unreported_ = error;
     lastError_ = ok ? std::string() : error;
     idle_.notify_all();
     if (stop_ && !pending_) return;

@@ -28,6 +28,9 @@ class Autosaver {
   void flush();
   // Why the last write failed; empty when it worked.
   std::string lastError() const;
+  // Why writing began to fail, once: the first failure after writes that worked (or none),
+  // returned by one call only; empty otherwise. A user is told once, not every interval.
+  std::string newFailure();
   const std::string& path() const { return file_.path(); }
 
  private:
@@ -44,6 +47,7 @@ class Autosaver {
   bool writing_ = false;
   bool stop_ = false;
   std::string lastError_;
+  std::string unreported_;  // newFailure's
   std::thread worker_;
 };
 

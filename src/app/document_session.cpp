@@ -11,6 +11,7 @@ void DocumentSession::reset() {
   path.clear();
   dirty = false;
   undo.clear();
+  stamp = {};
 }
 
 void DocumentSession::resetAs(const std::string& file) {
@@ -25,11 +26,14 @@ bool DocumentSession::open(const std::string& file, std::string& error) {
   return true;
 }
 
-void DocumentSession::adopt(Document loaded, const std::string& file) {
+void DocumentSession::adopt(Document loaded, const std::string& file, bool inFile) {
   document = std::move(loaded);
   path = file;
-  dirty = false;
+  dirty = !inFile;
   undo.clear();
+  stamp = stampOf(file);
+  // Left by a process killed while it saved here (io/atomic_file.h).
+  if (!file.empty()) removeStaleTemporaries(folder());
 }
 
 std::string DocumentSession::folder() const {
@@ -45,16 +49,34 @@ Document DocumentSession::withLive(const SimThread& sim) const {
   return d;
 }
 
-bool DocumentSession::save(const std::string& file, const SimThread& sim, std::string& error) {
+Document DocumentSession::toSave(const std::string& file, const SimThread& sim) const {
   Document d = withLive(sim);
   // The same picture, named for where the painting goes: relative to its new folder when
   // inside it, else absolute (a relative name would point elsewhere from another folder).
   if (!d.sheet.underlay.empty())
     d.sheet.underlay = underlayPathFor(file, resolveUnderlay(path, d.sheet.underlay));
-  if (!saveDocument(file, d, error)) return false;
-  document = std::move(d);
+  return d;
+}
+
+void DocumentSession::markSaved(Document saved, const std::string& file) {
+  document = std::move(saved);
   path = file;
   dirty = false;
+  stamp = stampOf(file);
+}
+
+bool DocumentSession::save(const std::string& file, const SimThread& sim, std::string& error) {
+  Document d = toSave(file, sim);
+  if (!saveDocument(file, d, error)) return false;
+  markSaved(std::move(d), file);
+  return true;
+}
+
+bool DocumentSession::fileChangedOnDisk() {
+  if (path.empty()) return false;
+  const FileStamp now = stampOf(path);
+  if (now == stamp) return false;
+  stamp = now;
   return true;
 }
 

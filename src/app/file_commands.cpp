@@ -143,20 +143,15 @@ bool FileCommands::saveAs(const std::string& file) {
   const std::shared_ptr<const SimState> live = sim_.current();
   // About 48 bytes a particle in the file (serializeDocument).
   if (live->water.size() * 48 >= backgroundFileBytes_) {
-    auto doc = std::make_shared<Document>(session_.withLive(sim_));
+    auto doc = std::make_shared<Document>(session_.toSave(file, sim_));
     startJob("Saving " + fs::path(file).filename().string(),
              static_cast<double>(live->water.size()) / 1e6,
              [this, doc, file]() -> std::function<void()> {
                std::string failure;
                const bool ok = saveDocument(file, *doc, failure);
                return [this, doc, ok, failure, file] {
-                 if (!ok) {
-                   if (pending_ && pending_->saving) pending_.reset();
-                   return hooks_.message("The painting was not saved. " + failure);
-                 }
-                 session_.document = std::move(*doc);
-                 session_.path = file;
-                 session_.dirty = false;  // the progress bar kept the painting still
+                 if (!ok) return saveFailed(failure);
+                 session_.markSaved(std::move(*doc), file);  // the progress bar kept it still
                  autosave_.discard();
                  performAfterSave();
                };
@@ -165,11 +160,17 @@ bool FileCommands::saveAs(const std::string& file) {
   }
   // A failed save says why; the painting and any old file stay as they were.
   if (!session_.save(file, sim_, error)) {
-    hooks_.message("The painting was not saved. " + error);
+    saveFailed(error);
     return false;
   }
   autosave_.discard();  // the file holds it now
   return true;
+}
+
+void FileCommands::saveFailed(const std::string& error) {
+  if (pending_ && pending_->saving) pending_.reset();  // what the save was for is dropped
+  hooks_.saveFailed("The painting was not saved: " + error +
+                    ". It is still open here, as it was: save it somewhere else with Save As.");
 }
 
 void FileCommands::fileChosen(FileBrowser::Purpose purpose, const std::string& file) {

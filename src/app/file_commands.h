@@ -29,6 +29,8 @@ class FileCommands {
   struct Hooks {
     // Why a file did not open or save, or what did not open with it (a missing picture).
     std::function<void(const std::string&)> message;
+    // Why a save failed; the app offers Save As with it.
+    std::function<void(const std::string&)> saveFailed;
     std::function<void()> loaded;   // the session holds another painting: simulate that one
     std::function<void()> fitView;  // a new painting: the whole canvas in the window
     std::function<void()> quit;
@@ -96,6 +98,7 @@ class FileCommands {
     bool saving = false;
   };
   void open(const std::string& file);
+  void saveFailed(const std::string& error);
   void performAfterSave();  // the command the question was for, once saved
 
   DocumentSession& session_;

@@ -1,5 +1,7 @@
 #include "app/recent_files.h"
 
+#include "io/atomic_file.h"
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -30,17 +32,14 @@ void RecentFiles::remove(const std::string& file) {
   store();
 }
 
-// Written next to the list and renamed over it: a list is whole or not there.
+// A list is whole or not there (writeFileAtomically); one that cannot be written is only a
+// convenience lost, so nothing is said.
 void RecentFiles::store() const {
   std::error_code ec;
   fs::create_directories(fs::path(listFile_).parent_path(), ec);
-  const std::string temporary = listFile_ + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::trunc);
-    for (const std::string& f : files_) out << f << '\n';
-    if (!out.flush()) return;
-  }
-  fs::rename(temporary, listFile_, ec);
+  std::string text, error;
+  for (const std::string& f : files_) text += f + '\n';
+  writeFileAtomically(listFile_, text, error);
 }
 
 }  // namespace wp

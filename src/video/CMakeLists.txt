@@ -5,5 +5,5 @@ pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libswsc
 
 add_library(waterpaint_video video_writer.cpp)
 target_include_directories(waterpaint_video PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(waterpaint_video PRIVATE PkgConfig::FFMPEG)
+target_link_libraries(waterpaint_video PRIVATE PkgConfig::FFMPEG waterpaint_files)
 waterpaint_warnings(waterpaint_video)

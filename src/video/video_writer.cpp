@@ -1,5 +1,7 @@
 #include "video/video_writer.h"
 
+#include "io/atomic_file.h"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -55,18 +57,6 @@ std::string ffmpegError(int code) {
   char text[AV_ERROR_MAX_STRING_SIZE] = {};
   av_strerror(code, text, sizeof text);
   return text;
-}
-
-std::string folderOf(const std::string& path) {
-  const std::size_t slash = path.find_last_of('/');
-  if (slash == std::string::npos) return ".";
-  if (slash == 0) return "/";
-  return path.substr(0, slash);
-}
-
-std::string fileNameOf(const std::string& path) {
-  const std::size_t slash = path.find_last_of('/');
-  return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
 // Why `folder` cannot take a new file, or empty when it looks as if it can.
@@ -182,6 +172,11 @@ struct VideoWriter::Encoder {
   }
 
   std::string cannot(const std::string& why) const { return "cannot write " + path + ": " + why; }
+  // A failed write, in the words every writer uses (a full disk, a read-only one), when
+  // FFmpeg's code is a system error (AVERROR(errno) is -errno on POSIX).
+  std::string writeFailed(int result) const {
+    return result < 0 && result > -4096 ? writeFailure(path, -result) : cannot(ffmpegError(result));
+  }
 
   // avio keeps the first write failure (a full disk, say) in its error field rather than
   // returning it from every call.
@@ -200,7 +195,7 @@ struct VideoWriter::Encoder {
       result = av_interleaved_write_frame(muxer, packet);  // takes the packet's data
       if (result >= 0) result = writeError();
       if (result < 0) {
-        error = cannot(ffmpegError(result));
+        error = writeFailed(result);
         return false;
       }
     }
@@ -396,18 +391,9 @@ bool VideoWriter::open(const std::string& path, int width, int height, double fp
   e.width = width;
   e.height = height;
 
-  std::string pattern = folder + "/." + fileNameOf(path) + ".partial-XXXXXX";
-  std::vector<char> name(pattern.begin(), pattern.end());
-  name.push_back('\0');
-  e.fd = ::mkstemp(name.data());
-  if (e.fd < 0) {
-    error = e.cannot("no temporary file could be made in " + folder + " (" + std::strerror(errno) +
-                     ")");
-    return false;
-  }
-  e.partial = name.data();
-  // mkstemp makes the file 0600; a video is an ordinary document.
-  ::fchmod(e.fd, 0644);
+  removeStaleTemporaries(folder);
+  e.fd = createTemporaryBeside(path, e.partial, error);
+  if (e.fd < 0) return false;
 
   const AVCodec* codec = avcodec_find_encoder_by_name(spec.encoder);
   if (codec == nullptr) codec = avcodec_find_encoder(spec.fallback);
@@ -561,24 +547,15 @@ bool VideoWriter::finish(std::string& error) {
   if (result >= 0) result = e.writeError();
   if (result >= 0) result = avio_closep(&e.muxer->pb);
   if (result < 0) {
-    error = e.cannot(ffmpegError(result));
+    error = e.writeFailed(result);
     return false;
   }
-  if (::fsync(e.fd) != 0) {
-    error = e.cannot(std::string("flushing it to disk failed (") + std::strerror(errno) + ")");
-    return false;
-  }
-  if (::rename(e.partial.c_str(), e.path.c_str()) != 0) {
-    error = e.cannot(std::strerror(errno));
+  if (::fsync(e.fd) != 0 || ::rename(e.partial.c_str(), e.path.c_str()) != 0) {
+    error = writeFailure(e.path, errno);
     return false;
   }
   e.partial.clear();  // it is the target now: the destructor must leave it
-  // Make the rename itself durable.
-  const int dir = ::open(folderOf(e.path).c_str(), O_RDONLY | O_DIRECTORY);
-  if (dir >= 0) {
-    ::fsync(dir);
-    ::close(dir);
-  }
+  syncFolderOf(e.path);
   return true;
 }
 
