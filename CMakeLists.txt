@@ -49,7 +49,14 @@ find_package(nlohmann_json 3 REQUIRED)
 # Seeding from pictures: OpenCV for thresholds, edges and (in tests) drawing; stb_image,
 # whose implementation Debian's libstb already holds, for reading pictures.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
-find_library(WATERPAINT_STB_LIBRARY stb REQUIRED)
+if(WATERPAINT_FUZZ)
+  # The same code from its header, instrumented (tests/fuzz/stb_image.cpp), so that the
+  # picture fuzzer sees inside the decoders.
+  add_library(waterpaint_stb_fuzz STATIC tests/fuzz/stb_image.cpp)
+  set(WATERPAINT_STB_LIBRARY waterpaint_stb_fuzz)
+else()
+  find_library(WATERPAINT_STB_LIBRARY stb REQUIRED)
+endif()
 
 add_subdirectory(src)
 

@@ -14,7 +14,10 @@ add_executable(waterpaint_tests
   test_recovery.cpp
   test_reference_stepper.cpp
 )
-target_link_libraries(waterpaint_tests PRIVATE waterpaint_io GTest::gtest_main)
+# waterpaint_seed and waterpaint_picture: test_fuzz_regressions.cpp replays the picture
+# fuzzer's inputs through seeding too.
+target_link_libraries(waterpaint_tests PRIVATE waterpaint_io waterpaint_seed waterpaint_picture
+  GTest::gtest_main)
 target_compile_definitions(waterpaint_tests PRIVATE
   WATERPAINT_VERSION="${PROJECT_VERSION}"
   WATERPAINT_CLI="$<TARGET_FILE:waterpaint-cli>"

@@ -1,5 +1,9 @@
-// Replays the fuzzer's seed corpus and every input that once crashed it
-// (tests/fuzz/regressions/) through the readers, checking the fuzzer's properties.
+// Replays the fuzzers' seed corpora and every input that once crashed them through the
+// readers, checking the fuzzers' properties: painting files and brush scripts (fuzz_files:
+// tests/fuzz/corpus/, tests/fuzz/regressions/), pictures and seeding (fuzz_pictures:
+// tests/fuzz/pictures/, tests/fuzz/regressions/pictures/, checked by the target's own
+// fuzz/picture_checks.h).
+#include "fuzz/picture_checks.h"
 #include "io/brush_script.h"
 #include "io/painting_file.h"
 #include "test_util.h"
@@ -16,7 +20,7 @@ TEST(FuzzRegressions, EveryStoredInputIsHandled) {
   for (const char* folder : {"corpus", "regressions"}) {
     const std::filesystem::path dir = std::filesystem::path(WATERPAINT_TESTS) / "fuzz" / folder;
     for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-      if (entry.path().filename() == ".keep") continue;
+      if (!entry.is_regular_file() || entry.path().filename() == ".keep") continue;
       const std::string text = test::readText(entry.path().string());
       Document d;
       std::string error;
@@ -36,6 +40,30 @@ TEST(FuzzRegressions, EveryStoredInputIsHandled) {
     }
   }
   EXPECT_GE(replayed, 2u);
+}
+
+TEST(FuzzRegressions, EveryStoredPictureKeepsThePromises) {
+  std::size_t replayed = 0;
+  const std::filesystem::path root = std::filesystem::path(WATERPAINT_TESTS) / "fuzz";
+  for (const std::filesystem::path& dir : {root / "pictures", root / "regressions" / "pictures"}) {
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+      if (!entry.is_regular_file() || entry.path().extension() != ".case") continue;
+      const std::string input = test::readText(entry.path().string());
+      EXPECT_EQ(fuzz::checkPictureInput(input), "") << entry.path();
+      ++replayed;
+      // The corpus's pictures are real ones, in every format the reader takes: all but the
+      // bombs, the truncated one and the one in a format it does not take decode.
+      const std::string name = entry.path().filename().string();
+      if (dir == root / "pictures" && !name.starts_with("bomb") && !name.starts_with("truncated") &&
+          !name.starts_with("unsupported")) {
+        GreyImage g;
+        std::string error;
+        EXPECT_TRUE(decodeGreyImage(fuzz::readPictureCase(input).picture, g, error))
+            << entry.path() << ": " << error;
+      }
+    }
+  }
+  EXPECT_GE(replayed, 25u);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // Reading pictures for seeding: formats, colour to grey, transparency, and every kind of
 // bad picture (issue 6, items 1 and 8). Real files, written by OpenCV or by hand.
+#include "io/picture.h"
 #include "seed/grey_image.h"
 #include "test_util.h"
 
@@ -110,6 +111,19 @@ TEST(GreyImage, RefusesTruncatedImages) {
   }
 }
 
+// The reader's checks alone, before any pixel is decoded: the size, or decodePicture's
+// refusal.
+TEST(GreyImage, ReadsThePictureSizeWithoutDecoding) {
+  int width = 0, height = 0;
+  std::string error;
+  ASSERT_TRUE(readPictureSize(encode(colourPicture(), ".png"), width, height, error)) << error;
+  EXPECT_EQ(width, 60);
+  EXPECT_EQ(height, 40);
+  EXPECT_FALSE(readPictureSize("hello", width, height, error));
+  EXPECT_NE(error.find("not an image"), std::string::npos) << error;
+  EXPECT_EQ(width, 60);  // untouched
+}
+
 // A BMP header alone, claiming any size: enough for the size check, which must come first.
 std::string bmpHeader(std::int32_t width, std::int32_t height) {
   std::string b(54, '\0');
@@ -135,6 +149,89 @@ TEST(GreyImage, RefusesEmptyAndOversizedImagesFromTheHeader) {
   expectRefused(bmpHeader(12000, 12000), "larger than the limit");  // sides fit, 144 MP do not
   // Within the limits but without its pixels: truncated.
   expectRefused(bmpHeader(100, 100), "truncated");
+}
+
+std::string encodePng(const cv::Mat& m) {
+  return encode(m, ".png");
+}
+
+void putBigEndian(std::string& b, std::size_t at, std::uint32_t v) {
+  for (int i = 0; i < 4; ++i)
+    b[at + static_cast<std::size_t>(i)] = static_cast<char>((v >> (8 * (3 - i))) & 0xFF);
+}
+
+// A PNG whose chunk says it is longer than the file (stb_image would allocate that much
+// first) is refused before stb_image reads it.
+TEST(GreyImage, RefusesPngsThatHoldMoreThanTheirHeaderSays) {
+  std::string longChunk = encodePng(cv::Mat(16, 16, CV_8U, cv::Scalar(90)));
+  const std::size_t idat = longChunk.find("IDAT");
+  ASSERT_NE(idat, std::string::npos);
+  putBigEndian(longChunk, idat - 4, 0x7FFFFFF0);
+  expectRefused(longChunk, "runs past the end");
+}
+
+// The JPEG damage that stb_image 2.27 would read past its tables for, or decode from memory
+// it never set (so that one file decoded one time and not the next), and endless scans.
+TEST(GreyImage, RefusesJpegsThatWouldMisleadTheDecoder) {
+  std::string tooManyCodes("\xff\xd8\xff\xc4\x00\x13\x00", 7);  // SOI, DHT: DC table 0
+  tooManyCodes += std::string(16, '\x20') + "\xff\xd9";         // 16 x 32 = 512 codes
+  expectRefused(tooManyCodes, "more than 256 codes");
+
+  cv::Mat m(64, 80, CV_8UC3, cv::Scalar(255, 255, 255));
+  cv::circle(m, {40, 32}, 20, cv::Scalar(0, 0, 255), 3);
+  const std::string whole = encode(m, ".jpg");
+  std::string noTables = whole;  // each Huffman table segment made an APP5 segment
+  for (std::size_t at = 0; (at = noTables.find("\xff\xc4", at)) != std::string::npos;)
+    noTables[at + 1] = '\xe5';
+  expectRefused(noTables, "never defined");
+
+  std::vector<uchar> buf;
+  ASSERT_TRUE(cv::imencode(".jpg", m, buf, {cv::IMWRITE_JPEG_PROGRESSIVE, 1}));
+  std::string progressive(buf.begin(), buf.end());
+  GreyImage g;
+  std::string error;
+  ASSERT_TRUE(decodeGreyImage(progressive, g, error)) << error;  // about ten scans
+  const std::size_t lastScan = progressive.rfind("\xff\xda");
+  const std::string scan = progressive.substr(lastScan, progressive.size() - 2 - lastScan);
+  std::string endless = progressive.substr(0, progressive.size() - 2);
+  for (int k = 0; k < 100; ++k) endless += scan;
+  expectRefused(endless + "\xff\xd9", "more than 100 scans");
+}
+
+// A 16-bit PGM asked for as RGBA (as the renderer asks for an underlay): stb_image 2.27
+// would convert it as if it were 8-bit and read past its pixels; converted here instead.
+// (The samples' two bytes are alike: stb_image 2.27 reads them in the wrong order.)
+TEST(GreyImage, ConvertsSixteenBitPnmsToTheChannelsAskedFor) {
+  const std::string pgm =
+      std::string("P5\n3 1\n65535\n") + std::string("\xff\xff\x80\x80\x00\x00", 6);
+  for (const int channels : {0, 1, 2, 3, 4}) {
+    SCOPED_TRACE(channels);
+    Picture p;
+    std::string error;
+    ASSERT_TRUE(decodePicture(pgm, channels, p, error)) << error;
+    const int n = channels == 0 ? 1 : channels;
+    ASSERT_EQ(p.channels, n);
+    ASSERT_EQ(p.pixels.size(), 3u * static_cast<std::size_t>(n));
+    for (int c = 0; c < n; ++c) {
+      const bool alpha = n == 2 || n == 4 ? c == n - 1 : false;
+      EXPECT_EQ(p.pixels[static_cast<std::size_t>(c)], 255);
+      EXPECT_EQ(p.pixels[static_cast<std::size_t>(n + c)], alpha ? 255 : 128);
+      EXPECT_EQ(p.pixels[static_cast<std::size_t>(2 * n + c)], alpha ? 255 : 0);
+    }
+  }
+}
+
+// stb_image puts an unknown PNG chunk's name, four bytes of the file, into its message: a
+// newline or a terminal's escape there must not reach the message.
+TEST(GreyImage, MessagesHoldNoBytesOfTheFileThatAreNotText) {
+  std::string png = encodePng(cv::Mat(8, 8, CV_8U, cv::Scalar(0)));
+  const std::size_t idat = png.find("IDAT");
+  png.replace(idat, 4, "\n\x1b[A");  // a critical chunk of that name
+  GreyImage g;
+  std::string error;
+  ASSERT_FALSE(decodeGreyImage(png, g, error));
+  EXPECT_NE(error.find("PNG chunk not known"), std::string::npos) << error;
+  for (const char c : error) EXPECT_TRUE(c >= ' ' && c <= '~') << error;
 }
 
 }  // namespace

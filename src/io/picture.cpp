@@ -5,8 +5,11 @@
 
 #include <stb/stb_image.h>
 
+#include <algorithm>
+#include <array>
 #include <cstdlib>
 #include <memory>
+#include <vector>
 
 namespace wp {
 namespace {
@@ -19,10 +22,15 @@ bool jpegHasEnd(std::string_view bytes) {
   return bytes.substr(bytes.size() - tail).find("\xFF\xD9") != std::string_view::npos;
 }
 
-// stb's own words for why it failed, never null.
+// stb's own words for why it failed, never null. Some carry bytes of the file (an unknown
+// PNG chunk's name): anything but printable ASCII becomes '?', so that a message stays one
+// line of text whatever the file holds.
 std::string stbReason() {
   const char* r = stbi_failure_reason();
-  return r ? r : "unknown reason";
+  std::string reason = r ? r : "unknown reason";
+  for (char& c : reason)
+    if (c < ' ' || c > '~') c = '?';
+  return reason;
 }
 
 std::uint32_t littleEndian(std::string_view b, std::size_t at, int bytes) {
@@ -57,13 +65,169 @@ bool bmpIsShort(std::string_view b) {
   return b.size() < start + rowBytes * height;
 }
 
+std::uint32_t bigEndian(std::string_view b, std::size_t at, int bytes) {
+  std::uint32_t v = 0;
+  for (int i = 0; i < bytes; ++i)
+    v = (v << 8) | static_cast<unsigned char>(b[at + static_cast<std::size_t>(i)]);
+  return v;
+}
+
+// What stb_image takes for a JPEG: fill bytes (FF), then the start-of-image marker.
+bool looksLikeJpeg(std::string_view b) {
+  std::size_t i = 0;
+  while (i < b.size() && b[i] == '\xFF') ++i;
+  return i > 0 && i < b.size() && b[i] == '\xD8';
+}
+
+// A progressive JPEG is drawn in scans, each a pass over the whole picture; encoders write
+// about ten (libjpeg's default script for colour), but nothing in the format stops a small
+// file from repeating them without end, each costing as much time as the first.
+constexpr int kMaxJpegScans = 100;
+
+// The JPEG's markers, walked as stb_image walks them (bytes between segments and the
+// entropy-coded data skipped, up to the end-of-image marker), before stb_image sees them.
+// stb_image 2.27 (Debian 12's) writes past the end of its tables when a Huffman table
+// declares more than 256 codes (2.28 refuses it); and it decodes a scan with whatever its
+// memory held where the scan's Huffman or quantization tables were never defined, so that
+// the same file may decode one time and not the next. The scans are counted too. On a
+// problem, returns false with one sentence in `error`; what stb_image refuses anyway (a
+// malformed segment, a scan before the frame) is left to it.
+bool jpegIsSafe(std::string_view b, std::string& error) {
+  const std::size_t n = b.size();
+  auto byte = [&](std::size_t i) -> unsigned {  // zero past the end, as stb_image reads
+    return i < n ? static_cast<unsigned char>(b[i]) : 0u;
+  };
+  std::array<bool, 4> quantization{}, dc{}, ac{};  // the tables defined so far
+  struct Component {
+    unsigned id, table;
+  };
+  std::vector<Component> frame;
+  bool progressive = false;
+  std::size_t i = 0;
+  while (byte(i) == 0xFF) ++i;
+  ++i;  // the start of image
+  int scans = 0;
+  while (i < n) {
+    if (byte(i) != 0xFF) {  // junk, or entropy-coded data
+      ++i;
+      continue;
+    }
+    while (i < n && byte(i) == 0xFF) ++i;
+    const unsigned marker = byte(i++);
+    if (marker == 0xD9) break;  // end of image
+    // No segment: a stuffed zero in the coded data, a restart, TEM, start of image.
+    if (marker == 0x00 || (marker >= 0xD0 && marker <= 0xD8) || marker == 0x01) continue;
+    if (i + 2 > n) break;
+    const std::size_t length = bigEndian(b, i, 2), at = i + 2;
+    i += length;
+    if (marker == 0xDB) {  // quantization tables: precision and slot, 64 values
+      for (std::size_t t = at; t < at + length - 2;) {
+        const unsigned q = byte(t);
+        if (q >> 4 > 1 || (q & 15) > 3) return true;
+        quantization[q & 15] = true;
+        t += (q >> 4) ? 129 : 65;
+      }
+    } else if (marker == 0xC4) {  // Huffman tables: class and slot, 16 counts, the values
+      for (std::size_t t = at; t < at + length - 2;) {
+        const unsigned q = byte(t);
+        if (q >> 4 > 1 || (q & 15) > 3) return true;
+        unsigned codes = 0;
+        for (std::size_t k = 1; k <= 16; ++k) codes += byte(t + k);
+        if (codes > 256) {
+          error = "the JPEG image is damaged: a Huffman table has more than 256 codes";
+          return false;
+        }
+        ((q >> 4) ? ac : dc)[q & 15] = true;
+        t += 17 + codes;
+      }
+    } else if (marker >= 0xC0 && marker <= 0xC2) {  // the frame: its components
+      progressive = marker == 0xC2;
+      frame.clear();
+      for (std::size_t k = 0; k < byte(at + 5); ++k)
+        frame.push_back({byte(at + 6 + 3 * k), byte(at + 8 + 3 * k)});
+    } else if (marker == 0xDA) {  // a scan: its components and the tables each uses
+      if (++scans > kMaxJpegScans) {
+        error = "the JPEG image has more than " + std::to_string(kMaxJpegScans) +
+                " scans, which no encoder writes";
+        return false;
+      }
+      const std::size_t count = byte(at);
+      const unsigned first = byte(at + 1 + 2 * count), high = byte(at + 3 + 2 * count) >> 4;
+      for (std::size_t k = 0; k < count; ++k) {
+        const unsigned id = byte(at + 1 + 2 * k), tables = byte(at + 2 + 2 * k);
+        const auto c = std::find_if(frame.begin(), frame.end(),
+                                    [id](const Component& f) { return f.id == id; });
+        if (c == frame.end() || c->table > 3 || tables >> 4 > 3 || (tables & 15) > 3) return true;
+        // A progressive scan of DC coefficients reads the DC table (a refinement none), one
+        // of AC coefficients the AC table; any other scan both.
+        const bool usesDc = !progressive || (first == 0 && high == 0);
+        const bool usesAc = !progressive || first > 0;
+        if (!quantization[c->table] || (usesDc && !dc[tables >> 4]) ||
+            (usesAc && !ac[tables & 15])) {
+          error = "the JPEG image is damaged: a scan uses a table that was never defined";
+          return false;
+        }
+      }
+    }
+  }
+  return true;
+}
+
+// stb_image reads a PNG's IDAT chunks whole before it looks at a pixel, growing a buffer to
+// each one's declared length: gigabytes, for a file of a hundred bytes that says so. So the
+// chunks are walked first: each must fit in the file. On a problem, returns false with one
+// sentence in `error`.
+bool pngIsSafe(std::string_view b, std::string& error) {
+  for (std::size_t at = 8; at + 8 <= b.size();) {
+    const std::uint64_t length = bigEndian(b, at, 4);
+    const std::string_view type = b.substr(at + 4, 4);
+    at += 8;
+    if (length > b.size() - at) {
+      error = "the PNG image is truncated: a chunk runs past the end of the file";
+      return false;
+    }
+    if (type == "IEND") break;
+    at += static_cast<std::size_t>(length) + 4;  // and the CRC
+  }
+  return true;
+}
+
+// A picture's pixels of `from` channels as `to` channels, as stb_image converts them: grey
+// repeated, colour to grey by stb_image's luma, alpha 255 where there was none.
+std::vector<std::uint8_t> convertChannels(const unsigned char* px, std::size_t count, int from,
+                                          int to) {
+  std::vector<std::uint8_t> out(count * static_cast<std::size_t>(to));
+  std::uint8_t* o = out.data();
+  for (std::size_t i = 0; i < count; ++i, px += from) {
+    const bool colour = from >= 3;
+    const unsigned r = px[0], g = colour ? px[1] : r, b = colour ? px[2] : r;
+    const auto grey = static_cast<std::uint8_t>(colour ? (77 * r + 150 * g + 29 * b) >> 8 : r);
+    const std::uint8_t alpha = from == 2 || from == 4 ? px[from - 1] : 255;
+    switch (to) {
+      case 1: o[0] = grey; break;
+      case 2:
+        o[0] = grey;
+        o[1] = alpha;
+        break;
+      default:
+        o[0] = static_cast<std::uint8_t>(r);
+        o[1] = static_cast<std::uint8_t>(g);
+        o[2] = static_cast<std::uint8_t>(b);
+        if (to == 4) o[3] = alpha;
+        break;
+    }
+    o += to;
+  }
+  return out;
+}
+
 struct StbFree {
   void operator()(unsigned char* p) const { stbi_image_free(p); }
 };
 
 }  // namespace
 
-bool decodePicture(std::string_view bytes, int channels, Picture& out, std::string& error) {
+bool readPictureSize(std::string_view bytes, int& width, int& height, std::string& error) {
   if (bytes.empty()) {
     error = "not an image: the file is empty";
     return false;
@@ -74,25 +238,30 @@ bool decodePicture(std::string_view bytes, int channels, Picture& out, std::stri
   }
   const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
   const int length = static_cast<int>(bytes.size());
-  int width = 0, height = 0, stored = 0;
-  if (!stbi_info_from_memory(data, length, &width, &height, &stored)) {
-    error = "not an image in a format this build reads (PNG, JPEG, BMP, GIF, TGA, PNM, PSD): " +
-            stbReason();
-    return false;
-  }
-  if (width <= 0 || height <= 0) {
-    error = "the image is " + std::to_string(width) + "x" + std::to_string(height) +
-            " pixels: it has no pixels";
-    return false;
-  }
-  if (width > kMaxImageSide || height > kMaxImageSide ||
-      std::int64_t{width} * height > kMaxImagePixels) {
-    error = "the image is " + std::to_string(width) + "x" + std::to_string(height) +
+  // Before stb_image reads the header: a JPEG that would overrun its tables.
+  if (looksLikeJpeg(bytes) && !jpegIsSafe(bytes, error)) return false;
+  int w0 = 0, h0 = 0, stored = 0;
+  const bool known = stbi_info_from_memory(data, length, &w0, &h0, &stored);
+  const std::int64_t w = w0, h = h0;
+  if (w > kMaxImageSide || h > kMaxImageSide || w * h > kMaxImagePixels) {
+    error = "the image is " + std::to_string(w) + "x" + std::to_string(h) +
             " pixels, larger than the limit of " + std::to_string(kMaxImageSide) +
             " pixels a side and " + std::to_string(kMaxImagePixels / 1'000'000) + " megapixels";
     return false;
   }
-  if (pictureFileType(bytes) == "jpeg" && !jpegHasEnd(bytes)) {
+  if (!known) {
+    error = "not an image in a format this build reads (PNG, JPEG, BMP, GIF, TGA, PNM, PSD): " +
+            stbReason();
+    return false;
+  }
+  if (w <= 0 || h <= 0) {
+    error =
+        "the image is " + std::to_string(w) + "x" + std::to_string(h) + " pixels: it has no pixels";
+    return false;
+  }
+  // Within the limits, a PNG may still say it holds more than the file does.
+  if (pictureFileType(bytes) == "png" && !pngIsSafe(bytes, error)) return false;
+  if (looksLikeJpeg(bytes) && !jpegHasEnd(bytes)) {
     error = "the JPEG image is truncated: it has no end-of-image marker";
     return false;
   }
@@ -100,9 +269,23 @@ bool decodePicture(std::string_view bytes, int channels, Picture& out, std::stri
     error = "the BMP image is truncated: it holds fewer pixels than its header says";
     return false;
   }
+  width = static_cast<int>(w);
+  height = static_cast<int>(h);
+  return true;
+}
+
+bool decodePicture(std::string_view bytes, int channels, Picture& out, std::string& error) {
+  int width = 0, height = 0;
+  if (!readPictureSize(bytes, width, height, error)) return false;
+  const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
+  const int length = static_cast<int>(bytes.size());
+  // stb_image 2.27 converts a 16-bit PNM to other channels as if it were 8-bit, reading past
+  // the end of its pixels: such a picture is decoded as stored and converted here.
+  const bool convertHere =
+      channels != 0 && bytes[0] == 'P' && stbi_is_16_bit_from_memory(data, length);
   int w = 0, h = 0, n = 0;
   const std::unique_ptr<unsigned char, StbFree> decoded(
-      stbi_load_from_memory(data, length, &w, &h, &n, channels));
+      stbi_load_from_memory(data, length, &w, &h, &n, convertHere ? 0 : channels));
   if (!decoded) {
     error = "the image is damaged or truncated: " + stbReason();
     return false;
@@ -116,8 +299,11 @@ bool decodePicture(std::string_view bytes, int channels, Picture& out, std::stri
   picture.height = h;
   picture.channels = channels == 0 ? n : channels;
   const unsigned char* px = decoded.get();
-  picture.pixels.assign(px, px + static_cast<std::size_t>(w) * static_cast<std::size_t>(h) *
-                                     static_cast<std::size_t>(picture.channels));
+  const std::size_t count = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+  if (convertHere && n != channels)
+    picture.pixels = convertChannels(px, count, n, channels);
+  else
+    picture.pixels.assign(px, px + count * static_cast<std::size_t>(picture.channels));
   out = std::move(picture);
   return true;
 }
