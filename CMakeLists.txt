@@ -49,6 +49,7 @@ find_package(nlohmann_json 3 REQUIRED)
 # Seeding from pictures: OpenCV for thresholds, edges and (in tests) drawing; stb_image,
 # whose implementation Debian's libstb already holds, for reading pictures.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(ZLIB REQUIRED)
 if(WATERPAINT_FUZZ)
   # The same code from its header, instrumented (tests/fuzz/stb_image.cpp), so that the
   # picture fuzzer sees inside the decoders.

@@ -5,7 +5,7 @@
 WATERPAINT_PACKAGES=(
   cmake g++ make pkg-config
   libeigen3-dev nlohmann-json3-dev
-  libopencv-dev libstb-dev
+  libopencv-dev libstb-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
   libsdl2-dev libimgui-dev libgl-dev libegl-dev libgl1-mesa-dri libegl-mesa0

@@ -151,6 +151,35 @@ TEST(GreyImage, RefusesEmptyAndOversizedImagesFromTheHeader) {
   expectRefused(bmpHeader(100, 100), "truncated");
 }
 
+// Headers alone, of a few dozen bytes, for the formats test_util.h has none for.
+std::string gifDeclaring(std::uint16_t width, std::uint16_t height) {
+  std::string g = "GIF89a";
+  for (const std::uint16_t v : {width, height}) {
+    g += static_cast<char>(v & 0xFF);
+    g += static_cast<char>(v >> 8);
+  }
+  return g + std::string("\0\0\0;", 4);
+}
+
+std::string psdDeclaring(std::uint32_t width, std::uint32_t height) {
+  std::string p = "8BPS" + std::string("\0\1\0\0\0\0\0\0\0\3", 10);  // version 1, 3 channels
+  for (const std::uint32_t v : {height, width})
+    for (int i = 3; i >= 0; --i) p += static_cast<char>((v >> (8 * i)) & 0xFF);
+  return p + std::string("\0\x08\0\3", 4) + std::string(14, '\0');  // 8 bits, RGB
+}
+
+// A picture file that says it is huge is refused from its header, in every format, before a
+// pixel is decoded (docs/seeding.md, "Limits"); the message names the limit.
+TEST(GreyImage, RefusesBombsOfEveryFormatFromTheHeader) {
+  expectRefused(test::pngDeclaring(100000, 100000), "larger than the limit");
+  expectRefused(test::pngDeclaring(16384, 16384), "larger than the limit");  // 268 MP
+  expectRefused(test::jpegDeclaring(65535, 65535), "larger than the limit");
+  expectRefused(gifDeclaring(65535, 65535), "larger than the limit");
+  expectRefused(bmpHeader(100000, 100000), "larger than the limit");
+  expectRefused(psdDeclaring(100000, 100000), "larger than the limit");
+  expectRefused("P5\n100000 100000\n255\n", "larger than the limit");
+}
+
 std::string encodePng(const cv::Mat& m) {
   return encode(m, ".png");
 }
@@ -160,14 +189,26 @@ void putBigEndian(std::string& b, std::size_t at, std::uint32_t v) {
     b[at + static_cast<std::size_t>(i)] = static_cast<char>((v >> (8 * (3 - i))) & 0xFF);
 }
 
-// A PNG whose chunk says it is longer than the file (stb_image would allocate that much
-// first) is refused before stb_image reads it.
+// A small PNG whose data inflates to far more than its header says (stb_image would inflate
+// all of it: a 2 MB file made 2 GB), and one whose chunk says it is longer than the file
+// (stb_image would allocate that much first): both refused before stb_image reads them.
 TEST(GreyImage, RefusesPngsThatHoldMoreThanTheirHeaderSays) {
+  std::string bomb = encodePng(cv::Mat(4096, 4096, CV_8U, cv::Scalar(0)));  // 16 MB inflated
+  ASSERT_LT(bomb.size(), 100'000u);
+  putBigEndian(bomb, 16, 64);  // IHDR: 64x64
+  putBigEndian(bomb, 20, 64);
+  expectRefused(bomb, "decompression bomb");
   std::string longChunk = encodePng(cv::Mat(16, 16, CV_8U, cv::Scalar(90)));
   const std::size_t idat = longChunk.find("IDAT");
   ASSERT_NE(idat, std::string::npos);
   putBigEndian(longChunk, idat - 4, 0x7FFFFFF0);
   expectRefused(longChunk, "runs past the end");
+  // Not a bomb: rows as the header says, interlaced or not, 16 bits or 8.
+  GreyImage g;
+  std::string error;
+  EXPECT_TRUE(
+      decodeGreyImage(encodePng(cv::Mat(300, 200, CV_16UC3, cv::Scalar(9, 9, 9))), g, error))
+      << error;
 }
 
 // The JPEG damage that stb_image 2.27 would read past its tables for, or decode from memory

@@ -6,9 +6,10 @@ waterpaint_warnings(waterpaint_files)
 
 # Pictures (stb_image, whose implementation Debian's libstb holds): the one reader of every
 # picture the program opens, its header checked against the limits before decoding.
+# zlib inflates a PNG's data once before stb_image does, to refuse decompression bombs.
 add_library(waterpaint_picture picture.cpp)
 target_link_libraries(waterpaint_picture PUBLIC waterpaint_model
-  PRIVATE waterpaint_files ${WATERPAINT_STB_LIBRARY})
+  PRIVATE waterpaint_files ${WATERPAINT_STB_LIBRARY} ZLIB::ZLIB)
 waterpaint_warnings(waterpaint_picture)
 
 # The file formats (nlohmann-json, private). internal/ holds the headers that only these

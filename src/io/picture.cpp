@@ -4,6 +4,7 @@
 #include "model/limits.h"
 
 #include <stb/stb_image.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <array>
@@ -173,12 +174,50 @@ bool jpegIsSafe(std::string_view b, std::string& error) {
   return true;
 }
 
+// The size of a PNG's pixels as stored, filter bytes included (stb_image's reckoning), for
+// `bits` bits a pixel; Adam7 interlacing stores seven smaller pictures.
+std::uint64_t pngRawBytes(std::uint64_t width, std::uint64_t height, std::uint64_t bits,
+                          bool interlaced) {
+  auto rows = [bits](std::uint64_t w, std::uint64_t h) {
+    return w == 0 || h == 0 ? 0 : h * (1 + (w * bits + 7) / 8);
+  };
+  if (!interlaced) return rows(width, height);
+  constexpr std::array<std::uint64_t, 7> x0 = {0, 4, 0, 2, 0, 1, 0}, y0 = {0, 0, 4, 0, 2, 0, 1},
+                                         dx = {8, 8, 4, 4, 2, 2, 1}, dy = {8, 8, 8, 4, 4, 2, 2};
+  std::uint64_t total = 0;
+  for (std::size_t p = 0; p < 7; ++p) {
+    if (width <= x0[p] || height <= y0[p]) continue;
+    total += rows((width - x0[p] + dx[p] - 1) / dx[p], (height - y0[p] + dy[p] - 1) / dy[p]);
+  }
+  return total;
+}
+
+// Bytes that a PNG's data may inflate to beyond its rows, let be.
+constexpr std::uint64_t kPngSlack = 65536;
+
 // stb_image reads a PNG's IDAT chunks whole before it looks at a pixel, growing a buffer to
-// each one's declared length: gigabytes, for a file of a hundred bytes that says so. So the
-// chunks are walked first: each must fit in the file. On a problem, returns false with one
-// sentence in `error`.
+// each one's declared length (gigabytes, for a file of a hundred bytes that says so), and
+// inflates their data to whatever size it comes to, whatever the header says: a few
+// megabytes of zeros inflate to gigabytes. So the chunks are walked first: each must fit
+// in the file, and the data is inflated here, into a small buffer that is thrown away, to
+// see that it holds no more than the header's rows (and that it is deflate data at all).
+// On a problem, returns false with one sentence in `error`; what stb_image refuses anyway
+// (a PNG without IHDR, of an unknown kind) is left to it.
 bool pngIsSafe(std::string_view b, std::string& error) {
-  for (std::size_t at = 8; at + 8 <= b.size();) {
+  std::size_t at = 8;
+  bool apple = false;  // Apple's CgBI PNGs: deflate data without zlib's header
+  std::uint64_t limit = 0;
+  z_stream z{};
+  bool inflating = false, ended = false;
+  std::array<unsigned char, 1 << 16> scratch;
+  struct End {
+    z_stream* z;
+    bool* on;
+    ~End() {
+      if (*on) inflateEnd(z);
+    }
+  } end{&z, &inflating};
+  while (at + 8 <= b.size()) {
     const std::uint64_t length = bigEndian(b, at, 4);
     const std::string_view type = b.substr(at + 4, 4);
     at += 8;
@@ -186,8 +225,49 @@ bool pngIsSafe(std::string_view b, std::string& error) {
       error = "the PNG image is truncated: a chunk runs past the end of the file";
       return false;
     }
-    if (type == "IEND") break;
+    const std::string_view data = b.substr(at, static_cast<std::size_t>(length));
     at += static_cast<std::size_t>(length) + 4;  // and the CRC
+    if (type == "CgBI") apple = true;
+    if (type == "IHDR" && length >= 13 && limit == 0) {
+      static constexpr std::array<int, 7> kChannels = {1, 0, 3, 1, 2, 0, 4};  // by colour type
+      const unsigned colour = static_cast<unsigned char>(data[9]);
+      if (colour >= kChannels.size() || kChannels[colour] == 0) return true;
+      const std::uint64_t bits =
+          static_cast<std::uint64_t>(kChannels[colour]) * static_cast<unsigned char>(data[8]);
+      limit = pngRawBytes(bigEndian(data, 0, 4), bigEndian(data, 4, 4), bits, data[12] != 0);
+    }
+    if (type == "IEND") break;
+    if (type != "IDAT" || ended) continue;
+    if (limit == 0) return true;  // no usable IHDR first: stb_image refuses it
+    std::string_view in = data;
+    if (!inflating) {
+      // zlib's two-byte header is skipped, so that its checks are stb_image's alone.
+      if (!apple && in.size() < 2) return true;
+      if (!apple) in.remove_prefix(2);
+      if (inflateInit2(&z, -15) != Z_OK) return true;
+      inflating = true;
+    }
+    z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(in.data()));  // NOLINT: zlib's API
+    z.avail_in = static_cast<uInt>(in.size());
+    while (z.avail_in > 0 && !ended) {
+      z.next_out = scratch.data();
+      z.avail_out = static_cast<uInt>(scratch.size());
+      const int r = inflate(&z, Z_NO_FLUSH);
+      if (z.total_out > limit + kPngSlack) {
+        error =
+            "the PNG image is damaged: its compressed pixels inflate to more than its "
+            "size says (a decompression bomb)";
+        return false;
+      }
+      if (r == Z_STREAM_END) {
+        ended = true;
+      } else if (r == Z_BUF_ERROR) {
+        break;  // no progress possible: the chunk is used up
+      } else if (r != Z_OK) {
+        error = "the PNG image is damaged: its compressed pixels are not valid deflate data";
+        return false;
+      }
+    }
   }
   return true;
 }
@@ -242,7 +322,14 @@ bool readPictureSize(std::string_view bytes, int& width, int& height, std::strin
   if (looksLikeJpeg(bytes) && !jpegIsSafe(bytes, error)) return false;
   int w0 = 0, h0 = 0, stored = 0;
   const bool known = stbi_info_from_memory(data, length, &w0, &h0, &stored);
-  const std::int64_t w = w0, h = h0;
+  std::int64_t w = w0, h = h0;
+  // stb_image takes a PNG of over 2^30 bytes decoded for no picture at all: its header
+  // says what it is, and so what limit it is beyond.
+  if (!known && pictureFileType(bytes) == "png" && bytes.size() >= 24 &&
+      bytes.substr(12, 4) == "IHDR") {
+    w = bigEndian(bytes, 16, 4);
+    h = bigEndian(bytes, 20, 4);
+  }
   if (w > kMaxImageSide || h > kMaxImageSide || w * h > kMaxImagePixels) {
     error = "the image is " + std::to_string(w) + "x" + std::to_string(h) +
             " pixels, larger than the limit of " + std::to_string(kMaxImageSide) +
@@ -259,7 +346,7 @@ bool readPictureSize(std::string_view bytes, int& width, int& height, std::strin
         "the image is " + std::to_string(w) + "x" + std::to_string(h) + " pixels: it has no pixels";
     return false;
   }
-  // Within the limits, a PNG may still say it holds more than the file does.
+  // Within the limits, a PNG may still allocate and inflate far more than its header says.
   if (pictureFileType(bytes) == "png" && !pngIsSafe(bytes, error)) return false;
   if (looksLikeJpeg(bytes) && !jpegHasEnd(bytes)) {
     error = "the JPEG image is truncated: it has no end-of-image marker";

@@ -24,8 +24,9 @@ struct Picture {
 
 // What decodePicture checks before it decodes a pixel, alone: that `bytes` are a picture in
 // a format this build reads, within the limits, and not damaged in the ways the decoder
-// would be misled by (truncated, tables it would overrun). True with its size in pixels;
-// false with decodePicture's sentence in `error`, the size untouched.
+// would be misled by (truncated, tables it would overrun, data that inflates beyond the
+// header's size). True with its size in pixels; false with decodePicture's sentence in
+// `error`, the size untouched.
 bool readPictureSize(std::string_view bytes, int& width, int& height, std::string& error);
 
 // Decodes a picture held in memory: as stored (`channels` 0) or converted to 1 to 4
