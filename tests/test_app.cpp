@@ -427,18 +427,16 @@ TEST_F(AppTest, TheNeedleDrawsWaterOutOfADrop) {
   const Particles drop = water();
   ASSERT_GT(drop.size(), 20u);
   ASSERT_EQ(std::set<RegionId>(drop.region.begin(), drop.region.end()).size(), 1u);
-  double reach = 0;
-  for (const Vec2& p : drop.position) reach = std::max(reach, p.x());
   key(SDLK_5, 0);
   frame();
-  app().brush().radius = 10;
-  // From inside the drop out to the right, a step of the water between moves, as while
-  // the simulation plays.
-  const Vec2 a(600, 400), b(632, 400);
+  app().brush().radius = 3;
+  // From inside the drop out to the right at an artist's speed: 8 canvas units a step of
+  // the simulation (160 a second as it plays).
+  const Vec2 a(600, 400), b(680, 400);
   mouseButton(SDL_MOUSEBUTTONDOWN, a);
   frame();
-  for (int i = 1; i <= 16; ++i) {
-    mouseMotion(a + (b - a) * (i / 16.0));
+  for (int i = 1; i <= 10; ++i) {
+    mouseMotion(a + (b - a) * (i / 10.0));
     frame();
     app().sim().requestSteps(1);
   }
@@ -452,14 +450,17 @@ TEST_F(AppTest, TheNeedleDrawsWaterOutOfADrop) {
   Replay replay(history);
   replay.runToEnd();
   EXPECT_TRUE(test::sameBits(replay.water(), pulled));
-  // Left to flow, the drawn-out tip stays joined to its drop: one body, a petal, not a
-  // satellite drop.
+  // Left to flow, the water drawn out lies along the way: a line, not only a drop moved.
   app().sim().requestSteps(30);
   const Particles& flowed = water();
-  EXPECT_EQ(std::set<RegionId>(flowed.region.begin(), flowed.region.end()).size(), 1u);
-  double tip = 0;
-  for (const Vec2& p : flowed.position) tip = std::max(tip, p.x());
-  EXPECT_GT(tip, reach + 5) << "drawn out towards the needle";
+  std::size_t onTheWay = 0;
+  double reach = 0;
+  for (const Vec2& p : flowed.position) {
+    onTheWay += p.x() > 625 && p.x() < 655 && std::abs(p.y() - 400) < 4;
+    reach = std::max(reach, p.x());
+  }
+  EXPECT_GE(onTheWay, 4u) << "a line along the middle of the way";
+  EXPECT_GT(reach, 650) << "drawn out towards the needle";
 }
 
 // Symmetry through the real event loop: radial 6 makes six copies of a click's particle,

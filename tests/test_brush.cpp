@@ -3,6 +3,7 @@
 
 #include "test_util.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -65,21 +66,44 @@ TEST(Erase, RemovesInsideAndKeepsTheOrderOfTheRest) {
   EXPECT_EQ(w.region, (std::vector<RegionId>{1, 3, 4}));
 }
 
-// The needle: a particle moves by three quarters of the motion at the centre, by a share
-// falling linearly to nothing at the rim; on the rim and beyond, not at all.
-TEST(Pull, MovesTheWaterUnderTheNeedleByAFallingShareOfTheMotion) {
-  Particles w;
-  for (double x : {0.0, 5.0, 7.5, 10.0, 20.0}) w.add(Vec2(x, 0), 0);
-  applyBrush(w, BrushSample{Vec2(0, 0), 10, BrushMode::Pull, Vec2(4, -2)}, Params{});
-  EXPECT_EQ(w.position[0], Vec2(3, -1.5));                      // at the centre: three quarters
-  EXPECT_EQ(w.position[1], Vec2(6.5, -0.75));                   // half way: three eighths
-  EXPECT_EQ(w.position[2], Vec2(8.25, -0.375));                 // three quarters: three sixteenths
-  EXPECT_EQ(w.position[3], Vec2(10, 0));                        // on the rim: nothing
-  EXPECT_EQ(w.position[4], Vec2(20, 0));                        // beyond
-  EXPECT_EQ(w.region, (std::vector<RegionId>{0, 0, 0, 0, 0}));  // it moves, nothing more
+// The needle (docs/method.md, "pull"): over no water it does nothing; a drop alone on it
+// is at once the line's first, set on its rim straight behind it.
+TEST(Pull, OverNoWaterNothingAndALoneDropGoesBehindIt) {
   Particles none;
   applyBrush(none, BrushSample{Vec2(0, 0), 10, BrushMode::Pull, Vec2(4, -2)}, Params{});
-  EXPECT_TRUE(none.empty()) << "a pull over no water does nothing";
+  EXPECT_TRUE(none.empty());
+  Particles w = test::makeWater({{0, 0, 3}, {30, 0, 4}});
+  applyBrush(w, BrushSample{Vec2(0, 0), 5, BrushMode::Pull, Vec2(10, 0)}, Params{});
+  EXPECT_EQ(w.position[0], Vec2(-5, 0));
+  EXPECT_EQ(w.position[1], Vec2(30, 0)) << "beyond the needle's reach";
+  EXPECT_EQ(w.region, (std::vector<RegionId>{3, 4})) << "it moves water, nothing more";
+}
+
+// Drawn out of the end of a body of water (a row, 1 apart), the needle carries the water
+// on it and lays a line behind it: drops half way between L2 and d2 apart (4.5 to 5 at the
+// default parameters), joined to the body, until the water on it runs out.
+TEST(Pull, DrawsALineOfDropsOutOfABody) {
+  Particles w;
+  for (int x = -40; x <= 4; ++x) w.add(Vec2(x, 0), 0);
+  const Params params;
+  const double spacing = 0.5 * (params.secondRestDistance + params.secondActionDistance);
+  applyBrush(w, BrushSample{Vec2(0, 0), 5, BrushMode::Pull, Vec2(60, 0)}, params);
+  ASSERT_EQ(w.size(), 45u);
+  std::vector<double> xs;
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    EXPECT_EQ(w.position[i].y(), 0) << i;
+    xs.push_back(w.position[i].x());
+  }
+  std::sort(xs.begin(), xs.end());
+  // The body behind the needle's start stays as it was.
+  for (int k = 0; k < 36; ++k) EXPECT_EQ(xs[static_cast<std::size_t>(k)], -40 + k);
+  // The nine drops that were on the needle (-4 to 4) are the line, each gap from the body
+  // on between the spacing and d2: one body of water.
+  for (std::size_t k = 36; k < xs.size(); ++k) {
+    EXPECT_GE(xs[k] - xs[k - 1], spacing - 1e-9) << k;
+    EXPECT_LT(xs[k] - xs[k - 1], params.secondActionDistance) << k;
+  }
+  EXPECT_LT(xs.back(), 60 - 5) << "all of it laid before the needle stopped: it ran dry";
 }
 
 // A drop's particles: the `count` lattice points nearest its centre, a disc.

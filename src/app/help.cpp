@@ -33,7 +33,8 @@ constexpr Row kTools[] = {
     {"Push (2)", "pushes the water out of the brush, to its rim"},
     {"Erase (3)", "removes the water under the brush"},
     {"Dropper (4)", "sets down one drop; hold longer for a larger one (up to the radius)"},
-    {"Needle (5)", "draws the water under it along: pull a line, a petal or a curl out of a drop"},
+    {"Needle (5)",
+     "draws a line of drops out of a drop (smaller than it): a line, a petal or a curl"},
     {"Beads", "Paint and Dropper: drops of the brush's size at even spacing along the stroke"},
     {"Symmetry", "the tool bar's last button: every tool mirrored, or turned 2 to 12 times"},
 };

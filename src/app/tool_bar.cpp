@@ -193,7 +193,7 @@ ToolBarChoice drawToolBar(BrushSettings& brush, const ToolBarState& state, float
         {ToolButton::Dropper, Tool::Dropper, "dropper", dropperIcon,
          "Dropper (4): sets down one drop, larger the longer you hold (up to the radius)"},
         {ToolButton::Needle, Tool::Needle, "needle", needleIcon,
-         "Needle (5): draws the water under it along, into a line, a petal or a curl"},
+         "Needle (5): draws a line of drops out of a drop, a line, a petal or a curl"},
     };
     for (const ToolItem& t : tools) {
       if (iconButton(t.id, t.icon, t.tooltip, rect(t.button), brush.tool == t.tool))

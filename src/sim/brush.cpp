@@ -37,21 +37,84 @@ void pushParticle(Vec2& p, const BrushSample& brush, const Params& params) {
   }                                                                     // D = rb exactly: nothing
 }
 
-void pullParticle(Vec2& p, const BrushSample& brush) {
-  const double d = distance(p, brush.center);
-  if (!(d < brush.radius)) return;
-  // Three quarters of the motion at the centre, falling linearly to nothing at the rim:
-  // the needle never carries water off whole; what it drags lags behind it, joined to the
-  // body by its springs, so a drop is drawn out into a tapered tip.
-  const double w = 0.75 * (1.0 - d / brush.radius);
-  p = Vec2(p.x() + w * brush.motion.x(), p.y() + w * brush.motion.y());
+namespace {
+
+// One piece of a needle's move (applyPull), over the water `near` it (indices, in order).
+// The line's drops are `spacing` apart or a little more.
+void pullPiece(Particles& water, const std::vector<std::size_t>& near, const Vec2& from,
+               double radius, const Vec2& move, double spacing) {
+  const double r2 = radius * radius;
+  const Vec2 ahead = move / move.norm();
+  const auto onNeedle = [&](const Vec2& p) { return (p - from).squaredNorm() < r2; };
+  // The water on the needle, and of it the drop farthest behind (least along the move; the
+  // first in order of those as far).
+  std::size_t rear = water.size();
+  double rearAlong = 0;
+  for (const std::size_t i : near) {
+    const Vec2& p = water.position[i];
+    if (!onNeedle(p)) continue;
+    const double along = (p - from).dot(ahead);
+    if (rear == water.size() || along < rearAlong) {
+      rear = i;
+      rearAlong = along;
+    }
+  }
+  if (rear == water.size()) return;  // a pull over no water
+  // That drop goes on the needle's rim straight behind it, out of its reach from the next
+  // piece on, unless other water lies within `spacing` of that point: inside a body the
+  // needle gathers water; out of it, it lays a line of drops along its way. (Laid nearer
+  // the centre, the line lay within d2 of the water still on the needle, whose springs
+  // pulled it out of line; laid only where it joins water behind it, a drop no larger than
+  // the needle, all of it on the needle, went along whole and drew nothing.)
+  const Vec2 trail = from - ahead * radius;
+  bool lay = true;
+  for (const std::size_t i : near) {
+    const Vec2& p = water.position[i];
+    if (!onNeedle(p) && (p - trail).squaredNorm() < spacing * spacing) {
+      lay = false;
+      break;
+    }
+  }
+  for (const std::size_t i : near) {
+    Vec2& p = water.position[i];
+    if (lay && i == rear) {
+      p = trail;
+    } else if (onNeedle(p)) {
+      p = Vec2(p.x() + move.x(), p.y() + move.y());
+    }
+  }
+}
+
+}  // namespace
+
+void applyPull(Particles& water, const BrushSample& brush, const Params& params) {
+  // The trail's drops lie half way between L2 and d2 apart, as seeding lays a line
+  // (seed/seed.h): within d2, so the line is one body, and far enough beyond L2 that its
+  // drops do not crowd within d2 of their second neighbours, which would bead it up.
+  const double d2 = params.secondActionDistance, l2 = params.secondRestDistance;
+  const double length = brush.motion.norm();
+  if (!(length > 0) || !(d2 > l2) || !(l2 > 0)) return;
+  const double spacing = 0.5 * (l2 + d2);
+  // Pieces of a third of what is left up to d2, so that the trail's drops are `spacing` to
+  // d2 apart; at most kMaxPullPieces, which bounds a sample's cost (a longer move, from a
+  // script, lays its trail sparser).
+  const double piece = (d2 - spacing) / 3;
+  const int pieces = static_cast<int>(std::min<double>(kMaxPullPieces, std::ceil(length / piece)));
+  const Vec2 move = brush.motion / pieces;
+  // Only water within reach of the whole move takes part, found once: what the needle
+  // carries never leaves that disc, and what lies beyond it never matters.
+  const double reach = brush.radius + length + spacing;
+  std::vector<std::size_t> near;
+  for (std::size_t i = 0; i < water.size(); ++i)
+    if ((water.position[i] - brush.center).squaredNorm() <= reach * reach) near.push_back(i);
+  for (int k = 0; k < pieces && !near.empty(); ++k)
+    pullPiece(water, near, brush.center + move * static_cast<double>(k), brush.radius, move,
+              spacing);
 }
 
 void applyBrush(Particles& water, const BrushSample& brush, const Params& params) {
   switch (brush.mode) {
-    case BrushMode::Pull:
-      for (Vec2& p : water.position) pullParticle(p, brush);
-      break;
+    case BrushMode::Pull: applyPull(water, brush, params); break;
     case BrushMode::Push:
       for (Vec2& p : water.position) pushParticle(p, brush, params);
       break;

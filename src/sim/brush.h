@@ -14,9 +14,9 @@ enum class BrushMode {
   Push,   // the patent's brush, S9–S14: water is pushed to the brush's rim
   Paint,  // one new particle at the centre, in a region of its own
   Erase,  // every particle with D < radius is removed; the rest keep their order
-  // The needle, an action beside the patent's brush (docs/method.md, "Phase 2"): every
-  // particle with D < radius moves by `motion` times 0.75 (1 - D/radius), so the water
-  // under the needle is drawn along behind it and the springs bring the body after it.
+  // The needle, an action beside the patent's brush (docs/method.md, "The needle"): the
+  // water on it (D < radius from `center`, where the needle was) goes along by `motion`,
+  // and leaves a trail of drops L2 apart where it passes out of a body (applyPull).
   Pull,
 };
 
@@ -24,7 +24,7 @@ struct BrushSample {
   Vec2 center = Vec2::Zero();
   double radius = 12.0;
   BrushMode mode = BrushMode::Push;
-  Vec2 motion = Vec2::Zero();  // Pull: the pointer's move since the last sample
+  Vec2 motion = Vec2::Zero();  // Pull: the needle's move from `center`
 };
 
 const char* brushModeName(BrushMode mode);
@@ -34,8 +34,14 @@ std::optional<BrushMode> parseBrushMode(std::string_view name);
 // when it lies just outside (within rp), and leaves it alone further out or on the rim.
 void pushParticle(Vec2& p, const BrushSample& brush, const Params& params);
 
-// The needle's move of one particle (BrushMode::Pull).
-void pullParticle(Vec2& p, const BrushSample& brush);
+// The needle (BrushMode::Pull), in pieces of at most L2/2 along `motion`. In each piece
+// the water on the needle (D < radius from where the piece starts) moves by the piece,
+// all but the drop farthest behind when no other water lies within L2 of it: that one
+// stays, the trail's next. So the needle gathers water while it moves through a body and,
+// once out of it, draws a line of drops about L2 apart, joined to the body, until the
+// water on it runs out; what is left on it stays as a drop where it stops.
+void applyPull(Particles& water, const BrushSample& brush, const Params& params);
+inline constexpr int kMaxPullPieces = 256;  // 128 canvas units at the default L2 and d2
 
 // One brush sample applied to the water: push, paint, erase or pull.
 void applyBrush(Particles& water, const BrushSample& brush, const Params& params);
