@@ -95,6 +95,8 @@ if(TARGET waterpaint_app_core)
   # tests (Mesa's unloaded driver, see above).
   gtest_discover_tests(waterpaint_app_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
     "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  # The soak and the kill test's driver (scripts/soak, scripts/kill-test).
+  add_subdirectory(soak)
 endif()
 
 # Time-lapse files. The MP4 and GIF checks read the files back with ffprobe (Debian's
