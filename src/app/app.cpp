@@ -6,6 +6,7 @@
 #include "io/picture.h"
 #include "render/gl.h"
 #include "render/render_image.h"
+#include "replay/reflow.h"
 #include "sim/stepper.h"
 
 #include <backends/imgui_impl_sdl.h>
@@ -480,12 +481,10 @@ void App::startReflow() {
   const double expected = static_cast<double>(reflowed->painting.step) * sim_->msPerStep() / 1e3;
   files_->startJob(
       "Re-flowing the painting", expected, [reflowed, now, this]() -> std::function<void()> {
-        reflowed->history = withParams(historyOf(*reflowed), [&](const Params&) { return now; });
-        Replay replay(reflowed->history);
-        replay.runToEnd();
-        reflowed->painting.water = replay.water();
-        reflowed->painting.params = replay.params();
-        reflowed->painting.step = replay.step();
+        std::string error;
+        if (!wp::reflow(
+                *reflowed, [&](const Params&) { return now; }, error))
+          return [this, error] { showMessage("The painting was not re-flowed: " + error); };
         return [this, reflowed] {
           leaveReplay();
           session_.adopt(std::move(*reflowed), "", false);  // new and untitled: Save asks where

@@ -1,6 +1,7 @@
 #include "app/file_browser.h"
 
 #include "app/contour_import.h"
+#include "video/video_writer.h"
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
@@ -18,9 +19,7 @@ bool listed(FileBrowser::Purpose purpose, const fs::path& file) {
   if (purpose == FileBrowser::Purpose::Import || purpose == FileBrowser::Purpose::LocatePicture)
     return isPicture(file.string());
   if (purpose == FileBrowser::Purpose::Export) return file.extension() == ".png";
-  if (purpose == FileBrowser::Purpose::ExportVideo) {
-    return file.extension() == ".mp4" || file.extension() == ".webp" || file.extension() == ".gif";
-  }
+  if (purpose == FileBrowser::Purpose::ExportVideo) return videoFormatOf(file.string()).has_value();
   return file.extension() == ".wpaint" || file.extension() == ".json";  // paintings, old and new
 }
 

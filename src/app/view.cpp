@@ -31,8 +31,7 @@ void fitToWindow(ViewSettings& view, const ScreenSize& screen, const ScreenRect&
                  const Canvas& canvas) {
   const double margin = 0.95;
   const double w = std::max(area.width(), 1.0), h = std::max(area.height(), 1.0);
-  view.zoom =
-      std::clamp(margin * std::min(w / canvas.width, h / canvas.height), kMinZoom, kMaxZoom);
+  view.zoom = std::clamp(margin * fittingZoom(canvas, w, h), kMinZoom, kMaxZoom);
   // The canvas's centre on the area's: canvasToScreen(centre) = area's centre.
   view.centerX = canvas.width * 0.5 - ((area.x0 + area.x1) * 0.5 - screen.width * 0.5) / view.zoom;
   view.centerY =

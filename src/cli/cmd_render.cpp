@@ -1,7 +1,6 @@
 // waterpaint-cli render: the painting drawn by the droplet renderer through an offscreen
 // GL context, written as PNG (the same path as the app's "Export PNG").
 #include "cli/commands.h"
-#include "io/atomic_file.h"
 #include "render/looks.h"
 #include "render/offscreen_gl.h"
 #include "render/render_image.h"
@@ -74,18 +73,14 @@ int runRender(const std::vector<std::string>& args) {
   for (int f = 0; f < frames; ++f) {
     const std::clock_t cpuStart = std::clock();
     const auto start = std::chrono::steady_clock::now();
-    target.bind();
-    renderer.draw(view.painting.water, view.painting.water, 1.0f, view, iw, ih);
-    target.read(image);
+    drawExport(renderer, target, view, image);
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                      .count());
     cpuMs.push_back(1000.0 * static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC);
   }
   std::sort(ms.begin(), ms.end());
   std::sort(cpuMs.begin(), cpuMs.end());
-  std::string png;
-  if (!encodePng(image, png, error) || !writeFileAtomically(out, png, error))
-    throw InputError(error);
+  if (!writePng(image, out, error)) throw InputError(error);
 
   nlohmann::ordered_json line = {{"width", iw},
                                  {"height", ih},

@@ -4,6 +4,7 @@
 #include "cli/commands.h"
 #include "io/painting_file.h"
 #include "render/offscreen_gl.h"
+#include "replay/reflow.h"
 #include "replay/time_lapse.h"
 #include "sim/history.h"
 
@@ -69,8 +70,8 @@ int check(const Document& d) {
   return matches ? 0 : 1;
 }
 
-int reflow(const std::string& in, Document d, const std::string& paramsFile,
-           const std::string& out) {
+int reflowCommand(const std::string& in, Document d, const std::string& paramsFile,
+                  const std::string& out) {
   std::error_code ec;
   if (fs::weakly_canonical(in, ec) == fs::weakly_canonical(out, ec)) {
     throw InputError("-o must name a new painting: a re-flow leaves " + in + " as it is");
@@ -78,23 +79,15 @@ int reflow(const std::string& in, Document d, const std::string& paramsFile,
   ParamsChange change;
   std::string error;
   if (!loadParamsChange(paramsFile, change, error)) throw InputError(error);
-  PaintingHistory h =
-      withParams(replayableHistory(d), [&](const Params& p) { return change.applied(p); });
-  if (const std::string problem = checkHistory(h); !problem.empty()) {
-    throw InputError("with the parameters of " + paramsFile + ", " + problem);
-  }
   const auto start = Clock::now();
-  Replay replay(h);
-  replay.runToEnd();
+  if (!reflow(
+          d, [&](const Params& p) { return change.applied(p); }, error))
+    throw InputError(paramsFile + ": " + error);
   const double seconds = secondsSince(start);
-  d.painting.water = replay.water();
-  d.painting.params = replay.params();
-  d.painting.step = replay.step();
-  d.history = std::move(h);
   saveOrThrow(out, d);
   nlohmann::ordered_json line = {{"particles", d.painting.water.size()},
                                  {"regions", countRegions(d.painting.water)},
-                                 {"steps", replay.step() - d.history.start.step},
+                                 {"steps", d.painting.step - d.history.start.step},
                                  {"seconds", seconds},
                                  {"path", out}};
   printJsonLine(line.dump());
@@ -169,7 +162,7 @@ int runReplay(const std::vector<std::string>& args) {
     return check(d);
   }
   const std::string out = cl.required("-o");
-  if (const auto params = cl.value("--params")) return reflow(in, d, *params, out);
+  if (const auto params = cl.value("--params")) return reflowCommand(in, d, *params, out);
   return exportVideo(in, d, cl, out);
 }
 

@@ -171,6 +171,13 @@ struct ViewSettings {
   bool operator==(const ViewSettings&) const = default;
 };
 
+// The zoom at which the whole canvas just fits within width x height (screen pixels or
+// points): the one fit of a canvas into a space, for the window (app/view.h: fitToWindow,
+// with a margin) and for an export (render_image.h: fitCanvasView, edge to edge).
+inline double fittingZoom(const Canvas& canvas, double width, double height) {
+  return std::min(width / canvas.width, height / canvas.height);
+}
+
 struct Document {
   Painting painting;
   // How the painting was made: replaying it from its start gives `painting.water` (bit for

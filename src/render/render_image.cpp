@@ -89,14 +89,19 @@ Document exportView(const Document& doc, int width, int height) {
   return d;
 }
 
+void drawExport(WaterRenderer& renderer, const RenderTarget& target, const Document& view,
+                Image& out) {
+  target.bind();
+  renderer.draw(view.painting.water, view.painting.water, 1.0f, view, target.width(),
+                target.height());
+  target.read(out);
+}
+
 bool renderToImage(WaterRenderer& renderer, const Document& doc, int width, int height, Image& out,
                    std::string& error) {
   RenderTarget target;
   if (!target.create(width, height, error)) return false;
-  target.bind();
-  const Document view = exportView(doc, width, height);
-  renderer.draw(view.painting.water, view.painting.water, 1.0f, view, width, height);
-  target.read(out);
+  drawExport(renderer, target, exportView(doc, width, height), out);
   return true;
 }
 
@@ -118,12 +123,15 @@ bool encodePng(const Image& image, std::string& png, std::string& error) {
   return true;
 }
 
+bool writePng(const Image& image, const std::string& path, std::string& error) {
+  std::string png;
+  return encodePng(image, png, error) && writeFileAtomically(path, png, error);
+}
+
 bool renderToPng(WaterRenderer& renderer, const Document& doc, int width, int height,
                  const std::string& path, std::string& error) {
   Image image;
-  std::string png;
-  return renderToImage(renderer, doc, width, height, image, error) &&
-         encodePng(image, png, error) && writeFileAtomically(path, png, error);
+  return renderToImage(renderer, doc, width, height, image, error) && writePng(image, path, error);
 }
 
 }  // namespace wp

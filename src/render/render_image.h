@@ -1,6 +1,6 @@
 // Rendering a painting into an image without a window: an offscreen framebuffer in the
 // current GL context, read back, encoded as PNG. `waterpaint-cli render` and the app's
-// "Export PNG" both go through renderToPng.
+// "Export PNG" both draw with drawExport and write with writePng.
 #pragma once
 
 #include "model/document.h"
@@ -30,6 +30,8 @@ class RenderTarget {
   void bind() const;  // as the draw and read framebuffer
   // Waits for the GL, reads the pixels back (top row first) and rebinds framebuffer 0.
   void read(Image& out) const;
+  int width() const { return width_; }
+  int height() const { return height_; }
 
  private:
   unsigned framebuffer_ = 0, colour_ = 0;
@@ -43,6 +45,11 @@ inline constexpr int kMaxRenderSide = 8192;
 // render settings and debug view flags; the window's zoom and pan are ignored.
 Document exportView(const Document& doc, int width, int height);
 
+// Draws `view` (an exportView) into `target` with `renderer` and reads it back into `out`:
+// renderToImage's drawing, and what `waterpaint-cli render` times frame by frame.
+void drawExport(WaterRenderer& renderer, const RenderTarget& target, const Document& view,
+                Image& out);
+
 // Renders exportView(doc, width, height) with `renderer` (current context). On failure
 // returns false with a message and leaves `out` untouched.
 bool renderToImage(WaterRenderer& renderer, const Document& doc, int width, int height, Image& out,
@@ -51,8 +58,11 @@ bool renderToImage(WaterRenderer& renderer, const Document& doc, int width, int 
 // PNG bytes of `image` (stb_image_write), in memory.
 bool encodePng(const Image& image, std::string& png, std::string& error);
 
-// renderToImage, encodePng, then writeFileAtomically: after a failure an existing file at
-// `path` is untouched.
+// encodePng, then writeFileAtomically: after a failure an existing file at `path` is
+// untouched.
+bool writePng(const Image& image, const std::string& path, std::string& error);
+
+// renderToImage, then writePng.
 bool renderToPng(WaterRenderer& renderer, const Document& doc, int width, int height,
                  const std::string& path, std::string& error);
 

@@ -1448,8 +1448,7 @@ std::size_t WaterRenderer::sheetPixelsDrawn() const {
 
 ViewSettings fitCanvasView(const Canvas& canvas, int width, int height) {
   ViewSettings v;
-  v.zoom = std::min(static_cast<double>(width) / canvas.width,
-                    static_cast<double>(height) / canvas.height);
+  v.zoom = fittingZoom(canvas, width, height);
   v.centerX = canvas.width / 2.0;
   v.centerY = canvas.height / 2.0;
   return v;
