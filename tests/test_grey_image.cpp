@@ -262,6 +262,19 @@ TEST(GreyImage, ConvertsSixteenBitPnmsToTheChannelsAskedFor) {
   }
 }
 
+// A PNM header's number longer than an int, which stb_image 2.27 would overflow reading,
+// and a PNM shorter than its header says.
+TEST(GreyImage, RefusesPnmsWithNumbersTooLongOrPixelsMissing) {
+  expectRefused("P5\n# a comment\n48 5555555555555\n255\n", "too large");
+  expectRefused("P6 2147483648 1 255\n", "too large");
+  GreyImage g;
+  std::string error;
+  EXPECT_TRUE(decodeGreyImage(std::string("P5 2 1 255\n\x10\x20", 13), g, error)) << error;
+  // Fewer pixels than the header says: stb_image would leave the rest as its memory was.
+  expectRefused("P5 2 1 255\n\x10", "truncated");
+  expectRefused("P6 # a comment\n4 4 65535\n" + std::string(95, '\x7f'), "truncated");
+}
+
 // stb_image puts an unknown PNG chunk's name, four bytes of the file, into its message: a
 // newline or a terminal's escape there must not reach the message.
 TEST(GreyImage, MessagesHoldNoBytesOfTheFileThatAreNotText) {

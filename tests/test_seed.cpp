@@ -833,6 +833,39 @@ TEST(Seed, TheSameSeedEveryTime) {
   }
 }
 
+// A picture wider than 4096 pixels, where OpenCV 4.6's exact distance transform goes wrong
+// (seed.cpp, distanceToPaper; found by fuzzing: seeding read outside its mask), seeds as a
+// narrow one does: the same drawing (a strip of speckle, full of junctions and spurs),
+// moved 4500 pixels to the right, gets the same particles, moved.
+TEST(Seed, APictureWiderThan4096PixelsSeedsAsANarrowOne) {
+  const int shift = 4500;
+  auto draw = [](int width, int left) {
+    cv::Mat m = whiteSheet(width, 12);
+    std::uint32_t state = 12345;
+    for (int y = 2; y < 10; ++y)
+      for (int x = 0; x < 1200; ++x) {
+        state = state * 1664525u + 1013904223u;
+        if ((state >> 24) % 4 == 0) m.at<std::uint8_t>(y, left + x) = 0;
+      }
+    return m;
+  };
+  const cv::Mat narrow = draw(1200, 0), wide = draw(1200 + shift, shift);
+  SeedOptions o = optionsFor(narrow, 2), w = optionsFor(wide, 2);
+  for (SeedOptions* x : {&o, &w}) {
+    x->threshold = 128;  // Otsu's would see the wider sheet's extra paper
+    x->polarity = LinePolarity::DarkOnLight;
+  }
+  const SeedResult a = seedOrFail(narrow, o), b = seedOrFail(wide, w);
+  ASSERT_EQ(a.lines.size(), b.lines.size());
+  for (std::size_t i = 0; i < a.lines.size(); ++i) {
+    ASSERT_EQ(a.lines[i].particles.size(), b.lines[i].particles.size()) << i;
+    for (std::size_t k = 0; k < a.lines[i].particles.size(); ++k) {
+      EXPECT_NEAR(b.lines[i].particles[k].x() - shift, a.lines[i].particles[k].x(), 1e-6);
+      EXPECT_NEAR(b.lines[i].particles[k].y(), a.lines[i].particles[k].y(), 1e-6);
+    }
+  }
+}
+
 TEST(Seed, APictureWithoutLinesIsRefused) {
   SeedResult r;
   r.scale = 42;  // untouched on failure

@@ -10,6 +10,7 @@
 #include <array>
 #include <cstdlib>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace wp {
@@ -174,6 +175,47 @@ bool jpegIsSafe(std::string_view b, std::string& error) {
   return true;
 }
 
+// A binary PGM or PPM's header, read as stb_image 2.27 reads it (whitespace and comments,
+// then digits, three times), which it does into an int without a check, so that a long
+// number overflows (undefined behaviour; 2.28 refuses it); and it reads the pixels without
+// a check that they are there, leaving the rest of its buffer as it was (whatever that
+// memory held). So both are checked here.
+struct PnmHeader {
+  std::array<std::int64_t, 3> number{};  // width, height, largest value
+  bool tooLong = false;                  // a number beyond an int
+  std::size_t pixels = 0;                // where the pixels start
+};
+
+std::optional<PnmHeader> readPnmHeader(std::string_view b) {
+  if (b.size() < 2 || b[0] != 'P' || (b[1] != '5' && b[1] != '6')) return std::nullopt;
+  auto space = [](char c) {
+    return c == ' ' || c == '\t' || c == '\n' || c == '\v' || c == '\f' || c == '\r';
+  };
+  PnmHeader h;
+  std::size_t i = 2;
+  for (std::int64_t& value : h.number) {
+    for (;;) {
+      while (i < b.size() && space(b[i])) ++i;
+      if (i >= b.size() || b[i] != '#') break;
+      while (i < b.size() && b[i] != '\n' && b[i] != '\r') ++i;
+    }
+    for (; i < b.size() && b[i] >= '0' && b[i] <= '9'; ++i) {
+      value = value * 10 + (b[i] - '0');
+      if (value > INT32_MAX) {
+        h.tooLong = true;
+        return h;
+      }
+    }
+  }
+  h.pixels = i + 1;  // after the one whitespace that ends the header
+  return h;
+}
+
+bool pnmIsShort(std::string_view b, const PnmHeader& h) {
+  const std::uint64_t samples = (b[1] == '6' ? 3 : 1) * (h.number[2] > 255 ? 2 : 1);
+  return b.size() < h.pixels + static_cast<std::uint64_t>(h.number[0] * h.number[1]) * samples;
+}
+
 // The size of a PNG's pixels as stored, filter bytes included (stb_image's reckoning), for
 // `bits` bits a pixel; Adam7 interlacing stores seven smaller pictures.
 std::uint64_t pngRawBytes(std::uint64_t width, std::uint64_t height, std::uint64_t bits,
@@ -318,8 +360,14 @@ bool readPictureSize(std::string_view bytes, int& width, int& height, std::strin
   }
   const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
   const int length = static_cast<int>(bytes.size());
-  // Before stb_image reads the header: a JPEG that would overrun its tables.
+  // Before stb_image reads the header: a JPEG that would overrun its tables, a PNM whose
+  // numbers would overflow.
   if (looksLikeJpeg(bytes) && !jpegIsSafe(bytes, error)) return false;
+  const std::optional<PnmHeader> pnm = readPnmHeader(bytes);
+  if (pnm && pnm->tooLong) {
+    error = "the PNM image is damaged: a number in its header is too large";
+    return false;
+  }
   int w0 = 0, h0 = 0, stored = 0;
   const bool known = stbi_info_from_memory(data, length, &w0, &h0, &stored);
   std::int64_t w = w0, h = h0;
@@ -350,6 +398,10 @@ bool readPictureSize(std::string_view bytes, int& width, int& height, std::strin
   if (pictureFileType(bytes) == "png" && !pngIsSafe(bytes, error)) return false;
   if (looksLikeJpeg(bytes) && !jpegHasEnd(bytes)) {
     error = "the JPEG image is truncated: it has no end-of-image marker";
+    return false;
+  }
+  if (pnm && pnmIsShort(bytes, *pnm)) {
+    error = "the PNM image is truncated: it holds fewer pixels than its header says";
     return false;
   }
   if (bmpIsShort(bytes)) {

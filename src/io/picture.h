@@ -3,7 +3,10 @@
 // seed/grey_image.h) and the renderer's underlay. The header is checked against the
 // limits of model/limits.h before a pixel is decoded, so a picture that declares more
 // pixels than the limits is refused at once, without a large allocation; truncated JPEG
-// and BMP files, which stb_image would fill out with black, are refused too.
+// and BMP files, which stb_image would fill out with black, are refused too, and so is the
+// damage that would mislead stb_image 2.27 (Debian 12's; docs/fuzzing.md): PNG data that
+// inflates beyond its rows or chunks longer than the file, JPEG tables it would overrun or
+// never gets, PNM numbers it would overflow.
 #pragma once
 
 #include "model/document.h"

@@ -247,6 +247,90 @@ cv::Mat framed(const seed::Mask& mask) {
   return cv::Mat(mask.height + 2, mask.stride, CV_8U, const_cast<std::uint8_t*>(mask.value.data()));
 }
 
+// Each pixel's Euclidean distance to the nearest zero pixel of `ink` (8-bit, CV_32F out), as
+// cv::distanceTransform(DIST_L2, DIST_MASK_PRECISE) measures it. That of OpenCV 4.6 (Debian
+// 12's) is wrong from the 4099th column on (opencv#22732, fixed in 4.7): zero pixels there
+// get 1 and others are off, so that seeding a wider picture read outside its mask. Pictures
+// that wide are measured here instead, exactly, in integers: each column's distance, then
+// row by row the lower envelope of the parabolas it makes (Felzenszwalb and Huttenlocher,
+// "Distance transforms of sampled functions"), as OpenCV does. Narrower ones are left to
+// OpenCV, so that what they seed stays as it was.
+constexpr int kOpenCvDistanceColumns = 4096;
+
+cv::Mat distanceToPaper(const cv::Mat& ink) {
+  cv::Mat out;
+  if (ink.cols <= kOpenCvDistanceColumns) {
+    cv::distanceTransform(ink, out, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+    return out;
+  }
+  const int rows = ink.rows, cols = ink.cols;
+  // Farther than any distance within the picture: a column without paper.
+  const std::int64_t far = 4 * (std::int64_t{rows} + cols) * (std::int64_t{rows} + cols);
+  out.create(rows, cols, CV_32F);
+  // Each column's distance to its nearest zero pixel, up and down, into `out` for now.
+  std::vector<std::int64_t> run(static_cast<std::size_t>(cols), -1);  // -1: none yet
+  for (int pass = 0; pass < 2; ++pass) {
+    std::fill(run.begin(), run.end(), -1);
+    for (int k = 0; k < rows; ++k) {
+      const int y = pass == 0 ? k : rows - 1 - k;
+      const std::uint8_t* in = ink.ptr<std::uint8_t>(y);
+      float* o = out.ptr<float>(y);
+      for (int x = 0; x < cols; ++x) {
+        std::int64_t& r = run[static_cast<std::size_t>(x)];
+        r = in[x] == 0 ? 0 : r < 0 ? -1 : r + 1;
+        const float d = r < 0 ? -1.0f : static_cast<float>(r);
+        if (pass == 0 || (d >= 0 && (o[x] < 0 || d < o[x]))) o[x] = d;
+      }
+    }
+  }
+  // Row by row: the lower envelope of x -> (x - p)^2 + f(p), its breaks kept as fractions.
+  struct Break {
+    std::int64_t num, den;  // den 0: minus infinity (num < 0) or plus infinity
+  };
+  auto before = [](const Break& a, const Break& b) {  // a < b
+    if (a.den == 0 || b.den == 0) return (a.den == 0 && a.num < 0) || (b.den == 0 && b.num > 0);
+    return a.num * b.den < b.num * a.den;
+  };
+  std::vector<std::int64_t> f(static_cast<std::size_t>(cols));
+  std::vector<int> v(static_cast<std::size_t>(cols));
+  std::vector<Break> z(static_cast<std::size_t>(cols) + 1);
+  for (int y = 0; y < rows; ++y) {
+    float* o = out.ptr<float>(y);
+    for (int x = 0; x < cols; ++x) {
+      const auto d = static_cast<std::int64_t>(o[x]);
+      f[static_cast<std::size_t>(x)] = o[x] < 0 ? far : d * d;
+    }
+    auto at = [&](std::size_t i) {
+      return f[i] + static_cast<std::int64_t>(i) * static_cast<std::int64_t>(i);
+    };
+    std::size_t k = 0;
+    v[0] = 0;
+    z[0] = {-1, 0};
+    z[1] = {1, 0};
+    for (std::size_t q = 1; q < static_cast<std::size_t>(cols); ++q) {
+      for (;; --k) {
+        const auto p = static_cast<std::size_t>(v[k]);
+        const Break s{at(q) - at(p), 2 * static_cast<std::int64_t>(q - p)};
+        if (before(z[k], s)) {
+          ++k;
+          v[k] = static_cast<int>(q);
+          z[k] = s;
+          z[k + 1] = {1, 0};
+          break;
+        }
+      }
+    }
+    k = 0;
+    for (std::size_t q = 0; q < static_cast<std::size_t>(cols); ++q) {
+      while (before(z[k + 1], Break{static_cast<std::int64_t>(q), 1})) ++k;
+      const auto p = static_cast<std::size_t>(v[k]);
+      const auto dx = static_cast<std::int64_t>(q) - static_cast<std::int64_t>(p);
+      o[q] = std::sqrt(static_cast<float>(dx * dx + f[p]));
+    }
+  }
+  return out;
+}
+
 // Filled areas of ink hollowed to their outlines (SeedFill): where the ink is locally
 // wider than 3 spacings (its distance transform passes 1.5 S + 0.5, over at least the area of
 // a disc of radius S), that part of the ink is an area. The distance transform measures to
@@ -265,8 +349,7 @@ void hollowFilledAreas(seed::Mask& mask, SeedFill fill, double spacingPx) {
   if (fill == SeedFill::Outline) {
     area = ink;
   } else {
-    cv::Mat inside;
-    cv::distanceTransform(ink, inside, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+    const cv::Mat inside = distanceToPaper(ink);
     // Cores: the parts over 1.5 S from the paper's edge, each at least a disc of radius S.
     // Where thick lines cross, the ink is a little wider too, but only over a few pixels.
     cv::Mat wide = inside > 1.5 * spacingPx + 0.5, labels, stats, centroids;
@@ -298,8 +381,7 @@ void hollowFilledAreas(seed::Mask& mask, SeedFill fill, double spacingPx) {
 
 // Each pixel's distance to the paper (0 off the line), laid out as Mask::value.
 std::vector<float> reachToPaper(const seed::Mask& mask) {
-  cv::Mat inside;
-  cv::distanceTransform(framed(mask) != 0, inside, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  const cv::Mat inside = distanceToPaper(framed(mask) != 0);
   return std::vector<float>(inside.begin<float>(), inside.end<float>());
 }
 
