@@ -288,7 +288,10 @@ TEST(PaintingFile, BadFilesAreRefusedWithTheReasonAndChangeNothing) {
        "brush.tool: unknown tool \"smudge\""},
       {paintingWith("", "").insert(1, R"("brush": {"radius": "big"}, )"),
        "brush.radius: must be a number, not string"},
-      {paintingWith("", "").insert(1, R"("view": {"zoom": 0}, )"), "view.zoom: must be from"},
+      {paintingWith("", "").insert(1, R"("view": {"zoom": "near"}, )"),
+       "view.zoom: must be a number, not string"},
+      {paintingWith("", "").insert(1, R"("render": {"shadow": 2}, )"),
+       "render.shadow: must be from"},
       {paintingWith("", "").insert(1, R"("view": {"show_particles": 1}, )"),
        "view.show_particles: must be true or false"},
   };
@@ -300,6 +303,24 @@ TEST(PaintingFile, BadFilesAreRefusedWithTheReasonAndChangeNothing) {
     EXPECT_NE(error.find(c.expected), std::string::npos) << c.text << "\n gave: " << error;
     EXPECT_EQ(d.painting.water.size(), 1u) << "a failed load must leave the painting untouched";
   }
+}
+
+// Refraction, highlight and zoom have the panels' ranges (model/document.h, one table);
+// a file beyond them (older versions read refraction and highlight up to 10, zoom 1/64 to
+// 64) opens with the value clamped into them.
+TEST(PaintingFile, RenderAndViewSettingsBeyondThePanelsRangesOpenClamped) {
+  const std::string text = paintingWith("", "").insert(
+      1, R"("render": {"refraction": 8, "specular": -1}, "view": {"zoom": 0}, )");
+  Document d;
+  std::string error;
+  ASSERT_TRUE(parseDocument(text, d, error)) << error;
+  EXPECT_EQ(d.render.refraction, static_cast<float>(kRefractionRange.hi));
+  EXPECT_EQ(d.render.specular, static_cast<float>(kHighlightRange.lo));
+  EXPECT_EQ(d.view.zoom, kZoomRange.lo);
+  const RenderSettings defaults;
+  EXPECT_GE(defaults.refraction, kRefractionRange.lo);
+  EXPECT_LE(defaults.refraction, kRefractionRange.hi);
+  EXPECT_LE(defaults.specular, kHighlightRange.hi);
 }
 
 // The brush's radius and flow have one range each, the app's (model/document.h). A file

@@ -136,8 +136,8 @@ void drawStatsPanel(const Stats& stats) {
 void drawViewPanel(ViewSettings& view, const ScreenSize& s, const ScreenRect& free,
                    const Canvas& canvas, bool& fingersNavigate, PressureScales& pressure) {
   double zoom = view.zoom;
-  if (ImGui::SliderScalar("zoom", ImGuiDataType_Double, &zoom, &kMinZoom, &kMaxZoom, "%.2f",
-                          ImGuiSliderFlags_Logarithmic)) {
+  if (ImGui::SliderScalar("zoom", ImGuiDataType_Double, &zoom, &kZoomRange.lo, &kZoomRange.hi,
+                          "%.2f", ImGuiSliderFlags_Logarithmic)) {
     zoomAt(view, s, Vec2((free.x0 + free.x1) * 0.5, (free.y0 + free.y1) * 0.5), zoom / view.zoom);
   }
   if (ImGui::Button("Fit to window")) fitToWindow(view, s, free, canvas);

@@ -16,7 +16,7 @@ Vec2 canvasToScreen(const ViewSettings& view, const ScreenSize& screen, const Ve
 
 void zoomAt(ViewSettings& view, const ScreenSize& screen, const Vec2& s, double factor) {
   const Vec2 anchor = screenToCanvas(view, screen, s);
-  view.zoom = std::clamp(view.zoom * factor, kMinZoom, kMaxZoom);
+  view.zoom = std::clamp(view.zoom * factor, kZoomRange.lo, kZoomRange.hi);
   const Vec2 moved = screenToCanvas(view, screen, s);
   view.centerX += anchor.x() - moved.x();
   view.centerY += anchor.y() - moved.y();
@@ -31,7 +31,7 @@ void fitToWindow(ViewSettings& view, const ScreenSize& screen, const ScreenRect&
                  const Canvas& canvas) {
   const double margin = 0.95;
   const double w = std::max(area.width(), 1.0), h = std::max(area.height(), 1.0);
-  view.zoom = std::clamp(margin * fittingZoom(canvas, w, h), kMinZoom, kMaxZoom);
+  view.zoom = std::clamp(margin * fittingZoom(canvas, w, h), kZoomRange.lo, kZoomRange.hi);
   // The canvas's centre on the area's: canvasToScreen(centre) = area's centre.
   view.centerX = canvas.width * 0.5 - ((area.x0 + area.x1) * 0.5 - screen.width * 0.5) / view.zoom;
   view.centerY =

@@ -25,8 +25,6 @@ struct ScreenRect {
 Vec2 screenToCanvas(const ViewSettings& view, const ScreenSize& screen, const Vec2& s);
 Vec2 canvasToScreen(const ViewSettings& view, const ScreenSize& screen, const Vec2& c);
 
-inline constexpr double kMinZoom = 0.05, kMaxZoom = 40.0;
-
 // Zooms by `factor`, keeping the canvas point under screen point `s` where it is.
 void zoomAt(ViewSettings& view, const ScreenSize& screen, const Vec2& s, double factor);
 // Moves the canvas with the pointer: what was under screen point s is under s + delta.

@@ -123,17 +123,17 @@ namespace {
 
 // The settings sections. Each `visit` lists a struct's fields once, with their names in
 // files and their valid ranges; the reader and the writer below both walk these lists.
-// A number outside its range is refused, except where the range is ClampedTo: then it is
-// clamped into it.
+// The ranges are model/document.h's, the panels' too. A number outside its range is
+// refused, except where the range is ClampedTo: then it is clamped into it.
 struct ClampedTo {
-  double lo, hi;
+  SettingRange range;
 };
 template <class V>
 void visit(SheetSettings& s, V&& v) {
   v("color", s.color);
-  v("texture", s.texture, 0.0, 1.0);
+  v("texture", s.texture, kUnitRange);
   v("underlay", s.underlay);
-  v("underlay_opacity", s.underlayOpacity, 0.0, 1.0);
+  v("underlay_opacity", s.underlayOpacity, kUnitRange);
   v("underlay_scale", s.underlayScale, 0.0, 1000.0);
   v("underlay_x", s.underlayX, -kMaxCanvasCoordinate, kMaxCanvasCoordinate);
   v("underlay_y", s.underlayY, -kMaxCanvasCoordinate, kMaxCanvasCoordinate);
@@ -144,23 +144,23 @@ void visit(RenderSettings& s, V&& v) {
   v("light_y", s.lightY, -1.0, 1.0);
   v("light_z", s.lightZ, -1.0, 1.0);
   v("tint", s.tint);
-  v("tint_strength", s.tintStrength, 0.0, 1.0);
-  v("refraction", s.refraction, 0.0, 10.0);
-  v("specular", s.specular, 0.0, 10.0);
-  v("shadow", s.shadow, 0.0, 1.0);
-  v("drop_size", s.dropSize, 0.25, 5.0);
+  v("tint_strength", s.tintStrength, kUnitRange);
+  v("refraction", s.refraction, ClampedTo{kRefractionRange});
+  v("specular", s.specular, ClampedTo{kHighlightRange});
+  v("shadow", s.shadow, kUnitRange);
+  v("drop_size", s.dropSize, kDropSizeRange);
 }
 template <class V>
 void visit(BrushSettings& s, V&& v) {
   v("tool", s.tool);
   // The app's ranges (model/document.h), clamped: files of older versions, which accepted
   // radius 0.5 to 1000 and flow 0.01 to 100, still open.
-  v("radius", s.radius, ClampedTo{kMinBrushRadius, kMaxBrushRadius});
-  v("flow", s.flow, ClampedTo{kMinBrushFlow, kMaxBrushFlow});
+  v("radius", s.radius, ClampedTo{{kMinBrushRadius, kMaxBrushRadius}});
+  v("flow", s.flow, ClampedTo{{kMinBrushFlow, kMaxBrushFlow}});
 }
 template <class V>
 void visit(ViewSettings& s, V&& v) {
-  v("zoom", s.zoom, 1.0 / 64, 64.0);
+  v("zoom", s.zoom, ClampedTo{kZoomRange});
   v("center_x", s.centerX, -kMaxCanvasCoordinate, kMaxCanvasCoordinate);
   v("center_y", s.centerY, -kMaxCanvasCoordinate, kMaxCanvasCoordinate);
   v("show_particles", s.showParticles);
@@ -186,9 +186,15 @@ struct FieldReader {
     }
     out = static_cast<T>(v);
   }
-  void operator()(const char* key, double& out, ClampedTo range) const {
+  template <class T>
+  void operator()(const char* key, T& out, SettingRange range) const {
+    (*this)(key, out, range.lo, range.hi);
+  }
+  template <class T>
+  void operator()(const char* key, T& out, ClampedTo clamped) const {
     if (const Json* j = find(key))
-      out = std::clamp(number(*j, join(path, key)), range.lo, range.hi);
+      out = static_cast<T>(
+          std::clamp(number(*j, join(path, key)), clamped.range.lo, clamped.range.hi));
   }
   void operator()(const char* key, bool& out) const {
     const Json* j = find(key);
@@ -333,15 +339,14 @@ struct FieldWriter {
     out += name;
     out += "\": ";
   }
-  void operator()(const char* name, const float& v, double, double) {
+  // A number, whatever its range (lo and hi, a SettingRange or ClampedTo).
+  template <class Range, class... More>
+  void operator()(const char* name, const float& v, Range, More...) {
     key(name);
     appendShortest(out, v);
   }
-  void operator()(const char* name, const double& v, double, double) {
-    key(name);
-    appendNumber(out, v);
-  }
-  void operator()(const char* name, const double& v, ClampedTo) {
+  template <class Range, class... More>
+  void operator()(const char* name, const double& v, Range, More...) {
     key(name);
     appendNumber(out, v);
   }

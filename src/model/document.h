@@ -85,6 +85,19 @@ struct SheetSettings {
   bool operator==(const SheetSettings&) const = default;
 };
 
+// The ranges of the settings a user sets, one table for the panels' sliders and the file
+// reader (src/io/painting_file.cpp). The reader refuses a number outside the 0-to-1 ranges
+// and the drop size's; it clamps the others into theirs, so files of older versions,
+// which accepted refraction and highlight up to 10 and a zoom of 1/64 to 64, still open.
+struct SettingRange {
+  double lo, hi;
+};
+inline constexpr SettingRange kUnitRange{0.0, 1.0};  // texture, opacities, tint, shadow
+inline constexpr SettingRange kRefractionRange{0.0, 4.0};
+inline constexpr SettingRange kHighlightRange{0.0, 3.0};  // RenderSettings::specular
+inline constexpr SettingRange kDropSizeRange{0.25, 5.0};
+inline constexpr SettingRange kZoomRange{0.05, 40.0};  // screen pixels per canvas unit
+
 // How water is drawn. The renderer owns the meaning of each field.
 struct RenderSettings {
   float lightX = -0.4f, lightY = -0.6f, lightZ = 0.7f;  // direction towards the light

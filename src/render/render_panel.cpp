@@ -7,9 +7,16 @@
 #include <cmath>
 
 namespace wp {
+namespace {
 
-// Ranges follow the `visit` lists in io/painting_file.cpp, so that what a slider can
-// set, a file can hold.
+// A slider over one of the settings' ranges (model/document.h), which a file holds too.
+bool slider(const char* label, float& value, SettingRange range) {
+  return ImGui::SliderFloat(label, &value, static_cast<float>(range.lo),
+                            static_cast<float>(range.hi));
+}
+
+}  // namespace
+
 bool renderPanel(SheetSettings& sheet, RenderSettings& render, ViewSettings& view,
                  const std::function<void()>& aboutUnderlay) {
   bool changed = false;
@@ -24,10 +31,10 @@ bool renderPanel(SheetSettings& sheet, RenderSettings& render, ViewSettings& vie
   }
   if (ImGui::CollapsingHeader("Sheet", ImGuiTreeNodeFlags_DefaultOpen)) {
     changed |= ImGui::ColorEdit3("Colour##sheet", &sheet.color.r);
-    changed |= ImGui::SliderFloat("Texture", &sheet.texture, 0.0f, 1.0f);
+    changed |= slider("Texture", sheet.texture, kUnitRange);
     if (!sheet.underlay.empty()) {
       ImGui::TextWrapped("Underlay: %s", sheet.underlay.c_str());
-      changed |= ImGui::SliderFloat("Underlay opacity", &sheet.underlayOpacity, 0.0f, 1.0f);
+      changed |= slider("Underlay opacity", sheet.underlayOpacity, kUnitRange);
       if (aboutUnderlay) aboutUnderlay();
     }
   }
@@ -45,14 +52,14 @@ bool renderPanel(SheetSettings& sheet, RenderSettings& render, ViewSettings& vie
       render.lightZ = std::sin(e);
       changed = true;
     }
-    changed |= ImGui::SliderFloat("Highlight", &render.specular, 0.0f, 3.0f);
-    changed |= ImGui::SliderFloat("Shadow", &render.shadow, 0.0f, 1.0f);
+    changed |= slider("Highlight", render.specular, kHighlightRange);
+    changed |= slider("Shadow", render.shadow, kUnitRange);
   }
   if (ImGui::CollapsingHeader("Water", ImGuiTreeNodeFlags_DefaultOpen)) {
     changed |= ImGui::ColorEdit3("Tint", &render.tint.r);
-    changed |= ImGui::SliderFloat("Tint strength", &render.tintStrength, 0.0f, 1.0f);
-    changed |= ImGui::SliderFloat("Refraction", &render.refraction, 0.0f, 4.0f);
-    changed |= ImGui::SliderFloat("Drop size", &render.dropSize, 0.25f, 5.0f);
+    changed |= slider("Tint strength", render.tintStrength, kUnitRange);
+    changed |= slider("Refraction", render.refraction, kRefractionRange);
+    changed |= slider("Drop size", render.dropSize, kDropSizeRange);
   }
   if (ImGui::CollapsingHeader("Debug view")) {
     changed |= ImGui::Checkbox("Particles by region", &view.showParticles);
