@@ -22,11 +22,14 @@
 // folder's own (AppOptions), never the user's.
 //
 // waterpaint-soak soak --minutes M --work DIR --report CSV [--seed N] [--cap PARTICLES]
+//                      [--keep-going]
 //   Mixed work in a seeded random order for M minutes; every 10 s a row of figures into CSV;
 //   at the end a summary and the verdict (judge()): exit 1 with one line saying why on an
 //   error message or question the soak did not provoke, resident memory that grew beyond
 //   what the undo history explains, or frame times that climbed. A crash is seen by the
-//   wrapper (scripts/soak) as an exit by a signal.
+//   wrapper (scripts/soak) as an exit by a signal. With --keep-going a failure of the app is
+//   noted and the soak goes on with a new painting, so that the run gives its full figures
+//   and every failure; it still fails at the end.
 // waterpaint-soak work --work DIR --journal FILE [--seed N] [--first PHASE [--first-after S]]
 //                      [--exit-after-start]
 //   Works on DIR/painting.wpaint until it is killed (scripts/kill-test), appending a line per
@@ -78,6 +81,7 @@ using Clock = std::chrono::steady_clock;
 constexpr const char* kUsage =
     "usage:\n"
     "  waterpaint-soak soak --minutes M --work DIR --report CSV [--seed N] [--cap PARTICLES]\n"
+    "                       [--keep-going]\n"
     "  waterpaint-soak work --work DIR --journal FILE [--seed N] "
     "[--first painting|saving|exporting|reflow [--first-after S]] [--exit-after-start]\n"
     "Runs the app in a real window (under xvfb-run): docs/reliability.md.\n";
@@ -95,6 +99,7 @@ struct Options {
   unsigned seed = 1;
   std::size_t cap = 20000;  // soak: a fresh painting past this many particles
   bool exitAfterStart = false;
+  bool keepGoing = false;  // soak: note a failure and go on (a new painting), judge at the end
 };
 
 double secondsSince(Clock::time_point t) {
@@ -428,6 +433,14 @@ class Driver {
     button(SDL_MOUSEBUTTONUP, SDL_BUTTON_MIDDLE, points.back());
     frame();
   }
+  // Every button held let go (after a failure mid-stroke).
+  void releaseButtons() {
+    const Uint8 which[3] = {SDL_BUTTON_LEFT, SDL_BUTTON_RIGHT, SDL_BUTTON_MIDDLE};
+    for (int b = 0; b < 3; ++b) {
+      if (down_[b]) button(SDL_MOUSEBUTTONUP, which[b], pointer_);
+    }
+    frame();
+  }
   // Mouse away from the canvas's middle, over nothing in particular.
   void restMouse() {
     moveMouse(Vec2(5, app_.screen().height - 5), 0);
@@ -485,6 +498,7 @@ class Soak {
   void togglePlay();
   void freshPainting();
   void quit();
+  void recover();
   void waitWhileBusy(const char* what);
   void dismissExpectedMessage(const std::string& prefix);
 
@@ -513,7 +527,8 @@ class Soak {
   double lastExport_ = -1, lastReplay_ = -1, lastImport_ = -1, lastOpen_ = -1,
          lastSaveAs_ = -1;  // when each was last done; -1: not yet
   double exportSeconds_ = 0;
-  std::vector<std::string> recent_;  // doing()
+  std::vector<std::string> recent_;    // doing()
+  std::vector<std::string> failures_;  // with --keep-going, every one; else the one
 };
 
 void Soak::onFrame(double ms, bool idleBefore) {
@@ -669,7 +684,9 @@ void Soak::strokeAction(bool dropper) {
     d_.stroke(d_.path(area, d_.between(4, 36), d_.uniform(4, 22)), shift);
   }
   if (app_.session().undo.nextUndo() == before) fail("a stroke on open canvas was not taken");
-  count(std::string("strokes: ") + toolName(tool) +
+  // The tools as the tool bar names them.
+  static const char* kLabels[] = {"Paint", "Push", "Erase", "Dropper", "Needle"};
+  count(std::string("strokes: ") + kLabels[static_cast<int>(tool)] +
         (app_.brush().radius >= 30 ? " (big)" : " (small)"));
   app_.brush().symmetry = Symmetry{};
   app_.brush().beadSpacing = 0;
@@ -954,6 +971,33 @@ void Soak::quit() {
   count("quit (File > Quit)");
 }
 
+// After a failure (--keep-going): whatever was under way is put down (buttons up, message,
+// question, browser, replay, export, import), and a new painting is started, its changes
+// not saved (a painting whose history broke stays unsaveable, and would fail every save).
+void Soak::recover() {
+  d_.watch = nullptr;
+  expected_.reset();
+  d_.releaseButtons();
+  SDL_SetModState(KMOD_NONE);
+  d_.framesUntil([&] { return !app_.busy(); }, 120);
+  if (app_.exportingVideo()) app_.cancelVideoExport();
+  if (app_.replayPlayer()) app_.leaveReplay();
+  if (app_.contourImport().active()) app_.contourImport().cancel();
+  if (app_.askingUnsaved()) app_.answerUnsaved(UnsavedAnswer::Cancel);
+  app_.dismissMessage();
+  d_.frames(2);
+  if (app_.browsing()) d_.holdKey(SDLK_ESCAPE);
+  app_.newPainting();
+  d_.frame();
+  if (app_.askingUnsaved()) app_.answerUnsaved(UnsavedAnswer::Discard);
+  d_.framesUntil([&] { return !app_.busy(); }, 120);
+  app_.dismissMessage();
+  d_.frames(3);
+  expectUnsaved_ = false;
+  count("recoveries after a failure (--keep-going)");
+  d_.watch = [this] { watch(); };
+}
+
 void Soak::action() {
   const std::size_t particles = particlesOf(app_);
   if (particles > o_.cap || app_.sim().current()->historyLength > maxHistory_) {
@@ -1060,32 +1104,49 @@ int Soak::run() {
 
   d_.onFrame = [this](double ms, bool idle) { onFrame(ms, idle); };
   d_.watch = [this] { watch(); };
-  std::string failure;
+  std::string failure;  // the first
   try {
     app_.start("");  // as from the desktop: the demo painting, untitled
     d_.frames(3);
     while (elapsed() < o_.minutes * 60) {
-      action();
-      if (!app_.running()) fail("the app stopped running");
+      try {
+        action();
+        if (!app_.running()) fail("the app stopped running");
+      } catch (const Failure& f) {
+        if (!o_.keepGoing || !app_.running()) throw;
+        // --keep-going: noted with what led to it, then on with a new painting.
+        failures_.push_back(fixed(elapsed(), 1) + " s: " + f.what());
+        std::fprintf(stderr, "waterpaint-soak: failure at %s\n  after:\n",
+                     failures_.back().c_str());
+        for (const std::string& line : recent_) std::fprintf(stderr, "    %s\n", line.c_str());
+        recover();
+      }
     }
     writeRow();  // the last, part window
     quit();
   } catch (const Failure& f) {
-    failure = f.what();
+    failures_.push_back(fixed(elapsed(), 1) + " s: " + f.what());
   }
+  if (!failures_.empty()) failure = failures_.front().substr(failures_.front().find(": ") + 2);
   d_.onFrame = nullptr;
   d_.watch = nullptr;
 
   std::vector<std::string> summary;
-  const std::string verdict = failure.empty() ? judge(summary) : failure;
-  if (!failure.empty()) judge(summary);
+  std::string verdict = judge(summary);
+  if (!failure.empty()) {
+    verdict = failure + (failures_.size() > 1
+                             ? " (and " + std::to_string(failures_.size() - 1) + " more failures)"
+                             : std::string());
+  }
   std::printf("waterpaint-soak: %.1f minutes, seed %u, %zu rows in %s\n", elapsed() / 60, o_.seed,
               rows_.size(), o_.report.c_str());
   for (const std::string& line : summary) std::printf("  %s\n", line.c_str());
   std::printf("  actions:\n");
   for (const auto& [what, n] : counts_) std::printf("    %-48s %zu\n", what.c_str(), n);
   if (exportSeconds_ > 0) std::printf("  time-lapse exports took %.1f s in all\n", exportSeconds_);
-  if (!failure.empty()) {
+  if (!failures_.empty()) {
+    std::printf("  failures (%zu):\n", failures_.size());
+    for (const std::string& line : failures_) std::printf("    %s\n", line.c_str());
     std::printf("  the last actions:\n");
     for (const std::string& line : recent_) std::printf("    %s\n", line.c_str());
   }
@@ -1453,6 +1514,8 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
       o.first = value();
     } else if (a == "--first-after") {
       o.firstAfter = std::stod(value());
+    } else if (a == "--keep-going") {
+      o.keepGoing = true;
     } else if (a == "--exit-after-start") {
       o.exitAfterStart = true;
     } else {
