@@ -2166,6 +2166,37 @@ void expectReplayGivesTheLiveState(const SimThread& sim, const std::string& when
   EXPECT_EQ(replay.step(), live->step) << when;
 }
 
+// Found by the soak (issue 30): after an undo the water flowed on for some steps, then a
+// redo and an undo again. The redo's undo step kept no events, so that undo cut the
+// history back to a length whose last events were the redone stroke's, and the painting
+// could no longer be saved ("step N is out of order").
+TEST_F(AppTest, UndoStepsRedoUndoKeepsTheHistoryWhole) {
+  startEmpty(dir_.file("p.json"));
+  drag(Vec2(450, 300), Vec2(650, 300), 5);
+  app().sim().requestSteps(5);
+  drag(Vec2(450, 400), Vec2(650, 400), 5);
+  app().sim().requestSteps(5);
+  key(SDLK_z, KMOD_LCTRL);
+  frame();
+  app().sim().requestSteps(7);  // the water flows on from the undone state
+  app().sim().waitIdle();
+  const Particles flowed = water();
+  key(SDLK_y, KMOD_LCTRL);
+  frame();
+  app().sim().waitIdle();
+  expectReplayGivesTheLiveState(app().sim(), "after undo, steps and redo");
+  key(SDLK_z, KMOD_LCTRL);
+  frame();
+  app().sim().waitIdle();
+  EXPECT_TRUE(test::sameBits(water(), flowed)) << "back to where it had flowed";
+  expectReplayGivesTheLiveState(app().sim(), "after undo, steps, redo and undo");
+  key(SDLK_y, KMOD_LCTRL);
+  frame();
+  app().sim().waitIdle();
+  expectReplayGivesTheLiveState(app().sim(), "and redo again");
+  ASSERT_TRUE(app().saveAs(dir_.file("p.json"))) << app().message();
+}
+
 TEST_F(AppTest, AHistoryMadeInTheAppReplaysToWhatIsOnScreen) {
   startEmpty(dir_.file("p.json"));
   drag(Vec2(450, 300), Vec2(750, 300), 10);  // paint while paused: edits, no time

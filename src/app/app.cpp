@@ -528,7 +528,7 @@ void App::undo() {
   if (!sim_->playing()) sim_->waitIdle();
   // What is undone goes to the redo list with its events of the history, to put back.
   Snapshot restore;
-  session_.undo.undo(sim_->snapshot(session_.undo.nextUndo()->historyLength), restore);
+  session_.undo.undo(sim_->snapshot(session_.undo.nextUndo()->sharedLength()), restore);
   sim_->restore(restore);
   session_.dirty = true;
 }
@@ -536,8 +536,9 @@ void App::undo() {
 void App::redo() {
   if (input_.active() || replay_) return;
   if (!sim_->playing()) sim_->waitIdle();
+  const Snapshot* next = session_.undo.nextRedo();
   Snapshot restore;
-  if (session_.undo.redo(sim_->snapshot(), restore)) {
+  if (next && session_.undo.redo(sim_->snapshot(next->sharedLength()), restore)) {
     sim_->restore(restore);
     session_.dirty = true;
   }

@@ -150,9 +150,9 @@ void SimThread::reset(const Painting& painting, PaintingHistory history) {
 void SimThread::restore(const Snapshot& snapshot) {
   {
     std::lock_guard lock(mutex_);
-    // The snapshot was taken from this history: its first historyLength - tail events are
-    // still the first events of the log.
-    const std::size_t keep = snapshot.historyLength - snapshot.tail.size();
+    // The snapshot was taken from this history: its first sharedLength() events are still
+    // the first events of the log.
+    const std::size_t keep = snapshot.sharedLength();
     log_.erase(log_.begin() + static_cast<std::ptrdiff_t>(std::min(keep, log_.size())), log_.end());
     log_.insert(log_.end(), snapshot.tail.begin(), snapshot.tail.end());
     replaceLocked(snapshot.water, snapshot.params, snapshot.step);

@@ -33,7 +33,6 @@ bool UndoHistory::undo(Snapshot current, Snapshot& out) {
 
 bool UndoHistory::redo(Snapshot current, Snapshot& out) {
   if (redo_.empty()) return false;
-  current.tail.clear();  // an undo step needs no events: undo only cuts the history back
   bytes_ += sizeOf(current);
   undo_.push_back(std::move(current));
   bytes_ -= sizeOf(redo_.back());

@@ -18,11 +18,15 @@ struct Snapshot {
   Particles water;
   Params params;
   std::uint64_t step = 0;
-  // How many events of the painting's history lead to this state. Undo cuts the history
-  // back to them; a redo step also keeps the events it cut (`tail`, the last of those
-  // `historyLength`), so that redo puts them back.
+  // How many events of the painting's history lead to this state. Restoring it cuts the
+  // history back to the first sharedLength() of them, which it shares with the history it
+  // is restored into, and puts back the rest (`tail`, the last of those `historyLength`):
+  // the events that were cut when it was left. A redo step has a tail (what the undo
+  // cut), and so does the undo step a redo leaves when the water flowed on after the undo
+  // (those steps are cut by the redo).
   std::size_t historyLength = 0;
   std::vector<HistoryEvent> tail;
+  std::size_t sharedLength() const { return historyLength - tail.size(); }
 };
 
 struct UndoLimits {
@@ -42,8 +46,10 @@ class UndoHistory {
   bool redo(Snapshot current, Snapshot& out);
   void clear();
 
-  // The state the next undo restores; null when there is none.
+  // The state the next undo, or redo, restores; null when there is none. Take the current
+  // snapshot for undo or redo with its tail from that one's sharedLength().
   const Snapshot* nextUndo() const { return undo_.empty() ? nullptr : &undo_.back(); }
+  const Snapshot* nextRedo() const { return redo_.empty() ? nullptr : &redo_.back(); }
   std::size_t undoCount() const { return undo_.size(); }
   std::size_t redoCount() const { return redo_.size(); }
   std::size_t bytes() const { return bytes_; }
