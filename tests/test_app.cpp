@@ -1309,6 +1309,29 @@ TEST_F(AppTest, OpeningWithUnsavedChangesAsksFirst) {
   EXPECT_EQ(app().session().path, other);
 }
 
+// Ctrl+O with unsaved changes asks once: answered Don't save, the painting chosen in the
+// browser opens (the soak found it asked again).
+TEST_F(AppTest, CtrlOWithUnsavedChangesAsksOnce) {
+  startEmpty(dir_.file("p.json"));
+  const std::string other = dir_.file("other.json");
+  Document d;
+  d.painting.water = test::makeWater({{10, 10, 0}});
+  std::string error;
+  ASSERT_TRUE(saveDocument(other, d, error)) << error;
+  drag(Vec2(450, 300), Vec2(650, 300), 5);
+  key(SDLK_o, KMOD_LCTRL);
+  frames(2);
+  ASSERT_TRUE(app().askingUnsaved());
+  app().answerUnsaved(UnsavedAnswer::Discard);
+  frames(2);
+  ASSERT_TRUE(app().browsing());
+  app().fileChosen(FileBrowser::Purpose::Open, other);
+  frames(2);
+  EXPECT_FALSE(app().askingUnsaved()) << "asked again";
+  EXPECT_EQ(app().session().path, other);
+  EXPECT_EQ(water().size(), 1u);
+}
+
 // A painting never saved: Save in the unsaved-changes question asks for a file first, and
 // once the painting is saved there, what the question was for goes on (here: quit).
 // Cancelling the file browser keeps the painting and drops the quit, for good.

@@ -22,7 +22,8 @@ FileCommands::FileCommands(DocumentSession& session, SimThread& sim, Autosaver& 
       hooks_(std::move(hooks)) {}
 
 void FileCommands::request(Command command, const std::string& file) {
-  if (session_.dirty && command != Command::None) {
+  const bool answered = command == Command::Open && std::exchange(openAnswered_, false);
+  if (session_.dirty && command != Command::None && !answered) {
     pending_ = Pending{command, file, false};
     return;
   }
@@ -39,7 +40,10 @@ void FileCommands::perform(Command command, const std::string& file) {
       hooks_.loaded();
       break;
     case Command::Open: open(file); break;
-    case Command::Browse: browser_.show(FileBrowser::Purpose::Open, session_.folder()); break;
+    case Command::Browse:
+      browser_.show(FileBrowser::Purpose::Open, session_.folder());
+      openAnswered_ = true;  // asked already, or nothing to ask
+      break;
     case Command::Quit:
       autosave_.discard();  // a clean exit leaves nothing to recover
       hooks_.quit();
@@ -236,6 +240,7 @@ void FileCommands::drawUnsavedQuestion() {
 void FileCommands::drawBrowser() {
   const FileBrowser::Purpose purpose = browser_.purpose();
   if (const auto chosen = browser_.draw()) fileChosen(purpose, *chosen);
+  if (!browser_.visible()) openAnswered_ = false;  // cancelled: the next Open asks
   // The save that the unsaved-changes question asked for was cancelled (or failed, and
   // said why): what it was for is dropped.
   if (pending_ && pending_->saving && !job_ && !browser_.visible()) pending_.reset();

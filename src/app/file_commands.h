@@ -109,6 +109,9 @@ class FileCommands {
   FileBrowser browser_;
   double exportScale_ = 1.0;
   std::optional<Pending> pending_;
+  // The browser for Open was shown once the unsaved changes were answered for: the file
+  // chosen in it opens without asking again.
+  bool openAnswered_ = false;
   struct Job {
     std::string label;
     double expectedSeconds = 1;
