@@ -61,6 +61,14 @@ endif()
 
 add_subdirectory(src)
 
+# The layering of src/ (each folder includes only its own layer and those below; the
+# simulation uses only the C++ library and Eigen): an include that points upwards fails
+# the build. The layers and the rules: tests/check_layout.cmake.
+add_custom_target(waterpaint_layout ALL
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P
+          ${PROJECT_SOURCE_DIR}/tests/check_layout.cmake
+  COMMENT "Checking the layering of src/" VERBATIM)
+
 if(WATERPAINT_FUZZ)
   add_subdirectory(tests/fuzz)
 elseif(WATERPAINT_TESTS)

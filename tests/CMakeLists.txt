@@ -27,8 +27,8 @@ add_dependencies(waterpaint_tests waterpaint-cli)
 waterpaint_warnings(waterpaint_tests)
 gtest_discover_tests(waterpaint_tests DISCOVERY_TIMEOUT 60)
 
-# Headers internal to a library (src/*/internal/) are not included from outside it.
-add_test(NAME Layout.InternalHeadersStayInside
+# The layering of src/ (also checked by every build: waterpaint_layout).
+add_test(NAME Layout.LayersIncludeOnlyDownwards
   COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layout.cmake)
 
 # The independent reading of the method (tests/oracle, Python's standard library only)
@@ -64,8 +64,7 @@ target_link_libraries(waterpaint_seed_preview PRIVATE waterpaint_seed opencv_cor
 waterpaint_warnings(waterpaint_seed_preview)
 # The renderer's tests need a real GL context (Mesa llvmpipe, no display: SDL's offscreen
 # driver), so they are a separate executable.
-add_executable(waterpaint_gl_tests test_cli_replay.cpp test_golden_render.cpp test_render.cpp
-  test_water_field.cpp)
+add_executable(waterpaint_gl_tests test_cli_replay.cpp test_golden_render.cpp test_render.cpp)
 target_link_libraries(waterpaint_gl_tests PRIVATE waterpaint_render waterpaint_offscreen waterpaint_io
   GTest::gtest_main)
 target_compile_definitions(waterpaint_gl_tests PRIVATE WATERPAINT_CLI="$<TARGET_FILE:waterpaint-cli>"
@@ -95,6 +94,13 @@ if(TARGET waterpaint_app_core)
   # tests (Mesa's unloaded driver, see above).
   gtest_discover_tests(waterpaint_app_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
     "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  # The app's parts that need no window or GL context: the simulation thread, the undo
+  # history, the stroke sampler. The ThreadSanitizer build builds these too.
+  add_executable(waterpaint_app_unit_tests test_sim_thread.cpp test_stroke.cpp
+    test_undo_history.cpp)
+  target_link_libraries(waterpaint_app_unit_tests PRIVATE waterpaint_app_core GTest::gtest_main)
+  waterpaint_warnings(waterpaint_app_unit_tests)
+  gtest_discover_tests(waterpaint_app_unit_tests DISCOVERY_TIMEOUT 60)
   # The soak and the kill test's driver (scripts/soak, scripts/kill-test).
   add_subdirectory(soak)
 endif()
@@ -108,7 +114,8 @@ gtest_discover_tests(waterpaint_video_tests DISCOVERY_TIMEOUT 60)
 
 # The renderer's CPU stages (bodies, splats, the field's fast loops against their reference:
 # src/render/water_field.h), without GL.
-add_executable(waterpaint_field_tests test_render_bodies.cpp test_render_field.cpp)
+add_executable(waterpaint_field_tests test_render_bodies.cpp test_render_field.cpp
+  test_water_field.cpp)
 target_link_libraries(waterpaint_field_tests PRIVATE waterpaint_field GTest::gtest_main)
 waterpaint_warnings(waterpaint_field_tests)
 gtest_discover_tests(waterpaint_field_tests DISCOVERY_TIMEOUT 60)

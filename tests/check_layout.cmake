@@ -1,10 +1,75 @@
-# Layout.InternalHeadersStayInside: the headers in a library's internal/ folder (today
-# src/io/internal/, waterpaint_io's JSON helpers) are included only by that library's own
-# files. Run as `cmake -DROOT=<source root> -P check_layout.cmake`.
+# The layering of src/, checked on every build (the target waterpaint_layout) and as the
+# ctest Layout.LayersIncludeOnlyDownwards. Run as `cmake -DROOT=<source root> -P
+# check_layout.cmake`; it fails, naming each file and include, when:
+#
+# 1. a file in src/ includes a header of a layer above its own. The layers, lowest first;
+#    a folder may include its own headers and those of every layer below it:
+#      sim                   the method (Eigen only)
+#      model                 the painting's plain definitions
+#      io                    files: paintings, recovery, atomic writes, the picture reader
+#      seed, render, video   seeding; the renderer; time-lapse files (each on io and below,
+#                            never on each other)
+#      replay                the time-lapse of a history (on render and video)
+#      app, cli              the programs (never on each other)
+#    tests/ and bench/ stand above them all.
+# 2. sim or model includes anything outside the C++ library and Eigen: no GL, SDL, ImGui,
+#    JSON, OpenCV or FFmpeg in the simulation or in the definitions every layer shares.
+# 3. a header in a library's internal/ folder (src/io/internal/: waterpaint_io's JSON
+#    helpers) is included from outside that library.
+set(layers "sim" "model" "io" "seed|render|video" "replay" "app|cli")
+
 file(GLOB_RECURSE sources RELATIVE ${ROOT} ${ROOT}/src/*.h ${ROOT}/src/*.cpp ${ROOT}/tests/*.h
      ${ROOT}/tests/*.cpp ${ROOT}/bench/*.h ${ROOT}/bench/*.cpp)
-file(GLOB internals RELATIVE ${ROOT} ${ROOT}/src/*/internal/*.h)
 set(failures "")
+
+# The layer a folder of src/ is in, as an index into `layers`; -1 for none.
+function(layer_of folder out)
+  set(index 0)
+  foreach(layer IN LISTS layers)
+    if(folder MATCHES "^(${layer})$")
+      set(${out} ${index} PARENT_SCOPE)
+      return()
+    endif()
+    math(EXPR index "${index} + 1")
+  endforeach()
+  set(${out} -1 PARENT_SCOPE)
+endfunction()
+
+set(checked 0)
+foreach(source IN LISTS sources)
+  if(NOT source MATCHES "^src/([a-z_]+)/")
+    continue()
+  endif()
+  set(folder ${CMAKE_MATCH_1})
+  layer_of(${folder} own)
+  if(own EQUAL -1)
+    string(APPEND failures "${source}: src/${folder}/ is in no layer (tests/check_layout.cmake)\n")
+    continue()
+  endif()
+  math(EXPR checked "${checked} + 1")
+  file(STRINGS ${ROOT}/${source} includes REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"]")
+  foreach(line IN LISTS includes)
+    string(REGEX REPLACE "^[ \t]*#[ \t]*include[ \t]*[<\"]([^>\"]*)[>\"].*" "\\1" header "${line}")
+    # 1. Our own headers, named from src/: layer order.
+    if(header MATCHES "^([a-z_]+)/" AND EXISTS ${ROOT}/src/${header})
+      set(to ${CMAKE_MATCH_1})
+      layer_of(${to} theirs)
+      if(NOT to STREQUAL folder AND theirs GREATER_EQUAL own)
+        string(APPEND failures
+               "${source} includes ${header}: src/${to}/ is not below src/${folder}/\n")
+      endif()
+    endif()
+    # 2. The simulation and the shared definitions: the C++ library and Eigen only.
+    if(folder MATCHES "^(sim|model)$" AND line MATCHES "<"
+       AND NOT header MATCHES "^([a-z_]+|Eigen/[A-Za-z]+)$")
+      string(APPEND failures "${source} includes <${header}>: src/${folder}/ uses only the C++ "
+                             "library and Eigen\n")
+    endif()
+  endforeach()
+endforeach()
+
+# 3. Internal headers stay inside their library.
+file(GLOB internals RELATIVE ${ROOT} ${ROOT}/src/*/internal/*.h)
 foreach(header IN LISTS internals)
   get_filename_component(name ${header} NAME)
   string(REGEX REPLACE "/internal/.*" "" owner ${header})  # src/io
@@ -18,8 +83,10 @@ foreach(header IN LISTS internals)
     endif()
   endforeach()
 endforeach()
+
 if(failures)
-  message(FATAL_ERROR "${failures}")
+  message(FATAL_ERROR "The layering of src/ (tests/check_layout.cmake):\n${failures}")
 endif()
 list(LENGTH internals count)
-message(STATUS "${count} internal headers, included only inside their libraries")
+message(STATUS "Layout: ${checked} files of src/ include only their own layer and those below; "
+               "${count} internal headers stay inside their libraries")

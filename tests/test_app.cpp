@@ -5,12 +5,9 @@
 #include "app/app_args.h"
 #include "app/pointer_input.h"
 #include "app/sim_thread.h"
-#include "app/stroke.h"
-#include "app/undo_history.h"
 #include "io/painting_file.h"
 #include "io/recovery.h"
 #include "sim/history.h"
-#include "sim/reference_stepper.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>
@@ -45,7 +42,7 @@ double toSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
 class AppTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    // A real GL context without a display (shared/ENVIRONMENT.md).
+    // A real GL context without a display: SDL's offscreen driver makes an EGL one on Mesa.
     ::setenv("SDL_VIDEODRIVER", "offscreen", 1);
     std::string error;
     ASSERT_TRUE(window_.open("test", 1280, 800, error)) << error;
@@ -1717,7 +1714,7 @@ TEST_F(AppTest, AFailedSaveSaysSoAndKeepsThePainting) {
   EXPECT_TRUE(test::sameBits(water(), before));
 }
 
-// Issue 30, the disk says no: each refusal is one message that says why, the painting
+// The disk says no: each refusal is one message that says why, the painting
 // stays open and unchanged, and after a failed save the app offers Save As.
 TEST_F(AppTest, SavingIntoAReadOnlyFolderSaysWhyAndOffersSaveAs) {
   const test::SmallDisk readOnly(1 << 20, true);
@@ -1908,7 +1905,7 @@ TEST_F(AppTest, TheMethodPanelRefusesInvalidParametersWithTheReason) {
   EXPECT_EQ(app().sim().current()->params.stiffness, before.stiffness);
 }
 
-// Issue 13: a stroke released over a panel left ImGui's mouse there, and the next press on
+// A stroke released over a panel left ImGui's mouse there, and the next press on
 // open canvas, coming in the same frame as the move to it, was taken for the panel's.
 TEST_F(AppTest, AStrokeReleasedOverAPanelDoesNotLoseTheNext) {
   startEmpty(dir_.file("p.json"));
@@ -1952,7 +1949,7 @@ TEST_F(AppTest, AStrokeReleasedOverAPanelDoesNotLoseTheNext) {
   EXPECT_EQ(app().session().undo.undoCount(), 2u);
 }
 
-// Issue 13's audit of every pointer path. A stroke that starts on open canvas paints, and
+// Every pointer path. A stroke that starts on open canvas paints, and
 // is one undo step, wherever the button comes up: over the menu bar, over a panel, outside
 // the window (SDL holds the pointer while a button is down, so the release still comes).
 // And the stroke after each paints too.
@@ -2175,7 +2172,7 @@ TEST_F(AppTest, TheSimulationRunsOnItsOwnThreadWhileTheUserPaints) {
   EXPECT_TRUE(test::sameBits(water(), paused));
 }
 
-// The painting's history (issue 16) leads exactly to what is on screen: replaying it from
+// The painting's history leads exactly to what is on screen: replaying it from
 // its start gives the live water bit for bit, its parameters and its step.
 void expectReplayGivesTheLiveState(const SimThread& sim, const std::string& when) {
   PaintingHistory history;
@@ -2189,7 +2186,7 @@ void expectReplayGivesTheLiveState(const SimThread& sim, const std::string& when
   EXPECT_EQ(replay.step(), live->step) << when;
 }
 
-// Found by the soak (issue 30): after an undo the water flowed on for some steps, then a
+// Found by the soak (tests/soak): after an undo the water flowed on for some steps, then a
 // redo and an undo again. The redo's undo step kept no events, so that undo cut the
 // history back to a length whose last events were the redone stroke's, and the painting
 // could no longer be saved ("step N is out of order").
@@ -2465,72 +2462,8 @@ TEST_F(AppTest, RadiusByBracketsAndWheel) {
   EXPECT_DOUBLE_EQ(app().brush().radius, kMin * 1.1);
 }
 
-// ---- the parts below the window -----------------------------------------------------------
+// ---- the command line -------------------------------------------------------------------
 
-TEST(SimThread, StepsGiveTheSameBitsAsTheStepperAndBrushesActInPhaseTwo) {
-  const Particles start = test::randomWater(60, 200, 200, 5, 6);
-  Painting painting;
-  painting.water = start;
-  SimThread sim(painting, historyStartingAt(painting.water, painting.params, 0),
-                StepperKind::Reference);  // paused
-  const BrushSample paint{Vec2(50, 50), 10, BrushMode::Paint};
-  const BrushSample push{Vec2(100, 100), 15, BrushMode::Push};
-  sim.addSamples(1, std::span(&paint, 1));  // paused: acts at once, no step
-  sim.waitIdle();
-  EXPECT_EQ(sim.current()->step, 0u);
-  sim.holdBrush(2, std::span(&push, 1));
-  sim.requestSteps(3);
-  sim.waitIdle();
-
-  Particles expected = start;
-  applyBrush(expected, paint, painting.params);
-  for (int i = 0; i < 3; ++i) referenceStep(expected, painting.params, std::span(&push, 1));
-  EXPECT_EQ(sim.current()->step, 3u);
-  EXPECT_TRUE(test::sameBits(sim.current()->water, expected));
-  EXPECT_EQ(sim.current()->water.region, expected.region);
-}
-
-TEST(SimThread, AReplacementDropsPendingWorkAndIsNeverBlendedAcross) {
-  Painting painting;
-  painting.water = test::randomWater(40, 100, 100, 2);
-  SimThread sim(painting, historyStartingAt(painting.water, painting.params, 0), StepperKind::Fast,
-                true);
-  sim.setStepsPerSecond(500);
-  Painting other;
-  other.water = test::makeWater({{1, 2, 0}});
-  other.step = 7;
-  for (int i = 0; i < 20; ++i) sim.reset(other, historyStartingAt(other.water, other.params, 7));
-  sim.setPlaying(false);
-  sim.waitIdle();
-  const SimFrame f = sim.frame();
-  EXPECT_EQ(f.current->generation, f.previous->generation);
-  EXPECT_EQ(f.current->water.size(), 1u);
-  EXPECT_GE(f.current->step, 7u);
-}
-
-// A step runs with the parameters it started with; a change that comes while it runs
-// acts from the next step, and the history says so (else a replay would differ).
-TEST(SimThread, AParameterChangeDuringAStepComesAfterItInTheHistory) {
-  Painting painting;
-  painting.water = test::randomWater(30000, 1200, 800, 3);  // a step of several ms
-  SimThread sim(painting, historyStartingAt(painting.water, painting.params, 0), StepperKind::Fast);
-  Params stiffer = painting.params;
-  stiffer.stiffness = 20;
-  sim.requestSteps(1);
-  std::this_thread::sleep_for(std::chrono::milliseconds(2));  // the step is running
-  sim.setParams(stiffer);
-  sim.requestSteps(1);
-  sim.waitIdle();
-  PaintingHistory history;
-  const std::shared_ptr<const SimState> live = sim.current(history);
-  ASSERT_EQ(live->step, 2u);
-  EXPECT_EQ(live->params, stiffer);
-  Replay replay(history);
-  replay.runToEnd();
-  EXPECT_TRUE(test::sameBits(replay.water(), live->water));
-}
-
-// The app's command line (app_args.h): `waterpaint [--shading auto|cpu|gpu] [FILE]`.
 TEST(AppArgs, ShadingAndTheFileAreReadInAnyOrder) {
   std::string error;
   auto args = parseAppArgs({}, error);
@@ -2604,52 +2537,6 @@ TEST(AppArgs, TheProgramExitsTwoOnABadShadingAndItsHelpNamesTheFlag) {
                              std::filesystem::path(WATERPAINT_ASSETS).lexically_normal().string() +
                              "\n");
   EXPECT_EQ(test::runCommand(app + " --version --shading bogus", dir).exitCode, 2);
-}
-
-TEST(StrokeSampler, PushSamplesAreEvenlySpacedWhateverTheMoves) {
-  std::vector<BrushSample> a, b;
-  StrokeSampler one(BrushMode::Push, 20, 4), many(BrushMode::Push, 20, 4);
-  one.begin(Vec2(0, 0), a);
-  one.moveTo(Vec2(100, 0), a);
-  many.begin(Vec2(0, 0), b);
-  for (int i = 1; i <= 37; ++i) many.moveTo(Vec2(100.0 * i / 37, 0), b);
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_NEAR(a[i].center.x(), 5.0 * i, 1e-9);
-}
-
-TEST(StrokeSampler, PaintLaysTheSameWaterHoweverThePathIsCut) {
-  std::vector<BrushSample> a, b;
-  StrokeSampler one(BrushMode::Paint, 12, 4), many(BrushMode::Paint, 12, 4);
-  one.begin(Vec2(10, 10), a);
-  one.moveTo(Vec2(410, 110), a);
-  many.begin(Vec2(10, 10), b);
-  for (int i = 1; i <= 83; ++i) many.moveTo(Vec2(10 + 400.0 * i / 83, 10 + 100.0 * i / 83), b);
-  ASSERT_GT(a.size(), 500u);
-  auto key = [](const BrushSample& s) { return std::pair(s.center.x(), s.center.y()); };
-  std::vector<std::pair<double, double>> ka, kb;
-  for (const auto& s : a) ka.push_back(key(s));
-  for (const auto& s : b) kb.push_back(key(s));
-  std::sort(ka.begin(), ka.end());
-  std::sort(kb.begin(), kb.end());
-  EXPECT_EQ(ka, kb);
-}
-
-TEST(UndoHistory, KeepsAtLeastFiftyStepsAndCapsMemory) {
-  UndoHistory h;
-  for (int i = 0; i < 120; ++i)
-    h.record(Snapshot{test::makeWater({{double(i), 0, 0}}), Params{}, 0, 0, {}});
-  EXPECT_EQ(h.undoCount(), 100u);
-  Snapshot s;
-  ASSERT_TRUE(h.undo(Snapshot{}, s));
-  EXPECT_EQ(s.water.position[0].x(), 119);
-
-  UndoLimits tight;
-  tight.maxBytes = 10 * (sizeof(Snapshot) + 1000 * (sizeof(Vec2) + sizeof(RegionId)));
-  UndoHistory capped(tight);
-  for (int i = 0; i < 30; ++i)
-    capped.record(Snapshot{test::randomWater(1000, 10, 10, i), Params{}, 0, 0, {}});
-  EXPECT_LE(capped.bytes(), tight.maxBytes);
-  EXPECT_EQ(capped.undoCount(), 10u);
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// waterpaint-cli replay as a user runs it (issue 16): the real binary on paintings made by
+// waterpaint-cli replay as a user runs it: the real binary on paintings made by
 // `simulate` with a brush script, checked, edited by hand, re-flowed and exported as video.
 // Here, not in test_cli.cpp, because the export draws through Mesa (see CMakeLists.txt).
 #include "io/painting_file.h"

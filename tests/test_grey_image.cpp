@@ -1,5 +1,5 @@
 // Reading pictures for seeding: formats, colour to grey, transparency, and every kind of
-// bad picture (issue 6, items 1 and 8). Real files, written by OpenCV or by hand.
+// bad picture. Real files, written by OpenCV or by hand.
 #include "io/picture.h"
 #include "seed/grey_image.h"
 #include "test_util.h"

@@ -1,5 +1,5 @@
 // Seeding on pictures with known lines: where the particles land, how far apart, how many,
-// and what happens at rings and junctions (issue 6, "Quality").
+// and what happens at rings and junctions.
 #include "seed/seed.h"
 #include "seed/skeleton.h"
 #include "seed_test_util.h"

@@ -393,7 +393,7 @@ void App::answerMessage(bool saveAs) {
   if (saveAs && offered) files_->browseToSaveAs();
 }
 
-// ---- replay, time-lapse, re-flow (issue 16) ------------------------------------------
+// ---- replay, time-lapse, re-flow ------------------------------------------------------
 
 void App::startReplay() {
   if (replay_ || busy() || video_) return;
@@ -820,7 +820,7 @@ void App::endAllStrokes() {
 // a panel's rectangle, while a popup or modal is open, or while a widget is held. Not
 // io.WantCaptureMouse: ImGui sets it from the last frame's mouse position, so after a
 // stroke released over a panel it still said "panel" for a press on open canvas that came
-// in the same frame as the move there (issue 13: the stroke after it was lost).
+// in the same frame as the move there, and the stroke after it was lost.
 bool App::panelsTake(const Vec2& p) const {
   return overPanel(p) || modalOpen_ || ImGui::IsAnyItemActive();
 }

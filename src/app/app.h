@@ -74,7 +74,8 @@ class App {
   bool running() const { return running_; }
 
   // One frame, in three parts so a test can set ImGui's mouse between the backends' new
-  // frame and ImGui::NewFrame() (shared/ENVIRONMENT.md).
+  // frame and ImGui::NewFrame(): ImGui 1.86 reads the mouse from SDL only while the window
+  // has focus, and motion pushed with SDL_PushEvent does not move it.
   void processEvents();
   void beginFrame();
   void endFrame();

@@ -1,5 +1,5 @@
 // File > Replay: the painting's history played back in the window from its start, with
-// play and pause, a speed of 1x to 50x and a scrubber (issue 16). The painting itself is
+// play and pause, a speed of 1x to 50x and a scrubber. The painting itself is
 // not touched: leaving the replay shows it as it was.
 #pragma once
 

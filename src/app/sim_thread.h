@@ -9,7 +9,7 @@
 // published, so that the history always leads exactly to the published state.
 #pragma once
 
-#include "app/undo_history.h"
+#include "app/snapshot.h"
 #include "sim/brush.h"
 #include "sim/history.h"
 #include "sim/painting.h"

@@ -1,36 +1,17 @@
-// Undo and redo: whole snapshots of what an edit can change (the water and the method's
-// parameters), taken before each stroke or parameter change. Exact: restoring a snapshot
-// gives back the particles bit for bit, and the painting's history as it was then.
+// Undo and redo: whole snapshots (app/snapshot.h) of what an edit can change, taken before
+// each stroke or parameter change. Exact: restoring a snapshot gives back the particles bit
+// for bit, and the painting's history as it was then.
 #pragma once
 
-#include "sim/history.h"
-#include "sim/params.h"
-#include "sim/particles.h"
+#include "app/snapshot.h"
 
 #include <cstddef>
-#include <cstdint>
 #include <deque>
-#include <vector>
 
 namespace wp {
 
-struct Snapshot {
-  Particles water;
-  Params params;
-  std::uint64_t step = 0;
-  // How many events of the painting's history lead to this state. Restoring it cuts the
-  // history back to the first sharedLength() of them, which it shares with the history it
-  // is restored into, and puts back the rest (`tail`, the last of those `historyLength`):
-  // the events that were cut when it was left. A redo step has a tail (what the undo
-  // cut), and so does the undo step a redo leaves when the water flowed on after the undo
-  // (those steps are cut by the redo).
-  std::size_t historyLength = 0;
-  std::vector<HistoryEvent> tail;
-  std::size_t sharedLength() const { return historyLength - tail.size(); }
-};
-
 struct UndoLimits {
-  std::size_t maxEntries = 100;                 // undo steps kept (the issue asks for 50)
+  std::size_t maxEntries = 100;                 // undo steps kept
   std::size_t maxBytes = std::size_t{1} << 30;  // all snapshots together; the oldest go first
 };
 

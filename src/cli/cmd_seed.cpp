@@ -1,5 +1,4 @@
-// waterpaint-cli seed: a new painting from a contour picture (README.md, "Seeding from a
-// picture").
+// waterpaint-cli seed: a new painting from a contour picture (docs/seeding.md).
 #include "cli/commands.h"
 #include "io/painting_file.h"
 #include "model/limits.h"

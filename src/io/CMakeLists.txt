@@ -14,7 +14,7 @@ waterpaint_warnings(waterpaint_picture)
 
 # The file formats (nlohmann-json, private). internal/ holds the headers that only these
 # .cpp files include, by their bare names; nothing outside io reaches them
-# (Layout.InternalHeadersStayInside, tests/check_layout.cmake, checks).
+# (tests/check_layout.cmake checks, on every build).
 add_library(waterpaint_io
   recovery.cpp
   brush_script.cpp

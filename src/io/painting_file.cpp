@@ -5,6 +5,7 @@
 #include "json_fields.h"
 #include "model/limits.h"
 #include "painting_file_json.h"
+#include "sim/fast_stepper.h"
 #include "symmetry_json.h"
 
 #include <algorithm>
@@ -18,6 +19,11 @@
 #include <utility>
 
 namespace wp {
+
+// Every coordinate this reader accepts (kMaxCanvasCoordinate) is stepped by the fast path.
+static_assert(kMaxCanvasCoordinate * 1000 <= kMaxFastPathCoordinate,
+              "water read from a file must be stepped by the fast path");
+
 namespace {
 
 using namespace json_fields;

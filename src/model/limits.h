@@ -3,8 +3,6 @@
 // file beyond them with a message; `new`, `seed` and the importer refuse such a canvas).
 #pragma once
 
-#include "sim/fast_stepper.h"
-
 #include <cstddef>
 #include <cstdint>
 
@@ -29,10 +27,9 @@ inline constexpr int kMaxCanvasSide = 16384;
 // fast stepper's guard (kMaxFastPathCoordinate, sim/fast_stepper.h), which is a different
 // thing: above that guard the fast stepper hands the step to the reference, so that its
 // grid arithmetic never meets huge numbers. The guard is a thousand times wider, so water
-// read from a file, and where a step can move it, always takes the fast path.
+// read from a file, and where a step can move it, always takes the fast path (the file
+// reader asserts it: io/painting_file.cpp).
 inline constexpr double kMaxCanvasCoordinate = 1e9;
-static_assert(kMaxCanvasCoordinate * 1000 <= kMaxFastPathCoordinate,
-              "water read from a file must be stepped by the fast path");
 
 // Pictures (seeded, imported, or under the water), checked from the header before a pixel
 // is decoded (io/picture.h): a side, the pixels (100 megapixels: 400 MB as RGBA), and the

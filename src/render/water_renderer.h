@@ -1,6 +1,6 @@
 // The droplet renderer: draws the sheet, an optional underlay image and the water of a
-// Document into the currently bound framebuffer with OpenGL 3.3 core (README.md,
-// "Rendering", says how it works). Needs a current GL context; knows nothing of windows.
+// Document into the currently bound framebuffer with OpenGL 3.3 core (docs/rendering.md
+// says how it works). Needs a current GL context; knows nothing of windows.
 #pragma once
 
 #include "model/document.h"

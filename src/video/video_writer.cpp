@@ -338,8 +338,8 @@ void configureCodec(const FormatSpec& spec, AVCodecContext& codec, AVDictionary*
   codec.pix_fmt = spec.pixels;
   if (spec.format == VideoFormat::Mp4) {
     // crf 20: between x264's default 23 and 18, which is about visually lossless.
-    // "veryfast": the encoder's time is what the export adds to drawing (issue 16: at most
-    // 5 ms a frame more than the render), and on a time-lapse of a 20,000-particle painting
+    // "veryfast": the encoder's time is what the export adds to drawing (it should add at
+    // most 5 ms a frame to the render), and on a time-lapse of a 20,000-particle painting
     // at 1280x800 x264 takes 5.6 ms a frame on one core against 11 for "fast", for a file
     // no larger (a PSNR of 46 dB against the frames, 50 for "fast").
     av_dict_set(&options, "crf", "20", 0);
