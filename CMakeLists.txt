@@ -69,6 +69,10 @@ add_custom_target(waterpaint_layout ALL
           ${PROJECT_SOURCE_DIR}/tests/check_layout.cmake
   COMMENT "Checking the layering of src/" VERBATIM)
 
+# Scenes for the tests and the benchmarks (not shipped).
+if(WATERPAINT_TESTS OR WATERPAINT_BENCH)
+  add_subdirectory(tests/support)
+endif()
 if(WATERPAINT_FUZZ)
   add_subdirectory(tests/fuzz)
 elseif(WATERPAINT_TESTS)

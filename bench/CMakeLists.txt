@@ -1,5 +1,5 @@
 add_executable(waterpaint_bench bench_step.cpp)
-target_link_libraries(waterpaint_bench PRIVATE waterpaint_sim benchmark::benchmark)
+target_link_libraries(waterpaint_bench PRIVATE waterpaint_sim waterpaint_scenes benchmark::benchmark)
 waterpaint_warnings(waterpaint_bench)
 
 add_executable(waterpaint_bench_file bench_file.cpp)
@@ -17,6 +17,6 @@ waterpaint_warnings(waterpaint_render_bench)
 
 # Replay against the bare stepper, and the time-lapse export against its replay and drawing.
 add_executable(waterpaint_bench_replay bench_replay.cpp)
-target_link_libraries(waterpaint_bench_replay PRIVATE waterpaint_replay waterpaint_offscreen
+target_link_libraries(waterpaint_bench_replay PRIVATE waterpaint_replay waterpaint_scenes waterpaint_offscreen
   waterpaint_io waterpaint_sim benchmark::benchmark)
 waterpaint_warnings(waterpaint_bench_replay)

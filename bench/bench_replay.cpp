@@ -20,7 +20,7 @@
 #include "replay/time_lapse.h"
 #include "sim/fast_stepper.h"
 #include "sim/history.h"
-#include "sim/scenes.h"
+#include "support/scenes.h"
 
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>

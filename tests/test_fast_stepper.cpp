@@ -4,7 +4,7 @@
 #include "sim/fast_stepper.h"
 
 #include "sim/reference_stepper.h"
-#include "sim/scenes.h"
+#include "support/scenes.h"
 #include "sim/spring.h"
 #include "sim/stepper.h"
 #include "test_util.h"

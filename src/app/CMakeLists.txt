@@ -12,6 +12,7 @@ add_library(waterpaint_app_core
   app.cpp
   app_args.cpp
   autosave.cpp
+  background_job.cpp
   contour_import.cpp
   document_session.cpp
   file_browser.cpp

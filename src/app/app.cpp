@@ -74,7 +74,7 @@ App::App(Window& window, const AppOptions& options)
   recent_ = std::make_unique<RecentFiles>((fs::path(recoveryFolder_) / "recent.txt").string());
   autosaveIntervalMs_ = static_cast<Uint64>(std::max(0.1, options.autosaveSeconds) * 1000);
   files_ = std::make_unique<FileCommands>(
-      session_, *sim_, *autosave_, options.backgroundFileBytes,
+      session_, *sim_, *autosave_, jobs_, options.backgroundFileBytes,
       FileCommands::Hooks{
           .message = [this](const std::string& text) { showMessage(text); },
           .saveFailed = [this](const std::string& text) { showMessage(text, true); },
@@ -356,7 +356,7 @@ void App::keepPaintingSafe() {
                 ". Your painting is safe while Waterpaint runs, but a crash would lose what is "
                 "not saved: save it yourself (Ctrl+S).");
   // Not while a save of ours may be renaming over it.
-  if (now < nextFileCheck_ || files_->busy()) return;
+  if (now < nextFileCheck_ || jobs_.busy()) return;
   nextFileCheck_ = now + 1000;
   if (!session_.fileChangedOnDisk()) return;
   // The painting on screen is as the user left it; it now differs from its file.
@@ -479,7 +479,7 @@ void App::startReflow() {
   auto reflowed = std::make_shared<Document>(session_.withLive(*sim_));
   const Params now = reflowed->painting.params;
   const double expected = static_cast<double>(reflowed->painting.step) * sim_->msPerStep() / 1e3;
-  files_->startJob(
+  jobs_.start(
       "Re-flowing the painting", expected, [reflowed, now, this]() -> std::function<void()> {
         std::string error;
         if (!wp::reflow(
@@ -901,7 +901,7 @@ void App::buildUi() {
   drawImport();
   drawHelpWindow(&helpOpen_, [this] { panelRects_.note(); });
   drawReplay();
-  files_->drawJob();
+  jobs_.draw();
   drawVideoExport();
   drawModals();
   hoverOnCanvas_ = !panelsTake(hover_) && hover_.x() > -1e8;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "app/autosave.h"
+#include "app/background_job.h"
 #include "app/contour_import.h"
 #include "app/document_session.h"
 #include "app/file_browser.h"
@@ -178,7 +179,7 @@ class App {
   // to restore the newest one (asked at start).
   bool askingRestore() const { return !orphans_.empty(); }
   // A big open or save running in the background (the progress bar is up).
-  bool busy() const { return files_->busy(); }
+  bool busy() const { return jobs_.busy(); }
   void answerRestore(bool restore);
   Autosaver& autosaver() { return *autosave_; }
   // Importing a contour picture: a preview of its particles over the canvas, whose options
@@ -260,7 +261,8 @@ class App {
   std::unique_ptr<WaterRenderer> renderer_;
   ShadingChoice shadingChoice_ = ShadingChoice::Auto;  // AppOptions::shading, for the video
   std::unique_ptr<Autosaver> autosave_;
-  std::unique_ptr<FileCommands> files_;  // after the session, the simulation, the autosaver
+  BackgroundJob jobs_;                   // opening, saving, re-flowing: one at a time
+  std::unique_ptr<FileCommands> files_;  // after the session, the simulation, the autosaver, jobs_
   ContourImport import_;
   std::unique_ptr<ReplayPlayer> replay_;
   bool playAfterReplay_ = false;

@@ -14,10 +14,11 @@ namespace wp {
 namespace fs = std::filesystem;
 
 FileCommands::FileCommands(DocumentSession& session, SimThread& sim, Autosaver& autosave,
-                           std::uint64_t backgroundFileBytes, Hooks hooks)
+                           BackgroundJob& jobs, std::uint64_t backgroundFileBytes, Hooks hooks)
     : session_(session),
       sim_(sim),
       autosave_(autosave),
+      jobs_(jobs),
       backgroundFileBytes_(backgroundFileBytes),
       hooks_(std::move(hooks)) {}
 
@@ -57,19 +58,19 @@ void FileCommands::open(const std::string& file) {
   const std::uintmax_t bytes = fs::file_size(file, ec);
   if (!ec && bytes >= backgroundFileBytes_) {
     // A big painting: read on a worker, the window stays alive behind a progress bar.
-    startJob("Opening " + fs::path(file).filename().string(), static_cast<double>(bytes) / 15e6,
-             [this, file]() -> std::function<void()> {
-               auto loaded = std::make_shared<Document>();
-               std::string error;
-               const bool ok = loadDocument(file, *loaded, error);
-               return [this, loaded, ok, error, file] {
-                 if (!ok) return hooks_.message(error);  // the painting on screen stays
-                 session_.adopt(std::move(*loaded), file);
-                 autosave_.discard();
-                 hooks_.loaded();
-                 hooks_.opened();
-               };
-             });
+    jobs_.start("Opening " + fs::path(file).filename().string(), static_cast<double>(bytes) / 15e6,
+                [this, file]() -> std::function<void()> {
+                  auto loaded = std::make_shared<Document>();
+                  std::string error;
+                  const bool ok = loadDocument(file, *loaded, error);
+                  return [this, loaded, ok, error, file] {
+                    if (!ok) return hooks_.message(error);  // the painting on screen stays
+                    session_.adopt(std::move(*loaded), file);
+                    autosave_.discard();
+                    hooks_.loaded();
+                    hooks_.opened();
+                  };
+                });
     return;
   }
   std::string error;
@@ -94,7 +95,7 @@ void FileCommands::answerUnsaved(UnsavedAnswer answer) {
     // Not saved yet: a painting never saved asks for its file first, and a big save runs
     // on behind a progress bar. Either way the command goes on once the painting is saved,
     // and is dropped, with the painting kept, if the save is cancelled or fails.
-    if (job_ || browser_.visible()) {
+    if (jobs_.busy() || browser_.visible()) {
       asked.saving = true;
       pending_ = std::move(asked);
     }
@@ -148,18 +149,18 @@ bool FileCommands::saveAs(const std::string& file) {
   // About 48 bytes a particle in the file (serializeDocument).
   if (live->water.size() * 48 >= backgroundFileBytes_) {
     auto doc = std::make_shared<Document>(session_.toSave(file, sim_));
-    startJob("Saving " + fs::path(file).filename().string(),
-             static_cast<double>(live->water.size()) / 1e6,
-             [this, doc, file]() -> std::function<void()> {
-               std::string failure;
-               const bool ok = saveDocument(file, *doc, failure);
-               return [this, doc, ok, failure, file] {
-                 if (!ok) return saveFailed(failure);
-                 session_.markSaved(std::move(*doc), file);  // the progress bar kept it still
-                 autosave_.discard();
-                 performAfterSave();
-               };
-             });
+    jobs_.start("Saving " + fs::path(file).filename().string(),
+                static_cast<double>(live->water.size()) / 1e6,
+                [this, doc, file]() -> std::function<void()> {
+                  std::string failure;
+                  const bool ok = saveDocument(file, *doc, failure);
+                  return [this, doc, ok, failure, file] {
+                    if (!ok) return saveFailed(failure);
+                    session_.markSaved(std::move(*doc), file);  // the progress bar kept it still
+                    autosave_.discard();
+                    performAfterSave();
+                  };
+                });
     return false;  // not saved yet
   }
   // A failed save says why; the painting and any old file stay as they were.
@@ -190,34 +191,6 @@ void FileCommands::fileChosen(FileBrowser::Purpose purpose, const std::string& f
   }
 }
 
-void FileCommands::startJob(std::string label, double expectedSeconds,
-                            std::function<std::function<void()>()> work) {
-  if (job_) return;  // one at a time; the modal blocks asking for another
-  job_ = Job{std::move(label), std::max(0.2, expectedSeconds), SDL_GetTicks64(),
-             std::async(std::launch::async, std::move(work))};
-}
-
-void FileCommands::drawJob() {
-  if (!job_) return;
-  if (!ImGui::IsPopupOpen("Working")) ImGui::OpenPopup("Working");
-  if (ImGui::BeginPopupModal("Working", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    const double elapsed = static_cast<double>(SDL_GetTicks64() - job_->started) / 1000.0;
-    ImGui::TextUnformatted((job_->label + "...").c_str());
-    // The readers report no progress of their own: the bar follows the expected time.
-    ImGui::ProgressBar(static_cast<float>(std::min(0.95, elapsed / job_->expectedSeconds)),
-                       ImVec2(ImGui::GetFontSize() * 21, 0));
-    const bool ready = job_->done.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
-    std::function<void()> finish;
-    if (ready) {
-      finish = job_->done.get();
-      job_.reset();
-      ImGui::CloseCurrentPopup();
-    }
-    ImGui::EndPopup();
-    if (finish) finish();
-  }
-}
-
 void FileCommands::drawUnsavedQuestion() {
   if (askingUnsaved() && !ImGui::IsPopupOpen("Unsaved changes"))
     ImGui::OpenPopup("Unsaved changes");
@@ -243,7 +216,7 @@ void FileCommands::drawBrowser() {
   if (!browser_.visible()) openAnswered_ = false;  // cancelled: the next Open asks
   // The save that the unsaved-changes question asked for was cancelled (or failed, and
   // said why): what it was for is dropped.
-  if (pending_ && pending_->saving && !job_ && !browser_.visible()) pending_.reset();
+  if (pending_ && pending_->saving && !jobs_.busy() && !browser_.visible()) pending_.reset();
 }
 
 }  // namespace wp

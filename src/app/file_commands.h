@@ -1,21 +1,19 @@
 // The app's file commands, in one unit: New, Open (browsed, recent, dropped), Save, Save As,
 // Quit and the re-flow, each asked about unsaved changes first when it would drop them; the
 // file browser and what its choice does (a painting to open or save as, a picture to import,
-// a PNG or time-lapse to export); and the background jobs (a big open or save, the re-flow)
-// behind a modal progress bar. The command that waits on the unsaved-changes question, or
+// a PNG or time-lapse to export); a big open or save runs as the app's background job
+// (background_job.h). The command that waits on the unsaved-changes question, or
 // on the save that its answer asked for, is stored here once.
 #pragma once
 
 #include "app/autosave.h"
+#include "app/background_job.h"
 #include "app/document_session.h"
 #include "app/file_browser.h"
 #include "app/sim_thread.h"
 
-#include <SDL.h>
-
 #include <cstdint>
 #include <functional>
-#include <future>
 #include <optional>
 #include <string>
 
@@ -47,8 +45,8 @@ class FileCommands {
   enum class Command { None, New, Open, Browse, Quit, Reflow };
 
   // Files of at least `backgroundFileBytes` open, and paintings whose file would be that
-  // large save, as background jobs.
-  FileCommands(DocumentSession& session, SimThread& sim, Autosaver& autosave,
+  // large save, as `jobs` (the app's one background job runner).
+  FileCommands(DocumentSession& session, SimThread& sim, Autosaver& autosave, BackgroundJob& jobs,
                std::uint64_t backgroundFileBytes, Hooks hooks);
 
   // Runs `command` (`file`: the painting for Open), or, while there are unsaved changes,
@@ -76,15 +74,8 @@ class FileCommands {
   // What the browser's confirm does with the file chosen for `purpose`.
   void fileChosen(FileBrowser::Purpose purpose, const std::string& file);
 
-  // Runs `work` on a worker thread behind a modal progress bar; what it returns runs on the
-  // UI thread when it is done. One at a time: asked for while one runs, it does nothing.
-  void startJob(std::string label, double expectedSeconds,
-                std::function<std::function<void()>()> work);
-  bool busy() const { return job_.has_value(); }
-
-  // Each frame, in the app's order of modals: the progress bar (finishing a job that is
-  // done), the unsaved-changes question, the file browser.
-  void drawJob();
+  // Each frame, in the app's order of modals (after the job's progress bar): the
+  // unsaved-changes question, the file browser.
   void drawUnsavedQuestion();
   void drawBrowser();
 
@@ -104,6 +95,7 @@ class FileCommands {
   DocumentSession& session_;
   SimThread& sim_;
   Autosaver& autosave_;
+  BackgroundJob& jobs_;
   std::uint64_t backgroundFileBytes_;
   Hooks hooks_;
   FileBrowser browser_;
@@ -112,13 +104,6 @@ class FileCommands {
   // The browser for Open was shown once the unsaved changes were answered for: the file
   // chosen in it opens without asking again.
   bool openAnswered_ = false;
-  struct Job {
-    std::string label;
-    double expectedSeconds = 1;
-    Uint64 started = 0;
-    std::future<std::function<void()>> done;
-  };
-  std::optional<Job> job_;
 };
 
 }  // namespace wp

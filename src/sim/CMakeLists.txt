@@ -5,7 +5,6 @@ add_library(waterpaint_sim
   params.cpp
   particles.cpp
   reference_stepper.cpp
-  scenes.cpp
   stepper.cpp
 )
 target_include_directories(waterpaint_sim PUBLIC ${PROJECT_SOURCE_DIR}/src)

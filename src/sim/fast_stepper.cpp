@@ -117,9 +117,9 @@ GridShape shapeGrid(std::size_t n, PointOf point, double minCell, double maxCell
 
 // Fills `entries` with one entry per particle, cell after cell, ascending within a cell
 // (a counting sort); cellStart[c] .. cellStart[c + 1] are cell c's entries.
-template <class PointOf, class RegionOf>
+template <class PointOf, class RegionOf, class Entry>
 void fillCells(const GridShape& grid, std::size_t n, PointOf point, RegionOf region,
-               std::vector<FastStepper::Entry>& entries, std::vector<std::uint32_t>& cellStart,
+               std::vector<Entry>& entries, std::vector<std::uint32_t>& cellStart,
                std::vector<std::uint32_t>& fill) {
   entries.resize(n);
   countingSort(
@@ -127,7 +127,7 @@ void fillCells(const GridShape& grid, std::size_t n, PointOf point, RegionOf reg
       [&](std::size_t i) { return grid.cell(point(i).x(), point(i).y()); },
       [&](std::uint32_t slot, std::size_t i) {
         const Vec2& p = point(i);
-        entries[slot] = FastStepper::Entry{p.x(), p.y(), static_cast<std::uint32_t>(i), region(i)};
+        entries[slot] = Entry{p.x(), p.y(), static_cast<std::uint32_t>(i), region(i)};
       },
       cellStart, fill);
 }

@@ -37,6 +37,7 @@ class FastStepper final : public Stepper {
   // Bytes the stepper holds in its buffers (capacity × element size): its memory.
   std::size_t workspaceBytes() const;
 
+ private:
   // One particle during phase 1: its position (the copy that the springs move), its
   // index, its region's label, the next particle of its region not yet swept, and the
   // grid cell it is in now. 32 bytes: what a pair visit touches, in one cache line.
@@ -44,20 +45,18 @@ class FastStepper final : public Stepper {
     Vec2 p;
     std::uint32_t index, label, regionNext, cell;
   };
-  // One particle in a phase-3 grid cell: where it is, which particle, its region. Cells are
-  // stored one after another (compressed rows), particles ascending within a cell, so a
-  // query reads memory in order.
   // One cell of phase 1's grid: its first node not yet swept, the end of its nodes, and
   // the first of the nodes that drifted into it (its overflow list).
   struct SweepCell {
     std::uint32_t first, end, overflow;
   };
+  // One particle in a phase-3 grid cell: where it is, which particle, its region. Cells are
+  // stored one after another (compressed rows), particles ascending within a cell, so a
+  // query reads memory in order.
   struct Entry {
     double x, y;
     std::uint32_t index, region;
   };
-
- private:
   struct SweepGrid;  // phase 1's grid of the particles not yet swept (fast_stepper.cpp)
 
   void pairPhase(Particles& water, const Params& params);           // S1–S8, either cohesion

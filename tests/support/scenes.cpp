@@ -1,4 +1,4 @@
-#include "sim/scenes.h"
+#include "support/scenes.h"
 
 #include <algorithm>
 #include <cmath>
