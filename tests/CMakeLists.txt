@@ -97,7 +97,7 @@ if(TARGET waterpaint_app_core)
     "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
   # The app's parts that need no window or GL context: the simulation thread, the undo
   # history, the stroke sampler. The ThreadSanitizer build builds these too.
-  add_executable(waterpaint_app_unit_tests test_sim_thread.cpp test_stroke.cpp
+  add_executable(waterpaint_app_unit_tests test_shortcuts.cpp test_sim_thread.cpp test_stroke.cpp
     test_undo_history.cpp)
   target_link_libraries(waterpaint_app_unit_tests PRIVATE waterpaint_app_core GTest::gtest_main)
   waterpaint_warnings(waterpaint_app_unit_tests)

@@ -24,6 +24,7 @@ add_library(waterpaint_app_core
   pointer_input.cpp
   recent_files.cpp
   replay_player.cpp
+  shortcuts.cpp
   sim_thread.cpp
   stroke.cpp
   theme.cpp

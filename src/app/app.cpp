@@ -690,51 +690,36 @@ void App::handleEvent(const SDL_Event& e) {
 void App::handleKey(const SDL_KeyboardEvent& key) {
   const bool ctrl = ctrlDown(key.keysym.mod);
   const bool shift = (key.keysym.mod & KMOD_SHIFT) != 0;
-  switch (key.keysym.sym) {
-    case SDLK_n:
-      if (ctrl) newPainting();
-      break;
-    case SDLK_o:
-      if (ctrl) browseToOpen();
-      break;
-    case SDLK_s:
-      if (ctrl && shift) {
-        browseToSaveAs();
-      } else if (ctrl) {
-        save();
-      }
-      break;
-    case SDLK_z:
-      if (ctrl && shift) {
-        redo();
-      } else if (ctrl) {
-        undo();
-      }
-      break;
-    case SDLK_y:
-      if (ctrl) redo();
-      break;
-    case SDLK_0:
-      if (ctrl) fitView();
-      break;
-    case SDLK_SPACE:
+  if (const std::optional<KeyCommand> command = commandForKey(key.keysym.sym, ctrl, shift))
+    run(*command);
+}
+
+void App::run(KeyCommand command) {
+  switch (command) {
+    case KeyCommand::New: newPainting(); break;
+    case KeyCommand::Open: browseToOpen(); break;
+    case KeyCommand::Save: save(); break;
+    case KeyCommand::SaveAs: browseToSaveAs(); break;
+    case KeyCommand::Undo: undo(); break;
+    case KeyCommand::Redo: redo(); break;
+    case KeyCommand::FitView: fitView(); break;
+    case KeyCommand::PlayPause:
       if (replay_) {
         replay_->playing = !replay_->playing;
       } else {
         sim_->setPlaying(!sim_->playing());
       }
       break;
-    case SDLK_ESCAPE: leaveReplay(); break;
-    case SDLK_LEFTBRACKET: scaleBrushRadius(1.0 / 1.2); break;
-    case SDLK_RIGHTBRACKET: scaleBrushRadius(1.2); break;
-    case SDLK_F1: helpOpen_ = !helpOpen_; break;
-    case SDLK_TAB: panelsShown_ = !panelsShown_; break;
-    case SDLK_1: brush().tool = Tool::Paint; break;
-    case SDLK_2: brush().tool = Tool::Push; break;
-    case SDLK_3: brush().tool = Tool::Erase; break;
-    case SDLK_4: brush().tool = Tool::Dropper; break;
-    case SDLK_5: brush().tool = Tool::Needle; break;
-    default: break;
+    case KeyCommand::LeaveReplay: leaveReplay(); break;
+    case KeyCommand::SmallerBrush: scaleBrushRadius(1.0 / 1.2); break;
+    case KeyCommand::LargerBrush: scaleBrushRadius(1.2); break;
+    case KeyCommand::Help: helpOpen_ = !helpOpen_; break;
+    case KeyCommand::TogglePanels: panelsShown_ = !panelsShown_; break;
+    case KeyCommand::Paint: brush().tool = Tool::Paint; break;
+    case KeyCommand::Push: brush().tool = Tool::Push; break;
+    case KeyCommand::Erase: brush().tool = Tool::Erase; break;
+    case KeyCommand::Dropper: brush().tool = Tool::Dropper; break;
+    case KeyCommand::Needle: brush().tool = Tool::Needle; break;
   }
 }
 

@@ -15,6 +15,7 @@
 #include "app/pointer_input.h"
 #include "app/recent_files.h"
 #include "app/replay_player.h"
+#include "app/shortcuts.h"
 #include "app/sim_thread.h"
 #include "app/tool_bar.h"
 #include "app/view.h"
@@ -230,7 +231,8 @@ class App {
   void exportSomeFrames();  // the next frames of a video export, for a few milliseconds
   void startReflow();
 
-  void handleKey(const SDL_KeyboardEvent& key);
+  void handleKey(const SDL_KeyboardEvent& key);  // through the shortcuts' table
+  void run(KeyCommand command);
   void handleFinger(const SDL_TouchFingerEvent& finger);
   // `pressure`: 1, or a touch's pressure where its device reports one that varies.
   void pointerDown(PointerId id, const Vec2& screenPoint, double pressure = 1);

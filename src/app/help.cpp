@@ -1,8 +1,13 @@
 #include "app/help.h"
 
 #include "app/method_panel.h"
+#include "app/shortcuts.h"
 
 #include <imgui.h>
+
+#include <iterator>
+#include <span>
+#include <vector>
 
 namespace wp {
 namespace {
@@ -13,8 +18,7 @@ struct Row {
 };
 
 // Two columns, the first as wide as its longest entry.
-template <std::size_t N>
-void table(const char* id, const Row (&rows)[N]) {
+void table(const char* id, std::span<const Row> rows) {
   if (!ImGui::BeginTable(id, 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) return;
   ImGui::TableSetupColumn("what", ImGuiTableColumnFlags_WidthFixed);
   ImGui::TableSetupColumn("does", ImGuiTableColumnFlags_WidthStretch);
@@ -29,35 +33,25 @@ void table(const char* id, const Row (&rows)[N]) {
 }
 
 constexpr Row kTools[] = {
-    {"Paint (1)", "lays water along the stroke; it beads into drops"},
-    {"Push (2)", "pushes the water out of the brush, to its rim"},
-    {"Erase (3)", "removes the water under the brush"},
-    {"Dropper (4)", "sets down one drop; hold longer for a larger one (up to the radius)"},
-    {"Needle (5)",
-     "draws a line of drops out of a drop (smaller than it): a line, a petal or a curl"},
+    {"Paint", "lays water along the stroke; it beads into drops"},
+    {"Push", "pushes the water out of the brush, to its rim"},
+    {"Erase", "removes the water under the brush"},
+    {"Dropper", "sets down one drop; hold longer for a larger one (up to the radius)"},
+    {"Needle", "draws a line of drops out of a drop (smaller than it): a line, a petal or a curl"},
     {"Beads", "Paint and Dropper: drops of the brush's size at even spacing along the stroke"},
     {"Symmetry", "the tool bar's last button: every tool mirrored, or turned 2 to 12 times"},
 };
 
-constexpr Row kShortcuts[] = {
+// What the pointer and fingers do; the keys come from the shortcuts' table (shortcuts.h).
+constexpr Row kPointer[] = {
     {"left drag", "paint with the tool (a stroke starts on open canvas only)"},
     {"fingers", "each finger paints; or pans and pinches (View panel)"},
-    {"[  ]  or wheel", "brush radius"},
+    {"wheel", "brush radius"},
     {"Ctrl+wheel", "zoom about the pointer"},
     {"middle drag", "pan"},
     {"Shift+click", "a straight stroke from where the last one ended, with the tool"},
-    {"Ctrl+0", "fit the painting into the space the panels leave"},
-    {"Space", "play / pause the simulation (the replay, in File > Replay)"},
-    {"Escape", "leave the replay"},
-    {"Ctrl+Z", "undo (a stroke, or a parameter change)"},
-    {"Ctrl+Shift+Z, Ctrl+Y", "redo"},
-    {"Ctrl+N", "new painting"},
-    {"Ctrl+O", "open a painting (File > Open Recent: the last ones)"},
-    {"Ctrl+S, Ctrl+Shift+S", "save, save as"},
-    {"F1", "this window"},
-    {"Tab", "hide or show the panels, the tool bar and the menu bar: the painting alone"},
     {"right click a panel's title", "move it to the other edge, or hide it (Panels menu: all)"},
-    {"Escape", "cancel a file dialog or the unsaved-changes question"},
+    {"Escape in a dialog", "cancel it (a file dialog, the unsaved-changes question)"},
 };
 
 constexpr Row kFiles[] = {
@@ -91,8 +85,11 @@ void drawHelpWindow(bool* open, const std::function<void()>& inside) {
       "it; it keeps moving while the simulation plays (Space), and beads, joins and splits "
       "as water does.");
   if (ImGui::CollapsingHeader("Tools", ImGuiTreeNodeFlags_DefaultOpen)) table("tools", kTools);
-  if (ImGui::CollapsingHeader("Mouse, touch and keys", ImGuiTreeNodeFlags_DefaultOpen))
-    table("keys", kShortcuts);
+  if (ImGui::CollapsingHeader("Mouse, touch and keys", ImGuiTreeNodeFlags_DefaultOpen)) {
+    std::vector<Row> rows(std::begin(kPointer), std::end(kPointer));
+    for (const Shortcut& s : shortcuts()) rows.push_back({keysOf(s.command), s.does});
+    table("keys", rows);
+  }
   if (ImGui::CollapsingHeader("The method's parameters (Method panel)")) {
     ImGui::TextWrapped(
         "Each body of water is a set of particles. Bodies attract within d1 and merge within "

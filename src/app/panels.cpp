@@ -1,5 +1,6 @@
 #include "app/panels.h"
 
+#include "app/shortcuts.h"
 #include "io/painting_file.h"
 #include "render/render_panel.h"
 
@@ -37,8 +38,8 @@ MenuChoice drawMenuBar(const MenuState& state, PanelRects& rects) {
   rects.note();
   auto pick = [&](MenuCommand command) { choice.command = command; };
   if (ImGui::BeginMenu("File")) {
-    if (ImGui::MenuItem("New", "Ctrl+N")) pick(MenuCommand::New);
-    if (ImGui::MenuItem("Open...", "Ctrl+O")) pick(MenuCommand::Open);
+    if (ImGui::MenuItem("New", keysOf(KeyCommand::New))) pick(MenuCommand::New);
+    if (ImGui::MenuItem("Open...", keysOf(KeyCommand::Open))) pick(MenuCommand::Open);
     if (ImGui::BeginMenu("Open Recent", !state.recentFiles.empty())) {
       for (const std::string& f : state.recentFiles) {
         if (ImGui::MenuItem(f.c_str())) {
@@ -48,8 +49,8 @@ MenuChoice drawMenuBar(const MenuState& state, PanelRects& rects) {
       }
       ImGui::EndMenu();
     }
-    if (ImGui::MenuItem("Save", "Ctrl+S")) pick(MenuCommand::Save);
-    if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) pick(MenuCommand::SaveAs);
+    if (ImGui::MenuItem("Save", keysOf(KeyCommand::Save))) pick(MenuCommand::Save);
+    if (ImGui::MenuItem("Save As...", keysOf(KeyCommand::SaveAs))) pick(MenuCommand::SaveAs);
     ImGui::Separator();
     if (ImGui::MenuItem("Export PNG (canvas size)...")) pick(MenuCommand::ExportPng);
     if (ImGui::MenuItem("Export PNG (twice the size)...")) pick(MenuCommand::ExportPngTwice);
@@ -64,19 +65,22 @@ MenuChoice drawMenuBar(const MenuState& state, PanelRects& rects) {
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Edit")) {
-    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, state.undoCount > 0)) pick(MenuCommand::Undo);
-    if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, state.redoCount > 0))
+    if (ImGui::MenuItem("Undo", keysOf(KeyCommand::Undo), false, state.undoCount > 0))
+      pick(MenuCommand::Undo);
+    if (ImGui::MenuItem("Redo", keysOf(KeyCommand::Redo), false, state.redoCount > 0))
       pick(MenuCommand::Redo);
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Panels")) {
     state.workspace.drawMenuItems();
     ImGui::Separator();
-    if (ImGui::MenuItem("Hide the panels", "Tab")) pick(MenuCommand::HidePanels);
+    if (ImGui::MenuItem("Hide the panels", keysOf(KeyCommand::TogglePanels)))
+      pick(MenuCommand::HidePanels);
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Help")) {
-    if (ImGui::MenuItem("Shortcuts, tools and parameters", "F1")) pick(MenuCommand::Help);
+    if (ImGui::MenuItem("Shortcuts, tools and parameters", keysOf(KeyCommand::Help)))
+      pick(MenuCommand::Help);
     ImGui::EndMenu();
   }
   ImGui::EndMainMenuBar();

@@ -1,12 +1,14 @@
 #include "app/tool_bar.h"
 
 #include "app/panels.h"
+#include "app/shortcuts.h"
 #include "app/theme.h"
 
 #include <imgui.h>
 
 #include <cmath>
 #include <functional>
+#include <string>
 
 namespace wp {
 namespace {
@@ -106,6 +108,11 @@ void turnIcon(ImDrawList* d, ImVec2 c, float s, ImU32 col, float dir) {
 
 // A square button with an icon: true when clicked. `selected`: drawn in the accent, as the
 // tool in use.
+// "Undo (Ctrl+Z)": a tooltip with the keys of its command (shortcuts.h).
+std::string withKeys(const char* what, KeyCommand command) {
+  return std::string(what) + " (" + keysOf(command) + ")";
+}
+
 bool iconButton(const char* id, const Icon& icon, const char* tooltip, ScreenRect& rect,
                 bool selected = false, bool enabled = true) {
   const float side = buttonSide();
@@ -180,29 +187,35 @@ ToolBarChoice drawToolBar(BrushSettings& brush, const ToolBarState& state, float
     struct ToolItem {
       ToolButton button;
       Tool tool;
+      KeyCommand key;
       const char* id;
       Icon icon;
-      const char* tooltip;
+      const char* name;
+      const char* does;
     };
     const ToolItem tools[] = {
-        {ToolButton::Paint, Tool::Paint, "paint", dropIcon,
-         "Paint (1): lays water along the stroke"},
-        {ToolButton::Push, Tool::Push, "push", pushIcon,
-         "Push (2): the method's brush, which parts the water to its rim"},
-        {ToolButton::Erase, Tool::Erase, "erase", eraseIcon, "Erase (3): takes the water away"},
-        {ToolButton::Dropper, Tool::Dropper, "dropper", dropperIcon,
-         "Dropper (4): sets down one drop, larger the longer you hold (up to the radius)"},
-        {ToolButton::Needle, Tool::Needle, "needle", needleIcon,
-         "Needle (5): draws a line of drops out of a drop, a line, a petal or a curl"},
+        {ToolButton::Paint, Tool::Paint, KeyCommand::Paint, "paint", dropIcon, "Paint",
+         "lays water along the stroke"},
+        {ToolButton::Push, Tool::Push, KeyCommand::Push, "push", pushIcon, "Push",
+         "the method's brush, which parts the water to its rim"},
+        {ToolButton::Erase, Tool::Erase, KeyCommand::Erase, "erase", eraseIcon, "Erase",
+         "takes the water away"},
+        {ToolButton::Dropper, Tool::Dropper, KeyCommand::Dropper, "dropper", dropperIcon, "Dropper",
+         "sets down one drop, larger the longer you hold (up to the radius)"},
+        {ToolButton::Needle, Tool::Needle, KeyCommand::Needle, "needle", needleIcon, "Needle",
+         "draws a line of drops out of a drop, a line, a petal or a curl"},
     };
     for (const ToolItem& t : tools) {
-      if (iconButton(t.id, t.icon, t.tooltip, rect(t.button), brush.tool == t.tool))
+      const std::string tip = std::string(t.name) + " (" + keysOf(t.key) + "): " + t.does;
+      if (iconButton(t.id, t.icon, tip.c_str(), rect(t.button), brush.tool == t.tool))
         brush.tool = t.tool;
     }
     gap();
     const bool live = !state.replaying;
     if (iconButton("play", state.playing ? Icon(pauseIcon) : Icon(playIcon),
-                   state.playing ? "Pause the water (Space)" : "Let the water flow (Space)",
+                   withKeys(state.playing ? "Pause the water" : "Let the water flow",
+                            KeyCommand::PlayPause)
+                       .c_str(),
                    rect(ToolButton::Play), false, live))
       choice.togglePlay = true;
     const Icon undo = [](ImDrawList* d, ImVec2 c, float s, ImU32 col) {
@@ -211,17 +224,20 @@ ToolBarChoice drawToolBar(BrushSettings& brush, const ToolBarState& state, float
     const Icon redo = [](ImDrawList* d, ImVec2 c, float s, ImU32 col) {
       turnIcon(d, c, s, col, 1);
     };
-    if (iconButton("undo", undo, "Undo (Ctrl+Z)", rect(ToolButton::Undo), false,
-                   live && state.undoCount > 0))
+    if (iconButton("undo", undo, withKeys("Undo", KeyCommand::Undo).c_str(), rect(ToolButton::Undo),
+                   false, live && state.undoCount > 0))
       choice.undo = true;
-    if (iconButton("redo", redo, "Redo (Ctrl+Shift+Z or Ctrl+Y)", rect(ToolButton::Redo), false,
-                   live && state.redoCount > 0))
+    if (iconButton("redo", redo, withKeys("Redo", KeyCommand::Redo).c_str(), rect(ToolButton::Redo),
+                   false, live && state.redoCount > 0))
       choice.redo = true;
     gap();
     const float em = ImGui::GetFontSize();
     double radius = brush.radius;
     if (slider("radius", "##radius", &radius, &kMinBrushRadius, &kMaxBrushRadius, "%.1f", em * 9,
-               "The brush's radius in canvas units ([ and ] change it; Ctrl+wheel zooms)"))
+               (std::string("The brush's radius in canvas units (") +
+                keysOf(KeyCommand::SmallerBrush) + " and " + keysOf(KeyCommand::LargerBrush) +
+                " or the wheel change it; Ctrl+wheel zooms)")
+                   .c_str()))
       brush.radius = radius;
     slider("flow", "##flow", &brush.flow, &kMinBrushFlow, &kMaxBrushFlow, "%.2f", em * 7,
            "How much water Paint lays along a stroke");
