@@ -8,6 +8,9 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <mutex>
+#include <set>
+#include <string>
 #include <vector>
 
 namespace wp {
@@ -96,6 +99,15 @@ int createTemporaryBeside(const std::string& path, std::string& temporary, std::
 }
 
 void removeStaleTemporaries(const std::string& folder) {
+  // Once a folder per process: a temporary is stale only once its writer died, and one
+  // killed while this process runs is swept by the next to write there. Every save and
+  // autosave would otherwise read the whole folder.
+  static std::mutex mutex;
+  static std::set<std::string> swept;
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (!swept.insert(folder).second) return;
+  }
   DIR* dir = ::opendir(folder.c_str());
   if (dir == nullptr) return;
   while (const dirent* entry = ::readdir(dir)) {

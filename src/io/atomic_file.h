@@ -35,7 +35,8 @@ FileStamp stampOf(const std::string& path);
 // a process killed while writing can be told from one being written
 // (removeStaleTemporaries). Returns the descriptor, or -1 with the reason in `error`.
 int createTemporaryBeside(const std::string& path, std::string& temporary, std::string& error);
-// Removes the temporaries in `folder` whose process is no longer running.
+// Removes the temporaries in `folder` whose process is no longer running: once a folder per
+// process (later calls for it return at once).
 void removeStaleTemporaries(const std::string& folder);
 // Makes a rename into `path`'s folder durable.
 void syncFolderOf(const std::string& path);

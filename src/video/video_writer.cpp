@@ -59,18 +59,6 @@ std::string ffmpegError(int code) {
   return text;
 }
 
-// Why `folder` cannot take a new file, or empty when it looks as if it can.
-std::string folderProblem(const std::string& folder) {
-  struct stat info {};
-  if (::stat(folder.c_str(), &info) != 0) {
-    if (errno == ENOENT) return "the folder " + folder + " does not exist";
-    return "cannot reach the folder " + folder + " (" + std::strerror(errno) + ")";
-  }
-  if (!S_ISDIR(info.st_mode)) return folder + " is not a folder";
-  if (::access(folder.c_str(), W_OK) != 0) return "the folder " + folder + " is not writable";
-  return {};
-}
-
 std::string sizeProblem(const FormatSpec& spec, int width, int height) {
   const std::string size = std::to_string(width) + "x" + std::to_string(height);
   if (width < 1 || height < 1 || width > kMaxVideoSide || height > kMaxVideoSide)
@@ -373,7 +361,8 @@ bool VideoWriter::open(const std::string& path, int width, int height, double fp
   const std::string folder = folderOf(path);
   std::string problem = sizeProblem(spec, width, height);
   if (problem.empty()) problem = fpsProblem(spec, fps);
-  if (problem.empty()) problem = folderProblem(folder);
+  // The folder is judged by creating the temporary file in it (createTemporaryBeside, below,
+  // before any encoding): one wording for every file the app writes (writeFailure).
   struct stat target {};
   if (problem.empty() && ::stat(path.c_str(), &target) == 0 && S_ISDIR(target.st_mode))
     problem = "it is a folder";
