@@ -8,6 +8,7 @@
 #include "io/painting_file.h"
 #include "io/recovery.h"
 #include "sim/history.h"
+#include "support/sdl_events.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>
@@ -105,86 +106,35 @@ class AppTest : public ::testing::Test {
 
   void push(SDL_Event e) { ASSERT_EQ(SDL_PushEvent(&e), 1) << SDL_GetError(); }
 
+  Uint32 windowId() const { return SDL_GetWindowID(window_.sdl()); }
   void mouseButton(Uint32 type, const Vec2& canvas, Uint32 which = 0) {
-    const Vec2 s = screenOf(canvas);
-    SDL_Event e{};
-    e.type = type;
-    e.button.windowID = SDL_GetWindowID(window_.sdl());
-    e.button.which = which;
-    e.button.button = SDL_BUTTON_LEFT;
-    e.button.state = type == SDL_MOUSEBUTTONDOWN ? SDL_PRESSED : SDL_RELEASED;
-    e.button.clicks = 1;
-    e.button.x = static_cast<Sint32>(std::lround(s.x()));
-    e.button.y = static_cast<Sint32>(std::lround(s.y()));
-    push(e);
+    push(events::mouseButton(windowId(), type, screenOf(canvas), SDL_BUTTON_LEFT, which));
   }
   // `buttons`: the buttons held during the move, as SDL reports them.
   void mouseMotion(const Vec2& canvas, Uint32 which = 0, Uint32 buttons = SDL_BUTTON_LMASK) {
-    const Vec2 s = screenOf(canvas);
-    SDL_Event e{};
-    e.type = SDL_MOUSEMOTION;
-    e.motion.windowID = SDL_GetWindowID(window_.sdl());
-    e.motion.which = which;
-    e.motion.state = buttons;
-    e.motion.x = static_cast<Sint32>(std::lround(s.x()));
-    e.motion.y = static_cast<Sint32>(std::lround(s.y()));
-    push(e);
+    push(events::mouseMotion(windowId(), screenOf(canvas), buttons, which));
   }
   void finger(Uint32 type, SDL_FingerID id, const Vec2& canvas, SDL_TouchID touch = 1,
               float pressure = 1) {
-    const Vec2 s = screenOf(canvas);
     const ScreenSize size = app().screen();
-    SDL_Event e{};
-    e.type = type;
-    e.tfinger.touchId = touch;
-    e.tfinger.fingerId = id;
-    e.tfinger.x = static_cast<float>(s.x() / size.width);
-    e.tfinger.y = static_cast<float>(s.y() / size.height);
-    e.tfinger.pressure = pressure;
-    e.tfinger.windowID = SDL_GetWindowID(window_.sdl());
-    push(e);
+    push(events::finger(windowId(), type, id, screenOf(canvas), size.width, size.height, touch,
+                        pressure));
   }
-  void windowEvent(SDL_WindowEventID what) {
-    SDL_Event e{};
-    e.type = SDL_WINDOWEVENT;
-    e.window.windowID = SDL_GetWindowID(window_.sdl());
-    e.window.event = static_cast<Uint8>(what);
-    push(e);
-  }
+  void windowEvent(SDL_WindowEventID what) { push(events::windowEvent(windowId(), what)); }
   void keyEvent(Uint32 type, SDL_Keycode sym, Uint16 mod = 0) {
-    SDL_Event e{};
-    e.type = type;
-    e.key.windowID = SDL_GetWindowID(window_.sdl());
-    e.key.state = type == SDL_KEYDOWN ? SDL_PRESSED : SDL_RELEASED;
-    e.key.keysym.sym = sym;
-    e.key.keysym.scancode = SDL_GetScancodeFromKey(sym);
-    e.key.keysym.mod = mod;
-    push(e);
+    push(events::key(windowId(), type, sym, mod));
   }
   void typeText(const std::string& text) {
-    SDL_Event e{};
-    e.type = SDL_TEXTINPUT;
-    e.text.windowID = SDL_GetWindowID(window_.sdl());
-    ASSERT_LT(text.size(), sizeof(e.text.text));
-    std::copy(text.begin(), text.end(), e.text.text);
-    push(e);
+    ASSERT_LT(text.size(), sizeof(SDL_TextInputEvent::text));
+    push(events::text(windowId(), text));
   }
   // The mouse wheel turned `notches` clicks (positive away from the user) with the pointer
   // at `canvas`, or a touchpad's scroll of `precise` notches (a fraction, with no whole
   // click), as SDL reports them: the pointer's move there (no button held), then the wheel.
   void wheel(const Vec2& canvas, int notches, std::optional<float> precise = std::nullopt) {
     mouseMotion(canvas, 0, 0);
-    const Vec2 s = screenOf(canvas);
-    SDL_Event e{};
-    e.type = SDL_MOUSEWHEEL;
-    e.wheel.windowID = SDL_GetWindowID(window_.sdl());
-    e.wheel.which = 0;
-    e.wheel.y = notches;
-    e.wheel.preciseY = precise ? *precise : static_cast<float>(notches);
-    e.wheel.direction = SDL_MOUSEWHEEL_NORMAL;
-    e.wheel.mouseX = static_cast<Sint32>(std::lround(s.x()));
-    e.wheel.mouseY = static_cast<Sint32>(std::lround(s.y()));
-    push(e);
+    push(events::wheel(windowId(), screenOf(canvas), notches,
+                       precise ? *precise : static_cast<float>(notches)));
   }
   void key(SDL_Keycode sym, Uint16 mod) {
     keyEvent(SDL_KEYDOWN, sym, mod);

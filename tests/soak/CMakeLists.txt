@@ -3,4 +3,5 @@
 # installed, and not a ctest (it runs for minutes under Xvfb).
 add_executable(waterpaint-soak soak.cpp)
 target_link_libraries(waterpaint-soak PRIVATE waterpaint_app_core)
+target_include_directories(waterpaint-soak PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 waterpaint_warnings(waterpaint-soak)

@@ -48,6 +48,7 @@
 #include "app/undo_history.h"
 #include "app/view.h"
 #include "sim/history.h"
+#include "support/sdl_events.h"
 
 #include <SDL.h>
 #include <fcntl.h>
@@ -276,40 +277,18 @@ class Driver {
   }
   Uint32 windowId() const { return SDL_GetWindowID(window_.sdl()); }
   void moveMouse(const Vec2& s, Uint32 buttons) {
-    SDL_Event e{};
-    e.type = SDL_MOUSEMOTION;
-    e.motion.windowID = windowId();
-    e.motion.state = buttons;
-    e.motion.x = static_cast<Sint32>(std::lround(s.x()));
-    e.motion.y = static_cast<Sint32>(std::lround(s.y()));
-    e.motion.xrel = e.motion.x - static_cast<Sint32>(std::lround(pointer_.x()));
-    e.motion.yrel = e.motion.y - static_cast<Sint32>(std::lround(pointer_.y()));
+    const SDL_Event e = events::mouseMotion(windowId(), s, buttons, 0, &pointer_);
     push(e);
     pointer_ = s;
     mouse_ = ImVec2(static_cast<float>(e.motion.x), static_cast<float>(e.motion.y));
   }
   void button(Uint32 type, Uint8 which, const Vec2& s) {
-    SDL_Event e{};
-    e.type = type;
-    e.button.windowID = windowId();
-    e.button.button = which;
-    e.button.state = type == SDL_MOUSEBUTTONDOWN ? SDL_PRESSED : SDL_RELEASED;
-    e.button.clicks = 1;
-    e.button.x = static_cast<Sint32>(std::lround(s.x()));
-    e.button.y = static_cast<Sint32>(std::lround(s.y()));
-    push(e);
+    push(events::mouseButton(windowId(), type, s, which));
     const int index = which == SDL_BUTTON_LEFT ? 0 : which == SDL_BUTTON_RIGHT ? 1 : 2;
     down_[index] = type == SDL_MOUSEBUTTONDOWN;
   }
   void keyEvent(Uint32 type, SDL_Keycode sym, Uint16 mod) {
-    SDL_Event e{};
-    e.type = type;
-    e.key.windowID = windowId();
-    e.key.state = type == SDL_KEYDOWN ? SDL_PRESSED : SDL_RELEASED;
-    e.key.keysym.sym = sym;
-    e.key.keysym.scancode = SDL_GetScancodeFromKey(sym);
-    e.key.keysym.mod = mod;
-    push(e);
+    push(events::key(windowId(), type, sym, mod));
   }
   // A key pressed and let go, seen in the next frame (the app holds the release back a frame).
   void key(SDL_Keycode sym, Uint16 mod = 0) {
@@ -326,24 +305,12 @@ class Driver {
   }
   void wheel(const Vec2& s, int notches) {
     moveMouse(s, 0);
-    SDL_Event e{};
-    e.type = SDL_MOUSEWHEEL;
-    e.wheel.windowID = windowId();
-    e.wheel.y = notches;
-    e.wheel.preciseY = static_cast<float>(notches);
-    e.wheel.direction = SDL_MOUSEWHEEL_NORMAL;
-    e.wheel.mouseX = static_cast<Sint32>(std::lround(s.x()));
-    e.wheel.mouseY = static_cast<Sint32>(std::lround(s.y()));
-    push(e);
+    push(events::wheel(windowId(), s, notches, static_cast<float>(notches)));
     frame();
   }
   // A file dropped on the window: a picture is imported, anything else opened.
   void dropFile(const std::string& file) {
-    SDL_Event e{};
-    e.type = SDL_DROPFILE;
-    e.drop.windowID = windowId();
-    e.drop.file = SDL_strdup(file.c_str());  // the app frees it
-    push(e);
+    push(events::dropFile(windowId(), file));
     frame();
   }
   // A click at screen point `at` as SDL and ImGui both see it: there first, then the button
