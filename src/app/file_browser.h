@@ -2,8 +2,10 @@
 // one folder, a file name field, and OK/Cancel. Used for Open and Save As.
 #pragma once
 
+#include <chrono>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace wp {
 
@@ -25,9 +27,23 @@ class FileBrowser {
   std::optional<std::string> draw();
 
  private:
+  // The folder's entries as last listed: listed again when the folder changes, and once a
+  // second while the browser shows (a file another program writes appears), not every frame.
+  struct Listing {
+    std::string folder;
+    std::vector<std::string> folders, files;  // names, sorted
+    std::string error;                        // why the folder cannot be listed
+    std::chrono::steady_clock::time_point at;
+  };
+  void list();
+  bool drawEntries();    // true: a file double-clicked; a folder double-clicked is entered
+  bool drawNameField();  // true: a name typed and Enter (a folder's name enters it)
+  std::optional<std::string> chosenPath();  // the file confirmed, or a message in error_
+
   bool visible_ = false, pendingOpen_ = false;
   Purpose purpose_ = Purpose::Open;
   std::string folder_, name_, error_;
+  Listing listing_;
 };
 
 }  // namespace wp
