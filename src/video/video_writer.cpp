@@ -160,6 +160,11 @@ struct VideoWriter::Encoder {
   }
 
   std::string cannot(const std::string& why) const { return "cannot write " + path + ": " + why; }
+
+  // Opening, in the order open() takes them; each says what failed in `error`.
+  bool openEncoder(const FormatSpec& spec, AVRational frameRate, std::string& error);
+  bool openFile(const FormatSpec& spec, AVRational frameRate, std::string& error);
+  bool openConverters(const FormatSpec& spec, std::string& error);
   // A failed write, in the words every writer uses (a full disk, a read-only one), when
   // FFmpeg's code is a system error (AVERROR(errno) is -errno on POSIX).
   std::string writeFailed(int result) const {
@@ -346,6 +351,134 @@ void configureCodec(const FormatSpec& spec, AVCodecContext& codec, AVDictionary*
 
 }  // namespace
 
+namespace {
+
+// Why a video cannot be written at `path` with these figures, or empty. The folder is judged
+// by creating the temporary file in it (createTemporaryBeside, before any encoding): one
+// wording for every file the app writes (writeFailure).
+std::string openProblem(const std::string& path, const FormatSpec& spec, int width, int height,
+                        double fps) {
+  std::string problem = sizeProblem(spec, width, height);
+  if (problem.empty()) problem = fpsProblem(spec, fps);
+  struct stat target {};
+  if (problem.empty() && ::stat(path.c_str(), &target) == 0 && S_ISDIR(target.st_mode))
+    problem = "it is a folder";
+  return problem;
+}
+
+}  // namespace
+
+// The codec, found (the spec's encoder, else its fallback), configured and opened, and the
+// muxer that will hold its stream.
+bool VideoWriter::Encoder::openEncoder(const FormatSpec& spec, AVRational frameRate,
+                                       std::string& error) {
+  const AVCodec* found = avcodec_find_encoder_by_name(spec.encoder);
+  if (found == nullptr) found = avcodec_find_encoder(spec.fallback);
+  if (found == nullptr) {
+    error = cannot(std::string("this FFmpeg has no ") + spec.name + " encoder");
+    return false;
+  }
+  codec = avcodec_alloc_context3(found);
+  frame = av_frame_alloc();
+  packet = av_packet_alloc();
+  if (codec == nullptr || frame == nullptr || packet == nullptr) {
+    error = cannot("out of memory");
+    return false;
+  }
+  // The time base is one frame, so frame n has pts n.
+  codec->width = width;
+  codec->height = height;
+  codec->framerate = frameRate;
+  codec->time_base = av_inv_q(frameRate);
+
+  const int result = avformat_alloc_output_context2(&muxer, nullptr, spec.muxer, partial.c_str());
+  if (result < 0 || muxer == nullptr) {
+    error = cannot(std::string("no ") + spec.name + " muxer (" + ffmpegError(result) + ")");
+    return false;
+  }
+  // MP4 keeps codec headers in its sample description, not in the stream.
+  if (muxer->oformat->flags & AVFMT_GLOBALHEADER) codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+
+  AVDictionary* codecOptions = nullptr;
+  configureCodec(spec, *codec, codecOptions);
+  const int opened = avcodec_open2(codec, found, &codecOptions);
+  av_dict_free(&codecOptions);
+  if (opened < 0) {
+    error = cannot(std::string("the ") + spec.name + " encoder would not start (" +
+                   ffmpegError(opened) + ")");
+    return false;
+  }
+  return true;
+}
+
+// The stream in the muxer, the temporary file opened through FFmpeg, and the header written.
+bool VideoWriter::Encoder::openFile(const FormatSpec& spec, AVRational frameRate,
+                                    std::string& error) {
+  stream = avformat_new_stream(muxer, nullptr);
+  if (stream == nullptr) {
+    error = cannot("out of memory");
+    return false;
+  }
+  stream->time_base = codec->time_base;  // a hint; the muxer may choose its own
+  stream->avg_frame_rate = frameRate;
+  int result = avcodec_parameters_from_context(stream->codecpar, codec);
+  if (result >= 0) result = avio_open(&muxer->pb, partial.c_str(), AVIO_FLAG_WRITE);
+  if (result < 0) {
+    error = cannot(ffmpegError(result));
+    return false;
+  }
+  AVDictionary* muxerOptions = nullptr;
+  // Loop forever, as an animation on a web page is expected to. For MP4, the index goes
+  // first so that a player can start before the whole file has arrived.
+  if (spec.format == VideoFormat::Mp4) av_dict_set(&muxerOptions, "movflags", "+faststart", 0);
+  if (spec.format != VideoFormat::Mp4) av_dict_set(&muxerOptions, "loop", "0", 0);
+  result = avformat_write_header(muxer, &muxerOptions);
+  av_dict_free(&muxerOptions);
+  trailerDue = result >= 0;
+  if (result >= 0) result = writeError();
+  if (result < 0) {
+    error = cannot(ffmpegError(result));
+    return false;
+  }
+  return true;
+}
+
+// From the caller's RGBA to the encoder's pixels, and the frame they go into.
+bool VideoWriter::Encoder::openConverters(const FormatSpec& spec, std::string& error) {
+  // Alpha is dropped: RGB0 reads the fourth byte as padding (and a BGRA target gets 255).
+  // MP4 goes through packed BGR: swscale has fast paths from RGB0 to BGR24 and from BGR24 to
+  // yuv420p (the latter without SWS_ACCURATE_RND), 1.8 ms a 1280x800 frame in all against
+  // 3.3 for RGB0 to yuv420p directly, and the same pixels within 1 (its chroma is the mean
+  // of each 2x2 block, but in the last two rows, which take one pixel's).
+  const bool viaBgr = spec.format == VideoFormat::Mp4;
+  scaler = sws_getContext(width, height, viaBgr ? AV_PIX_FMT_BGR24 : AV_PIX_FMT_RGB0, width, height,
+                          spec.pixels, viaBgr ? SWS_BICUBIC : SWS_BICUBIC | SWS_ACCURATE_RND,
+                          nullptr, nullptr, nullptr);
+  if (viaBgr) {
+    packer = sws_getContext(width, height, AV_PIX_FMT_RGB0, width, height, AV_PIX_FMT_BGR24,
+                            SWS_POINT, nullptr, nullptr, nullptr);
+    packed.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3);
+  }
+  if (scaler == nullptr || (viaBgr && packer == nullptr)) {
+    error = cannot("no conversion from RGBA to the encoder's pixels");
+    return false;
+  }
+  if (spec.format == VideoFormat::Mp4) {
+    // The matrix the stream is tagged with (see configureCodec); swscale's default is BT.601.
+    const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
+    sws_setColorspaceDetails(scaler, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
+  }
+  frame->format = spec.pixels;
+  frame->width = width;
+  frame->height = height;
+  const int result = av_frame_get_buffer(frame, 0);
+  if (result < 0) {
+    error = cannot(ffmpegError(result));
+    return false;
+  }
+  return true;
+}
+
 bool VideoWriter::open(const std::string& path, int width, int height, double fps,
                        std::string& error) {
   if (encoder_) {
@@ -358,15 +491,7 @@ bool VideoWriter::open(const std::string& path, int width, int height, double fp
     return false;
   }
   const FormatSpec& spec = specOf(*format);
-  const std::string folder = folderOf(path);
-  std::string problem = sizeProblem(spec, width, height);
-  if (problem.empty()) problem = fpsProblem(spec, fps);
-  // The folder is judged by creating the temporary file in it (createTemporaryBeside, below,
-  // before any encoding): one wording for every file the app writes (writeFailure).
-  struct stat target {};
-  if (problem.empty() && ::stat(path.c_str(), &target) == 0 && S_ISDIR(target.st_mode))
-    problem = "it is a folder";
-  if (!problem.empty()) {
+  if (const std::string problem = openProblem(path, spec, width, height, fps); !problem.empty()) {
     error = "cannot write " + path + ": " + problem;
     return false;
   }
@@ -379,108 +504,14 @@ bool VideoWriter::open(const std::string& path, int width, int height, double fp
   e.format = spec.format;
   e.width = width;
   e.height = height;
-
-  removeStaleTemporaries(folder);
+  removeStaleTemporaries(folderOf(path));
   e.fd = createTemporaryBeside(path, e.partial, error);
   if (e.fd < 0) return false;
-
-  const AVCodec* codec = avcodec_find_encoder_by_name(spec.encoder);
-  if (codec == nullptr) codec = avcodec_find_encoder(spec.fallback);
-  if (codec == nullptr) {
-    error = e.cannot(std::string("this FFmpeg has no ") + spec.name + " encoder");
-    return false;
-  }
-  e.codec = avcodec_alloc_context3(codec);
-  e.frame = av_frame_alloc();
-  e.packet = av_packet_alloc();
-  if (e.codec == nullptr || e.frame == nullptr || e.packet == nullptr) {
-    error = e.cannot("out of memory");
-    return false;
-  }
-  // The time base is one frame, so frame n has pts n.
+  // Whatever fails from here, the Encoder's destructor closes and removes what was made.
   const AVRational frameRate = av_d2q(fps, 1001000);
-  e.codec->width = width;
-  e.codec->height = height;
-  e.codec->framerate = frameRate;
-  e.codec->time_base = av_inv_q(frameRate);
-
-  int result = avformat_alloc_output_context2(&e.muxer, nullptr, spec.muxer, e.partial.c_str());
-  if (result < 0 || e.muxer == nullptr) {
-    error = e.cannot(std::string("no ") + spec.name + " muxer (" + ffmpegError(result) + ")");
+  if (!e.openEncoder(spec, frameRate, error) || !e.openFile(spec, frameRate, error) ||
+      !e.openConverters(spec, error) || !e.startThread(error))
     return false;
-  }
-  // MP4 keeps codec headers in its sample description, not in the stream.
-  if (e.muxer->oformat->flags & AVFMT_GLOBALHEADER) e.codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
-
-  AVDictionary* codecOptions = nullptr;
-  configureCodec(spec, *e.codec, codecOptions);
-  result = avcodec_open2(e.codec, codec, &codecOptions);
-  av_dict_free(&codecOptions);
-  if (result < 0) {
-    error = e.cannot(std::string("the ") + spec.name + " encoder would not start (" +
-                     ffmpegError(result) + ")");
-    return false;
-  }
-
-  e.stream = avformat_new_stream(e.muxer, nullptr);
-  if (e.stream == nullptr) {
-    error = e.cannot("out of memory");
-    return false;
-  }
-  e.stream->time_base = e.codec->time_base;  // a hint; the muxer may choose its own
-  e.stream->avg_frame_rate = frameRate;
-  result = avcodec_parameters_from_context(e.stream->codecpar, e.codec);
-  if (result >= 0) result = avio_open(&e.muxer->pb, e.partial.c_str(), AVIO_FLAG_WRITE);
-  if (result < 0) {
-    error = e.cannot(ffmpegError(result));
-    return false;
-  }
-  AVDictionary* muxerOptions = nullptr;
-  // Loop forever, as an animation on a web page is expected to. For MP4, the index goes
-  // first so that a player can start before the whole file has arrived.
-  if (spec.format == VideoFormat::Mp4) av_dict_set(&muxerOptions, "movflags", "+faststart", 0);
-  if (spec.format != VideoFormat::Mp4) av_dict_set(&muxerOptions, "loop", "0", 0);
-  result = avformat_write_header(e.muxer, &muxerOptions);
-  av_dict_free(&muxerOptions);
-  e.trailerDue = result >= 0;
-  if (result >= 0) result = e.writeError();
-  if (result < 0) {
-    error = e.cannot(ffmpegError(result));
-    return false;
-  }
-
-  // Alpha is dropped: RGB0 reads the fourth byte as padding (and a BGRA target gets 255).
-  // MP4 goes through packed BGR: swscale has fast paths from RGB0 to BGR24 and from BGR24 to
-  // yuv420p (the latter without SWS_ACCURATE_RND), 1.8 ms a 1280x800 frame in all against
-  // 3.3 for RGB0 to yuv420p directly, and the same pixels within 1 (its chroma is the mean
-  // of each 2x2 block, but in the last two rows, which take one pixel's).
-  const bool viaBgr = spec.format == VideoFormat::Mp4;
-  e.scaler = sws_getContext(
-      width, height, viaBgr ? AV_PIX_FMT_BGR24 : AV_PIX_FMT_RGB0, width, height, spec.pixels,
-      viaBgr ? SWS_BICUBIC : SWS_BICUBIC | SWS_ACCURATE_RND, nullptr, nullptr, nullptr);
-  if (viaBgr) {
-    e.packer = sws_getContext(width, height, AV_PIX_FMT_RGB0, width, height, AV_PIX_FMT_BGR24,
-                              SWS_POINT, nullptr, nullptr, nullptr);
-    e.packed.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3);
-  }
-  if (e.scaler == nullptr || (viaBgr && e.packer == nullptr)) {
-    error = e.cannot("no conversion from RGBA to the encoder's pixels");
-    return false;
-  }
-  if (spec.format == VideoFormat::Mp4) {
-    // The matrix the stream is tagged with (see configureCodec); swscale's default is BT.601.
-    const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
-    sws_setColorspaceDetails(e.scaler, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
-  }
-  e.frame->format = spec.pixels;
-  e.frame->width = width;
-  e.frame->height = height;
-  result = av_frame_get_buffer(e.frame, 0);
-  if (result < 0) {
-    error = e.cannot(ffmpegError(result));
-    return false;
-  }
-  if (!e.startThread(error)) return false;
   encoder_ = std::move(encoder);
   return true;
 }
