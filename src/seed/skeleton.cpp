@@ -250,6 +250,8 @@ class Tracer {
     }
   }
 
+  // Every line between two nodes (or from a node back to itself), then the loops that have
+  // none.
   void traceEdges() {
     for (const std::size_t start : pixels_) {  // in pixel order, so that results never vary
       const int id = nodeOf(start);
@@ -264,40 +266,7 @@ class Tracer {
           continue;
         }
         if (mark_[q] & kVisited) continue;
-        Edge e;
-        e.pixels = {start, q};
-        e.node[0] = id;
-        mark_[q] |= kVisited;
-        std::size_t prev = start, cur = q;
-        for (;;) {
-          // A line pixel has two neighbours: the one we came from and the next. A node
-          // next to it ends the walk.
-          std::size_t next = 0;
-          int found = 0;  // 1: a line pixel, 2: a node
-          for (int j = 0; j < 8; ++j) {
-            const std::size_t r = step(cur, j);
-            if (!m_.value[r] || r == prev) continue;
-            if (nodeOf(r) >= 0) {
-              next = r;
-              found = 2;
-              break;
-            }
-            if (!found && !(mark_[r] & kVisited)) {
-              next = r;
-              found = 1;
-            }
-          }
-          if (!found) break;
-          e.pixels.push_back(next);
-          const int n = nodeOf(next);
-          if (n >= 0) {
-            e.node[1] = n;
-            break;
-          }
-          mark_[next] |= kVisited;
-          prev = cur;
-          cur = next;
-        }
+        Edge e = walkFromNode(start, q, id);
         // A two- or three-pixel hop from a junction back to itself is no line.
         if (e.node[1] == id && e.pixels.size() <= 4) continue;
         edges_.push_back(std::move(e));
@@ -306,31 +275,74 @@ class Tracer {
     // What is left are loops without any junction or end: circles, closed outlines.
     for (const std::size_t p : pixels_) {
       if ((mark_[p] & kVisited) || nodeOf(p) >= 0) continue;
-      Edge e;
-      e.pixels = {p};
-      mark_[p] |= kVisited;
-      std::size_t prev = p, cur = p;
-      for (;;) {
-        bool moved = false;
-        for (int j = 0; j < 8; ++j) {
-          const std::size_t r = step(cur, j);
-          if (!m_.value[r] || r == prev) continue;
-          if (r == p && e.pixels.size() >= 3) {
-            e.closed = true;
-            break;
-          }
-          if (!(mark_[r] & kVisited) && nodeOf(r) < 0) {
-            mark_[r] |= kVisited;
-            e.pixels.push_back(r);
-            prev = cur;
-            cur = r;
-            moved = true;
-            break;
-          }
+      edges_.push_back(walkLoop(p));
+    }
+  }
+
+  // The line that leaves node `id` at `start` through `first`, walked to the node it ends
+  // at (or to where it stops, a dead end the thinning left).
+  Edge walkFromNode(std::size_t start, std::size_t first, int id) {
+    Edge e;
+    e.pixels = {start, first};
+    e.node[0] = id;
+    mark_[first] |= kVisited;
+    std::size_t prev = start, cur = first;
+    for (;;) {
+      // A line pixel has two neighbours: the one we came from and the next. A node next to
+      // it ends the walk.
+      std::size_t next = 0;
+      int found = 0;  // 1: a line pixel, 2: a node
+      for (int j = 0; j < 8; ++j) {
+        const std::size_t r = step(cur, j);
+        if (!m_.value[r] || r == prev) continue;
+        if (nodeOf(r) >= 0) {
+          next = r;
+          found = 2;
+          break;
         }
-        if (e.closed || !moved) break;
+        if (!found && !(mark_[r] & kVisited)) {
+          next = r;
+          found = 1;
+        }
       }
-      edges_.push_back(std::move(e));
+      if (!found) return e;
+      e.pixels.push_back(next);
+      if (found == 2) {
+        e.node[1] = nodeOf(next);
+        return e;
+      }
+      mark_[next] |= kVisited;
+      prev = cur;
+      cur = next;
+    }
+  }
+
+  // The loop through `p`, a pixel of no node: walked round until it comes back to `p`
+  // (closed) or stops.
+  Edge walkLoop(std::size_t p) {
+    Edge e;
+    e.pixels = {p};
+    mark_[p] |= kVisited;
+    std::size_t prev = p, cur = p;
+    for (;;) {
+      bool moved = false;
+      for (int j = 0; j < 8; ++j) {
+        const std::size_t r = step(cur, j);
+        if (!m_.value[r] || r == prev) continue;
+        if (r == p && e.pixels.size() >= 3) {
+          e.closed = true;
+          return e;
+        }
+        if (!(mark_[r] & kVisited) && nodeOf(r) < 0) {
+          mark_[r] |= kVisited;
+          e.pixels.push_back(r);
+          prev = cur;
+          cur = r;
+          moved = true;
+          break;
+        }
+      }
+      if (!moved) return e;
     }
   }
 
