@@ -17,6 +17,7 @@
 #include "render/offscreen_gl.h"
 #include "render/render_image.h"
 #include "render/water_renderer.h"
+#include "replay/replay.h"
 #include "replay/time_lapse.h"
 #include "sim/fast_stepper.h"
 #include "sim/history.h"

@@ -17,6 +17,7 @@ add_executable(waterpaint_tests
 # waterpaint_seed and waterpaint_picture: test_fuzz_regressions.cpp replays the picture
 # fuzzer's inputs through seeding too.
 target_link_libraries(waterpaint_tests PRIVATE waterpaint_io waterpaint_seed waterpaint_picture
+  waterpaint_replay_core
   waterpaint_scenes
   GTest::gtest_main)
 target_compile_definitions(waterpaint_tests PRIVATE

@@ -7,6 +7,7 @@
 #include "app/sim_thread.h"
 #include "io/painting_file.h"
 #include "io/recovery.h"
+#include "replay/replay.h"
 #include "sim/history.h"
 #include "support/sdl_events.h"
 #include "test_util.h"

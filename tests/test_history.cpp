@@ -5,6 +5,7 @@
 #include "sim/history.h"
 
 #include "io/painting_file.h"
+#include "replay/replay.h"
 #include "sim/brush.h"
 #include "sim/stepper.h"
 #include "test_util.h"

@@ -2,6 +2,7 @@
 // bits, a replacement of the painting drops pending work, and a parameter change lands in
 // the history after the step it interrupted. ThreadSanitizer runs these (scripts/test).
 #include "app/sim_thread.h"
+#include "replay/replay.h"
 #include "sim/brush.h"
 #include "sim/reference_stepper.h"
 #include "test_util.h"

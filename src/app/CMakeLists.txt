@@ -23,7 +23,6 @@ add_library(waterpaint_app_core
   panels.cpp
   pointer_input.cpp
   recent_files.cpp
-  replay_player.cpp
   shortcuts.cpp
   sim_thread.cpp
   stroke.cpp

@@ -14,7 +14,7 @@
 #include "app/panels.h"
 #include "app/pointer_input.h"
 #include "app/recent_files.h"
-#include "app/replay_player.h"
+#include "replay/replay_player.h"
 #include "app/shortcuts.h"
 #include "app/sim_thread.h"
 #include "app/tool_bar.h"

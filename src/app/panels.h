@@ -6,7 +6,7 @@
 
 #include "app/contour_import.h"
 #include "app/method_panel.h"
-#include "app/replay_player.h"
+#include "replay/replay_player.h"
 #include "app/sim_thread.h"
 #include "app/view.h"
 #include "app/workspace.h"

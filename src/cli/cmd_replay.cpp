@@ -1,10 +1,11 @@
-// waterpaint-cli replay: a painting's history (sim/history.h) replayed, to check it
+// waterpaint-cli replay: a painting's history (replay/replay.h) replayed, to check it
 // against the saved water (--check), to re-flow it under other parameters (--params, into
 // a new painting), or to export it as a time-lapse video (-o OUT.mp4|.webp|.gif).
 #include "cli/commands.h"
 #include "io/painting_file.h"
 #include "render/offscreen_gl.h"
 #include "replay/reflow.h"
+#include "replay/replay.h"
 #include "replay/time_lapse.h"
 #include "sim/history.h"
 

@@ -1,5 +1,6 @@
 #include "replay/reflow.h"
 
+#include "replay/replay.h"
 #include "sim/history.h"
 
 #include <utility>

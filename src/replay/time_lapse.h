@@ -1,4 +1,4 @@
-// A painting's time-lapse: its history replayed (sim/history.h), each frame drawn by the
+// A painting's time-lapse: its history replayed (replay.h), each frame drawn by the
 // droplet renderer into an offscreen target in the current GL context (as `render` and
 // Export PNG draw), and encoded (video/video_writer.h). Frame by frame, so that the app
 // can show a progress bar and stay responsive, and cancel; the command line just loops.
@@ -7,6 +7,7 @@
 #include "model/document.h"
 #include "render/render_image.h"
 #include "render/water_renderer.h"
+#include "replay/replay.h"
 #include "sim/history.h"
 #include "video/video_writer.h"
 

@@ -1,4 +1,4 @@
-#include "app/replay_player.h"
+#include "replay/replay_player.h"
 
 #include "replay/time_lapse.h"
 

@@ -3,7 +3,7 @@
 // not touched: leaving the replay shows it as it was.
 #pragma once
 
-#include "sim/history.h"
+#include "replay/replay.h"
 
 #include <cstdint>
 #include <vector>
