@@ -19,13 +19,12 @@ constexpr std::uint32_t kListed = 1u << 31;  // see Node::cell (cells are fewer 
 // Phase-1 geometry, as fractions of d1 (see "Why a skipped pair is out of reach" below).
 constexpr double kSlackOfD1 = 0.25;  // how far i may move before its candidates go stale
 // The same for S8 within d2, where i moves little in its sweep (its springs reach only d2)
-// and a smaller reach means fewer particles tested per query: about 20 % faster than 0.25
-// on 20,000 scattered drops.
+// and a smaller reach means fewer particles tested per query (chosen by measurement:
+// docs/benchmarks.md, "The fast stepper's constants").
 constexpr double kLocalSlackOfD1 = 0.1;
 // The sweep grid's cells as a multiple of the query's reach: larger cells mean fewer cells
-// per query and more particles tested in them. A query then meets about four cells. On
-// 20,000 scattered drops (2026-12-16, both cohesions) 2.0 measured 20-25 % faster than
-// 0.75 and 0.5, and on the pool 10 %; 1.0 was between, 3.0 and 4.0 slower on the pool.
+// per query and more particles tested in them. A query then meets about four cells (chosen
+// by measurement, as above).
 constexpr double kCellOfReach = 2.0;
 // A same-region particle at most this many indices ahead is reached by testing every
 // particle in between directly, instead of asking the grid.
@@ -370,8 +369,7 @@ struct FastStepper::SweepGrid {
   // with |q − p_j|² < reach², as index << 32 | node, sorted by index (in s.candidates_,
   // which keeps the largest size it has needed). The test is written without branches
   // (each node is stored, and kept when it passes), as most nodes of dense water are
-  // tested and many pass. (Merging the sorted runs that cells give, instead of sorting,
-  // measured no faster.)
+  // tested and many pass.
   template <class Wanted>
   std::span<const std::uint64_t> gather(std::uint32_t last, const Vec2& q, double reach,
                                         Wanted wanted) {

@@ -331,10 +331,8 @@ void configureCodec(const FormatSpec& spec, AVCodecContext& codec, AVDictionary*
   codec.pix_fmt = spec.pixels;
   if (spec.format == VideoFormat::Mp4) {
     // crf 20: between x264's default 23 and 18, which is about visually lossless.
-    // "veryfast": the encoder's time is what the export adds to drawing (it should add at
-    // most 5 ms a frame to the render), and on a time-lapse of a 20,000-particle painting
-    // at 1280x800 x264 takes 5.6 ms a frame on one core against 11 for "fast", for a file
-    // no larger (a PSNR of 46 dB against the frames, 50 for "fast").
+    // "veryfast": the encoder's time is what the export adds to drawing, and it is half
+    // "fast"'s for a file no larger (docs/benchmarks.md, "Replay and time-lapse export").
     av_dict_set(&options, "crf", "20", 0);
     av_dict_set(&options, "preset", "veryfast", 0);
     // The writer's own thread calls the encoder; x264's threads besides it are worth their
@@ -447,9 +445,9 @@ bool VideoWriter::Encoder::openFile(const FormatSpec& spec, AVRational frameRate
 bool VideoWriter::Encoder::openConverters(const FormatSpec& spec, std::string& error) {
   // Alpha is dropped: RGB0 reads the fourth byte as padding (and a BGRA target gets 255).
   // MP4 goes through packed BGR: swscale has fast paths from RGB0 to BGR24 and from BGR24 to
-  // yuv420p (the latter without SWS_ACCURATE_RND), 1.8 ms a 1280x800 frame in all against
-  // 3.3 for RGB0 to yuv420p directly, and the same pixels within 1 (its chroma is the mean
-  // of each 2x2 block, but in the last two rows, which take one pixel's).
+  // yuv420p (the latter without SWS_ACCURATE_RND), nearly twice as fast as RGB0 to yuv420p
+  // directly for the same pixels within 1 (docs/benchmarks.md, "Replay and time-lapse
+  // export").
   const bool viaBgr = spec.format == VideoFormat::Mp4;
   scaler = sws_getContext(width, height, viaBgr ? AV_PIX_FMT_BGR24 : AV_PIX_FMT_RGB0, width, height,
                           spec.pixels, viaBgr ? SWS_BICUBIC : SWS_BICUBIC | SWS_ACCURATE_RND,
