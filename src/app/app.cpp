@@ -396,7 +396,7 @@ void App::answerMessage(bool saveAs) {
 // ---- replay, time-lapse, re-flow ------------------------------------------------------
 
 void App::startReplay() {
-  if (replay_ || busy() || video_) return;
+  if (replay_ || busy() || video_.running()) return;
   endAllStrokes();
   playAfterReplay_ = sim_->playing();
   sim_->setPlaying(false);
@@ -413,65 +413,19 @@ void App::leaveReplay() {
 }
 
 bool App::startVideoExport(const std::string& file) {
-  if (video_) return false;
+  if (video_.running()) return false;
   endAllStrokes();
   if (!sim_->playing()) sim_->waitIdle();
   TimeLapseOptions options;
   if (replay_) options.speed = replay_->speed;  // as the replay plays
   options.shading = shadingChoice_;             // drawn as the window draws
-  auto video = std::make_unique<TimeLapse>();
   std::string error;
-  if (!video->open(withoutHiddenPicture(session_.withLive(*sim_)), session_.folder(), file, options,
-                   error)) {
+  if (!video_.start(withoutHiddenPicture(session_.withLive(*sim_)), session_.folder(), file,
+                    options, error)) {
     showMessage("The time-lapse was not exported. " + error);
     return false;
   }
-  video_ = std::move(video);
-  videoPath_ = file;
   return true;
-}
-
-void App::cancelVideoExport() {
-  if (!video_) return;
-  video_->cancel();
-  video_.reset();
-}
-
-void App::exportSomeFrames() {
-  if (!video_) return;
-  // A few frames a UI frame: the window stays responsive, and Cancel is a click away.
-  const Uint64 start = SDL_GetTicks64();
-  std::string error;
-  while (!video_->done() && SDL_GetTicks64() - start < 40) {
-    if (!video_->next(error)) {
-      cancelVideoExport();
-      return showMessage("The time-lapse was not exported. " + error);
-    }
-  }
-  if (!video_->done()) return;
-  const std::uint64_t frames = video_->framesDone();
-  const bool ok = video_->finish(error);
-  video_.reset();
-  if (!ok) return showMessage("The time-lapse was not exported. " + error);
-  showMessage("The time-lapse is in " + videoPath_ + " (" + std::to_string(frames) + " frames).");
-}
-
-void App::drawVideoExport() {
-  if (!video_) return;
-  if (!ImGui::IsPopupOpen("Exporting")) ImGui::OpenPopup("Exporting");
-  if (ImGui::BeginPopupModal("Exporting", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    const auto total = video_->schedule().frames();
-    const auto done = video_->framesDone();
-    ImGui::Text("The time-lapse, frame %llu of %llu", static_cast<unsigned long long>(done),
-                static_cast<unsigned long long>(total));
-    ImGui::ProgressBar(static_cast<float>(done) / static_cast<float>(total),
-                       ImVec2(ImGui::GetFontSize() * 21, 0));
-    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
-      cancelVideoExport();
-      ImGui::CloseCurrentPopup();
-    }
-    ImGui::EndPopup();
-  }
 }
 
 void App::startReflow() {
@@ -817,8 +771,8 @@ bool App::overPanel(const Vec2& p) const {
 // ---- frame ----------------------------------------------------------------------------
 
 bool App::nothingToDraw() const {
-  return waited_ && !eventsThisFrame_ && !busy() && !video_ && !(replay_ && replay_->moving()) &&
-         sim_->current() == lastShown_;
+  return waited_ && !eventsThisFrame_ && !busy() && !video_.running() &&
+         !(replay_ && replay_->moving()) && sim_->current() == lastShown_;
 }
 
 void App::beginFrame() {
@@ -832,7 +786,8 @@ void App::endFrame() {
   lastFrame_ = now;
   if (!waited_) frameMs_ = frameMs_ == 0 ? ms : 0.9 * frameMs_ + 0.1 * ms;  // drawing time
 
-  exportSomeFrames();  // GL work of its own, before this frame's drawing
+  // The time-lapse's next frames: GL work of its own, before this frame's drawing.
+  if (const std::optional<std::string> ended = video_.work()) showMessage(*ended);
   if (replay_) replay_->update(ms / 1000.0);
   ImGui::NewFrame();
   buildUi();
@@ -855,7 +810,7 @@ void App::endFrame() {
   window_.present();
   keepPaintingSafe();
   const bool still = !sim_->playing() && !input_.active() && !busy() && !eventsThisFrame_ &&
-                     f.current == lastShown_ && !ImGui::IsAnyItemActive() && !video_ &&
+                     f.current == lastShown_ && !ImGui::IsAnyItemActive() && !video_.running() &&
                      !(replay_ && replay_->moving());
   quietFrames_ = still ? quietFrames_ + 1 : 0;
   lastShown_ = f.current;
@@ -887,7 +842,7 @@ void App::buildUi() {
   drawHelpWindow(&helpOpen_, [this] { panelRects_.note(); });
   drawReplay();
   jobs_.draw();
-  drawVideoExport();
+  video_.draw();
   drawModals();
   hoverOnCanvas_ = !panelsTake(hover_) && hover_.x() > -1e8;
   if (const auto drop = input_.dropPreview(seconds())) {

@@ -14,14 +14,15 @@
 #include "app/panels.h"
 #include "app/pointer_input.h"
 #include "app/recent_files.h"
-#include "replay/replay_player.h"
 #include "app/shortcuts.h"
 #include "app/sim_thread.h"
 #include "app/tool_bar.h"
+#include "app/video_export.h"
 #include "app/view.h"
 #include "app/window.h"
 #include "app/workspace.h"
 #include "render/water_renderer.h"
+#include "replay/replay_player.h"
 #include "replay/time_lapse.h"
 
 #include <SDL.h>
@@ -203,8 +204,8 @@ class App {
   // extension) at the canvas size, drawn frame by frame behind a progress bar that can be
   // cancelled; a cancelled or failed export leaves no file.
   bool startVideoExport(const std::string& file);
-  bool exportingVideo() const { return video_ != nullptr; }
-  void cancelVideoExport();
+  bool exportingVideo() const { return video_.running(); }
+  void cancelVideoExport() { video_.cancel(); }
   // The Method panel's re-flow: the whole history replayed under the parameters now in
   // effect, as a new, untitled painting (asking first about unsaved changes); the old file
   // is left as it is.
@@ -227,8 +228,6 @@ class App {
   // Each frame: the autosave when due, and the user told when the autosave cannot write or
   // another program replaced or deleted the painting's file (looked at every second).
   void keepPaintingSafe();
-  void drawVideoExport();
-  void exportSomeFrames();  // the next frames of a video export, for a few milliseconds
   void startReflow();
 
   void handleKey(const SDL_KeyboardEvent& key);  // through the shortcuts' table
@@ -268,8 +267,7 @@ class App {
   ContourImport import_;
   std::unique_ptr<ReplayPlayer> replay_;
   bool playAfterReplay_ = false;
-  std::unique_ptr<TimeLapse> video_;
-  std::string videoPath_;
+  VideoExport video_;
   std::string recoveryFolder_;
   std::vector<RecoveryInfo> orphans_;
   std::string offeredLast_;     // the painting offered at start (answerOfferedLast)
