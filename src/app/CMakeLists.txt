@@ -26,6 +26,7 @@ add_library(waterpaint_app_core
   recent_files.cpp
   shortcuts.cpp
   sim_thread.cpp
+  startup_prompts.cpp
   stroke.cpp
   theme.cpp
   view.cpp

@@ -155,13 +155,10 @@ void App::start(const std::string& file) {
     }
   }
   loadIntoSim();
-  // A painting a crashed or killed Waterpaint left behind is offered back (drawModals).
-  orphans_ = findOrphanedRecoveries(recoveryFolder_);
-  // Started without a painting: the last one worked on is offered (after the question
-  // about a crashed one, which comes first).
-  std::error_code ec;
-  if (file.empty() && !recent_->files().empty() && fs::exists(recent_->files().front(), ec))
-    offeredLast_ = recent_->files().front();
+  // A painting a crashed or killed Waterpaint left behind is offered back, and, started
+  // without a painting, the last one worked on (drawModals).
+  prompts_.find(recoveryFolder_,
+                file.empty() && !recent_->files().empty() ? recent_->files().front() : "");
 }
 
 void App::opened() {
@@ -243,19 +240,19 @@ void App::usePicture(const std::string& file) {
 }
 
 void App::answerOfferedLast(bool open) {
-  if (offeredLast_.empty()) return;
-  const std::string file = std::move(offeredLast_);
-  offeredLast_.clear();
+  if (prompts_.offeredLast().empty()) return;
+  const std::string file = prompts_.offeredLast();
+  prompts_.dropOfferedLast();
   if (open) openRecent(file);
 }
 
 void App::answerRestore(bool restore) {
-  if (orphans_.empty()) return;
+  if (!prompts_.recovery()) return;
   if (restore) {
     Document d;
     RecoveryInfo info;
     std::string error;
-    if (loadRecovery(orphans_.front().path, d, info, error)) {
+    if (loadRecovery(prompts_.recovery()->path, d, info, error)) {
       session_.adopt(std::move(d), info.originalPath, false);  // not in its file yet
       loadIntoSim();
       // Ours now: written to this process's recovery file before the old one goes.
@@ -268,11 +265,7 @@ void App::answerRestore(bool restore) {
       return;  // the recovery file stays for another try
     }
   }
-  for (const RecoveryInfo& orphan : orphans_) {
-    std::error_code ignored;
-    fs::remove(orphan.path, ignored);
-  }
-  orphans_.clear();
+  prompts_.dropRecoveries();
 }
 
 bool App::exportPng(const std::string& file, double scale) {
@@ -957,39 +950,11 @@ void App::drawReplay() {
 void App::drawModals() {
   files_->drawUnsavedQuestion();
 
-  if (!orphans_.empty() && !askingUnsaved() && !ImGui::IsPopupOpen("Restore painting")) {
-    ImGui::OpenPopup("Restore painting");
-  }
-  if (ImGui::BeginPopupModal("Restore painting", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    const std::string& from = orphans_.empty() ? std::string() : orphans_.front().path;
-    ImGui::TextUnformatted("Waterpaint did not close properly last time.");
-    ImGui::Text("Its painting was kept in %s.", from.c_str());
-    ImGui::TextUnformatted("Restore it? (Discard deletes it.)");
-    if (ImGui::Button("Restore")) answerRestore(true);
-    ImGui::SameLine();
-    if (ImGui::Button("Discard")) answerRestore(false);
-    if (orphans_.empty()) ImGui::CloseCurrentPopup();
-    ImGui::EndPopup();
-  }
-
-  if (!offeredLast_.empty() && orphans_.empty() && !askingUnsaved() &&
-      !ImGui::IsPopupOpen("Welcome back")) {
-    ImGui::OpenPopup("Welcome back");
-  }
-  if (ImGui::BeginPopupModal("Welcome back", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    const std::string name = fs::path(offeredLast_).filename().string();
-    ImGui::Text("Last time you worked on %s.", name.c_str());
-    ImGui::TextDisabled("%s", offeredLast_.c_str());
-    if (ImGui::Button(("Open " + name + " (Enter)").c_str()) ||
-        ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter)))
-      answerOfferedLast(true);
-    ImGui::SameLine();
-    // Escape, as in every other question: the demo painting stays.
-    if (ImGui::Button("Not now") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
-      answerOfferedLast(false);
-    if (offeredLast_.empty()) ImGui::CloseCurrentPopup();
-    ImGui::EndPopup();
-  }
+  prompts_.draw(askingUnsaved(), [this](StartupPrompts::Answer answer) {
+    using A = StartupPrompts::Answer;
+    if (answer == A::Restore || answer == A::Discard) answerRestore(answer == A::Restore);
+    if (answer == A::OpenLast || answer == A::NotNow) answerOfferedLast(answer == A::OpenLast);
+  });
 
   drawQuestion(
       "Picture from elsewhere", !askingUnsaved(), [this] { return askingOutside_; },

@@ -16,6 +16,7 @@
 #include "app/recent_files.h"
 #include "app/shortcuts.h"
 #include "app/sim_thread.h"
+#include "app/startup_prompts.h"
 #include "app/tool_bar.h"
 #include "app/video_export.h"
 #include "app/view.h"
@@ -106,7 +107,7 @@ class App {
   void openRecent(const std::string& file);
   // Started without a painting, the last one opened or saved is offered ("Welcome back"):
   // its path while the question is up, else empty; open: as File > Open Recent.
-  const std::string& offeredLast() const { return offeredLast_; }
+  const std::string& offeredLast() const { return prompts_.offeredLast(); }
   void answerOfferedLast(bool open);
   // A painting opened without its underlay picture: what is missing and where it was looked
   // for, while the question "Picture missing" is up (else empty). Locate opens the browser
@@ -179,7 +180,7 @@ class App {
   bool idle() const { return quietFrames_ >= kQuietFrames; }
   // After a crash: the recovery files left behind, newest first, and the question whether
   // to restore the newest one (asked at start).
-  bool askingRestore() const { return !orphans_.empty(); }
+  bool askingRestore() const { return prompts_.recovery() != nullptr; }
   // A big open or save running in the background (the progress bar is up).
   bool busy() const { return jobs_.busy(); }
   void answerRestore(bool restore);
@@ -269,8 +270,7 @@ class App {
   bool playAfterReplay_ = false;
   VideoExport video_;
   std::string recoveryFolder_;
-  std::vector<RecoveryInfo> orphans_;
-  std::string offeredLast_;     // the painting offered at start (answerOfferedLast)
+  StartupPrompts prompts_;      // the recovery offered and the last painting, at start
   std::string missingPicture_;  // answerMissingPicture
   // The opened painting's picture (resolveUnderlay), outside its folder and not agreed to:
   // not drawn, however the painting names it (Save As elsewhere renames it).
