@@ -439,7 +439,7 @@ TEST_F(AppTest, SymmetryLaysEveryStrokeAtItsCopies) {
   EXPECT_EQ(four.position[2], Vec2(700, 370));
   EXPECT_EQ(four.position[3], Vec2(580, 370));
   // Saved with the painting.
-  ASSERT_TRUE(app().saveAs(dir_.file("sym.wpaint")));
+  ASSERT_TRUE(app().files().saveAs(dir_.file("sym.wpaint")));
   Document saved;
   std::string error;
   ASSERT_TRUE(loadDocument(dir_.file("sym.wpaint"), saved, error)) << error;
@@ -768,10 +768,10 @@ TEST_F(AppTest, SavingOrQuittingCleanlyLeavesNoRecoveryFile) {
 
   drag(Vec2(450, 500), Vec2(850, 500), 10);
   ASSERT_TRUE(waitForAutosave());
-  app().requestQuit();
+  app().files().request(FileCommands::Command::Quit);
   frame();
-  ASSERT_TRUE(app().askingUnsaved());
-  app().answerUnsaved(UnsavedAnswer::Discard);
+  ASSERT_TRUE(app().files().askingUnsaved());
+  app().files().answerUnsaved(UnsavedAnswer::Discard);
   EXPECT_FALSE(app().running());
   EXPECT_FALSE(std::filesystem::exists(app().autosaver().path()));
 }
@@ -858,14 +858,14 @@ TEST_F(AppTest, AnImportedPictureTravelsInsideThePainting) {
   for (int k = 0; k < 4; ++k) drag(Vec2(480 + 60 * k, 560), Vec2(510 + 60 * k, 620), 4);
   app().undo();
   EXPECT_GE(app().session().undo.undoCount(), 3u);
-  ASSERT_TRUE(app().save());
+  ASSERT_TRUE(app().files().save());
   const std::string text = test::readText(dir_.file("p.json"));
   const std::size_t first = text.find("\"base64\"");
   ASSERT_NE(first, std::string::npos);
   EXPECT_EQ(text.find("\"base64\"", first + 1), std::string::npos) << "the picture once";
 
   std::filesystem::remove(dir_.file("circles.png"));
-  app().openPainting(dir_.file("p.json"));
+  app().files().request(FileCommands::Command::Open, dir_.file("p.json"));
   frames(3);
   EXPECT_EQ(app().missingPicture(), "") << "carried: nothing is missing";
   ASSERT_TRUE(app().session().document.sheet.picture);
@@ -901,28 +901,28 @@ TEST_F(AppTest, ATypedFileNameAndEnterOpenAndImport) {
 
   key(SDLK_o, KMOD_LCTRL);
   frames(2);
-  ASSERT_TRUE(app().browsing());
+  ASSERT_TRUE(app().files().browsing());
   typeText("other.json");
   frame();
   key(SDLK_RETURN, 0);  // down and up within one frame
   frames(3);
-  EXPECT_FALSE(app().browsing());
+  EXPECT_FALSE(app().files().browsing());
   EXPECT_EQ(app().session().path, dir_.file("other.json"));
   EXPECT_EQ(water().size(), 2u);
 
-  app().browseToImport();
+  app().files().browseToImport();
   frames(2);
-  ASSERT_TRUE(app().browsing());
+  ASSERT_TRUE(app().files().browsing());
   typeText("pictures");
   frame();
   key(SDLK_RETURN, 0);
   frames(2);
-  ASSERT_TRUE(app().browsing()) << "into the folder, still browsing";
+  ASSERT_TRUE(app().files().browsing()) << "into the folder, still browsing";
   typeText("fish.png");
   frame();
   key(SDLK_RETURN, 0);
   frames(3);
-  EXPECT_FALSE(app().browsing());
+  EXPECT_FALSE(app().files().browsing());
   EXPECT_TRUE(app().contourImport().active()) << app().message();
   EXPECT_GT(app().contourImport().preview().particleCount(), 20u);
 }
@@ -932,9 +932,9 @@ TEST_F(AppTest, ATypedFileNameAndEnterOpenAndImport) {
 TEST_F(AppTest, OpenRecentReopensAndDropsWhatIsGone) {
   startEmpty(dir_.file("first.json"));
   drag(Vec2(450, 300), Vec2(650, 300), 5);
-  ASSERT_TRUE(app().save());
+  ASSERT_TRUE(app().files().save());
   frames(2);
-  ASSERT_TRUE(app().saveAs(dir_.file("second.json")));
+  ASSERT_TRUE(app().files().saveAs(dir_.file("second.json")));
   frames(2);
   const std::vector<std::string> both = {dir_.file("second.json"), dir_.file("first.json")};
   EXPECT_EQ(app().recentFiles().files(), both);
@@ -963,7 +963,7 @@ TEST_F(AppTest, OpenRecentReopensAndDropsWhatIsGone) {
 TEST_F(AppTest, TheLastPaintingIsOfferedAtStart) {
   startEmpty(dir_.file("yesterday.json"));
   drag(Vec2(450, 300), Vec2(650, 300), 5);
-  ASSERT_TRUE(app().save());
+  ASSERT_TRUE(app().files().save());
   frames(2);
   const std::size_t painted = water().size();
   ASSERT_GT(painted, 0u);
@@ -1069,7 +1069,7 @@ TEST_F(AppTest, BigFilesOpenAndSaveBehindAProgressBar) {
   std::string error;
   ASSERT_TRUE(saveDocument(file, d, error)) << error;
   startEmpty(dir_.file("p.json"));
-  app().openPainting(file);
+  app().files().request(FileCommands::Command::Open, file);
   EXPECT_TRUE(app().busy());
   for (int i = 0; i < 500 && app().busy(); ++i) frame();
   ASSERT_FALSE(app().busy());
@@ -1089,7 +1089,7 @@ TEST_F(AppTest, BigFilesOpenAndSaveBehindAProgressBar) {
 
   // A big file that cannot be read says why and keeps the painting.
   test::writeText(dir_.file("bad.json"), "{ not json");
-  app().openPainting(dir_.file("bad.json"));
+  app().files().request(FileCommands::Command::Open, dir_.file("bad.json"));
   for (int i = 0; i < 500 && app().busy(); ++i) frame();
   frames(2);
   EXPECT_NE(app().message().find("not valid JSON"), std::string::npos) << app().message();
@@ -1111,7 +1111,7 @@ TEST_F(AppTest, AFileThatCannotBeOpenedSaysWhyAndKeepsThePainting) {
   app().session().dirty = false;  // so the open is not held by the unsaved-changes question
   const std::string bad = dir_.file("bad.json");
   test::writeText(bad, "{\"format\": \"waterpaint\", \"version\": 1, \"particles\": [1, 2");
-  app().openPainting(bad);
+  app().files().request(FileCommands::Command::Open, bad);
   frames(2);
   EXPECT_NE(app().message().find("bad.json"), std::string::npos) << app().message();
   EXPECT_TRUE(test::sameBits(water(), before));
@@ -1131,7 +1131,7 @@ TEST_F(AppTest, APaintingWhosePictureIsMissingOpensWithItsWaterAndOffersToLocate
   ASSERT_TRUE(saveDocument(dir_.file("sent.json"), d, error)) << error;
   auto openSent = [&] {
     app().session().dirty = false;
-    app().openPainting(dir_.file("sent.json"));
+    app().files().request(FileCommands::Command::Open, dir_.file("sent.json"));
     frames(3);
     EXPECT_EQ(app().session().path, dir_.file("sent.json"));
     EXPECT_TRUE(test::sameBits(water(), d.painting.water));
@@ -1145,7 +1145,7 @@ TEST_F(AppTest, APaintingWhosePictureIsMissingOpensWithItsWaterAndOffersToLocate
   frames(2);
   EXPECT_EQ(app().missingPicture(), "");
   EXPECT_FALSE(app().session().dirty);
-  app().saveAs(dir_.file("resaved.json"));
+  app().files().saveAs(dir_.file("resaved.json"));
   frames(2);
   Document back;
   ASSERT_TRUE(loadDocument(dir_.file("resaved.json"), back, error)) << error;
@@ -1158,12 +1158,12 @@ TEST_F(AppTest, APaintingWhosePictureIsMissingOpensWithItsWaterAndOffersToLocate
   openSent();
   app().answerMissingPicture(App::PictureAnswer::Locate);
   frames(2);
-  ASSERT_TRUE(app().browsing());
+  ASSERT_TRUE(app().files().browsing());
   typeText("found/fish.png");
   frame();
   key(SDLK_RETURN, 0);
   frames(3);
-  EXPECT_FALSE(app().browsing());
+  EXPECT_FALSE(app().files().browsing());
   EXPECT_EQ(app().session().document.sheet.underlay, "found/fish.png");
   EXPECT_TRUE(app().session().dirty);
   EXPECT_EQ(app().message(), "");
@@ -1198,7 +1198,7 @@ TEST_F(AppTest, APictureOutsideThePaintingsFolderIsShownOnlyOnceAgreed) {
   test::OpenWatch watch(dir_.file("photo.png"));
   ASSERT_TRUE(watch.watching());
   app().session().dirty = false;
-  app().openPainting(dir_.file("art/sent.json"));
+  app().files().request(FileCommands::Command::Open, dir_.file("art/sent.json"));
   frames(3);
   EXPECT_EQ(app().session().path, dir_.file("art/sent.json"));
   EXPECT_EQ(app().outsidePicture(), dir_.file("photo.png"));
@@ -1243,15 +1243,15 @@ TEST_F(AppTest, OpeningWithUnsavedChangesAsksFirst) {
   std::string error;
   ASSERT_TRUE(saveDocument(other, d, error)) << error;
 
-  app().openPainting(other);
+  app().files().request(FileCommands::Command::Open, other);
   frames(2);
-  ASSERT_TRUE(app().askingUnsaved());
+  ASSERT_TRUE(app().files().askingUnsaved());
   EXPECT_GT(water().size(), 1u);  // nothing opened yet
-  app().answerUnsaved(UnsavedAnswer::Cancel);
+  app().files().answerUnsaved(UnsavedAnswer::Cancel);
   EXPECT_GT(water().size(), 1u);
 
-  app().openPainting(other);
-  app().answerUnsaved(UnsavedAnswer::Discard);
+  app().files().request(FileCommands::Command::Open, other);
+  app().files().answerUnsaved(UnsavedAnswer::Discard);
   frames(1);
   EXPECT_EQ(water().size(), 1u);
   EXPECT_EQ(app().session().path, other);
@@ -1269,13 +1269,13 @@ TEST_F(AppTest, CtrlOWithUnsavedChangesAsksOnce) {
   drag(Vec2(450, 300), Vec2(650, 300), 5);
   key(SDLK_o, KMOD_LCTRL);
   frames(2);
-  ASSERT_TRUE(app().askingUnsaved());
-  app().answerUnsaved(UnsavedAnswer::Discard);
+  ASSERT_TRUE(app().files().askingUnsaved());
+  app().files().answerUnsaved(UnsavedAnswer::Discard);
   frames(2);
-  ASSERT_TRUE(app().browsing());
-  app().fileChosen(FileBrowser::Purpose::Open, other);
+  ASSERT_TRUE(app().files().browsing());
+  app().files().fileChosen(FileBrowser::Purpose::Open, other);
   frames(2);
-  EXPECT_FALSE(app().askingUnsaved()) << "asked again";
+  EXPECT_FALSE(app().files().askingUnsaved()) << "asked again";
   EXPECT_EQ(app().session().path, other);
   EXPECT_EQ(water().size(), 1u);
 }
@@ -1287,32 +1287,32 @@ TEST_F(AppTest, SavingAnUntitledPaintingFromTheUnsavedQuestionThenGoesOn) {
   startEmpty(dir_.file("p.json"));
   app().session().path.clear();  // never saved
   drag(Vec2(450, 300), Vec2(650, 300), 5);
-  app().requestQuit();
-  ASSERT_TRUE(app().askingUnsaved());
-  app().answerUnsaved(UnsavedAnswer::Save);
+  app().files().request(FileCommands::Command::Quit);
+  ASSERT_TRUE(app().files().askingUnsaved());
+  app().files().answerUnsaved(UnsavedAnswer::Save);
   frames(2);
-  ASSERT_TRUE(app().browsing());
+  ASSERT_TRUE(app().files().browsing());
   // K is what ImGuiKey_Escape's number is as a scancode: typing it in a file name
   // cancelled the browser once.
   holdKey(SDLK_k);
-  EXPECT_TRUE(app().browsing());
+  EXPECT_TRUE(app().files().browsing());
   holdKey(SDLK_ESCAPE);
-  EXPECT_FALSE(app().browsing());
+  EXPECT_FALSE(app().files().browsing());
   EXPECT_TRUE(app().running());
-  EXPECT_TRUE(app().saveAs(dir_.file("later.json")));  // saved some other way: no quit
+  EXPECT_TRUE(app().files().saveAs(dir_.file("later.json")));  // saved some other way: no quit
   frames(2);
   EXPECT_TRUE(app().running());
 
   app().session().path.clear();
   drag(Vec2(450, 500), Vec2(650, 500), 5);
   const Particles painted = water();
-  app().requestQuit();
-  ASSERT_TRUE(app().askingUnsaved());
-  app().answerUnsaved(UnsavedAnswer::Save);
+  app().files().request(FileCommands::Command::Quit);
+  ASSERT_TRUE(app().files().askingUnsaved());
+  app().files().answerUnsaved(UnsavedAnswer::Save);
   frames(2);
-  ASSERT_TRUE(app().browsing());
+  ASSERT_TRUE(app().files().browsing());
   EXPECT_TRUE(app().running()) << "not before the painting is saved";
-  app().fileChosen(FileBrowser::Purpose::Save, dir_.file("named.json"));
+  app().files().fileChosen(FileBrowser::Purpose::Save, dir_.file("named.json"));
   EXPECT_FALSE(app().running());
   Document saved;
   std::string error;
@@ -1329,9 +1329,9 @@ TEST_F(AppTest, SaveAddsWpaintAndBothKindsOfPaintingOpen) {
   startEmpty(dir_.file("p.json"));
   drag(Vec2(450, 300), Vec2(650, 300), 5);
   const Particles painted = water();
-  app().browseToSaveAs();
+  app().files().browseToSaveAs();
   frames(2);
-  ASSERT_TRUE(app().browsing());
+  ASSERT_TRUE(app().files().browsing());
   for (std::size_t k = 0; k < std::string("p.json").size(); ++k) {  // the name offered, gone
     key(SDLK_BACKSPACE, 0);
     frame();
@@ -1340,7 +1340,7 @@ TEST_F(AppTest, SaveAddsWpaintAndBothKindsOfPaintingOpen) {
   frame();
   key(SDLK_RETURN, 0);
   frames(3);
-  EXPECT_FALSE(app().browsing());
+  EXPECT_FALSE(app().files().browsing());
   EXPECT_EQ(app().session().path, dir_.file("drops.wpaint"));
   Document saved;
   std::string error;
@@ -1353,7 +1353,7 @@ TEST_F(AppTest, SaveAddsWpaintAndBothKindsOfPaintingOpen) {
   app().session().dirty = false;
   key(SDLK_o, KMOD_LCTRL);
   frames(2);
-  ASSERT_TRUE(app().browsing());
+  ASSERT_TRUE(app().files().browsing());
   typeText("drops.wpaint");
   frame();
   key(SDLK_RETURN, 0);
@@ -1456,7 +1456,7 @@ TEST_F(AppTest, FitToWindowLeavesThePanelsAreaFree) {
   d.painting.water = test::makeWater({{100, 100, 0}});
   std::string error;
   ASSERT_TRUE(saveDocument(file, d, error)) << error;
-  app().openPainting(file);
+  app().files().request(FileCommands::Command::Open, file);
   frames(2);
   checkFitted("opened");
 }
@@ -1561,37 +1561,37 @@ TEST_F(AppTest, AtUiScaleTwoTheTextAndTheBarsAreTwiceAsLarge) {
 TEST_F(AppTest, SaveAsFromTheShortcutAndTheMenuIsOneCommand) {
   const std::string file = dir_.file("p.json");
   startEmpty(file);
-  ASSERT_TRUE(app().saveAs(file));
+  ASSERT_TRUE(app().files().saveAs(file));
   key(SDLK_s, KMOD_LCTRL | KMOD_LSHIFT);
   frames(2);
-  ASSERT_TRUE(app().browsing());
+  ASSERT_TRUE(app().files().browsing());
   const FileBrowser& browser = app().files().browser();
   EXPECT_EQ(browser.purpose(), FileBrowser::Purpose::Save);
   EXPECT_EQ(browser.folder(), std::filesystem::path(file).parent_path().string());
   EXPECT_EQ(browser.fileName(), "p.json");
   holdKey(SDLK_ESCAPE);
-  ASSERT_FALSE(app().browsing());
+  ASSERT_FALSE(app().files().browsing());
 
-  app().browseToSaveAs();  // what File > Save As... calls
+  app().files().browseToSaveAs();  // what File > Save As... calls
   frames(2);
-  ASSERT_TRUE(app().browsing());
+  ASSERT_TRUE(app().files().browsing());
   EXPECT_EQ(browser.folder(), std::filesystem::path(file).parent_path().string());
   EXPECT_EQ(browser.fileName(), "p.json");
-  app().fileChosen(FileBrowser::Purpose::Save, dir_.file("copy.json"));  // as its OK does
+  app().files().fileChosen(FileBrowser::Purpose::Save, dir_.file("copy.json"));  // as its OK does
   EXPECT_EQ(app().session().path, dir_.file("copy.json"));
   EXPECT_TRUE(std::filesystem::exists(dir_.file("copy.json")));
   holdKey(SDLK_ESCAPE);  // the browser, still up (its OK was not pressed), goes
-  ASSERT_FALSE(app().browsing());
+  ASSERT_FALSE(app().files().browsing());
 
   app().session().path.clear();  // never saved: Save and Save As ask alike
-  app().save();
+  app().files().save();
   frames(2);
-  ASSERT_TRUE(app().browsing());
+  ASSERT_TRUE(app().files().browsing());
   const std::string saveFolder = browser.folder(), saveName = browser.fileName();
   holdKey(SDLK_ESCAPE);
   key(SDLK_s, KMOD_LCTRL | KMOD_LSHIFT);
   frames(2);
-  ASSERT_TRUE(app().browsing());
+  ASSERT_TRUE(app().files().browsing());
   EXPECT_EQ(browser.folder(), saveFolder);
   EXPECT_EQ(browser.fileName(), saveName);
   EXPECT_EQ(saveName, "painting.wpaint");
@@ -1659,7 +1659,7 @@ TEST_F(AppTest, AFailedSaveSaysSoAndKeepsThePainting) {
   startEmpty(dir_.file("p.json"));
   drag(Vec2(450, 300), Vec2(650, 300), 5);
   const Particles before = water();
-  EXPECT_FALSE(app().saveAs(dir_.file("no-such-folder/p.json")));
+  EXPECT_FALSE(app().files().saveAs(dir_.file("no-such-folder/p.json")));
   EXPECT_FALSE(app().message().empty());
   EXPECT_TRUE(app().session().dirty);
   EXPECT_TRUE(test::sameBits(water(), before));
@@ -1690,9 +1690,9 @@ TEST_F(AppTest, SavingIntoAReadOnlyFolderSaysWhyAndOffersSaveAs) {
   key(SDLK_s, static_cast<Uint16>(KMOD_LCTRL | KMOD_LSHIFT));
   frames(2);
   EXPECT_TRUE(app().message().empty());
-  ASSERT_TRUE(app().browsing());
+  ASSERT_TRUE(app().files().browsing());
   EXPECT_EQ(app().files().browser().purpose(), FileBrowser::Purpose::Save);
-  app().fileChosen(FileBrowser::Purpose::Save, dir_.file("p.wpaint"));
+  app().files().fileChosen(FileBrowser::Purpose::Save, dir_.file("p.wpaint"));
   frame();
   EXPECT_FALSE(app().session().dirty);
   Document saved;
@@ -2060,12 +2060,12 @@ TEST_F(AppTest, ADialogOpenedMidStrokeEndsTheStroke) {
   strokeWithMouseAndFinger(6);
   key(SDLK_o, KMOD_LCTRL);
   frame();
-  ASSERT_TRUE(app().askingUnsaved());
+  ASSERT_TRUE(app().files().askingUnsaved());
   moveOnAndExpectNoPaint(6, "under the dialog");
   EXPECT_EQ(app().session().undo.undoCount(), 1u);
   key(SDLK_ESCAPE, 0);  // Escape is Cancel, however quickly it is pressed and released
   frames(2);
-  EXPECT_FALSE(app().askingUnsaved());
+  EXPECT_FALSE(app().files().askingUnsaved());
   expectTheNextStrokePaints(2);
 }
 
@@ -2085,7 +2085,7 @@ TEST_F(AppTest, TheCohesionChoiceIsOneUndoStepAndIsSaved) {
   key(SDLK_y, KMOD_LCTRL);
   frame();
   EXPECT_EQ(app().sim().current()->params.cohesion, Cohesion::Unbounded);
-  ASSERT_TRUE(app().saveAs(dir_.file("p.json")));
+  ASSERT_TRUE(app().files().saveAs(dir_.file("p.json")));
   Document saved;
   std::string error;
   ASSERT_TRUE(loadDocument(dir_.file("p.json"), saved, error)) << error;
@@ -2165,7 +2165,7 @@ TEST_F(AppTest, UndoStepsRedoUndoKeepsTheHistoryWhole) {
   frame();
   app().sim().waitIdle();
   expectReplayGivesTheLiveState(app().sim(), "and redo again");
-  ASSERT_TRUE(app().saveAs(dir_.file("p.json"))) << app().message();
+  ASSERT_TRUE(app().files().saveAs(dir_.file("p.json"))) << app().message();
 }
 
 TEST_F(AppTest, AHistoryMadeInTheAppReplaysToWhatIsOnScreen) {
@@ -2203,7 +2203,7 @@ TEST_F(AppTest, AHistoryMadeInTheAppReplaysToWhatIsOnScreen) {
   expectReplayGivesTheLiveState(app().sim(), "after a stroke following the undos");
 
   // Saved and read back, the file's history replays to the file's water.
-  ASSERT_TRUE(app().saveAs(dir_.file("p.json")));
+  ASSERT_TRUE(app().files().saveAs(dir_.file("p.json")));
   Document saved;
   std::string error;
   ASSERT_TRUE(loadDocument(dir_.file("p.json"), saved, error)) << error;
@@ -2256,8 +2256,8 @@ TEST_F(AppTest, SavedReopenedAndPaintedOnTheHistoryStillReplays) {
   startEmpty(file);
   drag(Vec2(450, 300), Vec2(750, 300), 10);
   app().sim().requestSteps(5);
-  ASSERT_TRUE(app().saveAs(file));
-  app().openPainting(file);
+  ASSERT_TRUE(app().files().saveAs(file));
+  app().files().request(FileCommands::Command::Open, file);
   frames(2);
   drag(Vec2(450, 500), Vec2(750, 500), 10);
   app().sim().requestSteps(5);
@@ -2269,7 +2269,7 @@ TEST_F(AppTest, SavedReopenedAndPaintedOnTheHistoryStillReplays) {
   app().sim().requestSteps(3);
   app().sim().waitIdle();
   expectReplayGivesTheLiveState(app().sim(), "after reopening and painting on");
-  ASSERT_TRUE(app().saveAs(file));
+  ASSERT_TRUE(app().files().saveAs(file));
   Document saved;
   std::string error;
   ASSERT_TRUE(loadDocument(file, saved, error)) << error;
@@ -2340,15 +2340,15 @@ TEST_F(AppTest, ReflowingUnderAnotherD2GivesANewPaintingAndLeavesTheFile) {
   startEmpty(file);
   drag(Vec2(450, 300), Vec2(750, 300), 10);
   app().sim().requestSteps(40);
-  ASSERT_TRUE(app().saveAs(file));
+  ASSERT_TRUE(app().files().saveAs(file));
   const std::string saved = test::readText(file);
   const Particles before = water();
   ASSERT_TRUE(app().editMethod(MethodField::FirstActionDistance, 16));
   ASSERT_TRUE(app().editMethod(MethodField::SecondActionDistance, 10));
   app().reflow();
   frame();
-  ASSERT_TRUE(app().askingUnsaved()) << "the parameter change is not saved yet";
-  app().answerUnsaved(UnsavedAnswer::Discard);
+  ASSERT_TRUE(app().files().askingUnsaved()) << "the parameter change is not saved yet";
+  app().files().answerUnsaved(UnsavedAnswer::Discard);
   for (int i = 0; i < 500 && app().busy(); ++i) frame();
   frames(2);
   EXPECT_TRUE(app().session().path.empty()) << "a new, untitled painting";

@@ -448,7 +448,7 @@ void App::openRecent(const std::string& file) {
     showMessage(file + " is no longer there (moved or deleted), so it was taken off Open Recent.");
     return;
   }
-  openPainting(file);
+  files_->request(FileCommands::Command::Open, file);
 }
 
 // The wheel and [ ] resize the brush by a factor, within the Brush panel's slider range
@@ -549,11 +549,11 @@ void App::handleEvent(const SDL_Event& e) {
   ImGui_ImplSDL2_ProcessEvent(&e);
   const ImGuiIO& io = ImGui::GetIO();
   switch (e.type) {
-    case SDL_QUIT: requestQuit(); break;
+    case SDL_QUIT: files_->request(FileCommands::Command::Quit); break;
     case SDL_WINDOWEVENT:
       if (e.window.event == SDL_WINDOWEVENT_CLOSE &&
           e.window.windowID == SDL_GetWindowID(window_.sdl())) {
-        requestQuit();
+        files_->request(FileCommands::Command::Quit);
       }
       // Another window took the keyboard and, from now on, the pointer: strokes end here,
       // and a release that then comes elsewhere, or never, costs nothing.
@@ -569,7 +569,7 @@ void App::handleEvent(const SDL_Event& e) {
       if (!file.empty() && isPicture(file)) {
         startImport(file);
       } else if (!file.empty()) {
-        openPainting(file);
+        files_->request(FileCommands::Command::Open, file);
       }
       break;
     }
@@ -643,10 +643,10 @@ void App::handleKey(const SDL_KeyboardEvent& key) {
 
 void App::run(KeyCommand command) {
   switch (command) {
-    case KeyCommand::New: newPainting(); break;
-    case KeyCommand::Open: browseToOpen(); break;
-    case KeyCommand::Save: save(); break;
-    case KeyCommand::SaveAs: browseToSaveAs(); break;
+    case KeyCommand::New: files_->request(FileCommands::Command::New); break;
+    case KeyCommand::Open: files_->browseToOpen(); break;
+    case KeyCommand::Save: files_->save(); break;
+    case KeyCommand::SaveAs: files_->browseToSaveAs(); break;
     case KeyCommand::Undo: undo(); break;
     case KeyCommand::Redo: redo(); break;
     case KeyCommand::FitView: fitView(); break;
@@ -859,14 +859,14 @@ void App::drawMenu() {
       panelRects_);
   switch (choice.command) {
     case MenuCommand::None: break;
-    case MenuCommand::New: newPainting(); break;
-    case MenuCommand::Open: browseToOpen(); break;
+    case MenuCommand::New: files_->request(FileCommands::Command::New); break;
+    case MenuCommand::Open: files_->browseToOpen(); break;
     case MenuCommand::OpenRecent: openRecent(choice.file); break;
-    case MenuCommand::Save: save(); break;
-    case MenuCommand::SaveAs: browseToSaveAs(); break;
+    case MenuCommand::Save: files_->save(); break;
+    case MenuCommand::SaveAs: files_->browseToSaveAs(); break;
     case MenuCommand::ExportPng: files_->browseToExportPng(1.0); break;
     case MenuCommand::ExportPngTwice: files_->browseToExportPng(2.0); break;
-    case MenuCommand::Import: browseToImport(); break;
+    case MenuCommand::Import: files_->browseToImport(); break;
     case MenuCommand::ToggleReplay:
       if (replay_) {
         leaveReplay();
@@ -875,7 +875,7 @@ void App::drawMenu() {
       }
       break;
     case MenuCommand::ExportTimeLapse: files_->browseToExportVideo(); break;
-    case MenuCommand::Quit: requestQuit(); break;
+    case MenuCommand::Quit: files_->request(FileCommands::Command::Quit); break;
     case MenuCommand::Undo: undo(); break;
     case MenuCommand::Redo: redo(); break;
     case MenuCommand::Help: showHelp(); break;
@@ -950,14 +950,14 @@ void App::drawReplay() {
 void App::drawModals() {
   files_->drawUnsavedQuestion();
 
-  prompts_.draw(askingUnsaved(), [this](StartupPrompts::Answer answer) {
+  prompts_.draw(files_->askingUnsaved(), [this](StartupPrompts::Answer answer) {
     using A = StartupPrompts::Answer;
     if (answer == A::Restore || answer == A::Discard) answerRestore(answer == A::Restore);
     if (answer == A::OpenLast || answer == A::NotNow) answerOfferedLast(answer == A::OpenLast);
   });
 
   drawQuestion(
-      "Picture from elsewhere", !askingUnsaved(), [this] { return askingOutside_; },
+      "Picture from elsewhere", !files_->askingUnsaved(), [this] { return askingOutside_; },
       [this] {
         ImGui::Text("This painting shows a picture from outside its folder under the water:");
         ImGui::TextUnformatted(outsidePicture().c_str());
@@ -970,7 +970,7 @@ void App::drawModals() {
           answerOutsidePicture(false);
       });
   drawQuestion(
-      "Picture missing", !askingUnsaved(), [this] { return !missingPicture_.empty(); },
+      "Picture missing", !files_->askingUnsaved(), [this] { return !missingPicture_.empty(); },
       [this] {
         ImGui::TextUnformatted(missingPicture_.c_str());
         ImGui::TextUnformatted(

@@ -96,12 +96,9 @@ class App {
   }
   void handleEvent(const SDL_Event& event);
 
-  // Commands of the menu and the shortcuts (FileCommands). Those that would drop unsaved
-  // changes ask first.
-  void newPainting() { files_->request(FileCommands::Command::New); }
-  void openPainting(const std::string& file) { files_->request(FileCommands::Command::Open, file); }
-  void browseToOpen() { files_->browseToOpen(); }
-  void browseToImport() { files_->browseToImport(); }  // the browser for a contour picture
+  // The file commands (New, Open, Save, Save As, Quit, the browser, the unsaved-changes
+  // question): files(). Those that would drop unsaved changes ask first.
+  FileCommands& files() { return *files_; }
   // File > Open Recent: opens `file` (asking first about unsaved changes); one that is no
   // longer there says so and leaves the list.
   void openRecent(const std::string& file);
@@ -129,19 +126,8 @@ class App {
   std::string outsidePicture() const;
   void answerOutsidePicture(bool show);
   const RecentFiles& recentFiles() const { return *recent_; }
-  bool save() { return files_->save(); }
-  bool saveAs(const std::string& file) { return files_->saveAs(file); }
-  void browseToSaveAs() { files_->browseToSaveAs(); }  // File > Save As, Ctrl+Shift+S
   void undo();
   void redo();
-  void requestQuit() { files_->request(FileCommands::Command::Quit); }
-  void answerUnsaved(UnsavedAnswer answer) { files_->answerUnsaved(answer); }
-  // What the file browser's confirm does with the file chosen for `purpose`.
-  void fileChosen(FileBrowser::Purpose purpose, const std::string& file) {
-    files_->fileChosen(purpose, file);
-  }
-  bool browsing() const { return files_->browsing(); }
-  FileCommands& files() { return *files_; }
   void showHelp() { helpOpen_ = true; }  // Help > Shortcuts, tools and parameters (F1)
   bool helpShown() const { return helpOpen_; }
   // Tab: the panels, the tool bar and the menu bar hidden (the painting alone), or shown.
@@ -174,7 +160,6 @@ class App {
   // A failed save's message offers Save As (its button; answerMessage(true) does the same).
   bool messageOffersSaveAs() const { return !message_.empty() && messageOffersSaveAs_; }
   void answerMessage(bool saveAs);
-  bool askingUnsaved() const { return files_->askingUnsaved(); }
   // Nothing has moved or been asked for a few frames: the next processEvents() waits for
   // input (up to a tenth of a second) when AppOptions::waitWhenIdle is set.
   bool idle() const { return quietFrames_ >= kQuietFrames; }

@@ -570,7 +570,7 @@ void Soak::watch() {
   if (!app_.missingPicture().empty())
     fail("the app asked about a missing picture: \"" + app_.missingPicture() + "\"");
   if (app_.askingRestore()) fail("the app offered to restore a painting in a fresh folder");
-  if (app_.askingUnsaved() && !expectUnsaved_)
+  if (app_.files().askingUnsaved() && !expectUnsaved_)
     fail("the app asked about unsaved changes where no command had asked for it");
   if (!app_.outsidePicture().empty()) {
     count("question: picture from elsewhere (answered Show it)");
@@ -714,11 +714,11 @@ void Soak::save() {
     // Never saved: Ctrl+S asks where (the browser), and its OK saves there.
     d_.key(SDLK_s, KMOD_LCTRL);
     d_.frame();
-    if (!app_.browsing()) fail("Ctrl+S on an untitled painting did not ask where to save");
+    if (!app_.files().browsing()) fail("Ctrl+S on an untitled painting did not ask where to save");
     const std::string file =
         (fs::path(o_.work) / ("untitled-" + std::to_string(untitledIndex_++ % 4) + ".wpaint"))
             .string();
-    app_.fileChosen(FileBrowser::Purpose::Save, file);
+    app_.files().fileChosen(FileBrowser::Purpose::Save, file);
     d_.holdKey(SDLK_ESCAPE);  // the browser, whose OK was not pressed, goes
   } else {
     d_.key(SDLK_s, KMOD_LCTRL);
@@ -736,10 +736,10 @@ void Soak::saveAs() {
   d_.restMouse();
   d_.key(SDLK_s, KMOD_LCTRL | KMOD_LSHIFT);
   d_.frame();
-  if (!app_.browsing()) fail("Ctrl+Shift+S did not open the browser");
+  if (!app_.files().browsing()) fail("Ctrl+Shift+S did not open the browser");
   const std::string file =
       (fs::path(o_.work) / ("saved-" + std::to_string(saveAsIndex_++ % 6) + ".wpaint")).string();
-  app_.fileChosen(FileBrowser::Purpose::Save, file);
+  app_.files().fileChosen(FileBrowser::Purpose::Save, file);
   d_.holdKey(SDLK_ESCAPE);
   waitWhileBusy("a Save As");
   if (app_.session().path != file || app_.session().dirty) fail("Save As did not save " + file);
@@ -751,13 +751,13 @@ void Soak::saveAs() {
 
 // The unsaved-changes question, answered: Save where the painting has a file, else Don't save.
 void Soak::answerUnsavedIfAsked() {
-  if (!app_.askingUnsaved()) return;
+  if (!app_.files().askingUnsaved()) return;
   d_.frame();  // the question is up
   if (!app_.session().path.empty() && d_.chance(0.5)) {
-    app_.answerUnsaved(UnsavedAnswer::Save);
+    app_.files().answerUnsaved(UnsavedAnswer::Save);
     count("unsaved question: Save");
   } else {
-    app_.answerUnsaved(UnsavedAnswer::Discard);
+    app_.files().answerUnsaved(UnsavedAnswer::Discard);
     count("unsaved question: Don't save");
   }
   d_.frame();
@@ -773,17 +773,17 @@ void Soak::openFile(const std::string& file) {
     d_.key(SDLK_o, KMOD_LCTRL);
     answerUnsavedIfAsked();  // asked before the browser opens
     d_.frame();
-    if (!app_.browsing()) fail("Ctrl+O did not open the browser");
-    app_.fileChosen(FileBrowser::Purpose::Open, file);  // as the browser's OK does
+    if (!app_.files().browsing()) fail("Ctrl+O did not open the browser");
+    app_.files().fileChosen(FileBrowser::Purpose::Open, file);  // as the browser's OK does
     d_.frame();
     // "Don't save" before the browser leaves the changes unsaved, so the open asks again.
-    if (app_.askingUnsaved()) count("unsaved question asked again after the browser");
+    if (app_.files().askingUnsaved()) count("unsaved question asked again after the browser");
     count("open (Ctrl+O)");
   }
   answerUnsavedIfAsked();
   waitWhileBusy("an open");
   expectUnsaved_ = false;
-  if (app_.browsing()) d_.holdKey(SDLK_ESCAPE);
+  if (app_.files().browsing()) d_.holdKey(SDLK_ESCAPE);
   if (app_.session().path != file) fail("opening " + file + " did not open it");
   lastOpen_ = elapsed();
 }
@@ -946,9 +946,9 @@ void Soak::quit() {
   doing("quit");
   d_.restMouse();
   expectUnsaved_ = true;
-  app_.requestQuit();
+  app_.files().request(FileCommands::Command::Quit);
   d_.frame();
-  if (app_.askingUnsaved()) app_.answerUnsaved(UnsavedAnswer::Discard);
+  if (app_.files().askingUnsaved()) app_.files().answerUnsaved(UnsavedAnswer::Discard);
   if (!d_.framesUntil([&] { return !app_.running(); }, 10)) fail("Quit did not stop the app");
   expectUnsaved_ = false;
   if (fs::exists(app_.autosaver().path()))
@@ -968,13 +968,13 @@ void Soak::recover() {
   if (app_.exportingVideo()) app_.cancelVideoExport();
   if (app_.replayPlayer()) app_.leaveReplay();
   if (app_.contourImport().active()) app_.contourImport().cancel();
-  if (app_.askingUnsaved()) app_.answerUnsaved(UnsavedAnswer::Cancel);
+  if (app_.files().askingUnsaved()) app_.files().answerUnsaved(UnsavedAnswer::Cancel);
   app_.dismissMessage();
   d_.frames(2);
-  if (app_.browsing()) d_.holdKey(SDLK_ESCAPE);
-  app_.newPainting();
+  if (app_.files().browsing()) d_.holdKey(SDLK_ESCAPE);
+  app_.files().request(FileCommands::Command::New);
   d_.frame();
-  if (app_.askingUnsaved()) app_.answerUnsaved(UnsavedAnswer::Discard);
+  if (app_.files().askingUnsaved()) app_.files().answerUnsaved(UnsavedAnswer::Discard);
   d_.framesUntil([&] { return !app_.busy(); }, 120);
   app_.dismissMessage();
   d_.frames(3);
@@ -1345,7 +1345,7 @@ void Work::save() {
   j_.line("saving " + n());
   const Clock::time_point start = Clock::now();
   if (app_.session().path.empty()) {
-    app_.saveAs(painting_);  // untitled (a re-flow): Save As, the browser's OK on this file
+    app_.files().saveAs(painting_);  // untitled (a re-flow): Save As, the browser's OK on this file
   } else {
     d_.key(SDLK_s, KMOD_LCTRL);
   }
@@ -1399,7 +1399,7 @@ void Work::reflow() {
   d_.frame();
   app_.reflow();
   d_.frame();
-  if (app_.askingUnsaved()) app_.answerUnsaved(UnsavedAnswer::Discard);
+  if (app_.files().askingUnsaved()) app_.files().answerUnsaved(UnsavedAnswer::Discard);
   d_.framesUntil([&] { return !app_.busy(); }, 600);
   d_.frames(2);
   j_.line("reflow-done " + n() + " ms=" + fixed(1000 * secondsSince(start), 0));
