@@ -1,5 +1,7 @@
 #include "app/app.h"
 
+#include "app/question.h"
+
 #include "app/help.h"
 
 #include "io/painting_file.h"
@@ -24,21 +26,6 @@ namespace {
 
 bool ctrlDown(Uint16 mod) {
   return (mod & KMOD_CTRL) != 0;
-}
-
-// A question in a window of its own, 36 ems wide, its text wrapped: opened while
-// asking() says so (when `mayOpen`: no other question is up), `body` draws its text and its
-// buttons, and an answer (asking() false after it) closes it.
-template <class Asking, class Body>
-void drawQuestion(const char* title, bool mayOpen, Asking asking, Body body) {
-  if (mayOpen && asking() && !ImGui::IsPopupOpen(title)) ImGui::OpenPopup(title);
-  ImGui::SetNextWindowSize(ImVec2(ImGui::GetFontSize() * 36, 0), ImGuiCond_Appearing);
-  if (!ImGui::BeginPopupModal(title, nullptr)) return;
-  ImGui::PushTextWrapPos(0.0f);
-  body();
-  ImGui::PopTextWrapPos();
-  if (!asking()) ImGui::CloseCurrentPopup();
-  ImGui::EndPopup();
 }
 
 }  // namespace

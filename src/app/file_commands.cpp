@@ -1,5 +1,7 @@
 #include "app/file_commands.h"
 
+#include "app/question.h"
+
 #include "io/painting_file.h"
 
 #include <imgui.h>
@@ -192,22 +194,20 @@ void FileCommands::fileChosen(FileBrowser::Purpose purpose, const std::string& f
 }
 
 void FileCommands::drawUnsavedQuestion() {
-  if (askingUnsaved() && !ImGui::IsPopupOpen("Unsaved changes"))
-    ImGui::OpenPopup("Unsaved changes");
-  if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::Text("%s has unsaved changes.",
-                session_.path.empty() ? "This painting" : session_.path.c_str());
-    if (ImGui::Button("Save")) answerUnsaved(UnsavedAnswer::Save);
-    ImGui::SameLine();
-    if (ImGui::Button("Don't save")) answerUnsaved(UnsavedAnswer::Discard);
-    ImGui::SameLine();
-    // Escape is Cancel, as in the file browser (App::processEvents makes sure ImGui sees a
-    // quick press): the painting stays as it is.
-    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
-      answerUnsaved(UnsavedAnswer::Cancel);
-    if (!askingUnsaved()) ImGui::CloseCurrentPopup();
-    ImGui::EndPopup();
-  }
+  drawQuestion(
+      "Unsaved changes", true, [this] { return askingUnsaved(); },
+      [this] {
+        ImGui::Text("%s has unsaved changes.",
+                    session_.path.empty() ? "This painting" : session_.path.c_str());
+        if (ImGui::Button("Save")) answerUnsaved(UnsavedAnswer::Save);
+        ImGui::SameLine();
+        if (ImGui::Button("Don't save")) answerUnsaved(UnsavedAnswer::Discard);
+        ImGui::SameLine();
+        // Escape is Cancel, as in the file browser (App::processEvents makes sure ImGui sees
+        // a quick press): the painting stays as it is.
+        if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
+          answerUnsaved(UnsavedAnswer::Cancel);
+      });
 }
 
 void FileCommands::drawBrowser() {

@@ -1,5 +1,7 @@
 #include "app/startup_prompts.h"
 
+#include "app/question.h"
+
 #include <imgui.h>
 
 #include <filesystem>
@@ -22,38 +24,35 @@ void StartupPrompts::dropRecoveries() {
 }
 
 void StartupPrompts::draw(bool otherQuestion, const std::function<void(Answer)>& answered) {
-  if (!orphans_.empty() && !otherQuestion && !ImGui::IsPopupOpen("Restore painting"))
-    ImGui::OpenPopup("Restore painting");
-  if (ImGui::BeginPopupModal("Restore painting", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    const std::string& from = orphans_.empty() ? std::string() : orphans_.front().path;
-    ImGui::TextUnformatted("Waterpaint did not close properly last time.");
-    ImGui::Text("Its painting was kept in %s.", from.c_str());
-    ImGui::TextUnformatted("Restore it? (Discard deletes it.)");
-    if (ImGui::Button("Restore")) answered(Answer::Restore);
-    ImGui::SameLine();
-    if (ImGui::Button("Discard")) answered(Answer::Discard);
-    if (orphans_.empty()) ImGui::CloseCurrentPopup();
-    ImGui::EndPopup();
-  }
-
+  drawQuestion(
+      "Restore painting", !otherQuestion, [this] { return !orphans_.empty(); },
+      [&] {
+        if (orphans_.empty()) return;  // answered elsewhere (App::answerRestore): it closes
+        const std::string& from = orphans_.front().path;
+        ImGui::TextUnformatted("Waterpaint did not close properly last time.");
+        ImGui::Text("Its painting was kept in %s.", from.c_str());
+        ImGui::TextUnformatted("Restore it? (Discard deletes it.)");
+        if (ImGui::Button("Restore")) answered(Answer::Restore);
+        ImGui::SameLine();
+        if (ImGui::Button("Discard")) answered(Answer::Discard);
+      });
   // After the question about a crashed painting, which comes first.
-  if (!offeredLast_.empty() && orphans_.empty() && !otherQuestion &&
-      !ImGui::IsPopupOpen("Welcome back"))
-    ImGui::OpenPopup("Welcome back");
-  if (ImGui::BeginPopupModal("Welcome back", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    const std::string name = fs::path(offeredLast_).filename().string();
-    ImGui::Text("Last time you worked on %s.", name.c_str());
-    ImGui::TextDisabled("%s", offeredLast_.c_str());
-    if (ImGui::Button(("Open " + name + " (Enter)").c_str()) ||
-        ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter)))
-      answered(Answer::OpenLast);
-    ImGui::SameLine();
-    // Escape, as in every other question: the demo painting stays.
-    if (ImGui::Button("Not now") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
-      answered(Answer::NotNow);
-    if (offeredLast_.empty()) ImGui::CloseCurrentPopup();
-    ImGui::EndPopup();
-  }
+  drawQuestion(
+      "Welcome back", !otherQuestion && orphans_.empty(), [this] { return !offeredLast_.empty(); },
+      [&] {
+        const std::string name = fs::path(offeredLast_).filename().string();
+        ImGui::Text("Last time you worked on %s.", name.c_str());
+        ImGui::TextDisabled("%s", offeredLast_.c_str());
+        if (ImGui::Button(("Open " + name + " (Enter)").c_str()) ||
+            ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter))) {
+          answered(Answer::OpenLast);
+          return;
+        }
+        ImGui::SameLine();
+        // Escape, as in every other question: the demo painting stays.
+        if (ImGui::Button("Not now") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
+          answered(Answer::NotNow);
+      });
 }
 
 }  // namespace wp
