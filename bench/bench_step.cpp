@@ -2,8 +2,8 @@
 // the first steps from a fresh scene (each iteration starts again from it), and the fast
 // stepper's memory. Run: build/release/bench/waterpaint_bench (see README.md, "Benchmarks").
 #include "sim/fast_stepper.h"
-#include "support/scenes.h"
 #include "sim/stepper.h"
+#include "support/scenes.h"
 
 #include <benchmark/benchmark.h>
 #include <malloc.h>

@@ -4,9 +4,9 @@
 #include "sim/fast_stepper.h"
 
 #include "sim/reference_stepper.h"
-#include "support/scenes.h"
 #include "sim/spring.h"
 #include "sim/stepper.h"
+#include "support/scenes.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>

@@ -1,8 +1,7 @@
 #include "app/app.h"
 
-#include "app/question.h"
-
 #include "app/help.h"
+#include "app/question.h"
 
 #include "io/painting_file.h"
 #include "io/picture.h"
@@ -846,11 +845,11 @@ void App::drawMenu() {
       panelRects_);
   switch (choice.command) {
     case MenuCommand::None: break;
-    case MenuCommand::New: files_->request(FileCommands::Command::New); break;
-    case MenuCommand::Open: files_->browseToOpen(); break;
+    case MenuCommand::New: run(KeyCommand::New); break;
+    case MenuCommand::Open: run(KeyCommand::Open); break;
     case MenuCommand::OpenRecent: openRecent(choice.file); break;
-    case MenuCommand::Save: files_->save(); break;
-    case MenuCommand::SaveAs: files_->browseToSaveAs(); break;
+    case MenuCommand::Save: run(KeyCommand::Save); break;
+    case MenuCommand::SaveAs: run(KeyCommand::SaveAs); break;
     case MenuCommand::ExportPng: files_->browseToExportPng(1.0); break;
     case MenuCommand::ExportPngTwice: files_->browseToExportPng(2.0); break;
     case MenuCommand::Import: files_->browseToImport(); break;
@@ -863,8 +862,8 @@ void App::drawMenu() {
       break;
     case MenuCommand::ExportTimeLapse: files_->browseToExportVideo(); break;
     case MenuCommand::Quit: files_->request(FileCommands::Command::Quit); break;
-    case MenuCommand::Undo: undo(); break;
-    case MenuCommand::Redo: redo(); break;
+    case MenuCommand::Undo: run(KeyCommand::Undo); break;
+    case MenuCommand::Redo: run(KeyCommand::Redo); break;
     case MenuCommand::Help: showHelp(); break;
     case MenuCommand::HidePanels: panelsShown_ = false; break;
   }

@@ -217,7 +217,7 @@ class App {
   void startReflow();
 
   void handleKey(const SDL_KeyboardEvent& key);  // through the shortcuts' table
-  void run(KeyCommand command);
+  void run(KeyCommand command);                  // a shortcut, or the menu item of the same command
   void handleFinger(const SDL_TouchFingerEvent& finger);
   // `pressure`: 1, or a touch's pressure where its device reports one that varies.
   void pointerDown(PointerId id, const Vec2& screenPoint, double pressure = 1);

@@ -6,12 +6,12 @@
 
 #include "app/contour_import.h"
 #include "app/method_panel.h"
-#include "replay/replay_player.h"
 #include "app/sim_thread.h"
 #include "app/view.h"
 #include "app/workspace.h"
 #include "model/document.h"
 #include "render/water_renderer.h"
+#include "replay/replay_player.h"
 
 #include <imgui.h>
 

@@ -1050,8 +1050,9 @@ void buildTiles(Tiles& t, const WaterField& field, const FrameLayout& f) {
   // Rectangles of tiles of one kind, each drawn as two triangles (x, y of each corner, in
   // pixels, y down): runs along each row, a run carried down while the rows below it have
   // the same run. On a CPU rasterizer each primitive costs about as much as shading a
-  // few hundred pixels (kRectanglePixels), so few and large ones are what is cheap; Mesa's llvmpipe shades an
-  // axis-aligned pair of triangles as one rectangle, without going over the diagonal twice.
+  // few hundred pixels (kRectanglePixels), so few and large ones are what is cheap; Mesa's llvmpipe
+  // shades an axis-aligned pair of triangles as one rectangle, without going over the diagonal
+  // twice.
   std::vector<float>(&out)[kTileLists] = t.lists;
   for (std::vector<float>& list : out) list.clear();
   using Run = Tiles::Run;

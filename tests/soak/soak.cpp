@@ -112,13 +112,8 @@ double secondsSince(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-// Resident memory of this process, in KiB (VmRSS in /proc/self/status). Read after
-// malloc_trim(0): glibc keeps the pages of freed blocks, one arena per thread that ever
-// allocated, and a time-lapse on a worker thread leaves tens of MiB resident that it no longer
-// uses. Given back first, what stays resident is what the app holds (CI's 2-minute soak of
-// 89774fc failed on 31 MiB of such pages; docs/reliability.md).
+// Resident memory of this process, in KiB (VmRSS in /proc/self/status).
 long residentKiB() {
-  malloc_trim(0);
   std::ifstream status("/proc/self/status");
   std::string line;
   while (std::getline(status, line)) {
@@ -533,6 +528,11 @@ void Soak::onFrame(double ms, bool idleBefore) {
 void Soak::writeRow() {
   Row r;
   r.seconds = elapsed();
+  // Freed pages given back first: glibc keeps the pages of freed blocks, one arena per
+  // thread that ever allocated, and a time-lapse on a worker thread leaves tens of MiB
+  // resident that it no longer uses; what stays resident is what the app holds (CI's
+  // 2-minute soak of 89774fc failed on 31 MiB of such pages; docs/reliability.md).
+  malloc_trim(0);
   r.residentMiB = static_cast<double>(residentKiB()) / 1024.0;
   r.heapMiB = heapInUseMiB();
   r.frames = windowMs_.size();
