@@ -377,7 +377,7 @@ TEST_F(AppTest, TheNeedleDrawsWaterOutOfADrop) {
   ASSERT_EQ(std::set<RegionId>(drop.region.begin(), drop.region.end()).size(), 1u);
   key(SDLK_5, 0);
   frame();
-  app().brush().radius = 3;
+  app().brush().radius = 8;  // it holds 12 drops (needleCapacity), under half of the drop
   // From inside the drop out to the right at an artist's speed: 8 canvas units a step of
   // the simulation (160 a second as it plays).
   const Vec2 a(600, 400), b(680, 400);
@@ -409,6 +409,10 @@ TEST_F(AppTest, TheNeedleDrawsWaterOutOfADrop) {
   }
   EXPECT_GE(onTheWay, 4u) << "a line along the middle of the way";
   EXPECT_GT(reach, 650) << "drawn out towards the needle";
+  // The drop stays where it was, less what the needle held: drawn out, not carried off.
+  std::size_t stayed = 0;
+  for (const Vec2& p : flowed.position) stayed += (p - Vec2(600, 400)).norm() < 16;
+  EXPECT_GE(stayed, drop.size() - needleCapacity(8, app().sim().current()->params));
 }
 
 // Symmetry through the real event loop: radial 6 makes six copies of a click's particle,

@@ -79,14 +79,16 @@ TEST(Pull, OverNoWaterNothingAndALoneDropGoesBehindIt) {
   EXPECT_EQ(w.region, (std::vector<RegionId>{3, 4})) << "it moves water, nothing more";
 }
 
-// Drawn out of the end of a body of water (a row, 1 apart), the needle carries the water
-// on it and lays a line behind it: drops half way between L2 and d2 apart (4.5 to 5 at the
-// default parameters), joined to the body, until the water on it runs out.
+// Drawn out of the end of a body of water (a row, 1 apart), the needle carries what it holds
+// of the water on it, the drops farthest ahead, and lays a line behind it: drops half way
+// between L2 and d2 apart (4.5 to 5 at the default parameters), joined to the body, until
+// the water on it runs out. The rest of the body stays where it lies.
 TEST(Pull, DrawsALineOfDropsOutOfABody) {
   Particles w;
   for (int x = -40; x <= 4; ++x) w.add(Vec2(x, 0), 0);
   const Params params;
   const double spacing = 0.5 * (params.secondRestDistance + params.secondActionDistance);
+  ASSERT_EQ(needleCapacity(5, params), 4u) << "a drop of radius 5 at 2 rp = 4 apart";
   applyBrush(w, BrushSample{Vec2(0, 0), 5, BrushMode::Pull, Vec2(60, 0)}, params);
   ASSERT_EQ(w.size(), 45u);
   std::vector<double> xs;
@@ -95,15 +97,37 @@ TEST(Pull, DrawsALineOfDropsOutOfABody) {
     xs.push_back(w.position[i].x());
   }
   std::sort(xs.begin(), xs.end());
-  // The body behind the needle's start stays as it was.
-  for (int k = 0; k < 36; ++k) EXPECT_EQ(xs[static_cast<std::size_t>(k)], -40 + k);
-  // The nine drops that were on the needle (-4 to 4) are the line, each gap from the body
-  // on between the spacing and d2: one body of water.
-  for (std::size_t k = 36; k < xs.size(); ++k) {
+  // The body stays as it was, but for the four drops ahead (1 to 4) the needle held.
+  for (int k = 0; k < 41; ++k) EXPECT_EQ(xs[static_cast<std::size_t>(k)], -40 + k);
+  // Those four are the line, each gap from the body on between the spacing and d2: one
+  // body of water.
+  for (std::size_t k = 41; k < xs.size(); ++k) {
     EXPECT_GE(xs[k] - xs[k - 1], spacing - 1e-9) << k;
     EXPECT_LT(xs[k] - xs[k - 1], params.secondActionDistance) << k;
   }
   EXPECT_LT(xs.back(), 60 - 5) << "all of it laid before the needle stopped: it ran dry";
+}
+
+// The needle holds as much water as a dropper's drop of its radius, at least one drop.
+TEST(Pull, HoldsADropOfItsOwnSize) {
+  const Params params;  // rp 2: the lattice 4 apart
+  EXPECT_EQ(needleCapacity(0.5, params), 1u);
+  EXPECT_EQ(needleCapacity(8, params), 12u);  // floor(pi * 2^2)
+  EXPECT_EQ(needleCapacity(12, params), 28u);
+  EXPECT_EQ(needleCapacity(1e6, params), kMaxDropParticles);
+  // A drop larger than the needle, pulled through its middle and out: no more water leaves
+  // it than the needle holds, and most of that lies outside it as a line (a drop or so is
+  // set down in the channel the needle cut through the drop on its way).
+  Particles w;
+  const std::vector<Vec2> disc = dropPoints(Vec2(0, 0), 200, 4);
+  for (const Vec2& p : disc) w.add(p, 0);
+  const double rim = dropRadius(200, 4);
+  applyBrush(w, BrushSample{Vec2(0, 0), 8, BrushMode::Pull, Vec2(rim + 60, 0)}, params);
+  std::size_t outside = 0;
+  for (const Vec2& p : w.position)
+    outside += p.norm() > rim + 1 ? 1 : 0;  // the lattice reaches rim + 0.33
+  EXPECT_LE(outside, needleCapacity(8, params));
+  EXPECT_GE(outside, needleCapacity(8, params) * 3 / 4);
 }
 
 // A drop's particles: the `count` lattice points nearest its centre, a disc.

@@ -37,7 +37,9 @@ constexpr Row kTools[] = {
     {"Push", "pushes the water out of the brush, to its rim"},
     {"Erase", "removes the water under the brush"},
     {"Dropper", "sets down one drop; hold longer for a larger one (up to the radius)"},
-    {"Needle", "draws a line of drops out of a drop (smaller than it): a line, a petal or a curl"},
+    {"Needle",
+     "draws a line of drops out of a drop, longer the larger the needle: a line, a petal or a "
+     "curl"},
     {"Beads", "Paint and Dropper: drops of the brush's size at even spacing along the stroke"},
     {"Symmetry", "the tool bar's last button: every tool mirrored, or turned 2 to 12 times"},
 };

@@ -42,50 +42,54 @@ namespace {
 // One piece of a needle's move (applyPull), over the water `near` it (indices, in order).
 // The line's drops are `spacing` apart or a little more.
 void pullPiece(Particles& water, const std::vector<std::size_t>& near, const Vec2& from,
-               double radius, const Vec2& move, double spacing) {
-  const double r2 = radius * radius;
+               double radius, const Vec2& move, double spacing, std::size_t capacity) {
   const Vec2 ahead = move / move.norm();
-  const auto onNeedle = [&](const Vec2& p) { return (p - from).squaredNorm() < r2; };
-  // The water on the needle, and of it the drop farthest behind (least along the move; the
-  // first in order of those as far).
-  std::size_t rear = water.size();
-  double rearAlong = 0;
-  for (const std::size_t i : near) {
-    const Vec2& p = water.position[i];
-    if (!onNeedle(p)) continue;
-    const double along = (p - from).dot(ahead);
-    if (rear == water.size() || along < rearAlong) {
-      rear = i;
-      rearAlong = along;
-    }
+  const auto along = [&](std::size_t k) { return (water.position[near[k]] - from).dot(ahead); };
+  // The water on the needle (D < radius from where the piece starts), and of it what the
+  // needle holds: the `capacity` drops farthest ahead (the first in order of those as far).
+  // The rest stays where it lies, so a body larger than that is drawn out, not carried.
+  std::vector<std::size_t> on;  // positions in `near`
+  for (std::size_t k = 0; k < near.size(); ++k)
+    if ((water.position[near[k]] - from).squaredNorm() < radius * radius) on.push_back(k);
+  if (on.empty()) return;  // a pull over no water
+  if (on.size() > capacity) {
+    std::stable_sort(on.begin(), on.end(),
+                     [&](std::size_t a, std::size_t b) { return along(a) > along(b); });
+    on.resize(capacity);
+    std::sort(on.begin(), on.end());
   }
-  if (rear == water.size()) return;  // a pull over no water
+  std::vector<char> held(near.size(), 0);
+  for (const std::size_t k : on) held[k] = 1;
+  // Of what it holds, the drop farthest behind (least along the move; the first in order of
+  // those as far).
+  std::size_t rear = on.front();
+  for (const std::size_t k : on)
+    if (along(k) < along(rear)) rear = k;
   // That drop goes on the needle's rim straight behind it, out of its reach from the next
   // piece on, unless other water lies within `spacing` of that point: inside a body the
-  // needle gathers water; out of it, it lays a line of drops along its way. (Laid nearer
+  // needle takes up water; out of it, it lays a line of drops along its way. (Laid nearer
   // the centre, the line lay within d2 of the water still on the needle, whose springs
   // pulled it out of line; laid only where it joins water behind it, a drop no larger than
   // the needle, all of it on the needle, went along whole and drew nothing.)
   const Vec2 trail = from - ahead * radius;
   bool lay = true;
-  for (const std::size_t i : near) {
-    const Vec2& p = water.position[i];
-    if (!onNeedle(p) && (p - trail).squaredNorm() < spacing * spacing) {
+  for (std::size_t k = 0; k < near.size() && lay; ++k)
+    if (!held[k] && (water.position[near[k]] - trail).squaredNorm() < spacing * spacing)
       lay = false;
-      break;
-    }
-  }
-  for (const std::size_t i : near) {
-    Vec2& p = water.position[i];
-    if (lay && i == rear) {
-      p = trail;
-    } else if (onNeedle(p)) {
-      p = Vec2(p.x() + move.x(), p.y() + move.y());
-    }
+  for (const std::size_t k : on) {
+    Vec2& p = water.position[near[k]];
+    p = (lay && k == rear) ? trail : Vec2(p.x() + move.x(), p.y() + move.y());
   }
 }
 
 }  // namespace
+
+std::size_t needleCapacity(double radius, const Params& params) {
+  const double spacing = 2 * params.particleRadius;  // the paint brush's at full flow
+  if (!(radius > 0) || !(spacing > 0)) return 1;
+  const double drops = std::floor(kPi * (radius / spacing) * (radius / spacing));
+  return static_cast<std::size_t>(std::clamp(drops, 1.0, static_cast<double>(kMaxDropParticles)));
+}
 
 void applyPull(Particles& water, const BrushSample& brush, const Params& params) {
   // The trail's drops lie half way between L2 and d2 apart, as seeding lays a line
@@ -104,12 +108,13 @@ void applyPull(Particles& water, const BrushSample& brush, const Params& params)
   // Only water within reach of the whole move takes part, found once: what the needle
   // carries never leaves that disc, and what lies beyond it never matters.
   const double reach = brush.radius + length + spacing;
+  const std::size_t capacity = needleCapacity(brush.radius, params);
   std::vector<std::size_t> near;
   for (std::size_t i = 0; i < water.size(); ++i)
     if ((water.position[i] - brush.center).squaredNorm() <= reach * reach) near.push_back(i);
   for (int k = 0; k < pieces && !near.empty(); ++k)
     pullPiece(water, near, brush.center + move * static_cast<double>(k), brush.radius, move,
-              spacing);
+              spacing, capacity);
 }
 
 void applyBrush(Particles& water, const BrushSample& brush, const Params& params) {

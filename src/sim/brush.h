@@ -14,9 +14,9 @@ enum class BrushMode {
   Push,   // the patent's brush, S9–S14: water is pushed to the brush's rim
   Paint,  // one new particle at the centre, in a region of its own
   Erase,  // every particle with D < radius is removed; the rest keep their order
-  // The needle, an action beside the patent's brush (docs/method.md, "The needle"): the
-  // water on it (D < radius from `center`, where the needle was) goes along by `motion`,
-  // and leaves a trail of drops L2 apart where it passes out of a body (applyPull).
+  // The needle, an action beside the patent's brush (docs/method.md, "pull"): what it
+  // holds of the water on it (D < radius from `center`, where the needle was) goes along by
+  // `motion`, and leaves a line of drops behind where it passes out of a body (applyPull).
   Pull,
 };
 
@@ -34,13 +34,18 @@ std::optional<BrushMode> parseBrushMode(std::string_view name);
 // when it lies just outside (within rp), and leaves it alone further out or on the rim.
 void pushParticle(Vec2& p, const BrushSample& brush, const Params& params);
 
-// The needle (BrushMode::Pull), in pieces of at most L2/2 along `motion`. In each piece
-// the water on the needle (D < radius from where the piece starts) moves by the piece,
-// all but the drop farthest behind when no other water lies within L2 of it: that one
-// stays, the trail's next. So the needle gathers water while it moves through a body and,
-// once out of it, draws a line of drops about L2 apart, joined to the body, until the
-// water on it runs out; what is left on it stays as a drop where it stops.
+// The needle (BrushMode::Pull), in pieces of a third of d2 - s along `motion`, s half way
+// between L2 and d2. In each piece what the needle holds of the water on it (D < radius
+// from where the piece starts; the needleCapacity drops farthest ahead) moves by the
+// piece, all but the drop farthest behind, which is set on the rim straight behind the
+// needle when no other water lies within s of that point: the line's next drop. So the
+// needle takes up water while it moves through a body, the rest of the body staying
+// where it lies, and once out of it draws a line of drops s to d2 apart, joined to the
+// body, until the water on it runs out; what is left on it stays as a drop where it stops.
 void applyPull(Particles& water, const BrushSample& brush, const Params& params);
+// How much water the needle holds: as many drops as a dropper's drop of its radius on the
+// paint brush's lattice at full flow (2 rp apart), at least one.
+std::size_t needleCapacity(double radius, const Params& params);
 inline constexpr int kMaxPullPieces = 256;  // 128 canvas units at the default L2 and d2
 
 // One brush sample applied to the water: push, paint, erase or pull.
