@@ -1418,6 +1418,21 @@ TEST_F(AppTest, TheToolBarsButtonsChangeTheToolAndUndo) {
   EXPECT_TRUE(app().sim().playing());
 }
 
+// The tool bar's symmetry pop-up: chosen in it, radial is set; Escape closes it, and the
+// keys work again (while it is open it has the keyboard).
+TEST_F(AppTest, EscapeClosesTheSymmetryPopUp) {
+  startEmpty(dir_.file("p.json"));
+  click(centreOf(app().toolButton(ToolButton::Symmetry)));
+  frame();
+  ASSERT_FALSE(ImGui::GetCurrentContext()->OpenPopupStack.empty()) << "the pop-up opened";
+  key(SDLK_ESCAPE, 0);
+  frame();
+  EXPECT_TRUE(ImGui::GetCurrentContext()->OpenPopupStack.empty()) << "Escape closed it";
+  key(SDLK_4, 0);
+  frame();
+  EXPECT_EQ(app().brush().tool, Tool::Dropper);
+}
+
 // Fit to window (the View panel's button, or Ctrl+0) and the first view of a painting put
 // the whole canvas inside the area the bars and the docked column leave, centred there.
 TEST_F(AppTest, FitToWindowLeavesThePanelsAreaFree) {

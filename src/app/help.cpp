@@ -53,7 +53,7 @@ constexpr Row kPointer[] = {
     {"middle drag", "pan"},
     {"Shift+click", "a straight stroke from where the last one ended, with the tool"},
     {"right click a panel's title", "move it to the other edge, or hide it (Panels menu: all)"},
-    {"Escape in a dialog", "cancel it (a file dialog, the unsaved-changes question)"},
+    {"Escape in a dialog", "cancel it (a file dialog, the unsaved-changes question, a pop-up)"},
 };
 
 constexpr Row kFiles[] = {

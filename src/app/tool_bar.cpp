@@ -289,6 +289,7 @@ ToolBarChoice drawToolBar(BrushSettings& brush, const ToolBarState& state, float
           sym.center = Vec2(state.canvas.width * 0.5, state.canvas.height * 0.5);
       }
       rects.note();
+      if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
       ImGui::EndPopup();
     }
   }

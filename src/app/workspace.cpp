@@ -189,6 +189,7 @@ void Workspace::drawColumn(Edge edge, const ScreenSize& screen, PanelRects& rect
                                                 : "Move to the right edge"))
           place.edge = other;
         if (ImGui::MenuItem("Hide this panel")) place.shown = false;
+        if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
         ImGui::EndPopup();
       }
       if (place.open) {
