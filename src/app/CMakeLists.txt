@@ -13,6 +13,7 @@ add_library(waterpaint_app_core
   app_args.cpp
   autosave.cpp
   background_job.cpp
+  canvas_input.cpp
   contour_import.cpp
   document_session.cpp
   file_browser.cpp

@@ -355,7 +355,7 @@ void App::keepPaintingSafe() {
 }
 
 void App::loadIntoSim() {
-  input_.upAll(*sim_, seconds(), false);
+  canvas_.endAll(*sim_, false);
   sim_->reset(session_.document.painting, historyOf(session_.document));
   renderer_->setDocumentFolder(session_.folder());
 }
@@ -439,10 +439,6 @@ void App::openRecent(const std::string& file) {
 
 // The wheel and [ ] resize the brush by a factor, within the Brush panel's slider range
 // (model/document.h).
-void App::scaleBrushRadius(double factor) {
-  brush().radius = clampBrushRadius(brush().radius * factor);
-}
-
 void App::recordHistory() {
   // The state before this change, with every sample handed over so far in it: a stroke
   // that ended just before may still have samples waiting for the next step, and undoing
@@ -457,7 +453,7 @@ void App::recordHistory() {
 }
 
 void App::undo() {
-  if (input_.active() || replay_ || !session_.undo.nextUndo()) return;
+  if (canvas_.strokeActive() || replay_ || !session_.undo.nextUndo()) return;
   if (!sim_->playing()) sim_->waitIdle();
   // What is undone goes to the redo list with its events of the history, to put back.
   Snapshot restore;
@@ -467,7 +463,7 @@ void App::undo() {
 }
 
 void App::redo() {
-  if (input_.active() || replay_) return;
+  if (canvas_.strokeActive() || replay_) return;
   if (!sim_->playing()) sim_->waitIdle();
   const Snapshot* next = session_.undo.nextRedo();
   Snapshot restore;
@@ -534,18 +530,14 @@ void App::processEvents() {
 void App::handleEvent(const SDL_Event& e) {
   ImGui_ImplSDL2_ProcessEvent(&e);
   const ImGuiIO& io = ImGui::GetIO();
+  CanvasTarget target = canvasTarget();
+  if (canvas_.handle(e, target)) strokeEnded_ = true;  // the mouse and the fingers
   switch (e.type) {
     case SDL_QUIT: files_->request(FileCommands::Command::Quit); break;
     case SDL_WINDOWEVENT:
       if (e.window.event == SDL_WINDOWEVENT_CLOSE &&
           e.window.windowID == SDL_GetWindowID(window_.sdl())) {
         files_->request(FileCommands::Command::Quit);
-      }
-      // Another window took the keyboard and, from now on, the pointer: strokes end here,
-      // and a release that then comes elsewhere, or never, costs nothing.
-      if (e.window.event == SDL_WINDOWEVENT_FOCUS_LOST) {
-        endAllStrokes();
-        panning_ = false;
       }
       break;
     case SDL_DROPFILE: {
@@ -566,58 +558,15 @@ void App::handleEvent(const SDL_Event& e) {
           ctrlDown(e.key.keysym.mod) && (e.key.keysym.mod & KMOD_SHIFT) != 0)
         answerMessage(true);
       break;
-    case SDL_MOUSEBUTTONDOWN: {
-      if (e.button.which == SDL_TOUCH_MOUSEID) break;  // a touch: it comes as a finger too
-      const Vec2 p(e.button.x, e.button.y);
-      if (panelsTake(p)) break;
-      if (e.button.button == SDL_BUTTON_LEFT) {
-        // Shift+click: a straight stroke from where the last one ended, with the tool.
-        if ((SDL_GetModState() & KMOD_SHIFT) && lastStrokeEnd_ && !input_.active()) {
-          pointerDown(kMousePointer, canvasToScreen(view(), screen(), *lastStrokeEnd_));
-          pointerMove(kMousePointer, p);
-        } else {
-          pointerDown(kMousePointer, p);
-        }
-      }
-      if (e.button.button == SDL_BUTTON_MIDDLE) panning_ = true;
-      break;
-    }
-    case SDL_MOUSEBUTTONUP:
-      if (e.button.which == SDL_TOUCH_MOUSEID) break;
-      if (e.button.button == SDL_BUTTON_LEFT) pointerUp(kMousePointer);
-      if (e.button.button == SDL_BUTTON_MIDDLE) panning_ = false;
-      break;
-    case SDL_MOUSEMOTION: {
-      if (e.motion.which == SDL_TOUCH_MOUSEID) break;
-      hover_ = Vec2(e.motion.x, e.motion.y);
-      // The button came up where the app could not see it (outside the window while
-      // another program held the pointer): the stroke, or the pan, ended there.
-      if (!(e.motion.state & SDL_BUTTON_LMASK) && input_.has(kMousePointer)) {
-        pointerUp(kMousePointer);
-      }
-      if (!(e.motion.state & SDL_BUTTON_MMASK)) panning_ = false;
-      if (panning_) panBy(view(), Vec2(e.motion.xrel, e.motion.yrel));
-      pointerMove(kMousePointer, hover_);
-      break;
-    }
-    case SDL_MOUSEWHEEL: {
-      if (e.wheel.which == SDL_TOUCH_MOUSEID || panelsTake(hover_)) break;
-      const double steps = e.wheel.preciseY != 0 ? e.wheel.preciseY : e.wheel.y;
-      if (ctrlDown(SDL_GetModState())) {
-        zoomAt(view(), screen(), hover_, std::pow(1.15, steps));
-      } else {
-        scaleBrushRadius(std::pow(1.1, steps));
-      }
-      break;
-    }
-    case SDL_FINGERDOWN:
-    case SDL_FINGERMOTION:
-    case SDL_FINGERUP:
-      if (e.tfinger.touchId == SDL_MOUSE_TOUCHID) break;  // the mouse, already handled
-      handleFinger(e.tfinger);
-      break;
     default: break;
   }
+}
+
+CanvasTarget App::canvasTarget() {
+  return CanvasTarget{
+      view(), screen(), brush(), *sim_, panelRects_, modalOpen_, replay_ != nullptr, [this] {
+        recordHistory();
+      }};
 }
 
 void App::handleKey(const SDL_KeyboardEvent& key) {
@@ -644,8 +593,8 @@ void App::run(KeyCommand command) {
       }
       break;
     case KeyCommand::LeaveReplay: leaveReplay(); break;
-    case KeyCommand::SmallerBrush: scaleBrushRadius(1.0 / 1.2); break;
-    case KeyCommand::LargerBrush: scaleBrushRadius(1.2); break;
+    case KeyCommand::SmallerBrush: scaleBrushRadius(brush(), 1.0 / 1.2); break;
+    case KeyCommand::LargerBrush: scaleBrushRadius(brush(), 1.2); break;
     case KeyCommand::Help: helpOpen_ = !helpOpen_; break;
     case KeyCommand::TogglePanels: panelsShown_ = !panelsShown_; break;
     case KeyCommand::Paint: brush().tool = Tool::Paint; break;
@@ -656,95 +605,8 @@ void App::run(KeyCommand command) {
   }
 }
 
-void App::handleFinger(const SDL_TouchFingerEvent& f) {
-  const ScreenSize s = screen();
-  const Vec2 p(f.x * s.width, f.y * s.height);
-  const PointerId id = f.fingerId;
-  if (touchNavigates_) {
-    // One finger pans; two pinch (zoom about their midpoint) and pan together.
-    if (f.type == SDL_FINGERDOWN) {
-      if (!overPanel(p)) touches_[id] = p;
-    } else if (f.type == SDL_FINGERUP) {
-      touches_.erase(id);
-    } else if (auto it = touches_.find(id); it != touches_.end()) {
-      if (touches_.size() == 1) {
-        panBy(view(), p - it->second);
-      } else if (touches_.size() == 2) {
-        auto other = touches_.begin();
-        if (other->first == id) ++other;
-        const Vec2 q = other->second;
-        const double before = (it->second - q).norm(), after = (p - q).norm();
-        const Vec2 mid0 = (it->second + q) * 0.5, mid1 = (p + q) * 0.5;
-        if (before > 1 && after > 1) zoomAt(view(), s, mid0, after / before);
-        panBy(view(), mid1 - mid0);
-      }
-      it->second = p;
-    }
-    return;
-  }
-  // Each finger is its own brush. ImGui 1.86 does not see fingers, so the panels' rectangles
-  // decide what is over a panel. A device's pressure counts once it has varied: one that
-  // reports a fixed value (1, or anything else) changes nothing.
-  auto [first, seen] = firstPressure_.emplace(f.touchId, f.pressure);
-  if (!seen && first->second != f.pressure) pressureVaries_.insert(f.touchId);
-  const double pressure = pressureVaries_.count(f.touchId)
-                              ? std::clamp(static_cast<double>(f.pressure), 0.0, 1.0)
-                              : 1.0;
-  if (f.type == SDL_FINGERDOWN) {
-    if (!overPanel(p) && !modalOpen_) pointerDown(id, p, pressure);
-  } else if (f.type == SDL_FINGERMOTION) {
-    pointerMove(id, p);
-  } else {
-    pointerUp(id);
-  }
-}
-
-double App::seconds() {
-  return static_cast<double>(SDL_GetTicks64()) / 1000.0;
-}
-
-void App::pointerDown(PointerId id, const Vec2& screenPoint, double pressure) {
-  if (replay_) return;                    // the replay is to watch: the painting waits unchanged
-  if (!input_.active()) recordHistory();  // the state before this stroke is one undo step
-  const Vec2 c = screenToCanvas(view(), screen(), screenPoint);
-  BrushSettings b = brush();
-  // A pen's or finger's pressure, where the device reports one that varies: the radius or
-  // the flow times the pressure (the View panel's choice), within their ranges.
-  if (pressure < 1 && pressureScales_ == PressureScales::Radius)
-    b.radius = clampBrushRadius(b.radius * std::max(pressure, 0.1));
-  if (pressure < 1 && pressureScales_ == PressureScales::Flow)
-    b.flow = clampBrushFlow(b.flow * std::max(pressure, 0.1));
-  input_.down(id, c, b, sim_->current()->params, *sim_, seconds());
-}
-
-void App::pointerMove(PointerId id, const Vec2& screenPoint) {
-  if (!input_.has(id)) return;
-  input_.move(id, screenToCanvas(view(), screen(), screenPoint), *sim_);
-}
-
-void App::pointerUp(PointerId id) {
-  if (id == kMousePointer && input_.has(id) && hover_.x() > -1e8)
-    lastStrokeEnd_ = screenToCanvas(view(), screen(), hover_);
-  if (input_.up(id, *sim_, seconds())) strokeEnded_ = true;
-}
-
 void App::endAllStrokes() {
-  if (!input_.active()) return;
-  input_.upAll(*sim_, seconds());
-  strokeEnded_ = true;
-}
-
-// Whether the panels, not the canvas, take a press (or the wheel) at screen point p: over
-// a panel's rectangle, while a popup or modal is open, or while a widget is held. Not
-// io.WantCaptureMouse: ImGui sets it from the last frame's mouse position, so after a
-// stroke released over a panel it still said "panel" for a press on open canvas that came
-// in the same frame as the move there, and the stroke after it was lost.
-bool App::panelsTake(const Vec2& p) const {
-  return overPanel(p) || modalOpen_ || ImGui::IsAnyItemActive();
-}
-
-bool App::overPanel(const Vec2& p) const {
-  return panelRects_.contain(p);
+  if (canvas_.endAll(*sim_)) strokeEnded_ = true;
 }
 
 // ---- frame ----------------------------------------------------------------------------
@@ -788,7 +650,7 @@ void App::endFrame() {
   }
   window_.present();
   keepPaintingSafe();
-  const bool still = !sim_->playing() && !input_.active() && !busy() && !eventsThisFrame_ &&
+  const bool still = !sim_->playing() && !canvas_.strokeActive() && !busy() && !eventsThisFrame_ &&
                      f.current == lastShown_ && !ImGui::IsAnyItemActive() && !video_.running() &&
                      !(replay_ && replay_->moving());
   quietFrames_ = still ? quietFrames_ + 1 : 0;
@@ -823,12 +685,13 @@ void App::buildUi() {
   jobs_.draw();
   video_.draw();
   drawModals();
-  hoverOnCanvas_ = !panelsTake(hover_) && hover_.x() > -1e8;
-  if (const auto drop = input_.dropPreview(seconds())) {
+  const std::optional<Vec2> hover = canvas_.hover();
+  hoverOnCanvas_ = hover && !CanvasInput::takenByPanels(*hover, panelRects_, modalOpen_);
+  if (const auto drop = canvas_.dropPreview()) {
     // The dropper held: the size the drop will have, growing while it is held.
     drawDropPreview(canvasToScreen(view(), screen(), drop->center), drop->radius * view().zoom);
   } else if (hoverOnCanvas_) {
-    drawBrushOutline(brush(), view(), hover_);
+    drawBrushOutline(brush(), view(), *hover);
   }
   if (panelsShown_) drawSymmetryGuides(brush().symmetry, view(), screen());
   modalOpen_ = ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId);
@@ -896,8 +759,8 @@ void App::drawPanels() {
       }
       case PanelId::Simulation: drawSimulationPanel(*sim_, replaying); break;
       case PanelId::View:
-        drawViewPanel(view(), s, freeArea(), session_.document.painting.canvas, touchNavigates_,
-                      pressureScales_);
+        drawViewPanel(view(), s, freeArea(), session_.document.painting.canvas,
+                      canvas_.fingersNavigate(), canvas_.pressureScales());
         break;
       case PanelId::Render:
         switch (drawRenderWindow(session_.document.sheet, session_.document.render, view(),

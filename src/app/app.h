@@ -1,18 +1,18 @@
-// The painting app: one window, the simulation thread, brushes by mouse and touch, the
-// panels (panels.h), the file commands (file_commands.h) and history. Everything but main()
-// lives here so that tests drive the very same code with synthetic SDL events
-// (tests/test_app.cpp).
+// The painting app: one window, the simulation thread, the mouse and fingers on the canvas
+// (canvas_input.h), the panels (panels.h), the file commands (file_commands.h) and history.
+// All of it but main() is a library, so that tests drive the very same code with synthetic
+// SDL events (tests/test_app.cpp).
 #pragma once
 
 #include "app/autosave.h"
 #include "app/background_job.h"
+#include "app/canvas_input.h"
 #include "app/contour_import.h"
 #include "app/document_session.h"
 #include "app/file_browser.h"
 #include "app/file_commands.h"
 #include "app/method_panel.h"
 #include "app/panels.h"
-#include "app/pointer_input.h"
 #include "app/recent_files.h"
 #include "app/shortcuts.h"
 #include "app/sim_thread.h"
@@ -30,10 +30,8 @@
 #include <imgui.h>
 
 #include <array>
-#include <map>
 #include <memory>
 #include <optional>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -150,7 +148,6 @@ class App {
   DocumentSession& session() { return session_; }
   const MethodEdit& method() const { return method_; }
   BrushSettings& brush() { return session_.document.brush; }
-  void scaleBrushRadius(double factor);
   ViewSettings& view() { return session_.document.view; }
   ScreenSize screen() const;
   // The message shown in the app's message box (why a file did not open or save); empty
@@ -201,11 +198,11 @@ class App {
   const WaterRenderer& renderer() const { return *renderer_; }
 
   // The View panel's "fingers pan and pinch": fingers navigate instead of painting.
-  bool& fingersNavigate() { return touchNavigates_; }
+  bool& fingersNavigate() { return canvas_.fingersNavigate(); }
   // The View panel's "pressure scales": what a touch's pressure changes.
-  PressureScales& pressureScales() { return pressureScales_; }
+  PressureScales& pressureScales() { return canvas_.pressureScales(); }
   // Where the last mouse stroke ended (Shift+click draws a straight stroke from there).
-  const std::optional<Vec2>& lastStrokeEnd() const { return lastStrokeEnd_; }
+  const std::optional<Vec2>& lastStrokeEnd() const { return canvas_.lastStrokeEnd(); }
 
  private:
   bool nothingToDraw() const;  // idle, woken by nothing, no new state (frame())
@@ -218,15 +215,8 @@ class App {
 
   void handleKey(const SDL_KeyboardEvent& key);  // through the shortcuts' table
   void run(KeyCommand command);                  // a shortcut, or the menu item of the same command
-  void handleFinger(const SDL_TouchFingerEvent& finger);
-  // `pressure`: 1, or a touch's pressure where its device reports one that varies.
-  void pointerDown(PointerId id, const Vec2& screenPoint, double pressure = 1);
-  static double seconds();  // now, for the dropper
-  void pointerMove(PointerId id, const Vec2& screenPoint);
-  void pointerUp(PointerId id);
+  CanvasTarget canvasTarget();                   // what the canvas's input acts on, now
   void endAllStrokes();
-  bool overPanel(const Vec2& screenPoint) const;
-  bool panelsTake(const Vec2& screenPoint) const;
   void applyParams(const Params& params);
   bool applyOneEdit(const Params& params);  // applyParams as an undo step of its own; true
   void recordHistory();
@@ -243,7 +233,7 @@ class App {
   Window& window_;
   DocumentSession session_;
   std::unique_ptr<SimThread> sim_;
-  PointerInput input_;
+  CanvasInput canvas_;  // the mouse and the fingers on the canvas
   MethodEdit method_;
   std::unique_ptr<WaterRenderer> renderer_;
   ShadingChoice shadingChoice_ = ShadingChoice::Auto;  // AppOptions::shading, for the video
@@ -276,16 +266,8 @@ class App {
   bool paramEditOpen_ = false;
   bool modalOpen_ = false;
 
-  Vec2 hover_ = Vec2(-1e9, -1e9);  // mouse, screen points
   bool hoverOnCanvas_ = false;
-  bool panning_ = false;
-  bool touchNavigates_ = false;        // View panel: fingers pan and pinch instead of painting
-  std::map<PointerId, Vec2> touches_;  // fingers down while navigating, screen points
-  PressureScales pressureScales_ = PressureScales::Radius;
-  std::map<SDL_TouchID, float> firstPressure_;  // each touch device's first pressure
-  std::set<SDL_TouchID> pressureVaries_;        // devices whose pressure has varied
-  std::optional<Vec2> lastStrokeEnd_;           // canvas point
-  PanelRects panelRects_;                       // every panel drawn last frame
+  PanelRects panelRects_;  // every panel drawn last frame
 
   double frameMs_ = 0;
   Uint64 lastFrame_ = 0;

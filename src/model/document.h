@@ -174,6 +174,10 @@ inline double clampBrushRadius(double radius) {
 inline double clampBrushFlow(double flow) {
   return std::clamp(flow, kMinBrushFlow, kMaxBrushFlow);
 }
+// A larger or smaller brush ([ and ], the wheel), within its range.
+inline void scaleBrushRadius(BrushSettings& brush, double factor) {
+  brush.radius = clampBrushRadius(brush.radius * factor);
+}
 
 struct ViewSettings {
   double zoom = 1.0;       // screen pixels per canvas unit
