@@ -5,6 +5,7 @@
 #include "app/app_args.h"
 #include "app/pointer_input.h"
 #include "app/sim_thread.h"
+#include "app/termination.h"
 #include "io/painting_file.h"
 #include "io/recovery.h"
 #include "replay/replay.h"
@@ -20,6 +21,7 @@
 #include <unistd.h>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <optional>
@@ -778,6 +780,39 @@ TEST_F(AppTest, SavingOrQuittingCleanlyLeavesNoRecoveryFile) {
   app().files().answerUnsaved(UnsavedAnswer::Discard);
   EXPECT_FALSE(app().running());
   EXPECT_FALSE(std::filesystem::exists(app().autosaver().path()));
+}
+
+// A TERM (a desktop session ending; INT and HUP alike) with unsaved changes, mid-stroke:
+// the painting, the stroke in it, goes to the recovery file and the app quits without
+// asking; the next start offers it back. With nothing unsaved it leaves nothing behind.
+TEST_F(AppTest, ATerminationSignalKeepsThePaintingAndQuitsWithoutAsking) {
+  startEmpty(dir_.file("p.json"));
+  drag(Vec2(450, 300), Vec2(850, 300), 10);
+  mouseButton(SDL_MOUSEBUTTONDOWN, Vec2(450, 500));
+  mouseMotion(Vec2(650, 500));
+  frame();
+  catchTerminationSignals();
+  std::raise(SIGTERM);
+  frame();
+  catchTerminationSignals(false);
+  EXPECT_FALSE(app().running()) << "it quit";
+  EXPECT_FALSE(app().files().askingUnsaved()) << "without asking";
+  const Particles painted = water();
+  const std::string left = app().autosaver().path();
+  Document kept;
+  std::string error;
+  ASSERT_TRUE(loadDocument(left, kept, error)) << error;
+  EXPECT_TRUE(test::sameBits(kept.painting.water, painted)) << "both strokes, the second cut short";
+  EXPECT_GT(painted.size(), 0u);
+
+  app_.emplace(window_, options_);
+  startEmpty(dir_.file("q.json"));
+  catchTerminationSignals();
+  std::raise(SIGINT);
+  frame();
+  catchTerminationSignals(false);
+  EXPECT_FALSE(app().running());
+  EXPECT_FALSE(std::filesystem::exists(app().autosaver().path())) << "nothing to recover";
 }
 
 // `waterpaint PICTURE`: a new painting with the picture's import panel open, its preview

@@ -29,6 +29,7 @@ add_library(waterpaint_app_core
   sim_thread.cpp
   startup_prompts.cpp
   stroke.cpp
+  termination.cpp
   theme.cpp
   view.cpp
   tool_bar.cpp

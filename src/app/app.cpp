@@ -2,6 +2,7 @@
 
 #include "app/help.h"
 #include "app/question.h"
+#include "app/termination.h"
 
 #include "io/painting_file.h"
 #include "io/picture.h"
@@ -320,6 +321,7 @@ bool App::applyImport() {
 }
 
 void App::keepPaintingSafe() {
+  if (terminationRequested() && !terminating_) return keepAndQuit();
   const Uint64 now = SDL_GetTicks64();
   if (strokeEnded_) {
     // Shortly after: the stroke's last samples are in a step by then.
@@ -352,6 +354,30 @@ void App::keepPaintingSafe() {
                     "as you left it: Save writes it over that file, Save As keeps both.",
                 true);
   }
+}
+
+// A signal to end (termination.h): the painting, with the stroke under way, goes to the
+// recovery file, written now, and the app quits without asking; the next start offers it
+// back. Nothing unsaved leaves nothing to recover. If the recovery file cannot be written,
+// the app asks about the unsaved changes as a Quit does, and stays open until answered.
+void App::keepAndQuit() {
+  terminating_ = true;
+  endAllStrokes();
+  sim_->waitForSamples();
+  if (!session_.dirty) {
+    autosave_->discard();
+    running_ = false;
+    return;
+  }
+  autosave_->save(session_.withLive(*sim_), session_.path);
+  autosave_->flush();
+  if (autosave_->lastError().empty()) {
+    running_ = false;
+    return;
+  }
+  std::fprintf(stderr, "waterpaint: asked to quit, but the painting could not be kept: %s\n",
+               autosave_->lastError().c_str());
+  files_->request(FileCommands::Command::Quit);
 }
 
 void App::loadIntoSim() {

@@ -211,6 +211,7 @@ class App {
   // Each frame: the autosave when due, and the user told when the autosave cannot write or
   // another program replaced or deleted the painting's file (looked at every second).
   void keepPaintingSafe();
+  void keepAndQuit();  // a signal to end: the painting in the recovery file (termination.h)
   void startReflow();
 
   void handleKey(const SDL_KeyboardEvent& key);  // through the shortcuts' table
@@ -260,6 +261,7 @@ class App {
   Uint64 nextFileCheck_ = 0;  // SDL_GetTicks64 time to look at the painting's file again
 
   bool running_ = true;
+  bool terminating_ = false;  // keepAndQuit ran
   std::string message_;
   bool messageShown_ = false;
   bool messageOffersSaveAs_ = false;

@@ -2,6 +2,7 @@
 // loop is in waterpaint_app_core (the arguments: app_args.h).
 #include "app/app.h"
 #include "app/app_args.h"
+#include "app/termination.h"
 
 #include <cstdio>
 #include <string>
@@ -24,6 +25,9 @@ int main(int argc, char** argv) {
     std::printf("assets: %s\n", assets.empty() ? "not found" : assets.c_str());
     return 0;
   }
+  // TERM, INT and HUP keep the painting and quit (termination.h), in place of SDL's Quit.
+  SDL_SetHint(SDL_HINT_NO_SIGNAL_HANDLERS, "1");
+  wp::catchTerminationSignals();
   wp::Window window;
   if (!window.open("Waterpaint", 1280, 800, error, args->uiScale)) {
     std::fprintf(stderr, "error: %s\n", error.c_str());

@@ -29,7 +29,9 @@ void StartupPrompts::draw(bool otherQuestion, const std::function<void(Answer)>&
       [&] {
         if (orphans_.empty()) return;  // answered elsewhere (App::answerRestore): it closes
         const std::string& from = orphans_.front().path;
-        ImGui::TextUnformatted("Waterpaint did not close properly last time.");
+        ImGui::TextUnformatted(
+            "Waterpaint closed last time before its painting was saved (it crashed, or was "
+            "told to quit by the system).");
         ImGui::Text("Its painting was kept in %s.", from.c_str());
         ImGui::TextUnformatted("Restore it? (Discard deletes it.)");
         if (ImGui::Button("Restore")) answered(Answer::Restore);
