@@ -1,4 +1,4 @@
-// Replay against the bare stepper (issue 16, "Speed"): `replay --check` of a 20,000-particle
+// Replay against the bare stepper: `replay --check` of a 20,000-particle
 // painting of 2,000 steps must run at the stepper's speed. The painting is made here, as the
 // app would record it: a seeded picture (12,000 scattered drops), an imported contour
 // picture (6,000 particles) at its first step, strokes of paint (2,000 drops), pushes, an

@@ -1,4 +1,4 @@
-// Seconds to seed a 4000x3000 picture (issue 6: under 2 s). Run:
+// Seconds to seed a 4000x3000 picture (the aim: under 2 s). Run:
 //   build/release/bench/waterpaint_bench_seed
 #include "seed/seed.h"
 
