@@ -410,7 +410,10 @@ TEST_F(AppTest, TheNeedleDrawsWaterOutOfADrop) {
     reach = std::max(reach, p.x());
   }
   EXPECT_GE(onTheWay, 4u) << "a line along the middle of the way";
-  EXPECT_GT(reach, 650) << "drawn out towards the needle";
+  // The drop's rim is at about 610. How far the line reaches depends on which steps the
+  // needle's moves fell in (requestSteps(1) does not wait for its step): 652 to 662 seen,
+  // 649.9 under the sanitizers.
+  EXPECT_GT(reach, 640) << "drawn out towards the needle: " << reach;
   // The drop stays where it was, less what the needle held: drawn out, not carried off.
   std::size_t stayed = 0;
   for (const Vec2& p : flowed.position) stayed += (p - Vec2(600, 400)).norm() < 16;
