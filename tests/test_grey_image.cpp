@@ -211,6 +211,25 @@ TEST(GreyImage, RefusesPngsThatHoldMoreThanTheirHeaderSays) {
       << error;
 }
 
+// Empty IDAT chunks hold no data and a PNG may have them, first or between the others: it
+// reads as the same picture without them (stb_image alone copied an empty first one into a
+// buffer it did not have yet).
+TEST(GreyImage, ReadsPngsWithEmptyDataChunks) {
+  cv::Mat m(40, 30, CV_8U);
+  cv::randu(m, 0, 255);
+  const std::string png = encodePng(m);
+  const std::size_t idat = png.find("IDAT") - 4;
+  const std::string emptyIdat("\0\0\0\0IDAT\x35\xaf\x06\x1e", 12);  // with its CRC
+  const std::string first = png.substr(0, idat) + emptyIdat + emptyIdat + png.substr(idat);
+  GreyImage plain, withEmpty;
+  std::string error;
+  ASSERT_TRUE(decodeGreyImage(png, plain, error)) << error;
+  ASSERT_TRUE(decodeGreyImage(first, withEmpty, error)) << error;
+  EXPECT_EQ(withEmpty.width, plain.width);
+  EXPECT_EQ(withEmpty.height, plain.height);
+  EXPECT_EQ(withEmpty.pixels, plain.pixels);
+}
+
 // The JPEG damage that stb_image 2.27 would read past its tables for, or decode from memory
 // it never set (so that one file decoded one time and not the next), and endless scans.
 TEST(GreyImage, RefusesJpegsThatWouldMisleadTheDecoder) {

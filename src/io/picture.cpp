@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace wp {
@@ -314,6 +315,30 @@ bool pngIsSafe(std::string_view b, std::string& error) {
   return true;
 }
 
+// A PNG's bytes without its empty IDAT chunks, when it has any (nullopt otherwise). They
+// hold no data, and a PNG may have them, but stb_image 2.27 copies an empty first one into
+// its data buffer before it has one, a memcpy to a null pointer (found by fuzzing): the
+// copy it gets instead reads the same. Chunks that run past the end are left as they are.
+std::optional<std::string> pngWithoutEmptyData(std::string_view b) {
+  std::vector<std::pair<std::size_t, std::size_t>> empty;  // [from, to) of each
+  for (std::size_t at = 8; at + 12 <= b.size();) {
+    const std::uint64_t length = bigEndian(b, at, 4);
+    if (length > b.size() - at - 12) break;
+    if (length == 0 && b.substr(at + 4, 4) == "IDAT") empty.emplace_back(at, at + 12);
+    at += 12 + static_cast<std::size_t>(length);
+  }
+  if (empty.empty()) return std::nullopt;
+  std::string out;
+  out.reserve(b.size());
+  std::size_t from = 0;
+  for (const auto& [cut, next] : empty) {
+    out.append(b.substr(from, cut - from));
+    from = next;
+  }
+  out.append(b.substr(from));
+  return out;
+}
+
 // A picture's pixels of `from` channels as `to` channels, as stb_image converts them: grey
 // repeated, colour to grey by stb_image's luma, alpha 255 where there was none.
 std::vector<std::uint8_t> convertChannels(const unsigned char* px, std::size_t count, int from,
@@ -416,6 +441,8 @@ bool readPictureSize(std::string_view bytes, int& width, int& height, std::strin
 bool decodePicture(std::string_view bytes, int channels, Picture& out, std::string& error) {
   int width = 0, height = 0;
   if (!readPictureSize(bytes, width, height, error)) return false;
+  std::optional<std::string> cleaned;
+  if (pictureFileType(bytes) == "png" && (cleaned = pngWithoutEmptyData(bytes))) bytes = *cleaned;
   const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
   const int length = static_cast<int>(bytes.size());
   // stb_image 2.27 converts a 16-bit PNM to other channels as if it were 8-bit, reading past
