@@ -22,14 +22,6 @@
 namespace wp {
 namespace fs = std::filesystem;
 
-namespace {
-
-bool ctrlDown(Uint16 mod) {
-  return (mod & KMOD_CTRL) != 0;
-}
-
-}  // namespace
-
 std::string assetsFolder() {
   std::vector<fs::path> candidates;
   if (char* base = SDL_GetBasePath()) {
@@ -463,8 +455,6 @@ void App::openRecent(const std::string& file) {
   files_->request(FileCommands::Command::Open, file);
 }
 
-// The wheel and [ ] resize the brush by a factor, within the Brush panel's slider range
-// (model/document.h).
 void App::recordHistory() {
   // The state before this change, with every sample handed over so far in it: a stroke
   // that ended just before may still have samples waiting for the next step, and undoing

@@ -160,8 +160,8 @@ class App {
   // Nothing has moved or been asked for a few frames: the next processEvents() waits for
   // input (up to a tenth of a second) when AppOptions::waitWhenIdle is set.
   bool idle() const { return quietFrames_ >= kQuietFrames; }
-  // After a crash: the recovery files left behind, newest first, and the question whether
-  // to restore the newest one (asked at start).
+  // After a crash, a kill or a signal to quit (termination.h): the recovery files left
+  // behind, newest first, and the question whether to restore the newest one (asked at start).
   bool askingRestore() const { return prompts_.recovery() != nullptr; }
   // A big open or save running in the background (the progress bar is up).
   bool busy() const { return jobs_.busy(); }

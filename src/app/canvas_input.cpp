@@ -1,5 +1,7 @@
 #include "app/canvas_input.h"
 
+#include "app/shortcuts.h"
+
 #include <imgui.h>
 
 #include <algorithm>
@@ -88,7 +90,7 @@ bool CanvasInput::mouseMotion(const SDL_MouseMotionEvent& m, CanvasTarget& to) {
 void CanvasInput::wheel(const SDL_MouseWheelEvent& w, CanvasTarget& to) {
   if (takenByPanels(hover_, to.panels, to.modalOpen)) return;
   const double steps = w.preciseY != 0 ? w.preciseY : w.y;
-  if ((SDL_GetModState() & KMOD_CTRL) != 0) {
+  if (ctrlDown(SDL_GetModState())) {
     zoomAt(to.view, to.screen, hover_, std::pow(1.15, steps));
   } else {
     scaleBrushRadius(to.brush, std::pow(1.1, steps));

@@ -10,6 +10,11 @@
 
 namespace wp {
 
+// Ctrl held, in an event's or SDL_GetModState()'s modifiers: the shortcuts' and Ctrl+wheel's.
+inline bool ctrlDown(Uint16 mod) {
+  return (mod & KMOD_CTRL) != 0;
+}
+
 enum class KeyCommand {
   New,
   Open,
