@@ -2,6 +2,7 @@ add_library(waterpaint_sim
   brush.cpp
   fast_stepper.cpp
   history.cpp
+  ink.cpp
   params.cpp
   particles.cpp
   reference_stepper.cpp

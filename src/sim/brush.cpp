@@ -123,19 +123,11 @@ void applyBrush(Particles& water, const BrushSample& brush, const Params& params
     case BrushMode::Push:
       for (Vec2& p : water.position) pushParticle(p, brush, params);
       break;
-    case BrushMode::Paint: water.add(brush.center, freshRegionId(water)); break;
-    case BrushMode::Erase: {
-      std::size_t kept = 0;
-      for (std::size_t i = 0; i < water.size(); ++i) {
-        if (distance(water.position[i], brush.center) < brush.radius) continue;
-        water.position[kept] = water.position[i];
-        water.region[kept] = water.region[i];
-        ++kept;
-      }
-      water.position.resize(kept);
-      water.region.resize(kept);
+    case BrushMode::Paint: water.add(brush.center, freshRegionId(water), brush.pigment); break;
+    case BrushMode::Erase:  // the water only: a stain is in the sheet (undo takes it back)
+      water.keepIf(
+          [&](std::size_t i) { return !(distance(water.position[i], brush.center) < brush.radius); });
       break;
-    }
   }
 }
 

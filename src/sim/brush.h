@@ -12,7 +12,7 @@ namespace wp {
 
 enum class BrushMode {
   Push,   // the patent's brush, S9–S14: water is pushed to the brush's rim
-  Paint,  // one new particle at the centre, in a region of its own
+  Paint,  // one new particle at the centre, in a region of its own, of the sample's ink
   Erase,  // every particle with D < radius is removed; the rest keep their order
   // The needle, an action beside the patent's brush (docs/method.md, "pull"): what it
   // holds of the water on it (D < radius from `center`, where the needle was) goes along by
@@ -25,6 +25,7 @@ struct BrushSample {
   double radius = 12.0;
   BrushMode mode = BrushMode::Push;
   Vec2 motion = Vec2::Zero();  // Pull: the needle's move from `center`
+  Pigment pigment = Pigment::Zero();  // Paint: the ink of the water laid (0: clear)
 };
 
 const char* brushModeName(BrushMode mode);

@@ -2,6 +2,7 @@
 
 #include "sim/counting_sort.h"
 #include "sim/disjoint_sets.h"
+#include "sim/ink.h"
 #include "sim/reference_stepper.h"
 #include "sim/spring.h"
 
@@ -172,7 +173,9 @@ std::size_t FastStepper::workspaceBytes() const {
          regions_.capacityBytes() + parts_.capacityBytes() + capacityBytes(regionHead_) +
          capacityBytes(regionTail_) + capacityBytes(scratch_) + capacityBytes(sweepCells_) +
          capacityBytes(homeCell_) + capacityBytes(overflowNext_) + capacityBytes(overflowPrev_) +
-         capacityBytes(candidates_) + capacityBytes(entries_) + capacityBytes(cellStart_);
+         capacityBytes(candidates_) + capacityBytes(entries_) + capacityBytes(cellStart_) +
+         capacityBytes(pairList_) + capacityBytes(bodyPairs_.start) +
+         capacityBytes(bodyPairs_.other);
 }
 
 // Phase 1, S1–S8: which pairs must be visited depends on S8's range (Params::cohesion).
@@ -671,10 +674,21 @@ void FastStepper::splitPhase(Particles& water, const Params& params) {
   // distance() is symmetric to the bit) joins two parts. The order of joins does not
   // change the parts, so cells are walked in memory order: each cell against itself and
   // its four neighbours ahead (right, and the three below), so each pair is seen once.
-  parts_.reset(n);
+  // With inks to bleed or water drying, every such pair is listed instead, for the ink
+  // step (sim/ink.h), which splits the regions itself.
+  const bool ink = inkStepActs(water, params);
+  parts_.reset(ink ? 0 : n);
+  pairList_.clear();
   auto join = [&](const Entry& a, const Entry& b) {
     const Vec2 pa(a.x, a.y), pb(b.x, b.y);
     if (a.region != b.region || !(squaredDistance(pa, pb) < near2)) return;
+    if (ink) {
+      if (distance(pa, pb) < d2) {
+        const std::uint32_t lo = std::min(a.index, b.index), hi = std::max(a.index, b.index);
+        pairList_.push_back(std::uint64_t{lo} << 32 | hi);
+      }
+      return;
+    }
     const std::uint32_t ra = parts_.find(a.index), rb = parts_.find(b.index);
     if (ra != rb && distance(pa, pb) < d2) parts_.joinRoots(ra, rb);
   };
@@ -699,6 +713,23 @@ void FastStepper::splitPhase(Particles& water, const Params& params) {
         if (x + 1 < grid.w) against(c + grid.w + 1);
       }
     }
+  }
+  if (ink) {
+    // The pairs by their first particle (a counting sort), each one's others ascending:
+    // the reference's order.
+    bodyPairs_.other.resize(pairList_.size());
+    countingSort(
+        pairList_.size(), n, [&](std::size_t k) { return pairList_[k] >> 32; },
+        [&](std::uint32_t slot, std::size_t k) {
+          bodyPairs_.other[slot] = static_cast<std::uint32_t>(pairList_[k]);
+        },
+        bodyPairs_.start, scratch_);
+    for (std::size_t i = 0; i < n; ++i) {
+      std::sort(bodyPairs_.other.begin() + bodyPairs_.start[i],
+                bodyPairs_.other.begin() + bodyPairs_.start[i + 1]);
+    }
+    inkStep(water, params, bodyPairs_);
+    return;
   }
   for (std::uint32_t i = 0; i < n; ++i) water.region[i] = parts_.find(i);
   canonicalLabels(water.region, water.region, scratch_);

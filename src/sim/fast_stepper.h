@@ -8,6 +8,7 @@
 
 #include "sim/brush.h"
 #include "sim/disjoint_sets.h"
+#include "sim/ink.h"
 #include "sim/params.h"
 #include "sim/particles.h"
 #include "sim/stepper.h"
@@ -84,6 +85,9 @@ class FastStepper final : public Stepper {
   std::vector<std::uint32_t> cellStart_;
   // Phase 3.
   DisjointSets parts_;  // each region's connected parts under d2
+  // Phase 3 with inks: the pairs found (first << 32 | second), then as the ink step takes them.
+  std::vector<std::uint64_t> pairList_;
+  BodyPairs bodyPairs_;
 };
 
 }  // namespace wp

@@ -120,7 +120,10 @@ void appendStep(std::vector<HistoryEvent>& events, std::uint64_t step,
 void appendWater(Particles& water, const Particles& added) {
   const RegionId first = freshRegionId(water);
   for (std::size_t i = 0; i < added.size(); ++i) {
-    water.add(added.position[i], first + added.region[i]);
+    water.add(added.position[i], first + added.region[i], added.pigment[i]);
+  }
+  for (std::size_t i = 0; i < added.stain.size(); ++i) {
+    water.stain.add(added.stain.position[i], added.stain.pigment[i]);
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <string_view>
 
 namespace wp {
 namespace {
@@ -14,7 +15,9 @@ struct Named {
 
 std::string describe(const Named& a) {
   std::ostringstream out;
-  out << a.name << " (" << a.symbol << ") = " << a.value;
+  out << a.name;
+  if (std::string_view(a.name) != a.symbol) out << " (" << a.symbol << ")";
+  out << " = " << a.value;
   return out.str();
 }
 
@@ -61,6 +64,10 @@ std::string validate(const Params& p) {
   }
   for (int i = 4; i < 7; ++i) {
     if (!(all[i].value > 0)) return describe(all[i]) + " must be greater than 0";
+  }
+  for (const Named& n : {Named{"bleed", "bleed", p.bleed}, Named{"drying", "drying", p.drying}}) {
+    if (!std::isfinite(n.value)) return describe(n) + " is not a finite number";
+    if (!(n.value >= 0)) return describe(n) + " must be 0 or more";
   }
   const double alpha = springFactor(p);
   if (!(alpha <= kMaxSpringFactor)) {

@@ -35,6 +35,9 @@ struct Params {
   double interval = 0.1;              // Δt: simulated seconds per step
   double particleRadius = 2.0;        // rp: size of one particle (brush, renderer)
   Cohesion cohesion = Cohesion::SecondActionDistance;  // S8 within d2, or at any distance
+  // Beside the patent's method (docs/method.md, "Inks" and "Drying"); 0 leaves its bits.
+  double bleed = 0.0;   // 1/s: how fast the inks of touching water even out (0: never)
+  double drying = 0.0;  // 1/s: how fast water exposed to the air evaporates (0: never)
   bool operator==(const Params&) const = default;
 };
 

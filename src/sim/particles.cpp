@@ -29,6 +29,11 @@ bool isCanonical(const std::vector<RegionId>& labels) {
   return true;
 }
 
+bool anyPigment(const Particles& water) {
+  return std::any_of(water.pigment.begin(), water.pigment.end(),
+                     [](const Pigment& ink) { return !isClear(ink); });
+}
+
 bool samePartition(const std::vector<RegionId>& a, const std::vector<RegionId>& b) {
   if (a.size() != b.size()) return false;
   std::vector<RegionId> ca = a, cb = b;

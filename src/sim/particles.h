@@ -16,27 +16,77 @@ using Vec2 = Eigen::Vector2d;
 
 inline constexpr double kPi = 3.14159265358979323846;
 
+// The ink a particle carries (docs/method.md, "Inks"): three absorbances, red, green and
+// blue, each >= 0, per unit of the water's thickness; clear water carries 0. Inks mix by
+// adding absorbances (subtractive mixing: blue and yellow make green).
+using Pigment = Eigen::Array3d;
+
+// What water that dried left on the sheet (docs/method.md, "Drying"): one dot where each
+// inked particle dried, with the pigment it held. Clear water leaves no dot.
+struct Stain {
+  std::vector<Vec2> position;
+  std::vector<Pigment> pigment;
+
+  std::size_t size() const { return position.size(); }
+  bool empty() const { return position.empty(); }
+  void add(const Vec2& p, const Pigment& ink) {
+    position.push_back(p);
+    pigment.push_back(ink);
+  }
+};
+
+// True when the pigment is clear water's.
+inline bool isClear(const Pigment& ink) {
+  return ink[0] == 0 && ink[1] == 0 && ink[2] == 0;
+}
+
 // Particles that share a RegionId are one body of water. Only the partition matters;
 // the values carry no meaning.
 using RegionId = std::uint32_t;
 
 // Structure of arrays, in creation order. The method's result depends on that order
-// (pairs i < j are visited in it), so it is kept through save, load and erase.
+// (pairs i < j are visited in it), so it is kept through save, load and erase. Every
+// particle has a position, a region and a pigment; the stain lies under the water, on the
+// sheet, and goes wherever the water goes (undo, files, replay, the renderer).
 struct Particles {
   std::vector<Vec2> position;
   std::vector<RegionId> region;
+  std::vector<Pigment> pigment;  // one per particle; Pigment::Zero() for clear water
+  Stain stain;
 
   std::size_t size() const { return position.size(); }
   bool empty() const { return position.empty(); }
-  void add(const Vec2& p, RegionId r) {
+  void add(const Vec2& p, RegionId r, const Pigment& ink = Pigment::Zero()) {
     position.push_back(p);
     region.push_back(r);
+    pigment.push_back(ink);
   }
+  // The water and the stain.
   void clear() {
     position.clear();
     region.clear();
+    pigment.clear();
+    stain = Stain{};
+  }
+  // Keeps the particles for which keep(i) is true, in order.
+  template <class Keep>
+  void keepIf(Keep keep) {
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < size(); ++i) {
+      if (!keep(i)) continue;
+      position[kept] = position[i];
+      region[kept] = region[i];
+      pigment[kept] = pigment[i];
+      ++kept;
+    }
+    position.resize(kept);
+    region.resize(kept);
+    pigment.resize(kept);
   }
 };
+
+// True when any particle carries ink.
+bool anyPigment(const Particles& water);
 
 // One more than the largest ID in use (0 when there is no water): a region of its own.
 RegionId freshRegionId(const Particles& water);

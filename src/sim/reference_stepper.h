@@ -15,7 +15,8 @@ namespace wp {
 void referencePairPhase(Particles& water, const Params& params);
 
 // Phase 3: each region split into its connected parts under d2. Regions come out
-// labelled 0, 1, 2, ... in order of their first particle (see canonicalizeRegions).
+// labelled 0, 1, 2, ... in order of their first particle (see canonicalizeRegions). With
+// inks to bleed or water drying, the inks' step (sim/ink.h) comes first, on the same pairs.
 void referenceSplitPhase(Particles& water, const Params& params);
 
 // One whole step: phase 1, phase 2 (the brush samples in order), phase 3.
