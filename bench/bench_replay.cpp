@@ -21,6 +21,7 @@
 #include "replay/time_lapse.h"
 #include "sim/fast_stepper.h"
 #include "sim/history.h"
+#include "sim/ink.h"
 #include "support/scenes.h"
 
 #include <benchmark/benchmark.h>
@@ -154,6 +155,7 @@ wp::Particles bareSteps(const wp::PaintingHistory& h) {
         break;
       case HistoryEventKind::Params: params = e.params; break;
       case HistoryEventKind::AddWater: wp::appendWater(water, *e.water); break;
+      case HistoryEventKind::DryAll: wp::dryAll(water); break;
     }
   }
   return water;

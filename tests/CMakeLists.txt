@@ -8,6 +8,7 @@ add_executable(waterpaint_tests
   test_fuzz_regressions.cpp
   test_fast_stepper.cpp
   test_history.cpp
+  test_ink.cpp
   test_painting_file.cpp
   test_params.cpp
   test_particles.cpp

@@ -1,5 +1,7 @@
 #include "io/brush_script.h"
 
+#include "model/ink.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -78,6 +80,24 @@ TEST(BrushScript, PullsDropsAndSymmetry) {
   EXPECT_EQ(s.at(0)[3].center, Vec2(-10, -5));
 }
 
+TEST(BrushScript, PaintAndDropsTakeAColour) {
+  BrushScript s;
+  std::string error;
+  ASSERT_TRUE(parseBrushScript(R"({"samples": [
+      {"step": 0, "x": 10, "y": 20, "mode": "paint", "color": "#2060c0"},
+      {"step": 1, "x": 50, "y": 50, "mode": "drop", "particles": 5, "color": "#F0D020"},
+      {"step": 2, "x": 10, "y": 20, "mode": "paint"}]})",
+                               s, error))
+      << error;
+  const Pigment blue = inkOfColour(*parseHexColour("#2060C0"));
+  ASSERT_EQ(s.at(0).size(), 1u);
+  EXPECT_TRUE((s.at(0)[0].pigment == blue).all());
+  ASSERT_EQ(s.at(1).size(), 5u);
+  for (const BrushSample& b : s.at(1))
+    EXPECT_TRUE((b.pigment == inkOfColour(*parseHexColour("#f0d020"))).all());
+  EXPECT_TRUE(isClear(s.at(2)[0].pigment));
+}
+
 TEST(BrushScript, BadScriptsSayWhatAndWhere) {
   const std::pair<const char*, const char*> cases[] = {
       {"[", "not valid JSON"},
@@ -107,6 +127,14 @@ TEST(BrushScript, BadScriptsSayWhatAndWhere) {
        "samples[0].particles: missing"},
       {R"({"samples": [{"step": 0, "x": 1, "y": 2, "radius": 5, "mode": "pull", "dy": 1}]})",
        "samples[0].dx: missing"},
+      {R"({"samples": [{"step": 0, "x": 1, "y": 2, "mode": "paint", "color": "blue"}]})",
+       "samples[0].color: must be a colour written \"#RRGGBB\""},
+      {R"({"samples": [{"step": 0, "x": 1, "y": 2, "mode": "paint", "color": "#12345"}]})",
+       "samples[0].color: must be a colour"},
+      {R"({"samples": [{"step": 0, "x": 1, "y": 2, "mode": "drop", "particles": 3, "color": 255}]})",
+       "samples[0].color: must be a colour"},
+      {R"({"samples": [{"step": 0, "x": 1, "y": 2, "radius": 4, "mode": "push", "color": "#FF0000"}]})",
+       "samples[0].color: only paint and drop samples lay water of a colour"},
       {R"({"samples": [], "symmetry": {"kind": "spiral", "center": [0, 0]}})",
        "symmetry.kind: unknown symmetry \"spiral\""},
       {R"({"samples": [], "symmetry": {"kind": "radial", "folds": 1, "center": [0, 0]}})",

@@ -87,6 +87,49 @@ TEST(Cli, InfoPrintsOneJsonLine) {
   EXPECT_NE(r.out.find("\"first_action_distance\":12"), std::string::npos) << r.out;
 }
 
+// Inks through the command line: a script's coloured drops, bleed and drying in the
+// params, info's counts of inked particles and the stain.
+TEST(Cli, ColouredDropsBleedAndDryThroughTheCommandLine) {
+  TempDir dir;
+  ASSERT_EQ(runCli("new --width 200 --height 150 -o " + dir.file("new.json"), dir).exitCode, 0);
+  std::string text = readText(dir.file("new.json"));
+  const std::string key = "\"cohesion\": \"second_action_distance\"";
+  ASSERT_NE(text.find(key), std::string::npos);
+  text.replace(text.find(key), key.size(), key + ", \"bleed\": 2, \"drying\": 0.4");
+  writeText(dir.file("in.json"), text);
+  writeText(dir.file("brush.json"), R"({"samples": [
+      {"step": 0, "x": 60, "y": 75, "mode": "drop", "particles": 40, "color": "#2060C0"},
+      {"step": 0, "x": 140, "y": 75, "mode": "drop", "particles": 40}]})");
+  test::CommandResult r = runCli("simulate " + dir.file("in.json") + " --steps 100 --brush " +
+                                     dir.file("brush.json") + " -o " + dir.file("out.json"),
+                                 dir);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  r = runCli("info " + dir.file("out.json"), dir);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("\"bleed\":2.0"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"drying\":0.4"), std::string::npos) << r.out;
+  Document d;
+  std::string error;
+  ASSERT_TRUE(loadDocument(dir.file("out.json"), d, error)) << error;
+  const auto inked = std::count_if(d.painting.water.pigment.begin(), d.painting.water.pigment.end(),
+                                   [](const Pigment& p) { return !isClear(p); });
+  EXPECT_GT(inked, 0);
+  EXPECT_LT(d.painting.water.size(), 80u) << "some water dried";
+  EXPECT_FALSE(d.painting.water.stain.empty());
+  EXPECT_NE(r.out.find("\"inked_particles\":" + std::to_string(inked)), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"stain_dots\":" + std::to_string(d.painting.water.stain.size())),
+            std::string::npos)
+      << r.out;
+  // A negative rate is refused, naming the field, and nothing is written.
+  text.replace(text.find("\"drying\": 0.4"), 13, "\"drying\": -1");
+  writeText(dir.file("bad.json"), text);
+  r = runCli("simulate " + dir.file("bad.json") + " --steps 1 -o " + dir.file("never.json"), dir);
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("params.drying: must be a finite number, 0 or more"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("never.json")));
+}
+
 TEST(Cli, SimulateWithBrushesIsDeterministic) {
   TempDir dir;
   const std::string in = makePainting(dir, "in.json", 150);

@@ -27,8 +27,10 @@ using test::sameBits;
 
 using Script = std::vector<std::vector<BrushSample>>;  // brush samples for each step
 
-// Random brush samples of all three modes over the water's box (and a little beyond).
-Script randomScript(const Particles& water, int steps, unsigned seed, double perStep = 0.7) {
+// Random brush samples of all three modes over the water's box (and a little beyond);
+// with `inks`, paint samples lay water of one of three inks or clear water.
+Script randomScript(const Particles& water, int steps, unsigned seed, double perStep = 0.7,
+                    bool inks = false) {
   double x0 = 0, x1 = 100, y0 = 0, y1 = 100;
   if (!water.empty()) {
     x0 = x1 = water.position[0].x();
@@ -50,6 +52,7 @@ Script randomScript(const Particles& water, int steps, unsigned seed, double per
       b.radius = 4 + 40 * u(rng);
       const double m = u(rng);
       b.mode = m < 0.5 ? BrushMode::Push : m < 0.8 ? BrushMode::Paint : BrushMode::Erase;
+      if (inks && b.mode == BrushMode::Paint) b.pigment = test::someInk(rng());
       samples.push_back(b);
       if (samples.size() >= 4) break;
     }
@@ -102,6 +105,30 @@ TEST_P(FastStepperMatches, ReferenceOnEveryScene) {
         expectSameAsReference(makeScene(kind, n, seed, params), params, 60, seed,
                               std::string(sceneName(kind)) + " n=" + std::to_string(n) +
                                   " seed=" + std::to_string(seed));
+        if (HasFatalFailure()) return;
+      }
+    }
+  }
+}
+
+// Inks, bleed and drying (sim/ink.h): the pigment and the stain bit for bit too, and the
+// particles that dry and the regions they leave, on every scene of the test above.
+TEST_P(FastStepperMatches, ReferenceWithInksBleedAndDrying) {
+  unsigned seed = 500;
+  for (const auto& [bleed, drying] : {std::pair{2.0, 0.0}, {0.0, 0.8}, {5.0, 0.8}}) {
+    Params params = with();
+    params.bleed = bleed;
+    params.drying = drying;
+    for (SceneKind kind : {SceneKind::Scattered, SceneKind::Contour, SceneKind::Pool}) {
+      for (std::size_t n : {150, 400}) {
+        ++seed;
+        Particles water = makeScene(kind, n, seed, params);
+        for (std::size_t i = 0; i < water.size(); ++i)
+          water.pigment[i] = test::someInk(i * 7 + seed);
+        const std::string what = std::string(sceneName(kind)) + " n=" + std::to_string(n) +
+                                 " bleed=" + std::to_string(bleed) +
+                                 " drying=" + std::to_string(drying);
+        expectSameAsReference(water, params, randomScript(water, 60, seed, 0.7, true), what);
         if (HasFatalFailure()) return;
       }
     }

@@ -402,6 +402,7 @@ void expectSameEvents(const std::vector<HistoryEvent>& read,
         EXPECT_TRUE(sameBits(*a.water, *b.water)) << "events[" << i << "]";
         EXPECT_TRUE(samePartition(a.water->region, b.water->region)) << "events[" << i << "]";
         break;
+      case HistoryEventKind::DryAll: break;
     }
   }
 }

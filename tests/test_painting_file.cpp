@@ -78,6 +78,66 @@ TEST(PaintingFile, RoundTripIsBitForBit) {
   EXPECT_EQ(serializeDocument(backDoc), serializeDocument(doc));
 }
 
+// Version 6: inks, the stain, bleed and drying, inked brushes and Dry now, bit for bit.
+TEST(PaintingFile, InksStainsAndDryingRoundTripBitForBit) {
+  Document doc = awkwardDocument();
+  Painting& p = doc.painting;
+  for (std::size_t i = 0; i < p.water.size(); ++i) p.water.pigment[i] = test::someInk(i);
+  p.water.pigment[1] = Pigment(5e-324, 1.0 / 3.0, 0.1);
+  p.water.stain.add(Vec2(1.5, -2.25), Pigment(0.2, 0.4, 1.0 / 7.0));
+  p.water.stain.add(Vec2(3, 4), Pigment(0, 0, 2));
+  p.water.stain.dryingSteps = 41;
+  p.params.bleed = 0.7;
+  p.params.drying = 1.0 / 3.0;
+  doc.history = historyStartingAt(p.water, p.params, p.step);
+  appendStep(
+      doc.history.events, p.step,
+      std::vector<BrushSample>{{Vec2(1, 2), 8, BrushMode::Paint, Vec2::Zero(), test::someInk(0)},
+                               {Vec2(3, 2), 8, BrushMode::Paint, Vec2::Zero(), test::someInk(1)},
+                               {Vec2(5, 2), 8, BrushMode::Paint}});
+  HistoryEvent dry;
+  dry.kind = HistoryEventKind::DryAll;
+  dry.step = p.step + 1;
+  doc.history.events.push_back(dry);
+  p.step += 1;
+  const std::string text = serializeDocument(doc);
+  EXPECT_NE(text.find(R"("version": 6)"), std::string::npos);
+  Document back;
+  std::string error;
+  ASSERT_TRUE(parseDocument(text, back, error)) << error;
+  EXPECT_TRUE(test::sameBits(back.painting.water, p.water));
+  EXPECT_EQ(back.painting.water.stain.dryingSteps, 41u);
+  EXPECT_TRUE(sameParams(back.painting.params, p.params));
+  EXPECT_TRUE(test::sameBits(back.history.start.water, doc.history.start.water));
+  ASSERT_EQ(back.history.events.size(), 2u);
+  ASSERT_EQ(back.history.events[0].brushes.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_TRUE(
+        (back.history.events[0].brushes[i].pigment == doc.history.events[0].brushes[i].pigment)
+            .all())
+        << i;
+  }
+  EXPECT_EQ(back.history.events[1].kind, HistoryEventKind::DryAll);
+  EXPECT_EQ(serializeDocument(back), text);
+}
+
+TEST(PaintingFile, ClearPaintingsAreWrittenAsBeforeAndOlderFilesOpenClear) {
+  Document doc = awkwardDocument();
+  const std::string text = serializeDocument(doc);
+  EXPECT_NE(text.find(R"("version": 3)"), std::string::npos) << "no inks: the version of before";
+  EXPECT_EQ(text.find("pigment"), std::string::npos);
+  EXPECT_EQ(text.find("stain"), std::string::npos);
+  EXPECT_EQ(text.find("bleed"), std::string::npos);
+  Document back;
+  std::string error;
+  ASSERT_TRUE(parseDocument(text, back, error)) << error;
+  ASSERT_EQ(back.painting.water.pigment.size(), back.painting.water.size());
+  EXPECT_FALSE(anyPigment(back.painting.water));
+  EXPECT_TRUE(back.painting.water.stain.untouched());
+  EXPECT_EQ(back.painting.params.bleed, 0);
+  EXPECT_EQ(back.painting.params.drying, 0);
+}
+
 TEST(PaintingFile, RegionValuesAreRelabelledButThePartitionKept) {
   Document d;
   std::string error;
@@ -226,7 +286,7 @@ TEST(PaintingFile, BadFilesAreRefusedWithTheReasonAndChangeNothing) {
       {std::string("\x89PNG\r\n\x1a\n\0\0\xff", 11), "not valid JSON"},
       {"[1, 2]", "top level must be an object"},
       {"{\"format\": \"photoshop\"}", "not a Waterpaint painting"},
-      {paintingWith("version", "6"), "newer Waterpaint (format version 6)"},
+      {paintingWith("version", "7"), "newer Waterpaint (format version 7)"},
       {version2With(""), "params.cohesion: missing"},
       {version2With("5"), "params.cohesion: must be a string, not a whole number"},
       {version2With("null"), "params.cohesion: must be a string, not null"},
@@ -275,6 +335,41 @@ TEST(PaintingFile, BadFilesAreRefusedWithTheReasonAndChangeNothing) {
       {paintingWith("particles", R"({"x": {}, "y": [3, 4], "region": [0, 1]})"),
        "particles.x: must be an array"},
       {paintingWith("particles", "NaN"), "not valid JSON"},
+      {paintingWith("particles",
+                    R"({"x": [1, 2], "y": [3, 4], "region": [0, 1], "pigment": [1, 2, 3]})"),
+       "particles.pigment: must hold 3 numbers for each of the 2 particles, but has 3"},
+      {paintingWith(
+           "particles",
+           R"({"x": [1, 2], "y": [3, 4], "region": [0, 1], "pigment": [1, 2, 3, 0, -0.5, 0]})"),
+       "particles.pigment[4]: a pigment must be a finite number from 0"},
+      {paintingWith(
+           "particles",
+           R"({"x": [1, 2], "y": [3, 4], "region": [0, 1], "pigment": [1, 2, 3, 0, 1e300, 0]})"),
+       "particles.pigment[4]: a pigment must be a finite number from 0"},
+      {paintingWith(
+           "particles",
+           R"({"x": [1, 2], "y": [3, 4], "region": [0, 1], "pigment": [1, 2, 3, 0, "red", 0]})"),
+       "particles.pigment[4]: must be a number, not string"},
+      {paintingWith(
+           "particles",
+           R"({"x": [1, 2], "y": [3, 4], "region": [0, 1], "stain": {"x": [1], "y": [], "pigment": [1, 1, 1]}})"),
+       "particles.stain: x and y must have equal lengths"},
+      {paintingWith(
+           "particles",
+           R"({"x": [1, 2], "y": [3, 4], "region": [0, 1], "stain": {"x": [1], "y": [2], "pigment": [1, 1]}})"),
+       "particles.stain.pigment: must hold 3 numbers for each of the 1 particles"},
+      {paintingWith(
+           "params",
+           R"({"first_action_distance": 12, "second_action_distance": 6, "first_rest_distance": 5, "second_rest_distance": 3, "stiffness": 10, "interval": 0.1, "particle_radius": 2, "bleed": -1})"),
+       "params.bleed: must be a finite number, 0 or more"},
+      {paintingWith(
+           "params",
+           R"({"first_action_distance": 12, "second_action_distance": 6, "first_rest_distance": 5, "second_rest_distance": 3, "stiffness": 10, "interval": 0.1, "particle_radius": 2, "drying": -0.1})"),
+       "params.drying: must be a finite number, 0 or more"},
+      {paintingWith(
+           "params",
+           R"({"first_action_distance": 12, "second_action_distance": 6, "first_rest_distance": 5, "second_rest_distance": 3, "stiffness": 10, "interval": 0.1, "particle_radius": 2, "drying": "fast"})"),
+       "params.drying: must be a number, not string"},
       {paintingWith("", "").insert(1, R"("sheet": [], )"), "sheet: must be an object, not array"},
       {paintingWith("", "").insert(1, R"("sheet": {"texture": 2}, )"),
        "sheet.texture: must be from 0"},

@@ -46,11 +46,29 @@ inline Particles randomWater(std::size_t n, double width, double height, unsigne
   return w;
 }
 
-// True when every coordinate is the same double, bit for bit.
+// One of three inks (a blue, a yellow, a red) or clear water, by `k` mod 4.
+inline Pigment someInk(std::uint64_t k) {
+  switch (k % 4) {
+    case 0: return Pigment(2.08, 0.98, 0.29);  // blue
+    case 1: return Pigment(0.06, 0.20, 2.08);  // yellow
+    case 2: return Pigment(0.15, 2.3, 1.9);    // red
+  }
+  return Pigment::Zero();
+}
+
+// True when the two arrays hold the same doubles, bit for bit.
+template <class T>
+bool sameBitsOf(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() &&
+         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+}
+
+// True when every coordinate and every pigment is the same double, bit for bit, and so
+// is the stain.
 inline bool sameBits(const Particles& a, const Particles& b) {
-  if (a.size() != b.size()) return false;
-  return a.size() == 0 ||
-         std::memcmp(a.position.data(), b.position.data(), a.size() * sizeof(Vec2)) == 0;
+  return sameBitsOf(a.position, b.position) && sameBitsOf(a.pigment, b.pigment) &&
+         sameBitsOf(a.stain.position, b.stain.position) &&
+         sameBitsOf(a.stain.pigment, b.stain.pigment);
 }
 
 // The same double, bit for bit (negative zero is not zero, NaN is itself).
@@ -60,10 +78,15 @@ inline bool sameDouble(double a, double b) {
 
 // Every parameter the same, the numbers bit for bit.
 inline bool sameParams(const Params& a, const Params& b) {
-  const double Params::*numbers[] = {&Params::firstActionDistance, &Params::secondActionDistance,
-                                     &Params::firstRestDistance,   &Params::secondRestDistance,
-                                     &Params::stiffness,           &Params::interval,
-                                     &Params::particleRadius};
+  const double Params::*numbers[] = {&Params::firstActionDistance,
+                                     &Params::secondActionDistance,
+                                     &Params::firstRestDistance,
+                                     &Params::secondRestDistance,
+                                     &Params::stiffness,
+                                     &Params::interval,
+                                     &Params::particleRadius,
+                                     &Params::bleed,
+                                     &Params::drying};
   for (auto m : numbers) {
     if (!sameDouble(a.*m, b.*m)) return false;
   }

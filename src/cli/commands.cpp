@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <limits>
@@ -107,7 +108,9 @@ nlohmann::ordered_json paramsJson(const Params& p) {
           {"stiffness", p.stiffness},
           {"interval", p.interval},
           {"particle_radius", p.particleRadius},
-          {"cohesion", cohesionName(p.cohesion)}};
+          {"cohesion", cohesionName(p.cohesion)},
+          {"bleed", p.bleed},
+          {"drying", p.drying}};
 }
 
 }  // namespace
@@ -186,7 +189,10 @@ int runInfo(const std::vector<std::string>& args) {
       {"regions", countRegions(p.water)},
       {"canvas", {{"width", p.canvas.width}, {"height", p.canvas.height}}},
       {"params", paramsJson(p.params)},
-      {"step", p.step}};
+      {"step", p.step},
+      {"inked_particles", std::count_if(p.water.pigment.begin(), p.water.pigment.end(),
+                                        [](const Pigment& ink) { return !isClear(ink); })},
+      {"stain_dots", p.water.stain.size()}};
   printJsonLine(line.dump());
   return 0;
 }

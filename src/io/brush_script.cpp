@@ -2,6 +2,7 @@
 
 #include "io/atomic_file.h"
 #include "json_fields.h"
+#include "model/ink.h"
 #include "symmetry_json.h"
 
 #include <algorithm>
@@ -47,6 +48,17 @@ BrushScript readScript(const Json& root) {
     const std::string mode = stringField(s, path, "mode");
     if (!(std::abs(b.center.x()) <= 1e9) || !(std::abs(b.center.y()) <= 1e9))
       fail(path, "x and y must be at most 1e9 in size");
+    // The ink of the water a paint or drop sample lays: "#RRGGBB", as it looks at a usual
+    // drop's thickness (model/ink.h); clear water without it.
+    Pigment ink = Pigment::Zero();
+    if (s.contains("color")) {
+      if (mode != "paint" && mode != "drop")
+        fail(join(path, "color"), "only paint and drop samples lay water of a colour");
+      const Json& c = s["color"];
+      const auto colour = c.is_string() ? parseHexColour(c.get<std::string>()) : std::nullopt;
+      if (!colour) fail(join(path, "color"), "must be a colour written \"#RRGGBB\"");
+      ink = inkOfColour(*colour);
+    }
     std::vector<BrushSample> expanded;
     if (mode == "drop") {
       // A drop: `particles` paint samples on the paint brush's lattice (step `spacing`,
@@ -60,7 +72,7 @@ BrushScript readScript(const Json& root) {
           fail(join(path, "spacing"), "must be from 0 to 1000");
       }
       for (const Vec2& p : dropPoints(b.center, count, spacing))
-        expanded.push_back(BrushSample{p, spacing, BrushMode::Paint});
+        expanded.push_back(BrushSample{p, spacing, BrushMode::Paint, Vec2::Zero(), ink});
     } else {
       const auto parsed = parseBrushMode(mode);
       if (!parsed)
@@ -83,6 +95,7 @@ BrushScript readScript(const Json& root) {
         if (!(std::abs(b.motion.x()) <= 1e9) || !(std::abs(b.motion.y()) <= 1e9))
           fail(path, "dx and dy must be at most 1e9 in size");
       }
+      b.pigment = ink;
       expanded.push_back(b);
     }
     for (const BrushSample& e : expanded) {

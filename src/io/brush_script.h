@@ -1,7 +1,8 @@
 // Brush scripts: brush samples to apply at given steps, for batch runs and tests.
 //   {"samples": [{"step": 0, "x": 100, "y": 80, "radius": 12, "mode": "push"}, ...]}
 // Each sample acts in phase 2 of step `step` (0-based, counted from the start of the run),
-// in list order.
+// in list order. Paint and drop samples take an optional "color": "#RRGGBB", the ink of
+// the water they lay.
 #pragma once
 
 #include "sim/brush.h"

@@ -4,9 +4,11 @@
 //     "events": [
 //       {"step": 0, "steps": 35},                    35 steps, no brush
 //       {"step": 35, "brushes": [{"mode": "paint", "radius": 12, "xy": [100, 80, 104, 80]}]},
+//                                                    (+ "pigment": [r, g, b] for inked paint)
 //       {"step": 36, "edit": [...]},                 brushes while paused, no time passes
 //       {"step": 36, "params": {...}},               the parameters from here on
-//       {"step": 36, "add_water": {"x": [], "y": [], "region": []}}
+//       {"step": 36, "add_water": {"x": [], "y": [], "region": []}},
+//       {"step": 40, "dry": "all"}                 Dry now (version 6)
 //     ]}
 // One event a line. Brushes come in groups of one mode and radius, their centres as x, y
 // pairs, so that a long evening of painting stays a few MB. Runs of steps without a brush
@@ -56,9 +58,12 @@ std::vector<BrushSample> readBrushes(const Json& groups, const std::string& path
         fail(at(listPath, k), "coordinate out of range (at most 1e9 from the origin)");
       return v;
     };
+    // The ink of painted water (version 6), one for the group; clear when absent.
+    const Pigment ink = readPigment(group, here, 1).front();
     for (std::size_t i = 0; i < xy.size(); i += 2) {
       BrushSample b;
       b.mode = *mode;
+      b.pigment = ink;
       b.radius = radius;
       b.center = Vec2(coordinate(xy, xyPath, i), coordinate(xy, xyPath, i + 1));
       if (dxy) b.motion = Vec2(coordinate(*dxy, dxyPath, i), coordinate(*dxy, dxyPath, i + 1));
@@ -88,8 +93,11 @@ HistoryEvent readEvent(const Json& j, const std::string& path, std::int64_t vers
   } else if (j.contains("add_water")) {
     e.kind = HistoryEventKind::AddWater;
     e.water = std::make_shared<const Particles>(readParticles(j, path, "add_water"));
+  } else if (j.contains("dry")) {
+    if (j["dry"] != "all") fail(join(path, "dry"), "must be \"all\"");
+    e.kind = HistoryEventKind::DryAll;
   } else {
-    fail(path, "an unknown event (it has none of steps, brushes, edit, params, add_water)");
+    fail(path, "an unknown event (it has none of steps, brushes, edit, params, add_water, dry)");
   }
   return e;
 }
@@ -107,7 +115,8 @@ void appendBrushes(std::string& out, const std::vector<BrushSample>& brushes) {
     appendNumber(out, first.radius);
     out += ", \"xy\": [";
     std::size_t k = i;
-    for (; k < brushes.size() && brushes[k].mode == first.mode && brushes[k].radius == first.radius;
+    for (; k < brushes.size() && brushes[k].mode == first.mode &&
+           brushes[k].radius == first.radius && (brushes[k].pigment == first.pigment).all();
          ++k) {
       if (k != i) out += ',';
       appendNumber(out, brushes[k].center.x());
@@ -124,6 +133,10 @@ void appendBrushes(std::string& out, const std::vector<BrushSample>& brushes) {
         appendNumber(out, brushes[m].motion.y());
       }
       out += ']';
+    }
+    if (!isClear(first.pigment)) {
+      out += ", ";
+      appendPigment(out, {first.pigment});
     }
     out += '}';
     i = k;
@@ -204,6 +217,7 @@ void appendHistory(std::string& out, const PaintingHistory& history) {
         out += ", \"add_water\": ";
         appendParticles(out, *e.water, " ", " ");
         break;
+      case HistoryEventKind::DryAll: out += ", \"dry\": \"all\""; break;
       case HistoryEventKind::Steps: break;  // written above
     }
     out += '}';

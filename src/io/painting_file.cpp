@@ -42,6 +42,12 @@ constexpr ParamField kParamFields[] = {
     {"interval", &Params::interval},
     {"particle_radius", &Params::particleRadius},
 };
+// The inks' rates (version 6), optional: absent, they are 0, and 0 is not written, so a
+// painting without inks is the file it was.
+constexpr ParamField kInkParamFields[] = {
+    {"bleed", &Params::bleed},
+    {"drying", &Params::drying},
+};
 
 // A version-1 file has no cohesion: it was simulated with S8 at any distance, so it opens
 // as unbounded and goes on exactly as it would have. From version 2 the field is required.
@@ -62,6 +68,13 @@ Params readParams(const Json& parent, const std::string& parentPath, std::int64_
            "unknown cohesion \"" + name + "\" (second_action_distance or unbounded)");
     }
     p.cohesion = *cohesion;
+  }
+  for (const ParamField& f : kInkParamFields) {
+    if (!j.contains(f.key)) continue;
+    const double v = numberField(j, path, f.key);
+    if (!(v >= 0 && std::isfinite(v)))
+      fail(join(path, f.key), "must be a finite number, 0 or more");
+    p.*f.member = v;
   }
   const std::string problem = validate(p);
   if (!problem.empty()) fail(path, problem);
@@ -100,6 +113,25 @@ std::vector<double> readCoordinates(const Json& particles, const std::string& pa
 
 }  // namespace
 
+std::vector<Pigment> readPigment(const Json& object, const std::string& objectPath,
+                                 std::size_t count) {
+  std::vector<Pigment> inks(count, Pigment::Zero());
+  if (!object.contains("pigment")) return inks;  // all clear
+  const Json& array = arrayField(object, objectPath, "pigment");
+  const std::string path = join(objectPath, "pigment");
+  if (array.size() != 3 * count) {
+    fail(path, "must hold 3 numbers for each of the " + std::to_string(count) +
+                   " particles, but has " + std::to_string(array.size()));
+  }
+  for (std::size_t i = 0; i < array.size(); ++i) {
+    const double v = number(array[i], at(path, i));
+    if (!(v >= 0 && v <= kMaxPigment))
+      fail(at(path, i), "a pigment must be a finite number from 0 to 1e6");
+    inks[i / 3][static_cast<Eigen::Index>(i % 3)] = v;
+  }
+  return inks;
+}
+
 Particles readParticles(const Json& parent, const std::string& parentPath, const char* key) {
   const Json& j = objectField(parent, parentPath, key);
   const std::string path = join(parentPath, key);
@@ -122,6 +154,23 @@ Particles readParticles(const Json& parent, const std::string& parentPath, const
   for (std::size_t i = 0; i < x.size(); ++i) water.position.emplace_back(x[i], y[i]);
   canonicalLabels(ids, water.region);  // first appearance order, as the format promises
   assert(isCanonical(water.region));
+  water.pigment = readPigment(j, path, x.size());
+  if (j.contains("stain")) {
+    const Json& stain = objectField(j, path, "stain");
+    const std::string stainPath = join(path, "stain");
+    const std::vector<double> sx = readCoordinates(stain, stainPath, "x");
+    const std::vector<double> sy = readCoordinates(stain, stainPath, "y");
+    if (sy.size() != sx.size()) {
+      fail(stainPath, "x and y must have equal lengths, but have " + std::to_string(sx.size()) +
+                          " and " + std::to_string(sy.size()));
+    }
+    const std::vector<Pigment> inks = readPigment(stain, stainPath, sx.size());
+    for (std::size_t i = 0; i < sx.size(); ++i) water.stain.add(Vec2(sx[i], sy[i]), inks[i]);
+    if (stain.contains("drying_steps")) {
+      water.stain.dryingSteps = static_cast<std::uint64_t>(integerField(
+          stain, stainPath, "drying_steps", 0, std::numeric_limits<std::int64_t>::max()));
+    }
+  }
   return water;
 }
 
@@ -436,6 +485,7 @@ bool loadParamsChange(const std::string& path, ParamsChange& out, std::string& e
       const std::int64_t version = integerField(root, "", "version", 1, kPaintingFormatVersion);
       const Params p = readParams(root, "", version);
       for (const ParamField& f : kParamFields) change.values.emplace_back(f.member, p.*f.member);
+      for (const ParamField& f : kInkParamFields) change.values.emplace_back(f.member, p.*f.member);
       change.cohesion = p.cohesion;
     } else {
       for (const auto& [key, value] : root.items()) {
@@ -452,7 +502,11 @@ bool loadParamsChange(const std::string& path, ParamsChange& out, std::string& e
         for (const ParamField& f : kParamFields) {
           if (key == f.key) field = &f;
         }
-        if (!field) fail(key, "not a parameter (first_action_distance, ..., cohesion)");
+        for (const ParamField& f : kInkParamFields) {
+          if (key == f.key) field = &f;
+        }
+        if (!field)
+          fail(key, "not a parameter (first_action_distance, ..., cohesion, bleed, drying)");
         change.values.emplace_back(field->member, number(value, key));
       }
     }
@@ -528,6 +582,13 @@ void appendParams(std::string& out, const Params& p) {
   }
   out += ", \"cohesion\": ";
   appendString(out, cohesionName(p.cohesion));
+  for (const ParamField& f : kInkParamFields) {
+    if (p.*f.member == 0) continue;
+    out += ", \"";
+    out += f.key;
+    out += "\": ";
+    appendNumber(out, p.*f.member);
+  }
   out += '}';
 }
 
@@ -555,8 +616,57 @@ void appendParticles(std::string& out, const Particles& w, const char* indent,
     out += std::to_string(w.region[i]);
   }
   out += "]";
+  if (anyPigment(w)) {
+    out += ',';
+    out += indent;
+    appendPigment(out, w.pigment);
+  }
+  if (!w.stain.untouched()) {
+    out += ',';
+    out += indent;
+    out += "\"stain\": {\"drying_steps\": " + std::to_string(w.stain.dryingSteps) + ", \"x\": [";
+    for (std::size_t i = 0; i < w.stain.size(); ++i) {
+      if (i) out += ',';
+      appendNumber(out, w.stain.position[i].x());
+    }
+    out += "], \"y\": [";
+    for (std::size_t i = 0; i < w.stain.size(); ++i) {
+      if (i) out += ',';
+      appendNumber(out, w.stain.position[i].y());
+    }
+    out += "], ";
+    appendPigment(out, w.stain.pigment);
+    out += '}';
+  }
   out += closing;
   out += "}";
+}
+
+void appendPigment(std::string& out, const std::vector<Pigment>& inks) {
+  out += "\"pigment\": [";
+  for (std::size_t i = 0; i < inks.size(); ++i) {
+    for (int c = 0; c < 3; ++c) {
+      if (i || c) out += ',';
+      appendNumber(out, inks[i][c]);
+    }
+  }
+  out += ']';
+}
+
+bool usesInks(const Document& document) {
+  auto inked = [](const Particles& w) { return anyPigment(w) || !w.stain.untouched(); };
+  auto rates = [](const Params& p) { return p.bleed != 0 || p.drying != 0; };
+  const PaintingHistory& h = document.history;
+  if (inked(document.painting.water) || rates(document.painting.params) || inked(h.start.water) ||
+      rates(h.start.params))
+    return true;
+  return std::any_of(h.events.begin(), h.events.end(), [&](const HistoryEvent& e) {
+    return e.kind == HistoryEventKind::DryAll ||
+           (e.kind == HistoryEventKind::Params && rates(e.params)) ||
+           (e.kind == HistoryEventKind::AddWater && inked(*e.water)) ||
+           std::any_of(e.brushes.begin(), e.brushes.end(),
+                       [](const BrushSample& b) { return !isClear(b.pigment); });
+  });
 }
 
 std::string serializeDocument(const Document& document, const std::string& extraFields) {
@@ -565,9 +675,9 @@ std::string serializeDocument(const Document& document, const std::string& extra
   out.reserve(128 + painting.water.size() * 48);
   out += "{\n  \"format\": \"waterpaint\",\n  \"version\": ";
   // The oldest version that holds the painting, so that it opens in every Waterpaint that
-  // can read it: 5 with the needle's pulls, a symmetry, or the dropper or the needle as the
-  // brush's tool, 4 with a picture carried inside,
-  // else 3.
+  // can read it: 6 with inks, stains, bleed or drying, 5 with the needle's pulls, a
+  // symmetry, or the dropper or the needle as the brush's tool, 4 with a picture carried
+  // inside, else 3.
   const bool pulls = std::any_of(
       document.history.events.begin(), document.history.events.end(), [](const HistoryEvent& e) {
         return std::any_of(e.brushes.begin(), e.brushes.end(),
@@ -575,7 +685,10 @@ std::string serializeDocument(const Document& document, const std::string& extra
       });
   const bool newTools = document.brush.symmetry.kind != Symmetry::Kind::None ||
                         document.brush.tool == Tool::Dropper || document.brush.tool == Tool::Needle;
-  out += std::to_string(pulls || newTools ? 5 : document.sheet.picture ? 4 : 3);
+  out += std::to_string(usesInks(document)       ? 6
+                        : pulls || newTools      ? 5
+                        : document.sheet.picture ? 4
+                                                 : 3);
   out += ",\n  \"canvas\": {\"width\": " + std::to_string(painting.canvas.width) +
          ", \"height\": " + std::to_string(painting.canvas.height) + "},\n  \"params\": ";
   appendParams(out, painting.params);

@@ -15,7 +15,10 @@ namespace wp {
 // Version 3 added the history; a file without one starts its history at its water.
 // Version 4 added the picture a painting carries (sheet.picture), and is written only for a
 // painting that carries one: every other file is still version 3.
-inline constexpr int kPaintingFormatVersion = 5;
+// Version 5 added the needle's pulls and symmetry. Version 6 added inks: particles'
+// pigment, the stain, params' bleed and drying, brushes' pigment and Dry now; it is written
+// only for a painting that has any of them.
+inline constexpr int kPaintingFormatVersion = 6;
 
 // A file larger than this is refused before it is parsed: the text and nlohmann-json's
 // tree of it take several times its size in memory. The painting's own limits (particles,

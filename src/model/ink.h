@@ -54,7 +54,9 @@ inline std::optional<Rgb> parseHexColour(std::string_view text) {
 }
 
 inline std::string hexColour(const Rgb& c) {
-  auto byte = [](float v) { return static_cast<int>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255)); };
+  auto byte = [](float v) {
+    return static_cast<int>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255));
+  };
   char text[8];
   std::snprintf(text, sizeof text, "#%02X%02X%02X", byte(c.r), byte(c.g), byte(c.b));
   return text;

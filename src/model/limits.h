@@ -31,6 +31,10 @@ inline constexpr int kMaxCanvasSide = 16384;
 // reader asserts it: io/painting_file.cpp).
 inline constexpr double kMaxCanvasCoordinate = 1e9;
 
+// A channel of a particle's pigment (absorbance per unit thickness; black ink is about 5.5):
+// far beyond any ink, small enough that sums over a painting's particles stay finite.
+inline constexpr double kMaxPigment = 1e6;
+
 // Pictures (seeded, imported, or under the water), checked from the header before a pixel
 // is decoded (io/picture.h): a side, the pixels (100 megapixels: 400 MB as RGBA), and the
 // file's bytes.

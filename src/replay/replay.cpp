@@ -1,6 +1,7 @@
 #include "replay/replay.h"
 
 #include "sim/brush.h"
+#include "sim/ink.h"
 
 namespace wp {
 
@@ -17,6 +18,8 @@ bool Replay::applyTimeless() {
     params_ = e.params;
   } else if (e.kind == HistoryEventKind::AddWater) {
     appendWater(water_, *e.water);
+  } else if (e.kind == HistoryEventKind::DryAll) {
+    dryAll(water_);
   } else {
     return false;
   }

@@ -125,8 +125,9 @@ void applyBrush(Particles& water, const BrushSample& brush, const Params& params
       break;
     case BrushMode::Paint: water.add(brush.center, freshRegionId(water), brush.pigment); break;
     case BrushMode::Erase:  // the water only: a stain is in the sheet (undo takes it back)
-      water.keepIf(
-          [&](std::size_t i) { return !(distance(water.position[i], brush.center) < brush.radius); });
+      water.keepIf([&](std::size_t i) {
+        return !(distance(water.position[i], brush.center) < brush.radius);
+      });
       break;
   }
 }

@@ -24,7 +24,7 @@ struct BrushSample {
   Vec2 center = Vec2::Zero();
   double radius = 12.0;
   BrushMode mode = BrushMode::Push;
-  Vec2 motion = Vec2::Zero();  // Pull: the needle's move from `center`
+  Vec2 motion = Vec2::Zero();         // Pull: the needle's move from `center`
   Pigment pigment = Pigment::Zero();  // Paint: the ink of the water laid (0: clear)
 };
 

@@ -27,6 +27,8 @@ std::string problemOf(const HistoryEvent& e) {
           return "brush " + std::to_string(i) +
                  " has a centre, radius or motion that is not usable";
         }
+        if (!((b.pigment >= 0).all() && b.pigment.isFinite().all()))
+          return "brush " + std::to_string(i) + " has a pigment that is negative or not finite";
       }
       return e.kind == HistoryEventKind::Edit && e.brushes.empty() ? "an edit with no brush" : "";
     case HistoryEventKind::Params: {
@@ -39,6 +41,7 @@ std::string problemOf(const HistoryEvent& e) {
         if (!finite(p)) return "added water with a position that is not finite";
       }
       return "";
+    case HistoryEventKind::DryAll: return "";
   }
   return "an unknown event";
 }

@@ -24,6 +24,7 @@ enum class HistoryEventKind {
   Edit,      // `brushes` applied while paused: phase 2 alone, no time passes
   Params,    // the parameters from here on (the cohesion reading is one of them)
   AddWater,  // `water` added as new bodies of water (an imported contour picture)
+  DryAll,    // all the water dried at once ("Dry now", sim/ink.h's dryAll)
 };
 
 struct HistoryEvent {

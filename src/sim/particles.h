@@ -26,9 +26,14 @@ using Pigment = Eigen::Array3d;
 struct Stain {
   std::vector<Vec2> position;
   std::vector<Pigment> pigment;
+  // Steps taken with drying on: which particles dry is drawn from it and their positions
+  // (sim/ink.cpp), so water that lies still still dries, the same in every replay.
+  std::uint64_t dryingSteps = 0;
 
   std::size_t size() const { return position.size(); }
   bool empty() const { return position.empty(); }
+  // Nothing laid and no step dried: as a painting that never dried.
+  bool untouched() const { return empty() && dryingSteps == 0; }
   void add(const Vec2& p, const Pigment& ink) {
     position.push_back(p);
     pigment.push_back(ink);

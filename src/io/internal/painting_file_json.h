@@ -20,14 +20,23 @@ namespace wp {
 bool readPaintingFile(const std::string& path, Document& out, std::string& error,
                       const std::function<void(const json_fields::Json& root)>& more = {});
 
-// `parent.params` and `parent.<key>` (x, y and region arrays); they throw
+// `parent.params` and `parent.<key>` (x, y and region arrays, and from version 6 pigment
+// and a stain); they throw
 // json_fields::FieldError naming the field. Regions come out canonical.
 Params readParams(const json_fields::Json& parent, const std::string& parentPath,
                   std::int64_t version);
 Particles readParticles(const json_fields::Json& parent, const std::string& parentPath,
                         const char* key);
+// `object.pigment`, 3 numbers for each of `count` particles, or all clear when absent.
+std::vector<Pigment> readPigment(const json_fields::Json& object, const std::string& objectPath,
+                                 std::size_t count);
 void appendParams(std::string& out, const Params& params);
-// {x, y, region}, each array after `indent` (e.g. "\n    "), the brace after `closing`.
+// "pigment": [r, g, b, r, g, b, ...]
+void appendPigment(std::string& out, const std::vector<Pigment>& inks);
+// Whether the painting needs format version 6: inks, a stain, bleed, drying or Dry now.
+bool usesInks(const Document& document);
+// {x, y, region, pigment when any is inked, stain when there is one}, each after `indent` (e.g. "\n
+// "), the brace after `closing`.
 void appendParticles(std::string& out, const Particles& water, const char* indent,
                      const char* closing);
 
