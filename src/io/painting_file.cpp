@@ -212,6 +212,7 @@ void visit(BrushSettings& s, V&& v) {
   // radius 0.5 to 1000 and flow 0.01 to 100, still open.
   v("radius", s.radius, ClampedTo{{kMinBrushRadius, kMaxBrushRadius}});
   v("flow", s.flow, ClampedTo{{kMinBrushFlow, kMaxBrushFlow}});
+  v("ink", s.ink);
 }
 template <class V>
 void visit(ViewSettings& s, V&& v) {

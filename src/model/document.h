@@ -156,8 +156,16 @@ struct BrushSettings {
   // units along the stroke (0: off). A way of laying water, not part of the painting: not
   // saved (the drops are in its history).
   double beadSpacing = 0;
+  // Paint and Dropper: the colour of the water laid, as it looks at a usual drop's
+  // thickness (model/ink.h); white is clear water.
+  Rgb ink{1.0f, 1.0f, 1.0f};
   bool operator==(const BrushSettings&) const = default;
 };
+
+// The Inks panel's sliders for Params::bleed and Params::drying (per second; files accept
+// any rate of 0 or more).
+inline constexpr SettingRange kBleedRange{0.0, 10.0};
+inline constexpr SettingRange kDryingRange{0.0, 2.0};
 
 // The brush's radius and flow, in one range each for the Brush panel's sliders, the wheel
 // and [ ], the strokes, and painting files. A file may hold a value outside them (versions
