@@ -13,6 +13,11 @@ uniform vec3 uTint;
 uniform float uTintStrength;
 uniform float uSpecular;
 uniform vec3 uSheetColor;
+#ifdef INK
+// The INK variant: the pigment field Σ ink·K and the field Σ K (splat.frag's INK variant).
+uniform sampler2D uInk;
+const float kThicknessPerCap = K_THICKNESS_PER_CAP;
+#endif
 out vec4 shaded;
 
 // water_field.h's, defined by the renderer.
@@ -72,6 +77,13 @@ void main() {
   float glint = max(p32 * p32 - level64, 0.0);
   float reflected = fresnel * sky + uSpecular * 2.0 * glint;
   vec3 perSheet = 1.0 / max(uSheetColor, vec3(0.1));
-  vec3 tinted = gain * (1.0 + (uTint - 1.0) * k) + reflected * perSheet * toGain;
+  vec3 through = gain * (1.0 + (uTint - 1.0) * k);
+#ifdef INK
+  // The ink here (pigment field over field) through the water's thickness.
+  vec4 ink = texelFetch(uInk, p, 0);
+  float depth = kThicknessPerCap * t / max(ink.a, 1e-12);
+  through *= exp(-ink.rgb * depth);
+#endif
+  vec3 tinted = through + reflected * perSheet * toGain;
   shaded = vec4(red, q8(tinted.r), q8(tinted.g), q8(tinted.b));
 }

@@ -9,7 +9,8 @@
 // pixel (the sheet seen through the water, the crisp antialiased edge) is done here.
 // Built in variants (the renderer adds #defines after the #version line): SHEET_ONLY
 // draws the sheet alone, which the renderer keeps until the view or the sheet changes;
-// UNDERLAY adds the image; SHADOW_ONLY darkens the sheet where only a shadow falls;
+// UNDERLAY adds the image; STAIN the ink dried on the sheet (its absorbance, worked out at
+// the field's resolution: buildStainField, or splat.frag's INK variant); SHADOW_ONLY darkens the sheet where only a shadow falls;
 // WHOLE_FRAME, for water nearly everywhere and for the GPU backend, draws every pixel in
 // one pass (without it, the pass draws tiles over the sheet copied in first, blended).
 // A CPU rasterizer runs every branch of a shader, so variants, not ifs, keep each pass cheap.
@@ -28,6 +29,12 @@ uniform float uUnderlayLod;
 uniform float uUnderlayOpacity;
 uniform vec2 uUnderlayOrigin;  // canvas position of its top-left corner
 uniform vec2 uUnderlaySize;    // its size on the canvas, canvas units
+#endif
+
+#ifdef STAIN
+uniform sampler2D uStain;  // the stain's absorbance, red, green, blue, on the field's texels
+uniform vec3 uStainMap;    // canvas to those texels: scale, offset x, offset y (FieldMapping)
+uniform vec2 uStainSize;   // texels
 #endif
 
 #ifdef SHEET_ONLY
@@ -54,6 +61,11 @@ vec3 sheet(vec2 p) {
   // Multiplied, as if printed on the sheet: dark lines stay dark under the water.
   float inside = step(0.0, t.x) * step(0.0, t.y) * step(t.x, 1.0) * step(t.y, 1.0);
   c *= mix(vec3(1.0), u.rgb, uUnderlayOpacity * u.a * inside);
+#endif
+#ifdef STAIN
+  // The ink dried on the sheet: light through its absorbance (rows of the field bottom-up).
+  vec2 s = vec2(p.x * uStainMap.x + uStainMap.y, uStainSize.y - (p.y * uStainMap.x + uStainMap.z));
+  c *= exp(-texture(uStain, s / uStainSize).rgb);
 #endif
   return c;
 }

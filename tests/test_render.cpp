@@ -3,6 +3,7 @@
 // and `waterpaint-cli render` as a user runs it.
 #include "io/painting_file.h"
 #include "io/picture.h"
+#include "model/ink.h"
 #include "render/looks.h"
 #include "render/offscreen_gl.h"
 #include "render/render_image.h"
@@ -13,10 +14,12 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <memory>
+#include <random>
 #include <thread>
 
 namespace wp {
@@ -651,6 +654,192 @@ TEST_F(Render, LooksChangeThePictureAndThePaintingKeepsThem) {
   }
   EXPECT_EQ(findLook("ink"), &kLooks[3]);
   EXPECT_EQ(findLook("sepia"), nullptr);
+}
+
+// Inks (docs/rendering.md, "Inks").
+const Pigment kBlue = inkOfColour(*parseHexColour("#2060C0"));
+const Pigment kYellow = inkOfColour(*parseHexColour("#F0D020"));
+
+// Gives every particle of `water` from `first` on the pigment `ink`.
+void ink(Particles& water, std::size_t first, const Pigment& pigment) {
+  for (std::size_t i = first; i < water.size(); ++i) water.pigment[i] = pigment;
+}
+
+// A pixel's red, green and blue.
+std::array<int, 3> rgb(const Image& image, int x, int y) {
+  const std::size_t i = (static_cast<std::size_t>(y) * image.width + x) * 4;
+  return {image.rgba[i], image.rgba[i + 1], image.rgba[i + 2]};
+}
+
+// Pixels that are green: G clearly above both R and B.
+int greenPixels(const Image& image, int x0 = 0, int x1 = kW) {
+  int count = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const auto c = rgb(image, x, y);
+      count += c[1] > c[0] + 20 && c[1] > c[2] + 20;
+    }
+  return count;
+}
+
+// With WATERPAINT_RENDER_PICTURES set to a folder, the picture is written there as NAME.png
+// (to look at; the tests check pixels).
+void keep(const Image& image, const std::string& name) {
+  if (const char* folder = std::getenv("WATERPAINT_RENDER_PICTURES")) {
+    std::string error;
+    EXPECT_TRUE(writePng(image, std::string(folder) + "/" + name + ".png", error)) << error;
+  }
+}
+
+// A blue drop and a yellow one that touch are one water, its ink mixed in the neck between
+// them: green there (subtractive mixing); kept apart, neither shows a green pixel. Two
+// regions (two drops within reach, each drawn as one), and one region (a pool painted blue
+// on its left and yellow on its right, drawn particle by particle).
+TEST_F(Render, BlueAndYellowInkMixGreenWhereTheirDropsTouchAndNotApart) {
+  WaterRenderer renderer;
+  Document two = smallPainting();
+  addDrop(two.painting.water, 88, 75, 60, 0, 1.5, 1);
+  ink(two.painting.water, 0, kBlue);
+  const std::size_t second = two.painting.water.size();
+  addDrop(two.painting.water, 112, 75, 60, 1, 1.5, 2);
+  ink(two.painting.water, second, kYellow);
+  Document one = smallPainting();
+  for (int i = 0; i < 16; ++i)
+    for (int j = 0; j < 6; ++j)
+      one.painting.water.add(Vec2(70 + 4 * i, 65 + 4 * j), 0, i < 8 ? kBlue : kYellow);
+  for (const auto& [name, doc] : {std::pair{"two regions", two}, std::pair{"one region", one}}) {
+    const Image touching = render(renderer, doc);
+    keep(touching, std::string("inks-touching-") + (doc.painting.water.region.back() ? "2" : "1"));
+    EXPECT_GT(greenPixels(touching, 95, 105), 40) << name << ": the neck";
+    EXPECT_EQ(greenPixels(touching, 0, 82), 0) << name << ": the blue side";
+    EXPECT_EQ(greenPixels(touching, 118, kW), 0) << name << ": the yellow side";
+    const auto neck = rgb(touching, 100, 75);
+    EXPECT_GT(neck[1], neck[0] + 20) << name << ": " << neck[0] << " " << neck[1] << " " << neck[2];
+    EXPECT_GT(neck[1], neck[2] + 20) << name << ": " << neck[0] << " " << neck[1] << " " << neck[2];
+  }
+  Document apart = smallPainting();
+  addDrop(apart.painting.water, 40, 75, 60, 0, 1.5, 1);
+  ink(apart.painting.water, 0, kBlue);
+  const std::size_t yellow = apart.painting.water.size();
+  addDrop(apart.painting.water, 160, 75, 60, 1, 1.5, 2);
+  ink(apart.painting.water, yellow, kYellow);
+  const Image image = render(renderer, apart);
+  keep(image, "inks-apart");
+  EXPECT_EQ(greenPixels(image), 0);
+  // Each shows its own ink: blue, yellow.
+  const auto blue = rgb(image, 40, 75), yellowMiddle = rgb(image, 160, 75);
+  EXPECT_GT(blue[2], blue[0] + 60);
+  EXPECT_GT(yellowMiddle[0], yellowMiddle[2] + 60);
+}
+
+// Light passes through more ink where the water is thicker: a large drop's middle is its
+// ink's colour over the sheet (thickness 1: model/ink.h), deeper than its thinner rim.
+TEST_F(Render, AThickDropOfInkIsDeeperInItsMiddleThanAtItsRim) {
+  WaterRenderer renderer;
+  Document doc = smallPainting();
+  doc.render.specular = 0;  // no highlight on the rim
+  const Image sheet = render(renderer, doc);
+  addDrop(doc.painting.water, 100, 75, 100, 0);
+  ink(doc.painting.water, 0, kBlue);
+  const Image image = render(renderer, doc);
+  keep(image, "inks-thick-drop");
+  const double r = doc.render.dropSize * doc.painting.params.particleRadius * std::sqrt(100.0);
+  const auto middle = rgb(image, 100, 75), paper = rgb(sheet, 100, 75);
+  // The ink's colour: exp(−a) of the sheet, channel by channel, give or take the shading.
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR(middle[c], paper[c] * std::exp(-kBlue[c]), 0.06 * paper[c] + 4) << c;
+  // Towards the rim, on each side, the red (the channel the blue ink takes most of) rises.
+  for (int side : {-1, 1}) {
+    const int rim = static_cast<int>(std::lround(side * 0.85 * r));
+    EXPECT_GT(rgb(image, 100 + rim, 75)[0], middle[0] + 20) << side;
+    EXPECT_GT(rgb(image, 100, 75 + rim)[0], middle[0] + 20) << side;
+  }
+}
+
+// Inked frames leave nothing behind: clear water after them renders as a fresh renderer's.
+TEST_F(Render, ClearWaterAfterInkedFramesRendersAsBefore) {
+  WaterRenderer fresh, used;
+  Document clear = smallPainting();
+  clear.painting.water = test::beadedWater(200, kW, kH, 4);
+  Document inked = clear;
+  ink(inked.painting.water, 0, kYellow);
+  inked.painting.water.stain.add(Vec2(50, 50), kBlue);
+  const Image before = render(fresh, clear);
+  EXPECT_GT(changedPixels(render(used, inked), before), 100);
+  const Image after = render(used, clear);
+  EXPECT_EQ(after.rgba, before.rgba);
+}
+
+// The stain: ink dried on the sheet, drawn under the water's optics. A ring of dots denser
+// than its middle (as a drop that dried from its rim leaves) is darker on the ring than in
+// the middle, with no water at all; the sheet far from it is as without a stain, exactly.
+TEST_F(Render, AStainIsDrawnOnTheSheetDarkerWhereItsDotsAreDenser) {
+  WaterRenderer renderer;
+  Document doc = smallPainting();
+  const Image clean = render(renderer, doc);
+  Stain& stain = doc.painting.water.stain;
+  for (int k = 0; k < 180; ++k) {
+    const double a = 2 * kPi * k / 180;
+    stain.add(Vec2(100 + 30 * std::cos(a), 75 + 30 * std::sin(a)), kBlue);
+  }
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-20, 20);
+  for (int k = 0; k < 30; ++k) stain.add(Vec2(100 + u(rng), 75 + u(rng)), kBlue);
+  ASSERT_TRUE(doc.painting.water.empty());
+  const Image image = render(renderer, doc);
+  keep(image, "stain-ring");
+  const int middle = brightness(image, 100, 75);
+  EXPECT_LT(brightness(image, 130, 75), middle - 60);
+  EXPECT_LT(brightness(image, 100, 45), middle - 60);
+  EXPECT_LT(middle, brightness(clean, 100, 75) - 6) << "the middle holds a little ink";
+  const auto ring = rgb(image, 70, 75);
+  EXPECT_GT(ring[2], ring[0] + 40) << "blue";
+  for (auto [x, y] : {std::pair{10, 10}, std::pair{190, 140}, std::pair{160, 75}})
+    EXPECT_EQ(difference(image, clean, x, y), 0) << x << " " << y;
+  // Gone again: the clean sheet as it was.
+  EXPECT_EQ(render(renderer, smallPainting()).rgba, clean.rgba);
+}
+
+// The stain lies under the water: seen through a clear drop over it, bent by the lens,
+// and the drop over the clean sheet is as without one.
+TEST_F(Render, AStainIsSeenThroughTheWaterAboveIt) {
+  WaterRenderer renderer;
+  Document doc = smallPainting();
+  addDrop(doc.painting.water, 100, 75, 80, 0);
+  const Image clear = render(renderer, doc);
+  for (int i = -6; i <= 6; ++i)
+    for (int j = -6; j <= 6; ++j)
+      doc.painting.water.stain.add(Vec2(100 + 3 * i, 75 + 3 * j), kBlue);
+  const Image stained = render(renderer, doc);
+  keep(stained, "stain-under-a-drop");
+  const auto under = rgb(stained, 100, 75);
+  EXPECT_GT(under[2], under[0] + 40) << "blue under the water";
+  EXPECT_GT(difference(stained, clear, 100, 75), 60);
+  EXPECT_EQ(difference(stained, clear, 10, 10), 0);
+}
+
+// Both backends draw inked water and a stain alike: as GoldenRender compares them, pixels
+// more than 3 levels apart at most 1 %.
+TEST_F(Render, BothBackendsDrawInksAndStainsAlike) {
+  WaterRenderer cpu(loadShaderSources(), ShadingChoice::Cpu);
+  WaterRenderer gpu(loadShaderSources(), ShadingChoice::Gpu);
+  ASSERT_EQ(gpu.shading(), Shading::Gpu) << gpu.shaderLog();
+  Document doc = smallPainting();
+  doc.painting.water = test::beadedWater(300, kW, kH, 6);
+  const Pigment inks[] = {kBlue, kYellow, inkOfColour(Rgb{0.8f, 0.2f, 0.3f}), Pigment::Zero()};
+  for (std::size_t i = 0; i < doc.painting.water.size(); ++i)
+    doc.painting.water.pigment[i] = inks[doc.painting.water.region[i] % 4];
+  for (int k = 0; k < 400; ++k)
+    doc.painting.water.stain.add(Vec2(20 + (k * 37) % 160, 15 + (k * 53) % 120),
+                                 inks[(k / 7) % 3] * 0.5);
+  const Image a = render(cpu, doc), b = render(gpu, doc);
+  keep(a, "inks-beaded-cpu");
+  keep(b, "inks-beaded-gpu");
+  int apart = 0;
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) apart += difference(a, b, x, y) > 3;
+  EXPECT_LE(apart, kW * kH / 100);
+  RecordProperty("backends_apart", apart);
 }
 
 TEST(CliRender, WritesAPngAndPrintsOneJsonLine) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 
 namespace wp {
 namespace {
@@ -86,6 +87,18 @@ struct SplatKernel {
       std::memcpy(fh, &sumHeight, sizeof sumHeight);
     }
   }
+
+  // Adds the kernel times the ink into texels [x0, x1) of the pigment field's three rows:
+  // the terms the GPU's splats blend (splat.frag's INK variant), k · ink each.
+  [[gnu::always_inline]] void addInk(float* __restrict r, float* __restrict g, float* __restrict b,
+                                     int x0, int x1, const InkSplat& ink) const {
+    for (int x = x0; x < x1; ++x) {
+      const float k = (*this)(x);
+      r[x] += k * ink.r;
+      g[x] += k * ink.g;
+      b[x] += k * ink.b;
+    }
+  }
 };
 
 // GLSL's smoothstep: 0 below e0, 1 above e1, a cubic between.
@@ -153,6 +166,8 @@ void WaterField::resize(int width, int height) {
   nearRows_.assign(static_cast<std::size_t>(height) * (width / 4), 0);
   spanBegin_.assign(static_cast<std::size_t>(height), width);
   spanEnd_.assign(static_cast<std::size_t>(height), 0);
+  for (std::vector<float>& plane : ink_) plane.clear();  // allocated again when inked
+  inkLast_ = false;
 }
 
 // Calls row(start, x0, x1, kernel) for each row of texels in [rowFrom, rowTo) whose
@@ -226,11 +241,18 @@ void WaterField::onBothBands(const std::function<void(int)>& phase) {
 }
 
 void WaterField::build(const std::vector<FieldSplat>& splats, const FieldMapping& map,
-                       float heightCap) {
+                       float heightCap, const std::vector<InkSplat>* inks) {
+  // With inks, the pigment field too: zeroed whole when the last build had none (what it
+  // held then may be stale anywhere), otherwise cleared along the rows' spans as the field is.
+  inked_ = inks != nullptr && inks->size() == splats.size();
+  const std::size_t texels = static_cast<std::size_t>(width_) * height_;
+  if (inked_ && (!inkLast_ || ink_[0].size() != texels))
+    for (std::vector<float>& plane : ink_) plane.assign(texels, 0.0f);
+  inkLast_ = inked_;
   // Two bands of rows, one for each of two threads (the GL's own threads wait meanwhile),
   // with about as many splats each (most of the work is theirs), split between two strips
   // (whole 4x4 blocks, so that each block belongs to one band).
-  sortIntoStrips(splats, map);
+  sortIntoStrips(splats, inked_ ? inks : nullptr, map);
   int split = (height_ / 8) * 4;
   if (!splats.empty()) {
     const auto half = static_cast<std::uint32_t>(splats.size() / 2);
@@ -252,29 +274,44 @@ void WaterField::build(const std::vector<FieldSplat>& splats, const FieldMapping
 // the order given, spread over the frame, nearly every row a splat touched was a cache
 // miss (100,000 splats cost about 10 ms of CPU a frame), and so was the splat itself
 // when only its index was sorted.
-void WaterField::sortIntoStrips(const std::vector<FieldSplat>& splats, const FieldMapping& map) {
+void WaterField::sortIntoStrips(const std::vector<FieldSplat>& splats,
+                                const std::vector<InkSplat>* inks, const FieldMapping& map) {
   const int strips = height_ / kStripRows + 1;
   sorted_.resize(splats.size());
+  auto stripOf = [&](std::size_t i) {
+    const float row = static_cast<float>(height_) - (splats[i].y * map.scale + map.offsetY);
+    return static_cast<std::size_t>(std::clamp(static_cast<int>(row) / kStripRows, 0, strips - 1));
+  };
+  if (!inks) {
+    countingSort(
+        splats.size(), static_cast<std::size_t>(strips), stripOf,
+        [&](std::uint32_t slot, std::size_t i) { sorted_[slot] = splats[i]; }, stripStart_,
+        stripNext_);
+    return;
+  }
+  sortedInks_.resize(splats.size());
   countingSort(
-      splats.size(), static_cast<std::size_t>(strips),
-      [&](std::size_t i) {
-        const float row = static_cast<float>(height_) - (splats[i].y * map.scale + map.offsetY);
-        return static_cast<std::size_t>(
-            std::clamp(static_cast<int>(row) / kStripRows, 0, strips - 1));
+      splats.size(), static_cast<std::size_t>(strips), stripOf,
+      [&](std::uint32_t slot, std::size_t i) {
+        sorted_[slot] = splats[i];
+        sortedInks_[slot] = (*inks)[i];
       },
-      [&](std::uint32_t slot, std::size_t i) { sorted_[slot] = splats[i]; }, stripStart_,
-      stripNext_);
+      stripStart_, stripNext_);
 }
 
 WATERPAINT_AVX2_CLONES void WaterField::splatBand(const FieldMapping& map, int from, int to) {
   float* const field = field_.data();
   float* const fieldHeight = fieldHeight_.data();
-  // Clear what the last frame wrote, row by row.
+  // Clear what the last frame wrote, row by row (and of the pigment field, when inked:
+  // build zeroed it whole when the last frame was not).
   for (int y = from; y < to; ++y) {
     const std::size_t at = static_cast<std::size_t>(y) * width_;
     if (spanBegin_[y] < spanEnd_[y]) {
       std::fill(field + at + spanBegin_[y], field + at + spanEnd_[y], 0.0f);
       std::fill(fieldHeight + at + spanBegin_[y], fieldHeight + at + spanEnd_[y], 0.0f);
+      if (inked_)
+        for (std::vector<float>& plane : ink_)
+          std::fill(plane.data() + at + spanBegin_[y], plane.data() + at + spanEnd_[y], 0.0f);
     }
     spanBegin_[y] = width_;
     spanEnd_[y] = 0;
@@ -284,24 +321,41 @@ WATERPAINT_AVX2_CLONES void WaterField::splatBand(const FieldMapping& map, int f
   // of vectors over the splat's columns, inside the row; the texels outside them get +0,
   // which leaves every value as it is (the field and its heights are never −0).
   const bool eightLanes = haveEightLanes();
-  for (const FieldSplat& s : sorted_) {
-    const float h = s.height;
-    splat(s, map, from, to, [&](std::size_t row, int x0, int x1, const SplatKernel& kernel) {
-      // Vectors at whole multiples of eight texels into the row: a load then finds what the
-      // splat before stored at the same place whole, from the store buffer.
-      const int start = x0 / kLanes * kLanes;
-      const int vectors = (x1 - start + kLanes - 1) / kLanes;
-      if (referenceKernels_ || !eightLanes || start + vectors * kLanes > width_) {
-        float* __restrict rowField = field + row;
-        float* __restrict rowHeight = fieldHeight + row;
-        for (int x = x0; x < x1; ++x) {
-          const float k = kernel(x);
-          rowField[x] += k;
-          rowHeight[x] += k * h;
-        }
-        return;
+  auto addField = [&](float h, std::size_t row, int x0, int x1, const SplatKernel& kernel) {
+    // Vectors at whole multiples of eight texels into the row: a load then finds what the
+    // splat before stored at the same place whole, from the store buffer.
+    const int start = x0 / kLanes * kLanes;
+    const int vectors = (x1 - start + kLanes - 1) / kLanes;
+    if (referenceKernels_ || !eightLanes || start + vectors * kLanes > width_) {
+      float* __restrict rowField = field + row;
+      float* __restrict rowHeight = fieldHeight + row;
+      for (int x = x0; x < x1; ++x) {
+        const float k = kernel(x);
+        rowField[x] += k;
+        rowHeight[x] += k * h;
       }
-      kernel.addEight(field + row, fieldHeight + row, start, vectors, x0, x1, h);
+      return;
+    }
+    kernel.addEight(field + row, fieldHeight + row, start, vectors, x0, x1, h);
+  };
+  if (!inked_) {
+    for (const FieldSplat& s : sorted_) {
+      splat(s, map, from, to, [&](std::size_t row, int x0, int x1, const SplatKernel& kernel) {
+        addField(s.height, row, x0, x1, kernel);
+      });
+    }
+    return;
+  }
+  // With inks: the same field, and the pigment field beside it.
+  float* const inkR = ink_[0].data();
+  float* const inkG = ink_[1].data();
+  float* const inkB = ink_[2].data();
+  for (std::size_t i = 0; i < sorted_.size(); ++i) {
+    const FieldSplat& s = sorted_[i];
+    const InkSplat ink = sortedInks_[i];
+    splat(s, map, from, to, [&](std::size_t row, int x0, int x1, const SplatKernel& kernel) {
+      addField(s.height, row, x0, x1, kernel);
+      kernel.addInk(inkR + row, inkG + row, inkB + row, x0, x1, ink);
     });
   }
 }
@@ -500,6 +554,11 @@ WATERPAINT_AVX2_CLONES void WaterField::shadeBand(const SurfaceLook& look,
         surface + static_cast<std::size_t>(std::clamp(y + dy + 1, 0, height_ - 1)) * w;
     const std::uint32_t* __restrict here = surface + at;
     std::uint32_t* __restrict dst = out + at;
+    // With inks, this row of the field and of the pigment field.
+    const float* fieldRow = field_.data() + at;
+    const float* inkRow[3] = {nullptr, nullptr, nullptr};
+    if (inked_)
+      for (int c = 0; c < 3; ++c) inkRow[c] = ink_[c].data() + at;
     std::fill(dst, dst + w, dryShaded);
     // Runs of blocks that need the same.
     for (int b0 = 0; b0 < bw;) {
@@ -538,46 +597,64 @@ WATERPAINT_AVX2_CLONES void WaterField::shadeBand(const SurfaceLook& look,
       float* __restrict nz = row.nz.data();
       float* __restrict thick = row.thick.data();
       surfaceNormals(here, nx, ny, nz, thick, x0, x1);
-      for (int x = x0; x < x1; ++x) {
-        const std::uint32_t red = here[x] & 0xff;
-        const std::uint32_t grey = unorm8(shadowLight(shadowDepth, shade[x]) * toGain);
-        const float n0 = nx[x], n1 = ny[x], n2 = nz[x], t = thick[x];
-        // Which way the surface faces: towards the light along the sheet (1), away (−1).
-        const float flat = 1.0f / std::sqrt(std::max(n0 * n0 + n1 * n1, 1e-8f));
-        const float towards = (n0 * lightX + n1 * lightY) * flat;
-        const float away = std::clamp(-towards, 0.0f, 1.0f);
-        // 0 where the surface is level, 1 at the contact line, where it is steepest.
-        const float rim = smoothstep(0.0f, kSteepest, 1.0f - n2);
-        const float rim2 = rim * rim;
-        // The rim away from the light refracts the dark room beyond it: a dark band, sharp
-        // at the contact line and graded inwards (on the lit side only a little).
-        const float dark = rim2 * rim * (0.12f + 0.65f * away);
-        // Just inside it, the light the drop focuses: a bright crescent, away from the light.
-        const float crescent = away * std::min(4.0f * t, 1.0f) * smoothstep(0.05f, 0.25f, rim) *
-                               (1.0f - smoothstep(0.3f, 0.6f, rim));
-        // Fresnel: the surface mirrors more at grazing angles, near the rim; what it mirrors
-        // there is what lies beyond that rim, the bright sky on the side facing the light,
-        // the dim room on the far one; where it is level, the sky above, as bright as the
-        // sheet, so that level water shows the sheet as it is.
-        const float fresnel = 0.4f * rim * std::sqrt(rim);
-        const float beyond = 0.1f + 1.05f * smoothstep(-0.4f, 0.9f, towards);
-        const float sky = 1.0f + (beyond - 1.0f) * rim;
-        // Clear water adds no colour of its own: tinted only when a tint is asked for.
-        const float k = tintStrength * (0.4f + 0.6f * t);
-        const float gain = (1.0f - dark) * (1.0f + 0.8f * crescent) * (1.0f - fresnel) * toGain;
-        // The highlight: the light mirrored where the surface faces halfway between it and
-        // the eye (Blinn-Phong, exponent 64), less what a level surface would give, so that
-        // level water shows none and a scalloped rim one even line, not a glint per scallop.
-        const float nh = std::max(n0 * hx + n1 * hy + n2 * hz, 0.0f);
-        const float p2 = nh * nh, p4 = p2 * p2, p8 = p4 * p4, p16 = p8 * p8, p32 = p16 * p16;
-        const float glint = std::max(p32 * p32 - level64, 0.0f);
-        const float reflected = fresnel * sky + specular * 2.0f * glint;
-        const std::uint32_t wet =
-            red | unorm8(gain * (1.0f + tintR * k) + reflected * perSheet[0] * toGain) << 8 |
-            unorm8(gain * (1.0f + tintG * k) + reflected * perSheet[1] * toGain) << 16 |
-            unorm8(gain * (1.0f + tintB * k) + reflected * perSheet[2] * toGain) << 24;
-        dst[x] = red > 127 ? wet : (red | grey << 8 | grey << 16 | grey << 24);
-      }
+      // The water's texels of the run; with inks (kInked), the light through the water
+      // times its transmittance. In one body for both, inlined into this function's
+      // clones; clear water's runs do none of the inks' work.
+      auto water = [&](auto kInked) __attribute__((always_inline)) {
+        for (int x = x0; x < x1; ++x) {
+          const std::uint32_t red = here[x] & 0xff;
+          const std::uint32_t grey = unorm8(shadowLight(shadowDepth, shade[x]) * toGain);
+          const float n0 = nx[x], n1 = ny[x], n2 = nz[x], t = thick[x];
+          // Which way the surface faces: towards the light along the sheet (1), away (−1).
+          const float flat = 1.0f / std::sqrt(std::max(n0 * n0 + n1 * n1, 1e-8f));
+          const float towards = (n0 * lightX + n1 * lightY) * flat;
+          const float away = std::clamp(-towards, 0.0f, 1.0f);
+          // 0 where the surface is level, 1 at the contact line, where it is steepest.
+          const float rim = smoothstep(0.0f, kSteepest, 1.0f - n2);
+          const float rim2 = rim * rim;
+          // The rim away from the light refracts the dark room beyond it: a dark band, sharp
+          // at the contact line and graded inwards (on the lit side only a little).
+          const float dark = rim2 * rim * (0.12f + 0.65f * away);
+          // Just inside it, the light the drop focuses: a bright crescent, away from the light.
+          const float crescent = away * std::min(4.0f * t, 1.0f) * smoothstep(0.05f, 0.25f, rim) *
+                                 (1.0f - smoothstep(0.3f, 0.6f, rim));
+          // Fresnel: the surface mirrors more at grazing angles, near the rim; what it mirrors
+          // there is what lies beyond that rim, the bright sky on the side facing the light,
+          // the dim room on the far one; where it is level, the sky above, as bright as the
+          // sheet, so that level water shows the sheet as it is.
+          const float fresnel = 0.4f * rim * std::sqrt(rim);
+          const float beyond = 0.1f + 1.05f * smoothstep(-0.4f, 0.9f, towards);
+          const float sky = 1.0f + (beyond - 1.0f) * rim;
+          // Clear water adds no colour of its own: tinted only when a tint is asked for.
+          const float k = tintStrength * (0.4f + 0.6f * t);
+          const float gain = (1.0f - dark) * (1.0f + 0.8f * crescent) * (1.0f - fresnel) * toGain;
+          // The highlight: the light mirrored where the surface faces halfway between it and
+          // the eye (Blinn-Phong, exponent 64), less what a level surface would give, so that
+          // level water shows none and a scalloped rim one even line, not a glint per scallop.
+          const float nh = std::max(n0 * hx + n1 * hy + n2 * hz, 0.0f);
+          const float p2 = nh * nh, p4 = p2 * p2, p8 = p4 * p4, p16 = p8 * p8, p32 = p16 * p16;
+          const float glint = std::max(p32 * p32 - level64, 0.0f);
+          const float reflected = fresnel * sky + specular * 2.0f * glint;
+          float throughR = gain * (1.0f + tintR * k), throughG = gain * (1.0f + tintG * k);
+          float throughB = gain * (1.0f + tintB * k);
+          if constexpr (decltype(kInked)::value) {
+            // The ink here, A = pigment field / field (a kernel-weighted mean of the nearby
+            // splats' inks), through the water's thickness: exp(−A · thickness) per channel.
+            const float depth = kThicknessPerCap * t / std::max(fieldRow[x], 1e-12f);
+            throughR *= std::exp(-inkRow[0][x] * depth);
+            throughG *= std::exp(-inkRow[1][x] * depth);
+            throughB *= std::exp(-inkRow[2][x] * depth);
+          }
+          const std::uint32_t wet = red | unorm8(throughR + reflected * perSheet[0] * toGain) << 8 |
+                                    unorm8(throughG + reflected * perSheet[1] * toGain) << 16 |
+                                    unorm8(throughB + reflected * perSheet[2] * toGain) << 24;
+          dst[x] = red > 127 ? wet : (red | grey << 8 | grey << 16 | grey << 24);
+        }
+      };
+      if (inked_)
+        water(std::true_type{});
+      else
+        water(std::false_type{});
     }
   }
 }
@@ -631,8 +708,7 @@ void buildBodies(const std::vector<RegionId>& region, const SplatSizes& sizes, F
 
 void buildSplats(const SplatSizes& sizes, FrameWater& water) {
   const float heightCap = sizes.heightCap();
-  const float particleSupport = std::max(kParticleSupportRp * sizes.particleRadius,
-                                         kParticleSupportD2 * sizes.secondActionDistance);
+  const float particleSupport = sizes.particleSupport();
   std::vector<FieldSplat>& splats = water.splats;
   splats.clear();
   for (const Body& b : water.bodies) {
@@ -646,6 +722,89 @@ void buildSplats(const SplatSizes& sizes, FrameWater& water) {
     const float spread = water.bodies[water.bodyOf[i]].spread;
     if (spread > 0.0f)
       splats.push_back({water.x[i], water.y[i], particleSupport, spread, heightCap});
+  }
+}
+
+float SplatSizes::particleSupport() const {
+  return std::max(kParticleSupportRp * particleRadius, kParticleSupportD2 * secondActionDistance);
+}
+
+void buildSplatInks(const std::vector<Pigment>& pigment, bool inked, FrameWater& water) {
+  water.inks.clear();
+  if (!inked) return;
+  const std::size_t n = water.bodyOf.size();
+  water.bodyInks.assign(water.bodies.size(), InkSplat{0, 0, 0});
+  for (std::size_t i = 0; i < n && i < pigment.size(); ++i) {
+    InkSplat& sum = water.bodyInks[water.bodyOf[i]];
+    sum.r += static_cast<float>(pigment[i][0]);
+    sum.g += static_cast<float>(pigment[i][1]);
+    sum.b += static_cast<float>(pigment[i][2]);
+  }
+  // In buildSplats' order: the drops, then the spread particles.
+  for (std::size_t b = 0; b < water.bodies.size(); ++b) {
+    const Body& body = water.bodies[b];
+    if (body.spread >= 1.0f) continue;
+    const float per = static_cast<float>(1.0 / body.n);
+    const InkSplat& sum = water.bodyInks[b];
+    water.inks.push_back({sum.r * per, sum.g * per, sum.b * per});
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (water.bodies[water.bodyOf[i]].spread <= 0.0f) continue;
+    const Pigment p = i < pigment.size() ? pigment[i] : Pigment::Zero();
+    water.inks.push_back(
+        {static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])});
+  }
+}
+
+void buildStainSplats(const Stain& stain, const SplatSizes& sizes, float texelsPerUnit,
+                      std::vector<FieldSplat>& dots, std::vector<InkSplat>& inks) {
+  dots.clear();
+  inks.clear();
+  const float radius = std::max(sizes.particleSupport(), 1.5f / std::max(texelsPerUnit, 1e-6f));
+  const float weight = sizes.particleVolume() * 4.0f / (3.14159265f * radius * radius);
+  const std::size_t n = std::min(stain.position.size(), stain.pigment.size());
+  dots.reserve(n);
+  inks.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Pigment& p = stain.pigment[i];
+    dots.push_back({static_cast<float>(stain.position[i].x()),
+                    static_cast<float>(stain.position[i].y()), radius, weight, 0.0f});
+    inks.push_back({static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])});
+  }
+}
+
+// WaterField::splat's texels, rows and kernel for one dot, without its spans: texel
+// centres within the support's bounding box, the kernel 0 outside the support.
+void buildStainField(const std::vector<FieldSplat>& dots, const std::vector<InkSplat>& inks,
+                     const FieldMapping& map, int width, int height, std::vector<float>& rgba) {
+  rgba.assign(static_cast<std::size_t>(width) * height * 4, 0.0f);
+  const std::size_t n = std::min(dots.size(), inks.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    const FieldSplat& s = dots[i];
+    const InkSplat& ink = inks[i];
+    const float cx = s.x * map.scale + map.offsetX;
+    const float cy = static_cast<float>(height) - (s.y * map.scale + map.offsetY);
+    const float r = std::max(s.radius * map.scale, 1.0f);
+    const int y0 = std::max(0, static_cast<int>(std::ceil(cy - r - 0.5f)));
+    const int y1 = std::min(height - 1, static_cast<int>(std::floor(cy + r - 0.5f)));
+    const float inv = 1.0f / (r * r);
+    const int x0 = std::max(0, static_cast<int>(std::ceil(cx - r - 0.5f)));
+    const int x1 = std::min(width, static_cast<int>(std::floor(cx + r - 0.5f)) + 1);
+    if (x0 >= x1) continue;
+    for (int y = y0; y <= y1; ++y) {
+      const float dy = static_cast<float>(y) + 0.5f - cy;
+      const float rowLeft = 1.0f - dy * dy * inv;
+      if (rowLeft <= 0) continue;
+      const SplatKernel kernel{rowLeft, 0.5f - cx, inv, s.weight};
+      float* row = rgba.data() + static_cast<std::size_t>(y) * width * 4;
+      for (int x = x0; x < x1; ++x) {
+        const float k = kernel(x);
+        row[4 * x + 0] += k * ink.r;
+        row[4 * x + 1] += k * ink.g;
+        row[4 * x + 2] += k * ink.b;
+        row[4 * x + 3] += k;
+      }
+    }
   }
 }
 

@@ -40,6 +40,25 @@ struct FieldSplat {
   float x, y, radius, weight, height;
 };
 
+// The ink a splat carries, a Pigment (sim/particles.h) as floats: absorbances of red, green
+// and blue per unit of the water's thickness (kThicknessPerCap), or for a stain's dot
+// absorbances themselves (buildStainSplats). Beside the splats, one each, only when some
+// water carries ink: clear water's frames have none and do none of the inks' work.
+struct InkSplat {
+  float r, g, b;
+};
+
+// Inks (docs/rendering.md, "Inks"). The renderer's unit of the water's thickness: the height
+// of a usual drop's middle, heightCap / √2 (a drop of 24 particles or more at the default
+// parameters: its top, flattened by the cap, is that tall), so that an ink's colour
+// (model/ink.h) is what the middle of a usual drop shows over a white sheet. Heights
+// are shaded in heightCaps (WaterField::surface): thickness = kThicknessPerCap · that.
+inline constexpr float kThicknessPerCap = 1.41421356f;
+// A compact drop's volume over its disc's area times its middle's thickness (its profile
+// integrated: thickness √(2w / (1 + w)) with w ≈ 1 − (r / edge)², waterHeight): one
+// particle's water is kMeanThickness · π · oneDrop² thickness units times canvas area.
+inline constexpr float kMeanThickness = 0.74f;
+
 // Where the field lies: texel = canvas · scale + offset, with the field's rows running
 // bottom-up as GL's do (row 0 is the largest canvas y), so that it uploads as it is.
 struct FieldMapping {
@@ -103,8 +122,13 @@ class WaterField {
   int height() const { return height_; }
 
   // Builds the field from the splats (in any order: the sum does not depend on it).
-  // heightCap: the height that large drops flatten to (canvas units).
-  void build(const std::vector<FieldSplat>& splats, const FieldMapping& map, float heightCap);
+  // heightCap: the height that large drops flatten to (canvas units). With `inks` (one per
+  // splat: FrameWater::inks), also the pigment field Σ ink_i · K_i, which shade() turns
+  // into the water's colour; without (clear water), none of that work is done.
+  void build(const std::vector<FieldSplat>& splats, const FieldMapping& map, float heightCap,
+             const std::vector<InkSplat>* inks = nullptr);
+  // Whether the last build had inks.
+  bool inked() const { return inked_; }
 
   // Per texel, row by row from the bottom, four bytes (RGBA8 as GL reads them): the
   // signed height of the surface, 0.5 + 0.5 h / heightCap: zero height at the water's
@@ -128,11 +152,15 @@ class WaterField {
   // kSheetGainRange: inside the water (red over 0.5) what the lens, the rim, the
   // reflection's share and the tint leave of it, plus the light the surface reflects (the
   // sky, the highlight) over the sheet's colour; outside the light the contact shadow
-  // leaves (grey). Blocks not shaded hold red 0 and the sheet's full light.
+  // leaves (grey). Blocks not shaded hold red 0 and the sheet's full light. After a build
+  // with inks, the light through the water (not what its surface reflects) is times the
+  // transmittance exp(−A · thickness) per channel, A the pigment field over the field.
   const std::vector<std::uint8_t>& shaded() const { return shaded_; }
 
   // The field itself and field x height, per texel as surface() (for tests).
   const std::vector<float>& field() const { return field_; }
+  // The pigment field, red, green, blue (after a build with inks; for tests).
+  const std::vector<float>& inkField(int channel) const { return ink_[channel]; }
   const std::vector<float>& fieldHeight() const { return fieldHeight_; }
   // Builds with the plain scalar loops instead of the vectorized ones: the reference the
   // fast ones are tested against (bit for bit).
@@ -142,6 +170,10 @@ class WaterField {
   int width_ = 0, height_ = 0;
   // Per texel: the field and field x height.
   std::vector<float> field_, fieldHeight_;
+  // Per texel, the pigment field Σ ink_i · K_i of red, green and blue: allocated and kept
+  // only while the water carries ink; nonzero only within the rows' spans when inkLast_.
+  std::vector<float> ink_[3];
+  bool inked_ = false, inkLast_ = false;
   std::vector<float> plain_;  // the signed height
   std::vector<std::uint8_t> surface_;
   std::vector<std::uint8_t> shaded_;
@@ -164,6 +196,7 @@ class WaterField {
   // The splats sorted by strips of rows (sortIntoStrips), and the sort's scratch.
   static constexpr int kStripRows = 8;
   std::vector<FieldSplat> sorted_;
+  std::vector<InkSplat> sortedInks_;  // their inks, when inked
   std::vector<std::uint32_t> stripStart_, stripNext_;
 
   // The field is built in two bands of rows at once, each phase on both before the next.
@@ -178,7 +211,8 @@ class WaterField {
   bool referenceKernels_ = false;
   template <typename Row>
   void splat(const FieldSplat& s, const FieldMapping& map, int rowFrom, int rowTo, Row&& row);
-  void sortIntoStrips(const std::vector<FieldSplat>& splats, const FieldMapping& map);
+  void sortIntoStrips(const std::vector<FieldSplat>& splats, const std::vector<InkSplat>* inks,
+                      const FieldMapping& map);
   WATERPAINT_AVX2_CLONES void splatBand(const FieldMapping& map, int from, int to);
   WATERPAINT_AVX2_CLONES void heightsBand(const FieldMapping& map, float heightCap, int from,
                                           int to, std::vector<std::uint8_t>& nearTexels);
@@ -210,6 +244,10 @@ struct SplatSizes {
   float oneDrop = 2.3f;            // visible radius of one particle's water: dropSize · rp
   // The height large drops flatten to.
   float heightCap() const { return 2.2f * oneDrop; }
+  // A spread particle's support radius (buildSplats), and a stain's dot's.
+  float particleSupport() const;
+  // One particle's water: thickness units (kThicknessPerCap) times canvas area.
+  float particleVolume() const { return kMeanThickness * 3.14159265f * oneDrop * oneDrop; }
 };
 
 // One body of water (a region) as the renderer sees it this frame.
@@ -229,6 +267,10 @@ struct FrameWater {
   std::vector<Body> bodies;            // numbered in order of their first particle
   std::vector<FieldSplat> splats;      // buildSplats
   std::vector<std::uint32_t> scratch;  // canonicalLabels'
+  // Inks (buildSplatInks): one per splat, and per body the sum of its particles' pigments;
+  // empty when no particle carries ink.
+  std::vector<InkSplat> inks;
+  std::vector<InkSplat> bodyInks;
 };
 
 // Stage 1: the positions drawn, interpolated by index between the last two steps by
@@ -262,5 +304,27 @@ void buildBodies(const std::vector<RegionId>& region, const SplatSizes& sizes, F
 inline constexpr float kParticleSupportD2 = 0.9f;
 inline constexpr float kParticleSupportRp = 2.5f;
 void buildSplats(const SplatSizes& sizes, FrameWater& water);
+
+// Stage 4, only when some particle carries ink (anyPigment): each splat's ink into
+// water.inks, one per splat in the same order: a drop's the mean of its particles'
+// pigments, a spread particle's its own. The field then holds, beside Σ K_i, the pigment
+// field Σ ink_i · K_i, whose ratio to it is the local ink. Needs buildSplats first; clears
+// water.inks when `inked` is false.
+void buildSplatInks(const std::vector<Pigment>& pigment, bool inked, FrameWater& water);
+
+// The stain's dots as splats (docs/rendering.md, "Inks"): each a normalised kernel
+// K = 4 / (π R²) · (1 − r² / R²)³ (its integral 1) of radius R = the particle support (at
+// least 1.5 field texels at `texelsPerUnit`, so that no dot falls between texel centres),
+// its weight one particle's water (particleVolume) times K's peak, its ink the dot's
+// pigment: summed, S(x) = Σ pigment · v · K(x − p), the absorbance of the ink dried there,
+// about what the water held.
+void buildStainSplats(const Stain& stain, const SplatSizes& sizes, float texelsPerUnit,
+                      std::vector<FieldSplat>& dots, std::vector<InkSplat>& inks);
+
+// The stain's absorbance at each texel of a width x height field (rows bottom-up, as
+// WaterField's), four floats a texel: S for red, green, blue, and Σ K (unused). The sums
+// the GPU backend's splats make by blending (splat.frag's INK variant), texel for texel.
+void buildStainField(const std::vector<FieldSplat>& dots, const std::vector<InkSplat>& inks,
+                     const FieldMapping& map, int width, int height, std::vector<float>& rgba);
 
 }  // namespace wp

@@ -37,26 +37,30 @@ constexpr double kRectanglePixels = 200;
 constexpr double kSheetCopyShare = 0.4;
 
 // Every program the renderer draws with, one per shader variant: a pair of files, and
-// the #defines inserted after the fragment shader's #version line. A CPU rasterizer runs
+// the #defines inserted after each shader's #version line. A CPU rasterizer runs
 // every branch of a shader, so variants, not ifs, keep each pass cheap (water.frag says
 // what each does). In the order they are compiled (shaderLog()).
 enum class Shader {
-  Disc,             // plain discs: the fallback's water, the debug view's particles
-  Sheet,            // the sheet alone
-  SheetUnderlay,    // the sheet with the underlay image
-  Water,            // the water pass on tiles that water may touch, over the sheet
-  WaterShadowOnly,  // the water pass on tiles that only its shadow reaches
-  WaterWholeFrame,  // the water pass over the whole frame, reading the sheet itself
+  Disc,                // plain discs: the fallback's water, the debug view's particles
+  Sheet,               // the sheet alone
+  SheetUnderlay,       // the sheet with the underlay image
+  SheetStain,          // the sheet with the stain (inks dried on it)
+  SheetUnderlayStain,  // the sheet with the underlay and the stain
+  Water,               // the water pass on tiles that water may touch, over the sheet
+  WaterShadowOnly,     // the water pass on tiles that only its shadow reaches
+  WaterWholeFrame,     // the water pass over the whole frame, reading the sheet itself
   // The GPU backend's own (without them, the CPU backend draws):
-  Splat,         // the splats into the float field
-  FieldHeights,  // the water's signed height from the field
-  FieldSurface,  // the surface: the height and its slope, as bytes
-  FieldOptics,   // the optics from the surface
+  Splat,           // the splats into the float field
+  FieldHeights,    // the water's signed height from the field
+  FieldSurface,    // the surface: the height and its slope, as bytes
+  FieldOptics,     // the optics from the surface
+  SplatInk,        // the splats with their inks into the field and the pigment field; the stain
+  FieldOpticsInk,  // the optics of inked water
 };
-constexpr int kShaderCount = static_cast<int>(Shader::FieldOptics) + 1;
+constexpr int kShaderCount = static_cast<int>(Shader::FieldOpticsInk) + 1;
 constexpr bool gpuBackendOnly(Shader s) {
   return s == Shader::Splat || s == Shader::FieldHeights || s == Shader::FieldSurface ||
-         s == Shader::FieldOptics;
+         s == Shader::FieldOptics || s == Shader::SplatInk || s == Shader::FieldOpticsInk;
 }
 
 struct ShaderVariant {
@@ -70,6 +74,10 @@ constexpr ShaderVariant kShaderVariants[] = {
     {Shader::Sheet, "fullscreen.vert", "water.frag", "#define SHEET_ONLY 1\n"},
     {Shader::SheetUnderlay, "fullscreen.vert", "water.frag",
      "#define SHEET_ONLY 1\n#define UNDERLAY 1\n"},
+    {Shader::SheetStain, "fullscreen.vert", "water.frag",
+     "#define SHEET_ONLY 1\n#define STAIN 1\n"},
+    {Shader::SheetUnderlayStain, "fullscreen.vert", "water.frag",
+     "#define SHEET_ONLY 1\n#define UNDERLAY 1\n#define STAIN 1\n"},
     {Shader::Water, "tiles.vert", "water.frag", ""},
     {Shader::WaterShadowOnly, "tiles.vert", "water.frag", "#define SHADOW_ONLY 1\n"},
     {Shader::WaterWholeFrame, "tiles.vert", "water.frag", "#define WHOLE_FRAME 1\n"},
@@ -77,6 +85,8 @@ constexpr ShaderVariant kShaderVariants[] = {
     {Shader::FieldHeights, "fullscreen.vert", "heights.frag", ""},
     {Shader::FieldSurface, "fullscreen.vert", "field.frag", ""},
     {Shader::FieldOptics, "fullscreen.vert", "surface.frag", ""},
+    {Shader::SplatInk, "splat.vert", "splat.frag", "#define INK 1\n"},
+    {Shader::FieldOpticsInk, "fullscreen.vert", "surface.frag", "#define INK 1\n"},
 };
 
 // True when `table` lists every value of its enum once, in the enum's order, so that it can
@@ -130,6 +140,9 @@ enum class Uniform {
   Tint,
   TintStrength,
   Specular,
+  // The stain on the sheet (water.frag's STAIN).
+  StainMap,
+  StainSize,
   // Samplers, each bound to its texture unit once (kTextureUnits).
   SurfaceSampler,
   SheetSampler,
@@ -138,8 +151,10 @@ enum class Uniform {
   FieldSampler,
   PlainSampler,
   HeightsSampler,
+  StainSampler,
+  InkSampler,
 };
-constexpr int kUniformCount = static_cast<int>(Uniform::HeightsSampler) + 1;
+constexpr int kUniformCount = static_cast<int>(Uniform::InkSampler) + 1;
 constexpr std::pair<Uniform, const char*> kUniformNames[] = {
     {Uniform::Center, "uCenter"},
     {Uniform::Zoom, "uZoom"},
@@ -172,6 +187,8 @@ constexpr std::pair<Uniform, const char*> kUniformNames[] = {
     {Uniform::Tint, "uTint"},
     {Uniform::TintStrength, "uTintStrength"},
     {Uniform::Specular, "uSpecular"},
+    {Uniform::StainMap, "uStainMap"},
+    {Uniform::StainSize, "uStainSize"},
     {Uniform::SurfaceSampler, "uSurface"},
     {Uniform::SheetSampler, "uSheet"},
     {Uniform::GrainSampler, "uGrain"},
@@ -179,6 +196,8 @@ constexpr std::pair<Uniform, const char*> kUniformNames[] = {
     {Uniform::FieldSampler, "uField"},
     {Uniform::PlainSampler, "uPlain"},
     {Uniform::HeightsSampler, "uHeights"},
+    {Uniform::StainSampler, "uStain"},
+    {Uniform::InkSampler, "uInk"},
 };
 static_assert(listsInOrder(kUniformNames, kUniformCount,
                            [](const std::pair<Uniform, const char*>& u) { return u.first; }));
@@ -186,14 +205,16 @@ static_assert(listsInOrder(kUniformNames, kUniformCount,
 // The texture unit each sampler reads: the water pass the shaded surface at 1, the sheet
 // as drawn at 2; the sheet's own pass the grain at 1 and the underlay
 // at 2; the GPU backend's height pass the field at 1, its surface pass the height at 1,
-// its optics pass the surface at 1.
+// its optics pass the surface at 1; the sheet's pass the stain at 3, the optics of inked
+// water the pigment field at 4.
 constexpr GLint kSurfaceUnit = 1, kSheetUnit = 2, kGrainUnit = 1, kUnderlayUnit = 2, kFieldUnit = 1,
-                kPlainUnit = 1, kHeightsUnit = 1;
+                kPlainUnit = 1, kHeightsUnit = 1, kStainUnit = 3, kInkUnit = 4;
 constexpr std::pair<Uniform, GLint> kTextureUnits[] = {
     {Uniform::SurfaceSampler, kSurfaceUnit}, {Uniform::SheetSampler, kSheetUnit},
     {Uniform::GrainSampler, kGrainUnit},     {Uniform::UnderlaySampler, kUnderlayUnit},
     {Uniform::FieldSampler, kFieldUnit},     {Uniform::PlainSampler, kPlainUnit},
-    {Uniform::HeightsSampler, kHeightsUnit},
+    {Uniform::HeightsSampler, kHeightsUnit}, {Uniform::StainSampler, kStainUnit},
+    {Uniform::InkSampler, kInkUnit},
 };
 
 struct Program {
@@ -253,10 +274,11 @@ GLuint compile(GLenum type, const std::string& name, const ShaderSources& source
   return shader;
 }
 
-// Compiles and links a program; 0 with the GLSL messages appended to `log` on failure.
+// Compiles and links a program, `defines` inserted into both shaders; 0 with the GLSL
+// messages appended to `log` on failure.
 GLuint program(const std::string& vert, const std::string& frag, const ShaderSources& sources,
                std::string& log, const std::string& defines = "") {
-  const GLuint vs = compile(GL_VERTEX_SHADER, vert, sources, "", log);
+  const GLuint vs = compile(GL_VERTEX_SHADER, vert, sources, defines, log);
   const GLuint fs = compile(GL_FRAGMENT_SHADER, frag, sources, defines, log);
   if (!vs || !fs) {
     if (vs) glDeleteShader(vs);
@@ -349,11 +371,14 @@ void setSampling(GLenum minFilter, GLenum wrap) {
 }
 
 // (Re)allocates `texture` at width x height, RGBA8 (or GL_R32F or GL_RG32F, sampled
-// nearest).
+// nearest; or GL_RGBA32F, sampled linearly).
 void allocateTexture(GLuint texture, int width, int height, GLenum format = GL_RGBA8) {
   glBindTexture(GL_TEXTURE_2D, texture);
   if (format == GL_RGBA8) {
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    setSampling(GL_LINEAR, GL_CLAMP_TO_EDGE);
+  } else if (format == GL_RGBA32F) {
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, width, height, 0, GL_RGBA, GL_FLOAT, nullptr);
     setSampling(GL_LINEAR, GL_CLAMP_TO_EDGE);
   } else {
     glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(format), width, height, 0,
@@ -387,7 +412,8 @@ const std::string& sharedConstants() {
   static const std::string defines =
       "#define K_THRESHOLD " + glslFloat(WaterField::kThreshold) + "\n#define K_CONTACT_SLOPE " +
       glslFloat(kContactSlope) + "\n#define K_RIM_SLOPE " + glslFloat(kRimSlope) +
-      "\n#define K_SHEET_GAIN_RANGE " + glslFloat(kSheetGainRange) + "\n";
+      "\n#define K_SHEET_GAIN_RANGE " + glslFloat(kSheetGainRange) +
+      "\n#define K_THICKNESS_PER_CAP " + glslFloat(kThicknessPerCap) + "\n";
   return defines;
 }
 
@@ -519,6 +545,19 @@ struct WaterRenderer::Gl {
   GLuint plainTexture = 0, plainFramebuffer = 0;      // R32F: the signed height
   GLuint heightsTexture = 0, heightsFramebuffer = 0;  // RGBA8: WaterField::surface()
   GLsizeiptr splatCapacity = 0;                       // bytes
+  // Inks (docs/rendering.md, "Inks"), the GPU backend's: the splats' inks (one InkSplat an
+  // instance, beside splatBuffer, in splatInkVao), the pigment field (RGBA32F: Σ ink·K, Σ K),
+  // drawn into with the field (fieldInkFramebuffer: the field at 0, it at 1).
+  GLuint splatInkVao = 0, splatInkBuffer = 0;
+  GLsizeiptr splatInkCapacity = 0;
+  GLuint inkTexture = 0, fieldInkFramebuffer = 0;
+  // The stain's absorbance at the field's texels (RGBA32F; the CPU backend uploads it,
+  // the GPU's draws its dots into it through stainFramebuffer's attachment 1), and the
+  // GPU's dots (stainVao: stainBuffer, stainInkBuffer).
+  GLuint stainTexture = 0, stainFramebuffer = 0;
+  GLuint stainVao = 0, stainBuffer = 0, stainInkBuffer = 0;
+  GLsizeiptr stainCapacity = 0, stainInkCapacity = 0;
+  int stainWidth = 0, stainHeight = 0;
   GLuint sheetTexture = 0, sheetFramebuffer = 0;
   // Where a panned sheet is put together (sheetPass), then swapped with the sheet's.
   GLuint spareSheetTexture = 0, spareSheetFramebuffer = 0;
@@ -538,6 +577,16 @@ struct WaterRenderer::Gl {
   bool hasUnderlay = false;
   int underlayWidth = 1, underlayHeight = 1;      // pixels
   GLsizeiptr discCapacity = 0, tileCapacity = 0;  // bytes
+
+  // The stain the sheet shows (stainPass): a copy of the painting's, to see it changed, with
+  // the sizes its dots were made for; its dots and, for the CPU backend, its absorbance.
+  Stain stainShown;
+  std::string stainKey;
+  FieldMapping stainMap;      // where the stain's texels lie (stainPass)
+  unsigned stainVersion = 0;  // changes whenever what the stain shows does (the sheet's key)
+  std::vector<FieldSplat> stainDots;
+  std::vector<InkSplat> stainInks;
+  std::vector<float> stainField;
 
   // The frame's CPU work, its buffers kept between frames so as not to reallocate.
   FrameWater water;  // positions, bodies, splats (water_field.h)
@@ -669,6 +718,37 @@ WaterRenderer::WaterRenderer(const ShaderSources& sources, ShadingChoice shading
   glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, sizeof(FieldSplat),
                         reinterpret_cast<const void*>(4 * sizeof(float)));
   glVertexAttribDivisor(2, 1);
+  // The inked splats and the stain's dots: the same, and an InkSplat an instance at 3.
+  glGenBuffers(1, &g.splatInkBuffer);
+  glGenBuffers(1, &g.stainBuffer);
+  glGenBuffers(1, &g.stainInkBuffer);
+  glGenVertexArrays(1, &g.splatInkVao);
+  glGenVertexArrays(1, &g.stainVao);
+  static_assert(sizeof(InkSplat) == 3 * sizeof(float), "an ink is three floats");
+  for (const auto& [vao, splats, inks] :
+       {std::tuple{g.splatInkVao, g.splatBuffer, g.splatInkBuffer},
+        std::tuple{g.stainVao, g.stainBuffer, g.stainInkBuffer}}) {
+    glBindVertexArray(vao);
+    glBindBuffer(GL_ARRAY_BUFFER, g.quadBuffer);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+    glBindBuffer(GL_ARRAY_BUFFER, splats);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(FieldSplat), nullptr);
+    glVertexAttribDivisor(1, 1);
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, sizeof(FieldSplat),
+                          reinterpret_cast<const void*>(4 * sizeof(float)));
+    glVertexAttribDivisor(2, 1);
+    glBindBuffer(GL_ARRAY_BUFFER, inks);
+    glEnableVertexAttribArray(3);
+    glVertexAttribPointer(3, 3, GL_FLOAT, GL_FALSE, sizeof(InkSplat), nullptr);
+    glVertexAttribDivisor(3, 1);
+  }
+  glGenTextures(1, &g.inkTexture);
+  glGenFramebuffers(1, &g.fieldInkFramebuffer);
+  glGenTextures(1, &g.stainTexture);
+  glGenFramebuffers(1, &g.stainFramebuffer);
   glBindVertexArray(0);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
   glGenTextures(1, &g.sheetTexture);
@@ -683,16 +763,18 @@ WaterRenderer::~WaterRenderer() {
   Gl& g = *gl_;
   for (const Program& p : g.programs)
     if (p.id) glDeleteProgram(p.id);
-  const GLuint textures[] = {g.surfaceTexture, g.fieldTexture,   g.plainTexture,
-                             g.heightsTexture, g.sheetTexture,   g.spareSheetTexture,
-                             g.grainTexture,   g.underlayTexture};
+  const GLuint textures[] = {
+      g.surfaceTexture,    g.fieldTexture, g.plainTexture,    g.heightsTexture, g.sheetTexture,
+      g.spareSheetTexture, g.grainTexture, g.underlayTexture, g.inkTexture,     g.stainTexture};
   glDeleteTextures(std::size(textures), textures);
-  const GLuint framebuffers[] = {g.sheetFramebuffer, g.spareSheetFramebuffer, g.shadeFramebuffer,
-                                 g.fieldFramebuffer, g.plainFramebuffer,      g.heightsFramebuffer};
+  const GLuint framebuffers[] = {
+      g.sheetFramebuffer, g.spareSheetFramebuffer, g.shadeFramebuffer,    g.fieldFramebuffer,
+      g.plainFramebuffer, g.heightsFramebuffer,    g.fieldInkFramebuffer, g.stainFramebuffer};
   glDeleteFramebuffers(std::size(framebuffers), framebuffers);
-  const GLuint buffers[] = {g.discBuffer, g.tileBuffer, g.quadBuffer, g.splatBuffer};
+  const GLuint buffers[] = {g.discBuffer,     g.tileBuffer,  g.quadBuffer,    g.splatBuffer,
+                            g.splatInkBuffer, g.stainBuffer, g.stainInkBuffer};
   glDeleteBuffers(std::size(buffers), buffers);
-  const GLuint arrays[] = {g.emptyVao, g.discVao, g.tileVao, g.splatVao};
+  const GLuint arrays[] = {g.emptyVao, g.discVao, g.tileVao, g.splatVao, g.splatInkVao, g.stainVao};
   glDeleteVertexArrays(std::size(arrays), arrays);
 }
 
@@ -822,10 +904,86 @@ GLuint beginFrame() {
   return static_cast<GLuint>(bound);
 }
 
-// Stage, on the CPU: the water's height and slope (water_field.h).
-void fieldPass(WaterRenderer::Gl& g, const FrameLayout& f, const std::vector<FieldSplat>& splats) {
+// Stage, on the CPU: the water's height and slope (water_field.h), and with inks the
+// pigment field.
+void fieldPass(WaterRenderer::Gl& g, const FrameLayout& f, const std::vector<FieldSplat>& splats,
+               const std::vector<InkSplat>* inks) {
   g.field.resize(f.fieldWidth, f.fieldHeight);
-  g.field.build(splats, f.map, f.heightCap);
+  g.field.build(splats, f.map, f.heightCap, inks);
+}
+
+// True when the two stains hold the same dots.
+bool sameStain(const Stain& a, const Stain& b) {
+  if (a.position.size() != b.position.size() || a.pigment.size() != b.pigment.size()) return false;
+  for (std::size_t i = 0; i < a.position.size(); ++i)
+    if (a.position[i] != b.position[i]) return false;
+  for (std::size_t i = 0; i < a.pigment.size(); ++i)
+    if (!(a.pigment[i] == b.pigment[i]).all()) return false;
+  return true;
+}
+
+// Stage, on the CPU: whether the stain the sheet shows changed (its dots, or the sizes its
+// dots are made with): then a copy of it is kept and the sheet is drawn again (its key
+// holds stainVersion). Nothing to do for a painting without a stain.
+void noteStain(WaterRenderer::Gl& g, const Stain& stain, const SplatSizes& sizes) {
+  if (stain.empty() && g.stainShown.empty()) return;
+  char key[96];
+  std::snprintf(key, sizeof key, "%a %a %a", sizes.particleRadius, sizes.secondActionDistance,
+                sizes.oneDrop);
+  if (key == g.stainKey && sameStain(stain, g.stainShown)) return;
+  g.stainKey = key;
+  g.stainShown = stain;
+  ++g.stainVersion;
+}
+
+// Stage, when the sheet is drawn and there is a stain: the stain's absorbance at the field's
+// texels for this view, into the stain texture: on the CPU (buildStainField, uploaded) or
+// drawn by the GPU (its dots as instanced quads, splat.frag's INK variant, added by
+// blending), as the water's field is by each backend.
+void stainPass(WaterRenderer::Gl& g, const FrameLayout& f, const SplatSizes& sizes,
+               Shading shading) {
+  buildStainSplats(g.stainShown, sizes, f.map.scale, g.stainDots, g.stainInks);
+  g.stainMap = f.map;
+  if (g.stainWidth != f.fieldWidth || g.stainHeight != f.fieldHeight) {
+    g.stainWidth = f.fieldWidth;
+    g.stainHeight = f.fieldHeight;
+    allocateTexture(g.stainTexture, f.fieldWidth, f.fieldHeight, GL_RGBA32F);
+    if (shading == Shading::Gpu) {
+      glBindFramebuffer(GL_FRAMEBUFFER, g.stainFramebuffer);
+      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, g.stainTexture,
+                             0);
+      const GLenum second[] = {GL_NONE, GL_COLOR_ATTACHMENT1};  // the ink's output alone
+      glDrawBuffers(2, second);
+    }
+  }
+  if (shading != Shading::Gpu) {
+    buildStainField(g.stainDots, g.stainInks, f.map, f.fieldWidth, f.fieldHeight, g.stainField);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glBindTexture(GL_TEXTURE_2D, g.stainTexture);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, f.fieldWidth, f.fieldHeight, GL_RGBA, GL_FLOAT,
+                    g.stainField.data());
+    return;
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, g.stainFramebuffer);
+  glViewport(0, 0, f.fieldWidth, f.fieldHeight);
+  glClearColor(0, 0, 0, 0);
+  glClear(GL_COLOR_BUFFER_BIT);
+  if (g.stainDots.empty()) return;
+  const Program& p = g[Shader::SplatInk];
+  glUseProgram(p.id);
+  set(p, Uniform::Map, f.map.scale, f.map.offsetX, f.map.offsetY);
+  set(p, Uniform::FieldSize, static_cast<float>(f.fieldWidth), static_cast<float>(f.fieldHeight));
+  glBindVertexArray(g.stainVao);
+  glBindBuffer(GL_ARRAY_BUFFER, g.stainBuffer);
+  upload(g.stainCapacity, g.stainDots.data(),
+         static_cast<GLsizeiptr>(g.stainDots.size() * sizeof(FieldSplat)));
+  glBindBuffer(GL_ARRAY_BUFFER, g.stainInkBuffer);
+  upload(g.stainInkCapacity, g.stainInks.data(),
+         static_cast<GLsizeiptr>(g.stainInks.size() * sizeof(InkSplat)));
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_ONE, GL_ONE);
+  glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(g.stainDots.size()));
+  glDisable(GL_BLEND);
 }
 
 // The bound mipmapped texture's minifying filter for reads at level `lod`: at level 0
@@ -842,9 +1000,18 @@ void drawSheet(const WaterRenderer::Gl& g, const Document& doc, const PicturePla
                int width, int height) {
   const ViewSettings& view = doc.view;
   const SheetSettings& sheet = doc.sheet;
-  const Program& p = g[g.hasUnderlay ? Shader::SheetUnderlay : Shader::Sheet];
+  const bool stained = !g.stainShown.empty();
+  const Program& p =
+      g[g.hasUnderlay ? (stained ? Shader::SheetUnderlayStain : Shader::SheetUnderlay)
+                      : (stained ? Shader::SheetStain : Shader::Sheet)];
   glUseProgram(p.id);
   setViewUniforms(p, view, width, height, g.maxPointSize);
+  if (stained) {
+    set(p, Uniform::StainMap, g.stainMap.scale, g.stainMap.offsetX, g.stainMap.offsetY);
+    set(p, Uniform::StainSize, static_cast<float>(g.stainWidth), static_cast<float>(g.stainHeight));
+    glActiveTexture(GL_TEXTURE0 + kStainUnit);
+    glBindTexture(GL_TEXTURE_2D, g.stainTexture);
+  }
   // One grain texel per canvas unit: coarser levels when zoomed out. One picture pixel
   // covers scale * zoom framebuffer pixels: coarser levels below one.
   const float grainLod = std::max(0.0f, -std::log2(static_cast<float>(view.zoom)));
@@ -934,8 +1101,10 @@ void shiftSheet(WaterRenderer::Gl& g, const Document& doc, const PicturePlacemen
 // unchanged since the last frame; when only the view's centre moved, by whole pixels (as
 // while the painting is dragged), the sheet drawn already is moved and only the strips it
 // uncovers are drawn (shiftSheet): on llvmpipe at 1280x800 the sheet drawn whole costs
-// about 6 ms (the grain, read at every pixel).
-void sheetPass(WaterRenderer::Gl& g, const Document& doc, int width, int height) {
+// about 6 ms (the grain, read at every pixel). With a stain, its absorbance is worked out
+// for this view first (stainPass), whenever the sheet is drawn, whole or in strips.
+void sheetPass(WaterRenderer::Gl& g, const Document& doc, int width, int height,
+               const FrameLayout& f, const SplatSizes& sizes, Shading shading) {
   const ViewSettings& view = doc.view;
   const SheetSettings& sheet = doc.sheet;
   // Where the underlay lies on the canvas: as saved with the sheet, or fitted into it.
@@ -944,10 +1113,11 @@ void sheetPass(WaterRenderer::Gl& g, const Document& doc, int width, int height)
           ? PicturePlacement{sheet.underlayScale, Vec2(sheet.underlayX, sheet.underlayY)}
           : fitPicture(doc.painting.canvas, g.underlayWidth, g.underlayHeight);
   char key[320];
-  std::snprintf(key, sizeof key, "%d %d %.17g %a %a %a %a %a %d %d %d %a %a %a", width, height,
+  std::snprintf(key, sizeof key, "%d %d %.17g %a %a %a %a %a %d %d %d %a %a %a %u", width, height,
                 view.zoom, sheet.color.r, sheet.color.g, sheet.color.b, sheet.texture,
                 sheet.underlayOpacity, g.hasUnderlay ? 1 : 0, doc.painting.canvas.width,
-                doc.painting.canvas.height, placed.scale, placed.offset.x(), placed.offset.y());
+                doc.painting.canvas.height, placed.scale, placed.offset.x(), placed.offset.y(),
+                g.stainShown.empty() ? 0u : g.stainVersion);
   const bool sameSheet = g.sheetKey == key;
   const bool sameCentre = view.centerX == g.sheetCenterX && view.centerY == g.sheetCenterY;
   g.sheetPixelsDrawn = 0;
@@ -958,6 +1128,7 @@ void sheetPass(WaterRenderer::Gl& g, const Document& doc, int width, int height)
   if (sameSheet && sameCentre && !g.sheetPanned) return;
   g.sheetCenterX = view.centerX;
   g.sheetCenterY = view.centerY;
+  if (!g.stainShown.empty()) stainPass(g, f, sizes, shading);
   int sx = 0, sy = 0;
   if (sameSheet && !sameCentre && wholePixelPan(g, view, sx, sy)) {
     shiftSheet(g, doc, placed, sx, sy);
@@ -1185,6 +1356,13 @@ void sizeShadeTextures(WaterRenderer::Gl& g, const FrameLayout& f, Shading shadi
   makeRenderTexture(g.fieldTexture, g.fieldFramebuffer, f.fieldWidth, f.fieldHeight, GL_RG32F);
   makeRenderTexture(g.plainTexture, g.plainFramebuffer, f.fieldWidth, f.fieldHeight, GL_R32F);
   makeRenderTexture(g.heightsTexture, g.heightsFramebuffer, f.fieldWidth, f.fieldHeight);
+  // Inked water's splats draw into the field and the pigment field at once.
+  allocateTexture(g.inkTexture, f.fieldWidth, f.fieldHeight, GL_RGBA32F);
+  glBindFramebuffer(GL_FRAMEBUFFER, g.fieldInkFramebuffer);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, g.fieldTexture, 0);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, g.inkTexture, 0);
+  const GLenum both[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+  glDrawBuffers(2, both);
 }
 
 // Stage, on the CPU: the surface's optics and shadow (WaterField::shade), on the blocks
@@ -1212,22 +1390,28 @@ void bindFieldTarget(GLuint framebuffer, const FrameLayout& f) {
 // Stage, GPU backend: the splats uploaded and added into the float field, one instanced
 // quad each (splat.vert, splat.frag); then the water's height from it (heights.frag) and
 // the surface's bytes, the height and its slope (field.frag); then the optics (surface.frag),
-// into the texture the water pass reads.
+// into the texture the water pass reads. With inks (one per splat), the splats' inks too,
+// into the pigment field beside the field, and the optics of inked water.
 void gpuShadingPass(WaterRenderer::Gl& g, const Document& doc, const FrameLayout& f,
-                    const std::vector<FieldSplat>& splats) {
+                    const std::vector<FieldSplat>& splats, const std::vector<InkSplat>* inks) {
   sizeShadeTextures(g, f, Shading::Gpu);
-  bindFieldTarget(g.fieldFramebuffer, f);
+  bindFieldTarget(inks ? g.fieldInkFramebuffer : g.fieldFramebuffer, f);
   glClearColor(0, 0, 0, 0);
   glClear(GL_COLOR_BUFFER_BIT);
   if (!splats.empty()) {
-    const Program& p = g[Shader::Splat];
+    const Program& p = g[inks ? Shader::SplatInk : Shader::Splat];
     glUseProgram(p.id);
     set(p, Uniform::Map, f.map.scale, f.map.offsetX, f.map.offsetY);
     set(p, Uniform::FieldSize, static_cast<float>(f.fieldWidth), static_cast<float>(f.fieldHeight));
-    glBindVertexArray(g.splatVao);
+    glBindVertexArray(inks ? g.splatInkVao : g.splatVao);
     glBindBuffer(GL_ARRAY_BUFFER, g.splatBuffer);
     upload(g.splatCapacity, splats.data(),
            static_cast<GLsizeiptr>(splats.size() * sizeof(FieldSplat)));
+    if (inks) {
+      glBindBuffer(GL_ARRAY_BUFFER, g.splatInkBuffer);
+      upload(g.splatInkCapacity, inks->data(),
+             static_cast<GLsizeiptr>(inks->size() * sizeof(InkSplat)));
+    }
     glEnable(GL_BLEND);
     glBlendFunc(GL_ONE, GL_ONE);
     glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(splats.size()));
@@ -1250,8 +1434,12 @@ void gpuShadingPass(WaterRenderer::Gl& g, const Document& doc, const FrameLayout
 
   bindFieldTarget(g.shadeFramebuffer, f);
   const SurfaceLook look = surfaceLook(doc, f);
-  const Program& optics = g[Shader::FieldOptics];
+  const Program& optics = g[inks ? Shader::FieldOpticsInk : Shader::FieldOptics];
   glUseProgram(optics.id);
+  if (inks) {
+    glActiveTexture(GL_TEXTURE0 + kInkUnit);
+    glBindTexture(GL_TEXTURE_2D, g.inkTexture);
+  }
   set(optics, Uniform::Shift, look.shiftX, look.shiftY);
   set(optics, Uniform::ShadowDepth, look.shadow * kShadowDepth);
   set(optics, Uniform::LightFlat, look.lightFlatX, look.lightFlatY);
@@ -1404,25 +1592,30 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
   framePositions(previous, current, blend, g.water);
   buildBodies(current.region, sizes, g.water);
   buildSplats(sizes, g.water);
-  frameTimes_.stagesMs += lap(clock);
-
   const ViewSettings& view = doc.view;
   const bool showWater = view.showWater || !view.showParticles;
+  // Inks (docs/rendering.md, "Inks"): none of their work for clear water and a clean sheet.
+  const bool inked = showWater && anyPigment(current);
+  buildSplatInks(current.pigment, inked, g.water);
+  const std::vector<InkSplat>* inks = inked ? &g.water.inks : nullptr;
+  noteStain(g, current.stain, sizes);
+  frameTimes_.stagesMs += lap(clock);
+
   const std::vector<FieldSplat>& splats = showWater ? g.water.splats : g.noSplats;
   if (path_ == RenderPath::Water) {
     const FrameLayout frame = layOutFrame(doc, width, height, sizes.heightCap());
     const float bend = frame.heightCap * doc.render.refraction * 1.4f * frame.zoom;
     if (shading_ == Shading::Gpu) {
-      sheetPass(g, doc, width, height);
-      gpuShadingPass(g, doc, frame, splats);
+      sheetPass(g, doc, width, height, frame, sizes, shading_);
+      gpuShadingPass(g, doc, frame, splats, inks);
       wholeFrameTiles(g.tiles, frame);
       uploadTiles(g);
       waterPass(g, view, frame, target, bend);
       frameTimes_.callsMs += lap(clock);
     } else {
-      fieldPass(g, frame, splats);
+      fieldPass(g, frame, splats, inks);
       frameTimes_.stagesMs += lap(clock);
-      sheetPass(g, doc, width, height);
+      sheetPass(g, doc, width, height, frame, sizes, shading_);
       frameTimes_.callsMs += lap(clock);
       buildTiles(g.tiles, g.field, frame);
       shadePass(g, doc, frame);
