@@ -40,6 +40,9 @@ double processCpuMs() {
 }
 
 enum class Scene { Beaded, Scattered, BeadedCovering, PaintedCovering };
+// Inks (docs/rendering.md, "Inks"): clear water; the water in three inks and clear water,
+// by region; or clear water over a stain of a dot per four particles, on the same places.
+enum class Inks { Clear, Water, Stain };
 // Panning: into the window, the view moved by a pixel each frame (one way, then back), as
 // while the painting is dragged, so that the sheet is drawn (and read back) every frame.
 enum class Target { FramebufferObject, Window, Panning };
@@ -65,7 +68,7 @@ double wetShare(const wp::Document& doc) {
   return static_cast<double>(changed) / static_cast<double>(wet.rgba.size() / 4);
 }
 
-void renderFrame(benchmark::State& state, Scene scene, Target into) {
+void renderFrame(benchmark::State& state, Scene scene, Target into, Inks inks = Inks::Clear) {
   const std::size_t n = static_cast<std::size_t>(state.range(0));
   wp::OffscreenGl context;
   std::string error;
@@ -93,6 +96,14 @@ void renderFrame(benchmark::State& state, Scene scene, Target into) {
       break;
     }
   }
+  const wp::Pigment pigments[] = {wp::Pigment(2.08, 0.98, 0.28), wp::Pigment(0.06, 0.2, 2.08),
+                                  wp::Pigment(0.22, 1.6, 1.2), wp::Pigment::Zero()};
+  wp::Particles& water = doc.painting.water;
+  if (inks == Inks::Water)
+    for (std::size_t i = 0; i < water.size(); ++i) water.pigment[i] = pigments[water.region[i] % 4];
+  if (inks == Inks::Stain)
+    for (std::size_t i = 0; i < water.size(); i += 4)
+      water.stain.add(water.position[i] + wp::Vec2(1, 1), pigments[i % 3]);
   const wp::Particles before = jittered(doc.painting.water);
   doc.view = wp::fitCanvasView(doc.painting.canvas, kWidth, kHeight);
   wp::WaterRenderer renderer;
@@ -230,6 +241,19 @@ BENCHMARK_CAPTURE(renderFrame, covering_window, Scene::BeadedCovering, Target::W
     ->Apply(sizes);
 BENCHMARK_CAPTURE(renderFrame, scattered_window, Scene::Scattered, Target::Window)->Apply(sizes);
 BENCHMARK_CAPTURE(renderFrame, painted_panning, Scene::PaintedCovering, Target::Panning)
+    ->Apply(sizes);
+BENCHMARK_CAPTURE(renderFrame, beaded_inked, Scene::Beaded, Target::FramebufferObject, Inks::Water)
+    ->Apply(sizes);
+BENCHMARK_CAPTURE(renderFrame, painted_covering_inked, Scene::PaintedCovering,
+                  Target::FramebufferObject, Inks::Water)
+    ->Apply(sizes);
+BENCHMARK_CAPTURE(renderFrame, painted_covering_stained, Scene::PaintedCovering,
+                  Target::FramebufferObject, Inks::Stain)
+    ->Apply(sizes);
+// The sheet and its stain drawn every frame (a stain that changes as water dries costs
+// the same, once per step).
+BENCHMARK_CAPTURE(renderFrame, painted_panning_stained, Scene::PaintedCovering, Target::Panning,
+                  Inks::Stain)
     ->Apply(sizes);
 
 BENCHMARK_MAIN();

@@ -23,6 +23,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <optional>
 #include <string>
@@ -128,6 +129,33 @@ TEST_F(GoldenRender, TheDebugViewRendersAsBefore) {
   expectRender("render.render-sample.particles", doc, 400, 250);
   doc.view.showWater = true;  // the particles over the water
   expectRender("render.render-sample.particles-over-water", doc, 400, 250);
+}
+
+// Inks (docs/rendering.md, "Inks"): the sample's water in three inks and clear water, by
+// region; a stain (a dried ring, denser than its middle, and a line of dots) alone on the
+// sheet; and the two together, the stain seen through the water.
+TEST_F(GoldenRender, InkedAndStainedPaintingsRenderAsBefore) {
+  const Pigment inks[] = {Pigment(2.08, 0.98, 0.28), Pigment(0.06, 0.2, 2.08),
+                          Pigment(0.22, 1.6, 1.2), Pigment::Zero()};
+  Document inked = load(kAssets + "/render-sample.json");
+  Particles& water = inked.painting.water;
+  for (std::size_t i = 0; i < water.size(); ++i) water.pigment[i] = inks[water.region[i] % 4];
+  expectRender("render.render-sample.inked", inked, 400, 250);
+  Stain stain;
+  for (int k = 0; k < 240; ++k) {
+    const double a = 2 * kPi * k / 240;
+    stain.add(Vec2(200 + 60 * std::cos(a), 125 + 60 * std::sin(a)), inks[k % 3]);
+    if (k % 4 == 0)
+      stain.add(Vec2(200 + 0.8 * ((k * 37) % 100 - 50), 125 + 0.8 * ((k * 53) % 100 - 50)),
+                inks[k % 3]);
+  }
+  for (int k = 0; k < 120; ++k) stain.add(Vec2(20 + 3 * k, 230), inks[(k / 40) % 3] * 0.5);
+  Document stained = load(kAssets + "/render-sample.json");
+  stained.painting.water.clear();
+  stained.painting.water.stain = stain;
+  expectRender("render.render-sample.stained", stained, 400, 250);
+  inked.painting.water.stain = stain;
+  expectRender("render.render-sample.inked-over-stain", inked, 400, 250);
 }
 
 // Halfway between two states: the sample's water and the same moved by (6, 3).

@@ -143,6 +143,28 @@ struct SplatKernel {
   }
 }
 
+// e^x for x ≤ 0, to a relative 2e-7 (float's own rounding), without a branch or a call, so
+// that a loop of it vectorizes (std::exp does not): x = n ln 2 + r, |r| ≤ ½ ln 2, e^r by
+// its Taylor series to r⁷, times 2ⁿ put into the exponent. Below −87 it gives 0 (e^−87 is
+// under a thousandth of a level).
+[[gnu::always_inline]] inline float expBelowZero(float x) {
+  const float clamped = std::clamp(x, -87.0f, 0.0f);
+  const float n = std::floor(clamped * 1.44269504f + 0.5f);
+  const float r = (clamped - n * 0.693145752f) - n * 1.42860677e-6f;  // ln 2 in two parts
+  float p = 1.0f / 5040.0f;
+  p = p * r + 1.0f / 720.0f;
+  p = p * r + 1.0f / 120.0f;
+  p = p * r + 1.0f / 24.0f;
+  p = p * r + 1.0f / 6.0f;
+  p = p * r + 0.5f;
+  p = p * r + 1.0f;
+  p = p * r + 1.0f;
+  const std::int32_t bits = (static_cast<std::int32_t>(n) + 127) << 23;  // 2ⁿ, n ≥ −126
+  float scale;
+  std::memcpy(&scale, &bits, sizeof scale);
+  return x < -87.0f ? 0.0f : p * scale;
+}
+
 // −1 to 1 into 128 + 127·b, rounded (0 is 128 exactly): a bend, or half a slope.
 [[gnu::always_inline]] inline std::uint32_t signed8(float b) {
   return static_cast<std::uint32_t>(128.0f + 127.0f * std::clamp(b, -1.0f, 1.0f) + 0.5f);
@@ -526,6 +548,8 @@ WATERPAINT_AVX2_CLONES void WaterField::shadeBand(const SurfaceLook& look,
   std::uint32_t* const out = reinterpret_cast<std::uint32_t*>(shaded_.data());
   for (std::vector<float>* v : {&row.shade, &row.nx, &row.ny, &row.nz, &row.thick})
     v->resize(static_cast<std::size_t>(w));
+  if (inked_)
+    for (std::vector<float>& v : row.through) v.resize(static_cast<std::size_t>(w));
   // The shadow: the surface's red read bilinearly `shift` texels away (clamped to the
   // field's edges), as GL's linear filtering reads it.
   const float fx = std::floor(look.shiftX), fy = std::floor(look.shiftY);
@@ -597,6 +621,24 @@ WATERPAINT_AVX2_CLONES void WaterField::shadeBand(const SurfaceLook& look,
       float* __restrict nz = row.nz.data();
       float* __restrict thick = row.thick.data();
       surfaceNormals(here, nx, ny, nz, thick, x0, x1);
+      // With inks, first the transmittance of the ink here (A = pigment field / field, a
+      // kernel-weighted mean of the nearby splats' inks) through the water's thickness,
+      // exp(−A · thickness), per channel.
+      float* __restrict throughR = row.through[0].data();
+      float* __restrict throughG = row.through[1].data();
+      float* __restrict throughB = row.through[2].data();
+      if (inked_) {
+        const float* __restrict f = fieldRow;
+        const float* __restrict pr = inkRow[0];
+        const float* __restrict pg = inkRow[1];
+        const float* __restrict pb = inkRow[2];
+        for (int x = x0; x < x1; ++x) {
+          const float depth = kThicknessPerCap * thick[x] / std::max(f[x], 1e-12f);
+          throughR[x] = expBelowZero(-pr[x] * depth);
+          throughG[x] = expBelowZero(-pg[x] * depth);
+          throughB[x] = expBelowZero(-pb[x] * depth);
+        }
+      }
       // The water's texels of the run; with inks (kInked), the light through the water
       // times its transmittance. In one body for both, inlined into this function's
       // clones; clear water's runs do none of the inks' work.
@@ -635,19 +677,16 @@ WATERPAINT_AVX2_CLONES void WaterField::shadeBand(const SurfaceLook& look,
           const float p2 = nh * nh, p4 = p2 * p2, p8 = p4 * p4, p16 = p8 * p8, p32 = p16 * p16;
           const float glint = std::max(p32 * p32 - level64, 0.0f);
           const float reflected = fresnel * sky + specular * 2.0f * glint;
-          float throughR = gain * (1.0f + tintR * k), throughG = gain * (1.0f + tintG * k);
-          float throughB = gain * (1.0f + tintB * k);
+          float lightR = gain * (1.0f + tintR * k), lightG = gain * (1.0f + tintG * k);
+          float lightB = gain * (1.0f + tintB * k);
           if constexpr (decltype(kInked)::value) {
-            // The ink here, A = pigment field / field (a kernel-weighted mean of the nearby
-            // splats' inks), through the water's thickness: exp(−A · thickness) per channel.
-            const float depth = kThicknessPerCap * t / std::max(fieldRow[x], 1e-12f);
-            throughR *= std::exp(-inkRow[0][x] * depth);
-            throughG *= std::exp(-inkRow[1][x] * depth);
-            throughB *= std::exp(-inkRow[2][x] * depth);
+            lightR *= throughR[x];
+            lightG *= throughG[x];
+            lightB *= throughB[x];
           }
-          const std::uint32_t wet = red | unorm8(throughR + reflected * perSheet[0] * toGain) << 8 |
-                                    unorm8(throughG + reflected * perSheet[1] * toGain) << 16 |
-                                    unorm8(throughB + reflected * perSheet[2] * toGain) << 24;
+          const std::uint32_t wet = red | unorm8(lightR + reflected * perSheet[0] * toGain) << 8 |
+                                    unorm8(lightG + reflected * perSheet[1] * toGain) << 16 |
+                                    unorm8(lightB + reflected * perSheet[2] * toGain) << 24;
           dst[x] = red > 127 ? wet : (red | grey << 8 | grey << 16 | grey << 24);
         }
       };

@@ -180,6 +180,7 @@ class WaterField {
   // Per band, a row's scratch for shadeBand.
   struct ShadeRow {
     std::vector<float> shade, nx, ny, nz, thick;
+    std::vector<float> through[3];  // with inks: the transmittance, per channel
   };
   ShadeRow shadeRows_[2];
   // Per row, the texels of plain_ and of surface_ written last time: [first, second).
