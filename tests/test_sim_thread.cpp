@@ -4,6 +4,7 @@
 #include "app/sim_thread.h"
 #include "replay/replay.h"
 #include "sim/brush.h"
+#include "sim/ink.h"
 #include "sim/reference_stepper.h"
 #include "test_util.h"
 
@@ -77,6 +78,61 @@ TEST(SimThread, AParameterChangeDuringAStepComesAfterItInTheHistory) {
   Replay replay(history);
   replay.runToEnd();
   EXPECT_TRUE(test::sameBits(replay.water(), live->water));
+}
+
+// Dry now: the water dried at once (sim/ink.h's dryAll), an event of the history after
+// the steps and edits before it, which a replay repeats; a state restored from before it
+// gives the water back bit for bit, and the history cut back with it.
+TEST(SimThread, DryAllDriesTheWaterAsAnEventOfTheHistory) {
+  Painting painting;
+  painting.water = test::randomWater(80, 200, 200, 7, 5);
+  for (std::size_t i = 0; i < painting.water.size(); i += 2)
+    painting.water.pigment[i] = Pigment(0.25 * static_cast<double>(i % 7), 1.5, 0.125);
+  SimThread sim(painting, historyStartingAt(painting.water, painting.params, 0),
+                StepperKind::Fast);  // paused
+  BrushSample paint{Vec2(150, 40), 6, BrushMode::Paint};
+  paint.pigment = Pigment(0.5, 0.0, 2.0);
+  sim.addSamples(1, std::span(&paint, 1));
+  sim.requestSteps(2);
+  sim.waitIdle();
+  const Snapshot before = sim.snapshot();
+  ASSERT_GT(before.water.size(), 80u);
+
+  sim.dryAll();
+  sim.waitIdle();
+  Particles expected = before.water;
+  dryAll(expected);
+  const std::shared_ptr<const SimState> dried = sim.current();
+  EXPECT_TRUE(dried->water.empty());
+  EXPECT_TRUE(test::sameBits(dried->water, expected));
+  EXPECT_EQ(dried->water.stain.size(), 41u) << "one dot for each inked particle";
+  EXPECT_EQ(dried->step, before.step) << "no time passes";
+  EXPECT_EQ(dried->historyLength, before.historyLength + 1);
+  EXPECT_EQ(sim.frame().previous, dried) << "never blended with the water it dried";
+
+  PaintingHistory history;
+  sim.current(history);
+  ASSERT_EQ(history.events.size(), dried->historyLength);
+  EXPECT_EQ(history.events.back().kind, HistoryEventKind::DryAll);
+  EXPECT_EQ(history.events.back().step, before.step);
+  Replay replay(history);
+  replay.runToEnd();
+  EXPECT_TRUE(test::sameBits(replay.water(), dried->water));
+
+  // Water painted on the dry sheet is a new body; restoring the snapshot taken before Dry
+  // now gives that water back, the stain as it was, and the history without the event.
+  sim.addSamples(1, std::span(&paint, 1));
+  sim.waitIdle();
+  EXPECT_EQ(sim.current()->water.size(), 1u);
+  EXPECT_EQ(sim.current()->water.stain.size(), 41u);
+  sim.restore(before);
+  sim.waitIdle();
+  EXPECT_TRUE(test::sameBits(sim.current()->water, before.water));
+  EXPECT_EQ(sim.current()->water.region, before.water.region);
+  EXPECT_EQ(sim.current()->water.stain.dryingSteps, before.water.stain.dryingSteps);
+  sim.current(history);
+  EXPECT_EQ(history.events.size(), before.historyLength);
+  for (const HistoryEvent& e : history.events) EXPECT_NE(e.kind, HistoryEventKind::DryAll);
 }
 
 // The app's command line (app_args.h): `waterpaint [--shading auto|cpu|gpu] [FILE]`.

@@ -1,5 +1,7 @@
 #include "app/sim_thread.h"
 
+#include "sim/ink.h"
+
 #include <algorithm>
 #include <set>
 
@@ -170,6 +172,21 @@ void SimThread::addWater(const Particles& added) {
     e.kind = HistoryEventKind::AddWater;
     e.step = current_->step;
     e.water = std::make_shared<const Particles>(added);
+    log_.push_back(std::move(e));
+    replaceLocked(std::move(water), current_->params, current_->step);
+  }
+  idle_.notify_all();
+}
+
+void SimThread::dryAll() {
+  {
+    std::lock_guard lock(mutex_);
+    applyPendingParamsLocked();  // as addWater: a step running now is dropped
+    Particles water = current_->water;
+    wp::dryAll(water);
+    HistoryEvent e;
+    e.kind = HistoryEventKind::DryAll;
+    e.step = current_->step;
     log_.push_back(std::move(e));
     replaceLocked(std::move(water), current_->params, current_->step);
   }

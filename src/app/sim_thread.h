@@ -5,7 +5,7 @@
 // published snapshots, so a slow step never blocks input, panels or drawing.
 //
 // It also keeps the painting's history (sim/history.h): every step with the brushes it
-// applied, every paused edit, parameter change and added water, appended as it is
+// applied, every paused edit, parameter change, added water and Dry now, appended as it is
 // published, so that the history always leads exactly to the published state.
 #pragma once
 
@@ -82,6 +82,11 @@ class SimThread {
   void restore(const Snapshot& snapshot);
   // Adds water as new bodies (an imported contour picture), as an event of the history.
   void addWater(const Particles& added);
+  // "Dry now": all the water dried at once, its pigment laid into the stain where it lies
+  // (sim/ink.h's dryAll), as an event of the history. Like addWater, it replaces the
+  // state: samples not yet taken and a step running now are dropped (the caller takes its
+  // undo snapshot first, which waits for them).
+  void dryAll();
 
   void setPlaying(bool playing);
   bool playing() const;
