@@ -8,6 +8,7 @@
 #include "app/termination.h"
 #include "io/painting_file.h"
 #include "io/recovery.h"
+#include "model/ink.h"
 #include "replay/replay.h"
 #include "sim/history.h"
 #include "support/sdl_events.h"
@@ -23,6 +24,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <optional>
 #include <set>
@@ -2417,6 +2419,315 @@ TEST_F(AppTest, ReflowingUnderAnotherD2GivesANewPaintingAndLeavesTheFile) {
   app().sim().current(history);
   EXPECT_EQ(history.start.params.secondActionDistance, 10);
   expectReplayGivesTheLiveState(app().sim(), "after the re-flow");
+}
+
+// ---- inks -------------------------------------------------------------------------------
+
+// The same pigment, bit for bit.
+bool samePigment(const Pigment& a, const Pigment& b) {
+  return std::memcmp(a.data(), b.data(), sizeof(double) * 3) == 0;
+}
+
+// The particles from `from` on carry `ink`, bit for bit; and there are some.
+void expectInk(const Particles& w, std::size_t from, const Pigment& ink, const std::string& what) {
+  ASSERT_GT(w.size(), from) << what << ": painted nothing";
+  for (std::size_t i = from; i < w.size(); ++i)
+    ASSERT_TRUE(samePigment(w.pigment[i], ink))
+        << what << ": particle " << i << " carries " << w.pigment[i].transpose() << ", not "
+        << ink.transpose();
+}
+
+// The tool bar's colour well, clicked as a user would: a click in its picker's square
+// chooses a colour, and a stroke lays water of that ink (inkOfColour of it); the colour is
+// then in the palette, clear water is always there, and a swatch's click chooses its colour.
+TEST_F(AppTest, AColourChosenInTheToolBarIsTheInkOfTheStroke) {
+  startEmpty(dir_.file("p.json"));
+  ASSERT_EQ(app().brush().ink, kClearWater) << "a new painting paints clear water";
+  const ScreenRect well = app().toolButton(ToolButton::Ink);
+  ASSERT_GT(well.width(), 20);
+  click(centreOf(well));
+  frame();
+  ASSERT_FALSE(ImGui::GetCurrentContext()->OpenPopupStack.empty()) << "the pop-up opened";
+  const ScreenRect square = app().inkSquare();
+  ASSERT_GT(square.width(), 100);
+  ASSERT_EQ(app().inkSwatches().size(), 1u) << "clear water, and nothing used yet";
+  // Red's hue (white has none: ImGui starts at 0), saturation 0.8 and value 0.7.
+  click(ImVec2(static_cast<float>(square.x0 + 0.8 * square.width()),
+               static_cast<float>(square.y0 + 0.3 * square.height())));
+  const Rgb chosen = app().brush().ink;
+  EXPECT_GT(chosen.r, chosen.g + 0.3f) << hexColour(chosen);
+  EXPECT_NEAR(chosen.g, chosen.b, 0.02f) << hexColour(chosen);
+  key(SDLK_ESCAPE, 0);
+  frame();
+  EXPECT_TRUE(ImGui::GetCurrentContext()->OpenPopupStack.empty()) << "Escape closed it";
+  EXPECT_EQ(water().size(), 0u) << "the clicks painted nothing";
+  EXPECT_EQ(app().brush().ink, chosen);
+
+  drag(Vec2(450, 300), Vec2(750, 300), 10);
+  const Pigment ink = inkOfColour(chosen);
+  expectInk(water(), 0, ink, "the stroke");
+  for (int c = 0; c < 3; ++c) EXPECT_GT(ink[c], 0.0) << "no channel full: inkOfColour's bits";
+  ASSERT_EQ(app().palette().recent().size(), 1u);
+  EXPECT_EQ(app().palette().recent().front(), chosen) << "painted with: used";
+  const std::size_t first = water().size();
+
+  // Clear water from the pop-up: clear water's pigment, +0 bit for bit.
+  click(centreOf(well));
+  frame();
+  ASSERT_EQ(app().inkSwatches().size(), 2u) << "clear water and the colour used";
+  click(centreOf(app().inkSwatches()[0]));
+  EXPECT_EQ(app().brush().ink, kClearWater);
+  key(SDLK_ESCAPE, 0);
+  frame();
+  drag(Vec2(450, 500), Vec2(750, 500), 10);
+  expectInk(water(), first, Pigment::Zero(), "clear water");
+  EXPECT_EQ(app().palette().recent().size(), 1u) << "clear water is not listed: always there";
+  const std::size_t second = water().size();
+
+  // The colour used, again from its swatch: the same bits.
+  click(centreOf(well));
+  frame();
+  ASSERT_EQ(app().inkSwatches().size(), 2u);
+  click(centreOf(app().inkSwatches()[1]));
+  EXPECT_EQ(app().brush().ink, chosen);
+  key(SDLK_ESCAPE, 0);
+  frame();
+  app().brush().tool = Tool::Dropper;  // the dropper lays it too
+  mouseButton(SDL_MOUSEBUTTONDOWN, Vec2(600, 650));
+  frame();
+  mouseButton(SDL_MOUSEBUTTONUP, Vec2(600, 650));
+  frame();
+  expectInk(water(), second, ink, "the drop");
+  EXPECT_EQ(app().session().undo.undoCount(), 3u) << "three strokes, no step for a click";
+}
+
+// The palette: the colours painted with, the last first, each once, at most eight; clear
+// water never listed.
+TEST(InkPalette, TheLastColoursUsedFirstEachOnce) {
+  InkPalette palette;
+  palette.use(kClearWater);
+  EXPECT_TRUE(palette.recent().empty());
+  for (int i = 0; i < 10; ++i) palette.use(Rgb{static_cast<float>(i) / 16, 0.5f, 0.5f});
+  ASSERT_EQ(palette.recent().size(), InkPalette::kMaxColours);
+  EXPECT_EQ(palette.recent().front(), (Rgb{9.0f / 16, 0.5f, 0.5f}));
+  EXPECT_EQ(palette.recent().back(), (Rgb{2.0f / 16, 0.5f, 0.5f})) << "the oldest dropped";
+  palette.use(Rgb{0.5f, 0.5f, 0.5f});
+  EXPECT_EQ(palette.recent().front(), (Rgb{0.5f, 0.5f, 0.5f}));
+  EXPECT_EQ(palette.recent().size(), InkPalette::kMaxColours) << "moved up, not added twice";
+  EXPECT_EQ(palette.recent()[1], (Rgb{9.0f / 16, 0.5f, 0.5f}));
+}
+
+// The picker: Alt+click on an inked drop takes its colour into the brush and paints
+// nothing; over no water nothing changes; I does the same under the pointer. The water
+// painted then carries the picked colour's ink, and the painting saved and reopened has
+// the same pigments bit for bit.
+TEST_F(AppTest, ThePickerTakesTheColourOfADropAndThePaintingKeepsIt) {
+  const std::string file = dir_.file("inked.wpaint");
+  const Pigment drop(0.3, 1.2, 0.05);  // a blue-green ink
+  Document d;
+  d.painting.water = test::makeWater({{600, 400, 0}, {604, 400, 0}, {600, 404, 0}, {604, 404, 0}});
+  for (Pigment& p : d.painting.water.pigment) p = drop;
+  std::string error;
+  ASSERT_TRUE(saveDocument(file, d, error)) << error;
+  app().start(file);
+  app().view() = ViewSettings{};
+  frames(2);
+  ASSERT_EQ(app().brush().ink, kClearWater);
+  auto altClick = [&](const Vec2& at) {
+    keyEvent(SDL_KEYDOWN, SDLK_LALT, KMOD_LALT);
+    frame();
+    SDL_SetModState(KMOD_LALT);
+    mouseMotion(at, 0, 0);
+    mouseButton(SDL_MOUSEBUTTONDOWN, at);
+    frame();
+    mouseButton(SDL_MOUSEBUTTONUP, at);
+    frame();
+    SDL_SetModState(KMOD_NONE);
+    keyEvent(SDL_KEYUP, SDLK_LALT);
+    frames(2);
+  };
+  altClick(Vec2(900, 600));  // no water there
+  EXPECT_EQ(app().brush().ink, kClearWater) << "over no water nothing changes";
+  altClick(Vec2(602, 402));
+  const Rgb picked = app().brush().ink;
+  const std::optional<Pigment> mean = meanPigmentNear(water(), Vec2(602, 402), 3 * 2.0);
+  ASSERT_TRUE(mean);
+  EXPECT_EQ(picked, colourOfInk(*mean)) << "the mean of the drop's four particles";
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR(inkOfColour(picked)[c], drop[c], 1e-6) << "the drop's ink, to a float's rounding";
+  EXPECT_EQ(water().size(), 4u) << "Alt+click paints nothing";
+  EXPECT_EQ(app().session().undo.undoCount(), 0u) << "nor is it an undo step";
+  EXPECT_FALSE(app().session().dirty);
+
+  // I, with the pointer over the drop.
+  app().brush().ink = kClearWater;
+  mouseMotion(Vec2(601, 401), 0, 0);
+  frame();
+  holdKey(SDLK_i);
+  EXPECT_EQ(app().brush().ink, picked) << "I picks under the pointer";
+
+  drag(Vec2(450, 250), Vec2(750, 250), 10);
+  const Particles painted = water();
+  expectInk(painted, 4, inkOfColour(picked), "the stroke");
+  for (std::size_t i = 4; i < painted.size(); ++i)
+    for (int c = 0; c < 3; ++c)
+      ASSERT_NEAR(painted.pigment[i][c], drop[c], 1e-6) << "the drop's ink, to a float's rounding";
+
+  key(SDLK_s, KMOD_LCTRL);  // the real Save, to the file it came from
+  frame();
+  ASSERT_FALSE(app().session().dirty) << app().message();
+  Document saved;
+  ASSERT_TRUE(loadDocument(file, saved, error)) << error;
+  EXPECT_TRUE(test::sameBits(saved.painting.water, painted));
+  EXPECT_EQ(saved.brush.ink, picked) << "the brush's colour is the painting's";
+  // Reopened in the app.
+  app().brush().ink = kClearWater;
+  app().files().request(FileCommands::Command::Open, file);
+  for (int i = 0; i < 100 && app().busy(); ++i) frame();
+  frames(2);
+  EXPECT_TRUE(test::sameBits(water(), painted));
+  EXPECT_EQ(water().region, saved.painting.water.region);
+  EXPECT_EQ(app().brush().ink, picked);
+}
+
+// Undo of a stroke takes its colour with it; the Inks panel's Dry now dries everything
+// into the stain, one undo step, which gives the water back bit for bit (positions,
+// regions, pigment, stain); redo dries it again; and the history replays all of it, the
+// app's replay showing the inks.
+TEST_F(AppTest, UndoTakesAStrokesColourAndUndoOfDryNowGivesTheWaterBack) {
+  startEmpty(dir_.file("p.json"));
+  const Rgb red{0.8f, 0.2f, 0.1f}, blue{0.1f, 0.3f, 0.9f};
+  app().brush().ink = red;
+  drag(Vec2(450, 300), Vec2(750, 300), 10);
+  app().sim().requestSteps(3);
+  const Particles afterRed = water();
+  app().brush().ink = blue;
+  drag(Vec2(450, 500), Vec2(750, 500), 10);
+  expectInk(water(), afterRed.size(), brushPigment(blue), "the blue stroke");
+  key(SDLK_z, KMOD_LCTRL);
+  frame();
+  EXPECT_TRUE(test::sameBits(water(), afterRed)) << "the blue stroke undone";
+  for (const Pigment& p : water().pigment)
+    ASSERT_TRUE(samePigment(p, brushPigment(red))) << "no blue left";
+  key(SDLK_y, KMOD_LCTRL);
+  frame();
+  app().sim().requestSteps(2);
+  const Particles wet = water();
+  const std::size_t undos = app().session().undo.undoCount();
+
+  click(centreOf(app().workspace().headerRect(PanelId::Inks)));  // unfold the Inks panel
+  ASSERT_TRUE(app().workspace().layout()[PanelId::Inks].open);
+  const ScreenRect button = app().inksPanel().dryNowButton;
+  ASSERT_GT(button.width(), 0);
+  click(centreOf(button));
+  const Particles dried = water();
+  EXPECT_TRUE(dried.empty()) << "all of it dried";
+  EXPECT_EQ(dried.stain.size(), wet.size()) << "every particle inked: a dot each";
+  EXPECT_EQ(app().session().undo.undoCount(), undos + 1) << "Dry now is one undo step";
+
+  key(SDLK_z, KMOD_LCTRL);
+  frame();
+  EXPECT_TRUE(test::sameBits(water(), wet)) << "undo gives the water back bit for bit";
+  EXPECT_EQ(water().region, wet.region);
+  EXPECT_EQ(water().stain.dryingSteps, wet.stain.dryingSteps);
+  key(SDLK_y, KMOD_LCTRL);
+  frame();
+  EXPECT_TRUE(test::sameBits(water(), dried)) << "redo dries again";
+  expectReplayGivesTheLiveState(app().sim(), "after Dry now, undone and redone");
+
+  // File > Replay: the water it shows carries the inks before it dries, the stain after.
+  app().startReplay();
+  ASSERT_NE(app().replayPlayer(), nullptr);
+  ReplayPlayer& r = *app().replayPlayer();
+  r.playing = false;
+  auto show = [&](std::uint64_t t) {
+    r.seek(t);
+    for (int i = 0; i < 1000 && r.moving(); ++i) r.update(0, 1000);
+  };
+  bool inked = false;
+  for (std::uint64_t t = 0; t <= r.totalTicks() && !inked; ++t) {
+    show(t);
+    inked = anyPigment(r.water());
+  }
+  EXPECT_TRUE(inked) << "the replay's water carries the strokes' inks";
+  show(r.totalTicks());
+  frame();
+  EXPECT_TRUE(test::sameBits(r.water(), dried)) << "and ends dried, with the stain";
+  key(SDLK_ESCAPE, 0);
+  frame();
+  EXPECT_EQ(app().replayPlayer(), nullptr);
+}
+
+// The Inks panel's sliders set the parameters' bleed and drying as the Method panel's
+// fields do: each drag one undo step, a Params event of the history, saved in the file.
+TEST_F(AppTest, BleedAndDryingSetInTheInksPanelAreInTheHistoryAndTheFile) {
+  startEmpty(dir_.file("p.json"));
+  app().brush().ink = Rgb{0.2f, 0.4f, 0.8f};
+  drag(Vec2(450, 300), Vec2(750, 300), 10);
+  click(centreOf(app().workspace().headerRect(PanelId::Inks)));
+  ASSERT_TRUE(app().workspace().layout()[PanelId::Inks].open);
+  const std::size_t undos = app().session().undo.undoCount();
+  auto at = [](const ScreenRect& r, double share) {
+    return ImVec2(static_cast<float>(r.x0 + share * r.width()),
+                  static_cast<float>((r.y0 + r.y1) * 0.5));
+  };
+  ASSERT_GT(app().inksPanel().bleed.width(), 50);
+  click(at(app().inksPanel().bleed, 0.6));
+  const double bleed = app().sim().current()->params.bleed;
+  EXPECT_GT(bleed, 0.3 * kBleedRange.hi);
+  EXPECT_LT(bleed, 0.9 * kBleedRange.hi);
+  click(at(app().inksPanel().drying, 0.5));
+  const double drying = app().sim().current()->params.drying;
+  EXPECT_GT(drying, 0.2 * kDryingRange.hi);
+  EXPECT_LT(drying, 0.8 * kDryingRange.hi);
+  EXPECT_EQ(app().sim().current()->params.bleed, bleed);
+  EXPECT_EQ(app().session().undo.undoCount(), undos + 2) << "one undo step each";
+  EXPECT_TRUE(app().session().dirty);
+
+  PaintingHistory history;
+  app().sim().current(history);
+  ASSERT_GE(history.events.size(), 2u);
+  const HistoryEvent& last = history.events.back();
+  ASSERT_EQ(last.kind, HistoryEventKind::Params);
+  EXPECT_EQ(last.params.bleed, bleed);
+  EXPECT_EQ(last.params.drying, drying);
+  EXPECT_EQ(history.events[history.events.size() - 2].kind, HistoryEventKind::Params);
+  EXPECT_EQ(history.events[history.events.size() - 2].params.drying, 0.0);
+
+  key(SDLK_z, KMOD_LCTRL);
+  frame();
+  EXPECT_EQ(app().sim().current()->params.drying, 0.0) << "undone as the method's are";
+  EXPECT_EQ(app().sim().current()->params.bleed, bleed);
+  key(SDLK_y, KMOD_LCTRL);
+  frame();
+  EXPECT_EQ(app().sim().current()->params.drying, drying);
+
+  // The Method panel's Reset to defaults leaves the inks' rates as they are.
+  Params applied;
+  MethodEdit method;
+  method.follow(app().sim().current()->params);
+  ASSERT_TRUE(method.resetToDefaults(applied));
+  EXPECT_EQ(applied.bleed, bleed);
+  EXPECT_EQ(applied.drying, drying);
+
+  app().sim().requestSteps(5);  // they act: the water bleeds and dries
+  app().sim().waitIdle();
+  expectReplayGivesTheLiveState(app().sim(), "after bleed and drying were set");
+  ASSERT_TRUE(app().files().saveAs(dir_.file("p.json"))) << app().message();
+  Document saved;
+  std::string error;
+  ASSERT_TRUE(loadDocument(dir_.file("p.json"), saved, error)) << error;
+  EXPECT_EQ(saved.painting.params.bleed, bleed);
+  EXPECT_EQ(saved.painting.params.drying, drying);
+  ASSERT_FALSE(saved.history.events.empty());
+  std::size_t paramEvents = 0;
+  for (const HistoryEvent& e : saved.history.events)
+    paramEvents += e.kind == HistoryEventKind::Params;
+  EXPECT_EQ(paramEvents, 2u);
+  Replay replay(saved.history);
+  replay.runToEnd();
+  EXPECT_TRUE(test::sameBits(replay.water(), saved.painting.water));
+  EXPECT_EQ(replay.params(), saved.painting.params);
 }
 
 TEST_F(AppTest, RadiusByBracketsAndWheel) {

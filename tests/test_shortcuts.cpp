@@ -19,6 +19,7 @@ TEST(Shortcuts, EachKeyRunsItsCommandAndTheMostSpecificWins) {
   EXPECT_EQ(commandForKey(SDLK_3, false, false), KeyCommand::Erase);
   EXPECT_EQ(commandForKey(SDLK_SPACE, false, true), KeyCommand::PlayPause);
   EXPECT_EQ(commandForKey(SDLK_TAB, false, false), KeyCommand::TogglePanels);
+  EXPECT_EQ(commandForKey(SDLK_i, false, false), KeyCommand::PickInk);
   // A Ctrl shortcut's letter alone does nothing (it is typed into fields, or ignored).
   EXPECT_EQ(commandForKey(SDLK_s, false, false), std::nullopt);
   EXPECT_EQ(commandForKey(SDLK_z, false, true), std::nullopt);
@@ -31,6 +32,7 @@ TEST(Shortcuts, HelpShowsEachCommandOnceWithItsKeys) {
   EXPECT_STREQ(keysOf(KeyCommand::SmallerBrush), "[");
   EXPECT_STREQ(keysOf(KeyCommand::PlayPause), "Space");
   EXPECT_STREQ(keysOf(KeyCommand::Help), "F1");
+  EXPECT_STREQ(keysOf(KeyCommand::PickInk), "I");
   std::set<KeyCommand> commands;
   std::set<std::pair<SDL_Keycode, Mods>> bindings;
   for (const Shortcut& s : shortcuts()) {
@@ -44,7 +46,7 @@ TEST(Shortcuts, HelpShowsEachCommandOnceWithItsKeys) {
       EXPECT_EQ(commandForKey(b.key, ctrl, shift), s.command) << keysOf(s.command);
     }
   }
-  EXPECT_EQ(commands.size(), static_cast<std::size_t>(KeyCommand::Needle) + 1)
+  EXPECT_EQ(commands.size(), static_cast<std::size_t>(KeyCommand::PickInk) + 1)
       << "every command has a row";
 }
 

@@ -19,6 +19,7 @@ add_library(waterpaint_app_core
   file_browser.cpp
   file_commands.cpp
   help.cpp
+  inks.cpp
   undo_history.cpp
   video_export.cpp
   method_panel.cpp

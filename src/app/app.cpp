@@ -579,10 +579,41 @@ void App::handleEvent(const SDL_Event& e) {
 }
 
 CanvasTarget App::canvasTarget() {
-  return CanvasTarget{
-      view(), screen(), brush(), *sim_, panelRects_, modalOpen_, replay_ != nullptr, [this] {
-        recordHistory();
-      }};
+  return CanvasTarget{view(),
+                      screen(),
+                      brush(),
+                      *sim_,
+                      panelRects_,
+                      modalOpen_,
+                      replay_ != nullptr,
+                      [this] {
+                        recordHistory();
+                        // Paint and the Dropper lay the brush's colour: it is "used" now.
+                        if (brushModeOf(brush().tool) == BrushMode::Paint)
+                          palette_.use(brush().ink);
+                      },
+                      [this](const Vec2& at) { pickInk(at); }};
+}
+
+bool App::pickInk(const Vec2& canvasPoint) {
+  // The water shown: the replay's while it plays, else the simulation's latest.
+  const std::shared_ptr<const SimState> live = sim_->current();
+  const Particles& water = replay_ ? replay_->water() : live->water;
+  const Params& params = replay_ ? replay_->params() : live->params;
+  const std::optional<Rgb> picked = wp::pickInk(water, canvasPoint, params.particleRadius);
+  if (!picked) return false;
+  brush().ink = *picked;
+  return true;
+}
+
+bool App::dryNow() {
+  if (replay_ || busy()) return false;
+  endAllStrokes();
+  if (sim_->current()->water.empty()) return false;
+  recordHistory();  // one undo step: the water before it dried
+  sim_->dryAll();
+  strokeEnded_ = true;  // autosave soon, as after a stroke
+  return true;
 }
 
 void App::handleKey(const SDL_KeyboardEvent& key) {
@@ -618,6 +649,12 @@ void App::run(KeyCommand command) {
     case KeyCommand::Erase: brush().tool = Tool::Erase; break;
     case KeyCommand::Dropper: brush().tool = Tool::Dropper; break;
     case KeyCommand::Needle: brush().tool = Tool::Needle; break;
+    case KeyCommand::PickInk:
+      // The water under the pointer, when the pointer is over open canvas.
+      if (const std::optional<Vec2> at = canvas_.hover();
+          at && !CanvasInput::takenByPanels(*at, panelRects_, modalOpen_))
+        pickInk(screenToCanvas(view(), screen(), *at));
+      break;
   }
 }
 
@@ -689,6 +726,9 @@ void App::endFrame() {
 void App::buildUi() {
   panelRects_.clear();
   toolButtons_ = {};
+  inkSwatches_.clear();
+  inkSquare_ = {};
+  inksPanel_ = {};
   if (panelsShown_) {  // Tab: the painting alone; what a task opens (import, replay) stays
     drawMenu();
     drawToolBar();
@@ -718,10 +758,11 @@ void App::buildUi() {
 }
 
 void App::drawMenu() {
-  const MenuChoice choice = drawMenuBar(
-      MenuState{recent_->files(), workspace_, sim_->current()->historyLength > 0,
-                replay_ != nullptr, session_.undo.undoCount(), session_.undo.redoCount()},
-      panelRects_);
+  const MenuChoice choice =
+      drawMenuBar(MenuState{recent_->files(), workspace_, sim_->current()->historyLength > 0,
+                            replay_ != nullptr, session_.undo.undoCount(),
+                            session_.undo.redoCount(), !sim_->current()->water.empty()},
+                  panelRects_);
   switch (choice.command) {
     case MenuCommand::None: break;
     case MenuCommand::New: run(KeyCommand::New); break;
@@ -743,6 +784,7 @@ void App::drawMenu() {
     case MenuCommand::Quit: files_->request(FileCommands::Command::Quit); break;
     case MenuCommand::Undo: run(KeyCommand::Undo); break;
     case MenuCommand::Redo: run(KeyCommand::Redo); break;
+    case MenuCommand::DryNow: dryNow(); break;
     case MenuCommand::Help: showHelp(); break;
     case MenuCommand::HidePanels: panelsShown_ = false; break;
   }
@@ -752,10 +794,12 @@ void App::drawToolBar() {
   const ToolBarChoice choice = wp::drawToolBar(
       brush(),
       ToolBarState{sim_->playing(), replay_ != nullptr, session_.undo.undoCount(),
-                   session_.undo.redoCount(), session_.document.painting.canvas},
+                   session_.undo.redoCount(), session_.document.painting.canvas, palette_.recent()},
       static_cast<float>(workspace_.menuBarHeight()), static_cast<float>(screen().width),
       static_cast<float>(workspace_.toolBarHeight()), panelRects_);
   toolButtons_ = choice.buttons;
+  inkSwatches_ = choice.swatches;
+  inkSquare_ = choice.inkSquare;
   if (choice.togglePlay) sim_->setPlaying(!sim_->playing());
   if (choice.undo) undo();
   if (choice.redo) redo();
@@ -771,6 +815,12 @@ void App::drawPanels() {
         const MethodChoice method = drawMethodWindow(method_, *live, replaying);
         if (method.apply) applyParams(method.params);
         if (method.reflow) reflow();
+        break;
+      }
+      case PanelId::Inks: {
+        inksPanel_ = drawInksPanel(*live, replaying);
+        if (inksPanel_.apply) applyParams(inksPanel_.params);
+        if (inksPanel_.dryNow) dryNow();
         break;
       }
       case PanelId::Simulation: drawSimulationPanel(*sim_, replaying); break;

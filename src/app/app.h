@@ -11,6 +11,7 @@
 #include "app/document_session.h"
 #include "app/file_browser.h"
 #include "app/file_commands.h"
+#include "app/inks.h"
 #include "app/method_panel.h"
 #include "app/panels.h"
 #include "app/recent_files.h"
@@ -136,6 +137,20 @@ class App {
   ScreenRect freeArea() const { return workspace_.freeArea(screen(), panelsShown_); }
   // Where the tool bar drew `button` last frame (nothing while the panels are hidden).
   ScreenRect toolButton(ToolButton button) const { return toolButtons_[static_cast<int>(button)]; }
+  // The ink's pop-up, while open: where its swatches were drawn last frame (clear water
+  // first, then the palette's colours) and the picker's square (ToolBarChoice).
+  const std::vector<ScreenRect>& inkSwatches() const { return inkSwatches_; }
+  ScreenRect inkSquare() const { return inkSquare_; }
+  // The colours last painted with (a stroke of Paint or the Dropper notes its colour).
+  const InkPalette& palette() const { return palette_; }
+  // The picker (Alt+click, I): the brush's ink becomes the colour of the water shown within
+  // a few particle radii of `canvasPoint` (inks.h). False, and nothing changes, over no water.
+  bool pickInk(const Vec2& canvasPoint);
+  // The Inks panel's and Edit's Dry now: all the water dried at once (SimThread::dryAll),
+  // one undo step. False when there is no water, or during the replay.
+  bool dryNow();
+  // Where the Inks panel drew its sliders and its button last frame (nothing while folded).
+  const InksChoice& inksPanel() const { return inksPanel_; }
   // View > Fit to window (Ctrl+0), and the first view of a painting: the whole canvas in the free
   // area.
   void fitView();
@@ -281,6 +296,10 @@ class App {
   bool panelsShown_ = true;
   Workspace workspace_;
   std::array<ScreenRect, kToolButtonCount> toolButtons_{};
+  std::vector<ScreenRect> inkSwatches_;
+  ScreenRect inkSquare_;
+  InkPalette palette_;  // the app's, not the painting's: the colours of this session
+  InksChoice inksPanel_;
   std::string settingsFile_;
   Layout savedLayout_;                     // as the settings file has it
   std::unique_ptr<RecentFiles> recent_;    // in the recovery folder

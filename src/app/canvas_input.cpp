@@ -63,6 +63,11 @@ double CanvasInput::seconds() {
 void CanvasInput::mouseDown(const SDL_MouseButtonEvent& b, CanvasTarget& to) {
   const Vec2 p(b.x, b.y);
   if (takenByPanels(p, to.panels, to.modalOpen)) return;
+  if (b.button == SDL_BUTTON_LEFT && (SDL_GetModState() & KMOD_ALT) && !strokes_.active()) {
+    // Alt+click: the picker, which paints nothing.
+    if (to.pickInk) to.pickInk(screenToCanvas(to.view, to.screen, p));
+    return;
+  }
   if (b.button == SDL_BUTTON_LEFT) {
     // Shift+click: a straight stroke from where the last one ended, with the tool.
     if ((SDL_GetModState() & KMOD_SHIFT) && lastStrokeEnd_ && !strokes_.active()) {

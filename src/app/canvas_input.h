@@ -1,8 +1,8 @@
 // The mouse and the fingers on the canvas: strokes (through PointerInput), the middle
 // button's pan, the wheel's brush size and Ctrl+wheel zoom, Shift+click straight strokes,
-// touch pressure, and fingers that pan and pinch instead of painting. The panels take a
-// press before the canvas does (takenByPanels). The App hands it the pointer's SDL events
-// and what they act on (CanvasTarget); ImGui has seen each event first.
+// Alt+click's picker, touch pressure, and fingers that pan and pinch instead of painting.
+// The panels take a press before the canvas does (takenByPanels). The App hands it the
+// pointer's SDL events and what they act on (CanvasTarget); ImGui has seen each event first.
 #pragma once
 
 #include "app/panels.h"
@@ -30,6 +30,8 @@ struct CanvasTarget {
   bool modalOpen = false;              // a popup or modal is open: it takes the pointer
   bool replaying = false;              // the replay is to watch: the painting waits unchanged
   std::function<void()> beforeStroke;  // the state before a stroke becomes an undo step
+  // Alt+click: the picker takes the colour of the water at this canvas point (no stroke).
+  std::function<void(const Vec2&)> pickInk;
 };
 
 class CanvasInput {

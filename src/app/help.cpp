@@ -42,6 +42,9 @@ constexpr Row kTools[] = {
      "curl"},
     {"Beads", "Paint and Dropper: drops of the brush's size at even spacing along the stroke"},
     {"Symmetry", "the tool bar's last button: every tool mirrored, or turned 2 to 12 times"},
+    {"Ink",
+     "the colour well after the tools: the colour Paint and Dropper lay (white: clear water), "
+     "a picker and the colours last painted with"},
 };
 
 // What the pointer and fingers do; the keys come from the shortcuts' table (shortcuts.h).
@@ -52,6 +55,7 @@ constexpr Row kPointer[] = {
     {"Ctrl+wheel", "zoom about the pointer"},
     {"middle drag", "pan"},
     {"Shift+click", "a straight stroke from where the last one ended, with the tool"},
+    {"Alt+click", "pick the colour of the water there into the brush (paints nothing)"},
     {"right click a panel's title", "move it to the other edge, or hide it (Panels menu: all)"},
     {"Escape in a dialog", "cancel it (a file dialog, the unsaved-changes question, a pop-up)"},
 };
@@ -104,6 +108,13 @@ void drawHelpWindow(bool* open, const std::function<void()>& inside) {
       ImGui::TextWrapped("%s", methodFieldEffect(field));
       ImGui::Unindent();
     }
+  }
+  if (ImGui::CollapsingHeader("Inks and drying (Inks panel)")) {
+    ImGui::TextWrapped(
+        "Water laid in a colour carries its ink. Touching water of different inks mixes "
+        "them as paint does (blue and yellow make green); Bleed is how fast. Drying is how "
+        "fast water exposed to the air dries, from the rims in, leaving its ink on the sheet "
+        "as a stain; Dry now dries all of it at once (one undo step).");
   }
   if (ImGui::CollapsingHeader("Files")) table("files", kFiles);
   ImGui::End();

@@ -81,6 +81,9 @@ const char* methodFieldName(MethodField field) {
 
 void MethodEdit::follow(const Params& live) {
   if (error_.empty()) editing_ = live;
+  // The inks' rates are the Inks panel's: an edit held back here never holds them back.
+  editing_.bleed = live.bleed;
+  editing_.drying = live.drying;
 }
 
 bool MethodEdit::set(MethodField field, double value, Params& applied) {
@@ -94,7 +97,11 @@ bool MethodEdit::setCohesion(Cohesion cohesion, Params& applied) {
 }
 
 bool MethodEdit::resetToDefaults(Params& applied) {
+  // The method's parameters; the inks' rates (the Inks panel's) stay as they are.
+  const Params kept = editing_;
   editing_ = Params{};
+  editing_.bleed = kept.bleed;
+  editing_.drying = kept.drying;
   return check(applied);
 }
 

@@ -26,13 +26,15 @@ const char* methodFieldEffect(MethodField field);  // what it does to the water 
 
 class MethodEdit {
  public:
-  // The values being edited follow `live` while no edit is pending.
+  // The values being edited follow `live` while no edit is pending; the inks' rates
+  // (bleed, drying: the Inks panel's) follow it always.
   void follow(const Params& live);
   // Sets one field. True when the edited values are valid (then `applied` holds them,
   // to be handed to the simulation); false with the reason in error() otherwise.
   bool set(MethodField field, double value, Params& applied);
   // Sets S8's range (Params::cohesion); the same as set().
   bool setCohesion(Cohesion cohesion, Params& applied);
+  // The method's defaults; the inks' rates are kept.
   bool resetToDefaults(Params& applied);
 
   const Params& editing() const { return editing_; }

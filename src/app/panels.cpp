@@ -69,6 +69,9 @@ MenuChoice drawMenuBar(const MenuState& state, PanelRects& rects) {
       pick(MenuCommand::Undo);
     if (ImGui::MenuItem("Redo", keysOf(KeyCommand::Redo), false, state.redoCount > 0))
       pick(MenuCommand::Redo);
+    ImGui::Separator();
+    if (ImGui::MenuItem("Dry now", nullptr, false, state.hasWater && !state.replaying))
+      pick(MenuCommand::DryNow);
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Panels")) {
@@ -117,6 +120,72 @@ MethodChoice drawMethodWindow(MethodEdit& method, const SimState& live, bool rep
     ImGui::SetTooltip(
         "Replays every stroke and step from the start under these parameters,\n"
         "as a new untitled painting. The painting's file stays as it is.");
+  return choice;
+}
+
+namespace {
+
+ScreenRect lastItemRect() {
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  return ScreenRect{a.x, a.y, b.x, b.y};
+}
+
+void wrappedTooltip(const char* text) {
+  if (!ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) return;
+  ImGui::BeginTooltip();
+  ImGui::PushTextWrapPos(ImGui::GetFontSize() * 28);
+  ImGui::TextUnformatted(text);
+  ImGui::PopTextWrapPos();
+  ImGui::EndTooltip();
+}
+
+}  // namespace
+
+InksChoice drawInksPanel(const SimState& live, bool replaying) {
+  InksChoice choice;
+  choice.params = live.params;
+  ImGui::BeginDisabled(replaying);  // the painting waits while the replay plays
+  struct Rate {
+    const char* label;
+    double Params::*field;
+    SettingRange range;
+    ScreenRect InksChoice::*rect;
+    const char* effect;
+  };
+  const Rate rates[] = {
+      {"bleed", &Params::bleed, kBleedRange, &InksChoice::bleed,
+       "How fast the inks of water that touches even out, per second: 0 keeps each stroke's "
+       "colour where it was laid; more mixes them as wet paint does (blue and yellow make "
+       "green)."},
+      {"drying", &Params::drying, kDryingRange, &InksChoice::drying,
+       "How fast water open to the air dries, per second: 0 never. A drop dries from its "
+       "rim inwards and leaves its ink on the sheet as a stain, darker at the rim."},
+  };
+  for (const Rate& r : rates) {
+    double value = live.params.*r.field;
+    const ImVec2 at = ImGui::GetCursorScreenPos();  // the slider's frame, not its label
+    choice.*r.rect =
+        ScreenRect{at.x, at.y, at.x + ImGui::CalcItemWidth(), at.y + ImGui::GetFrameHeight()};
+    if (ImGui::SliderScalar(r.label, ImGuiDataType_Double, &value, &r.range.lo, &r.range.hi,
+                            "%.2f /s")) {
+      choice.params.*r.field = std::clamp(value, r.range.lo, r.range.hi);
+      choice.apply = choice.params != live.params && validate(choice.params).empty();
+    }
+    wrappedTooltip(r.effect);
+  }
+  ImGui::BeginDisabled(live.water.empty());
+  choice.dryNow = ImGui::Button("Dry now");
+  choice.dryNowButton = lastItemRect();
+  ImGui::EndDisabled();
+  wrappedTooltip(
+      "Dries all the water at once: its inks stay on the sheet as a stain, clear water "
+      "leaves nothing. One undo step (Ctrl+Z gives the water back).");
+  ImGui::EndDisabled();
+  std::size_t inked = 0;
+  for (const Pigment& p : live.water.pigment) inked += !isClear(p);
+  ImGui::TextDisabled("%zu of %zu particles inked, %zu stain dots", inked, live.water.size(),
+                      live.water.stain.size());
+  ImGui::TextDisabled("The brush's colour: the tool bar's well");
   return choice;
 }
 

@@ -53,6 +53,7 @@ enum class MenuCommand {
   Quit,
   Undo,
   Redo,
+  DryNow,  // Edit > Dry now, as the Inks panel's button
   Help,
   HidePanels,  // Tab
 };
@@ -66,6 +67,7 @@ struct MenuState {
   bool hasHistory = false;  // the painting has something to replay
   bool replaying = false;
   std::size_t undoCount = 0, redoCount = 0;
+  bool hasWater = false;  // Dry now has something to dry
 };
 MenuChoice drawMenuBar(const MenuState& state, PanelRects& rects);
 
@@ -81,6 +83,16 @@ struct MethodChoice {
   bool reflow = false;  // "Re-flow the whole painting with these"
 };
 MethodChoice drawMethodWindow(MethodEdit& method, const SimState& live, bool replaying);
+// Inks: the rates of bleed and drying (their ranges kBleedRange and kDryingRange, applied
+// as the Method panel's edits are: `params` are the live ones with the new rate) and Dry
+// now; disabled while `replaying`. Where its widgets were drawn, for the tests' clicks.
+struct InksChoice {
+  bool apply = false;  // `params` hold a new bleed or drying rate
+  Params params;
+  bool dryNow = false;
+  ScreenRect bleed, drying, dryNowButton;
+};
+InksChoice drawInksPanel(const SimState& live, bool replaying);
 // Stats: particles, regions, step, ms per step, frames per second ("idle" while the app
 // waits for input), undo steps, the renderer's backend and the GL it runs on.
 struct Stats {

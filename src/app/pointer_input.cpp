@@ -1,5 +1,7 @@
 #include "app/pointer_input.h"
 
+#include "model/ink.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -31,9 +33,17 @@ std::size_t dropCount(double seconds, const BrushSettings& brush, const Params& 
       1, static_cast<std::size_t>(std::round(share * static_cast<double>(cap))));
 }
 
+Pigment brushPigment(const Rgb& ink) {
+  return inkOfColour(ink) + 0.0;  // -0 + 0 is +0; every other value is unchanged
+}
+
 // The samples in scratch_, on the grid and at every symmetric position, to the simulation.
+// The one place every sample passes: a Paint sample lays water of the brush's colour.
 void PointerInput::handOver(PointerId id, const Pointer& p, SimThread& sim) {
   copies_.clear();
+  for (BrushSample& b : scratch_) {
+    if (b.mode == BrushMode::Paint) b.pigment = p.pigment;
+  }
   for (const BrushSample& b : scratch_) appendSymmetric(onGrid(b), p.brush.symmetry, copies_);
   sim.addSamples(id, copies_);
 }
@@ -43,9 +53,10 @@ bool PointerInput::down(PointerId id, const Vec2& canvasPoint, const BrushSettin
   const bool starts = pointers_.empty();
   if (has(id)) up(id, sim, seconds);
   const BrushMode mode = brushModeOf(brush.tool);
-  auto [it, inserted] = pointers_.emplace(
-      id, Pointer{brush, params, StrokeSampler(mode, brush.radius, paintSpacing(brush, params)),
-                  canvasPoint, seconds});
+  auto [it, inserted] =
+      pointers_.emplace(id, Pointer{brush, params, brushPigment(brush.ink),
+                                    StrokeSampler(mode, brush.radius, paintSpacing(brush, params)),
+                                    canvasPoint, seconds});
   Pointer& p = it->second;
   scratch_.clear();
   if (beaded(brush)) {  // a beaded line: its first drop where it starts

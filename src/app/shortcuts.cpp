@@ -12,6 +12,9 @@ constexpr Shortcut kShortcuts[] = {
     {KeyCommand::Erase, {{SDLK_3}}, "the Erase tool"},
     {KeyCommand::Dropper, {{SDLK_4}}, "the Dropper tool"},
     {KeyCommand::Needle, {{SDLK_5}}, "the Needle tool"},
+    {KeyCommand::PickInk,
+     {{SDLK_i}},
+     "pick the colour of the water under the pointer into the brush (Alt+click does too)"},
     {KeyCommand::SmallerBrush, {{SDLK_LEFTBRACKET}}, "a smaller brush"},
     {KeyCommand::LargerBrush, {{SDLK_RIGHTBRACKET}}, "a larger brush"},
     {KeyCommand::FitView,
@@ -34,7 +37,7 @@ constexpr Shortcut kShortcuts[] = {
      {{SDLK_TAB}},
      "hide or show the panels, the tool bar and the menu bar: the painting alone"},
 };
-constexpr int kCommandCount = static_cast<int>(KeyCommand::Needle) + 1;
+constexpr int kCommandCount = static_cast<int>(KeyCommand::PickInk) + 1;
 
 bool matches(const KeyBinding& b, SDL_Keycode key, bool ctrl, bool shift) {
   if (b.key != key) return false;

@@ -34,6 +34,7 @@ enum class KeyCommand {
   Erase,
   Dropper,
   Needle,
+  PickInk,
 };
 
 // Ctrl: Ctrl held, with Shift or without; CtrlShift: both; Any: whatever is held.

@@ -1,11 +1,14 @@
 #include "app/tool_bar.h"
 
+#include "app/inks.h"
 #include "app/panels.h"
 #include "app/shortcuts.h"
 #include "app/theme.h"
+#include "model/ink.h"
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <string>
@@ -146,6 +149,91 @@ void gap() {
   ImGui::SameLine(0, ImGui::GetStyle().ItemSpacing.x * 2);
 }
 
+ImU32 colourU32(const Rgb& c) {
+  return ImGui::GetColorU32(ImVec4(c.r, c.g, c.b, 1.0f));
+}
+
+// The colour well's icon: a disc of the ink; clear water, a ring with a drop in it.
+void inkIcon(ImDrawList* d, ImVec2 c, float s, ImU32 col, const Rgb& ink) {
+  const float r = s * 0.32f;
+  if (ink == kClearWater) {
+    d->AddCircle(c, r, col, 24, s * 0.05f);
+    dropIcon(d, c, s * 0.55f, col);
+    return;
+  }
+  d->AddCircleFilled(c, r, colourU32(ink), 24);
+  d->AddCircle(c, r, col, 24, s * 0.05f);
+}
+
+// "#3366CC", or "clear water".
+std::string inkName(const Rgb& ink) {
+  return ink == kClearWater ? std::string("clear water") : hexColour(ink);
+}
+
+// A swatch of the ink's pop-up: true when clicked; ringed when it is the brush's colour.
+bool swatch(const char* id, const Rgb& colour, bool chosen, float side, ScreenRect& rect) {
+  const ImVec2 at = ImGui::GetCursorScreenPos();
+  const bool clicked = ImGui::ColorButton(
+      id, ImVec4(colour.r, colour.g, colour.b, 1.0f),
+      ImGuiColorEditFlags_NoAlpha | ImGuiColorEditFlags_NoTooltip, ImVec2(side, side));
+  rect = ScreenRect{at.x, at.y, at.x + side, at.y + side};
+  ImDrawList* d = ImGui::GetWindowDrawList();
+  if (colour == kClearWater)  // white would not say "no pigment": a drop's outline on it
+    dropIcon(d, ImVec2(at.x + side * 0.5f, at.y + side * 0.5f), side * 0.8f,
+             IM_COL32(120, 150, 180, 255));
+  if (chosen)
+    d->AddRect(ImVec2(at.x - 2, at.y - 2), ImVec2(at.x + side + 2, at.y + side + 2),
+               ImGui::GetColorU32(ImGuiCol_CheckMark), 3.0f, 0, 2.0f);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", inkName(colour).c_str());
+  return clicked;
+}
+
+// The ink's pop-up: the picker, clear water and the palette.
+void inkPopup(BrushSettings& brush, const ToolBarState& state, ToolBarChoice& choice,
+              PanelRects& rects) {
+  if (!ImGui::BeginPopup("ink")) return;
+  const float em = ImGui::GetFontSize();
+  ImGui::TextUnformatted("The colour Paint and the Dropper lay");
+  float rgb[3] = {brush.ink.r, brush.ink.g, brush.ink.b};
+  const float width = em * 14;
+  const ImVec2 at = ImGui::GetCursorScreenPos();
+  ImGui::SetNextItemWidth(width);
+  if (ImGui::ColorPicker3("##ink", rgb,
+                          ImGuiColorEditFlags_PickerHueBar | ImGuiColorEditFlags_DisplayRGB |
+                              ImGuiColorEditFlags_DisplayHex | ImGuiColorEditFlags_NoSidePreview))
+    brush.ink = Rgb{std::clamp(rgb[0], 0.0f, 1.0f), std::clamp(rgb[1], 0.0f, 1.0f),
+                    std::clamp(rgb[2], 0.0f, 1.0f)};
+  // ImGui's square: the width less the hue bar (a frame's height) and the gap before it.
+  const float bar = ImGui::GetFrameHeight();
+  const float square = std::max(bar, width - (bar + ImGui::GetStyle().ItemInnerSpacing.x));
+  choice.inkSquare = ScreenRect{at.x, at.y, at.x + square, at.y + square};
+  ImGui::Spacing();
+  const float side = em * 1.5f;
+  ImGui::AlignTextToFramePadding();
+  ImGui::TextUnformatted("clear water");
+  ImGui::SameLine();
+  choice.swatches.emplace_back();
+  if (swatch("##clear", kClearWater, brush.ink == kClearWater, side, choice.swatches.back()))
+    brush.ink = kClearWater;
+  ImGui::AlignTextToFramePadding();
+  ImGui::TextUnformatted(state.palette.empty() ? "used: none yet" : "used");
+  for (std::size_t i = 0; i < state.palette.size(); ++i) {
+    ImGui::SameLine();
+    const Rgb colour = state.palette[i];
+    const std::string id = "##used" + std::to_string(i);
+    choice.swatches.emplace_back();
+    if (swatch(id.c_str(), colour, brush.ink == colour, side, choice.swatches.back()))
+      brush.ink = colour;
+  }
+  ImGui::TextDisabled("Pick from the water: Alt+click, or %s", keysOf(KeyCommand::PickInk));
+  // Closed by Escape, it takes no press from the canvas in the next frame's events.
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
+    ImGui::CloseCurrentPopup();
+  else
+    rects.note();
+  ImGui::EndPopup();
+}
+
 // A labelled slider, centred on the buttons' line.
 bool slider(const char* label, const char* id, double* value, const double* lo, const double* hi,
             const char* format, float width, const char* tooltip) {
@@ -210,6 +298,18 @@ ToolBarChoice drawToolBar(BrushSettings& brush, const ToolBarState& state, float
       if (iconButton(t.id, t.icon, tip.c_str(), rect(t.button), brush.tool == t.tool))
         brush.tool = t.tool;
     }
+    // The ink: a well of the brush's colour, which opens the picker and the palette.
+    const Rgb ink = brush.ink;
+    const std::string inkTip = "Ink: " + inkName(ink) +
+                               ", the colour Paint and the Dropper lay. Click to choose one; "
+                               "Alt+click or " +
+                               keysOf(KeyCommand::PickInk) + " picks it from the water";
+    if (iconButton(
+            "ink",
+            [ink](ImDrawList* d, ImVec2 c, float s, ImU32 col) { inkIcon(d, c, s, col, ink); },
+            inkTip.c_str(), rect(ToolButton::Ink)))
+      ImGui::OpenPopup("ink");
+    inkPopup(brush, state, choice, rects);
     gap();
     const bool live = !state.replaying;
     if (iconButton("play", state.playing ? Icon(pauseIcon) : Icon(playIcon),

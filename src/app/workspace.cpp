@@ -16,7 +16,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr const char* kNames[kPanelCount] = {"Method", "Simulation", "View", "Render", "Stats"};
+constexpr const char* kNames[kPanelCount] = {"Method", "Inks",   "Simulation",
+                                             "View",   "Render", "Stats"};
 constexpr float kMinWidth = 240, kMaxWidth = 640;  // a column's, in design points
 constexpr int kSettingsVersion = 1;
 

@@ -19,8 +19,8 @@ namespace wp {
 
 class PanelRects;
 
-enum class PanelId { Method, Simulation, View, Render, Stats };
-inline constexpr int kPanelCount = 5;
+enum class PanelId { Method, Inks, Simulation, View, Render, Stats };
+inline constexpr int kPanelCount = 6;
 const char* panelName(PanelId id);  // its title, and its key in the settings file
 
 enum class Edge { Left, Right };
@@ -35,8 +35,12 @@ struct PanelPlace {
 struct Layout {
   // By PanelId. The defaults: every panel on the right, the Method panel (the heart of the
   // method, tuned live) open and the rest folded, out of the painting's way.
-  std::array<PanelPlace, kPanelCount> panels = {PanelPlace{Edge::Right, true, true}, PanelPlace{},
-                                                PanelPlace{}, PanelPlace{}, PanelPlace{}};
+  std::array<PanelPlace, kPanelCount> panels = {PanelPlace{Edge::Right, true, true},
+                                                PanelPlace{},
+                                                PanelPlace{},
+                                                PanelPlace{},
+                                                PanelPlace{},
+                                                PanelPlace{}};
   float leftWidth = 0, rightWidth = 0;  // design points; 0: the theme's width
   PanelPlace& operator[](PanelId id) { return panels[static_cast<int>(id)]; }
   const PanelPlace& operator[](PanelId id) const { return panels[static_cast<int>(id)]; }
