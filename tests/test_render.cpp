@@ -818,6 +818,37 @@ TEST_F(Render, AStainIsSeenThroughTheWaterAboveIt) {
   EXPECT_EQ(difference(stained, clear, 10, 10), 0);
 }
 
+// A stain that does not change is drawn with the sheet once, not every frame; one dot more
+// and the sheet is drawn again, whole.
+TEST_F(Render, AStainThatDoesNotChangeIsNotDrawnAgain) {
+  WaterRenderer renderer;
+  Document doc = smallPainting();
+  doc.painting.water = test::beadedWater(100, kW, kH, 8);
+  for (int k = 0; k < 50; ++k) doc.painting.water.stain.add(Vec2(20 + 3 * k, 40), kBlue);
+  const Document view = exportView(doc, kW, kH);
+  RenderTarget target;
+  std::string error;
+  ASSERT_TRUE(target.create(kW, kH, error)) << error;
+  const std::size_t whole = static_cast<std::size_t>(kW) * kH;
+  target.bind();
+  renderer.draw(view.painting.water, view.painting.water, 1, view, kW, kH);
+  EXPECT_EQ(renderer.sheetPixelsDrawn(), whole);
+  Image first, again;
+  target.read(first);
+  target.bind();
+  renderer.draw(view.painting.water, view.painting.water, 1, view, kW, kH);
+  EXPECT_EQ(renderer.sheetPixelsDrawn(), 0u);
+  target.read(again);
+  EXPECT_EQ(again.rgba, first.rgba);
+  Document more = view;
+  more.painting.water.stain.add(Vec2(100, 120), kYellow);
+  target.bind();
+  renderer.draw(more.painting.water, more.painting.water, 1, more, kW, kH);
+  EXPECT_EQ(renderer.sheetPixelsDrawn(), whole);
+  target.read(again);
+  EXPECT_GT(difference(again, first, 100, 120), 20);
+}
+
 // Both backends draw inked water and a stain alike: as GoldenRender compares them, pixels
 // more than 3 levels apart at most 1 %.
 TEST_F(Render, BothBackendsDrawInksAndStainsAlike) {
