@@ -475,6 +475,7 @@ class Soak {
   void editParameters();
   void zoomAndPan();
   void togglePlay();
+  void dryNow();
   void freshPainting();
   void quit();
   void recover();
@@ -653,6 +654,18 @@ void Soak::strokeAction(bool dropper) {
       s.mirror = d_.chance(0.3);
     }
     count("strokes with symmetry");
+  }
+  if ((tool == Tool::Paint || tool == Tool::Dropper) && d_.chance(0.4)) {
+    // An ink: a colour of the palette (the tool bar's pop-up offers them), or a new one.
+    const std::vector<Rgb>& used = app_.palette().recent();
+    app_.brush().ink =
+        !used.empty() && d_.chance(0.5)
+            ? used[static_cast<std::size_t>(d_.between(0, static_cast<int>(used.size()) - 1))]
+            : Rgb{static_cast<float>(d_.uniform(0, 1)), static_cast<float>(d_.uniform(0, 1)),
+                  static_cast<float>(d_.uniform(0, 1))};
+    count("strokes in a colour");
+  } else if (d_.chance(0.3)) {
+    app_.brush().ink = kClearWater;
   }
   const bool beads = (tool == Tool::Paint || tool == Tool::Dropper) && d_.chance(0.12);
   if (beads) {
@@ -910,6 +923,25 @@ void Soak::zoomAndPan() {
   count("zoom and pan");
 }
 
+// Edit > Dry now: all the water into the stain, one undo step; mostly undone at once, so
+// that the soak goes on with water.
+void Soak::dryNow() {
+  const std::size_t undos = app_.session().undo.undoCount();
+  if (!app_.dryNow()) {
+    count("dry now (no water)");
+    return;
+  }
+  if (app_.session().undo.undoCount() != undos + 1) fail("Dry now was not one undo step");
+  if (!app_.sim().current()->water.empty()) fail("Dry now left water");
+  d_.framesFor(d_.uniform(0.2, 1));
+  if (d_.chance(0.8)) {
+    d_.key(SDLK_z, KMOD_LCTRL);
+    count("dry now, undone");
+  } else {
+    count("dry now, kept");
+  }
+}
+
 void Soak::togglePlay() {
   const ScreenRect play = app_.toolButton(ToolButton::Play);
   const bool was = app_.sim().playing();
@@ -1055,6 +1087,7 @@ void Soak::action() {
          count("brush size ([ ] and wheel)");
        }},
       {"play or pause", 3, [&] { togglePlay(); }},
+      {"dry now", 0.5, [&] { dryNow(); }},
       {"pause", 3,
        [&] {
          d_.framesFor(d_.uniform(0.3, 2));
