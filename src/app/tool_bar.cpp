@@ -188,9 +188,17 @@ bool swatch(const char* id, const Rgb& colour, bool chosen, float side, ScreenRe
   return clicked;
 }
 
+// A pop-up opened by a tool bar button opens under it, not over it where the pointer is.
+void belowButton(const ScreenRect& button) {
+  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(button.x0),
+                                 static_cast<float>(button.y1) + ImGui::GetStyle().ItemSpacing.y),
+                          ImGuiCond_Appearing);
+}
+
 // The ink's pop-up: the picker, clear water and the palette.
 void inkPopup(BrushSettings& brush, const ToolBarState& state, ToolBarChoice& choice,
               PanelRects& rects) {
+  belowButton(choice.buttons[static_cast<int>(ToolButton::Ink)]);
   if (!ImGui::BeginPopup("ink")) return;
   const float em = ImGui::GetFontSize();
   ImGui::TextUnformatted("The colour Paint and the Dropper lay");
@@ -364,6 +372,7 @@ ToolBarChoice drawToolBar(BrushSettings& brush, const ToolBarState& state, float
                    "Symmetry: every tool at mirror images or rotations about a centre",
                    rect(ToolButton::Symmetry), sym.kind != Symmetry::Kind::None))
       ImGui::OpenPopup("symmetry");
+    belowButton(rect(ToolButton::Symmetry));
     if (ImGui::BeginPopup("symmetry")) {
       int kind = static_cast<int>(sym.kind);
       ImGui::RadioButton("off", &kind, 0);
