@@ -74,6 +74,31 @@ void stepFromFresh(benchmark::State& state, wp::SceneKind scene, wp::StepperKind
   state.counters["regions_after"] = static_cast<double>(wp::countRegions(water));
 }
 
+// The fast stepper on a 20,000-particle scene, clear and default (`clear`), or every
+// particle inked (three inks and clear water in turn) with bleed 2 (`inked`): what colour
+// and bleed cost a step. Drying is off in both, so both step the same positions.
+void stepInked(benchmark::State& state, wp::SceneKind scene, bool inked) {
+  wp::Params params;
+  if (inked) params.bleed = 2;
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const auto steps = static_cast<int>(state.range(1));
+  wp::Particles fresh = wp::makeScene(scene, n, 1, params);
+  const wp::Pigment inks[] = {wp::Pigment(2.08, 0.98, 0.29), wp::Pigment(0.06, 0.20, 2.08),
+                              wp::Pigment(0.15, 2.3, 1.9), wp::Pigment::Zero()};
+  if (inked) {
+    for (std::size_t i = 0; i < n; ++i) fresh.pigment[i] = inks[(i / 50) % 4];
+  }
+  wp::FastStepper stepper;
+  wp::Particles water;
+  for (auto _ : state) {
+    water = fresh;
+    const double cpuStart = threadSeconds();
+    for (int s = 0; s < steps; ++s) stepper.step(water, params, {});
+    state.SetIterationTime((threadSeconds() - cpuStart) / steps);
+    benchmark::DoNotOptimize(water.pigment.data());
+  }
+}
+
 // Peak bytes allocated while the fast stepper runs `steps` steps on a fresh scene (the
 // water itself, 20 bytes a particle, is allocated before and not counted), per particle.
 void fastMemory(benchmark::State& state, wp::SceneKind scene, wp::Cohesion cohesion) {
@@ -171,6 +196,32 @@ BENCHMARK_CAPTURE(stepFromFresh, pool_reference, SceneKind::Pool, StepperKind::R
     ->Iterations(3)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
+// Inks: each scene at 20,000 particles, clear then inked with bleed, one after the other.
+BENCHMARK_CAPTURE(stepInked, scattered_clear, SceneKind::Scattered, false)
+    ->Args({20000, 20})
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(stepInked, scattered_inked, SceneKind::Scattered, true)
+    ->Args({20000, 20})
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(stepInked, contour_clear, SceneKind::Contour, false)
+    ->Args({20000, 20})
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(stepInked, contour_inked, SceneKind::Contour, true)
+    ->Args({20000, 20})
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(stepInked, pool_clear, SceneKind::Pool, false)
+    ->Args({20000, 20})
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(stepInked, pool_inked, SceneKind::Pool, true)
+    ->Args({20000, 20})
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+
 BENCHMARK_CAPTURE(fastMemory, scattered, SceneKind::Scattered, kWithinD2)
     ->Args({100000, 20})
     ->Iterations(1);

@@ -2603,12 +2603,12 @@ TEST_F(AppTest, UndoTakesAStrokesColourAndUndoOfDryNowGivesTheWaterBack) {
   const Particles afterRed = water();
   app().brush().ink = blue;
   drag(Vec2(450, 500), Vec2(750, 500), 10);
-  expectInk(water(), afterRed.size(), brushPigment(blue), "the blue stroke");
+  expectInk(water(), afterRed.size(), inkOfColour(blue), "the blue stroke");
   key(SDLK_z, KMOD_LCTRL);
   frame();
   EXPECT_TRUE(test::sameBits(water(), afterRed)) << "the blue stroke undone";
   for (const Pigment& p : water().pigment)
-    ASSERT_TRUE(samePigment(p, brushPigment(red))) << "no blue left";
+    ASSERT_TRUE(samePigment(p, inkOfColour(red))) << "no blue left";
   key(SDLK_y, KMOD_LCTRL);
   frame();
   app().sim().requestSteps(2);

@@ -88,6 +88,45 @@ TEST(CliReplay, AHistoryEditedByHandIsRefusedWithTheEventNamedOrDoesNotMatch) {
   }
 }
 
+// Inks and drying replay bit for bit: a blue and a yellow drop run together and bleed, a
+// clear one apart, drying on from the start; then a re-flow under other rates.
+TEST(CliReplay, APaintingWithInksAndDryingReplaysToItsSavedWaterAndStain) {
+  TempDir dir;
+  test::CommandResult r = runCli("new --width 320 --height 160 -o " + dir.file("empty.json"), dir);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  writeText(dir.file("inks.json"),
+            edited(readText(dir.file("empty.json")), "\"params\"", "\"cohesion\"",
+                   "\"bleed\": 2, \"drying\": 0.2, \"cohesion\""));
+  writeText(dir.file("script.json"), R"({"samples": [
+      {"step": 0, "x": 100, "y": 80, "mode": "drop", "particles": 80, "color": "#2060C0"},
+      {"step": 10, "x": 118, "y": 80, "mode": "drop", "particles": 80, "color": "#F0D020"},
+      {"step": 20, "x": 240, "y": 80, "mode": "drop", "particles": 40}]})");
+  r = runCli("simulate " + dir.file("inks.json") + " --steps 150 --brush " +
+                 dir.file("script.json") + " -o " + dir.file("painted.json"),
+             dir);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  Document d;
+  std::string error;
+  ASSERT_TRUE(loadDocument(dir.file("painted.json"), d, error)) << error;
+  ASSERT_FALSE(d.painting.water.stain.empty()) << "some ink dried";
+  ASSERT_TRUE(anyPigment(d.painting.water)) << "and some is still wet";
+  r = runCli("replay " + dir.file("painted.json") + " --check", dir);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find(R"("matches_saved":true)"), std::string::npos) << r.out;
+  // The same gestures drying faster: less water, more stain, and that replays too.
+  writeText(dir.file("rates.json"), R"({"drying": 0.6})");
+  r = runCli("replay " + dir.file("painted.json") + " --params " + dir.file("rates.json") + " -o " +
+                 dir.file("faster.json"),
+             dir);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  Document faster;
+  ASSERT_TRUE(loadDocument(dir.file("faster.json"), faster, error)) << error;
+  EXPECT_LT(faster.painting.water.size(), d.painting.water.size());
+  EXPECT_GT(faster.painting.water.stain.size(), d.painting.water.stain.size());
+  r = runCli("replay " + dir.file("faster.json") + " --check", dir);
+  EXPECT_NE(r.out.find(R"("matches_saved":true)"), std::string::npos) << r.out << r.err;
+}
+
 TEST(CliReplay, AReflowUnderAnotherD2IsANewDifferentPaintingAndTheOldStays) {
   TempDir dir;
   const std::string painted = makeScriptedPainting(dir);

@@ -257,6 +257,9 @@ TEST(Inks, ColoursTurnIntoInksAndBack) {
   EXPECT_NEAR(back.g, c.g, 1e-6);
   EXPECT_NEAR(back.b, c.b, 1e-6);
   EXPECT_TRUE(isClear(inkOfColour(Rgb{1, 1, 1})));
+  const Pigment white = inkOfColour(Rgb{1, 1, 1});
+  EXPECT_TRUE(test::sameBitsOf(std::vector<Pigment>{white}, std::vector<Pigment>{Pigment::Zero()}))
+      << "+0, not -0: clear water is Pigment::Zero() bit for bit, as files read it";
   EXPECT_EQ(hexColour(*parseHexColour("#20a0FF")), "#20A0FF");
   for (const char* bad : {"20A0FF", "#20A0F", "#20A0FG", "#20A0FF0", ""})
     EXPECT_FALSE(parseHexColour(bad)) << bad;

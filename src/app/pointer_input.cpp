@@ -33,10 +33,6 @@ std::size_t dropCount(double seconds, const BrushSettings& brush, const Params& 
       1, static_cast<std::size_t>(std::round(share * static_cast<double>(cap))));
 }
 
-Pigment brushPigment(const Rgb& ink) {
-  return inkOfColour(ink) + 0.0;  // -0 + 0 is +0; every other value is unchanged
-}
-
 // The samples in scratch_, on the grid and at every symmetric position, to the simulation.
 // The one place every sample passes: a Paint sample lays water of the brush's colour.
 void PointerInput::handOver(PointerId id, const Pointer& p, SimThread& sim) {
@@ -54,7 +50,7 @@ bool PointerInput::down(PointerId id, const Vec2& canvasPoint, const BrushSettin
   if (has(id)) up(id, sim, seconds);
   const BrushMode mode = brushModeOf(brush.tool);
   auto [it, inserted] =
-      pointers_.emplace(id, Pointer{brush, params, brushPigment(brush.ink),
+      pointers_.emplace(id, Pointer{brush, params, inkOfColour(brush.ink),
                                     StrokeSampler(mode, brush.radius, paintSpacing(brush, params)),
                                     canvasPoint, seconds});
   Pointer& p = it->second;

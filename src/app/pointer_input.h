@@ -22,12 +22,6 @@ inline constexpr PointerId kMousePointer = std::numeric_limits<PointerId>::min()
 inline constexpr double kDropGrowSeconds = 1.5;
 std::size_t dropCount(double seconds, const BrushSettings& brush, const Params& params);
 
-// The pigment of the water a brush of colour `ink` lays (Paint, Dropper, beaded lines):
-// model/ink.h's inkOfColour, with a channel of no absorbance written +0 (the logarithm of
-// a full channel is -0): clear water is Pigment::Zero() bit for bit, as the file reader and
-// every other clear particle have it.
-Pigment brushPigment(const Rgb& ink);
-
 class PointerInput {
  public:
   // True when this pointer starts a stroke of the painting (no other pointer was down).
@@ -57,7 +51,7 @@ class PointerInput {
   struct Pointer {
     BrushSettings brush;
     Params params;
-    Pigment pigment;  // brushPigment(brush.ink): what its Paint samples lay
+    Pigment pigment;  // inkOfColour(brush.ink): what its Paint samples lay
     StrokeSampler sampler;
     Vec2 last;               // the needle's last sample
     double downSeconds = 0;  // the dropper's press

@@ -22,8 +22,10 @@ namespace wp {
 inline constexpr float kDeepestInkLevel = 1.0f / 255.0f;
 
 inline Pigment inkOfColour(const Rgb& c) {
+  // 0 - ln(c), not -ln(c): a full channel is +0, so clear water is Pigment::Zero() bit for
+  // bit, as the file reader and every other clear particle have it.
   auto absorb = [](float v) {
-    return -std::log(static_cast<double>(std::clamp(v, kDeepestInkLevel, 1.0f)));
+    return 0.0 - std::log(static_cast<double>(std::clamp(v, kDeepestInkLevel, 1.0f)));
   };
   return Pigment(absorb(c.r), absorb(c.g), absorb(c.b));
 }

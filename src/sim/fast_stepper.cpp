@@ -174,8 +174,7 @@ std::size_t FastStepper::workspaceBytes() const {
          capacityBytes(regionTail_) + capacityBytes(scratch_) + capacityBytes(sweepCells_) +
          capacityBytes(homeCell_) + capacityBytes(overflowNext_) + capacityBytes(overflowPrev_) +
          capacityBytes(candidates_) + capacityBytes(entries_) + capacityBytes(cellStart_) +
-         capacityBytes(pairList_) + capacityBytes(bodyPairs_.start) +
-         capacityBytes(bodyPairs_.other);
+         capacityBytes(pairList_);
 }
 
 // Phase 1, S1–S8: which pairs must be visited depends on S8's range (Params::cohesion).
@@ -670,65 +669,60 @@ void FastStepper::splitPhase(Particles& water, const Params& params) {
       grid, n, [&](std::size_t i) -> const Vec2& { return water.position[i]; },
       [&](std::size_t i) { return water.region[i]; }, entries_, cellStart_, scratch_);
 
-  // Every pair of one region closer than d2 (computed exactly as the reference does it;
-  // distance() is symmetric to the bit) joins two parts. The order of joins does not
+  // Every pair of one region closer than d2 joins two parts. The order of joins does not
   // change the parts, so cells are walked in memory order: each cell against itself and
   // its four neighbours ahead (right, and the three below), so each pair is seen once.
   // With inks to bleed or water drying, every such pair is listed instead, for the ink
   // step (sim/ink.h), which splits the regions itself.
   const bool ink = inkStepActs(water, params);
   parts_.reset(ink ? 0 : n);
-  pairList_.clear();
-  auto join = [&](const Entry& a, const Entry& b) {
-    const Vec2 pa(a.x, a.y), pb(b.x, b.y);
-    if (a.region != b.region || !(squaredDistance(pa, pb) < near2)) return;
-    if (ink) {
-      if (distance(pa, pb) < d2) {
-        const std::uint32_t lo = std::min(a.index, b.index), hi = std::max(a.index, b.index);
-        pairList_.push_back(std::uint64_t{lo} << 32 | hi);
-      }
-      return;
-    }
-    const std::uint32_t ra = parts_.find(a.index), rb = parts_.find(b.index);
-    if (ra != rb && distance(pa, pb) < d2) parts_.joinRoots(ra, rb);
-  };
-  for (std::uint32_t y = 0; y < grid.h; ++y) {
-    for (std::uint32_t x = 0; x < grid.w; ++x) {
-      const std::uint32_t c = y * grid.w + x;
-      const std::uint32_t begin = cellStart_[c], end = cellStart_[c + 1];
-      for (std::uint32_t e = begin; e < end; ++e) {
-        for (std::uint32_t f = e + 1; f < end; ++f) join(entries_[e], entries_[f]);
-      }
-      auto against = [&](std::uint32_t other) {
+  pairList_.clear();  // BodyPairs: in the order found
+  // Each cell against itself and its four neighbours ahead, calling visit(a, b) for every
+  // pair of one region closer than d2 (computed exactly as the reference does it;
+  // distance() is symmetric to the bit).
+  auto walk = [&](auto visit) {
+    auto pair = [&](const Entry& a, const Entry& b) {
+      const Vec2 pa(a.x, a.y), pb(b.x, b.y);
+      if (a.region != b.region || !(squaredDistance(pa, pb) < near2)) return;
+      visit(a, b, pa, pb);
+    };
+    for (std::uint32_t y = 0; y < grid.h; ++y) {
+      for (std::uint32_t x = 0; x < grid.w; ++x) {
+        const std::uint32_t c = y * grid.w + x;
+        const std::uint32_t begin = cellStart_[c], end = cellStart_[c + 1];
         for (std::uint32_t e = begin; e < end; ++e) {
-          for (std::uint32_t f = cellStart_[other]; f < cellStart_[other + 1]; ++f) {
-            join(entries_[e], entries_[f]);
-          }
+          for (std::uint32_t f = e + 1; f < end; ++f) pair(entries_[e], entries_[f]);
         }
-      };
-      if (x + 1 < grid.w) against(c + 1);
-      if (y + 1 < grid.h) {
-        if (x > 0) against(c + grid.w - 1);
-        against(c + grid.w);
-        if (x + 1 < grid.w) against(c + grid.w + 1);
+        auto against = [&](std::uint32_t other) {
+          for (std::uint32_t e = begin; e < end; ++e) {
+            for (std::uint32_t f = cellStart_[other]; f < cellStart_[other + 1]; ++f) {
+              pair(entries_[e], entries_[f]);
+            }
+          }
+        };
+        if (x + 1 < grid.w) against(c + 1);
+        if (y + 1 < grid.h) {
+          if (x > 0) against(c + grid.w - 1);
+          against(c + grid.w);
+          if (x + 1 < grid.w) against(c + grid.w + 1);
+        }
       }
     }
+  };
+  if (ink) {
+    walk([&](const Entry& a, const Entry& b, const Vec2& pa, const Vec2& pb) {
+      if (!(distance(pa, pb) < d2)) return;
+      const std::uint32_t lo = std::min(a.index, b.index), hi = std::max(a.index, b.index);
+      pairList_.push_back(std::uint64_t{lo} << 32 | hi);
+    });
+  } else {
+    walk([&](const Entry& a, const Entry& b, const Vec2& pa, const Vec2& pb) {
+      const std::uint32_t ra = parts_.find(a.index), rb = parts_.find(b.index);
+      if (ra != rb && distance(pa, pb) < d2) parts_.joinRoots(ra, rb);
+    });
   }
   if (ink) {
-    // The pairs by their first particle (a counting sort), each one's others ascending:
-    // the reference's order.
-    bodyPairs_.other.resize(pairList_.size());
-    countingSort(
-        pairList_.size(), n, [&](std::size_t k) { return pairList_[k] >> 32; },
-        [&](std::uint32_t slot, std::size_t k) {
-          bodyPairs_.other[slot] = static_cast<std::uint32_t>(pairList_[k]);
-        },
-        bodyPairs_.start, scratch_);
-    for (std::size_t i = 0; i < n; ++i) {
-      std::sort(bodyPairs_.other.begin() + bodyPairs_.start[i],
-                bodyPairs_.other.begin() + bodyPairs_.start[i + 1]);
-    }
-    inkStep(water, params, bodyPairs_);
+    inkStep(water, params, pairList_);
     return;
   }
   for (std::uint32_t i = 0; i < n; ++i) water.region[i] = parts_.find(i);

@@ -85,9 +85,7 @@ class FastStepper final : public Stepper {
   std::vector<std::uint32_t> cellStart_;
   // Phase 3.
   DisjointSets parts_;  // each region's connected parts under d2
-  // Phase 3 with inks: the pairs found (first << 32 | second), then as the ink step takes them.
-  std::vector<std::uint64_t> pairList_;
-  BodyPairs bodyPairs_;
+  BodyPairs pairList_;  // phase 3 with inks: the pairs found, for the ink step
 };
 
 }  // namespace wp

@@ -5,6 +5,7 @@
 #include "sim/spring.h"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstddef>
@@ -16,7 +17,7 @@ namespace {
 // coffee ring): a particle that dries lays its own pigment and this many times its wet
 // neighbours' mean pigment more, drawn from them. A drop's remaining ink then thins as
 // (water left)^kRimDraw while its rim shrinks, so its stain's density grows with the
-// radius as r^(2 kRimDraw): at 0.5 the ring (0.7 to 1.1 of the radius) is about 2.5 times
+// radius as r^(2 kRimDraw): at 0.5 the ring (0.7 to 1.1 of the radius) is about 3 times
 // as dense as the middle (within 0.5; docs/method.md, "Drying").
 constexpr double kRimDraw = 0.5;
 
@@ -35,19 +36,60 @@ double dryingDraw(const Vec2& p, std::uint64_t step) {
   return static_cast<double>(h >> 11) * 0x1.0p-53;
 }
 
-// Each pair of `pairs` in order: the two pigments move towards each other by `share` of
-// their difference. share <= 0.5 keeps both between them, hence >= 0; the sum is kept.
-void bleed(std::vector<Pigment>& ink, const BodyPairs& pairs, double share) {
-  const std::size_t n = ink.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::uint32_t k = pairs.start[i]; k < pairs.start[i + 1]; ++k) {
-      Pigment& a = ink[i];
-      Pigment& b = ink[pairs.other[k]];
-      const Pigment move = share * (b - a);
-      a += move;
-      b -= move;
-    }
+// Exchanges of pigment are summed in fixed point, 2^-40 of a unit, in 64-bit integers:
+// integer sums do not depend on their order, so the ink step's result is the same bits
+// however the pairs are listed, and what one particle gives another takes exactly.
+// Pigments are at most kMaxPigment-like sizes (1e6 · 2^40 < 2^63), and a particle gives
+// at most half of its own in a step.
+constexpr double kFixed = 0x1.0p40;
+using FixedInk = std::array<std::int64_t, 3>;
+
+// `amount` (>= 0 or not) in fixed point, rounded towards zero: never more than it is.
+FixedInk toFixed(const Pigment& amount) {
+  return {static_cast<std::int64_t>(amount[0] * kFixed),
+          static_cast<std::int64_t>(amount[1] * kFixed),
+          static_cast<std::int64_t>(amount[2] * kFixed)};
+}
+
+void add(FixedInk& to, const FixedInk& v) {
+  for (int c = 0; c < 3; ++c) to[c] += v[c];
+}
+void subtract(FixedInk& from, const FixedInk& v) {
+  for (int c = 0; c < 3; ++c) from[c] -= v[c];
+}
+
+// `ink` changed by `change` (fixed point), never below 0 (rounding could take a last bit).
+void applyChange(Pigment& ink, const FixedInk& change) {
+  for (int c = 0; c < 3; ++c) {
+    if (change[c] != 0) ink[c] = std::max(0.0, ink[c] + static_cast<double>(change[c]) / kFixed);
   }
+}
+
+std::uint32_t first(std::uint64_t pair) {
+  return static_cast<std::uint32_t>(pair >> 32);
+}
+std::uint32_t second(std::uint64_t pair) {
+  return static_cast<std::uint32_t>(pair);
+}
+
+// Bleed: each pair moves its two pigments towards each other by share_ij of their
+// difference, share_ij = `share` / the larger of the two particles' neighbour counts
+// (`degree`), all from the pigments before the step's bleed. A particle's shares add up to
+// at most `share` <= 1/2, so it moves at most half way to its neighbours' mean and stays
+// >= 0; two particles alone close their difference by 2 `share` a step.
+void bleed(std::vector<Pigment>& ink, const BodyPairs& pairs,
+           const std::vector<std::uint32_t>& degree, double share) {
+  const std::size_t n = ink.size();
+  std::vector<double> shareOf(n);  // share / degree: a pair's is the smaller of its two
+  for (std::size_t i = 0; i < n; ++i) shareOf[i] = degree[i] ? share / degree[i] : 0.0;
+  std::vector<FixedInk> change(n, FixedInk{0, 0, 0});
+  for (const std::uint64_t pair : pairs) {
+    const std::uint32_t i = first(pair), j = second(pair);
+    const FixedInk move = toFixed(std::min(shareOf[i], shareOf[j]) * (ink[j] - ink[i]));
+    add(change[i], move);  // from j to i
+    subtract(change[j], move);
+  }
+  for (std::size_t i = 0; i < n; ++i) applyChange(ink[i], change[i]);
 }
 
 // Which particles dry this step, into `dries`; returns how many. Each body (the particles
@@ -60,10 +102,7 @@ std::size_t chooseDrying(const Particles& water, const Params& params, const Bod
                          std::vector<char>& dries, std::vector<Vec2>& at) {
   const std::size_t n = water.size();
   DisjointSets bodies(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::uint32_t k = pairs.start[i]; k < pairs.start[i + 1]; ++k)
-      bodies.unite(static_cast<std::uint32_t>(i), pairs.other[k]);
-  }
+  for (const std::uint64_t pair : pairs) bodies.unite(first(pair), second(pair));
   std::vector<RegionId> body(n);
   for (std::size_t i = 0; i < n; ++i) body[i] = bodies.find(static_cast<std::uint32_t>(i));
   const std::uint32_t count = canonicalLabels(body, body);
@@ -109,29 +148,37 @@ std::size_t chooseDrying(const Particles& water, const Params& params, const Bod
 }
 
 // The pigment of the particles that dry into the stain, each at its place on the rim (`at`),
-// with as much again as kRimDraw times its neighbours' mean pigment, drawn from each of the
-// neighbours that do not dry in equal shares (pairs in order).
+// with as much again as kRimDraw times its wet neighbours' mean pigment, drawn from them:
+// across each pair of a drying particle and a wet one, kRimDraw / the larger of the drying
+// one's wet neighbours and the wet one's drying neighbours, of the wet one's pigment (so a
+// wet particle gives at most kRimDraw of its own in all).
 void drawIntoStain(Particles& water, const BodyPairs& pairs, const std::vector<char>& dries,
                    const std::vector<Vec2>& at) {
   const std::size_t n = water.size();
-  std::vector<std::uint32_t> wet(n, 0);  // a drying particle's neighbours that stay water
-  auto eachCrossingPair = [&](auto fn) {
-    for (std::size_t i = 0; i < n; ++i) {
-      for (std::uint32_t k = pairs.start[i]; k < pairs.start[i + 1]; ++k) {
-        const std::uint32_t j = pairs.other[k];
-        if (dries[i] != dries[j]) fn(dries[i] ? i : j, dries[i] ? j : i);
-      }
-    }
+  std::vector<std::uint32_t> across(n, 0);  // neighbours on the other side: wet or drying
+  auto crossing = [&](std::uint64_t pair, auto fn) {
+    const std::uint32_t i = first(pair), j = second(pair);
+    if (dries[i] != dries[j]) fn(dries[i] ? i : j, dries[i] ? j : i);
   };
-  eachCrossingPair([&](std::size_t to, std::size_t) { ++wet[to]; });
-  std::vector<Pigment> laid(water.pigment);
-  eachCrossingPair([&](std::size_t to, std::size_t from) {
-    const Pigment drawn = (kRimDraw / wet[to]) * water.pigment[from];
-    laid[to] += drawn;
-    water.pigment[from] -= drawn;
-  });
+  for (const std::uint64_t pair : pairs) {
+    crossing(pair, [&](std::uint32_t to, std::uint32_t from) {
+      ++across[to];
+      ++across[from];
+    });
+  }
+  std::vector<FixedInk> change(n, FixedInk{0, 0, 0});
+  for (const std::uint64_t pair : pairs) {
+    crossing(pair, [&](std::uint32_t to, std::uint32_t from) {
+      const FixedInk drawn =
+          toFixed((kRimDraw / std::max(across[to], across[from])) * water.pigment[from]);
+      add(change[to], drawn);
+      subtract(change[from], drawn);
+    });
+  }
   for (std::size_t i = 0; i < n; ++i) {
-    if (dries[i] && !isClear(laid[i])) water.stain.add(at[i], laid[i]);
+    Pigment laid = water.pigment[i];
+    applyChange(dries[i] ? laid : water.pigment[i], change[i]);
+    if (dries[i] && !isClear(laid)) water.stain.add(at[i], laid);
   }
 }
 
@@ -147,32 +194,35 @@ bool inkStepActs(const Particles& water, const Params& params) {
 }
 
 void inkStep(Particles& water, const Params& params, const BodyPairs& pairs) {
-  std::vector<Vec2> laidAt;
   const std::size_t n = water.size();
   const bool inked = anyPigment(water);
-  if (inked && params.bleed > 0) {
-    bleed(water.pigment, pairs, 0.5 * (1.0 - std::exp(-params.bleed * params.interval)));
-  }
-
-  std::vector<char> dries(n, 0);
+  // Which particles dry depends on the positions and the pairs only, not on the pigment.
+  std::vector<char> dries;
+  std::vector<Vec2> laidAt;
+  std::size_t dried = 0;
   if (params.drying > 0) {
-    const std::size_t dried = chooseDrying(water, params, pairs, dries, laidAt);
-    if (dried > 0 && inked) drawIntoStain(water, pairs, dries, laidAt);
+    dries.assign(n, 0);
+    dried = chooseDrying(water, params, pairs, dries, laidAt);
     ++water.stain.dryingSteps;
   }
-
-  // Phase 3 on what is left: each region's connected parts under the pairs between
-  // particles that are still water.
+  // One pass over the pairs: each particle's neighbours (for bleed), and phase 3's joins of
+  // the pairs between particles that are still water.
+  const bool bleeding = inked && params.bleed > 0;
+  std::vector<std::uint32_t> degree(bleeding ? n : 0, 0);
   DisjointSets parts(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (dries[i]) continue;
-    for (std::uint32_t k = pairs.start[i]; k < pairs.start[i + 1]; ++k) {
-      const std::uint32_t j = pairs.other[k];
-      if (!dries[j]) parts.unite(static_cast<std::uint32_t>(i), j);
+  for (const std::uint64_t pair : pairs) {
+    const std::uint32_t i = first(pair), j = second(pair);
+    if (bleeding) {
+      ++degree[i];
+      ++degree[j];
     }
+    if (dried == 0 || (!dries[i] && !dries[j])) parts.unite(i, j);
   }
+  if (bleeding)
+    bleed(water.pigment, pairs, degree, 0.5 * (1.0 - std::exp(-params.bleed * params.interval)));
+  if (dried > 0 && inked) drawIntoStain(water, pairs, dries, laidAt);
   for (std::size_t i = 0; i < n; ++i) water.region[i] = parts.find(static_cast<std::uint32_t>(i));
-  water.keepIf([&](std::size_t i) { return !dries[i]; });
+  if (dried > 0) water.keepIf([&](std::size_t i) { return !dries[i]; });
   canonicalizeRegions(water.region);
 }
 

@@ -11,13 +11,11 @@
 
 namespace wp {
 
-// The pairs of one region closer than d2 after phase 2, the ones phase 3 joins: for each
-// particle i, other[start[i]] .. other[start[i + 1]] are the j > i of such pairs, ascending.
-// Both steppers build the same lists, so everything computed from them is the same bits.
-struct BodyPairs {
-  std::vector<std::uint32_t> start;  // n + 1 entries
-  std::vector<std::uint32_t> other;
-};
+// The pairs of one region closer than d2 after phase 2, the ones phase 3 joins, each once
+// as first << 32 | second, in any order: everything the ink step computes from them is
+// the same bits whatever their order (exchanges are summed in fixed point, sim/ink.cpp), so
+// each stepper lists them as it finds them.
+using BodyPairs = std::vector<std::uint64_t>;
 
 // True when the ink step has anything to do: pigment to bleed, or water to dry.
 bool inkStepActs(const Particles& water, const Params& params);
@@ -31,8 +29,8 @@ void inkStep(Particles& water, const Params& params, const BodyPairs& pairs);
 // "Dry now": all the water dried at once, its pigment laid into the stain where it lies.
 void dryAll(Particles& water);
 
-// What one particle of a region that dries loses to the air each step, at most: the chance
-// that it dries in that step when it has no neighbour (docs/method.md, "Drying").
+// The chance that a particle on a body's rim dries in one step, 1 - exp(-drying * dt)
+// (docs/method.md, "Drying").
 double dryingChance(const Params& params);
 
 }  // namespace wp

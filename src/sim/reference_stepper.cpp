@@ -64,15 +64,13 @@ void referenceSplitPhase(Particles& water, const Params& params) {
   const std::size_t n = water.size();
   if (inkStepActs(water, params)) {  // the same pairs, handed to the ink step (sim/ink.h)
     BodyPairs pairs;
-    pairs.start.push_back(0);
     for (std::size_t i = 0; i < n; ++i) {
       for (std::size_t j = i + 1; j < n; ++j) {
         if (water.region[i] == water.region[j] &&
             distance(water.position[i], water.position[j]) < params.secondActionDistance) {
-          pairs.other.push_back(static_cast<std::uint32_t>(j));
+          pairs.push_back(std::uint64_t{i} << 32 | j);
         }
       }
-      pairs.start.push_back(static_cast<std::uint32_t>(pairs.other.size()));
     }
     inkStep(water, params, pairs);
     return;
