@@ -799,7 +799,8 @@ void buildStainSplats(const Stain& stain, const SplatSizes& sizes, float texelsP
                       std::vector<FieldSplat>& dots, std::vector<InkSplat>& inks) {
   dots.clear();
   inks.clear();
-  const float radius = std::max(sizes.particleSupport(), 1.5f / std::max(texelsPerUnit, 1e-6f));
+  const float radius =
+      std::max(kStainSpread * sizes.particleSupport(), 1.5f / std::max(texelsPerUnit, 1e-6f));
   const float weight = sizes.particleVolume() * 4.0f / (3.14159265f * radius * radius);
   const std::size_t n = std::min(stain.position.size(), stain.pigment.size());
   dots.reserve(n);

@@ -313,10 +313,15 @@ void buildSplats(const SplatSizes& sizes, FrameWater& water);
 // water.inks when `inked` is false.
 void buildSplatInks(const std::vector<Pigment>& pigment, bool inked, FrameWater& water);
 
+// How far a stain's dot spreads, in particle supports: a dot is one particle's water dried
+// as a film where the drop's edge passed, and at 1 the dots a drying drop lays (a few units
+// apart, on the rims it shrinks through) showed as separate specks, not a stain.
+inline constexpr float kStainSpread = 2.0f;
+
 // The stain's dots as splats (docs/rendering.md, "Inks"): each a normalised kernel
-// K = 4 / (π R²) · (1 − r² / R²)³ (its integral 1) of radius R = the particle support (at
-// least 1.5 field texels at `texelsPerUnit`, so that no dot falls between texel centres),
-// its weight one particle's water (particleVolume) times K's peak, its ink the dot's
+// K = 4 / (π R²) · (1 − r² / R²)³ (its integral 1) of radius R = kStainSpread particle
+// supports (at least 1.5 field texels at `texelsPerUnit`, so that no dot falls between texel
+// centres), its weight one particle's water (particleVolume) times K's peak, its ink the dot's
 // pigment: summed, S(x) = Σ pigment · v · K(x − p), the absorbance of the ink dried there,
 // about what the water held.
 void buildStainSplats(const Stain& stain, const SplatSizes& sizes, float texelsPerUnit,

@@ -703,32 +703,13 @@ WaterRenderer::WaterRenderer(const ShaderSources& sources, ShadingChoice shading
   glGenVertexArrays(1, &g.splatVao);
   glGenBuffers(1, &g.quadBuffer);
   glGenBuffers(1, &g.splatBuffer);
-  glBindVertexArray(g.splatVao);
+  static_assert(sizeof(FieldSplat) == 5 * sizeof(float), "a splat is five floats");
   const float quad[] = {-1, -1, 1, -1, -1, 1, 1, 1};
   glBindBuffer(GL_ARRAY_BUFFER, g.quadBuffer);
   glBufferData(GL_ARRAY_BUFFER, sizeof quad, quad, GL_STATIC_DRAW);
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
-  glBindBuffer(GL_ARRAY_BUFFER, g.splatBuffer);
-  static_assert(sizeof(FieldSplat) == 5 * sizeof(float), "a splat is five floats");
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(FieldSplat), nullptr);
-  glVertexAttribDivisor(1, 1);
-  glEnableVertexAttribArray(2);
-  glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, sizeof(FieldSplat),
-                        reinterpret_cast<const void*>(4 * sizeof(float)));
-  glVertexAttribDivisor(2, 1);
-  // The inked splats and the stain's dots: the same, and an InkSplat an instance at 3.
-  glGenBuffers(1, &g.splatInkBuffer);
-  glGenBuffers(1, &g.stainBuffer);
-  glGenBuffers(1, &g.stainInkBuffer);
-  glGenVertexArrays(1, &g.splatInkVao);
-  glGenVertexArrays(1, &g.stainVao);
-  static_assert(sizeof(InkSplat) == 3 * sizeof(float), "an ink is three floats");
-  for (const auto& [vao, splats, inks] :
-       {std::tuple{g.splatInkVao, g.splatBuffer, g.splatInkBuffer},
-        std::tuple{g.stainVao, g.stainBuffer, g.stainInkBuffer}}) {
-    glBindVertexArray(vao);
+  // The bound vertex array's quad corners (0) and splats (1, 2: FieldSplat's floats, one an
+  // instance) from `splats`.
+  auto splatAttributes = [&](GLuint splats) {
     glBindBuffer(GL_ARRAY_BUFFER, g.quadBuffer);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
@@ -740,6 +721,21 @@ WaterRenderer::WaterRenderer(const ShaderSources& sources, ShadingChoice shading
     glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, sizeof(FieldSplat),
                           reinterpret_cast<const void*>(4 * sizeof(float)));
     glVertexAttribDivisor(2, 1);
+  };
+  glBindVertexArray(g.splatVao);
+  splatAttributes(g.splatBuffer);
+  // The inked splats and the stain's dots: the same, and an InkSplat an instance at 3.
+  glGenBuffers(1, &g.splatInkBuffer);
+  glGenBuffers(1, &g.stainBuffer);
+  glGenBuffers(1, &g.stainInkBuffer);
+  glGenVertexArrays(1, &g.splatInkVao);
+  glGenVertexArrays(1, &g.stainVao);
+  static_assert(sizeof(InkSplat) == 3 * sizeof(float), "an ink is three floats");
+  for (const auto& [vao, splats, inks] :
+       {std::tuple{g.splatInkVao, g.splatBuffer, g.splatInkBuffer},
+        std::tuple{g.stainVao, g.stainBuffer, g.stainInkBuffer}}) {
+    glBindVertexArray(vao);
+    splatAttributes(splats);
     glBindBuffer(GL_ARRAY_BUFFER, inks);
     glEnableVertexAttribArray(3);
     glVertexAttribPointer(3, 3, GL_FLOAT, GL_FALSE, sizeof(InkSplat), nullptr);
