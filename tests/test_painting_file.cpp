@@ -85,7 +85,7 @@ TEST(PaintingFile, InksStainsAndDryingRoundTripBitForBit) {
   for (std::size_t i = 0; i < p.water.size(); ++i) p.water.pigment[i] = test::someInk(i);
   p.water.pigment[1] = Pigment(5e-324, 1.0 / 3.0, 0.1);
   p.water.stain.add(Vec2(1.5, -2.25), Pigment(0.2, 0.4, 1.0 / 7.0));
-  p.water.stain.add(Vec2(3, 4), Pigment(0, 0, 2));
+  p.water.stain.add(Vec2(3, 4), Pigment(0, 0, 1.5e6));  // a dot may hold more than water
   p.water.stain.dryingSteps = 41;
   p.params.bleed = 0.7;
   p.params.drying = 1.0 / 3.0;
@@ -358,6 +358,10 @@ TEST(PaintingFile, BadFilesAreRefusedWithTheReasonAndChangeNothing) {
            "particles",
            R"({"x": [1, 2], "y": [3, 4], "region": [0, 1], "stain": {"x": [1], "y": [2], "pigment": [1, 1]}})"),
        "particles.stain.pigment: must hold 3 numbers for each of the 1 particles"},
+      {paintingWith(
+           "particles",
+           R"({"x": [1, 2], "y": [3, 4], "region": [0, 1], "stain": {"x": [1], "y": [2], "pigment": [1, 3e6, 1]}})"),
+       "particles.stain.pigment[1]: a pigment must be a finite number from 0 to 2e6"},
       {paintingWith(
            "params",
            R"({"first_action_distance": 12, "second_action_distance": 6, "first_rest_distance": 5, "second_rest_distance": 3, "stiffness": 10, "interval": 0.1, "particle_radius": 2, "bleed": -1})"),

@@ -59,7 +59,7 @@ std::vector<BrushSample> readBrushes(const Json& groups, const std::string& path
       return v;
     };
     // The ink of painted water (version 6), one for the group; clear when absent.
-    const Pigment ink = readPigment(group, here, 1).front();
+    const Pigment ink = readPigment(group, here, 1, kMaxPigment).front();
     for (std::size_t i = 0; i < xy.size(); i += 2) {
       BrushSample b;
       b.mode = *mode;

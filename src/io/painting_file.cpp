@@ -114,7 +114,7 @@ std::vector<double> readCoordinates(const Json& particles, const std::string& pa
 }  // namespace
 
 std::vector<Pigment> readPigment(const Json& object, const std::string& objectPath,
-                                 std::size_t count) {
+                                 std::size_t count, double most) {
   std::vector<Pigment> inks(count, Pigment::Zero());
   if (!object.contains("pigment")) return inks;  // all clear
   const Json& array = arrayField(object, objectPath, "pigment");
@@ -125,8 +125,10 @@ std::vector<Pigment> readPigment(const Json& object, const std::string& objectPa
   }
   for (std::size_t i = 0; i < array.size(); ++i) {
     const double v = number(array[i], at(path, i));
-    if (!(v >= 0 && v <= kMaxPigment))
-      fail(at(path, i), "a pigment must be a finite number from 0 to 1e6");
+    if (!(v >= 0 && v <= most)) {
+      fail(at(path, i), "a pigment must be a finite number from 0 to " +
+                            std::string(most == kMaxPigment ? "1e6" : "2e6"));
+    }
     inks[i / 3][static_cast<Eigen::Index>(i % 3)] = v;
   }
   return inks;
@@ -154,7 +156,7 @@ Particles readParticles(const Json& parent, const std::string& parentPath, const
   for (std::size_t i = 0; i < x.size(); ++i) water.position.emplace_back(x[i], y[i]);
   canonicalLabels(ids, water.region);  // first appearance order, as the format promises
   assert(isCanonical(water.region));
-  water.pigment = readPigment(j, path, x.size());
+  water.pigment = readPigment(j, path, x.size(), kMaxPigment);
   if (j.contains("stain")) {
     const Json& stain = objectField(j, path, "stain");
     const std::string stainPath = join(path, "stain");
@@ -164,7 +166,7 @@ Particles readParticles(const Json& parent, const std::string& parentPath, const
       fail(stainPath, "x and y must have equal lengths, but have " + std::to_string(sx.size()) +
                           " and " + std::to_string(sy.size()));
     }
-    const std::vector<Pigment> inks = readPigment(stain, stainPath, sx.size());
+    const std::vector<Pigment> inks = readPigment(stain, stainPath, sx.size(), kMaxStainPigment);
     for (std::size_t i = 0; i < sx.size(); ++i) water.stain.add(Vec2(sx[i], sy[i]), inks[i]);
     if (stain.contains("drying_steps")) {
       water.stain.dryingSteps = static_cast<std::uint64_t>(integerField(

@@ -34,6 +34,9 @@ inline constexpr double kMaxCanvasCoordinate = 1e9;
 // A channel of a particle's pigment (absorbance per unit thickness; black ink is about 5.5):
 // far beyond any ink, small enough that sums over a painting's particles stay finite.
 inline constexpr double kMaxPigment = 1e6;
+// A stain's dot: what a drying particle lays is its own pigment and at most half of its
+// neighbours' mean (sim/ink.cpp), so at most 1.5 kMaxPigment: a stain saved always reopens.
+inline constexpr double kMaxStainPigment = 2 * kMaxPigment;
 
 // Pictures (seeded, imported, or under the water), checked from the header before a pixel
 // is decoded (io/picture.h): a side, the pixels (100 megapixels: 400 MB as RGBA), and the

@@ -27,9 +27,10 @@ Params readParams(const json_fields::Json& parent, const std::string& parentPath
                   std::int64_t version);
 Particles readParticles(const json_fields::Json& parent, const std::string& parentPath,
                         const char* key);
-// `object.pigment`, 3 numbers for each of `count` particles, or all clear when absent.
+// `object.pigment`, 3 numbers from 0 to `most` for each of `count` particles, or all clear
+// when absent.
 std::vector<Pigment> readPigment(const json_fields::Json& object, const std::string& objectPath,
-                                 std::size_t count);
+                                 std::size_t count, double most);
 void appendParams(std::string& out, const Params& params);
 // "pigment": [r, g, b, r, g, b, ...]
 void appendPigment(std::string& out, const std::vector<Pigment>& inks);
