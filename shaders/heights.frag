@@ -10,6 +10,8 @@ out float fragHeight;
 // WaterField's, defined by the renderer from water_field.h.
 const float kThreshold = K_THRESHOLD;
 const float kContactSlope = K_CONTACT_SLOPE;
+const float kSpreadHeight = K_SPREAD_HEIGHT;
+const float kPoolTop = K_POOL_TOP;
 
 ivec2 clampToField(ivec2 p) {
   return clamp(p, ivec2(0), textureSize(uField, 0) - 1);
@@ -20,8 +22,10 @@ float fieldAt(ivec2 p) {
 
 float waterHeight(float f, float fh, float edge, float cap) {
   float w = min((sqrt(sqrt(f)) - edge) / (1.0 - edge), 1.0);
-  float h = fh / f * sqrt(max(w, 0.0)) / cap;
-  return cap * h / sqrt(1.0 + h * h);
+  float mean = fh / f / cap;
+  float h = mean * sqrt(max(w, 0.0));
+  float top = 1.0 - (1.0 - kPoolTop) * clamp((mean - 1.0) * (1.0 / (kSpreadHeight - 1.0)), 0.0, 1.0);  // poolShare
+  return cap * top * h / sqrt(1.0 + h * h);
 }
 
 // The signed height at p: inside the water, its height, no steeper than kContactSlope

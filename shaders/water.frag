@@ -23,6 +23,7 @@ uniform vec3 uSheetColor;
 uniform float uTexture;      // grain strength, 0 to 1
 uniform float uBend;         // framebuffer pixels the sheet is displaced by under a full height
 uniform float uHeightSlope;  // the slope of the surface per unit of its encoded height a pixel
+uniform vec2 uLightFlat;     // towards the light along the sheet, unit, framebuffer axes (y up)
 #ifdef UNDERLAY
 uniform sampler2D uUnderlay;  // the image under the water
 uniform float uUnderlayLod;
@@ -49,6 +50,10 @@ out vec4 fragColor;
 
 // The encoding of WaterField::shaded (water_field.h's, defined by the renderer).
 const float kSheetGainRange = K_SHEET_GAIN_RANGE;
+const float kKneeByte = K_GAIN_KNEE / K_SHEET_GAIN_RANGE;  // where the coarser steps begin
+vec3 decodeGain(vec3 v) {
+  return kSheetGainRange * min(v, vec3(kKneeByte)) + K_GAIN_ABOVE_KNEE * max(v - kKneeByte, 0.0);
+}
 
 #ifdef SHEET_ONLY
 vec3 sheet(vec2 p) {
@@ -83,7 +88,7 @@ void main() {
   vec2 change = vec2(dFdx(s.r), dFdy(s.r));
   float inside = (s.r - 0.5) / max(abs(change.x) + abs(change.y), 1e-5);
   float mask = clamp(inside + 0.5, 0.0, 1.0);
-  vec3 gain = kSheetGainRange * s.gba;  // outside the water, the light the shadow leaves
+  vec3 gain = decodeGain(s.gba);  // outside the water, the light the shadow leaves
   // The sheet seen through the water, displaced towards the drop's middle as through a
   // lens, by the surface's slope times its height (none at the edge and outside, where
   // this is the sheet at this pixel). Framebuffer axes: y up. The slope, not the normal's
@@ -94,9 +99,11 @@ void main() {
   ivec2 at = ivec2(clamp(vPixel + bend, vec2(0.0), vec2(textureSize(uSheet, 0) - 1)));
   vec3 seen = texelFetch(uSheet, at, 0).rgb;
   // The contact line: the surface at its steepest, a thin line fading inwards over a few
-  // pixels, as dark as the rim is (dark away from the light, faint towards it, where the
-  // sky's light is added).
-  float rimDark = clamp(0.62 - 0.55 * dot(gain, vec3(1.0 / 3.0)), 0.06, 0.46);
+  // pixels, dark on the rim away from the light (where the height rises towards the light:
+  // it refracts the dim room beyond) and faint on the rim facing it, whatever the drop's
+  // size on screen: a drop a few pixels across is a dark far edge and its glint.
+  float facing = dot(change, uLightFlat) / max(abs(change.x) + abs(change.y), 1e-5);
+  float rimDark = 0.06 + 0.42 * smoothstep(-0.3, 0.7, facing);
   float line = 1.0 - rimDark * (1.0 - clamp(inside * 0.4, 0.0, 1.0));
   vec3 water = seen * gain * line;
 #if defined(WHOLE_FRAME)

@@ -7,6 +7,7 @@
 #include "render/looks.h"
 #include "render/offscreen_gl.h"
 #include "render/render_image.h"
+#include "render/water_field.h"
 #include "render/water_renderer.h"
 #include "render_scenes.h"
 #include "test_util.h"
@@ -343,6 +344,132 @@ TEST_F(Render, TheContactShadowFallsAwayFromTheLight) {
   }
   EXPECT_EQ(last, 0) << "the shadow ends";
   EXPECT_GE(fade, 3);
+}
+
+// With WATERPAINT_RENDER_PICTURES set to a folder, the picture is written there as NAME.png
+// (to look at; the tests check pixels).
+void keep(const Image& image, const std::string& name) {
+  if (const char* folder = std::getenv("WATERPAINT_RENDER_PICTURES")) {
+    std::string error;
+    EXPECT_TRUE(writePng(image, std::string(folder) + "/" + name + ".png", error)) << error;
+  }
+}
+
+// The sky the water mirrors (docs/rendering.md, "Optics"). A drop's interior (out to 0.6 of
+// its drawn radius) against the sheet just outside it (1.25 to 1.6 radii), by the mean of
+// red, green and blue: what scripts/render-looks measures on the leaf scene and the photo.
+double interiorOverSheet(const Image& image, double cx, double cy, double radius) {
+  double inner = 0, ring = 0;
+  int innerCount = 0, ringCount = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const double d = std::hypot(x + 0.5 - cx, y + 0.5 - cy);
+      const double v = brightness(image, x, y) / 3.0;
+      if (d <= 0.6 * radius) {
+        inner += v;
+        ++innerCount;
+      } else if (d >= 1.25 * radius && d <= 1.6 * radius) {
+        ring += v;
+        ++ringCount;
+      }
+    }
+  return (inner / innerCount) / (ring / ringCount) - 1;
+}
+
+// Drops of 40 to 400 particles, one canvas unit a pixel, on `sheet`: the median of their
+// interiors over the sheet beside them.
+double medianDropBrightening(const Rgb& sheet) {
+  constexpr int kWide = 560, kTall = 200;
+  Document doc;
+  doc.painting.canvas = {kWide, kTall};
+  doc.sheet.color = sheet;
+  doc.render.specular = 0;  // the highlight is a point of its own, not the sky's veil
+  struct Spot {
+    double x, y, r;
+  };
+  std::vector<Spot> spots;
+  double x = 20;
+  for (int n : {40, 70, 100, 150, 200, 300, 400}) {
+    const double r = doc.render.dropSize * doc.painting.params.particleRadius * std::sqrt(n);
+    spots.push_back({x + 1.7 * r, spots.size() % 2 ? 60.0 : 140.0, r});
+    addDrop(doc.painting.water, spots.back().x, spots.back().y, n,
+            static_cast<RegionId>(spots.size()));
+    x += 1.9 * r;
+  }
+  WaterRenderer renderer;
+  Image image;
+  std::string error;
+  EXPECT_TRUE(renderToImage(renderer, doc, kWide, kTall, image, error)) << error;
+  keep(image, "drops-on-" + std::to_string(static_cast<int>(100 * sheet.g)));
+  std::vector<double> over;
+  for (const Spot& s : spots) over.push_back(interiorOverSheet(image, s.x, s.y, s.r));
+  std::sort(over.begin(), over.end());
+  return over[over.size() / 2];
+}
+
+// Under the default sky the same optics give bright domes on a leaf's green (the photo's
+// drops: 20 % to 69 % brighter than the leaf by this measure, median 41 %) and a faint sheen
+// on the default sheet, near white.
+TEST_F(Render, DropsAreBrightDomesOnALeafAndAFaintSheenOnPaper) {
+  const double green = medianDropBrightening({0.42f, 0.68f, 0.22f});
+  EXPECT_GT(green, 0.20);
+  EXPECT_LT(green, 0.55);
+  const double paper = medianDropBrightening(SheetSettings{}.color);
+  EXPECT_GT(paper, -0.03);
+  EXPECT_LT(paper, 0.12);
+  EXPECT_GT(green, 2 * paper) << "the darker the sheet, the more the sky shows";
+}
+
+// Seen small (zoom 0.5: drops of 1 to 4 particles are 2 to 5 pixels across), a drop is a
+// dark edge on its far side and a glint, never a light blob: its darkest pixel at least 15
+// levels below the sheet there, and over its whole area no lighter than the sheet.
+TEST_F(Render, SmallDropsSeenSmallHaveADarkEdgeAndAreNoLightBlobs) {
+  constexpr int kWide = 400, kTall = 200;
+  Document doc;
+  doc.painting.canvas = {kWide, kTall};
+  struct Spot {
+    double x, y, r;
+  };
+  std::vector<Spot> spots;
+  RegionId region = 0;
+  for (int n = 1; n <= 4; ++n)
+    for (int k = 0; k < 6; ++k) {
+      const double x = 30 + 60 * k + 7 * n, y = 30 + 40 * (n - 1) + 3 * k;
+      addDrop(doc.painting.water, x, y, n, region++, 0.5, 7 + k);
+      spots.push_back(
+          {x, y, doc.render.dropSize * doc.painting.params.particleRadius * std::sqrt(n)});
+    }
+  WaterRenderer renderer;
+  Image image, sheet;
+  std::string error;
+  ASSERT_TRUE(renderToImage(renderer, doc, kWide / 2, kTall / 2, image, error)) << error;
+  Document bare = doc;
+  bare.painting.water = Particles{};
+  ASSERT_TRUE(renderToImage(renderer, bare, kWide / 2, kTall / 2, sheet, error)) << error;
+  keep(image, "small-drops-at-half");
+  for (const Spot& s : spots) {
+    const double cx = s.x / 2, cy = s.y / 2, r = s.r / 2;  // pixels
+    ASSERT_LE(2 * r, 5.0);
+    int darkest = 255 * 3, sheetThere = 0, area = 0, sumDrop = 0, sumSheet = 0;
+    for (int y = static_cast<int>(cy - 4); y <= static_cast<int>(cy + 4); ++y)
+      for (int x = static_cast<int>(cx - 4); x <= static_cast<int>(cx + 4); ++x) {
+        // The drop and its antialiased edge; a drop seen this small is drawn at least
+        // kSmallestDropPixels in radius.
+        if (std::hypot(x + 0.5 - cx, y + 0.5 - cy) > std::max(r, double{kSmallestDropPixels}) + 1)
+          continue;
+        const int b = brightness(image, x, y), b0 = brightness(sheet, x, y);
+        if (b < darkest) {
+          darkest = b;
+          sheetThere = b0;
+        }
+        sumDrop += b;
+        sumSheet += b0;
+        ++area;
+      }
+    EXPECT_LE(darkest / 3.0, sheetThere / 3.0 - 15) << "a drop of " << s.r << " at " << s.x;
+    EXPECT_LE(sumDrop, sumSheet) << "a drop of " << s.r << " at " << s.x << ", " << area
+                                 << " pixels";
+  }
 }
 
 TEST_F(Render, InterpolatesBetweenTheLastTwoSteps) {
@@ -682,15 +809,6 @@ int greenPixels(const Image& image, int x0 = 0, int x1 = kW) {
   return count;
 }
 
-// With WATERPAINT_RENDER_PICTURES set to a folder, the picture is written there as NAME.png
-// (to look at; the tests check pixels).
-void keep(const Image& image, const std::string& name) {
-  if (const char* folder = std::getenv("WATERPAINT_RENDER_PICTURES")) {
-    std::string error;
-    EXPECT_TRUE(writePng(image, std::string(folder) + "/" + name + ".png", error)) << error;
-  }
-}
-
 // A blue drop and a yellow one that touch are one water, its ink mixed in the neck between
 // them: green there (subtractive mixing); kept apart, neither shows a green pixel. Two
 // regions (two drops within reach, each drawn as one), and one region (a pool painted blue
@@ -704,13 +822,17 @@ TEST_F(Render, BlueAndYellowInkMixGreenWhereTheirDropsTouchAndNotApart) {
   addDrop(two.painting.water, 112, 75, 60, 1, 1.5, 2);
   ink(two.painting.water, second, kYellow);
   Document one = smallPainting();
+  // The inks' colours alone, under no sky: the sky's sheen over the pool's thinner film
+  // lifts every channel alike and would hide how far the two mix.
+  two.render.sky = one.render.sky = 0;
   for (int i = 0; i < 16; ++i)
     for (int j = 0; j < 6; ++j)
       one.painting.water.add(Vec2(70 + 4 * i, 65 + 4 * j), 0, i < 8 ? kBlue : kYellow);
   for (const auto& [name, doc] : {std::pair{"two regions", two}, std::pair{"one region", one}}) {
     const Image touching = render(renderer, doc);
     keep(touching, std::string("inks-touching-") + (doc.painting.water.region.back() ? "2" : "1"));
-    EXPECT_GT(greenPixels(touching, 95, 105), 40) << name << ": the neck";
+    // (the water is about 26 pixels tall: green at least a pixel and a half wide down it)
+    EXPECT_GT(greenPixels(touching, 95, 105), 36) << name << ": the neck";
     EXPECT_EQ(greenPixels(touching, 0, 82), 0) << name << ": the blue side";
     EXPECT_EQ(greenPixels(touching, 118, kW), 0) << name << ": the yellow side";
     const auto neck = rgb(touching, 100, 75);
@@ -733,11 +855,13 @@ TEST_F(Render, BlueAndYellowInkMixGreenWhereTheirDropsTouchAndNotApart) {
 }
 
 // Light passes through more ink where the water is thicker: a large drop's middle is its
-// ink's colour over the sheet (thickness 1: model/ink.h), deeper than its thinner rim.
+// ink's colour over the sheet (thickness 1: model/ink.h), deeper than its thinner rim. Under
+// no sky: a sky's light, mirrored over the drop, lifts every ink's colour alike.
 TEST_F(Render, AThickDropOfInkIsDeeperInItsMiddleThanAtItsRim) {
   WaterRenderer renderer;
   Document doc = smallPainting();
   doc.render.specular = 0;  // no highlight on the rim
+  doc.render.sky = 0;
   const Image sheet = render(renderer, doc);
   addDrop(doc.painting.water, 100, 75, 100, 0);
   ink(doc.painting.water, 0, kBlue);

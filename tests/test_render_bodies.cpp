@@ -128,7 +128,7 @@ TEST(BuildSplats, SpreadWaterIsASplatPerParticle) {
     EXPECT_EQ(w.splats[k].y, 20);
     EXPECT_EQ(w.splats[k].radius, 0.9f * 6);
     EXPECT_EQ(w.splats[k].weight, 1);
-    EXPECT_EQ(w.splats[k].height, kSizes.heightCap());
+    EXPECT_EQ(w.splats[k].height, kSpreadHeight * kSizes.heightCap()) << "spread water's mark";
   }
   SplatSizes large = kSizes;
   large.particleRadius = 4;

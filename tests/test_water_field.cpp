@@ -119,21 +119,37 @@ TEST(WaterField, BlocksNotShadedAreBareSheetInFullLight) {
   }
 }
 
-// On a level top the sheet shows through as it is (within 2 %: clear water reflects nothing
-// there and adds no colour); towards the rim away from the light the surface darkens, and
-// the rim facing the light mirrors the bright sky (its gain over 1: light added).
+// Level clear water shows the sheet through it, less the share the surface mirrors, plus
+// what it mirrors: the sky, added in linear light (water_field.cpp, shadeBand). With no sky
+// that is the sheet as it is but for the 2 % mirrored; under a sky it is brighter, the more
+// so the darker the sheet, and never coloured. Towards the rim away from the light the
+// surface darkens, and the rim facing the light mirrors the bright window.
 TEST(WaterField, ClearWaterShowsTheSheetThroughItAndAddsNoColour) {
   WaterField field;
-  build(field, {{24.5f, 24.5f, 16, 1, 12}});
+  build(field, {{24.5f, 24.5f, 16, 1, 6}});
   SurfaceLook look = overhead();
-  look.sheet[0] = look.sheet[1] = look.sheet[2] = 0.5f;  // a mid-grey sheet, under a bright sky
+  look.sheet[0] = look.sheet[1] = look.sheet[2] = 0.5f;  // a mid-grey sheet
+  shade(field, look, BlockShade::Water);
+  const Shaded dark = shadedAt(field, 24, 24);
+  EXPECT_NEAR(dark.g, (1 - kMirrorDown) * kFullGain, 1) << "no sky: the sheet, less its mirror";
+  look.sky = 5;
   shade(field, look, BlockShade::Water);
   const Shaded top = shadedAt(field, 24, 24);
   EXPECT_EQ(top.red, at(field, 24, 24).height) << "the signed height as the field's";
   EXPECT_GT(top.red, 128);
-  EXPECT_NEAR(top.g, kFullGain, 0.02 * kFullGain);
+  const float seen = 0.5f * (1 - kMirrorDown);
+  const float veiled = std::sqrt(seen * seen + kMirrorDown * look.sky) / 0.5f;
+  EXPECT_NEAR(top.g, veiled * kFullGain, 1.5) << "the sky mirrored over the level top";
+  EXPECT_GT(top.g, 1.15 * kFullGain);
   EXPECT_EQ(top.r, top.g);
   EXPECT_EQ(top.b, top.g);
+  // The same sky over a white sheet: a faint sheen.
+  SurfaceLook white = look;
+  white.sheet[0] = white.sheet[1] = white.sheet[2] = 0.95f;
+  shade(field, white, BlockShade::Water);
+  EXPECT_GT(shadedAt(field, 24, 24).g, kFullGain);
+  EXPECT_LT(shadedAt(field, 24, 24).g, 1.08 * kFullGain);
+  shade(field, look, BlockShade::Water);
   // Along y: towards the light (+y) and away from it (−y).
   int darkestAway = 255, darkestLit = 255, brightestAway = 0, brightestLit = 0;
   for (int y = 24; y < kH && shadedAt(field, 24, y).red > 128; ++y) {
@@ -148,14 +164,16 @@ TEST(WaterField, ClearWaterShowsTheSheetThroughItAndAddsNoColour) {
   EXPECT_LT(darkestAway, darkestLit);
   EXPECT_GT(brightestLit, 1.15 * kFullGain) << "the sky mirrored on the rim facing the light";
   EXPECT_GT(brightestLit, brightestAway);
-  // Tinted water takes the tint's colour, the deeper the more.
+  // Tinted water takes the tint's colour, the deeper the more (under no sky, which would
+  // add its own light over the tint).
   SurfaceLook ink = look;
+  ink.sky = 0;
   ink.tint[1] = ink.tint[2] = 0.3f;
   ink.tintStrength = 1;
   shade(field, ink, BlockShade::Water);
   const Shaded inked = shadedAt(field, 24, 24);
-  EXPECT_EQ(inked.r, top.r) << "a tint of full red keeps red";
-  EXPECT_LT(inked.g, 0.4 * top.g);
+  EXPECT_EQ(inked.r, dark.r) << "a tint of full red keeps red";
+  EXPECT_LT(inked.g, 0.45 * dark.g);
   EXPECT_EQ(inked.g, inked.b);
 }
 
@@ -163,7 +181,7 @@ TEST(WaterField, ClearWaterShowsTheSheetThroughItAndAddsNoColour) {
 // on the side towards the light, as one bright spot.
 TEST(WaterField, LevelWaterShowsNoHighlightADomeOneTowardsTheLight) {
   WaterField field;
-  build(field, {{24.5f, 24.5f, 16, 1, 12}});
+  build(field, {{24.5f, 24.5f, 16, 1, 6}});
   SurfaceLook look;  // the highlight on; the light up the canvas (−y) and above
   const float lx = 0, ly = -0.6f, lz = 0.8f, hn = std::hypot(lx, ly, lz + 1);
   look.lightFlatX = 0;

@@ -205,6 +205,7 @@ void visit(RenderSettings& s, V&& v) {
   v("refraction", s.refraction, ClampedTo{kRefractionRange});
   v("specular", s.specular, ClampedTo{kHighlightRange});
   v("shadow", s.shadow, kUnitRange);
+  v("sky", s.sky, kSkyRange);
   v("drop_size", s.dropSize, kDropSizeRange);
 }
 template <class V>

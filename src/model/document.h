@@ -95,6 +95,7 @@ struct SettingRange {
 inline constexpr SettingRange kUnitRange{0.0, 1.0};  // texture, opacities, tint, shadow
 inline constexpr SettingRange kRefractionRange{0.0, 4.0};
 inline constexpr SettingRange kHighlightRange{0.0, 3.0};  // RenderSettings::specular
+inline constexpr SettingRange kSkyRange{0.0, 20.0};       // RenderSettings::sky
 inline constexpr SettingRange kDropSizeRange{0.25, 5.0};
 inline constexpr SettingRange kZoomRange{0.05, 40.0};  // screen pixels per canvas unit
 
@@ -106,6 +107,10 @@ struct RenderSettings {
   float refraction = 1.0f;  // how far the sheet is bent through the water
   float specular = 1.0f;    // brightness of the highlight
   float shadow = 0.5f;      // darkness of the contact shadow
+  // How bright the sky or room the water mirrors is, times a white sheet's light: it is
+  // what makes drops on a dark sheet bright domes and gives them a faint sheen on white.
+  // 5: the light of the photo of drops on a leaf (docs/rendering.md, "Optics").
+  float sky = 5.0f;
   // Radius of the water one particle holds, in particle radii (Params::particleRadius):
   // a drop of n particles covers n times the area of one (radius × √n).
   // 1.15: a drop covers about the area its water covered as painted ((2 rp)² a particle).

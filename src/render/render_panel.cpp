@@ -53,6 +53,12 @@ bool renderPanel(SheetSettings& sheet, RenderSettings& render, ViewSettings& vie
       changed = true;
     }
     changed |= slider("Highlight", render.specular, kHighlightRange);
+    changed |= slider("Sky", render.sky, kSkyRange);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip(
+          "How bright the sky or room the water mirrors is, times a white sheet's "
+          "light:\n5, a bright sky over a shaded sheet (drops on a leaf); 1, a room; "
+          "0, none.\nThe darker the sheet, the more the water shows it.");
     changed |= slider("Shadow", render.shadow, kUnitRange);
   }
   if (ImGui::CollapsingHeader("Water", ImGuiTreeNodeFlags_DefaultOpen)) {

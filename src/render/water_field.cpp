@@ -15,11 +15,16 @@ namespace {
 // the centre to 0 at the edge, close to 1 − (r / edge)²; h = H·√w is a drop with a
 // contact angle at its rim and a round top (the highlight sits about halfway out). Where
 // kernels add up (pools, merged drops) w passes 1 and the top is flat. Drops taller than
-// the cap flatten to it: large drops are flatter than small ones.
+// the cap flatten to it: large drops are flatter than small ones. Spread water's splats
+// carry kSpreadHeight caps (buildSplats), which no drop's does: there the knee is reached
+// early, so that a pool is level over the dips between its particles, and the top is
+// lowered towards kPoolTop of the cap, a film thinner than a drop, as a puddle is.
 inline float waterHeight(float f, float fh, float edge, float cap) {
   const float w = std::min((std::sqrt(std::sqrt(f)) - edge) / (1.0f - edge), 1.0f);
-  const float h = fh / f * std::sqrt(std::max(w, 0.0f)) / cap;
-  return cap * h / std::sqrt(1.0f + h * h);  // a tanh-like knee
+  const float mean = fh / f / cap;  // the splats' height here, in caps
+  const float h = mean * std::sqrt(std::max(w, 0.0f));
+  const float top = 1.0f - (1.0f - kPoolTop) * poolShare(mean);
+  return cap * top * h / std::sqrt(1.0f + h * h);  // a tanh-like knee
 }
 
 // 1 − the normal's z at kRimSlope, the steepest the shaded surface gets.
@@ -267,6 +272,7 @@ void WaterField::build(const std::vector<FieldSplat>& splats, const FieldMapping
   // With inks, the pigment field too: zeroed whole when the last build had none (what it
   // held then may be stale anywhere), otherwise cleared along the rows' spans as the field is.
   inked_ = inks != nullptr && inks->size() == splats.size();
+  heightCap_ = heightCap;
   const std::size_t texels = static_cast<std::size_t>(width_) * height_;
   if (inked_ && (!inkLast_ || ink_[0].size() != texels))
     for (std::vector<float>& plane : ink_) plane.assign(texels, 0.0f);
@@ -565,10 +571,16 @@ WATERPAINT_AVX2_CLONES void WaterField::shadeBand(const SurfaceLook& look,
   const float level64 = hz16 * hz16 * hz16 * hz16;  // what a level surface gives
   const std::uint32_t fullLight = unorm8(toGain);
   const std::uint32_t dryShaded = fullLight << 8 | fullLight << 16 | fullLight << 24;  // red 0
-  // The light reflected, as a gain of the sheet's colour (not below a tenth: a black sheet).
-  const float perSheet[3] = {1.0f / std::max(look.sheet[0], 0.1f),
-                             1.0f / std::max(look.sheet[1], 0.1f),
-                             1.0f / std::max(look.sheet[2], 0.1f)};
+  // The sheet's colour (not below a tenth: a black sheet), for the light reflected over it.
+  const float sheet[3] = {std::max(look.sheet[0], 0.1f), std::max(look.sheet[1], 0.1f),
+                          std::max(look.sheet[2], 0.1f)};
+  const float skyLight = look.sky;
+  const float perCap = 1.0f / heightCap_;
+  // The gain of a sheet of colour `s` seen with gain `through`, with `reflected` light added.
+  auto withReflected = [](float through, float reflected, float s) __attribute__((always_inline)) {
+    const float seen = s * through;
+    return encodeGain(std::sqrt(seen * seen + reflected) / s);
+  };
   for (int y = from; y < to; ++y) {
     const std::size_t at = static_cast<std::size_t>(y) * w;
     const BlockShade* marks = blocks.data() + static_cast<std::size_t>(y / 4) * bw;
@@ -580,6 +592,7 @@ WATERPAINT_AVX2_CLONES void WaterField::shadeBand(const SurfaceLook& look,
     std::uint32_t* __restrict dst = out + at;
     // With inks, this row of the field and of the pigment field.
     const float* fieldRow = field_.data() + at;
+    const float* fieldHeightRow = fieldHeight_.data() + at;
     const float* inkRow[3] = {nullptr, nullptr, nullptr};
     if (inked_)
       for (int c = 0; c < 3; ++c) inkRow[c] = ink_[c].data() + at;
@@ -632,8 +645,11 @@ WATERPAINT_AVX2_CLONES void WaterField::shadeBand(const SurfaceLook& look,
         const float* __restrict pr = inkRow[0];
         const float* __restrict pg = inkRow[1];
         const float* __restrict pb = inkRow[2];
+        const float* __restrict fh = fieldHeightRow;
         for (int x = x0; x < x1; ++x) {
-          const float depth = kThicknessPerCap * thick[x] / std::max(f[x], 1e-12f);
+          const float field = std::max(f[x], 1e-12f);
+          const float pool = poolShare(fh[x] / field * perCap);
+          const float depth = kThicknessPerCap * thick[x] * (1.0f + kPoolInkDepth * pool) / field;
           throughR[x] = expBelowZero(-pr[x] * depth);
           throughG[x] = expBelowZero(-pg[x] * depth);
           throughB[x] = expBelowZero(-pb[x] * depth);
@@ -656,20 +672,30 @@ WATERPAINT_AVX2_CLONES void WaterField::shadeBand(const SurfaceLook& look,
           const float rim2 = rim * rim;
           // The rim away from the light refracts the dark room beyond it: a dark band, sharp
           // at the contact line and graded inwards (on the lit side only a little).
-          const float dark = rim2 * rim * (0.12f + 0.65f * away);
+          const float dark = rim2 * (0.12f + 0.7f * away);
           // Just inside it, the light the drop focuses: a bright crescent, away from the light.
           const float crescent = away * std::min(4.0f * t, 1.0f) * smoothstep(0.05f, 0.25f, rim) *
                                  (1.0f - smoothstep(0.3f, 0.6f, rim));
-          // Fresnel: the surface mirrors more at grazing angles, near the rim; what it mirrors
-          // there is what lies beyond that rim, the bright sky on the side facing the light,
-          // the dim room on the far one; where it is level, the sky above, as bright as the
-          // sheet, so that level water shows the sheet as it is.
-          const float fresnel = 0.4f * rim * std::sqrt(rim);
+          // Fresnel: water mirrors a little straight down (kMirrorDown) and more towards the
+          // rim, at grazing angles. What it mirrors: above the middle, the sky, `sky` times a
+          // white sheet's light, brighter on the slopes facing the light; at the rim what lies
+          // beyond it, the window on the side facing the light, the dim room on the far one.
+          const float fresnel = kMirrorDown + kMirrorRim * rim2 * rim;
+          // Where the eye's ray goes once mirrored, along the sheet: towards the light (ra)
+          // and across (rc), about twice the slope. The sky above is brighter towards the
+          // light, and holds a soft window there, which each dome mirrors as a bright patch
+          // on its side towards the light.
+          const float ra = 2.0f * n2 * (n0 * lightX + n1 * lightY);
+          const float rc = 2.0f * n2 * (n1 * lightX - n0 * lightY);
+          const float wa = (ra - kWindowAt) * (1.0f / kWindowSize), wc = rc * (1.0f / kWindowSize);
+          const float pane = std::max(1.0f - wa * wa - wc * wc, 0.0f);
+          const float above = skyLight * (std::clamp(1.0f + kSkyTowardsLight * ra, 0.1f, 2.0f) +
+                                          kWindowLight * pane * pane);
           const float beyond = 0.1f + 1.05f * smoothstep(-0.4f, 0.9f, towards);
-          const float sky = 1.0f + (beyond - 1.0f) * rim;
+          const float sky = above + (beyond - above) * rim;
           // Clear water adds no colour of its own: tinted only when a tint is asked for.
           const float k = tintStrength * (0.4f + 0.6f * t);
-          const float gain = (1.0f - dark) * (1.0f + 0.8f * crescent) * (1.0f - fresnel) * toGain;
+          const float gain = (1.0f - dark) * (1.0f + 0.5f * crescent) * (1.0f - fresnel);
           // The highlight: the light mirrored where the surface faces halfway between it and
           // the eye (Blinn-Phong, exponent 64), less what a level surface would give, so that
           // level water shows none and a scalloped rim one even line, not a glint per scallop.
@@ -684,9 +710,12 @@ WATERPAINT_AVX2_CLONES void WaterField::shadeBand(const SurfaceLook& look,
             lightG *= throughG[x];
             lightB *= throughB[x];
           }
-          const std::uint32_t wet = red | unorm8(lightR + reflected * perSheet[0] * toGain) << 8 |
-                                    unorm8(lightG + reflected * perSheet[1] * toGain) << 16 |
-                                    unorm8(lightB + reflected * perSheet[2] * toGain) << 24;
+          // The light reflected adds to the light through the water as light adds, in linear
+          // light (a byte's value squared, near enough), so that the same sky is a bright
+          // veil over a dark sheet and a faint sheen on white paper; as a gain of the sheet.
+          const std::uint32_t wet = red | unorm8(withReflected(lightR, reflected, sheet[0])) << 8 |
+                                    unorm8(withReflected(lightG, reflected, sheet[1])) << 16 |
+                                    unorm8(withReflected(lightB, reflected, sheet[2])) << 24;
           dst[x] = red > 127 ? wet : (red | grey << 8 | grey << 16 | grey << 24);
         }
       };
@@ -752,7 +781,8 @@ void buildSplats(const SplatSizes& sizes, FrameWater& water) {
   splats.clear();
   for (const Body& b : water.bodies) {
     if (b.spread >= 1.0f) continue;
-    const float r = sizes.oneDrop * static_cast<float>(std::sqrt(b.n));
+    const float r =
+        std::max(sizes.oneDrop * static_cast<float>(std::sqrt(b.n)), sizes.smallestDrop);
     splats.push_back({static_cast<float>(b.cx), static_cast<float>(b.cy), r / kEdgeAt,
                       1.0f - b.spread, std::min(0.45f * r, heightCap)});
   }
@@ -760,7 +790,8 @@ void buildSplats(const SplatSizes& sizes, FrameWater& water) {
   for (std::size_t i = 0; i < n; ++i) {
     const float spread = water.bodies[water.bodyOf[i]].spread;
     if (spread > 0.0f)
-      splats.push_back({water.x[i], water.y[i], particleSupport, spread, heightCap});
+      splats.push_back(
+          {water.x[i], water.y[i], particleSupport, spread, kSpreadHeight * heightCap});
   }
 }
 

@@ -14,6 +14,7 @@
 
 #include "sim/particles.h"
 
+#include <algorithm>
 #include <cmath>
 #include <condition_variable>
 #include <cstdint>
@@ -78,11 +79,34 @@ struct SurfaceLook {
   float tintStrength = 0;
   float specular = 1;
   float sheet[3] = {1, 1, 1};  // the sheet's colour: the light reflected is added as a gain of it
+  float sky = 0;               // the sky the water mirrors, times a white sheet's light
 };
 
+// The mirror (docs/rendering.md, "Optics"): the share of the light water reflects seen
+// straight down (Fresnel at normal incidence: water's is 2 %), and what it rises by at the
+// contact line, where the surface is steepest; and how much brighter the sky is on the
+// slopes facing the light than above (and darker on those away).
+inline constexpr float kMirrorDown = 0.02f;
+inline constexpr float kMirrorRim = 0.3f;
+inline constexpr float kSkyTowardsLight = 0.8f;
+// A window in the sky towards the light: where the mirrored ray points (twice the slope,
+// along the light), its size, and how much it adds to the sky's light there.
+inline constexpr float kWindowAt = 0.5f;
+inline constexpr float kWindowSize = 0.45f;
+inline constexpr float kWindowLight = 1.2f;
+
 // How the shaded texture encodes the gain of the sheet that the water pass reads
-// (shaders/water.frag decodes the same): 0 to kSheetGainRange (1 exactly: 85).
+// (shaders/water.frag decodes the same): 0 to kGainKnee in steps of kSheetGainRange / 255
+// (1 exactly: 85), and above, up to 6, in steps four times as coarse (kGainAboveKnee /
+// 255): the sky over a dark sheet needs gains of 3 and more, and steps of 1/85 below 2 keep
+// level water and the shadow's gradings smooth.
 inline constexpr float kSheetGainRange = 3.0f;
+inline constexpr float kGainKnee = 2.0f;
+inline constexpr float kGainAboveKnee = 12.0f;
+inline float encodeGain(float gain) {
+  return std::min(gain, kGainKnee) * (1.0f / kSheetGainRange) +
+         std::max(gain - kGainKnee, 0.0f) * (1.0f / kGainAboveKnee);
+}
 
 // How steeply water may rise from its edge: height over distance to the edge (about 50°).
 // The field alone gives a spread pool a cliff at its rim, narrower than a texel in places
@@ -94,6 +118,22 @@ inline constexpr float kContactSlope = 1.2f;
 // (WaterField::surface) rises to about this at the contact line; the rim's shading is
 // graded up to it.
 inline constexpr float kRimSlope = 0.8f;
+
+// Spread water (a pool, a line) as the surface shows it: its splats' height in caps, above
+// any drop's (1 at most), which tells the two apart where the field is summed, and the share
+// of the cap its top lowers to. A puddle is a film thinner than a drop, level over the dips
+// between its particles; as tall as a drop, every dip between them glinted.
+inline constexpr float kSpreadHeight = 8.0f;
+inline constexpr float kPoolTop = 0.4f;
+// How much of the water at a texel is spread water, 0 to 1, from the splats' mean height
+// there in caps (field x height over field, over the cap).
+inline float poolShare(float meanCaps) {
+  return std::clamp((meanCaps - 1.0f) * (1.0f / (kSpreadHeight - 1.0f)), 0.0f, 1.0f);
+}
+// Ink in spread water is as deep as it was when pools were drawn as tall as a drop's middle,
+// 1/√2 of the cap (model/ink.h's unit): the thickness the ink is seen through is the film's
+// times this where the water is spread. A pool's film is kPoolTop · 8/√65 caps thick.
+inline constexpr float kPoolInkDepth = 0.70710678f / (kPoolTop * 0.99227788f) - 1.0f;
 
 // The contact shadow's darkness at its deepest, a share of RenderSettings::shadow: faint,
 // as a shadow under clear water is.
@@ -174,6 +214,7 @@ class WaterField {
   // only while the water carries ink; nonzero only within the rows' spans when inkLast_.
   std::vector<float> ink_[3];
   bool inked_ = false, inkLast_ = false;
+  float heightCap_ = 1;       // the last build's
   std::vector<float> plain_;  // the signed height
   std::vector<std::uint8_t> surface_;
   std::vector<std::uint8_t> shaded_;
@@ -243,6 +284,9 @@ struct SplatSizes {
   float particleRadius = 2;        // rp
   float secondActionDistance = 6;  // d2
   float oneDrop = 2.3f;            // visible radius of one particle's water: dropSize · rp
+  // The smallest visible radius a drop is drawn with: kSmallestDropPixels of the view, so
+  // that a drop seen small still covers the pixels its dark far edge and glint need (0: none).
+  float smallestDrop = 0;
   // The height large drops flatten to.
   float heightCap() const { return 2.2f * oneDrop; }
   // A spread particle's support radius (buildSplats), and a stain's dot's.
@@ -293,6 +337,12 @@ void framePositions(const Particles& previous, const Particles& current, float b
 inline constexpr float kCompactReach = 0.5f;
 inline constexpr float kSpreadReach = 0.7f;
 void buildBodies(const std::vector<RegionId>& region, const SplatSizes& sizes, FrameWater& water);
+
+// A drop seen small is drawn at least this many pixels in radius (SplatSizes::smallestDrop):
+// 1.6, three pixels across and a bit, the field's texels (two pixels) resolve its rim, and
+// the water pass gives it a dark far edge and a lit near one. Smaller, it fell between the
+// field's texel centres and showed as a pale speck or not at all.
+inline constexpr float kSmallestDropPixels = 2.0f;
 
 // Stage 3: the splats, into water.splats: first one per body that is not wholly spread,
 // in body order (a drop: radius oneDrop·√count, so that its area grows with its water;

@@ -140,6 +140,7 @@ enum class Uniform {
   Tint,
   TintStrength,
   Specular,
+  Sky,
   // The stain on the sheet (water.frag's STAIN).
   StainMap,
   StainSize,
@@ -153,8 +154,9 @@ enum class Uniform {
   HeightsSampler,
   StainSampler,
   InkSampler,
+  WaterFieldSampler,
 };
-constexpr int kUniformCount = static_cast<int>(Uniform::InkSampler) + 1;
+constexpr int kUniformCount = static_cast<int>(Uniform::WaterFieldSampler) + 1;
 constexpr std::pair<Uniform, const char*> kUniformNames[] = {
     {Uniform::Center, "uCenter"},
     {Uniform::Zoom, "uZoom"},
@@ -187,6 +189,7 @@ constexpr std::pair<Uniform, const char*> kUniformNames[] = {
     {Uniform::Tint, "uTint"},
     {Uniform::TintStrength, "uTintStrength"},
     {Uniform::Specular, "uSpecular"},
+    {Uniform::Sky, "uSky"},
     {Uniform::StainMap, "uStainMap"},
     {Uniform::StainSize, "uStainSize"},
     {Uniform::SurfaceSampler, "uSurface"},
@@ -198,6 +201,7 @@ constexpr std::pair<Uniform, const char*> kUniformNames[] = {
     {Uniform::HeightsSampler, "uHeights"},
     {Uniform::StainSampler, "uStain"},
     {Uniform::InkSampler, "uInk"},
+    {Uniform::WaterFieldSampler, "uWaterField"},
 };
 static_assert(listsInOrder(kUniformNames, kUniformCount,
                            [](const std::pair<Uniform, const char*>& u) { return u.first; }));
@@ -206,15 +210,15 @@ static_assert(listsInOrder(kUniformNames, kUniformCount,
 // as drawn at 2; the sheet's own pass the grain at 1 and the underlay
 // at 2; the GPU backend's height pass the field at 1, its surface pass the height at 1,
 // its optics pass the surface at 1; the sheet's pass the stain at 3, the optics of inked
-// water the pigment field at 4.
+// water the pigment field at 4 and the field at 5.
 constexpr GLint kSurfaceUnit = 1, kSheetUnit = 2, kGrainUnit = 1, kUnderlayUnit = 2, kFieldUnit = 1,
-                kPlainUnit = 1, kHeightsUnit = 1, kStainUnit = 3, kInkUnit = 4;
+                kPlainUnit = 1, kHeightsUnit = 1, kStainUnit = 3, kInkUnit = 4, kWaterFieldUnit = 5;
 constexpr std::pair<Uniform, GLint> kTextureUnits[] = {
     {Uniform::SurfaceSampler, kSurfaceUnit}, {Uniform::SheetSampler, kSheetUnit},
     {Uniform::GrainSampler, kGrainUnit},     {Uniform::UnderlaySampler, kUnderlayUnit},
     {Uniform::FieldSampler, kFieldUnit},     {Uniform::PlainSampler, kPlainUnit},
     {Uniform::HeightsSampler, kHeightsUnit}, {Uniform::StainSampler, kStainUnit},
-    {Uniform::InkSampler, kInkUnit},
+    {Uniform::InkSampler, kInkUnit},         {Uniform::WaterFieldSampler, kWaterFieldUnit},
 };
 
 struct Program {
@@ -412,7 +416,14 @@ const std::string& sharedConstants() {
   static const std::string defines =
       "#define K_THRESHOLD " + glslFloat(WaterField::kThreshold) + "\n#define K_CONTACT_SLOPE " +
       glslFloat(kContactSlope) + "\n#define K_RIM_SLOPE " + glslFloat(kRimSlope) +
-      "\n#define K_SHEET_GAIN_RANGE " + glslFloat(kSheetGainRange) +
+      "\n#define K_SHEET_GAIN_RANGE " + glslFloat(kSheetGainRange) + "\n#define K_GAIN_KNEE " +
+      glslFloat(kGainKnee) + "\n#define K_GAIN_ABOVE_KNEE " + glslFloat(kGainAboveKnee) +
+      "\n#define K_SPREAD_HEIGHT " + glslFloat(kSpreadHeight) + "\n#define K_POOL_TOP " +
+      glslFloat(kPoolTop) + "\n#define K_MIRROR_DOWN " + glslFloat(kMirrorDown) +
+      "\n#define K_MIRROR_RIM " + glslFloat(kMirrorRim) + "\n#define K_SKY_TOWARDS_LIGHT " +
+      glslFloat(kSkyTowardsLight) + "\n#define K_WINDOW_AT " + glslFloat(kWindowAt) +
+      "\n#define K_WINDOW_SIZE " + glslFloat(kWindowSize) + "\n#define K_WINDOW_LIGHT " +
+      glslFloat(kWindowLight) + "\n#define K_POOL_INK_DEPTH " + glslFloat(kPoolInkDepth) +
       "\n#define K_THICKNESS_PER_CAP " + glslFloat(kThicknessPerCap) + "\n";
   return defines;
 }
@@ -1335,6 +1346,7 @@ SurfaceLook surfaceLook(const Document& doc, const FrameLayout& f) {
   look.tint[2] = rs.tint.b;
   look.tintStrength = rs.tintStrength;
   look.specular = rs.specular;
+  look.sky = rs.sky;
   look.sheet[0] = doc.sheet.color.r;
   look.sheet[1] = doc.sheet.color.g;
   look.sheet[2] = doc.sheet.color.b;
@@ -1435,6 +1447,9 @@ void gpuShadingPass(WaterRenderer::Gl& g, const Document& doc, const FrameLayout
   if (inks) {
     glActiveTexture(GL_TEXTURE0 + kInkUnit);
     glBindTexture(GL_TEXTURE_2D, g.inkTexture);
+    glActiveTexture(GL_TEXTURE0 + kWaterFieldUnit);
+    glBindTexture(GL_TEXTURE_2D, g.fieldTexture);
+    set(optics, Uniform::HeightCap, f.heightCap);
   }
   set(optics, Uniform::Shift, look.shiftX, look.shiftY);
   set(optics, Uniform::ShadowDepth, look.shadow * kShadowDepth);
@@ -1444,6 +1459,7 @@ void gpuShadingPass(WaterRenderer::Gl& g, const Document& doc, const FrameLayout
   set(optics, Uniform::TintStrength, look.tintStrength);
   set(optics, Uniform::Specular, look.specular);
   set(optics, Uniform::SheetColor, look.sheet);
+  set(optics, Uniform::Sky, look.sky);
   glActiveTexture(GL_TEXTURE0 + kHeightsUnit);
   glBindTexture(GL_TEXTURE_2D, g.heightsTexture);
   glDrawArrays(GL_TRIANGLES, 0, 3);
@@ -1500,6 +1516,9 @@ void waterPass(WaterRenderer::Gl& g, const ViewSettings& view, const FrameLayout
     set(p, Uniform::Bend, bend);
     // The encoded height (0.5 + 0.5 h / cap) into the slope over a pixel of 1 / zoom units.
     set(p, Uniform::HeightSlope, 2.0f * f.heightCap * f.zoom);
+    // Towards the light along the sheet in the framebuffer's axes (y up), for the contact line.
+    const float flat = std::max(std::hypot(f.light.x, f.light.y), 1e-5f);
+    set(p, Uniform::LightFlat, f.light.x / flat, -f.light.y / flat);
     glDrawArrays(GL_TRIANGLES, t.first[list], t.count[list]);
   }
   glDisable(GL_BLEND);
@@ -1584,7 +1603,8 @@ void WaterRenderer::draw(const Particles& previous, const Particles& current, fl
   updateUnderlay(doc.sheet);
   const GLuint target = beginFrame();
 
-  const SplatSizes sizes = splatSizes(doc);
+  SplatSizes sizes = splatSizes(doc);
+  sizes.smallestDrop = kSmallestDropPixels / std::max(static_cast<float>(doc.view.zoom), 1e-6f);
   framePositions(previous, current, blend, g.water);
   buildBodies(current.region, sizes, g.water);
   buildSplats(sizes, g.water);
