@@ -30,9 +30,6 @@ const float kSheetGainRange = K_SHEET_GAIN_RANGE;
 const float kMirrorDown = K_MIRROR_DOWN;
 const float kMirrorRim = K_MIRROR_RIM;
 const float kSkyTowardsLight = K_SKY_TOWARDS_LIGHT;
-const float kWindowAt = K_WINDOW_AT;
-const float kWindowSize = K_WINDOW_SIZE;
-const float kWindowLight = K_WINDOW_LIGHT;
 const float kSteepest = 1.0 - 1.0 / sqrt(1.0 + K_RIM_SLOPE * K_RIM_SLOPE);
 const float inv255 = 1.0 / 255.0;
 
@@ -82,10 +79,7 @@ void main() {
   float crescent = away * min(4.0 * t, 1.0) * sstep(0.05, 0.25, rim) * (1.0 - sstep(0.3, 0.6, rim));
   float fresnel = kMirrorDown + kMirrorRim * rim2 * rim;
   float ra = 2.0 * n2 * (n0 * uLightFlat.x + n1 * uLightFlat.y);
-  float rc = 2.0 * n2 * (n1 * uLightFlat.x - n0 * uLightFlat.y);
-  float wa = (ra - kWindowAt) * (1.0 / kWindowSize), wc = rc * (1.0 / kWindowSize);
-  float pane = max(1.0 - wa * wa - wc * wc, 0.0);
-  float above = uSky * (clamp(1.0 + kSkyTowardsLight * ra, 0.1, 2.0) + kWindowLight * pane * pane);
+  float above = uSky * clamp(1.0 + kSkyTowardsLight * ra, 0.1, 2.0);
   float beyond = 0.1 + 1.05 * sstep(-0.4, 0.9, towards);
   float sky = above + (beyond - above) * rim;
   float k = uTintStrength * (0.4 + 0.6 * t);
@@ -109,6 +103,6 @@ void main() {
   // The light reflected added to the light through the water in linear light (squared).
   vec3 sheet = max(uSheetColor, vec3(0.1));
   vec3 seen = sheet * through;
-  vec3 tinted = encodeGain(sqrt(seen * seen + reflected) / sheet);
+  vec3 tinted = encodeGain(sqrt(seen * seen + reflected) * (1.0 / sheet));
   shaded = vec4(red, q8(tinted.r), q8(tinted.g), q8(tinted.b));
 }

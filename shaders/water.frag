@@ -24,6 +24,7 @@ uniform float uTexture;      // grain strength, 0 to 1
 uniform float uBend;         // framebuffer pixels the sheet is displaced by under a full height
 uniform float uHeightSlope;  // the slope of the surface per unit of its encoded height a pixel
 uniform vec2 uLightFlat;     // towards the light along the sheet, unit, framebuffer axes (y up)
+uniform vec2 uSheetLast;     // the sheet's last texel, x and y (it is the frame's size)
 #ifdef UNDERLAY
 uniform sampler2D uUnderlay;  // the image under the water
 uniform float uUnderlayLod;
@@ -51,8 +52,8 @@ out vec4 fragColor;
 // The encoding of WaterField::shaded (water_field.h's, defined by the renderer).
 const float kSheetGainRange = K_SHEET_GAIN_RANGE;
 const float kKneeByte = K_GAIN_KNEE / K_SHEET_GAIN_RANGE;  // where the coarser steps begin
-vec3 decodeGain(vec3 v) {
-  return kSheetGainRange * min(v, vec3(kKneeByte)) + K_GAIN_ABOVE_KNEE * max(v - kKneeByte, 0.0);
+vec3 decodeGain(vec3 v) {  // encodeGain's inverse (water_field.h)
+  return kSheetGainRange * v + (K_GAIN_ABOVE_KNEE - kSheetGainRange) * max(v - kKneeByte, 0.0);
 }
 
 #ifdef SHEET_ONLY
@@ -86,7 +87,8 @@ void main() {
   // The encoded height's change across a pixel: how far inside the water's edge this pixel
   // lies, in pixels (twice that right at it), and the surface's slope.
   vec2 change = vec2(dFdx(s.r), dFdy(s.r));
-  float inside = (s.r - 0.5) / max(abs(change.x) + abs(change.y), 1e-5);
+  float perChange = 1.0 / max(abs(change.x) + abs(change.y), 1e-5);
+  float inside = (s.r - 0.5) * perChange;
   float mask = clamp(inside + 0.5, 0.0, 1.0);
   vec3 gain = decodeGain(s.gba);  // outside the water, the light the shadow leaves
   // The sheet seen through the water, displaced towards the drop's middle as through a
@@ -96,14 +98,13 @@ void main() {
   // on the rim, and on llvmpipe the normalization cost the pass a tenth of its time.
   float thick = clamp((s.r - 0.5) * 2.0, 0.0, 1.0);
   vec2 bend = change * (uHeightSlope * thick * uBend);
-  ivec2 at = ivec2(clamp(vPixel + bend, vec2(0.0), vec2(textureSize(uSheet, 0) - 1)));
+  ivec2 at = ivec2(clamp(vPixel + bend, vec2(0.0), uSheetLast));
   vec3 seen = texelFetch(uSheet, at, 0).rgb;
   // The contact line: the surface at its steepest, a thin line fading inwards over a few
   // pixels, dark on the rim away from the light (where the height rises towards the light:
   // it refracts the dim room beyond) and faint on the rim facing it, whatever the drop's
   // size on screen: a drop a few pixels across is a dark far edge and its glint.
-  float facing = dot(change, uLightFlat) / max(abs(change.x) + abs(change.y), 1e-5);
-  float rimDark = 0.06 + 0.42 * smoothstep(-0.3, 0.7, facing);
+  float rimDark = clamp(0.186 + 0.42 * perChange * dot(change, uLightFlat), 0.06, 0.48);
   float line = 1.0 - rimDark * (1.0 - clamp(inside * 0.4, 0.0, 1.0));
   vec3 water = seen * gain * line;
 #if defined(WHOLE_FRAME)

@@ -571,15 +571,18 @@ WATERPAINT_AVX2_CLONES void WaterField::shadeBand(const SurfaceLook& look,
   const float level64 = hz16 * hz16 * hz16 * hz16;  // what a level surface gives
   const std::uint32_t fullLight = unorm8(toGain);
   const std::uint32_t dryShaded = fullLight << 8 | fullLight << 16 | fullLight << 24;  // red 0
-  // The sheet's colour (not below a tenth: a black sheet), for the light reflected over it.
+  // The sheet's colour (not below a tenth: a black sheet), for the light reflected over it,
+  // and one over it.
   const float sheet[3] = {std::max(look.sheet[0], 0.1f), std::max(look.sheet[1], 0.1f),
                           std::max(look.sheet[2], 0.1f)};
+  const float perSheet[3] = {1.0f / sheet[0], 1.0f / sheet[1], 1.0f / sheet[2]};
   const float skyLight = look.sky;
   const float perCap = 1.0f / heightCap_;
   // The gain of a sheet of colour `s` seen with gain `through`, with `reflected` light added.
-  auto withReflected = [](float through, float reflected, float s) __attribute__((always_inline)) {
+  auto withReflected =
+      [](float through, float reflected, float s, float perS) __attribute__((always_inline)) {
     const float seen = s * through;
-    return encodeGain(std::sqrt(seen * seen + reflected) / s);
+    return encodeGain(std::sqrt(seen * seen + reflected) * perS);
   };
   for (int y = from; y < to; ++y) {
     const std::size_t at = static_cast<std::size_t>(y) * w;
@@ -681,16 +684,11 @@ WATERPAINT_AVX2_CLONES void WaterField::shadeBand(const SurfaceLook& look,
           // white sheet's light, brighter on the slopes facing the light; at the rim what lies
           // beyond it, the window on the side facing the light, the dim room on the far one.
           const float fresnel = kMirrorDown + kMirrorRim * rim2 * rim;
-          // Where the eye's ray goes once mirrored, along the sheet: towards the light (ra)
-          // and across (rc), about twice the slope. The sky above is brighter towards the
-          // light, and holds a soft window there, which each dome mirrors as a bright patch
-          // on its side towards the light.
+          // Where the eye's ray goes once mirrored, along the sheet towards the light: about
+          // twice the slope that way. The sky above is brighter towards the light, so each
+          // dome is brightest on its side towards the light.
           const float ra = 2.0f * n2 * (n0 * lightX + n1 * lightY);
-          const float rc = 2.0f * n2 * (n1 * lightX - n0 * lightY);
-          const float wa = (ra - kWindowAt) * (1.0f / kWindowSize), wc = rc * (1.0f / kWindowSize);
-          const float pane = std::max(1.0f - wa * wa - wc * wc, 0.0f);
-          const float above = skyLight * (std::clamp(1.0f + kSkyTowardsLight * ra, 0.1f, 2.0f) +
-                                          kWindowLight * pane * pane);
+          const float above = skyLight * std::clamp(1.0f + kSkyTowardsLight * ra, 0.1f, 2.0f);
           const float beyond = 0.1f + 1.05f * smoothstep(-0.4f, 0.9f, towards);
           const float sky = above + (beyond - above) * rim;
           // Clear water adds no colour of its own: tinted only when a tint is asked for.
@@ -713,9 +711,10 @@ WATERPAINT_AVX2_CLONES void WaterField::shadeBand(const SurfaceLook& look,
           // The light reflected adds to the light through the water as light adds, in linear
           // light (a byte's value squared, near enough), so that the same sky is a bright
           // veil over a dark sheet and a faint sheen on white paper; as a gain of the sheet.
-          const std::uint32_t wet = red | unorm8(withReflected(lightR, reflected, sheet[0])) << 8 |
-                                    unorm8(withReflected(lightG, reflected, sheet[1])) << 16 |
-                                    unorm8(withReflected(lightB, reflected, sheet[2])) << 24;
+          const std::uint32_t wet =
+              red | unorm8(withReflected(lightR, reflected, sheet[0], perSheet[0])) << 8 |
+              unorm8(withReflected(lightG, reflected, sheet[1], perSheet[1])) << 16 |
+              unorm8(withReflected(lightB, reflected, sheet[2], perSheet[2])) << 24;
           dst[x] = red > 127 ? wet : (red | grey << 8 | grey << 16 | grey << 24);
         }
       };

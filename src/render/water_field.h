@@ -84,16 +84,12 @@ struct SurfaceLook {
 
 // The mirror (docs/rendering.md, "Optics"): the share of the light water reflects seen
 // straight down (Fresnel at normal incidence: water's is 2 %), and what it rises by at the
-// contact line, where the surface is steepest; and how much brighter the sky is on the
-// slopes facing the light than above (and darker on those away).
+// contact line, where the surface is steepest; and how much brighter the sky the water
+// mirrors is, per unit of the mirrored ray's tilt towards the light, than straight above
+// (and darker away from it).
 inline constexpr float kMirrorDown = 0.02f;
 inline constexpr float kMirrorRim = 0.3f;
 inline constexpr float kSkyTowardsLight = 0.8f;
-// A window in the sky towards the light: where the mirrored ray points (twice the slope,
-// along the light), its size, and how much it adds to the sky's light there.
-inline constexpr float kWindowAt = 0.5f;
-inline constexpr float kWindowSize = 0.45f;
-inline constexpr float kWindowLight = 1.2f;
 
 // How the shaded texture encodes the gain of the sheet that the water pass reads
 // (shaders/water.frag decodes the same): 0 to kGainKnee in steps of kSheetGainRange / 255

@@ -129,6 +129,7 @@ enum class Uniform {
   // The water pass (water.frag).
   Bend,
   HeightSlope,
+  SheetLast,
   // The GPU backend's field, surface and optics (splat.vert, field.frag, surface.frag).
   Map,
   HeightCap,
@@ -179,6 +180,7 @@ constexpr std::pair<Uniform, const char*> kUniformNames[] = {
     {Uniform::Texture, "uTexture"},
     {Uniform::Bend, "uBend"},
     {Uniform::HeightSlope, "uHeightSlope"},
+    {Uniform::SheetLast, "uSheetLast"},
     {Uniform::Map, "uMap"},
     {Uniform::HeightCap, "uHeightCap"},
     {Uniform::CanvasScale, "uCanvasScale"},
@@ -421,9 +423,7 @@ const std::string& sharedConstants() {
       "\n#define K_SPREAD_HEIGHT " + glslFloat(kSpreadHeight) + "\n#define K_POOL_TOP " +
       glslFloat(kPoolTop) + "\n#define K_MIRROR_DOWN " + glslFloat(kMirrorDown) +
       "\n#define K_MIRROR_RIM " + glslFloat(kMirrorRim) + "\n#define K_SKY_TOWARDS_LIGHT " +
-      glslFloat(kSkyTowardsLight) + "\n#define K_WINDOW_AT " + glslFloat(kWindowAt) +
-      "\n#define K_WINDOW_SIZE " + glslFloat(kWindowSize) + "\n#define K_WINDOW_LIGHT " +
-      glslFloat(kWindowLight) + "\n#define K_POOL_INK_DEPTH " + glslFloat(kPoolInkDepth) +
+      glslFloat(kSkyTowardsLight) + "\n#define K_POOL_INK_DEPTH " + glslFloat(kPoolInkDepth) +
       "\n#define K_THICKNESS_PER_CAP " + glslFloat(kThicknessPerCap) + "\n";
   return defines;
 }
@@ -1516,6 +1516,9 @@ void waterPass(WaterRenderer::Gl& g, const ViewSettings& view, const FrameLayout
     set(p, Uniform::Bend, bend);
     // The encoded height (0.5 + 0.5 h / cap) into the slope over a pixel of 1 / zoom units.
     set(p, Uniform::HeightSlope, 2.0f * f.heightCap * f.zoom);
+    // The sheet's last texel (it is the frame's size): a uniform, since llvmpipe pays a
+    // fifth of the pass for textureSize at every pixel.
+    set(p, Uniform::SheetLast, static_cast<float>(width - 1), static_cast<float>(height - 1));
     // Towards the light along the sheet in the framebuffer's axes (y up), for the contact line.
     const float flat = std::max(std::hypot(f.light.x, f.light.y), 1e-5f);
     set(p, Uniform::LightFlat, f.light.x / flat, -f.light.y / flat);
