@@ -14,6 +14,7 @@ add_executable(waterpaint_tests
   test_particles.cpp
   test_recovery.cpp
   test_reference_stepper.cpp
+  test_tilt.cpp
 )
 # waterpaint_seed and waterpaint_picture: test_fuzz_regressions.cpp replays the picture
 # fuzzer's inputs through seeding too.

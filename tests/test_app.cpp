@@ -357,12 +357,15 @@ TEST_F(AppTest, TheDroppersDropGrowsWithTheTimeHeldUpToItsCap) {
   EXPECT_GT(middling, quick);
   EXPECT_LT(middling, cap);
   EXPECT_EQ(held, cap);
-  // The long one's particles: the lattice points nearest where it was pressed.
+  // The long one's particles: the dropper's disc about where it was pressed, on the
+  // samples' grid of 1/16 unit.
   const Particles& w = water();
-  const std::vector<Vec2> expected =
-      dropPoints(Vec2(600, 500), cap, paintSpacing(app().brush(), params));
+  const std::vector<Vec2> expected = dropPoints(Vec2(600, 500), cap, params);
   ASSERT_GE(w.size(), cap);
-  for (std::size_t i = 0; i < cap; ++i) EXPECT_EQ(w.position[w.size() - cap + i], expected[i]) << i;
+  for (std::size_t i = 0; i < cap; ++i) {
+    const Vec2 onGrid(std::round(expected[i].x() * 16) / 16, std::round(expected[i].y() * 16) / 16);
+    EXPECT_EQ(w.position[w.size() - cap + i], onGrid) << i;
+  }
   EXPECT_EQ(app().session().undo.undoCount(), 3u) << "each drop one undo step";
 }
 

@@ -1,5 +1,6 @@
 // Phase 2: S9–S14 for every branch, with rb = 10, rp = 2, α = 0.1; paint and erase.
 #include "sim/brush.h"
+#include "sim/stepper.h"
 
 #include "test_util.h"
 
@@ -119,37 +120,78 @@ TEST(Pull, HoldsADropOfItsOwnSize) {
   // it than the needle holds, and most of that lies outside it as a line (a drop or so is
   // set down in the channel the needle cut through the drop on its way).
   Particles w;
-  const std::vector<Vec2> disc = dropPoints(Vec2(0, 0), 200, 4);
-  for (const Vec2& p : disc) w.add(p, 0);
   const double rim = dropRadius(200, 4);
+  for (const Vec2& p : discPoints(Vec2(0, 0), 200, rim)) w.add(p, 0);
   applyBrush(w, BrushSample{Vec2(0, 0), 8, BrushMode::Pull, Vec2(rim + 60, 0)}, params);
   std::size_t outside = 0;
-  for (const Vec2& p : w.position)
-    outside += p.norm() > rim + 1 ? 1 : 0;  // the lattice reaches rim + 0.33
+  for (const Vec2& p : w.position) outside += p.norm() > rim + 1 ? 1 : 0;
   EXPECT_LE(outside, needleCapacity(8, params));
   EXPECT_GE(outside, needleCapacity(8, params) * 3 / 4);
 }
 
-// A drop's particles: the `count` lattice points nearest its centre, a disc.
-TEST(Drop, LiesOnTheLatticeNearestItsCentre) {
+// A disc's points: evenly spread over it, none outside, the first nearest its centre.
+TEST(Drop, DiscPointsFillTheDiscEvenly) {
   const Vec2 c(100.5, 40);
-  const std::vector<Vec2> one = dropPoints(c, 1, 4);
+  const std::vector<Vec2> one = discPoints(c, 1, 4);
   ASSERT_EQ(one.size(), 1u);
-  EXPECT_EQ(one[0], c);
-  const std::vector<Vec2> five = dropPoints(c, 5, 4);
-  ASSERT_EQ(five.size(), 5u);
-  EXPECT_EQ(five[0], c);
-  for (std::size_t i = 1; i < 5; ++i) EXPECT_DOUBLE_EQ((five[i] - c).norm(), 4) << i;
-  const std::vector<Vec2> many = dropPoints(c, 400, 4);
+  EXPECT_LE((one[0] - c).norm(), 4 * std::sqrt(0.5) + 1e-12);
+  const double radius = dropRadius(400, 4);
+  const std::vector<Vec2> many = discPoints(c, 400, radius);
   ASSERT_EQ(many.size(), 400u);
-  double farthest = 0;
-  for (const Vec2& p : many) {
-    const Vec2 o = (p - c) / 4;  // whole lattice steps from the centre
-    EXPECT_EQ(o.x(), std::round(o.x()));
-    EXPECT_EQ(o.y(), std::round(o.y()));
-    farthest = std::max(farthest, (p - c).norm());
+  double nearestSum = 0, farthest = 0, closest = 1e9;
+  for (std::size_t i = 0; i < many.size(); ++i) {
+    double nearest = 1e9;
+    for (std::size_t j = 0; j < many.size(); ++j)
+      if (j != i) nearest = std::min(nearest, (many[i] - many[j]).norm());
+    nearestSum += nearest;
+    closest = std::min(closest, nearest);
+    farthest = std::max(farthest, (many[i] - c).norm());
+    if (i > 0) {
+      EXPECT_GE((many[i] - c).norm(), (many[i - 1] - c).norm()) << i;
+    }
   }
-  EXPECT_NEAR(farthest, dropRadius(400, 4), 4) << "a disc, not a square";
+  EXPECT_LE(farthest, radius);
+  EXPECT_GT(farthest, radius - 1) << "the whole disc";
+  // A sunflower's spiral: its neighbours about the spacing apart, none crowded.
+  EXPECT_NEAR(nearestSum / 400, 4, 0.6);
+  EXPECT_GT(closest, 2);
+}
+
+// The dropper lays a drop within 0.4 d2, so that every pair is within d2: S8 binds the
+// whole drop from its first step.
+TEST(Drop, TheDropperLaysEveryPairWithinD2) {
+  Params params;
+  params.secondActionDistance = 7;
+  params.firstActionDistance = 14;
+  const std::vector<Vec2> drop = dropPoints(Vec2(10, 20), 800, params);
+  ASSERT_EQ(drop.size(), 800u);
+  for (const Vec2& p : drop) EXPECT_LE((p - Vec2(10, 20)).norm(), kDropCore * 7 + 1e-12);
+}
+
+// A drop of any size the dropper lays stays one body (issue #41: 200 particles laid on the
+// paint brush's lattice gave 5 bodies, 400 gave 8, 800 gave 16, 200 steps on), in both
+// steppers alike.
+TEST(Drop, ALargeDropStaysOneBody) {
+  const Params params;
+  for (const std::size_t n : {40u, 200u, 400u, 800u}) {
+    Particles fast, reference;
+    std::vector<BrushSample> laid;
+    for (const Vec2& p : dropPoints(Vec2(300, 200), n, params))
+      laid.push_back(BrushSample{p, 4, BrushMode::Paint});
+    const auto f = makeStepper(StepperKind::Fast);
+    const auto r = makeStepper(StepperKind::Reference);
+    f->step(fast, params, laid);
+    r->step(reference, params, laid);
+    for (int s = 0; s < 240; ++s) {
+      f->step(fast, params, {});
+      if (n <= 400) r->step(reference, params, {});
+    }
+    EXPECT_EQ(countRegions(fast), 1u) << n << " particles";
+    if (n <= 400) {
+      EXPECT_EQ(fast.position, reference.position) << n;
+      EXPECT_EQ(fast.region, reference.region) << n;
+    }
+  }
 }
 
 // Radial symmetry of 6: six copies, each the last turned by 60 degrees about the centre,

@@ -60,7 +60,7 @@ TEST(BrushScript, PullsDropsAndSymmetry) {
   EXPECT_EQ(s.at(0)[0].mode, BrushMode::Pull);
   EXPECT_EQ(s.at(0)[0].motion, Vec2(3, -1));
   ASSERT_EQ(s.at(1).size(), 13u);
-  const std::vector<Vec2> points = dropPoints(Vec2(50, 50), 13, 2);
+  const std::vector<Vec2> points = discPoints(Vec2(50, 50), 13, dropRadius(13, 2));
   for (std::size_t i = 0; i < 13; ++i) {
     EXPECT_EQ(s.at(1)[i].mode, BrushMode::Paint);
     EXPECT_EQ(s.at(1)[i].center, points[i]);
@@ -98,6 +98,27 @@ TEST(BrushScript, PaintAndDropsTakeAColour) {
   EXPECT_TRUE(isClear(s.at(2)[0].pigment));
 }
 
+// The card's tilt from a step on; the last one given for a step is the one that holds.
+TEST(BrushScript, TiltSamplesSetTheTiltFromTheirStep) {
+  BrushScript s;
+  std::string error;
+  ASSERT_TRUE(parseBrushScript(R"({"samples": [
+      {"step": 40, "mode": "tilt", "angle": 10, "direction": 0},
+      {"step": 5, "mode": "tilt", "angle": 30, "direction": 90},
+      {"step": 5, "x": 1, "y": 2, "mode": "paint"},
+      {"step": 40, "mode": "tilt", "angle": 0, "direction": 45}]})",
+                               s, error))
+      << error;
+  EXPECT_EQ(s.tiltAt(0), nullptr);
+  ASSERT_NE(s.tiltAt(5), nullptr);
+  EXPECT_EQ(s.tiltAt(5)->angle, 30);
+  EXPECT_EQ(s.tiltAt(5)->direction, 90);
+  EXPECT_EQ(s.at(5).size(), 1u) << "a tilt is no brush";
+  ASSERT_NE(s.tiltAt(40), nullptr);
+  EXPECT_EQ(s.tiltAt(40)->angle, 0);
+  EXPECT_EQ(s.tiltAt(40)->direction, 45);
+}
+
 TEST(BrushScript, BadScriptsSayWhatAndWhere) {
   const std::pair<const char*, const char*> cases[] = {
       {"[", "not valid JSON"},
@@ -115,6 +136,19 @@ TEST(BrushScript, BadScriptsSayWhatAndWhere) {
        "unknown mode \"smudge\""},
       {R"({"samples": [{"step": 0, "x": 1, "y": 2, "mode": "push"}]})",
        "samples[0].radius: missing"},
+      {R"({"samples": [{"step": 0, "mode": "tilt", "angle": 61, "direction": 90}]})",
+       "samples[0].angle: must be from 0 to 60 degrees"},
+      {R"({"samples": [{"step": 0, "mode": "tilt", "angle": -0.5, "direction": 90}]})",
+       "samples[0].angle: must be from 0 to 60 degrees"},
+      // JSON has no NaN and no infinity: too large a number is refused as it is read.
+      {R"({"samples": [{"step": 0, "mode": "tilt", "angle": 1e999, "direction": 90}]})",
+       "number overflow"},
+      {R"({"samples": [{"step": 0, "mode": "tilt", "direction": 90}]})",
+       "samples[0].angle: missing"},
+      {R"({"samples": [{"step": 0, "mode": "tilt", "angle": 30}]})",
+       "samples[0].direction: missing"},
+      {R"({"samples": [{"step": 0, "mode": "tilt", "angle": 30, "direction": "north"}]})",
+       "samples[0].direction: must be a number, not string"},
       {R"({"samples": [{"step": 0, "x": 1, "y": 2, "radius": 0, "mode": "erase"}]})",
        "radius: must be greater than 0"},
       {R"({"samples": [{"step": 0, "x": 1e300, "y": 2, "radius": 1, "mode": "push"}]})",

@@ -127,6 +127,53 @@ TEST(CliReplay, APaintingWithInksAndDryingReplaysToItsSavedWaterAndStain) {
   EXPECT_NE(r.out.find(R"("matches_saved":true)"), std::string::npos) << r.out << r.err;
 }
 
+// A painting made with the card tilted and levelled again (a brush script's "tilt"
+// samples) replays to its saved water, and the run is in it: the big drop went downhill,
+// the small one stayed. Re-flowed flat, nothing ran.
+TEST(CliReplay, APaintingMadeWithTheCardTiltedReplaysToItsSavedWater) {
+  TempDir dir;
+  test::CommandResult r = runCli("new --width 320 --height 400 -o " + dir.file("empty.json"), dir);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  writeText(dir.file("script.json"), R"({"samples": [
+      {"step": 0, "x": 100, "y": 80, "mode": "drop", "particles": 300},
+      {"step": 0, "x": 200, "y": 80, "mode": "drop", "particles": 12},
+      {"step": 30, "mode": "tilt", "angle": 30, "direction": 90},
+      {"step": 130, "mode": "tilt", "angle": 0, "direction": 90}]})");
+  r = runCli("simulate " + dir.file("empty.json") + " --steps 160 --brush " +
+                 dir.file("script.json") + " -o " + dir.file("tilted.json"),
+             dir);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  r = runCli("replay " + dir.file("tilted.json") + " --check", dir);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find(R"("matches_saved":true)"), std::string::npos) << r.out;
+  Document d;
+  std::string error;
+  ASSERT_TRUE(loadDocument(dir.file("tilted.json"), d, error)) << error;
+  EXPECT_NE(readText(dir.file("tilted.json")).find(R"("version": 7)"), std::string::npos);
+  EXPECT_EQ(d.painting.params.tilt, 0.0) << "levelled at the end";
+  double lowest = 0, smallY = 0;
+  std::size_t small = 0;
+  for (std::size_t i = 0; i < d.painting.water.size(); ++i) {
+    const Vec2& p = d.painting.water.position[i];
+    if (p.x() < 150) lowest = std::max(lowest, p.y());
+    if (p.x() > 180) {
+      smallY += p.y();
+      ++small;
+    }
+  }
+  EXPECT_GT(lowest, 80 + 40) << "the big drop ran downhill";
+  ASSERT_EQ(small, 12u);
+  EXPECT_NEAR(smallY / 12, 80, 0.5) << "the small one stayed";
+  writeText(dir.file("flat.json"), R"({"tilt": 0})");
+  r = runCli("replay " + dir.file("tilted.json") + " --params " + dir.file("flat.json") + " -o " +
+                 dir.file("reflowed.json"),
+             dir);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  Document flat;
+  ASSERT_TRUE(loadDocument(dir.file("reflowed.json"), flat, error)) << error;
+  for (const Vec2& p : flat.painting.water.position) EXPECT_LT(p.y(), 100);
+}
+
 TEST(CliReplay, AReflowUnderAnotherD2IsANewDifferentPaintingAndTheOldStays) {
   TempDir dir;
   const std::string painted = makeScriptedPainting(dir);

@@ -25,12 +25,15 @@ using test::someInk;
 const Pigment kBlue = inkOfColour(Rgb{0x20 / 255.0f, 0x60 / 255.0f, 0xC0 / 255.0f});
 const Pigment kYellow = inkOfColour(Rgb{0xF0 / 255.0f, 0xD0 / 255.0f, 0x20 / 255.0f});
 
-// A dropper's drop: `count` particles on the paint brush's lattice about `center`, one
-// region, of ink `ink`.
+// A drop of `count` particles about `center`, one region, of ink `ink`: laid as the
+// dropper lays it, or with `spacing`, that far apart.
 void addDrop(Particles& water, const Vec2& center, std::size_t count, const Pigment& ink,
-             double spacing = 4.0) {
+             double spacing = 0) {
   const RegionId r = freshRegionId(water);
-  for (const Vec2& p : dropPoints(center, count, spacing)) water.add(p, r, ink);
+  const std::vector<Vec2> points = spacing > 0
+                                       ? discPoints(center, count, dropRadius(count, spacing))
+                                       : dropPoints(center, count, Params{});
+  for (const Vec2& p : points) water.add(p, r, ink);
 }
 
 Pigment total(const std::vector<Pigment>& inks) {
@@ -131,7 +134,7 @@ TEST(Inks, ClearWaterPouredIntoInkDilutesIt) {
   Particles water;
   addDrop(water, Vec2(50, 50), 40, kBlue);
   const RegionId r = water.region.front();
-  for (const Vec2& p : dropPoints(Vec2(50, 50), 80, 4.0))
+  for (const Vec2& p : discPoints(Vec2(50, 50), 80, dropRadius(80, 4.0)))
     if ((p - Vec2(50, 50)).norm() > dropRadius(40, 4.0) + 1) water.add(p, r);
   const std::size_t n = water.size();
   run(water, params, 300);

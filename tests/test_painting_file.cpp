@@ -241,6 +241,44 @@ std::string paintingWith(const std::string& field, const std::string& value) {
   return out + "}";
 }
 
+// Version 7: the card's tilt, in the parameters and in the history's parameter changes;
+// a painting never tilted stays the version it was.
+TEST(PaintingFile, TheTiltRoundTripsAndOnlyATiltedPaintingIsVersion7) {
+  Document doc = awkwardDocument();
+  Painting& p = doc.painting;
+  const std::string flat = serializeDocument(doc);
+  EXPECT_EQ(flat.find(R"("version": 7)"), std::string::npos);
+  EXPECT_EQ(flat.find("tilt"), std::string::npos);
+  doc.history = historyStartingAt(p.water, p.params, p.step);
+  Params tilted = p.params;
+  tilted.tilt = 1.0 / 3.0;
+  tilted.tiltDirection = -123.25;
+  appendParamsChange(doc.history.events, p.step, tilted);
+  p.params = tilted;
+  const std::string text = serializeDocument(doc);
+  EXPECT_NE(text.find(R"("version": 7)"), std::string::npos);
+  Document back;
+  std::string error;
+  ASSERT_TRUE(parseDocument(text, back, error)) << error;
+  EXPECT_EQ(back.painting.params, tilted);
+  ASSERT_EQ(back.history.events.size(), 1u);
+  EXPECT_EQ(back.history.events[0].params, tilted);
+  EXPECT_EQ(back.history.start.params.tilt, 0.0);
+}
+
+TEST(PaintingFile, ATiltOutOfRangeIsRefusedNamingIt) {
+  const std::string params =
+      R"({"first_action_distance": 12, "second_action_distance": 6, "first_rest_distance": 5, "second_rest_distance": 3, "stiffness": 10, "interval": 0.1, "particle_radius": 2, "tilt": )";
+  for (const std::string& tilt : {std::string("61"), std::string("-1"), std::string("\"steep\"")}) {
+    Document d;
+    d.painting.water.add(Vec2(42, 42), 0);
+    std::string error;
+    EXPECT_FALSE(parseDocument(paintingWith("params", params + tilt + "}"), d, error)) << tilt;
+    EXPECT_NE(error.find("tilt"), std::string::npos) << error;
+    EXPECT_EQ(d.painting.water.size(), 1u);
+  }
+}
+
 TEST(PaintingFile, TheValidTemplateParses) {
   Document d;
   std::string error;
@@ -286,7 +324,7 @@ TEST(PaintingFile, BadFilesAreRefusedWithTheReasonAndChangeNothing) {
       {std::string("\x89PNG\r\n\x1a\n\0\0\xff", 11), "not valid JSON"},
       {"[1, 2]", "top level must be an object"},
       {"{\"format\": \"photoshop\"}", "not a Waterpaint painting"},
-      {paintingWith("version", "7"), "newer Waterpaint (format version 7)"},
+      {paintingWith("version", "8"), "newer Waterpaint (format version 8)"},
       {version2With(""), "params.cohesion: missing"},
       {version2With("5"), "params.cohesion: must be a string, not a whole number"},
       {version2With("null"), "params.cohesion: must be a string, not null"},

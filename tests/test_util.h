@@ -86,7 +86,9 @@ inline bool sameParams(const Params& a, const Params& b) {
                                      &Params::interval,
                                      &Params::particleRadius,
                                      &Params::bleed,
-                                     &Params::drying};
+                                     &Params::drying,
+                                     &Params::tilt,
+                                     &Params::tiltDirection};
   for (auto m : numbers) {
     if (!sameDouble(a.*m, b.*m)) return false;
   }

@@ -115,9 +115,8 @@ void PointerInput::move(PointerId id, const Vec2& canvasPoint, SimThread& sim) {
 
 void PointerInput::layDrop(PointerId id, const Pointer& p, SimThread& sim, double seconds) {
   const std::size_t n = dropCount(seconds - p.downSeconds, p.brush, p.params);
-  const double spacing = paintSpacing(p.brush, p.params);
   scratch_.clear();
-  for (const Vec2& c : dropPoints(p.last, n, spacing))
+  for (const Vec2& c : dropPoints(p.last, n, p.params))
     scratch_.push_back(BrushSample{c, p.brush.radius, BrushMode::Paint});
   handOver(id, p, sim);
 }
@@ -125,7 +124,7 @@ void PointerInput::layDrop(PointerId id, const Pointer& p, SimThread& sim, doubl
 void PointerInput::layBead(PointerId id, const Pointer& p, const Vec2& at, SimThread& sim) {
   const std::size_t n = dropCount(kDropGrowSeconds, p.brush, p.params);  // the brush's disc
   scratch_.clear();
-  for (const Vec2& c : dropPoints(at, n, paintSpacing(p.brush, p.params)))
+  for (const Vec2& c : dropPoints(at, n, p.params))
     scratch_.push_back(BrushSample{c, p.brush.radius, BrushMode::Paint});
   handOver(id, p, sim);
 }

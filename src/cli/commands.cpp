@@ -110,7 +110,9 @@ nlohmann::ordered_json paramsJson(const Params& p) {
           {"particle_radius", p.particleRadius},
           {"cohesion", cohesionName(p.cohesion)},
           {"bleed", p.bleed},
-          {"drying", p.drying}};
+          {"drying", p.drying},
+          {"tilt", p.tilt},
+          {"tilt_direction", p.tiltDirection}};
 }
 
 }  // namespace
@@ -162,6 +164,11 @@ int runSimulate(const std::vector<std::string>& args) {
   const auto stepper = makeStepper(*kind);
   const auto start = std::chrono::steady_clock::now();
   for (std::int64_t s = 0; s < steps; ++s) {
+    if (const BrushScript::Tilt* tilt = script.tiltAt(static_cast<std::uint64_t>(s))) {
+      painting.params.tilt = tilt->angle;  // from this step on, in the history too
+      painting.params.tiltDirection = tilt->direction;
+      appendParamsChange(events, painting.step + static_cast<std::uint64_t>(s), painting.params);
+    }
     const auto brushes = script.at(static_cast<std::uint64_t>(s));
     stepper->step(painting.water, painting.params, brushes);
     appendStep(events, painting.step + static_cast<std::uint64_t>(s), brushes);

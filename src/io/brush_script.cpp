@@ -25,6 +25,23 @@ std::span<const BrushSample> BrushScript::at(std::uint64_t step) const {
   return {brushes_.data() + (lo - steps_.begin()), static_cast<std::size_t>(hi - lo)};
 }
 
+void BrushScript::addTilt(const Tilt& tilt) {
+  const auto pos =
+      std::lower_bound(tilts_.begin(), tilts_.end(), tilt.step,
+                       [](const Tilt& t, std::uint64_t step) { return t.step < step; });
+  if (pos != tilts_.end() && pos->step == tilt.step) {
+    *pos = tilt;
+  } else {
+    tilts_.insert(pos, tilt);
+  }
+}
+
+const BrushScript::Tilt* BrushScript::tiltAt(std::uint64_t step) const {
+  const auto pos = std::lower_bound(tilts_.begin(), tilts_.end(), step,
+                                    [](const Tilt& t, std::uint64_t s) { return t.step < s; });
+  return pos != tilts_.end() && pos->step == step ? &*pos : nullptr;
+}
+
 namespace {
 
 using namespace json_fields;
@@ -38,14 +55,25 @@ BrushScript readScript(const Json& root) {
   // Samples usually come in step order; collect, then sort stably in one pass.
   std::vector<std::pair<std::uint64_t, BrushSample>> list;
   list.reserve(samples.size());
+  std::vector<BrushScript::Tilt> tilts;
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const std::string path = at("samples", i);
     const Json& s = samples[i];
     BrushSample b;
     const std::uint64_t step = static_cast<std::uint64_t>(
         integerField(s, path, "step", 0, std::numeric_limits<std::int64_t>::max()));
-    b.center = Vec2(numberField(s, path, "x"), numberField(s, path, "y"));
     const std::string mode = stringField(s, path, "mode");
+    if (mode == "tilt") {  // the card's tilt from this step on: no brush, no place
+      BrushScript::Tilt tilt{step, numberField(s, path, "angle"),
+                             numberField(s, path, "direction")};
+      if (!(tilt.angle >= 0 && tilt.angle <= kMaxTilt))
+        fail(join(path, "angle"), "must be from 0 to 60 degrees");
+      if (!std::isfinite(tilt.direction))
+        fail(join(path, "direction"), "must be a finite number of degrees");
+      tilts.push_back(tilt);
+      continue;
+    }
+    b.center = Vec2(numberField(s, path, "x"), numberField(s, path, "y"));
     if (!(std::abs(b.center.x()) <= 1e9) || !(std::abs(b.center.y()) <= 1e9))
       fail(path, "x and y must be at most 1e9 in size");
     // The ink of the water a paint or drop sample lays: "#RRGGBB", as it looks at a usual
@@ -61,23 +89,26 @@ BrushScript readScript(const Json& root) {
     }
     std::vector<BrushSample> expanded;
     if (mode == "drop") {
-      // A drop: `particles` paint samples on the paint brush's lattice (step `spacing`,
-      // 4 by default: 2 rp at the default rp and flow 1) in a disc about the centre.
+      // A drop: `particles` paint samples laid as the dropper lays them (sim/brush.h,
+      // dropPoints: within 0.4 d2 of the default parameters, 2.4 units), or, with
+      // `spacing`, spread over the disc that many points that far apart cover.
       const auto count = static_cast<std::size_t>(
           integerField(s, path, "particles", 1, static_cast<std::int64_t>(kMaxDropParticles)));
       double spacing = 4;
+      std::vector<Vec2> points = dropPoints(b.center, count, Params{});
       if (s.contains("spacing")) {
         spacing = numberField(s, path, "spacing");
         if (!(spacing > 0 && spacing <= 1000))
           fail(join(path, "spacing"), "must be from 0 to 1000");
+        points = discPoints(b.center, count, dropRadius(count, spacing));
       }
-      for (const Vec2& p : dropPoints(b.center, count, spacing))
+      for (const Vec2& p : points)
         expanded.push_back(BrushSample{p, spacing, BrushMode::Paint, Vec2::Zero(), ink});
     } else {
       const auto parsed = parseBrushMode(mode);
       if (!parsed)
         fail(join(path, "mode"),
-             "unknown mode \"" + mode + "\" (push, paint, erase, pull or drop)");
+             "unknown mode \"" + mode + "\" (push, paint, erase, pull, drop or tilt)");
       b.mode = *parsed;
       // Painting releases one particle at the centre and needs no radius: a paint sample's
       // radius, when given, must be a number (the file is malformed otherwise) and is then
@@ -108,6 +139,7 @@ BrushScript readScript(const Json& root) {
                    [](const auto& a, const auto& b) { return a.first < b.first; });
   BrushScript script;
   for (const auto& [step, b] : list) script.add(step, b);
+  for (const BrushScript::Tilt& t : tilts) script.addTilt(t);  // in list order within a step
   return script;
 }
 

@@ -6,6 +6,7 @@
 #include "model/limits.h"
 #include "painting_file_json.h"
 #include "sim/fast_stepper.h"
+#include "sim/tilt.h"
 #include "symmetry_json.h"
 
 #include <algorithm>
@@ -49,6 +50,13 @@ constexpr ParamField kInkParamFields[] = {
     {"drying", &Params::drying},
 };
 
+// The card's tilt (version 7), optional: absent, the card is flat (its direction +y), and
+// a flat card's fields are not written, so a painting never tilted is the file it was.
+constexpr ParamField kTiltParamFields[] = {
+    {"tilt", &Params::tilt},
+    {"tilt_direction", &Params::tiltDirection},
+};
+
 // A version-1 file has no cohesion: it was simulated with S8 at any distance, so it opens
 // as unbounded and goes on exactly as it would have. From version 2 the field is required.
 }  // namespace
@@ -76,6 +84,8 @@ Params readParams(const Json& parent, const std::string& parentPath, std::int64_
       fail(join(path, f.key), "must be a finite number, 0 or more");
     p.*f.member = v;
   }
+  for (const ParamField& f : kTiltParamFields)  // their ranges: validate's
+    if (j.contains(f.key)) p.*f.member = numberField(j, path, f.key);
   const std::string problem = validate(p);
   if (!problem.empty()) fail(path, problem);
   return p;
@@ -490,6 +500,8 @@ bool loadParamsChange(const std::string& path, ParamsChange& out, std::string& e
       const Params p = readParams(root, "", version);
       for (const ParamField& f : kParamFields) change.values.emplace_back(f.member, p.*f.member);
       for (const ParamField& f : kInkParamFields) change.values.emplace_back(f.member, p.*f.member);
+      for (const ParamField& f : kTiltParamFields)
+        change.values.emplace_back(f.member, p.*f.member);
       change.cohesion = p.cohesion;
     } else {
       for (const auto& [key, value] : root.items()) {
@@ -509,8 +521,13 @@ bool loadParamsChange(const std::string& path, ParamsChange& out, std::string& e
         for (const ParamField& f : kInkParamFields) {
           if (key == f.key) field = &f;
         }
+        for (const ParamField& f : kTiltParamFields) {
+          if (key == f.key) field = &f;
+        }
         if (!field)
-          fail(key, "not a parameter (first_action_distance, ..., cohesion, bleed, drying)");
+          fail(key,
+               "not a parameter (first_action_distance, ..., cohesion, bleed, drying, tilt, "
+               "tilt_direction)");
         change.values.emplace_back(field->member, number(value, key));
       }
     }
@@ -593,6 +610,14 @@ void appendParams(std::string& out, const Params& p) {
     out += "\": ";
     appendNumber(out, p.*f.member);
   }
+  if (tiltActs(p)) {
+    for (const ParamField& f : kTiltParamFields) {
+      out += ", \"";
+      out += f.key;
+      out += "\": ";
+      appendNumber(out, p.*f.member);
+    }
+  }
   out += '}';
 }
 
@@ -657,6 +682,15 @@ void appendPigment(std::string& out, const std::vector<Pigment>& inks) {
   out += ']';
 }
 
+// True when the card is tilted anywhere in the painting: its parameters, its history's.
+bool usesTilt(const Document& document) {
+  const PaintingHistory& h = document.history;
+  return tiltActs(document.painting.params) || tiltActs(h.start.params) ||
+         std::any_of(h.events.begin(), h.events.end(), [](const HistoryEvent& e) {
+           return e.kind == HistoryEventKind::Params && tiltActs(e.params);
+         });
+}
+
 bool usesInks(const Document& document) {
   auto inked = [](const Particles& w) { return anyPigment(w) || !w.stain.untouched(); };
   auto rates = [](const Params& p) { return p.bleed != 0 || p.drying != 0; };
@@ -679,8 +713,8 @@ std::string serializeDocument(const Document& document, const std::string& extra
   out.reserve(128 + painting.water.size() * 48);
   out += "{\n  \"format\": \"waterpaint\",\n  \"version\": ";
   // The oldest version that holds the painting, so that it opens in every Waterpaint that
-  // can read it: 6 with inks, stains, bleed or drying, 5 with the needle's pulls, a
-  // symmetry, or the dropper or the needle as the brush's tool, 4 with a picture carried
+  // can read it: 7 with the card tilted, 6 with inks, stains, bleed or drying, 5 with the needle's
+  // pulls, a symmetry, or the dropper or the needle as the brush's tool, 4 with a picture carried
   // inside, else 3.
   const bool pulls = std::any_of(
       document.history.events.begin(), document.history.events.end(), [](const HistoryEvent& e) {
@@ -689,7 +723,8 @@ std::string serializeDocument(const Document& document, const std::string& extra
       });
   const bool newTools = document.brush.symmetry.kind != Symmetry::Kind::None ||
                         document.brush.tool == Tool::Dropper || document.brush.tool == Tool::Needle;
-  out += std::to_string(usesInks(document)       ? 6
+  out += std::to_string(usesTilt(document)       ? 7
+                        : usesInks(document)     ? 6
                         : pulls || newTools      ? 5
                         : document.sheet.picture ? 4
                                                  : 3);

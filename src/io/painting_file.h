@@ -17,8 +17,9 @@ namespace wp {
 // painting that carries one: every other file is still version 3.
 // Version 5 added the needle's pulls and symmetry. Version 6 added inks: particles'
 // pigment, the stain, params' bleed and drying, brushes' pigment and Dry now; it is written
-// only for a painting that has any of them.
-inline constexpr int kPaintingFormatVersion = 6;
+// only for a painting that has any of them. Version 7 added the card's tilt (params' tilt
+// and tilt_direction), written only for a painting whose card was ever tilted.
+inline constexpr int kPaintingFormatVersion = 7;
 
 // A file larger than this is refused before it is parsed: the text and nlohmann-json's
 // tree of it take several times its size in memory. The painting's own limits (particles,

@@ -7,6 +7,7 @@ add_library(waterpaint_sim
   particles.cpp
   reference_stepper.cpp
   stepper.cpp
+  tilt.cpp
 )
 target_include_directories(waterpaint_sim PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(waterpaint_sim PUBLIC Eigen3::Eigen)

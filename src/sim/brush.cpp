@@ -136,34 +136,21 @@ void applyBrush(Particles& water, const BrushSample& brush, const Params& params
 
 namespace wp {
 
-std::vector<Vec2> dropPoints(const Vec2& center, std::size_t count, double spacing) {
-  // Rings of lattice points grow until they hold `count`; the disc's radius is known
-  // in advance, with one spacing to spare for the lattice's corners.
-  const double radius = dropRadius(count, spacing) + 2 * spacing;
-  const auto n = static_cast<long long>(std::ceil(radius / spacing));
-  struct Point {
-    double d2;
-    long long i, j;
-  };
-  std::vector<Point> points;
-  for (long long j = -n; j <= n; ++j) {
-    for (long long i = -n; i <= n; ++i) {
-      const double x = static_cast<double>(i) * spacing, y = static_cast<double>(j) * spacing;
-      points.push_back(Point{x * x + y * y, i, j});
-    }
-  }
-  count = std::min(count, points.size());
-  std::partial_sort(points.begin(), points.begin() + static_cast<std::ptrdiff_t>(count),
-                    points.end(), [](const Point& a, const Point& b) {
-                      return a.d2 != b.d2 ? a.d2 < b.d2 : (a.j != b.j ? a.j < b.j : a.i < b.i);
-                    });
+std::vector<Vec2> discPoints(const Vec2& center, std::size_t count, double radius) {
+  const double golden = kPi * (3 - std::sqrt(5.0));  // the golden angle, radians
   std::vector<Vec2> out;
   out.reserve(count);
   for (std::size_t k = 0; k < count; ++k) {
-    out.push_back(center + Vec2(static_cast<double>(points[k].i) * spacing,
-                                static_cast<double>(points[k].j) * spacing));
+    const double r =
+        radius * std::sqrt((static_cast<double>(k) + 0.5) / static_cast<double>(count));
+    const double turn = golden * static_cast<double>(k);
+    out.push_back(Vec2(center.x() + r * std::cos(turn), center.y() + r * std::sin(turn)));
   }
   return out;
+}
+
+std::vector<Vec2> dropPoints(const Vec2& center, std::size_t count, const Params& params) {
+  return discPoints(center, count, kDropCore * params.secondActionDistance);
 }
 
 double dropRadius(std::size_t count, double spacing) {

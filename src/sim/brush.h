@@ -52,13 +52,20 @@ inline constexpr int kMaxPullPieces = 256;  // 128 canvas units at the default L
 // One brush sample applied to the water: push, paint, erase or pull.
 void applyBrush(Particles& water, const BrushSample& brush, const Params& params);
 
-// A drop of `count` particles centred on `center`: the `count` points of the square lattice
-// of step `spacing` through `center` that lie nearest to it (ties: by row, then column), so
-// a drop is laid as a paint stroke lays water, as a disc of radius about
-// spacing * sqrt(count / pi). In order of distance from the centre.
-std::vector<Vec2> dropPoints(const Vec2& center, std::size_t count, double spacing);
+// `count` points filling the disc of `radius` about `center` evenly: a sunflower's spiral
+// (point k at radius √((k + ½) / count) of the disc's, turned by the golden angle each time),
+// in order of distance from the centre.
+std::vector<Vec2> discPoints(const Vec2& center, std::size_t count, double radius);
+// Where the dropper lays a drop of `count` particles (docs/method.md, "The dropper"): the
+// disc of kDropCore·d2 about `center`, so that every pair lies within d2 of each other and
+// S8 binds them all from the first step, whatever the drop's size: the drop is one body,
+// as a settled drop is (a disc about L2 across). Laid wider, a drop larger than about 150
+// particles tears into beads while it gathers.
+std::vector<Vec2> dropPoints(const Vec2& center, std::size_t count, const Params& params);
+inline constexpr double kDropCore = 0.4;
 inline constexpr std::size_t kMaxDropParticles = 5000;  // one drop's, the dropper's cap
-// The radius of the disc dropPoints fills with `count` points.
+// The radius of the disc that `count` points `spacing` apart cover: how large a drop of
+// `count` particles looks once laid (the renderer draws a body by its water).
 double dropRadius(std::size_t count, double spacing);
 
 // Symmetry for every tool: each brush sample is also applied at its mirror images and

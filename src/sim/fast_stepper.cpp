@@ -157,7 +157,9 @@ void FastStepper::step(Particles& water, const Params& params,
     referenceStep(water, params, brushes);
     return;
   }
+  tilt_.prepare(water, params);  // beside the method: a tilted card's gravity
   if (water.size() >= 2) pairPhase(water, params);
+  tilt_.apply(water);
   for (const BrushSample& brush : brushes) {  // phase 2
     if (brush.mode == BrushMode::Push) {
       pushBrush(water, brush, params);
@@ -174,7 +176,7 @@ std::size_t FastStepper::workspaceBytes() const {
          capacityBytes(regionTail_) + capacityBytes(scratch_) + capacityBytes(sweepCells_) +
          capacityBytes(homeCell_) + capacityBytes(overflowNext_) + capacityBytes(overflowPrev_) +
          capacityBytes(candidates_) + capacityBytes(entries_) + capacityBytes(cellStart_) +
-         capacityBytes(pairList_);
+         capacityBytes(pairList_) + tilt_.capacityBytes();
 }
 
 // Phase 1, S1–S8: which pairs must be visited depends on S8's range (Params::cohesion).

@@ -12,6 +12,7 @@
 #include "sim/params.h"
 #include "sim/particles.h"
 #include "sim/stepper.h"
+#include "sim/tilt.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -86,6 +87,7 @@ class FastStepper final : public Stepper {
   // Phase 3.
   DisjointSets parts_;  // each region's connected parts under d2
   BodyPairs pairList_;  // phase 3 with inks: the pairs found, for the ink step
+  TiltStep tilt_;       // beside the method: a tilted card (sim/tilt.h)
 };
 
 }  // namespace wp

@@ -120,6 +120,15 @@ void appendStep(std::vector<HistoryEvent>& events, std::uint64_t step,
   events.push_back(std::move(e));
 }
 
+void appendParamsChange(std::vector<HistoryEvent>& events, std::uint64_t step,
+                        const Params& params) {
+  HistoryEvent e;
+  e.kind = HistoryEventKind::Params;
+  e.step = step;
+  e.params = params;
+  events.push_back(std::move(e));
+}
+
 void appendWater(Particles& water, const Particles& added) {
   const RegionId first = freshRegionId(water);
   for (std::size_t i = 0; i < added.size(); ++i) {

@@ -69,6 +69,10 @@ std::string checkHistory(const PaintingHistory& history);
 void appendStep(std::vector<HistoryEvent>& events, std::uint64_t step,
                 std::span<const BrushSample> brushes);
 
+// Appends the parameters from `step` on (a Params event).
+void appendParamsChange(std::vector<HistoryEvent>& events, std::uint64_t step,
+                        const Params& params);
+
 // Adds `added` to `water` as new regions: each of its regions becomes one of its own,
 // numbered after every region in use, the particles in order.
 void appendWater(Particles& water, const Particles& added);

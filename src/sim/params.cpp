@@ -69,6 +69,13 @@ std::string validate(const Params& p) {
     if (!std::isfinite(n.value)) return describe(n) + " is not a finite number";
     if (!(n.value >= 0)) return describe(n) + " must be 0 or more";
   }
+  if (!std::isfinite(p.tilt) || !(p.tilt >= 0 && p.tilt <= kMaxTilt)) {
+    std::ostringstream out;
+    out << "the tilt must be from 0 to " << kMaxTilt << " degrees, but it is " << p.tilt;
+    return out.str();
+  }
+  if (!std::isfinite(p.tiltDirection))
+    return "the tilt's direction is not a finite number of degrees";
   const double alpha = springFactor(p);
   if (!(alpha <= kMaxSpringFactor)) {
     std::ostringstream out;

@@ -38,8 +38,13 @@ struct Params {
   // Beside the patent's method (docs/method.md, "Inks" and "Drying"); 0 leaves its bits.
   double bleed = 0.0;   // 1/s: how fast the inks of touching water even out (0: never)
   double drying = 0.0;  // 1/s: how fast water exposed to the air evaporates (0: never)
+  // Beside the patent's method too (docs/method.md, "Tilt"); a flat card (0) leaves its bits.
+  double tilt = 0.0;            // degrees: the card's tilt, 0 (flat) to kMaxTilt
+  double tiltDirection = 90.0;  // degrees: downhill on the canvas, 0 = +x, 90 = +y (down)
   bool operator==(const Params&) const = default;
 };
+
+inline constexpr double kMaxTilt = 60.0;  // degrees
 
 // True when S8 acts on two particles of one region at distance d (computed as S1 does).
 inline bool cohesionActs(const Params& p, double d) {

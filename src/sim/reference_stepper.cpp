@@ -3,6 +3,7 @@
 #include "sim/disjoint_sets.h"
 #include "sim/ink.h"
 #include "sim/spring.h"
+#include "sim/tilt.h"
 
 #include <cstddef>
 #include <unordered_map>
@@ -89,7 +90,10 @@ void referenceSplitPhase(Particles& water, const Params& params) {
 }
 
 void referenceStep(Particles& water, const Params& params, std::span<const BrushSample> brushes) {
+  TiltStep tilt;  // beside the method: a tilted card's gravity (sim/tilt.h)
+  tilt.prepare(water, params);
   referencePairPhase(water, params);
+  tilt.apply(water);
   for (const BrushSample& brush : brushes) applyBrush(water, brush, params);
   referenceSplitPhase(water, params);
 }
