@@ -245,3 +245,86 @@ TEST(BrushMode, NamesRoundTrip) {
 
 }  // namespace
 }  // namespace wp
+
+namespace wp {
+namespace {
+
+// A settled dropper's drop of `count` at (300, 200), then a needle of `radius` pulled from
+// its centre `length` units along +y at `speed` units a step, and 20 steps more. Returns
+// how far the water's far end (its greatest y) moved.
+double needleDraw(Stepper& stepper, std::size_t count, double radius, double length, double speed,
+                  Particles* out = nullptr) {
+  const Params params;
+  Particles water;
+  std::vector<BrushSample> laid;
+  for (const Vec2& p : dropPoints(Vec2(300, 200), count, params))
+    laid.push_back(BrushSample{p, 4, BrushMode::Paint});
+  stepper.step(water, params, laid);
+  for (int s = 0; s < 40; ++s) stepper.step(water, params, {});
+  auto farEnd = [&] {
+    double y = -1e9;
+    for (const Vec2& p : water.position) y = std::max(y, p.y());
+    return y;
+  };
+  const double before = farEnd();
+  for (double at = 0; at < length;) {
+    const double move = std::min(speed, length - at);
+    const BrushSample pull{Vec2(300, 200 + at), radius, BrushMode::Pull, Vec2(0, move)};
+    stepper.step(water, params, std::span<const BrushSample>(&pull, 1));
+    at += move;
+  }
+  for (int s = 0; s < 20; ++s) stepper.step(water, params, {});
+  if (out) *out = water;
+  return farEnd() - before;
+}
+
+// Issue #41: a slow pull drew nothing (2 units a step moved a 37-particle drop's end 5.2
+// units, 4 units a step 58). The needle now gathers what it holds to its front first.
+TEST(Needle, DrawsWaterOutOfADropAtAnySpeed) {
+  const auto stepper = makeStepper(StepperKind::Fast);
+  for (const std::size_t count : {37u, 120u}) {
+    for (const double speed : {1.0, 2.0, 3.0, 8.0}) {
+      Particles water;
+      EXPECT_GE(needleDraw(*stepper, count, 8, 30, speed, &water), 20)
+          << count << " particles, " << speed << " units a step";
+      if (count == 120 && speed > 1) {
+        EXPECT_GE(countRegions(water), 2u) << "drawn out of the drop, not carried: " << speed;
+      }
+    }
+  }
+}
+
+// The needle's rule is phase 2's, the same in both steppers: bit for bit at every speed.
+TEST(Needle, BothSteppersAgreeBitForBitAtEverySpeed) {
+  const auto fast = makeStepper(StepperKind::Fast);
+  const auto reference = makeStepper(StepperKind::Reference);
+  for (const double speed : {1.0, 2.0, 4.0, 8.0}) {
+    Particles a, b;
+    needleDraw(*fast, 60, 8, 24, speed, &a);
+    needleDraw(*reference, 60, 8, 24, speed, &b);
+    EXPECT_EQ(a.position, b.position) << speed;
+    EXPECT_EQ(a.region, b.region) << speed;
+  }
+}
+
+// A pull of the rule before version 7 (BrushSample::gathers false) is what it was: from a
+// settled drop a slow one draws nothing, as issue #41 measured.
+TEST(Needle, ThePullsOfOldFilesKeepTheirRule) {
+  const Params params;
+  Particles water;
+  for (const Vec2& p : dropPoints(Vec2(300, 200), 37, params)) water.add(p, 0);
+  const auto stepper = makeStepper(StepperKind::Fast);
+  for (int s = 0; s < 40; ++s) stepper->step(water, params, {});
+  Particles old = water;
+  for (int k = 0; k < 15; ++k) {
+    BrushSample pull{Vec2(300, 200 + 2 * k), 8, BrushMode::Pull, Vec2(0, 2)};
+    pull.gathers = false;
+    stepper->step(old, params, std::span<const BrushSample>(&pull, 1));
+  }
+  double farEnd = 0;
+  for (const Vec2& p : old.position) farEnd = std::max(farEnd, p.y() - 200);
+  EXPECT_LT(farEnd, 10);
+}
+
+}  // namespace
+}  // namespace wp

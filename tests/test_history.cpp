@@ -49,7 +49,7 @@ bool sameBrushes(const std::vector<BrushSample>& a, const std::vector<BrushSampl
         !sameDouble(a[i].center.x(), b[i].center.x()) ||
         !sameDouble(a[i].center.y(), b[i].center.y()) ||
         !sameDouble(a[i].motion.x(), b[i].motion.x()) ||
-        !sameDouble(a[i].motion.y(), b[i].motion.y())) {
+        !sameDouble(a[i].motion.y(), b[i].motion.y()) || a[i].gathers != b[i].gathers) {
       return false;
     }
   }
@@ -442,6 +442,7 @@ TEST(HistoryFile, PullsAndASymmetryAreVersion5AndReplayBitForBit) {
   h.steps(2);
   BrushSample pull = brush(BrushMode::Pull, 30, 30, 9);
   pull.motion = Vec2(1.25, -0.5);
+  pull.gathers = false;  // the needle's rule before version 7
   BrushSample again = pull;
   again.center = Vec2(31.25, 29.5);
   again.motion = Vec2(0.1, 0.3);
@@ -469,6 +470,42 @@ TEST(HistoryFile, PullsAndASymmetryAreVersion5AndReplayBitForBit) {
   const std::string withSymmetry = serializeDocument(symmetric);
   EXPECT_NE(withSymmetry.find("\"version\": 5,"), std::string::npos);
   EXPECT_EQ(readBack(withSymmetry).brush.symmetry, symmetric.brush.symmetry);
+}
+
+// The needle that gathers its water first (version 7) beside pulls of the rule before it
+// (a painting of version 5 or 6 reopened and drawn on again): each keeps its rule, in the
+// file and in a replay, bit for bit; a version-5 file's pulls are the old rule.
+TEST(HistoryFile, PullsThatGatherAreVersion7AndKeepTheirRuleBesideOldOnes) {
+  ByHand h(randomWater(60, 60, 40, 13, 10), Params{}, 0);
+  BrushSample old = brush(BrushMode::Pull, 30, 30, 9);
+  old.motion = Vec2(1.25, -0.5);
+  old.gathers = false;
+  BrushSample gathering = old;
+  gathering.gathers = true;
+  h.stepWith({old, gathering});
+  h.steps(2);
+  h.stepWith({gathering});
+  Document saved = documentOf(h.history);
+  const std::string text = serializeDocument(saved);
+  EXPECT_NE(text.find("\"version\": 7,"), std::string::npos);
+  EXPECT_EQ(text.find("\"gather\": false"), text.rfind("\"gather\": false")) << "only the old one";
+  const Document back = readBack(text);
+  expectSameEvents(back.history.events, saved.history.events);
+  ASSERT_EQ(back.history.events.front().brushes.size(), 2u);
+  EXPECT_FALSE(back.history.events.front().brushes[0].gathers);
+  EXPECT_TRUE(back.history.events.front().brushes[1].gathers);
+  for (StepperKind kind : {StepperKind::Reference, StepperKind::Fast}) {
+    Replay replay(back.history, kind);
+    replay.runToEnd();
+    EXPECT_TRUE(sameBits(replay.water(), saved.painting.water)) << stepperName(kind);
+  }
+  // The same file as version 5 (no gather fields, as it was written then): the old rule.
+  std::string v5 = text;
+  v5.replace(v5.find("\"version\": 7,"), 13, "\"version\": 5,");
+  while (v5.find(", \"gather\": false") != std::string::npos)
+    v5.erase(v5.find(", \"gather\": false"), 17);
+  for (const HistoryEvent& e : readBack(v5).history.events)
+    for (const BrushSample& b : e.brushes) EXPECT_FALSE(b.gathers);
 }
 
 TEST(HistoryFile, ConsecutiveBrushlessStepsAreWrittenAsOneRun) {

@@ -27,7 +27,8 @@ using namespace json_fields;
 
 constexpr std::int64_t kMaxStep = std::numeric_limits<std::int64_t>::max();
 
-std::vector<BrushSample> readBrushes(const Json& groups, const std::string& path) {
+std::vector<BrushSample> readBrushes(const Json& groups, const std::string& path,
+                                     std::int64_t version) {
   if (!groups.is_array()) fail(path, std::string("must be an array, not ") + typeName(groups));
   std::vector<BrushSample> brushes;
   for (std::size_t g = 0; g < groups.size(); ++g) {
@@ -58,6 +59,13 @@ std::vector<BrushSample> readBrushes(const Json& groups, const std::string& path
         fail(at(listPath, k), "coordinate out of range (at most 1e9 from the origin)");
       return v;
     };
+    // The needle's rule (version 7): it gathers what it holds first, unless the group says
+    // "gather": false (a pull made by the rule before); every pull of an older file did not.
+    bool gathers = !dxy || version >= 7;  // (a pull's alone: others keep the default)
+    if (dxy && version >= 7 && group.contains("gather")) {
+      if (!group["gather"].is_boolean()) fail(join(here, "gather"), "must be true or false");
+      gathers = group["gather"].get<bool>();
+    }
     // The ink of painted water (version 6), one for the group; clear when absent.
     const Pigment ink = readPigment(group, here, 1, kMaxPigment).front();
     for (std::size_t i = 0; i < xy.size(); i += 2) {
@@ -67,6 +75,7 @@ std::vector<BrushSample> readBrushes(const Json& groups, const std::string& path
       b.radius = radius;
       b.center = Vec2(coordinate(xy, xyPath, i), coordinate(xy, xyPath, i + 1));
       if (dxy) b.motion = Vec2(coordinate(*dxy, dxyPath, i), coordinate(*dxy, dxyPath, i + 1));
+      b.gathers = gathers;
       brushes.push_back(b);
     }
   }
@@ -82,10 +91,10 @@ HistoryEvent readEvent(const Json& j, const std::string& path, std::int64_t vers
     e.count = static_cast<std::uint64_t>(integerField(j, path, "steps", 1, kMaxStep));
   } else if (j.contains("brushes")) {
     e.kind = HistoryEventKind::Step;
-    e.brushes = readBrushes(j["brushes"], join(path, "brushes"));
+    e.brushes = readBrushes(j["brushes"], join(path, "brushes"), version);
   } else if (j.contains("edit")) {
     e.kind = HistoryEventKind::Edit;
-    e.brushes = readBrushes(j["edit"], join(path, "edit"));
+    e.brushes = readBrushes(j["edit"], join(path, "edit"), version);
     if (e.brushes.empty()) fail(join(path, "edit"), "an edit needs at least one brush");
   } else if (j.contains("params")) {
     e.kind = HistoryEventKind::Params;
@@ -115,8 +124,9 @@ void appendBrushes(std::string& out, const std::vector<BrushSample>& brushes) {
     appendNumber(out, first.radius);
     out += ", \"xy\": [";
     std::size_t k = i;
-    for (; k < brushes.size() && brushes[k].mode == first.mode &&
-           brushes[k].radius == first.radius && (brushes[k].pigment == first.pigment).all();
+    for (;
+         k < brushes.size() && brushes[k].mode == first.mode && brushes[k].radius == first.radius &&
+         (brushes[k].pigment == first.pigment).all() && brushes[k].gathers == first.gathers;
          ++k) {
       if (k != i) out += ',';
       appendNumber(out, brushes[k].center.x());
@@ -133,6 +143,7 @@ void appendBrushes(std::string& out, const std::vector<BrushSample>& brushes) {
         appendNumber(out, brushes[m].motion.y());
       }
       out += ']';
+      if (!first.gathers) out += ", \"gather\": false";  // the rule before version 7
     }
     if (!isClear(first.pigment)) {
       out += ", ";

@@ -682,12 +682,16 @@ void appendPigment(std::string& out, const std::vector<Pigment>& inks) {
   out += ']';
 }
 
-// True when the card is tilted anywhere in the painting: its parameters, its history's.
-bool usesTilt(const Document& document) {
+// True when the painting needs version 7: the card tilted anywhere in it (its parameters,
+// its history's), or a pull by the needle that gathers its water first.
+bool usesVersion7(const Document& document) {
   const PaintingHistory& h = document.history;
   return tiltActs(document.painting.params) || tiltActs(h.start.params) ||
          std::any_of(h.events.begin(), h.events.end(), [](const HistoryEvent& e) {
-           return e.kind == HistoryEventKind::Params && tiltActs(e.params);
+           return (e.kind == HistoryEventKind::Params && tiltActs(e.params)) ||
+                  std::any_of(e.brushes.begin(), e.brushes.end(), [](const BrushSample& b) {
+                    return b.mode == BrushMode::Pull && b.gathers;
+                  });
          });
 }
 
@@ -713,9 +717,9 @@ std::string serializeDocument(const Document& document, const std::string& extra
   out.reserve(128 + painting.water.size() * 48);
   out += "{\n  \"format\": \"waterpaint\",\n  \"version\": ";
   // The oldest version that holds the painting, so that it opens in every Waterpaint that
-  // can read it: 7 with the card tilted, 6 with inks, stains, bleed or drying, 5 with the needle's
-  // pulls, a symmetry, or the dropper or the needle as the brush's tool, 4 with a picture carried
-  // inside, else 3.
+  // can read it: 7 with the card tilted or the needle's pulls that gather, 6 with inks, stains,
+  // bleed or drying, 5 with the needle's pulls, a symmetry, or the dropper or the needle as the
+  // brush's tool, 4 with a picture carried inside, else 3.
   const bool pulls = std::any_of(
       document.history.events.begin(), document.history.events.end(), [](const HistoryEvent& e) {
         return std::any_of(e.brushes.begin(), e.brushes.end(),
@@ -723,7 +727,7 @@ std::string serializeDocument(const Document& document, const std::string& extra
       });
   const bool newTools = document.brush.symmetry.kind != Symmetry::Kind::None ||
                         document.brush.tool == Tool::Dropper || document.brush.tool == Tool::Needle;
-  out += std::to_string(usesTilt(document)       ? 7
+  out += std::to_string(usesVersion7(document)   ? 7
                         : usesInks(document)     ? 6
                         : pulls || newTools      ? 5
                         : document.sheet.picture ? 4

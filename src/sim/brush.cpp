@@ -39,25 +39,34 @@ void pushParticle(Vec2& p, const BrushSample& brush, const Params& params) {
 
 namespace {
 
-// One piece of a needle's move (applyPull), over the water `near` it (indices, in order).
-// The line's drops are `spacing` apart or a little more.
-void pullPiece(Particles& water, const std::vector<std::size_t>& near, const Vec2& from,
-               double radius, const Vec2& move, double spacing, std::size_t capacity) {
-  const Vec2 ahead = move / move.norm();
+// The water on a needle at `from` (D < radius), and of it what the needle holds: the
+// `capacity` drops farthest along `ahead` (the first in order of those as far), as
+// positions in `near`, in order. The rest stays where it lies, so a body larger than that
+// is drawn out, not carried.
+std::vector<std::size_t> heldWater(const Particles& water, const std::vector<std::size_t>& near,
+                                   const Vec2& from, double radius, const Vec2& ahead,
+                                   std::size_t capacity) {
   const auto along = [&](std::size_t k) { return (water.position[near[k]] - from).dot(ahead); };
-  // The water on the needle (D < radius from where the piece starts), and of it what the
-  // needle holds: the `capacity` drops farthest ahead (the first in order of those as far).
-  // The rest stays where it lies, so a body larger than that is drawn out, not carried.
-  std::vector<std::size_t> on;  // positions in `near`
+  std::vector<std::size_t> on;
   for (std::size_t k = 0; k < near.size(); ++k)
     if ((water.position[near[k]] - from).squaredNorm() < radius * radius) on.push_back(k);
-  if (on.empty()) return;  // a pull over no water
   if (on.size() > capacity) {
     std::stable_sort(on.begin(), on.end(),
                      [&](std::size_t a, std::size_t b) { return along(a) > along(b); });
     on.resize(capacity);
     std::sort(on.begin(), on.end());
   }
+  return on;
+}
+
+// One piece of a needle's move (applyPull), over the water `near` it (indices, in order).
+// The line's drops are `spacing` apart or a little more.
+void pullPiece(Particles& water, const std::vector<std::size_t>& near, const Vec2& from,
+               double radius, const Vec2& move, double spacing, std::size_t capacity) {
+  const Vec2 ahead = move / move.norm();
+  const auto along = [&](std::size_t k) { return (water.position[near[k]] - from).dot(ahead); };
+  const std::vector<std::size_t> on = heldWater(water, near, from, radius, ahead, capacity);
+  if (on.empty()) return;  // a pull over no water
   std::vector<char> held(near.size(), 0);
   for (const std::size_t k : on) held[k] = 1;
   // Of what it holds, the drop farthest behind (least along the move; the first in order of
@@ -112,6 +121,21 @@ void applyPull(Particles& water, const BrushSample& brush, const Params& params)
   std::vector<std::size_t> near;
   for (std::size_t i = 0; i < water.size(); ++i)
     if ((water.position[i] - brush.center).squaredNorm() <= reach * reach) near.push_back(i);
+  if (brush.gathers && !near.empty()) {  // what it holds gathered to its front
+    const Vec2 ahead = brush.motion / length;
+    const std::vector<std::size_t> on =
+        heldWater(water, near, brush.center, brush.radius, ahead, capacity);
+    double along = 0;
+    for (const std::size_t k : on) along += (water.position[near[k]] - brush.center).dot(ahead);
+    const double lag =
+        on.empty() ? 0 : kGatherLead * brush.radius - along / static_cast<double>(on.size());
+    if (lag > 0) {
+      for (const std::size_t k : on) {
+        Vec2& p = water.position[near[k]];
+        p = Vec2(p.x() + lag * ahead.x(), p.y() + lag * ahead.y());
+      }
+    }
+  }
   for (int k = 0; k < pieces && !near.empty(); ++k)
     pullPiece(water, near, brush.center + move * static_cast<double>(k), brush.radius, move,
               spacing, capacity);

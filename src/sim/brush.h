@@ -26,6 +26,9 @@ struct BrushSample {
   BrushMode mode = BrushMode::Push;
   Vec2 motion = Vec2::Zero();         // Pull: the needle's move from `center`
   Pigment pigment = Pigment::Zero();  // Paint: the ink of the water laid (0: clear)
+  // Pull: the needle first gathers the water it holds to its front (applyPull), so that it
+  // draws at any speed. False: the rule of painting files before version 7, kept for them.
+  bool gathers = true;
 };
 
 const char* brushModeName(BrushMode mode);
@@ -43,11 +46,16 @@ void pushParticle(Vec2& p, const BrushSample& brush, const Params& params);
 // needle takes up water while it moves through a body, the rest of the body staying
 // where it lies, and once out of it draws a line of drops s to d2 apart, joined to the
 // body, until the water on it runs out; what is left on it stays as a drop where it stops.
+// First (BrushSample::gathers) the water it holds, if it lags, is moved along the move to
+// lie kGatherLead of the radius ahead of where the needle was, on average: the springs pull
+// what a slow needle carries back by more than it moves in a step, and held at its front it
+// leaves the body within d2 all the same.
 void applyPull(Particles& water, const BrushSample& brush, const Params& params);
 // How much water the needle holds: as many drops as a dropper's drop of its radius on the
 // paint brush's lattice at full flow (2 rp apart), at least one.
 std::size_t needleCapacity(double radius, const Params& params);
-inline constexpr int kMaxPullPieces = 256;  // 128 canvas units at the default L2 and d2
+inline constexpr int kMaxPullPieces = 256;
+inline constexpr double kGatherLead = 0.5;  // 128 canvas units at the default L2 and d2
 
 // One brush sample applied to the water: push, paint, erase or pull.
 void applyBrush(Particles& water, const BrushSample& brush, const Params& params);
