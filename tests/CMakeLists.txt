@@ -101,7 +101,7 @@ if(TARGET waterpaint_app_core)
   # The app's parts that need no window or GL context: the simulation thread, the undo
   # history, the stroke sampler. The ThreadSanitizer build builds these too.
   add_executable(waterpaint_app_unit_tests test_shortcuts.cpp test_sim_thread.cpp test_stroke.cpp
-    test_undo_history.cpp)
+    test_tilt_control.cpp test_undo_history.cpp)
   target_link_libraries(waterpaint_app_unit_tests PRIVATE waterpaint_app_core GTest::gtest_main)
   waterpaint_warnings(waterpaint_app_unit_tests)
   gtest_discover_tests(waterpaint_app_unit_tests DISCOVERY_TIMEOUT 60)

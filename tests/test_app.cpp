@@ -153,6 +153,20 @@ class AppTest : public ::testing::Test {
     frames(2);
   }
 
+  // The left button held at `canvas` for `seconds` of real time, a frame every 20 ms (the
+  // dropper's drop grows with the time held).
+  void holdButton(const Vec2& canvas, double seconds) {
+    mouseButton(SDL_MOUSEBUTTONDOWN, canvas);
+    frame();
+    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (std::chrono::steady_clock::now() < until) {
+      frame();
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    mouseButton(SDL_MOUSEBUTTONUP, canvas);
+    frame();
+  }
+
   // A mouse drag from a to b in `moves` motion events, one frame each.
   void drag(const Vec2& a, const Vec2& b, int moves) {
     mouseButton(SDL_MOUSEBUTTONDOWN, a);
@@ -327,7 +341,7 @@ TEST_F(AppTest, EraseRemovesTheWaterUnderTheBrush) {
   for (const Vec2& p : w.position) EXPECT_GE(std::abs(p.x() - 700), 40 - 1e-9);
 }
 
-// The dropper (4): a drop on the paint brush's lattice, one particle at a quick click,
+// The dropper (4): a drop laid as a compact disc, one particle at a quick click,
 // larger the longer the button is held, up to the brush's disc (dropCount).
 TEST_F(AppTest, TheDroppersDropGrowsWithTheTimeHeldUpToItsCap) {
   startEmpty(dir_.file("p.json"));
@@ -339,15 +353,7 @@ TEST_F(AppTest, TheDroppersDropGrowsWithTheTimeHeldUpToItsCap) {
   EXPECT_EQ(cap, 28u) << "radius 12, lattice 4: floor(pi * 144 / 16)";
   auto hold = [&](const Vec2& at, double seconds) {
     const std::size_t before = water().size();
-    mouseButton(SDL_MOUSEBUTTONDOWN, at);
-    frame();
-    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-    while (std::chrono::steady_clock::now() < until) {
-      frame();
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    mouseButton(SDL_MOUSEBUTTONUP, at);
-    frame();
+    holdButton(at, seconds);
     return water().size() - before;
   };
   const std::size_t quick = hold(Vec2(500, 300), 0);
@@ -2663,6 +2669,94 @@ TEST_F(AppTest, UndoTakesAStrokesColourAndUndoOfDryNowGivesTheWaterBack) {
 
 // The Inks panel's sliders set the parameters' bleed and drying as the Method panel's
 // fields do: each drag one undo step, a Params event of the history, saved in the file.
+// Issue #41, through the real event loop: the View panel's tilt card dragged tilts the
+// card, a big drop runs downhill while a small one holds on, Level stops it, and undo
+// takes the run back; Ctrl+arrows tilt it by steps.
+TEST_F(AppTest, TheTiltCardMakesABigDropRunLevelStopsItAndUndoTakesTheRunBack) {
+  startEmpty(dir_.file("p.json"));
+  key(SDLK_4, 0);
+  for (int i = 0; i < 6; ++i) key(SDLK_RIGHTBRACKET, 0);  // radius 35.8: about 250 particles
+  frame();
+  auto lay = [&](const Vec2& at, double seconds) {
+    holdButton(at, seconds);
+    app().sim().waitIdle();
+  };
+  lay(Vec2(600, 300), kDropGrowSeconds + 0.3);
+  const std::size_t big = water().size();
+  ASSERT_GT(big, 200u);
+  for (int i = 0; i < 6; ++i) key(SDLK_LEFTBRACKET, 0);
+  frame();
+  lay(Vec2(800, 300), 0.15);
+  const std::size_t small = water().size() - big;
+  ASSERT_GT(small, 0u);
+  ASSERT_LT(static_cast<double>(small), 20.0);
+  app().sim().requestSteps(20);  // both settle
+  app().sim().waitIdle();
+  auto centre = [&](bool ofBig) {
+    Vec2 c = Vec2::Zero();
+    const Particles& w = water();
+    for (std::size_t i = ofBig ? 0 : big; i < (ofBig ? big : w.size()); ++i) c += w.position[i];
+    return c / static_cast<double>(ofBig ? big : small);
+  };
+  const Vec2 bigAt = centre(true), smallAt = centre(false);
+  const Particles before = water();
+
+  // The other panels folded, as a user makes room, and the View panel unfolded.
+  for (const PanelId id :
+       {PanelId::Method, PanelId::Inks, PanelId::Simulation, PanelId::Render, PanelId::Stats}) {
+    if (app().workspace().layout()[id].open) click(centreOf(app().workspace().headerRect(id)));
+  }
+  click(centreOf(app().workspace().headerRect(PanelId::View)));
+  ASSERT_TRUE(app().workspace().layout()[PanelId::View].open);
+  frames(2);
+  const ScreenRect card = app().tiltControl().card;
+  ASSERT_GT(card.width(), 40);
+  ASSERT_LT(card.y1, app().screen().height) << "on screen";
+  // Dragged from the card's middle half way to its bottom edge: 30° or so, downhill +y.
+  const ImVec2 middle = centreOf(card);
+  const std::size_t undos = app().session().undo.undoCount();
+  frames(2, middle);
+  frame(middle, true);
+  for (int i = 1; i <= 5; ++i)
+    frame(ImVec2(middle.x, middle.y + static_cast<float>(card.height() * 0.25 * i / 5)), true);
+  frame(ImVec2(middle.x, middle.y + static_cast<float>(card.height() * 0.25)), false);
+  frames(2);
+  const Params tilted = app().sim().current()->params;
+  EXPECT_GT(tilted.tilt, 20);
+  EXPECT_LT(tilted.tilt, 40);
+  EXPECT_NEAR(tilted.tiltDirection, 90, 1);
+  EXPECT_EQ(app().session().undo.undoCount(), undos + 1) << "one drag, one undo step";
+
+  app().sim().requestSteps(100);
+  app().sim().waitIdle();
+  EXPECT_GT(centre(true).y() - bigAt.y(), 30) << "the big drop ran downhill";
+  EXPECT_LT((centre(false) - smallAt).norm(), 0.5) << "the small one held on";
+
+  click(centreOf(app().tiltControl().level));
+  EXPECT_EQ(app().sim().current()->params.tilt, 0.0);
+  const double stopped = centre(true).y();
+  app().sim().requestSteps(60);
+  app().sim().waitIdle();
+  EXPECT_LT(std::abs(centre(true).y() - stopped), 3) << "level: it stops";
+
+  key(SDLK_z, KMOD_LCTRL);  // the level
+  frame();
+  key(SDLK_z, KMOD_LCTRL);  // the tilt, and the run with it
+  frame();
+  app().sim().waitIdle();
+  EXPECT_EQ(app().sim().current()->params.tilt, 0.0);
+  EXPECT_TRUE(test::sameBits(water(), before)) << "undo takes the run back";
+
+  key(SDLK_RIGHT, KMOD_LCTRL);
+  key(SDLK_RIGHT, KMOD_LCTRL);
+  frame();
+  EXPECT_EQ(app().sim().current()->params.tilt, 2 * kTiltKeyStep);
+  EXPECT_EQ(app().sim().current()->params.tiltDirection, 0);
+  key(SDLK_l, KMOD_LCTRL);
+  frame();
+  EXPECT_EQ(app().sim().current()->params.tilt, 0.0);
+}
+
 TEST_F(AppTest, BleedAndDryingSetInTheInksPanelAreInTheHistoryAndTheFile) {
   startEmpty(dir_.file("p.json"));
   app().brush().ink = Rgb{0.2f, 0.4f, 0.8f};

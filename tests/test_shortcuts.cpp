@@ -46,7 +46,7 @@ TEST(Shortcuts, HelpShowsEachCommandOnceWithItsKeys) {
       EXPECT_EQ(commandForKey(b.key, ctrl, shift), s.command) << keysOf(s.command);
     }
   }
-  EXPECT_EQ(commands.size(), static_cast<std::size_t>(KeyCommand::PickInk) + 1)
+  EXPECT_EQ(commands.size(), static_cast<std::size_t>(KeyCommand::Level) + 1)
       << "every command has a row";
 }
 

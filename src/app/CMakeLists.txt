@@ -30,6 +30,7 @@ add_library(waterpaint_app_core
   sim_thread.cpp
   startup_prompts.cpp
   stroke.cpp
+  tilt_control.cpp
   termination.cpp
   theme.cpp
   view.cpp

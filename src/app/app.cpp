@@ -497,6 +497,39 @@ void App::applyParams(const Params& params) {
   session_.dirty = true;
 }
 
+bool App::tiltBy(const Vec2& step) {
+  if (replay_) return false;
+  const Params& live = sim_->current()->params;
+  const Params tilted = withTiltVector(live, tiltVector(live) + step);
+  return tilted != live && applyOneEdit(tilted);
+}
+
+bool App::level() {
+  if (replay_ || sim_->current()->params.tilt == 0) return false;
+  followDevice_ = false;
+  return applyOneEdit(withTiltVector(sim_->current()->params, Vec2::Zero()));
+}
+
+void App::followDeviceTilt() {
+  if (!followDevice_ || replay_) {
+    followingDevice_ = false;
+    return;
+  }
+  // Read a few times a second, and changed only by a degree or more: the history holds a
+  // parameter change each time. All of it one undo step, from when the user turned it on.
+  const double now = static_cast<double>(SDL_GetTicks64()) / 1000.0;
+  if (followingDevice_ && now - deviceReadSeconds_ < 0.2) return;
+  deviceReadSeconds_ = now;
+  Vec2 tilt;
+  if (!tiltSensor_.read(tilt)) return;
+  const Params& live = sim_->current()->params;
+  if ((tilt - tiltVector(live)).norm() < 1.0) return;
+  if (!followingDevice_) recordHistory();
+  followingDevice_ = true;
+  sim_->setParams(withTiltVector(live, tilt));
+  session_.dirty = true;
+}
+
 bool App::editMethod(MethodField field, double value) {
   Params applied;
   return method_.set(field, value, applied) && applyOneEdit(applied);
@@ -649,6 +682,11 @@ void App::run(KeyCommand command) {
     case KeyCommand::Erase: brush().tool = Tool::Erase; break;
     case KeyCommand::Dropper: brush().tool = Tool::Dropper; break;
     case KeyCommand::Needle: brush().tool = Tool::Needle; break;
+    case KeyCommand::TiltLeft: tiltBy(Vec2(-kTiltKeyStep, 0)); break;
+    case KeyCommand::TiltRight: tiltBy(Vec2(kTiltKeyStep, 0)); break;
+    case KeyCommand::TiltUp: tiltBy(Vec2(0, -kTiltKeyStep)); break;
+    case KeyCommand::TiltDown: tiltBy(Vec2(0, kTiltKeyStep)); break;
+    case KeyCommand::Level: level(); break;
     case KeyCommand::PickInk:
       // The water under the pointer, when the pointer is over open canvas.
       if (const std::optional<Vec2> at = canvas_.hover();
@@ -729,6 +767,8 @@ void App::buildUi() {
   inkSwatches_.clear();
   inkSquare_ = {};
   inksPanel_ = {};
+  tiltChoice_ = {};
+  followDeviceTilt();
   if (panelsShown_) {  // Tab: the painting alone; what a task opens (import, replay) stays
     drawMenu();
     drawToolBar();
@@ -827,6 +867,10 @@ void App::drawPanels() {
       case PanelId::View:
         drawViewPanel(view(), s, freeArea(), session_.document.painting.canvas,
                       canvas_.fingersNavigate(), canvas_.pressureScales());
+        ImGui::Separator();
+        tiltChoice_ =
+            drawTiltControl(live->params, replaying, tiltSensor_.present(), followDevice_);
+        if (tiltChoice_.apply) applyParams(tiltChoice_.params);
         break;
       case PanelId::Render:
         switch (drawRenderWindow(session_.document.sheet, session_.document.render, view(),

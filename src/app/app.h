@@ -18,6 +18,7 @@
 #include "app/shortcuts.h"
 #include "app/sim_thread.h"
 #include "app/startup_prompts.h"
+#include "app/tilt_control.h"
 #include "app/tool_bar.h"
 #include "app/video_export.h"
 #include "app/view.h"
@@ -151,6 +152,13 @@ class App {
   bool dryNow();
   // Where the Inks panel drew its sliders and its button last frame (nothing while folded).
   const InksChoice& inksPanel() const { return inksPanel_; }
+  // The card's tilt (tilt_control.h): by `step` degrees along the canvas's x and y (Ctrl+
+  // arrows), or laid flat (Level, Ctrl+L); one undo step each. False during the replay or
+  // when nothing changes.
+  bool tiltBy(const Vec2& step);
+  bool level();
+  // Where the View panel drew the tilt's card and Level last frame (nothing while folded).
+  const TiltChoice& tiltControl() const { return tiltChoice_; }
   // View > Fit to window (Ctrl+0), and the first view of a painting: the whole canvas in the free
   // area.
   void fitView();
@@ -234,6 +242,7 @@ class App {
   CanvasTarget canvasTarget();                   // what the canvas's input acts on, now
   void endAllStrokes();
   void applyParams(const Params& params);
+  void followDeviceTilt();  // each frame: the accelerometer's tilt, while the user asks
   bool applyOneEdit(const Params& params);  // applyParams as an undo step of its own; true
   void recordHistory();
 
@@ -280,6 +289,11 @@ class App {
   std::string message_;
   bool messageShown_ = false;
   bool messageOffersSaveAs_ = false;
+  TiltChoice tiltChoice_;
+  TiltSensor tiltSensor_;      // the device's accelerometer, where SDL reports one
+  bool followDevice_ = false;  // the View panel's "follow the device's tilt"
+  bool followingDevice_ = false;
+  double deviceReadSeconds_ = 0;
   bool paramEditOpen_ = false;
   bool modalOpen_ = false;
 

@@ -81,9 +81,12 @@ const char* methodFieldName(MethodField field) {
 
 void MethodEdit::follow(const Params& live) {
   if (error_.empty()) editing_ = live;
-  // The inks' rates are the Inks panel's: an edit held back here never holds them back.
+  // The inks' rates are the Inks panel's and the tilt the View panel's: an edit held back
+  // here never holds them back.
   editing_.bleed = live.bleed;
   editing_.drying = live.drying;
+  editing_.tilt = live.tilt;
+  editing_.tiltDirection = live.tiltDirection;
 }
 
 bool MethodEdit::set(MethodField field, double value, Params& applied) {
@@ -97,11 +100,14 @@ bool MethodEdit::setCohesion(Cohesion cohesion, Params& applied) {
 }
 
 bool MethodEdit::resetToDefaults(Params& applied) {
-  // The method's parameters; the inks' rates (the Inks panel's) stay as they are.
+  // The method's parameters; the inks' rates (the Inks panel's) and the tilt (the View
+  // panel's) stay as they are.
   const Params kept = editing_;
   editing_ = Params{};
   editing_.bleed = kept.bleed;
   editing_.drying = kept.drying;
+  editing_.tilt = kept.tilt;
+  editing_.tiltDirection = kept.tiltDirection;
   return check(applied);
 }
 

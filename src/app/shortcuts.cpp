@@ -32,12 +32,17 @@ constexpr Shortcut kShortcuts[] = {
      "open a painting (File > Open Recent: the last ones)"},
     {KeyCommand::Save, {{SDLK_s, Mods::Ctrl}}, "save"},
     {KeyCommand::SaveAs, {{SDLK_s, Mods::CtrlShift}}, "save as"},
+    {KeyCommand::TiltLeft, {{SDLK_LEFT, Mods::Ctrl}}, "tilt the card: the water runs left"},
+    {KeyCommand::TiltRight, {{SDLK_RIGHT, Mods::Ctrl}}, "tilt the card: the water runs right"},
+    {KeyCommand::TiltUp, {{SDLK_UP, Mods::Ctrl}}, "tilt the card: the water runs up"},
+    {KeyCommand::TiltDown, {{SDLK_DOWN, Mods::Ctrl}}, "tilt the card: the water runs down"},
+    {KeyCommand::Level, {{SDLK_l, Mods::Ctrl}}, "lay the card flat"},
     {KeyCommand::Help, {{SDLK_F1}}, "this window"},
     {KeyCommand::TogglePanels,
      {{SDLK_TAB}},
      "hide or show the panels, the tool bar and the menu bar: the painting alone"},
 };
-constexpr int kCommandCount = static_cast<int>(KeyCommand::PickInk) + 1;
+constexpr int kCommandCount = static_cast<int>(KeyCommand::Level) + 1;
 
 bool matches(const KeyBinding& b, SDL_Keycode key, bool ctrl, bool shift) {
   if (b.key != key) return false;

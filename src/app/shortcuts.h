@@ -35,6 +35,11 @@ enum class KeyCommand {
   Dropper,
   Needle,
   PickInk,
+  TiltLeft,  // the card tilted by kTiltKeyStep towards -x, +x, -y (up the screen), +y
+  TiltRight,
+  TiltUp,
+  TiltDown,
+  Level,  // the card laid flat
 };
 
 // Ctrl: Ctrl held, with Shift or without; CtrlShift: both; Any: whatever is held.
