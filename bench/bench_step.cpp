@@ -74,12 +74,16 @@ void stepFromFresh(benchmark::State& state, wp::SceneKind scene, wp::StepperKind
   state.counters["regions_after"] = static_cast<double>(wp::countRegions(water));
 }
 
-// The fast stepper on a 20,000-particle scene, clear and default (`clear`), or every
-// particle inked (three inks and clear water in turn) with bleed 2 (`inked`): what colour
-// and bleed cost a step. Drying is off in both, so both step the same positions.
-void stepInked(benchmark::State& state, wp::SceneKind scene, bool inked) {
+// The fast stepper on a 20,000-particle scene, clear and default (`Clear`); or every
+// particle inked (three inks and clear water in turn) with bleed 2 (`Inked`): what colour
+// and bleed cost a step (drying is off, so both step the same positions); or the card
+// tilted 30° (`Tilted`): what the tilt costs a step, the big bodies running.
+enum class Variant { Clear, Inked, Tilted };
+void stepVariant(benchmark::State& state, wp::SceneKind scene, Variant variant) {
+  const bool inked = variant == Variant::Inked;
   wp::Params params;
   if (inked) params.bleed = 2;
+  if (variant == Variant::Tilted) params.tilt = 30;
   const auto n = static_cast<std::size_t>(state.range(0));
   const auto steps = static_cast<int>(state.range(1));
   wp::Particles fresh = wp::makeScene(scene, n, 1, params);
@@ -196,28 +200,41 @@ BENCHMARK_CAPTURE(stepFromFresh, pool_reference, SceneKind::Pool, StepperKind::R
     ->Iterations(3)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
-// Inks: each scene at 20,000 particles, clear then inked with bleed, one after the other.
-BENCHMARK_CAPTURE(stepInked, scattered_clear, SceneKind::Scattered, false)
+// Inks and the tilt: each scene at 20,000 particles, clear, inked with bleed, tilted, one
+// after the other.
+BENCHMARK_CAPTURE(stepVariant, scattered_clear, SceneKind::Scattered, Variant::Clear)
     ->Args({20000, 20})
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(stepInked, scattered_inked, SceneKind::Scattered, true)
+BENCHMARK_CAPTURE(stepVariant, scattered_inked, SceneKind::Scattered, Variant::Inked)
     ->Args({20000, 20})
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(stepInked, contour_clear, SceneKind::Contour, false)
+BENCHMARK_CAPTURE(stepVariant, scattered_tilted, SceneKind::Scattered, Variant::Tilted)
     ->Args({20000, 20})
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(stepInked, contour_inked, SceneKind::Contour, true)
+BENCHMARK_CAPTURE(stepVariant, contour_clear, SceneKind::Contour, Variant::Clear)
     ->Args({20000, 20})
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(stepInked, pool_clear, SceneKind::Pool, false)
+BENCHMARK_CAPTURE(stepVariant, contour_inked, SceneKind::Contour, Variant::Inked)
     ->Args({20000, 20})
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(stepInked, pool_inked, SceneKind::Pool, true)
+BENCHMARK_CAPTURE(stepVariant, contour_tilted, SceneKind::Contour, Variant::Tilted)
+    ->Args({20000, 20})
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(stepVariant, pool_clear, SceneKind::Pool, Variant::Clear)
+    ->Args({20000, 20})
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(stepVariant, pool_inked, SceneKind::Pool, Variant::Inked)
+    ->Args({20000, 20})
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(stepVariant, pool_tilted, SceneKind::Pool, Variant::Tilted)
     ->Args({20000, 20})
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);

@@ -90,7 +90,10 @@ TEST(Pull, DrawsALineOfDropsOutOfABody) {
   const Params params;
   const double spacing = 0.5 * (params.secondRestDistance + params.secondActionDistance);
   ASSERT_EQ(needleCapacity(5, params), 4u) << "a drop of radius 5 at 2 rp = 4 apart";
-  applyBrush(w, BrushSample{Vec2(0, 0), 5, BrushMode::Pull, Vec2(60, 0)}, params);
+  // By the rule of files before version 7 (no gathering first), which such files replay by.
+  BrushSample pull{Vec2(0, 0), 5, BrushMode::Pull, Vec2(60, 0)};
+  pull.gathers = false;
+  applyBrush(w, pull, params);
   ASSERT_EQ(w.size(), 45u);
   std::vector<double> xs;
   for (std::size_t i = 0; i < w.size(); ++i) {

@@ -134,11 +134,18 @@ TEST(CliReplay, APaintingMadeWithTheCardTiltedReplaysToItsSavedWater) {
   TempDir dir;
   test::CommandResult r = runCli("new --width 320 --height 400 -o " + dir.file("empty.json"), dir);
   ASSERT_EQ(r.exitCode, 0) << r.err;
+  // And a slow needle (1 unit a step) through a small drop, from step 140.
+  std::string slowPull;
+  for (int k = 0; k < 12; ++k)
+    slowPull += R"(, {"step": )" + std::to_string(140 + k) + R"(, "x": 250, "y": )" +
+                std::to_string(300 + k) + R"(, "radius": 8, "mode": "pull", "dx": 0, "dy": 1})";
   writeText(dir.file("script.json"), R"({"samples": [
       {"step": 0, "x": 100, "y": 80, "mode": "drop", "particles": 300},
       {"step": 0, "x": 200, "y": 80, "mode": "drop", "particles": 12},
+      {"step": 0, "x": 250, "y": 300, "mode": "drop", "particles": 37},
       {"step": 30, "mode": "tilt", "angle": 30, "direction": 90},
-      {"step": 130, "mode": "tilt", "angle": 0, "direction": 90}]})");
+      {"step": 130, "mode": "tilt", "angle": 0, "direction": 90})" +
+                                         slowPull + "]}");
   r = runCli("simulate " + dir.file("empty.json") + " --steps 160 --brush " +
                  dir.file("script.json") + " -o " + dir.file("tilted.json"),
              dir);
@@ -156,12 +163,16 @@ TEST(CliReplay, APaintingMadeWithTheCardTiltedReplaysToItsSavedWater) {
   for (std::size_t i = 0; i < d.painting.water.size(); ++i) {
     const Vec2& p = d.painting.water.position[i];
     if (p.x() < 150) lowest = std::max(lowest, p.y());
-    if (p.x() > 180) {
+    if (p.x() > 180 && p.x() < 220) {
       smallY += p.y();
       ++small;
     }
   }
   EXPECT_GT(lowest, 80 + 40) << "the big drop ran downhill";
+  double drawn = 0;  // the slow needle's line, out of the drop at (250, 300)
+  for (const Vec2& p : d.painting.water.position)
+    if (p.x() > 230) drawn = std::max(drawn, p.y() - 300);
+  EXPECT_GT(drawn, 8) << "a slow pull drew water out";
   ASSERT_EQ(small, 12u);
   EXPECT_NEAR(smallY / 12, 80, 0.5) << "the small one stayed";
   writeText(dir.file("flat.json"), R"({"tilt": 0})");
@@ -171,7 +182,11 @@ TEST(CliReplay, APaintingMadeWithTheCardTiltedReplaysToItsSavedWater) {
   ASSERT_EQ(r.exitCode, 0) << r.err;
   Document flat;
   ASSERT_TRUE(loadDocument(dir.file("reflowed.json"), flat, error)) << error;
-  for (const Vec2& p : flat.painting.water.position) EXPECT_LT(p.y(), 100);
+  for (const Vec2& p : flat.painting.water.position) {
+    if (p.x() < 220) {
+      EXPECT_LT(p.y(), 100);
+    }
+  }
 }
 
 TEST(CliReplay, AReflowUnderAnotherD2IsANewDifferentPaintingAndTheOldStays) {

@@ -54,8 +54,8 @@ void applyPull(Particles& water, const BrushSample& brush, const Params& params)
 // How much water the needle holds: as many drops as a dropper's drop of its radius on the
 // paint brush's lattice at full flow (2 rp apart), at least one.
 std::size_t needleCapacity(double radius, const Params& params);
-inline constexpr int kMaxPullPieces = 256;
-inline constexpr double kGatherLead = 0.5;  // 128 canvas units at the default L2 and d2
+inline constexpr int kMaxPullPieces = 256;  // 128 canvas units at the default L2 and d2
+inline constexpr double kGatherLead = 0.85;
 
 // One brush sample applied to the water: push, paint, erase or pull.
 void applyBrush(Particles& water, const BrushSample& brush, const Params& params);

@@ -157,9 +157,8 @@ void FastStepper::step(Particles& water, const Params& params,
     referenceStep(water, params, brushes);
     return;
   }
-  tilt_.prepare(water, params);  // beside the method: a tilted card's gravity
   if (water.size() >= 2) pairPhase(water, params);
-  tilt_.apply(water);
+  tilt_.apply(water, params);  // beside the method: a tilted card's gravity
   for (const BrushSample& brush : brushes) {  // phase 2
     if (brush.mode == BrushMode::Push) {
       pushBrush(water, brush, params);

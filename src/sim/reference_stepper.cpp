@@ -90,10 +90,8 @@ void referenceSplitPhase(Particles& water, const Params& params) {
 }
 
 void referenceStep(Particles& water, const Params& params, std::span<const BrushSample> brushes) {
-  TiltStep tilt;  // beside the method: a tilted card's gravity (sim/tilt.h)
-  tilt.prepare(water, params);
   referencePairPhase(water, params);
-  tilt.apply(water);
+  TiltStep().apply(water, params);  // beside the method: a tilted card's gravity (sim/tilt.h)
   for (const BrushSample& brush : brushes) applyBrush(water, brush, params);
   referenceSplitPhase(water, params);
 }
