@@ -158,7 +158,7 @@ void FastStepper::step(Particles& water, const Params& params,
     return;
   }
   if (water.size() >= 2) pairPhase(water, params);
-  tilt_.apply(water, params);  // beside the method: a tilted card's gravity
+  tilt_.apply(water, params);                 // beside the method: a tilted card's gravity
   for (const BrushSample& brush : brushes) {  // phase 2
     if (brush.mode == BrushMode::Push) {
       pushBrush(water, brush, params);
