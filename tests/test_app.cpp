@@ -11,6 +11,7 @@
 #include "model/ink.h"
 #include "replay/replay.h"
 #include "sim/history.h"
+#include "sim/tilt.h"
 #include "support/sdl_events.h"
 #include "test_util.h"
 
@@ -2687,9 +2688,9 @@ TEST_F(AppTest, TheTiltCardMakesABigDropRunLevelStopsItAndUndoTakesTheRunBack) {
   for (int i = 0; i < 6; ++i) key(SDLK_LEFTBRACKET, 0);
   frame();
   lay(Vec2(800, 300), 0.15);
-  const std::size_t small = water().size() - big;
+  const std::size_t small = water().size() - big;  // the brush's disc holds 28 at most
   ASSERT_GT(small, 0u);
-  ASSERT_LT(static_cast<double>(small), 20.0);
+  ASSERT_LT(static_cast<double>(small), runningSize(Params{.tilt = 20}));
   app().sim().requestSteps(20);  // both settle
   app().sim().waitIdle();
   auto centre = [&](bool ofBig) {
