@@ -2693,7 +2693,7 @@ TEST_F(AppTest, TheTiltCardMakesABigDropRunLevelStopsItAndUndoTakesTheRunBack) {
   ASSERT_LT(static_cast<double>(small), runningSize(Params{.tilt = 20}));
   app().sim().requestSteps(20);  // both settle
   app().sim().waitIdle();
-  auto centre = [&](bool ofBig) {
+  auto centre = [&](bool ofBig) -> Vec2 {  // a Vec2, not an expression on a local
     Vec2 c = Vec2::Zero();
     const Particles& w = water();
     for (std::size_t i = ofBig ? 0 : big; i < (ofBig ? big : w.size()); ++i) c += w.position[i];
