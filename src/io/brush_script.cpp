@@ -25,15 +25,14 @@ std::span<const BrushSample> BrushScript::at(std::uint64_t step) const {
   return {brushes_.data() + (lo - steps_.begin()), static_cast<std::size_t>(hi - lo)};
 }
 
-void BrushScript::addTilt(const Tilt& tilt) {
-  const auto pos =
-      std::lower_bound(tilts_.begin(), tilts_.end(), tilt.step,
-                       [](const Tilt& t, std::uint64_t step) { return t.step < step; });
-  if (pos != tilts_.end() && pos->step == tilt.step) {
-    *pos = tilt;
-  } else {
-    tilts_.insert(pos, tilt);
-  }
+void BrushScript::setTilts(std::vector<Tilt> tilts) {
+  // By step, and of those at one step the last given: sorted stably, then the last of each
+  // run of equal steps kept.
+  std::stable_sort(tilts.begin(), tilts.end(),
+                   [](const Tilt& a, const Tilt& b) { return a.step < b.step; });
+  tilts_.clear();
+  for (std::size_t i = 0; i < tilts.size(); ++i)
+    if (i + 1 == tilts.size() || tilts[i + 1].step != tilts[i].step) tilts_.push_back(tilts[i]);
 }
 
 const BrushScript::Tilt* BrushScript::tiltAt(std::uint64_t step) const {
@@ -139,7 +138,7 @@ BrushScript readScript(const Json& root) {
                    [](const auto& a, const auto& b) { return a.first < b.first; });
   BrushScript script;
   for (const auto& [step, b] : list) script.add(step, b);
-  for (const BrushScript::Tilt& t : tilts) script.addTilt(t);  // in list order within a step
+  script.setTilts(std::move(tilts));
   return script;
 }
 

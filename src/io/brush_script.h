@@ -30,7 +30,8 @@ class BrushScript {
     std::uint64_t step = 0;
     double angle = 0, direction = 90;
   };
-  void addTilt(const Tilt& tilt);  // a later tilt at the same step replaces an earlier
+  // The tilts, in the script's order: of those at one step, the last given holds.
+  void setTilts(std::vector<Tilt> tilts);
   // The tilt set at `step`, if the script sets one there.
   const Tilt* tiltAt(std::uint64_t step) const;
 
