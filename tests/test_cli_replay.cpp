@@ -38,6 +38,14 @@ std::string makeScriptedPainting(const TempDir& dir) {
   return dir.file("painted.json");
 }
 
+// `replay PAINTING --params P -o OUT`, P holding `params` (JSON): a re-flow, as a user runs it.
+test::CommandResult reflow(const TempDir& dir, const std::string& painting,
+                           const std::string& params, const std::string& out) {
+  writeText(dir.file("reflow-params.json"), params);
+  return runCli("replay " + painting + " --params " + dir.file("reflow-params.json") + " -o " + out,
+                dir);
+}
+
 // `text` with the first `from` after `after` replaced by `to`.
 std::string edited(std::string text, const std::string& after, const std::string& from,
                    const std::string& to) {
@@ -114,10 +122,7 @@ TEST(CliReplay, APaintingWithInksAndDryingReplaysToItsSavedWaterAndStain) {
   EXPECT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find(R"("matches_saved":true)"), std::string::npos) << r.out;
   // The same gestures drying faster: less water, more stain, and that replays too.
-  writeText(dir.file("rates.json"), R"({"drying": 0.6})");
-  r = runCli("replay " + dir.file("painted.json") + " --params " + dir.file("rates.json") + " -o " +
-                 dir.file("faster.json"),
-             dir);
+  r = reflow(dir, dir.file("painted.json"), R"({"drying": 0.6})", dir.file("faster.json"));
   ASSERT_EQ(r.exitCode, 0) << r.err;
   Document faster;
   ASSERT_TRUE(loadDocument(dir.file("faster.json"), faster, error)) << error;
@@ -175,10 +180,7 @@ TEST(CliReplay, APaintingMadeWithTheCardTiltedReplaysToItsSavedWater) {
   EXPECT_GT(drawn, 8) << "a slow pull drew water out";
   ASSERT_EQ(small, 12u);
   EXPECT_NEAR(smallY / 12, 80, 0.5) << "the small one stayed";
-  writeText(dir.file("flat.json"), R"({"tilt": 0})");
-  r = runCli("replay " + dir.file("tilted.json") + " --params " + dir.file("flat.json") + " -o " +
-                 dir.file("reflowed.json"),
-             dir);
+  r = reflow(dir, dir.file("tilted.json"), R"({"tilt": 0})", dir.file("reflowed.json"));
   ASSERT_EQ(r.exitCode, 0) << r.err;
   Document flat;
   ASSERT_TRUE(loadDocument(dir.file("reflowed.json"), flat, error)) << error;

@@ -121,11 +121,7 @@ void SimThread::applyPendingParamsLocked() {
   const Params params = *pendingParams_;
   pendingParams_.reset();
   if (params == current_->params) return;
-  HistoryEvent e;
-  e.kind = HistoryEventKind::Params;
-  e.step = current_->step;
-  e.params = params;
-  log_.push_back(std::move(e));
+  appendParamsChange(log_, current_->step, params);
   auto next = std::make_shared<SimState>(*current_);
   next->params = params;
   next->historyLength = log_.size();
