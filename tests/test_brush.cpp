@@ -92,7 +92,7 @@ TEST(Pull, DrawsALineOfDropsOutOfABody) {
   ASSERT_EQ(needleCapacity(5, params), 4u) << "a drop of radius 5 at 2 rp = 4 apart";
   // By the rule of files before version 7 (no gathering first), which such files replay by.
   BrushSample pull{Vec2(0, 0), 5, BrushMode::Pull, Vec2(60, 0)};
-  pull.gathers = false;
+  pull.needle = NeedleRule::Version5;
   applyBrush(w, pull, params);
   ASSERT_EQ(w.size(), 45u);
   std::vector<double> xs;
@@ -252,18 +252,25 @@ TEST(BrushMode, NamesRoundTrip) {
 namespace wp {
 namespace {
 
-// A settled dropper's drop of `count` at (300, 200), then a needle of `radius` pulled from
-// its centre `length` units along +y at `speed` units a step, and 20 steps more. Returns
-// how far the water's far end (its greatest y) moved.
-double needleDraw(Stepper& stepper, std::size_t count, double radius, double length, double speed,
-                  Particles* out = nullptr) {
+// A dropper's drop of `count` at (300, 200), `steps` after it was laid.
+Particles settledDrop(Stepper& stepper, std::size_t count, int steps) {
   const Params params;
   Particles water;
   std::vector<BrushSample> laid;
   for (const Vec2& p : dropPoints(Vec2(300, 200), count, params))
     laid.push_back(BrushSample{p, 4, BrushMode::Paint});
   stepper.step(water, params, laid);
-  for (int s = 0; s < 40; ++s) stepper.step(water, params, {});
+  for (int s = 0; s < steps; ++s) stepper.step(water, params, {});
+  return water;
+}
+
+// A settled dropper's drop of `count` at (300, 200), then a needle of `radius` pulled from
+// its centre `length` units along +y at `speed` units a step, and 20 steps more. Returns
+// how far the water's far end (its greatest y) moved.
+double needleDraw(Stepper& stepper, std::size_t count, double radius, double length, double speed,
+                  Particles* out = nullptr) {
+  const Params params;
+  Particles water = settledDrop(stepper, count, 40);
   auto farEnd = [&] {
     double y = -1e9;
     for (const Vec2& p : water.position) y = std::max(y, p.y());
@@ -297,6 +304,53 @@ TEST(Needle, DrawsWaterOutOfADropAtAnySpeed) {
   }
 }
 
+// A needle in the hand, as the app records it: the pointer moves by whole pixels, so the
+// samples turn between 0° and 45° (here one in three goes down too), and one step in four
+// has none. Version 7's rule laid the line behind each sample's own move, zig-zag, and a
+// 19-particle drop reeled it back in whole; version 8 lays it behind what the needle holds.
+// Returns the water's width along the pull (x), 80 steps after it.
+double handHeldPull(Stepper& stepper, std::size_t count, double offset, NeedleRule rule,
+                    Particles* out = nullptr) {
+  const Params params;
+  Particles water = settledDrop(stepper, count, 60);
+  Vec2 at(300 + offset, 200);
+  for (int s = 0, k = 0; k < 60; ++s) {
+    if (s % 4 == 3) {
+      stepper.step(water, params, {});
+      continue;
+    }
+    BrushSample pull{at, 8.3, BrushMode::Pull, Vec2(-1.44, k % 3 == 2 ? 1.44 : 0)};
+    pull.needle = rule;
+    stepper.step(water, params, std::span<const BrushSample>(&pull, 1));
+    at += pull.motion;
+    ++k;
+  }
+  for (int s = 0; s < 80; ++s) stepper.step(water, params, {});
+  double lo = 1e9, hi = -1e9;
+  for (const Vec2& p : water.position) {
+    lo = std::min(lo, p.x());
+    hi = std::max(hi, p.x());
+  }
+  if (out) *out = water;
+  return hi - lo;
+}
+
+TEST(Needle, AHandHeldNeedlesLineStaysDrawn) {
+  const auto fast = makeStepper(StepperKind::Fast);
+  const auto reference = makeStepper(StepperKind::Reference);
+  for (const std::size_t count : {19u, 37u}) {
+    for (const double offset : {0.0, 6.0}) {  // from the drop's centre, or its edge
+      Particles a, b;
+      EXPECT_GE(handHeldPull(*fast, count, offset, NeedleRule::Version8, &a), 40)
+          << count << " particles, the needle " << offset << " from the centre";
+      handHeldPull(*reference, count, offset, NeedleRule::Version8, &b);
+      EXPECT_EQ(a.position, b.position) << count << ", " << offset;
+      EXPECT_EQ(a.region, b.region) << count << ", " << offset;
+    }
+  }
+  EXPECT_LT(handHeldPull(*fast, 19, 0, NeedleRule::Version7), 10) << "version 7's rule, kept";
+}
+
 // The needle's rule is phase 2's, the same in both steppers: bit for bit at every speed.
 TEST(Needle, BothSteppersAgreeBitForBitAtEverySpeed) {
   const auto fast = makeStepper(StepperKind::Fast);
@@ -310,7 +364,7 @@ TEST(Needle, BothSteppersAgreeBitForBitAtEverySpeed) {
   }
 }
 
-// A pull of the rule before version 7 (BrushSample::gathers false) is what it was: from a
+// A pull of the rule before version 7 (NeedleRule::Version5) is what it was: from a
 // settled drop a slow one draws nothing, as issue #41 measured.
 TEST(Needle, ThePullsOfOldFilesKeepTheirRule) {
   const Params params;
@@ -321,7 +375,7 @@ TEST(Needle, ThePullsOfOldFilesKeepTheirRule) {
   Particles old = water;
   for (int k = 0; k < 15; ++k) {
     BrushSample pull{Vec2(300, 200 + 2 * k), 8, BrushMode::Pull, Vec2(0, 2)};
-    pull.gathers = false;
+    pull.needle = NeedleRule::Version5;
     stepper->step(old, params, std::span<const BrushSample>(&pull, 1));
   }
   double farEnd = 0;

@@ -161,7 +161,8 @@ TEST(CliReplay, APaintingMadeWithTheCardTiltedReplaysToItsSavedWater) {
   Document d;
   std::string error;
   ASSERT_TRUE(loadDocument(dir.file("tilted.json"), d, error)) << error;
-  EXPECT_NE(readText(dir.file("tilted.json")).find(R"("version": 7)"), std::string::npos);
+  // Version 8: its pulls are by the needle's rule of version 8 (a tilt alone is version 7).
+  EXPECT_NE(readText(dir.file("tilted.json")).find(R"("version": 8)"), std::string::npos);
   EXPECT_EQ(d.painting.params.tilt, 0.0) << "levelled at the end";
   double lowest = 0, smallY = 0;
   std::size_t small = 0;

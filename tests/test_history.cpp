@@ -49,7 +49,7 @@ bool sameBrushes(const std::vector<BrushSample>& a, const std::vector<BrushSampl
         !sameDouble(a[i].center.x(), b[i].center.x()) ||
         !sameDouble(a[i].center.y(), b[i].center.y()) ||
         !sameDouble(a[i].motion.x(), b[i].motion.x()) ||
-        !sameDouble(a[i].motion.y(), b[i].motion.y()) || a[i].gathers != b[i].gathers) {
+        !sameDouble(a[i].motion.y(), b[i].motion.y()) || a[i].needle != b[i].needle) {
       return false;
     }
   }
@@ -442,7 +442,7 @@ TEST(HistoryFile, PullsAndASymmetryAreVersion5AndReplayBitForBit) {
   h.steps(2);
   BrushSample pull = brush(BrushMode::Pull, 30, 30, 9);
   pull.motion = Vec2(1.25, -0.5);
-  pull.gathers = false;  // the needle's rule before version 7
+  pull.needle = NeedleRule::Version5;  // the needle's rule before version 7
   BrushSample again = pull;
   again.center = Vec2(31.25, 29.5);
   again.motion = Vec2(0.1, 0.3);
@@ -472,40 +472,60 @@ TEST(HistoryFile, PullsAndASymmetryAreVersion5AndReplayBitForBit) {
   EXPECT_EQ(readBack(withSymmetry).brush.symmetry, symmetric.brush.symmetry);
 }
 
-// The needle that gathers its water first (version 7) beside pulls of the rule before it
-// (a painting of version 5 or 6 reopened and drawn on again): each keeps its rule, in the
-// file and in a replay, bit for bit; a version-5 file's pulls are the old rule.
-TEST(HistoryFile, PullsThatGatherAreVersion7AndKeepTheirRuleBesideOldOnes) {
+// The needle's three rules side by side (a painting of version 5 or 7 reopened and drawn on
+// again): each pull keeps its rule, in the file and in a replay, bit for bit; a version-7
+// file's pulls are version 7's unless they say "gather": false, a version-5 file's the first.
+TEST(HistoryFile, PullsKeepTheNeedlesRuleTheyWereMadeWith) {
   ByHand h(randomWater(60, 60, 40, 13, 10), Params{}, 0);
   BrushSample old = brush(BrushMode::Pull, 30, 30, 9);
   old.motion = Vec2(1.25, -0.5);
-  old.gathers = false;
+  old.needle = NeedleRule::Version5;
   BrushSample gathering = old;
-  gathering.gathers = true;
-  h.stepWith({old, gathering});
+  gathering.needle = NeedleRule::Version7;
+  BrushSample today = old;
+  today.needle = NeedleRule::Version8;
+  h.stepWith({old, gathering, today});
   h.steps(2);
-  h.stepWith({gathering});
+  h.stepWith({today});
   Document saved = documentOf(h.history);
   const std::string text = serializeDocument(saved);
-  EXPECT_NE(text.find("\"version\": 7,"), std::string::npos);
+  EXPECT_NE(text.find("\"version\": 8,"), std::string::npos);
   EXPECT_EQ(text.find("\"gather\": false"), text.rfind("\"gather\": false")) << "only the old one";
+  EXPECT_EQ(text.find("\"needle_rule\": 7"), text.rfind("\"needle_rule\": 7")) << "one of 7's";
   const Document back = readBack(text);
   expectSameEvents(back.history.events, saved.history.events);
-  ASSERT_EQ(back.history.events.front().brushes.size(), 2u);
-  EXPECT_FALSE(back.history.events.front().brushes[0].gathers);
-  EXPECT_TRUE(back.history.events.front().brushes[1].gathers);
+  ASSERT_EQ(back.history.events.front().brushes.size(), 3u);
+  EXPECT_EQ(back.history.events.front().brushes[0].needle, NeedleRule::Version5);
+  EXPECT_EQ(back.history.events.front().brushes[1].needle, NeedleRule::Version7);
+  EXPECT_EQ(back.history.events.front().brushes[2].needle, NeedleRule::Version8);
   for (StepperKind kind : {StepperKind::Reference, StepperKind::Fast}) {
     Replay replay(back.history, kind);
     replay.runToEnd();
     EXPECT_TRUE(sameBits(replay.water(), saved.painting.water)) << stepperName(kind);
   }
-  // The same file as version 5 (no gather fields, as it was written then): the old rule.
-  std::string v5 = text;
+  // Without today's pulls the file is version 7, which version 7's builds read as they wrote
+  // it (they skip "needle_rule"): version 7's rule unless "gather": false.
+  Document seven = saved;
+  seven.history.events.front().brushes.pop_back();
+  seven.history.events.back().brushes.back() = gathering;
+  const std::string v7 = serializeDocument(seven);
+  EXPECT_NE(v7.find("\"version\": 7,"), std::string::npos);
+  std::string asWritten = v7;  // by a build of version 7
+  while (asWritten.find(", \"needle_rule\": 7") != std::string::npos)
+    asWritten.erase(asWritten.find(", \"needle_rule\": 7"), 18);
+  for (const std::string& file : {v7, asWritten}) {
+    const Document seven_back = readBack(file);
+    EXPECT_EQ(seven_back.history.events.front().brushes[0].needle, NeedleRule::Version5);
+    EXPECT_EQ(seven_back.history.events.front().brushes[1].needle, NeedleRule::Version7);
+    EXPECT_EQ(seven_back.history.events.back().brushes[0].needle, NeedleRule::Version7);
+  }
+  // The same file as version 5 (no gather fields, as it was written then): the first rule.
+  std::string v5 = v7;
   v5.replace(v5.find("\"version\": 7,"), 13, "\"version\": 5,");
   while (v5.find(", \"gather\": false") != std::string::npos)
     v5.erase(v5.find(", \"gather\": false"), 17);
   for (const HistoryEvent& e : readBack(v5).history.events)
-    for (const BrushSample& b : e.brushes) EXPECT_FALSE(b.gathers);
+    for (const BrushSample& b : e.brushes) EXPECT_EQ(b.needle, NeedleRule::Version5);
 }
 
 TEST(HistoryFile, ConsecutiveBrushlessStepsAreWrittenAsOneRun) {
@@ -711,7 +731,16 @@ TEST(HistoryFile, BadHistoriesAreRefusedNamingTheFieldAndChangeNothing) {
       R"({"first_action_distance": 12, "second_action_distance": 6, "first_rest_distance": 5, "second_rest_distance": 3, "stiffness": 10, "interval": 0.1, "particle_radius": 2})";
   const std::string steps2 = R"({"step": 0, "steps": 2}, )";
   const std::string painting = paintingWithHistory("", 0);
+  auto version8 = [](std::string text) {  // the needle's rule fields are read from version 7
+    return text.replace(text.find(R"("version": 3)"), 12, R"("version": 8)");
+  };
+  const std::string pull =
+      R"({"step": 0, "brushes": [{"mode": "pull", "radius": 4, "xy": [1, 2], "dxy": [1, 0], )";
   const BadHistory cases[] = {
+      {version8(paintingWithHistory(pull + R"("needle_rule": 6}]})", 1)),
+       "history.events[0].brushes[0].needle_rule: must be 7 (or left out)"},
+      {version8(paintingWithHistory(pull + R"("gather": "no"}]})", 1)),
+       "history.events[0].brushes[0].gather: must be true or false"},
       {paintingWithHistory(R"({"step": 0, "smudge": 1})", 0),
        "history.events[0]: an unknown event"},
       {paintingWithHistory(steps2 + R"({"step": 2, "smudge": 1})", 2),

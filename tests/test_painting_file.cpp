@@ -324,7 +324,7 @@ TEST(PaintingFile, BadFilesAreRefusedWithTheReasonAndChangeNothing) {
       {std::string("\x89PNG\r\n\x1a\n\0\0\xff", 11), "not valid JSON"},
       {"[1, 2]", "top level must be an object"},
       {"{\"format\": \"photoshop\"}", "not a Waterpaint painting"},
-      {paintingWith("version", "8"), "newer Waterpaint (format version 8)"},
+      {paintingWith("version", "9"), "newer Waterpaint (format version 9)"},
       {version2With(""), "params.cohesion: missing"},
       {version2With("5"), "params.cohesion: must be a string, not a whole number"},
       {version2With("null"), "params.cohesion: must be a string, not null"},

@@ -59,12 +59,20 @@ std::vector<BrushSample> readBrushes(const Json& groups, const std::string& path
         fail(at(listPath, k), "coordinate out of range (at most 1e9 from the origin)");
       return v;
     };
-    // The needle's rule (version 7): it gathers what it holds first, unless the group says
-    // "gather": false (a pull made by the rule before); every pull of an older file did not.
-    bool gathers = !dxy || version >= 7;  // (a pull's alone: others keep the default)
+    // The needle's rule (NeedleRule): a pull is by its file version's rule, unless its group
+    // names an older one: "gather": false, the rule before version 7, or "needle_rule": 7
+    // (written on every pull by version 7's rule: a version-7 file's builds skip it).
+    NeedleRule needle = version >= 8   ? NeedleRule::Version8
+                        : version >= 7 ? NeedleRule::Version7
+                                       : NeedleRule::Version5;
+    if (!dxy) needle = BrushSample{}.needle;  // (a pull's alone: others keep the default)
     if (dxy && version >= 7 && group.contains("gather")) {
       if (!group["gather"].is_boolean()) fail(join(here, "gather"), "must be true or false");
-      gathers = group["gather"].get<bool>();
+      if (!group["gather"].get<bool>()) needle = NeedleRule::Version5;
+    }
+    if (dxy && version >= 7 && group.contains("needle_rule")) {
+      if (group["needle_rule"] != 7) fail(join(here, "needle_rule"), "must be 7 (or left out)");
+      needle = NeedleRule::Version7;
     }
     // The ink of painted water (version 6), one for the group; clear when absent.
     const Pigment ink = readPigment(group, here, 1, kMaxPigment).front();
@@ -75,7 +83,7 @@ std::vector<BrushSample> readBrushes(const Json& groups, const std::string& path
       b.radius = radius;
       b.center = Vec2(coordinate(xy, xyPath, i), coordinate(xy, xyPath, i + 1));
       if (dxy) b.motion = Vec2(coordinate(*dxy, dxyPath, i), coordinate(*dxy, dxyPath, i + 1));
-      b.gathers = gathers;
+      b.needle = needle;
       brushes.push_back(b);
     }
   }
@@ -126,7 +134,7 @@ void appendBrushes(std::string& out, const std::vector<BrushSample>& brushes) {
     std::size_t k = i;
     for (;
          k < brushes.size() && brushes[k].mode == first.mode && brushes[k].radius == first.radius &&
-         (brushes[k].pigment == first.pigment).all() && brushes[k].gathers == first.gathers;
+         (brushes[k].pigment == first.pigment).all() && brushes[k].needle == first.needle;
          ++k) {
       if (k != i) out += ',';
       appendNumber(out, brushes[k].center.x());
@@ -143,7 +151,8 @@ void appendBrushes(std::string& out, const std::vector<BrushSample>& brushes) {
         appendNumber(out, brushes[m].motion.y());
       }
       out += ']';
-      if (!first.gathers) out += ", \"gather\": false";  // the rule before version 7
+      if (first.needle == NeedleRule::Version5) out += ", \"gather\": false";  // before 7
+      if (first.needle == NeedleRule::Version7) out += ", \"needle_rule\": 7";
     }
     if (!isClear(first.pigment)) {
       out += ", ";

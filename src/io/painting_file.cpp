@@ -682,16 +682,24 @@ void appendPigment(std::string& out, const std::vector<Pigment>& inks) {
   out += ']';
 }
 
+// True when the painting holds a pull by the needle's rule of `rule`'s version.
+bool pullsBy(const Document& document, NeedleRule rule) {
+  const std::vector<HistoryEvent>& events = document.history.events;
+  return std::any_of(events.begin(), events.end(), [&](const HistoryEvent& e) {
+    return std::any_of(e.brushes.begin(), e.brushes.end(), [&](const BrushSample& b) {
+      return b.mode == BrushMode::Pull && b.needle == rule;
+    });
+  });
+}
+
 // True when the painting needs version 7: the card tilted anywhere in it (its parameters,
-// its history's), or a pull by the needle that gathers its water first.
+// its history's), or a pull by the needle's rule of version 7.
 bool usesVersion7(const Document& document) {
   const PaintingHistory& h = document.history;
   return tiltActs(document.painting.params) || tiltActs(h.start.params) ||
+         pullsBy(document, NeedleRule::Version7) ||
          std::any_of(h.events.begin(), h.events.end(), [](const HistoryEvent& e) {
-           return (e.kind == HistoryEventKind::Params && tiltActs(e.params)) ||
-                  std::any_of(e.brushes.begin(), e.brushes.end(), [](const BrushSample& b) {
-                    return b.mode == BrushMode::Pull && b.gathers;
-                  });
+           return e.kind == HistoryEventKind::Params && tiltActs(e.params);
          });
 }
 
@@ -717,21 +725,21 @@ std::string serializeDocument(const Document& document, const std::string& extra
   out.reserve(128 + painting.water.size() * 48);
   out += "{\n  \"format\": \"waterpaint\",\n  \"version\": ";
   // The oldest version that holds the painting, so that it opens in every Waterpaint that
-  // can read it: 7 with the card tilted or the needle's pulls that gather, 6 with inks, stains,
-  // bleed or drying, 5 with the needle's pulls, a symmetry, or the dropper or the needle as the
-  // brush's tool, 4 with a picture carried inside, else 3.
-  const bool pulls = std::any_of(
-      document.history.events.begin(), document.history.events.end(), [](const HistoryEvent& e) {
-        return std::any_of(e.brushes.begin(), e.brushes.end(),
-                           [](const BrushSample& b) { return b.mode == BrushMode::Pull; });
-      });
+  // can read it: 8 with the needle's pulls by today's rule, 7 with the card tilted or pulls
+  // by version 7's, 6 with inks, stains, bleed or drying, 5 with the needle's pulls, a
+  // symmetry, or the dropper or the needle as the brush's tool, 4 with a picture carried
+  // inside, else 3.
+  const bool pulls = pullsBy(document, NeedleRule::Version5) ||
+                     pullsBy(document, NeedleRule::Version7) ||
+                     pullsBy(document, NeedleRule::Version8);
   const bool newTools = document.brush.symmetry.kind != Symmetry::Kind::None ||
                         document.brush.tool == Tool::Dropper || document.brush.tool == Tool::Needle;
-  out += std::to_string(usesVersion7(document)   ? 7
-                        : usesInks(document)     ? 6
-                        : pulls || newTools      ? 5
-                        : document.sheet.picture ? 4
-                                                 : 3);
+  out += std::to_string(pullsBy(document, NeedleRule::Version8) ? 8
+                        : usesVersion7(document)                ? 7
+                        : usesInks(document)                    ? 6
+                        : pulls || newTools                     ? 5
+                        : document.sheet.picture                ? 4
+                                                                : 3);
   out += ",\n  \"canvas\": {\"width\": " + std::to_string(painting.canvas.width) +
          ", \"height\": " + std::to_string(painting.canvas.height) + "},\n  \"params\": ";
   appendParams(out, painting.params);

@@ -18,8 +18,10 @@ namespace wp {
 // Version 5 added the needle's pulls and symmetry. Version 6 added inks: particles'
 // pigment, the stain, params' bleed and drying, brushes' pigment and Dry now; it is written
 // only for a painting that has any of them. Version 7 added the card's tilt (params' tilt
-// and tilt_direction), written only for a painting whose card was ever tilted.
-inline constexpr int kPaintingFormatVersion = 7;
+// and tilt_direction), written only for a painting whose card was ever tilted, and the
+// needle's rule that gathers. Version 8 changed the needle's rule again (NeedleRule): the
+// version of a painting whose needle drew by it.
+inline constexpr int kPaintingFormatVersion = 8;
 
 // A file larger than this is refused before it is parsed: the text and nlohmann-json's
 // tree of it take several times its size in memory. The painting's own limits (particles,

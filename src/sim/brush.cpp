@@ -62,15 +62,25 @@ std::vector<std::size_t> heldWater(const Particles& water, const std::vector<std
 // One piece of a needle's move (applyPull), over the water `near` it (indices, in order).
 // The line's drops are `spacing` apart or a little more.
 void pullPiece(Particles& water, const std::vector<std::size_t>& near, const Vec2& from,
-               double radius, const Vec2& move, double spacing, std::size_t capacity) {
+               double radius, const Vec2& move, double spacing, std::size_t capacity,
+               NeedleRule rule) {
   const Vec2 ahead = move / move.norm();
-  const auto along = [&](std::size_t k) { return (water.position[near[k]] - from).dot(ahead); };
   const std::vector<std::size_t> on = heldWater(water, near, from, radius, ahead, capacity);
   if (on.empty()) return;  // a pull over no water
   std::vector<char> held(near.size(), 0);
   for (const std::size_t k : on) held[k] = 1;
-  // Of what it holds, the drop farthest behind (least along the move; the first in order of
-  // those as far).
+  // The way the needle faces. From Version8 it is from its centre towards what it holds:
+  // the held water lags the pointer's turns, so a line laid by a pointer that moves by
+  // whole pixels (at 0° and 45° by turns) is laid straight, not zig-zag, which beads it and
+  // lets the drop reel it back in.
+  Vec2 facing = ahead;
+  if (rule == NeedleRule::Version8) {
+    Vec2 mean = Vec2::Zero();
+    for (const std::size_t k : on) mean += water.position[near[k]] - from;
+    if (mean.norm() > 1e-9 * radius) facing = mean / mean.norm();
+  }
+  const auto along = [&](std::size_t k) { return (water.position[near[k]] - from).dot(facing); };
+  // Of what it holds, the drop farthest behind (the first in order of those as far).
   std::size_t rear = on.front();
   for (const std::size_t k : on)
     if (along(k) < along(rear)) rear = k;
@@ -80,7 +90,7 @@ void pullPiece(Particles& water, const std::vector<std::size_t>& near, const Vec
   // the centre, the line lay within d2 of the water still on the needle, whose springs
   // pulled it out of line; laid only where it joins water behind it, a drop no larger than
   // the needle, all of it on the needle, went along whole and drew nothing.)
-  const Vec2 trail = from - ahead * radius;
+  const Vec2 trail = from - facing * radius;
   bool lay = true;
   for (std::size_t k = 0; k < near.size() && lay; ++k)
     if (!held[k] && (water.position[near[k]] - trail).squaredNorm() < spacing * spacing)
@@ -121,7 +131,8 @@ void applyPull(Particles& water, const BrushSample& brush, const Params& params)
   std::vector<std::size_t> near;
   for (std::size_t i = 0; i < water.size(); ++i)
     if ((water.position[i] - brush.center).squaredNorm() <= reach * reach) near.push_back(i);
-  if (brush.gathers && !near.empty()) {  // what it holds gathered to its front
+  if (brush.needle != NeedleRule::Version5 &&
+      !near.empty()) {  // what it holds gathered to its front
     const Vec2 ahead = brush.motion / length;
     const std::vector<std::size_t> on =
         heldWater(water, near, brush.center, brush.radius, ahead, capacity);
@@ -138,7 +149,7 @@ void applyPull(Particles& water, const BrushSample& brush, const Params& params)
   }
   for (int k = 0; k < pieces && !near.empty(); ++k)
     pullPiece(water, near, brush.center + move * static_cast<double>(k), brush.radius, move,
-              spacing, capacity);
+              spacing, capacity, brush.needle);
 }
 
 void applyBrush(Particles& water, const BrushSample& brush, const Params& params) {

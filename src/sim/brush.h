@@ -20,15 +20,21 @@ enum class BrushMode {
   Pull,
 };
 
+// The needle's rules, by the painting file version that brought each (docs/method.md, "The
+// needle at any speed"): a pull replays by the rule it was made with.
+enum class NeedleRule {
+  Version5,  // what it holds moves piece by piece; the line is laid behind its move
+  Version7,  // it first gathers what it holds to its front (kGatherLead)
+  Version8,  // ... and lays the line behind what it holds, not behind its move: the default
+};
+
 struct BrushSample {
   Vec2 center = Vec2::Zero();
   double radius = 12.0;
   BrushMode mode = BrushMode::Push;
-  Vec2 motion = Vec2::Zero();         // Pull: the needle's move from `center`
-  Pigment pigment = Pigment::Zero();  // Paint: the ink of the water laid (0: clear)
-  // Pull: the needle first gathers the water it holds to its front (applyPull), so that it
-  // draws at any speed. False: the rule of painting files before version 7, kept for them.
-  bool gathers = true;
+  Vec2 motion = Vec2::Zero();                // Pull: the needle's move from `center`
+  Pigment pigment = Pigment::Zero();         // Paint: the ink of the water laid (0: clear)
+  NeedleRule needle = NeedleRule::Version8;  // Pull: the rule it was made with
 };
 
 const char* brushModeName(BrushMode mode);
@@ -46,10 +52,12 @@ void pushParticle(Vec2& p, const BrushSample& brush, const Params& params);
 // needle takes up water while it moves through a body, the rest of the body staying
 // where it lies, and once out of it draws a line of drops s to d2 apart, joined to the
 // body, until the water on it runs out; what is left on it stays as a drop where it stops.
-// First (BrushSample::gathers) the water it holds, if it lags, is moved along the move to
+// First (from NeedleRule::Version7) the water it holds, if it lags, is moved along the move to
 // lie kGatherLead of the radius ahead of where the needle was, on average: the springs pull
 // what a slow needle carries back by more than it moves in a step, and held at its front it
-// leaves the body within d2 all the same.
+// leaves the body within d2 all the same. "Behind" is behind the move; from Version8, behind
+// what the needle holds, seen from its centre: that lags the pointer's turns, so the line of
+// a hand-held needle, whose samples turn by whole pixels, is laid straight.
 void applyPull(Particles& water, const BrushSample& brush, const Params& params);
 // How much water the needle holds: as many drops as a dropper's drop of its radius on the
 // paint brush's lattice at full flow (2 rp apart), at least one.
