@@ -14,6 +14,8 @@ add_executable(waterpaint_render_bench bench_render.cpp)
 target_link_libraries(waterpaint_render_bench PRIVATE waterpaint_render waterpaint_offscreen
   benchmark::benchmark)
 waterpaint_warnings(waterpaint_render_bench)
+# The tests' render scenes (tests/render_scenes.h), named from the source root.
+target_include_directories(waterpaint_render_bench PRIVATE ${PROJECT_SOURCE_DIR})
 
 # Replay against the bare stepper, and the time-lapse export against its replay and drawing.
 add_executable(waterpaint_bench_replay bench_replay.cpp)

@@ -4,12 +4,12 @@
 // `waterpaint-cli render` does, or into the context's own window (hidden, 1280x800) and
 // presents it, as the app does: on llvmpipe copying into a window costs more than into a
 // framebuffer object. Run: build/release/bench/waterpaint_render_bench
-#include "../tests/render_scenes.h"
 #include "render/gl.h"
 #include "render/offscreen_gl.h"
 #include "render/render_image.h"
 #include "render/water_field.h"
 #include "render/water_renderer.h"
+#include "tests/render_scenes.h"
 
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>

@@ -34,6 +34,10 @@ gtest_discover_tests(waterpaint_tests DISCOVERY_TIMEOUT 60)
 # The layering of src/ (also checked by every build: waterpaint_layout).
 add_test(NAME Layout.LayersIncludeOnlyDownwards
   COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layout.cmake)
+# ... and that check, over small trees that each break one of its rules: it refuses them.
+add_test(NAME Layout.TheCheckCatchesEachBreach
+  COMMAND ${CMAKE_COMMAND} -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/check_layout.cmake
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/layout-trees -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layout_catches.cmake)
 
 # The independent reading of the method (tests/oracle, Python's standard library only)
 # against `waterpaint-cli simulate`: its hand-made edge scenes must agree bit for bit.

@@ -13,9 +13,14 @@
 #      app, cli              the programs (never on each other)
 #    tests/ and bench/ stand above them all.
 # 2. sim or model includes anything outside the C++ library and Eigen: no GL, SDL, ImGui,
-#    JSON, OpenCV or FFmpeg in the simulation or in the definitions every layer shares.
+#    JSON, OpenCV or FFmpeg in the simulation or in the definitions every layer shares,
+#    in angle brackets or in quotes (a quoted include there must be one of our headers).
 # 3. a header in a library's internal/ folder (src/io/internal/: waterpaint_io's JSON
 #    helpers) is included from outside that library.
+# 4. any file of src/, tests/ or bench/ includes a path with `..` in it: a header is named
+#    from a folder on the include path, so the rules above see what it is.
+# An include is any line `#include` with or without spaces around the `#` and before the
+# name (Layout.TheCheckCatchesEachBreach, check_layout_catches.cmake, tries each rule).
 set(layers "sim" "model" "io" "seed|render|video" "replay" "app|cli")
 
 file(GLOB_RECURSE sources RELATIVE ${ROOT} ${ROOT}/src/*.h ${ROOT}/src/*.cpp ${ROOT}/tests/*.h
@@ -35,8 +40,18 @@ function(layer_of folder out)
   set(${out} -1 PARENT_SCOPE)
 endfunction()
 
+set(include_start "^[ \t]*#[ \t]*include[ \t]*")
+set(include_line "${include_start}[<\"]")
+set(include_name "^[ \t]*#[ \t]*include[ \t]*[<\"]([^>\"]*)[>\"].*")
 set(checked 0)
 foreach(source IN LISTS sources)
+  # 4. No include climbs out of the folders on the include path.
+  file(STRINGS ${ROOT}/${source} climbing REGEX "${include_line}[^>\"]*\\.\\.")
+  foreach(line IN LISTS climbing)
+    string(REGEX REPLACE "${include_name}" "\\1" header "${line}")
+    string(APPEND failures "${source} includes ${header}: name it from the include path, "
+                           "without ..\n")
+  endforeach()
   if(NOT source MATCHES "^src/([a-z_]+)/")
     continue()
   endif()
@@ -47,9 +62,9 @@ foreach(source IN LISTS sources)
     continue()
   endif()
   math(EXPR checked "${checked} + 1")
-  file(STRINGS ${ROOT}/${source} includes REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"]")
+  file(STRINGS ${ROOT}/${source} includes REGEX "${include_line}")
   foreach(line IN LISTS includes)
-    string(REGEX REPLACE "^[ \t]*#[ \t]*include[ \t]*[<\"]([^>\"]*)[>\"].*" "\\1" header "${line}")
+    string(REGEX REPLACE "${include_name}" "\\1" header "${line}")
     # 1. Our own headers, named from src/: layer order.
     if(header MATCHES "^([a-z_]+)/" AND EXISTS ${ROOT}/src/${header})
       set(to ${CMAKE_MATCH_1})
@@ -60,10 +75,15 @@ foreach(source IN LISTS sources)
       endif()
     endif()
     # 2. The simulation and the shared definitions: the C++ library and Eigen only.
-    if(folder MATCHES "^(sim|model)$" AND line MATCHES "<"
+    if(folder MATCHES "^(sim|model)$" AND line MATCHES "${include_start}<"
        AND NOT header MATCHES "^([a-z_]+|Eigen/[A-Za-z]+)$")
       string(APPEND failures "${source} includes <${header}>: src/${folder}/ uses only the C++ "
                              "library and Eigen\n")
+    endif()
+    if(folder MATCHES "^(sim|model)$" AND line MATCHES "${include_start}\""
+       AND NOT (header MATCHES "^([a-z_]+)/" AND EXISTS ${ROOT}/src/${header}))
+      string(APPEND failures "${source} includes \"${header}\": not one of our headers, and "
+                             "src/${folder}/ uses only the C++ library and Eigen\n")
     endif()
   endforeach()
 endforeach()
@@ -77,7 +97,7 @@ foreach(header IN LISTS internals)
     if(source MATCHES "^${owner}/")
       continue()
     endif()
-    file(STRINGS ${ROOT}/${source} hits REGEX "#include [<\"]([a-z_/]*/)?${name}[>\"]")
+    file(STRINGS ${ROOT}/${source} hits REGEX "${include_line}([a-z_/]*/)?${name}[>\"]")
     if(hits)
       string(APPEND failures "${source} includes ${header}, internal to ${owner}\n")
     endif()

@@ -2670,7 +2670,7 @@ TEST_F(AppTest, UndoTakesAStrokesColourAndUndoOfDryNowGivesTheWaterBack) {
 
 // The Inks panel's sliders set the parameters' bleed and drying as the Method panel's
 // fields do: each drag one undo step, a Params event of the history, saved in the file.
-// Issue #41, through the real event loop: the View panel's tilt card dragged tilts the
+// The card's tilt through the real event loop: the View panel's tilt card dragged tilts the
 // card, a big drop runs downhill while a small one holds on, Level stops it, and undo
 // takes the run back; Ctrl+arrows tilt it by steps.
 TEST_F(AppTest, TheTiltCardMakesABigDropRunLevelStopsItAndUndoTakesTheRunBack) {

@@ -171,7 +171,7 @@ TEST(Drop, TheDropperLaysEveryPairWithinD2) {
   for (const Vec2& p : drop) EXPECT_LE((p - Vec2(10, 20)).norm(), kDropCore * 7 + 1e-12);
 }
 
-// A drop of any size the dropper lays stays one body (issue #41: 200 particles laid on the
+// A drop of any size the dropper lays stays one body (before the spiral, 200 particles laid on the
 // paint brush's lattice gave 5 bodies, 400 gave 8, 800 gave 16, 200 steps on), in both
 // steppers alike.
 TEST(Drop, ALargeDropStaysOneBody) {
@@ -288,8 +288,9 @@ double needleDraw(Stepper& stepper, std::size_t count, double radius, double len
   return farEnd() - before;
 }
 
-// Issue #41: a slow pull drew nothing (2 units a step moved a 37-particle drop's end 5.2
-// units, 4 units a step 58). The needle now gathers what it holds to its front first.
+// Before the needle gathered, a slow pull drew nothing (2 units a step moved a 37-particle
+// drop's end 5.2 units, 4 units a step 58). The needle now gathers what it holds to its front
+// first.
 TEST(Needle, DrawsWaterOutOfADropAtAnySpeed) {
   const auto stepper = makeStepper(StepperKind::Fast);
   for (const std::size_t count : {37u, 120u}) {
@@ -365,7 +366,7 @@ TEST(Needle, BothSteppersAgreeBitForBitAtEverySpeed) {
 }
 
 // A pull of the rule before version 7 (NeedleRule::Version5) is what it was: from a
-// settled drop a slow one draws nothing, as issue #41 measured.
+// settled drop a slow one draws nothing, as it did.
 TEST(Needle, ThePullsOfOldFilesKeepTheirRule) {
   const Params params;
   Particles water;

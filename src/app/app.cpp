@@ -702,9 +702,13 @@ void App::endAllStrokes() {
 
 // ---- frame ----------------------------------------------------------------------------
 
+bool App::nothingMoves(const SimState* newest) const {
+  return !eventsThisFrame_ && !busy() && !video_.running() && !(replay_ && replay_->moving()) &&
+         newest == lastShown_.get();
+}
+
 bool App::nothingToDraw() const {
-  return waited_ && !eventsThisFrame_ && !busy() && !video_.running() &&
-         !(replay_ && replay_->moving()) && sim_->current() == lastShown_;
+  return waited_ && nothingMoves(sim_->current().get());
 }
 
 void App::beginFrame() {
@@ -741,9 +745,8 @@ void App::endFrame() {
   }
   window_.present();
   keepPaintingSafe();
-  const bool still = !sim_->playing() && !canvas_.strokeActive() && !busy() && !eventsThisFrame_ &&
-                     f.current == lastShown_ && !ImGui::IsAnyItemActive() && !video_.running() &&
-                     !(replay_ && replay_->moving());
+  const bool still = !sim_->playing() && !canvas_.strokeActive() && !ImGui::IsAnyItemActive() &&
+                     nothingMoves(f.current.get());
   quietFrames_ = still ? quietFrames_ + 1 : 0;
   lastShown_ = f.current;
 
@@ -925,8 +928,7 @@ void App::drawModals() {
             "computer, which would then be in what you export. Show it?");
         if (ImGui::Button("Show it")) answerOutsidePicture(true);
         ImGui::SameLine();
-        if (ImGui::Button("Not now") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
-          answerOutsidePicture(false);
+        if (leaveAsItIsButton("Not now")) answerOutsidePicture(false);
       });
   drawQuestion(
       "Picture missing", !files_->askingUnsaved(), [this] { return !missingPicture_.empty(); },
@@ -940,8 +942,7 @@ void App::drawModals() {
         ImGui::SameLine();
         if (ImGui::Button("Forget the picture")) answerMissingPicture(PictureAnswer::Forget);
         ImGui::SameLine();
-        if (ImGui::Button("Not now") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
-          answerMissingPicture(PictureAnswer::Keep);
+        if (leaveAsItIsButton("Not now")) answerMissingPicture(PictureAnswer::Keep);
       });
 
   if (!message_.empty() && !messageShown_) {

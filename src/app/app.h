@@ -229,6 +229,8 @@ class App {
 
  private:
   bool nothingToDraw() const;  // idle, woken by nothing, no new state (frame())
+  // No event this frame, no job, time-lapse or moving replay, and `newest` already shown.
+  bool nothingMoves(const SimState* newest) const;
   void loadIntoSim();
   void showMessage(const std::string& text, bool offerSaveAs = false);
   // Each frame: the autosave when due, and the user told when the autosave cannot write or

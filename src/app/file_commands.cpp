@@ -148,8 +148,7 @@ bool FileCommands::saveAs(const std::string& file) {
   std::string error;
   if (!sim_.playing()) sim_.waitIdle();  // the stroke just painted is in the file
   const std::shared_ptr<const SimState> live = sim_.current();
-  // About 48 bytes a particle in the file (serializeDocument).
-  if (live->water.size() * 48 >= backgroundFileBytes_) {
+  if (live->water.size() * kFileBytesPerParticle >= backgroundFileBytes_) {
     auto doc = std::make_shared<Document>(session_.toSave(file, sim_));
     jobs_.start("Saving " + fs::path(file).filename().string(),
                 static_cast<double>(live->water.size()) / 1e6,
@@ -203,9 +202,7 @@ void FileCommands::drawUnsavedQuestion() {
         ImGui::SameLine();
         if (ImGui::Button("Don't save")) answerUnsaved(UnsavedAnswer::Discard);
         ImGui::SameLine();
-        // Escape is Cancel, as in the file browser (App::processEvents makes sure ImGui sees
-        // a quick press): the painting stays as it is.
-        if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
+        if (leaveAsItIsButton("Cancel"))  // the painting stays as it is
           answerUnsaved(UnsavedAnswer::Cancel);
       });
 }

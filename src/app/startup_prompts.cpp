@@ -51,8 +51,7 @@ void StartupPrompts::draw(bool otherQuestion, const std::function<void(Answer)>&
           return;
         }
         ImGui::SameLine();
-        // Escape, as in every other question: the demo painting stays.
-        if (ImGui::Button("Not now") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
+        if (leaveAsItIsButton("Not now"))  // the demo painting stays
           answered(Answer::NotNow);
       });
 }

@@ -621,50 +621,47 @@ void appendParams(std::string& out, const Params& p) {
   out += '}';
 }
 
+// `"name": [v0,v1,...]`, the `count` values each written by write(i).
+template <class Write>
+void appendArray(std::string& out, const char* name, std::size_t count, Write write) {
+  out += '"';
+  out += name;
+  out += "\": [";
+  for (std::size_t i = 0; i < count; ++i) {
+    if (i) out += ',';
+    write(i);
+  }
+  out += ']';
+}
+
 void appendParticles(std::string& out, const Particles& w, const char* indent,
                      const char* closing) {
   out += "{";
   out += indent;
-  out += "\"x\": [";
-  for (std::size_t i = 0; i < w.size(); ++i) {
-    if (i) out += ',';
-    appendNumber(out, w.position[i].x());
-  }
-  out += "],";
+  appendArray(out, "x", w.size(), [&](std::size_t i) { appendNumber(out, w.position[i].x()); });
+  out += ",";
   out += indent;
-  out += "\"y\": [";
-  for (std::size_t i = 0; i < w.size(); ++i) {
-    if (i) out += ',';
-    appendNumber(out, w.position[i].y());
-  }
-  out += "],";
+  appendArray(out, "y", w.size(), [&](std::size_t i) { appendNumber(out, w.position[i].y()); });
+  out += ",";
   out += indent;
-  out += "\"region\": [";
-  for (std::size_t i = 0; i < w.size(); ++i) {
-    if (i) out += ',';
-    out += std::to_string(w.region[i]);
-  }
-  out += "]";
+  appendArray(out, "region", w.size(), [&](std::size_t i) { out += std::to_string(w.region[i]); });
   if (anyPigment(w)) {
     out += ',';
     out += indent;
     appendPigment(out, w.pigment);
   }
   if (!w.stain.untouched()) {
+    const Stain& stain = w.stain;
     out += ',';
     out += indent;
-    out += "\"stain\": {\"drying_steps\": " + std::to_string(w.stain.dryingSteps) + ", \"x\": [";
-    for (std::size_t i = 0; i < w.stain.size(); ++i) {
-      if (i) out += ',';
-      appendNumber(out, w.stain.position[i].x());
-    }
-    out += "], \"y\": [";
-    for (std::size_t i = 0; i < w.stain.size(); ++i) {
-      if (i) out += ',';
-      appendNumber(out, w.stain.position[i].y());
-    }
-    out += "], ";
-    appendPigment(out, w.stain.pigment);
+    out += "\"stain\": {\"drying_steps\": " + std::to_string(stain.dryingSteps) + ", ";
+    appendArray(out, "x", stain.size(),
+                [&](std::size_t i) { appendNumber(out, stain.position[i].x()); });
+    out += ", ";
+    appendArray(out, "y", stain.size(),
+                [&](std::size_t i) { appendNumber(out, stain.position[i].y()); });
+    out += ", ";
+    appendPigment(out, stain.pigment);
     out += '}';
   }
   out += closing;
@@ -672,14 +669,8 @@ void appendParticles(std::string& out, const Particles& w, const char* indent,
 }
 
 void appendPigment(std::string& out, const std::vector<Pigment>& inks) {
-  out += "\"pigment\": [";
-  for (std::size_t i = 0; i < inks.size(); ++i) {
-    for (int c = 0; c < 3; ++c) {
-      if (i || c) out += ',';
-      appendNumber(out, inks[i][c]);
-    }
-  }
-  out += ']';
+  appendArray(out, "pigment", 3 * inks.size(),
+              [&](std::size_t k) { appendNumber(out, inks[k / 3][static_cast<int>(k % 3)]); });
 }
 
 // True when the painting holds a pull by the needle's rule of `rule`'s version.
@@ -722,7 +713,7 @@ bool usesInks(const Document& document) {
 std::string serializeDocument(const Document& document, const std::string& extraFields) {
   const Painting& painting = document.painting;
   std::string out;
-  out.reserve(128 + painting.water.size() * 48);
+  out.reserve(128 + painting.water.size() * kFileBytesPerParticle);
   out += "{\n  \"format\": \"waterpaint\",\n  \"version\": ";
   // The oldest version that holds the painting, so that it opens in every Waterpaint that
   // can read it: 8 with the needle's pulls by today's rule, 7 with the card tilted or pulls

@@ -27,6 +27,9 @@ inline constexpr int kPaintingFormatVersion = 8;
 // tree of it take several times its size in memory. The painting's own limits (particles,
 // canvas side, coordinates) are in model/limits.h; a file beyond them is refused too.
 inline constexpr std::size_t kMaxPaintingFileBytes = std::size_t{1} << 30;  // 1 GiB
+// About what one particle takes in a painting's text (serializeDocument): its x, y and
+// region written out. For reserving the text, and for telling a large save beforehand.
+inline constexpr std::size_t kFileBytesPerParticle = 48;
 
 // Parses a painting file. On failure returns false, says what is wrong and where (a field
 // path such as `particles.x[12]`), and leaves `out` untouched. Regions come out canonical
