@@ -23,9 +23,11 @@ add_library(waterpaint_app_core
   undo_history.cpp
   video_export.cpp
   method_panel.cpp
+  panel_rects.cpp
   panels.cpp
   pointer_input.cpp
   recent_files.cpp
+  render_panel.cpp
   shortcuts.cpp
   sim_thread.cpp
   startup_prompts.cpp
@@ -40,7 +42,7 @@ add_library(waterpaint_app_core
 )
 target_include_directories(waterpaint_app_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(waterpaint_app_core
-  PUBLIC waterpaint_io waterpaint_seed waterpaint_render waterpaint_render_panel waterpaint_replay SDL2::SDL2 PkgConfig::IMGUI OpenGL::GL nlohmann_json::nlohmann_json
+  PUBLIC waterpaint_io waterpaint_seed waterpaint_render waterpaint_replay SDL2::SDL2 PkgConfig::IMGUI OpenGL::GL nlohmann_json::nlohmann_json
          Threads::Threads)
 # The default painting: assets/ next to the program (an installed copy), else the source
 # tree's assets/ (a build tree). See README.md, "The app".

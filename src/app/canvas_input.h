@@ -5,7 +5,7 @@
 // pointer's SDL events and what they act on (CanvasTarget); ImGui has seen each event first.
 #pragma once
 
-#include "app/panels.h"
+#include "app/panel_rects.h"
 #include "app/pointer_input.h"
 #include "app/sim_thread.h"
 #include "app/view.h"

@@ -6,6 +6,8 @@
 
 #include "app/contour_import.h"
 #include "app/method_panel.h"
+#include "app/panel_rects.h"
+#include "app/pointer_input.h"
 #include "app/sim_thread.h"
 #include "app/view.h"
 #include "app/workspace.h"
@@ -21,20 +23,6 @@
 #include <vector>
 
 namespace wp {
-
-// Where the panels were drawn this frame: a press or a finger over one goes to the panel,
-// not the canvas (ImGui 1.86 does not see fingers).
-class PanelRects {
- public:
-  void clear() { rects_.clear(); }
-  // Notes the current ImGui window's rectangle (call it before its End). A click on a
-  // folded panel's title also unfolds it.
-  void note();
-  bool contain(const Vec2& screenPoint) const;
-
- private:
-  std::vector<ImVec4> rects_;  // x0, y0, x1, y1
-};
 
 // ---- the menu bar ---------------------------------------------------------------------
 
@@ -106,13 +94,11 @@ struct Stats {
   std::string glRenderer;  // GL_RENDERER
 };
 void drawStatsPanel(const Stats& stats);
-// What a touch's pressure scales, where the device reports one that varies.
-enum class PressureScales { Radius, Flow, Nothing };
 // View: zoom (about the free area's centre), fit into the free area, particles by region,
 // `fingersNavigate` (fingers pan and pinch instead of painting), and what pressure scales.
 void drawViewPanel(ViewSettings& view, const ScreenSize& screen, const ScreenRect& free,
                    const Canvas& canvas, bool& fingersNavigate, PressureScales& pressure);
-// Render: the renderer's settings (render/render_panel.h); and the picture under the
+// Render: the renderer's settings (app/render_panel.h); and the picture under the
 // water: carried inside the painting or linked to its file, with its size, and the button
 // that changes which (what the user asked for is returned).
 enum class PictureChoice { None, Embed, Link };

@@ -14,6 +14,9 @@
 
 namespace wp {
 
+// What a touch's pressure scales, where the device reports one that varies (the View panel).
+enum class PressureScales { Radius, Flow, Nothing };
+
 inline constexpr PointerId kMousePointer = std::numeric_limits<PointerId>::min();
 
 // The dropper: how many particles a drop held for `seconds` holds. One at a click, then

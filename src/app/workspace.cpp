@@ -1,6 +1,6 @@
 #include "app/workspace.h"
 
-#include "app/panels.h"
+#include "app/panel_rects.h"
 #include "app/theme.h"
 #include "io/atomic_file.h"
 

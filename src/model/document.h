@@ -5,6 +5,7 @@
 // (io/painting_file.cpp) reads and writes every field listed in its `visit` tables.
 #pragma once
 
+#include "model/picture_placement.h"
 #include "sim/brush.h"
 #include "sim/history.h"
 #include "sim/painting.h"

@@ -1,11 +1,11 @@
-# The droplet renderer (GL only), its CPU half (no GL), its offscreen context (SDL) and its
-# ImGui panel, as four targets, so that the renderer itself needs neither SDL nor ImGui,
-# and its CPU half (bodies, splats, the field) is tested without a GL context.
+# The droplet renderer (GL only), its CPU half (no GL) and its offscreen context (SDL), as
+# three targets, so that the renderer itself needs neither SDL nor ImGui (its panel is the
+# app's: app/render_panel.h), and its CPU half (bodies, splats, the field) is tested without
+# a GL context.
 set(OpenGL_GL_PREFERENCE GLVND)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL)
 find_package(SDL2 REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 # Debian's libstb holds the stb implementations; the headers live in /usr/include/stb.
 find_library(STB_LIBRARY NAMES stb REQUIRED)
 find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
@@ -43,9 +43,6 @@ target_link_libraries(waterpaint_offscreen PUBLIC OpenGL::GL PRIVATE SDL2::SDL2)
 target_include_directories(waterpaint_offscreen PUBLIC ${PROJECT_SOURCE_DIR}/src)
 waterpaint_warnings(waterpaint_offscreen)
 
-add_library(waterpaint_render_panel render_panel.cpp)
-target_link_libraries(waterpaint_render_panel PUBLIC waterpaint_model PRIVATE PkgConfig::IMGUI)
-waterpaint_warnings(waterpaint_render_panel)
 # The field's splat loops are written to vectorize, which GCC does at -O3 (its -O2 leaves
 # loops of unknown trip count alone), and only if sqrt need not set errno nor the float
 # operations of both sides of a select keep their traps.

@@ -1,6 +1,7 @@
 #include "seed/seed.h"
 
 #include "model/limits.h"
+#include "model/picture_placement.h"
 #include "seed/skeleton.h"
 
 #include <opencv2/core.hpp>

@@ -11,6 +11,7 @@
 
 #include "io/picture.h"
 #include "model/limits.h"
+#include "model/picture_placement.h"
 #include "seed/grey_image.h"
 #include "seed/seed.h"
 

@@ -1,4 +1,4 @@
-#include "render/render_panel.h"
+#include "app/render_panel.h"
 
 #include "render/looks.h"
 
