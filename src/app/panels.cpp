@@ -78,9 +78,8 @@ void drawSimulationPanel(SimThread& sim, bool replaying) {
   if (ImGui::Button("Step")) sim.requestSteps(1);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("One step of the method");
   double speed = sim.stepsPerSecond();
-  const double minSpeed = 0.5, maxSpeed = 240;
-  if (ImGui::SliderScalar("steps/s", ImGuiDataType_Double, &speed, &minSpeed, &maxSpeed, "%.1f",
-                          ImGuiSliderFlags_Logarithmic)) {
+  if (ImGui::SliderScalar("steps/s", ImGuiDataType_Double, &speed, &kStepsPerSecondRange.lo,
+                          &kStepsPerSecondRange.hi, "%.1f", ImGuiSliderFlags_Logarithmic)) {
     sim.setStepsPerSecond(speed);
   }
   int kind = sim.stepper() == StepperKind::Reference ? 0 : 1;
@@ -244,9 +243,8 @@ ImportChoice drawImportPanel(ContourImport& import, const ScreenRect& free, Pane
     ImGui::TextUnformatted(fs::path(import.path()).filename().string().c_str());
     SeedOptions& o = import.options;
     bool changed = false;
-    const double minSpacing = 2, maxSpacing = 40;
-    changed |= ImGui::SliderScalar("spacing", ImGuiDataType_Double, &o.spacing, &minSpacing,
-                                   &maxSpacing, "%.1f");
+    changed |= ImGui::SliderScalar("spacing", ImGuiDataType_Double, &o.spacing,
+                                   &kImportSpacingRange.lo, &kImportSpacingRange.hi, "%.1f");
     int mode = o.mode == SeedMode::Edges ? 1 : 0;
     changed |= ImGui::RadioButton("outline drawing", &mode, 0);
     ImGui::SameLine();

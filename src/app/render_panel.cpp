@@ -44,7 +44,8 @@ bool renderPanel(SheetSettings& sheet, RenderSettings& render, ViewSettings& vie
     const float flat = std::hypot(render.lightX, render.lightY);
     float elevation = std::atan2(render.lightZ, flat) * 180.0f / 3.14159265f;
     bool moved = ImGui::SliderFloat("Direction", &azimuth, -180.0f, 180.0f, "%.0f deg");
-    moved |= ImGui::SliderFloat("Height", &elevation, 5.0f, 89.0f, "%.0f deg");
+    moved |= ImGui::SliderFloat("Height", &elevation, static_cast<float>(kLightHeightRange.lo),
+                                static_cast<float>(kLightHeightRange.hi), "%.0f deg");
     if (moved) {
       const float a = azimuth * 3.14159265f / 180.0f, e = elevation * 3.14159265f / 180.0f;
       render.lightX = std::cos(e) * std::cos(a);

@@ -361,9 +361,8 @@ ToolBarChoice drawToolBar(BrushSettings& brush, const ToolBarState& state, float
       ImGui::SameLine();
       ImGui::SetCursorPosY(y);
       if (beads) {
-        const double lo = 2, hi = 400;
-        slider("apart", "##apart", &brush.beadSpacing, &lo, &hi, "%.0f", em * 6,
-               "How far apart the beads are, in canvas units");
+        slider("apart", "##apart", &brush.beadSpacing, &kBeadSpacingRange.lo, &kBeadSpacingRange.hi,
+               "%.0f", em * 6, "How far apart the beads are, in canvas units");
       }
     }
     gap();

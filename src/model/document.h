@@ -98,7 +98,12 @@ inline constexpr SettingRange kRefractionRange{0.0, 4.0};
 inline constexpr SettingRange kHighlightRange{0.0, 3.0};  // RenderSettings::specular
 inline constexpr SettingRange kSkyRange{0.0, 20.0};       // RenderSettings::sky
 inline constexpr SettingRange kDropSizeRange{0.25, 5.0};
-inline constexpr SettingRange kZoomRange{0.05, 40.0};  // screen pixels per canvas unit
+inline constexpr SettingRange kZoomRange{0.05, 40.0};        // screen pixels per canvas unit
+inline constexpr SettingRange kLightHeightRange{5.0, 89.0};  // degrees above the sheet
+// The app's own settings, not in files: the simulation's speed (steps a second) and the
+// spacing of the water laid from a contour picture (canvas units between drops).
+inline constexpr SettingRange kStepsPerSecondRange{0.5, 240.0};
+inline constexpr SettingRange kImportSpacingRange{2.0, 40.0};
 
 // How water is drawn. The renderer owns the meaning of each field.
 struct RenderSettings {
@@ -161,12 +166,15 @@ struct BrushSettings {
   // Paint and Dropper: a beaded line, drops of the brush's disc every `beadSpacing` canvas
   // units along the stroke (0: off). A way of laying water, not part of the painting: not
   // saved (the drops are in its history).
-  double beadSpacing = 0;
+  double beadSpacing = 0;  // 0 (no beads) or within kBeadSpacingRange
   // Paint and Dropper: the colour of the water laid, as it looks at a usual drop's
   // thickness (model/ink.h); white is clear water.
   Rgb ink{1.0f, 1.0f, 1.0f};
   bool operator==(const BrushSettings&) const = default;
 };
+
+// BrushSettings::beadSpacing's slider, in canvas units.
+inline constexpr SettingRange kBeadSpacingRange{2.0, 400.0};
 
 // The Inks panel's sliders for Params::bleed and Params::drying (per second; files accept
 // any rate of 0 or more).
