@@ -126,32 +126,25 @@ InksChoice drawInksPanel(const SimState& live, bool replaying) {
   choice.params = live.params;
   ImGui::BeginDisabled(replaying);  // the painting waits while the replay plays
   struct Rate {
-    const char* label;
-    double Params::*field;
+    const ParamInfo& info;  // its key is the slider's label
     SettingRange range;
     ScreenRect InksChoice::*rect;
-    const char* effect;
   };
   const Rate rates[] = {
-      {"bleed", &Params::bleed, kBleedRange, &InksChoice::bleed,
-       "How fast the inks of water that touches even out, per second: 0 keeps each stroke's "
-       "colour where it was laid; more mixes them as wet paint does (blue and yellow make "
-       "green)."},
-      {"drying", &Params::drying, kDryingRange, &InksChoice::drying,
-       "How fast water open to the air dries, per second: 0 never. A drop dries from its "
-       "rim inwards and leaves its ink on the sheet as a stain, darker at the rim."},
+      {paramInfo(&Params::bleed), kBleedRange, &InksChoice::bleed},
+      {paramInfo(&Params::drying), kDryingRange, &InksChoice::drying},
   };
   for (const Rate& r : rates) {
-    double value = live.params.*r.field;
+    double value = live.params.*r.info.member;
     const ImVec2 at = ImGui::GetCursorScreenPos();  // the slider's frame, not its label
     choice.*r.rect =
         ScreenRect{at.x, at.y, at.x + ImGui::CalcItemWidth(), at.y + ImGui::GetFrameHeight()};
-    if (ImGui::SliderScalar(r.label, ImGuiDataType_Double, &value, &r.range.lo, &r.range.hi,
+    if (ImGui::SliderScalar(r.info.label, ImGuiDataType_Double, &value, &r.range.lo, &r.range.hi,
                             "%.2f /s")) {
-      choice.params.*r.field = std::clamp(value, r.range.lo, r.range.hi);
+      choice.params.*r.info.member = std::clamp(value, r.range.lo, r.range.hi);
       choice.apply = choice.params != live.params && validate(choice.params).empty();
     }
-    wrappedTooltip(r.effect);
+    wrappedTooltip(r.info.effect);
   }
   ImGui::BeginDisabled(live.water.empty());
   choice.dryNow = ImGui::Button("Dry now");

@@ -100,19 +100,15 @@ void printJsonLine(const std::string& json) {
 
 namespace {
 
+// Every parameter (sim/params.h's table), the cohesion after the method's seven.
 nlohmann::ordered_json paramsJson(const Params& p) {
-  return {{"first_action_distance", p.firstActionDistance},
-          {"second_action_distance", p.secondActionDistance},
-          {"first_rest_distance", p.firstRestDistance},
-          {"second_rest_distance", p.secondRestDistance},
-          {"stiffness", p.stiffness},
-          {"interval", p.interval},
-          {"particle_radius", p.particleRadius},
-          {"cohesion", cohesionName(p.cohesion)},
-          {"bleed", p.bleed},
-          {"drying", p.drying},
-          {"tilt", p.tilt},
-          {"tilt_direction", p.tiltDirection}};
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (const ParamInfo& f : kParams) {
+    if (f.group != ParamGroup::Method && !j.contains("cohesion"))
+      j["cohesion"] = cohesionName(p.cohesion);
+    j[f.key] = p.*f.member;
+  }
+  return j;
 }
 
 }  // namespace

@@ -29,34 +29,10 @@ namespace {
 
 using namespace json_fields;
 
-// The parameters as they are named in files, next to the struct's members.
-struct ParamField {
-  const char* key;
-  double Params::*member;
-};
-constexpr ParamField kParamFields[] = {
-    {"first_action_distance", &Params::firstActionDistance},
-    {"second_action_distance", &Params::secondActionDistance},
-    {"first_rest_distance", &Params::firstRestDistance},
-    {"second_rest_distance", &Params::secondRestDistance},
-    {"stiffness", &Params::stiffness},
-    {"interval", &Params::interval},
-    {"particle_radius", &Params::particleRadius},
-};
-// The inks' rates (version 6), optional: absent, they are 0, and 0 is not written, so a
-// painting without inks is the file it was.
-constexpr ParamField kInkParamFields[] = {
-    {"bleed", &Params::bleed},
-    {"drying", &Params::drying},
-};
-
-// The card's tilt (version 7), optional: absent, the card is flat (its direction +y), and
-// a flat card's fields are not written, so a painting never tilted is the file it was.
-constexpr ParamField kTiltParamFields[] = {
-    {"tilt", &Params::tilt},
-    {"tilt_direction", &Params::tiltDirection},
-};
-
+// The parameters as files name them: sim/params.h's table. The method's are in every file;
+// the inks' rates (version 6) and the card's tilt (version 7) are optional: absent, they
+// are 0 (the tilt's direction +y), and they are written only where the rates are not 0 and
+// the card is tilted, so a painting without them is the file it was.
 // A version-1 file has no cohesion: it was simulated with S8 at any distance, so it opens
 // as unbounded and goes on exactly as it would have. From version 2 the field is required.
 }  // namespace
@@ -65,7 +41,8 @@ Params readParams(const Json& parent, const std::string& parentPath, std::int64_
   const Json& j = objectField(parent, parentPath, "params");
   const std::string path = join(parentPath, "params");
   Params p;
-  for (const ParamField& f : kParamFields) p.*f.member = numberField(j, path, f.key);
+  for (const ParamInfo& f : kParams)
+    if (f.group == ParamGroup::Method) p.*f.member = numberField(j, path, f.key);
   if (version < 2) {
     p.cohesion = Cohesion::Unbounded;
   } else {
@@ -77,15 +54,13 @@ Params readParams(const Json& parent, const std::string& parentPath, std::int64_
     }
     p.cohesion = *cohesion;
   }
-  for (const ParamField& f : kInkParamFields) {
-    if (!j.contains(f.key)) continue;
+  for (const ParamInfo& f : kParams) {
+    if (f.group == ParamGroup::Method || !j.contains(f.key)) continue;
     const double v = numberField(j, path, f.key);
-    if (!(v >= 0 && std::isfinite(v)))
+    if (f.group == ParamGroup::Inks && !(v >= 0 && std::isfinite(v)))
       fail(join(path, f.key), "must be a finite number, 0 or more");
-    p.*f.member = v;
+    p.*f.member = v;  // the tilt's ranges: validate's
   }
-  for (const ParamField& f : kTiltParamFields)  // their ranges: validate's
-    if (j.contains(f.key)) p.*f.member = numberField(j, path, f.key);
   const std::string problem = validate(p);
   if (!problem.empty()) fail(path, problem);
   return p;
@@ -498,10 +473,7 @@ bool loadParamsChange(const std::string& path, ParamsChange& out, std::string& e
       if (root["format"] != "waterpaint") fail("format", "not a Waterpaint painting");
       const std::int64_t version = integerField(root, "", "version", 1, kPaintingFormatVersion);
       const Params p = readParams(root, "", version);
-      for (const ParamField& f : kParamFields) change.values.emplace_back(f.member, p.*f.member);
-      for (const ParamField& f : kInkParamFields) change.values.emplace_back(f.member, p.*f.member);
-      for (const ParamField& f : kTiltParamFields)
-        change.values.emplace_back(f.member, p.*f.member);
+      for (const ParamInfo& f : kParams) change.values.emplace_back(f.member, p.*f.member);
       change.cohesion = p.cohesion;
     } else {
       for (const auto& [key, value] : root.items()) {
@@ -514,14 +486,8 @@ bool loadParamsChange(const std::string& path, ParamsChange& out, std::string& e
           }
           continue;
         }
-        const ParamField* field = nullptr;
-        for (const ParamField& f : kParamFields) {
-          if (key == f.key) field = &f;
-        }
-        for (const ParamField& f : kInkParamFields) {
-          if (key == f.key) field = &f;
-        }
-        for (const ParamField& f : kTiltParamFields) {
+        const ParamInfo* field = nullptr;
+        for (const ParamInfo& f : kParams) {
           if (key == f.key) field = &f;
         }
         if (!field)
@@ -593,30 +559,20 @@ std::string underlayPathFor(const std::string& paintingPath, const std::string& 
 
 void appendParams(std::string& out, const Params& p) {
   out += '{';
-  bool first = true;
-  for (const ParamField& f : kParamFields) {
-    out += first ? "\"" : ", \"";
-    first = false;
+  auto field = [&](const ParamInfo& f) {
+    out += f.group == ParamGroup::Method && f.member == kParams[0].member ? "\"" : ", \"";
     out += f.key;
     out += "\": ";
     appendNumber(out, p.*f.member);
-  }
+  };
+  for (const ParamInfo& f : kParams)
+    if (f.group == ParamGroup::Method) field(f);
   out += ", \"cohesion\": ";
   appendString(out, cohesionName(p.cohesion));
-  for (const ParamField& f : kInkParamFields) {
-    if (p.*f.member == 0) continue;
-    out += ", \"";
-    out += f.key;
-    out += "\": ";
-    appendNumber(out, p.*f.member);
-  }
-  if (tiltActs(p)) {
-    for (const ParamField& f : kTiltParamFields) {
-      out += ", \"";
-      out += f.key;
-      out += "\": ";
-      appendNumber(out, p.*f.member);
-    }
+  for (const ParamInfo& f : kParams) {
+    if ((f.group == ParamGroup::Inks && p.*f.member != 0) ||
+        (f.group == ParamGroup::Tilt && tiltActs(p)))
+      field(f);
   }
   out += '}';
 }

@@ -176,10 +176,11 @@ struct BrushSettings {
 // BrushSettings::beadSpacing's slider, in canvas units.
 inline constexpr SettingRange kBeadSpacingRange{2.0, 400.0};
 
-// The Inks panel's sliders for Params::bleed and Params::drying (per second; files accept
-// any rate of 0 or more).
-inline constexpr SettingRange kBleedRange{0.0, 10.0};
-inline constexpr SettingRange kDryingRange{0.0, 2.0};
+// The Inks panel's sliders for Params::bleed and Params::drying: the method's table's.
+inline constexpr SettingRange kBleedRange{paramInfo(&Params::bleed).lo,
+                                          paramInfo(&Params::bleed).hi};
+inline constexpr SettingRange kDryingRange{paramInfo(&Params::drying).lo,
+                                           paramInfo(&Params::drying).hi};
 
 // The brush's radius and flow, in one range each for the Brush panel's sliders, the wheel
 // and [ ], the strokes, and painting files. A file may hold a value outside them (versions

@@ -46,6 +46,80 @@ struct Params {
 
 inline constexpr double kMaxTilt = 60.0;  // degrees
 
+// Which parameters go together: the patent's method (in every file), the inks' rates
+// (file version 6, written where not 0) and the card's tilt (version 7, written where the
+// card is tilted). Params::cohesion, not a number, is apart.
+enum class ParamGroup { Method, Inks, Tilt };
+
+// One of the method's numeric parameters. kParams is the one table of them: validation,
+// the painting file's reader and writer, the command line's JSON and the Method panel all
+// read it, so a new parameter is one line there (and its rule in docs/method.md).
+struct ParamInfo {
+  const char* key;     // in files, on the command line and in validate's messages
+  const char* symbol;  // the method's: d1, L2, k, ... (the key where it has none)
+  double Params::*member;
+  ParamGroup group;
+  double lo, hi;       // the panels' range (validate checks the method's relations)
+  double dragSpeed;    // the Method panel's drag, per pixel
+  const char* label;   // as a panel shows it
+  const char* effect;  // what it does to the water, as a painter sees it (a tooltip)
+};
+
+inline constexpr ParamInfo kParams[] = {
+    {"first_action_distance", "d1", &Params::firstActionDistance, ParamGroup::Method, 0.0, 200.0,
+     0.05, "d1 first action distance",
+     "Separate bodies of water closer than d1 pull weakly towards each other. Larger: drops "
+     "reach further and join more readily."},
+    {"second_action_distance", "d2", &Params::secondActionDistance, ParamGroup::Method, 0.0, 200.0,
+     0.05, "d2 second action distance",
+     "Two bodies pulled closer than d2 merge into one. Inside a body, particles closer than "
+     "d2 pull hard together (within d2), and a body splits where it is pulled further apart."},
+    {"first_rest_distance", "L1", &Params::firstRestDistance, ParamGroup::Method, 0.0, 200.0, 0.05,
+     "L1 first rest distance",
+     "How close the weak pull between two bodies tries to bring them: within L1 they merge."},
+    {"second_rest_distance", "L2", &Params::secondRestDistance, ParamGroup::Method, 0.0, 200.0,
+     0.05, "L2 second rest distance",
+     "How tightly the water inside a body packs. Smaller: denser water, smaller drops."},
+    {"stiffness", "k", &Params::stiffness, ParamGroup::Method, 0.0, 1000.0, 0.05, "k stiffness",
+     "The stiffness of every spring. With dt it sets alpha = k*dt^2, the share of a "
+     "stretch closed in one step (at most 0.5): larger, the water moves faster."},
+    {"interval", "dt", &Params::interval, ParamGroup::Method, 0.0, 10.0, 0.001, "dt interval",
+     "Simulated seconds a step; with k it sets alpha = k*dt^2."},
+    {"particle_radius", "rp", &Params::particleRadius, ParamGroup::Method, 0.0, 100.0, 0.02,
+     "rp particle radius",
+     "The size of one particle: how far the brush reaches past its rim, and how big the "
+     "water is drawn."},
+    // Files accept any rate of 0 or more; the range is the Inks panel's.
+    {"bleed", "bleed", &Params::bleed, ParamGroup::Inks, 0.0, 10.0, 0.01, "bleed",
+     "How fast the inks of water that touches even out, per second: 0 keeps each stroke's "
+     "colour where it was laid; more mixes them as wet paint does (blue and yellow make "
+     "green)."},
+    {"drying", "drying", &Params::drying, ParamGroup::Inks, 0.0, 2.0, 0.01, "drying",
+     "How fast water open to the air dries, per second: 0 never. A drop dries from its "
+     "rim inwards and leaves its ink on the sheet as a stain, darker at the rim."},
+    {"tilt", "tilt", &Params::tilt, ParamGroup::Tilt, 0.0, kMaxTilt, 0.1, "tilt",
+     "The card's tilt, in degrees: big drops run downhill, small ones hold on (0: flat)."},
+    {"tilt_direction", "tilt_direction", &Params::tiltDirection, ParamGroup::Tilt, -180.0, 180.0,
+     1.0, "downhill", "Which way is downhill on the canvas, in degrees: 0 is +x, 90 is +y."},
+};
+
+// The table's entry for `member`.
+constexpr const ParamInfo& paramInfo(double Params::*member) {
+  for (const ParamInfo& p : kParams)
+    if (p.member == member) return p;
+  return kParams[0];  // never: every member is in the table
+}
+
+// validate and the Method panel take the method's seven as the table's first, in order.
+inline constexpr int kMethodParamCount = 7;
+static_assert(kParams[0].member == &Params::firstActionDistance &&
+              kParams[1].member == &Params::secondActionDistance &&
+              kParams[2].member == &Params::firstRestDistance &&
+              kParams[3].member == &Params::secondRestDistance &&
+              kParams[4].member == &Params::stiffness && kParams[5].member == &Params::interval &&
+              kParams[6].member == &Params::particleRadius &&
+              kParams[kMethodParamCount].group != ParamGroup::Method);
+
 // True when S8 acts on two particles of one region at distance d (computed as S1 does).
 inline bool cohesionActs(const Params& p, double d) {
   return p.cohesion == Cohesion::Unbounded || d < p.secondActionDistance;
