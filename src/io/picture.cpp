@@ -103,6 +103,7 @@ bool jpegIsSafe(std::string_view b, std::string& error) {
   std::array<bool, 4> quantization{}, dc{}, ac{};  // the tables defined so far
   struct Component {
     unsigned id, table;
+    std::uint64_t laid = 0;  // progressive: the coefficients a first scan has laid, by bit
   };
   std::vector<Component> frame;
   bool progressive = false;
@@ -147,7 +148,7 @@ bool jpegIsSafe(std::string_view b, std::string& error) {
       progressive = marker == 0xC2;
       frame.clear();
       for (std::size_t k = 0; k < byte(at + 5); ++k)
-        frame.push_back({byte(at + 6 + 3 * k), byte(at + 8 + 3 * k)});
+        frame.push_back({byte(at + 6 + 3 * k), byte(at + 8 + 3 * k), 0});
     } else if (marker == 0xDA) {  // a scan: its components and the tables each uses
       if (++scans > kMaxJpegScans) {
         error = "the JPEG image has more than " + std::to_string(kMaxJpegScans) +
@@ -155,7 +156,17 @@ bool jpegIsSafe(std::string_view b, std::string& error) {
         return false;
       }
       const std::size_t count = byte(at);
-      const unsigned first = byte(at + 1 + 2 * count), high = byte(at + 3 + 2 * count) >> 4;
+      const unsigned first = byte(at + 1 + 2 * count), last = byte(at + 2 + 2 * count);
+      const unsigned high = byte(at + 3 + 2 * count) >> 4;
+      // A progressive scan holds the DC coefficients alone (0 to 0) or one component's AC
+      // coefficients (a range within 1 to 63), and refines (a high bit not 0) only what an
+      // earlier scan of that component laid: stb_image 2.27 refines whatever its memory held
+      // there, so that the picture decodes one time and not the next.
+      if (progressive &&
+          ((first == 0 && last != 0) || (first > 0 && (count != 1 || last < first || last > 63)))) {
+        error = "the JPEG image is damaged: a progressive scan's coefficients are out of order";
+        return false;
+      }
       for (std::size_t k = 0; k < count; ++k) {
         const unsigned id = byte(at + 1 + 2 * k), tables = byte(at + 2 + 2 * k);
         const auto c = std::find_if(frame.begin(), frame.end(),
@@ -169,6 +180,16 @@ bool jpegIsSafe(std::string_view b, std::string& error) {
             (usesAc && !ac[tables & 15])) {
           error = "the JPEG image is damaged: a scan uses a table that was never defined";
           return false;
+        }
+        if (progressive) {
+          std::uint64_t& laid = c->laid;  // the coefficients a first scan has laid
+          const std::uint64_t range = ((~std::uint64_t{0}) >> (63 - last)) >> first << first;
+          if (high == 0) {
+            laid |= range;
+          } else if ((laid & range) != range) {
+            error = "the JPEG image is damaged: a scan refines coefficients never laid";
+            return false;
+          }
         }
       }
     }
