@@ -251,6 +251,15 @@ TEST(GreyImage, RefusesJpegsThatWouldMisleadTheDecoder) {
   GreyImage g;
   std::string error;
   ASSERT_TRUE(decodeGreyImage(progressive, g, error)) << error;  // about ten scans
+  // Its first scan (every component's DC coefficients) made an APP5 segment: the scans
+  // that refine them refine memory never set. Its first scan's range made 0 to 5: DC and AC.
+  const std::size_t firstScan = progressive.find("\xff\xda");
+  std::string unlaid = progressive;
+  unlaid[firstScan + 1] = '\xe5';
+  expectRefused(unlaid, "refines coefficients never laid");
+  std::string mixed = progressive;
+  mixed[firstScan + 6 + 2 * static_cast<unsigned char>(progressive[firstScan + 4])] = 5;
+  expectRefused(mixed, "coefficients are out of order");
   const std::size_t lastScan = progressive.rfind("\xff\xda");
   const std::string scan = progressive.substr(lastScan, progressive.size() - 2 - lastScan);
   std::string endless = progressive.substr(0, progressive.size() - 2);
