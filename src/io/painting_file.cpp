@@ -10,6 +10,7 @@
 #include "symmetry_json.h"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <charconv>
 #include <cmath>
@@ -559,8 +560,10 @@ std::string underlayPathFor(const std::string& paintingPath, const std::string& 
 
 void appendParams(std::string& out, const Params& p) {
   out += '{';
+  bool first = true;
   auto field = [&](const ParamInfo& f) {
-    out += f.group == ParamGroup::Method && f.member == kParams[0].member ? "\"" : ", \"";
+    out += first ? "\"" : ", \"";
+    first = false;
     out += f.key;
     out += "\": ";
     appendNumber(out, p.*f.member);
@@ -629,22 +632,22 @@ void appendPigment(std::string& out, const std::vector<Pigment>& inks) {
               [&](std::size_t k) { appendNumber(out, inks[k / 3][static_cast<int>(k % 3)]); });
 }
 
-// True when the painting holds a pull by the needle's rule of `rule`'s version.
-bool pullsBy(const Document& document, NeedleRule rule) {
-  const std::vector<HistoryEvent>& events = document.history.events;
-  return std::any_of(events.begin(), events.end(), [&](const HistoryEvent& e) {
-    return std::any_of(e.brushes.begin(), e.brushes.end(), [&](const BrushSample& b) {
-      return b.mode == BrushMode::Pull && b.needle == rule;
-    });
-  });
+// The needle's rules the painting's pulls were made by, in one pass over its history:
+// element r for NeedleRule r.
+std::array<bool, 3> needleRulesUsed(const Document& document) {
+  std::array<bool, 3> used{};
+  for (const HistoryEvent& e : document.history.events)
+    for (const BrushSample& b : e.brushes)
+      if (b.mode == BrushMode::Pull) used[static_cast<std::size_t>(b.needle)] = true;
+  return used;
 }
 
 // True when the painting needs version 7: the card tilted anywhere in it (its parameters,
-// its history's), or a pull by the needle's rule of version 7.
-bool usesVersion7(const Document& document) {
+// its history's), or a pull by the needle's rule of version 7 (`rules`: needleRulesUsed).
+bool usesVersion7(const Document& document, const std::array<bool, 3>& rules) {
   const PaintingHistory& h = document.history;
   return tiltActs(document.painting.params) || tiltActs(h.start.params) ||
-         pullsBy(document, NeedleRule::Version7) ||
+         rules[static_cast<std::size_t>(NeedleRule::Version7)] ||
          std::any_of(h.events.begin(), h.events.end(), [](const HistoryEvent& e) {
            return e.kind == HistoryEventKind::Params && tiltActs(e.params);
          });
@@ -676,17 +679,16 @@ std::string serializeDocument(const Document& document, const std::string& extra
   // by version 7's, 6 with inks, stains, bleed or drying, 5 with the needle's pulls, a
   // symmetry, or the dropper or the needle as the brush's tool, 4 with a picture carried
   // inside, else 3.
-  const bool pulls = pullsBy(document, NeedleRule::Version5) ||
-                     pullsBy(document, NeedleRule::Version7) ||
-                     pullsBy(document, NeedleRule::Version8);
+  const std::array<bool, 3> rules = needleRulesUsed(document);
+  const bool pulls = rules[0] || rules[1] || rules[2];
   const bool newTools = document.brush.symmetry.kind != Symmetry::Kind::None ||
                         document.brush.tool == Tool::Dropper || document.brush.tool == Tool::Needle;
-  out += std::to_string(pullsBy(document, NeedleRule::Version8) ? 8
-                        : usesVersion7(document)                ? 7
-                        : usesInks(document)                    ? 6
-                        : pulls || newTools                     ? 5
-                        : document.sheet.picture                ? 4
-                                                                : 3);
+  out += std::to_string(rules[static_cast<std::size_t>(NeedleRule::Version8)] ? 8
+                        : usesVersion7(document, rules)                       ? 7
+                        : usesInks(document)                                  ? 6
+                        : pulls || newTools                                   ? 5
+                        : document.sheet.picture                              ? 4
+                                                                              : 3);
   out += ",\n  \"canvas\": {\"width\": " + std::to_string(painting.canvas.width) +
          ", \"height\": " + std::to_string(painting.canvas.height) + "},\n  \"params\": ";
   appendParams(out, painting.params);
