@@ -31,6 +31,14 @@ add_dependencies(waterpaint_tests waterpaint-cli)
 waterpaint_warnings(waterpaint_tests)
 gtest_discover_tests(waterpaint_tests DISCOVERY_TIMEOUT 60)
 
+# The stepper on several threads: its own executable, so that scripts/test can build and
+# run it under ThreadSanitizer with the app's tests.
+add_executable(waterpaint_thread_tests test_threads.cpp)
+target_link_libraries(waterpaint_thread_tests PRIVATE waterpaint_sim waterpaint_scenes
+  GTest::gtest_main)
+waterpaint_warnings(waterpaint_thread_tests)
+gtest_discover_tests(waterpaint_thread_tests DISCOVERY_TIMEOUT 60)
+
 # The layering of src/ (also checked by every build: waterpaint_layout).
 add_test(NAME Layout.LayersIncludeOnlyDownwards
   COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layout.cmake)

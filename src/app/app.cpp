@@ -10,6 +10,7 @@
 #include "render/render_image.h"
 #include "replay/reflow.h"
 #include "sim/stepper.h"
+#include "sim/worker_pool.h"
 
 #include <backends/imgui_impl_sdl.h>
 
@@ -45,8 +46,9 @@ std::string defaultPaintingPath() {
 
 App::App(Window& window, const AppOptions& options)
     : window_(window),
-      sim_(std::make_unique<SimThread>(Painting{}, PaintingHistory{}, options.stepper,
-                                       options.playing)) {
+      sim_(std::make_unique<SimThread>(
+          Painting{}, PaintingHistory{}, options.stepper, options.playing,
+          options.threads > 0 ? options.threads : std::max(1u, hardwareThreads() - 1))) {
   sim_->setStepsPerSecond(options.stepsPerSecond);
   recoveryFolder_ = options.recoveryFolder.empty() ? recoveryFolder() : options.recoveryFolder;
   autosave_ = std::make_unique<Autosaver>(RecoveryFile(recoveryFolder_));
@@ -400,7 +402,7 @@ void App::startReplay() {
   sim_->waitIdle();
   PaintingHistory history;
   const std::shared_ptr<const SimState> live = sim_->current(history);
-  replay_ = std::make_unique<ReplayPlayer>(std::move(history), live->water.size());
+  replay_ = std::make_unique<ReplayPlayer>(std::move(history), live->water.size(), sim_->threads());
 }
 
 void App::leaveReplay() {

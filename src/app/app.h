@@ -41,6 +41,8 @@ namespace wp {
 
 struct AppOptions {
   StepperKind stepper = StepperKind::Fast;
+  // The stepper's threads; 0: every core but one, which is left to the frame.
+  unsigned threads = 0;
   bool playing = true;
   double stepsPerSecond = 20;
   std::string recoveryFolder;   // where autosaves go; empty: recoveryFolder() (src/io/recovery.h)

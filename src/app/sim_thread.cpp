@@ -27,7 +27,7 @@ std::shared_ptr<SimState> makeState(Particles water, const Params& params, std::
 }  // namespace
 
 SimThread::SimThread(const Painting& painting, PaintingHistory history, StepperKind stepper,
-                     bool playing)
+                     bool playing, unsigned threads)
     : previous_(
           makeState(painting.water, painting.params, painting.step, 0, history.events.size())),
       current_(previous_),
@@ -35,7 +35,8 @@ SimThread::SimThread(const Painting& painting, PaintingHistory history, StepperK
       log_(std::move(history.events)),
       playing_(playing),
       kind_(stepper),
-      stepper_(makeStepper(stepper)),
+      threads_(threads),
+      stepper_(makeStepper(stepper, threads)),
       accumulatorTime_(Clock::now()),
       thread_([this] { run(); }) {}
 
@@ -282,7 +283,7 @@ void SimThread::stepLocked(std::unique_lock<std::mutex>& lock) {
     if (!moved.count(pointer)) brushes.insert(brushes.end(), samples.begin(), samples.end());
   }
   if (stepperChanged_) {
-    stepper_ = makeStepper(kind_);
+    stepper_ = makeStepper(kind_, threads_);
     stepperChanged_ = false;
   }
   const std::shared_ptr<const SimState> start = current_;

@@ -50,8 +50,9 @@ using PointerId = std::int64_t;
 class SimThread {
  public:
   // `history` leads to `painting` (historyStartingAt it, for a painting without one).
+  // `threads`: the stepper's (makeStepper).
   SimThread(const Painting& painting, PaintingHistory history, StepperKind stepper,
-            bool playing = false);
+            bool playing = false, unsigned threads = 1);
   ~SimThread();
   SimThread(const SimThread&) = delete;
   SimThread& operator=(const SimThread&) = delete;
@@ -94,6 +95,7 @@ class SimThread {
   double stepsPerSecond() const;
   void setStepper(StepperKind kind);
   StepperKind stepper() const;
+  unsigned threads() const { return threads_; }
   // Runs `n` more steps as soon as possible, playing or not (the single-step button).
   void requestSteps(unsigned n);
 
@@ -131,6 +133,7 @@ class SimThread {
   bool playing_;
   double stepsPerSecond_ = 20;
   StepperKind kind_;
+  unsigned threads_;
   std::unique_ptr<Stepper> stepper_;  // used by the thread only
   bool stepperChanged_ = false;
   unsigned requested_ = 0;

@@ -51,10 +51,10 @@ bool sameWater(const Particles& a, const Particles& b) {
   return samePartition(a.region, b.region);
 }
 
-int check(const Document& d) {
+int check(const Document& d, unsigned threads) {
   const PaintingHistory h = replayableHistory(d);
   const auto start = Clock::now();
-  Replay replay(h);
+  Replay replay(h, StepperKind::Fast, threads);
   replay.runToEnd();
   const double seconds = secondsSince(start);
   const std::uint64_t steps = replay.step() - h.start.step;
@@ -65,6 +65,7 @@ int check(const Document& d) {
                                  {"steps", steps},
                                  {"ticks", replay.ticks()},
                                  {"particles", replay.water().size()},
+                                 {"threads", threads},
                                  {"seconds", seconds},
                                  {"ms_per_step", steps ? 1000 * seconds / steps : 0.0}};
   printJsonLine(line.dump());
@@ -72,7 +73,7 @@ int check(const Document& d) {
 }
 
 int reflowCommand(const std::string& in, Document d, const std::string& paramsFile,
-                  const std::string& out) {
+                  const std::string& out, unsigned threads) {
   std::error_code ec;
   if (fs::weakly_canonical(in, ec) == fs::weakly_canonical(out, ec)) {
     throw InputError("-o must name a new painting: a re-flow leaves " + in + " as it is");
@@ -82,7 +83,7 @@ int reflowCommand(const std::string& in, Document d, const std::string& paramsFi
   if (!loadParamsChange(paramsFile, change, error)) throw InputError(error);
   const auto start = Clock::now();
   if (!reflow(
-          d, [&](const Params& p) { return change.applied(p); }, error))
+          d, [&](const Params& p) { return change.applied(p); }, error, threads))
     throw InputError(paramsFile + ": " + error);
   const double seconds = secondsSince(start);
   saveOrThrow(out, d);
@@ -103,6 +104,7 @@ int exportVideo(const std::string& in, Document d, const CommandLine& cl, const 
   options.width = static_cast<int>(cl.integer("--width", 1, kMaxVideoSide).value_or(0));
   options.height = static_cast<int>(cl.integer("--height", 1, kMaxVideoSide).value_or(0));
   options.shading = shadingOption(cl);
+  options.threads = threadsOption(cl);
   if (!videoFormatOf(out)) {
     throw InputError("-o " + out + ": a video must end in .mp4, .webp or .gif (or use --check " +
                      "or --params)");
@@ -151,19 +153,20 @@ int exportVideo(const std::string& in, Document d, const CommandLine& cl, const 
 }  // namespace
 
 int runReplay(const std::vector<std::string>& args) {
-  const CommandLine cl(args,
-                       {"-o", "--params", "--fps", "--speed", "--width", "--height", "--shading"},
-                       {"--check", "--strict", "--allow-outside-pictures"});
+  const CommandLine cl(
+      args, {"-o", "--params", "--fps", "--speed", "--width", "--height", "--shading", "--threads"},
+      {"--check", "--strict", "--allow-outside-pictures"});
   const std::string in = cl.onlyPositional("input painting IN");
   const Document d = loadOrThrow(in, cl);
   if (cl.flag("--check")) {
     if (cl.value("-o") || cl.value("--params")) {
       throw UsageError("--check replays without writing: no -o or --params with it");
     }
-    return check(d);
+    return check(d, threadsOption(cl));
   }
   const std::string out = cl.required("-o");
-  if (const auto params = cl.value("--params")) return reflowCommand(in, d, *params, out);
+  if (const auto params = cl.value("--params"))
+    return reflowCommand(in, d, *params, out, threadsOption(cl));
   return exportVideo(in, d, cl, out);
 }
 

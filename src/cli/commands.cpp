@@ -3,8 +3,10 @@
 #include "io/brush_script.h"
 #include "io/painting_file.h"
 #include "model/limits.h"
+#include "sim/fast_stepper.h"
 #include "sim/history.h"
 #include "sim/stepper.h"
+#include "sim/worker_pool.h"
 
 #include <nlohmann/json.hpp>
 
@@ -20,7 +22,8 @@ const std::vector<Command>& commands() {
       {"new", "[--width W] [--height H] [--cohesion second_action_distance|unbounded] -o OUT",
        runNew},
       {"simulate",
-       "IN --steps N [--stepper reference|fast] [--brush STROKES.json] [--strict] -o OUT",
+       "IN --steps N [--stepper reference|fast] [--threads N|auto] [--brush STROKES.json] "
+       "[--strict] -o OUT",
        runSimulate},
       {"info", "IN [--strict]", runInfo},
       {"seed",
@@ -36,7 +39,7 @@ const std::vector<Command>& commands() {
       {"replay",
        "IN --check | IN --params PARAMS.json -o NEW.json | "
        "IN -o OUT.mp4|.webp|.gif [--fps F] [--speed S] [--width W] [--height H] "
-       "[--shading auto|cpu|gpu] [--strict] [--allow-outside-pictures]",
+       "[--shading auto|cpu|gpu] [--threads N|auto] [--strict] [--allow-outside-pictures]",
        runReplay},
   };
   return all;
@@ -82,6 +85,17 @@ Cohesion cohesionOption(const CommandLine& cl) {
     throw InputError("--cohesion '" + *text + "' is not second_action_distance or unbounded");
   }
   return *cohesion;
+}
+
+unsigned threadsOption(const CommandLine& cl) {
+  const auto text = cl.value("--threads");
+  if (!text || *text == "auto") return std::min(hardwareThreads(), kMaxThreads);
+  try {
+    return static_cast<unsigned>(*cl.integer("--threads", 1, kMaxThreads));
+  } catch (const InputError&) {
+    throw InputError("--threads must be a count from 1 to " + std::to_string(kMaxThreads) +
+                     ", or auto, not '" + *text + "'");
+  }
 }
 
 ShadingChoice shadingOption(const CommandLine& cl) {
@@ -136,7 +150,7 @@ int runNew(const std::vector<std::string>& args) {
 }
 
 int runSimulate(const std::vector<std::string>& args) {
-  const CommandLine cl(args, {"--steps", "--stepper", "--brush", "-o"}, {"--strict"});
+  const CommandLine cl(args, {"--steps", "--stepper", "--threads", "--brush", "-o"}, {"--strict"});
   const std::string in = cl.onlyPositional("input painting IN");
   const std::string out = cl.required("-o");
   cl.required("--steps");
@@ -157,7 +171,8 @@ int runSimulate(const std::vector<std::string>& args) {
   // replays (waterpaint-cli replay) like one made in the app.
   document.history = historyOf(document);
   std::vector<HistoryEvent>& events = document.history.events;
-  const auto stepper = makeStepper(*kind);
+  const unsigned threads = *kind == StepperKind::Fast ? threadsOption(cl) : 1;
+  const auto stepper = makeStepper(*kind, threads);
   const auto start = std::chrono::steady_clock::now();
   for (std::int64_t s = 0; s < steps; ++s) {
     if (const BrushScript::Tilt* tilt = script.tiltAt(static_cast<std::uint64_t>(s))) {
@@ -179,6 +194,7 @@ int runSimulate(const std::vector<std::string>& args) {
       {"regions", countRegions(painting.water)},
       {"steps", steps},
       {"stepper", stepperName(*kind)},
+      {"threads", threads},
       {"ms_per_step", steps > 0 ? ms / static_cast<double>(steps) : 0.0}};
   printJsonLine(line.dump());
   return 0;

@@ -41,6 +41,9 @@ Cohesion cohesionOption(const CommandLine& cl);
 // --shading auto|cpu|gpu: which renderer backend draws (render, replay's video); Auto when
 // not given. Another value is wrong input.
 ShadingChoice shadingOption(const CommandLine& cl);
+// --threads N|auto: the threads the stepper may use (simulate, replay): from 1 to
+// kMaxThreads, or every core the machine has (auto, the default).
+unsigned threadsOption(const CommandLine& cl);
 // Prints one JSON object on one line to stdout.
 void printJsonLine(const std::string& json);
 

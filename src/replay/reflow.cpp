@@ -7,7 +7,8 @@
 
 namespace wp {
 
-bool reflow(Document& d, const std::function<Params(const Params&)>& adjust, std::string& error) {
+bool reflow(Document& d, const std::function<Params(const Params&)>& adjust, std::string& error,
+            unsigned threads) {
   const PaintingHistory old = historyOf(d);
   if (const std::string problem = checkHistory(old); !problem.empty()) {
     error = "the painting's history cannot be replayed: " + problem;
@@ -18,7 +19,7 @@ bool reflow(Document& d, const std::function<Params(const Params&)>& adjust, std
     error = "the history cannot be replayed with these parameters: " + problem;
     return false;
   }
-  Replay replay(h);
+  Replay replay(h, StepperKind::Fast, threads);
   replay.runToEnd();
   d.painting.water = replay.water();
   d.painting.params = replay.params();

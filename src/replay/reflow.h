@@ -13,6 +13,7 @@ namespace wp {
 // replayed to its end: the water, parameters and step become the replay's, the history the
 // new one. On failure returns false with one sentence (the history, as it is or with the
 // new parameters, cannot be replayed: checkHistory names the event) and leaves `d` as it is.
-bool reflow(Document& d, const std::function<Params(const Params&)>& adjust, std::string& error);
+bool reflow(Document& d, const std::function<Params(const Params&)>& adjust, std::string& error,
+            unsigned threads = 1);
 
 }  // namespace wp

@@ -5,9 +5,9 @@
 
 namespace wp {
 
-Replay::Replay(const PaintingHistory& history, StepperKind stepper)
+Replay::Replay(const PaintingHistory& history, StepperKind stepper, unsigned threads)
     : events_(history.events),
-      stepper_(makeStepper(stepper)),
+      stepper_(makeStepper(stepper, threads)),
       water_(history.start.water),
       params_(history.start.params),
       step_(history.start.step) {}

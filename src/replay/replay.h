@@ -19,7 +19,8 @@ namespace wp {
 // outlive the replay.
 class Replay {
  public:
-  explicit Replay(const PaintingHistory& history, StepperKind stepper = StepperKind::Fast);
+  explicit Replay(const PaintingHistory& history, StepperKind stepper = StepperKind::Fast,
+                  unsigned threads = 1);
 
   // Runs the next tick: the events that take no time up to and including the next step or
   // edit. False when the history has ended (the events after its last tick are applied).

@@ -14,8 +14,10 @@ constexpr double kCheckpointBytes = 256.0 * (1 << 20);
 
 }  // namespace
 
-ReplayPlayer::ReplayPlayer(PaintingHistory history, std::size_t particles)
-    : history_(std::move(history)), replay_(history_), total_(replayTicks(history_.events)) {
+ReplayPlayer::ReplayPlayer(PaintingHistory history, std::size_t particles, unsigned threads)
+    : history_(std::move(history)),
+      replay_(history_, StepperKind::Fast, threads),
+      total_(replayTicks(history_.events)) {
   const double bytes = static_cast<double>(std::max<std::size_t>(particles, 1)) * 24;
   const double most = std::max(8.0, std::floor(kCheckpointBytes / bytes));
   every_ = std::max<std::uint64_t>(

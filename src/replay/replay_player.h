@@ -14,7 +14,7 @@ class ReplayPlayer {
  public:
   // `particles`: about how many the painting has, to keep the scrubber's checkpoints
   // within memory.
-  ReplayPlayer(PaintingHistory history, std::size_t particles);
+  ReplayPlayer(PaintingHistory history, std::size_t particles, unsigned threads = 1);
   ReplayPlayer(const ReplayPlayer&) = delete;
   ReplayPlayer& operator=(const ReplayPlayer&) = delete;
 

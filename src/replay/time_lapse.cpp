@@ -68,7 +68,7 @@ bool TimeLapse::open(const Document& doc, const std::string& folder, const std::
   shown_ = exportView(doc, width_, height_);
   shown_.history = {};
   shown_.painting.water = {};  // drawn from the replay's water
-  replay_ = std::make_unique<Replay>(history_);
+  replay_ = std::make_unique<Replay>(history_, StepperKind::Fast, options.threads);
   schedule_ = std::make_unique<FrameSchedule>(replayTicks(history_.events), options);
   frame_ = 0;
   return true;

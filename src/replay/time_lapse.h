@@ -27,6 +27,7 @@ struct TimeLapseOptions {
   int width = 0, height = 0;  // 0: from the canvas (as `render` sizes its image)
   double holdSeconds = 1;     // the finished painting stays on screen this long at the end
   ShadingChoice shading = ShadingChoice::Auto;  // the renderer's backend (chooseShading)
+  unsigned threads = 1;                         // the stepper's (makeStepper)
 };
 
 // Which tick each frame shows: frame 0 the start, then one every `ticksPerFrame`, the last

@@ -8,7 +8,9 @@ add_library(waterpaint_sim
   reference_stepper.cpp
   stepper.cpp
   tilt.cpp
+  worker_pool.cpp
 )
 target_include_directories(waterpaint_sim PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(waterpaint_sim PUBLIC Eigen3::Eigen)
+find_package(Threads REQUIRED)
+target_link_libraries(waterpaint_sim PUBLIC Eigen3::Eigen Threads::Threads)
 waterpaint_warnings(waterpaint_sim)

@@ -6,10 +6,13 @@
 #include "sim/reference_stepper.h"
 #include "sim/spring.h"
 
+#include "sim/worker_pool.h"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <thread>
 
 namespace wp {
 namespace {
@@ -71,7 +74,7 @@ struct GridShape {
   // the row spans. Row bounds are widened by 1 % of a cell, which covers the rounding of
   // both the bounds and the cell coordinates; border rows reach to infinity (clamping).
   template <class Fn>
-  void forCellsNear(double qx, double qy, double r, Fn fn) const {
+  [[gnu::always_inline]] void forCellsNear(double qx, double qy, double r, Fn fn) const {
     const double guard = 0.01 * cellSize;
     const std::uint32_t ya = cy(qy - r - guard), yb = cy(qy + r + guard);
     for (std::uint32_t y = ya; y <= yb; ++y) {
@@ -151,6 +154,61 @@ std::size_t capacityBytes(const std::vector<T>& v) {
 
 }  // namespace
 
+namespace {
+// How far a node may move along the cuts' axis in one step before the division stops
+// holding, as a fraction of d1: at least the first (settled water moves far less), at most
+// the second. Between them the stepper follows what the water did (driftOfD1_): half as
+// much again as the farthest move of the last divided step, twice as far after a step
+// that had to run again. Only the speed depends on it, never the bits.
+constexpr double kLeastDriftOfD1 = 0.25, kMostDriftOfD1 = 1.0;
+constexpr std::uint8_t kMayWait = 0x80;      // in lane_: this particle's sweep may need the order
+constexpr unsigned kMaxLanes = kMaxThreads;  // parts (2 · lanes − 1) fit a 64-bit mask
+static_assert(2 * kMaxLanes - 1 <= 64);
+
+void relax(unsigned spins) {
+#if defined(__x86_64__) || defined(__i386__)
+  if (spins < 64) return __builtin_ia32_pause();
+#endif
+  (void)spins;
+  std::this_thread::yield();
+}
+}  // namespace
+
+struct FastStepper::Lane {
+  std::vector<std::uint32_t> sweeps;  // the particles it sweeps, ascending
+  std::vector<std::uint32_t> waits;   // those whose sweep may need the order, ascending
+  std::vector<std::uint64_t> candidates;
+  DisjointSets view;                 // the regions as this lane has joined them
+  std::vector<std::uint32_t> span;   // per root of view: a spanning region it holds, or kNone
+  std::vector<std::uint64_t> joins;  // every join it made, a << 32 | b
+  std::vector<SpanningEvent> log;    // its tests and joins of two spanning regions
+  // Its first sweep not yet done among `waits` (kNone: none left), for the other lanes.
+  alignas(64) std::atomic<std::uint32_t> nextWait{0};
+
+  std::size_t capacityBytes() const {
+    return wp::capacityBytes(sweeps) + wp::capacityBytes(waits) + wp::capacityBytes(candidates) +
+           view.capacityBytes() + wp::capacityBytes(span) + wp::capacityBytes(joins) +
+           wp::capacityBytes(log);
+  }
+};
+
+namespace {
+template <class Lanes>
+std::size_t lanesBytes(const Lanes& lanes) {
+  std::size_t bytes = 0;
+  for (const auto& lane : lanes) bytes += lane->capacityBytes();
+  return bytes;
+}
+}  // namespace
+
+FastStepper::FastStepper(Threading threading) : threading_(threading) {
+  threading_.threads = std::clamp(threading_.threads, 1u, kMaxLanes);
+  driftOfD1_ = kLeastDriftOfD1;
+  if (threading_.threads > 1) pool_ = std::make_unique<WorkerPool>(threading_.threads);
+}
+
+FastStepper::~FastStepper() = default;
+
 void FastStepper::step(Particles& water, const Params& params,
                        std::span<const BrushSample> brushes) {
   if (!validate(params).empty() || !tame(water) || water.size() >= kNone) {
@@ -175,14 +233,18 @@ std::size_t FastStepper::workspaceBytes() const {
          capacityBytes(regionTail_) + capacityBytes(scratch_) + capacityBytes(sweepCells_) +
          capacityBytes(homeCell_) + capacityBytes(overflowNext_) + capacityBytes(overflowPrev_) +
          capacityBytes(candidates_) + capacityBytes(entries_) + capacityBytes(cellStart_) +
-         capacityBytes(pairList_) + tilt_.capacityBytes();
+         capacityBytes(pairList_) + tilt_.capacityBytes() + capacityBytes(gridParts_) +
+         capacityBytes(partOf_) + capacityBytes(nodePart_) + capacityBytes(lane_) +
+         capacityBytes(spanning_) + capacityBytes(firstLane_) + capacityBytes(events_) +
+         capacityBytes(cellFlags_) + capacityBytes(cuts_) + capacityBytes(coordinates_) +
+         spanningSets_.capacityBytes() + lanesBytes(lanes_);
 }
 
 // Phase 1, S1–S8: which pairs must be visited depends on S8's range (Params::cohesion).
 void FastStepper::pairPhase(Particles& water, const Params& params) {
   if (params.cohesion == Cohesion::Unbounded) {
-    unboundedPairPhase(water, params);
-  } else {
+    unboundedPairPhase(water, params);  // on one thread: regions join at any distance
+  } else if (lanesFor(water.size()) < 2 || !dividedPairPhase(water, params)) {
     localPairPhase(water, params);
   }
 }
@@ -206,6 +268,19 @@ struct PairConstants {
 
 }  // namespace
 
+// One grid of phase 1's sweep cells, over some of the nodes: with one thread a single grid
+// over all of them; divided between lanes, one over each lane's strip and one over the zone
+// around each cut (see "Phase 1 on several threads"). Its cells are those of `shape`, stored
+// from sweepCells_[cellBase]; its nodes stay between lo and hi along the axis of the cuts
+// during the step (a node that would leave says the division does not hold).
+struct FastStepper::GridPart {
+  GridShape shape;
+  std::uint32_t cellBase = 0;
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  std::uint32_t cell(const Vec2& p) const { return cellBase + shape.cell(p.x(), p.y()); }
+};
+
 // The grid that phase 1 asks for the particles near i that its sweep has not visited yet.
 //
 // Why it returns every unvisited j with |q − p_j| < R. The grid is built at the start of
@@ -221,47 +296,78 @@ struct PairConstants {
 // other, and a visited pair runs the reference's test anyway. Swept particles lead each
 // cell (ascending index) and are stepped over once, through SweepCell::first. A cell's
 // bounds and overflow list share one SweepCell, so a query loads one cache line a cell.
+// With several grids (GridPart) each node belongs to one of them for the whole step, and
+// all of the above holds in each.
 struct FastStepper::SweepGrid {
   FastStepper& s;
-  GridShape grid;
+  std::span<const GridPart> parts;
   std::uint32_t n;
   std::uint32_t regions = 0;  // at the start of the step, numbered densely (region_)
+  int axis = 0;               // the coordinate that GridPart::lo and hi bound
 
-  // Nodes for `water` in cells at least kCellOfReach · reach wide; each node's label is its
-  // region's dense number (region_), its regionNext kNone; regions_ the
-  // union-find over the regions, each of them on its own.
-  SweepGrid(FastStepper& stepper, const Particles& water, double reach)
-      : s(stepper), n(static_cast<std::uint32_t>(water.size())) {
-    grid = shapeGrid(
-        n, [&](std::size_t i) -> const Vec2& { return water.position[i]; }, kCellOfReach* reach,
-        std::max(2.0 * n, 1024.0));
+  // Nodes for `water` in the cells of s.gridParts_ (each particle in the grid s.partOf_ names,
+  // or all in the one grid); each node's label its region's dense number (region_, found
+  // by the caller), its regionNext kNone; regions_ the union-find over the regions, each of
+  // them on its own.
+  SweepGrid(FastStepper& stepper, const Particles& water, std::uint32_t regionCount, int cutAxis)
+      : s(stepper),
+        parts(stepper.gridParts_),
+        n(static_cast<std::uint32_t>(water.size())),
+        regions(regionCount),
+        axis(cutAxis) {
+    const bool single = parts.size() == 1;
+    auto cellOf = [&](std::size_t i) {
+      return parts[single ? 0 : s.partOf_[i]].cell(water.position[i]);
+    };
+    const std::uint32_t cells = parts.back().cellBase + parts.back().shape.cells();
     s.slot_.resize(n);
     countingSort(
-        n, static_cast<std::size_t>(grid.cells()),
-        [&](std::size_t i) { return grid.cell(water.position[i].x(), water.position[i].y()); },
-        [&](std::uint32_t slot, std::size_t i) { s.slot_[i] = slot; }, s.cellStart_, s.scratch_);
-    s.sweepCells_.resize(grid.cells());
+        n, cells, cellOf, [&](std::uint32_t slot, std::size_t i) { s.slot_[i] = slot; },
+        s.cellStart_, s.scratch_);
+    s.sweepCells_.resize(cells);
     s.homeCell_.resize(n);
-    for (std::uint32_t c = 0; c < grid.cells(); ++c) {
+    for (std::uint32_t c = 0; c < cells; ++c) {
       s.sweepCells_[c] = {s.cellStart_[c], s.cellStart_[c + 1], kNone};
       for (std::uint32_t e = s.cellStart_[c]; e < s.cellStart_[c + 1]; ++e) s.homeCell_[e] = c;
     }
-    regions = canonicalLabels(water.region, s.region_, s.scratch_);
     // The union-find over those regions, by size, through which S7 merges them.
     s.regions_.reset(regions, 0);
     for (std::uint32_t r : s.region_) s.regions_.addWeight(r, 1);
     s.node_.resize(n);
+    s.nodePart_.resize(single ? 0 : n);
     for (std::uint32_t i = 0; i < n; ++i) {
       Node& nd = s.node_[s.slot_[i]];
       nd.p = water.position[i];
-      nd.cell = grid.cell(nd.p.x(), nd.p.y());
+      nd.cell = cellOf(i);
       nd.index = i;
       nd.label = s.region_[i];
       nd.regionNext = kNone;
+      if (!single) s.nodePart_[s.slot_[i]] = s.partOf_[i];
     }
     s.overflowNext_.resize(n);
     s.overflowPrev_.resize(n);
     assert(invariantsHold());
+  }
+
+  // The sweep grid of one thread: one grid over all the nodes.
+  static SweepGrid overAll(FastStepper& s, const Particles& water, double reach) {
+    const std::size_t n = water.size();
+    s.gridParts_.assign(1, GridPart{});
+    s.gridParts_[0].shape = shapeGrid(
+        n, [&](std::size_t i) -> const Vec2& { return water.position[i]; }, kCellOfReach* reach,
+        std::max(2.0 * static_cast<double>(n), 1024.0));
+    const std::uint32_t regions = canonicalLabels(water.region, s.region_, s.scratch_);
+    return SweepGrid(s, water, regions, 0);
+  }
+
+  // A node's grid. kDivided: there are several (else the one is taken without looking).
+  template <bool kDivided>
+  const GridPart& partOf(std::uint32_t slot) const {
+    if constexpr (kDivided) {
+      return parts[s.nodePart_[slot]];
+    } else {
+      return parts[0];
+    }
   }
 
   // What the sweep relies on, checked in debug builds (the sanitizer build runs them):
@@ -269,7 +375,8 @@ struct FastStepper::SweepGrid {
   // nodes lead it and SweepCell::first can pass them), every region label below
   // `regions`, and the regions' weights adding up to the particles.
   bool invariantsHold() const {
-    for (std::uint32_t c = 0; c < grid.cells(); ++c) {
+    const std::uint32_t cells = static_cast<std::uint32_t>(s.sweepCells_.size());
+    for (std::uint32_t c = 0; c < cells; ++c) {
       for (std::uint32_t e = s.cellStart_[c]; e < s.cellStart_[c + 1]; ++e) {
         if (s.homeCell_[e] != c || (s.node_[e].cell & ~kListed) != c) return false;
         if (e > s.cellStart_[c] && s.node_[e - 1].index >= s.node_[e].index) return false;
@@ -280,7 +387,7 @@ struct FastStepper::SweepGrid {
     for (std::uint32_t i = 0; i < n; ++i) {
       if (s.region_[i] >= regions || s.node_[s.slot_[i]].index != i) return false;
     }
-    return weight == n && s.cellStart_[grid.cells()] == n;
+    return weight == n && s.cellStart_[cells] == n;
   }
 
   // Node::cell is the cell the particle is in now; kListed marks one that has left the
@@ -303,23 +410,30 @@ struct FastStepper::SweepGrid {
   }
   // After a spring moved node j: when it has crossed into another cell, list it there
   // (its stored place still offers it wherever it is: candidates may be too many, never
-  // too few, and each is tested at its position of the moment).
-  void moved(std::uint32_t j) {
+  // too few, and each is tested at its position of the moment). False, and j left where
+  // it was listed, when j has left its grid's bounds (never with one grid).
+  template <bool kDivided = false>
+  bool moved(std::uint32_t j) {
     Node& nd = s.node_[j];
-    const std::uint32_t c = grid.cell(nd.p.x(), nd.p.y());
+    const GridPart& part = partOf<kDivided>(j);
+    if (kDivided && !(nd.p[axis] >= part.lo && nd.p[axis] <= part.hi)) return false;
+    const std::uint32_t c = part.cell(nd.p);
     if (c != (nd.cell & ~kListed)) {
       if (nd.cell & kListed) unlink(j);
       nd.cell = c | kListed;
       link(j);
     }
+    return true;
   }
   // S4 to S6 for i (at pi) and node sj of another region, at distance d < d1: true when
   // they are to merge (S7), at once within L1 or after the spring of rest length L1 has
-  // brought them closer than d2.
-  bool attract(Vec2& pi, std::uint32_t sj, double d, const PairConstants& c) {
+  // brought them closer than d2. `inBounds` turns false when the spring moved sj out of
+  // its grid's bounds.
+  template <bool kDivided = false>
+  bool attract(Vec2& pi, std::uint32_t sj, double d, const PairConstants& c, bool& inBounds) {
     if (d <= c.rest1) return true;                        // S4
     applySpring(pi, s.node_[sj].p, d, c.rest1, c.alpha);  // S5
-    moved(sj);
+    inBounds = moved<kDivided>(sj);
     return distance(pi, s.node_[sj].p) < c.d2;  // S6
   }
 
@@ -343,23 +457,27 @@ struct FastStepper::SweepGrid {
 
   // The sweep goes in index order, which for scattered water jumps about the grid: ask
   // the memory for what the next sweeps will read before they need it, in three stages
-  // (each reads only what the one before fetched): the node of i + 16; the cells around
-  // i + 8; the nodes stored in the cells around i + 4. The box of cells is the query's
-  // bounding box, which holds its disc.
-  void prefetch(std::uint32_t i, double reach) const {
-    if (i + 16 < n) __builtin_prefetch(&s.node_[s.slot_[i + 16]]);
+  // (each reads only what the one before fetched): the node `far` (16 sweeps ahead); the
+  // cells around `mid` (8 ahead); the nodes stored in the cells around `near` (4 ahead).
+  // The box of cells is the query's bounding box, which holds its disc. kNone: none.
+  template <bool kDivided>
+  void prefetch(std::uint32_t far, std::uint32_t mid, std::uint32_t near, double reach) const {
+    if (far != kNone) __builtin_prefetch(&s.node_[s.slot_[far]]);
     auto rows = [&](std::uint32_t ahead, auto fn) {
-      if (i + ahead >= n) return;
-      const Vec2& p = s.node_[s.slot_[i + ahead]].p;
-      const std::uint32_t xa = grid.cx(p.x() - reach), xb = grid.cx(p.x() + reach);
-      for (std::uint32_t y = grid.cy(p.y() - reach); y <= grid.cy(p.y() + reach); ++y)
-        fn(y * grid.w + xa, y * grid.w + xb);
+      if (ahead == kNone) return;
+      const std::uint32_t slot = s.slot_[ahead];
+      const Vec2& p = s.node_[slot].p;
+      const GridPart& part = partOf<kDivided>(slot);
+      const GridShape& g = part.shape;
+      const std::uint32_t xa = g.cx(p.x() - reach), xb = g.cx(p.x() + reach);
+      for (std::uint32_t y = g.cy(p.y() - reach); y <= g.cy(p.y() + reach); ++y)
+        fn(part.cellBase + y * g.w + xa, part.cellBase + y * g.w + xb);
     };
-    rows(8, [&](std::uint32_t a, std::uint32_t b) {
+    rows(mid, [&](std::uint32_t a, std::uint32_t b) {
       __builtin_prefetch(&s.sweepCells_[a]);
       __builtin_prefetch(&s.sweepCells_[b]);
     });
-    rows(4, [&](std::uint32_t a, std::uint32_t b) {
+    rows(near, [&](std::uint32_t a, std::uint32_t b) {
       const Node* from = s.node_.data() + s.sweepCells_[a].first;
       const Node* to = s.node_.data() + s.sweepCells_[b].end;
       for (const char* line = reinterpret_cast<const char*>(from);
@@ -367,17 +485,21 @@ struct FastStepper::SweepGrid {
         __builtin_prefetch(line);
     });
   }
+  void prefetch(std::uint32_t i, double reach) const {
+    auto ahead = [&](std::uint32_t k) { return i + k < n ? i + k : kNone; };
+    prefetch<false>(ahead(16), ahead(8), ahead(4), reach);
+  }
 
-  // During a sweep: every particle j > last not yet swept that `wanted` accepts,
-  // with |q − p_j|² < reach², as index << 32 | node, sorted by index (in s.candidates_,
-  // which keeps the largest size it has needed). The test is written without branches
-  // (each node is stored, and kept when it passes), as most nodes of dense water are
-  // tested and many pass.
+  // During a sweep: every particle j > last not yet swept, in the grids of `partMask` (bit
+  // p for parts[p]), that `wanted` accepts, with |q − p_j|² < reach², as index << 32 |
+  // node, sorted by index (in `cand`, which keeps the largest size it has needed). The
+  // test is written without branches (each node is stored, and kept when it passes), as
+  // most nodes of dense water are tested and many pass.
   template <class Wanted>
   std::span<const std::uint64_t> gather(std::uint32_t last, const Vec2& q, double reach,
-                                        Wanted wanted) {
+                                        Wanted wanted, std::uint64_t partMask,
+                                        std::vector<std::uint64_t>& cand) {
     const double reach2 = reach * reach;
-    std::vector<std::uint64_t>& cand = s.candidates_;
     std::uint32_t count = 0;
     auto room = [&](std::size_t more) {
       if (cand.size() < count + more) cand.resize(std::max(2 * cand.size(), count + more));
@@ -388,20 +510,25 @@ struct FastStepper::SweepGrid {
       cand[count] = std::uint64_t{no.index} << 32 | slot;
       count += keep;
     };
-    grid.forCellsNear(
-        q.x(), q.y(), reach, [&](std::uint32_t y, std::uint32_t xa, std::uint32_t xb) {
-          for (std::uint32_t c = y * grid.w + xa; c <= y * grid.w + xb; ++c) {
-            const SweepCell& cell = s.sweepCells_[c];
-            std::uint32_t e = cell.first;
-            const std::uint32_t end = cell.end;
-            room(end - e);
-            for (; e < end; ++e) offer(e);
-            for (std::uint32_t o = cell.overflow; o != kNone; o = s.overflowNext_[o]) {
-              room(1);
-              offer(o);
+    for (std::uint32_t p = 0; p < parts.size(); ++p) {
+      if (!(partMask >> p & 1)) continue;
+      const GridShape& grid = parts[p].shape;
+      const std::uint32_t base = parts[p].cellBase;
+      grid.forCellsNear(
+          q.x(), q.y(), reach, [&](std::uint32_t y, std::uint32_t xa, std::uint32_t xb) {
+            for (std::uint32_t c = base + y * grid.w + xa; c <= base + y * grid.w + xb; ++c) {
+              const SweepCell& cell = s.sweepCells_[c];
+              std::uint32_t e = cell.first;
+              const std::uint32_t end = cell.end;
+              room(end - e);
+              for (; e < end; ++e) offer(e);
+              for (std::uint32_t o = cell.overflow; o != kNone; o = s.overflowNext_[o]) {
+                room(1);
+                offer(o);
+              }
             }
-          }
-        });
+          });
+    }
     if (count <= 64) {  // the common case: an insertion sort, without std::sort's set-up
       for (std::uint32_t a = 1; a < count; ++a) {
         const std::uint64_t v = cand[a];
@@ -412,10 +539,51 @@ struct FastStepper::SweepGrid {
     } else {
       std::sort(cand.begin(), cand.begin() + count);
     }
-    std::vector<std::uint64_t>* from = &cand;
-    return {from->data(), count};
+    return {cand.data(), count};
   }
 };
+
+namespace {
+
+// One sweep of the default cohesion's phase 1 through its candidates, for one thread or a
+// lane: ask(last, q, cand) asks the grid at q for the particles after `last` (false stops
+// the sweep), first and again whenever i has moved slack or more from where it last asked
+// (checked before every visit and before the sweep ends); visit(sj, j, d) runs each j
+// after the last visited, in index order, with D < d1 (false stops the sweep). Candidates
+// are index << 32 | node, sorted by index; a particle that has left the cell it is stored
+// in can be offered twice, the second time with an index ≤ last, and is passed over.
+// False when ask or visit stopped the sweep.
+template <class Nodes, class Ask, class Visit>
+bool sweepPairs(const Nodes& nodes, std::uint32_t i, Vec2& pi, const PairConstants& c, Ask ask,
+                Visit visit) {
+  // Nothing for either kind of pair at D ≥ d1 (d2 < d1). A squared distance beyond
+  // d1²(1 + guard) has a computed D ≥ d1 too, so its square root is not taken.
+  // Copies: springs write doubles, which the compiler must assume could be c's.
+  const double d1 = c.d1, slack2 = c.slack2;
+  const double farD1Squared = d1 * d1 * (1.0 + kRoundingGuard);
+  Vec2 q = pi;
+  std::uint32_t last = i;  // the last j visited
+  std::span<const std::uint64_t> cand;
+  if (!ask(last, q, cand)) return false;
+  for (std::size_t k = 0;;) {
+    if (squaredDistance(pi, q) >= slack2) {
+      q = pi;
+      if (!ask(last, q, cand)) return false;
+      k = 0;
+    }
+    if (k == cand.size()) return true;
+    const auto j = static_cast<std::uint32_t>(cand[k] >> 32);
+    const auto sj = static_cast<std::uint32_t>(cand[k]);
+    ++k;
+    if (j <= last) continue;
+    last = j;
+    if (!(squaredDistance(pi, nodes[sj].p) < farD1Squared)) continue;
+    const double d = distance(pi, nodes[sj].p);  // S1
+    if (d < d1 && !visit(sj, j, d)) return false;
+  }
+}
+
+}  // namespace
 
 // Phase 1 with S8 within d2 (the default cohesion).
 //
@@ -446,59 +614,357 @@ struct FastStepper::SweepGrid {
 // 1 % of a cell, so the computed D of a skipped pair is still ≥ d1 and no cell is missed.
 void FastStepper::localPairPhase(Particles& water, const Params& params) {
   const PairConstants c(params, kLocalSlackOfD1);
-  const double alpha = c.alpha, d1 = c.d1, d2 = c.d2, rest2 = c.rest2;
-  const double reach = c.reach, slack2 = c.slack2;
-  const double farD1Squared = d1 * d1 * (1.0 + kRoundingGuard);
-  SweepGrid sweep(*this, water, reach);
-  const std::uint32_t n = sweep.n;
+  const double d2 = c.d2, rest2 = c.rest2, alpha = c.alpha;  // see sweepPairs
+  SweepGrid sweep = SweepGrid::overAll(*this, water, c.reach);
   auto anyRegion = [](const Node&) { return true; };
-
-  // Candidates: index << 32 | node, sorted by index. A particle that has left the cell it
-  // is stored in can be offered twice; the second offer has index ≤ last and is skipped.
-  for (std::uint32_t i = 0; i < n; ++i) {
-    sweep.prefetch(i, reach);
+  bool inBounds = true;  // always, with one grid
+  for (std::uint32_t i = 0; i < sweep.n; ++i) {
+    sweep.prefetch(i, c.reach);
     const std::uint32_t si = slot_[i];
     sweep.leave(si);
     Vec2& pi = node_[si].p;
-    Vec2 q = pi;
-    std::uint32_t last = i;  // the last j visited
-    std::span<const std::uint64_t> cand = sweep.gather(last, q, reach, anyRegion);
     // i's region: it changes only through a merge of i's own (S7 below).
     std::uint32_t ri = regions_.find(node_[si].label);
-    std::size_t k = 0;
-    for (;;) {
-      // Checked before every visit and before the sweep ends: once i has moved slack or
-      // more from q, ask again at its position, for the j after the last one visited.
-      if (squaredDistance(pi, q) >= slack2) {
-        q = pi;
-        cand = sweep.gather(last, q, reach, anyRegion);
-        k = 0;
-      }
-      if (k == cand.size()) break;
-      const std::uint32_t j = static_cast<std::uint32_t>(cand[k] >> 32);
-      const std::uint32_t sj = static_cast<std::uint32_t>(cand[k]);
-      ++k;
-      if (j <= last) continue;
-      last = j;
+    auto ask = [&](std::uint32_t last, const Vec2& q, std::span<const std::uint64_t>& cand) {
+      cand = sweep.gather(last, q, c.reach, anyRegion, 1, candidates_);
+      return true;
+    };
+    sweepPairs(node_, i, pi, c, ask, [&](std::uint32_t sj, std::uint32_t, double d) {
       Node& nj = node_[sj];
-      // Nothing for either kind of pair at D ≥ d1 (d2 < d1). A squared distance beyond
-      // d1²(1 + guard) has a computed D ≥ d1 too, so its square root is not taken.
-      if (!(squaredDistance(pi, nj.p) < farD1Squared)) continue;
-      const double d = distance(pi, nj.p);  // S1
-      if (!(d < d1)) continue;
       const std::uint32_t rj = regions_.find(nj.label);
       if (ri == rj) {  // S2: same region
         if (d < d2) {  // S8, within d2
           applySpring(pi, nj.p, d, rest2, alpha);
           sweep.moved(sj);
         }
-      } else if (sweep.attract(pi, sj, d, c)) {  // S3 (d < d1) to S6; S7: union by size
-        ri = regions_.joinRoots(ri, rj);
+      } else if (sweep.attract(pi, sj, d, c, inBounds)) {  // S3 (d < d1) to S6; S7
+        ri = regions_.joinRoots(ri, rj);                   // union by size
       }
+      return true;
+    });
+  }
+  sweep.writeBack(water);
+}
+
+// Phase 1 on several threads.
+//
+// The method updates particles in place, pair by pair, in a fixed order: for each i
+// ascending, the j > i ascending. Two updates that share no particle commute exactly, as
+// each reads and writes only its own two particles; so any schedule that keeps, for every
+// particle, the order of the updates that touch it gives the reference's bits. What else
+// a visit reads is the regions, which a merge anywhere in a body can change.
+//
+// The schedule. The water is cut across its longer axis into one strip a lane (a thread),
+// each with about as many particles; a zone of half-width w = R + 3·drift lies around each
+// cut. Each node belongs to one grid for the step (GridPart): its strip's, or, when it
+// starts within w of a cut, that zone's. A lane sweeps the particles that start in its
+// strip, zones' included, in ascending index, and touches only its own strip's grid, except
+// in the order: a sweep whose query meets a zone's grid, or that sweeps a zone's node, or
+// that compares two regions that other lanes can join (below) first waits until every
+// other lane has finished each of its sweeps before i that may do the same (Lane::nextWait)
+// — and those after i wait for it. So the updates that touch a zone's nodes, and every
+// test and merge of the regions that several lanes share, happen in the method's order; a
+// strip's own nodes are touched by its lane alone, in the method's order too. The two
+// kinds of work touch different nodes, cells and union-finds, so they run at once.
+//
+// What must hold, and is checked as the step goes (else the whole phase runs again on one
+// thread, from the untouched water, and gives the same bits that way):
+//  - Every node stays in its grid's bounds: a strip's nodes within drift of their strip,
+//    a zone's within drift of its zone (SweepGrid::moved). So a query that does not meet a
+//    grid's bounds cannot miss a node of it, and a lane never needs another lane's strip:
+//    a query from a zone's node on its side reaches at most drift + R past the cut, short
+//    of the other strip's bounds at w − drift.
+//  - A sweep that needs the order was expected to (kMayWait): it starts within
+//    w + 2·drift + R of a cut, or its region is within reach of a spanning region. The
+//    sweeps that may wait are known before the step, so a lane can tell the others which
+//    of its sweeps they must wait for.
+//
+// The regions. A region is spanning when it has nodes in a zone or in two strips at the
+// step's start; any other belongs to one lane, which alone can visit its nodes. Each lane
+// joins regions in its own union-find (Lane::view), whose roots remember a spanning region
+// they hold (Lane::span). Two particles are of one region when their roots are one; of
+// different regions when one of them holds no spanning region (its nodes are this lane's
+// alone, and every join it took part in is this lane's); otherwise spanningSets_ decides,
+// in the order, where every join of two spanning regions is made (S7 between roots that
+// both hold one). A lane's merge that adds its own region to a spanning one changes no
+// other lane's test: none of them meets that region's nodes. At the end all joins go into
+// regions_, and the partition is the reference's.
+unsigned FastStepper::lanesFor(std::size_t n) const {
+  unsigned lanes = threading_.threads;
+  if (threading_.minParticlesPerThread > 0) {
+    lanes =
+        static_cast<unsigned>(std::min<std::size_t>(lanes, n / threading_.minParticlesPerThread));
+  }
+  return std::clamp(lanes, 1u, kMaxLanes);
+}
+
+// Phase 1 with S8 within d2, divided between lanes as written above. False when it did not
+// run (too few particles a lane, strips too narrow) or found that the division did not
+// hold; the water is then as it was.
+bool FastStepper::dividedPairPhase(Particles& water, const Params& params) {
+  const std::size_t n = water.size();
+  const PairConstants c(params, kLocalSlackOfD1);
+  const double drift = driftOfD1_ * c.d1;
+  const double half = c.reach + 3 * drift;         // w: a zone's half-width
+  const double band = half + 2 * drift + c.reach;  // a sweep that starts this close may wait
+  auto position = [&](std::size_t i) -> const Vec2& { return water.position[i]; };
+  const GridShape whole = shapeGrid(n, position, kCellOfReach * c.reach,
+                                    std::max(2.0 * static_cast<double>(n), 1024.0));
+  const int axis = whole.w >= whole.h ? 0 : 1;
+
+  // The cuts: quantiles of the coordinate along the axis. Dividing is worth it only where
+  // each strip is wider than the two bands beside it.
+  unsigned lanes = lanesFor(n);
+  for (; lanes >= 2; --lanes) {
+    coordinates_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) coordinates_[i] = water.position[i][axis];
+    cuts_.clear();
+    std::size_t from = 0;
+    for (unsigned k = 1; k < lanes; ++k) {
+      const std::size_t at = n * k / lanes;
+      std::nth_element(coordinates_.begin() + static_cast<std::ptrdiff_t>(from),
+                       coordinates_.begin() + static_cast<std::ptrdiff_t>(at), coordinates_.end());
+      cuts_.push_back(coordinates_[at]);
+      from = at;
     }
+    if (threading_.minParticlesPerThread == 0) break;
+    bool wide = true;
+    for (unsigned k = 1; k + 1 < lanes; ++k) wide = wide && cuts_[k] - cuts_[k - 1] > 4 * band;
+    if (wide) break;
+  }
+  if (lanes < 2) return false;
+
+  // The grids: one a strip, then one a zone, each a range of the whole grid's columns (or
+  // rows) that covers its bounds.
+  const double inf = std::numeric_limits<double>::infinity();
+  gridParts_.assign(2 * lanes - 1, GridPart{});
+  for (unsigned p = 0; p < gridParts_.size(); ++p) {
+    GridPart& part = gridParts_[p];
+    if (p < lanes) {
+      part.lo = p == 0 ? -inf : cuts_[p - 1] + half - drift;
+      part.hi = p + 1 == lanes ? inf : cuts_[p] - half + drift;
+    } else {
+      part.lo = cuts_[p - lanes] - half - drift;
+      part.hi = cuts_[p - lanes] + half + drift;
+    }
+    part.shape = whole;
+    // Strips closer than 2w leave a strip's own grid empty (no node starts in it): a grid
+    // of one column (or row) that no query needs.
+    if (part.lo > part.hi) part.lo = part.hi = inf;
+    if (axis == 0) {
+      const std::uint32_t a = whole.cx(part.lo), b = std::max(a, whole.cx(part.hi));
+      part.shape.x0 = whole.x0 + a * whole.cellSize;
+      part.shape.w = b - a + 1;
+    } else {
+      const std::uint32_t a = whole.cy(part.lo), b = std::max(a, whole.cy(part.hi));
+      part.shape.y0 = whole.y0 + a * whole.cellSize;
+      part.shape.h = b - a + 1;
+    }
+    part.cellBase = p == 0 ? 0 : gridParts_[p - 1].cellBase + gridParts_[p - 1].shape.cells();
   }
 
+  // Each particle's grid and lane, and whether its sweep may wait for the order.
+  const std::uint32_t regions = canonicalLabels(water.region, region_, scratch_);
+  partOf_.resize(n);
+  lane_.resize(n);
+  spanning_.assign(regions, 0);
+  firstLane_.assign(regions, 0xFF);  // the lane each region was first met in
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = water.position[i][axis];
+    const auto s =
+        static_cast<unsigned>(std::upper_bound(cuts_.begin(), cuts_.end(), x) - cuts_.begin());
+    unsigned part = s;
+    if (s > 0 && x - cuts_[s - 1] < half) part = lanes + s - 1;
+    if (s + 1 < lanes && cuts_[s] - x < half) part = lanes + s;
+    partOf_[i] = static_cast<std::uint8_t>(part);
+    const bool nearCut =
+        (s > 0 && x - cuts_[s - 1] < band) || (s + 1 < lanes && cuts_[s] - x < band);
+    lane_[i] = static_cast<std::uint8_t>(s | (nearCut ? kMayWait : 0));
+    std::uint8_t& first = firstLane_[region_[i]];
+    if (part >= lanes || (first != 0xFF && first != s)) spanning_[region_[i]] = 1;
+    if (first == 0xFF) first = static_cast<std::uint8_t>(s);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (partOf_[i] >= lanes) lane_[i] |= kMayWait;
+  }
+
+  SweepGrid sweep(*this, water, regions, axis);
+  spanningSets_.reset(regions);
+  while (lanes_.size() < lanes) lanes_.push_back(std::make_unique<Lane>());
+  for (unsigned l = 0; l < lanes; ++l) lanes_[l]->nextWait.store(0, std::memory_order_relaxed);
+  failed_.store(false, std::memory_order_relaxed);
+  pool_->run([&](unsigned member) {
+    if (member < lanes) sweepLane(sweep, member, params);
+  });
+  ++divisions_.divided;
+  if (failed_.load(std::memory_order_relaxed)) {
+    ++divisions_.redone;
+    driftOfD1_ = std::min(kMostDriftOfD1, 2 * driftOfD1_);
+    return false;
+  }
+  if (!spanningGuessesHeld(lanes, regions)) {
+    ++divisions_.redone;
+    return false;
+  }
+  double farthest = 0;
+  for (const Node& nd : node_)
+    farthest = std::max(farthest, std::abs(nd.p[axis] - water.position[nd.index][axis]));
+  driftOfD1_ = std::clamp(1.5 * farthest / c.d1, kLeastDriftOfD1, kMostDriftOfD1);
+  for (unsigned l = 0; l < lanes; ++l) {
+    for (std::uint64_t j : lanes_[l]->joins)
+      regions_.unite(static_cast<std::uint32_t>(j >> 32), static_cast<std::uint32_t>(j));
+  }
   sweep.writeBack(water);
+  return true;
+}
+
+// Every test of two spanning regions that a lane made gave what the method's order gives:
+// the lanes' tests and joins of spanning regions, replayed in the method's order (the pair,
+// then a test before the join it led to).
+bool FastStepper::spanningGuessesHeld(unsigned lanes, std::uint32_t regions) {
+  events_.clear();
+  for (unsigned l = 0; l < lanes; ++l)
+    events_.insert(events_.end(), lanes_[l]->log.begin(), lanes_[l]->log.end());
+  if (events_.empty()) return true;
+  std::sort(events_.begin(), events_.end(), [](const SpanningEvent& x, const SpanningEvent& y) {
+    return x.when != y.when ? x.when < y.when : x.kind < y.kind;
+  });
+  spanningSets_.reset(regions);
+  for (const SpanningEvent& e : events_) {
+    const bool same = spanningSets_.find(e.a) == spanningSets_.find(e.b);
+    if (e.kind == SpanningEvent::Join) {
+      if (same) return false;
+      spanningSets_.joinRoots(spanningSets_.find(e.a), spanningSets_.find(e.b));
+    } else if (same != (e.kind == SpanningEvent::Same)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// One lane's sweeps, as dividedPairPhase describes; each pair is visited as localPairPhase
+// visits it, with the regions as written there.
+void FastStepper::sweepLane(SweepGrid& sweep, unsigned t, const Params& params) {
+  Lane& lane = *lanes_[t];
+  const auto lanes = static_cast<unsigned>(cuts_.size() + 1);
+  const std::uint32_t n = sweep.n;
+  lane.sweeps.clear();
+  lane.waits.clear();
+  for (std::uint32_t i = 0; i < n; ++i) {
+    if ((lane_[i] & ~kMayWait) != t) continue;
+    lane.sweeps.push_back(i);
+    if (lane_[i] & kMayWait) lane.waits.push_back(i);
+  }
+  lane.view.reset(sweep.regions);
+  lane.span.resize(sweep.regions);
+  for (std::uint32_t r = 0; r < sweep.regions; ++r) lane.span[r] = spanning_[r] ? r : kNone;
+  lane.joins.clear();
+  lane.log.clear();
+  std::size_t w = 0;  // lane.waits[w]: the next sweep that may wait
+  lane.nextWait.store(lane.waits.empty() ? kNone : lane.waits[0], std::memory_order_release);
+
+  const PairConstants c(params, kLocalSlackOfD1);
+  const double d2 = c.d2, rest2 = c.rest2, alpha = c.alpha;  // see sweepPairs
+  const double guard = 0.01 * gridParts_[0].shape.cellSize;
+  auto anyRegion = [](const Node&) { return true; };
+  // The grids this lane may read: its strip's and the zones beside it.
+  std::uint64_t own = std::uint64_t{1} << t;
+  if (t > 0) own |= std::uint64_t{1} << (lanes + t - 1);
+  if (t + 1 < lanes) own |= std::uint64_t{1} << (lanes + t);
+  const std::uint64_t zones = own & ~(std::uint64_t{1} << t);
+  auto fail = [&] { failed_.store(true, std::memory_order_relaxed); };
+
+  for (std::size_t k = 0; k < lane.sweeps.size(); ++k) {
+    if (failed_.load(std::memory_order_relaxed)) return;
+    const std::uint32_t i = lane.sweeps[k];
+    const bool mayWait = w < lane.waits.size() && lane.waits[w] == i;
+    bool inOrder = false;
+    // Waits until every other lane has done its sweeps before i that may wait.
+    auto takeOrder = [&] {
+      if (inOrder) return true;
+      if (!mayWait) {
+        fail();
+        return false;
+      }
+      for (unsigned u = 0; u < lanes; ++u) {
+        if (u == t) continue;
+        for (unsigned spins = 0; lanes_[u]->nextWait.load(std::memory_order_acquire) < i; ++spins) {
+          if (failed_.load(std::memory_order_relaxed)) return false;
+          relax(spins);
+        }
+      }
+      inOrder = true;
+      return true;
+    };
+    // Ahead of time, what the next sweeps will read (positions only of this lane's own).
+    auto ahead = [&](std::size_t d, bool reads) {
+      if (k + d >= lane.sweeps.size()) return kNone;
+      const std::uint32_t next = lane.sweeps[k + d];
+      return !reads || nodePart_[slot_[next]] == t ? next : kNone;
+    };
+    sweep.prefetch<true>(ahead(16, false), ahead(8, true), ahead(4, true), c.reach);
+
+    const std::uint32_t si = slot_[i];
+    if (nodePart_[si] != t && !takeOrder()) return;  // a zone's node
+    sweep.leave(si);
+    Vec2& pi = node_[si].p;
+    auto ask = [&](std::uint32_t last, const Vec2& q, std::span<const std::uint64_t>& cand) {
+      const double at = q[sweep.axis], lo = at - c.reach - guard, hi = at + c.reach + guard;
+      std::uint64_t mask = 0;
+      for (std::uint32_t p = 0; p < gridParts_.size(); ++p) {
+        if (gridParts_[p].hi >= lo && gridParts_[p].lo <= hi) mask |= std::uint64_t{1} << p;
+      }
+      if (mask & ~own) {
+        fail();
+        return false;
+      }
+      if ((mask & zones) && !takeOrder()) return false;
+      cand = sweep.gather(last, q, c.reach, anyRegion, mask, lane.candidates);
+      return true;
+    };
+    std::uint32_t ri = lane.view.find(node_[si].label);
+    const bool swept =
+        sweepPairs(node_, i, pi, c, ask, [&](std::uint32_t sj, std::uint32_t j, double d) {
+          Node& nj = node_[sj];
+          const std::uint32_t rj = lane.view.find(nj.label);
+          const std::uint32_t a = lane.span[ri], b = lane.span[rj];
+          bool same = ri == rj;  // S2
+          const std::uint64_t when = std::uint64_t{i} << 32 | j;
+          if (!same && a != kNone && b != kNone) {  // a guess, checked at the end
+            {
+              std::lock_guard lock(spanningLock_);
+              same = spanningSets_.find(a) == spanningSets_.find(b);
+            }
+            lane.log.push_back({when, a, b, same ? SpanningEvent::Same : SpanningEvent::Different});
+          }
+          bool inBounds = true;
+          if (same) {
+            if (d < d2) {  // S8, within d2
+              applySpring(pi, nj.p, d, rest2, alpha);
+              inBounds = sweep.moved<true>(sj);
+            }
+          } else if (sweep.attract<true>(pi, sj, d, c, inBounds)) {  // S3 to S6; S7
+            if (a != kNone && b != kNone) {
+              {
+                std::lock_guard lock(spanningLock_);
+                spanningSets_.unite(a, b);
+              }
+              lane.log.push_back({when, a, b, SpanningEvent::Join});
+            }
+            lane.joins.push_back(std::uint64_t{ri} << 32 | rj);
+            const std::uint32_t root = lane.view.joinRoots(ri, rj);
+            lane.span[root] = a != kNone ? a : b;
+            ri = root;
+          }
+          if (!inBounds) fail();
+          return inBounds;
+        });
+    if (!swept) return;
+    if (mayWait) {
+      ++w;
+      lane.nextWait.store(w < lane.waits.size() ? lane.waits[w] : kNone, std::memory_order_release);
+    }
+  }
 }
 
 namespace {
@@ -581,8 +1047,9 @@ void FastStepper::unboundedPairPhase(Particles& water, const Params& params) {
   const PairConstants c(params, kSlackOfD1);
   const double alpha = c.alpha, d1 = c.d1, rest2 = c.rest2;
   const double reach = c.reach, slack2 = c.slack2;
-  SweepGrid sweep(*this, water, reach);
+  SweepGrid sweep = SweepGrid::overAll(*this, water, reach);
   const std::uint32_t n = sweep.n;
+  bool inBounds = true;  // always, with one grid
 
   listRegions(sweep.regions);
   auto indexOf = [&](std::uint32_t slot) { return slot == kEnd ? n : node_[slot].index; };
@@ -613,7 +1080,8 @@ void FastStepper::unboundedPairPhase(Particles& water, const Params& params) {
           if (j == sIndex) sj = s;
         } else {
           q = pi;
-          cand = sweep.gather(last, q, reach, [&](const Node& no) { return no.label != root; });
+          cand = sweep.gather(
+              last, q, reach, [&](const Node& no) { return no.label != root; }, 1, candidates_);
           asked = true;
           k = 0;
         }
@@ -634,8 +1102,8 @@ void FastStepper::unboundedPairPhase(Particles& water, const Params& params) {
         sweep.moved(sj);
         s = nj.regionNext;
         sIndex = indexOf(s);
-      } else if (d < d1) {                  // S3
-        if (sweep.attract(pi, sj, d, c)) {  // S4 to S6; S7
+      } else if (d < d1) {                            // S3
+        if (sweep.attract(pi, sj, d, c, inBounds)) {  // S4 to S6; S7
           root = mergeRegions(si, root, nj.label);
           s = nj.regionNext;
           sIndex = indexOf(s);
@@ -676,29 +1144,27 @@ void FastStepper::splitPhase(Particles& water, const Params& params) {
   // With inks to bleed or water drying, every such pair is listed instead, for the ink
   // step (sim/ink.h), which splits the regions itself.
   const bool ink = inkStepActs(water, params);
-  parts_.reset(ink ? 0 : n);
   pairList_.clear();  // BodyPairs: in the order found
-  // Each cell against itself and its four neighbours ahead, calling visit(a, b) for every
-  // pair of one region closer than d2 (computed exactly as the reference does it;
-  // distance() is symmetric to the bit).
-  auto walk = [&](auto visit) {
-    auto pair = [&](const Entry& a, const Entry& b) {
+  // Rows y0 .. y1 - 1, each cell against itself and its four neighbours ahead, calling
+  // visit(e, f, pa, pb) for every pair of entries of one region closer than d2 (computed
+  // exactly as the reference does it; distance() is symmetric to the bit).
+  auto walk = [&](std::uint32_t y0, std::uint32_t y1, auto visit) {
+    auto pair = [&](std::uint32_t e, std::uint32_t f) {
+      const Entry &a = entries_[e], &b = entries_[f];
       const Vec2 pa(a.x, a.y), pb(b.x, b.y);
       if (a.region != b.region || !(squaredDistance(pa, pb) < near2)) return;
-      visit(a, b, pa, pb);
+      visit(e, f, pa, pb);
     };
-    for (std::uint32_t y = 0; y < grid.h; ++y) {
+    for (std::uint32_t y = y0; y < y1; ++y) {
       for (std::uint32_t x = 0; x < grid.w; ++x) {
         const std::uint32_t c = y * grid.w + x;
         const std::uint32_t begin = cellStart_[c], end = cellStart_[c + 1];
         for (std::uint32_t e = begin; e < end; ++e) {
-          for (std::uint32_t f = e + 1; f < end; ++f) pair(entries_[e], entries_[f]);
+          for (std::uint32_t f = e + 1; f < end; ++f) pair(e, f);
         }
         auto against = [&](std::uint32_t other) {
           for (std::uint32_t e = begin; e < end; ++e) {
-            for (std::uint32_t f = cellStart_[other]; f < cellStart_[other + 1]; ++f) {
-              pair(entries_[e], entries_[f]);
-            }
+            for (std::uint32_t f = cellStart_[other]; f < cellStart_[other + 1]; ++f) pair(e, f);
           }
         };
         if (x + 1 < grid.w) against(c + 1);
@@ -711,22 +1177,52 @@ void FastStepper::splitPhase(Particles& water, const Params& params) {
     }
   };
   if (ink) {
-    walk([&](const Entry& a, const Entry& b, const Vec2& pa, const Vec2& pb) {
+    walk(0, grid.h, [&](std::uint32_t e, std::uint32_t f, const Vec2& pa, const Vec2& pb) {
       if (!(distance(pa, pb) < d2)) return;
-      const std::uint32_t lo = std::min(a.index, b.index), hi = std::max(a.index, b.index);
-      pairList_.push_back(std::uint64_t{lo} << 32 | hi);
+      const std::uint32_t a = entries_[e].index, b = entries_[f].index;
+      pairList_.push_back(std::uint64_t{std::min(a, b)} << 32 | std::max(a, b));
     });
-  } else {
-    walk([&](const Entry& a, const Entry& b, const Vec2& pa, const Vec2& pb) {
-      const std::uint32_t ra = parts_.find(a.index), rb = parts_.find(b.index);
-      if (ra != rb && distance(pa, pb) < d2) parts_.joinRoots(ra, rb);
-    });
-  }
-  if (ink) {
     inkStep(water, params, pairList_);
     return;
   }
-  for (std::uint32_t i = 0; i < n; ++i) water.region[i] = parts_.find(i);
+  // The parts, over the entries (cells' slots). On several lanes each walks a band of rows
+  // with about as many entries, joining the pairs within it, and lists the pairs that reach
+  // into the next band's first row, joined after: a lane's joins touch only its own slots.
+  parts_.reset(n);
+  const unsigned lanes = std::min(lanesFor(n), grid.h / 2);
+  auto join = [&](std::uint32_t e, std::uint32_t f, const Vec2& pa, const Vec2& pb) {
+    const std::uint32_t ra = parts_.find(e), rb = parts_.find(f);
+    if (ra != rb && distance(pa, pb) < d2) parts_.joinRoots(ra, rb);
+  };
+  if (lanes < 2) {
+    walk(0, grid.h, join);
+  } else {
+    auto rowOfEntry = [&](std::size_t e) {  // the first row whose cells start at e or after
+      std::uint32_t y = 0;
+      while (y < grid.h && cellStart_[y * grid.w] < e) ++y;
+      return y;
+    };
+    bandRows_.assign(lanes + 1, grid.h);
+    bandRows_[0] = 0;
+    for (unsigned l = 1; l < lanes; ++l) bandRows_[l] = rowOfEntry(n * l / lanes);
+    while (lanes_.size() < lanes) lanes_.push_back(std::make_unique<Lane>());
+    pool_->run([&](unsigned l) {
+      if (l >= lanes) return;
+      std::vector<std::uint64_t>& across = lanes_[l]->joins;
+      across.clear();
+      const std::uint32_t y1 = bandRows_[l + 1];
+      const std::uint32_t end = y1 < grid.h ? cellStart_[y1 * grid.w] : cellStart_[grid.cells()];
+      walk(bandRows_[l], y1, [&](std::uint32_t e, std::uint32_t f, const Vec2& pa, const Vec2& pb) {
+        if (f < end) return join(e, f, pa, pb);
+        if (distance(pa, pb) < d2) across.push_back(std::uint64_t{e} << 32 | f);
+      });
+    });
+    for (unsigned l = 0; l < lanes; ++l) {
+      for (std::uint64_t ef : lanes_[l]->joins)
+        parts_.unite(static_cast<std::uint32_t>(ef >> 32), static_cast<std::uint32_t>(ef));
+    }
+  }
+  for (std::uint32_t e = 0; e < n; ++e) water.region[entries_[e].index] = parts_.find(e);
   canonicalLabels(water.region, water.region, scratch_);
   assert(isCanonical(water.region));
 }

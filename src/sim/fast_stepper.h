@@ -14,8 +14,11 @@
 #include "sim/stepper.h"
 #include "sim/tilt.h"
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
+#include <mutex>
 #include <span>
 #include <vector>
 
@@ -29,8 +32,34 @@ namespace wp {
 // end by at most half the distance towards the other, or by at most L/2 apart.
 inline constexpr double kMaxFastPathCoordinate = 1e12;
 
+class WorkerPool;
+
+// The most threads a fast stepper divides its phase 1 between.
+inline constexpr unsigned kMaxThreads = 32;
+
+// How many threads phase 1 may use, and from what size a step is worth dividing: fewer
+// particles than this a thread and the step runs on fewer threads (on one below twice it).
+// Tests set it to 0 to divide even the smallest scenes.
+struct Threading {
+  unsigned threads = 1;
+  std::size_t minParticlesPerThread = 4096;
+};
+
 class FastStepper final : public Stepper {
  public:
+  explicit FastStepper(Threading threading = {});
+  ~FastStepper() override;
+
+  unsigned threads() const { return threading_.threads; }
+
+  // Steps whose phase 1 ran divided between threads, and those of them that found the
+  // division did not hold (water that moved too far, regions joined where no thread
+  // expected it) and ran again on one thread: how well the division works (benchmarks).
+  struct Divisions {
+    std::uint64_t divided = 0, redone = 0;
+  };
+  Divisions divisions() const { return divisions_; }
+
   // One whole step (phases 1, 2, 3), bit for bit what referenceStep gives, regions
   // labelled canonically (0, 1, 2, ... in first-particle order) as the reference does.
   // Nothing is trusted from an earlier call: the buffers below only keep their capacity.
@@ -60,9 +89,15 @@ class FastStepper final : public Stepper {
     std::uint32_t index, region;
   };
   struct SweepGrid;  // phase 1's grid of the particles not yet swept (fast_stepper.cpp)
+  struct GridPart;   // one grid of sweep cells over some of the nodes (fast_stepper.cpp)
+  struct Lane;       // one thread's share of a divided phase 1 (fast_stepper.cpp)
 
-  void pairPhase(Particles& water, const Params& params);           // S1–S8, either cohesion
-  void localPairPhase(Particles& water, const Params& params);      // S8 within d2
+  void pairPhase(Particles& water, const Params& params);         // S1–S8, either cohesion
+  void localPairPhase(Particles& water, const Params& params);    // S8 within d2
+  bool dividedPairPhase(Particles& water, const Params& params);  // the same on threads
+  unsigned lanesFor(std::size_t n) const;
+  void sweepLane(SweepGrid& sweep, unsigned lane, const Params& params);
+  bool spanningGuessesHeld(unsigned lanes, std::uint32_t regions);
   void unboundedPairPhase(Particles& water, const Params& params);  // S8 at any distance
   void listRegions(std::uint32_t regions);  // unbounded: each region's particles, in order
   std::uint32_t mergeRegions(std::uint32_t si, std::uint32_t ri, std::uint32_t rj);  // S7
@@ -80,6 +115,9 @@ class FastStepper final : public Stepper {
   std::vector<SweepCell> sweepCells_;      // phase 1's cells
   std::vector<std::uint32_t> homeCell_;    // per node: the cell it is stored in
   std::vector<std::uint64_t> candidates_;  // particles that a sweep may reach (S3)
+  std::vector<GridPart> gridParts_;        // the grids of sweep cells: one, or one a lane and cut
+  std::vector<std::uint8_t> partOf_;       // per particle index: its grid (several grids only)
+  std::vector<std::uint8_t> nodePart_;     // per node: the same
   // The grid's cells: cellStart_[c] .. cellStart_[c + 1] are cell c's nodes (phase 1) or
   // entries (phase 3).
   std::vector<Entry> entries_;
@@ -88,6 +126,30 @@ class FastStepper final : public Stepper {
   DisjointSets parts_;  // each region's connected parts under d2
   BodyPairs pairList_;  // phase 3 with inks: the pairs found, for the ink step
   TiltStep tilt_;       // beside the method: a tilted card (sim/tilt.h)
+  // Phase 1 on several threads (see "Phase 1 on several threads" in fast_stepper.cpp).
+  Threading threading_;
+  std::unique_ptr<WorkerPool> pool_;
+  std::vector<std::unique_ptr<Lane>> lanes_;
+  std::vector<std::uint8_t> lane_;       // per particle index: its lane, and kMayWait
+  std::vector<std::uint8_t> spanning_;   // per region: met by more than one lane (or a zone)
+  std::vector<std::uint8_t> firstLane_;  // per region: scratch
+  std::vector<std::uint8_t> cellFlags_;  // per cell of the whole grid: scratch
+  std::vector<std::uint32_t> bandRows_;  // phase 3 on lanes: the first row of each band
+  std::vector<double> cuts_;             // where the lanes' strips meet, ascending
+  std::vector<double> coordinates_;      // scratch for choosing the cuts
+  // S7 between spanning regions, made by any lane as it goes (so tests of them are
+  // guesses, checked at the end against the events replayed in the method's order).
+  struct SpanningEvent {
+    std::uint64_t when;  // the pair: i << 32 | j
+    std::uint32_t a, b;  // the spanning regions
+    enum Kind : std::uint32_t { Different, Same, Join } kind;
+  };
+  DisjointSets spanningSets_;
+  std::mutex spanningLock_;
+  std::vector<SpanningEvent> events_;
+  double driftOfD1_ = 0;             // see kLeastDriftOfD1 (fast_stepper.cpp)
+  std::atomic<bool> failed_{false};  // a lane found that the division does not hold
+  Divisions divisions_;
 };
 
 }  // namespace wp

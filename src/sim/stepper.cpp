@@ -25,9 +25,9 @@ std::optional<StepperKind> parseStepperKind(std::string_view name) {
   return std::nullopt;
 }
 
-std::unique_ptr<Stepper> makeStepper(StepperKind kind) {
+std::unique_ptr<Stepper> makeStepper(StepperKind kind, unsigned threads) {
   if (kind == StepperKind::Reference) return std::make_unique<ReferenceStepper>();
-  return std::make_unique<FastStepper>();
+  return std::make_unique<FastStepper>(Threading{.threads = threads});
 }
 
 }  // namespace wp

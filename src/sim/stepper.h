@@ -27,6 +27,8 @@ class Stepper {
                     std::span<const BrushSample> brushes) = 0;
 };
 
-std::unique_ptr<Stepper> makeStepper(StepperKind kind);
+// `threads`: how many the fast stepper's phase 1 may use (the same bits on any number);
+// the reference steps on one.
+std::unique_ptr<Stepper> makeStepper(StepperKind kind, unsigned threads = 1);
 
 }  // namespace wp
