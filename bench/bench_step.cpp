@@ -125,6 +125,58 @@ void fastMemory(benchmark::State& state, wp::SceneKind scene, wp::Cohesion cohes
   state.counters["workspace_bytes_per_particle"] = workspace;
 }
 
+// The fast stepper on range(2) threads, 20 steps from fresh (range(1) steps an iteration),
+// in wall time: several threads work, so one thread's CPU time says nothing. The 1- and
+// 2-thread runs of a scene are in one run of the benchmark, for their ratio. `divided`
+// and `redone` count the steps whose phase 1 ran divided and those of them that ran again
+// on one thread (FastStepper::Divisions), per step.
+void stepOnThreads(benchmark::State& state, wp::SceneKind scene) {
+  const wp::Params params;
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const auto steps = static_cast<int>(state.range(1));
+  const wp::Particles fresh = wp::makeScene(scene, n, 1, params);
+  wp::FastStepper stepper(wp::Threading{.threads = static_cast<unsigned>(state.range(2))});
+  wp::Particles water;
+  for (auto _ : state) {
+    water = fresh;
+    const auto start = std::chrono::steady_clock::now();
+    for (int s = 0; s < steps; ++s) stepper.step(water, params, {});
+    const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
+    benchmark::DoNotOptimize(water.position.data());
+    state.SetIterationTime(wall.count() / steps);
+  }
+  const double done = static_cast<double>(steps) * static_cast<double>(state.iterations());
+  state.counters["divided"] = static_cast<double>(stepper.divisions().divided) / done;
+  state.counters["redone"] = static_cast<double>(stepper.divisions().redone) / done;
+}
+
+// A painting being laid on a 1280x800 card (support/scenes.h's laidPainting, 40 strokes at
+// once, every other mirrored: about 60 samples a step, drops now and then), on range(0)
+// threads: the 200 steps after the first 200 (some 5,000 to 10,000 particles), in wall time.
+void layOnThreads(benchmark::State& state) {
+  const wp::Params params;
+  const auto laid = wp::laidPainting(1280, 800, 400, 1, 40);
+  wp::FastStepper stepper(wp::Threading{.threads = static_cast<unsigned>(state.range(0))});
+  auto run = [&](wp::Particles& water, std::size_t from, std::size_t to) {
+    for (std::size_t s = from; s < to; ++s) {
+      const auto region = static_cast<wp::RegionId>(water.size());
+      for (const wp::Vec2& p : laid[s].drop) water.add(p, region);
+      stepper.step(water, params, laid[s].brushes);
+    }
+  };
+  wp::Particles start;
+  run(start, 0, 200);
+  wp::Particles water;
+  for (auto _ : state) {
+    water = start;
+    const auto t0 = std::chrono::steady_clock::now();
+    run(water, 200, 400);
+    const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - t0;
+    state.SetIterationTime(wall.count() / 200);
+  }
+  state.counters["particles_at_end"] = static_cast<double>(water.size());
+}
+
 using wp::Cohesion;
 using wp::SceneKind;
 using wp::StepperKind;
@@ -177,6 +229,27 @@ BENCHMARK_CAPTURE(stepFromFresh, pool_fast_unbounded, SceneKind::Pool, StepperKi
     ->Args({2000, 20})
     ->Args({20000, 2})
     ->Iterations(1)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+
+// On one and two threads (and more where the machine has them: run with
+// --benchmark_filter=OnThreads and add Args rows): docs/benchmarks.md, "Threads".
+BENCHMARK_CAPTURE(stepOnThreads, scattered, SceneKind::Scattered)
+    ->ArgsProduct({{20000, 100000}, {20}, {1, 2}})
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(stepOnThreads, pool, SceneKind::Pool)
+    ->ArgsProduct({{20000, 100000}, {20}, {1, 2}})
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(stepOnThreads, contour, SceneKind::Contour)
+    ->ArgsProduct({{20000, 100000}, {20}, {1, 2}})
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(layOnThreads)
+    ->Arg(1)
+    ->Arg(2)
+    ->Iterations(2)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
 

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace wp {
 namespace {
 
@@ -155,6 +157,53 @@ TEST(Cli, SimulateWithBrushesIsDeterministic) {
   EXPECT_EQ(d.painting.step, 5u);
 }
 
+// Threads change how fast, never what: `simulate` on 1 and 2 threads writes the same file
+// (a painting of 12,000 particles, which 2 threads divide, with paint, push and pull
+// strokes), and `replay --check` on 1 and 2 threads finds the saved water again, for that
+// long painting and for the demo.
+TEST(Cli, SimulateAndReplayGiveTheSameBitsOnAnyThreads) {
+  TempDir dir;
+  Document d;
+  d.painting.canvas = {1400, 900};
+  d.painting.water = test::randomWater(12000, 1400, 900, 9);
+  std::string error;
+  ASSERT_TRUE(saveDocument(dir.file("in.json"), d, error)) << error;
+  std::string samples;
+  for (int step = 0; step < 80; ++step) {
+    const double x = 100 + 15 * step, y = 450 + 200 * std::sin(step / 9.0);
+    samples += std::string(samples.empty() ? "" : ",") + "{\"step\": " + std::to_string(step) +
+               ", \"x\": " + std::to_string(x) + ", \"y\": " + std::to_string(y) +
+               ", \"mode\": \"" +
+               (step % 10 == 3   ? "push"
+                : step % 10 == 7 ? "pull"
+                                 : "paint") +
+               "\", \"radius\": 9, \"dx\": 4, \"dy\": 1}";
+  }
+  writeText(dir.file("brush.json"), "{\"samples\": [" + samples + "]}");
+  for (const char* threads : {"1", "2", "auto"}) {
+    const test::CommandResult r = runCli(
+        "simulate " + dir.file("in.json") + " --steps 80 --threads " + threads + " --brush " +
+            dir.file("brush.json") + " -o " + dir.file(std::string("t") + threads + ".json"),
+        dir);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    if (std::string(threads) != "auto") {
+      EXPECT_NE(r.out.find(std::string("\"threads\":") + threads), std::string::npos) << r.out;
+    }
+  }
+  EXPECT_EQ(readText(dir.file("t1.json")), readText(dir.file("t2.json")));
+  EXPECT_EQ(readText(dir.file("t1.json")), readText(dir.file("tauto.json")));
+  for (const std::string& painting :
+       {dir.file("t2.json"), std::string(WATERPAINT_ASSETS) + "/demo.json"}) {
+    for (const char* threads : {"1", "2"}) {
+      const test::CommandResult r =
+          runCli("replay " + painting + " --check --threads " + threads, dir);
+      EXPECT_EQ(r.exitCode, 0) << painting << ": " << r.err;
+      EXPECT_NE(r.out.find(R"("matches_saved":true)"), std::string::npos) << painting << r.out;
+      EXPECT_NE(r.out.find(std::string("\"threads\":") + threads), std::string::npos) << r.out;
+    }
+  }
+}
+
 struct Bad {
   std::string args;
   int exitCode;
@@ -196,6 +245,12 @@ TEST(Cli, BadInputFailsCleanlyAndLeavesTheOutputAlone) {
       {"simulate " + in + " --steps -3 -o " + out, 1, "--steps must be from 0"},
       {"simulate " + in + " --steps ten -o " + out, 1, "--steps 'ten' is not a whole number"},
       {"simulate " + in + " --steps 1 --stepper quantum -o " + out, 1, "unknown stepper 'quantum'"},
+      {"simulate " + in + " --steps 1 --threads 0 -o " + out, 1,
+       "--threads must be a count from 1 to 32, or auto, not '0'"},
+      {"simulate " + in + " --steps 1 --threads many -o " + out, 1,
+       "--threads must be a count from 1 to 32, or auto, not 'many'"},
+      {"replay " + in + " --check --threads 33", 1,
+       "--threads must be a count from 1 to 32, or auto, not '33'"},
       {"simulate " + in + " --steps 1 --brush " + dir.file("mode.json") + " -o " + out, 1,
        "unknown mode \"smudge\""},
       {"simulate " + in + " --steps 1 -o " + dir.path().string(), 1, "it is a folder"},

@@ -92,7 +92,7 @@ TEST_P(Threads, SameBitsAsTheReferenceOnEveryScene) {
 // merges every step, all over the card.
 TEST_P(Threads, SameBitsWhileAPaintingIsLaid) {
   const Params params{.cohesion = GetParam()};
-  const auto laid = test::laidPainting(900, 500, 260, 7);
+  const auto laid = laidPainting(900, 500, 260, 7);
   // The drops go in between steps, as the history's AddWater events do.
   auto run = [&](Stepper& stepper, std::vector<Particles>& states, auto check) {
     Particles water;

@@ -123,4 +123,61 @@ Particles makeScene(SceneKind kind, std::size_t n, std::uint64_t seed, const Par
   return {};
 }
 
+std::vector<LaidStep> laidPainting(double width, double height, int steps, std::uint64_t seed,
+                                   int strokes) {
+  Random rng(seed);
+  auto u = [&] { return rng.uniform(0, 1); };
+  const Pigment inks[] = {Pigment(2.08, 0.98, 0.29), Pigment(0.06, 0.20, 2.08),
+                          Pigment(0.15, 2.3, 1.9), Pigment::Zero()};
+  struct Stroke {
+    Vec2 at, step;
+    int left = 0;
+    BrushMode mode = BrushMode::Paint;
+    Pigment ink = Pigment::Zero();
+    bool mirrored = false;
+  };
+  auto newStroke = [&](int k) {
+    Stroke s;
+    s.at = Vec2(width * u(), height * u());
+    const double a = 2.0 * std::numbers::pi * u(), speed = 1.5 + 2.5 * u();
+    s.step = Vec2(speed * std::cos(a), speed * std::sin(a));
+    s.left = 20 + static_cast<int>(60 * u());
+    const double m = u();
+    s.mode = m < 0.8    ? BrushMode::Paint
+             : m < 0.9  ? BrushMode::Push
+             : m < 0.96 ? BrushMode::Pull
+                        : BrushMode::Erase;
+    s.ink = inks[rng.next() % 4];
+    s.mirrored = k % 2 == 0;
+    return s;
+  };
+  Symmetry mirror;
+  mirror.kind = Symmetry::Kind::Mirror;
+  mirror.center = Vec2(width / 2, height / 2);
+  const Symmetry none;
+  std::vector<Stroke> under;
+  for (int k = 0; k < strokes; ++k) under.push_back(newStroke(k));
+  std::vector<LaidStep> laid(static_cast<std::size_t>(steps));
+  for (int t = 0; t < steps; ++t) {
+    LaidStep& step = laid[static_cast<std::size_t>(t)];
+    for (std::size_t k = 0; k < under.size(); ++k) {
+      Stroke& s = under[k];
+      BrushSample b;
+      b.center = s.at;
+      b.mode = s.mode;
+      b.pigment = s.ink;
+      b.radius = s.mode == BrushMode::Paint ? 6 : s.mode == BrushMode::Pull ? 8 : 14;
+      if (s.mode == BrushMode::Pull) b.motion = s.step;
+      appendSymmetric(b, s.mirrored ? mirror : none, step.brushes);
+      s.at += s.step;
+      if (--s.left == 0) s = newStroke(static_cast<int>(k) + t);
+    }
+    if (t % 25 == 12) {
+      const Vec2 c(width * u(), height * u());
+      step.drop = dropPoints(c, 20 + static_cast<std::size_t>(60 * u()), Params{});
+    }
+  }
+  return laid;
+}
+
 }  // namespace wp
