@@ -161,13 +161,14 @@ namespace {
 // much again as the farthest move of the last divided step, twice as far after a step
 // that had to run again. Only the speed depends on it, never the bits.
 constexpr double kLeastDriftOfD1 = 0.25, kMostDriftOfD1 = 1.0;
+constexpr std::size_t kCutSample = 8;        // see dividedPairPhase's cuts
 constexpr std::uint8_t kMayWait = 0x80;      // in lane_: this particle's sweep may need the order
 constexpr unsigned kMaxLanes = kMaxThreads;  // parts (2 · lanes − 1) fit a 64-bit mask
 static_assert(2 * kMaxLanes - 1 <= 64);
 
 void relax(unsigned spins) {
 #if defined(__x86_64__) || defined(__i386__)
-  if (spins < 64) return __builtin_ia32_pause();
+  if (spins < 1024) return __builtin_ia32_pause();
 #endif
   (void)spins;
   std::this_thread::yield();
@@ -438,11 +439,16 @@ struct FastStepper::SweepGrid {
   }
 
   // Phase 1 is over: the nodes' positions and regions (through regions_) into `water`.
-  void writeBack(Particles& water) {
+  // Returns the farthest any node moved along `axis` in phase 1.
+  double writeBack(Particles& water) {
+    double farthest = 0;
     for (const Node& nd : s.node_) {
-      water.position[nd.index] = nd.p;
+      Vec2& p = water.position[nd.index];
+      farthest = std::max(farthest, std::abs(nd.p[axis] - p[axis]));
+      p = nd.p;
       water.region[nd.index] = s.regions_.find(nd.label);
     }
+    return farthest;
   }
 
   // The sweep of node `si` starts: it leaves the grid. Its stored place is passed over at
@@ -716,12 +722,15 @@ bool FastStepper::dividedPairPhase(Particles& water, const Params& params) {
   // each strip is wider than the two bands beside it.
   unsigned lanes = lanesFor(n);
   for (; lanes >= 2; --lanes) {
-    coordinates_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) coordinates_[i] = water.position[i][axis];
+    // Quantiles of every kCutSample-th particle: strips of as many particles to within a
+    // few per cent, for a fraction of sorting them all.
+    coordinates_.clear();
+    for (std::size_t i = 0; i < n; i += kCutSample) coordinates_.push_back(water.position[i][axis]);
+    const std::size_t sampled = coordinates_.size();
     cuts_.clear();
     std::size_t from = 0;
     for (unsigned k = 1; k < lanes; ++k) {
-      const std::size_t at = n * k / lanes;
+      const std::size_t at = sampled * k / lanes;
       std::nth_element(coordinates_.begin() + static_cast<std::ptrdiff_t>(from),
                        coordinates_.begin() + static_cast<std::ptrdiff_t>(at), coordinates_.end());
       cuts_.push_back(coordinates_[at]);
@@ -806,15 +815,12 @@ bool FastStepper::dividedPairPhase(Particles& water, const Params& params) {
     ++divisions_.redone;
     return false;
   }
-  double farthest = 0;
-  for (const Node& nd : node_)
-    farthest = std::max(farthest, std::abs(nd.p[axis] - water.position[nd.index][axis]));
-  driftOfD1_ = std::clamp(1.5 * farthest / c.d1, kLeastDriftOfD1, kMostDriftOfD1);
   for (unsigned l = 0; l < lanes; ++l) {
     for (std::uint64_t j : lanes_[l]->joins)
       regions_.unite(static_cast<std::uint32_t>(j >> 32), static_cast<std::uint32_t>(j));
   }
-  sweep.writeBack(water);
+  const double farthest = sweep.writeBack(water);
+  driftOfD1_ = std::clamp(1.5 * farthest / c.d1, kLeastDriftOfD1, kMostDriftOfD1);
   return true;
 }
 
