@@ -19,9 +19,10 @@ namespace {
 using test::sameBits;
 using test::Script;
 
-// Divides every step, however small: the tests' scenes are small.
+// Divides every step, however small (the tests' scenes are small), between as many
+// threads as asked, whatever the cores.
 Threading dividing(unsigned threads) {
-  return Threading{.threads = threads, .minParticlesPerThread = 0};
+  return Threading{.threads = threads, .minParticlesPerThread = 0, .beyondCores = true};
 }
 
 constexpr unsigned kThreadCounts[] = {1, 2, 3, 8};

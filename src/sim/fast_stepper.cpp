@@ -166,12 +166,14 @@ constexpr std::uint8_t kMayWait = 0x80;      // in lane_: this particle's sweep 
 constexpr unsigned kMaxLanes = kMaxThreads;  // parts (2 · lanes − 1) fit a 64-bit mask
 static_assert(2 * kMaxLanes - 1 <= 64);
 
-void relax(unsigned spins) {
+// A lane that waits for another spins this many times, then gives its core away this many
+// times more, then sleeps until woken: threads that share the cores with other work must
+// not spin on one that the system has put aside.
+constexpr unsigned kSpins = 2048, kYields = 64;
+void pause() {
 #if defined(__x86_64__) || defined(__i386__)
-  if (spins < 1024) return __builtin_ia32_pause();
+  __builtin_ia32_pause();
 #endif
-  (void)spins;
-  std::this_thread::yield();
 }
 }  // namespace
 
@@ -185,6 +187,22 @@ struct FastStepper::Lane {
   std::vector<SpanningEvent> log;    // its tests and joins of two spanning regions
   // Its first sweep not yet done among `waits` (kNone: none left), for the other lanes.
   alignas(64) std::atomic<std::uint32_t> nextWait{0};
+
+  std::atomic<unsigned> sleepers{0};  // lanes asleep on nextWait
+
+  // A new nextWait, and the lanes asleep on it woken (the system is asked only when one
+  // sleeps: with both sides sequentially consistent, either this sees the sleeper, or the
+  // sleeper's wait sees the new value).
+  void publish(std::uint32_t next) {
+    nextWait.store(next);
+    if (sleepers.load() > 0) nextWait.notify_all();
+  }
+  // Until nextWait is no longer `seen` (or a spurious wake).
+  void sleepWhile(std::uint32_t seen) {
+    sleepers.fetch_add(1);
+    nextWait.wait(seen);
+    sleepers.fetch_sub(1);
+  }
 
   std::size_t capacityBytes() const {
     return wp::capacityBytes(sweeps) + wp::capacityBytes(waits) + wp::capacityBytes(candidates) +
@@ -237,8 +255,8 @@ std::size_t FastStepper::workspaceBytes() const {
          capacityBytes(pairList_) + tilt_.capacityBytes() + capacityBytes(gridParts_) +
          capacityBytes(partOf_) + capacityBytes(nodePart_) + capacityBytes(lane_) +
          capacityBytes(spanning_) + capacityBytes(firstLane_) + capacityBytes(events_) +
-         capacityBytes(cellFlags_) + capacityBytes(cuts_) + capacityBytes(coordinates_) +
-         spanningSets_.capacityBytes() + lanesBytes(lanes_);
+         capacityBytes(cuts_) + capacityBytes(coordinates_) + spanningSets_.capacityBytes() +
+         lanesBytes(lanes_);
 }
 
 // Phase 1, S1–S8: which pairs must be visited depends on S8's range (Params::cohesion).
@@ -439,6 +457,7 @@ struct FastStepper::SweepGrid {
   }
 
   // Phase 1 is over: the nodes' positions and regions (through regions_) into `water`.
+  // Returns the farthest any node moved along `axis` in phase 1.
   // Returns the farthest any node moved along `axis` in phase 1.
   double writeBack(Particles& water) {
     double farthest = 0;
@@ -697,6 +716,7 @@ void FastStepper::localPairPhase(Particles& water, const Params& params) {
 // regions_, and the partition is the reference's.
 unsigned FastStepper::lanesFor(std::size_t n) const {
   unsigned lanes = threading_.threads;
+  if (!threading_.beyondCores) lanes = std::min(lanes, hardwareThreads());
   if (threading_.minParticlesPerThread > 0) {
     lanes =
         static_cast<unsigned>(std::min<std::size_t>(lanes, n / threading_.minParticlesPerThread));
@@ -867,7 +887,13 @@ void FastStepper::sweepLane(SweepGrid& sweep, unsigned t, const Params& params) 
   lane.joins.clear();
   lane.log.clear();
   std::size_t w = 0;  // lane.waits[w]: the next sweep that may wait
-  lane.nextWait.store(lane.waits.empty() ? kNone : lane.waits[0], std::memory_order_release);
+  lane.publish(lane.waits.empty() ? kNone : lane.waits[0]);
+  // However the lane ends (done, or found that the division does not hold), no other
+  // waits for it any more.
+  struct Done {
+    Lane& lane;
+    ~Done() { lane.publish(kNone); }
+  } done{lane};
 
   const PairConstants c(params, kLocalSlackOfD1);
   const double d2 = c.d2, rest2 = c.rest2, alpha = c.alpha;  // see sweepPairs
@@ -894,9 +920,18 @@ void FastStepper::sweepLane(SweepGrid& sweep, unsigned t, const Params& params) 
       }
       for (unsigned u = 0; u < lanes; ++u) {
         if (u == t) continue;
-        for (unsigned spins = 0; lanes_[u]->nextWait.load(std::memory_order_acquire) < i; ++spins) {
+        Lane& other = *lanes_[u];
+        for (unsigned spins = 0;; ++spins) {
+          const std::uint32_t seen = other.nextWait.load(std::memory_order_acquire);
+          if (seen > i) break;
           if (failed_.load(std::memory_order_relaxed)) return false;
-          relax(spins);
+          if (spins < kSpins) {
+            pause();
+          } else if (spins < kSpins + kYields) {
+            std::this_thread::yield();
+          } else {
+            other.sleepWhile(seen);
+          }
         }
       }
       inOrder = true;
@@ -933,15 +968,20 @@ void FastStepper::sweepLane(SweepGrid& sweep, unsigned t, const Params& params) 
         sweepPairs(node_, i, pi, c, ask, [&](std::uint32_t sj, std::uint32_t j, double d) {
           Node& nj = node_[sj];
           const std::uint32_t rj = lane.view.find(nj.label);
-          const std::uint32_t a = lane.span[ri], b = lane.span[rj];
-          bool same = ri == rj;  // S2
+          bool same = ri == rj;                // S2
+          std::uint32_t a = kNone, b = kNone;  // the spanning regions the roots hold
           const std::uint64_t when = std::uint64_t{i} << 32 | j;
-          if (!same && a != kNone && b != kNone) {  // a guess, checked at the end
-            {
-              std::lock_guard lock(spanningLock_);
-              same = spanningSets_.find(a) == spanningSets_.find(b);
+          if (!same) {
+            a = lane.span[ri];
+            b = lane.span[rj];
+            if (a != kNone && b != kNone) {  // a guess, checked at the end
+              {
+                std::lock_guard lock(spanningLock_);
+                same = spanningSets_.find(a) == spanningSets_.find(b);
+              }
+              lane.log.push_back(
+                  {when, a, b, same ? SpanningEvent::Same : SpanningEvent::Different});
             }
-            lane.log.push_back({when, a, b, same ? SpanningEvent::Same : SpanningEvent::Different});
           }
           bool inBounds = true;
           if (same) {
@@ -968,7 +1008,7 @@ void FastStepper::sweepLane(SweepGrid& sweep, unsigned t, const Params& params) 
     if (!swept) return;
     if (mayWait) {
       ++w;
-      lane.nextWait.store(w < lane.waits.size() ? lane.waits[w] : kNone, std::memory_order_release);
+      lane.publish(w < lane.waits.size() ? lane.waits[w] : kNone);
     }
   }
 }

@@ -39,10 +39,14 @@ inline constexpr unsigned kMaxThreads = 32;
 
 // How many threads phase 1 may use, and from what size a step is worth dividing: fewer
 // particles than this a thread and the step runs on fewer threads (on one below twice it).
-// Tests set it to 0 to divide even the smallest scenes.
+// Never more threads than the machine has cores, unless `beyondCores` (the threads wait
+// for each other in the method's order, and one the system has put aside holds up the
+// rest). Tests set the size to 0 and allow more threads than cores, to divide even the
+// smallest scenes 8 ways.
 struct Threading {
   unsigned threads = 1;
   std::size_t minParticlesPerThread = 4096;
+  bool beyondCores = false;
 };
 
 class FastStepper final : public Stepper {
@@ -133,7 +137,6 @@ class FastStepper final : public Stepper {
   std::vector<std::uint8_t> lane_;       // per particle index: its lane, and kMayWait
   std::vector<std::uint8_t> spanning_;   // per region: met by more than one lane (or a zone)
   std::vector<std::uint8_t> firstLane_;  // per region: scratch
-  std::vector<std::uint8_t> cellFlags_;  // per cell of the whole grid: scratch
   std::vector<std::uint32_t> bandRows_;  // phase 3 on lanes: the first row of each band
   std::vector<double> cuts_;             // where the lanes' strips meet, ascending
   std::vector<double> coordinates_;      // scratch for choosing the cuts
