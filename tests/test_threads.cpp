@@ -148,7 +148,10 @@ TEST_P(Threads, SameBitsWhereManySmallRegionsMergeAcrossTheCuts) {
   std::mt19937_64 rng(11);
   std::vector<Vec2> points;
   const double gap = 1.5 * params.secondActionDistance;
-  for (int row = 0; row < 14; ++row) {
+  // Unbounded, the rows become bodies whose springs reach across them (the reference's n²
+  // a step): fewer rows, as the threads divide only phase 3 then.
+  const int rows = GetParam() == Cohesion::Unbounded ? 4 : 14;
+  for (int row = 0; row < rows; ++row) {
     for (int col = 0; col < 60; ++col) {
       const Vec2 c(col * gap + (row % 2) * gap / 2, row * gap * 0.9);
       for (const Vec2& p : dropPoints(c, 3, params)) points.push_back(p);

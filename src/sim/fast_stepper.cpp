@@ -934,6 +934,9 @@ void FastStepper::sweepLane(SweepGrid& sweep, unsigned t, const Params& params) 
           }
         }
       }
+      // A lane that found the division does not hold stops, and no longer holds up the
+      // others: those waiting for it stop too, before touching what it left undone.
+      if (failed_.load(std::memory_order_relaxed)) return false;
       inOrder = true;
       return true;
     };
