@@ -458,12 +458,13 @@ struct FastStepper::SweepGrid {
 
   // Phase 1 is over: the nodes' positions and regions (through regions_) into `water`.
   // Returns the farthest any node moved along `axis` in phase 1.
-  // Returns the farthest any node moved along `axis` in phase 1.
+  // kMeasure: returns the farthest any node moved along `axis` in phase 1 (else 0).
+  template <bool kMeasure = false>
   double writeBack(Particles& water) {
     double farthest = 0;
     for (const Node& nd : s.node_) {
       Vec2& p = water.position[nd.index];
-      farthest = std::max(farthest, std::abs(nd.p[axis] - p[axis]));
+      if constexpr (kMeasure) farthest = std::max(farthest, std::abs(nd.p[axis] - p[axis]));
       p = nd.p;
       water.region[nd.index] = s.regions_.find(nd.label);
     }
@@ -839,7 +840,7 @@ bool FastStepper::dividedPairPhase(Particles& water, const Params& params) {
     for (std::uint64_t j : lanes_[l]->joins)
       regions_.unite(static_cast<std::uint32_t>(j >> 32), static_cast<std::uint32_t>(j));
   }
-  const double farthest = sweep.writeBack(water);
+  const double farthest = sweep.writeBack<true>(water);
   driftOfD1_ = std::clamp(1.5 * farthest / c.d1, kLeastDriftOfD1, kMostDriftOfD1);
   return true;
 }
