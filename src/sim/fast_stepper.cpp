@@ -220,14 +220,6 @@ std::size_t lanesBytes(const Lanes& lanes) {
 }
 }  // namespace
 
-FastStepper::FastStepper(Threading threading) : threading_(threading) {
-  threading_.threads = std::clamp(threading_.threads, 1u, kMaxLanes);
-  driftOfD1_ = kLeastDriftOfD1;
-  if (threading_.threads > 1) pool_ = std::make_unique<WorkerPool>(threading_.threads);
-}
-
-FastStepper::~FastStepper() = default;
-
 void FastStepper::step(Particles& water, const Params& params,
                        std::span<const BrushSample> brushes) {
   if (!validate(params).empty() || !tame(water) || water.size() >= kNone) {
@@ -299,6 +291,15 @@ struct FastStepper::GridPart {
   double hi = std::numeric_limits<double>::infinity();
   std::uint32_t cell(const Vec2& p) const { return cellBase + shape.cell(p.x(), p.y()); }
 };
+
+// Defined here, where GridPart is complete (gridParts_ is a vector of them).
+FastStepper::FastStepper(Threading threading) : threading_(threading) {
+  threading_.threads = std::clamp(threading_.threads, 1u, kMaxLanes);
+  driftOfD1_ = kLeastDriftOfD1;
+  if (threading_.threads > 1) pool_ = std::make_unique<WorkerPool>(threading_.threads);
+}
+
+FastStepper::~FastStepper() = default;
 
 // The grid that phase 1 asks for the particles near i that its sweep has not visited yet.
 //
@@ -532,7 +533,9 @@ struct FastStepper::SweepGrid {
     };
     auto offer = [&](std::uint32_t slot) {
       const Node& no = s.node_[slot];
-      const bool keep = (no.index > last) & wanted(no) & (squaredDistance(q, no.p) < reach2);
+      // Bitwise, not &&: no branch in the hottest loop of the step.
+      const unsigned keep = unsigned{no.index > last} & unsigned{wanted(no)} &
+                            unsigned{squaredDistance(q, no.p) < reach2};
       cand[count] = std::uint64_t{no.index} << 32 | slot;
       count += keep;
     };
