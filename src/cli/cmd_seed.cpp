@@ -17,14 +17,9 @@ namespace {
 // that every particle stays within what a painting file holds.
 constexpr double kMaxSeedScale = 1000, kMaxSeedOffset = 1e6;
 
-}  // namespace
-
-int runSeed(const std::vector<std::string>& args) {
-  const CommandLine cl(args,
-                       {"--spacing", "--width", "--height", "--threshold", "--edge-strength",
-                        "--scale", "--left", "--top", "--cohesion", "--fill", "-o"},
-                       {"--invert", "--edges"});
-  const std::string in = cl.onlyPositional("picture IMAGE");
+// The seeding's options from --spacing, --edges, --invert, --threshold, --fill,
+// --edge-strength and --scale with --left and --top (the canvas is set later).
+SeedOptions seedOptions(const CommandLine& cl) {
   cl.required("--spacing");
   SeedOptions options;
   options.spacing = *cl.number("--spacing");
@@ -60,6 +55,42 @@ int runSeed(const std::vector<std::string>& args) {
     options.placement.scale = *scale;
     options.placement.offset = Vec2(left, top);
   }
+  return options;
+}
+
+// What the command prints: the seeding's figures as one JSON line.
+void printSeeded(const Painting& painting, const GreyImage& image, const SeedOptions& options,
+                 const SeedResult& seed, bool written) {
+  std::size_t rings = 0;
+  for (const SeedLine& line : seed.lines) rings += line.closed ? 1 : 0;
+  nlohmann::ordered_json line = {
+      {"particles", painting.water.size()},
+      {"lines", seed.lines.size()},
+      {"rings", rings},
+      {"regions", countRegions(painting.water)},
+      {"canvas", {{"width", painting.canvas.width}, {"height", painting.canvas.height}}},
+      {"image", {{"width", image.width}, {"height", image.height}}},
+      {"scale", seed.scale},
+      {"mode", options.mode == SeedMode::Edges ? "edges" : "outline"}};
+  if (options.mode == SeedMode::Outline) {
+    line["threshold"] = seed.threshold;
+    line["lines_are"] = seed.lightLines ? "light" : "dark";
+    line["light_evened"] = seed.lightEvened;
+    line["fill"] = seedFillName(options.fill);
+  }
+  line["written"] = written;
+  printJsonLine(line.dump());
+}
+
+}  // namespace
+
+int runSeed(const std::vector<std::string>& args) {
+  const CommandLine cl(args,
+                       {"--spacing", "--width", "--height", "--threshold", "--edge-strength",
+                        "--scale", "--left", "--top", "--cohesion", "--fill", "-o"},
+                       {"--invert", "--edges"});
+  const std::string in = cl.onlyPositional("picture IMAGE");
+  SeedOptions options = seedOptions(cl);
   const std::optional<std::string> out = cl.value("-o");
   const Cohesion cohesion = cohesionOption(cl);
 
@@ -87,25 +118,7 @@ int runSeed(const std::vector<std::string>& args) {
   appendWater(painting.water, seedWater(seed));
   if (out) saveOrThrow(*out, document);
 
-  std::size_t rings = 0;
-  for (const SeedLine& line : seed.lines) rings += line.closed ? 1 : 0;
-  nlohmann::ordered_json line = {
-      {"particles", painting.water.size()},
-      {"lines", seed.lines.size()},
-      {"rings", rings},
-      {"regions", countRegions(painting.water)},
-      {"canvas", {{"width", painting.canvas.width}, {"height", painting.canvas.height}}},
-      {"image", {{"width", image.width}, {"height", image.height}}},
-      {"scale", seed.scale},
-      {"mode", options.mode == SeedMode::Edges ? "edges" : "outline"}};
-  if (options.mode == SeedMode::Outline) {
-    line["threshold"] = seed.threshold;
-    line["lines_are"] = seed.lightLines ? "light" : "dark";
-    line["light_evened"] = seed.lightEvened;
-    line["fill"] = seedFillName(options.fill);
-  }
-  line["written"] = out.has_value();
-  printJsonLine(line.dump());
+  printSeeded(painting, image, options, seed, out.has_value());
   return 0;
 }
 

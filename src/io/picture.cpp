@@ -93,24 +93,49 @@ constexpr int kMaxJpegScans = 100;
 // declares more than 256 codes (2.28 refuses it); and it decodes a scan with whatever its
 // memory held where the scan's Huffman or quantization tables were never defined, so that
 // the same file may decode one time and not the next. The scans are counted too. On a
-// problem, returns false with one sentence in `error`; what stb_image refuses anyway (a
-// malformed segment, a scan before the frame) is left to it.
-bool jpegIsSafe(std::string_view b, std::string& error) {
-  const std::size_t n = b.size();
-  auto byte = [&](std::size_t i) -> unsigned {  // zero past the end, as stb_image reads
-    return i < n ? static_cast<unsigned char>(b[i]) : 0u;
-  };
-  std::array<bool, 4> quantization{}, dc{}, ac{};  // the tables defined so far
+// problem, jpegIsSafe returns false with one sentence in `error`; what stb_image refuses
+// anyway (a malformed segment, a scan before the frame) is left to it.
+class JpegMarkers {
+ public:
+  JpegMarkers(std::string_view b, std::string& error) : b_(b), error_(error) {}
+  bool safe();
+
+ private:
+  // What reading one segment found: go on to the next, stop and leave the file to
+  // stb_image (a malformed segment it refuses anyway), or refuse it (why in error_).
+  enum class Found { Next, LeaveToStb, Refused };
   struct Component {
     unsigned id, table;
     std::uint64_t laid = 0;  // progressive: the coefficients a first scan has laid, by bit
   };
-  std::vector<Component> frame;
-  bool progressive = false;
+
+  unsigned byte(std::size_t i) const {  // zero past the end, as stb_image reads
+    return i < b_.size() ? static_cast<unsigned char>(b_[i]) : 0u;
+  }
+  Found refuse(std::string why) {
+    error_ = std::move(why);
+    return Found::Refused;
+  }
+  Found segment(unsigned marker, std::size_t at, std::size_t length);
+  Found quantizationTables(std::size_t at, std::size_t length);
+  Found huffmanTables(std::size_t at, std::size_t length);
+  void frameHeader(unsigned marker, std::size_t at);
+  Found scan(std::size_t at);
+  Found scanComponent(std::size_t at, unsigned first, unsigned last, unsigned high);
+
+  std::string_view b_;
+  std::string& error_;
+  std::array<bool, 4> quantization_{}, dc_{}, ac_{};  // the tables defined so far
+  std::vector<Component> frame_;
+  bool progressive_ = false;
+  int scans_ = 0;
+};
+
+bool JpegMarkers::safe() {
+  const std::size_t n = b_.size();
   std::size_t i = 0;
   while (byte(i) == 0xFF) ++i;
   ++i;  // the start of image
-  int scans = 0;
   while (i < n) {
     if (byte(i) != 0xFF) {  // junk, or entropy-coded data
       ++i;
@@ -122,79 +147,105 @@ bool jpegIsSafe(std::string_view b, std::string& error) {
     // No segment: a stuffed zero in the coded data, a restart, TEM, start of image.
     if (marker == 0x00 || (marker >= 0xD0 && marker <= 0xD8) || marker == 0x01) continue;
     if (i + 2 > n) break;
-    const std::size_t length = bigEndian(b, i, 2), at = i + 2;
+    const std::size_t length = bigEndian(b_, i, 2), at = i + 2;
     i += length;
-    if (marker == 0xDB) {  // quantization tables: precision and slot, 64 values
-      for (std::size_t t = at; t < at + length - 2;) {
-        const unsigned q = byte(t);
-        if (q >> 4 > 1 || (q & 15) > 3) return true;
-        quantization[q & 15] = true;
-        t += (q >> 4) ? 129 : 65;
-      }
-    } else if (marker == 0xC4) {  // Huffman tables: class and slot, 16 counts, the values
-      for (std::size_t t = at; t < at + length - 2;) {
-        const unsigned q = byte(t);
-        if (q >> 4 > 1 || (q & 15) > 3) return true;
-        unsigned codes = 0;
-        for (std::size_t k = 1; k <= 16; ++k) codes += byte(t + k);
-        if (codes > 256) {
-          error = "the JPEG image is damaged: a Huffman table has more than 256 codes";
-          return false;
-        }
-        ((q >> 4) ? ac : dc)[q & 15] = true;
-        t += 17 + codes;
-      }
-    } else if (marker >= 0xC0 && marker <= 0xC2) {  // the frame: its components
-      progressive = marker == 0xC2;
-      frame.clear();
-      for (std::size_t k = 0; k < byte(at + 5); ++k)
-        frame.push_back({byte(at + 6 + 3 * k), byte(at + 8 + 3 * k), 0});
-    } else if (marker == 0xDA) {  // a scan: its components and the tables each uses
-      if (++scans > kMaxJpegScans) {
-        error = "the JPEG image has more than " + std::to_string(kMaxJpegScans) +
-                " scans, which no encoder writes";
-        return false;
-      }
-      const std::size_t count = byte(at);
-      const unsigned first = byte(at + 1 + 2 * count), last = byte(at + 2 + 2 * count);
-      const unsigned high = byte(at + 3 + 2 * count) >> 4;
-      // A progressive scan holds the DC coefficients alone (0 to 0) or one component's AC
-      // coefficients (a range within 1 to 63), and refines (a high bit not 0) only what an
-      // earlier scan of that component laid: stb_image 2.27 refines whatever its memory held
-      // there, so that the picture decodes one time and not the next.
-      if (progressive &&
-          ((first == 0 && last != 0) || (first > 0 && (count != 1 || last < first || last > 63)))) {
-        error = "the JPEG image is damaged: a progressive scan's coefficients are out of order";
-        return false;
-      }
-      for (std::size_t k = 0; k < count; ++k) {
-        const unsigned id = byte(at + 1 + 2 * k), tables = byte(at + 2 + 2 * k);
-        const auto c = std::find_if(frame.begin(), frame.end(),
-                                    [id](const Component& f) { return f.id == id; });
-        if (c == frame.end() || c->table > 3 || tables >> 4 > 3 || (tables & 15) > 3) return true;
-        // A progressive scan of DC coefficients reads the DC table (a refinement none), one
-        // of AC coefficients the AC table; any other scan both.
-        const bool usesDc = !progressive || (first == 0 && high == 0);
-        const bool usesAc = !progressive || first > 0;
-        if (!quantization[c->table] || (usesDc && !dc[tables >> 4]) ||
-            (usesAc && !ac[tables & 15])) {
-          error = "the JPEG image is damaged: a scan uses a table that was never defined";
-          return false;
-        }
-        if (progressive) {
-          std::uint64_t& laid = c->laid;  // the coefficients a first scan has laid
-          const std::uint64_t range = ((~std::uint64_t{0}) >> (63 - last)) >> first << first;
-          if (high == 0) {
-            laid |= range;
-          } else if ((laid & range) != range) {
-            error = "the JPEG image is damaged: a scan refines coefficients never laid";
-            return false;
-          }
-        }
-      }
-    }
+    const Found found = segment(marker, at, length);
+    if (found != Found::Next) return found == Found::LeaveToStb;
   }
   return true;
+}
+
+JpegMarkers::Found JpegMarkers::segment(unsigned marker, std::size_t at, std::size_t length) {
+  if (marker == 0xDB) return quantizationTables(at, length);
+  if (marker == 0xC4) return huffmanTables(at, length);
+  if (marker >= 0xC0 && marker <= 0xC2) frameHeader(marker, at);
+  if (marker == 0xDA) return scan(at);
+  return Found::Next;
+}
+
+// Each table: its precision and slot, then 64 values.
+JpegMarkers::Found JpegMarkers::quantizationTables(std::size_t at, std::size_t length) {
+  for (std::size_t t = at; t < at + length - 2;) {
+    const unsigned q = byte(t);
+    if (q >> 4 > 1 || (q & 15) > 3) return Found::LeaveToStb;
+    quantization_[q & 15] = true;
+    t += (q >> 4) ? 129 : 65;
+  }
+  return Found::Next;
+}
+
+// Each table: its class and slot, 16 counts, then the values.
+JpegMarkers::Found JpegMarkers::huffmanTables(std::size_t at, std::size_t length) {
+  for (std::size_t t = at; t < at + length - 2;) {
+    const unsigned q = byte(t);
+    if (q >> 4 > 1 || (q & 15) > 3) return Found::LeaveToStb;
+    unsigned codes = 0;
+    for (std::size_t k = 1; k <= 16; ++k) codes += byte(t + k);
+    if (codes > 256)
+      return refuse("the JPEG image is damaged: a Huffman table has more than 256 codes");
+    ((q >> 4) ? ac_ : dc_)[q & 15] = true;
+    t += 17 + codes;
+  }
+  return Found::Next;
+}
+
+// The frame: whether it is progressive, and its components.
+void JpegMarkers::frameHeader(unsigned marker, std::size_t at) {
+  progressive_ = marker == 0xC2;
+  frame_.clear();
+  for (std::size_t k = 0; k < byte(at + 5); ++k)
+    frame_.push_back({byte(at + 6 + 3 * k), byte(at + 8 + 3 * k), 0});
+}
+
+// A scan: its components, the tables each uses, and which coefficients it holds.
+JpegMarkers::Found JpegMarkers::scan(std::size_t at) {
+  if (++scans_ > kMaxJpegScans)
+    return refuse("the JPEG image has more than " + std::to_string(kMaxJpegScans) +
+                  " scans, which no encoder writes");
+  const std::size_t count = byte(at);
+  const unsigned first = byte(at + 1 + 2 * count), last = byte(at + 2 + 2 * count);
+  const unsigned high = byte(at + 3 + 2 * count) >> 4;
+  // A progressive scan holds the DC coefficients alone (0 to 0) or one component's AC
+  // coefficients (a range within 1 to 63), and refines (a high bit not 0) only what an
+  // earlier scan of that component laid: stb_image 2.27 refines whatever its memory held
+  // there, so that the picture decodes one time and not the next.
+  if (progressive_ &&
+      ((first == 0 && last != 0) || (first > 0 && (count != 1 || last < first || last > 63))))
+    return refuse("the JPEG image is damaged: a progressive scan's coefficients are out of order");
+  for (std::size_t k = 0; k < count; ++k) {
+    const Found found = scanComponent(at + 1 + 2 * k, first, last, high);
+    if (found != Found::Next) return found;
+  }
+  return Found::Next;
+}
+
+// One of a scan's components (its id and tables at `at`), coefficients first to last.
+JpegMarkers::Found JpegMarkers::scanComponent(std::size_t at, unsigned first, unsigned last,
+                                              unsigned high) {
+  const unsigned id = byte(at), tables = byte(at + 1);
+  const auto c =
+      std::find_if(frame_.begin(), frame_.end(), [id](const Component& f) { return f.id == id; });
+  if (c == frame_.end() || c->table > 3 || tables >> 4 > 3 || (tables & 15) > 3)
+    return Found::LeaveToStb;
+  // A progressive scan of DC coefficients reads the DC table (a refinement none), one of AC
+  // coefficients the AC table; any other scan both.
+  const bool usesDc = !progressive_ || (first == 0 && high == 0);
+  const bool usesAc = !progressive_ || first > 0;
+  if (!quantization_[c->table] || (usesDc && !dc_[tables >> 4]) || (usesAc && !ac_[tables & 15]))
+    return refuse("the JPEG image is damaged: a scan uses a table that was never defined");
+  if (progressive_) {
+    std::uint64_t& laid = c->laid;  // the coefficients a first scan has laid
+    const std::uint64_t range = ((~std::uint64_t{0}) >> (63 - last)) >> first << first;
+    if (high == 0)
+      laid |= range;
+    else if ((laid & range) != range)
+      return refuse("the JPEG image is damaged: a scan refines coefficients never laid");
+  }
+  return Found::Next;
+}
+
+bool jpegIsSafe(std::string_view b, std::string& error) {
+  return JpegMarkers(b, error).safe();
 }
 
 // A binary PGM or PPM's header, read as stb_image 2.27 reads it (whitespace and comments,

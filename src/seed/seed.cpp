@@ -789,8 +789,12 @@ std::string validate(const SeedOptions& o) {
   return "";
 }
 
-bool seedFromImage(const GreyImage& image, const SeedOptions& options, SeedResult& out,
-                   std::string& error) {
+namespace {
+
+// The picture's scale and offset on the canvas, in `result`, and the spacing in picture
+// pixels; false with the reason in `error` for options or a picture that cannot be seeded.
+bool scaleOnCanvas(const GreyImage& image, const SeedOptions& options, SeedResult& result,
+                   double& spacing, std::string& error) {
   if (const std::string why = validate(options); !why.empty()) {
     error = why;
     return false;
@@ -801,7 +805,6 @@ bool seedFromImage(const GreyImage& image, const SeedOptions& options, SeedResul
     error = "the picture has no pixels";
     return false;
   }
-  SeedResult result;
   if (options.placement.fit) {
     const PicturePlacement fitted = fitPicture(options.canvas, image.width, image.height);
     result.scale = fitted.scale;
@@ -810,42 +813,42 @@ bool seedFromImage(const GreyImage& image, const SeedOptions& options, SeedResul
     result.scale = options.placement.scale;
     result.offset = options.placement.offset;
   }
-  const double spacing = options.spacing / result.scale;  // in picture pixels
+  spacing = options.spacing / result.scale;  // in picture pixels
   if (spacing < 1.0) {
     error = "the spacing is less than one pixel of the picture at this scale; make it at least " +
             std::to_string(result.scale);
     return false;
   }
+  return true;
+}
 
-  seed::Mask mask;
-  if (options.mode == SeedMode::Outline) {
-    if (!outlineMask(image, options, mask, result, error)) return false;
-  } else {
-    edgeMask(image, options, spacing, mask);
-  }
+// The centre lines of a mask's strokes, longest first, none shorter than minLength (pixels).
+struct TracedLines {
+  std::vector<seed::PixelLine> lines;
+  seed::Mask drawn;  // for an outline drawing, the lines as drawn: particles centre across them
+  double lineWidth = 1.0;
+};
+
+TracedLines traceLines(seed::Mask& mask, const SeedOptions& options, double spacing,
+                       double minLength) {
+  TracedLines traced;
   const bool outline = options.mode == SeedMode::Outline;
   if (outline) hollowFilledAreas(mask, options.fill, spacing);
   const std::size_t area = countLine(mask);
-  seed::Mask drawnLines;
-  if (outline) drawnLines = mask;  // what particles are centred across: the outlines too
+  if (outline) traced.drawn = mask;  // what particles are centred across: the outlines too
   seed::thinToCentreLines(mask);
   const std::size_t centre = countLine(mask);
   // Line width from area = length x width; thinning leaves spurs about that long at the
   // corners of thick strokes.
-  const double lineWidth =
-      centre > 0 ? static_cast<double>(area) / static_cast<double>(centre) : 1.0;
+  traced.lineWidth = centre > 0 ? static_cast<double>(area) / static_cast<double>(centre) : 1.0;
   std::vector<float> reach;
-  if (outline) reach = reachToPaper(drawnLines);
+  if (outline) reach = reachToPaper(traced.drawn);
   std::vector<seed::PixelLine> lines =
-      seed::traceCentreLines(mask, lineWidth + 2.0, outline ? &reach : nullptr);
+      seed::traceCentreLines(mask, traced.lineWidth + 2.0, outline ? &reach : nullptr);
 
-  const double minLength = (options.minLineLength >= 0
-                                ? options.minLineLength
-                                : options.spacing * (options.mode == SeedMode::Edges ? 3.0 : 1.0)) /
-                           result.scale;
   std::vector<std::pair<double, std::size_t>> byLength;
   for (std::size_t i = 0; i < lines.size(); ++i) {
-    if (outline) extendFreeEnds(lines[i], drawnLines, reach, lineWidth);
+    if (outline) extendFreeEnds(lines[i], traced.drawn, reach, traced.lineWidth);
     smooth(lines[i].points, lines[i].closed);
     std::vector<double> s = arcLengths(lines[i].points);
     double length = s.back();
@@ -854,20 +857,30 @@ bool seedFromImage(const GreyImage& image, const SeedOptions& options, SeedResul
     if (length >= minLength) byLength.push_back({-length, i});
   }
   std::sort(byLength.begin(), byLength.end());
-  std::vector<seed::PixelLine> kept;
-  for (const auto& [negLength, i] : byLength) kept.push_back(std::move(lines[i]));
+  for (const auto& [negLength, i] : byLength) traced.lines.push_back(std::move(lines[i]));
+  return traced;
+}
 
+// Particles a spacing apart along the lines (pixels), centred across an outline's strokes
+// with dots for its specks, and none nearer than half a spacing to another.
+std::vector<Placed> placeOnLines(TracedLines& traced, const GreyImage& image, bool outline,
+                                 double spacing) {
   // Half a spacing plus a pixel for the line's own raggedness: pieces cut at a junction
   // start about a spacing from the particles of the line they meet.
   const double keepOut = 0.5 * spacing + 1.0;
-  std::vector<Placed> along = placeAlongLines(kept, image.width, image.height, spacing, keepOut);
+  std::vector<Placed> along =
+      placeAlongLines(traced.lines, image.width, image.height, spacing, keepOut);
   if (outline) {
-    for (Placed& p : along) centreAcross(p.particles, p.closed, drawnLines, lineWidth);
-    addDots(along, drawnLines, spacing, keepOut);
+    for (Placed& p : along) centreAcross(p.particles, p.closed, traced.drawn, traced.lineWidth);
+    addDots(along, traced.drawn, spacing, keepOut);
   }
-  const std::vector<Placed> placed =
-      enforceMinDistance(along, image.width, image.height, 0.5 * spacing);
+  return enforceMinDistance(along, image.width, image.height, 0.5 * spacing);
+}
 
+// The placed particles on the canvas, as result.lines; false with the reason in `error`
+// for none, or more than a painting holds.
+bool keepPlaced(const std::vector<Placed>& placed, double minLength, SeedResult& result,
+                std::string& error) {
   std::size_t total = 0;
   for (const Placed& p : placed) total += p.particles.size();
   if (total == 0) {
@@ -887,6 +900,29 @@ bool seedFromImage(const GreyImage& image, const SeedOptions& options, SeedResul
     for (const Vec2& q : p.particles) line.particles.push_back(result.offset + result.scale * q);
     result.lines.push_back(std::move(line));
   }
+  return true;
+}
+
+}  // namespace
+
+bool seedFromImage(const GreyImage& image, const SeedOptions& options, SeedResult& out,
+                   std::string& error) {
+  SeedResult result;
+  double spacing = 0;  // in picture pixels
+  if (!scaleOnCanvas(image, options, result, spacing, error)) return false;
+  seed::Mask mask;
+  const bool outline = options.mode == SeedMode::Outline;
+  if (outline) {
+    if (!outlineMask(image, options, mask, result, error)) return false;
+  } else {
+    edgeMask(image, options, spacing, mask);
+  }
+  const double minLength = (options.minLineLength >= 0 ? options.minLineLength
+                                                       : options.spacing * (outline ? 1.0 : 3.0)) /
+                           result.scale;
+  TracedLines traced = traceLines(mask, options, spacing, minLength);
+  if (!keepPlaced(placeOnLines(traced, image, outline, spacing), minLength, result, error))
+    return false;
   out = std::move(result);
   return true;
 }
