@@ -19,9 +19,9 @@
 #include "render/water_renderer.h"
 #include "replay/replay.h"
 #include "replay/time_lapse.h"
-#include "sim/fast_stepper.h"
 #include "sim/history.h"
 #include "sim/ink.h"
+#include "sim/internal/fast_stepper.h"
 #include "support/scenes.h"
 
 #include <benchmark/benchmark.h>

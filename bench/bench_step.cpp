@@ -1,7 +1,7 @@
 // Milliseconds per step of each stepper on the scenes of src/sim/scenes.h, averaged over
 // the first steps from a fresh scene (each iteration starts again from it), and the fast
 // stepper's memory. Run: build/release/bench/waterpaint_bench (see README.md, "Benchmarks").
-#include "sim/fast_stepper.h"
+#include "sim/internal/fast_stepper.h"
 #include "sim/stepper.h"
 #include "support/scenes.h"
 

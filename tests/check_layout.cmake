@@ -16,7 +16,10 @@
 #    JSON, OpenCV or FFmpeg in the simulation or in the definitions every layer shares,
 #    in angle brackets or in quotes (a quoted include there must be one of our headers).
 # 3. a header in a library's internal/ folder (src/io/internal/: waterpaint_io's JSON
-#    helpers) is included from outside that library.
+#    helpers; src/sim/internal/: the two steppers, their union-find, springs and team of
+#    threads) is included from another library. The tests and benchmarks may: they test
+#    and time the steppers themselves. The other libraries reach the steppers through
+#    sim/stepper.h.
 # 4. any file of src/, tests/ or bench/ includes a path with `..` in it: a header is named
 #    from a folder on the include path, so the rules above see what it is.
 # An include is any line `#include` with or without spaces around the `#` and before the
@@ -94,7 +97,7 @@ foreach(header IN LISTS internals)
   get_filename_component(name ${header} NAME)
   string(REGEX REPLACE "/internal/.*" "" owner ${header})  # src/io
   foreach(source IN LISTS sources)
-    if(source MATCHES "^${owner}/")
+    if(source MATCHES "^(${owner}|tests|bench)/")
       continue()
     endif()
     file(STRINGS ${ROOT}/${source} hits REGEX "${include_line}([a-z_/]*/)?${name}[>\"]")

@@ -41,4 +41,6 @@ try_tree(internal src/render/b.cpp "#include \"io/internal/hidden.h\"\n" "intern
 try_tree(internal_spaced src/render/b.cpp "# include   <io/internal/hidden.h>\n"
          "internal to src/io")
 try_tree(no_layer src/widgets/b.cpp "\n" "src/widgets/ is in no layer")
-message(STATUS "Layout: the check refused each of 9 trees that break a rule, and passed the one that keeps them")
+# A test may include a library's internals (it tests them).
+try_tree(internal_in_tests tests/b.cpp "#include \"io/internal/hidden.h\"\n" "")
+message(STATUS "Layout: the check refused each of 9 trees that break a rule, and passed the two that keep them")

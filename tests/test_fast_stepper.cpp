@@ -1,10 +1,10 @@
 // The fast stepper against the reference, bit for bit: every coordinate of every particle
 // and every region label (both label canonically), after every step, brushes included,
 // under both readings of S8 (every test of FastStepperMatches runs once for each).
-#include "sim/fast_stepper.h"
+#include "sim/internal/fast_stepper.h"
 
-#include "sim/reference_stepper.h"
-#include "sim/spring.h"
+#include "sim/internal/reference_stepper.h"
+#include "sim/internal/spring.h"
 #include "sim/stepper.h"
 #include "support/scenes.h"
 #include "test_brushes.h"

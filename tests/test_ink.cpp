@@ -5,8 +5,8 @@
 
 #include "model/ink.h"
 #include "sim/brush.h"
-#include "sim/fast_stepper.h"
-#include "sim/reference_stepper.h"
+#include "sim/internal/fast_stepper.h"
+#include "sim/internal/reference_stepper.h"
 #include "support/scenes.h"
 #include "test_util.h"
 

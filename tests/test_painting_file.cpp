@@ -2,7 +2,7 @@
 
 #include "io/atomic_file.h"
 #include "io/brush_script.h"
-#include "sim/reference_stepper.h"
+#include "sim/internal/reference_stepper.h"
 #include "sim/stepper.h"
 #include "test_util.h"
 

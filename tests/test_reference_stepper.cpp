@@ -1,7 +1,7 @@
 // The reference stepper, one method step at a time, against numbers worked out by hand
 // with the default parameters: d1 = 12, d2 = 6, L1 = 5, L2 = 3, α = k·Δt² = 0.1, and S8
 // within d2 (the default cohesion) or at any distance (kUnbounded).
-#include "sim/reference_stepper.h"
+#include "sim/internal/reference_stepper.h"
 
 #include "test_util.h"
 

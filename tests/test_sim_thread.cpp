@@ -5,7 +5,7 @@
 #include "replay/replay.h"
 #include "sim/brush.h"
 #include "sim/ink.h"
-#include "sim/reference_stepper.h"
+#include "sim/internal/reference_stepper.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>

@@ -2,8 +2,8 @@
 // on the stepper tests' scenes, on paintings laid stroke by stroke, with inks, drying and
 // the card tilted, and where many small regions merge across the cuts between the
 // threads' strips. scripts/test runs these under ThreadSanitizer too.
-#include "sim/fast_stepper.h"
-#include "sim/reference_stepper.h"
+#include "sim/internal/fast_stepper.h"
+#include "sim/internal/reference_stepper.h"
 #include "sim/stepper.h"
 #include "support/scenes.h"
 #include "test_brushes.h"

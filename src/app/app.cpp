@@ -10,7 +10,6 @@
 #include "render/render_image.h"
 #include "replay/reflow.h"
 #include "sim/stepper.h"
-#include "sim/worker_pool.h"
 
 #include <backends/imgui_impl_sdl.h>
 

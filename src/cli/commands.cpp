@@ -3,10 +3,8 @@
 #include "io/brush_script.h"
 #include "io/painting_file.h"
 #include "model/limits.h"
-#include "sim/fast_stepper.h"
 #include "sim/history.h"
 #include "sim/stepper.h"
-#include "sim/worker_pool.h"
 
 #include <nlohmann/json.hpp>
 

@@ -22,7 +22,6 @@ add_library(waterpaint_io
   painting_file.cpp
   symmetry_json.cpp
 )
-target_include_directories(waterpaint_io PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/internal)
 target_link_libraries(waterpaint_io PUBLIC waterpaint_model waterpaint_files
   PRIVATE nlohmann_json::nlohmann_json)
 waterpaint_warnings(waterpaint_io)

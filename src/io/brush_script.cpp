@@ -1,9 +1,9 @@
 #include "io/brush_script.h"
 
 #include "io/atomic_file.h"
-#include "json_fields.h"
+#include "io/internal/json_fields.h"
+#include "io/internal/symmetry_json.h"
 #include "model/ink.h"
-#include "symmetry_json.h"
 
 #include <algorithm>
 #include <cmath>

@@ -13,9 +13,9 @@
 // One event a line. Brushes come in groups of one mode and radius, their centres as x, y
 // pairs, so that a long evening of painting stays a few MB. Runs of steps without a brush
 // are one event. docs/file-format.md documents every field.
+#include "io/internal/json_fields.h"
+#include "io/internal/painting_file_json.h"
 #include "io/painting_file.h"
-#include "json_fields.h"
-#include "painting_file_json.h"
 
 #include <cmath>
 #include <limits>

@@ -1,13 +1,13 @@
 #include "io/painting_file.h"
 
-#include "base64.h"
 #include "io/atomic_file.h"
-#include "json_fields.h"
+#include "io/internal/base64.h"
+#include "io/internal/json_fields.h"
+#include "io/internal/painting_file_json.h"
+#include "io/internal/symmetry_json.h"
 #include "model/limits.h"
-#include "painting_file_json.h"
-#include "sim/fast_stepper.h"
+#include "sim/stepper.h"
 #include "sim/tilt.h"
-#include "symmetry_json.h"
 
 #include <algorithm>
 #include <array>

@@ -1,9 +1,9 @@
 #include "io/recovery.h"
 
 #include "io/atomic_file.h"
+#include "io/internal/json_fields.h"
+#include "io/internal/painting_file_json.h"
 #include "io/painting_file.h"
-#include "json_fields.h"
-#include "painting_file_json.h"
 
 #include <unistd.h>
 #include <algorithm>

@@ -1,4 +1,4 @@
-#include "symmetry_json.h"
+#include "io/internal/symmetry_json.h"
 
 #include "model/limits.h"
 

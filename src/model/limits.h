@@ -24,7 +24,7 @@ inline constexpr int kMaxCanvasSide = 16384;
 // particles, brush samples and their radius, the underlay's and the view's position.
 // Far beyond any canvas (kMaxCanvasSide), it refuses nonsense such as 1e300, whose
 // differences and squares would overflow; and it keeps what a file holds well inside the
-// fast stepper's guard (kMaxFastPathCoordinate, sim/fast_stepper.h), which is a different
+// fast stepper's guard (kMaxFastPathCoordinate, sim/stepper.h), which is a different
 // thing: above that guard the fast stepper hands the step to the reference, so that its
 // grid arithmetic never meets huge numbers. The guard is a thousand times wider, so water
 // read from a file, and where a step can move it, always takes the fast path (the file

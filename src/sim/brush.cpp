@@ -1,6 +1,6 @@
 #include "sim/brush.h"
 
-#include "sim/spring.h"
+#include "sim/internal/spring.h"
 
 #include <algorithm>
 #include <cmath>

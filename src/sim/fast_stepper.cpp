@@ -1,12 +1,12 @@
-#include "sim/fast_stepper.h"
+#include "sim/internal/fast_stepper.h"
 
 #include "sim/counting_sort.h"
-#include "sim/disjoint_sets.h"
 #include "sim/ink.h"
-#include "sim/reference_stepper.h"
-#include "sim/spring.h"
+#include "sim/internal/disjoint_sets.h"
+#include "sim/internal/reference_stepper.h"
+#include "sim/internal/spring.h"
 
-#include "sim/worker_pool.h"
+#include "sim/internal/worker_pool.h"
 
 #include <algorithm>
 #include <cassert>

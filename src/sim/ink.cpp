@@ -1,8 +1,8 @@
 #include "sim/ink.h"
 
 #include "sim/counting_sort.h"
-#include "sim/disjoint_sets.h"
-#include "sim/spring.h"
+#include "sim/internal/disjoint_sets.h"
+#include "sim/internal/spring.h"
 
 #include <algorithm>
 #include <array>

@@ -1,8 +1,8 @@
-#include "sim/reference_stepper.h"
+#include "sim/internal/reference_stepper.h"
 
-#include "sim/disjoint_sets.h"
 #include "sim/ink.h"
-#include "sim/spring.h"
+#include "sim/internal/disjoint_sets.h"
+#include "sim/internal/spring.h"
 #include "sim/tilt.h"
 
 #include <cstddef>

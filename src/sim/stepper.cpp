@@ -1,7 +1,7 @@
 #include "sim/stepper.h"
 
-#include "sim/fast_stepper.h"
-#include "sim/reference_stepper.h"
+#include "sim/internal/fast_stepper.h"
+#include "sim/internal/reference_stepper.h"
 
 namespace wp {
 namespace {

@@ -1,4 +1,5 @@
-#include "sim/worker_pool.h"
+#include "sim/internal/worker_pool.h"
+#include "sim/stepper.h"
 
 namespace wp {
 

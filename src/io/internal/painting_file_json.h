@@ -4,7 +4,7 @@
 // to waterpaint_io, whose nlohmann-json is private: other code includes painting_file.h.
 #pragma once
 
-#include "json_fields.h"
+#include "io/internal/json_fields.h"
 #include "model/document.h"
 
 #include <cstdint>

@@ -5,7 +5,7 @@
 // Internal to waterpaint_io.
 #pragma once
 
-#include "json_fields.h"
+#include "io/internal/json_fields.h"
 #include "sim/brush.h"
 
 #include <string>

@@ -38,8 +38,4 @@ class WorkerPool {
   bool stop_ = false;
 };
 
-// The threads a stepper uses when asked for "auto": every core the machine reports (1 when
-// it reports none).
-unsigned hardwareThreads();
-
 }  // namespace wp

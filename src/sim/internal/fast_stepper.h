@@ -7,8 +7,8 @@
 #pragma once
 
 #include "sim/brush.h"
-#include "sim/disjoint_sets.h"
 #include "sim/ink.h"
+#include "sim/internal/disjoint_sets.h"
 #include "sim/params.h"
 #include "sim/particles.h"
 #include "sim/stepper.h"
@@ -24,18 +24,7 @@
 
 namespace wp {
 
-// Water with a coordinate beyond this (or not finite) is stepped by the reference itself,
-// so that `fast` is exact for every input: the sweep grid's arithmetic assumes finite,
-// moderate coordinates. Not a limit of paintings: files hold coordinates within
-// kMaxCanvasCoordinate (model/limits.h, 1e9), a thousand times less, so in practice the
-// fast path is always taken. Within one step positions stay finite: a spring moves each
-// end by at most half the distance towards the other, or by at most L/2 apart.
-inline constexpr double kMaxFastPathCoordinate = 1e12;
-
 class WorkerPool;
-
-// The most threads a fast stepper divides its phase 1 between.
-inline constexpr unsigned kMaxThreads = 32;
 
 // How many threads phase 1 may use, and from what size a step is worth dividing: fewer
 // particles than this a thread and the step runs on fewer threads (on one below twice it).
