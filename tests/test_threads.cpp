@@ -22,7 +22,8 @@ using test::Script;
 // Divides every step, however small (the tests' scenes are small), between as many
 // threads as asked, whatever the cores.
 Threading dividing(unsigned threads) {
-  return Threading{.threads = threads, .minParticlesPerThread = 0, .beyondCores = true};
+  return Threading{
+      .threads = threads, .minParticlesPerThread = 0, .beyondCores = true, .anyWidth = true};
 }
 
 constexpr unsigned kThreadCounts[] = {1, 2, 3, 8};

@@ -187,6 +187,7 @@ struct FastStepper::Lane {
   std::vector<SpanningEvent> log;    // its tests and joins of two spanning regions
   // Its first sweep not yet done among `waits` (kNone: none left), for the other lanes.
   alignas(64) std::atomic<std::uint32_t> nextWait{0};
+  std::size_t passed = 0;  // of its waits, those done (read by its own thread only)
 
   std::atomic<unsigned> sleepers{0};  // lanes asleep on nextWait
 
@@ -202,6 +203,35 @@ struct FastStepper::Lane {
     sleepers.fetch_add(1);
     nextWait.wait(seen);
     sleepers.fetch_sub(1);
+  }
+
+  // Ready for a step as lane t: its sweeps and those that may wait, from each particle's
+  // lane (laneOf, with kMayWait), and its view of the regions, of which those marked in
+  // `spanning` span lanes; its first sweep that may wait published.
+  void prepare(unsigned t, std::span<const std::uint8_t> laneOf,
+               std::span<const std::uint8_t> spanning) {
+    sweeps.clear();
+    waits.clear();
+    for (std::uint32_t i = 0; i < laneOf.size(); ++i) {
+      if ((laneOf[i] & ~kMayWait) != t) continue;
+      sweeps.push_back(i);
+      if (laneOf[i] & kMayWait) waits.push_back(i);
+    }
+    const auto regions = static_cast<std::uint32_t>(spanning.size());
+    view.reset(regions);
+    span.resize(regions);
+    for (std::uint32_t r = 0; r < regions; ++r) span[r] = spanning[r] ? r : kNone;
+    joins.clear();
+    log.clear();
+    passed = 0;
+    publish(waits.empty() ? kNone : waits[0]);
+  }
+  // Whether the sweep of i is the next that may wait.
+  bool mayWait(std::uint32_t i) const { return passed < waits.size() && waits[passed] == i; }
+  // That sweep is done: the other lanes may go on to the next.
+  void passWait() {
+    ++passed;
+    publish(passed < waits.size() ? waits[passed] : kNone);
   }
 
   std::size_t capacityBytes() const {
@@ -290,6 +320,17 @@ struct FastStepper::GridPart {
   double lo = -std::numeric_limits<double>::infinity();
   double hi = std::numeric_limits<double>::infinity();
   std::uint32_t cell(const Vec2& p) const { return cellBase + shape.cell(p.x(), p.y()); }
+};
+
+// One division of phase 1: the axis the water is cut across, the lanes, and the distances
+// the schedule is drawn with (all from drift, the farthest a node may move in the step).
+struct FastStepper::Division {
+  GridShape whole;  // the grid over all of the water, which the strips' and zones' divide
+  int axis = 0;
+  unsigned lanes = 0;
+  double drift = 0;
+  double half = 0;  // w: a zone's half-width around a cut
+  double band = 0;  // a sweep that starts this close to a cut may wait for the order
 };
 
 // Defined here, where GridPart is complete (gridParts_ is a vector of them).
@@ -734,22 +775,58 @@ unsigned FastStepper::lanesFor(std::size_t n) const {
 bool FastStepper::dividedPairPhase(Particles& water, const Params& params) {
   const std::size_t n = water.size();
   const PairConstants c(params, kLocalSlackOfD1);
-  const double drift = driftOfD1_ * c.d1;
-  const double half = c.reach + 3 * drift;         // w: a zone's half-width
-  const double band = half + 2 * drift + c.reach;  // a sweep that starts this close may wait
+  Division d;
+  d.drift = driftOfD1_ * c.d1;
+  d.half = c.reach + 3 * d.drift;           // w: a zone's half-width
+  d.band = d.half + 2 * d.drift + c.reach;  // a sweep that starts this close may wait
   auto position = [&](std::size_t i) -> const Vec2& { return water.position[i]; };
-  const GridShape whole = shapeGrid(n, position, kCellOfReach * c.reach,
-                                    std::max(2.0 * static_cast<double>(n), 1024.0));
-  const int axis = whole.w >= whole.h ? 0 : 1;
+  d.whole = shapeGrid(n, position, kCellOfReach * c.reach,
+                      std::max(2.0 * static_cast<double>(n), 1024.0));
+  d.axis = d.whole.w >= d.whole.h ? 0 : 1;
+  d.lanes = cutStrips(water, d);
+  if (d.lanes < 2) return false;
+  shapeGridParts(d);
+  const std::uint32_t regions = assignLanes(water, d);
 
-  // The cuts: quantiles of the coordinate along the axis. Dividing is worth it only where
-  // each strip is wider than the two bands beside it.
+  SweepGrid sweep(*this, water, regions, d.axis);
+  spanningSets_.reset(regions);
+  while (lanes_.size() < d.lanes) lanes_.push_back(std::make_unique<Lane>());
+  for (unsigned l = 0; l < d.lanes; ++l) lanes_[l]->nextWait.store(0, std::memory_order_relaxed);
+  failed_.store(false, std::memory_order_relaxed);
+  pool_->run([&](unsigned member) {
+    if (member < d.lanes) sweepLane(sweep, member, params);
+  });
+  ++divisions_.divided;
+  if (failed_.load(std::memory_order_relaxed)) {
+    ++divisions_.redone;
+    driftOfD1_ = std::min(kMostDriftOfD1, 2 * driftOfD1_);
+    return false;
+  }
+  if (!spanningGuessesHeld(d.lanes, regions)) {
+    ++divisions_.redone;
+    return false;
+  }
+  for (unsigned l = 0; l < d.lanes; ++l) {
+    for (std::uint64_t j : lanes_[l]->joins)
+      regions_.unite(static_cast<std::uint32_t>(j >> 32), static_cast<std::uint32_t>(j));
+  }
+  const double farthest = sweep.writeBack<true>(water);
+  driftOfD1_ = std::clamp(1.5 * farthest / c.d1, kLeastDriftOfD1, kMostDriftOfD1);
+  return true;
+}
+
+// The cuts (cuts_): quantiles of the coordinate along the axis, for as many lanes as the
+// water divides into, each strip wider than the two bands beside it (unless
+// Threading::anyWidth). Returns the lanes: under 2 when dividing is not worth it.
+unsigned FastStepper::cutStrips(const Particles& water, const Division& d) {
+  const std::size_t n = water.size();
   unsigned lanes = lanesFor(n);
   for (; lanes >= 2; --lanes) {
     // Quantiles of every kCutSample-th particle: strips of as many particles to within a
     // few per cent, for a fraction of sorting them all.
     coordinates_.clear();
-    for (std::size_t i = 0; i < n; i += kCutSample) coordinates_.push_back(water.position[i][axis]);
+    for (std::size_t i = 0; i < n; i += kCutSample)
+      coordinates_.push_back(water.position[i][d.axis]);
     const std::size_t sampled = coordinates_.size();
     cuts_.clear();
     std::size_t from = 0;
@@ -760,31 +837,35 @@ bool FastStepper::dividedPairPhase(Particles& water, const Params& params) {
       cuts_.push_back(coordinates_[at]);
       from = at;
     }
-    if (threading_.minParticlesPerThread == 0) break;
+    if (threading_.anyWidth) break;
     bool wide = true;
-    for (unsigned k = 1; k + 1 < lanes; ++k) wide = wide && cuts_[k] - cuts_[k - 1] > 4 * band;
+    for (unsigned k = 1; k + 1 < lanes; ++k) wide = wide && cuts_[k] - cuts_[k - 1] > 4 * d.band;
     if (wide) break;
   }
-  if (lanes < 2) return false;
+  return lanes;
+}
 
-  // The grids: one a strip, then one a zone, each a range of the whole grid's columns (or
-  // rows) that covers its bounds.
+// The grids (gridParts_): one a strip, then one a zone, each a range of the whole grid's
+// columns (or rows) that covers its bounds.
+void FastStepper::shapeGridParts(const Division& d) {
+  const GridShape& whole = d.whole;
   const double inf = std::numeric_limits<double>::infinity();
+  const unsigned lanes = d.lanes;
   gridParts_.assign(2 * lanes - 1, GridPart{});
   for (unsigned p = 0; p < gridParts_.size(); ++p) {
     GridPart& part = gridParts_[p];
     if (p < lanes) {
-      part.lo = p == 0 ? -inf : cuts_[p - 1] + half - drift;
-      part.hi = p + 1 == lanes ? inf : cuts_[p] - half + drift;
+      part.lo = p == 0 ? -inf : cuts_[p - 1] + d.half - d.drift;
+      part.hi = p + 1 == lanes ? inf : cuts_[p] - d.half + d.drift;
     } else {
-      part.lo = cuts_[p - lanes] - half - drift;
-      part.hi = cuts_[p - lanes] + half + drift;
+      part.lo = cuts_[p - lanes] - d.half - d.drift;
+      part.hi = cuts_[p - lanes] + d.half + d.drift;
     }
     part.shape = whole;
     // Strips closer than 2w leave a strip's own grid empty (no node starts in it): a grid
     // of one column (or row) that no query needs.
     if (part.lo > part.hi) part.lo = part.hi = inf;
-    if (axis == 0) {
+    if (d.axis == 0) {
       const std::uint32_t a = whole.cx(part.lo), b = std::max(a, whole.cx(part.hi));
       part.shape.x0 = whole.x0 + a * whole.cellSize;
       part.shape.w = b - a + 1;
@@ -795,23 +876,29 @@ bool FastStepper::dividedPairPhase(Particles& water, const Params& params) {
     }
     part.cellBase = p == 0 ? 0 : gridParts_[p - 1].cellBase + gridParts_[p - 1].shape.cells();
   }
+}
 
-  // Each particle's grid and lane, and whether its sweep may wait for the order.
+// Each particle's grid (partOf_) and lane (lane_), whether its sweep may wait for the
+// order (kMayWait), and which regions span lanes (spanning_). Returns the regions' count
+// (region_ holds their canonical labels).
+std::uint32_t FastStepper::assignLanes(const Particles& water, const Division& d) {
+  const std::size_t n = water.size();
+  const unsigned lanes = d.lanes;
   const std::uint32_t regions = canonicalLabels(water.region, region_, scratch_);
   partOf_.resize(n);
   lane_.resize(n);
   spanning_.assign(regions, 0);
   firstLane_.assign(regions, 0xFF);  // the lane each region was first met in
   for (std::size_t i = 0; i < n; ++i) {
-    const double x = water.position[i][axis];
+    const double x = water.position[i][d.axis];
     const auto s =
         static_cast<unsigned>(std::upper_bound(cuts_.begin(), cuts_.end(), x) - cuts_.begin());
     unsigned part = s;
-    if (s > 0 && x - cuts_[s - 1] < half) part = lanes + s - 1;
-    if (s + 1 < lanes && cuts_[s] - x < half) part = lanes + s;
+    if (s > 0 && x - cuts_[s - 1] < d.half) part = lanes + s - 1;
+    if (s + 1 < lanes && cuts_[s] - x < d.half) part = lanes + s;
     partOf_[i] = static_cast<std::uint8_t>(part);
     const bool nearCut =
-        (s > 0 && x - cuts_[s - 1] < band) || (s + 1 < lanes && cuts_[s] - x < band);
+        (s > 0 && x - cuts_[s - 1] < d.band) || (s + 1 < lanes && cuts_[s] - x < d.band);
     lane_[i] = static_cast<std::uint8_t>(s | (nearCut ? kMayWait : 0));
     std::uint8_t& first = firstLane_[region_[i]];
     if (part >= lanes || (first != 0xFF && first != s)) spanning_[region_[i]] = 1;
@@ -820,32 +907,7 @@ bool FastStepper::dividedPairPhase(Particles& water, const Params& params) {
   for (std::size_t i = 0; i < n; ++i) {
     if (partOf_[i] >= lanes) lane_[i] |= kMayWait;
   }
-
-  SweepGrid sweep(*this, water, regions, axis);
-  spanningSets_.reset(regions);
-  while (lanes_.size() < lanes) lanes_.push_back(std::make_unique<Lane>());
-  for (unsigned l = 0; l < lanes; ++l) lanes_[l]->nextWait.store(0, std::memory_order_relaxed);
-  failed_.store(false, std::memory_order_relaxed);
-  pool_->run([&](unsigned member) {
-    if (member < lanes) sweepLane(sweep, member, params);
-  });
-  ++divisions_.divided;
-  if (failed_.load(std::memory_order_relaxed)) {
-    ++divisions_.redone;
-    driftOfD1_ = std::min(kMostDriftOfD1, 2 * driftOfD1_);
-    return false;
-  }
-  if (!spanningGuessesHeld(lanes, regions)) {
-    ++divisions_.redone;
-    return false;
-  }
-  for (unsigned l = 0; l < lanes; ++l) {
-    for (std::uint64_t j : lanes_[l]->joins)
-      regions_.unite(static_cast<std::uint32_t>(j >> 32), static_cast<std::uint32_t>(j));
-  }
-  const double farthest = sweep.writeBack<true>(water);
-  driftOfD1_ = std::clamp(1.5 * farthest / c.d1, kLeastDriftOfD1, kMostDriftOfD1);
-  return true;
+  return regions;
 }
 
 // Every test of two spanning regions that a lane made gave what the method's order gives:
@@ -877,21 +939,8 @@ bool FastStepper::spanningGuessesHeld(unsigned lanes, std::uint32_t regions) {
 void FastStepper::sweepLane(SweepGrid& sweep, unsigned t, const Params& params) {
   Lane& lane = *lanes_[t];
   const auto lanes = static_cast<unsigned>(cuts_.size() + 1);
-  const std::uint32_t n = sweep.n;
-  lane.sweeps.clear();
-  lane.waits.clear();
-  for (std::uint32_t i = 0; i < n; ++i) {
-    if ((lane_[i] & ~kMayWait) != t) continue;
-    lane.sweeps.push_back(i);
-    if (lane_[i] & kMayWait) lane.waits.push_back(i);
-  }
-  lane.view.reset(sweep.regions);
-  lane.span.resize(sweep.regions);
-  for (std::uint32_t r = 0; r < sweep.regions; ++r) lane.span[r] = spanning_[r] ? r : kNone;
-  lane.joins.clear();
-  lane.log.clear();
-  std::size_t w = 0;  // lane.waits[w]: the next sweep that may wait
-  lane.publish(lane.waits.empty() ? kNone : lane.waits[0]);
+  lane.prepare(t, std::span<const std::uint8_t>(lane_.data(), sweep.n),
+               std::span<const std::uint8_t>(spanning_.data(), sweep.regions));
   // However the lane ends (done, or found that the division does not hold), no other
   // waits for it any more.
   struct Done {
@@ -903,46 +952,19 @@ void FastStepper::sweepLane(SweepGrid& sweep, unsigned t, const Params& params) 
   const double d2 = c.d2, rest2 = c.rest2, alpha = c.alpha;  // see sweepPairs
   const double guard = 0.01 * gridParts_[0].shape.cellSize;
   auto anyRegion = [](const Node&) { return true; };
-  // The grids this lane may read: its strip's and the zones beside it.
-  std::uint64_t own = std::uint64_t{1} << t;
-  if (t > 0) own |= std::uint64_t{1} << (lanes + t - 1);
-  if (t + 1 < lanes) own |= std::uint64_t{1} << (lanes + t);
-  const std::uint64_t zones = own & ~(std::uint64_t{1} << t);
+  // The grids this lane may read (its strip's and the zones beside it), and those zones.
+  const std::uint64_t own = gridsOfLane(t, lanes), zones = own & ~(std::uint64_t{1} << t);
   auto fail = [&] { failed_.store(true, std::memory_order_relaxed); };
 
   for (std::size_t k = 0; k < lane.sweeps.size(); ++k) {
     if (failed_.load(std::memory_order_relaxed)) return;
     const std::uint32_t i = lane.sweeps[k];
-    const bool mayWait = w < lane.waits.size() && lane.waits[w] == i;
+    const bool mayWait = lane.mayWait(i);
     bool inOrder = false;
-    // Waits until every other lane has done its sweeps before i that may wait.
     auto takeOrder = [&] {
-      if (inOrder) return true;
-      if (!mayWait) {
-        fail();
-        return false;
-      }
-      for (unsigned u = 0; u < lanes; ++u) {
-        if (u == t) continue;
-        Lane& other = *lanes_[u];
-        for (unsigned spins = 0;; ++spins) {
-          const std::uint32_t seen = other.nextWait.load(std::memory_order_acquire);
-          if (seen > i) break;
-          if (failed_.load(std::memory_order_relaxed)) return false;
-          if (spins < kSpins) {
-            pause();
-          } else if (spins < kSpins + kYields) {
-            std::this_thread::yield();
-          } else {
-            other.sleepWhile(seen);
-          }
-        }
-      }
-      // A lane that found the division does not hold stops, and no longer holds up the
-      // others: those waiting for it stop too, before touching what it left undone.
-      if (failed_.load(std::memory_order_relaxed)) return false;
-      inOrder = true;
-      return true;
+      if (!inOrder && !mayWait) fail();
+      inOrder = inOrder || (mayWait && awaitOrder(t, i));
+      return inOrder;
     };
     // Ahead of time, what the next sweeps will read (positions only of this lane's own).
     auto ahead = [&](std::size_t d, bool reads) {
@@ -957,11 +979,8 @@ void FastStepper::sweepLane(SweepGrid& sweep, unsigned t, const Params& params) 
     sweep.leave(si);
     Vec2& pi = node_[si].p;
     auto ask = [&](std::uint32_t last, const Vec2& q, std::span<const std::uint64_t>& cand) {
-      const double at = q[sweep.axis], lo = at - c.reach - guard, hi = at + c.reach + guard;
-      std::uint64_t mask = 0;
-      for (std::uint32_t p = 0; p < gridParts_.size(); ++p) {
-        if (gridParts_[p].hi >= lo && gridParts_[p].lo <= hi) mask |= std::uint64_t{1} << p;
-      }
+      const double at = q[sweep.axis];
+      const std::uint64_t mask = gridsNear(at - c.reach - guard, at + c.reach + guard);
       if (mask & ~own) {
         fail();
         return false;
@@ -975,21 +994,11 @@ void FastStepper::sweepLane(SweepGrid& sweep, unsigned t, const Params& params) 
         sweepPairs(node_, i, pi, c, ask, [&](std::uint32_t sj, std::uint32_t j, double d) {
           Node& nj = node_[sj];
           const std::uint32_t rj = lane.view.find(nj.label);
-          bool same = ri == rj;                // S2
-          std::uint32_t a = kNone, b = kNone;  // the spanning regions the roots hold
           const std::uint64_t when = std::uint64_t{i} << 32 | j;
-          if (!same) {
-            a = lane.span[ri];
-            b = lane.span[rj];
-            if (a != kNone && b != kNone) {  // a guess, checked at the end
-              {
-                std::lock_guard lock(spanningLock_);
-                same = spanningSets_.find(a) == spanningSets_.find(b);
-              }
-              lane.log.push_back(
-                  {when, a, b, same ? SpanningEvent::Same : SpanningEvent::Different});
-            }
-          }
+          const std::uint32_t a = lane.span[ri], b = lane.span[rj];  // spanning regions held
+          // S2; two roots that both hold a spanning region: a guess, checked at the end.
+          const bool same =
+              ri == rj || (a != kNone && b != kNone && spanningSame(lane, when, a, b));
           bool inBounds = true;
           if (same) {
             if (d < d2) {  // S8, within d2
@@ -997,27 +1006,86 @@ void FastStepper::sweepLane(SweepGrid& sweep, unsigned t, const Params& params) 
               inBounds = sweep.moved<true>(sj);
             }
           } else if (sweep.attract<true>(pi, sj, d, c, inBounds)) {  // S3 to S6; S7
-            if (a != kNone && b != kNone) {
-              {
-                std::lock_guard lock(spanningLock_);
-                spanningSets_.unite(a, b);
-              }
-              lane.log.push_back({when, a, b, SpanningEvent::Join});
-            }
-            lane.joins.push_back(std::uint64_t{ri} << 32 | rj);
-            const std::uint32_t root = lane.view.joinRoots(ri, rj);
-            lane.span[root] = a != kNone ? a : b;
-            ri = root;
+            ri = laneJoin(lane, when, ri, rj);
           }
           if (!inBounds) fail();
           return inBounds;
         });
     if (!swept) return;
-    if (mayWait) {
-      ++w;
-      lane.publish(w < lane.waits.size() ? lane.waits[w] : kNone);
+    if (mayWait) lane.passWait();
+  }
+}
+
+// Lane t waits until every other lane has done its sweeps before i that may wait: spins,
+// then yields, then sleeps. False when a lane found that the division does not hold: that
+// lane stops, and no longer holds up the others, so those waiting for it stop too, before
+// touching what it left undone.
+bool FastStepper::awaitOrder(unsigned t, std::uint32_t i) {
+  for (unsigned u = 0; u <= cuts_.size(); ++u) {
+    if (u == t) continue;
+    Lane& other = *lanes_[u];
+    for (unsigned spins = 0;; ++spins) {
+      const std::uint32_t seen = other.nextWait.load(std::memory_order_acquire);
+      if (seen > i) break;
+      if (failed_.load(std::memory_order_relaxed)) return false;
+      if (spins < kSpins) {
+        pause();
+      } else if (spins < kSpins + kYields) {
+        std::this_thread::yield();
+      } else {
+        other.sleepWhile(seen);
+      }
     }
   }
+  return !failed_.load(std::memory_order_relaxed);
+}
+
+// Whether spanning regions a and b are one now, as the lanes have joined them so far: a
+// guess, logged with its pair (`when`) for spanningGuessesHeld.
+bool FastStepper::spanningSame(Lane& lane, std::uint64_t when, std::uint32_t a, std::uint32_t b) {
+  bool same;
+  {
+    std::lock_guard lock(spanningLock_);
+    same = spanningSets_.find(a) == spanningSets_.find(b);
+  }
+  lane.log.push_back({when, a, b, same ? SpanningEvent::Same : SpanningEvent::Different});
+  return same;
+}
+
+// S7 made by a lane at its pair `when`, between the regions of roots ri and rj of its
+// view: returns the joined root. When both hold a spanning region, those are joined too
+// (in spanningSets_), and the join logged.
+std::uint32_t FastStepper::laneJoin(Lane& lane, std::uint64_t when, std::uint32_t ri,
+                                    std::uint32_t rj) {
+  const std::uint32_t a = lane.span[ri], b = lane.span[rj];
+  if (a != kNone && b != kNone) {
+    {
+      std::lock_guard lock(spanningLock_);
+      spanningSets_.unite(a, b);
+    }
+    lane.log.push_back({when, a, b, SpanningEvent::Join});
+  }
+  lane.joins.push_back(std::uint64_t{ri} << 32 | rj);
+  const std::uint32_t root = lane.view.joinRoots(ri, rj);
+  lane.span[root] = a != kNone ? a : b;
+  return root;
+}
+
+// The grids lane t of `lanes` may read: its strip's and the zones beside it, as bits.
+std::uint64_t FastStepper::gridsOfLane(unsigned t, unsigned lanes) {
+  std::uint64_t own = std::uint64_t{1} << t;
+  if (t > 0) own |= std::uint64_t{1} << (lanes + t - 1);
+  if (t + 1 < lanes) own |= std::uint64_t{1} << (lanes + t);
+  return own;
+}
+
+// The grids whose bounds meet lo .. hi along the cuts' axis, as bits.
+std::uint64_t FastStepper::gridsNear(double lo, double hi) const {
+  std::uint64_t mask = 0;
+  for (std::uint32_t p = 0; p < gridParts_.size(); ++p) {
+    if (gridParts_[p].hi >= lo && gridParts_[p].lo <= hi) mask |= std::uint64_t{1} << p;
+  }
+  return mask;
 }
 
 namespace {
@@ -1173,6 +1241,67 @@ void FastStepper::unboundedPairPhase(Particles& water, const Params& params) {
 // Phase 3: each region split into its connected parts under d2, through a grid of cells
 // at least d2 wide (a pair at computed D < d2 lies in neighbouring cells), labelled
 // canonically as the reference labels them.
+namespace {
+
+// Phase 3's walk over its grid of entries (cells one after another, cellStart[c] ..
+// cellStart[c + 1] being cell c's): rows y0 .. y1 - 1, each cell against itself and its
+// four neighbours ahead (right, and the three below), so that each pair is seen once,
+// calling visit(e, f, pa, pb) for every pair of entries of one region closer than d2
+// (computed exactly as the reference does it; distance() is symmetric to the bit).
+template <class Entries>
+struct PartWalk {
+  const GridShape& grid;
+  const Entries& entries;
+  const std::vector<std::uint32_t>& cellStart;
+  double near2;  // a computed distance below d2 has its squared distance below this
+
+  template <class Visit>
+  void operator()(std::uint32_t y0, std::uint32_t y1, Visit visit) const {
+    auto pair = [&](std::uint32_t e, std::uint32_t f) {
+      const auto &a = entries[e], &b = entries[f];
+      const Vec2 pa(a.x, a.y), pb(b.x, b.y);
+      if (a.region != b.region || !(squaredDistance(pa, pb) < near2)) return;
+      visit(e, f, pa, pb);
+    };
+    for (std::uint32_t y = y0; y < y1; ++y) {
+      for (std::uint32_t x = 0; x < grid.w; ++x) {
+        const std::uint32_t c = y * grid.w + x;
+        const std::uint32_t begin = cellStart[c], end = cellStart[c + 1];
+        for (std::uint32_t e = begin; e < end; ++e) {
+          for (std::uint32_t f = e + 1; f < end; ++f) pair(e, f);
+        }
+        auto against = [&](std::uint32_t other) {
+          for (std::uint32_t e = begin; e < end; ++e) {
+            for (std::uint32_t f = cellStart[other]; f < cellStart[other + 1]; ++f) pair(e, f);
+          }
+        };
+        if (x + 1 < grid.w) against(c + 1);
+        if (y + 1 < grid.h) {
+          if (x > 0) against(c + grid.w - 1);
+          against(c + grid.w);
+          if (x + 1 < grid.w) against(c + grid.w + 1);
+        }
+      }
+    }
+  }
+};
+
+// Bands of rows with about as many of the n entries each, one a lane: bands[l] is band
+// l's first row, bands[lanes] the grid's height.
+void bandsOfRows(const GridShape& grid, const std::vector<std::uint32_t>& cellStart, std::size_t n,
+                 unsigned lanes, std::vector<std::uint32_t>& bands) {
+  auto rowOfEntry = [&](std::size_t e) {  // the first row whose cells start at e or after
+    std::uint32_t y = 0;
+    while (y < grid.h && cellStart[y * grid.w] < e) ++y;
+    return y;
+  };
+  bands.assign(lanes + 1, grid.h);
+  bands[0] = 0;
+  for (unsigned l = 1; l < lanes; ++l) bands[l] = rowOfEntry(n * l / lanes);
+}
+
+}  // namespace
+
 void FastStepper::splitPhase(Particles& water, const Params& params) {
   const std::size_t n = water.size();
   if (n == 0) return;
@@ -1192,44 +1321,12 @@ void FastStepper::splitPhase(Particles& water, const Params& params) {
       [&](std::size_t i) { return water.region[i]; }, entries_, cellStart_, scratch_);
 
   // Every pair of one region closer than d2 joins two parts. The order of joins does not
-  // change the parts, so cells are walked in memory order: each cell against itself and
-  // its four neighbours ahead (right, and the three below), so each pair is seen once.
-  // With inks to bleed or water drying, every such pair is listed instead, for the ink
-  // step (sim/ink.h), which splits the regions itself.
-  const bool ink = inkStepActs(water, params);
-  pairList_.clear();  // BodyPairs: in the order found
-  // Rows y0 .. y1 - 1, each cell against itself and its four neighbours ahead, calling
-  // visit(e, f, pa, pb) for every pair of entries of one region closer than d2 (computed
-  // exactly as the reference does it; distance() is symmetric to the bit).
-  auto walk = [&](std::uint32_t y0, std::uint32_t y1, auto visit) {
-    auto pair = [&](std::uint32_t e, std::uint32_t f) {
-      const Entry &a = entries_[e], &b = entries_[f];
-      const Vec2 pa(a.x, a.y), pb(b.x, b.y);
-      if (a.region != b.region || !(squaredDistance(pa, pb) < near2)) return;
-      visit(e, f, pa, pb);
-    };
-    for (std::uint32_t y = y0; y < y1; ++y) {
-      for (std::uint32_t x = 0; x < grid.w; ++x) {
-        const std::uint32_t c = y * grid.w + x;
-        const std::uint32_t begin = cellStart_[c], end = cellStart_[c + 1];
-        for (std::uint32_t e = begin; e < end; ++e) {
-          for (std::uint32_t f = e + 1; f < end; ++f) pair(e, f);
-        }
-        auto against = [&](std::uint32_t other) {
-          for (std::uint32_t e = begin; e < end; ++e) {
-            for (std::uint32_t f = cellStart_[other]; f < cellStart_[other + 1]; ++f) pair(e, f);
-          }
-        };
-        if (x + 1 < grid.w) against(c + 1);
-        if (y + 1 < grid.h) {
-          if (x > 0) against(c + grid.w - 1);
-          against(c + grid.w);
-          if (x + 1 < grid.w) against(c + grid.w + 1);
-        }
-      }
-    }
-  };
-  if (ink) {
+  // change the parts, so cells are walked in memory order (PartWalk). With inks to bleed
+  // or water drying, every such pair is listed instead, for the ink step (sim/ink.h),
+  // which splits the regions itself.
+  const PartWalk<std::vector<Entry>> walk{grid, entries_, cellStart_, near2};
+  if (inkStepActs(water, params)) {
+    pairList_.clear();  // BodyPairs: in the order found
     walk(0, grid.h, [&](std::uint32_t e, std::uint32_t f, const Vec2& pa, const Vec2& pb) {
       if (!(distance(pa, pb) < d2)) return;
       const std::uint32_t a = entries_[e].index, b = entries_[f].index;
@@ -1250,14 +1347,7 @@ void FastStepper::splitPhase(Particles& water, const Params& params) {
   if (lanes < 2) {
     walk(0, grid.h, join);
   } else {
-    auto rowOfEntry = [&](std::size_t e) {  // the first row whose cells start at e or after
-      std::uint32_t y = 0;
-      while (y < grid.h && cellStart_[y * grid.w] < e) ++y;
-      return y;
-    };
-    bandRows_.assign(lanes + 1, grid.h);
-    bandRows_[0] = 0;
-    for (unsigned l = 1; l < lanes; ++l) bandRows_[l] = rowOfEntry(n * l / lanes);
+    bandsOfRows(grid, cellStart_, n, lanes, bandRows_);
     while (lanes_.size() < lanes) lanes_.push_back(std::make_unique<Lane>());
     pool_->run([&](unsigned l) {
       if (l >= lanes) return;

@@ -30,12 +30,13 @@ class WorkerPool;
 // particles than this a thread and the step runs on fewer threads (on one below twice it).
 // Never more threads than the machine has cores, unless `beyondCores` (the threads wait
 // for each other in the method's order, and one the system has put aside holds up the
-// rest). Tests set the size to 0 and allow more threads than cores, to divide even the
-// smallest scenes 8 ways.
+// rest). Tests set the size to 0, allow more threads than cores and strips of any width,
+// to divide even the smallest scenes 8 ways.
 struct Threading {
   unsigned threads = 1;
   std::size_t minParticlesPerThread = 4096;
   bool beyondCores = false;
+  bool anyWidth = false;  // divide however narrow the strips (tests: small scenes 8 ways)
 };
 
 class FastStepper final : public Stepper {
@@ -88,8 +89,17 @@ class FastStepper final : public Stepper {
   void pairPhase(Particles& water, const Params& params);         // S1–S8, either cohesion
   void localPairPhase(Particles& water, const Params& params);    // S8 within d2
   bool dividedPairPhase(Particles& water, const Params& params);  // the same on threads
+  struct Division;  // its axis, lanes and distances (fast_stepper.cpp)
   unsigned lanesFor(std::size_t n) const;
+  unsigned cutStrips(const Particles& water, const Division& d);
+  void shapeGridParts(const Division& d);
+  std::uint32_t assignLanes(const Particles& water, const Division& d);
   void sweepLane(SweepGrid& sweep, unsigned lane, const Params& params);
+  bool awaitOrder(unsigned lane, std::uint32_t i);
+  bool spanningSame(Lane& lane, std::uint64_t when, std::uint32_t a, std::uint32_t b);
+  std::uint32_t laneJoin(Lane& lane, std::uint64_t when, std::uint32_t ri, std::uint32_t rj);
+  static std::uint64_t gridsOfLane(unsigned lane, unsigned lanes);
+  std::uint64_t gridsNear(double lo, double hi) const;
   bool spanningGuessesHeld(unsigned lanes, std::uint32_t regions);
   void unboundedPairPhase(Particles& water, const Params& params);  // S8 at any distance
   void listRegions(std::uint32_t regions);  // unbounded: each region's particles, in order
