@@ -491,10 +491,11 @@ bool loadParamsChange(const std::string& path, ParamsChange& out, std::string& e
         for (const ParamInfo& f : kParams) {
           if (key == f.key) field = &f;
         }
-        if (!field)
-          fail(key,
-               "not a parameter (first_action_distance, ..., cohesion, bleed, drying, tilt, "
-               "tilt_direction)");
+        if (!field) {
+          std::string keys;  // every key the file may hold, from the one table
+          for (const ParamInfo& f : kParams) keys += std::string(f.key) + ", ";
+          fail(key, "not a parameter (one of " + keys + "cohesion)");
+        }
         change.values.emplace_back(field->member, number(value, key));
       }
     }
