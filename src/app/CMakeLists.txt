@@ -18,8 +18,10 @@ add_library(waterpaint_app_core
   document_session.cpp
   file_browser.cpp
   file_commands.cpp
+  frame_pacer.cpp
   help.cpp
   inks.cpp
+  message_dialog.cpp
   undo_history.cpp
   video_export.cpp
   method_panel.cpp
@@ -28,6 +30,7 @@ add_library(waterpaint_app_core
   pointer_input.cpp
   recent_files.cpp
   render_panel.cpp
+  replay_mode.cpp
   shortcuts.cpp
   sim_thread.cpp
   startup_prompts.cpp
@@ -37,6 +40,7 @@ add_library(waterpaint_app_core
   theme.cpp
   view.cpp
   tool_bar.cpp
+  underlay_questions.cpp
   window.cpp
   workspace.cpp
 )

@@ -1,7 +1,6 @@
 #include "app/app.h"
 
 #include "app/help.h"
-#include "app/question.h"
 #include "app/termination.h"
 
 #include "io/painting_file.h"
@@ -48,12 +47,16 @@ App::App(Window& window, const AppOptions& options)
     : window_(window),
       sim_(std::make_unique<SimThread>(
           Painting{}, PaintingHistory{}, options.stepper, options.playing,
-          options.threads > 0 ? options.threads : std::max(1u, hardwareThreads() - 1))) {
+          options.threads > 0 ? options.threads : std::max(1u, hardwareThreads() - 1))),
+      video_(options.shading),
+      prompts_(options.recoveryFolder.empty() ? recoveryFolder() : options.recoveryFolder),
+      pacer_(options.waitWhenIdle),
+      settings_(options.settingsFile),
+      workspace_(window.uiScale().scale) {
   sim_->setStepsPerSecond(options.stepsPerSecond);
-  recoveryFolder_ = options.recoveryFolder.empty() ? recoveryFolder() : options.recoveryFolder;
-  autosave_ = std::make_unique<Autosaver>(RecoveryFile(recoveryFolder_));
-  recent_ = std::make_unique<RecentFiles>((fs::path(recoveryFolder_) / "recent.txt").string());
-  autosaveIntervalMs_ = static_cast<Uint64>(std::max(0.1, options.autosaveSeconds) * 1000);
+  const std::string& folder = prompts_.recoveryFolder();
+  autosave_ = std::make_unique<Autosaver>(RecoveryFile(folder));
+  recent_ = std::make_unique<RecentFiles>((fs::path(folder) / "recent.txt").string());
   files_ = std::make_unique<FileCommands>(
       session_, *sim_, *autosave_, jobs_, options.backgroundFileBytes,
       FileCommands::Hooks{
@@ -69,22 +72,13 @@ App::App(Window& window, const AppOptions& options)
           .opened = [this] { opened(); },
           .locatedPicture = [this](const std::string& file) { usePicture(file); },
       });
-  waitWhenIdle_ = options.waitWhenIdle;
-  workspace_ = Workspace(window.uiScale().scale);
-  settingsFile_ = options.settingsFile.empty() ? defaultSettingsPath() : options.settingsFile;
-  // A settings file that makes no sense costs nothing: the default layout, and why.
-  Layout layout;
-  if (std::string error; !loadLayout(settingsFile_, layout, error))
-    std::fprintf(stderr, "waterpaint: %s\n", error.c_str());
-  workspace_.setLayout(layout);
-  savedLayout_ = layout;
-  nextAutosave_ = SDL_GetTicks64() + autosaveIntervalMs_;
-  shadingChoice_ = options.shading;
-  renderer_ = std::make_unique<WaterRenderer>(loadShaderSources(), shadingChoice_);
+  workspace_.setLayout(settings_.load());
+  autosave_->setInterval(static_cast<Uint64>(std::max(0.1, options.autosaveSeconds) * 1000),
+                         SDL_GetTicks64());
+  renderer_ = std::make_unique<WaterRenderer>(loadShaderSources(), options.shading);
   // A shader that does not build leaves plain discs on screen; the user should know why.
   if (!renderer_->shaderLog().empty())
     showMessage("The water is drawn as plain discs: " + renderer_->shaderLog());
-  lastFrame_ = SDL_GetPerformanceCounter();
 }
 
 App::~App() = default;
@@ -95,11 +89,8 @@ void App::fitView() {
 
 void App::keepLayout() {
   // Written once the user lets go (a column's resize is many frames of change).
-  if (workspace_.layout() == savedLayout_ || ImGui::IsMouseDown(ImGuiMouseButton_Left)) return;
-  savedLayout_ = workspace_.layout();
-  std::string error;
-  if (!saveLayout(settingsFile_, savedLayout_, error))
-    std::fprintf(stderr, "waterpaint: the panels' layout was not kept: %s\n", error.c_str());
+  if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) return;
+  settings_.keep(workspace_.layout());
 }
 
 ScreenSize App::screen() const {
@@ -138,8 +129,7 @@ void App::start(const std::string& file) {
   loadIntoSim();
   // A painting a crashed or killed Waterpaint left behind is offered back, and, started
   // without a painting, the last one worked on (drawModals).
-  prompts_.find(recoveryFolder_,
-                file.empty() && !recent_->files().empty() ? recent_->files().front() : "");
+  prompts_.find(file.empty() && !recent_->files().empty() ? recent_->files().front() : "");
 }
 
 void App::opened() {
@@ -149,75 +139,18 @@ void App::opened() {
   if (view().zoom == unviewed.zoom && view().centerX == unviewed.centerX &&
       view().centerY == unviewed.centerY)
     fitView();
-  checkPicture();
-}
-
-// A painting just opened from its file: a missing picture is said (for the artist: the
-// picture and where it was looked for), and one outside the painting's folder is not drawn
-// (nor exported) until the user agrees (underlayOutsideFolder).
-void App::checkPicture() {
-  const SheetSettings& sheet = session_.document.sheet;
-  missingPicture_.clear();
-  hiddenPicture_.clear();
-  askingOutside_ = false;
-  if (const std::string missing = missingUnderlay(session_.path, sheet); !missing.empty()) {
-    missingPicture_ = "The picture under this painting's water is missing: " + missing + ".";
-  } else if (!sheet.picture && underlayOutsideFolder(session_.path, sheet.underlay)) {
-    hiddenPicture_ = resolveUnderlay(session_.path, sheet.underlay);
-    askingOutside_ = true;
-  }
-}
-
-std::string App::outsidePicture() const {
-  return askingOutside_ ? hiddenPicture_ : std::string();
-}
-
-void App::answerOutsidePicture(bool show) {
-  askingOutside_ = false;
-  if (show) hiddenPicture_.clear();
-}
-
-Document App::withoutHiddenPicture(Document d) const {
-  if (!hiddenPicture_.empty() && resolveUnderlay(session_.path, d.sheet.underlay) == hiddenPicture_)
-    d.sheet.underlay.clear();
-  return d;
+  underlay_.check();
 }
 
 void App::answerMissingPicture(PictureAnswer answer) {
-  if (missingPicture_.empty()) return;
-  missingPicture_.clear();
-  if (answer == PictureAnswer::Locate) files_->browseToLocatePicture();
-  if (answer == PictureAnswer::Forget) {
-    session_.document.sheet.underlay.clear();
-    session_.dirty = true;
-  }
+  if (underlay_.answerMissing(answer)) files_->browseToLocatePicture();
 }
 
 bool App::embedPicture() {
-  SheetSettings& sheet = session_.document.sheet;
-  if (sheet.underlay.empty() || sheet.picture) return false;
-  PictureRef picture;
   std::string error;
-  if (!readEmbeddablePicture(resolveUnderlay(session_.path, sheet.underlay), picture, error)) {
-    showMessage("The picture was not embedded. " + error);
-    return false;
-  }
-  sheet.picture = std::move(picture);
-  hiddenPicture_.clear();  // asked for: read, and shown
-  session_.dirty = true;
-  return true;
-}
-
-void App::linkPicture() {
-  SheetSettings& sheet = session_.document.sheet;
-  if (!sheet.picture || sheet.underlay.empty()) return;
-  sheet.picture = PictureRef{};
-  session_.dirty = true;
-}
-
-void App::usePicture(const std::string& file) {
-  session_.document.sheet.underlay = underlayPathFor(session_.path, file);
-  session_.dirty = true;
+  if (underlay_.embed(error)) return true;
+  if (!error.empty()) showMessage("The picture was not embedded. " + error);
+  return false;
 }
 
 void App::answerOfferedLast(bool open) {
@@ -251,7 +184,7 @@ void App::answerRestore(bool restore) {
 
 bool App::exportPng(const std::string& file, double scale) {
   if (!sim_->playing()) sim_->waitIdle();
-  const Document d = withoutHiddenPicture(session_.withLive(*sim_));
+  const Document d = underlay_.withoutHidden(session_.withLive(*sim_));
   const Canvas& c = d.painting.canvas;
   const int w = std::max(1, static_cast<int>(std::lround(c.width * scale)));
   const int h = std::max(1, static_cast<int>(std::lround(c.height * scale)));
@@ -278,7 +211,7 @@ Document App::shownDocument(const SimState& state, double pixelsPerPoint) const 
     shown.sheet.underlayX = import_.preview().offset.x();
     shown.sheet.underlayY = import_.preview().offset.y();
   }
-  return withoutHiddenPicture(std::move(shown));
+  return underlay_.withoutHidden(std::move(shown));
 }
 
 bool App::startImport(const std::string& file) {
@@ -309,7 +242,7 @@ bool App::applyImport() {
     sheet.underlayY = import_.preview().offset.y();
   }
   session_.dirty = true;
-  strokeEnded_ = true;  // autosave soon, as after a stroke
+  autosave_->soon();  // as after a stroke
   import_.cancel();
   return true;
 }
@@ -317,27 +250,21 @@ bool App::applyImport() {
 void App::keepPaintingSafe() {
   if (terminationRequested() && !terminating_) return keepAndQuit();
   const Uint64 now = SDL_GetTicks64();
-  if (strokeEnded_) {
-    // Shortly after: the stroke's last samples are in a step by then.
-    nextAutosave_ = std::min(nextAutosave_, now + 500);
-    strokeEnded_ = false;
-  }
-  if (session_.dirty && now >= nextAutosave_) {
-    autosave_->save(session_.withLive(*sim_), session_.path);
-    nextAutosave_ = now + autosaveIntervalMs_;
-  }
+  if (autosave_->due(now, session_.dirty)) autosave_->save(session_.withLive(*sim_), session_.path);
   if (const std::string failed = autosave_->newFailure(); !failed.empty())
     showMessage("Autosave is not working: " + failed +
                 ". Your painting is safe while Waterpaint runs, but a crash would lose what is "
                 "not saved: save it yourself (Ctrl+S).");
   // Not while a save of ours may be renaming over it.
-  if (now < nextFileCheck_ || jobs_.busy()) return;
-  nextFileCheck_ = now + 1000;
-  if (!session_.fileChangedOnDisk()) return;
+  if (jobs_.busy() || !autosave_->fileCheckDue(now)) return;
+  if (session_.fileChangedOnDisk()) tellFileChanged();
+}
+
+void App::tellFileChanged() {
   // The painting on screen is as the user left it; it now differs from its file.
   const std::string name = fs::path(session_.path).filename().string();
   session_.dirty = true;
-  strokeEnded_ = true;  // kept in the recovery file soon
+  autosave_->soon();  // kept in the recovery file soon
   if (!session_.stamp.exists) {
     showMessage(name +
                 " was deleted or moved away by another program. The painting is still "
@@ -380,35 +307,20 @@ void App::loadIntoSim() {
   renderer_->setDocumentFolder(session_.folder());
 }
 
-void App::showMessage(const std::string& text, bool offerSaveAs) {
-  message_ = text;
-  messageShown_ = false;
-  messageOffersSaveAs_ = offerSaveAs;
-}
-
 void App::answerMessage(bool saveAs) {
-  const bool offered = messageOffersSaveAs();
-  message_.clear();
-  if (saveAs && offered) files_->browseToSaveAs();
+  if (message_.answer(saveAs)) files_->browseToSaveAs();
 }
 
 // ---- replay, time-lapse, re-flow ------------------------------------------------------
 
 void App::startReplay() {
-  if (replay_ || busy() || video_.running()) return;
+  if (replay_.active() || busy() || video_.running()) return;
   endAllStrokes();
-  playAfterReplay_ = sim_->playing();
-  sim_->setPlaying(false);
-  sim_->waitIdle();
-  PaintingHistory history;
-  const std::shared_ptr<const SimState> live = sim_->current(history);
-  replay_ = std::make_unique<ReplayPlayer>(std::move(history), live->water.size(), sim_->threads());
+  replay_.start(*sim_);
 }
 
 void App::leaveReplay() {
-  if (!replay_) return;
-  replay_.reset();
-  sim_->setPlaying(playAfterReplay_);
+  replay_.leave(*sim_);
 }
 
 bool App::startVideoExport(const std::string& file) {
@@ -416,10 +328,9 @@ bool App::startVideoExport(const std::string& file) {
   endAllStrokes();
   if (!sim_->playing()) sim_->waitIdle();
   TimeLapseOptions options;
-  if (replay_) options.speed = replay_->speed;  // as the replay plays
-  options.shading = shadingChoice_;             // drawn as the window draws
+  if (replay_.active()) options.speed = replay_.player()->speed;  // as the replay plays
   std::string error;
-  if (!video_.start(withoutHiddenPicture(session_.withLive(*sim_)), session_.folder(), file,
+  if (!video_.start(underlay_.withoutHidden(session_.withLive(*sim_)), session_.folder(), file,
                     options, error)) {
     showMessage("The time-lapse was not exported. " + error);
     return false;
@@ -471,7 +382,7 @@ void App::recordHistory() {
 }
 
 void App::undo() {
-  if (canvas_.strokeActive() || replay_ || !session_.undo.nextUndo()) return;
+  if (canvas_.strokeActive() || replay_.active() || !session_.undo.nextUndo()) return;
   if (!sim_->playing()) sim_->waitIdle();
   // What is undone goes to the redo list with its events of the history, to put back.
   Snapshot restore;
@@ -481,7 +392,7 @@ void App::undo() {
 }
 
 void App::redo() {
-  if (canvas_.strokeActive() || replay_) return;
+  if (canvas_.strokeActive() || replay_.active()) return;
   if (!sim_->playing()) sim_->waitIdle();
   const Snapshot* next = session_.undo.nextRedo();
   Snapshot restore;
@@ -500,35 +411,25 @@ void App::applyParams(const Params& params) {
 }
 
 bool App::tiltBy(const Vec2& step) {
-  if (replay_) return false;
+  if (replay_.active()) return false;
   const Params& live = sim_->current()->params;
   const Params tilted = withTiltVector(live, tiltVector(live) + step);
   return tilted != live && applyOneEdit(tilted);
 }
 
 bool App::level() {
-  if (replay_ || sim_->current()->params.tilt == 0) return false;
-  followDevice_ = false;
+  if (replay_.active() || sim_->current()->params.tilt == 0) return false;
+  deviceTilt_.follow = false;
   return applyOneEdit(withTiltVector(sim_->current()->params, Vec2::Zero()));
 }
 
 void App::followDeviceTilt() {
-  if (!followDevice_ || replay_) {
-    followingDevice_ = false;
-    return;
-  }
-  // Read a few times a second, and changed only by a degree or more: the history holds a
-  // parameter change each time. All of it one undo step, from when the user turned it on.
-  const double now = static_cast<double>(SDL_GetTicks64()) / 1000.0;
-  if (followingDevice_ && now - deviceReadSeconds_ < 0.2) return;
-  deviceReadSeconds_ = now;
-  Vec2 tilt;
-  if (!tiltSensor_.read(tilt)) return;
-  const Params& live = sim_->current()->params;
-  if ((tilt - tiltVector(live)).norm() < 1.0) return;
-  if (!followingDevice_) recordHistory();
-  followingDevice_ = true;
-  sim_->setParams(withTiltVector(live, tilt));
+  const std::shared_ptr<const SimState> live = sim_->current();
+  bool first = false;
+  const std::optional<Vec2> tilt = deviceTilt_.followed(live->params, replay_.active(), first);
+  if (!tilt) return;
+  if (first) recordHistory();  // one undo step, from when the user turned it on
+  sim_->setParams(withTiltVector(live->params, *tilt));
   session_.dirty = true;
 }
 
@@ -551,38 +452,14 @@ bool App::applyOneEdit(const Params& params) {
 // ---- input ----------------------------------------------------------------------------
 
 void App::processEvents() {
-  SDL_Event e;
-  // Keys released in the frame they were pressed in, held back from that frame: ImGui 1.86
-  // reads each key's state once a frame, so a quick press and release (Enter, Escape or
-  // Backspace typed fast, or sent by a tool) would never be seen. They come first now.
-  std::vector<SDL_Event> releases;
-  releases.swap(keyUpsHeldBack_);
-  for (const SDL_Event& up : releases) handleEvent(up);
-  eventsThisFrame_ = !releases.empty();
-  std::vector<SDL_Scancode> pressed;
-  auto take = [&](const SDL_Event& event) {
-    eventsThisFrame_ = true;
-    if (event.type == SDL_KEYDOWN) pressed.push_back(event.key.keysym.scancode);
-    if (event.type == SDL_KEYUP &&
-        std::find(pressed.begin(), pressed.end(), event.key.keysym.scancode) != pressed.end()) {
-      keyUpsHeldBack_.push_back(event);
-      return;
-    }
-    handleEvent(event);
-  };
-  // Idle: wait for input rather than draw the same picture again, which on a CPU
-  // rasterizer keeps every core busy. Never long, so that what runs on the clock
-  // (autosave, a step the simulation finishes while paused) still shows soon.
-  waited_ = waitWhenIdle_ && idle() && releases.empty();
-  if (waited_ && SDL_WaitEventTimeout(&e, 100)) take(e);
-  while (SDL_PollEvent(&e)) take(e);
+  pacer_.takeEvents([this](const SDL_Event& e) { handleEvent(e); });
 }
 
 void App::handleEvent(const SDL_Event& e) {
   ImGui_ImplSDL2_ProcessEvent(&e);
   const ImGuiIO& io = ImGui::GetIO();
   CanvasTarget target = canvasTarget();
-  if (canvas_.handle(e, target)) strokeEnded_ = true;  // the mouse and the fingers
+  if (canvas_.handle(e, target)) autosave_->soon();  // the mouse and the fingers
   switch (e.type) {
     case SDL_QUIT: files_->request(FileCommands::Command::Quit); break;
     case SDL_WINDOWEVENT:
@@ -618,9 +495,9 @@ CanvasTarget App::canvasTarget() {
                       screen(),
                       brush(),
                       *sim_,
-                      panelRects_,
+                      drawn_.panels,
                       modalOpen_,
-                      replay_ != nullptr,
+                      replay_.active(),
                       [this] {
                         recordHistory();
                         // Paint and the Dropper lay the brush's colour: it is "used" now.
@@ -633,8 +510,9 @@ CanvasTarget App::canvasTarget() {
 bool App::pickInk(const Vec2& canvasPoint) {
   // The water shown: the replay's while it plays, else the simulation's latest.
   const std::shared_ptr<const SimState> live = sim_->current();
-  const Particles& water = replay_ ? replay_->water() : live->water;
-  const Params& params = replay_ ? replay_->params() : live->params;
+  const ReplayPlayer* replay = replay_.player();
+  const Particles& water = replay ? replay->water() : live->water;
+  const Params& params = replay ? replay->params() : live->params;
   const std::optional<Rgb> picked = wp::pickInk(water, canvasPoint, params.particleRadius);
   if (!picked) return false;
   brush().ink = *picked;
@@ -642,12 +520,12 @@ bool App::pickInk(const Vec2& canvasPoint) {
 }
 
 bool App::dryNow() {
-  if (replay_ || busy()) return false;
+  if (replay_.active() || busy()) return false;
   endAllStrokes();
   if (sim_->current()->water.empty()) return false;
   recordHistory();  // one undo step: the water before it dried
   sim_->dryAll();
-  strokeEnded_ = true;  // autosave soon, as after a stroke
+  autosave_->soon();  // as after a stroke
   return true;
 }
 
@@ -668,8 +546,8 @@ void App::run(KeyCommand command) {
     case KeyCommand::Redo: redo(); break;
     case KeyCommand::FitView: fitView(); break;
     case KeyCommand::PlayPause:
-      if (replay_) {
-        replay_->playing = !replay_->playing;
+      if (ReplayPlayer* replay = replay_.player()) {
+        replay->playing = !replay->playing;
       } else {
         sim_->setPlaying(!sim_->playing());
       }
@@ -692,25 +570,25 @@ void App::run(KeyCommand command) {
     case KeyCommand::PickInk:
       // The water under the pointer, when the pointer is over open canvas.
       if (const std::optional<Vec2> at = canvas_.hover();
-          at && !CanvasInput::takenByPanels(*at, panelRects_, modalOpen_))
+          at && !CanvasInput::takenByPanels(*at, drawn_.panels, modalOpen_))
         pickInk(screenToCanvas(view(), screen(), *at));
       break;
   }
 }
 
 void App::endAllStrokes() {
-  if (canvas_.endAll(*sim_)) strokeEnded_ = true;
+  if (canvas_.endAll(*sim_)) autosave_->soon();
 }
 
 // ---- frame ----------------------------------------------------------------------------
 
 bool App::nothingMoves(const SimState* newest) const {
-  return !eventsThisFrame_ && !busy() && !video_.running() && !(replay_ && replay_->moving()) &&
-         newest == lastShown_.get();
+  return !pacer_.hadEvents() && !busy() && !video_.running() && !replay_.moving() &&
+         pacer_.showing(newest);
 }
 
 bool App::nothingToDraw() const {
-  return waited_ && nothingMoves(sim_->current().get());
+  return pacer_.waited() && nothingMoves(sim_->current().get());
 }
 
 void App::beginFrame() {
@@ -718,61 +596,43 @@ void App::beginFrame() {
 }
 
 void App::endFrame() {
-  const Uint64 now = SDL_GetPerformanceCounter();
-  const double ms = 1000.0 * static_cast<double>(now - lastFrame_) /
-                    static_cast<double>(SDL_GetPerformanceFrequency());
-  lastFrame_ = now;
-  if (!waited_) frameMs_ = frameMs_ == 0 ? ms : 0.9 * frameMs_ + 0.1 * ms;  // drawing time
-
+  const double ms = pacer_.tick();
   // The time-lapse's next frames: GL work of its own, before this frame's drawing.
   if (const std::optional<std::string> ended = video_.work()) showMessage(*ended);
-  if (replay_) replay_->update(ms / 1000.0);
+  if (ReplayPlayer* replay = replay_.player()) replay->update(ms / 1000.0);
   ImGui::NewFrame();
   buildUi();
   ImGui::Render();
+  const SimFrame f = drawWater();
+  window_.present();
+  keepPaintingSafe();
+  pacer_.shown(f.current, !sim_->playing() && !canvas_.strokeActive() &&
+                              !ImGui::IsAnyItemActive() && nothingMoves(f.current.get()));
+  // Opened, or saved under a name (either changes the title: its name, or its unsaved
+  // mark): the painting goes to the front of Open Recent, once it is on disk.
+  if (window_.setTitle(session_.title())) recent_->note(session_.path);
+}
 
+SimFrame App::drawWater() {
   int fbw = 0, fbh = 0;
   window_.framebufferSize(fbw, fbh);
   const double pixelsPerPoint = fbw / screen().width;
   glViewport(0, 0, fbw, fbh);
-  const SimFrame f = sim_->frame();
+  SimFrame f = sim_->frame();
   Document shown = shownDocument(*f.current, pixelsPerPoint);
-  if (replay_) {
-    shown.painting.params = replay_->params();
-    renderer_->draw(replay_->water(), replay_->water(), 1.0f, shown, fbw, fbh);
+  if (const ReplayPlayer* replay = replay_.player()) {
+    shown.painting.params = replay->params();
+    renderer_->draw(replay->water(), replay->water(), 1.0f, shown, fbw, fbh);
   } else {
     const bool blend = f.previous->generation == f.current->generation;
     renderer_->draw(blend ? f.previous->water : f.current->water, f.current->water,
                     static_cast<float>(f.blend), shown, fbw, fbh);
   }
-  window_.present();
-  keepPaintingSafe();
-  const bool still = !sim_->playing() && !canvas_.strokeActive() && !ImGui::IsAnyItemActive() &&
-                     nothingMoves(f.current.get());
-  quietFrames_ = still ? quietFrames_ + 1 : 0;
-  lastShown_ = f.current;
-
-  const std::string title = session_.title();
-  if (title != title_) {
-    SDL_SetWindowTitle(window_.sdl(), title.c_str());
-    title_ = title;
-    // Opened, or saved under a name (either changes the title: its name, or its unsaved
-    // mark): the painting goes to the front of Open Recent, once it is on disk.
-    std::error_code ec;
-    if (session_.path != recentNoted_ && !session_.path.empty() && fs::exists(session_.path, ec)) {
-      recent_->add(session_.path);
-      recentNoted_ = session_.path;
-    }
-  }
+  return f;
 }
 
 void App::buildUi() {
-  panelRects_.clear();
-  toolButtons_ = {};
-  inkSwatches_.clear();
-  inkSquare_ = {};
-  inksPanel_ = {};
-  tiltChoice_ = {};
+  drawn_ = Drawn{};
   followDeviceTilt();
   if (panelsShown_) {  // Tab: the painting alone; what a task opens (import, replay) stays
     drawMenu();
@@ -781,17 +641,18 @@ void App::buildUi() {
   }
   keepLayout();
   drawImport();
-  drawHelpWindow(&helpOpen_, [this] { panelRects_.note(); });
+  drawHelpWindow(&helpOpen_, [this] { drawn_.panels.note(); });
   drawReplay();
   jobs_.draw();
   video_.draw();
   drawModals();
   const std::optional<Vec2> hover = canvas_.hover();
-  hoverOnCanvas_ = hover && !CanvasInput::takenByPanels(*hover, panelRects_, modalOpen_);
+  const bool hoverOnCanvas =
+      hover && !CanvasInput::takenByPanels(*hover, drawn_.panels, modalOpen_);
   if (const auto drop = canvas_.dropPreview()) {
     // The dropper held: the size the drop will have, growing while it is held.
     drawDropPreview(canvasToScreen(view(), screen(), drop->center), drop->radius * view().zoom);
-  } else if (hoverOnCanvas_) {
+  } else if (hoverOnCanvas) {
     drawBrushOutline(brush(), view(), *hover);
   }
   if (panelsShown_) drawSymmetryGuides(brush().symmetry, view(), screen());
@@ -805,9 +666,9 @@ void App::buildUi() {
 void App::drawMenu() {
   const MenuChoice choice =
       drawMenuBar(MenuState{recent_->files(), workspace_, sim_->current()->historyLength > 0,
-                            replay_ != nullptr, session_.undo.undoCount(),
-                            session_.undo.redoCount(), !sim_->current()->water.empty()},
-                  panelRects_);
+                            replay_.active(), session_.undo.undoCount(), session_.undo.redoCount(),
+                            !sim_->current()->water.empty()},
+                  drawn_.panels);
   switch (choice.command) {
     case MenuCommand::None: break;
     case MenuCommand::New: run(KeyCommand::New); break;
@@ -819,7 +680,7 @@ void App::drawMenu() {
     case MenuCommand::ExportPngTwice: files_->browseToExportPng(2.0); break;
     case MenuCommand::Import: files_->browseToImport(); break;
     case MenuCommand::ToggleReplay:
-      if (replay_) {
+      if (replay_.active()) {
         leaveReplay();
       } else {
         startReplay();
@@ -838,13 +699,11 @@ void App::drawMenu() {
 void App::drawToolBar() {
   const ToolBarChoice choice = wp::drawToolBar(
       brush(),
-      ToolBarState{sim_->playing(), replay_ != nullptr, session_.undo.undoCount(),
+      ToolBarState{sim_->playing(), replay_.active(), session_.undo.undoCount(),
                    session_.undo.redoCount(), session_.document.painting.canvas, palette_.recent()},
       static_cast<float>(workspace_.menuBarHeight()), static_cast<float>(screen().width),
-      static_cast<float>(workspace_.toolBarHeight()), panelRects_);
-  toolButtons_ = choice.buttons;
-  inkSwatches_ = choice.swatches;
-  inkSquare_ = choice.inkSquare;
+      static_cast<float>(workspace_.toolBarHeight()), drawn_.panels);
+  drawn_.toolBar = choice.drawn;
   if (choice.togglePlay) sim_->setPlaying(!sim_->playing());
   if (choice.undo) undo();
   if (choice.redo) redo();
@@ -853,8 +712,8 @@ void App::drawToolBar() {
 void App::drawPanels() {
   const ScreenSize s = screen();
   const std::shared_ptr<const SimState> live = sim_->current();
-  const bool replaying = replay_ != nullptr;
-  workspace_.drawColumns(s, panelRects_, [&](PanelId id) {
+  const bool replaying = replay_.active();
+  workspace_.drawColumns(s, drawn_.panels, [&](PanelId id) {
     switch (id) {
       case PanelId::Method: {
         const MethodChoice method = drawMethodWindow(method_, *live, replaying);
@@ -863,9 +722,9 @@ void App::drawPanels() {
         break;
       }
       case PanelId::Inks: {
-        inksPanel_ = drawInksPanel(*live, replaying);
-        if (inksPanel_.apply) applyParams(inksPanel_.params);
-        if (inksPanel_.dryNow) dryNow();
+        drawn_.inks = drawInksPanel(*live, replaying);
+        if (drawn_.inks.apply) applyParams(drawn_.inks.params);
+        if (drawn_.inks.dryNow) dryNow();
         break;
       }
       case PanelId::Simulation: drawSimulationPanel(*sim_, replaying); break;
@@ -873,9 +732,9 @@ void App::drawPanels() {
         drawViewPanel(view(), s, freeArea(), session_.document.painting.canvas,
                       canvas_.fingersNavigate(), canvas_.pressureScales());
         ImGui::Separator();
-        tiltChoice_ =
-            drawTiltControl(live->params, replaying, tiltSensor_.present(), followDevice_);
-        if (tiltChoice_.apply) applyParams(tiltChoice_.params);
+        drawn_.tilt =
+            drawTiltControl(live->params, replaying, deviceTilt_.present(), deviceTilt_.follow);
+        if (drawn_.tilt.apply) applyParams(drawn_.tilt.params);
         break;
       case PanelId::Render:
         switch (drawRenderWindow(session_.document.sheet, session_.document.render, view(),
@@ -887,8 +746,9 @@ void App::drawPanels() {
         break;
       case PanelId::Stats:
         drawStatsPanel(Stats{live->water.size(), live->regions, live->step, sim_->msPerStep(),
-                             idle() && waitWhenIdle_, frameMs_, session_.undo.undoCount(),
-                             renderer_->shading(), renderer_->glRenderer()});
+                             idle() && pacer_.waitsWhenIdle(), pacer_.frameMs(),
+                             session_.undo.undoCount(), renderer_->shading(),
+                             renderer_->glRenderer()});
         break;
     }
   });
@@ -896,7 +756,7 @@ void App::drawPanels() {
 
 void App::drawImport() {
   if (!import_.active()) return;
-  const ImportChoice choice = drawImportPanel(import_, freeArea(), panelRects_);
+  const ImportChoice choice = drawImportPanel(import_, freeArea(), drawn_.panels);
   if (choice == ImportChoice::Apply) applyImport();
   if (choice == ImportChoice::Cancel) import_.cancel();
   if (import_.active()) {
@@ -905,8 +765,8 @@ void App::drawImport() {
 }
 
 void App::drawReplay() {
-  if (!replay_) return;
-  const ReplayChoice choice = drawReplayPanel(*replay_, freeArea(), panelRects_);
+  if (!replay_.active()) return;
+  const ReplayChoice choice = drawReplayPanel(*replay_.player(), freeArea(), drawn_.panels);
   if (choice.leave) leaveReplay();
   if (choice.exportTimeLapse) files_->browseToExportVideo();
 }
@@ -920,48 +780,9 @@ void App::drawModals() {
     if (answer == A::OpenLast || answer == A::NotNow) answerOfferedLast(answer == A::OpenLast);
   });
 
-  drawQuestion(
-      "Picture from elsewhere", !files_->askingUnsaved(), [this] { return askingOutside_; },
-      [this] {
-        ImGui::Text("This painting shows a picture from outside its folder under the water:");
-        ImGui::TextUnformatted(outsidePicture().c_str());
-        ImGui::TextUnformatted(
-            "A painting from someone else could name any picture on this "
-            "computer, which would then be in what you export. Show it?");
-        if (ImGui::Button("Show it")) answerOutsidePicture(true);
-        ImGui::SameLine();
-        if (leaveAsItIsButton("Not now")) answerOutsidePicture(false);
-      });
-  drawQuestion(
-      "Picture missing", !files_->askingUnsaved(), [this] { return !missingPicture_.empty(); },
-      [this] {
-        ImGui::TextUnformatted(missingPicture_.c_str());
-        ImGui::TextUnformatted(
-            "The water is shown on the bare sheet. Find the picture, or paint "
-            "on without it (Not now keeps its name in the painting, so that "
-            "it shows again once it is put back).");
-        if (ImGui::Button("Locate...")) answerMissingPicture(PictureAnswer::Locate);
-        ImGui::SameLine();
-        if (ImGui::Button("Forget the picture")) answerMissingPicture(PictureAnswer::Forget);
-        ImGui::SameLine();
-        if (leaveAsItIsButton("Not now")) answerMissingPicture(PictureAnswer::Keep);
-      });
-
-  if (!message_.empty() && !messageShown_) {
-    ImGui::OpenPopup("Waterpaint");
-    messageShown_ = true;
-  }
-  ImGui::SetNextWindowSize(ImVec2(ImGui::GetFontSize() * 36, 0), ImGuiCond_Appearing);
-  if (ImGui::BeginPopupModal("Waterpaint", nullptr)) {
-    ImGui::PushTextWrapPos(0.0f);
-    ImGui::TextUnformatted(message_.c_str());
-    ImGui::PopTextWrapPos();
-    if (messageOffersSaveAs_ && ImGui::Button("Save As... (Ctrl+Shift+S)")) answerMessage(true);
-    if (messageOffersSaveAs_) ImGui::SameLine();
-    if (ImGui::Button("OK")) answerMessage(false);
-    if (message_.empty()) ImGui::CloseCurrentPopup();
-    ImGui::EndPopup();
-  }
+  underlay_.draw(!files_->askingUnsaved(),
+                 [this](PictureAnswer answer) { answerMissingPicture(answer); });
+  message_.draw([this](bool saveAs) { answerMessage(saveAs); });
 
   files_->drawBrowser();
 }

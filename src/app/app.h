@@ -11,15 +11,19 @@
 #include "app/document_session.h"
 #include "app/file_browser.h"
 #include "app/file_commands.h"
+#include "app/frame_pacer.h"
 #include "app/inks.h"
+#include "app/message_dialog.h"
 #include "app/method_panel.h"
 #include "app/panels.h"
 #include "app/recent_files.h"
+#include "app/replay_mode.h"
 #include "app/shortcuts.h"
 #include "app/sim_thread.h"
 #include "app/startup_prompts.h"
 #include "app/tilt_control.h"
 #include "app/tool_bar.h"
+#include "app/underlay_questions.h"
 #include "app/video_export.h"
 #include "app/view.h"
 #include "app/window.h"
@@ -109,24 +113,24 @@ class App {
   const std::string& offeredLast() const { return prompts_.offeredLast(); }
   void answerOfferedLast(bool open);
   // A painting opened without its underlay picture: what is missing and where it was looked
-  // for, while the question "Picture missing" is up (else empty). Locate opens the browser
-  // for a picture (usePicture takes the one chosen); Forget clears sheet.underlay; Keep
-  // leaves the painting naming it, to be put back. Locate and Forget are changes to save.
-  enum class PictureAnswer { Locate, Forget, Keep };
-  const std::string& missingPicture() const { return missingPicture_; }
+  // for, while the question "Picture missing" is up (else empty); the answers are
+  // PictureAnswer's (underlay_questions.h).
+  using PictureAnswer = wp::PictureAnswer;
+  const std::string& missingPicture() const { return underlay_.missing(); }
   void answerMissingPicture(PictureAnswer answer);
-  void usePicture(const std::string& file);  // as the painting's underlay, from now on
+  // As the painting's underlay, from now on.
+  void usePicture(const std::string& file) { underlay_.use(file); }
   // The Render panel's Embed the picture (the linked file's bytes into the painting; false
   // with a message when it cannot be read or carried) and Link to the file (back to the
   // file sheet.underlay names). Both are changes to save.
   bool embedPicture();
-  void linkPicture();
+  void linkPicture() { underlay_.link(); }
   // A painting opened whose picture lies outside its folder (underlayOutsideFolder): the
   // picture's path while the question "Picture from elsewhere" is up, else empty. Until
   // the user answers Show it, the picture is neither drawn nor exported (Not now: for as
   // long as this painting is open; the painting keeps naming it).
-  std::string outsidePicture() const;
-  void answerOutsidePicture(bool show);
+  std::string outsidePicture() const { return underlay_.outside(); }
+  void answerOutsidePicture(bool show) { underlay_.answerOutside(show); }
   const RecentFiles& recentFiles() const { return *recent_; }
   void undo();
   void redo();
@@ -139,11 +143,11 @@ class App {
   Workspace& workspace() { return workspace_; }
   ScreenRect freeArea() const { return workspace_.freeArea(screen(), panelsShown_); }
   // Where the tool bar drew `button` last frame (nothing while the panels are hidden).
-  ScreenRect toolButton(ToolButton button) const { return toolButtons_[static_cast<int>(button)]; }
+  ScreenRect toolButton(ToolButton button) const { return drawn_.toolBar.button(button); }
   // The ink's pop-up, while open: where its swatches were drawn last frame (clear water
-  // first, then the palette's colours) and the picker's square (ToolBarChoice).
-  const std::vector<ScreenRect>& inkSwatches() const { return inkSwatches_; }
-  ScreenRect inkSquare() const { return inkSquare_; }
+  // first, then the palette's colours) and the picker's square (ToolBarRects).
+  const std::vector<ScreenRect>& inkSwatches() const { return drawn_.toolBar.swatches; }
+  ScreenRect inkSquare() const { return drawn_.toolBar.inkSquare; }
   // The colours last painted with (a stroke of Paint or the Dropper notes its colour).
   const InkPalette& palette() const { return palette_; }
   // The picker (Alt+click, I): the brush's ink becomes the colour of the water shown within
@@ -153,14 +157,14 @@ class App {
   // one undo step. False when there is no water, or during the replay.
   bool dryNow();
   // Where the Inks panel drew its sliders and its button last frame (nothing while folded).
-  const InksChoice& inksPanel() const { return inksPanel_; }
+  const InksChoice& inksPanel() const { return drawn_.inks; }
   // The card's tilt (tilt_control.h): by `step` degrees along the canvas's x and y (Ctrl+
   // arrows), or laid flat (Level, Ctrl+L); one undo step each. False during the replay or
   // when nothing changes.
   bool tiltBy(const Vec2& step);
   bool level();
   // Where the View panel drew the tilt's card and Level last frame (nothing while folded).
-  const TiltChoice& tiltControl() const { return tiltChoice_; }
+  const TiltChoice& tiltControl() const { return drawn_.tilt; }
   // View > Fit to window (Ctrl+0), and the first view of a painting: the whole canvas in the free
   // area.
   void fitView();
@@ -177,14 +181,14 @@ class App {
   ScreenSize screen() const;
   // The message shown in the app's message box (why a file did not open or save); empty
   // when none is shown.
-  const std::string& message() const { return message_; }
-  void dismissMessage() { message_.clear(); }
+  const std::string& message() const { return message_.text(); }
+  void dismissMessage() { message_.dismiss(); }
   // A failed save's message offers Save As (its button; answerMessage(true) does the same).
-  bool messageOffersSaveAs() const { return !message_.empty() && messageOffersSaveAs_; }
+  bool messageOffersSaveAs() const { return message_.offersSaveAs(); }
   void answerMessage(bool saveAs);
   // Nothing has moved or been asked for a few frames: the next processEvents() waits for
-  // input (up to a tenth of a second) when AppOptions::waitWhenIdle is set.
-  bool idle() const { return quietFrames_ >= kQuietFrames; }
+  // input (up to a tenth of a second) when AppOptions::waitWhenIdle is set (frame_pacer.h).
+  bool idle() const { return pacer_.idle(); }
   // After a crash, a kill or a signal to quit (termination.h): the recovery files left
   // behind, newest first, and the question whether to restore the newest one (asked at start).
   bool askingRestore() const { return prompts_.recovery() != nullptr; }
@@ -207,7 +211,7 @@ class App {
   // waits, paused, and is shown again as it was on leaving.
   void startReplay();
   void leaveReplay();
-  ReplayPlayer* replayPlayer() { return replay_.get(); }
+  ReplayPlayer* replayPlayer() { return replay_.player(); }
   // File > Export time-lapse: the whole history as a video (MP4, WebP or GIF by the name's
   // extension) at the canvas size, drawn frame by frame behind a progress bar that can be
   // cancelled; a cancelled or failed export leaves no file.
@@ -234,11 +238,14 @@ class App {
   // No event this frame, no job, time-lapse or moving replay, and `newest` already shown.
   bool nothingMoves(const SimState* newest) const;
   void loadIntoSim();
-  void showMessage(const std::string& text, bool offerSaveAs = false);
+  void showMessage(const std::string& text, bool offerSaveAs = false) {
+    message_.show(text, offerSaveAs);
+  }
   // Each frame: the autosave when due, and the user told when the autosave cannot write or
   // another program replaced or deleted the painting's file (looked at every second).
   void keepPaintingSafe();
-  void keepAndQuit();  // a signal to end: the painting in the recovery file (termination.h)
+  void tellFileChanged();  // another program changed or deleted the painting's file
+  void keepAndQuit();      // a signal to end: the painting in the recovery file (termination.h)
   void startReflow();
 
   void handleKey(const SDL_KeyboardEvent& key);  // through the shortcuts' table
@@ -249,7 +256,9 @@ class App {
   void followDeviceTilt();  // each frame: the accelerometer's tilt, while the user asks
   bool applyOneEdit(const Params& params);  // applyParams as an undo step of its own; true
   void recordHistory();
+  void opened();  // a painting just opened: its first view, its picture checked
 
+  SimFrame drawWater();  // this frame's water, into the window's framebuffer
   void buildUi();
   void drawMenu();
   void drawToolBar();
@@ -259,73 +268,44 @@ class App {
   void drawReplay();
   void drawModals();
 
+  // Where the UI drew last frame, cleared as each frame is built: a press over a panel is
+  // the panel's, not the canvas's, and the tests click what the bars and panels drew.
+  struct Drawn {
+    PanelRects panels;  // every panel
+    ToolBarRects toolBar;
+    InksChoice inks;  // the Inks panel's sliders and button (nothing while folded)
+    TiltChoice tilt;  // the View panel's tilt card and Level (nothing while folded)
+  };
+
   Window& window_;
   DocumentSession session_;
   std::unique_ptr<SimThread> sim_;
   CanvasInput canvas_;  // the mouse and the fingers on the canvas
   MethodEdit method_;
   std::unique_ptr<WaterRenderer> renderer_;
-  ShadingChoice shadingChoice_ = ShadingChoice::Auto;  // AppOptions::shading, for the video
-  std::unique_ptr<Autosaver> autosave_;
+  std::unique_ptr<Autosaver> autosave_;  // the recovery file, and when to write it
   BackgroundJob jobs_;                   // opening, saving, re-flowing: one at a time
   std::unique_ptr<FileCommands> files_;  // after the session, the simulation, the autosaver, jobs_
   ContourImport import_;
-  std::unique_ptr<ReplayPlayer> replay_;
-  bool playAfterReplay_ = false;
+  ReplayMode replay_;
   VideoExport video_;
-  std::string recoveryFolder_;
-  StartupPrompts prompts_;      // the recovery offered and the last painting, at start
-  std::string missingPicture_;  // answerMissingPicture
-  // The opened painting's picture (resolveUnderlay), outside its folder and not agreed to:
-  // not drawn, however the painting names it (Save As elsewhere renames it).
-  std::string hiddenPicture_;
-  bool askingOutside_ = false;
-  void opened();  // a painting just opened: its first view, its picture checked
-  void checkPicture();
-  Document withoutHiddenPicture(Document d) const;
-  Uint64 autosaveIntervalMs_ = 30000;
-  Uint64 nextAutosave_ = 0;   // SDL_GetTicks64 time of the next autosave while dirty
-  bool strokeEnded_ = false;  // a stroke just ended: autosave soon
-  Uint64 nextFileCheck_ = 0;  // SDL_GetTicks64 time to look at the painting's file again
+  StartupPrompts prompts_;  // the recovery offered and the last painting, at start
+  UnderlayQuestions underlay_{session_};
+  MessageDialog message_;
+  DeviceTilt deviceTilt_;
+  FramePacer pacer_;
+  SettingsFile settings_;  // the panels' layout, kept between runs
+  Workspace workspace_;
+  Drawn drawn_;
+  InkPalette palette_;  // the app's, not the painting's: the colours of this session
+  std::unique_ptr<RecentFiles> recent_;  // in the recovery folder
 
   bool running_ = true;
   bool terminating_ = false;  // keepAndQuit ran
-  std::string message_;
-  bool messageShown_ = false;
-  bool messageOffersSaveAs_ = false;
-  TiltChoice tiltChoice_;
-  TiltSensor tiltSensor_;      // the device's accelerometer, where SDL reports one
-  bool followDevice_ = false;  // the View panel's "follow the device's tilt"
-  bool followingDevice_ = false;
-  double deviceReadSeconds_ = 0;
   bool paramEditOpen_ = false;
   bool modalOpen_ = false;
-
-  bool hoverOnCanvas_ = false;
-  PanelRects panelRects_;  // every panel drawn last frame
-
-  double frameMs_ = 0;
-  Uint64 lastFrame_ = 0;
-  static constexpr int kQuietFrames = 3;  // frames with nothing new before waiting (ImGui
-                                          // settles hover and popups within two)
-  bool waitWhenIdle_ = true;
-  bool eventsThisFrame_ = false, waited_ = false;
   bool helpOpen_ = false;
   bool panelsShown_ = true;
-  Workspace workspace_;
-  std::array<ScreenRect, kToolButtonCount> toolButtons_{};
-  std::vector<ScreenRect> inkSwatches_;
-  ScreenRect inkSquare_;
-  InkPalette palette_;  // the app's, not the painting's: the colours of this session
-  InksChoice inksPanel_;
-  std::string settingsFile_;
-  Layout savedLayout_;                     // as the settings file has it
-  std::unique_ptr<RecentFiles> recent_;    // in the recovery folder
-  std::string recentNoted_;                // the session's path when last put in the list
-  std::vector<SDL_Event> keyUpsHeldBack_;  // for the next frame (processEvents)
-  int quietFrames_ = 0;
-  std::shared_ptr<const SimState> lastShown_;  // held, so that its address stays its own
-  std::string title_;
 };
 
 }  // namespace wp

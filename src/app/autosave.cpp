@@ -2,6 +2,7 @@
 
 #include "io/atomic_file.h"
 
+#include <algorithm>
 #include <utility>
 
 namespace wp {
@@ -67,6 +68,28 @@ void Autosaver::run() {
     idle_.notify_all();
     if (stop_ && !pending_) return;
   }
+}
+
+void Autosaver::setInterval(std::uint64_t intervalMs, std::uint64_t now) {
+  intervalMs_ = intervalMs;
+  next_ = now + intervalMs_;
+}
+
+bool Autosaver::due(std::uint64_t now, bool dirty) {
+  if (soon_) {
+    // Shortly after: the stroke's last samples are in a step by then.
+    next_ = std::min(next_, now + 500);
+    soon_ = false;
+  }
+  if (!dirty || now < next_) return false;
+  next_ = now + intervalMs_;
+  return true;
+}
+
+bool Autosaver::fileCheckDue(std::uint64_t now) {
+  if (now < nextFileCheck_) return false;
+  nextFileCheck_ = now + 1000;
+  return true;
 }
 
 }  // namespace wp

@@ -6,6 +6,7 @@
 #include "io/recovery.h"
 
 #include <condition_variable>
+#include <cstdint>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -33,6 +34,17 @@ class Autosaver {
   std::string newFailure();
   const std::string& path() const { return file_.path(); }
 
+  // The schedule, kept by the UI thread alone (the worker never reads it): a save every
+  // interval while there are unsaved changes and half a second after a stroke ends, and a
+  // look at the painting's file once a second. Times are SDL_GetTicks64's, in ms.
+  void setInterval(std::uint64_t intervalMs, std::uint64_t now);
+  void soon() { soon_ = true; }  // a stroke just ended, or a change like one: autosave soon
+  // Each frame: whether to save now (the painting `dirty`); if so, the next save is due an
+  // interval later.
+  bool due(std::uint64_t now, bool dirty);
+  // Whether to look at the painting's file again now (DocumentSession::fileChangedOnDisk).
+  bool fileCheckDue(std::uint64_t now);
+
  private:
   struct Job {
     Document document;
@@ -49,6 +61,11 @@ class Autosaver {
   std::string lastError_;
   std::string unreported_;  // newFailure's
   std::thread worker_;
+
+  std::uint64_t intervalMs_ = 30000;
+  std::uint64_t next_ = 0;  // the next save while dirty
+  bool soon_ = false;
+  std::uint64_t nextFileCheck_ = 0;
 };
 
 }  // namespace wp

@@ -225,6 +225,96 @@ PictureChoice drawRenderWindow(SheetSettings& sheet, RenderSettings& render, Vie
 
 // ---- panels that come and go ----------------------------------------------------------
 
+namespace {
+
+// The import's method: an outline drawing's lines, or a photo's edges.
+bool importModeChoice(SeedOptions& o) {
+  bool changed = false;
+  int mode = o.mode == SeedMode::Edges ? 1 : 0;
+  changed |= ImGui::RadioButton("outline drawing", &mode, 0);
+  ImGui::SameLine();
+  changed |= ImGui::RadioButton("photo (edges)", &mode, 1);
+  o.mode = mode == 1 ? SeedMode::Edges : SeedMode::Outline;
+  return changed;
+}
+
+// An outline drawing's options: its threshold, its filled areas and which lines are ink.
+bool outlineOptions(SeedOptions& o, const ContourImport& import) {
+  bool changed = false;
+  bool automatic = o.threshold < 0;
+  if (ImGui::Checkbox("automatic threshold", &automatic)) {
+    o.threshold = automatic ? -1 : std::max(0, import.preview().threshold);
+    changed = true;
+  }
+  if (!automatic) changed |= ImGui::SliderInt("threshold", &o.threshold, 0, 254);
+  if (import.preview().lightEvened)
+    ImGui::TextDisabled(
+        "uneven light evened out first: the threshold is a grey of the\n"
+        "picture with its paper made white everywhere");
+  // Filled areas (a silhouette, a logo): their outline where the ink is wide, or forced.
+  int fill = static_cast<int>(o.fill);
+  ImGui::TextUnformatted("filled areas:");
+  ImGui::SameLine();
+  changed |= ImGui::RadioButton("auto", &fill, static_cast<int>(SeedFill::Auto));
+  ImGui::SameLine();
+  changed |= ImGui::RadioButton("outline", &fill, static_cast<int>(SeedFill::Outline));
+  ImGui::SameLine();
+  changed |= ImGui::RadioButton("centre lines", &fill, static_cast<int>(SeedFill::Skeleton));
+  o.fill = static_cast<SeedFill>(fill);
+  bool light = o.polarity == LinePolarity::LightOnDark;
+  if (ImGui::Checkbox("light lines on dark", &light)) {
+    o.polarity = light ? LinePolarity::LightOnDark : LinePolarity::Auto;
+    changed = true;
+  }
+  return changed;
+}
+
+// Where the particles go: fitted into the canvas, or at a scale and position of their own
+// (starting from where the fit put them).
+bool placementOptions(SeedOptions& o, const ContourImport& import) {
+  bool changed = false;
+  bool fit = o.placement.fit;
+  if (ImGui::Checkbox("fit into the canvas", &fit)) {
+    o.placement.fit = fit;
+    if (!fit) {
+      o.placement.scale = import.preview().scale;
+      o.placement.offset = import.preview().offset;
+    }
+    changed = true;
+  }
+  if (!o.placement.fit) {
+    const double minScale = 0.05, maxScale = 20;
+    changed |= ImGui::SliderScalar("scale", ImGuiDataType_Double, &o.placement.scale, &minScale,
+                                   &maxScale, "%.3f", ImGuiSliderFlags_Logarithmic);
+    float offset[2] = {static_cast<float>(o.placement.offset.x()),
+                       static_cast<float>(o.placement.offset.y())};
+    if (ImGui::DragFloat2("position", offset, 1.0f)) {
+      o.placement.offset = Vec2(offset[0], offset[1]);
+      changed = true;
+    }
+  }
+  return changed;
+}
+
+// What the preview holds (or why there is none), then Apply and Cancel (`open` false).
+ImportChoice importButtons(const ContourImport& import, bool& open) {
+  ImportChoice choice = ImportChoice::None;
+  if (!import.error().empty()) {
+    ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", import.error().c_str());
+  } else {
+    ImGui::Text("%zu particles on %zu lines", import.preview().particleCount(),
+                import.preview().lines.size());
+  }
+  ImGui::BeginDisabled(import.preview().particleCount() == 0);
+  if (ImGui::Button("Apply")) choice = ImportChoice::Apply;
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel")) open = false;
+  return choice;
+}
+
+}  // namespace
+
 ImportChoice drawImportPanel(ContourImport& import, const ScreenRect& free, PanelRects& rects) {
   ImportChoice choice = ImportChoice::None;
   const float em = ImGui::GetFontSize();
@@ -238,75 +328,18 @@ ImportChoice drawImportPanel(ContourImport& import, const ScreenRect& free, Pane
     bool changed = false;
     changed |= ImGui::SliderScalar("spacing", ImGuiDataType_Double, &o.spacing,
                                    &kImportSpacingRange.lo, &kImportSpacingRange.hi, "%.1f");
-    int mode = o.mode == SeedMode::Edges ? 1 : 0;
-    changed |= ImGui::RadioButton("outline drawing", &mode, 0);
-    ImGui::SameLine();
-    changed |= ImGui::RadioButton("photo (edges)", &mode, 1);
-    o.mode = mode == 1 ? SeedMode::Edges : SeedMode::Outline;
+    changed |= importModeChoice(o);
     if (o.mode == SeedMode::Outline) {
-      bool automatic = o.threshold < 0;
-      if (ImGui::Checkbox("automatic threshold", &automatic)) {
-        o.threshold = automatic ? -1 : std::max(0, import.preview().threshold);
-        changed = true;
-      }
-      if (!automatic) changed |= ImGui::SliderInt("threshold", &o.threshold, 0, 254);
-      if (import.preview().lightEvened)
-        ImGui::TextDisabled(
-            "uneven light evened out first: the threshold is a grey of the\n"
-            "picture with its paper made white everywhere");
-      // Filled areas (a silhouette, a logo): their outline where the ink is wide, or forced.
-      int fill = static_cast<int>(o.fill);
-      ImGui::TextUnformatted("filled areas:");
-      ImGui::SameLine();
-      changed |= ImGui::RadioButton("auto", &fill, static_cast<int>(SeedFill::Auto));
-      ImGui::SameLine();
-      changed |= ImGui::RadioButton("outline", &fill, static_cast<int>(SeedFill::Outline));
-      ImGui::SameLine();
-      changed |= ImGui::RadioButton("centre lines", &fill, static_cast<int>(SeedFill::Skeleton));
-      o.fill = static_cast<SeedFill>(fill);
-      bool light = o.polarity == LinePolarity::LightOnDark;
-      if (ImGui::Checkbox("light lines on dark", &light)) {
-        o.polarity = light ? LinePolarity::LightOnDark : LinePolarity::Auto;
-        changed = true;
-      }
+      changed |= outlineOptions(o, import);
     } else {
       const double minStrength = 5, maxStrength = 200;
       changed |= ImGui::SliderScalar("edge strength", ImGuiDataType_Double, &o.edgeStrength,
                                      &minStrength, &maxStrength, "%.0f");
     }
-    bool fit = o.placement.fit;
-    if (ImGui::Checkbox("fit into the canvas", &fit)) {
-      o.placement.fit = fit;
-      if (!fit) {
-        o.placement.scale = import.preview().scale;
-        o.placement.offset = import.preview().offset;
-      }
-      changed = true;
-    }
-    if (!o.placement.fit) {
-      const double minScale = 0.05, maxScale = 20;
-      changed |= ImGui::SliderScalar("scale", ImGuiDataType_Double, &o.placement.scale, &minScale,
-                                     &maxScale, "%.3f", ImGuiSliderFlags_Logarithmic);
-      float offset[2] = {static_cast<float>(o.placement.offset.x()),
-                         static_cast<float>(o.placement.offset.y())};
-      if (ImGui::DragFloat2("position", offset, 1.0f)) {
-        o.placement.offset = Vec2(offset[0], offset[1]);
-        changed = true;
-      }
-    }
+    changed |= placementOptions(o, import);
     ImGui::Checkbox("keep the picture under the water", &import.keepAsUnderlay);
     if (changed) import.update();
-    if (!import.error().empty()) {
-      ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", import.error().c_str());
-    } else {
-      ImGui::Text("%zu particles on %zu lines", import.preview().particleCount(),
-                  import.preview().lines.size());
-    }
-    ImGui::BeginDisabled(import.preview().particleCount() == 0);
-    if (ImGui::Button("Apply")) choice = ImportChoice::Apply;
-    ImGui::EndDisabled();
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel")) open = false;
+    choice = importButtons(import, open);
   }
   rects.note();
   ImGui::End();

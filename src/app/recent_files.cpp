@@ -42,4 +42,11 @@ void RecentFiles::store() const {
   writeFileAtomically(listFile_, text, error);
 }
 
+void RecentFiles::note(const std::string& file) {
+  std::error_code ec;
+  if (file == noted_ || file.empty() || !fs::exists(file, ec)) return;
+  add(file);
+  noted_ = file;
+}
+
 }  // namespace wp

@@ -20,12 +20,16 @@ class RecentFiles {
   // list that cannot be written costs only the list, never a painting.
   void add(const std::string& file);
   void remove(const std::string& file);
+  // The open painting's `file`, opened or saved under a name: to the front once it is on
+  // disk, and not again until another is noted.
+  void note(const std::string& file);
 
  private:
   void store() const;
 
   std::string listFile_;
   std::vector<std::string> files_;
+  std::string noted_;  // the file last noted
 };
 
 }  // namespace wp

@@ -9,8 +9,8 @@
 namespace wp {
 namespace fs = std::filesystem;
 
-void StartupPrompts::find(const std::string& recoveryFolder, const std::string& lastFile) {
-  orphans_ = findOrphanedRecoveries(recoveryFolder);
+void StartupPrompts::find(const std::string& lastFile) {
+  orphans_ = findOrphanedRecoveries(recoveryFolder_);
   std::error_code ec;
   offeredLast_ = !lastFile.empty() && fs::exists(lastFile, ec) ? lastFile : std::string();
 }

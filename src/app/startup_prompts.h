@@ -8,15 +8,20 @@
 
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace wp {
 
 class StartupPrompts {
  public:
-  // `recoveryFolder`: where to look for what a crashed app left; `lastFile`: the painting
-  // last opened or saved, to offer when the app started without one (empty: none).
-  void find(const std::string& recoveryFolder, const std::string& lastFile);
+  // `folder`: where to look for what a crashed app left (the recovery folder).
+  explicit StartupPrompts(std::string folder = wp::recoveryFolder())
+      : recoveryFolder_(std::move(folder)) {}
+  const std::string& recoveryFolder() const { return recoveryFolder_; }
+  // Looks for what to offer. `lastFile`: the painting last opened or saved, to offer when
+  // the app started without one (empty: none).
+  void find(const std::string& lastFile);
 
   // The recovery offered (the newest left behind); null once answered.
   const RecoveryInfo* recovery() const { return orphans_.empty() ? nullptr : &orphans_.front(); }
@@ -32,6 +37,7 @@ class StartupPrompts {
   void draw(bool otherQuestion, const std::function<void(Answer)>& answered);
 
  private:
+  std::string recoveryFolder_;
   std::vector<RecoveryInfo> orphans_;  // newest first
   std::string offeredLast_;
 };

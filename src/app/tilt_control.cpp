@@ -129,4 +129,22 @@ bool TiltSensor::read(Vec2& tilt) {
   return true;
 }
 
+std::optional<Vec2> DeviceTilt::followed(const Params& live, bool replaying, bool& first) {
+  if (!follow || replaying) {
+    following_ = false;
+    return std::nullopt;
+  }
+  // Read a few times a second, and changed only by a degree or more: the history holds a
+  // parameter change each time. All of it one undo step, from when the user turned it on.
+  const double now = static_cast<double>(SDL_GetTicks64()) / 1000.0;
+  if (following_ && now - readSeconds_ < 0.2) return std::nullopt;
+  readSeconds_ = now;
+  Vec2 tilt;
+  if (!sensor_.read(tilt)) return std::nullopt;
+  if ((tilt - tiltVector(live)).norm() < 1.0) return std::nullopt;
+  first = !following_;
+  following_ = true;
+  return tilt;
+}
+
 }  // namespace wp

@@ -11,6 +11,8 @@
 
 #include <SDL.h>
 
+#include <optional>
+
 namespace wp {
 
 // The tilt as one vector on the canvas: its length the angle, its direction downhill
@@ -51,6 +53,24 @@ class TiltSensor {
  private:
   SDL_Sensor* sensor_ = nullptr;
   bool initialized_ = false;
+};
+
+// The device's tilt, followed while the user asks (the View panel's "follow the device's
+// tilt"; Level stops it): its accelerometer, and when it was read.
+class DeviceTilt {
+ public:
+  bool follow = false;  // the View panel's "follow the device's tilt"
+  bool present() const { return sensor_.present(); }
+
+  // Each frame: the device's tilt to apply, when the user follows it (not during the
+  // replay), it is time to read it again and it differs from `live`. `first`: the change
+  // that begins the undo step all the following is.
+  std::optional<Vec2> followed(const Params& live, bool replaying, bool& first);
+
+ private:
+  TiltSensor sensor_;  // the device's accelerometer, where SDL reports one
+  bool following_ = false;
+  double readSeconds_ = 0;
 };
 
 }  // namespace wp

@@ -109,13 +109,13 @@ void turnIcon(ImDrawList* d, ImVec2 c, float s, ImU32 col, float dir) {
                        ImVec2(end.x, end.y + h * 0.9f), col);
 }
 
-// A square button with an icon: true when clicked. `selected`: drawn in the accent, as the
-// tool in use.
 // "Undo (Ctrl+Z)": a tooltip with the keys of its command (shortcuts.h).
 std::string withKeys(const char* what, KeyCommand command) {
   return std::string(what) + " (" + keysOf(command) + ")";
 }
 
+// A square button with an icon: true when clicked. `selected`: drawn in the accent, as the
+// tool in use.
 bool iconButton(const char* id, const Icon& icon, const char* tooltip, ScreenRect& rect,
                 bool selected = false, bool enabled = true) {
   const float side = buttonSide();
@@ -196,9 +196,9 @@ void belowButton(const ScreenRect& button) {
 }
 
 // The ink's pop-up: the picker, clear water and the palette.
-void inkPopup(BrushSettings& brush, const ToolBarState& state, ToolBarChoice& choice,
+void inkPopup(BrushSettings& brush, const ToolBarState& state, ToolBarRects& drawn,
               PanelRects& rects) {
-  belowButton(choice.buttons[static_cast<int>(ToolButton::Ink)]);
+  belowButton(drawn.button(ToolButton::Ink));
   if (!ImGui::BeginPopup("ink")) return;
   const float em = ImGui::GetFontSize();
   ImGui::TextUnformatted("The colour Paint and the Dropper lay");
@@ -214,14 +214,14 @@ void inkPopup(BrushSettings& brush, const ToolBarState& state, ToolBarChoice& ch
   // ImGui's square: the width less the hue bar (a frame's height) and the gap before it.
   const float bar = ImGui::GetFrameHeight();
   const float square = std::max(bar, width - (bar + ImGui::GetStyle().ItemInnerSpacing.x));
-  choice.inkSquare = ScreenRect{at.x, at.y, at.x + square, at.y + square};
+  drawn.inkSquare = ScreenRect{at.x, at.y, at.x + square, at.y + square};
   ImGui::Spacing();
   const float side = em * 1.5f;
   ImGui::AlignTextToFramePadding();
   ImGui::TextUnformatted("clear water");
   ImGui::SameLine();
-  choice.swatches.emplace_back();
-  if (swatch("##clear", kClearWater, brush.ink == kClearWater, side, choice.swatches.back()))
+  drawn.swatches.emplace_back();
+  if (swatch("##clear", kClearWater, brush.ink == kClearWater, side, drawn.swatches.back()))
     brush.ink = kClearWater;
   ImGui::AlignTextToFramePadding();
   ImGui::TextUnformatted(state.palette.empty() ? "used: none yet" : "used");
@@ -229,8 +229,8 @@ void inkPopup(BrushSettings& brush, const ToolBarState& state, ToolBarChoice& ch
     ImGui::SameLine();
     const Rgb colour = state.palette[i];
     const std::string id = "##used" + std::to_string(i);
-    choice.swatches.emplace_back();
-    if (swatch(id.c_str(), colour, brush.ink == colour, side, choice.swatches.back()))
+    drawn.swatches.emplace_back();
+    if (swatch(id.c_str(), colour, brush.ink == colour, side, drawn.swatches.back()))
       brush.ink = colour;
   }
   ImGui::TextDisabled("Pick from the water: Alt+click, or %s", keysOf(KeyCommand::PickInk));
@@ -261,6 +261,140 @@ bool slider(const char* label, const char* id, double* value, const double* lo, 
   return changed;
 }
 
+// The tools, one button each; the one in use drawn in the accent.
+void toolButtons(BrushSettings& brush, ToolBarRects& drawn) {
+  struct ToolItem {
+    ToolButton button;
+    Tool tool;
+    KeyCommand key;
+    const char* id;
+    Icon icon;
+    const char* name;
+    const char* does;
+  };
+  const ToolItem tools[] = {
+      {ToolButton::Paint, Tool::Paint, KeyCommand::Paint, "paint", dropIcon, "Paint",
+       "lays water along the stroke"},
+      {ToolButton::Push, Tool::Push, KeyCommand::Push, "push", pushIcon, "Push",
+       "the method's brush, which parts the water to its rim"},
+      {ToolButton::Erase, Tool::Erase, KeyCommand::Erase, "erase", eraseIcon, "Erase",
+       "takes the water away"},
+      {ToolButton::Dropper, Tool::Dropper, KeyCommand::Dropper, "dropper", dropperIcon, "Dropper",
+       "sets down one drop, larger the longer you hold (up to the radius)"},
+      {ToolButton::Needle, Tool::Needle, KeyCommand::Needle, "needle", needleIcon, "Needle",
+       "draws a line of drops out of a drop, a line, a petal or a curl"},
+  };
+  for (const ToolItem& t : tools) {
+    const std::string tip = std::string(t.name) + " (" + keysOf(t.key) + "): " + t.does;
+    if (iconButton(t.id, t.icon, tip.c_str(), drawn.button(t.button), brush.tool == t.tool))
+      brush.tool = t.tool;
+  }
+}
+
+// The ink: a well of the brush's colour, which opens the picker and the palette.
+void inkButton(BrushSettings& brush, const ToolBarState& state, ToolBarRects& drawn,
+               PanelRects& rects) {
+  const Rgb ink = brush.ink;
+  const std::string inkTip = "Ink: " + inkName(ink) +
+                             ", the colour Paint and the Dropper lay. Click to choose one; "
+                             "Alt+click or " +
+                             keysOf(KeyCommand::PickInk) + " picks it from the water";
+  if (iconButton(
+          "ink", [ink](ImDrawList* d, ImVec2 c, float s, ImU32 col) { inkIcon(d, c, s, col, ink); },
+          inkTip.c_str(), drawn.button(ToolButton::Ink)))
+    ImGui::OpenPopup("ink");
+  inkPopup(brush, state, drawn, rects);
+}
+
+// Play and pause, undo and redo: off while the painting waits for the replay.
+void historyButtons(const ToolBarState& state, ToolBarChoice& choice) {
+  const bool live = !state.replaying;
+  if (iconButton(
+          "play", state.playing ? Icon(pauseIcon) : Icon(playIcon),
+          withKeys(state.playing ? "Pause the water" : "Let the water flow", KeyCommand::PlayPause)
+              .c_str(),
+          choice.drawn.button(ToolButton::Play), false, live))
+    choice.togglePlay = true;
+  const Icon undo = [](ImDrawList* d, ImVec2 c, float s, ImU32 col) { turnIcon(d, c, s, col, -1); };
+  const Icon redo = [](ImDrawList* d, ImVec2 c, float s, ImU32 col) { turnIcon(d, c, s, col, 1); };
+  if (iconButton("undo", undo, withKeys("Undo", KeyCommand::Undo).c_str(),
+                 choice.drawn.button(ToolButton::Undo), false, live && state.undoCount > 0))
+    choice.undo = true;
+  if (iconButton("redo", redo, withKeys("Redo", KeyCommand::Redo).c_str(),
+                 choice.drawn.button(ToolButton::Redo), false, live && state.redoCount > 0))
+    choice.redo = true;
+}
+
+// The brush's radius and flow, and for the tools that lay water, the beaded line.
+void brushSliders(BrushSettings& brush) {
+  const float em = ImGui::GetFontSize();
+  double radius = brush.radius;
+  if (slider(
+          "radius", "##radius", &radius, &kMinBrushRadius, &kMaxBrushRadius, "%.1f", em * 9,
+          (std::string("The brush's radius in canvas units (") + keysOf(KeyCommand::SmallerBrush) +
+           " and " + keysOf(KeyCommand::LargerBrush) + " or the wheel change it; Ctrl+wheel zooms)")
+              .c_str()))
+    brush.radius = radius;
+  slider("flow", "##flow", &brush.flow, &kMinBrushFlow, &kMaxBrushFlow, "%.2f", em * 7,
+         "How much water Paint lays along a stroke");
+  if (brush.tool != Tool::Paint && brush.tool != Tool::Dropper) return;
+  // The beaded line: the dotted lines of water-drop art.
+  bool beads = brush.beadSpacing > 0;
+  const float y = ImGui::GetCursorPosY();
+  ImGui::SetCursorPosY(y + (buttonSide() - ImGui::GetFrameHeight()) * 0.5f);
+  if (ImGui::Checkbox("beads", &beads)) brush.beadSpacing = beads ? brush.radius * 3 : 0;
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("A beaded line: drops of the brush's size at even spacing along the stroke");
+  ImGui::SameLine();
+  ImGui::SetCursorPosY(y);
+  if (beads) {
+    slider("apart", "##apart", &brush.beadSpacing, &kBeadSpacingRange.lo, &kBeadSpacingRange.hi,
+           "%.0f", em * 6, "How far apart the beads are, in canvas units");
+  }
+}
+
+// The symmetry's pop-up: off, mirror (about which lines) or radial (how many folds), and
+// the centre.
+void symmetryPopup(Symmetry& sym, const Canvas& canvas, PanelRects& rects) {
+  if (!ImGui::BeginPopup("symmetry")) return;
+  const float em = ImGui::GetFontSize();
+  int kind = static_cast<int>(sym.kind);
+  ImGui::RadioButton("off", &kind, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("mirror", &kind, 1);
+  ImGui::SameLine();
+  ImGui::RadioButton("radial", &kind, 2);
+  sym.kind = static_cast<Symmetry::Kind>(kind);
+  ImGui::SetNextItemWidth(em * 10);
+  if (sym.kind == Symmetry::Kind::Mirror) {
+    int axes = static_cast<int>(sym.axes);
+    const char* names[] = {"vertical line", "horizontal line", "both lines"};
+    if (ImGui::Combo("about", &axes, names, 3)) sym.axes = static_cast<Symmetry::Axes>(axes);
+  } else if (sym.kind == Symmetry::Kind::Radial) {
+    ImGui::SliderInt("folds", &sym.folds, kMinSymmetryFolds, kMaxSymmetryFolds);
+    ImGui::Checkbox("mirrored too", &sym.mirror);
+  }
+  if (sym.kind != Symmetry::Kind::None) {
+    float c[2] = {static_cast<float>(sym.center.x()), static_cast<float>(sym.center.y())};
+    ImGui::SetNextItemWidth(em * 10);
+    if (ImGui::DragFloat2("centre", c, 1.0f)) sym.center = Vec2(c[0], c[1]);
+    if (ImGui::Button("Centre of the canvas"))
+      sym.center = Vec2(canvas.width * 0.5, canvas.height * 0.5);
+  }
+  rects.note();
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
+  ImGui::EndPopup();
+}
+
+void symmetryButton(Symmetry& sym, const Canvas& canvas, ToolBarRects& drawn, PanelRects& rects) {
+  if (iconButton("symmetry", symmetryIcon,
+                 "Symmetry: every tool at mirror images or rotations about a centre",
+                 drawn.button(ToolButton::Symmetry), sym.kind != Symmetry::Kind::None))
+    ImGui::OpenPopup("symmetry");
+  belowButton(drawn.button(ToolButton::Symmetry));
+  symmetryPopup(sym, canvas, rects);
+}
+
 }  // namespace
 
 ToolBarChoice drawToolBar(BrushSettings& brush, const ToolBarState& state, float top, float width,
@@ -279,127 +413,14 @@ ToolBarChoice drawToolBar(BrushSettings& brush, const ToolBarState& state, float
   ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0);
   ImGui::PushStyleColor(ImGuiCol_WindowBg, ImGui::GetStyleColorVec4(ImGuiCol_MenuBarBg));
   if (ImGui::Begin("Tools", nullptr, flags)) {
-    auto rect = [&](ToolButton b) -> ScreenRect& { return choice.buttons[static_cast<int>(b)]; };
-    struct ToolItem {
-      ToolButton button;
-      Tool tool;
-      KeyCommand key;
-      const char* id;
-      Icon icon;
-      const char* name;
-      const char* does;
-    };
-    const ToolItem tools[] = {
-        {ToolButton::Paint, Tool::Paint, KeyCommand::Paint, "paint", dropIcon, "Paint",
-         "lays water along the stroke"},
-        {ToolButton::Push, Tool::Push, KeyCommand::Push, "push", pushIcon, "Push",
-         "the method's brush, which parts the water to its rim"},
-        {ToolButton::Erase, Tool::Erase, KeyCommand::Erase, "erase", eraseIcon, "Erase",
-         "takes the water away"},
-        {ToolButton::Dropper, Tool::Dropper, KeyCommand::Dropper, "dropper", dropperIcon, "Dropper",
-         "sets down one drop, larger the longer you hold (up to the radius)"},
-        {ToolButton::Needle, Tool::Needle, KeyCommand::Needle, "needle", needleIcon, "Needle",
-         "draws a line of drops out of a drop, a line, a petal or a curl"},
-    };
-    for (const ToolItem& t : tools) {
-      const std::string tip = std::string(t.name) + " (" + keysOf(t.key) + "): " + t.does;
-      if (iconButton(t.id, t.icon, tip.c_str(), rect(t.button), brush.tool == t.tool))
-        brush.tool = t.tool;
-    }
-    // The ink: a well of the brush's colour, which opens the picker and the palette.
-    const Rgb ink = brush.ink;
-    const std::string inkTip = "Ink: " + inkName(ink) +
-                               ", the colour Paint and the Dropper lay. Click to choose one; "
-                               "Alt+click or " +
-                               keysOf(KeyCommand::PickInk) + " picks it from the water";
-    if (iconButton(
-            "ink",
-            [ink](ImDrawList* d, ImVec2 c, float s, ImU32 col) { inkIcon(d, c, s, col, ink); },
-            inkTip.c_str(), rect(ToolButton::Ink)))
-      ImGui::OpenPopup("ink");
-    inkPopup(brush, state, choice, rects);
+    toolButtons(brush, choice.drawn);
+    inkButton(brush, state, choice.drawn, rects);
     gap();
-    const bool live = !state.replaying;
-    if (iconButton("play", state.playing ? Icon(pauseIcon) : Icon(playIcon),
-                   withKeys(state.playing ? "Pause the water" : "Let the water flow",
-                            KeyCommand::PlayPause)
-                       .c_str(),
-                   rect(ToolButton::Play), false, live))
-      choice.togglePlay = true;
-    const Icon undo = [](ImDrawList* d, ImVec2 c, float s, ImU32 col) {
-      turnIcon(d, c, s, col, -1);
-    };
-    const Icon redo = [](ImDrawList* d, ImVec2 c, float s, ImU32 col) {
-      turnIcon(d, c, s, col, 1);
-    };
-    if (iconButton("undo", undo, withKeys("Undo", KeyCommand::Undo).c_str(), rect(ToolButton::Undo),
-                   false, live && state.undoCount > 0))
-      choice.undo = true;
-    if (iconButton("redo", redo, withKeys("Redo", KeyCommand::Redo).c_str(), rect(ToolButton::Redo),
-                   false, live && state.redoCount > 0))
-      choice.redo = true;
+    historyButtons(state, choice);
     gap();
-    const float em = ImGui::GetFontSize();
-    double radius = brush.radius;
-    if (slider("radius", "##radius", &radius, &kMinBrushRadius, &kMaxBrushRadius, "%.1f", em * 9,
-               (std::string("The brush's radius in canvas units (") +
-                keysOf(KeyCommand::SmallerBrush) + " and " + keysOf(KeyCommand::LargerBrush) +
-                " or the wheel change it; Ctrl+wheel zooms)")
-                   .c_str()))
-      brush.radius = radius;
-    slider("flow", "##flow", &brush.flow, &kMinBrushFlow, &kMaxBrushFlow, "%.2f", em * 7,
-           "How much water Paint lays along a stroke");
-    if (brush.tool == Tool::Paint || brush.tool == Tool::Dropper) {
-      // The beaded line: the dotted lines of water-drop art.
-      bool beads = brush.beadSpacing > 0;
-      const float y = ImGui::GetCursorPosY();
-      ImGui::SetCursorPosY(y + (buttonSide() - ImGui::GetFrameHeight()) * 0.5f);
-      if (ImGui::Checkbox("beads", &beads)) brush.beadSpacing = beads ? brush.radius * 3 : 0;
-      if (ImGui::IsItemHovered())
-        ImGui::SetTooltip(
-            "A beaded line: drops of the brush's size at even spacing along the stroke");
-      ImGui::SameLine();
-      ImGui::SetCursorPosY(y);
-      if (beads) {
-        slider("apart", "##apart", &brush.beadSpacing, &kBeadSpacingRange.lo, &kBeadSpacingRange.hi,
-               "%.0f", em * 6, "How far apart the beads are, in canvas units");
-      }
-    }
+    brushSliders(brush);
     gap();
-    Symmetry& sym = brush.symmetry;
-    if (iconButton("symmetry", symmetryIcon,
-                   "Symmetry: every tool at mirror images or rotations about a centre",
-                   rect(ToolButton::Symmetry), sym.kind != Symmetry::Kind::None))
-      ImGui::OpenPopup("symmetry");
-    belowButton(rect(ToolButton::Symmetry));
-    if (ImGui::BeginPopup("symmetry")) {
-      int kind = static_cast<int>(sym.kind);
-      ImGui::RadioButton("off", &kind, 0);
-      ImGui::SameLine();
-      ImGui::RadioButton("mirror", &kind, 1);
-      ImGui::SameLine();
-      ImGui::RadioButton("radial", &kind, 2);
-      sym.kind = static_cast<Symmetry::Kind>(kind);
-      ImGui::SetNextItemWidth(em * 10);
-      if (sym.kind == Symmetry::Kind::Mirror) {
-        int axes = static_cast<int>(sym.axes);
-        const char* names[] = {"vertical line", "horizontal line", "both lines"};
-        if (ImGui::Combo("about", &axes, names, 3)) sym.axes = static_cast<Symmetry::Axes>(axes);
-      } else if (sym.kind == Symmetry::Kind::Radial) {
-        ImGui::SliderInt("folds", &sym.folds, kMinSymmetryFolds, kMaxSymmetryFolds);
-        ImGui::Checkbox("mirrored too", &sym.mirror);
-      }
-      if (sym.kind != Symmetry::Kind::None) {
-        float c[2] = {static_cast<float>(sym.center.x()), static_cast<float>(sym.center.y())};
-        ImGui::SetNextItemWidth(em * 10);
-        if (ImGui::DragFloat2("centre", c, 1.0f)) sym.center = Vec2(c[0], c[1]);
-        if (ImGui::Button("Centre of the canvas"))
-          sym.center = Vec2(state.canvas.width * 0.5, state.canvas.height * 0.5);
-      }
-      rects.note();
-      if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
-      ImGui::EndPopup();
-    }
+    symmetryButton(brush.symmetry, state.canvas, choice.drawn, rects);
   }
   rects.note();
   ImGui::End();

@@ -26,13 +26,19 @@ struct ToolBarState {
 };
 enum class ToolButton { Paint, Push, Erase, Dropper, Needle, Ink, Play, Undo, Redo, Symmetry };
 inline constexpr int kToolButtonCount = 10;
-struct ToolBarChoice {
-  bool togglePlay = false, undo = false, redo = false;
+// Where the bar drew its items, for the tests (and the canvas's input: PanelRects).
+struct ToolBarRects {
   std::array<ScreenRect, kToolButtonCount> buttons{};  // where each was drawn, by ToolButton
   // While the ink's pop-up is open: where its swatches were drawn (clear water first, then
   // the palette's colours in order), and the picker's saturation and value square.
   std::vector<ScreenRect> swatches;
   ScreenRect inkSquare;
+  ScreenRect& button(ToolButton b) { return buttons[static_cast<int>(b)]; }
+  const ScreenRect& button(ToolButton b) const { return buttons[static_cast<int>(b)]; }
+};
+struct ToolBarChoice {
+  bool togglePlay = false, undo = false, redo = false;
+  ToolBarRects drawn;
 };
 
 // Draws the bar at `top` (screen points), the window's `width` wide and `height` high;

@@ -12,8 +12,10 @@ bool VideoExport::start(const Document& document, const std::string& folder,
     error = "a time-lapse is being exported already";
     return false;
   }
+  TimeLapseOptions drawn = options;
+  drawn.shading = shading_;  // drawn as the window draws
   auto video = std::make_unique<TimeLapse>();
-  if (!video->open(document, folder, file, options, error)) return false;
+  if (!video->open(document, folder, file, drawn, error)) return false;
   video_ = std::move(video);
   path_ = file;
   return true;

@@ -14,6 +14,9 @@ namespace wp {
 
 class VideoExport {
  public:
+  // `shading`: the window's choice of backend (AppOptions::shading), which every film is
+  // drawn with, so that it shows the water as the window does.
+  explicit VideoExport(ShadingChoice shading = ShadingChoice::Auto) : shading_(shading) {}
   // Starts the time-lapse of `document` (its pictures named from `folder`) into `file`.
   // False with the reason in `error` when it cannot start; one runs at a time.
   bool start(const Document& document, const std::string& folder, const std::string& file,
@@ -29,6 +32,7 @@ class VideoExport {
  private:
   std::unique_ptr<TimeLapse> video_;
   std::string path_;
+  ShadingChoice shading_;
 };
 
 }  // namespace wp

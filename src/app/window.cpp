@@ -107,4 +107,11 @@ void Window::present() {
   SDL_GL_SwapWindow(window_);
 }
 
+bool Window::setTitle(const std::string& title) {
+  if (title == title_) return false;
+  SDL_SetWindowTitle(window_, title.c_str());
+  title_ = title;
+  return true;
+}
+
 }  // namespace wp

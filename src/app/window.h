@@ -38,6 +38,8 @@ class Window {
   void newFrame();
   // Draws ImGui's draw data over the frame and shows it.
   void present();
+  // Sets the window's title; true when it changed (SDL is told only then).
+  bool setTitle(const std::string& title);
 
  private:
   SDL_Window* window_ = nullptr;
@@ -45,6 +47,7 @@ class Window {
   bool sdl_ = false, imgui_ = false;
   UiScale ui_;
   std::string fontFile_;
+  std::string title_;  // as SDL was last told
 };
 
 }  // namespace wp

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 
@@ -224,6 +225,25 @@ void Workspace::drawMenuItems() {
     }
   }
   if (ImGui::MenuItem("Reset the layout")) setLayout(Layout{});
+}
+
+SettingsFile::SettingsFile(const std::string& path)
+    : path_(path.empty() ? defaultSettingsPath() : path) {}
+
+Layout SettingsFile::load() {
+  Layout layout;
+  if (std::string error; !loadLayout(path_, layout, error))
+    std::fprintf(stderr, "waterpaint: %s\n", error.c_str());
+  saved_ = layout;
+  return layout;
+}
+
+void SettingsFile::keep(const Layout& layout) {
+  if (layout == saved_) return;
+  saved_ = layout;
+  std::string error;
+  if (!saveLayout(path_, saved_, error))
+    std::fprintf(stderr, "waterpaint: the panels' layout was not kept: %s\n", error.c_str());
 }
 
 }  // namespace wp

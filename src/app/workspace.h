@@ -57,6 +57,24 @@ bool loadLayout(const std::string& path, Layout& layout, std::string& error);
 // Writes it (atomically: an old file stays whole if this fails); creates the folder.
 bool saveLayout(const std::string& path, const Layout& layout, std::string& error);
 
+// The settings file as the app keeps it: read as it starts, written again whenever the
+// layout is no longer what the file holds, so that the panels are where the user left them
+// in the next run, and the file is not written every frame.
+class SettingsFile {
+ public:
+  // `path`: the file; empty: defaultSettingsPath().
+  explicit SettingsFile(const std::string& path = {});
+  // The layout it holds. A settings file that makes no sense costs nothing: the default
+  // layout, and why on stderr.
+  Layout load();
+  // `layout` written when the file holds another; a failure is said on stderr.
+  void keep(const Layout& layout);
+
+ private:
+  std::string path_;
+  Layout saved_;  // as the settings file has it
+};
+
 class Workspace {
  public:
   // `scale`: screen points per design point (UiScale::scale).
