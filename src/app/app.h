@@ -1,7 +1,9 @@
 // The painting app: one window, the simulation thread, the mouse and fingers on the canvas
 // (canvas_input.h), the panels (panels.h), the file commands (file_commands.h) and history.
-// All of it but main() is a library, so that tests drive the very same code with synthetic
-// SDL events (tests/test_app.cpp).
+// App wires, it does not do: it holds one of each unit (docs/architecture.md lists them)
+// and its frame calls them in turn, so that each concept is found in its own file. All of
+// it but main() is a library, so that tests drive the very same code with synthetic SDL
+// events (tests/test_app.cpp).
 #pragma once
 
 #include "app/autosave.h"

@@ -21,7 +21,7 @@ void drawQuestion(const char* title, bool mayOpen, Asking asking, Body body) {
 }
 
 // A question's last button, the one that leaves things as they are: true when it is clicked
-// or Escape is pressed (App::processEvents makes sure ImGui sees a quick press), as Escape
+// or Escape is pressed (FramePacer::takeEvents makes sure ImGui sees a quick press), as Escape
 // cancels the file browser.
 inline bool leaveAsItIsButton(const char* label) {
   return ImGui::Button(label) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape));
