@@ -120,7 +120,7 @@ TEST(WaterField, BlocksNotShadedAreBareSheetInFullLight) {
 }
 
 // Level clear water shows the sheet through it, less the share the surface mirrors, plus
-// what it mirrors: the sky, added in linear light (water_field.cpp, shadeBand). With no sky
+// what it mirrors: the sky, added in linear light (water_shading.cpp, shadeBand). With no sky
 // that is the sheet as it is but for the 2 % mirrored; under a sky it is brighter, the more
 // so the darker the sheet, and never coloured. Towards the rim away from the light the
 // surface darkens, and the rim facing the light mirrors the bright window.

@@ -22,8 +22,12 @@ add_custom_command(
   COMMENT "Embedding shaders/"
   VERBATIM)
 
+# internal/ holds the headers that only this folder's .cpp files include, by their bare
+# names; nothing outside render reaches them (tests/check_layout.cmake checks, on every
+# build).
 find_package(Threads REQUIRED)
-add_library(waterpaint_field water_field.cpp)
+add_library(waterpaint_field frame_water.cpp water_field.cpp water_shading.cpp)
+target_include_directories(waterpaint_field PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/internal)
 target_link_libraries(waterpaint_field PUBLIC waterpaint_sim Threads::Threads)
 waterpaint_warnings(waterpaint_field)
 
@@ -43,7 +47,10 @@ target_link_libraries(waterpaint_offscreen PUBLIC OpenGL::GL PRIVATE SDL2::SDL2)
 target_include_directories(waterpaint_offscreen PUBLIC ${PROJECT_SOURCE_DIR}/src)
 waterpaint_warnings(waterpaint_offscreen)
 
-# The field's splat loops are written to vectorize, which GCC does at -O3 (its -O2 leaves
-# loops of unknown trip count alone), and only if sqrt need not set errno nor the float
-# operations of both sides of a select keep their traps.
-set_source_files_properties(water_field.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno;-fno-trapping-math")
+# The field's splat and shading loops are written to vectorize, which GCC does at -O3 (its
+# -O2 leaves loops of unknown trip count alone), and only if sqrt need not set errno nor the
+# float operations of both sides of a select keep their traps. The bodies, splats and the
+# stain's field (frame_water.cpp) were built with the field's flags when they shared its
+# file, and still are, so that their floats come out as they did.
+set_source_files_properties(frame_water.cpp water_field.cpp water_shading.cpp
+  PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno;-fno-trapping-math")
