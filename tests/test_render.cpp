@@ -533,7 +533,7 @@ TEST_F(Render, SamePaintingRendersIdentically) {
 }
 
 // A pan of whole pixels moves the sheet drawn already and draws only the strips it uncovers
-// (sheetPass in water_renderer.cpp), so a frame of a pan is not quite what a fresh renderer
+// (SheetCache::draw in sheet_cache.cpp), so a frame of a pan is not quite what a fresh renderer
 // draws at the same view: the pixels kept were drawn for another centre, and where the
 // canvas point, interpolated in float, rounds the other way, the grain differs by a level.
 // At zooms and centres that are no round binary numbers, zoomed in (the grain bilinear) and

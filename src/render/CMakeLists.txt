@@ -31,13 +31,24 @@ target_include_directories(waterpaint_field PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/
 target_link_libraries(waterpaint_field PUBLIC waterpaint_sim Threads::Threads)
 waterpaint_warnings(waterpaint_field)
 
+# The renderer as passes, each its own file (docs/architecture.md, "The renderer's passes"),
+# listed by water_renderer.cpp in the order a frame runs them.
 add_library(waterpaint_render
+  composite.cpp
+  cpu_shading.cpp
+  frame_layout.cpp
+  gl_shared.cpp
+  gpu_shading.cpp
   render_image.cpp
   shader_sources.cpp
+  sheet_cache.cpp
+  stain_layer.cpp
+  tiles.cpp
   water_renderer.cpp
   ${embedded}
 )
-target_include_directories(waterpaint_render PRIVATE ${STB_INCLUDE_DIR})
+target_include_directories(waterpaint_render PRIVATE ${STB_INCLUDE_DIR}
+  ${CMAKE_CURRENT_SOURCE_DIR}/internal)
 target_link_libraries(waterpaint_render PUBLIC waterpaint_field waterpaint_model OpenGL::GL
   PRIVATE waterpaint_files waterpaint_picture ${STB_LIBRARY})
 waterpaint_warnings(waterpaint_render)
