@@ -1,6 +1,6 @@
 // The renderer's CPU half, no GL here: the bodies of water and their kernel splats
 // (buildBodies, buildSplats), and the water's surface height worked out from the splats
-// (WaterField). water_renderer.cpp draws what this computes.
+// (WaterField). The renderer's passes (water_renderer.cpp) draw what this computes.
 //
 // Each splat adds the smooth compact kernel w·(1 − r²/R²)³ (and w·h·kernel, so that the
 // field's height-weighted mean gives the water's height) into one field: where the
@@ -25,7 +25,8 @@
 #include <vector>
 
 // The field's band loops are built twice, for AVX2 and for plain x86-64, and the one to
-// run is picked when the program starts (GCC's and Clang's target_clones; water_field.cpp).
+// run is picked when the program starts (GCC's and Clang's target_clones; water_field.cpp
+// and water_shading.cpp).
 // Not under ThreadSanitizer: target_clones' resolvers (ifuncs) run before TSan's runtime
 // is set up, and the program crashes at start (CI's TSan build of the app tests did).
 #if defined(__x86_64__) && !defined(__SANITIZE_THREAD__)
