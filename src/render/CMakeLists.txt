@@ -22,12 +22,11 @@ add_custom_command(
   COMMENT "Embedding shaders/"
   VERBATIM)
 
-# internal/ holds the headers that only this folder's .cpp files include, by their bare
-# names; nothing outside render reaches them (tests/check_layout.cmake checks, on every
-# build).
+# internal/ holds the headers that only this folder's .cpp files include (named from src/,
+# "render/internal/tiles.h"); nothing outside render but the tests reaches them
+# (tests/check_layout.cmake checks, on every build).
 find_package(Threads REQUIRED)
 add_library(waterpaint_field frame_water.cpp water_field.cpp water_shading.cpp)
-target_include_directories(waterpaint_field PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/internal)
 target_link_libraries(waterpaint_field PUBLIC waterpaint_sim Threads::Threads)
 waterpaint_warnings(waterpaint_field)
 
@@ -47,8 +46,7 @@ add_library(waterpaint_render
   water_renderer.cpp
   ${embedded}
 )
-target_include_directories(waterpaint_render PRIVATE ${STB_INCLUDE_DIR}
-  ${CMAKE_CURRENT_SOURCE_DIR}/internal)
+target_include_directories(waterpaint_render PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(waterpaint_render PUBLIC waterpaint_field waterpaint_model OpenGL::GL
   PRIVATE waterpaint_files waterpaint_picture ${STB_LIBRARY})
 waterpaint_warnings(waterpaint_render)

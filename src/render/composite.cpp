@@ -1,7 +1,7 @@
-#include "composite.h"
+#include "render/internal/composite.h"
 
-#include "sheet_cache.h"
-#include "tiles.h"
+#include "render/internal/sheet_cache.h"
+#include "render/internal/tiles.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
-#include "cpu_shading.h"
+#include "render/internal/cpu_shading.h"
 
-#include "tiles.h"
+#include "render/internal/tiles.h"
 
 namespace wp {
 

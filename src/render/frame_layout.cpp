@@ -1,4 +1,4 @@
-#include "frame_layout.h"
+#include "render/internal/frame_layout.h"
 
 #include <algorithm>
 #include <cmath>

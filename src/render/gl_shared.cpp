@@ -1,4 +1,4 @@
-#include "gl_shared.h"
+#include "render/internal/gl_shared.h"
 
 #include "render/water_field.h"
 

@@ -1,4 +1,4 @@
-#include "gpu_shading.h"
+#include "render/internal/gpu_shading.h"
 
 #include <tuple>
 

@@ -1,6 +1,6 @@
-#include "sheet_cache.h"
+#include "render/internal/sheet_cache.h"
 
-#include "stain_layer.h"
+#include "render/internal/stain_layer.h"
 
 #include <algorithm>
 #include <cmath>

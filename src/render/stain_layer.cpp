@@ -1,4 +1,4 @@
-#include "stain_layer.h"
+#include "render/internal/stain_layer.h"
 
 #include <cstdio>
 

@@ -1,6 +1,6 @@
-#include "tiles.h"
+#include "render/internal/tiles.h"
 
-#include "gl_shared.h"
+#include "render/internal/gl_shared.h"
 
 #include <algorithm>
 #include <cmath>

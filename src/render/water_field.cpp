@@ -1,6 +1,6 @@
 #include "render/water_field.h"
 
-#include "field_kernels.h"
+#include "render/internal/field_kernels.h"
 #include "sim/counting_sort.h"
 
 #include <algorithm>

@@ -1,16 +1,16 @@
 #include "render/water_renderer.h"
 
-#include "composite.h"
-#include "cpu_shading.h"
-#include "frame_layout.h"
-#include "gl_shared.h"
-#include "gpu_shading.h"
 #include "io/picture.h"
 #include "render/gl.h"
+#include "render/internal/composite.h"
+#include "render/internal/cpu_shading.h"
+#include "render/internal/frame_layout.h"
+#include "render/internal/gl_shared.h"
+#include "render/internal/gpu_shading.h"
+#include "render/internal/sheet_cache.h"
+#include "render/internal/stain_layer.h"
+#include "render/internal/tiles.h"
 #include "render/water_field.h"
-#include "sheet_cache.h"
-#include "stain_layer.h"
-#include "tiles.h"
 
 #include <algorithm>
 #include <cctype>

@@ -4,9 +4,9 @@
 // waterpaint_render.
 #pragma once
 
-#include "frame_layout.h"
-#include "gl_shared.h"
 #include "model/document.h"
+#include "render/internal/frame_layout.h"
+#include "render/internal/gl_shared.h"
 #include "render/water_field.h"
 
 #include <vector>

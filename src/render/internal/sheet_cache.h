@@ -5,11 +5,11 @@
 // waterpaint_render.
 #pragma once
 
-#include "frame_layout.h"
-#include "gl_shared.h"
 #include "io/picture.h"
 #include "model/document.h"
 #include "model/picture_placement.h"
+#include "render/internal/frame_layout.h"
+#include "render/internal/gl_shared.h"
 #include "render/water_renderer.h"
 
 #include <cstddef>

@@ -4,8 +4,8 @@
 // as each backend draws the water's field. Internal to waterpaint_render.
 #pragma once
 
-#include "frame_layout.h"
-#include "gl_shared.h"
+#include "render/internal/frame_layout.h"
+#include "render/internal/gl_shared.h"
 #include "render/water_field.h"
 #include "render/water_renderer.h"
 

@@ -5,8 +5,8 @@
 // to waterpaint_render.
 #pragma once
 
-#include "frame_layout.h"
 #include "render/gl.h"
+#include "render/internal/frame_layout.h"
 #include "render/water_field.h"
 
 #include <vector>
