@@ -124,8 +124,8 @@ void buildStainSplats(const Stain& stain, const SplatSizes& sizes, float texelsP
   }
 }
 
-// WaterField::splat's texels, rows and kernel for one dot, without its spans: texel
-// centres within the support's bounding box, the kernel 0 outside the support.
+// Each dot's ink laid as WaterField::splat lays the field (forSplatRows), without its
+// spans.
 void buildStainField(const std::vector<FieldSplat>& dots, const std::vector<InkSplat>& inks,
                      const FieldMapping& map, int width, int height, std::vector<float>& rgba) {
   rgba.assign(static_cast<std::size_t>(width) * height * 4, 0.0f);
@@ -133,29 +133,17 @@ void buildStainField(const std::vector<FieldSplat>& dots, const std::vector<InkS
   for (std::size_t i = 0; i < n; ++i) {
     const FieldSplat& s = dots[i];
     const InkSplat& ink = inks[i];
-    const float cx = s.x * map.scale + map.offsetX;
-    const float cy = static_cast<float>(height) - (s.y * map.scale + map.offsetY);
-    const float r = std::max(s.radius * map.scale, 1.0f);
-    const int y0 = std::max(0, static_cast<int>(std::ceil(cy - r - 0.5f)));
-    const int y1 = std::min(height - 1, static_cast<int>(std::floor(cy + r - 0.5f)));
-    const float inv = 1.0f / (r * r);
-    const int x0 = std::max(0, static_cast<int>(std::ceil(cx - r - 0.5f)));
-    const int x1 = std::min(width, static_cast<int>(std::floor(cx + r - 0.5f)) + 1);
-    if (x0 >= x1) continue;
-    for (int y = y0; y <= y1; ++y) {
-      const float dy = static_cast<float>(y) + 0.5f - cy;
-      const float rowLeft = 1.0f - dy * dy * inv;
-      if (rowLeft <= 0) continue;
-      const SplatKernel kernel{rowLeft, 0.5f - cx, inv, s.weight};
-      float* row = rgba.data() + static_cast<std::size_t>(y) * width * 4;
-      for (int x = x0; x < x1; ++x) {
-        const float k = kernel(x);
-        row[4 * x + 0] += k * ink.r;
-        row[4 * x + 1] += k * ink.g;
-        row[4 * x + 2] += k * ink.b;
-        row[4 * x + 3] += k;
-      }
-    }
+    forSplatRows(s, map, width, height, 0, height,
+                 [&](int y, int x0, int x1, const SplatKernel& kernel) {
+                   float* row = rgba.data() + static_cast<std::size_t>(y) * width * 4;
+                   for (int x = x0; x < x1; ++x) {
+                     const float k = kernel(x);
+                     row[4 * x + 0] += k * ink.r;
+                     row[4 * x + 1] += k * ink.g;
+                     row[4 * x + 2] += k * ink.b;
+                     row[4 * x + 3] += k;
+                   }
+                 });
   }
 }
 

@@ -75,34 +75,17 @@ void WaterField::resize(int width, int height) {
 }
 
 // Calls row(start, x0, x1, kernel) for each row of texels in [rowFrom, rowTo) whose
-// centres the splat's support covers: texels start + x for x0 ≤ x < x1, the columns of
-// the support's bounding box (texel centres at whole + ½; the kernel is at least one
-// texel wide, so that a drop smaller than a texel still shows, as a point of GL's
-// would); kernel(x) is the kernel's value at texel x, 0 outside the support
-// (SplatKernel).
+// centres the splat's support covers (forSplatRows), noting the row's span.
 template <typename Row>
 [[gnu::always_inline]] inline void WaterField::splat(const FieldSplat& s, const FieldMapping& map,
                                                      int rowFrom, int rowTo, Row&& row) {
-  const float cx = s.x * map.scale + map.offsetX;
-  const float cy = static_cast<float>(height_) - (s.y * map.scale + map.offsetY);
-  const float r = std::max(s.radius * map.scale, 1.0f);
-  const int y0 = std::max(rowFrom, static_cast<int>(std::ceil(cy - r - 0.5f)));
-  const int y1 = std::min(rowTo - 1, static_cast<int>(std::floor(cy + r - 0.5f)));
-  const float inv = 1.0f / (r * r);
-  // The support's bounding columns: the kernel is 0 at the corners, and the few texels
-  // there cost less than finding each row's own ends.
-  const int x0 = std::max(0, static_cast<int>(std::ceil(cx - r - 0.5f)));
-  const int x1 = std::min(width_, static_cast<int>(std::floor(cx + r - 0.5f)) + 1);
-  if (x0 >= x1) return;
-  for (int y = y0; y <= y1; ++y) {
-    const float dy = static_cast<float>(y) + 0.5f - cy;
-    const float rowLeft = 1.0f - dy * dy * inv;
-    if (rowLeft <= 0) continue;
-    spanBegin_[y] = std::min(spanBegin_[y], x0);
-    spanEnd_[y] = std::max(spanEnd_[y], x1);
-    row(static_cast<std::size_t>(y) * static_cast<std::size_t>(width_), x0, x1,
-        SplatKernel{rowLeft, 0.5f - cx, inv, s.weight});
-  }
+  forSplatRows(s, map, width_, height_, rowFrom, rowTo,
+               [&](int y, int x0, int x1, const SplatKernel& kernel) {
+                 spanBegin_[y] = std::min(spanBegin_[y], x0);
+                 spanEnd_[y] = std::max(spanEnd_[y], x1);
+                 row(static_cast<std::size_t>(y) * static_cast<std::size_t>(width_), x0, x1,
+                     kernel);
+               });
 }
 
 WaterField::WaterField() {

@@ -6,6 +6,7 @@
 #include "render/water_field.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 
@@ -72,6 +73,34 @@ struct SplatKernel {
 // 0 to 1 into 0 to 255, rounded, as GL stores a colour into an 8-bit target.
 [[gnu::always_inline]] inline std::uint32_t unorm8(float v) {
   return static_cast<std::uint32_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f);
+}
+
+// Calls row(y, x0, x1, kernel) for each row y in [rowFrom, rowTo) of a grid of texels
+// width by height (canvas y up, texel rows down) whose centres the splat's support covers:
+// texels x0 ≤ x < x1, the columns of the support's bounding box (texel centres at whole +
+// ½; the kernel is at least one texel wide, so that a drop smaller than a texel still
+// shows, as a point of GL's would); kernel(x) is the kernel's value at texel x, 0 outside
+// the support. The bounding columns, not each row's own ends: the kernel is 0 at the
+// corners, and the few texels there cost less than finding the ends.
+template <typename Row>
+[[gnu::always_inline]] inline void forSplatRows(const FieldSplat& s, const FieldMapping& map,
+                                                int width, int height, int rowFrom, int rowTo,
+                                                Row&& row) {
+  const float cx = s.x * map.scale + map.offsetX;
+  const float cy = static_cast<float>(height) - (s.y * map.scale + map.offsetY);
+  const float r = std::max(s.radius * map.scale, 1.0f);
+  const int y0 = std::max(rowFrom, static_cast<int>(std::ceil(cy - r - 0.5f)));
+  const int y1 = std::min(rowTo - 1, static_cast<int>(std::floor(cy + r - 0.5f)));
+  const float inv = 1.0f / (r * r);
+  const int x0 = std::max(0, static_cast<int>(std::ceil(cx - r - 0.5f)));
+  const int x1 = std::min(width, static_cast<int>(std::floor(cx + r - 0.5f)) + 1);
+  if (x0 >= x1) return;
+  for (int y = y0; y <= y1; ++y) {
+    const float dy = static_cast<float>(y) + 0.5f - cy;
+    const float rowLeft = 1.0f - dy * dy * inv;
+    if (rowLeft <= 0) continue;
+    row(y, x0, x1, SplatKernel{rowLeft, 0.5f - cx, inv, s.weight});
+  }
 }
 
 }  // namespace wp
