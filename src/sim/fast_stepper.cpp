@@ -1006,7 +1006,7 @@ void FastStepper::sweepLane(SweepGrid& sweep, unsigned t, const Params& params) 
               inBounds = sweep.moved<true>(sj);
             }
           } else if (sweep.attract<true>(pi, sj, d, c, inBounds)) {  // S3 to S6; S7
-            ri = laneJoin(lane, when, ri, rj);
+            ri = laneJoin(lane, when, ri, rj, a, b);
           }
           if (!inBounds) fail();
           return inBounds;
@@ -1053,11 +1053,10 @@ bool FastStepper::spanningSame(Lane& lane, std::uint64_t when, std::uint32_t a, 
 }
 
 // S7 made by a lane at its pair `when`, between the regions of roots ri and rj of its
-// view: returns the joined root. When both hold a spanning region, those are joined too
-// (in spanningSets_), and the join logged.
+// view, whose spanning regions are a and b (kNone: none): returns the joined root. When
+// both hold one, those are joined too (in spanningSets_), and the join logged.
 std::uint32_t FastStepper::laneJoin(Lane& lane, std::uint64_t when, std::uint32_t ri,
-                                    std::uint32_t rj) {
-  const std::uint32_t a = lane.span[ri], b = lane.span[rj];
+                                    std::uint32_t rj, std::uint32_t a, std::uint32_t b) {
   if (a != kNone && b != kNone) {
     {
       std::lock_guard lock(spanningLock_);

@@ -97,7 +97,8 @@ class FastStepper final : public Stepper {
   void sweepLane(SweepGrid& sweep, unsigned lane, const Params& params);
   bool awaitOrder(unsigned lane, std::uint32_t i);
   bool spanningSame(Lane& lane, std::uint64_t when, std::uint32_t a, std::uint32_t b);
-  std::uint32_t laneJoin(Lane& lane, std::uint64_t when, std::uint32_t ri, std::uint32_t rj);
+  std::uint32_t laneJoin(Lane& lane, std::uint64_t when, std::uint32_t ri, std::uint32_t rj,
+                         std::uint32_t a, std::uint32_t b);
   static std::uint64_t gridsOfLane(unsigned lane, unsigned lanes);
   std::uint64_t gridsNear(double lo, double hi) const;
   bool spanningGuessesHeld(unsigned lanes, std::uint32_t regions);
