@@ -127,9 +127,10 @@ void fastMemory(benchmark::State& state, wp::SceneKind scene, wp::Cohesion cohes
 
 // The fast stepper on range(2) threads, 20 steps from fresh (range(1) steps an iteration),
 // in wall time: several threads work, so one thread's CPU time says nothing. The 1- and
-// 2-thread runs of a scene are in one run of the benchmark, for their ratio. `divided`
-// and `redone` count the steps whose phase 1 ran divided and those of them that ran again
-// on one thread (FastStepper::Divisions), per step.
+// 2-thread runs of a scene are in one run of the benchmark, for their ratio. `divided`,
+// `redone` and `segmented` count phase 1's divisions, those that did not hold and ran
+// again, and those kept in order in more than one segment (FastStepper::Divisions), per
+// step.
 void stepOnThreads(benchmark::State& state, wp::SceneKind scene) {
   const wp::Params params;
   const auto n = static_cast<std::size_t>(state.range(0));
@@ -148,6 +149,7 @@ void stepOnThreads(benchmark::State& state, wp::SceneKind scene) {
   const double done = static_cast<double>(steps) * static_cast<double>(state.iterations());
   state.counters["divided"] = static_cast<double>(stepper.divisions().divided) / done;
   state.counters["redone"] = static_cast<double>(stepper.divisions().redone) / done;
+  state.counters["segmented"] = static_cast<double>(stepper.divisions().segmented) / done;
 }
 
 // A painting being laid on a 1280x800 card (support/scenes.h's laidPainting, 40 strokes at

@@ -31,10 +31,10 @@ constexpr unsigned kThreadCounts[] = {1, 2, 3, 8};
 // Steps `start` by the script with `expected` and with the fast stepper on each thread
 // count, comparing every position, pigment, stain and region after every step. Adds to
 // `held` the steps, over all thread counts above 1, whose division held (ran divided to
-// the end).
+// the end), and to `segmented` those of them kept in order in more than one segment.
 void expectSameOnEveryThreadCount(const Particles& start, const Params& params,
                                   const Script& script, Stepper& expected, const std::string& what,
-                                  std::uint64_t& held) {
+                                  std::uint64_t& held, std::uint64_t* segmented = nullptr) {
   std::vector<Particles> after(script.size());
   Particles truth = start;
   for (std::size_t s = 0; s < script.size(); ++s) {
@@ -52,6 +52,7 @@ void expectSameOnEveryThreadCount(const Particles& start, const Params& params,
           << what << ", " << threads << " threads: regions differ after step " << s;
     }
     if (threads > 1) held += stepper.divisions().divided - stepper.divisions().redone;
+    if (segmented) *segmented += stepper.divisions().segmented;
   }
 }
 
@@ -140,20 +141,15 @@ TEST_P(Threads, SameBitsWithInksDryingAndTilt) {
                                reference, "inked pool", held);
 }
 
-// Many small regions merging across the cuts: rows of three-particle drops 1.5 d2 apart,
-// each row across the whole card, in shuffled order (so that the sweeps of neighbours come
-// far apart in index, on different threads), pulled together in the first steps; then
-// the bodies they make, pushed about. Regions spanning strips merge again and again.
-TEST_P(Threads, SameBitsWhereManySmallRegionsMergeAcrossTheCuts) {
-  const Params params{.cohesion = GetParam()};
-  std::mt19937_64 rng(11);
+// Rows of three-particle drops 1.5 d2 apart, every other row set off by half a gap, in
+// shuffled order (so that the sweeps of neighbours come far apart in index, on different
+// threads), two particles a region: each drop joins its neighbours in the first steps.
+Particles rowsOfDrops(int rows, int columns, const Params& params, unsigned seed) {
+  std::mt19937_64 rng(seed);
   std::vector<Vec2> points;
   const double gap = 1.5 * params.secondActionDistance;
-  // Unbounded, the rows become bodies whose springs reach across them (the reference's n²
-  // a step): fewer rows, as the threads divide only phase 3 then.
-  const int rows = GetParam() == Cohesion::Unbounded ? 4 : 14;
   for (int row = 0; row < rows; ++row) {
-    for (int col = 0; col < 60; ++col) {
+    for (int col = 0; col < columns; ++col) {
       const Vec2 c(col * gap + (row % 2) * gap / 2, row * gap * 0.9);
       for (const Vec2& p : dropPoints(c, 3, params)) points.push_back(p);
     }
@@ -162,6 +158,18 @@ TEST_P(Threads, SameBitsWhereManySmallRegionsMergeAcrossTheCuts) {
   Particles start;
   for (std::size_t i = 0; i < points.size(); ++i)
     start.add(points[i], static_cast<RegionId>(i / 2));
+  return start;
+}
+
+// Many small regions merging across the cuts: rows of three-particle drops 1.5 d2 apart,
+// each row across the whole card, in shuffled order (so that the sweeps of neighbours come
+// far apart in index, on different threads), pulled together in the first steps; then
+// the bodies they make, pushed about. Regions spanning strips merge again and again.
+TEST_P(Threads, SameBitsWhereManySmallRegionsMergeAcrossTheCuts) {
+  const Params params{.cohesion = GetParam()};
+  // Unbounded, the rows become bodies whose springs reach across them (the reference's n²
+  // a step): fewer rows, as the threads divide only phase 3 then.
+  const Particles start = rowsOfDrops(GetParam() == Cohesion::Unbounded ? 4 : 14, 60, params, 11);
   ReferenceStepper reference;
   Script script = test::randomScript(start, 30, 13, 0.4);
   for (std::size_t s = 0; s < 6; ++s) script[s].clear();  // first the merges, untouched
@@ -170,6 +178,22 @@ TEST_P(Threads, SameBitsWhereManySmallRegionsMergeAcrossTheCuts) {
   if (GetParam() == Cohesion::SecondActionDistance) {
     EXPECT_GT(held, 20u);
   }
+}
+
+// The same along the cuts as well as across them: a square card of three-particle drops,
+// so that the strips are long enough to be kept in order segment by segment, and regions
+// merge in every segment at once, on both sides of every cut. Against one thread (which
+// the tests above hold to the reference's), as the card is too big for the reference.
+TEST(ThreadsAtScale, SameBitsWhereRegionsMergeInEverySegment) {
+  const Params params;
+  const Particles start = rowsOfDrops(64, 64, params, 5);
+  Script script = test::randomScript(start, 24, 17, 0.4);
+  for (std::size_t s = 0; s < 6; ++s) script[s].clear();  // first the merges, untouched
+  auto one = makeStepper(StepperKind::Fast);
+  std::uint64_t held = 0, segmented = 0;
+  expectSameOnEveryThreadCount(start, params, script, *one, "merging card", held, &segmented);
+  EXPECT_GT(held, 24u);
+  EXPECT_GT(segmented, 24u);  // the order was kept in more than one segment
 }
 
 // Bigger scenes, where each of 8 threads has a strip of its own: the bits of one thread

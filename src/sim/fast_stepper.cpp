@@ -9,6 +9,7 @@
 #include "sim/internal/worker_pool.h"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <limits>
@@ -165,6 +166,9 @@ constexpr std::size_t kCutSample = 8;        // see dividedPairPhase's cuts
 constexpr std::uint8_t kMayWait = 0x80;      // in lane_: this particle's sweep may need the order
 constexpr unsigned kMaxLanes = kMaxThreads;  // parts (2 · lanes − 1) fit a 64-bit mask
 static_assert(2 * kMaxLanes - 1 <= 64);
+// The order is kept segment by segment along the cuts (see "Phase 1 on several threads"):
+// at most this many segments (a sweep's segment fits in a byte).
+constexpr unsigned kMaxSegments = 64;
 
 // A lane that waits for another spins this many times, then gives its core away this many
 // times more, then sleeps until woken: threads that share the cores with other work must
@@ -178,44 +182,65 @@ void pause() {
 }  // namespace
 
 struct FastStepper::Lane {
-  std::vector<std::uint32_t> sweeps;  // the particles it sweeps, ascending
-  std::vector<std::uint32_t> waits;   // those whose sweep may need the order, ascending
+  std::vector<std::uint32_t> sweeps;         // the particles it sweeps, ascending
+  std::vector<std::uint32_t> waits;          // those whose sweep may need the order, ascending
+  std::vector<std::uint8_t> waitSegment;     // each one's segment along the cuts
+  std::vector<std::uint32_t> nextInSegment;  // each one's next wait in its segment, or kNone
   std::vector<std::uint64_t> candidates;
   DisjointSets view;                 // the regions as this lane has joined them
   std::vector<std::uint32_t> span;   // per root of view: a spanning region it holds, or kNone
   std::vector<std::uint64_t> joins;  // every join it made, a << 32 | b
   std::vector<SpanningEvent> log;    // its tests and joins of two spanning regions
-  // Its first sweep not yet done among `waits` (kNone: none left), for the other lanes.
-  alignas(64) std::atomic<std::uint32_t> nextWait{0};
+  // Per segment, its first sweep not yet done among `waits` (kNone: none left), for the
+  // lanes beside it.
+  alignas(64) std::array<std::atomic<std::uint32_t>, kMaxSegments> nextWait{};
+  // Lanes asleep until some nextWait changes, and what they sleep on.
+  alignas(64) std::atomic<unsigned> sleepers{0};
+  std::atomic<std::uint32_t> progress{0};
   std::size_t passed = 0;  // of its waits, those done (read by its own thread only)
 
-  std::atomic<unsigned> sleepers{0};  // lanes asleep on nextWait
-
-  // A new nextWait, and the lanes asleep on it woken (the system is asked only when one
-  // sleeps: with both sides sequentially consistent, either this sees the sleeper, or the
-  // sleeper's wait sees the new value).
-  void publish(std::uint32_t next) {
-    nextWait.store(next);
-    if (sleepers.load() > 0) nextWait.notify_all();
+  // A new nextWait for segment g, and the lanes asleep woken. The system is asked only when
+  // one sleeps: with both sides sequentially consistent, either this sees the sleeper, or
+  // the sleeper, which counts itself before it looks, sees the new value.
+  void publish(unsigned g, std::uint32_t next) {
+    nextWait[g].store(next);
+    if (sleepers.load() > 0) {
+      progress.fetch_add(1);
+      progress.notify_all();
+    }
   }
-  // Until nextWait is no longer `seen` (or a spurious wake).
-  void sleepWhile(std::uint32_t seen) {
+  // Until nextWait[g] is past i, or progress has changed (a wake, maybe spurious).
+  void sleepUntilPast(unsigned g, std::uint32_t i) {
     sleepers.fetch_add(1);
-    nextWait.wait(seen);
+    const std::uint32_t seen = progress.load();
+    if (nextWait[g].load() <= i) progress.wait(seen);
     sleepers.fetch_sub(1);
   }
 
   // Ready for a step as lane t: its sweeps and those that may wait, from each particle's
-  // lane (laneOf, with kMayWait), and its view of the regions, of which those marked in
-  // `spanning` span lanes; its first sweep that may wait published.
+  // lane (laneOf, with kMayWait) and segment (segmentOf, for those that may wait), and its
+  // view of the regions, of which those marked in `spanning` span lanes; each of its
+  // `segments` first sweep that may wait published.
   void prepare(unsigned t, std::span<const std::uint8_t> laneOf,
-               std::span<const std::uint8_t> spanning) {
+               std::span<const std::uint8_t> segmentOf, std::span<const std::uint8_t> spanning,
+               unsigned segments) {
     sweeps.clear();
     waits.clear();
+    waitSegment.clear();
     for (std::uint32_t i = 0; i < laneOf.size(); ++i) {
       if ((laneOf[i] & ~kMayWait) != t) continue;
       sweeps.push_back(i);
-      if (laneOf[i] & kMayWait) waits.push_back(i);
+      if (laneOf[i] & kMayWait) {
+        waits.push_back(i);
+        waitSegment.push_back(segmentOf[i]);
+      }
+    }
+    std::array<std::uint32_t, kMaxSegments> first;
+    first.fill(kNone);
+    nextInSegment.resize(waits.size());
+    for (std::size_t k = waits.size(); k-- > 0;) {
+      nextInSegment[k] = first[waitSegment[k]];
+      first[waitSegment[k]] = waits[k];
     }
     const auto regions = static_cast<std::uint32_t>(spanning.size());
     view.reset(regions);
@@ -224,20 +249,25 @@ struct FastStepper::Lane {
     joins.clear();
     log.clear();
     passed = 0;
-    publish(waits.empty() ? kNone : waits[0]);
+    for (unsigned g = 0; g < segments; ++g) publish(g, first[g]);
   }
-  // Whether the sweep of i is the next that may wait.
+  // Whether the sweep of i is the next that may wait, and that sweep's segment.
   bool mayWait(std::uint32_t i) const { return passed < waits.size() && waits[passed] == i; }
-  // That sweep is done: the other lanes may go on to the next.
+  unsigned segment() const { return waitSegment[passed]; }
+  // That sweep is done: the lanes beside may go on to the next of its segment.
   void passWait() {
-    ++passed;
-    publish(passed < waits.size() ? waits[passed] : kNone);
+    const unsigned g = waitSegment[passed];
+    publish(g, nextInSegment[passed++]);
+  }
+  // Nothing more to wait for in any of the segments.
+  void finish(unsigned segments) {
+    for (unsigned g = 0; g < segments; ++g) publish(g, kNone);
   }
 
   std::size_t capacityBytes() const {
-    return wp::capacityBytes(sweeps) + wp::capacityBytes(waits) + wp::capacityBytes(candidates) +
-           view.capacityBytes() + wp::capacityBytes(span) + wp::capacityBytes(joins) +
-           wp::capacityBytes(log);
+    return wp::capacityBytes(sweeps) + wp::capacityBytes(waits) + wp::capacityBytes(waitSegment) +
+           wp::capacityBytes(nextInSegment) + wp::capacityBytes(candidates) + view.capacityBytes() +
+           wp::capacityBytes(span) + wp::capacityBytes(joins) + wp::capacityBytes(log);
   }
 };
 
@@ -276,17 +306,25 @@ std::size_t FastStepper::workspaceBytes() const {
          capacityBytes(candidates_) + capacityBytes(entries_) + capacityBytes(cellStart_) +
          capacityBytes(pairList_) + tilt_.capacityBytes() + capacityBytes(gridParts_) +
          capacityBytes(partOf_) + capacityBytes(nodePart_) + capacityBytes(lane_) +
-         capacityBytes(spanning_) + capacityBytes(firstLane_) + capacityBytes(events_) +
-         capacityBytes(cuts_) + capacityBytes(coordinates_) + spanningSets_.capacityBytes() +
-         lanesBytes(lanes_);
+         capacityBytes(spanning_) + capacityBytes(firstLane_) + capacityBytes(segment_) +
+         capacityBytes(events_) + capacityBytes(cuts_) + capacityBytes(coordinates_) +
+         spanningSets_.capacityBytes() + lanesBytes(lanes_);
 }
 
 // Phase 1, S1–S8: which pairs must be visited depends on S8's range (Params::cohesion).
 void FastStepper::pairPhase(Particles& water, const Params& params) {
   if (params.cohesion == Cohesion::Unbounded) {
     unboundedPairPhase(water, params);  // on one thread: regions join at any distance
-  } else if (lanesFor(water.size()) < 2 || !dividedPairPhase(water, params)) {
-    localPairPhase(water, params);
+  } else {
+    // A division that found the water moving farther than it allowed is tried once more,
+    // with the wider drift it then chose, before one thread does the phase.
+    bool done = false;
+    if (lanesFor(water.size()) >= 2) {
+      const double drift = driftOfD1_;
+      done = dividedPairPhase(water, params);
+      if (!done && driftOfD1_ > drift) done = dividedPairPhase(water, params);
+    }
+    if (!done) localPairPhase(water, params);
   }
 }
 
@@ -319,6 +357,7 @@ struct FastStepper::GridPart {
   std::uint32_t cellBase = 0;
   double lo = -std::numeric_limits<double>::infinity();
   double hi = std::numeric_limits<double>::infinity();
+  bool zone = false;  // a zone's grid: its nodes also stay within drift of their start across
   std::uint32_t cell(const Vec2& p) const { return cellBase + shape.cell(p.x(), p.y()); }
 };
 
@@ -331,6 +370,7 @@ struct FastStepper::Division {
   double drift = 0;
   double half = 0;  // w: a zone's half-width around a cut
   double band = 0;  // a sweep that starts this close to a cut may wait for the order
+  Segments segments;
 };
 
 // Defined here, where GridPart is complete (gridParts_ is a vector of them).
@@ -365,6 +405,10 @@ struct FastStepper::SweepGrid {
   std::uint32_t n;
   std::uint32_t regions = 0;  // at the start of the step, numbered densely (region_)
   int axis = 0;               // the coordinate that GridPart::lo and hi bound
+  // Divided: each particle where the step started, and how far a zone's node may move
+  // from there across the cuts' axis (GridPart::zone).
+  const Vec2* start = nullptr;
+  double wander = std::numeric_limits<double>::infinity();
 
   // Nodes for `water` in the cells of s.gridParts_ (each particle in the grid s.partOf_ names,
   // or all in the one grid); each node's label its region's dense number (region_, found
@@ -375,7 +419,8 @@ struct FastStepper::SweepGrid {
         parts(stepper.gridParts_),
         n(static_cast<std::uint32_t>(water.size())),
         regions(regionCount),
-        axis(cutAxis) {
+        axis(cutAxis),
+        start(water.position.data()) {
     const bool single = parts.size() == 1;
     auto cellOf = [&](std::size_t i) {
       return parts[single ? 0 : s.partOf_[i]].cell(water.position[i]);
@@ -477,7 +522,11 @@ struct FastStepper::SweepGrid {
   bool moved(std::uint32_t j) {
     Node& nd = s.node_[j];
     const GridPart& part = partOf<kDivided>(j);
-    if (kDivided && !(nd.p[axis] >= part.lo && nd.p[axis] <= part.hi)) return false;
+    if (kDivided) {
+      if (!(nd.p[axis] >= part.lo && nd.p[axis] <= part.hi)) return false;
+      const int across = 1 - axis;
+      if (part.zone && !(std::abs(nd.p[across] - start[nd.index][across]) <= wander)) return false;
+    }
     const std::uint32_t c = part.cell(nd.p);
     if (c != (nd.cell & ~kListed)) {
       if (nd.cell & kListed) unlink(j);
@@ -499,14 +548,13 @@ struct FastStepper::SweepGrid {
   }
 
   // Phase 1 is over: the nodes' positions and regions (through regions_) into `water`.
-  // Returns the farthest any node moved along `axis` in phase 1.
-  // kMeasure: returns the farthest any node moved along `axis` in phase 1 (else 0).
+  // kMeasure: returns the farthest any node moved along either axis in phase 1 (else 0).
   template <bool kMeasure = false>
   double writeBack(Particles& water) {
     double farthest = 0;
     for (const Node& nd : s.node_) {
       Vec2& p = water.position[nd.index];
-      if constexpr (kMeasure) farthest = std::max(farthest, std::abs(nd.p[axis] - p[axis]));
+      if constexpr (kMeasure) farthest = std::max(farthest, (nd.p - p).cwiseAbs().maxCoeff());
       p = nd.p;
       water.region[nd.index] = s.regions_.find(nd.label);
     }
@@ -728,37 +776,49 @@ void FastStepper::localPairPhase(Particles& water, const Params& params) {
 // each with about as many particles; a zone of half-width w = R + 3·drift lies around each
 // cut. Each node belongs to one grid for the step (GridPart): its strip's, or, when it
 // starts within w of a cut, that zone's. A lane sweeps the particles that start in its
-// strip, zones' included, in ascending index, and touches only its own strip's grid, except
-// in the order: a sweep whose query meets a zone's grid, or that sweeps a zone's node, or
-// that compares two regions that other lanes can join (below) first waits until every
-// other lane has finished each of its sweeps before i that may do the same (Lane::nextWait)
-// — and those after i wait for it. So the updates that touch a zone's nodes, and every
-// test and merge of the regions that several lanes share, happen in the method's order; a
-// strip's own nodes are touched by its lane alone, in the method's order too. The two
-// kinds of work touch different nodes, cells and union-finds, so they run at once.
+// strip, zones' included, in ascending index, and touches only its own strip's grid and the
+// zones beside it. A strip's nodes are touched by its lane alone, in the method's order. A
+// zone's nodes are touched by the two lanes beside it, and there the order is kept segment
+// by segment: the strips' length is cut into segments (Segments), and a sweep whose query
+// meets a zone's grid, or that sweeps a zone's node, first waits until each lane beside it
+// has finished every sweep before i that may do the same in i's segment or the two next to
+// it (Lane::nextWait), and those after i in those segments wait for it.
+//
+// Why the segments next to it are enough. Everything such a sweep reads or writes of a
+// zone (nodes, their cells, the overflow lists) lies within F = R + 2·cell + 4·drift of its
+// segment, across the cuts' axis: its queries stay within drift of the segment (checked),
+// reach R, and read whole cells (one more); the nodes read or moved, and the cells they
+// are stored or listed in, are within drift of where they started (checked for a zone's
+// nodes; a cell more for the cells). Segments are at least 2F long, so two sweeps two or
+// more segments apart touch nothing in common and commute; those nearer are ordered as
+// the method orders them. Lanes that are not beside each other share no node at all.
 //
 // What must hold, and is checked as the step goes (else the whole phase runs again on one
 // thread, from the untouched water, and gives the same bits that way):
 //  - Every node stays in its grid's bounds: a strip's nodes within drift of their strip,
-//    a zone's within drift of its zone (SweepGrid::moved). So a query that does not meet a
-//    grid's bounds cannot miss a node of it, and a lane never needs another lane's strip:
-//    a query from a zone's node on its side reaches at most drift + R past the cut, short
-//    of the other strip's bounds at w − drift.
+//    a zone's within drift of its zone, and a zone's within drift of where it started
+//    across the cuts' axis too (SweepGrid::moved). So a query that does not meet a grid's
+//    bounds cannot miss a node of it, and a lane never needs another lane's strip: a query
+//    from a zone's node on its side reaches at most drift + R past the cut, short of the
+//    other strip's bounds at w − drift.
 //  - A sweep that needs the order was expected to (kMayWait): it starts within
-//    w + 2·drift + R of a cut, or its region is within reach of a spanning region. The
-//    sweeps that may wait are known before the step, so a lane can tell the others which
-//    of its sweeps they must wait for.
+//    w + 2·drift + R of a cut, or in a zone. The sweeps that may wait, and their
+//    segments, are known before the step, so a lane can tell the others which of its
+//    sweeps they must wait for; and such a sweep's queries that meet a zone stay within
+//    drift of its segment.
 //
 // The regions. A region is spanning when it has nodes in a zone or in two strips at the
 // step's start; any other belongs to one lane, which alone can visit its nodes. Each lane
 // joins regions in its own union-find (Lane::view), whose roots remember a spanning region
 // they hold (Lane::span). Two particles are of one region when their roots are one; of
 // different regions when one of them holds no spanning region (its nodes are this lane's
-// alone, and every join it took part in is this lane's); otherwise spanningSets_ decides,
-// in the order, where every join of two spanning regions is made (S7 between roots that
-// both hold one). A lane's merge that adds its own region to a spanning one changes no
-// other lane's test: none of them meets that region's nodes. At the end all joins go into
-// regions_, and the partition is the reference's.
+// alone, and every join it took part in is this lane's); otherwise spanningSets_, where
+// every join of two spanning regions is made as the lanes go (S7 between roots that both
+// hold one), gives a guess, logged with its pair: at the end the guesses and joins are
+// replayed in the method's order (spanningGuessesHeld), and one that the order does not
+// give runs the phase again on one thread. A lane's merge that adds its own region to a
+// spanning one changes no other lane's test: none of them meets that region's nodes. At
+// the end all joins go into regions_, and the partition is the reference's.
 unsigned FastStepper::lanesFor(std::size_t n) const {
   unsigned lanes = threading_.threads;
   if (!threading_.beyondCores) lanes = std::min(lanes, hardwareThreads());
@@ -783,15 +843,21 @@ bool FastStepper::dividedPairPhase(Particles& water, const Params& params) {
   d.whole = shapeGrid(n, position, kCellOfReach * c.reach,
                       std::max(2.0 * static_cast<double>(n), 1024.0));
   d.axis = d.whole.w >= d.whole.h ? 0 : 1;
+  d.segments = segmentsAlong(d, c.reach);
   d.lanes = cutStrips(water, d);
   if (d.lanes < 2) return false;
   shapeGridParts(d);
   const std::uint32_t regions = assignLanes(water, d);
 
   SweepGrid sweep(*this, water, regions, d.axis);
+  sweep.wander = d.drift;
+  segments_ = d.segments;
   spanningSets_.reset(regions);
   while (lanes_.size() < d.lanes) lanes_.push_back(std::make_unique<Lane>());
-  for (unsigned l = 0; l < d.lanes; ++l) lanes_[l]->nextWait.store(0, std::memory_order_relaxed);
+  for (unsigned l = 0; l < d.lanes; ++l) {
+    for (unsigned g = 0; g < d.segments.count; ++g)
+      lanes_[l]->nextWait[g].store(0, std::memory_order_relaxed);
+  }
   failed_.store(false, std::memory_order_relaxed);
   pool_->run([&](unsigned member) {
     if (member < d.lanes) sweepLane(sweep, member, params);
@@ -810,9 +876,36 @@ bool FastStepper::dividedPairPhase(Particles& water, const Params& params) {
     for (std::uint64_t j : lanes_[l]->joins)
       regions_.unite(static_cast<std::uint32_t>(j >> 32), static_cast<std::uint32_t>(j));
   }
+  if (d.segments.count > 1) ++divisions_.segmented;
   const double farthest = sweep.writeBack<true>(water);
   driftOfD1_ = std::clamp(1.5 * farthest / c.d1, kLeastDriftOfD1, kMostDriftOfD1);
   return true;
+}
+
+// The strips' length in segments of at least twice a sweep's footprint beyond its segment
+// (see "Phase 1 on several threads"): from the reach of a query, widened by a cell on each
+// side for the cells it reads and writes, and by the drift of the sweep, of what it reads
+// and of where that is stored.
+FastStepper::Segments FastStepper::segmentsAlong(const Division& d, double reach) {
+  const GridShape& g = d.whole;
+  const double beyond = reach + 2 * g.cellSize + 4 * d.drift;
+  const double length = (d.axis == 0 ? g.h : g.w) * g.cellSize;
+  Segments segments;
+  segments.origin = d.axis == 0 ? g.y0 : g.x0;
+  segments.count = static_cast<unsigned>(
+      std::clamp(std::floor(length / (2 * beyond)), 1.0, static_cast<double>(kMaxSegments)));
+  segments.size = length / segments.count;
+  return segments;
+}
+
+unsigned FastStepper::Segments::of(double u) const {
+  return static_cast<unsigned>(std::clamp(std::floor((u - origin) / size), 0.0, count - 1.0));
+}
+double FastStepper::Segments::lo(unsigned g) const {
+  return g == 0 ? -std::numeric_limits<double>::infinity() : origin + g * size;
+}
+double FastStepper::Segments::hi(unsigned g) const {
+  return g + 1 == count ? std::numeric_limits<double>::infinity() : origin + (g + 1) * size;
 }
 
 // The cuts (cuts_): quantiles of the coordinate along the axis, for as many lanes as the
@@ -862,6 +955,7 @@ void FastStepper::shapeGridParts(const Division& d) {
       part.hi = cuts_[p - lanes] + d.half + d.drift;
     }
     part.shape = whole;
+    part.zone = p >= lanes;
     // Strips closer than 2w leave a strip's own grid empty (no node starts in it): a grid
     // of one column (or row) that no query needs.
     if (part.lo > part.hi) part.lo = part.hi = inf;
@@ -904,8 +998,12 @@ std::uint32_t FastStepper::assignLanes(const Particles& water, const Division& d
     if (part >= lanes || (first != 0xFF && first != s)) spanning_[region_[i]] = 1;
     if (first == 0xFF) first = static_cast<std::uint8_t>(s);
   }
+  segment_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     if (partOf_[i] >= lanes) lane_[i] |= kMayWait;
+    if (lane_[i] & kMayWait) {
+      segment_[i] = static_cast<std::uint8_t>(d.segments.of(water.position[i][1 - d.axis]));
+    }
   }
   return regions;
 }
@@ -940,13 +1038,15 @@ void FastStepper::sweepLane(SweepGrid& sweep, unsigned t, const Params& params) 
   Lane& lane = *lanes_[t];
   const auto lanes = static_cast<unsigned>(cuts_.size() + 1);
   lane.prepare(t, std::span<const std::uint8_t>(lane_.data(), sweep.n),
-               std::span<const std::uint8_t>(spanning_.data(), sweep.regions));
+               std::span<const std::uint8_t>(segment_.data(), sweep.n),
+               std::span<const std::uint8_t>(spanning_.data(), sweep.regions), segments_.count);
   // However the lane ends (done, or found that the division does not hold), no other
   // waits for it any more.
   struct Done {
     Lane& lane;
-    ~Done() { lane.publish(kNone); }
-  } done{lane};
+    unsigned segments;
+    ~Done() { lane.finish(segments); }
+  } done{lane, segments_.count};
 
   const PairConstants c(params, kLocalSlackOfD1);
   const double d2 = c.d2, rest2 = c.rest2, alpha = c.alpha;  // see sweepPairs
@@ -963,7 +1063,7 @@ void FastStepper::sweepLane(SweepGrid& sweep, unsigned t, const Params& params) 
     bool inOrder = false;
     auto takeOrder = [&] {
       if (!inOrder && !mayWait) fail();
-      inOrder = inOrder || (mayWait && awaitOrder(t, i));
+      inOrder = inOrder || (mayWait && awaitOrder(t, i, lane.segment()));
       return inOrder;
     };
     // Ahead of time, what the next sweeps will read (positions only of this lane's own).
@@ -985,7 +1085,16 @@ void FastStepper::sweepLane(SweepGrid& sweep, unsigned t, const Params& params) 
         fail();
         return false;
       }
-      if ((mask & zones) && !takeOrder()) return false;
+      if (mask & zones) {
+        if (!takeOrder()) return false;
+        // A query that meets a zone stays within drift of its sweep's segment.
+        const unsigned g = lane.segment();
+        const double u = q[1 - sweep.axis];
+        if (!(u >= segments_.lo(g) - sweep.wander && u <= segments_.hi(g) + sweep.wander)) {
+          fail();
+          return false;
+        }
+      }
       cand = sweep.gather(last, q, c.reach, anyRegion, mask, lane.candidates);
       return true;
     };
@@ -994,19 +1103,24 @@ void FastStepper::sweepLane(SweepGrid& sweep, unsigned t, const Params& params) 
         sweepPairs(node_, i, pi, c, ask, [&](std::uint32_t sj, std::uint32_t j, double d) {
           Node& nj = node_[sj];
           const std::uint32_t rj = lane.view.find(nj.label);
-          const std::uint64_t when = std::uint64_t{i} << 32 | j;
-          const std::uint32_t a = lane.span[ri], b = lane.span[rj];  // spanning regions held
-          // S2; two roots that both hold a spanning region: a guess, checked at the end.
-          const bool same =
-              ri == rj || (a != kNone && b != kNone && spanningSame(lane, when, a, b));
           bool inBounds = true;
-          if (same) {
-            if (d < d2) {  // S8, within d2
+          auto cohere = [&] {  // S8, within d2
+            if (d < d2) {
               applySpring(pi, nj.p, d, rest2, alpha);
               inBounds = sweep.moved<true>(sj);
             }
-          } else if (sweep.attract<true>(pi, sj, d, c, inBounds)) {  // S3 to S6; S7
-            ri = laneJoin(lane, when, ri, rj, a, b);
+          };
+          if (ri == rj) {  // S2: one root, one region
+            cohere();
+          } else {
+            // Two roots that both hold a spanning region: a guess, checked at the end.
+            const std::uint64_t when = std::uint64_t{i} << 32 | j;
+            const std::uint32_t a = lane.span[ri], b = lane.span[rj];  // spanning regions held
+            if (a != kNone && b != kNone && spanningSame(lane, when, a, b)) {
+              cohere();
+            } else if (sweep.attract<true>(pi, sj, d, c, inBounds)) {  // S3 to S6; S7
+              ri = laneJoin(lane, when, ri, rj, a, b);
+            }
           }
           if (!inBounds) fail();
           return inBounds;
@@ -1016,24 +1130,26 @@ void FastStepper::sweepLane(SweepGrid& sweep, unsigned t, const Params& params) 
   }
 }
 
-// Lane t waits until every other lane has done its sweeps before i that may wait: spins,
-// then yields, then sleeps. False when a lane found that the division does not hold: that
-// lane stops, and no longer holds up the others, so those waiting for it stop too, before
-// touching what it left undone.
-bool FastStepper::awaitOrder(unsigned t, std::uint32_t i) {
-  for (unsigned u = 0; u <= cuts_.size(); ++u) {
-    if (u == t) continue;
+// Lane t waits until each lane beside it has done its sweeps before i that may wait in
+// segments g − 1 .. g + 1: spins, then yields, then sleeps. False when a lane found that
+// the division does not hold: that lane stops, and no longer holds up the others, so those
+// waiting for it stop too, before touching what it left undone.
+bool FastStepper::awaitOrder(unsigned t, std::uint32_t i, unsigned g) {
+  const auto lanes = static_cast<unsigned>(cuts_.size() + 1);
+  const unsigned g0 = g > 0 ? g - 1 : 0, g1 = std::min(g + 1, segments_.count - 1);
+  for (unsigned u : {t - 1, t + 1}) {  // t − 1 wraps past the lanes for t = 0
+    if (u >= lanes) continue;
     Lane& other = *lanes_[u];
-    for (unsigned spins = 0;; ++spins) {
-      const std::uint32_t seen = other.nextWait.load(std::memory_order_acquire);
-      if (seen > i) break;
-      if (failed_.load(std::memory_order_relaxed)) return false;
-      if (spins < kSpins) {
-        pause();
-      } else if (spins < kSpins + kYields) {
-        std::this_thread::yield();
-      } else {
-        other.sleepWhile(seen);
+    for (unsigned h = g0; h <= g1; ++h) {
+      for (unsigned spins = 0; other.nextWait[h].load(std::memory_order_acquire) <= i; ++spins) {
+        if (failed_.load(std::memory_order_relaxed)) return false;
+        if (spins < kSpins) {
+          pause();
+        } else if (spins < kSpins + kYields) {
+          std::this_thread::yield();
+        } else {
+          other.sleepUntilPast(h, i);
+        }
       }
     }
   }

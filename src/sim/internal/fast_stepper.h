@@ -46,11 +46,13 @@ class FastStepper final : public Stepper {
 
   unsigned threads() const { return threading_.threads; }
 
-  // Steps whose phase 1 ran divided between threads, and those of them that found the
-  // division did not hold (water that moved too far, regions joined where no thread
-  // expected it) and ran again on one thread: how well the division works (benchmarks).
+  // Divisions of phase 1 between threads that ran, those of them that found they did not
+  // hold (water that moved too far, regions joined where no thread expected it) and ran
+  // again (once more divided, allowing a longer drift, or on one thread), and those that
+  // held with the order kept in more than one segment along the cuts: how well the
+  // division works (benchmarks, tests).
   struct Divisions {
-    std::uint64_t divided = 0, redone = 0;
+    std::uint64_t divided = 0, redone = 0, segmented = 0;
   };
   Divisions divisions() const { return divisions_; }
 
@@ -89,13 +91,24 @@ class FastStepper final : public Stepper {
   void pairPhase(Particles& water, const Params& params);         // S1–S8, either cohesion
   void localPairPhase(Particles& water, const Params& params);    // S8 within d2
   bool dividedPairPhase(Particles& water, const Params& params);  // the same on threads
-  struct Division;  // its axis, lanes and distances (fast_stepper.cpp)
+  // The strips' length cut into segments, in which the order is kept (fast_stepper.cpp):
+  // segment g spans origin + g·size .. origin + (g + 1)·size along the cuts, the first and
+  // the last reaching on to infinity.
+  struct Segments {
+    double origin = 0, size = 1;
+    unsigned count = 1;
+    unsigned of(double u) const;
+    double lo(unsigned g) const;
+    double hi(unsigned g) const;
+  };
+  struct Division;  // its axis, lanes, distances and segments (fast_stepper.cpp)
   unsigned lanesFor(std::size_t n) const;
+  static Segments segmentsAlong(const Division& d, double reach);
   unsigned cutStrips(const Particles& water, const Division& d);
   void shapeGridParts(const Division& d);
   std::uint32_t assignLanes(const Particles& water, const Division& d);
   void sweepLane(SweepGrid& sweep, unsigned lane, const Params& params);
-  bool awaitOrder(unsigned lane, std::uint32_t i);
+  bool awaitOrder(unsigned lane, std::uint32_t i, unsigned segment);
   bool spanningSame(Lane& lane, std::uint64_t when, std::uint32_t a, std::uint32_t b);
   std::uint32_t laneJoin(Lane& lane, std::uint64_t when, std::uint32_t ri, std::uint32_t rj,
                          std::uint32_t a, std::uint32_t b);
@@ -137,6 +150,8 @@ class FastStepper final : public Stepper {
   std::vector<std::uint8_t> lane_;       // per particle index: its lane, and kMayWait
   std::vector<std::uint8_t> spanning_;   // per region: met by more than one lane (or a zone)
   std::vector<std::uint8_t> firstLane_;  // per region: scratch
+  std::vector<std::uint8_t> segment_;    // per particle index: its segment (Segments)
+  Segments segments_;                    // this step's
   std::vector<std::uint32_t> bandRows_;  // phase 3 on lanes: the first row of each band
   std::vector<double> cuts_;             // where the lanes' strips meet, ascending
   std::vector<double> coordinates_;      // scratch for choosing the cuts
