@@ -554,7 +554,9 @@ struct FastStepper::SweepGrid {
     double farthest = 0;
     for (const Node& nd : s.node_) {
       Vec2& p = water.position[nd.index];
-      if constexpr (kMeasure) farthest = std::max(farthest, (nd.p - p).cwiseAbs().maxCoeff());
+      if constexpr (kMeasure) {
+        farthest = std::max({farthest, std::abs(nd.p.x() - p.x()), std::abs(nd.p.y() - p.y())});
+      }
       p = nd.p;
       water.region[nd.index] = s.regions_.find(nd.label);
     }
