@@ -161,10 +161,9 @@ Particles rowsOfDrops(int rows, int columns, const Params& params, unsigned seed
   return start;
 }
 
-// Many small regions merging across the cuts: rows of three-particle drops 1.5 d2 apart,
-// each row across the whole card, in shuffled order (so that the sweeps of neighbours come
-// far apart in index, on different threads), pulled together in the first steps; then
-// the bodies they make, pushed about. Regions spanning strips merge again and again.
+// Many small regions merging across the cuts: rowsOfDrops, each row across the whole card,
+// pulled together in the first steps; then the bodies they make, pushed about. Regions
+// spanning strips merge again and again.
 TEST_P(Threads, SameBitsWhereManySmallRegionsMergeAcrossTheCuts) {
   const Params params{.cohesion = GetParam()};
   // Unbounded, the rows become bodies whose springs reach across them (the reference's n²

@@ -853,7 +853,6 @@ bool FastStepper::dividedPairPhase(Particles& water, const Params& params) {
 
   SweepGrid sweep(*this, water, regions, d.axis);
   sweep.wander = d.drift;
-  segments_ = d.segments;
   spanningSets_.reset(regions);
   while (lanes_.size() < d.lanes) lanes_.push_back(std::make_unique<Lane>());
   for (unsigned l = 0; l < d.lanes; ++l) {
@@ -862,7 +861,7 @@ bool FastStepper::dividedPairPhase(Particles& water, const Params& params) {
   }
   failed_.store(false, std::memory_order_relaxed);
   pool_->run([&](unsigned member) {
-    if (member < d.lanes) sweepLane(sweep, member, params);
+    if (member < d.lanes) sweepLane(sweep, d, member, params);
   });
   ++divisions_.divided;
   if (failed_.load(std::memory_order_relaxed)) {
@@ -1036,26 +1035,27 @@ bool FastStepper::spanningGuessesHeld(unsigned lanes, std::uint32_t regions) {
 
 // One lane's sweeps, as dividedPairPhase describes; each pair is visited as localPairPhase
 // visits it, with the regions as written there.
-void FastStepper::sweepLane(SweepGrid& sweep, unsigned t, const Params& params) {
+void FastStepper::sweepLane(SweepGrid& sweep, const Division& division, unsigned t,
+                            const Params& params) {
   Lane& lane = *lanes_[t];
-  const auto lanes = static_cast<unsigned>(cuts_.size() + 1);
+  const Segments& segments = division.segments;
   lane.prepare(t, std::span<const std::uint8_t>(lane_.data(), sweep.n),
                std::span<const std::uint8_t>(segment_.data(), sweep.n),
-               std::span<const std::uint8_t>(spanning_.data(), sweep.regions), segments_.count);
+               std::span<const std::uint8_t>(spanning_.data(), sweep.regions), segments.count);
   // However the lane ends (done, or found that the division does not hold), no other
   // waits for it any more.
   struct Done {
     Lane& lane;
     unsigned segments;
     ~Done() { lane.finish(segments); }
-  } done{lane, segments_.count};
+  } done{lane, segments.count};
 
   const PairConstants c(params, kLocalSlackOfD1);
   const double d2 = c.d2, rest2 = c.rest2, alpha = c.alpha;  // see sweepPairs
   const double guard = 0.01 * gridParts_[0].shape.cellSize;
   auto anyRegion = [](const Node&) { return true; };
   // The grids this lane may read (its strip's and the zones beside it), and those zones.
-  const std::uint64_t own = gridsOfLane(t, lanes), zones = own & ~(std::uint64_t{1} << t);
+  const std::uint64_t own = gridsOfLane(t, division.lanes), zones = own & ~(std::uint64_t{1} << t);
   auto fail = [&] { failed_.store(true, std::memory_order_relaxed); };
 
   for (std::size_t k = 0; k < lane.sweeps.size(); ++k) {
@@ -1065,7 +1065,7 @@ void FastStepper::sweepLane(SweepGrid& sweep, unsigned t, const Params& params) 
     bool inOrder = false;
     auto takeOrder = [&] {
       if (!inOrder && !mayWait) fail();
-      inOrder = inOrder || (mayWait && awaitOrder(t, i, lane.segment()));
+      inOrder = inOrder || (mayWait && awaitOrder(division, t, i, lane.segment()));
       return inOrder;
     };
     // Ahead of time, what the next sweeps will read (positions only of this lane's own).
@@ -1092,7 +1092,7 @@ void FastStepper::sweepLane(SweepGrid& sweep, unsigned t, const Params& params) 
         // A query that meets a zone stays within drift of its sweep's segment.
         const unsigned g = lane.segment();
         const double u = q[1 - sweep.axis];
-        if (!(u >= segments_.lo(g) - sweep.wander && u <= segments_.hi(g) + sweep.wander)) {
+        if (!(u >= segments.lo(g) - division.drift && u <= segments.hi(g) + division.drift)) {
           fail();
           return false;
         }
@@ -1136,11 +1136,10 @@ void FastStepper::sweepLane(SweepGrid& sweep, unsigned t, const Params& params) 
 // segments g − 1 .. g + 1: spins, then yields, then sleeps. False when a lane found that
 // the division does not hold: that lane stops, and no longer holds up the others, so those
 // waiting for it stop too, before touching what it left undone.
-bool FastStepper::awaitOrder(unsigned t, std::uint32_t i, unsigned g) {
-  const auto lanes = static_cast<unsigned>(cuts_.size() + 1);
-  const unsigned g0 = g > 0 ? g - 1 : 0, g1 = std::min(g + 1, segments_.count - 1);
+bool FastStepper::awaitOrder(const Division& d, unsigned t, std::uint32_t i, unsigned g) {
+  const unsigned g0 = g > 0 ? g - 1 : 0, g1 = std::min(g + 1, d.segments.count - 1);
   for (unsigned u : {t - 1, t + 1}) {  // t − 1 wraps past the lanes for t = 0
-    if (u >= lanes) continue;
+    if (u >= d.lanes) continue;
     Lane& other = *lanes_[u];
     for (unsigned h = g0; h <= g1; ++h) {
       for (unsigned spins = 0; other.nextWait[h].load(std::memory_order_acquire) <= i; ++spins) {

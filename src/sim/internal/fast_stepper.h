@@ -107,8 +107,8 @@ class FastStepper final : public Stepper {
   unsigned cutStrips(const Particles& water, const Division& d);
   void shapeGridParts(const Division& d);
   std::uint32_t assignLanes(const Particles& water, const Division& d);
-  void sweepLane(SweepGrid& sweep, unsigned lane, const Params& params);
-  bool awaitOrder(unsigned lane, std::uint32_t i, unsigned segment);
+  void sweepLane(SweepGrid& sweep, const Division& division, unsigned lane, const Params& params);
+  bool awaitOrder(const Division& d, unsigned lane, std::uint32_t i, unsigned segment);
   bool spanningSame(Lane& lane, std::uint64_t when, std::uint32_t a, std::uint32_t b);
   std::uint32_t laneJoin(Lane& lane, std::uint64_t when, std::uint32_t ri, std::uint32_t rj,
                          std::uint32_t a, std::uint32_t b);
@@ -151,7 +151,6 @@ class FastStepper final : public Stepper {
   std::vector<std::uint8_t> spanning_;   // per region: met by more than one lane (or a zone)
   std::vector<std::uint8_t> firstLane_;  // per region: scratch
   std::vector<std::uint8_t> segment_;    // per particle index: its segment (Segments)
-  Segments segments_;                    // this step's
   std::vector<std::uint32_t> bandRows_;  // phase 3 on lanes: the first row of each band
   std::vector<double> cuts_;             // where the lanes' strips meet, ascending
   std::vector<double> coordinates_;      // scratch for choosing the cuts
