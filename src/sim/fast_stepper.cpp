@@ -11,7 +11,9 @@
 #include <algorithm>
 #include <array>
 #include <cassert>
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <limits>
 #include <thread>
 
@@ -174,6 +176,7 @@ constexpr unsigned kMaxSegments = 64;
 // times more, then sleeps until woken: threads that share the cores with other work must
 // not spin on one that the system has put aside.
 constexpr unsigned kSpins = 2048, kYields = 64;
+constexpr std::chrono::microseconds kNap{500};  // the longest a lane sleeps without looking
 void pause() {
 #if defined(__x86_64__) || defined(__i386__)
   __builtin_ia32_pause();
@@ -196,24 +199,26 @@ struct FastStepper::Lane {
   alignas(64) std::array<std::atomic<std::uint32_t>, kMaxSegments> nextWait{};
   // Lanes asleep until some nextWait changes, and what they sleep on.
   alignas(64) std::atomic<unsigned> sleepers{0};
-  std::atomic<std::uint32_t> progress{0};
+  std::mutex sleep;
+  std::condition_variable woken;
   std::size_t passed = 0;  // of its waits, those done (read by its own thread only)
 
-  // A new nextWait for segment g, and the lanes asleep woken. The system is asked only when
-  // one sleeps: with both sides sequentially consistent, either this sees the sleeper, or
-  // the sleeper, which counts itself before it looks, sees the new value.
+  // A new nextWait for segment g, and the lanes asleep woken. A plain store: the lanes
+  // beside read it as they spin, and a fence here, to be sure of seeing a lane that has
+  // just gone to sleep, stalled every sweep that may wait (1.4 ms of a 2-thread step of
+  // 100,000 scattered particles). A sleeper this misses wakes by itself within kNap.
   void publish(unsigned g, std::uint32_t next) {
-    nextWait[g].store(next);
-    if (sleepers.load() > 0) {
-      progress.fetch_add(1);
-      progress.notify_all();
+    nextWait[g].store(next, std::memory_order_release);
+    if (sleepers.load(std::memory_order_relaxed) > 0) {
+      std::lock_guard lock(sleep);
+      woken.notify_all();
     }
   }
-  // Until nextWait[g] is past i, or progress has changed (a wake, maybe spurious).
+  // Until nextWait[g] is past i, woken by publish or after kNap, whichever comes first.
   void sleepUntilPast(unsigned g, std::uint32_t i) {
+    std::unique_lock lock(sleep);
     sleepers.fetch_add(1);
-    const std::uint32_t seen = progress.load();
-    if (nextWait[g].load() <= i) progress.wait(seen);
+    woken.wait_for(lock, kNap, [&] { return nextWait[g].load(std::memory_order_acquire) > i; });
     sleepers.fetch_sub(1);
   }
 
@@ -305,10 +310,10 @@ std::size_t FastStepper::workspaceBytes() const {
          capacityBytes(homeCell_) + capacityBytes(overflowNext_) + capacityBytes(overflowPrev_) +
          capacityBytes(candidates_) + capacityBytes(entries_) + capacityBytes(cellStart_) +
          capacityBytes(pairList_) + tilt_.capacityBytes() + capacityBytes(gridParts_) +
-         capacityBytes(partOf_) + capacityBytes(nodePart_) + capacityBytes(lane_) +
-         capacityBytes(spanning_) + capacityBytes(firstLane_) + capacityBytes(segment_) +
-         capacityBytes(events_) + capacityBytes(cuts_) + capacityBytes(coordinates_) +
-         spanningSets_.capacityBytes() + lanesBytes(lanes_);
+         capacityBytes(partOf_) + capacityBytes(lane_) + capacityBytes(spanning_) +
+         capacityBytes(firstLane_) + capacityBytes(segment_) + capacityBytes(events_) +
+         capacityBytes(cuts_) + capacityBytes(coordinates_) + spanningSets_.capacityBytes() +
+         lanesBytes(lanes_);
 }
 
 // Phase 1, S1–S8: which pairs must be visited depends on S8's range (Params::cohesion).
@@ -412,8 +417,8 @@ struct FastStepper::SweepGrid {
 
   // Nodes for `water` in the cells of s.gridParts_ (each particle in the grid s.partOf_ names,
   // or all in the one grid); each node's label its region's dense number (region_, found
-  // by the caller), its regionNext kNone; regions_ the union-find over the regions, each of
-  // them on its own.
+  // by the caller), its regionNext kNone (one grid) or its part its grid's; regions_ the
+  // union-find over the regions, each of them on its own.
   SweepGrid(FastStepper& stepper, const Particles& water, std::uint32_t regionCount, int cutAxis)
       : s(stepper),
         parts(stepper.gridParts_),
@@ -440,15 +445,17 @@ struct FastStepper::SweepGrid {
     s.regions_.reset(regions, 0);
     for (std::uint32_t r : s.region_) s.regions_.addWeight(r, 1);
     s.node_.resize(n);
-    s.nodePart_.resize(single ? 0 : n);
     for (std::uint32_t i = 0; i < n; ++i) {
       Node& nd = s.node_[s.slot_[i]];
       nd.p = water.position[i];
       nd.cell = cellOf(i);
       nd.index = i;
       nd.label = s.region_[i];
-      nd.regionNext = kNone;
-      if (!single) s.nodePart_[s.slot_[i]] = s.partOf_[i];
+      if (single) {
+        nd.regionNext = kNone;
+      } else {
+        nd.part = s.partOf_[i];
+      }
     }
     s.overflowNext_.resize(n);
     s.overflowPrev_.resize(n);
@@ -470,7 +477,7 @@ struct FastStepper::SweepGrid {
   template <bool kDivided>
   const GridPart& partOf(std::uint32_t slot) const {
     if constexpr (kDivided) {
-      return parts[s.nodePart_[slot]];
+      return parts[s.node_[slot].part];
     } else {
       return parts[0];
     }
@@ -1072,12 +1079,12 @@ void FastStepper::sweepLane(SweepGrid& sweep, const Division& division, unsigned
     auto ahead = [&](std::size_t d, bool reads) {
       if (k + d >= lane.sweeps.size()) return kNone;
       const std::uint32_t next = lane.sweeps[k + d];
-      return !reads || nodePart_[slot_[next]] == t ? next : kNone;
+      return !reads || node_[slot_[next]].part == t ? next : kNone;
     };
     sweep.prefetch<true>(ahead(16, false), ahead(8, true), ahead(4, true), c.reach);
 
     const std::uint32_t si = slot_[i];
-    if (nodePart_[si] != t && !takeOrder()) return;  // a zone's node
+    if (node_[si].part != t && !takeOrder()) return;  // a zone's node
     sweep.leave(si);
     Vec2& pi = node_[si].p;
     auto ask = [&](std::uint32_t last, const Vec2& q, std::span<const std::uint64_t>& cand) {

@@ -66,11 +66,17 @@ class FastStepper final : public Stepper {
 
  private:
   // One particle during phase 1: its position (the copy that the springs move), its
-  // index, its region's label, the next particle of its region not yet swept, and the
-  // grid cell it is in now. 32 bytes: what a pair visit touches, in one cache line.
+  // index, its region's label, the next particle of its region not yet swept (unbounded
+  // cohesion) or its grid (divided between lanes: a GridPart), and the grid cell it is in
+  // now. 32 bytes: what a pair visit touches, in one cache line.
   struct Node {
     Vec2 p;
-    std::uint32_t index, label, regionNext, cell;
+    std::uint32_t index, label;
+    union {
+      std::uint32_t regionNext;
+      std::uint32_t part;
+    };
+    std::uint32_t cell;
   };
   // One cell of phase 1's grid: its first node not yet swept, the end of its nodes, and
   // the first of the nodes that drifted into it (its overflow list).
@@ -134,7 +140,6 @@ class FastStepper final : public Stepper {
   std::vector<std::uint64_t> candidates_;  // particles that a sweep may reach (S3)
   std::vector<GridPart> gridParts_;        // the grids of sweep cells: one, or one a lane and cut
   std::vector<std::uint8_t> partOf_;       // per particle index: its grid (several grids only)
-  std::vector<std::uint8_t> nodePart_;     // per node: the same
   // The grid's cells: cellStart_[c] .. cellStart_[c + 1] are cell c's nodes (phase 1) or
   // entries (phase 3).
   std::vector<Entry> entries_;
@@ -164,9 +169,11 @@ class FastStepper final : public Stepper {
   DisjointSets spanningSets_;
   std::mutex spanningLock_;
   std::vector<SpanningEvent> events_;
-  double driftOfD1_ = 0;             // see kLeastDriftOfD1 (fast_stepper.cpp)
-  std::atomic<bool> failed_{false};  // a lane found that the division does not hold
-  Divisions divisions_;
+  double driftOfD1_ = 0;  // see kLeastDriftOfD1 (fast_stepper.cpp)
+  // A lane found that the division does not hold. Every sweep reads it: on a line of its
+  // own, which the lanes' locking of spanningLock_ does not take from them.
+  alignas(64) std::atomic<bool> failed_{false};
+  alignas(64) Divisions divisions_;
 };
 
 }  // namespace wp
