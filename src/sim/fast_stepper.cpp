@@ -205,8 +205,9 @@ struct FastStepper::Lane {
 
   // A new nextWait for segment g, and the lanes asleep woken. A plain store: the lanes
   // beside read it as they spin, and a fence here, to be sure of seeing a lane that has
-  // just gone to sleep, stalled every sweep that may wait (1.4 ms of a 2-thread step of
-  // 100,000 scattered particles). A sleeper this misses wakes by itself within kNap.
+  // just gone to sleep, stalled every sweep that may wait (a 2-thread step of 100,000
+  // scattered particles took 1.5 % longer with it). A sleeper this misses wakes by itself
+  // within kNap.
   void publish(unsigned g, std::uint32_t next) {
     nextWait[g].store(next, std::memory_order_release);
     if (sleepers.load(std::memory_order_relaxed) > 0) {
