@@ -20,10 +20,13 @@ using test::sameBits;
 using test::Script;
 
 // Divides every step, however small (the tests' scenes are small), between as many
-// threads as asked, whatever the cores.
+// threads as asked, whatever the cores, and shares its set-up between them.
 Threading dividing(unsigned threads) {
-  return Threading{
-      .threads = threads, .minParticlesPerThread = 0, .beyondCores = true, .anyWidth = true};
+  return Threading{.threads = threads,
+                   .minParticlesPerThread = 0,
+                   .beyondCores = true,
+                   .anyWidth = true,
+                   .shareSetUpFrom = 0};
 }
 
 constexpr unsigned kThreadCounts[] = {1, 2, 3, 8};

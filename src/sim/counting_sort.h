@@ -1,26 +1,55 @@
-// A stable counting sort into buckets: what the fast stepper's grid (its cells) and the
-// renderer's field (its strips of rows) both sort by. No allocation after the first call
-// when `start` and `next` are kept between calls.
+// A stable counting sort into buckets: what the fast stepper's grids (their cells) and the
+// renderer's field (its strips of rows) sort by, on one thread or shared between several.
+// No allocation after the first call when `start` and `next` are kept between calls.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
-#include <numeric>
 #include <vector>
 
 namespace wp {
 
-// Items 0 .. n-1 into `buckets` buckets: bucketOf(i) is item i's bucket (called twice per
-// item, so it should be cheap), place(slot, i) puts item i at `slot`, items of one bucket in
-// their order. Afterwards start[b] .. start[b + 1] are bucket b's slots; `next` is scratch.
+// Items 0 .. n-1 into `buckets` buckets, shared between `lanes` lanes: forLanes(work) calls
+// work(l) for every lane l < lanes, at once or one after another, and returns when all are
+// done. bucketOf(i) is item i's bucket (called twice per item, so it should be cheap),
+// place(slot, i) puts item i at `slot`, items of one bucket in their order: lane l counts
+// and places the items n·l/lanes .. n·(l + 1)/lanes − 1, whose slots in a bucket follow
+// those of the lanes before it. Afterwards start[b] .. start[b + 1] are bucket b's slots;
+// `next` is scratch (lanes × buckets).
+template <class ForLanes, class BucketOf, class Place>
+void countingSortOnLanes(ForLanes forLanes, unsigned lanes, std::size_t n, std::size_t buckets,
+                         BucketOf bucketOf, Place place, std::vector<std::uint32_t>& start,
+                         std::vector<std::uint32_t>& next) {
+  auto first = [&](unsigned l) { return n * l / lanes; };
+  next.assign(lanes * buckets, 0);
+  forLanes([&](unsigned l) {
+    std::uint32_t* count = next.data() + l * buckets;
+    const std::size_t end = first(l + 1);  // once: place's stores could alias what it reads
+    for (std::size_t i = first(l); i < end; ++i) ++count[bucketOf(i)];
+  });
+  start.resize(buckets + 1);
+  std::uint32_t slot = 0;
+  for (std::size_t b = 0; b < buckets; ++b) {
+    start[b] = slot;
+    for (unsigned l = 0; l < lanes; ++l) {
+      const std::uint32_t count = next[l * buckets + b];
+      next[l * buckets + b] = slot;
+      slot += count;
+    }
+  }
+  start[buckets] = slot;
+  forLanes([&](unsigned l) {
+    std::uint32_t* at = next.data() + l * buckets;
+    const std::size_t end = first(l + 1);
+    for (std::size_t i = first(l); i < end; ++i) place(at[bucketOf(i)]++, i);
+  });
+}
+
+// The same on this thread alone.
 template <class BucketOf, class Place>
 void countingSort(std::size_t n, std::size_t buckets, BucketOf bucketOf, Place place,
                   std::vector<std::uint32_t>& start, std::vector<std::uint32_t>& next) {
-  start.assign(buckets + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) ++start[bucketOf(i) + 1];
-  std::partial_sum(start.begin(), start.end(), start.begin());
-  next.assign(start.begin(), start.end() - 1);
-  for (std::size_t i = 0; i < n; ++i) place(next[bucketOf(i)]++, i);
+  countingSortOnLanes([](auto work) { work(0u); }, 1, n, buckets, bucketOf, place, start, next);
 }
 
 }  // namespace wp

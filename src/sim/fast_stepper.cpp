@@ -122,14 +122,15 @@ GridShape shapeGrid(std::size_t n, PointOf point, double minCell, double maxCell
 }
 
 // Fills `entries` with one entry per particle, cell after cell, ascending within a cell
-// (a counting sort); cellStart[c] .. cellStart[c + 1] are cell c's entries.
-template <class PointOf, class RegionOf, class Entry>
-void fillCells(const GridShape& grid, std::size_t n, PointOf point, RegionOf region,
-               std::vector<Entry>& entries, std::vector<std::uint32_t>& cellStart,
-               std::vector<std::uint32_t>& fill) {
+// (a counting sort, shared between lanes as countingSortOnLanes shares it); cellStart[c] ..
+// cellStart[c + 1] are cell c's entries.
+template <class ForLanes, class PointOf, class RegionOf, class Entry>
+void fillCells(ForLanes forLanes, unsigned lanes, const GridShape& grid, std::size_t n,
+               PointOf point, RegionOf region, std::vector<Entry>& entries,
+               std::vector<std::uint32_t>& cellStart, std::vector<std::uint32_t>& fill) {
   entries.resize(n);
-  countingSort(
-      n, static_cast<std::size_t>(grid.cells()),
+  countingSortOnLanes(
+      forLanes, lanes, n, static_cast<std::size_t>(grid.cells()),
       [&](std::size_t i) { return grid.cell(point(i).x(), point(i).y()); },
       [&](std::uint32_t slot, std::size_t i) {
         const Vec2& p = point(i);
@@ -165,7 +166,6 @@ namespace {
 // that had to run again. Only the speed depends on it, never the bits.
 constexpr double kLeastDriftOfD1 = 0.25, kMostDriftOfD1 = 1.0;
 constexpr std::size_t kCutSample = 8;        // see dividedPairPhase's cuts
-constexpr std::uint8_t kMayWait = 0x80;      // in lane_: this particle's sweep may need the order
 constexpr unsigned kMaxLanes = kMaxThreads;  // parts (2 · lanes − 1) fit a 64-bit mask
 static_assert(2 * kMaxLanes - 1 <= 64);
 // The order is kept segment by segment along the cuts (see "Phase 1 on several threads"):
@@ -185,6 +185,20 @@ void pause() {
 }  // namespace
 
 struct FastStepper::Lane {
+  // Some of its particles, from one range of them (see assignLanes).
+  struct Piece {
+    std::vector<std::uint32_t> sweeps, waits;
+    std::vector<std::uint8_t> waitSegment;
+    void clear() {
+      sweeps.clear();
+      waits.clear();
+      waitSegment.clear();
+    }
+    std::size_t capacityBytes() const {
+      return wp::capacityBytes(sweeps) + wp::capacityBytes(waits) + wp::capacityBytes(waitSegment);
+    }
+  };
+  std::array<Piece, kMaxLanes> from;         // the pieces of each range
   std::vector<std::uint32_t> sweeps;         // the particles it sweeps, ascending
   std::vector<std::uint32_t> waits;          // those whose sweep may need the order, ascending
   std::vector<std::uint8_t> waitSegment;     // each one's segment along the cuts
@@ -223,23 +237,17 @@ struct FastStepper::Lane {
     sleepers.fetch_sub(1);
   }
 
-  // Ready for a step as lane t: its sweeps and those that may wait, from each particle's
-  // lane (laneOf, with kMayWait) and segment (segmentOf, for those that may wait), and its
-  // view of the regions, of which those marked in `spanning` span lanes; each of its
-  // `segments` first sweep that may wait published.
-  void prepare(unsigned t, std::span<const std::uint8_t> laneOf,
-               std::span<const std::uint8_t> segmentOf, std::span<const std::uint8_t> spanning,
-               unsigned segments) {
+  // Ready for a step: its sweeps and those that may wait, from the `ranges` pieces that
+  // assignLanes left in `from`, and its view of the regions, of which those marked in
+  // `spanning` span lanes; each of its `segments` first sweep that may wait published.
+  void prepare(unsigned ranges, std::span<const std::uint8_t> spanning, unsigned segments) {
     sweeps.clear();
     waits.clear();
     waitSegment.clear();
-    for (std::uint32_t i = 0; i < laneOf.size(); ++i) {
-      if ((laneOf[i] & ~kMayWait) != t) continue;
-      sweeps.push_back(i);
-      if (laneOf[i] & kMayWait) {
-        waits.push_back(i);
-        waitSegment.push_back(segmentOf[i]);
-      }
+    for (unsigned l = 0; l < ranges; ++l) {
+      sweeps.insert(sweeps.end(), from[l].sweeps.begin(), from[l].sweeps.end());
+      waits.insert(waits.end(), from[l].waits.begin(), from[l].waits.end());
+      waitSegment.insert(waitSegment.end(), from[l].waitSegment.begin(), from[l].waitSegment.end());
     }
     std::array<std::uint32_t, kMaxSegments> first;
     first.fill(kNone);
@@ -271,9 +279,12 @@ struct FastStepper::Lane {
   }
 
   std::size_t capacityBytes() const {
-    return wp::capacityBytes(sweeps) + wp::capacityBytes(waits) + wp::capacityBytes(waitSegment) +
-           wp::capacityBytes(nextInSegment) + wp::capacityBytes(candidates) + view.capacityBytes() +
-           wp::capacityBytes(span) + wp::capacityBytes(joins) + wp::capacityBytes(log);
+    std::size_t bytes = 0;
+    for (const Piece& piece : from) bytes += piece.capacityBytes();
+    return bytes + wp::capacityBytes(sweeps) + wp::capacityBytes(waits) +
+           wp::capacityBytes(waitSegment) + wp::capacityBytes(nextInSegment) +
+           wp::capacityBytes(candidates) + view.capacityBytes() + wp::capacityBytes(span) +
+           wp::capacityBytes(joins) + wp::capacityBytes(log);
   }
 };
 
@@ -311,10 +322,9 @@ std::size_t FastStepper::workspaceBytes() const {
          capacityBytes(homeCell_) + capacityBytes(overflowNext_) + capacityBytes(overflowPrev_) +
          capacityBytes(candidates_) + capacityBytes(entries_) + capacityBytes(cellStart_) +
          capacityBytes(pairList_) + tilt_.capacityBytes() + capacityBytes(gridParts_) +
-         capacityBytes(partOf_) + capacityBytes(lane_) + capacityBytes(spanning_) +
-         capacityBytes(firstLane_) + capacityBytes(segment_) + capacityBytes(events_) +
-         capacityBytes(cuts_) + capacityBytes(coordinates_) + spanningSets_.capacityBytes() +
-         lanesBytes(lanes_);
+         capacityBytes(partOf_) + capacityBytes(spanning_) + capacityBytes(metIn_) +
+         capacityBytes(events_) + capacityBytes(cuts_) + capacityBytes(coordinates_) +
+         spanningSets_.capacityBytes() + lanesBytes(lanes_);
 }
 
 // Phase 1, S1–S8: which pairs must be visited depends on S8's range (Params::cohesion).
@@ -377,7 +387,17 @@ struct FastStepper::Division {
   double half = 0;  // w: a zone's half-width around a cut
   double band = 0;  // a sweep that starts this close to a cut may wait for the order
   Segments segments;
+  unsigned ranges = 1;  // the lanes that share the set-up (Threading::shareSetUpFrom)
 };
+
+// work(l) for each lane l < lanes: on the pool's threads at once, or on this one for one.
+template <class Work>
+void FastStepper::onLanes(unsigned lanes, Work work) {
+  if (lanes < 2) return work(0u);
+  pool_->run([&](unsigned member) {
+    if (member < lanes) work(member);
+  });
+}
 
 // Defined here, where GridPart is complete (gridParts_ is a vector of them).
 FastStepper::FastStepper(Threading threading) : threading_(threading) {
@@ -419,8 +439,10 @@ struct FastStepper::SweepGrid {
   // Nodes for `water` in the cells of s.gridParts_ (each particle in the grid s.partOf_ names,
   // or all in the one grid); each node's label its region's dense number (region_, found
   // by the caller), its regionNext kNone (one grid) or its part its grid's; regions_ the
-  // union-find over the regions, each of them on its own.
-  SweepGrid(FastStepper& stepper, const Particles& water, std::uint32_t regionCount, int cutAxis)
+  // union-find over the regions, each of them on its own. The nodes are sorted into their
+  // cells by `lanes` lanes at once (FastStepper::onLanes).
+  SweepGrid(FastStepper& stepper, const Particles& water, std::uint32_t regionCount, int cutAxis,
+            unsigned lanes = 1)
       : s(stepper),
         parts(stepper.gridParts_),
         n(static_cast<std::uint32_t>(water.size())),
@@ -433,11 +455,29 @@ struct FastStepper::SweepGrid {
     };
     const std::uint32_t cells = parts.back().cellBase + parts.back().shape.cells();
     s.slot_.resize(n);
-    countingSort(
-        n, cells, cellOf, [&](std::uint32_t slot, std::size_t i) { s.slot_[i] = slot; },
-        s.cellStart_, s.scratch_);
-    s.sweepCells_.resize(cells);
+    s.node_.resize(n);
     s.homeCell_.resize(n);
+    countingSortOnLanes([&](auto work) { s.onLanes(lanes, work); }, lanes, n, cells, cellOf,
+                        [&](std::uint32_t slot, std::size_t i) { s.slot_[i] = slot; }, s.cellStart_,
+                        s.scratch_);
+    // A loop of its own: in the sort's, fewer of the nodes' scattered stores are under way
+    // at once (a step of 100,000 scattered particles on one thread took 1 % longer).
+    s.onLanes(lanes, [&](unsigned l) {
+      const std::uint32_t end = n * (l + 1) / lanes;
+      for (std::uint32_t i = n * l / lanes; i < end; ++i) {
+        Node& nd = s.node_[s.slot_[i]];
+        nd.p = water.position[i];
+        nd.cell = cellOf(i);
+        nd.index = i;
+        nd.label = s.region_[i];
+        if (single) {
+          nd.regionNext = kNone;
+        } else {
+          nd.part = s.partOf_[i];
+        }
+      }
+    });
+    s.sweepCells_.resize(cells);
     for (std::uint32_t c = 0; c < cells; ++c) {
       s.sweepCells_[c] = {s.cellStart_[c], s.cellStart_[c + 1], kNone};
       for (std::uint32_t e = s.cellStart_[c]; e < s.cellStart_[c + 1]; ++e) s.homeCell_[e] = c;
@@ -445,19 +485,6 @@ struct FastStepper::SweepGrid {
     // The union-find over those regions, by size, through which S7 merges them.
     s.regions_.reset(regions, 0);
     for (std::uint32_t r : s.region_) s.regions_.addWeight(r, 1);
-    s.node_.resize(n);
-    for (std::uint32_t i = 0; i < n; ++i) {
-      Node& nd = s.node_[s.slot_[i]];
-      nd.p = water.position[i];
-      nd.cell = cellOf(i);
-      nd.index = i;
-      nd.label = s.region_[i];
-      if (single) {
-        nd.regionNext = kNone;
-      } else {
-        nd.part = s.partOf_[i];
-      }
-    }
     s.overflowNext_.resize(n);
     s.overflowPrev_.resize(n);
     assert(invariantsHold());
@@ -811,7 +838,7 @@ void FastStepper::localPairPhase(Particles& water, const Params& params) {
 //    bounds cannot miss a node of it, and a lane never needs another lane's strip: a query
 //    from a zone's node on its side reaches at most drift + R past the cut, short of the
 //    other strip's bounds at w − drift.
-//  - A sweep that needs the order was expected to (kMayWait): it starts within
+//  - A sweep that needs the order was expected to (Lane::waits): it starts within
 //    w + 2·drift + R of a cut, or in a zone. The sweeps that may wait, and their
 //    segments, are known before the step, so a lane can tell the others which of its
 //    sweeps they must wait for; and such a sweep's queries that meet a zone stay within
@@ -856,21 +883,19 @@ bool FastStepper::dividedPairPhase(Particles& water, const Params& params) {
   d.segments = segmentsAlong(d, c.reach);
   d.lanes = cutStrips(water, d);
   if (d.lanes < 2) return false;
+  d.ranges = n >= threading_.shareSetUpFrom ? d.lanes : 1;
   shapeGridParts(d);
   const std::uint32_t regions = assignLanes(water, d);
 
-  SweepGrid sweep(*this, water, regions, d.axis);
+  SweepGrid sweep(*this, water, regions, d.axis, d.ranges);
   sweep.wander = d.drift;
   spanningSets_.reset(regions);
-  while (lanes_.size() < d.lanes) lanes_.push_back(std::make_unique<Lane>());
   for (unsigned l = 0; l < d.lanes; ++l) {
     for (unsigned g = 0; g < d.segments.count; ++g)
       lanes_[l]->nextWait[g].store(0, std::memory_order_relaxed);
   }
   failed_.store(false, std::memory_order_relaxed);
-  pool_->run([&](unsigned member) {
-    if (member < d.lanes) sweepLane(sweep, d, member, params);
-  });
+  onLanes(d.lanes, [&](unsigned t) { sweepLane(sweep, d, t, params); });
   ++divisions_.divided;
   if (failed_.load(std::memory_order_relaxed)) {
     ++divisions_.redone;
@@ -981,38 +1006,60 @@ void FastStepper::shapeGridParts(const Division& d) {
   }
 }
 
-// Each particle's grid (partOf_) and lane (lane_), whether its sweep may wait for the
-// order (kMayWait), and which regions span lanes (spanning_). Returns the regions' count
-// (region_ holds their canonical labels).
+// Each particle's grid (partOf_); each lane's sweeps, those that may wait for the order and
+// their segments (Lane::from); and which regions span lanes (spanning_). d.ranges lanes
+// share the work, one range of the particles each, so that the lists of a lane's ranges,
+// one after another, ascend. Returns the regions' count (region_ holds their canonical
+// labels).
 std::uint32_t FastStepper::assignLanes(const Particles& water, const Division& d) {
   const std::size_t n = water.size();
-  const unsigned lanes = d.lanes;
+  const unsigned lanes = d.lanes, ranges = d.ranges;
   const std::uint32_t regions = canonicalLabels(water.region, region_, scratch_);
   partOf_.resize(n);
-  lane_.resize(n);
-  spanning_.assign(regions, 0);
-  firstLane_.assign(regions, 0xFF);  // the lane each region was first met in
-  for (std::size_t i = 0; i < n; ++i) {
-    const double x = water.position[i][d.axis];
-    const auto s =
-        static_cast<unsigned>(std::upper_bound(cuts_.begin(), cuts_.end(), x) - cuts_.begin());
-    unsigned part = s;
-    if (s > 0 && x - cuts_[s - 1] < d.half) part = lanes + s - 1;
-    if (s + 1 < lanes && cuts_[s] - x < d.half) part = lanes + s;
-    partOf_[i] = static_cast<std::uint8_t>(part);
-    const bool nearCut =
-        (s > 0 && x - cuts_[s - 1] < d.band) || (s + 1 < lanes && cuts_[s] - x < d.band);
-    lane_[i] = static_cast<std::uint8_t>(s | (nearCut ? kMayWait : 0));
-    std::uint8_t& first = firstLane_[region_[i]];
-    if (part >= lanes || (first != 0xFF && first != s)) spanning_[region_[i]] = 1;
-    if (first == 0xFF) first = static_cast<std::uint8_t>(s);
-  }
-  segment_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (partOf_[i] >= lanes) lane_[i] |= kMayWait;
-    if (lane_[i] & kMayWait) {
-      segment_[i] = static_cast<std::uint8_t>(d.segments.of(water.position[i][1 - d.axis]));
+  while (lanes_.size() < lanes) lanes_.push_back(std::make_unique<Lane>());
+  // Per range and region: the strip it was met in, kSpans once met in a zone or in a
+  // second strip, kUnmet before.
+  constexpr std::uint8_t kUnmet = 0xFF, kSpans = 0xFE;
+  metIn_.assign(std::size_t{ranges} * regions, kUnmet);
+  onLanes(ranges, [&](unsigned l) {
+    std::array<Lane::Piece*, kMaxLanes> pieces;
+    for (unsigned t = 0; t < lanes; ++t) {
+      pieces[t] = &lanes_[t]->from[l];
+      pieces[t]->clear();
     }
+    std::uint8_t* met = metIn_.data() + std::size_t{l} * regions;
+    const auto end = static_cast<std::uint32_t>(n * (l + 1) / ranges);
+    for (auto i = static_cast<std::uint32_t>(n * l / ranges); i < end; ++i) {
+      const double x = water.position[i][d.axis];
+      const auto s =
+          static_cast<unsigned>(std::upper_bound(cuts_.begin(), cuts_.end(), x) - cuts_.begin());
+      unsigned part = s;
+      if (s > 0 && x - cuts_[s - 1] < d.half) part = lanes + s - 1;
+      if (s + 1 < lanes && cuts_[s] - x < d.half) part = lanes + s;
+      partOf_[i] = static_cast<std::uint8_t>(part);
+      Lane::Piece& piece = *pieces[s];
+      piece.sweeps.push_back(i);
+      if (part >= lanes || (s > 0 && x - cuts_[s - 1] < d.band) ||
+          (s + 1 < lanes && cuts_[s] - x < d.band)) {
+        piece.waits.push_back(i);
+        piece.waitSegment.push_back(
+            static_cast<std::uint8_t>(d.segments.of(water.position[i][1 - d.axis])));
+      }
+      std::uint8_t& m = met[region_[i]];
+      m = part >= lanes || (m != kUnmet && m != s) ? kSpans : static_cast<std::uint8_t>(s);
+    }
+  });
+  spanning_.resize(regions);
+  for (std::uint32_t r = 0; r < regions; ++r) {
+    std::uint8_t first = kUnmet;
+    bool spans = false;
+    for (unsigned l = 0; l < ranges; ++l) {
+      const std::uint8_t m = metIn_[std::size_t{l} * regions + r];
+      if (m == kUnmet) continue;
+      spans = spans || m == kSpans || (first != kUnmet && first != m);
+      first = m;
+    }
+    spanning_[r] = spans;
   }
   return regions;
 }
@@ -1047,9 +1094,8 @@ void FastStepper::sweepLane(SweepGrid& sweep, const Division& division, unsigned
                             const Params& params) {
   Lane& lane = *lanes_[t];
   const Segments& segments = division.segments;
-  lane.prepare(t, std::span<const std::uint8_t>(lane_.data(), sweep.n),
-               std::span<const std::uint8_t>(segment_.data(), sweep.n),
-               std::span<const std::uint8_t>(spanning_.data(), sweep.regions), segments.count);
+  lane.prepare(division.ranges, std::span<const std::uint8_t>(spanning_.data(), sweep.regions),
+               segments.count);
   // However the lane ends (done, or found that the division does not hold), no other
   // waits for it any more.
   struct Done {
@@ -1440,9 +1486,10 @@ void FastStepper::splitPhase(Particles& water, const Params& params) {
   const GridShape grid = shapeGrid(
       n, [&](std::size_t i) -> const Vec2& { return water.position[i]; }, d2 * 1.01,
       std::max(2.0 * static_cast<double>(n), 1024.0));
-  fillCells(
-      grid, n, [&](std::size_t i) -> const Vec2& { return water.position[i]; },
-      [&](std::size_t i) { return water.region[i]; }, entries_, cellStart_, scratch_);
+  const unsigned sorters = n >= threading_.shareSetUpFrom ? lanesFor(n) : 1;
+  fillCells([&](auto work) { onLanes(sorters, work); }, sorters, grid, n,
+            [&](std::size_t i) -> const Vec2& { return water.position[i]; },
+            [&](std::size_t i) { return water.region[i]; }, entries_, cellStart_, scratch_);
 
   // Every pair of one region closer than d2 joins two parts. The order of joins does not
   // change the parts, so cells are walked in memory order (PartWalk). With inks to bleed
@@ -1473,8 +1520,7 @@ void FastStepper::splitPhase(Particles& water, const Params& params) {
   } else {
     bandsOfRows(grid, cellStart_, n, lanes, bandRows_);
     while (lanes_.size() < lanes) lanes_.push_back(std::make_unique<Lane>());
-    pool_->run([&](unsigned l) {
-      if (l >= lanes) return;
+    onLanes(lanes, [&](unsigned l) {
       std::vector<std::uint64_t>& across = lanes_[l]->joins;
       across.clear();
       const std::uint32_t y1 = bandRows_[l + 1];

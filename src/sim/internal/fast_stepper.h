@@ -37,6 +37,10 @@ struct Threading {
   std::size_t minParticlesPerThread = 4096;
   bool beyondCores = false;
   bool anyWidth = false;  // divide however narrow the strips (tests: small scenes 8 ways)
+  // From this many particles on, the threads share a step's set-up (the lanes' lists, the
+  // grids' counting sorts), each taking a range of the particles. With fewer, waking them
+  // costs more than it saves: the 20,000 pool on 2 threads took 2 % longer shared.
+  std::size_t shareSetUpFrom = 50000;
 };
 
 class FastStepper final : public Stepper {
@@ -109,6 +113,8 @@ class FastStepper final : public Stepper {
   };
   struct Division;  // its axis, lanes, distances and segments (fast_stepper.cpp)
   unsigned lanesFor(std::size_t n) const;
+  template <class Work>
+  void onLanes(unsigned lanes, Work work);
   static Segments segmentsAlong(const Division& d, double reach);
   unsigned cutStrips(const Particles& water, const Division& d);
   void shapeGridParts(const Division& d);
@@ -152,10 +158,8 @@ class FastStepper final : public Stepper {
   Threading threading_;
   std::unique_ptr<WorkerPool> pool_;
   std::vector<std::unique_ptr<Lane>> lanes_;
-  std::vector<std::uint8_t> lane_;       // per particle index: its lane, and kMayWait
   std::vector<std::uint8_t> spanning_;   // per region: met by more than one lane (or a zone)
-  std::vector<std::uint8_t> firstLane_;  // per region: scratch
-  std::vector<std::uint8_t> segment_;    // per particle index: its segment (Segments)
+  std::vector<std::uint8_t> metIn_;      // per range of particles and region: scratch
   std::vector<std::uint32_t> bandRows_;  // phase 3 on lanes: the first row of each band
   std::vector<double> cuts_;             // where the lanes' strips meet, ascending
   std::vector<double> coordinates_;      // scratch for choosing the cuts
