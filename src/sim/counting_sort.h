@@ -9,6 +9,14 @@
 
 namespace wp {
 
+// Lane l's share of n items split in order between `lanes` lanes: items first .. end − 1.
+struct LaneItems {
+  std::size_t first, end;
+};
+inline LaneItems itemsOfLane(std::size_t n, unsigned l, unsigned lanes) {
+  return {n * l / lanes, n * (l + 1) / lanes};
+}
+
 // Items 0 .. n-1 into `buckets` buckets, shared between `lanes` lanes: forLanes(work) calls
 // work(l) for every lane l < lanes, at once or one after another, and returns when all are
 // done. bucketOf(i) is item i's bucket (called twice per item, so it should be cheap),
@@ -20,12 +28,12 @@ template <class ForLanes, class BucketOf, class Place>
 void countingSortOnLanes(ForLanes forLanes, unsigned lanes, std::size_t n, std::size_t buckets,
                          BucketOf bucketOf, Place place, std::vector<std::uint32_t>& start,
                          std::vector<std::uint32_t>& next) {
-  auto first = [&](unsigned l) { return n * l / lanes; };
   next.assign(lanes * buckets, 0);
   forLanes([&](unsigned l) {
     std::uint32_t* count = next.data() + l * buckets;
-    const std::size_t end = first(l + 1);  // once: place's stores could alias what it reads
-    for (std::size_t i = first(l); i < end; ++i) ++count[bucketOf(i)];
+    // Bounds read once: place's stores could alias what they are computed from.
+    const LaneItems items = itemsOfLane(n, l, lanes);
+    for (std::size_t i = items.first; i < items.end; ++i) ++count[bucketOf(i)];
   });
   start.resize(buckets + 1);
   std::uint32_t slot = 0;
@@ -40,8 +48,8 @@ void countingSortOnLanes(ForLanes forLanes, unsigned lanes, std::size_t n, std::
   start[buckets] = slot;
   forLanes([&](unsigned l) {
     std::uint32_t* at = next.data() + l * buckets;
-    const std::size_t end = first(l + 1);
-    for (std::size_t i = first(l); i < end; ++i) place(at[bucketOf(i)]++, i);
+    const LaneItems items = itemsOfLane(n, l, lanes);
+    for (std::size_t i = items.first; i < items.end; ++i) place(at[bucketOf(i)]++, i);
   });
 }
 

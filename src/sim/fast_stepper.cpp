@@ -390,6 +390,11 @@ struct FastStepper::Division {
   unsigned ranges = 1;  // the lanes that share the set-up (Threading::shareSetUpFrom)
 };
 
+// The lanes of `lanes` that share a set-up of n particles (Threading::shareSetUpFrom).
+unsigned FastStepper::setUpLanes(std::size_t n, unsigned lanes) const {
+  return n >= threading_.shareSetUpFrom ? lanes : 1;
+}
+
 // work(l) for each lane l < lanes: on the pool's threads at once, or on this one for one.
 template <class Work>
 void FastStepper::onLanes(unsigned lanes, Work work) {
@@ -463,8 +468,8 @@ struct FastStepper::SweepGrid {
     // A loop of its own: in the sort's, fewer of the nodes' scattered stores are under way
     // at once (a step of 100,000 scattered particles on one thread took 1 % longer).
     s.onLanes(lanes, [&](unsigned l) {
-      const std::uint32_t end = n * (l + 1) / lanes;
-      for (std::uint32_t i = n * l / lanes; i < end; ++i) {
+      const LaneItems items = itemsOfLane(n, l, lanes);
+      for (auto i = static_cast<std::uint32_t>(items.first); i < items.end; ++i) {
         Node& nd = s.node_[s.slot_[i]];
         nd.p = water.position[i];
         nd.cell = cellOf(i);
@@ -883,7 +888,7 @@ bool FastStepper::dividedPairPhase(Particles& water, const Params& params) {
   d.segments = segmentsAlong(d, c.reach);
   d.lanes = cutStrips(water, d);
   if (d.lanes < 2) return false;
-  d.ranges = n >= threading_.shareSetUpFrom ? d.lanes : 1;
+  d.ranges = setUpLanes(n, d.lanes);
   shapeGridParts(d);
   const std::uint32_t regions = assignLanes(water, d);
 
@@ -1028,8 +1033,8 @@ std::uint32_t FastStepper::assignLanes(const Particles& water, const Division& d
       pieces[t]->clear();
     }
     std::uint8_t* met = metIn_.data() + std::size_t{l} * regions;
-    const auto end = static_cast<std::uint32_t>(n * (l + 1) / ranges);
-    for (auto i = static_cast<std::uint32_t>(n * l / ranges); i < end; ++i) {
+    const LaneItems items = itemsOfLane(n, l, ranges);
+    for (auto i = static_cast<std::uint32_t>(items.first); i < items.end; ++i) {
       const double x = water.position[i][d.axis];
       const auto s =
           static_cast<unsigned>(std::upper_bound(cuts_.begin(), cuts_.end(), x) - cuts_.begin());
@@ -1486,7 +1491,7 @@ void FastStepper::splitPhase(Particles& water, const Params& params) {
   const GridShape grid = shapeGrid(
       n, [&](std::size_t i) -> const Vec2& { return water.position[i]; }, d2 * 1.01,
       std::max(2.0 * static_cast<double>(n), 1024.0));
-  const unsigned sorters = n >= threading_.shareSetUpFrom ? lanesFor(n) : 1;
+  const unsigned sorters = setUpLanes(n, lanesFor(n));
   fillCells([&](auto work) { onLanes(sorters, work); }, sorters, grid, n,
             [&](std::size_t i) -> const Vec2& { return water.position[i]; },
             [&](std::size_t i) { return water.region[i]; }, entries_, cellStart_, scratch_);

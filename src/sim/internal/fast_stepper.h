@@ -113,6 +113,7 @@ class FastStepper final : public Stepper {
   };
   struct Division;  // its axis, lanes, distances and segments (fast_stepper.cpp)
   unsigned lanesFor(std::size_t n) const;
+  unsigned setUpLanes(std::size_t n, unsigned lanes) const;
   template <class Work>
   void onLanes(unsigned lanes, Work work);
   static Segments segmentsAlong(const Division& d, double reach);
