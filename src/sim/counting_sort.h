@@ -3,6 +3,7 @@
 // No allocation after the first call when `start` and `next` are kept between calls.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -28,24 +29,50 @@ template <class ForLanes, class BucketOf, class Place>
 void countingSortOnLanes(ForLanes forLanes, unsigned lanes, std::size_t n, std::size_t buckets,
                          BucketOf bucketOf, Place place, std::vector<std::uint32_t>& start,
                          std::vector<std::uint32_t>& next) {
-  next.assign(lanes * buckets, 0);
+  // next: each lane's counts (then fill points), and after them where each lane's share of
+  // the buckets starts numbering its slots. Each lane clears its own counts.
+  next.resize(lanes * buckets + lanes + 1);
+  std::uint32_t* shareStart = next.data() + lanes * buckets;
   forLanes([&](unsigned l) {
     std::uint32_t* count = next.data() + l * buckets;
+    std::fill(count, count + buckets, 0u);
     // Bounds read once: place's stores could alias what they are computed from.
     const LaneItems items = itemsOfLane(n, l, lanes);
     for (std::size_t i = items.first; i < items.end; ++i) ++count[bucketOf(i)];
   });
   start.resize(buckets + 1);
-  std::uint32_t slot = 0;
-  for (std::size_t b = 0; b < buckets; ++b) {
-    start[b] = slot;
-    for (unsigned l = 0; l < lanes; ++l) {
-      const std::uint32_t count = next[l * buckets + b];
-      next[l * buckets + b] = slot;
-      slot += count;
+  // The slots, bucket after bucket and lane after lane within a bucket, from `slot` on
+  // for buckets first .. end − 1.
+  auto number = [&](std::size_t first, std::size_t end, std::uint32_t slot) {
+    for (std::size_t b = first; b < end; ++b) {
+      start[b] = slot;
+      for (unsigned l = 0; l < lanes; ++l) {
+        const std::uint32_t count = next[l * buckets + b];
+        next[l * buckets + b] = slot;
+        slot += count;
+      }
     }
+  };
+  if (lanes == 1) {
+    number(0, buckets, 0);
+  } else {  // each lane numbers a share of the buckets, after the items of those before
+    forLanes([&](unsigned l) {
+      const LaneItems share = itemsOfLane(buckets, l, lanes);
+      std::uint32_t items = 0;
+      for (unsigned k = 0; k < lanes; ++k) {
+        const std::uint32_t* count = next.data() + k * buckets;
+        for (std::size_t b = share.first; b < share.end; ++b) items += count[b];
+      }
+      shareStart[l + 1] = items;
+    });
+    shareStart[0] = 0;
+    for (unsigned l = 0; l < lanes; ++l) shareStart[l + 1] += shareStart[l];
+    forLanes([&](unsigned l) {
+      const LaneItems share = itemsOfLane(buckets, l, lanes);
+      number(share.first, share.end, shareStart[l]);
+    });
   }
-  start[buckets] = slot;
+  start[buckets] = static_cast<std::uint32_t>(n);
   forLanes([&](unsigned l) {
     std::uint32_t* at = next.data() + l * buckets;
     const LaneItems items = itemsOfLane(n, l, lanes);

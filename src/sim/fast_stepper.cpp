@@ -185,8 +185,10 @@ void pause() {
 }  // namespace
 
 struct FastStepper::Lane {
-  // Some of its particles, from one range of them (see assignLanes).
-  struct Piece {
+  // Some of its particles, from one range of them (see assignLanes). A line of its own: the
+  // ranges' threads write their pieces of every lane at once (sharing a line, each
+  // push_back waited for the other core: assignLanes took three times as long).
+  struct alignas(64) Piece {
     std::vector<std::uint32_t> sweeps, waits;
     std::vector<std::uint8_t> waitSegment;
     void clear() {
@@ -216,6 +218,10 @@ struct FastStepper::Lane {
   std::mutex sleep;
   std::condition_variable woken;
   std::size_t passed = 0;  // of its waits, those done (read by its own thread only)
+  // Per segment, the nextWait it last read of the lanes before and after it (0 and 1).
+  // Within a step they only grow, so one already past a sweep needs no new read of a line
+  // that the other core keeps writing (hundreds of ns each: docs/benchmarks.md).
+  std::array<std::array<std::uint32_t, kMaxSegments>, 2> seen;
 
   // A new nextWait for segment g, and the lanes asleep woken. A plain store: the lanes
   // beside read it as they spin, and a fence here, to be sure of seeing a lane that has
@@ -263,6 +269,7 @@ struct FastStepper::Lane {
     joins.clear();
     log.clear();
     passed = 0;
+    for (auto& side : seen) side.fill(0);
     for (unsigned g = 0; g < segments; ++g) publish(g, first[g]);
   }
   // Whether the sweep of i is the next that may wait, and that sweep's segment.
@@ -465,27 +472,46 @@ struct FastStepper::SweepGrid {
     countingSortOnLanes([&](auto work) { s.onLanes(lanes, work); }, lanes, n, cells, cellOf,
                         [&](std::uint32_t slot, std::size_t i) { s.slot_[i] = slot; }, s.cellStart_,
                         s.scratch_);
-    // A loop of its own: in the sort's, fewer of the nodes' scattered stores are under way
-    // at once (a step of 100,000 scattered particles on one thread took 1 % longer).
-    s.onLanes(lanes, [&](unsigned l) {
-      const LaneItems items = itemsOfLane(n, l, lanes);
-      for (auto i = static_cast<std::uint32_t>(items.first); i < items.end; ++i) {
-        Node& nd = s.node_[s.slot_[i]];
-        nd.p = water.position[i];
-        nd.cell = cellOf(i);
-        nd.index = i;
-        nd.label = s.region_[i];
-        if (single) {
-          nd.regionNext = kNone;
-        } else {
-          nd.part = s.partOf_[i];
-        }
+    auto fill = [&](std::uint32_t i) {
+      Node& nd = s.node_[s.slot_[i]];
+      nd.p = water.position[i];
+      nd.cell = cellOf(i);
+      nd.index = i;
+      nd.label = s.region_[i];
+      if (single) {
+        nd.regionNext = kNone;
+      } else {
+        nd.part = s.partOf_[i];
       }
-    });
+    };
     s.sweepCells_.resize(cells);
-    for (std::uint32_t c = 0; c < cells; ++c) {
-      s.sweepCells_[c] = {s.cellStart_[c], s.cellStart_[c + 1], kNone};
-      for (std::uint32_t e = s.cellStart_[c]; e < s.cellStart_[c + 1]; ++e) s.homeCell_[e] = c;
+    auto fillCells = [&](std::uint32_t from, std::uint32_t to) {
+      for (std::uint32_t c = from; c < to; ++c) {
+        s.sweepCells_[c] = {s.cellStart_[c], s.cellStart_[c + 1], kNone};
+        for (std::uint32_t e = s.cellStart_[c]; e < s.cellStart_[c + 1]; ++e) s.homeCell_[e] = c;
+      }
+    };
+    if (single) {
+      for (std::uint32_t i = 0; i < n; ++i) fill(i);
+      fillCells(0, cells);
+    } else {
+      // Each division lane's nodes (the particles it sweeps) and the cells of its strip and
+      // of the zone after it are written on the thread that sweeps them, so that its
+      // sweeps find them in its own cache: a line the other core wrote last costs hundreds
+      // of ns to read at random (docs/benchmarks.md; about 1 % of a 2-thread step of
+      // 100,000 scattered particles). In a loop of its own after the sort: in the sort's,
+      // fewer of the nodes' scattered stores are under way at once.
+      const auto divisionLanes = static_cast<unsigned>(parts.size() + 1) / 2;
+      s.onLanes(lanes, [&](unsigned l) {
+        for (unsigned t = l; t < divisionLanes; t += lanes) {
+          for (unsigned r = 0; r < lanes; ++r)
+            for (std::uint32_t i : s.lanes_[t]->from[r].sweeps) fill(i);
+          for (unsigned p : {t, divisionLanes + t}) {
+            if (p >= parts.size()) continue;
+            fillCells(parts[p].cellBase, parts[p].cellBase + parts[p].shape.cells());
+          }
+        }
+      });
     }
     // The union-find over those regions, by size, through which S7 merges them.
     s.regions_.reset(regions, 0);
@@ -588,17 +614,26 @@ struct FastStepper::SweepGrid {
   }
 
   // Phase 1 is over: the nodes' positions and regions (through regions_) into `water`.
-  // kMeasure: returns the farthest any node moved along either axis in phase 1 (else 0).
-  template <bool kMeasure = false>
-  double writeBack(Particles& water) {
-    double farthest = 0;
+  void writeBack(Particles& water) {
     for (const Node& nd : s.node_) {
-      Vec2& p = water.position[nd.index];
-      if constexpr (kMeasure) {
-        farthest = std::max({farthest, std::abs(nd.p.x() - p.x()), std::abs(nd.p.y() - p.y())});
-      }
-      p = nd.p;
+      water.position[nd.index] = nd.p;
       water.region[nd.index] = s.regions_.find(nd.label);
+    }
+  }
+  // The same for the particles `items` (by index), which other threads may write back at
+  // once: each writes a range of the water, and the regions are only read. Returns the
+  // farthest any of them moved along either axis in phase 1. The nodes are read at random,
+  // many of them written last by the other core: asked for well ahead.
+  double writeBack(Particles& water, LaneItems items) const {
+    constexpr std::size_t kAhead = 32;
+    double farthest = 0;
+    for (std::size_t i = items.first; i < items.end; ++i) {
+      if (i + kAhead < items.end) __builtin_prefetch(&s.node_[s.slot_[i + kAhead]]);
+      const Node& nd = s.node_[s.slot_[i]];
+      Vec2& p = water.position[i];
+      farthest = std::max({farthest, std::abs(nd.p.x() - p.x()), std::abs(nd.p.y() - p.y())});
+      p = nd.p;
+      water.region[i] = s.regions_.root(nd.label);
     }
     return farthest;
   }
@@ -815,7 +850,7 @@ void FastStepper::localPairPhase(Particles& water, const Params& params) {
 // a visit reads is the regions, which a merge anywhere in a body can change.
 //
 // The schedule. The water is cut across its longer axis into one strip a lane (a thread),
-// each with about as many particles; a zone of half-width w = R + 3·drift lies around each
+// each with about as many particles; a zone of half-width w = R + 2.25·drift lies around each
 // cut. Each node belongs to one grid for the step (GridPart): its strip's, or, when it
 // starts within w of a cut, that zone's. A lane sweeps the particles that start in its
 // strip, zones' included, in ascending index, and touches only its own strip's grid and the
@@ -842,7 +877,9 @@ void FastStepper::localPairPhase(Particles& water, const Params& params) {
 //    across the cuts' axis too (SweepGrid::moved). So a query that does not meet a grid's
 //    bounds cannot miss a node of it, and a lane never needs another lane's strip: a query
 //    from a zone's node on its side reaches at most drift + R past the cut, short of the
-//    other strip's bounds at w − drift.
+//    other strip's bounds at w − drift (by a quarter of drift: a zone of R + 3·drift gave
+//    a lane more sweeps to wait for, and a 2-thread step of 100,000 scattered particles
+//    took 1 to 2 % longer).
 //  - A sweep that needs the order was expected to (Lane::waits): it starts within
 //    w + 2·drift + R of a cut, or in a zone. The sweeps that may wait, and their
 //    segments, are known before the step, so a lane can tell the others which of its
@@ -879,7 +916,7 @@ bool FastStepper::dividedPairPhase(Particles& water, const Params& params) {
   const PairConstants c(params, kLocalSlackOfD1);
   Division d;
   d.drift = driftOfD1_ * c.d1;
-  d.half = c.reach + 3 * d.drift;           // w: a zone's half-width
+  d.half = c.reach + 2.25 * d.drift;        // w: a zone's half-width
   d.band = d.half + 2 * d.drift + c.reach;  // a sweep that starts this close may wait
   auto position = [&](std::size_t i) -> const Vec2& { return water.position[i]; };
   d.whole = shapeGrid(n, position, kCellOfReach * c.reach,
@@ -916,7 +953,10 @@ bool FastStepper::dividedPairPhase(Particles& water, const Params& params) {
       regions_.unite(static_cast<std::uint32_t>(j >> 32), static_cast<std::uint32_t>(j));
   }
   if (d.segments.count > 1) ++divisions_.segmented;
-  const double farthest = sweep.writeBack<true>(water);
+  std::array<double, kMaxLanes> farthestOf{};
+  onLanes(d.ranges,
+          [&](unsigned l) { farthestOf[l] = sweep.writeBack(water, itemsOfLane(n, l, d.ranges)); });
+  const double farthest = *std::max_element(farthestOf.begin(), farthestOf.end());
   driftOfD1_ = std::clamp(1.5 * farthest / c.d1, kLeastDriftOfD1, kMostDriftOfD1);
   return true;
 }
@@ -1197,11 +1237,15 @@ void FastStepper::sweepLane(SweepGrid& sweep, const Division& division, unsigned
 // waiting for it stop too, before touching what it left undone.
 bool FastStepper::awaitOrder(const Division& d, unsigned t, std::uint32_t i, unsigned g) {
   const unsigned g0 = g > 0 ? g - 1 : 0, g1 = std::min(g + 1, d.segments.count - 1);
-  for (unsigned u : {t - 1, t + 1}) {  // t − 1 wraps past the lanes for t = 0
+  Lane& lane = *lanes_[t];
+  for (unsigned side = 0; side < 2; ++side) {
+    const unsigned u = side == 0 ? t - 1 : t + 1;  // t − 1 wraps past the lanes for t = 0
     if (u >= d.lanes) continue;
     Lane& other = *lanes_[u];
     for (unsigned h = g0; h <= g1; ++h) {
-      for (unsigned spins = 0; other.nextWait[h].load(std::memory_order_acquire) <= i; ++spins) {
+      std::uint32_t& seen = lane.seen[side][h];
+      for (unsigned spins = 0;
+           seen <= i && (seen = other.nextWait[h].load(std::memory_order_acquire)) <= i; ++spins) {
         if (failed_.load(std::memory_order_relaxed)) return false;
         if (spins < kSpins) {
           pause();

@@ -36,6 +36,12 @@ class DisjointSets {
     return x;
   }
 
+  // The same root, the path left as it is: only reads, so threads may ask at once.
+  std::uint32_t root(std::uint32_t x) const {
+    while (parent_[x] != x) x = parent_[x];
+    return x;
+  }
+
   // Joins the sets of two different roots, the lighter under the heavier (on a tie, b under
   // a); returns the root of the joined set.
   std::uint32_t joinRoots(std::uint32_t a, std::uint32_t b) {
