@@ -43,12 +43,16 @@ void countingSortOnLanes(ForLanes forLanes, unsigned lanes, std::size_t n, std::
   start.resize(buckets + 1);
   // The slots, bucket after bucket and lane after lane within a bucket, from `slot` on
   // for buckets first .. end − 1.
-  auto number = [&](std::size_t first, std::size_t end, std::uint32_t slot) {
+  // The lanes and buckets as copies: the stores could alias what the lambda refers to.
+  auto number = [&start, &next, lanes, buckets](std::size_t first, std::size_t end,
+                                                std::uint32_t slot) {
+    std::uint32_t* const begins = start.data();
+    std::uint32_t* const counts = next.data();
     for (std::size_t b = first; b < end; ++b) {
-      start[b] = slot;
+      begins[b] = slot;
       for (unsigned l = 0; l < lanes; ++l) {
-        const std::uint32_t count = next[l * buckets + b];
-        next[l * buckets + b] = slot;
+        const std::uint32_t count = counts[l * buckets + b];
+        counts[l * buckets + b] = slot;
         slot += count;
       }
     }
