@@ -41,9 +41,9 @@ void countingSortOnLanes(ForLanes forLanes, unsigned lanes, std::size_t n, std::
     for (std::size_t i = items.first; i < items.end; ++i) ++count[bucketOf(i)];
   });
   start.resize(buckets + 1);
-  // The slots, bucket after bucket and lane after lane within a bucket, from `slot` on
-  // for buckets first .. end − 1.
-  // The lanes and buckets as copies: the stores could alias what the lambda refers to.
+  // Numbers the slots of buckets first .. end − 1 from `slot` on, bucket after bucket and
+  // lane after lane within a bucket. The lanes and buckets are copies: the stores could
+  // alias what a reference to them reads.
   auto number = [&start, &next, lanes, buckets](std::size_t first, std::size_t end,
                                                 std::uint32_t slot) {
     std::uint32_t* const begins = start.data();

@@ -613,7 +613,9 @@ struct FastStepper::SweepGrid {
     return distance(pi, s.node_[sj].p) < c.d2;  // S6
   }
 
-  // Phase 1 is over: the nodes' positions and regions (through regions_) into `water`.
+  // Phase 1 is over: the nodes' positions and regions (through regions_) into `water`. On
+  // one thread, in the nodes' order, which reads them as a stream; the divided phase uses
+  // the one below.
   void writeBack(Particles& water) {
     for (const Node& nd : s.node_) {
       water.position[nd.index] = nd.p;
@@ -877,9 +879,9 @@ void FastStepper::localPairPhase(Particles& water, const Params& params) {
 //    across the cuts' axis too (SweepGrid::moved). So a query that does not meet a grid's
 //    bounds cannot miss a node of it, and a lane never needs another lane's strip: a query
 //    from a zone's node on its side reaches at most drift + R past the cut, short of the
-//    other strip's bounds at w − drift (by a quarter of drift: a zone of R + 3·drift gave
-//    a lane more sweeps to wait for, and a 2-thread step of 100,000 scattered particles
-//    took 1 to 2 % longer).
+//    other strip's bounds at w − drift, by a quarter of drift. (Zones of R + 3·drift put
+//    more sweeps on the lists to wait for: a 2-thread step of 100,000 scattered particles
+//    took 1 to 2 % longer.)
 //  - A sweep that needs the order was expected to (Lane::waits): it starts within
 //    w + 2·drift + R of a cut, or in a zone. The sweeps that may wait, and their
 //    segments, are known before the step, so a lane can tell the others which of its
